@@ -1,0 +1,13 @@
+# cmake -DINPUT= -DOUTPUT= -DSYMBOL= -DNAMESPACE= -P embed_file.cmake
+file(READ ${INPUT} _hex HEX)
+string(LENGTH "${_hex}" _hex_length)
+math(EXPR _size "${_hex_length} / 2")
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "'\\\\x\\1'," _bytes "${_hex}")
+string(REGEX REPLACE "(('\\\\x[0-9a-f][0-9a-f]',){16})" "\\1\n" _bytes "${_bytes}")
+file(WRITE ${OUTPUT}.tmp
+     "// Generated from ${INPUT}; do not edit.\n#include <string_view>\n"
+     "namespace ${NAMESPACE} {\nnamespace {\nconstexpr char data[] = {\n${_bytes}'\\0'};\n}\n"
+     "extern const std::string_view ${SYMBOL};\n"
+     "const std::string_view ${SYMBOL}{data, ${_size}};\n}\n")
+file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)
+file(REMOVE ${OUTPUT}.tmp)

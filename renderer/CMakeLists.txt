@@ -1,0 +1,33 @@
+# phonglab_core: GL-free model, math, CPU reference, meshes, images. Never includes GL, ImGui
+# or GLFW.
+add_library(phonglab_core STATIC
+  model.cpp
+  params.cpp
+  camera.cpp
+  mesh.cpp
+  reference_renderer.cpp
+  png_io.cpp
+  image_compare.cpp
+)
+target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})
+target_compile_definitions(phonglab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE PNG::PNG)
+
+# phonglab_gl: everything that talks to OpenGL, through the glad loader.
+add_library(phonglab_gl STATIC
+  gl/loader.cpp
+  gl/debug.cpp
+  gl/handles.cpp
+  gl/shader.cpp
+  gl/offscreen_target.cpp
+  gl/phong_renderer.cpp
+  headless/headless_context.cpp
+  headless/osmesa_context.cpp
+)
+phonglab_embed_files(phonglab_gl phonglab_shaders
+  shaders/phong.vert
+  shaders/phong.frag
+)
+target_compile_options(phonglab_gl PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab_gl PUBLIC phonglab_core phonglab_glad PRIVATE PkgConfig::OSMESA)

@@ -1,0 +1,61 @@
+#include "renderer/gl/offscreen_target.hpp"
+
+#include "renderer/gl/debug.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+namespace phonglab::gl {
+
+OffscreenTarget::OffscreenTarget(int width, int height)
+    : width_(width), height_(height), framebuffer_(make_framebuffer()),
+      colour_(make_renderbuffer()), depth_(make_renderbuffer()) {
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+    if (width <= 0 || height <= 0 || width > max_size || height > max_size) {
+        throw GlError("OffscreenTarget: size " + std::to_string(width) + "x" +
+                      std::to_string(height) + " is outside 1.." + std::to_string(max_size));
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.id());
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    check_errors("OffscreenTarget");
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        throw GlError("OffscreenTarget: framebuffer incomplete (status 0x" +
+                      std::to_string(status) + ")");
+    }
+}
+
+void OffscreenTarget::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
+    glViewport(0, 0, width_, height_);
+}
+
+Image OffscreenTarget::read_pixels() const {
+    Image image(width_, height_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.id());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    check_errors("OffscreenTarget::read_pixels");
+    // GL row 0 is the bottom of the picture; Image row 0 is the top.
+    const std::size_t row = static_cast<std::size_t>(width_) * 4;
+    for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
+        std::swap_ranges(image.pixels.begin() + static_cast<std::ptrdiff_t>(top * row),
+                         image.pixels.begin() + static_cast<std::ptrdiff_t>((top + 1) * row),
+                         image.pixels.begin() + static_cast<std::ptrdiff_t>(bottom * row));
+    }
+    return image;
+}
+
+}  // namespace phonglab::gl

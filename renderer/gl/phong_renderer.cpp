@@ -1,0 +1,121 @@
+#include "renderer/gl/phong_renderer.hpp"
+
+#include "renderer/camera.hpp"
+#include "renderer/gl/debug.hpp"
+#include "renderer/gl/shader.hpp"
+#include "renderer/mesh.hpp"
+#include "renderer/phong_reference.hpp"
+
+#include "phonglab_shaders.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cstddef>
+
+namespace phonglab::gl {
+
+PhongRenderer::PhongRenderer() {
+    const Shader vertex = compile_shader(GL_VERTEX_SHADER, phonglab_shaders::phong_vert, "phong.vert");
+    const Shader fragment =
+        compile_shader(GL_FRAGMENT_SHADER, phonglab_shaders::phong_frag, "phong.frag");
+    program_ = link_program(vertex, fragment, "phong");
+    check_errors("PhongRenderer: building the program");
+}
+
+GLint PhongRenderer::uniform(const char* name) const {
+    return glGetUniformLocation(program_.id(), name);
+}
+
+const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level) {
+    level = std::clamp(level, kMinTessellation, kMaxTessellation);
+    if (mesh_ && mesh_->shape == shape && mesh_->level == level) return *mesh_;
+
+    const Mesh mesh = make_mesh(shape, level);
+    GpuMesh gpu{shape, level, make_vertex_array(), make_buffer(), make_buffer(),
+                static_cast<GLsizei>(mesh.indices.size())};
+    glBindVertexArray(gpu.vertex_array.id());
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.vertices.id());
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
+                 mesh.vertices.data(), GL_STATIC_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.indices.id());
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                 static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                 mesh.indices.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glBindVertexArray(0);
+    check_errors("PhongRenderer: uploading the mesh");
+    mesh_.emplace(std::move(gpu));
+    return *mesh_;
+}
+
+void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target) {
+    const GpuMesh& mesh = mesh_for(scene.shape, scene.tessellation);
+
+    const double aspect = double(target.width()) / double(target.height());
+    const glm::dmat4 model = model_matrix(scene.model);
+    const glm::mat4 model_f(model);
+    const glm::mat4 view_projection(projection_matrix(scene.camera, aspect) *
+                                    view_matrix(scene.camera));
+    const glm::mat3 normals(normal_matrix(model));
+    const glm::vec3 eye(eye_position(scene.camera));
+    const glm::vec3 light_direction(safe_normalize(glm::dvec3(scene.light.direction)));
+
+    // Every piece of state this draw relies on, set here (the UI may have changed any of it).
+    target.bind();
+    glDisable(GL_BLEND);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_MULTISAMPLE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+
+    const glm::dvec3 background = map_output(glm::dvec3(scene.background), scene.output);
+    glClearColor(static_cast<float>(background.x), static_cast<float>(background.y),
+                 static_cast<float>(background.z), 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    glUseProgram(program_.id());
+    glUniformMatrix4fv(uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model_f));
+    glUniformMatrix4fv(uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
+    glUniformMatrix3fv(uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normals));
+    glUniform3fv(uniform("u_eye"), 1, glm::value_ptr(eye));
+    const Material& m = scene.material;
+    glUniform3fv(uniform("u_material.ambient"), 1, glm::value_ptr(m.ambient));
+    glUniform3fv(uniform("u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
+    glUniform3fv(uniform("u_material.specular"), 1, glm::value_ptr(m.specular));
+    glUniform3fv(uniform("u_material.emissive"), 1, glm::value_ptr(m.emissive));
+    glUniform1f(uniform("u_material.shininess"), m.shininess);
+    const DirectionalLight& l = scene.light;
+    glUniform3fv(uniform("u_light.direction"), 1, glm::value_ptr(light_direction));
+    glUniform3fv(uniform("u_light.ambient"), 1, glm::value_ptr(l.ambient));
+    glUniform3fv(uniform("u_light.diffuse"), 1, glm::value_ptr(l.diffuse));
+    glUniform3fv(uniform("u_light.specular"), 1, glm::value_ptr(l.specular));
+    glUniform1i(uniform("u_tone_map"), scene.output.tone_map == ToneMap::Reinhard ? 1 : 0);
+    glUniform1i(uniform("u_encoding"), scene.output.encoding == Encoding::Srgb ? 1 : 0);
+
+    glBindVertexArray(mesh.vertex_array.id());
+    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    glBindVertexArray(0);
+    glUseProgram(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    check_errors("PhongRenderer::render");
+}
+
+Image PhongRenderer::render_image(const Scene& scene, int width, int height) {
+    const OffscreenTarget target(width, height);
+    render(scene, target);
+    return target.read_pixels();
+}
+
+}  // namespace phonglab::gl

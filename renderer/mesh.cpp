@@ -1,0 +1,218 @@
+#include "renderer/mesh.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace phonglab {
+
+namespace {
+
+int clamp_level(int level) { return std::clamp(level, kMinTessellation, kMaxTessellation); }
+
+Vertex make_vertex(const glm::dvec3& position, const glm::dvec3& normal) {
+    return Vertex{glm::vec3{static_cast<float>(position.x), static_cast<float>(position.y),
+                            static_cast<float>(position.z)},
+                  glm::vec3{static_cast<float>(normal.x), static_cast<float>(normal.y),
+                            static_cast<float>(normal.z)}};
+}
+
+void push_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh.indices.push_back(a);
+    mesh.indices.push_back(b);
+    mesh.indices.push_back(c);
+}
+
+// One flat (N x N)-quad grid: position = half_extent * (offset + s * u + t * v) for s, t in
+// [-1, 1], with cross(u, v) == normal so the triangles wind counter-clockwise seen from the
+// side the normal points to.
+void append_grid(Mesh& mesh, int divisions, double half_extent, const glm::dvec3& offset,
+                 const glm::dvec3& u, const glm::dvec3& v, const glm::dvec3& normal) {
+    const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    const auto row = static_cast<std::uint32_t>(divisions + 1);
+    const double n = static_cast<double>(divisions);
+    for (int j = 0; j <= divisions; ++j) {
+        const double t = -1.0 + 2.0 * static_cast<double>(j) / n;
+        for (int i = 0; i <= divisions; ++i) {
+            const double s = -1.0 + 2.0 * static_cast<double>(i) / n;
+            mesh.vertices.push_back(make_vertex(half_extent * (offset + s * u + t * v), normal));
+        }
+    }
+    const auto count = static_cast<std::uint32_t>(divisions);
+    for (std::uint32_t j = 0; j < count; ++j) {
+        for (std::uint32_t i = 0; i < count; ++i) {
+            const std::uint32_t a = base + j * row + i;  // (i, j)
+            const std::uint32_t b = a + 1;              // (i + 1, j)
+            const std::uint32_t c = b + row;            // (i + 1, j + 1)
+            const std::uint32_t d = a + row;            // (i, j + 1)
+            push_triangle(mesh, a, b, c);
+            push_triangle(mesh, a, c, d);
+        }
+    }
+}
+
+}  // namespace
+
+Mesh make_sphere(int level) {
+    level = clamp_level(level);
+
+    // The unit icosahedron, computed in double; the mesh is written out at the end.
+    const double phi = std::numbers::phi;
+    std::vector<glm::dvec3> points = {
+        {-1.0, phi, 0.0},  {1.0, phi, 0.0},  {-1.0, -phi, 0.0}, {1.0, -phi, 0.0},
+        {0.0, -1.0, phi},  {0.0, 1.0, phi},  {0.0, -1.0, -phi}, {0.0, 1.0, -phi},
+        {phi, 0.0, -1.0},  {phi, 0.0, 1.0},  {-phi, 0.0, -1.0}, {-phi, 0.0, 1.0},
+    };
+    for (auto& p : points) p = glm::normalize(p);
+
+    std::vector<std::uint32_t> triangles = {
+        0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
+        11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9,  4,  3, 4,  2,  3, 2, 6, 3, 6,  8,
+        3, 8,  9,  4, 9,  5, 2, 4, 11, 6, 2, 10, 8, 6, 7,  9, 8, 1,
+    };
+
+    for (int pass = 0; pass < level; ++pass) {
+        std::unordered_map<std::uint64_t, std::uint32_t> midpoints;
+        midpoints.reserve(triangles.size());
+        const auto midpoint = [&](std::uint32_t a, std::uint32_t b) -> std::uint32_t {
+            const std::uint32_t lo = std::min(a, b);
+            const std::uint32_t hi = std::max(a, b);
+            const std::uint64_t key = (static_cast<std::uint64_t>(lo) << 32U) | hi;
+            if (const auto it = midpoints.find(key); it != midpoints.end()) return it->second;
+            const auto index = static_cast<std::uint32_t>(points.size());
+            points.push_back(glm::normalize(points[lo] + points[hi]));
+            midpoints.emplace(key, index);
+            return index;
+        };
+
+        std::vector<std::uint32_t> next;
+        next.reserve(triangles.size() * 4);
+        for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+            const std::uint32_t a = triangles[t];
+            const std::uint32_t b = triangles[t + 1];
+            const std::uint32_t c = triangles[t + 2];
+            const std::uint32_t ab = midpoint(a, b);
+            const std::uint32_t bc = midpoint(b, c);
+            const std::uint32_t ca = midpoint(c, a);
+            for (const std::uint32_t i : {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca}) {
+                next.push_back(i);
+            }
+        }
+        triangles = std::move(next);
+    }
+
+    Mesh mesh;
+    mesh.vertices.reserve(points.size());
+    for (const auto& n : points) mesh.vertices.push_back(make_vertex(n * kSphereRadius, n));
+    mesh.indices = std::move(triangles);
+    return mesh;
+}
+
+Mesh make_cube(int level) {
+    level = clamp_level(level);
+    const int divisions = 1 << level;
+
+    // (normal, u, v) per face, cross(u, v) == normal.
+    const glm::dvec3 x{1.0, 0.0, 0.0};
+    const glm::dvec3 y{0.0, 1.0, 0.0};
+    const glm::dvec3 z{0.0, 0.0, 1.0};
+    const std::array<std::array<glm::dvec3, 3>, 6> faces = {{
+        {x, y, z},
+        {-x, z, y},
+        {y, z, x},
+        {-y, x, z},
+        {z, x, y},
+        {-z, y, x},
+    }};
+
+    Mesh mesh;
+    const auto per_face = static_cast<std::size_t>((divisions + 1) * (divisions + 1));
+    mesh.vertices.reserve(6 * per_face);
+    mesh.indices.reserve(6 * 6 * static_cast<std::size_t>(divisions * divisions));
+    for (const auto& [normal, u, v] : faces) {
+        append_grid(mesh, divisions, kCubeHalfExtent, normal, u, v, normal);
+    }
+    return mesh;
+}
+
+Mesh make_plane(int level) {
+    level = clamp_level(level);
+    const int divisions = 1 << level;
+
+    Mesh mesh;
+    mesh.vertices.reserve(static_cast<std::size_t>((divisions + 1) * (divisions + 1)));
+    mesh.indices.reserve(6 * static_cast<std::size_t>(divisions * divisions));
+    append_grid(mesh, divisions, kPlaneHalfExtent, glm::dvec3{0.0}, glm::dvec3{1.0, 0.0, 0.0},
+                glm::dvec3{0.0, 1.0, 0.0}, glm::dvec3{0.0, 0.0, 1.0});
+    return mesh;
+}
+
+Mesh make_torus(int level) {
+    level = clamp_level(level);
+    const int ring_segments = 6 << level;  // around the ring, angle u
+    const int tube_segments = 3 << level;  // around the tube, angle v
+    const double two_pi = 2.0 * std::numbers::pi;
+    const double big_r = kTorusRingRadius;
+    const double small_r = kTorusTubeRadius;
+
+    Mesh mesh;
+    mesh.vertices.reserve(static_cast<std::size_t>(ring_segments * tube_segments));
+    mesh.indices.reserve(6 * static_cast<std::size_t>(ring_segments * tube_segments));
+
+    // Vertex (i, j) at index i * tube_segments + j; the seams are shared (i and j wrap).
+    for (int i = 0; i < ring_segments; ++i) {
+        const double u = two_pi * static_cast<double>(i) / static_cast<double>(ring_segments);
+        const double cu = std::cos(u);
+        const double su = std::sin(u);
+        for (int j = 0; j < tube_segments; ++j) {
+            const double v = two_pi * static_cast<double>(j) / static_cast<double>(tube_segments);
+            const double cv = std::cos(v);
+            const double sv = std::sin(v);
+            const double ring = big_r + small_r * cv;
+            mesh.vertices.push_back(
+                make_vertex(glm::dvec3{ring * cu, ring * su, small_r * sv},
+                            glm::dvec3{cv * cu, cv * su, sv}));
+        }
+    }
+
+    // cross(dp/du, dp/dv) = (R + r cos v) r * normal, so (i,j) -> (i+1,j) -> (i+1,j+1) winds
+    // counter-clockwise seen from outside.
+    const auto nu = static_cast<std::uint32_t>(ring_segments);
+    const auto nv = static_cast<std::uint32_t>(tube_segments);
+    const auto index = [nu, nv](std::uint32_t i, std::uint32_t j) {
+        return (i % nu) * nv + (j % nv);
+    };
+    for (std::uint32_t i = 0; i < nu; ++i) {
+        for (std::uint32_t j = 0; j < nv; ++j) {
+            const std::uint32_t a = index(i, j);
+            const std::uint32_t b = index(i + 1, j);
+            const std::uint32_t c = index(i + 1, j + 1);
+            const std::uint32_t d = index(i, j + 1);
+            push_triangle(mesh, a, b, c);
+            push_triangle(mesh, a, c, d);
+        }
+    }
+    return mesh;
+}
+
+Mesh make_mesh(Shape shape, int level) {
+    level = clamp_level(level);
+    switch (shape) {
+        case Shape::Sphere: return make_sphere(level);
+        case Shape::Cube: return make_cube(level);
+        case Shape::Plane: return make_plane(level);
+        case Shape::Torus: return make_torus(level);
+    }
+    return make_sphere(level);
+}
+
+}  // namespace phonglab

@@ -1,0 +1,45 @@
+#include "renderer/model.hpp"
+
+#include <array>
+#include <utility>
+
+namespace phonglab {
+namespace {
+
+constexpr std::array<std::pair<Shape, std::string_view>, 4> kShapes{{
+    {Shape::Sphere, "sphere"}, {Shape::Cube, "cube"}, {Shape::Plane, "plane"}, {Shape::Torus, "torus"}}};
+constexpr std::array<std::pair<ToneMap, std::string_view>, 2> kToneMaps{{
+    {ToneMap::Clamp, "clamp"}, {ToneMap::Reinhard, "reinhard"}}};
+constexpr std::array<std::pair<Encoding, std::string_view>, 2> kEncodings{{
+    {Encoding::Linear, "linear"}, {Encoding::Srgb, "srgb"}}};
+
+template <class E, std::size_t N>
+std::string_view name_of(const std::array<std::pair<E, std::string_view>, N>& names, E value) {
+    for (const auto& [e, name] : names) {
+        if (e == value) return name;
+    }
+    return "?";
+}
+
+template <class E, std::size_t N>
+bool value_of(const std::array<std::pair<E, std::string_view>, N>& names, std::string_view text,
+              E& out) {
+    for (const auto& [e, name] : names) {
+        if (name == text) {
+            out = e;
+            return true;
+        }
+    }
+    return false;
+}
+
+}  // namespace
+
+std::string_view to_string(Shape shape) { return name_of(kShapes, shape); }
+std::string_view to_string(ToneMap tone_map) { return name_of(kToneMaps, tone_map); }
+std::string_view to_string(Encoding encoding) { return name_of(kEncodings, encoding); }
+bool parse_shape(std::string_view text, Shape& out) { return value_of(kShapes, text, out); }
+bool parse_tone_map(std::string_view text, ToneMap& out) { return value_of(kToneMaps, text, out); }
+bool parse_encoding(std::string_view text, Encoding& out) { return value_of(kEncodings, text, out); }
+
+}  // namespace phonglab

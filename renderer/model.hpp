@@ -1,0 +1,102 @@
+// Plain data the whole tool shares: what a material, a light and a scene are.
+// No GL, no ImGui, no GLFW. Colours are linear RGB floats; HDR values above 1 are allowed.
+#pragma once
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string_view>
+
+namespace phonglab {
+
+struct Material {
+    glm::vec3 ambient{0.8f, 0.3f, 0.2f};   // m_a
+    glm::vec3 diffuse{0.8f, 0.3f, 0.2f};   // m_d
+    glm::vec3 specular{0.5f, 0.5f, 0.5f};  // m_s
+    glm::vec3 emissive{0.0f, 0.0f, 0.0f};  // m_e
+    float shininess = 32.0f;               // sh, the Phong exponent
+
+    friend bool operator==(const Material&, const Material&) = default;
+};
+
+// A light infinitely far away. `direction` points from the surface towards the light
+// (the "l" of the formula); it need not be normalised, the shading normalises it.
+struct DirectionalLight {
+    glm::vec3 direction{-1.0f, 1.0f, 1.0f};
+    glm::vec3 ambient{0.15f, 0.15f, 0.15f};  // s_a
+    glm::vec3 diffuse{1.0f, 1.0f, 1.0f};     // s_d
+    glm::vec3 specular{1.0f, 1.0f, 1.0f};    // s_s
+
+    friend bool operator==(const DirectionalLight&, const DirectionalLight&) = default;
+};
+
+// An orbit camera around `target`. Azimuth 0 and elevation 0 put the eye on +z looking down -z;
+// azimuth turns about +y (positive azimuth moves the eye towards +x), elevation raises the eye
+// towards +y. Up is +y. Perspective projection with a vertical field of view.
+struct Camera {
+    glm::dvec3 target{0.0, 0.0, 0.0};
+    double distance = 3.0;
+    double azimuth_deg = 0.0;
+    double elevation_deg = 0.0;
+    double fov_y_deg = 45.0;
+    double near_plane = 0.1;
+    double far_plane = 100.0;
+
+    friend bool operator==(const Camera&, const Camera&) = default;
+};
+
+// Every preview shape fits inside the unit sphere at the origin, so any rotation stays in view:
+// sphere radius 1; cube half-extent 1/sqrt(3); plane the square of half-extent 1/sqrt(2) in z=0
+// facing +z; torus in the xy plane (axis z), ring radius 0.7, tube radius 0.3.
+enum class Shape : std::uint8_t { Sphere, Cube, Plane, Torus };
+
+// Model transform as the editor edits it: scale, then rotate (Euler angles in degrees, applied
+// about x, then y, then z), then translate.
+struct Transform {
+    glm::dvec3 translation{0.0};
+    glm::dvec3 rotation_deg{0.0};
+    glm::dvec3 scale{1.0};
+
+    friend bool operator==(const Transform&, const Transform&) = default;
+};
+
+// How linear colours become 8-bit pixels: first what happens above 1, then the encoding.
+enum class ToneMap : std::uint8_t {
+    Clamp,     // min(c, 1) per channel, as fixed-function GL
+    Reinhard,  // c / (1 + c) per channel
+};
+enum class Encoding : std::uint8_t {
+    Linear,  // the value is written as it is, as fixed-function GL did
+    Srgb,    // the IEC 61966-2-1 transfer function
+};
+
+struct OutputSettings {
+    ToneMap tone_map = ToneMap::Clamp;
+    Encoding encoding = Encoding::Linear;
+
+    friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
+};
+
+struct Scene {
+    Material material;
+    DirectionalLight light;
+    Transform model;
+    Camera camera;
+    Shape shape = Shape::Sphere;
+    int tessellation = 4;  // subdivision level; what a level means per shape is in mesh.hpp
+    glm::vec3 background{0.05f, 0.05f, 0.06f};  // linear, goes through the same output mapping
+    OutputSettings output;
+
+    friend bool operator==(const Scene&, const Scene&) = default;
+};
+
+std::string_view to_string(Shape shape);
+std::string_view to_string(ToneMap tone_map);
+std::string_view to_string(Encoding encoding);
+// Parse the names to_string gives; return false and leave `out` alone for anything else.
+bool parse_shape(std::string_view text, Shape& out);
+bool parse_tone_map(std::string_view text, ToneMap& out);
+bool parse_encoding(std::string_view text, Encoding& out);
+
+}  // namespace phonglab

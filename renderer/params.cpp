@@ -1,0 +1,140 @@
+#include "renderer/params.hpp"
+
+#include "renderer/mesh.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+
+namespace phonglab {
+namespace {
+
+constexpr double kC = kMaxColourComponent;
+
+constexpr std::array kTable{
+    ParamSpec{ParamId::LightDiffuse, "light.diffuse", "s_d", "light diffuse", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::LightSpecular, "light.specular", "s_s", "light specular", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::LightAmbient, "light.ambient", "s_a", "light ambient", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::LightDirection, "light.direction", "l", "direction towards the light", ParamKind::Direction, -1e6, 1e6, false},
+    ParamSpec{ParamId::MaterialDiffuse, "material.diffuse", "m_d", "material diffuse", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaterialSpecular, "material.specular", "m_s", "material specular", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaterialAmbient, "material.ambient", "m_a", "material ambient", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaterialEmissive, "material.emissive", "m_e", "material emissive", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::Shininess, "material.shininess", "sh", "shininess (Phong exponent)", ParamKind::Scalar, 0, kMaxShininess, true},
+    ParamSpec{ParamId::Tessellation, "view.tessellation", "", "tessellation level", ParamKind::Integer, kMinTessellation, kMaxTessellation, false},
+    ParamSpec{ParamId::CameraDistance, "view.camera.distance", "", "camera distance", ParamKind::Scalar, 0.5, 50, true},
+    ParamSpec{ParamId::CameraFovY, "view.camera.fov_y_deg", "", "vertical field of view (degrees)", ParamKind::Scalar, 5, 120, false},
+    ParamSpec{ParamId::CameraAzimuth, "view.camera.azimuth_deg", "", "camera azimuth (degrees)", ParamKind::Scalar, -360, 360, false},
+    ParamSpec{ParamId::CameraElevation, "view.camera.elevation_deg", "", "camera elevation (degrees)", ParamKind::Scalar, -89, 89, false},
+    ParamSpec{ParamId::ModelScale, "view.model.scale", "", "model scale (per axis)", ParamKind::Scale, 1e-3, 1e3, true},
+    ParamSpec{ParamId::Background, "view.background", "", "background colour", ParamKind::Colour, 0, kC, false},
+};
+
+std::string format_number(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+}  // namespace
+
+std::span<const ParamSpec> param_table() { return kTable; }
+
+const ParamSpec& param_spec(ParamId id) {
+    for (const ParamSpec& spec : kTable) {
+        if (spec.id == id) return spec;
+    }
+    assert(!"param_spec: id missing from the table");
+    return kTable.front();
+}
+
+std::optional<std::string> check_scalar(const ParamSpec& spec, double value) {
+    const std::string range = "[" + format_number(spec.min) + ", " + format_number(spec.max) + "]";
+    if (!std::isfinite(value) || value < spec.min || value > spec.max) {
+        return "must be a number in " + range + ", got " + format_number(value);
+    }
+    if (spec.kind == ParamKind::Integer && value != std::floor(value)) {
+        return "must be an integer in " + range + ", got " + format_number(value);
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value) {
+    static constexpr std::array<const char*, 3> kComponent{"[0]", "[1]", "[2]"};
+    for (int i = 0; i < 3; ++i) {
+        if (auto problem = check_scalar(spec, value[i])) {
+            return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " +
+                   *problem;
+        }
+    }
+    if (spec.kind == ParamKind::Direction && !(glm::dot(value, value) > 1e-12)) {
+        return std::string("must be a non-zero direction");
+    }
+    return std::nullopt;
+}
+
+bool is_vector(ParamKind kind) {
+    return kind == ParamKind::Colour || kind == ParamKind::Direction || kind == ParamKind::Scale;
+}
+
+glm::dvec3 get_param(const Scene& scene, ParamId id) {
+    const auto scalar = [](double v) { return glm::dvec3(v, 0.0, 0.0); };
+    switch (id) {
+        case ParamId::LightDiffuse: return glm::dvec3(scene.light.diffuse);
+        case ParamId::LightSpecular: return glm::dvec3(scene.light.specular);
+        case ParamId::LightAmbient: return glm::dvec3(scene.light.ambient);
+        case ParamId::LightDirection: return glm::dvec3(scene.light.direction);
+        case ParamId::MaterialDiffuse: return glm::dvec3(scene.material.diffuse);
+        case ParamId::MaterialSpecular: return glm::dvec3(scene.material.specular);
+        case ParamId::MaterialAmbient: return glm::dvec3(scene.material.ambient);
+        case ParamId::MaterialEmissive: return glm::dvec3(scene.material.emissive);
+        case ParamId::Shininess: return scalar(scene.material.shininess);
+        case ParamId::Tessellation: return scalar(scene.tessellation);
+        case ParamId::CameraDistance: return scalar(scene.camera.distance);
+        case ParamId::CameraFovY: return scalar(scene.camera.fov_y_deg);
+        case ParamId::CameraAzimuth: return scalar(scene.camera.azimuth_deg);
+        case ParamId::CameraElevation: return scalar(scene.camera.elevation_deg);
+        case ParamId::ModelScale: return scene.model.scale;
+        case ParamId::Background: return glm::dvec3(scene.background);
+    }
+    return glm::dvec3(0.0);
+}
+
+void set_param(Scene& scene, ParamId id, const glm::dvec3& value) {
+    const glm::vec3 colour(value);
+    const auto single = static_cast<float>(value.x);
+    switch (id) {
+        case ParamId::LightDiffuse: scene.light.diffuse = colour; return;
+        case ParamId::LightSpecular: scene.light.specular = colour; return;
+        case ParamId::LightAmbient: scene.light.ambient = colour; return;
+        case ParamId::LightDirection: scene.light.direction = colour; return;
+        case ParamId::MaterialDiffuse: scene.material.diffuse = colour; return;
+        case ParamId::MaterialSpecular: scene.material.specular = colour; return;
+        case ParamId::MaterialAmbient: scene.material.ambient = colour; return;
+        case ParamId::MaterialEmissive: scene.material.emissive = colour; return;
+        case ParamId::Shininess: scene.material.shininess = single; return;
+        case ParamId::Tessellation: scene.tessellation = static_cast<int>(std::lround(value.x)); return;
+        case ParamId::CameraDistance: scene.camera.distance = value.x; return;
+        case ParamId::CameraFovY: scene.camera.fov_y_deg = value.x; return;
+        case ParamId::CameraAzimuth: scene.camera.azimuth_deg = value.x; return;
+        case ParamId::CameraElevation: scene.camera.elevation_deg = value.x; return;
+        case ParamId::ModelScale: scene.model.scale = value; return;
+        case ParamId::Background: scene.background = colour; return;
+    }
+}
+
+glm::dvec3 default_param(ParamId id) { return get_param(Scene{}, id); }
+
+std::optional<std::string> validate(const Scene& scene) {
+    for (const ParamSpec& spec : kTable) {
+        const glm::dvec3 value = get_param(scene, spec.id);
+        auto problem = is_vector(spec.kind) ? check_vec3(spec, value) : check_scalar(spec, value.x);
+        if (problem) return std::string(spec.key) + ": " + *problem;
+    }
+    return std::nullopt;
+}
+
+}  // namespace phonglab

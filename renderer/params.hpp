@@ -1,0 +1,73 @@
+// The one table of parameter ranges and defaults. Sliders, validation (presets, CLI) and tests
+// all read it; nothing else states a range.
+#pragma once
+
+#include "renderer/model.hpp"
+
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace phonglab {
+
+// Colour, Direction and Scale are three components, each within [min, max]; Scalar and Integer
+// one value.
+enum class ParamKind : unsigned char { Colour, Scalar, Integer, Direction, Scale };
+
+enum class ParamId : unsigned char {
+    LightDiffuse,      // s_d
+    LightSpecular,     // s_s
+    LightAmbient,      // s_a
+    LightDirection,    // l (towards the light)
+    MaterialDiffuse,   // m_d
+    MaterialSpecular,  // m_s
+    MaterialAmbient,   // m_a
+    MaterialEmissive,  // m_e
+    Shininess,         // sh
+    Tessellation,
+    CameraDistance,
+    CameraFovY,
+    CameraAzimuth,
+    CameraElevation,
+    ModelScale,
+    Background,
+};
+
+struct ParamSpec {
+    ParamId id;
+    std::string_view key;     // the name in presets and on the command line
+    std::string_view symbol;  // the symbol in the formula, e.g. "m_s"
+    std::string_view label;   // e.g. "material specular"
+    ParamKind kind;
+    double min;               // for colours and directions: per component
+    double max;
+    bool logarithmic;         // slider is logarithmic (shininess)
+};
+
+// Upper bound of any colour component (HDR values above 1 are allowed up to this).
+inline constexpr double kMaxColourComponent = 64.0;
+inline constexpr double kMaxShininess = 10000.0;
+
+std::span<const ParamSpec> param_table();
+const ParamSpec& param_spec(ParamId id);
+
+// Checks one value against its spec; returns an explanation ("must be a number in [0, 10000],
+// got -1") or nothing when it is valid. Non-finite values are always invalid.
+std::optional<std::string> check_scalar(const ParamSpec& spec, double value);
+std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value);
+
+bool is_vector(ParamKind kind);
+
+// The value of one parameter in a scene, widened to double (scalars in x, y = z = 0), and the
+// default: the value in a default-constructed Scene, whose member initialisers (model.hpp) are
+// the one place defaults are written.
+glm::dvec3 get_param(const Scene& scene, ParamId id);
+void set_param(Scene& scene, ParamId id, const glm::dvec3& value);
+glm::dvec3 default_param(ParamId id);
+
+// Validates a whole scene against the table. Returns the first problem as "<key>: <why>", or
+// nothing when every value is in range.
+std::optional<std::string> validate(const Scene& scene);
+
+}  // namespace phonglab

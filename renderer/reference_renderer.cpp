@@ -1,0 +1,296 @@
+#include "renderer/reference_renderer.hpp"
+
+#include "renderer/camera.hpp"
+#include "renderer/phong_reference.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace phonglab {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Ray {
+    glm::dvec3 origin;
+    glm::dvec3 direction;  // world space, unit length
+};
+
+struct Hit {
+    double t = kInfinity;
+    glm::dvec3 position{0.0};  // world space
+    glm::dvec3 normal{0.0};    // world space, not normalised
+};
+
+// Shared by both geometries: camera rays through pixel centres, shading of a hit.
+class PixelSetup {
+public:
+    PixelSetup(const Scene& scene, int width, int height)
+        : scene_(scene), width_(width), height_(height), eye_(eye_position(scene.camera)),
+          view_projection_(projection_matrix(scene.camera, double(width) / double(height)) *
+                           view_matrix(scene.camera)),
+          inverse_view_projection_(glm::inverse(view_projection_)) {}
+
+    Ray ray(int x, int y) const {
+        const double ndc_x = (x + 0.5) / width_ * 2.0 - 1.0;
+        const double ndc_y = 1.0 - (y + 0.5) / height_ * 2.0;
+        const glm::dvec4 far_point = inverse_view_projection_ * glm::dvec4(ndc_x, ndc_y, 1.0, 1.0);
+        return {eye_, glm::normalize(glm::dvec3(far_point) / far_point.w - eye_)};
+    }
+
+    // Pixel coordinates (x right, y down) of a world point, or nothing behind the near plane.
+    std::optional<glm::dvec2> project(const glm::dvec3& world) const {
+        const glm::dvec4 clip = view_projection_ * glm::dvec4(world, 1.0);
+        if (clip.w <= scene_.camera.near_plane) return std::nullopt;
+        return glm::dvec2((clip.x / clip.w + 1.0) * 0.5 * width_,
+                          (1.0 - clip.y / clip.w) * 0.5 * height_);
+    }
+
+    bool in_depth_range(const Ray& ray, double t) const {
+        // Depth along the view axis, as the GL clip planes test it.
+        const glm::dvec3 forward = glm::normalize(scene_.camera.target - eye_);
+        const double depth = t * glm::dot(ray.direction, forward);
+        return depth >= scene_.camera.near_plane && depth <= scene_.camera.far_plane;
+    }
+
+    glm::dvec3 shade_hit(const Hit& hit) const {
+        return shade<double>(scene_.material, scene_.light, hit.normal, eye_ - hit.position);
+    }
+
+    const glm::dvec3& eye() const { return eye_; }
+
+private:
+    const Scene& scene_;
+    int width_;
+    int height_;
+    glm::dvec3 eye_;
+    glm::dmat4 view_projection_;
+    glm::dmat4 inverse_view_projection_;
+};
+
+// Möller–Trumbore; returns t and the barycentric weights of b and c.
+std::optional<glm::dvec3> intersect_triangle(const Ray& ray, const glm::dvec3& a,
+                                             const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 ab = b - a;
+    const glm::dvec3 ac = c - a;
+    const glm::dvec3 p = glm::cross(ray.direction, ac);
+    const double det = glm::dot(ab, p);
+    if (std::abs(det) < 1e-300) return std::nullopt;
+    const double inv_det = 1.0 / det;
+    const glm::dvec3 s = ray.origin - a;
+    const double u = glm::dot(s, p) * inv_det;
+    if (u < 0.0 || u > 1.0) return std::nullopt;
+    const glm::dvec3 q = glm::cross(s, ab);
+    const double v = glm::dot(ray.direction, q) * inv_det;
+    if (v < 0.0 || u + v > 1.0) return std::nullopt;
+    const double t = glm::dot(ac, q) * inv_det;
+    if (t <= 0.0) return std::nullopt;
+    return glm::dvec3(t, u, v);
+}
+
+void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
+                           std::vector<double>& nearest) {
+    const Mesh mesh = make_mesh(scene.shape, scene.tessellation);
+    const glm::dmat4 model = model_matrix(scene.model);
+    const glm::dmat3 normals = normal_matrix(model);
+
+    std::vector<glm::dvec3> world(mesh.vertices.size());
+    std::vector<glm::dvec3> world_normal(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
+        world_normal[i] = normals * glm::dvec3(mesh.vertices[i].normal);
+    }
+
+    for (std::size_t tri = 0; tri + 2 < mesh.indices.size(); tri += 3) {
+        const std::uint32_t ia = mesh.indices[tri], ib = mesh.indices[tri + 1],
+                            ic = mesh.indices[tri + 2];
+        // Screen bounding box of the triangle, one pixel of margin; whole image if it crosses
+        // the near plane.
+        int x0 = 0, y0 = 0, x1 = out.width - 1, y1 = out.height - 1;
+        const auto pa = setup.project(world[ia]), pb = setup.project(world[ib]),
+                   pc = setup.project(world[ic]);
+        if (pa && pb && pc) {
+            const glm::dvec2 lo = glm::min(*pa, glm::min(*pb, *pc));
+            const glm::dvec2 hi = glm::max(*pa, glm::max(*pb, *pc));
+            x0 = std::max(x0, static_cast<int>(std::floor(lo.x)) - 1);
+            y0 = std::max(y0, static_cast<int>(std::floor(lo.y)) - 1);
+            x1 = std::min(x1, static_cast<int>(std::ceil(hi.x)) + 1);
+            y1 = std::min(y1, static_cast<int>(std::ceil(hi.y)) + 1);
+        }
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                const Ray ray = setup.ray(x, y);
+                const auto hit = intersect_triangle(ray, world[ia], world[ib], world[ic]);
+                const std::size_t i = out.index(x, y);
+                if (!hit || hit->x >= nearest[i] || !setup.in_depth_range(ray, hit->x)) continue;
+                nearest[i] = hit->x;
+                const double wb = hit->y, wc = hit->z, wa = 1.0 - wb - wc;
+                Hit h;
+                h.t = hit->x;
+                h.position = wa * world[ia] + wb * world[ib] + wc * world[ic];
+                h.normal = wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
+                out.linear[i] = setup.shade_hit(h);
+                out.covered[i] = 1;
+            }
+        }
+    }
+}
+
+// Exact shapes, intersected in object space. `direction` need not be unit length; t is in
+// units of it, so the world hit is model * (origin + t direction) for the same t.
+struct ObjectHit {
+    double t;
+    glm::dvec3 position;
+    glm::dvec3 normal;
+};
+
+std::optional<ObjectHit> intersect_sphere(const glm::dvec3& o, const glm::dvec3& d) {
+    const double a = glm::dot(d, d);
+    const double half_b = glm::dot(o, d);
+    const double c = glm::dot(o, o) - kSphereRadius * kSphereRadius;
+    const double discriminant = half_b * half_b - a * c;
+    if (discriminant < 0.0) return std::nullopt;
+    const double root = std::sqrt(discriminant);
+    // Numerically stable pair of roots.
+    const double q = -(half_b + std::copysign(root, half_b));
+    double t0 = q / a, t1 = c / q;
+    if (t0 > t1) std::swap(t0, t1);
+    const double t = t0 > 0.0 ? t0 : t1;
+    if (!(t > 0.0)) return std::nullopt;
+    const glm::dvec3 p = o + t * d;
+    return ObjectHit{t, p, p / kSphereRadius};
+}
+
+std::optional<ObjectHit> intersect_box(const glm::dvec3& o, const glm::dvec3& d, double h,
+                                       bool flat) {
+    double t_near = -kInfinity, t_far = kInfinity;
+    int axis_near = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (flat && axis == 2) continue;
+        if (d[axis] == 0.0) {
+            if (std::abs(o[axis]) > h) return std::nullopt;
+            continue;
+        }
+        double ta = (-h - o[axis]) / d[axis], tb = (h - o[axis]) / d[axis];
+        if (ta > tb) std::swap(ta, tb);
+        if (ta > t_near) {
+            t_near = ta;
+            axis_near = axis;
+        }
+        t_far = std::min(t_far, tb);
+    }
+    if (flat) {
+        // The plane z = 0 within the square: one intersection, normal +z whichever side.
+        if (d.z == 0.0) return std::nullopt;
+        const double t = -o.z / d.z;
+        if (!(t > 0.0) || t < t_near || t > t_far) return std::nullopt;
+        return ObjectHit{t, o + t * d, glm::dvec3(0.0, 0.0, 1.0)};
+    }
+    if (t_near > t_far || t_far <= 0.0 || t_near <= 0.0) return std::nullopt;
+    glm::dvec3 normal(0.0);
+    normal[axis_near] = d[axis_near] > 0.0 ? -1.0 : 1.0;
+    return ObjectHit{t_near, o + t_near * d, normal};
+}
+
+double torus_distance(const glm::dvec3& p) {
+    const double ring = std::sqrt(p.x * p.x + p.y * p.y) - kTorusRingRadius;
+    return std::sqrt(ring * ring + p.z * p.z) - kTorusTubeRadius;
+}
+
+std::optional<ObjectHit> intersect_torus(const glm::dvec3& o, const glm::dvec3& d_raw) {
+    // Sphere tracing of the exact signed distance, in object space with a unit direction,
+    // started where the ray enters the bounding sphere.
+    const double scale = glm::length(d_raw);
+    const glm::dvec3 d = d_raw / scale;
+    const double bound = kTorusRingRadius + kTorusTubeRadius;
+    const double half_b = glm::dot(o, d);
+    const double c = glm::dot(o, o) - bound * bound;
+    const double discriminant = half_b * half_b - c;
+    if (discriminant < 0.0) return std::nullopt;
+    const double t_exit = -half_b + std::sqrt(discriminant);
+    double t = std::max(0.0, -half_b - std::sqrt(discriminant));
+    for (int step = 0; step < 2000 && t <= t_exit; ++step) {
+        const double distance = torus_distance(o + t * d);
+        if (distance < 1e-13) {
+            const glm::dvec3 p = o + t * d;
+            const glm::dvec3 ring_point =
+                kTorusRingRadius * glm::normalize(glm::dvec3(p.x, p.y, 0.0));
+            return ObjectHit{t / scale, p, glm::normalize(p - ring_point)};
+        }
+        t += distance;
+    }
+    return std::nullopt;
+}
+
+void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out) {
+    const glm::dmat4 model = model_matrix(scene.model);
+    const glm::dmat4 inverse_model = glm::inverse(model);
+    const glm::dmat3 normals = normal_matrix(model);
+    const glm::dvec3 origin = glm::dvec3(inverse_model * glm::dvec4(setup.eye(), 1.0));
+
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            const Ray ray = setup.ray(x, y);
+            const glm::dvec3 direction = glm::dvec3(inverse_model * glm::dvec4(ray.direction, 0.0));
+            std::optional<ObjectHit> hit;
+            switch (scene.shape) {
+                case Shape::Sphere: hit = intersect_sphere(origin, direction); break;
+                case Shape::Cube: hit = intersect_box(origin, direction, kCubeHalfExtent, false); break;
+                case Shape::Plane: hit = intersect_box(origin, direction, kPlaneHalfExtent, true); break;
+                case Shape::Torus: hit = intersect_torus(origin, direction); break;
+            }
+            if (!hit || !setup.in_depth_range(ray, hit->t)) continue;
+            Hit h;
+            h.t = hit->t;
+            h.position = glm::dvec3(model * glm::dvec4(hit->position, 1.0));
+            h.normal = normals * hit->normal;
+            const std::size_t i = out.index(x, y);
+            out.linear[i] = setup.shade_hit(h);
+            out.covered[i] = 1;
+        }
+    }
+}
+
+}  // namespace
+
+ReferenceImage render_reference(const Scene& scene, int width, int height,
+                                ReferenceGeometry geometry) {
+    ReferenceImage out;
+    out.width = width;
+    out.height = height;
+    const std::size_t count = static_cast<std::size_t>(width) * height;
+    out.linear.assign(count, glm::dvec3(scene.background));
+    out.covered.assign(count, 0);
+    const PixelSetup setup(scene, width, height);
+    if (geometry == ReferenceGeometry::SameTriangles) {
+        std::vector<double> nearest(count, kInfinity);
+        render_same_triangles(scene, setup, out, nearest);
+    } else {
+        render_analytic(scene, setup, out);
+    }
+    return out;
+}
+
+Image encode_reference(const ReferenceImage& reference, const OutputSettings& output) {
+    Image image(reference.width, reference.height);
+    for (int y = 0; y < reference.height; ++y) {
+        for (int x = 0; x < reference.width; ++x) {
+            const glm::dvec3 c = map_output(reference.linear[reference.index(x, y)], output);
+            std::uint8_t* px = image.at(x, y);
+            px[0] = quantize_unorm8(c.x);
+            px[1] = quantize_unorm8(c.y);
+            px[2] = quantize_unorm8(c.z);
+            px[3] = 255;
+        }
+    }
+    return image;
+}
+
+}  // namespace phonglab

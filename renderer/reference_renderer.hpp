@@ -1,0 +1,40 @@
+// CPU reference images in double precision, two ways:
+//   * SameTriangles: ray-casts the very triangles the GPU draws (mesh.hpp, model transform
+//     applied), interpolating their vertex normals with the ray's barycentric coordinates
+//     (perspective-correct by construction). It differs from the GPU only in arithmetic, so it
+//     isolates the shading.
+//   * Analytic: ray-casts the exact shape (sphere, cube, plane, torus) with its exact normal.
+//     The ground truth: it measures everything, tessellation included.
+// Pixel (x, y), y counted from the top, is sampled at its centre, as GL rasterises.
+#pragma once
+
+#include "renderer/image.hpp"
+#include "renderer/mesh.hpp"
+#include "renderer/model.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace phonglab {
+
+enum class ReferenceGeometry : std::uint8_t { SameTriangles, Analytic };
+
+struct ReferenceImage {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::dvec3> linear;     // shaded colour before output mapping; background if no hit
+    std::vector<std::uint8_t> covered;  // 1 where a ray hit the surface
+
+    std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
+};
+
+// For SameTriangles the mesh is make_mesh(scene.shape, scene.tessellation).
+ReferenceImage render_reference(const Scene& scene, int width, int height,
+                                ReferenceGeometry geometry);
+
+// Output mapping (map_output) and 8-bit quantisation, exactly as the GPU's render target.
+Image encode_reference(const ReferenceImage& reference, const OutputSettings& output);
+
+}  // namespace phonglab

@@ -1,0 +1,55 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Deterministic, single-threaded llvmpipe with no on-disk shader cache, for every test.
+set(PHONGLAB_TEST_ENV
+  LP_NUM_THREADS=1
+  MESA_SHADER_CACHE_DISABLE=true
+  GALLIUM_DRIVER=llvmpipe
+  PHONGLAB_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output
+)
+
+# phonglab_add_test(NAME SOURCES... [LIBS ...] [LABELS ...])
+function(phonglab_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_compile_options(${name} PRIVATE ${PHONGLAB_WARNINGS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    PHONGLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  gtest_discover_tests(${name}
+    PROPERTIES ENVIRONMENT "${PHONGLAB_TEST_ENV}" LABELS "${ARG_LABELS}"
+    DISCOVERY_TIMEOUT 30)
+endfunction()
+
+phonglab_add_test(test_renderer_core
+  SOURCES
+    renderer/test_phong_reference.cpp
+    renderer/test_params.cpp
+    renderer/test_camera.cpp
+    renderer/test_mesh.cpp
+    renderer/test_png_io.cpp
+    renderer/test_reference_renderer.cpp
+  LIBS phonglab_core
+  LABELS pure)
+
+phonglab_add_test(test_gl
+  SOURCES
+    gl/gl_test_support.cpp
+    gl/test_gl_objects.cpp
+    gl/test_phong_vs_reference.cpp
+  LIBS phonglab_gl
+  LABELS gl)
+
+phonglab_add_test(test_presets
+  SOURCES presets/test_preset_io.cpp
+  LIBS phonglab_presets
+  LABELS pure)
+
+phonglab_add_test(test_cli
+  SOURCES app/test_render_cli.cpp
+  LIBS phonglab_core
+  LABELS cli)
+target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
+add_dependencies(test_cli phonglab)
