@@ -68,6 +68,7 @@ Scene build_scene(const RenderOptions& options) {
 
 void check_output_path(const std::string& output) {
     namespace fs = std::filesystem;
+    if (output.empty()) throw UsageError{"-o: the output file name is empty"};
     const fs::path path(output);
     std::error_code ec;
     if (fs::is_directory(path, ec)) throw UsageError{"-o " + output + ": is a directory"};

@@ -194,6 +194,12 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
         if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
         return PresetError{file_label + ":" + line_column(text, e.byte > 0 ? e.byte - 1 : 0) +
                            ": not valid JSON: " + what};
+    } catch (const json::exception& e) {
+        // nlohmann reports a number too large for a double (1e400) as out_of_range, with no
+        // position.
+        std::string what = e.what();
+        if (auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
+        return PresetError{file_label + ": not valid JSON: " + what};
     }
     std::vector<std::string> unknown;
     try {

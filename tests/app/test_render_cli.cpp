@@ -1,0 +1,499 @@
+// End-to-end tests of `phonglab render`: the real binary, run as a child process (fork/exec, no
+// shell), with its stdout, stderr and exit code captured. Every test works in a fresh temporary
+// directory that is also the child's working directory.
+#include "renderer/image.hpp"
+#include "renderer/png_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef PHONGLAB_EXE
+#error "PHONGLAB_EXE must name the phonglab binary"
+#endif
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using phonglab::Image;
+using phonglab::read_png;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------------------------
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+    ASSERT_TRUE(out.good()) << "cannot write " << p;
+}
+
+std::vector<std::string> dir_entries(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+struct RunResult {
+    int exit_code = -1;   // the exit status, or 128 + signal number when killed by a signal
+    bool signalled = false;
+    std::string out;
+    std::string err;
+};
+
+// Runs PHONGLAB_EXE with `args` (argv[1..]) in `cwd`, inheriting this process's environment
+// (ctest sets LP_NUM_THREADS, GALLIUM_DRIVER, ...). stdout and stderr go to files in `capture`,
+// which must not be `cwd`, so the captures never show up in the directory under test.
+RunResult run_phonglab(const std::vector<std::string>& args, const fs::path& cwd,
+                       const fs::path& capture) {
+    const fs::path out_path = capture / "stdout.txt";
+    const fs::path err_path = capture / "stderr.txt";
+
+    std::vector<std::string> storage;
+    storage.reserve(args.size() + 1);
+    storage.emplace_back(PHONGLAB_EXE);
+    for (const std::string& a : args) storage.push_back(a);
+    std::vector<char*> argv;
+    for (std::string& s : storage) argv.push_back(s.data());
+    argv.push_back(nullptr);
+
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ADD_FAILURE() << "fork failed: " << std::strerror(errno);
+        return {};
+    }
+    if (pid == 0) {
+        // Child: only async-signal-safe calls from here on.
+        const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
+        if (out_fd < 0 || err_fd < 0 || null_fd < 0) ::_exit(126);
+        if (::dup2(null_fd, 0) < 0 || ::dup2(out_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) ::_exit(126);
+        if (::chdir(cwd.c_str()) != 0) ::_exit(126);
+        ::execve(argv[0], argv.data(), environ);
+        ::_exit(127);
+    }
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) {
+            ADD_FAILURE() << "waitpid failed: " << std::strerror(errno);
+            return {};
+        }
+    }
+    RunResult result;
+    if (WIFEXITED(status)) {
+        result.exit_code = WEXITSTATUS(status);
+    } else if (WIFSIGNALED(status)) {
+        result.signalled = true;
+        result.exit_code = 128 + WTERMSIG(status);
+    }
+    result.out = read_text(out_path);
+    result.err = read_text(err_path);
+    return result;
+}
+
+std::string describe(const RunResult& r) {
+    return "exit " + std::to_string(r.exit_code) + (r.signalled ? " (killed by a signal)" : "") +
+           "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err + "--------------";
+}
+
+// Brightness (R + G + B) of every pixel, and helpers over quadrants.
+int brightness(const Image& img, int x, int y) {
+    const std::uint8_t* p = img.at(x, y);
+    return p[0] + p[1] + p[2];
+}
+
+double mean_brightness(const Image& img, int x0, int y0, int x1, int y1) {
+    double sum = 0.0;
+    for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) sum += brightness(img, x, y);
+    }
+    return sum / (static_cast<double>(x1 - x0) * static_cast<double>(y1 - y0));
+}
+
+struct Pixel {
+    int x = 0;
+    int y = 0;
+};
+
+Pixel brightest(const Image& img) {
+    Pixel best;
+    int best_value = -1;
+    for (int y = 0; y < img.height; ++y) {
+        for (int x = 0; x < img.width; ++x) {
+            if (const int b = brightness(img, x, y); b > best_value) {
+                best_value = b;
+                best = {x, y};
+            }
+        }
+    }
+    return best;
+}
+
+fs::path source_dir() { return fs::path(PHONGLAB_SOURCE_DIR); }
+fs::path default_preset() { return source_dir() / "presets" / "library" / "default.json"; }
+
+// ---------------------------------------------------------------------------------------------
+// Fixture: a fresh working directory per test (plus a separate one for the captured output).
+// ---------------------------------------------------------------------------------------------
+
+class RenderCli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        fs::path root = fs::temp_directory_path();
+        if (const char* dir = std::getenv("PHONGLAB_TEST_OUTPUT_DIR"); dir != nullptr && *dir != '\0') {
+            std::error_code ec;
+            fs::create_directories(dir, ec);
+            if (!ec) root = dir;
+        }
+        std::string tmpl = (root / "render-cli-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << "mkdtemp " << tmpl << ": " << std::strerror(errno);
+        root_ = tmpl;
+        work_ = root_ / "work";
+        capture_ = root_ / "capture";
+        fs::create_directory(work_);
+        fs::create_directory(capture_);
+    }
+
+    void TearDown() override {
+        std::error_code ec;
+        if (!root_.empty()) fs::remove_all(root_, ec);
+    }
+
+    RunResult run(const std::vector<std::string>& args) { return run_phonglab(args, work_, capture_); }
+
+    // Renders and reads back the picture; fails the test if the command did not succeed.
+    Image render_ok(std::vector<std::string> args, const std::string& output) {
+        args.insert(args.begin(), "render");
+        args.push_back("-o");
+        args.push_back(output);
+        const RunResult r = run(args);
+        EXPECT_EQ(r.exit_code, 0) << describe(r);
+        EXPECT_EQ(r.out, output + "\n") << describe(r);
+        if (r.exit_code != 0) return {};
+        const fs::path path = fs::path(output).is_absolute() ? fs::path(output) : work_ / output;
+        EXPECT_TRUE(fs::is_regular_file(path)) << path;
+        try {
+            return read_png(path);
+        } catch (const std::exception& e) {
+            ADD_FAILURE() << e.what();
+            return {};
+        }
+    }
+
+    // A copy of default.json with the light direction replaced.
+    fs::path preset_with_light(const std::string& name, const std::string& direction) {
+        std::string text = read_text(default_preset());
+        const std::string from = "\"direction\": [-1, 1, 1]";
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << "default.json no longer has " << from;
+        if (at != std::string::npos) text.replace(at, from.size(), "\"direction\": " + direction);
+        const fs::path path = work_ / name;
+        write_text(path, text);
+        return path;
+    }
+
+    fs::path root_;
+    fs::path work_;
+    fs::path capture_;
+};
+
+// A command that must fail with exit code 2, one non-empty line on stderr containing every
+// `keywords` entry, nothing on stdout, and no change at all to the working directory (no
+// output file, no leftover temporary file).
+void expect_usage_error(const RunResult& r, const std::vector<std::string>& before,
+                        const fs::path& work, const std::vector<std::string>& keywords) {
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_FALSE(r.signalled) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    ASSERT_FALSE(r.err.empty()) << describe(r);
+    EXPECT_EQ(r.err.back(), '\n') << describe(r);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "expected a single line\n" << describe(r);
+    EXPECT_NE(r.err.find_first_not_of(" \t\n"), std::string::npos) << describe(r);
+    for (const std::string& k : keywords) {
+        EXPECT_NE(r.err.find(k), std::string::npos) << "stderr does not mention \"" << k << "\"\n" << describe(r);
+    }
+    EXPECT_EQ(dir_entries(work), before) << "the working directory changed\n" << describe(r);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Success
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(RenderCli, DefaultsRenderAt512x512AndPrintThePath) {
+    const Image img = render_ok({}, "x.png");
+    EXPECT_EQ(img.width, 512);
+    EXPECT_EQ(img.height, 512);
+    ASSERT_EQ(img.pixels.size(), 512u * 512u * 4u);
+    // Something was drawn: the centre (on the sphere) differs from the corner (background).
+    EXPECT_NE(brightness(img, 256, 256), brightness(img, 0, 0));
+    EXPECT_EQ(dir_entries(work_), (std::vector<std::string>{"x.png"}));  // no temporary left
+}
+
+TEST_F(RenderCli, SizeOptionSetsWidthAndHeight) {
+    const Image img = render_ok({"--size", "64x32"}, "small.png");
+    EXPECT_EQ(img.width, 64);
+    EXPECT_EQ(img.height, 32);
+}
+
+TEST_F(RenderCli, AbsoluteOutputPathIsPrintedAsGiven) {
+    const std::string out = (work_ / "abs.png").string();
+    const Image img = render_ok({"--size", "16x16"}, out);
+    EXPECT_EQ(img.width, 16);
+}
+
+TEST_F(RenderCli, ReplacesAnExistingOutputFile) {
+    write_text(work_ / "old.png", "not a png");
+    const Image img = render_ok({"--size", "8x8"}, "old.png");
+    EXPECT_EQ(img.width, 8);
+    EXPECT_EQ(dir_entries(work_), (std::vector<std::string>{"old.png"}));
+}
+
+TEST_F(RenderCli, EveryShapeToneMapAndEncodingRenders) {
+    for (const char* shape : {"sphere", "cube", "plane", "torus"}) {
+        const Image img = render_ok({"--size", "32x32", "--shape", shape, "--tessellation", "2"},
+                                    std::string(shape) + ".png");
+        EXPECT_EQ(img.width, 32) << shape;
+    }
+    const Image a = render_ok({"--size", "32x32", "--tone-map", "reinhard", "--encoding", "srgb"}, "a.png");
+    const Image b = render_ok({"--size", "32x32", "--tone-map", "clamp", "--encoding", "linear"}, "b.png");
+    EXPECT_EQ(a.width, 32);
+    EXPECT_NE(a, b) << "reinhard/srgb should change the pixels";
+}
+
+TEST_F(RenderCli, TessellationLimitsAreAccepted) {
+    render_ok({"--size", "16x16", "--tessellation", "0"}, "t0.png");
+    render_ok({"--size", "16x16", "--tessellation", "7"}, "t7.png");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Orientation: light from the upper left front lights the upper left of the sphere.
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(RenderCli, DefaultPresetIsLitFromTheUpperLeft) {
+    const Image img = render_ok({default_preset().string(), "--size", "96x96"}, "default.png");
+    ASSERT_EQ(img.width, 96);
+    ASSERT_EQ(img.height, 96);
+    const Pixel p = brightest(img);
+    EXPECT_LT(p.x, 48) << "brightest pixel at (" << p.x << ", " << p.y << ")";
+    EXPECT_LT(p.y, 48) << "brightest pixel at (" << p.x << ", " << p.y << ")";
+    const double top_left = mean_brightness(img, 0, 0, 48, 48);
+    const double top_right = mean_brightness(img, 48, 0, 96, 48);
+    const double bottom_right = mean_brightness(img, 48, 48, 96, 96);
+    const double bottom_left = mean_brightness(img, 0, 48, 48, 96);
+    EXPECT_GT(top_left, bottom_right) << "up-down or diagonal flip";
+    EXPECT_GT(top_left, top_right) << "left-right mirror";
+    EXPECT_GT(top_left, bottom_left) << "up-down flip";
+}
+
+TEST_F(RenderCli, LightFromLowerRightLightsTheLowerRight) {
+    const fs::path preset = preset_with_light("lower-right.json", "[1, -1, 1]");
+    const Image img = render_ok({preset.filename().string(), "--size", "96x96"}, "lower-right.png");
+    ASSERT_EQ(img.width, 96);
+    const Pixel p = brightest(img);
+    EXPECT_GE(p.x, 48) << "brightest pixel at (" << p.x << ", " << p.y << ")";
+    EXPECT_GE(p.y, 48) << "brightest pixel at (" << p.x << ", " << p.y << ")";
+    EXPECT_GT(mean_brightness(img, 48, 48, 96, 96), mean_brightness(img, 0, 0, 48, 48));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Determinism
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(RenderCli, SameInputGivesByteIdenticalFiles) {
+    const std::vector<std::string> args{default_preset().string(), "--size", "80x60", "--shape", "torus"};
+    render_ok(args, "one.png");
+    render_ok(args, "two.png");
+    const std::string one = read_text(work_ / "one.png");
+    const std::string two = read_text(work_ / "two.png");
+    ASSERT_FALSE(one.empty());
+    EXPECT_TRUE(one == two) << "two renders of the same scene differ";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad usage and bad input: exit 2, one line on stderr, nothing written.
+// ---------------------------------------------------------------------------------------------
+
+struct BadCase {
+    const char* name;
+    std::vector<std::string> args;      // after "render"; "OUT" is replaced by the output path
+    std::vector<std::string> keywords;  // each must appear in the message
+};
+
+// Names the case in test listings instead of dumping its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+// Files the bad cases refer to, created in the working directory before each run.
+void make_inputs(const fs::path& work) {
+    fs::create_directory(work / "a-directory.json");
+    write_text(work / "broken.json", "{\n  \"format\": \"phonglab.preset\",\n  oops\n}\n");
+    std::string text = read_text(default_preset());
+    const std::string from = "\"shininess\": 32";
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), "\"shininess\": -1");
+    write_text(work / "negative-shininess.json", text);
+    fs::create_directory(work / "existing-dir");
+}
+
+class RenderCliBad : public RenderCli, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(RenderCliBad, ExitsWithTwoAndWritesNothing) {
+    make_inputs(work_);
+    std::vector<std::string> args{"render"};
+    for (const std::string& a : GetParam().args) args.push_back(a == "OUT" ? "out.png" : a);
+    const std::vector<std::string> before = dir_entries(work_);
+    const RunResult r = run(args);
+    expect_usage_error(r, before, work_, GetParam().keywords);
+    EXPECT_FALSE(fs::exists(work_ / "out.png"));
+}
+
+const BadCase kBadCases[] = {
+    {"UnknownOption", {"-o", "OUT", "--bogus"}, {"--bogus"}},
+    {"MissingOutput", {}, {"output"}},
+    {"MissingOutputWithPreset", {"a.json"}, {"output"}},
+    {"OutputWithoutValue", {"-o"}, {"output"}},
+    {"SizeZero", {"-o", "OUT", "--size", "0x10"}, {"--size", "0x10"}},
+    {"SizeNotANumber", {"-o", "OUT", "--size", "abc"}, {"--size", "abc"}},
+    {"SizeTooLarge", {"-o", "OUT", "--size", "10x99999"}, {"--size", "10x99999"}},
+    {"SizeNegative", {"-o", "OUT", "--size", "-4x4"}, {"--size"}},
+    {"SizeTrailingJunk", {"-o", "OUT", "--size", "4x4x4"}, {"--size"}},
+    {"SizeHuge", {"-o", "OUT", "--size", "99999999999999999999x4"}, {"--size"}},
+    {"ShapeUnknown", {"-o", "OUT", "--shape", "cone"}, {"--shape", "cone"}},
+    {"TessellationTooHigh", {"-o", "OUT", "--tessellation", "99"}, {"--tessellation", "99"}},
+    {"TessellationNegative", {"-o", "OUT", "--tessellation", "-1"}, {"--tessellation"}},
+    {"TessellationNotANumber", {"-o", "OUT", "--tessellation", "many"}, {"--tessellation"}},
+    {"ToneMapUnknown", {"-o", "OUT", "--tone-map", "foo"}, {"--tone-map", "foo"}},
+    {"EncodingUnknown", {"-o", "OUT", "--encoding", "foo"}, {"--encoding", "foo"}},
+    {"PresetMissing", {"no-such-preset.json", "-o", "OUT"}, {"no-such-preset.json"}},
+    {"PresetIsADirectory", {"a-directory.json", "-o", "OUT"}, {"a-directory.json"}},
+    {"PresetInvalidJson", {"broken.json", "-o", "OUT"}, {"broken.json:3:3", "JSON"}},
+    {"PresetNegativeShininess", {"negative-shininess.json", "-o", "OUT"},
+     {"negative-shininess.json", "/material/shininess"}},
+    {"OutputFolderMissing", {"-o", "no-such-folder/out.png"}, {"-o", "no-such-folder"}},
+    {"OutputIsADirectory", {"-o", "existing-dir"}, {"-o", "existing-dir", "directory"}},
+    {"OutputIsADirectoryWithSlash", {"-o", "existing-dir/"}, {"-o", "existing-dir"}},
+    {"OutputEmpty", {"-o", ""}, {}},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cases, RenderCliBad, ::testing::ValuesIn(kBadCases),
+                         [](const ::testing::TestParamInfo<BadCase>& param_info) { return std::string(param_info.param.name); });
+
+TEST_F(RenderCli, OutputIntoMissingFolderCreatesNoFolder) {
+    const RunResult r = run({"render", "-o", "missing/deeper/out.png", "--size", "8x8"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_FALSE(fs::exists(work_ / "missing"));
+}
+
+// A preset whose number overflows a double is bad input, not a crash.
+TEST_F(RenderCli, PresetWithOverflowingNumberIsAUsageError) {
+    std::string text = read_text(default_preset());
+    const std::string from = "\"shininess\": 32";
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, from.size(), "\"shininess\": 1e400");
+    write_text(work_ / "overflow.json", text);
+    const std::vector<std::string> before = dir_entries(work_);
+    const RunResult r = run({"render", "overflow.json", "-o", "out.png"});
+    expect_usage_error(r, before, work_, {"overflow.json"});
+}
+
+// A preset with an unknown key still renders; the warning goes to stderr.
+TEST_F(RenderCli, PresetWithUnknownKeyWarnsAndRenders) {
+    std::string text = read_text(default_preset());
+    const auto at = text.find("\"name\"");
+    ASSERT_NE(at, std::string::npos);
+    text.insert(at, "\"colour_scheme\": 1,\n  ");
+    write_text(work_ / "extra.json", text);
+    const RunResult r = run({"render", "extra.json", "-o", "out.png", "--size", "8x8"});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.out, "out.png\n");
+    EXPECT_NE(r.err.find("colour_scheme"), std::string::npos) << describe(r);
+    EXPECT_NE(r.err.find("warning"), std::string::npos) << describe(r);
+    EXPECT_TRUE(fs::is_regular_file(work_ / "out.png"));
+}
+
+// ---------------------------------------------------------------------------------------------
+// An existing output file survives a failed command byte for byte.
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(RenderCli, FailedCommandLeavesExistingOutputUntouched) {
+    render_ok({"--size", "16x16"}, "keep.png");
+    const std::string original = read_text(work_ / "keep.png");
+    ASSERT_FALSE(original.empty());
+    make_inputs(work_);
+    const std::vector<std::string> before = dir_entries(work_);
+
+    const std::vector<std::vector<std::string>> failing{
+        {"render", "-o", "keep.png", "--shape", "cone"},
+        {"render", "-o", "keep.png", "--size", "0x0"},
+        {"render", "-o", "keep.png", "--tessellation", "8"},
+        {"render", "-o", "keep.png", "--tone-map", "foo"},
+        {"render", "-o", "keep.png", "--encoding", "foo"},
+        {"render", "-o", "keep.png", "--bogus"},
+        {"render", "broken.json", "-o", "keep.png"},
+        {"render", "negative-shininess.json", "-o", "keep.png"},
+        {"render", "no-such-preset.json", "-o", "keep.png"},
+    };
+    for (const auto& args : failing) {
+        const RunResult r = run(args);
+        EXPECT_EQ(r.exit_code, 2) << args[args.size() - 1] << "\n" << describe(r);
+        EXPECT_TRUE(read_text(work_ / "keep.png") == original) << "keep.png changed: " << describe(r);
+        EXPECT_EQ(dir_entries(work_), before) << describe(r);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Help
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(RenderCli, RenderHelpListsEveryOption) {
+    const RunResult r = run({"render", "--help"});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    for (const char* option : {"-o", "--output", "--size", "--shape", "--tessellation", "--tone-map", "--encoding"}) {
+        EXPECT_NE(r.out.find(option), std::string::npos) << "help does not list " << option << "\n" << describe(r);
+    }
+    for (const char* word : {"sphere", "cube", "plane", "torus", "clamp", "reinhard", "linear", "srgb", "512x512"}) {
+        EXPECT_NE(r.out.find(word), std::string::npos) << "help does not mention " << word << "\n" << describe(r);
+    }
+    EXPECT_TRUE(dir_entries(work_).empty());
+}
+
+TEST_F(RenderCli, TopLevelHelpNamesTheRenderCommand) {
+    const RunResult r = run({"--help"});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("render"), std::string::npos) << describe(r);
+}
+
+TEST_F(RenderCli, NoSubcommandIsAUsageError) {
+    const RunResult r = run({});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_FALSE(r.err.empty()) << describe(r);
+    EXPECT_TRUE(dir_entries(work_).empty());
+}
+
+}  // namespace

@@ -1,0 +1,552 @@
+// Preset reading: parse_preset (text) and load_preset (files), their values, their errors and
+// the guarantee that a failed load changes nothing.
+#include "presets/preset_io.hpp"
+
+#include "renderer/model.hpp"
+#include "renderer/params.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using phonglab::load_preset;
+using phonglab::parse_preset;
+using phonglab::Preset;
+using phonglab::PresetError;
+using phonglab::PresetResult;
+using phonglab::Scene;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+// ---------------------------------------------------------------------------------------------
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+    ASSERT_TRUE(out.good()) << "cannot write " << p;
+}
+
+fs::path default_path() {
+    return fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "library" / "default.json";
+}
+
+// A minimal valid preset: format, version and a complete material; `extra` is spliced in
+// after the material (start it with a comma).
+std::string minimal(const std::string& material_extra = "", const std::string& extra = "") {
+    return R"({"format": "phonglab.preset", "version": 1, "material": {)"
+           R"("ambient": [0.1, 0.2, 0.3], "diffuse": [0.4, 0.5, 0.6], "specular": [0.7, 0.8, 0.9], )"
+           R"("emissive": [0, 0, 0.25], "shininess": 12.5)" +
+           material_extra + "}" + extra + "}";
+}
+
+// Replaces the first occurrence of `from`; fails the test if there is none.
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "no \"" << from << "\" in the text";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+std::string default_text() { return read_text(default_path()); }
+
+// A scene nobody would get by accident, to see what survives a load.
+Scene distinctive_scene() {
+    Scene s;
+    s.material.ambient = {0.01f, 0.02f, 0.03f};
+    s.material.shininess = 77.0f;
+    s.light.direction = {0.25f, -0.5f, 2.0f};
+    s.light.ambient = {0.33f, 0.34f, 0.35f};
+    s.light.diffuse = {2.0f, 3.0f, 4.0f};
+    s.light.specular = {0.6f, 0.7f, 0.8f};
+    s.shape = phonglab::Shape::Cube;
+    s.tessellation = 6;
+    s.background = {0.9f, 0.8f, 0.7f};
+    s.camera.distance = 7.5;
+    s.camera.azimuth_deg = 30.0;
+    s.camera.elevation_deg = -20.0;
+    s.camera.fov_y_deg = 60.0;
+    s.model.scale = {2.0, 2.0, 2.0};
+    s.output.tone_map = phonglab::ToneMap::Reinhard;
+    s.output.encoding = phonglab::Encoding::Srgb;
+    return s;
+}
+
+Preset expect_preset(const PresetResult& r) {
+    if (const auto* error = std::get_if<PresetError>(&r)) {
+        ADD_FAILURE() << "expected a preset, got error: " << error->message;
+        return {};
+    }
+    return std::get<Preset>(r);
+}
+
+// The error message of a result that must be an error ("" and a failure otherwise).
+std::string expect_error(const PresetResult& r) {
+    if (const auto* error = std::get_if<PresetError>(&r)) {
+        EXPECT_FALSE(error->message.empty());
+        EXPECT_EQ(error->message.find('\n'), std::string::npos) << "one line: " << error->message;
+        return error->message;
+    }
+    ADD_FAILURE() << "expected an error, got a preset";
+    return "";
+}
+
+bool starts_with(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+// Parses `text` with a distinctive base and checks it is an error naming `label` and `part`.
+std::string expect_parse_error(const std::string& text, const std::string& part) {
+    const Scene base = distinctive_scene();
+    const Scene copy = base;
+    PresetResult r = Preset{};
+    EXPECT_NO_THROW(r = parse_preset(text, "test.json", base)) << text;
+    const std::string message = expect_error(r);
+    EXPECT_TRUE(starts_with(message, "test.json")) << message;
+    EXPECT_TRUE(contains(message, part)) << "\"" << part << "\" not in: " << message;
+    EXPECT_EQ(base, copy) << "the base scene changed";
+    return message;
+}
+
+class TempDir : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string tmpl = (fs::temp_directory_path() / "preset-io-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
+        dir_ = tmpl;
+    }
+    void TearDown() override {
+        std::error_code ec;
+        if (!dir_.empty()) fs::remove_all(dir_, ec);
+    }
+    fs::path dir_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// The shipped default preset
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetIo, DefaultPresetLoadsWithItsValues) {
+    const PresetResult r = load_preset(default_path());
+    const Preset p = expect_preset(r);
+    EXPECT_EQ(p.name, "default");
+    EXPECT_TRUE(p.warnings.empty());
+    const Scene& s = p.scene;
+    EXPECT_EQ(s.material.ambient, glm::vec3(0.8f, 0.3f, 0.2f));
+    EXPECT_EQ(s.material.diffuse, glm::vec3(0.8f, 0.3f, 0.2f));
+    EXPECT_EQ(s.material.specular, glm::vec3(0.5f, 0.5f, 0.5f));
+    EXPECT_EQ(s.material.emissive, glm::vec3(0.0f));
+    EXPECT_EQ(s.material.shininess, 32.0f);
+    EXPECT_EQ(s.light.direction, glm::vec3(-1.0f, 1.0f, 1.0f));
+    EXPECT_EQ(s.light.ambient, glm::vec3(0.15f));
+    EXPECT_EQ(s.light.diffuse, glm::vec3(1.0f));
+    EXPECT_EQ(s.light.specular, glm::vec3(1.0f));
+    EXPECT_FALSE(phonglab::validate(s).has_value());
+}
+
+TEST(PresetIo, DefaultPresetMatchesTheBuiltInDefaults) {
+    // default.json states the same values as Scene{} (model.hpp); the two must not drift apart.
+    const Preset p = expect_preset(load_preset(default_path(), distinctive_scene()));
+    EXPECT_EQ(p.scene.material, Scene{}.material);
+    EXPECT_EQ(p.scene.light, Scene{}.light);
+}
+
+TEST(PresetIo, ParseAndLoadAgree) {
+    const Preset a = expect_preset(load_preset(default_path()));
+    const PresetResult rb = parse_preset(default_text(), "x");
+    const Preset b = expect_preset(rb);
+    EXPECT_EQ(a.scene, b.scene);
+    EXPECT_EQ(a.name, b.name);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Values and optional parts
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetIo, MinimalPresetReadsTheMaterialAndKeepsTheBaseForTheRest) {
+    const Scene base = distinctive_scene();
+    const PresetResult r = parse_preset(minimal(), "m.json", base);
+    const Preset p = expect_preset(r);
+    EXPECT_EQ(p.scene.material.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
+    EXPECT_EQ(p.scene.material.diffuse, glm::vec3(0.4f, 0.5f, 0.6f));
+    EXPECT_EQ(p.scene.material.specular, glm::vec3(0.7f, 0.8f, 0.9f));
+    EXPECT_EQ(p.scene.material.emissive, glm::vec3(0.0f, 0.0f, 0.25f));
+    EXPECT_EQ(p.scene.material.shininess, 12.5f);
+    // No light, no view: every one of those values is the base's.
+    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_EQ(p.scene.camera, base.camera);
+    EXPECT_EQ(p.scene.model, base.model);
+    EXPECT_EQ(p.scene.shape, base.shape);
+    EXPECT_EQ(p.scene.tessellation, base.tessellation);
+    EXPECT_EQ(p.scene.background, base.background);
+    EXPECT_EQ(p.scene.output, base.output);
+    EXPECT_TRUE(p.name.empty());
+    EXPECT_TRUE(p.warnings.empty());
+}
+
+TEST(PresetIo, DefaultBaseIsTheBuiltInScene) {
+    const Preset p = expect_preset(parse_preset(minimal(), "m.json"));
+    EXPECT_EQ(p.scene.light, Scene{}.light);
+    EXPECT_EQ(p.scene.camera, Scene{}.camera);
+    EXPECT_EQ(p.scene.shape, Scene{}.shape);
+}
+
+TEST(PresetIo, PartialLightKeepsTheBaseForTheMissingFields) {
+    const Scene base = distinctive_scene();
+    const PresetResult r = parse_preset(minimal("", R"(, "light": {"diffuse": [0.5, 0.5, 0.5]})"), "l.json", base);
+    const Preset p = expect_preset(r);
+    EXPECT_EQ(p.scene.light.diffuse, glm::vec3(0.5f));
+    EXPECT_EQ(p.scene.light.direction, base.light.direction);
+    EXPECT_EQ(p.scene.light.ambient, base.light.ambient);
+    EXPECT_EQ(p.scene.light.specular, base.light.specular);
+}
+
+TEST(PresetIo, ViewIsRead) {
+    const std::string view = R"(, "view": {"shape": "torus", "tessellation": 3, "background": [0.2, 0.3, 0.4],)"
+                             R"( "camera": {"distance": 5, "azimuth_deg": 45, "elevation_deg": 10, "fov_y_deg": 30},)"
+                             R"( "model": {"scale": [1, 2, 3]},)"
+                             R"( "output": {"tone_map": "reinhard", "encoding": "srgb"}})";
+    const Scene base = distinctive_scene();
+    const PresetResult r = parse_preset(minimal("", view), "v.json", base);
+    const Preset p = expect_preset(r);
+    EXPECT_EQ(p.scene.shape, phonglab::Shape::Torus);
+    EXPECT_EQ(p.scene.tessellation, 3);
+    EXPECT_EQ(p.scene.background, glm::vec3(0.2f, 0.3f, 0.4f));
+    EXPECT_EQ(p.scene.camera.distance, 5.0);
+    EXPECT_EQ(p.scene.camera.azimuth_deg, 45.0);
+    EXPECT_EQ(p.scene.camera.elevation_deg, 10.0);
+    EXPECT_EQ(p.scene.camera.fov_y_deg, 30.0);
+    EXPECT_EQ(p.scene.model.scale, glm::dvec3(1.0, 2.0, 3.0));
+    EXPECT_EQ(p.scene.output.tone_map, phonglab::ToneMap::Reinhard);
+    EXPECT_EQ(p.scene.output.encoding, phonglab::Encoding::Srgb);
+    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_TRUE(p.warnings.empty());
+}
+
+TEST(PresetIo, EveryShapeNameParses) {
+    const std::pair<const char*, phonglab::Shape> shapes[] = {
+        {"sphere", phonglab::Shape::Sphere},
+        {"cube", phonglab::Shape::Cube},
+        {"plane", phonglab::Shape::Plane},
+        {"torus", phonglab::Shape::Torus},
+    };
+    for (const auto& [name, shape] : shapes) {
+        const PresetResult r = parse_preset(minimal("", std::string(R"(, "view": {"shape": ")") + name + "\"}"), "s.json",
+                                            distinctive_scene());
+        EXPECT_EQ(expect_preset(r).scene.shape, shape) << name;
+    }
+}
+
+TEST(PresetIo, HdrAndLimitValuesAreAccepted) {
+    std::string text = replace(minimal(), "\"ambient\": [0.1, 0.2, 0.3]", "\"ambient\": [64, 0, 1.5]");
+    text = replace(text, "\"shininess\": 12.5", "\"shininess\": 10000");
+    const PresetResult r = parse_preset(text, "hdr.json");
+    const Preset p = expect_preset(r);
+    EXPECT_EQ(p.scene.material.ambient, glm::vec3(64.0f, 0.0f, 1.5f));
+    EXPECT_EQ(p.scene.material.shininess, 10000.0f);
+    const PresetResult zero = parse_preset(replace(minimal(), "\"shininess\": 12.5", "\"shininess\": 0"), "z.json");
+    EXPECT_EQ(expect_preset(zero).scene.material.shininess, 0.0f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Warnings
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetIo, UnknownKeysWarnAndStillLoad) {
+    const std::string text = minimal(R"(, "glossiness": 3)", R"(, "author": "me", "light": {"colour": [1, 1, 1]})");
+    const PresetResult r = parse_preset(text, "u.json");
+    const Preset p = expect_preset(r);
+    ASSERT_EQ(p.warnings.size(), 3u);
+    std::string all;
+    for (const std::string& w : p.warnings) {
+        EXPECT_TRUE(starts_with(w, "u.json")) << w;
+        EXPECT_TRUE(contains(w, "unknown key")) << w;
+        all += w + "\n";
+    }
+    EXPECT_TRUE(contains(all, "/material/glossiness")) << all;
+    EXPECT_TRUE(contains(all, "/author")) << all;
+    EXPECT_TRUE(contains(all, "/light/colour")) << all;
+    EXPECT_EQ(p.scene.material.shininess, 12.5f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Errors in the document
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetIo, MissingFormat) {
+    expect_parse_error(replace(minimal(), R"("format": "phonglab.preset", )", ""), "format");
+}
+
+TEST(PresetIo, WrongFormat) {
+    const std::string m = expect_parse_error(replace(minimal(), "phonglab.preset", "phonglab.scene"), "/format");
+    EXPECT_TRUE(contains(m, "phonglab.scene")) << m;
+}
+
+TEST(PresetIo, FormatNotAString) {
+    expect_parse_error(replace(minimal(), R"("phonglab.preset")", "7"), "/format");
+}
+
+TEST(PresetIo, MissingVersion) {
+    expect_parse_error(replace(minimal(), R"("version": 1, )", ""), "version");
+}
+
+TEST(PresetIo, UnsupportedVersion) {
+    const std::string m = expect_parse_error(replace(minimal(), R"("version": 1)", R"("version": 2)"), "/version");
+    EXPECT_TRUE(contains(m, "2")) << m;
+}
+
+TEST(PresetIo, VersionNotAnInteger) {
+    expect_parse_error(replace(minimal(), R"("version": 1)", R"("version": "1")"), "/version");
+    expect_parse_error(replace(minimal(), R"("version": 1)", R"("version": 1.5)"), "/version");
+}
+
+TEST(PresetIo, DocumentNotAnObject) {
+    expect_parse_error("[1, 2, 3]", "object");
+    expect_parse_error("42", "object");
+}
+
+TEST(PresetIo, MissingMaterial) {
+    const std::string text = R"({"format": "phonglab.preset", "version": 1, "light": {}})";
+    expect_parse_error(text, "material");
+}
+
+TEST(PresetIo, MaterialNotAnObject) {
+    expect_parse_error(R"({"format": "phonglab.preset", "version": 1, "material": [1, 2]})", "/material");
+}
+
+TEST(PresetIo, MissingMaterialKey) {
+    const std::string m = expect_parse_error(replace(minimal(), R"(, "shininess": 12.5)", ""), "shininess");
+    EXPECT_TRUE(contains(m, "/material")) << m;
+}
+
+TEST(PresetIo, ShininessOfTheWrongType) {
+    const std::string text = replace(default_text(), "\"shininess\": 32", "\"shininess\": \"high\"");
+    const std::string m = expect_parse_error(text, "/material/shininess");
+    EXPECT_TRUE(contains(m, "high")) << m;
+}
+
+TEST(PresetIo, ColourWithTwoComponents) {
+    const std::string m =
+        expect_parse_error(replace(minimal(), "[0.4, 0.5, 0.6]", "[0.4, 0.5]"), "/material/diffuse");
+    EXPECT_TRUE(contains(m, "3")) << m;
+}
+
+TEST(PresetIo, ColourWithFourComponents) {
+    expect_parse_error(replace(minimal(), "[0.4, 0.5, 0.6]", "[0.4, 0.5, 0.6, 1]"), "/material/diffuse");
+}
+
+TEST(PresetIo, ColourComponentNotANumber) {
+    expect_parse_error(replace(minimal(), "[0.4, 0.5, 0.6]", R"([0.4, "x", 0.6])"), "/material/diffuse/1");
+    expect_parse_error(replace(minimal(), "[0.4, 0.5, 0.6]", "[0.4, null, 0.6]"), "/material/diffuse");
+}
+
+TEST(PresetIo, NegativeColourComponent) {
+    expect_parse_error(replace(minimal(), "[0.7, 0.8, 0.9]", "[0.7, -0.1, 0.9]"), "/material/specular");
+}
+
+TEST(PresetIo, ColourComponentAboveTheMaximum) {
+    expect_parse_error(replace(minimal(), "[0.7, 0.8, 0.9]", "[0.7, 64.5, 0.9]"), "/material/specular");
+}
+
+TEST(PresetIo, NegativeShininess) {
+    const std::string m = expect_parse_error(replace(minimal(), "\"shininess\": 12.5", "\"shininess\": -1"),
+                                             "/material/shininess");
+    EXPECT_TRUE(contains(m, "-1")) << m;
+}
+
+TEST(PresetIo, HugeButFiniteNumberIsOutOfRange) {
+    expect_parse_error(replace(minimal(), "\"shininess\": 12.5", "\"shininess\": 1e300"), "/material/shininess");
+    expect_parse_error(replace(minimal(), "[0.1, 0.2, 0.3]", "[1e300, 0.2, 0.3]"), "/material/ambient");
+}
+
+// 1e400 does not fit a double: nlohmann::json reports it as an out_of_range exception (406),
+// not a parse_error. It must come back as a clear error, not escape as an exception.
+TEST(PresetIo, NumberOverflowingADoubleIsAnError) {
+    for (const char* number : {"1e400", "-1e400"}) {
+        // Only the label is pinned down; the message should mention the number or the overflow.
+        const std::string m =
+            expect_parse_error(replace(minimal(), "\"shininess\": 12.5", std::string("\"shininess\": ") + number), "");
+        EXPECT_TRUE(contains(m, "1e400") || contains(m, "overflow") || contains(m, "range")) << m;
+    }
+}
+
+TEST(PresetIo, NonFiniteLiteralsAreNotJson) {
+    expect_parse_error(replace(minimal(), "\"shininess\": 12.5", "\"shininess\": NaN"), "JSON");
+    expect_parse_error(replace(minimal(), "\"shininess\": 12.5", "\"shininess\": Infinity"), "JSON");
+}
+
+TEST(PresetIo, ZeroLightDirection) {
+    expect_parse_error(minimal("", R"(, "light": {"direction": [0, 0, 0]})"), "/light/direction");
+}
+
+TEST(PresetIo, LightNotAnObject) {
+    expect_parse_error(minimal("", R"(, "light": 3)"), "/light");
+}
+
+TEST(PresetIo, BadViewValues) {
+    expect_parse_error(minimal("", R"(, "view": {"shape": "cone"})"), "/view/shape");
+    expect_parse_error(minimal("", R"(, "view": {"shape": 1})"), "/view/shape");
+    expect_parse_error(minimal("", R"(, "view": {"tessellation": 8})"), "/view/tessellation");
+    expect_parse_error(minimal("", R"(, "view": {"tessellation": 2.5})"), "/view/tessellation");
+    expect_parse_error(minimal("", R"(, "view": {"camera": {"distance": 0}})"), "/view/camera/distance");
+    expect_parse_error(minimal("", R"(, "view": {"output": {"tone_map": "aces"}})"), "/view/output/tone_map");
+    expect_parse_error(minimal("", R"(, "view": {"output": {"encoding": "gamma"}})"), "/view/output/encoding");
+    expect_parse_error(minimal("", R"(, "view": {"camera": []})"), "/view/camera");
+}
+
+TEST(PresetIo, NameNotAString) {
+    expect_parse_error(replace(minimal(), R"("version": 1, )", R"("version": 1, "name": 5, )"), "/name");
+}
+
+TEST(PresetIo, EmptyText) {
+    expect_parse_error("", "empty");
+}
+
+TEST(PresetIo, InvalidJsonGivesLineAndColumn) {
+    const std::string text = "{\n  \"format\": \"phonglab.preset\",\n  oops\n}\n";
+    const std::string m = expect_parse_error(text, "JSON");
+    EXPECT_TRUE(starts_with(m, "test.json:3:3:")) << m;
+}
+
+TEST(PresetIo, InvalidJsonOnTheFirstLine) {
+    const std::string m = expect_parse_error("{,}", "JSON");
+    EXPECT_TRUE(starts_with(m, "test.json:1:2:")) << m;
+}
+
+TEST(PresetIo, TruncatedJson) {
+    const std::string text = default_text();
+    const std::string m = expect_parse_error(text.substr(0, text.size() / 2), "JSON");
+    EXPECT_TRUE(starts_with(m, "test.json:")) << m;
+}
+
+TEST(PresetIo, WhitespaceOnlyIsNotJson) {
+    const std::string m = expect_parse_error("  \n ", "JSON");
+    EXPECT_TRUE(starts_with(m, "test.json:")) << m;
+}
+
+// ---------------------------------------------------------------------------------------------
+// A failed load changes nothing
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetIo, FailedParseLeavesTheBaseUnchanged) {
+    // The light is read (and would be assigned) before the view fails.
+    const std::string text = minimal("", R"(, "light": {"diffuse": [9, 9, 9]}, "view": {"shape": "cone"})");
+    const Scene base = distinctive_scene();
+    const Scene copy = base;
+    const PresetResult r = parse_preset(text, "f.json", base);
+    EXPECT_TRUE(std::holds_alternative<PresetError>(r));
+    EXPECT_EQ(base, copy);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Files
+// ---------------------------------------------------------------------------------------------
+
+using PresetFiles = TempDir;
+
+TEST_F(PresetFiles, LoadReadsAFileAndUsesItsPathAsTheLabel) {
+    const fs::path path = dir_ / "mine.json";
+    write_text(path, replace(default_text(), "\"shininess\": 32", "\"shininess\": \"high\""));
+    const Scene base = distinctive_scene();
+    const Scene copy = base;
+    const PresetResult r = load_preset(path, base);
+    const std::string m = expect_error(r);
+    EXPECT_TRUE(starts_with(m, path.string())) << m;
+    EXPECT_TRUE(contains(m, "/material/shininess")) << m;
+    EXPECT_EQ(base, copy);
+}
+
+TEST_F(PresetFiles, LoadKeepsTheBaseForLeftOutParts) {
+    const fs::path path = dir_ / "min.json";
+    write_text(path, minimal());
+    const Scene base = distinctive_scene();
+    const PresetResult r = load_preset(path, base);
+    const Preset p = expect_preset(r);
+    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_EQ(p.scene.shape, phonglab::Shape::Cube);
+    EXPECT_EQ(p.scene.material.shininess, 12.5f);
+}
+
+TEST_F(PresetFiles, MissingFile) {
+    const fs::path path = dir_ / "absent.json";
+    const Scene base = distinctive_scene();
+    const Scene copy = base;
+    const std::string m = expect_error(load_preset(path, base));
+    EXPECT_TRUE(starts_with(m, path.string())) << m;
+    EXPECT_TRUE(contains(m, "no such file")) << m;
+    EXPECT_EQ(base, copy);
+}
+
+TEST_F(PresetFiles, Directory) {
+    const fs::path path = dir_ / "folder.json";
+    fs::create_directory(path);
+    const std::string m = expect_error(load_preset(path));
+    EXPECT_TRUE(starts_with(m, path.string())) << m;
+    EXPECT_TRUE(contains(m, "regular file")) << m;
+}
+
+TEST_F(PresetFiles, EmptyFile) {
+    const fs::path path = dir_ / "empty.json";
+    write_text(path, "");
+    const std::string m = expect_error(load_preset(path));
+    EXPECT_TRUE(starts_with(m, path.string())) << m;
+    EXPECT_TRUE(contains(m, "empty")) << m;
+}
+
+TEST_F(PresetFiles, InvalidJsonFileGivesPathLineColumn) {
+    const fs::path path = dir_ / "broken.json";
+    write_text(path, "{\n  \"format\": \"phonglab.preset\",\n  oops\n}\n");
+    const std::string m = expect_error(load_preset(path));
+    EXPECT_TRUE(starts_with(m, path.string() + ":3:3:")) << m;
+}
+
+TEST_F(PresetFiles, FileOverTheSizeCap) {
+    // Valid JSON padded with whitespace past 1 MiB: the size alone must reject it.
+    std::string text = default_text();
+    text.insert(text.size() - 2, std::string(phonglab::kMaxPresetBytes, ' '));
+    const fs::path path = dir_ / "big.json";
+    write_text(path, text);
+    ASSERT_GT(fs::file_size(path), phonglab::kMaxPresetBytes);
+    const std::string m = expect_error(load_preset(path));
+    EXPECT_TRUE(starts_with(m, path.string())) << m;
+    EXPECT_TRUE(contains(m, std::to_string(phonglab::kMaxPresetBytes))) << m;
+}
+
+TEST_F(PresetFiles, FileExactlyAtTheSizeCapLoads) {
+    std::string text = default_text();
+    ASSERT_LT(text.size(), phonglab::kMaxPresetBytes);
+    text.insert(text.size() - 2, std::string(phonglab::kMaxPresetBytes - text.size(), ' '));
+    const fs::path path = dir_ / "at-cap.json";
+    write_text(path, text);
+    ASSERT_EQ(fs::file_size(path), phonglab::kMaxPresetBytes);
+    const PresetResult r = load_preset(path);
+    EXPECT_EQ(expect_preset(r).scene.material.shininess, 32.0f);
+}
+
+TEST_F(PresetFiles, UnreadableFile) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root reads any file";
+    const fs::path path = dir_ / "locked.json";
+    write_text(path, default_text());
+    fs::permissions(path, fs::perms::none);
+    const std::string m = expect_error(load_preset(path));
+    EXPECT_TRUE(starts_with(m, path.string())) << m;
+    fs::permissions(path, fs::perms::owner_all);
+}
+
+}  // namespace
