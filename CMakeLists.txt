@@ -30,6 +30,7 @@ include(EmbedFiles)
 
 add_subdirectory(renderer)
 add_subdirectory(presets)
+add_subdirectory(ui)
 add_subdirectory(app)
 
 include(CTest)

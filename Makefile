@@ -19,15 +19,15 @@ configure: deps $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# The editor window is issue 3; until it exists, and whenever there is no display, `make run`
-# renders the default preset headless and prints the PNG's path.
+# With a display, `make run` opens the editor on the default preset; without one it says so and
+# renders the default preset headless, printing the PNG's path.
 run: build
-	@if [ -z "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
-	  echo "make run: no display (DISPLAY and WAYLAND_DISPLAY unset): rendering the default preset headless"; \
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then \
+	  $(PHONGLAB) edit $(DEFAULT_PRESET); \
 	else \
-	  echo "make run: the editor window is not built yet: rendering the default preset headless"; \
+	  echo "make run: no display (DISPLAY and WAYLAND_DISPLAY unset): rendering the default preset headless"; \
+	  $(PHONGLAB) render $(DEFAULT_PRESET) -o $(DEFAULT_PNG); \
 	fi
-	@$(PHONGLAB) render $(DEFAULT_PRESET) -o $(DEFAULT_PNG)
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300

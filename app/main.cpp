@@ -1,4 +1,5 @@
-// phonglab's command line: wires the renderer, the presets and (later) the editor together.
+// phonglab's command line: wires the renderer, the presets and the editor together.
+#include "app/editor_app.hpp"
 #include "app/render_command.hpp"
 
 #include <CLI/CLI.hpp>
@@ -6,10 +7,13 @@
 #include <iostream>
 
 int main(int argc, char** argv) {
-    CLI::App app{"phonglab: tweak Phong materials and lights, and prove what they look like"};
-    app.require_subcommand(1);
+    CLI::App app{"phonglab: tweak Phong materials and lights, and prove what they look like.\n"
+                 "With no command, opens the editor (phonglab edit)."};
     phonglab::RenderOptions render_options;
+    phonglab::EditOptions edit_options;
     CLI::App* render = phonglab::add_render_command(app, render_options);
+    CLI::App* edit = phonglab::add_edit_command(app, edit_options);
+    app.require_subcommand(0, 1);
 
     try {
         app.parse(argc, argv);
@@ -22,5 +26,6 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (render->parsed()) return phonglab::run_render(render_options);
-    return 2;
+    (void)edit;
+    return phonglab::run_editor(edit_options);
 }

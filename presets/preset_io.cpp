@@ -1,188 +1,331 @@
+// Loading presets. nlohmann::json parses; JsonPositionIndex says where each value is, so that
+// every message can name line:column; the version 0 layout goes through preset_migration first.
 #include "presets/preset_io.hpp"
 
+#include "presets/json_position_index.hpp"
+#include "presets/preset_detail.hpp"
+#include "presets/preset_migration.hpp"
 #include "renderer/params.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstring>
-#include <fstream>
-#include <functional>
-#include <map>
-#include <sstream>
+#include <string>
 #include <system_error>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace phonglab {
 namespace {
 
 using nlohmann::json;
+using detail::JsonPositionIndex;
+using detail::MigrationLog;
 
-// Thrown inside the parser, caught at the top and turned into a PresetError.
+constexpr std::array kKeys{
+    PresetKey{"/format", true},
+    PresetKey{"/version", true},
+    PresetKey{"/name", false},
+    PresetKey{"/material", true},
+    PresetKey{"/material/ambient", true},
+    PresetKey{"/material/diffuse", true},
+    PresetKey{"/material/specular", true},
+    PresetKey{"/material/emissive", true},
+    PresetKey{"/material/shininess", true},
+    PresetKey{"/light", false},
+    PresetKey{"/light/direction", false},
+    PresetKey{"/light/ambient", false},
+    PresetKey{"/light/diffuse", false},
+    PresetKey{"/light/specular", false},
+    PresetKey{"/view", false},
+    PresetKey{"/view/shape", false},
+    PresetKey{"/view/tessellation", false},
+    PresetKey{"/view/background", false},
+    PresetKey{"/view/camera", false},
+    PresetKey{"/view/camera/distance", false},
+    PresetKey{"/view/camera/azimuth_deg", false},
+    PresetKey{"/view/camera/elevation_deg", false},
+    PresetKey{"/view/camera/fov_y_deg", false},
+    PresetKey{"/view/model", false},
+    PresetKey{"/view/model/scale", false},
+    PresetKey{"/view/output", false},
+    PresetKey{"/view/output/tone_map", false},
+    PresetKey{"/view/output/encoding", false},
+};
+
+bool is_known(const std::string& pointer) {
+    for (const PresetKey& key : kKeys) {
+        if (key.pointer == pointer) return true;
+    }
+    return false;
+}
+
+// Thrown inside the reader, caught at the top and turned into a PresetError. `pointer` is in
+// the (possibly migrated) document.
 struct Failure {
     std::string pointer;
     std::string why;
 };
 
-std::string describe(const json& value) {
-    std::string text = value.dump();
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
+// "must be a number in [0, 10000]": what check_scalar asks of a value of `spec`, without the
+// "got" part, so that the same words describe values of the wrong type.
+std::string expectation(const ParamSpec& spec) {
+    const double sample = spec.kind == ParamKind::Integer ? spec.min + 0.5 : std::nan("");
+    std::string text = check_scalar(spec, sample).value_or("must be a number");
+    if (const auto got = text.rfind(", got "); got != std::string::npos) text.resize(got);
     return text;
 }
 
 class Reader {
 public:
-    explicit Reader(std::vector<std::string>& unknown) : unknown_(unknown) {}
+    Reader(const JsonPositionIndex& index, const MigrationLog& log) : index_(index), log_(log) {}
 
-    const json& object(const json& parent, const std::string& pointer, const char* key,
-                       bool required) {
-        const json* value = find(parent, key);
-        if (!value) {
-            if (required) throw Failure{pointer, std::string("missing required key \"") + key + "\""};
-            return null_;
+    // A value for messages: as written in the file (whitespace runs shown as one space), cut
+    // after 40 bytes (between characters). Never dumps a whole container: a hostile file can
+    // nest deeper than a recursive printer's stack.
+    std::string describe(const std::string& pointer, const json& value) const {
+        std::string text;
+        if (const auto* span = index_.find(log_.in_file(pointer))) {
+            for (const char c : index_.token(*span)) {
+                const bool space = c == ' ' || c == '\t' || c == '\n' || c == '\r';
+                if (space && (text.empty() || text.back() == ' ')) continue;
+                text.push_back(space ? ' ' : c);
+                if (text.size() > 60) break;
+            }
+        } else if (value.is_primitive()) {
+            text = value.dump();
+        } else {
+            text = value.is_array() ? "an array" : "an object";
         }
-        if (!value->is_object()) throw Failure{pointer + "/" + key, "must be an object, got " + describe(*value)};
-        return *value;
+        if (text.size() > 40) {
+            std::size_t cut = 37;
+            while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
+            text = text.substr(0, cut) + "...";
+        }
+        return text;
     }
 
-    // Reads a parameter named by its table key; `key` is the last part of spec.key.
-    void param(const json& parent, const std::string& pointer, const char* key, ParamId id,
-               Scene& scene, bool required) {
+    const json* object(const json& parent, const std::string& pointer, bool required) const {
+        const auto [parent_pointer, key] = split(pointer);
         const json* value = find(parent, key);
-        const std::string here = pointer + "/" + key;
         if (!value) {
-            if (required) throw Failure{pointer, std::string("missing required key \"") + key + "\""};
+            if (required) throw Failure{parent_pointer, "missing required key \"" + key + "\""};
+            return nullptr;
+        }
+        if (!value->is_object()) {
+            throw Failure{pointer, "must be an object, got " + describe(pointer, *value)};
+        }
+        return value;
+    }
+
+    void param(const json& parent, ParamId id, Scene& scene, bool required) const {
+        const ParamSpec& spec = param_spec(id);
+        const std::string pointer = detail::param_pointer(spec);
+        const auto [parent_pointer, key] = split(pointer);
+        const json* value = find(parent, key);
+        if (!value) {
+            if (required) throw Failure{parent_pointer, "missing required key \"" + key + "\""};
             return;
         }
-        const ParamSpec& spec = param_spec(id);
         glm::dvec3 v(0.0);
         if (is_vector(spec.kind)) {
-            if (!value->is_array() || value->size() != 3) {
-                throw Failure{here, "must be an array of 3 numbers, got " + describe(*value)};
+            if (!value->is_array()) {
+                throw Failure{pointer, "must be an array of 3 numbers, got " + describe(pointer, *value)};
+            }
+            if (value->size() != 3) {
+                throw Failure{pointer, "must be an array of 3 numbers, got " + std::to_string(value->size()) +
+                                           (value->size() == 1 ? " element: " : " elements: ") +
+                                           describe(pointer, *value)};
             }
             for (std::size_t i = 0; i < 3; ++i) {
-                if (!(*value)[i].is_number()) {
-                    throw Failure{here + "/" + std::to_string(i), "must be a number, got " + describe((*value)[i])};
-                }
-                v[static_cast<int>(i)] = (*value)[i].get<double>();
+                v[static_cast<int>(i)] = number(pointer + "/" + std::to_string(i), (*value)[i], spec);
             }
-            if (auto problem = check_vec3(spec, v)) throw Failure{here, *problem};
+            if (auto problem = check_vec3(spec, v)) throw Failure{pointer, *problem};
         } else {
-            if (!value->is_number()) throw Failure{here, "must be a number, got " + describe(*value)};
-            v.x = value->get<double>();
-            if (auto problem = check_scalar(spec, v.x)) throw Failure{here, *problem};
+            v.x = number(pointer, *value, spec);
         }
         set_param(scene, id, v);
     }
 
     template <class E>
-    void name(const json& parent, const std::string& pointer, const char* key,
-              bool (*parse)(std::string_view, E&), E& out, const char* choices) {
-        const json* value = find(parent, key);
+    void name(const json& parent, const std::string& pointer, bool (*parse)(std::string_view, E&),
+              E& out, const char* choices) const {
+        const json* value = find(parent, split(pointer).second);
         if (!value) return;
-        const std::string here = pointer + "/" + key;
         if (!value->is_string() || !parse(value->get<std::string>(), out)) {
-            throw Failure{here, std::string("must be one of ") + choices + ", got " + describe(*value)};
+            throw Failure{pointer, std::string("must be one of ") + choices + ", got " + describe(pointer, *value)};
         }
     }
 
-    // Records keys of `object` that nobody asked for.
-    void check_unknown(const json& object, const std::string& pointer,
-                       std::initializer_list<const char*> known) {
-        if (!object.is_object()) return;
+    // Keys of `object` (at `pointer`) that the format does not have.
+    void check_unknown(const json& object, const std::string& pointer, std::vector<std::string>& unknown) const {
         for (const auto& item : object.items()) {
-            bool found = false;
-            for (const char* k : known) found = found || item.key() == k;
-            if (!found) unknown_.push_back(pointer + "/" + item.key());
+            const std::string child = pointer + "/" + detail::escape_pointer_segment(item.key());
+            if (!is_known(child)) unknown.push_back(log_.in_file(child));
         }
     }
 
 private:
-    static const json* find(const json& parent, const char* key) {
+    // One number of `spec`, range-checked, as the model will store it.
+    double number(const std::string& pointer, const json& value, const ParamSpec& spec) const {
+        if (!value.is_number()) throw Failure{pointer, expectation(spec) + ", got " + describe(pointer, value)};
+        const double d = value.get<double>();
+        if (auto problem = check_scalar(spec, d)) {
+            std::string why = *problem;
+            if (const auto got = why.rfind(", got "); got != std::string::npos) {
+                why = why.substr(0, got) + ", got " + describe(pointer, value);
+            }
+            throw Failure{pointer, why};
+        }
+        if (detail::stored_as_float(spec)) {
+            if (const auto* span = index_.find(log_.in_file(pointer))) {
+                const std::string_view token = index_.token(*span);
+                float f = 0.0f;
+                const auto result = std::from_chars(token.data(), token.data() + token.size(), f);
+                if (result.ec == std::errc() && result.ptr == token.data() + token.size()) return f;
+            }
+            return static_cast<double>(static_cast<float>(d));
+        }
+        return d;
+    }
+
+    static std::pair<std::string, std::string> split(const std::string& pointer) {
+        const auto slash = pointer.rfind('/');
+        return {pointer.substr(0, slash), pointer.substr(slash + 1)};
+    }
+
+    static const json* find(const json& parent, const std::string& key) {
         if (!parent.is_object()) return nullptr;
-        auto it = parent.find(key);
+        const auto it = parent.find(key);
         return it == parent.end() ? nullptr : &*it;
     }
 
-    std::vector<std::string>& unknown_;
-    const json null_;
+    const JsonPositionIndex& index_;
+    const MigrationLog& log_;
 };
 
-Preset read_document(const json& doc, const Scene& base, std::vector<std::string>& unknown) {
-    if (!doc.is_object()) throw Failure{"", "the document must be a JSON object, got " + describe(doc)};
-    Reader read(unknown);
+// Checks "format" and "version" of the document as written; returns the version.
+int read_version(const json& doc, const Reader& read) {
     const auto format = doc.find("format");
-    if (format == doc.end()) throw Failure{"", "missing required key \"format\""};
-    if (*format != "phonglab.preset") {
-        throw Failure{"/format", "must be \"phonglab.preset\", got " + describe(*format)};
+    if (format != doc.end() && (!format->is_string() || format->get<std::string>() != kPresetFormat)) {
+        throw Failure{"/format", "must be \"phonglab.preset\", got " + read.describe("/format", *format)};
     }
     const auto version = doc.find("version");
-    if (version == doc.end()) throw Failure{"", "missing required key \"version\""};
-    if (!version->is_number_integer()) throw Failure{"/version", "must be an integer, got " + describe(*version)};
-    if (version->get<long long>() != kPresetVersion) {
-        throw Failure{"/version", "version " + version->dump() + " is not supported (this program reads version " +
-                                      std::to_string(kPresetVersion) + ")"};
+    if (version == doc.end()) {
+        throw Failure{"", format == doc.end() ? "missing required key \"format\"" : "missing required key \"version\""};
     }
+    const std::string newest = std::to_string(kPresetVersion);
+    if (!version->is_number_integer()) {
+        throw Failure{"/version", "must be an integer in [0, " + newest + "], got " + read.describe("/version", *version)};
+    }
+    if (!version->is_number_unsigned() && version->get<std::int64_t>() < 0) {
+        throw Failure{"/version", "must be an integer in [0, " + newest + "], got " + read.describe("/version", *version)};
+    }
+    const auto number = version->get<std::uint64_t>();
+    if (number > static_cast<std::uint64_t>(kPresetVersion)) {
+        throw Failure{"/version", "version " + std::to_string(number) +
+                                      " is newer than this program, which reads preset versions 0 to " + newest};
+    }
+    if (number > 0 && format == doc.end()) throw Failure{"", "missing required key \"format\""};
+    return static_cast<int>(number);
+}
 
+// Reads a version 1 document (already migrated) into a preset built on `base`.
+Preset read_document(const json& doc, const Reader& read, const Scene& base, std::vector<std::string>& unknown) {
     Preset preset;
     preset.scene = base;
     Scene& scene = preset.scene;
     if (auto name = doc.find("name"); name != doc.end()) {
-        if (!name->is_string()) throw Failure{"/name", "must be a string, got " + describe(*name)};
+        if (!name->is_string()) throw Failure{"/name", "must be a string, got " + read.describe("/name", *name)};
         preset.name = name->get<std::string>();
     }
-    read.check_unknown(doc, "", {"format", "version", "name", "material", "light", "view"});
+    read.check_unknown(doc, "", unknown);
 
-    const json& material = read.object(doc, "", "material", true);
-    read.param(material, "/material", "ambient", ParamId::MaterialAmbient, scene, true);
-    read.param(material, "/material", "diffuse", ParamId::MaterialDiffuse, scene, true);
-    read.param(material, "/material", "specular", ParamId::MaterialSpecular, scene, true);
-    read.param(material, "/material", "emissive", ParamId::MaterialEmissive, scene, true);
-    read.param(material, "/material", "shininess", ParamId::Shininess, scene, true);
-    read.check_unknown(material, "/material", {"ambient", "diffuse", "specular", "emissive", "shininess"});
+    const json& material = *read.object(doc, "/material", true);
+    for (ParamId id : {ParamId::MaterialAmbient, ParamId::MaterialDiffuse, ParamId::MaterialSpecular,
+                       ParamId::MaterialEmissive, ParamId::Shininess}) {
+        read.param(material, id, scene, true);
+    }
+    read.check_unknown(material, "/material", unknown);
 
-    const json& light = read.object(doc, "", "light", false);
-    read.param(light, "/light", "direction", ParamId::LightDirection, scene, false);
-    read.param(light, "/light", "ambient", ParamId::LightAmbient, scene, false);
-    read.param(light, "/light", "diffuse", ParamId::LightDiffuse, scene, false);
-    read.param(light, "/light", "specular", ParamId::LightSpecular, scene, false);
-    read.check_unknown(light, "/light", {"direction", "ambient", "diffuse", "specular"});
+    preset.sections.light = false;
+    if (const json* light = read.object(doc, "/light", false)) {
+        preset.sections.light = true;
+        for (ParamId id : {ParamId::LightDirection, ParamId::LightAmbient, ParamId::LightDiffuse,
+                           ParamId::LightSpecular}) {
+            read.param(*light, id, scene, false);
+        }
+        read.check_unknown(*light, "/light", unknown);
+    }
 
-    const json& view = read.object(doc, "", "view", false);
-    read.name(view, "/view", "shape", parse_shape, scene.shape, "\"sphere\", \"cube\", \"plane\", \"torus\"");
-    read.param(view, "/view", "tessellation", ParamId::Tessellation, scene, false);
-    read.param(view, "/view", "background", ParamId::Background, scene, false);
-    read.check_unknown(view, "/view", {"shape", "tessellation", "background", "camera", "model", "output"});
-    const json& camera = read.object(view, "/view", "camera", false);
-    read.param(camera, "/view/camera", "distance", ParamId::CameraDistance, scene, false);
-    read.param(camera, "/view/camera", "azimuth_deg", ParamId::CameraAzimuth, scene, false);
-    read.param(camera, "/view/camera", "elevation_deg", ParamId::CameraElevation, scene, false);
-    read.param(camera, "/view/camera", "fov_y_deg", ParamId::CameraFovY, scene, false);
-    read.check_unknown(camera, "/view/camera", {"distance", "azimuth_deg", "elevation_deg", "fov_y_deg"});
-    const json& model = read.object(view, "/view", "model", false);
-    read.param(model, "/view/model", "scale", ParamId::ModelScale, scene, false);
-    read.check_unknown(model, "/view/model", {"scale"});
-    const json& output = read.object(view, "/view", "output", false);
-    read.name(output, "/view/output", "tone_map", parse_tone_map, scene.output.tone_map, "\"clamp\", \"reinhard\"");
-    read.name(output, "/view/output", "encoding", parse_encoding, scene.output.encoding, "\"linear\", \"srgb\"");
-    read.check_unknown(output, "/view/output", {"tone_map", "encoding"});
+    preset.sections.view = false;
+    if (const json* view = read.object(doc, "/view", false)) {
+        preset.sections.view = true;
+        read.name(*view, "/view/shape", parse_shape, scene.shape, "\"sphere\", \"cube\", \"plane\", \"torus\"");
+        read.param(*view, ParamId::Tessellation, scene, false);
+        read.param(*view, ParamId::Background, scene, false);
+        read.check_unknown(*view, "/view", unknown);
+        if (const json* camera = read.object(*view, "/view/camera", false)) {
+            for (ParamId id : {ParamId::CameraDistance, ParamId::CameraAzimuth, ParamId::CameraElevation,
+                               ParamId::CameraFovY}) {
+                read.param(*camera, id, scene, false);
+            }
+            read.check_unknown(*camera, "/view/camera", unknown);
+        }
+        if (const json* model = read.object(*view, "/view/model", false)) {
+            read.param(*model, ParamId::ModelScale, scene, false);
+            read.check_unknown(*model, "/view/model", unknown);
+        }
+        if (const json* output = read.object(*view, "/view/output", false)) {
+            read.name(*output, "/view/output/tone_map", parse_tone_map, scene.output.tone_map, "\"clamp\", \"reinhard\"");
+            read.name(*output, "/view/output/encoding", parse_encoding, scene.output.encoding, "\"linear\", \"srgb\"");
+            read.check_unknown(*output, "/view/output", unknown);
+        }
+    }
     return preset;
 }
 
-// 1-based line and column of a byte offset.
-std::string line_column(const std::string& text, std::size_t byte) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
+// What nlohmann says after its "[json.exception.x.y] " prefix and "parse error at ...: ".
+std::string nlohmann_reason(const std::string& what, bool strip_location) {
+    std::string text = what;
+    if (auto bracket = text.find("] "); bracket != std::string::npos) text = text.substr(bracket + 2);
+    if (strip_location) {
+        if (auto colon = text.find(": "); colon != std::string::npos) text = text.substr(colon + 2);
     }
-    return std::to_string(line) + ":" + std::to_string(column);
+    return text;
+}
+
+// Where a pointer of the file is: the value's offset (or its key's, when `at_key`), or the nearest
+// enclosing value's that is indexed.
+std::size_t offset_of(const JsonPositionIndex& index, const std::string& file_pointer, bool at_key = false) {
+    std::string pointer = file_pointer;
+    for (;;) {
+        if (const auto* span = index.find(pointer)) {
+            const bool key = at_key && pointer == file_pointer && span->key_begin != detail::kNoPosition;
+            return key ? span->key_begin : span->begin;
+        }
+        if (pointer.empty()) return 0;
+        pointer.resize(pointer.rfind('/'));
+    }
+}
+
+// "<label>:<line>:<column>: <pointer>: "
+std::string where(const std::string& label, const std::string& text, const JsonPositionIndex& index,
+                  const std::string& file_pointer, bool at_key = false) {
+    return label + ":" + detail::line_column(text, offset_of(index, file_pointer, at_key)) + ": " +
+           (file_pointer.empty() ? "/" : file_pointer) + ": ";
 }
 
 }  // namespace
+
+std::span<const PresetKey> preset_keys() { return kKeys; }
 
 PresetResult parse_preset(const std::string& text, const std::string& file_label, const Scene& base) {
     if (text.empty()) return PresetError{file_label + ": the file is empty"};
@@ -190,47 +333,109 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
     try {
         doc = json::parse(text);
     } catch (const json::parse_error& e) {
-        std::string what = e.what();
-        if (auto colon = what.find(": "); colon != std::string::npos) what = what.substr(colon + 2);
-        return PresetError{file_label + ":" + line_column(text, e.byte > 0 ? e.byte - 1 : 0) +
-                           ": not valid JSON: " + what};
+        return PresetError{file_label + ":" + detail::line_column(text, e.byte > 0 ? e.byte - 1 : 0) +
+                           ": not valid JSON: " + nlohmann_reason(e.what(), true)};
     } catch (const json::exception& e) {
-        // nlohmann reports a number too large for a double (1e400) as out_of_range, with no
-        // position.
-        std::string what = e.what();
-        if (auto bracket = what.find("] "); bracket != std::string::npos) what = what.substr(bracket + 2);
-        return PresetError{file_label + ": not valid JSON: " + what};
+        // A number too large for a double (1e400) is out_of_range 406, which has no position:
+        // find the number with the position index.
+        const JsonPositionIndex index(text);
+        if (const auto& overflow = index.overflow()) {
+            return PresetError{where(file_label, text, index, overflow->pointer) + "the number " +
+                               std::string(index.token(overflow->span)) +
+                               " is out of the range of a double (not a finite number)"};
+        }
+        return PresetError{file_label + ": not valid JSON: " + nlohmann_reason(e.what(), false)};
     }
+
+    const JsonPositionIndex index(text);
+    if (!index.duplicates().empty()) {
+        const auto& duplicate = index.duplicates().front();
+        return PresetError{where(file_label, text, index, duplicate.pointer, true) +
+                           "duplicate key (first at " + detail::line_column(text, duplicate.first_key) + ")"};
+    }
+
+    MigrationLog log;
+    log.from_version = kPresetVersion;
+    const Reader read(index, log);
     std::vector<std::string> unknown;
     try {
-        Preset preset = read_document(doc, base, unknown);
+        if (!doc.is_object()) throw Failure{"", "the document must be a JSON object, got " + read.describe("", doc)};
+        const int version = read_version(doc, read);
+        if (version < kPresetVersion) {
+            try {
+                doc = detail::migrate(std::move(doc), version, log);
+            } catch (const detail::MigrationFailure& failure) {
+                return PresetError{where(file_label, text, index, failure.pointer) + failure.why};
+            }
+            unknown = log.ignored;
+        }
+        Preset preset = read_document(doc, read, base, unknown);
+        preset.file_version = version;
+        // In the order they appear in the file.
+        std::stable_sort(unknown.begin(), unknown.end(), [&](const std::string& a, const std::string& b) {
+            return offset_of(index, a, true) < offset_of(index, b, true);
+        });
         for (const std::string& pointer : unknown) {
-            preset.warnings.push_back(file_label + ": " + pointer + ": unknown key, ignored");
+            preset.warnings.push_back(where(file_label, text, index, pointer, true) + "unknown key, ignored");
         }
         return preset;
     } catch (const Failure& failure) {
-        return PresetError{file_label + ": " + (failure.pointer.empty() ? "/" : failure.pointer) +
-                           ": " + failure.why};
+        return PresetError{where(file_label, text, index, log.in_file(failure.pointer)) + failure.why};
     }
 }
 
+namespace {
+
+struct Fd {
+    int fd = -1;
+    Fd() = default;
+    Fd(const Fd&) = delete;
+    Fd& operator=(const Fd&) = delete;
+    ~Fd() {
+        if (fd >= 0) ::close(fd);
+    }
+};
+
+std::string over_the_cap(std::uintmax_t size) {
+    return "the file is " + std::to_string(size) + " bytes, over the " + std::to_string(kMaxPresetBytes) +
+           "-byte limit for presets";
+}
+
+}  // namespace
+
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base) {
     const std::string label = path.string();
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return PresetError{label + ": no such file"};
-    if (!std::filesystem::is_regular_file(status)) return PresetError{label + ": not a regular file"};
-    const auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxPresetBytes) {
-        return PresetError{label + ": the file is " + std::to_string(size) + " bytes, over the " +
-                           std::to_string(kMaxPresetBytes) + "-byte limit for presets"};
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked right after.
+    Fd file;
+    file.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (file.fd < 0) {
+        const int err = errno;
+        if (err == ENOENT) return PresetError{label + ": no such file"};
+        if (err == ENOTDIR) return PresetError{label + ": no such file (a part of the path is not a folder)"};
+        return PresetError{label + ": cannot open: " + std::strerror(err)};
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return PresetError{label + ": cannot open: " + std::strerror(errno)};
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (in.bad()) return PresetError{label + ": read error: " + std::strerror(errno)};
-    return parse_preset(buffer.str(), label, base);
+    struct stat st {};
+    if (::fstat(file.fd, &st) != 0) return PresetError{label + ": cannot read: " + std::strerror(errno)};
+    if (!S_ISREG(st.st_mode)) return PresetError{label + ": " + detail::not_regular_kind(st.st_mode)};
+    if (static_cast<std::uintmax_t>(st.st_size) > kMaxPresetBytes) {
+        return PresetError{label + ": " + over_the_cap(static_cast<std::uintmax_t>(st.st_size))};
+    }
+    const int flags = ::fcntl(file.fd, F_GETFL);
+    if (flags >= 0) ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK);
+
+    std::string text;
+    char buffer[65536];
+    for (;;) {
+        const ssize_t got = ::read(file.fd, buffer, sizeof buffer);
+        if (got < 0) {
+            if (errno == EINTR) continue;
+            return PresetError{label + ": read error: " + std::strerror(errno)};
+        }
+        if (got == 0) break;
+        text.append(buffer, static_cast<std::size_t>(got));
+        if (text.size() > kMaxPresetBytes) return PresetError{label + ": " + over_the_cap(text.size()) + " (and growing)"};
+    }
+    return parse_preset(text, label, base);
 }
 
 }  // namespace phonglab

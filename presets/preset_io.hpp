@@ -1,35 +1,135 @@
-// Reading phonglab preset files ("format": "phonglab.preset", "version": 1). See README
-// "Preset format". Loading never changes anything but its result: a failed load leaves the
-// caller's scene untouched.
+// phonglab preset files ("format": "phonglab.preset", "version": 1): loading (strict, with
+// messages naming file, line:column and JSON pointer), migration of older versions, canonical
+// atomic saving, safe file names, and the built-in library. See README "Preset format" and
+// presets/phonglab.preset.schema.json.
+//
+// Loading never changes anything but its result: a failed load leaves the caller's scene
+// untouched. Saving never leaves a half-written file: the target is either replaced whole or
+// left byte-identical.
 #pragma once
 
 #include "renderer/model.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
 namespace phonglab {
 
+// The version this program writes, and the newest it reads (it reads every one from 0 up).
 inline constexpr int kPresetVersion = 1;
+inline constexpr std::string_view kPresetFormat = "phonglab.preset";
 inline constexpr std::uintmax_t kMaxPresetBytes = 1u << 20;  // 1 MiB
+
+// Which optional blocks a preset file has. A loaded preset says what its file had; saving writes
+// the blocks that are set (the material is always written). A new Preset writes everything.
+struct PresetSections {
+    bool light = true;
+    bool view = true;
+
+    friend bool operator==(const PresetSections&, const PresetSections&) = default;
+};
 
 struct Preset {
     std::string name;
-    Scene scene;  // material always; light and view from the file where given, else defaults
-    std::vector<std::string> warnings;  // unknown keys, each "<file>: <pointer>: unknown key"
+    Scene scene;  // material always; light and view from the file where given, else the base
+    std::vector<std::string> warnings;  // "<file>:<line>:<column>: <pointer>: unknown key, ignored"
+    PresetSections sections;
+    int file_version = kPresetVersion;  // the version the file was written in (< 1: migrated)
 };
 
 struct PresetError {
-    std::string message;  // "<file>[:line:column]: <json pointer>: <what is wrong>"
+    std::string message;  // "<file>[:<line>:<column>]: [<json pointer>: ]<what is wrong>", one line
 };
 
 using PresetResult = std::variant<Preset, PresetError>;
 
 // `base` gives the values of everything the file leaves out (light and view are optional).
+// Errors name the file (the path, or `file_label`), the line and column (1-based, columns in
+// characters) and the JSON pointer ("/" for the document) of the offending value; a missing key
+// is reported at the object that lacks it. Files must be regular files of at most
+// kMaxPresetBytes; FIFOs and devices are refused without blocking.
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base = Scene{});
 PresetResult parse_preset(const std::string& text, const std::string& file_label,
                           const Scene& base = Scene{});
+
+// Every key of a version 1 preset the loader knows, as JSON pointers ("/material/shininess"),
+// objects before their members, in the canonical (saving) order. Leaf parameters are the keys of
+// the parameter table (renderer/params.hpp) with '.' read as '/'.
+struct PresetKey {
+    std::string_view pointer;
+    bool required;  // required whenever its enclosing object is present
+};
+std::span<const PresetKey> preset_keys();
+
+// ---------------------------------------------------------------------------------------------
+// Saving
+// ---------------------------------------------------------------------------------------------
+
+struct SaveError {
+    std::string message;  // "<path>: cannot save: <why>", one line
+};
+
+// The canonical text of a preset: 2-space indent, keys in the order of preset_keys(), arrays on
+// one line, every float as the shortest decimal that reads back as the same float (doubles
+// likewise), a trailing newline. Loading it gives back the same values, so
+// save -> load -> save is byte-identical. Fails (and writes nothing) when the scene is out of
+// range (params.hpp) or the name is not valid UTF-8.
+std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
+
+// Writes serialize_preset(preset) to `path` atomically: a new file beside the target
+// (O_CREAT|O_EXCL), written, flushed, fsync'ed and closed, then renamed over the target, then the
+// folder is fsync'ed (best effort: the file is in place by then). On any failure the previous
+// file is byte-identical and no temporary file is left. Refuses to replace anything but a
+// regular file (directories, symbolic links, FIFOs, devices). An existing target's permission
+// bits are kept. Returns nothing on success.
+[[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
+                                                   const Preset& preset);
+// A preset named `name` holding `scene`, every block written.
+[[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
+                                                   std::string_view name, const Scene& scene);
+
+// Test seam: the hook is asked before each step of a save and returns an errno value to make
+// that step fail as if the system call had (ENOSPC at Write: the first half of the bytes is
+// written, then the write fails), or 0 to let it run. Not thread-safe; for tests only.
+enum class SaveStep : unsigned char { CreateTemp, Write, Sync, Close, Rename };
+using SaveFaultHook = std::function<int(SaveStep)>;
+void set_save_fault_hook(SaveFaultHook hook);  // an empty hook switches it off
+
+// A file name stem (no extension) for a preset name: letters, digits and most punctuation are
+// kept (UTF-8 too), spaces become '-', path separators and the characters Windows forbids
+// (<>:"/\|?*) become '-', control characters and invalid UTF-8 are dropped, runs of '-' and
+// of '.' collapse to one (so no ".."), leading '.', '-' and trailing '.', '-' are removed,
+// Windows device names (CON, NUL, COM1, ...) get a leading '_', at most kMaxFileStemBytes
+// bytes (cut between characters); empty -> "untitled". "black plastic" -> "black-plastic".
+inline constexpr std::size_t kMaxFileStemBytes = 100;
+std::string sanitize_file_name(std::string_view name);
+
+// ---------------------------------------------------------------------------------------------
+// The built-in library (presets/library/)
+// ---------------------------------------------------------------------------------------------
+
+struct LibraryEntry {
+    std::string name;             // the preset's "name" (the file's stem when it has none)
+    std::filesystem::path path;
+
+    friend bool operator==(const LibraryEntry&, const LibraryEntry&) = default;
+};
+
+// Where the built-in library is: PHONGLAB_PRESET_LIBRARY_DIR, fixed at compile time (the
+// source tree's presets/library).
+std::filesystem::path library_dir();
+
+// The loadable presets ("*.json" regular files, not hidden) directly in `dir`, sorted by name,
+// then path. Files that do not load are left out; their errors (and a missing or unreadable
+// folder) go to `problems` when given.
+std::vector<LibraryEntry> list_library(const std::filesystem::path& dir,
+                                       std::vector<std::string>* problems = nullptr);
 
 }  // namespace phonglab

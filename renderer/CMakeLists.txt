@@ -21,6 +21,7 @@ add_library(phonglab_gl STATIC
   gl/handles.cpp
   gl/shader.cpp
   gl/offscreen_target.cpp
+  gl/gpu_timer.cpp
   gl/phong_renderer.cpp
   headless/headless_context.cpp
   headless/osmesa_context.cpp

@@ -78,6 +78,17 @@ struct OutputSettings {
     friend bool operator==(const OutputSettings&, const OutputSettings&) = default;
 };
 
+// Which terms of the formula are drawn: switching terms off isolates one (view the specular
+// alone, say). A display setting, not part of the material.
+struct TermSwitches {
+    bool diffuse = true;
+    bool specular = true;
+    bool ambient = true;
+    bool emissive = true;
+
+    friend bool operator==(const TermSwitches&, const TermSwitches&) = default;
+};
+
 struct Scene {
     Material material;
     DirectionalLight light;
@@ -87,6 +98,7 @@ struct Scene {
     int tessellation = 4;  // subdivision level; what a level means per shape is in mesh.hpp
     glm::vec3 background{0.05f, 0.05f, 0.06f};  // linear, goes through the same output mapping
     OutputSettings output;
+    TermSwitches terms;
 
     friend bool operator==(const Scene&, const Scene&) = default;
 };

@@ -57,6 +57,13 @@ struct PhongTerms {
     Vec3<T> sum() const {
         return glm::max(diffuse + specular + ambient + emissive, Vec3<T>(T(0)));
     }
+    // The sum of the terms that are switched on (a switched-off term contributes exactly 0).
+    Vec3<T> sum(const TermSwitches& on) const {
+        const Vec3<T> zero(T(0));
+        return glm::max((on.diffuse ? diffuse : zero) + (on.specular ? specular : zero) +
+                            (on.ambient ? ambient : zero) + (on.emissive ? emissive : zero),
+                        zero);
+    }
 };
 
 // n: surface normal, v: direction from the surface towards the eye; neither need be unit

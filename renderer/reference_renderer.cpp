@@ -61,7 +61,8 @@ public:
     }
 
     glm::dvec3 shade_hit(const Hit& hit) const {
-        return shade<double>(scene_.material, scene_.light, hit.normal, eye_ - hit.position);
+        return shade_terms<double>(scene_.material, scene_.light, hit.normal, eye_ - hit.position)
+            .sum(scene_.terms);
     }
 
     const glm::dvec3& eye() const { return eye_; }

@@ -47,9 +47,24 @@ phonglab_add_test(test_presets
   LIBS phonglab_presets
   LABELS pure)
 
+phonglab_add_test(test_ui
+  SOURCES
+    ui/test_history.cpp
+    ui/test_panels.cpp
+    ui/test_editor.cpp
+  LIBS phonglab_ui
+  LABELS pure)
+
 phonglab_add_test(test_cli
   SOURCES app/test_render_cli.cpp
   LIBS phonglab_core
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_cli phonglab)
+
+phonglab_add_test(test_editor_x11
+  SOURCES app/test_editor_x11.cpp
+  LIBS phonglab_core
+  LABELS gui)
+target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
+add_dependencies(test_editor_x11 phonglab)

@@ -43,6 +43,7 @@ void delete_program(GLuint id);
 void delete_framebuffer(GLuint id);
 void delete_renderbuffer(GLuint id);
 void delete_texture(GLuint id);
+void delete_query(GLuint id);
 
 using Buffer = Object<delete_buffer>;
 using VertexArray = Object<delete_vertex_array>;
@@ -51,11 +52,13 @@ using Program = Object<delete_program>;
 using Framebuffer = Object<delete_framebuffer>;
 using Renderbuffer = Object<delete_renderbuffer>;
 using Texture = Object<delete_texture>;
+using Query = Object<delete_query>;
 
 Buffer make_buffer();
 VertexArray make_vertex_array();
 Framebuffer make_framebuffer();
 Renderbuffer make_renderbuffer();
 Texture make_texture();
+Query make_query();
 
 }  // namespace phonglab::gl

@@ -10,20 +10,38 @@ namespace phonglab::gl {
 
 OffscreenTarget::OffscreenTarget(int width, int height)
     : width_(width), height_(height), framebuffer_(make_framebuffer()),
-      colour_(make_renderbuffer()), depth_(make_renderbuffer()) {
-    GLint max_size = 0;
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+      colour_(make_texture()), depth_(make_renderbuffer()) {
+    allocate(width, height);
+}
+
+void OffscreenTarget::resize(int width, int height) {
+    if (width == width_ && height == height_) return;
+    allocate(width, height);
+}
+
+void OffscreenTarget::allocate(int width, int height) {
+    GLint max_renderbuffer = 0, max_texture = 0;
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+    const GLint max_size = std::min(max_renderbuffer, max_texture);
     if (width <= 0 || height <= 0 || width > max_size || height > max_size) {
         throw GlError("OffscreenTarget: size " + std::to_string(width) + "x" +
                       std::to_string(height) + " is outside 1.." + std::to_string(max_size));
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_.id());
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    width_ = width;
+    height_ = height;
+    glBindTexture(GL_TEXTURE_2D, colour_.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_.id());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, colour_.id(), 0);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -29,7 +29,9 @@ GLint PhongRenderer::uniform(const char* name) const {
 
 const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level) {
     level = std::clamp(level, kMinTessellation, kMaxTessellation);
-    if (mesh_ && mesh_->shape == shape && mesh_->level == level) return *mesh_;
+    for (const GpuMesh& cached : meshes_) {
+        if (cached.shape == shape && cached.level == level) return cached;
+    }
 
     const Mesh mesh = make_mesh(shape, level);
     GpuMesh gpu{shape, level, make_vertex_array(), make_buffer(), make_buffer(),
@@ -50,12 +52,14 @@ const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level) {
                           reinterpret_cast<const void*>(offsetof(Vertex, normal)));
     glBindVertexArray(0);
     check_errors("PhongRenderer: uploading the mesh");
-    mesh_.emplace(std::move(gpu));
-    return *mesh_;
+    if (meshes_.size() >= kMaxCachedMeshes) meshes_.erase(meshes_.begin());
+    meshes_.push_back(std::move(gpu));
+    return meshes_.back();
 }
 
 void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target) {
     const GpuMesh& mesh = mesh_for(scene.shape, scene.tessellation);
+    triangles_ = std::size_t(mesh.index_count) / 3;
 
     const double aspect = double(target.width()) / double(target.height());
     const glm::dmat4 model = model_matrix(scene.model);
@@ -103,6 +107,9 @@ void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target) {
     glUniform3fv(uniform("u_light.specular"), 1, glm::value_ptr(l.specular));
     glUniform1i(uniform("u_tone_map"), scene.output.tone_map == ToneMap::Reinhard ? 1 : 0);
     glUniform1i(uniform("u_encoding"), scene.output.encoding == Encoding::Srgb ? 1 : 0);
+    const TermSwitches& t = scene.terms;
+    glUniform4f(uniform("u_terms"), t.diffuse ? 1.0f : 0.0f, t.specular ? 1.0f : 0.0f,
+                t.ambient ? 1.0f : 0.0f, t.emissive ? 1.0f : 0.0f);
 
     glBindVertexArray(mesh.vertex_array.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

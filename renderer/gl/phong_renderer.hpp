@@ -6,7 +6,7 @@
 #include "renderer/image.hpp"
 #include "renderer/model.hpp"
 
-#include <optional>
+#include <vector>
 
 namespace phonglab::gl {
 
@@ -22,6 +22,8 @@ public:
     Image render_image(const Scene& scene, int width, int height);
 
     GLuint program() const { return program_.id(); }
+    // Triangles of the last shape drawn (0 before the first draw).
+    std::size_t triangle_count() const { return triangles_; }
 
 private:
     struct GpuMesh {
@@ -36,7 +38,9 @@ private:
     GLint uniform(const char* name) const;
 
     Program program_;
-    std::optional<GpuMesh> mesh_;  // the last shape drawn, kept until the shape changes
+    std::vector<GpuMesh> meshes_;  // the shapes drawn lately, most recent last
+    std::size_t triangles_ = 0;
+    static constexpr std::size_t kMaxCachedMeshes = 6;
 };
 
 }  // namespace phonglab::gl

@@ -25,6 +25,7 @@ uniform DirectionalLight u_light;
 uniform vec3 u_eye;
 uniform int u_tone_map;   // 0 clamp, 1 Reinhard
 uniform int u_encoding;   // 0 linear, 1 sRGB
+uniform vec4 u_terms;     // 1 or 0: diffuse, specular, ambient, emissive switched on
 
 out vec4 frag_colour;
 
@@ -74,6 +75,7 @@ void main() {
     vec3 diffuse = diffuse_factor * u_light.diffuse * u_material.diffuse;
     vec3 specular = specular_factor * u_light.specular * u_material.specular;
     vec3 ambient = u_light.ambient * u_material.ambient;
-    vec3 colour = max(diffuse + specular + ambient + u_material.emissive, vec3(0.0));
+    vec3 colour = max(u_terms.x * diffuse + u_terms.y * specular + u_terms.z * ambient +
+                      u_terms.w * u_material.emissive, vec3(0.0));
     frag_colour = vec4(map_output(colour), 1.0);
 }

@@ -489,8 +489,10 @@ TEST_F(RenderCli, TopLevelHelpNamesTheRenderCommand) {
     EXPECT_NE(r.out.find("render"), std::string::npos) << describe(r);
 }
 
-TEST_F(RenderCli, NoSubcommandIsAUsageError) {
-    const RunResult r = run({});
+// With no command phonglab opens the editor (tests/app/test_editor_x11.cpp covers that); an
+// unknown command is a usage error.
+TEST_F(RenderCli, UnknownSubcommandIsAUsageError) {
+    const RunResult r = run({"paint"});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
     EXPECT_FALSE(r.err.empty()) << describe(r);
     EXPECT_TRUE(dir_entries(work_).empty());

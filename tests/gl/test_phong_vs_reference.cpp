@@ -120,6 +120,11 @@ const Case kCases[] = {
          s.shape = Shape::Torus;
          s.model.rotation_deg = {-40, 10, 0};
      }},
+    {"specular_alone", [](Scene& s) { s.terms = {false, true, false, false}; }},
+    {"diffuse_and_emissive_only", [](Scene& s) {
+         s.material.emissive = {0.1f, 0.2f, 0.0f};
+         s.terms = {true, false, false, true};
+     }},
     {"camera_orbit", [](Scene& s) {
          s.camera.azimuth_deg = 60;
          s.camera.elevation_deg = 35;

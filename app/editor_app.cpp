@@ -1,0 +1,418 @@
+#include "app/editor_app.hpp"
+
+#include "app/editor_script.hpp"
+#include "app/preset_files.hpp"
+#include "presets/preset_io.hpp"
+#include "app/user_dirs.hpp"
+#include "renderer/gl/debug.hpp"
+#include "renderer/gl/gpu_timer.hpp"
+#include "renderer/gl/loader.hpp"
+#include "renderer/gl/offscreen_target.hpp"
+#include "renderer/gl/phong_renderer.hpp"
+#include "renderer/png_io.hpp"
+#include "ui/editor.hpp"
+#include "ui/item_log.hpp"
+
+#include <CLI/CLI.hpp>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+
+namespace phonglab {
+namespace {
+
+static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
+              ui::keys::kEnter == GLFW_KEY_ENTER && GLFW_KEY_S == 'S' && GLFW_KEY_Z == 'Z');
+
+std::string g_glfw_error;
+void on_glfw_error(int code, const char* description) {
+    g_glfw_error = std::string(description) + " (GLFW error 0x" + std::to_string(code) + ")";
+}
+
+// Key presses as GLFW reports them, for the editor's shortcuts (see Editor::key_pressed).
+struct KeyQueue {
+    struct Press {
+        int key;
+        bool ctrl, shift;
+    };
+    std::vector<Press> presses;
+};
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    auto* queue = static_cast<KeyQueue*>(glfwGetWindowUserPointer(window));
+    if (queue) queue->presses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
+}
+
+struct WindowGeometry {
+    int width = 1280;
+    int height = 800;
+};
+
+WindowGeometry load_geometry(const std::filesystem::path& file) {
+    WindowGeometry g;
+    std::ifstream in(file);
+    if (!in) return g;
+    try {
+        const auto json = nlohmann::json::parse(in);
+        g.width = std::clamp(json.value("width", g.width), 320, 8192);
+        g.height = std::clamp(json.value("height", g.height), 240, 8192);
+    } catch (const nlohmann::json::exception&) {
+        // A damaged settings file is not worth a word: the defaults do.
+    }
+    return g;
+}
+
+void save_geometry(const std::filesystem::path& file, const WindowGeometry& g) {
+    std::error_code ec;
+    std::filesystem::create_directories(file.parent_path(), ec);
+    const std::filesystem::path temp = file.string() + ".tmp";
+    {
+        std::ofstream out(temp);
+        out << nlohmann::json{{"width", g.width}, {"height", g.height}}.dump(2) << '\n';
+        if (!out) return;
+    }
+    std::filesystem::rename(temp, file, ec);
+}
+
+bool parse_window_size(const std::string& text, WindowGeometry& g) {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2) return false;
+    if (w < 320 || h < 240 || w > 8192 || h > 8192) return false;
+    g.width = w;
+    g.height = h;
+    return true;
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+    const std::string temp = path + ".tmp";
+    {
+        std::ofstream out(temp);
+        out << text;
+    }
+    std::error_code ec;
+    std::filesystem::rename(temp, path, ec);
+}
+
+// The window's back buffer, top row first.
+Image read_window(int width, int height) {
+    Image image(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<std::uint8_t> rows(image.pixels.size());
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    const std::size_t row = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y) {
+        std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
+                    image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
+    }
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+    return image;
+}
+
+ImTextureID texture_id(GLuint texture) {
+    return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture));
+}
+
+// Thumbnails of the browser's presets, rendered a few per frame so start-up stays quick.
+class Thumbnails {
+public:
+    static constexpr int kSize = 64;
+    ImTextureID get(const std::filesystem::path& path) const {
+        auto it = targets_.find(path);
+        return it == targets_.end() ? nullptr : texture_id(it->second->colour_texture());
+    }
+    // Renders at most `budget` missing thumbnails; returns whether any are still missing.
+    bool render_missing(std::vector<ui::PresetEntry>& entries, gl::PhongRenderer& renderer, int budget) {
+        bool missing = false;
+        for (ui::PresetEntry& entry : entries) {
+            if (entry.thumbnail) continue;
+            if (auto it = targets_.find(entry.path); it != targets_.end()) {
+                entry.thumbnail = texture_id(it->second->colour_texture());
+                continue;
+            }
+            if (budget-- <= 0) {
+                missing = true;
+                continue;
+            }
+            Scene scene;
+            PresetResult result = load_preset(entry.path);
+            if (auto* preset = std::get_if<Preset>(&result)) scene = preset->scene;
+            scene.shape = Shape::Sphere;
+            scene.camera = Camera{};
+            auto target = std::make_unique<gl::OffscreenTarget>(kSize, kSize);
+            renderer.render(scene, *target);
+            entry.thumbnail = texture_id(target->colour_texture());
+            targets_[entry.path] = std::move(target);
+        }
+        return missing;
+    }
+
+private:
+    std::map<std::filesystem::path, std::unique_ptr<gl::OffscreenTarget>> targets_;
+};
+
+}  // namespace
+
+CLI::App* add_edit_command(CLI::App& app, EditOptions& options) {
+    CLI::App* edit = app.add_subcommand("edit", "Open the live material/light editor window");
+    edit->add_option("preset", options.preset, "Preset file (.json) to open");
+    edit->add_option("--script", options.script,
+                     "Drive the editor from a script, one command per frame (see README)");
+    edit->add_option("--widget-rects", options.widget_rects,
+                     "Write each widget's window rectangle to FILE (for X-input tests)");
+    edit->add_option("--window", options.window_size, "Window size WxH (default: as last time)");
+    return edit;
+}
+
+int run_editor(const EditOptions& options) {
+    // Arguments first: nothing opens a window for a bad command line.
+    WindowGeometry geometry = load_geometry(config_dir() / "window.json");
+    if (!options.window_size.empty() && !parse_window_size(options.window_size, geometry)) {
+        std::cerr << "phonglab edit: --window: expected WxH from 320x240 to 8192x8192, got \""
+                  << options.window_size << "\"\n";
+        return 2;
+    }
+    EditorScript script;
+    if (!options.script.empty()) {
+        if (auto problem = script.load(options.script)) {
+            std::cerr << "phonglab edit: " << *problem << '\n';
+            return 2;
+        }
+    }
+    const std::filesystem::path start_file =
+        options.preset.empty() ? library_preset_dir() / "default.json" : std::filesystem::path(options.preset);
+    Scene start_scene;
+    {
+        PresetResult result = load_preset(start_file);
+        if (auto* error = std::get_if<PresetError>(&result)) {
+            std::cerr << "phonglab edit: " << error->message << '\n';
+            return 2;
+        }
+        start_scene = std::get<Preset>(result).scene;
+    }
+
+    const char* display = std::getenv("DISPLAY");
+    const char* wayland = std::getenv("WAYLAND_DISPLAY");
+    if ((!display || !*display) && (!wayland || !*wayland)) {
+        std::cerr << "phonglab edit: no display: neither DISPLAY nor WAYLAND_DISPLAY is set. "
+                     "Run it on a desktop (or under Xvfb), or render headless with "
+                     "`phonglab render`.\n";
+        return 1;
+    }
+    glfwSetErrorCallback(on_glfw_error);
+    if (!glfwInit()) {
+        std::cerr << "phonglab edit: cannot open the display " << (display ? display : "")
+                  << ": " << g_glfw_error << '\n';
+        return 1;
+    }
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(geometry.width, geometry.height, "phonglab", nullptr, nullptr);
+    if (!window) {
+        std::cerr << "phonglab edit: cannot create an OpenGL 3.3 core window: " << g_glfw_error << '\n';
+        glfwTerminate();
+        return 1;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(1);
+    KeyQueue key_queue;
+    glfwSetWindowUserPointer(window, &key_queue);
+    glfwSetKeyCallback(window, on_key);  // before ImGui's backend, which chains to it
+
+    int exit_code = 0;
+    {
+        gl::ContextInfo info;
+        try {
+            info = gl::load_gl(&glfwGetProcAddress);
+            gl::enable_debug_output();
+        } catch (const gl::GlError& e) {
+            std::cerr << "phonglab edit: " << e.what() << '\n';
+            glfwDestroyWindow(window);
+            glfwTerminate();
+            return 1;
+        }
+
+        IMGUI_CHECKVERSION();
+        ImGui::CreateContext();
+        ImGuiIO& io = ImGui::GetIO();
+        std::error_code ec;
+        std::filesystem::create_directories(config_dir(), ec);
+        const std::string ini_path = (config_dir() / "imgui.ini").string();
+        io.IniFilename = ini_path.c_str();
+        ImGui::StyleColorsDark();
+        ImGui_ImplGlfw_InitForOpenGL(window, true);
+        ImGui_ImplOpenGL3_Init("#version 330 core");
+        ui::ItemLog::instance().enable(!options.widget_rects.empty());
+
+        gl::PhongRenderer renderer;
+        gl::OffscreenTarget preview(1, 1);
+        gl::GpuTimer gpu_timer;
+        Thumbnails thumbnails;
+        ui::Editor editor(start_scene, start_file, user_preset_dir());
+        std::filesystem::create_directories(user_preset_dir(), ec);
+        std::vector<ui::PresetEntry> presets = list_presets(library_preset_dir(), user_preset_dir());
+
+        ui::FrameStats stats;
+        stats.gl_renderer = info.renderer;
+        stats.gl_version = info.version;
+        std::optional<Scene> rendered_scene;
+        std::string title, rects_written;
+        int frames_to_draw = 3;  // ImGui settles hover and layout over a few frames
+        bool running = true;
+
+        while (running) {
+            const bool busy = !script.finished() || frames_to_draw > 0;
+            if (busy) {
+                glfwPollEvents();
+            } else {
+                // Sleep until something happens: an idle editor uses no CPU. A text field being
+                // edited wakes twice a second for the cursor blink.
+                if (io.WantTextInput) glfwWaitEventsTimeout(0.5); else glfwWaitEvents();
+                frames_to_draw = 3;
+            }
+            if (frames_to_draw > 0) --frames_to_draw;
+            if (glfwWindowShouldClose(window)) {
+                glfwSetWindowShouldClose(window, GLFW_FALSE);
+                editor.request_quit();
+                frames_to_draw = 3;
+            }
+
+            ImGui_ImplOpenGL3_NewFrame();
+            ImGui_ImplGlfw_NewFrame();
+            ImGui::NewFrame();
+            const ui::PreviewFrame preview_frame{texture_id(preview.colour_texture()), preview.width(),
+                                                 preview.height()};
+            for (const KeyQueue::Press& press : key_queue.presses) {
+                editor.key_pressed(press.key, press.ctrl, press.shift);
+            }
+            key_queue.presses.clear();
+            ui::Commands commands = editor.frame(preview_frame, stats, presets);
+            bool force_quit = false;
+            std::optional<std::filesystem::path> window_shot;
+            if (!script.finished()) {
+                EditorScript::Step step = script.step(editor);
+                if (step.error) {
+                    std::cerr << "phonglab edit: " << *step.error << '\n';
+                    exit_code = 2;
+                    force_quit = true;
+                }
+                if (step.commands.save) commands.save = step.commands.save;
+                if (step.commands.screenshot) commands.screenshot = step.commands.screenshot;
+                force_quit |= step.force_quit;
+                window_shot = step.window_shot;
+            }
+            ImGui::Render();
+
+            // The preview is drawn after the UI changed the scene and before the UI is drawn,
+            // so an edit shows in the same frame.
+            const ui::PreviewResult wanted = editor.preview_result();
+            if (wanted.wanted_width > 0 &&
+                (!rendered_scene || !(*rendered_scene == editor.scene()) ||
+                 wanted.wanted_width != preview.width() || wanted.wanted_height != preview.height())) {
+                try {
+                    preview.resize(wanted.wanted_width, wanted.wanted_height);
+                    const auto start = std::chrono::steady_clock::now();
+                    gpu_timer.begin();
+                    renderer.render(editor.scene(), preview);
+                    gpu_timer.end();
+                    const std::chrono::duration<float, std::milli> cpu = std::chrono::steady_clock::now() - start;
+                    stats.push(stats.cpu_ms, cpu.count());
+                    stats.triangles = renderer.triangle_count();
+                    stats.preview_width = preview.width();
+                    stats.preview_height = preview.height();
+                    rendered_scene = editor.scene();
+                    frames_to_draw = std::max(frames_to_draw, 1);
+                } catch (const gl::GlError& e) {
+                    editor.failed(e.what());
+                }
+            }
+            if (auto gpu = gpu_timer.poll_ms()) stats.push(stats.gpu_ms, float(*gpu));
+            if (thumbnails.render_missing(presets, renderer, 2)) frames_to_draw = std::max(frames_to_draw, 1);
+
+            int fb_width = 0, fb_height = 0;
+            glfwGetFramebufferSize(window, &fb_width, &fb_height);
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glViewport(0, 0, fb_width, fb_height);
+            glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT);
+            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+            if (window_shot) {
+                try {
+                    write_png(*window_shot, read_window(fb_width, fb_height));
+                } catch (const std::exception& e) {
+                    editor.failed(e.what());
+                }
+            }
+            glfwSwapBuffers(window);
+
+            // Commands run after the frame is shown; their outcome shows in the next one.
+            if (commands.open) {
+                PresetResult result = load_preset(*commands.open, editor.scene());
+                if (auto* error = std::get_if<PresetError>(&result)) {
+                    editor.failed(error->message);
+                } else {
+                    editor.loaded(std::get<Preset>(result).scene, *commands.open);
+                }
+            }
+            if (commands.save) {
+                if (auto problem = save_scene(*commands.save, editor.scene())) {
+                    editor.failed(*problem);
+                } else {
+                    editor.saved(*commands.save);
+                    presets = list_presets(library_preset_dir(), user_preset_dir());
+                }
+            }
+            if (commands.screenshot) {
+                try {
+                    const Image shot = renderer.render_image(editor.scene(), commands.screenshot->width,
+                                                             commands.screenshot->height);
+                    write_png(commands.screenshot->path, shot);
+                    editor.info("screenshot " + commands.screenshot->path.string());
+                } catch (const std::exception& e) {
+                    editor.failed(e.what());
+                }
+            }
+            if (commands.open || commands.save || commands.screenshot) frames_to_draw = 3;
+            if (commands.quit || force_quit) running = false;
+
+            if (const std::string t = editor.title(); t != title) {
+                glfwSetWindowTitle(window, t.c_str());
+                title = t;
+            }
+            if (!options.widget_rects.empty()) {
+                const std::string text = ui::ItemLog::instance().to_text();
+                if (text != rects_written) {
+                    write_text_atomically(options.widget_rects, text);
+                    rects_written = text;
+                }
+            }
+        }
+
+        glfwGetWindowSize(window, &geometry.width, &geometry.height);
+        save_geometry(config_dir() / "window.json", geometry);
+        ImGui_ImplOpenGL3_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();  // writes imgui.ini: the panel layout
+    }
+    glfwSetWindowUserPointer(window, nullptr);
+    glfwDestroyWindow(window);
+    glfwTerminate();
+    return exit_code;
+}
+
+}  // namespace phonglab

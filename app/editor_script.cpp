@@ -1,0 +1,140 @@
+#include "app/editor_script.hpp"
+
+#include "renderer/params.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+namespace phonglab {
+namespace {
+
+const ParamSpec* find_param(const std::string& key) {
+    for (const ParamSpec& spec : param_table()) {
+        if (spec.key == key) return &spec;
+    }
+    return nullptr;
+}
+
+bool to_number(const std::string& word, double& out) {
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
+    return ec == std::errc{} && end == word.data() + word.size();
+}
+
+bool parse_size(const std::string& text, int& w, int& h) {
+    const auto x = text.find('x');
+    if (x == std::string::npos) return false;
+    const auto a = std::from_chars(text.data(), text.data() + x, w);
+    const auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
+    return a.ec == std::errc{} && b.ec == std::errc{} && a.ptr == text.data() + x &&
+           b.ptr == text.data() + text.size() && w > 0 && h > 0 && w <= 8192 && h <= 8192;
+}
+
+}  // namespace
+
+std::optional<std::string> EditorScript::check(const Line& line) const {
+    const std::string& verb = line.words[0];
+    const std::size_t args = line.words.size() - 1;
+    const auto need = [&](bool ok, const std::string& usage) -> std::optional<std::string> {
+        if (ok) return std::nullopt;
+        return "usage: " + usage;
+    };
+    if (verb == "wait") {
+        double n = 0;
+        return need(args == 1 && to_number(line.words[1], n) && n >= 0, "wait N");
+    }
+    if (verb == "set") {
+        if (args < 2) return "usage: set KEY X [Y Z]";
+        const ParamSpec* spec = find_param(line.words[1]);
+        if (!spec) return "unknown parameter \"" + line.words[1] + "\"";
+        const std::size_t components = is_vector(spec->kind) ? 3 : 1;
+        if (args - 1 != components) {
+            return spec->key.data() + std::string(" takes ") + std::to_string(components) + " number(s)";
+        }
+        for (std::size_t i = 2; i < line.words.size(); ++i) {
+            double v = 0;
+            if (!to_number(line.words[i], v)) return "not a number: \"" + line.words[i] + "\"";
+        }
+        return std::nullopt;
+    }
+    if (verb == "terms") return need(args == 4, "terms D S A E (each 0 or 1)");
+    if (verb == "screenshot") {
+        int w = 0, h = 0;
+        return need(args == 1 || (args == 2 && parse_size(line.words[2], w, h)), "screenshot PATH [WxH]");
+    }
+    if (verb == "open" || verb == "save" || verb == "window-shot") return need(args == 1, verb + " PATH");
+    if (verb == "undo" || verb == "redo" || verb == "new" || verb == "quit" || verb == "quit!") {
+        return need(args == 0, verb);
+    }
+    return "unknown command \"" + verb + "\"";
+}
+
+std::optional<std::string> EditorScript::load(const std::filesystem::path& path) {
+    path_ = path;
+    std::ifstream in(path);
+    if (!in) return path.string() + ": cannot open the script";
+    std::string text;
+    int number = 0;
+    while (std::getline(in, text)) {
+        ++number;
+        std::istringstream words(text);
+        Line line{number, {}};
+        for (std::string w; words >> w;) line.words.push_back(w);
+        if (line.words.empty() || line.words[0][0] == '#') continue;
+        if (auto problem = check(line)) return path.string() + ":" + std::to_string(number) + ": " + *problem;
+        lines_.push_back(std::move(line));
+    }
+    return std::nullopt;
+}
+
+EditorScript::Step EditorScript::step(ui::Editor& editor) {
+    Step step;
+    if (wait_ > 0) {
+        --wait_;
+        return step;
+    }
+    if (next_ >= lines_.size()) return step;
+    const Line& line = lines_[next_++];
+    const std::string& verb = line.words[0];
+    const auto where = path_.string() + ":" + std::to_string(line.number) + ": ";
+    if (verb == "wait") {
+        wait_ = std::stoi(line.words[1]);
+    } else if (verb == "set") {
+        const ParamSpec& spec = *find_param(line.words[1]);
+        glm::dvec3 v(0.0);
+        for (std::size_t i = 2; i < line.words.size(); ++i) to_number(line.words[i], v[int(i - 2)]);
+        auto problem = is_vector(spec.kind) ? check_vec3(spec, v) : check_scalar(spec, v.x);
+        if (problem) {
+            step.error = where + std::string(spec.key) + ": " + *problem;
+        } else {
+            set_param(editor.scene(), spec.id, v);
+        }
+    } else if (verb == "terms") {
+        TermSwitches& t = editor.scene().terms;
+        t = {line.words[1] == "1", line.words[2] == "1", line.words[3] == "1", line.words[4] == "1"};
+    } else if (verb == "screenshot") {
+        ui::ScreenshotRequest shot = editor.screenshot_settings();
+        shot.path = line.words[1];
+        if (line.words.size() == 3) parse_size(line.words[2], shot.width, shot.height);
+        step.commands.screenshot = shot;
+    } else if (verb == "window-shot") {
+        step.window_shot = std::filesystem::path(line.words[1]);
+    } else if (verb == "open") {
+        editor.open(line.words[1]);
+    } else if (verb == "save") {
+        step.commands.save = std::filesystem::path(line.words[1]);
+    } else if (verb == "undo") {
+        editor.undo();
+    } else if (verb == "redo") {
+        editor.redo();
+    } else if (verb == "new") {
+        editor.new_preset();
+    } else if (verb == "quit") {
+        editor.request_quit();
+    } else if (verb == "quit!") {
+        step.force_quit = true;
+    }
+    return step;
+}
+
+}  // namespace phonglab

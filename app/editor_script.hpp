@@ -1,0 +1,52 @@
+// `phonglab edit --script FILE`: drives the editor one command per frame, for tests and demos.
+//
+//   wait N                  let N frames pass
+//   set KEY X [Y Z]         set a parameter by its table key (renderer/params.cpp), validated
+//   terms D S A E           switch terms on (1) or off (0): diffuse specular ambient emissive
+//   screenshot PATH [WxH]   save the preview as a PNG (as F12 does)
+//   window-shot PATH        save the whole window, UI included, as a PNG (for docs and demos)
+//   open PATH | save PATH   as the File menu
+//   undo | redo | new
+//   quit                    as the window's close button (asks when there are unsaved changes)
+//   quit!                   quit without asking
+// Blank lines and lines starting with # are skipped.
+#pragma once
+
+#include "ui/editor.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phonglab {
+
+class EditorScript {
+public:
+    // Reads and checks every line; returns "FILE:LINE: why" for the first bad one.
+    std::optional<std::string> load(const std::filesystem::path& path);
+    bool finished() const { return next_ >= lines_.size() && wait_ == 0; }
+
+    struct Step {
+        ui::Commands commands;
+        bool force_quit = false;
+        std::optional<std::filesystem::path> window_shot;
+        std::optional<std::string> error;  // a value refused at run time: "FILE:LINE: why"
+    };
+    // Runs the next command (or counts down a wait) against the editor.
+    Step step(ui::Editor& editor);
+
+private:
+    struct Line {
+        int number;
+        std::vector<std::string> words;
+    };
+    std::optional<std::string> check(const Line& line) const;
+
+    std::filesystem::path path_;
+    std::vector<Line> lines_;
+    std::size_t next_ = 0;
+    int wait_ = 0;
+};
+
+}  // namespace phonglab

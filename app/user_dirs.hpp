@@ -1,0 +1,15 @@
+// Where phonglab keeps per-user files (XDG base directories): the editor's window size and
+// panel layout in $XDG_CONFIG_HOME/phonglab (default ~/.config/phonglab), the user's presets in
+// $XDG_DATA_HOME/phonglab/presets (default ~/.local/share/phonglab/presets).
+#pragma once
+
+#include <filesystem>
+
+namespace phonglab {
+
+std::filesystem::path config_dir();
+std::filesystem::path user_preset_dir();
+// The built-in preset library shipped with the source tree.
+std::filesystem::path library_preset_dir();
+
+}  // namespace phonglab

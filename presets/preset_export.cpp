@@ -1,0 +1,258 @@
+#include "presets/preset_export.hpp"
+
+#include "renderer/params.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace phonglab {
+namespace {
+
+// Shortest text that reads back as the same float.
+std::string number(float value) {
+    char buffer[32];
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return ec == std::errc{} ? std::string(buffer, end) : std::string("0");
+}
+
+std::string triple(const glm::vec3& c, const char* separator = " ") {
+    return number(c.x) + separator + number(c.y) + separator + number(c.z);
+}
+
+// A name safe as an MTL token or a C identifier.
+std::string identifier(const std::string& name, bool c_identifier) {
+    std::string out;
+    for (char ch : name) {
+        const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || (!c_identifier && ch == '-');
+        out += keep ? ch : '_';
+    }
+    if (out.empty()) out = "material";
+    if (c_identifier && std::isdigit(static_cast<unsigned char>(out[0]))) out = "m_" + out;
+    return out;
+}
+
+// Linear float -> three.js hex colour. three.js (r152 on, ColorManagement on) reads hex
+// colours as sRGB and converts them to linear, so encode with the sRGB transfer function.
+int srgb_hex(const glm::vec3& linear) {
+    const auto channel = [](float c) {
+        const double v = std::clamp(double(c), 0.0, 1.0);
+        const double e = v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+        return int(std::lround(e * 255.0));
+    };
+    return (channel(linear.x) << 16) | (channel(linear.y) << 8) | channel(linear.z);
+}
+
+float max_component(const glm::vec3& c) { return std::max({c.x, c.y, c.z}); }
+
+}  // namespace
+
+bool parse_export_format(std::string_view text, ExportFormat& out) {
+    if (text == "mtl") out = ExportFormat::Mtl;
+    else if (text == "glsl") out = ExportFormat::Glsl;
+    else if (text == "threejs") out = ExportFormat::Threejs;
+    else return false;
+    return true;
+}
+
+ExportResult export_mtl(const std::string& name, const Material& m) {
+    ExportResult r;
+    std::ostringstream out;
+    out << "# phonglab material \"" << name << "\" (linear RGB)\n"
+        << "newmtl " << identifier(name, false) << '\n'
+        << "Ka " << triple(m.ambient) << '\n'
+        << "Kd " << triple(m.diffuse) << '\n'
+        << "Ks " << triple(m.specular) << '\n'
+        << "Ke " << triple(m.emissive) << '\n'
+        << "Ns " << number(m.shininess) << '\n'
+        << "d 1\n"
+        << "illum 2\n";
+    if (m.shininess > 1000.0f) {
+        r.warnings.push_back("Ns " + number(m.shininess) + " is above MTL's usual 0-1000 range; "
+                             "some readers clamp it");
+    }
+    r.text = out.str();
+    return r;
+}
+
+ExportResult export_glsl(const std::string& name, const Material& m) {
+    const std::string id = identifier(name, true);
+    std::ostringstream out;
+    out << "// phonglab material \"" << name << "\": linear RGB, for\n"
+        << "//   I = max(n.l,0) s_d*m_d + max(r.v,0)^sh s_s*m_s + s_a*m_a + m_e\n"
+        << "// GLSL:\n"
+        << "struct Material {\n    vec3 ambient;\n    vec3 diffuse;\n    vec3 specular;\n"
+        << "    vec3 emissive;\n    float shininess;\n};\n"
+        << "const Material " << id << " = Material(\n"
+        << "    vec3(" << triple(m.ambient, ", ") << "),\n"
+        << "    vec3(" << triple(m.diffuse, ", ") << "),\n"
+        << "    vec3(" << triple(m.specular, ", ") << "),\n"
+        << "    vec3(" << triple(m.emissive, ", ") << "),\n"
+        << "    " << number(m.shininess) << ");\n\n"
+        << "// C++ (glm), the same values, e.g. for glUniform3fv:\n"
+        << "// struct Material { glm::vec3 ambient, diffuse, specular, emissive; float shininess; };\n"
+        << "// const Material " << id << "{{" << triple(m.ambient, "f, ") << "f}, {"
+        << triple(m.diffuse, "f, ") << "f}, {" << triple(m.specular, "f, ") << "f}, {"
+        << triple(m.emissive, "f, ") << "f}, " << number(m.shininess) << "f};\n";
+    return {out.str(), {}};
+}
+
+ExportResult export_threejs(const std::string& name, const Material& m) {
+    ExportResult r;
+    const float emissive_intensity = std::max(1.0f, max_component(m.emissive));
+    const glm::vec3 emissive = m.emissive / emissive_intensity;
+    for (const auto& [label, colour] : {std::pair{"m_d (color)", m.diffuse}, std::pair{"m_s (specular)", m.specular}}) {
+        if (max_component(colour) > 1.0f) {
+            r.warnings.push_back(std::string(label) + " has components above 1; three.js colours clamp them");
+        }
+    }
+    if (max_component(m.ambient) > 0.0f) {
+        r.warnings.push_back("m_a (material ambient) has no MeshPhongMaterial counterpart: "
+                             "three.js lights ambient with the diffuse colour");
+    }
+    std::ostringstream out;
+    char hex[3][16];
+    std::snprintf(hex[0], sizeof hex[0], "%d", srgb_hex(m.diffuse));
+    std::snprintf(hex[1], sizeof hex[1], "%d", srgb_hex(m.specular));
+    std::snprintf(hex[2], sizeof hex[2], "%d", srgb_hex(emissive));
+    std::string escaped;
+    for (char c : name) {
+        if (c == '"' || c == '\\') escaped += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20) escaped += c;
+    }
+    out << "{\n"
+        << "  \"type\": \"MeshPhongMaterial\",\n"
+        << "  \"name\": \"" << escaped << "\",\n"
+        << "  \"color\": " << hex[0] << ",\n"
+        << "  \"specular\": " << hex[1] << ",\n"
+        << "  \"shininess\": " << number(m.shininess) << ",\n"
+        << "  \"emissive\": " << hex[2] << ",\n"
+        << "  \"emissiveIntensity\": " << number(emissive_intensity) << "\n"
+        << "}\n";
+    r.text = out.str();
+    return r;
+}
+
+ExportResult export_material(ExportFormat format, const std::string& name, const Material& material) {
+    switch (format) {
+        case ExportFormat::Mtl: return export_mtl(name, material);
+        case ExportFormat::Glsl: return export_glsl(name, material);
+        case ExportFormat::Threejs: return export_threejs(name, material);
+    }
+    return {};
+}
+
+std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& file_label) {
+    MtlImport result;
+    MtlMaterial* current = nullptr;
+    std::istringstream in{std::string(text)};
+    std::string line;
+    int number_of_line = 0;
+    const auto where = [&] { return file_label + ":" + std::to_string(number_of_line) + ": "; };
+    while (std::getline(in, line)) {
+        ++number_of_line;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+        std::istringstream words(line);
+        std::string keyword;
+        if (!(words >> keyword)) continue;
+        std::vector<std::string> args;
+        for (std::string w; words >> w;) args.push_back(w);
+
+        if (keyword == "newmtl") {
+            if (args.empty()) return MtlError{where() + "newmtl needs a name"};
+            std::string name = args[0];
+            for (std::size_t i = 1; i < args.size(); ++i) name += " " + args[i];
+            MtlMaterial m{name, Material{}};
+            m.material.ambient = m.material.diffuse = m.material.specular = m.material.emissive = glm::vec3(0.0f);
+            m.material.shininess = 0.0f;
+            result.materials.push_back(std::move(m));
+            current = &result.materials.back();
+            continue;
+        }
+        if (!current) return MtlError{where() + "\"" + keyword + "\" before any newmtl"};
+        const auto parse = [&](std::size_t count, std::vector<double>& out) -> std::optional<MtlError> {
+            if (!args.empty() && (args[0] == "spectral" || args[0] == "xyz")) {
+                return MtlError{where() + keyword + ": only RGB values are supported, got \"" + args[0] + "\""};
+            }
+            if (args.size() != count && !(count == 3 && args.size() == 1)) {
+                return MtlError{where() + keyword + ": expected " + std::to_string(count) + " number(s), got " +
+                                std::to_string(args.size())};
+            }
+            for (const std::string& a : args) {
+                double v = 0;
+                const auto [end, ec] = std::from_chars(a.data(), a.data() + a.size(), v);
+                if (ec != std::errc{} || end != a.data() + a.size() || !std::isfinite(v)) {
+                    return MtlError{where() + keyword + ": not a number: \"" + a + "\""};
+                }
+                out.push_back(v);
+            }
+            if (out.size() == 1 && count == 3) out.assign(3, out[0]);  // "Kd 0.5" means grey
+            return std::nullopt;
+        };
+        const auto colour = [&](ParamId id, glm::vec3& target) -> std::optional<MtlError> {
+            std::vector<double> v;
+            if (auto e = parse(3, v)) return e;
+            if (auto problem = check_vec3(param_spec(id), {v[0], v[1], v[2]})) {
+                return MtlError{where() + keyword + ": " + *problem};
+            }
+            target = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
+            return std::nullopt;
+        };
+        std::optional<MtlError> error;
+        Material& m = current->material;
+        if (keyword == "Ka") error = colour(ParamId::MaterialAmbient, m.ambient);
+        else if (keyword == "Kd") error = colour(ParamId::MaterialDiffuse, m.diffuse);
+        else if (keyword == "Ks") error = colour(ParamId::MaterialSpecular, m.specular);
+        else if (keyword == "Ke") error = colour(ParamId::MaterialEmissive, m.emissive);
+        else if (keyword == "Ns") {
+            std::vector<double> v;
+            error = parse(1, v);
+            if (!error) {
+                if (auto problem = check_scalar(param_spec(ParamId::Shininess), v[0])) {
+                    error = MtlError{where() + "Ns: " + *problem};
+                } else {
+                    m.shininess = float(v[0]);
+                }
+            }
+        } else if (keyword == "d" || keyword == "Tr") {
+            std::vector<double> v;
+            error = parse(1, v);
+            const double opacity = keyword == "d" ? (error ? 1.0 : v[0]) : (error ? 1.0 : 1.0 - v[0]);
+            if (!error && opacity < 1.0) {
+                result.warnings.push_back(where() + "transparency is not modelled; the material is opaque");
+            }
+        } else if (keyword == "illum") {
+            std::vector<double> v;
+            error = parse(1, v);
+            if (!error && v[0] != 2.0) {
+                result.warnings.push_back(where() + "illum " + args[0] + " read as illum 2 (Phong with highlights)");
+            }
+        } else {
+            result.warnings.push_back(where() + "\"" + keyword + "\" is not used by phonglab, ignored");
+        }
+        if (error) return *error;
+    }
+    if (result.materials.empty()) return MtlError{file_label + ": no newmtl in the file"};
+    return result;
+}
+
+std::variant<MtlImport, MtlError> load_mtl(const std::filesystem::path& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return MtlError{path.string() + ": no such file"};
+    if (!std::filesystem::is_regular_file(status)) return MtlError{path.string() + ": not a regular file"};
+    if (std::filesystem::file_size(path, ec) > kMaxPresetBytes * 16) {
+        return MtlError{path.string() + ": the file is over the 16 MiB limit for MTL files"};
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return MtlError{path.string() + ": cannot open"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_mtl(text.str(), path.string());
+}
+
+}  // namespace phonglab

@@ -1,0 +1,52 @@
+// The built-in library: where it is and what is in it.
+#include "presets/preset_io.hpp"
+
+#include <algorithm>
+#include <system_error>
+#include <tuple>
+
+#ifndef PHONGLAB_PRESET_LIBRARY_DIR
+#error "PHONGLAB_PRESET_LIBRARY_DIR must be defined (presets/CMakeLists.txt)"
+#endif
+
+namespace phonglab {
+
+std::filesystem::path library_dir() { return std::filesystem::path(PHONGLAB_PRESET_LIBRARY_DIR); }
+
+std::vector<LibraryEntry> list_library(const std::filesystem::path& dir, std::vector<std::string>* problems) {
+    namespace fs = std::filesystem;
+    std::vector<LibraryEntry> entries;
+    const auto report = [&](std::string message) {
+        if (problems) problems->push_back(std::move(message));
+    };
+    std::error_code ec;
+    fs::directory_iterator it(dir, ec);
+    if (ec) {
+        report(dir.string() + ": cannot list the folder: " + ec.message());
+        return entries;
+    }
+    for (const fs::directory_iterator end; it != end; it.increment(ec)) {
+        if (ec) {
+            report(dir.string() + ": cannot list the folder: " + ec.message());
+            break;
+        }
+        const fs::path& path = it->path();
+        const std::string file_name = path.filename().string();
+        if (path.extension() != ".json" || file_name.starts_with(".")) continue;
+        std::error_code type_ec;
+        if (!it->is_regular_file(type_ec)) continue;  // never open FIFOs or devices here
+        PresetResult result = load_preset(path);
+        if (const auto* error = std::get_if<PresetError>(&result)) {
+            report(error->message);
+            continue;
+        }
+        const Preset& preset = std::get<Preset>(result);
+        entries.push_back(LibraryEntry{preset.name.empty() ? path.stem().string() : preset.name, path});
+    }
+    std::sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {
+        return std::tie(a.name, a.path) < std::tie(b.name, b.path);
+    });
+    return entries;
+}
+
+}  // namespace phonglab

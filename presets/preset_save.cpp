@@ -1,0 +1,402 @@
+// Saving presets: the canonical text (serialize_preset), the atomic write (save_preset) and
+// safe file names (sanitize_file_name).
+#include "presets/preset_detail.hpp"
+#include "presets/preset_io.hpp"
+#include "renderer/params.hpp"
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <string>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace phonglab {
+namespace detail {
+
+const char* not_regular_kind(unsigned mode) {
+    if (S_ISDIR(mode)) return "is a directory, not a regular file";
+    if (S_ISFIFO(mode)) return "is a FIFO (named pipe), not a regular file";
+    if (S_ISCHR(mode)) return "is a character device, not a regular file";
+    if (S_ISBLK(mode)) return "is a block device, not a regular file";
+    if (S_ISSOCK(mode)) return "is a socket, not a regular file";
+    if (S_ISLNK(mode)) return "is a symbolic link, not a regular file";
+    return "is not a regular file";
+}
+
+namespace {
+
+// Length of the valid UTF-8 sequence at text[i] (1-4), or 0 when there is none.
+std::size_t utf8_sequence(std::string_view text, std::size_t i, std::uint32_t& cp) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+    const unsigned char c = byte(0);
+    std::size_t n = 0;
+    std::uint32_t min = 0;
+    if (c < 0x80) {
+        cp = c;
+        return 1;
+    } else if ((c & 0xE0) == 0xC0) {
+        n = 2, cp = c & 0x1Fu, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+        n = 3, cp = c & 0x0Fu, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+        n = 4, cp = c & 0x07u, min = 0x10000;
+    } else {
+        return 0;
+    }
+    if (i + n > text.size()) return 0;
+    for (std::size_t k = 1; k < n; ++k) {
+        if ((byte(k) & 0xC0) != 0x80) return 0;
+        cp = (cp << 6) | (byte(k) & 0x3Fu);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+    return n;
+}
+
+}  // namespace
+
+bool is_valid_utf8(std::string_view text) {
+    std::uint32_t cp = 0;
+    for (std::size_t i = 0; i < text.size();) {
+        const std::size_t n = utf8_sequence(text, i, cp);
+        if (n == 0) return false;
+        i += n;
+    }
+    return true;
+}
+
+}  // namespace detail
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// The canonical text
+// ---------------------------------------------------------------------------------------------
+
+// The shortest decimal that reads back as the same value (std::to_chars without a precision).
+template <class T>
+std::string shortest(T value) {
+    char buffer[64];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+    return std::string(buffer, result.ptr);
+}
+
+template <class V>
+std::string triple(const V& v) {
+    return "[" + shortest(v.x) + ", " + shortest(v.y) + ", " + shortest(v.z) + "]";
+}
+
+std::string json_string(std::string_view text) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string out = "\"";
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        switch (ch) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\b': out += "\\b"; break;
+            case '\f': out += "\\f"; break;
+            case '\n': out += "\\n"; break;
+            case '\r': out += "\\r"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (c < 0x20) {
+                    out += "\\u00";
+                    out.push_back(kHex[c >> 4]);
+                    out.push_back(kHex[c & 0xF]);
+                } else {
+                    out.push_back(ch);
+                }
+        }
+    }
+    return out + "\"";
+}
+
+// The value of one parameter, in the type the model stores it in.
+std::string param_text(const Scene& scene, ParamId id) {
+    switch (id) {
+        case ParamId::LightDiffuse: return triple(scene.light.diffuse);
+        case ParamId::LightSpecular: return triple(scene.light.specular);
+        case ParamId::LightAmbient: return triple(scene.light.ambient);
+        case ParamId::LightDirection: return triple(scene.light.direction);
+        case ParamId::MaterialDiffuse: return triple(scene.material.diffuse);
+        case ParamId::MaterialSpecular: return triple(scene.material.specular);
+        case ParamId::MaterialAmbient: return triple(scene.material.ambient);
+        case ParamId::MaterialEmissive: return triple(scene.material.emissive);
+        case ParamId::Shininess: return shortest(scene.material.shininess);
+        case ParamId::Tessellation: return std::to_string(scene.tessellation);
+        case ParamId::CameraDistance: return shortest(scene.camera.distance);
+        case ParamId::CameraFovY: return shortest(scene.camera.fov_y_deg);
+        case ParamId::CameraAzimuth: return shortest(scene.camera.azimuth_deg);
+        case ParamId::CameraElevation: return shortest(scene.camera.elevation_deg);
+        case ParamId::ModelScale: return triple(scene.model.scale);
+        case ParamId::Background: return triple(scene.background);
+    }
+    return "null";
+}
+
+std::string leaf_text(const Preset& preset, std::string_view pointer) {
+    if (pointer == "/format") return json_string(kPresetFormat);
+    if (pointer == "/version") return std::to_string(kPresetVersion);
+    if (pointer == "/name") return json_string(preset.name);
+    if (pointer == "/view/shape") return json_string(to_string(preset.scene.shape));
+    if (pointer == "/view/output/tone_map") return json_string(to_string(preset.scene.output.tone_map));
+    if (pointer == "/view/output/encoding") return json_string(to_string(preset.scene.output.encoding));
+    for (const ParamSpec& spec : param_table()) {
+        if (detail::param_pointer(spec) == pointer) return param_text(preset.scene, spec.id);
+    }
+    return "null";  // a key in preset_keys() with no writer: the round-trip tests catch it
+}
+
+std::string_view parent_of(std::string_view pointer) { return pointer.substr(0, pointer.rfind('/')); }
+
+bool is_object_key(std::string_view pointer) {
+    for (const PresetKey& key : preset_keys()) {
+        if (key.pointer.size() > pointer.size() && key.pointer.substr(0, pointer.size()) == pointer &&
+            key.pointer[pointer.size()] == '/') {
+            return true;
+        }
+    }
+    return false;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The atomic write
+// ---------------------------------------------------------------------------------------------
+
+SaveFaultHook& fault_hook() {
+    static SaveFaultHook hook;
+    return hook;
+}
+
+int injected(SaveStep step) {
+    const SaveFaultHook& hook = fault_hook();
+    return hook ? hook(step) : 0;
+}
+
+std::atomic<unsigned long> temp_counter{0};
+
+// The temporary file of a save: closed and removed unless it was renamed into place.
+struct TempFile {
+    std::string path;
+    int fd = -1;
+    bool renamed = false;
+    TempFile() = default;
+    TempFile(const TempFile&) = delete;
+    TempFile& operator=(const TempFile&) = delete;
+    ~TempFile() {
+        if (fd >= 0) ::close(fd);
+        if (!renamed && !path.empty()) ::unlink(path.c_str());
+    }
+};
+
+// Writes all of `data`; false with errno set on failure.
+bool write_all(int fd, std::string_view data) {
+    if (const int err = injected(SaveStep::Write)) {
+        const std::string_view half = data.substr(0, data.size() / 2);
+        [[maybe_unused]] const bool ignored = ::write(fd, half.data(), half.size()) >= 0;
+        errno = err;
+        return false;
+    }
+    while (!data.empty()) {
+        const ssize_t n = ::write(fd, data.data(), data.size());
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        if (n == 0) {
+            errno = EIO;
+            return false;
+        }
+        data.remove_prefix(static_cast<std::size_t>(n));
+    }
+    return true;
+}
+
+// The first `max` bytes of `text`, cut between UTF-8 characters.
+std::string_view cut_utf8(std::string_view text, std::size_t max) {
+    if (text.size() <= max) return text;
+    std::size_t end = max;
+    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
+    return text.substr(0, end);
+}
+
+}  // namespace
+
+std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
+    if (auto problem = validate(preset.scene)) return SaveError{*problem};
+    if (!detail::is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
+
+    std::string out = "{";
+    std::vector<std::string_view> open{""};  // the objects being written, innermost last
+    bool first = true;                       // no member written yet in the innermost object
+    const auto indent = [&] { return std::string(2 * open.size(), ' '); };
+    for (const PresetKey& key : preset_keys()) {
+        const std::string_view pointer = key.pointer;
+        const auto in = [&](std::string_view block) {
+            return pointer == block || (pointer.starts_with(block) && pointer[block.size()] == '/');
+        };
+        if ((!preset.sections.light && in("/light")) || (!preset.sections.view && in("/view"))) {
+            continue;
+        }
+        while (open.back() != parent_of(pointer)) {
+            open.pop_back();
+            out += "\n" + indent() + "}";
+            first = false;
+        }
+        out += first ? "\n" : ",\n";
+        out += indent() + json_string(pointer.substr(pointer.rfind('/') + 1)) + ": ";
+        if (is_object_key(pointer)) {
+            out += "{";
+            open.push_back(pointer);
+            first = true;
+        } else {
+            out += leaf_text(preset, pointer);
+            first = false;
+        }
+    }
+    while (open.size() > 1) {
+        open.pop_back();
+        out += "\n" + indent() + "}";
+    }
+    return out + "\n}\n";
+}
+
+void set_save_fault_hook(SaveFaultHook hook) { fault_hook() = std::move(hook); }
+
+std::optional<SaveError> save_preset(const std::filesystem::path& path, std::string_view name, const Scene& scene) {
+    Preset preset;
+    preset.name = std::string(name);
+    preset.scene = scene;
+    return save_preset(path, preset);
+}
+
+std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset) {
+    const std::string label = path.string();
+    bool replacing = false;
+    const auto fail = [&](const std::string& why) {
+        return SaveError{label + ": cannot save: " + why +
+                         (replacing ? " (the existing file is unchanged)" : " (nothing was written)")};
+    };
+
+    auto serialized = serialize_preset(preset);
+    if (auto* error = std::get_if<SaveError>(&serialized)) return fail(error->message);
+    const std::string& text = std::get<std::string>(serialized);
+
+    const std::string file_name = path.filename().string();
+    if (file_name.empty() || file_name == "." || file_name == "..") return fail("not a file name");
+    struct stat target {};
+    if (::lstat(path.c_str(), &target) == 0) {
+        replacing = true;
+        if (S_ISLNK(target.st_mode)) return fail("is a symbolic link; refusing to replace it with a file");
+        if (!S_ISREG(target.st_mode)) return fail(std::string(detail::not_regular_kind(target.st_mode)) + "; refusing to replace it");
+    } else if (errno != ENOENT) {
+        return fail(std::strerror(errno));
+    }
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+
+    // The temporary file, beside the target so that the rename stays within one file system.
+    TempFile tmp;
+    int err = 0;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        const std::string candidate =
+            (folder / ("." + std::string(cut_utf8(file_name, 64)) + ".tmp-" + std::to_string(::getpid()) + "-" +
+                       std::to_string(temp_counter.fetch_add(1))))
+                .string();
+        err = injected(SaveStep::CreateTemp);
+        if (err == 0) {
+            const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY, 0666);
+            if (fd >= 0) {
+                tmp.fd = fd;
+                tmp.path = candidate;
+                break;
+            }
+            err = errno;
+        }
+        if (err != EEXIST) break;
+    }
+    if (tmp.fd < 0) return fail("cannot create a temporary file in " + folder.string() + ": " + std::strerror(err));
+    if (replacing) (void)::fchmod(tmp.fd, target.st_mode & 07777);  // keep the file's permissions
+
+    if (!write_all(tmp.fd, text)) return fail("cannot write the temporary file: " + std::string(std::strerror(errno)));
+    err = injected(SaveStep::Sync);
+    if (err == 0 && ::fsync(tmp.fd) != 0) err = errno;
+    if (err != 0) return fail("cannot sync the temporary file: " + std::string(std::strerror(err)));
+    err = injected(SaveStep::Close);
+    const int fd = tmp.fd;
+    tmp.fd = -1;
+    if (::close(fd) != 0 && err == 0) err = errno;
+    if (err != 0) return fail("cannot close the temporary file: " + std::string(std::strerror(err)));
+
+    err = injected(SaveStep::Rename);
+    if (err == 0 && ::rename(tmp.path.c_str(), path.c_str()) != 0) err = errno;
+    if (err != 0) return fail("cannot move the temporary file into place: " + std::string(std::strerror(err)));
+    tmp.renamed = true;
+
+    // Make the rename durable. Best effort: the new file is in place whatever happens here.
+    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir >= 0) {
+        (void)::fsync(dir);
+        ::close(dir);
+    }
+    return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------------------
+// File names
+// ---------------------------------------------------------------------------------------------
+
+std::string sanitize_file_name(std::string_view name) {
+    // Characters: keep, replace or drop.
+    std::string kept;
+    std::uint32_t cp = 0;
+    for (std::size_t i = 0; i < name.size();) {
+        const std::size_t n = detail::utf8_sequence(name, i, cp);
+        if (n == 0) {  // not UTF-8: drop the byte
+            ++i;
+            continue;
+        }
+        const std::string_view bytes = name.substr(i, n);
+        i += n;
+        const bool control = cp < 0x20 || cp == 0x7F || (cp >= 0x80 && cp < 0xA0);
+        const bool invisible = (cp >= 0x200B && cp <= 0x200F) || (cp >= 0x202A && cp <= 0x202E) ||
+                               (cp >= 0x2066 && cp <= 0x2069) || cp == 0xFEFF;  // bidi and zero-width
+        if (control || invisible) continue;
+        if (cp < 0x80 && std::strchr(" /\\<>:\"|?*", static_cast<int>(cp)) != nullptr) {
+            kept.push_back('-');
+        } else {
+            kept.append(bytes);
+        }
+    }
+    // Runs of '-' or '.' collapse to one, so there is never "..".
+    std::string out;
+    for (const char c : kept) {
+        if ((c == '-' || c == '.') && !out.empty() && out.back() == c) continue;
+        out.push_back(c);
+    }
+    const auto trim = [](std::string& s) {
+        const auto edge = [](char c) { return c == '.' || c == '-'; };
+        std::size_t b = 0;
+        while (b < s.size() && edge(s[b])) ++b;
+        std::size_t e = s.size();
+        while (e > b && edge(s[e - 1])) --e;
+        s = s.substr(b, e - b);
+    };
+    trim(out);
+    // Windows device names, with or without an extension.
+    std::string base = out.substr(0, out.find('.'));
+    for (char& c : base) c = (c >= 'a' && c <= 'z') ? static_cast<char>(c - 'a' + 'A') : c;
+    const bool device = base == "CON" || base == "PRN" || base == "AUX" || base == "NUL" ||
+                        (base.size() == 4 && (base.starts_with("COM") || base.starts_with("LPT")) &&
+                         base[3] >= '1' && base[3] <= '9');
+    if (device) out = "_" + out;
+    out = std::string(cut_utf8(out, kMaxFileStemBytes));
+    trim(out);
+    return out.empty() ? "untitled" : out;
+}
+
+}  // namespace phonglab

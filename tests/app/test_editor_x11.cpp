@@ -1,0 +1,263 @@
+// The editor end to end, in a real window under Xvfb, driven by real X input events (xdotool):
+// open a preset, screenshot (F12), drag the s_d intensity slider, screenshot again, check the
+// lit region got brighter, quit with Ctrl+Q, answer the unsaved-changes question with D
+// (discard) and check the process exits 0. Also: the editor's screenshot is the very picture
+// `phonglab render` writes, and `phonglab edit` with no display says so.
+//
+// Needs Xvfb and xdotool (scripts/install-deps.sh installs them). Without them the tests skip
+// with a message, except under CI (CI=true), where they fail.
+#include "renderer/png_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <utility>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+bool on_path(const char* tool) {
+    const std::string command = std::string("command -v ") + tool + " >/dev/null 2>&1";
+    return std::system(command.c_str()) == 0;
+}
+
+#define REQUIRE_X11_TOOLS()                                                                    \
+    do {                                                                                       \
+        if (!on_path("Xvfb") || !on_path("xdotool")) {                                         \
+            const char* ci = std::getenv("CI");                                                \
+            if (ci && std::string(ci) == "true") FAIL() << "Xvfb or xdotool missing under CI"; \
+            GTEST_SKIP() << "Xvfb or xdotool not installed (scripts/install-deps.sh)";         \
+        }                                                                                      \
+    } while (0)
+
+// A child process with arguments and extra environment; stdout/stderr to files.
+struct Child {
+    pid_t pid = -1;
+    Child() = default;
+    Child(Child&& other) noexcept : pid(std::exchange(other.pid, -1)) {}
+    Child& operator=(Child&& other) noexcept {
+        std::swap(pid, other.pid);
+        return *this;
+    }
+    ~Child() {
+        if (pid > 0) {
+            kill(pid, SIGKILL);
+            waitpid(pid, nullptr, 0);
+        }
+    }
+    static Child spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
+                       const fs::path& out, const fs::path& cwd, int keep_fd = -1) {
+        std::vector<std::string> environment;
+        for (char** e = environ; *e; ++e) environment.emplace_back(*e);
+        for (const std::string& extra : env) {
+            const std::string key = extra.substr(0, extra.find('=') + 1);
+            std::erase_if(environment, [&](const std::string& e) { return e.rfind(key, 0) == 0; });
+            if (extra.back() != '=') environment.push_back(extra);  // "NAME=" unsets NAME
+        }
+        Child child;
+        child.pid = fork();
+        if (child.pid == 0) {
+            if (chdir(cwd.c_str()) != 0) _exit(127);
+            const int fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            dup2(fd, 1);
+            dup2(fd, 2);
+            if (keep_fd >= 0) dup2(keep_fd, 3);
+            std::vector<char*> args, envp;
+            for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+            args.push_back(nullptr);
+            for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
+            envp.push_back(nullptr);
+            execvpe(args[0], args.data(), envp.data());
+            _exit(127);
+        }
+        return child;
+    }
+    // Exit status, or -1 if it did not exit in time.
+    int wait_for(std::chrono::milliseconds timeout) {
+        const auto end = std::chrono::steady_clock::now() + timeout;
+        while (std::chrono::steady_clock::now() < end) {
+            int status = 0;
+            if (waitpid(pid, &status, WNOHANG) == pid) {
+                pid = -1;
+                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+            }
+            std::this_thread::sleep_for(20ms);
+        }
+        return -1;
+    }
+};
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+template <class Predicate>
+bool wait_until(Predicate done, std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (std::chrono::steady_clock::now() < end) {
+        if (done()) return true;
+        std::this_thread::sleep_for(50ms);
+    }
+    return done();
+}
+
+class EditorX11 : public ::testing::Test {
+protected:
+    void SetUp() override {
+        REQUIRE_X11_TOOLS();
+        const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
+        fs::create_directories(base ? base : "/tmp");
+        std::string pattern = (fs::path(base ? base : "/tmp") / "editor-x11-XXXXXX").string();
+        dir_ = mkdtemp(pattern.data());
+        // Xvfb picks a free display and tells us which through a pipe (-displayfd).
+        int fds[2];
+        ASSERT_EQ(pipe(fds), 0);
+        xvfb_ = Child::spawn({"Xvfb", "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
+                             {}, dir_ / "xvfb.log", dir_, fds[1]);
+        close(fds[1]);
+        char buffer[16] = {};
+        const ssize_t n = read(fds[0], buffer, sizeof buffer - 1);
+        close(fds[0]);
+        ASSERT_GT(n, 0) << read_text(dir_ / "xvfb.log");
+        display_ = ":" + std::string(buffer, std::size_t(n)).substr(0, std::string(buffer).find('\n'));
+        env_ = {"DISPLAY=" + display_, "XDG_CONFIG_HOME=" + (dir_ / "config").string(),
+                "XDG_DATA_HOME=" + (dir_ / "data").string()};
+    }
+    void TearDown() override {
+        if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
+    }
+
+    int xdotool(const std::vector<std::string>& args) {
+        std::vector<std::string> argv{"xdotool"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        Child c = Child::spawn(argv, env_, dir_ / "xdotool.log", dir_);
+        return c.wait_for(10s);
+    }
+
+    // The item log the editor writes with --widget-rects: name -> centre.
+    std::optional<std::pair<int, int>> widget(const std::string& name) {
+        std::istringstream in(read_text(dir_ / "rects.txt"));
+        std::string line;
+        while (std::getline(in, line)) {
+            std::istringstream words(line);
+            std::string key;
+            float x0, y0, x1, y1;
+            // Names may contain spaces: the four numbers are the last words.
+            const auto last = line.rfind(' ', line.rfind(' ', line.rfind(' ', line.rfind(' ') - 1) - 1) - 1);
+            key = line.substr(0, last);
+            std::istringstream numbers(line.substr(last));
+            if (key == name && (numbers >> x0 >> y0 >> x1 >> y1)) {
+                return std::pair{int((x0 + x1) / 2), int((y0 + y1) / 2)};
+            }
+        }
+        return std::nullopt;
+    }
+
+    fs::path dir_;
+    std::string display_;
+    std::vector<std::string> env_;
+    Child xvfb_;
+};
+
+// Mean of the pixels that are not background (the shape), over RGB.
+double shape_mean(const Image& image) {
+    const std::uint8_t* bg = image.at(0, 0);
+    double sum = 0;
+    std::size_t count = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            if (p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2]) continue;
+            sum += p[0] + p[1] + p[2];
+            ++count;
+        }
+    }
+    return count ? sum / (3.0 * double(count)) : 0.0;
+}
+
+TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
+    const fs::path preset = fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", preset.string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return widget("Light/s_d diffuse/intensity").has_value(); }, 20s))
+        << "the editor never drew its light panel:\n" << read_text(dir_ / "editor.log");
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
+
+    const fs::path shot = dir_ / "phonglab-screenshot.png";
+    // Focus and F12: the first screenshot.
+    const auto [px, py] = *widget("Preview/preview");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py)}), 0);
+    ASSERT_EQ(xdotool({"key", "F12"}), 0);
+    ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << read_text(dir_ / "editor.log");
+    const Image before = read_png(shot);
+    fs::remove(shot);
+
+    // The same picture `phonglab render` writes for the same preset, size and camera.
+    Child render = Child::spawn({PHONGLAB_EXE, "render", preset.string(), "-o", (dir_ / "render.png").string()},
+                                env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    EXPECT_EQ(read_png(dir_ / "render.png"), before) << "editor screenshot differs from render";
+
+    // Lower s_d first is impossible from 1.0 to the left edge?  No: drag the intensity slider of
+    // s_d to the right, from x1.0 towards x4: the diffuse term grows.
+    const auto [ix, iy] = *widget("Light/s_d diffuse/intensity");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(ix), std::to_string(iy)}), 0);
+    ASSERT_EQ(xdotool({"mousedown", "1"}), 0);
+    for (int step = 1; step <= 5; ++step) {
+        ASSERT_EQ(xdotool({"mousemove", std::to_string(ix + 12 * step), std::to_string(iy)}), 0);
+    }
+    ASSERT_EQ(xdotool({"mouseup", "1"}), 0);
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py)}), 0);
+    ASSERT_EQ(xdotool({"key", "F12"}), 0);
+    ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << read_text(dir_ / "editor.log");
+    const Image after = read_png(shot);
+    EXPECT_GT(shape_mean(after), shape_mean(before) + 5.0)
+        << "raising s_d must brighten the lit shape: before " << shape_mean(before) << ", after "
+        << shape_mean(after);
+
+    // Quit: the scene is dirty, so the editor asks; D discards, the process exits 0.
+    ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
+    EXPECT_EQ(editor.wait_for(1500ms), -1) << "quit without asking about unsaved changes";
+    ASSERT_TRUE(wait_until([&] { return widget("Unsaved changes/discard").has_value(); }, 10s));
+    ASSERT_EQ(xdotool({"key", "d"}), 0);
+    EXPECT_EQ(editor.wait_for(15s), 0) << read_text(dir_ / "editor.log");
+    // Window size and panel layout persist in the user's config folder.
+    EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/window.json"));
+    EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/imgui.ini"));
+}
+
+TEST(EditorNoDisplay, SaysSoAndExitsOne) {
+    // `phonglab edit` and plain `phonglab` (which opens the editor) alike.
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{PHONGLAB_EXE, "edit"}, std::vector<std::string>{PHONGLAB_EXE}}) {
+        const fs::path out = fs::temp_directory_path() / ("phonglab-nodisplay-" + std::to_string(getpid()));
+        Child editor = Child::spawn(args, {"DISPLAY=", "WAYLAND_DISPLAY="}, out, fs::temp_directory_path());
+        EXPECT_EQ(editor.wait_for(20s), 1) << args.size();
+        const std::string text = read_text(out);
+        fs::remove(out);
+        EXPECT_NE(text.find("phonglab edit: no display"), std::string::npos) << text;
+        EXPECT_EQ(text.find("GLFW"), std::string::npos) << "a GLFW error leaked: " << text;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -1,0 +1,506 @@
+// Strict loading that explains itself: every error and warning names the file, LINE:COLUMN and
+// the JSON pointer of the field, exactly; special files never block; a failed load changes
+// nothing. Also the position index (presets/json_position_index.hpp) on its own.
+#include "preset_test_support.hpp"
+
+#include "presets/json_position_index.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+namespace {
+
+using namespace preset_test;
+using phonglab::detail::JsonPositionIndex;
+
+// A preset laid out over lines as people write them. Line numbers used below:
+//  2 format, 3 version, 5 material, 8 specular, 9 emissive, 10 shininess, 12 light,
+//  13 direction, 16 shape, 17 camera.
+const std::string kDoc = R"({
+  "format": "phonglab.preset",
+  "version": 1,
+  "name": "gold",
+  "material": {
+    "ambient": [0.24725, 0.1995, 0.0745],
+    "diffuse": [0.75164, 0.60648, 0.22648],
+    "specular": [0.628281, 0.555802, 0.366065],
+    "emissive": [0, 0, 0],
+    "shininess": 51.2
+  },
+  "light": {
+    "direction": [0, 3, 3]
+  },
+  "view": {
+    "shape": "sphere",
+    "camera": {"distance": 3}
+  }
+}
+)";
+
+// The error of `text`, which must be one (checked by expect_parse_error, with an unchanged base).
+std::string error_of(const std::string& text) { return expect_parse_error(text, ""); }
+
+TEST(PresetErrors, TheDocumentItselfLoads) {
+    const Preset p = expect_preset(parse_preset(kDoc, "test.json"));
+    EXPECT_EQ(p.name, "gold");
+    EXPECT_TRUE(p.warnings.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Wrong types, counts and ranges: the value's own position
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetErrors, WrongTypeGivesFileLineColumnPointerAndValue) {
+    EXPECT_EQ(error_of(replace(kDoc, "51.2", "\"high\"")),
+              "test.json:10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+}
+
+TEST(PresetErrors, ColourOfTheWrongType) {
+    const std::string text = replace(kDoc, "[0.24725, 0.1995, 0.0745]", "\"gold\"");
+    EXPECT_EQ(error_of(text), "test.json:6:16: /material/ambient: must be an array of 3 numbers, got \"gold\"");
+}
+
+TEST(PresetErrors, WrongComponentCount) {
+    EXPECT_EQ(error_of(replace(kDoc, "[0, 0, 0]", "[0, 0]")),
+              "test.json:9:17: /material/emissive: must be an array of 3 numbers, got 2 elements: [0, 0]");
+    EXPECT_EQ(error_of(replace(kDoc, "[0, 0, 0]", "[0, 0, 0, 1]")),
+              "test.json:9:17: /material/emissive: must be an array of 3 numbers, got 4 elements: [0, 0, 0, 1]");
+    EXPECT_EQ(error_of(replace(kDoc, "[0, 0, 0]", "[]")),
+              "test.json:9:17: /material/emissive: must be an array of 3 numbers, got 0 elements: []");
+}
+
+TEST(PresetErrors, NegativeColourIsReportedAtTheComponent) {
+    const std::string text = replace(kDoc, "0.555802", "-0.555802");
+    EXPECT_EQ(error_of(text), "test.json:8:28: /material/specular/1: must be a number in [0, 64], got -0.555802");
+}
+
+TEST(PresetErrors, ColourAboveTheMaximum) {
+    const std::string text = replace(kDoc, "0.366065", "64.5");
+    EXPECT_EQ(error_of(text), "test.json:" + at(text, "64.5") + ": /material/specular/2: must be a number in [0, 64], got 64.5");
+}
+
+TEST(PresetErrors, ComponentNotANumber) {
+    std::string text = replace(kDoc, "0.60648", "\"x\"");
+    EXPECT_EQ(error_of(text), "test.json:" + at(text, "\"x\"") + ": /material/diffuse/1: must be a number in [0, 64], got \"x\"");
+    text = replace(kDoc, "0.60648", "null");
+    EXPECT_EQ(error_of(text), "test.json:" + at(text, "null") + ": /material/diffuse/1: must be a number in [0, 64], got null");
+}
+
+TEST(PresetErrors, NumbersAreQuotedAsWritten) {
+    // Not as a double would print them ("1e+300").
+    const std::string text = replace(kDoc, "51.2", "1e300");
+    EXPECT_EQ(error_of(text), "test.json:10:18: /material/shininess: must be a number in [0, 10000], got 1e300");
+    EXPECT_EQ(error_of(replace(kDoc, "51.2", "-1")),
+              "test.json:10:18: /material/shininess: must be a number in [0, 10000], got -1");
+}
+
+TEST(PresetErrors, ZeroDirectionIsReportedAtTheArray) {
+    const std::string text = replace(kDoc, "[0, 3, 3]", "[0, 0.0, 0]");
+    EXPECT_EQ(error_of(text), "test.json:13:18: /light/direction: must be a non-zero direction");
+}
+
+TEST(PresetErrors, BlockOfTheWrongType) {
+    const std::string text = replace(kDoc, "{\n    \"direction\": [0, 3, 3]\n  }", "3");
+    EXPECT_EQ(error_of(text), "test.json:12:12: /light: must be an object, got 3");
+    const std::string camera = replace(kDoc, R"({"distance": 3})", "[]");
+    EXPECT_EQ(error_of(camera), "test.json:17:15: /view/camera: must be an object, got []");
+}
+
+TEST(PresetErrors, BadNames) {
+    EXPECT_EQ(error_of(replace(kDoc, "\"sphere\"", "\"cone\"")),
+              "test.json:16:14: /view/shape: must be one of \"sphere\", \"cube\", \"plane\", \"torus\", got \"cone\"");
+    EXPECT_EQ(error_of(replace(kDoc, "\"sphere\"", "1")),
+              "test.json:16:14: /view/shape: must be one of \"sphere\", \"cube\", \"plane\", \"torus\", got 1");
+    const std::string output = minimal("", R"(, "view": {"output": {"tone_map": "aces", "encoding": "srgb"}})");
+    EXPECT_EQ(error_of(output), "test.json:" + at(output, "\"aces\"") +
+                                    ": /view/output/tone_map: must be one of \"clamp\", \"reinhard\", got \"aces\"");
+}
+
+TEST(PresetErrors, OutOfRangeViewValues) {
+    const std::string distance = replace(kDoc, R"("distance": 3)", R"("distance": 0)");
+    EXPECT_EQ(error_of(distance), "test.json:17:28: /view/camera/distance: must be a number in [0.5, 50], got 0");
+    const std::string tess = minimal("", R"(, "view": {"tessellation": 2.5})");
+    EXPECT_EQ(error_of(tess), "test.json:" + at(tess, "2.5", tess.find("tessellation")) + ": /view/tessellation: must be an integer in [0, 7], got 2.5");
+    const std::string text = minimal("", R"(, "view": {"tessellation": "4"})");
+    EXPECT_EQ(error_of(text), "test.json:" + at(text, "\"4\"") + ": /view/tessellation: must be an integer in [0, 7], got \"4\"");
+    const std::string scale = minimal("", R"(, "view": {"model": {"scale": [1, 0, 1]}})");
+    EXPECT_EQ(error_of(scale), "test.json:" + at(scale, "0, 1]") + ": /view/model/scale/1: must be a number in [0.001, 1000], got 0");
+}
+
+TEST(PresetErrors, NameNotAString) {
+    EXPECT_EQ(error_of(replace(kDoc, "\"gold\"", "5")), "test.json:4:11: /name: must be a string, got 5");
+}
+
+TEST(PresetErrors, LongValuesAreShortenedInMessages) {
+    const std::string text = replace(kDoc, "51.2", "\"" + std::string(100, 'h') + "\"");
+    const std::string m = error_of(text);
+    EXPECT_TRUE(contains(m, "got \"hhhh")) << m;
+    EXPECT_TRUE(contains(m, "...")) << m;
+    EXPECT_LT(m.size(), 140u) << m;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Missing keys: the position of the object that lacks them
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetErrors, MissingMaterialKeyIsReportedAtTheMaterial) {
+    const std::string text = replace(kDoc, "    \"emissive\": [0, 0, 0],\n", "");
+    EXPECT_EQ(error_of(text), "test.json:5:15: /material: missing required key \"emissive\"");
+}
+
+TEST(PresetErrors, MissingTopLevelKeysAreReportedAtTheDocument) {
+    EXPECT_EQ(error_of(replace(kDoc, "  \"format\": \"phonglab.preset\",\n", "")),
+              "test.json:1:1: /: missing required key \"format\"");
+    EXPECT_EQ(error_of(replace(kDoc, "  \"version\": 1,\n", "")), "test.json:1:1: /: missing required key \"version\"");
+    const std::string no_material = R"({"format": "phonglab.preset", "version": 1, "name": "x"})";
+    EXPECT_EQ(error_of(no_material), "test.json:1:1: /: missing required key \"material\"");
+}
+
+// ---------------------------------------------------------------------------------------------
+// format and version
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetErrors, WrongFormat) {
+    EXPECT_EQ(error_of(replace(kDoc, "\"phonglab.preset\"", "\"phonglab.scene\"")),
+              "test.json:2:13: /format: must be \"phonglab.preset\", got \"phonglab.scene\"");
+    EXPECT_EQ(error_of(replace(kDoc, "\"phonglab.preset\"", "7")),
+              "test.json:2:13: /format: must be \"phonglab.preset\", got 7");
+}
+
+TEST(PresetErrors, VersionNewerThanTheProgram) {
+    EXPECT_EQ(error_of(replace(kDoc, "\"version\": 1", "\"version\": 7")),
+              "test.json:3:14: /version: version 7 is newer than this program, which reads preset versions 0 to 1");
+    EXPECT_EQ(error_of(replace(kDoc, "\"version\": 1", "\"version\": 18446744073709551615")),
+              "test.json:3:14: /version: version 18446744073709551615 is newer than this program, which reads "
+              "preset versions 0 to 1");
+}
+
+TEST(PresetErrors, VersionThatIsNoVersion) {
+    EXPECT_EQ(error_of(replace(kDoc, "\"version\": 1", "\"version\": -1")),
+              "test.json:3:14: /version: must be an integer in [0, 1], got -1");
+    EXPECT_EQ(error_of(replace(kDoc, "\"version\": 1", "\"version\": 1.0")),
+              "test.json:3:14: /version: must be an integer in [0, 1], got 1.0");
+    EXPECT_EQ(error_of(replace(kDoc, "\"version\": 1", "\"version\": \"1\"")),
+              "test.json:3:14: /version: must be an integer in [0, 1], got \"1\"");
+}
+
+TEST(PresetErrors, DocumentThatIsNotAnObject) {
+    EXPECT_EQ(error_of("[1, 2, 3]"), "test.json:1:1: /: the document must be a JSON object, got [1, 2, 3]");
+    EXPECT_EQ(error_of("\n  42\n"), "test.json:2:3: /: the document must be a JSON object, got 42");
+}
+
+TEST(PresetErrors, DuplicateKeysAreRefused) {
+    const std::string text = replace(kDoc, "    \"shininess\": 51.2\n", "    \"shininess\": 51.2,\n    \"shininess\": 3\n");
+    EXPECT_EQ(error_of(text), "test.json:11:5: /material/shininess: duplicate key (first at 10:5)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Not JSON at all
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetErrors, NanAndInfinityAreNotJson) {
+    // The position is where the lexer gives up: at the first character no JSON value starts
+    // with, or at the first one that breaks "null" or a number.
+    for (const char* literal : {"NaN", "Infinity", "inf"}) {
+        const std::string m = error_of(replace(kDoc, "51.2", literal));
+        EXPECT_TRUE(starts_with(m, "test.json:10:18: not valid JSON: ")) << m;
+    }
+    for (const char* literal : {"nan", "-Infinity"}) {
+        const std::string m = error_of(replace(kDoc, "51.2", literal));
+        EXPECT_TRUE(starts_with(m, "test.json:10:19: not valid JSON: ")) << m;
+    }
+}
+
+TEST(PresetErrors, TrailingCommaAndCommentsAreNotJson) {
+    std::string m = error_of(replace(kDoc, "\"shininess\": 51.2\n", "\"shininess\": 51.2,\n"));
+    EXPECT_TRUE(starts_with(m, "test.json:11:3: not valid JSON: ")) << m;
+    m = error_of(replace(kDoc, "  \"light\": {", "  // the light\n  \"light\": {"));
+    EXPECT_TRUE(starts_with(m, "test.json:12:3: not valid JSON: ")) << m;
+}
+
+TEST(PresetErrors, NumberOverflowingADoubleHasAPositionAndPointer) {
+    EXPECT_EQ(error_of(replace(kDoc, "51.2", "1e400")),
+              "test.json:10:18: /material/shininess: the number 1e400 is out of the range of a double (not a finite "
+              "number)");
+    EXPECT_EQ(error_of(replace(kDoc, "51.2", "-1E+400")),
+              "test.json:10:18: /material/shininess: the number -1E+400 is out of the range of a double (not a "
+              "finite number)");
+    EXPECT_EQ(error_of(replace(kDoc, "0.24725", "2.5e308")),
+              "test.json:6:17: /material/ambient/0: the number 2.5e308 is out of the range of a double (not a "
+              "finite number)");
+    // Anywhere in the document, even in a key nobody reads; after it the text is never looked at.
+    const std::string extra = replace(kDoc, "  \"light\": {", "  \"extra\": {\"a\": [[1, 1e999]]} oops\n  \"light\": {");
+    EXPECT_EQ(error_of(extra), "test.json:12:23: /extra/a/0/1: the number 1e999 is out of the range of a double "
+                               "(not a finite number)");
+}
+
+TEST(PresetErrors, NumberUnderflowingADoubleReadsAsZero) {
+    const Preset p = expect_preset(parse_preset(replace(kDoc, "51.2", "1e-400"), "test.json"));
+    EXPECT_EQ(p.scene.material.shininess, 0.0f);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Columns count characters; BOM, CRLF and tabs
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetErrors, ColumnsCountCharactersNotBytes) {
+    EXPECT_EQ(error_of(R"({"name": "é", "format": 7})"),
+              "test.json:1:25: /format: must be \"phonglab.preset\", got 7");
+    const std::string text = replace(kDoc, "\"gold\"", "\"Gold – 金\", \"x\": 1, \"version\": 9");
+    // The duplicate "version" comes first: the index sees the second one on line 4.
+    EXPECT_EQ(error_of(text), "test.json:4:31: /version: duplicate key (first at 3:3)");
+}
+
+TEST(PresetErrors, ByteOrderMarkIsNotAColumn) {
+    const std::string text = "\xEF\xBB\xBF" + replace(kDoc, "51.2", "\"high\"");
+    EXPECT_EQ(error_of(text), "test.json:10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+    EXPECT_EQ(expect_preset(parse_preset("\xEF\xBB\xBF" + kDoc, "bom.json")).name, "gold");
+}
+
+TEST(PresetErrors, CrLfAndTabs) {
+    std::string text = replace(kDoc, "51.2", "\"high\"");
+    std::string crlf;
+    for (const char c : text) {
+        if (c == '\n') crlf += '\r';
+        crlf += c;
+    }
+    EXPECT_EQ(error_of(crlf), "test.json:10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+    const std::string tabs = replace(text, "    \"shininess\"", "\t\"shininess\"");
+    EXPECT_EQ(error_of(tabs), "test.json:10:15: /material/shininess: must be a number in [0, 10000], got \"high\"");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Warnings: unknown keys, at the key
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetErrors, UnknownKeysWarnWithTheirPosition) {
+    std::string text = replace(kDoc, "    \"shininess\": 51.2\n", "    \"shininess\": 51.2,\n    \"glossiness\": 3\n");
+    text = replace(text, "  \"name\": \"gold\",", "  \"name\": \"gold\", \"author\": {\"who\": \"me\"},");
+    text = replace(text, R"({"distance": 3})", R"({"distance": 3, "roll": 1})");
+    const Preset p = expect_preset(parse_preset(text, "u.json"));
+    const std::vector<std::string> expected{
+        "u.json:4:19: /author: unknown key, ignored",
+        "u.json:11:5: /material/glossiness: unknown key, ignored",
+        "u.json:18:31: /view/camera/roll: unknown key, ignored",
+    };
+    EXPECT_EQ(p.warnings, expected);
+    EXPECT_EQ(p.scene.material.shininess, 51.2f);
+}
+
+TEST(PresetErrors, WarningsComeInTheOrderOfTheFile) {
+    const std::string text = minimal(R"(, "zeta": 1)", R"(, "beta": 2, "alpha": 3)");
+    const Preset p = expect_preset(parse_preset(text, "u.json"));
+    const std::vector<std::string> expected{
+        "u.json:" + at(text, "\"zeta\"") + ": /material/zeta: unknown key, ignored",
+        "u.json:" + at(text, "\"beta\"") + ": /beta: unknown key, ignored",
+        "u.json:" + at(text, "\"alpha\"") + ": /alpha: unknown key, ignored",
+    };
+    EXPECT_EQ(p.warnings, expected);
+}
+
+TEST(PresetErrors, UnknownKeysWithEscapesAreNamedAsJsonPointers) {
+    const std::string text = minimal("", R"(, "a\/b~c": 1, "\u00e9t\u00e9": 2)");
+    const Preset p = expect_preset(parse_preset(text, "u.json"));
+    ASSERT_EQ(p.warnings.size(), 2u);
+    EXPECT_EQ(p.warnings[0], "u.json:" + at(text, R"("a\/b~c")") + ": /a~1b~0c: unknown key, ignored");
+    EXPECT_EQ(p.warnings[1], "u.json:" + at(text, R"("\u00e9t)") + ": /été: unknown key, ignored");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Files: special files never block, each failure is one clear line
+// ---------------------------------------------------------------------------------------------
+
+using PresetFileErrors = TempDir;
+
+TEST_F(PresetFileErrors, FileErrorsGiveThePathToo) {
+    const fs::path path = dir_ / "gold.json";
+    write_text(path, replace(kDoc, "51.2", "\"high\""));
+    EXPECT_EQ(expect_error(load_preset(path)),
+              path.string() + ":10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+}
+
+TEST_F(PresetFileErrors, Directory) {
+    EXPECT_EQ(expect_error(load_preset(dir_)), dir_.string() + ": is a directory, not a regular file");
+}
+
+// Opening a FIFO for reading waits for a writer unless it is opened non-blocking: load in a
+// child process, so that a regression fails the test instead of hanging it.
+TEST_F(PresetFileErrors, FifoIsRefusedWithoutBlocking) {
+    const fs::path path = dir_ / "pipe.json";
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0) << std::strerror(errno);
+    if (child == 0) {
+        const PresetResult r = load_preset(path);
+        const auto* error = std::get_if<PresetError>(&r);
+        ::_exit(error && error->message == path.string() + ": is a FIFO (named pipe), not a regular file" ? 0 : 1);
+    }
+    int status = 0;
+    pid_t done = 0;
+    for (int i = 0; i < 500 && done == 0; ++i) {
+        done = ::waitpid(child, &status, WNOHANG);
+        if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (done == 0) {
+        ::kill(child, SIGKILL);
+        ::waitpid(child, &status, 0);
+        FAIL() << "load_preset blocked on a FIFO";
+    }
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "wrong or no error for a FIFO";
+}
+
+TEST_F(PresetFileErrors, CharacterDevice) {
+    EXPECT_EQ(expect_error(load_preset("/dev/null")), "/dev/null: is a character device, not a regular file");
+}
+
+TEST_F(PresetFileErrors, EmptyFile) {
+    const fs::path path = dir_ / "empty.json";
+    write_text(path, "");
+    EXPECT_EQ(expect_error(load_preset(path)), path.string() + ": the file is empty");
+}
+
+TEST_F(PresetFileErrors, OverTheSizeCap) {
+    const fs::path path = dir_ / "big.json";
+    write_text(path, kDoc + std::string(phonglab::kMaxPresetBytes, ' '));
+    EXPECT_EQ(expect_error(load_preset(path)),
+              path.string() + ": the file is " + std::to_string(kDoc.size() + phonglab::kMaxPresetBytes) +
+                  " bytes, over the 1048576-byte limit for presets");
+}
+
+TEST_F(PresetFileErrors, MissingFileAndMissingFolder) {
+    EXPECT_EQ(expect_error(load_preset(dir_ / "absent.json")), (dir_ / "absent.json").string() + ": no such file");
+    const fs::path file = dir_ / "file.json";
+    write_text(file, kDoc);
+    EXPECT_EQ(expect_error(load_preset(file / "x.json")),
+              (file / "x.json").string() + ": no such file (a part of the path is not a folder)");
+}
+
+TEST_F(PresetFileErrors, UnreadableFile) {
+    if (::geteuid() == 0) GTEST_SKIP() << "running as root, which reads files whatever their permissions";
+    const fs::path path = dir_ / "locked.json";
+    write_text(path, kDoc);
+    fs::permissions(path, fs::perms::none);
+    EXPECT_EQ(expect_error(load_preset(path)), path.string() + ": cannot open: Permission denied");
+    fs::permissions(path, fs::perms::owner_all);
+}
+
+TEST_F(PresetFileErrors, SymbolicLinkToAPresetLoads) {
+    write_text(dir_ / "real.json", kDoc);
+    fs::create_symlink("real.json", dir_ / "link.json");
+    EXPECT_EQ(expect_preset(load_preset(dir_ / "link.json")).name, "gold");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The position index
+// ---------------------------------------------------------------------------------------------
+
+TEST(JsonPositionIndex, SpansOfValuesAndKeys) {
+    const std::string text = R"({"a": {"b": [1, "two", {"c": null}]}, "d": true})";
+    const JsonPositionIndex index(text);
+    ASSERT_NE(index.find(""), nullptr);
+    EXPECT_EQ(index.token(*index.find("")), text);
+    EXPECT_EQ(index.token(*index.find("/a/b")), R"([1, "two", {"c": null}])");
+    EXPECT_EQ(index.token(*index.find("/a/b/0")), "1");
+    EXPECT_EQ(index.token(*index.find("/a/b/1")), "\"two\"");
+    EXPECT_EQ(index.token(*index.find("/a/b/2/c")), "null");
+    EXPECT_EQ(index.token(*index.find("/d")), "true");
+    EXPECT_EQ(index.find("/a")->key_begin, text.find("\"a\""));
+    EXPECT_EQ(index.find("/a/b/0")->key_begin, phonglab::detail::kNoPosition);
+    EXPECT_EQ(index.find("/x"), nullptr);
+    EXPECT_TRUE(index.duplicates().empty());
+    EXPECT_FALSE(index.overflow().has_value());
+}
+
+TEST(JsonPositionIndex, StringsMayHoldAnything) {
+    const std::string text = "{\"s\": \"}{][,:\\\" \\\\\", \"t\" :\n\t 12.5e-3 }";
+    const JsonPositionIndex index(text);
+    ASSERT_NE(index.find("/t"), nullptr);
+    EXPECT_EQ(index.token(*index.find("/t")), "12.5e-3");
+    EXPECT_EQ(index.token(*index.find("/s")), "\"}{][,:\\\" \\\\\"");
+}
+
+TEST(JsonPositionIndex, EscapedKeysAreDecodedAndPointerEscaped) {
+    const std::string text = R"({"\u00e9": 1, "\ud83d\ude00": 2, "a/b": 3, "m~n": 4, "q\"": 5, "": 6})";
+    const JsonPositionIndex index(text);
+    ASSERT_NE(index.find("/é"), nullptr);
+    EXPECT_EQ(index.token(*index.find("/é")), "1");
+    ASSERT_NE(index.find("/\xF0\x9F\x98\x80"), nullptr);
+    EXPECT_EQ(index.token(*index.find("/\xF0\x9F\x98\x80")), "2");
+    EXPECT_EQ(index.token(*index.find("/a~1b")), "3");
+    EXPECT_EQ(index.token(*index.find("/m~0n")), "4");
+    EXPECT_EQ(index.token(*index.find("/q\"")), "5");
+    EXPECT_EQ(index.token(*index.find("/")), "6");
+}
+
+TEST(JsonPositionIndex, LongArraysAndDeepNestingAreCapped) {
+    std::string array = "[";
+    for (int i = 0; i < 100; ++i) array += (i ? ", " : "") + std::to_string(i);
+    array += "]";
+    const JsonPositionIndex long_array(array);
+    ASSERT_NE(long_array.find("/63"), nullptr);
+    EXPECT_EQ(long_array.token(*long_array.find("/63")), "63");
+    EXPECT_EQ(long_array.find("/64"), nullptr);
+
+    const std::string deep = std::string(12, '[') + "1" + std::string(12, ']');
+    const JsonPositionIndex nested(deep);
+    std::string pointer;
+    for (int depth = 0; depth < JsonPositionIndex::kMaxDepth; ++depth) pointer += "/0";
+    EXPECT_NE(nested.find(pointer), nullptr) << pointer;
+    EXPECT_EQ(nested.find(pointer + "/0"), nullptr);
+}
+
+TEST(JsonPositionIndex, HostileNestingNeitherCrashesNorBlocks) {
+    const std::string deep = std::string(300000, '[') + std::string(300000, ']');
+    const JsonPositionIndex index(deep);
+    EXPECT_NE(index.find(""), nullptr);
+    // And the loader says what is wrong with it.
+    EXPECT_EQ(error_of(deep), "test.json:1:1: /: the document must be a JSON object, got [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[...");
+}
+
+TEST(JsonPositionIndex, Overflow) {
+    const JsonPositionIndex a("[1, 2e999, 3]");
+    ASSERT_TRUE(a.overflow().has_value());
+    EXPECT_EQ(a.overflow()->pointer, "/1");
+    EXPECT_EQ(a.token(a.overflow()->span), "2e999");
+    for (const char* fine : {"[1e-999]", "[0e999]", "[0.000e400]", "[1.7976931348623157e308]", "[-123e-500]"}) {
+        EXPECT_FALSE(JsonPositionIndex(fine).overflow().has_value()) << fine;
+    }
+    for (const char* huge : {"[1.8e308]", "[-1e309]", "[0.001e312]", "[100000e304]"}) {
+        EXPECT_TRUE(JsonPositionIndex(huge).overflow().has_value()) << huge;
+    }
+    // A huge integer is no overflow for a double until it passes DBL_MAX.
+    EXPECT_FALSE(JsonPositionIndex("[" + std::string(300, '9') + "]").overflow().has_value());
+    EXPECT_TRUE(JsonPositionIndex("[" + std::string(400, '9') + "]").overflow().has_value());
+}
+
+TEST(JsonPositionIndex, Duplicates) {
+    const JsonPositionIndex index(R"({"a": 1, "b": {"c": 1, "c": 2}, "a": 3})");
+    ASSERT_EQ(index.duplicates().size(), 2u);
+    EXPECT_EQ(index.duplicates()[0].pointer, "/b/c");
+    EXPECT_EQ(index.duplicates()[1].pointer, "/a");
+    EXPECT_EQ(index.token(*index.find("/a")), "3");  // the last one, as nlohmann keeps
+}
+
+TEST(JsonPositionIndex, StopsQuietlyOnWhatIsNotJson) {
+    const JsonPositionIndex index(R"({"a": 1, "b": oops, "c": 2})");
+    EXPECT_NE(index.find("/a"), nullptr);
+    EXPECT_EQ(index.find("/c"), nullptr);
+}
+
+TEST(JsonPositionIndex, LineColumn) {
+    using phonglab::detail::line_column;
+    EXPECT_EQ(line_column("abc", 0), "1:1");
+    EXPECT_EQ(line_column("abc", 2), "1:3");
+    EXPECT_EQ(line_column("a\nbc", 3), "2:2");
+    EXPECT_EQ(line_column("\xC3\xA9x", 2), "1:2");   // é is one column
+    EXPECT_EQ(line_column("\xEF\xBB\xBFx", 3), "1:1");  // the BOM is none
+    EXPECT_EQ(line_column("ab", 99), "1:3");        // past the end: the end
+}
+
+}  // namespace

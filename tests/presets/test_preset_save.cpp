@@ -1,0 +1,529 @@
+// Saving: the canonical text (shortest floats, fixed key order), save -> load -> save identity,
+// the atomic write and every way it can fail (injected through set_save_fault_hook), and
+// sanitize_file_name.
+#include "preset_test_support.hpp"
+
+#include "presets/preset_detail.hpp"
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+
+namespace {
+
+using namespace preset_test;
+using phonglab::SaveError;
+using phonglab::SaveStep;
+using phonglab::sanitize_file_name;
+using phonglab::save_preset;
+using phonglab::serialize_preset;
+
+std::string text_of(const Preset& preset) {
+    auto result = serialize_preset(preset);
+    if (const auto* error = std::get_if<SaveError>(&result)) {
+        ADD_FAILURE() << "cannot serialise: " << error->message;
+        return "";
+    }
+    return std::get<std::string>(result);
+}
+
+std::string save_error_of(const std::optional<SaveError>& result) {
+    if (!result) {
+        ADD_FAILURE() << "expected the save to fail";
+        return "";
+    }
+    EXPECT_EQ(result->message.find('\n'), std::string::npos) << result->message;
+    return result->message;
+}
+
+// Installs a fault hook for the scope of a test.
+struct ScopedFault {
+    explicit ScopedFault(phonglab::SaveFaultHook hook) { phonglab::set_save_fault_hook(std::move(hook)); }
+    ~ScopedFault() { phonglab::set_save_fault_hook({}); }
+    ScopedFault(const ScopedFault&) = delete;
+    ScopedFault& operator=(const ScopedFault&) = delete;
+};
+
+// The values a preset file holds; the rest of a Scene (camera target, term switches, ...) is
+// not part of the format.
+void expect_same_saved_values(const Scene& a, const Scene& b) {
+    EXPECT_EQ(a.material, b.material);
+    EXPECT_EQ(a.light, b.light);
+    EXPECT_EQ(a.shape, b.shape);
+    EXPECT_EQ(a.tessellation, b.tessellation);
+    EXPECT_EQ(a.background, b.background);
+    EXPECT_EQ(a.camera.distance, b.camera.distance);
+    EXPECT_EQ(a.camera.azimuth_deg, b.camera.azimuth_deg);
+    EXPECT_EQ(a.camera.elevation_deg, b.camera.elevation_deg);
+    EXPECT_EQ(a.camera.fov_y_deg, b.camera.fov_y_deg);
+    EXPECT_EQ(a.model.scale, b.model.scale);
+    EXPECT_EQ(a.output, b.output);
+}
+
+const char* const kCanonicalDefaults = R"({
+  "format": "phonglab.preset",
+  "version": 1,
+  "name": "default",
+  "material": {
+    "ambient": [0.8, 0.3, 0.2],
+    "diffuse": [0.8, 0.3, 0.2],
+    "specular": [0.5, 0.5, 0.5],
+    "emissive": [0, 0, 0],
+    "shininess": 32
+  },
+  "light": {
+    "direction": [-1, 1, 1],
+    "ambient": [0.15, 0.15, 0.15],
+    "diffuse": [1, 1, 1],
+    "specular": [1, 1, 1]
+  },
+  "view": {
+    "shape": "sphere",
+    "tessellation": 4,
+    "background": [0.05, 0.05, 0.06],
+    "camera": {
+      "distance": 3,
+      "azimuth_deg": 0,
+      "elevation_deg": 0,
+      "fov_y_deg": 45
+    },
+    "model": {
+      "scale": [1, 1, 1]
+    },
+    "output": {
+      "tone_map": "clamp",
+      "encoding": "linear"
+    }
+  }
+}
+)";
+
+// ---------------------------------------------------------------------------------------------
+// The canonical text
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetSave, CanonicalTextOfTheDefaults) {
+    Preset p;
+    p.name = "default";
+    EXPECT_EQ(text_of(p), kCanonicalDefaults);
+}
+
+TEST(PresetSave, DefaultJsonIsTheCanonicalTextOfTheBuiltInDefaults) {
+    Preset p;
+    p.name = "default";
+    p.sections.view = false;
+    EXPECT_EQ(text_of(p), read_text(default_path()));
+}
+
+TEST(PresetSave, SectionsLeftOutAreNotWritten) {
+    Preset p;
+    p.sections = {.light = false, .view = false};
+    const std::string text = text_of(p);
+    EXPECT_FALSE(contains(text, "\"light\"")) << text;
+    EXPECT_FALSE(contains(text, "\"view\"")) << text;
+    EXPECT_TRUE(contains(text, "    \"shininess\": 32\n  }\n}\n")) << text;
+    p.sections = {.light = false, .view = true};
+    EXPECT_TRUE(contains(text_of(p), "\"shininess\": 32\n  },\n  \"view\": {\n")) << text_of(p);
+}
+
+TEST(PresetSave, FloatsAreTheShortestDecimalThatReadsBack) {
+    Preset p;
+    p.scene.material.diffuse = {0.8f, 0.1f, 1.0f / 3.0f};
+    p.scene.material.ambient = {1e-5f, 64.0f, 0.07568f};
+    p.scene.material.shininess = static_cast<float>(0.21794872 * 128.0);
+    p.scene.camera.distance = 10.0 / 3.0;  // a double: 16-17 digits
+    p.scene.model.scale = {0.001, 2.5, 1e3};
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "\"diffuse\": [0.8, 0.1, 0.33333334]")) << text;
+    EXPECT_TRUE(contains(text, "\"ambient\": [1e-05, 64, 0.07568]")) << text;
+    EXPECT_TRUE(contains(text, "\"shininess\": 27.897436\n")) << text;
+    EXPECT_TRUE(contains(text, "\"distance\": 3.3333333333333335,")) << text;
+    EXPECT_TRUE(contains(text, "\"scale\": [0.001, 2.5, 1000]")) << text;
+    EXPECT_FALSE(contains(text, "0.800000011920929")) << text;
+}
+
+TEST(PresetSave, TheNameIsEscaped) {
+    Preset p;
+    p.name = "a \"quoted\" \\ name\n\t\x01\x1f/é 金 \xF0\x9F\x98\x80";
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, R"("name": "a \"quoted\" \\ name\n\t\u0001\u001f/é 金 )")) << text;
+    const Preset back = expect_preset(parse_preset(text, "n.json"));
+    EXPECT_EQ(back.name, p.name);
+    EXPECT_EQ(text_of(back), text);
+}
+
+TEST(PresetSave, RefusesWhatWouldNotLoad) {
+    Preset p;
+    p.name = "bad\xFF";
+    auto r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_EQ(std::get<SaveError>(r).message, "the name is not valid UTF-8");
+
+    Preset q;
+    q.scene.material.shininess = -1.0f;
+    r = serialize_preset(q);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_TRUE(starts_with(std::get<SaveError>(r).message, "material.shininess: ")) << std::get<SaveError>(r).message;
+
+    Preset n;
+    n.scene.material.diffuse.y = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+    n.scene.material.diffuse.y = 0.5f;
+    n.scene.light.direction = glm::vec3(0.0f);
+    EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+}
+
+// save -> load -> save is byte-identical, and the load gives back every value exactly.
+void expect_round_trip(const Preset& p) {
+    const std::string text = text_of(p);
+    const Preset back = expect_preset(parse_preset(text, "rt.json"));
+    EXPECT_EQ(back.name, p.name);
+    EXPECT_EQ(back.sections, p.sections);
+    expect_same_saved_values(back.scene, p.scene);
+    EXPECT_EQ(text_of(back), text);
+}
+
+TEST(PresetSave, EdgeValuesRoundTrip) {
+    const float denormal = std::numeric_limits<float>::denorm_min();
+    const float tiny = std::numeric_limits<float>::min();
+    const float below_max = std::nextafter(64.0f, 0.0f);
+    Preset p;
+    p.scene.material.ambient = {denormal, tiny, below_max};
+    p.scene.material.diffuse = {0.1f, 0.2f, 0.3f};
+    p.scene.material.specular = {std::nextafter(1.0f, 2.0f), std::nextafter(1.0f, 0.0f), 1e-38f};
+    p.scene.material.emissive = {64.0f, 0.0f, 3.4028e-30f};
+    p.scene.material.shininess = std::nextafter(10000.0f, 0.0f);
+    p.scene.light.direction = {-1e6f, 1e-30f, -0.0f};
+    p.scene.camera.distance = std::nextafter(50.0, 0.0);
+    p.scene.camera.azimuth_deg = -360.0;
+    p.scene.camera.elevation_deg = 0.1 + 0.2;
+    p.scene.camera.fov_y_deg = 5.0;
+    p.scene.model.scale = {1e-3, std::nextafter(1e3, 0.0), 1.0 / 7.0};
+    p.scene.tessellation = 7;
+    p.scene.shape = phonglab::Shape::Torus;
+    p.scene.output = {phonglab::ToneMap::Reinhard, phonglab::Encoding::Srgb};
+    expect_round_trip(p);
+}
+
+TEST(PresetSave, RandomScenesRoundTrip) {
+    std::mt19937 rng(20240611);
+    const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    // Uniform in the bits, to reach every exponent: a random float in [0, max].
+    const auto any_float = [&](float max) {
+        for (;;) {
+            const auto bits = static_cast<std::uint32_t>(rng()) & 0x7fffffffu;
+            float f = 0.0f;
+            std::memcpy(&f, &bits, sizeof f);
+            if (std::isfinite(f) && f <= max) return f;
+        }
+    };
+    const auto colour = [&] { return glm::vec3(any_float(64.0f), static_cast<float>(uniform(0, 64)), any_float(1.0f)); };
+    for (int i = 0; i < 300; ++i) {
+        Preset p;
+        p.name = "scene " + std::to_string(i);
+        Scene& s = p.scene;
+        s.material = {colour(), colour(), colour(), colour(), i % 2 ? any_float(10000.0f) : static_cast<float>(uniform(0, 10000))};
+        s.light.direction = {static_cast<float>(uniform(-1e6, 1e6)), any_float(1e6f), -any_float(1.0f)};
+        s.light.ambient = colour();
+        s.light.diffuse = colour();
+        s.light.specular = colour();
+        s.shape = static_cast<phonglab::Shape>(rng() % 4);
+        s.tessellation = static_cast<int>(rng() % 8);
+        s.background = colour();
+        s.camera.distance = uniform(0.5, 50);
+        s.camera.azimuth_deg = uniform(-360, 360);
+        s.camera.elevation_deg = uniform(-89, 89);
+        s.camera.fov_y_deg = uniform(5, 120);
+        s.model.scale = {uniform(1e-3, 1e3), uniform(1e-3, 1), uniform(1, 1e3)};
+        s.output = {static_cast<phonglab::ToneMap>(rng() % 2), static_cast<phonglab::Encoding>(rng() % 2)};
+        p.sections = {.light = (rng() % 2) == 0, .view = (rng() % 2) == 0};
+        if (phonglab::validate(s)) continue;  // a zero-ish direction, rarely
+        SCOPED_TRACE(i);
+        const std::string text = text_of(p);
+        const Preset back = expect_preset(parse_preset(text, "rt.json"));
+        EXPECT_EQ(back.scene.material, s.material);
+        if (p.sections.light) {
+            EXPECT_EQ(back.scene.light, s.light);
+        }
+        if (p.sections.view) {
+            EXPECT_EQ(back.scene.camera, s.camera);
+            EXPECT_EQ(back.scene.model.scale, s.model.scale);
+            EXPECT_EQ(back.scene.background, s.background);
+        }
+        EXPECT_EQ(text_of(back), text);
+        if (HasFailure()) break;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The atomic write
+// ---------------------------------------------------------------------------------------------
+
+class PresetSaveFiles : public TempDir {
+protected:
+    void SetUp() override {
+        TempDir::SetUp();
+        target_ = dir_ / "gold.json";
+        preset_.name = "gold";
+        preset_.scene.material.shininess = 51.2f;
+    }
+    // An existing file the failed saves must leave alone.
+    void write_old() { write_text(target_, old_); }
+    void expect_old_untouched() {
+        EXPECT_EQ(read_text(target_), old_);
+        EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"}) << "a temporary file was left";
+    }
+    fs::path target_;
+    Preset preset_;
+    const std::string old_ = "the previous bytes, not even JSON\n";
+};
+
+TEST_F(PresetSaveFiles, WritesTheCanonicalTextAndNothingElse) {
+    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    EXPECT_EQ(read_text(target_), text_of(preset_));
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+TEST_F(PresetSaveFiles, SaveLoadSaveIsByteIdentical) {
+    Preset p;
+    p.name = "distinctive";
+    p.scene = distinctive_scene();
+    ASSERT_FALSE(save_preset(target_, p).has_value());
+    const std::string first = read_text(target_);
+    const Preset loaded = expect_preset(load_preset(target_));
+    expect_same_saved_values(loaded.scene, p.scene);
+    const fs::path again = dir_ / "again.json";
+    ASSERT_FALSE(save_preset(again, loaded).has_value());
+    EXPECT_EQ(read_text(again), first);
+}
+
+TEST_F(PresetSaveFiles, NameAndSceneOverloadWritesEveryBlock) {
+    ASSERT_FALSE(save_preset(target_, "gold", Scene{}).has_value());
+    const Preset back = expect_preset(load_preset(target_));
+    EXPECT_EQ(back.name, "gold");
+    EXPECT_EQ(back.sections, (phonglab::PresetSections{.light = true, .view = true}));
+}
+
+TEST_F(PresetSaveFiles, ReplacesAnExistingFileAndKeepsItsPermissions) {
+    write_old();
+    fs::permissions(target_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    EXPECT_EQ(read_text(target_), text_of(preset_));
+    EXPECT_EQ(fs::status(target_).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+TEST_F(PresetSaveFiles, EveryStepIsTakenInOrder) {
+    std::vector<SaveStep> steps;
+    const ScopedFault fault([&](SaveStep step) {
+        steps.push_back(step);
+        return 0;
+    });
+    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    const std::vector<SaveStep> expected{SaveStep::CreateTemp, SaveStep::Write, SaveStep::Sync, SaveStep::Close,
+                                         SaveStep::Rename};
+    EXPECT_EQ(steps, expected);
+}
+
+TEST_F(PresetSaveFiles, TemporaryNameClashIsRetried) {
+    int calls = 0;
+    const ScopedFault fault([&](SaveStep step) { return step == SaveStep::CreateTemp && calls++ < 3 ? EEXIST : 0; });
+    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    EXPECT_EQ(read_text(target_), text_of(preset_));
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+struct Fault {
+    SaveStep step;
+    int error;
+    const char* what;  // the message's words for the step
+};
+
+TEST_F(PresetSaveFiles, AFailureAtAnyStepLeavesTheOldFileAndNoTemporary) {
+    const Fault faults[] = {
+        {SaveStep::CreateTemp, EACCES, "cannot create a temporary file in "},   // read-only folder
+        {SaveStep::CreateTemp, EROFS, "cannot create a temporary file in "},    // read-only file system
+        {SaveStep::Write, ENOSPC, "cannot write the temporary file: "},        // disk full
+        {SaveStep::Write, EDQUOT, "cannot write the temporary file: "},
+        {SaveStep::Sync, EIO, "cannot sync the temporary file: "},
+        {SaveStep::Close, EIO, "cannot close the temporary file: "},
+        {SaveStep::Rename, EXDEV, "cannot move the temporary file into place: "},
+        {SaveStep::Rename, EISDIR, "cannot move the temporary file into place: "},
+    };
+    for (const Fault& f : faults) {
+        SCOPED_TRACE(f.what + std::string(std::strerror(f.error)));
+        write_old();
+        const ScopedFault fault([&](SaveStep step) { return step == f.step ? f.error : 0; });
+        const std::string m = save_error_of(save_preset(target_, preset_));
+        EXPECT_TRUE(starts_with(m, target_.string() + ": cannot save: " + f.what)) << m;
+        EXPECT_TRUE(contains(m, std::strerror(f.error))) << m;
+        EXPECT_TRUE(contains(m, "(the existing file is unchanged)")) << m;
+        expect_old_untouched();
+    }
+}
+
+TEST_F(PresetSaveFiles, DiskFullMessageExactly) {
+    write_old();
+    const ScopedFault fault([](SaveStep step) { return step == SaveStep::Write ? ENOSPC : 0; });
+    EXPECT_EQ(save_error_of(save_preset(target_, preset_)),
+              target_.string() + ": cannot save: cannot write the temporary file: No space left on device (the "
+                                 "existing file is unchanged)");
+    expect_old_untouched();
+}
+
+TEST_F(PresetSaveFiles, AFailedFirstSaveLeavesNoFile) {
+    const ScopedFault fault([](SaveStep step) { return step == SaveStep::Sync ? EIO : 0; });
+    const std::string m = save_error_of(save_preset(target_, preset_));
+    EXPECT_TRUE(contains(m, "(nothing was written)")) << m;
+    EXPECT_TRUE(names_in(dir_).empty());
+}
+
+TEST_F(PresetSaveFiles, ReadOnlyFolderByPermissions) {
+    if (::geteuid() == 0) {
+        GTEST_SKIP() << "running as root, where a read-only folder mode does not stop writes; "
+                        "AFailureAtAnyStepLeavesTheOldFileAndNoTemporary covers EACCES through the fault hook";
+    }
+    write_old();
+    fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
+    const std::string m = save_error_of(save_preset(target_, preset_));
+    fs::permissions(dir_, fs::perms::owner_all);
+    EXPECT_TRUE(contains(m, "Permission denied")) << m;
+    expect_old_untouched();
+}
+
+TEST_F(PresetSaveFiles, RefusesToReplaceADirectory) {
+    fs::create_directory(target_);
+    write_text(target_ / "inside.txt", "x");
+    EXPECT_EQ(save_error_of(save_preset(target_, preset_)),
+              target_.string() + ": cannot save: is a directory, not a regular file; refusing to replace it (the "
+                                 "existing file is unchanged)");
+    EXPECT_TRUE(fs::is_directory(target_));
+    EXPECT_EQ(read_text(target_ / "inside.txt"), "x");
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+// A device would do too, but never /dev/full or any real device: a bug here would replace the
+// node. A FIFO in the test's own folder takes the same path.
+TEST_F(PresetSaveFiles, RefusesToReplaceAFifo) {
+    ASSERT_EQ(::mkfifo(target_.c_str(), 0600), 0) << std::strerror(errno);
+    const std::string m = save_error_of(save_preset(target_, preset_));
+    EXPECT_TRUE(contains(m, "is a FIFO (named pipe), not a regular file; refusing to replace it")) << m;
+    EXPECT_EQ(fs::status(target_).type(), fs::file_type::fifo);
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+TEST_F(PresetSaveFiles, RefusesToReplaceASymbolicLink) {
+    write_text(dir_ / "real.json", old_);
+    fs::create_symlink("real.json", target_);
+    const std::string m = save_error_of(save_preset(target_, preset_));
+    EXPECT_TRUE(contains(m, "is a symbolic link; refusing to replace it")) << m;
+    EXPECT_TRUE(fs::is_symlink(target_));
+    EXPECT_EQ(read_text(dir_ / "real.json"), old_);
+    EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"gold.json", "real.json"}));
+}
+
+TEST_F(PresetSaveFiles, MissingFolder) {
+    const fs::path path = dir_ / "no" / "such" / "gold.json";
+    const std::string m = save_error_of(save_preset(path, preset_));
+    EXPECT_TRUE(starts_with(m, path.string() + ": cannot save: cannot create a temporary file in ")) << m;
+    EXPECT_TRUE(contains(m, "No such file or directory (nothing was written)")) << m;
+}
+
+TEST_F(PresetSaveFiles, NotAFileName) {
+    EXPECT_TRUE(contains(save_error_of(save_preset(dir_ / "..", preset_)), "not a file name"));
+    EXPECT_TRUE(contains(save_error_of(save_preset(fs::path(dir_.string() + "/"), preset_)), "not a file name"));
+}
+
+TEST_F(PresetSaveFiles, InvalidSceneWritesNothing) {
+    preset_.scene.material.shininess = 1e9f;
+    const std::string m = save_error_of(save_preset(target_, preset_));
+    EXPECT_TRUE(starts_with(m, target_.string() + ": cannot save: material.shininess: ")) << m;
+    EXPECT_TRUE(names_in(dir_).empty());
+}
+
+TEST_F(PresetSaveFiles, PathWithoutAFolderIsTheWorkingDirectory) {
+    const fs::path before = fs::current_path();
+    fs::current_path(dir_);
+    const auto result = save_preset("plain.json", preset_);
+    fs::current_path(before);
+    ASSERT_FALSE(result.has_value()) << result->message;
+    EXPECT_EQ(read_text(dir_ / "plain.json"), text_of(preset_));
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"plain.json"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// File names
+// ---------------------------------------------------------------------------------------------
+
+TEST(SanitizeFileName, Examples) {
+    const std::pair<std::string, std::string> cases[] = {
+        {"emerald", "emerald"},
+        {"black plastic", "black-plastic"},
+        {"Gold (polished) #2", "Gold-(polished)-#2"},
+        {"", "untitled"},
+        {"...", "untitled"},
+        {" - . - ", "untitled"},
+        {"../../etc/passwd", "etc-passwd"},
+        {"a/b\\c", "a-b-c"},
+        {".hidden", "hidden"},
+        {"a..b...c", "a.b.c"},
+        {"end.", "end"},
+        {"-rf", "rf"},
+        {"tab\tname\n", "tabname"},
+        {"  spaced  out  ", "spaced-out"},
+        {"what?*<>|:\"now", "what-now"},
+        {"CON", "_CON"},
+        {"nul.json", "_nul.json"},
+        {"com1", "_com1"},
+        {"LPT9", "_LPT9"},
+        {"COM10", "COM10"},
+        {"console", "console"},
+        {"Gold – 金", "Gold-–-金"},
+        {"a\xFF\xFE" "b", "ab"},
+        {"\xC0\xAF" "x", "x"},                  // an overlong '/': dropped, not decoded
+        {"a\u202Eb\u200Bc", "abc"},             // bidi override, zero-width space
+        {"a\x7F" "b\xC2\x85" "c", "abc"},       // DEL and C1 control NEL
+    };
+    for (const auto& [name, expected] : cases) EXPECT_EQ(sanitize_file_name(name), expected) << name;
+}
+
+TEST(SanitizeFileName, LengthIsCappedBetweenCharacters) {
+    EXPECT_EQ(sanitize_file_name(std::string(300, 'x')), std::string(phonglab::kMaxFileStemBytes, 'x'));
+    const std::string accented = std::string(phonglab::kMaxFileStemBytes - 1, 'x') + "é";
+    EXPECT_EQ(sanitize_file_name(accented), std::string(phonglab::kMaxFileStemBytes - 1, 'x'));
+    EXPECT_EQ(sanitize_file_name(std::string(99, 'x') + ".json"), std::string(99, 'x'));  // no trailing dot
+}
+
+TEST(SanitizeFileName, AlwaysASafeSingleComponent) {
+    std::mt19937 rng(7);
+    std::vector<std::string> inputs = {"/", "\\", "..", ".", std::string("\0a", 2), "\xE2\x80", "~", "a/../b", "..\\..\\x"};
+    for (int i = 0; i < 2000; ++i) {
+        std::string s;
+        const int n = static_cast<int>(rng() % 40);
+        for (int k = 0; k < n; ++k) {
+            const char pool[] = "./\\-. a\x01\x7f\xc3\xa9\xe2\x80\xae\xff:*?\"<>|C O N";
+            s.push_back(pool[rng() % (sizeof pool - 1)]);
+        }
+        inputs.push_back(s);
+    }
+    for (const std::string& input : inputs) {
+        const std::string out = sanitize_file_name(input);
+        SCOPED_TRACE(input);
+        ASSERT_FALSE(out.empty());
+        EXPECT_LE(out.size(), phonglab::kMaxFileStemBytes);
+        EXPECT_TRUE(phonglab::detail::is_valid_utf8(out)) << out;
+        EXPECT_EQ(out.find('/'), std::string::npos) << out;
+        EXPECT_EQ(out.find('\\'), std::string::npos) << out;
+        EXPECT_EQ(out.find(".."), std::string::npos) << out;
+        EXPECT_NE(out.front(), '.') << out;
+        for (const char c : out) EXPECT_FALSE(static_cast<unsigned char>(c) < 0x20 || c == 0x7f) << out;
+        EXPECT_EQ(fs::path(out).filename().string(), out);
+        EXPECT_EQ(sanitize_file_name(out), out) << "not idempotent";
+    }
+}
+
+}  // namespace

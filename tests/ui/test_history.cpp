@@ -1,0 +1,52 @@
+#include "ui/history.hpp"
+
+#include <gtest/gtest.h>
+
+namespace phonglab {
+namespace {
+
+TEST(History, OneStepPerCommitUndoRedoAndTheCameraStaysPut) {
+    Scene scene;
+    ui::History history(scene);
+    EXPECT_FALSE(history.can_undo());
+    EXPECT_FALSE(history.commit(scene)) << "nothing changed";
+
+    scene.material.shininess = 64;
+    EXPECT_TRUE(history.commit(scene));
+    scene.light.diffuse = {2, 2, 2};
+    EXPECT_TRUE(history.commit(scene));
+    scene.camera.azimuth_deg = 40;  // view state: no step of its own
+    EXPECT_FALSE(history.commit(scene));
+
+    EXPECT_TRUE(history.undo(scene));
+    EXPECT_EQ(scene.light.diffuse, DirectionalLight{}.diffuse);
+    EXPECT_EQ(scene.material.shininess, 64);
+    EXPECT_EQ(scene.camera.azimuth_deg, 40) << "undo must not move the camera";
+    EXPECT_TRUE(history.undo(scene));
+    EXPECT_EQ(scene.material.shininess, 32);
+    EXPECT_FALSE(history.undo(scene));
+    EXPECT_TRUE(history.redo(scene));
+    EXPECT_EQ(scene.material.shininess, 64);
+
+    // A new edit after an undo drops what could be redone.
+    scene.material.diffuse = {0, 1, 0};
+    EXPECT_TRUE(history.commit(scene));
+    EXPECT_FALSE(history.can_redo());
+}
+
+TEST(History, KeepsAtMostItsLimit) {
+    Scene scene;
+    ui::History history(scene, 4);
+    for (int i = 1; i <= 10; ++i) {
+        scene.material.shininess = float(i);
+        history.commit(scene);
+    }
+    EXPECT_EQ(history.size(), 4u);
+    int undone = 0;
+    while (history.undo(scene)) ++undone;
+    EXPECT_EQ(undone, 3);
+    EXPECT_EQ(scene.material.shininess, 7.0f);
+}
+
+}  // namespace
+}  // namespace phonglab

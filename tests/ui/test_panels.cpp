@@ -1,0 +1,186 @@
+// Panel logic with ImGui and no backend: feed input, run frames, assert on the parameters.
+#include "imgui_harness.hpp"
+
+#include "renderer/params.hpp"
+#include "ui/direction.hpp"
+#include "ui/panels.hpp"
+#include "ui/preview_panel.hpp"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+namespace phonglab {
+namespace {
+
+using testing::ImGuiHarness;
+
+TEST(LightPanel, DraggingTheIntensityScalesTheColourKeepingItsHue) {
+    ImGuiHarness imgui;
+    DirectionalLight light;
+    light.diffuse = {1.0f, 0.5f, 0.25f};
+    bool changed = false;
+    const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { changed |= ui::draw_light_panel(light); }); };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("Light/s_d diffuse/intensity");
+    ASSERT_GT(r.x1, r.x0) << "the intensity slider was not drawn";
+    imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(r.x1 - 2, ImGuiHarness::centre(r).y));
+    EXPECT_TRUE(changed);
+    EXPECT_GT(light.diffuse.x, 1.5f) << "dragging right should raise the intensity above 1 (HDR)";
+    EXPECT_NEAR(light.diffuse.y / light.diffuse.x, 0.5f, 1e-5f);
+    EXPECT_NEAR(light.diffuse.z / light.diffuse.x, 0.25f, 1e-5f);
+    EXPECT_LE(light.diffuse.x, float(kMaxColourComponent));
+    EXPECT_EQ(light.specular, DirectionalLight{}.specular) << "another parameter moved";
+}
+
+TEST(LightPanel, DraggingOnTheSphereWidgetMovesTheLight) {
+    ImGuiHarness imgui;
+    DirectionalLight light;
+    const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { ui::draw_light_panel(light); }); };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("Light/##light_direction");
+    ASSERT_GT(r.x1, r.x0);
+    const ImVec2 c = ImGuiHarness::centre(r);
+    const float radius = (r.x1 - r.x0) / 2;
+    // Press in the middle (the light straight at the camera), drag half-way to the right edge.
+    imgui.drag(ui, c, ImVec2(c.x + radius * 0.5f, c.y));
+    const glm::dvec3 d = glm::normalize(glm::dvec3(light.direction));
+    EXPECT_NEAR(d.x, 0.5, 0.03);
+    EXPECT_NEAR(d.y, 0.0, 0.03);
+    EXPECT_GT(d.z, 0.8);
+}
+
+TEST(LightPanel, AzimuthSliderTurnsTheLightTowardsPlusX) {
+    ImGuiHarness imgui;
+    DirectionalLight light;
+    light.direction = {0, 0, 1};
+    const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { ui::draw_light_panel(light); }); };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("Light/azimuth");
+    ASSERT_GT(r.x1, r.x0);
+    // The item's rectangle holds the slider frame and its label: press near the left end of
+    // the frame (about -180 degrees), then drag a little right: the azimuth rises, so the light
+    // swings from behind (-z) round through -x.
+    const ImVec2 c = ImGuiHarness::centre(r);
+    imgui.drag(ui, ImVec2(r.x0 + 1, c.y), ImVec2(r.x0 - 500, c.y));
+    glm::dvec3 d = glm::normalize(glm::dvec3(light.direction));
+    EXPECT_NEAR(d.z, -1.0, 1e-6) << "azimuth -180: the light is straight behind";
+    imgui.drag(ui, ImVec2(r.x0 + 1, c.y), ImVec2(r.x0 + 40, c.y));
+    d = glm::normalize(glm::dvec3(light.direction));
+    EXPECT_LT(d.x, -0.05) << "azimuth a little above -180: towards -x";
+    EXPECT_NEAR(d.y, 0.0, 1e-6) << "elevation untouched";
+    EXPECT_NEAR(ui::angles_of(glm::dvec3(1, 0, 1)).azimuth_deg, 45.0, 1e-12);
+}
+
+TEST(Direction, DiscMapsToHemispheresAndSnapsToTheHorizon) {
+    const glm::dvec3 front = ui::direction_from_disc(0.6, 0.0, false);
+    EXPECT_NEAR(front.z, 0.8, 1e-12);
+    const glm::dvec3 back = ui::direction_from_disc(0.6, 0.0, true);
+    EXPECT_NEAR(back.z, -0.8, 1e-12);
+    const glm::dvec3 outside = ui::direction_from_disc(3.0, 4.0, false);
+    EXPECT_NEAR(outside.x, 0.6, 1e-12);
+    EXPECT_NEAR(outside.y, 0.8, 1e-12);
+    EXPECT_EQ(outside.z, 0.0);
+    for (double az : {-170.0, -45.0, 0.0, 30.0, 120.0}) {
+        for (double el : {-80.0, 0.0, 45.0}) {
+            const ui::Angles a = ui::angles_of(ui::direction_of({az, el}));
+            EXPECT_NEAR(a.azimuth_deg, az, 1e-9);
+            EXPECT_NEAR(a.elevation_deg, el, 1e-9);
+        }
+    }
+}
+
+TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
+    ImGuiHarness imgui;
+    Material material;
+    TermSwitches terms;
+    const auto ui = [&] {
+        ImGuiHarness::in_window("Material", [&] { ui::draw_material_panel(material, terms); });
+    };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("Material/sh shininess");
+    ASSERT_GT(r.x1, r.x0);
+    // Half-way along a logarithmic 0..10000 slider is about sqrt(10000) = 100, not 5000.
+    imgui.click(ui, ImGuiHarness::centre(r));
+    EXPECT_GT(material.shininess, 10.0f);
+    EXPECT_LT(material.shininess, 1000.0f);
+    imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(r.x1 + 300, ImGuiHarness::centre(r).y));
+    EXPECT_EQ(material.shininess, float(kMaxShininess));
+    imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(r.x0 - 300, ImGuiHarness::centre(r).y));
+    EXPECT_EQ(material.shininess, 0.0f);
+}
+
+TEST(MaterialPanel, ColourEditorClampsToTheTable) {
+    ImGuiHarness imgui;
+    glm::vec3 colour{0.5f, 0.5f, 0.5f};
+    const auto ui = [&] {
+        ImGuiHarness::in_window("C", [&] { ui::colour_edit("m_d diffuse", colour, "m_d - material diffuse", false); });
+    };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("C/m_d diffuse");
+    ASSERT_GT(r.x1, r.x0);
+    // The first drag field is R: drag far to the left, it must stop at 0, not go negative.
+    const ImVec2 red(r.x0 + 10, ImGuiHarness::centre(r).y);
+    imgui.drag(ui, red, ImVec2(red.x - 2000, red.y), 20);
+    EXPECT_EQ(colour.x, 0.0f);
+    EXPECT_EQ(colour.y, 0.5f);
+}
+
+TEST(PreviewPanel, DragOrbitsWheelZoomsDoubleClickResets) {
+    ImGuiHarness imgui;
+    Camera camera;
+    ui::PreviewResult result;
+    const auto ui = [&] {
+        ImGuiHarness::in_window("Preview", [&] { result = ui::draw_preview({}, camera); });
+    };
+    imgui.frame(ui);
+    EXPECT_GT(result.wanted_width, 100);
+    EXPECT_GT(result.wanted_height, 100);
+    const ui::Rect r = imgui.rect("Preview/preview");
+    const ImVec2 c = ImGuiHarness::centre(r);
+    imgui.drag(ui, c, ImVec2(c.x + 50, c.y + 25));
+    EXPECT_NEAR(camera.azimuth_deg, -20.0, 1e-4);  // 0.4 degrees per pixel, drag right turns left
+    EXPECT_NEAR(camera.elevation_deg, 10.0, 1e-4);
+    ImGui::GetIO().MouseWheel = 2.0f;
+    imgui.frame(ui);
+    EXPECT_NEAR(camera.distance, 3.0 * 0.81, 1e-9);
+    // Double click: two presses within the double-click time.
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = c;
+    for (int i = 0; i < 2; ++i) {
+        io.MouseDown[0] = true;
+        imgui.frame(ui);
+        io.MouseDown[0] = false;
+        imgui.frame(ui);
+    }
+    EXPECT_EQ(camera, Camera{});
+}
+
+TEST(Orbit, ElevationStopsShortOfThePoles) {
+    Camera c;
+    ui::orbit(c, 0, 10000);
+    EXPECT_EQ(c.elevation_deg, param_spec(ParamId::CameraElevation).max);
+    ui::zoom(c, -1000);
+    EXPECT_EQ(c.distance, param_spec(ParamId::CameraDistance).max);
+}
+
+TEST(MaterialPanel, TermCheckboxesIsolateATerm) {
+    ImGuiHarness imgui;
+    Material material;
+    TermSwitches terms;
+    bool changed = false;
+    const auto ui = [&] {
+        ImGuiHarness::in_window("Material", [&] { changed |= ui::draw_material_panel(material, terms); });
+    };
+    imgui.frame(ui);
+    for (const char* name : {"term diffuse", "term ambient", "term emissive"}) {
+        const ui::Rect r = imgui.rect(std::string("Material/") + name);
+        ASSERT_GT(r.x1, r.x0) << name;
+        imgui.click(ui, ImVec2(r.x0 + 6, ImGuiHarness::centre(r).y));
+    }
+    EXPECT_TRUE(changed);
+    EXPECT_EQ(terms, (TermSwitches{false, true, false, false})) << "specular alone should remain";
+    EXPECT_EQ(material, Material{}) << "switching terms must not touch the material";
+}
+
+}  // namespace
+}  // namespace phonglab

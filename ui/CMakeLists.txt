@@ -1,0 +1,13 @@
+# phonglab_ui: Dear ImGui panels and the editor's UI state. Never calls GL.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_library(phonglab_ui STATIC
+  direction.cpp
+  editor.cpp
+  history.cpp
+  item_log.cpp
+  panels.cpp
+  preview_panel.cpp
+)
+target_compile_options(phonglab_ui PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab_ui PUBLIC phonglab_core PkgConfig::IMGUI)

@@ -1,0 +1,353 @@
+#include "ui/editor.hpp"
+
+#include "ui/item_log.hpp"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <utility>
+
+namespace phonglab::ui {
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoCollapse;
+
+void place(const ImVec2& pos, const ImVec2& size) {
+    ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
+}
+
+}  // namespace
+
+Editor::Editor(const Scene& scene, std::optional<std::filesystem::path> file,
+               std::filesystem::path user_preset_dir)
+    : scene_(scene), saved_scene_(scene), file_(std::move(file)),
+      user_preset_dir_(std::move(user_preset_dir)), history_(scene) {
+    screenshot_.path = "phonglab-screenshot.png";
+}
+
+bool Editor::dirty() const { return !History::same_edit(scene_, saved_scene_); }
+
+std::string Editor::title() const {
+    const std::string name = file_ ? file_->filename().string() : std::string("untitled");
+    return name + (dirty() ? "*" : "") + " - phonglab";
+}
+
+void Editor::loaded(const Scene& scene, const std::filesystem::path& path) {
+    scene_ = scene;
+    saved_scene_ = scene;
+    file_ = path;
+    history_.commit(scene_);
+    info("opened " + path.string());
+}
+
+void Editor::saved(const std::filesystem::path& path) {
+    saved_scene_ = scene_;
+    file_ = path;
+    info("saved " + path.string());
+    if (save_then_continue_) {
+        save_then_continue_ = false;
+        run_pending();
+    }
+}
+
+void Editor::failed(const std::string& message) {
+    status_ = message;
+    status_is_error_ = true;
+    save_then_continue_ = false;
+    pending_ = Pending::None;
+}
+
+void Editor::info(const std::string& message) {
+    status_ = message;
+    status_is_error_ = false;
+}
+
+void Editor::ask_or_run(Pending action) {
+    pending_ = action;
+    if (dirty()) {
+        ask_discard_ = true;
+    } else {
+        run_pending();
+    }
+}
+
+void Editor::run_pending() {
+    const Pending action = std::exchange(pending_, Pending::None);
+    switch (action) {
+        case Pending::None: break;
+        case Pending::New: {
+            const Camera camera = scene_.camera;
+            scene_ = Scene{};
+            scene_.camera = camera;
+            saved_scene_ = scene_;
+            file_.reset();
+            history_.commit(scene_);
+            info("new preset");
+            break;
+        }
+        case Pending::Open: commands_.open = pending_path_; break;
+        case Pending::Quit: commands_.quit = true; break;
+    }
+}
+
+void Editor::request_quit() { ask_or_run(Pending::Quit); }
+void Editor::new_preset() { ask_or_run(Pending::New); }
+void Editor::open(const std::filesystem::path& path) {
+    pending_path_ = path;
+    ask_or_run(Pending::Open);
+}
+
+void Editor::undo() {
+    history_.commit(scene_);
+    history_.undo(scene_);
+}
+
+void Editor::redo() {
+    history_.commit(scene_);
+    history_.redo(scene_);
+}
+
+void Editor::key_pressed(int key, bool ctrl, bool shift) { key_presses_.push_back({key, ctrl, shift}); }
+
+bool Editor::pressed(int key, bool ctrl, bool shift) const {
+    return std::any_of(key_presses_.begin(), key_presses_.end(), [&](const KeyPress& p) {
+        return p.key == key && p.ctrl == ctrl && p.shift == shift;
+    });
+}
+
+void Editor::handle_shortcuts() {
+    // Shortcuts are for the editor, not for a text field being typed into or an open dialog.
+    if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    if (pressed(keys::kF12)) commands_.screenshot = screenshot_;
+    if (pressed('Z', true, false)) undo();
+    if (pressed('Z', true, true) || pressed('Y', true, false)) redo();
+    if (pressed('N', true)) new_preset();
+    if (pressed('O', true)) {
+        path_input_ = user_preset_dir_.string() + "/";
+        ask_open_ = true;
+    }
+    if (pressed('S', true, true) || (pressed('S', true, false) && !file_)) {
+        path_input_ = file_ ? file_->string() : (user_preset_dir_ / "untitled.json").string();
+        ask_save_as_ = true;
+    } else if (pressed('S', true, false)) {
+        commands_.save = *file_;
+    }
+    if (pressed('Q', true)) request_quit();
+}
+
+void Editor::draw_menu() {
+    if (!ImGui::BeginMainMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("New", "Ctrl+N")) new_preset();
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) {
+            path_input_ = user_preset_dir_.string() + "/";
+            ask_open_ = true;
+        }
+        if (ImGui::MenuItem("Save", "Ctrl+S")) {
+            if (file_) {
+                commands_.save = *file_;
+            } else {
+                path_input_ = (user_preset_dir_ / "untitled.json").string();
+                ask_save_as_ = true;
+            }
+        }
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
+            path_input_ = file_ ? file_->string() : (user_preset_dir_ / "untitled.json").string();
+            ask_save_as_ = true;
+        }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Screenshot", "F12")) commands_.screenshot = screenshot_;
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, history_.can_undo())) undo();
+        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, history_.can_redo())) redo();
+        ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    ImGui::TextUnformatted(title().c_str());
+    if (!status_.empty()) {
+        ImGui::Separator();
+        if (status_is_error_) {
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", status_.c_str());
+        } else {
+            ImGui::TextDisabled("%s", status_.c_str());
+        }
+    }
+    ImGui::EndMainMenuBar();
+}
+
+void Editor::draw_browser(const std::vector<PresetEntry>& presets) {
+    place(ImVec2(356, 596), ImVec2(560, 196));
+    if (!ImGui::Begin("Presets", nullptr, kPanelFlags)) {
+        ImGui::End();
+        return;
+    }
+    const float cell = 72.0f;
+    const float width = ImGui::GetContentRegionAvail().x;
+    const int columns = std::max(1, int(width / (cell + ImGui::GetStyle().ItemSpacing.x)));
+    int column = 0;
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+        const PresetEntry& entry = presets[i];
+        ImGui::PushID(int(i));
+        ImGui::BeginGroup();
+        bool clicked = false;
+        if (entry.thumbnail) {
+            clicked = ImGui::ImageButton(entry.thumbnail, ImVec2(cell - 8, cell - 8), ImVec2(0, 1),
+                                         ImVec2(1, 0), 2);
+        } else {
+            clicked = ImGui::ColorButton("##swatch", ImVec4(entry.swatch.x, entry.swatch.y, entry.swatch.z, 1),
+                                         ImGuiColorEditFlags_NoTooltip, ImVec2(cell - 4, cell - 4));
+        }
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("%s%s\n%s", entry.name.c_str(), entry.built_in ? " (built-in)" : "",
+                              entry.path.string().c_str());
+        }
+        std::string label = entry.name;
+        if (label.size() > 11) label = label.substr(0, 10) + ".";
+        ImGui::TextUnformatted(label.c_str());
+        ImGui::EndGroup();
+        ImGui::PopID();
+        if (clicked) open(entry.path);
+        if (++column < columns) {
+            ImGui::SameLine();
+        } else {
+            column = 0;
+        }
+    }
+    if (column != 0) ImGui::NewLine();
+    ImGui::TextDisabled("your presets: %s", user_preset_dir_.string().c_str());
+    ImGui::End();
+}
+
+void Editor::draw_dialogs() {
+    if (ask_discard_) {
+        ImGui::OpenPopup("Unsaved changes");
+        ask_discard_ = false;
+    }
+    if (ask_save_as_) {
+        ImGui::OpenPopup("Save preset as");
+        ask_save_as_ = false;
+    }
+    if (ask_open_) {
+        ImGui::OpenPopup("Open preset");
+        ask_open_ = false;
+    }
+    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::Text("%s has unsaved changes.", file_ ? file_->filename().string().c_str() : "This preset");
+        if (ImGui::Button("Save")) {
+            if (file_) {
+                save_then_continue_ = true;
+                commands_.save = *file_;
+            } else {
+                save_then_continue_ = true;
+                path_input_ = (user_preset_dir_ / "untitled.json").string();
+                ask_save_as_ = true;
+            }
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("save");
+        ImGui::SameLine();
+        if (ImGui::Button("Discard") || pressed('D')) {
+            ImGui::CloseCurrentPopup();
+            run_pending();
+        }
+        ItemLog::instance().note_last_item("discard");
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel") || pressed(keys::kEscape)) {
+            pending_ = Pending::None;
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("cancel");
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("Save preset as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::SetNextItemWidth(420);
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (ImGui::Button("Save") || enter) {
+            commands_.save = std::filesystem::path(path_input_);
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) {
+            save_then_continue_ = false;
+            pending_ = Pending::None;
+            ImGui::CloseCurrentPopup();
+        }
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("Open preset", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        ImGui::SetNextItemWidth(420);
+        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+        const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+        ImGui::TextDisabled("or pick one in the Presets panel");
+        if (ImGui::Button("Open") || enter) {
+            ImGui::CloseCurrentPopup();
+            open(std::filesystem::path(path_input_));
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+        ImGui::EndPopup();
+    }
+}
+
+Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
+                       const std::vector<PresetEntry>& presets) {
+    handle_shortcuts();
+    draw_menu();
+
+    place(ImVec2(8, 28), ImVec2(340, 360));
+    if (ImGui::Begin("Light", nullptr, kPanelFlags)) draw_light_panel(scene_.light);
+    ImGui::End();
+
+    place(ImVec2(8, 396), ImVec2(340, 396));
+    if (ImGui::Begin("Material", nullptr, kPanelFlags)) draw_material_panel(scene_.material, scene_.terms);
+    ImGui::End();
+
+    place(ImVec2(356, 28), ImVec2(560, 560));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    if (ImGui::Begin("Preview", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) {
+        preview_ = draw_preview(preview, scene_.camera);
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+
+    place(ImVec2(924, 28), ImVec2(348, 420));
+    if (ImGui::Begin("View", nullptr, kPanelFlags)) {
+        draw_view_panel(scene_);
+        ImGui::Separator();
+        ImGui::TextUnformatted("Screenshot of the preview (F12)");
+        ImGui::SetNextItemWidth(-1);
+        std::string path = screenshot_.path.string();
+        if (ImGui::InputText("##shot_path", &path)) screenshot_.path = path;
+        int size[2] = {screenshot_.width, screenshot_.height};
+        if (ImGui::InputInt2("size", size)) {
+            screenshot_.width = std::clamp(size[0], 1, 8192);
+            screenshot_.height = std::clamp(size[1], 1, 8192);
+        }
+        if (ImGui::Button("Save screenshot")) commands_.screenshot = screenshot_;
+        ItemLog::instance().note_last_item("screenshot");
+    }
+    ImGui::End();
+
+    place(ImVec2(924, 456), ImVec2(348, 336));
+    if (ImGui::Begin("Stats", nullptr, kPanelFlags)) draw_stats_panel(stats);
+    ImGui::End();
+
+    draw_browser(presets);
+    draw_dialogs();
+
+    // An edit is complete once no widget is held: that is one undo step.
+    if (!ImGui::IsAnyItemActive()) history_.commit(scene_);
+    key_presses_.clear();
+    // Commands asked for between frames (request_quit from the window's close button, say)
+    // leave with this frame's.
+    return std::exchange(commands_, Commands{});
+}
+
+}  // namespace phonglab::ui

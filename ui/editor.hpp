@@ -1,0 +1,125 @@
+// The whole editor UI for one frame: menu bar, panels, preview, preset browser, dialogs,
+// shortcuts, undo/redo and the dirty state. It never touches GL or files: what needs either
+// comes back as Commands for the app to carry out, and the app reports the outcome back
+// (loaded, saved, failed), so a failed load or save leaves the editor exactly as it was.
+#pragma once
+
+#include "renderer/model.hpp"
+#include "ui/history.hpp"
+#include "ui/panels.hpp"
+#include "ui/preview_panel.hpp"
+
+#include <imgui.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phonglab::ui {
+
+// Key codes as the GLFW backend fills io.KeysDown (GLFW_KEY_*: printable keys are their ASCII
+// upper-case code). app/ static_asserts they match.
+namespace keys {
+inline constexpr int kF12 = 301;
+inline constexpr int kEscape = 256;
+inline constexpr int kEnter = 257;
+}  // namespace keys
+
+struct PresetEntry {
+    std::string name;
+    std::filesystem::path path;
+    bool built_in = false;
+    ImTextureID thumbnail = nullptr;  // may be null: drawn as a plain swatch
+    glm::vec3 swatch{0.5f};           // the material's diffuse colour
+};
+
+struct ScreenshotRequest {
+    std::filesystem::path path;
+    int width = 512, height = 512;
+};
+
+struct Commands {
+    std::optional<std::filesystem::path> open;  // load this preset
+    std::optional<std::filesystem::path> save;  // save the current state here
+    std::optional<ScreenshotRequest> screenshot;
+    bool quit = false;
+};
+
+class Editor {
+public:
+    Editor(const Scene& scene, std::optional<std::filesystem::path> file,
+           std::filesystem::path user_preset_dir);
+
+    // Builds the UI. `presets` is the browser's content (built-in library and user folder).
+    Commands frame(const PreviewFrame& preview, const FrameStats& stats,
+                   const std::vector<PresetEntry>& presets);
+
+    Scene& scene() { return scene_; }
+    const Scene& scene() const { return scene_; }
+    PreviewResult preview_result() const { return preview_; }
+    const std::optional<std::filesystem::path>& file() const { return file_; }
+    bool dirty() const;
+    std::string title() const;  // "name* - phonglab" when dirty
+
+    // Outcomes the app reports back.
+    void loaded(const Scene& scene, const std::filesystem::path& path);  // one undo step
+    void saved(const std::filesystem::path& path);
+    void failed(const std::string& message);  // shown in the status bar; nothing changes
+    void info(const std::string& message);
+    const std::string& status() const { return status_; }
+
+    // A key press, as the window system reports it (GLFW key codes, see keys::). Shortcuts run
+    // from these, not from ImGui's key state, because ImGui 1.86 misses a press and release
+    // that arrive between two frames; each press here acts exactly once.
+    void key_pressed(int key, bool ctrl, bool shift);
+
+    // The window's close button: quits now when clean, asks first when dirty.
+    void request_quit();
+    // Actions as the menu and shortcuts run them (also for --script and tests).
+    void new_preset();
+    void open(const std::filesystem::path& path);  // asks first when dirty
+    void undo();
+    void redo();
+    History& history() { return history_; }
+
+    ScreenshotRequest& screenshot_settings() { return screenshot_; }
+
+private:
+    enum class Pending { None, New, Open, Quit };
+    void ask_or_run(Pending action);
+    void run_pending();
+    void draw_menu();
+    void draw_browser(const std::vector<PresetEntry>& presets);
+    void draw_dialogs();
+    void draw_status();
+    void handle_shortcuts();
+
+    Scene scene_;
+    Scene saved_scene_;  // what the file on disk holds (camera aside)
+    std::optional<std::filesystem::path> file_;
+    std::filesystem::path user_preset_dir_;
+    History history_;
+    PreviewResult preview_;
+    ScreenshotRequest screenshot_;
+    Commands commands_;  // filled during frame()
+
+    struct KeyPress {
+        int key;
+        bool ctrl, shift;
+    };
+    std::vector<KeyPress> key_presses_;  // since the last frame
+    bool pressed(int key, bool ctrl = false, bool shift = false) const;
+
+    Pending pending_ = Pending::None;
+    std::filesystem::path pending_path_;
+    bool ask_discard_ = false;
+    bool ask_save_as_ = false;
+    bool ask_open_ = false;
+    bool save_then_continue_ = false;
+    std::string path_input_;
+    std::string status_;
+    bool status_is_error_ = false;
+};
+
+}  // namespace phonglab::ui

@@ -1,0 +1,30 @@
+#include "ui/item_log.hpp"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <sstream>
+
+namespace phonglab::ui {
+
+ItemLog& ItemLog::instance() {
+    static ItemLog log;
+    return log;
+}
+
+void ItemLog::note_last_item(const std::string& name) {
+    if (!enabled_) return;
+    const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const ImGuiWindow* window = ImGui::GetCurrentWindowRead();
+    items_[std::string(window ? window->Name : "?") + "/" + name] = Rect{lo.x, lo.y, hi.x, hi.y};
+}
+
+std::string ItemLog::to_text() const {
+    std::ostringstream out;
+    for (const auto& [name, r] : items_) {
+        out << name << ' ' << r.x0 << ' ' << r.y0 << ' ' << r.x1 << ' ' << r.y1 << '\n';
+    }
+    return out.str();
+}
+
+}  // namespace phonglab::ui

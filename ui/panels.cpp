@@ -1,0 +1,288 @@
+#include "ui/panels.hpp"
+
+#include "renderer/mesh.hpp"
+#include "renderer/params.hpp"
+#include "ui/direction.hpp"
+#include "ui/item_log.hpp"
+
+#include <imgui.h>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace phonglab::ui {
+namespace {
+
+std::string tooltip_of(ParamId id) {
+    const ParamSpec& spec = param_spec(id);
+    std::string text;
+    if (!spec.symbol.empty()) text = std::string(spec.symbol) + " - ";
+    text += spec.label;
+    return text;
+}
+
+void tooltip(const std::string& text) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text.c_str());
+}
+
+bool colour_param(const char* label, ParamId id, glm::vec3& colour, bool intensity) {
+    return colour_edit(label, colour, tooltip_of(id).c_str(), intensity);
+}
+
+template <class E, std::size_t N>
+bool combo(const char* label, E& value, const std::array<E, N>& values, const char* tip) {
+    bool changed = false;
+    if (ImGui::BeginCombo(label, std::string(to_string(value)).c_str())) {
+        for (E v : values) {
+            const bool selected = v == value;
+            if (ImGui::Selectable(std::string(to_string(v)).c_str(), selected) && !selected) {
+                value = v;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    tooltip(tip);
+    return changed;
+}
+
+bool slider_param(const char* label, ParamId id, double& value, const char* format) {
+    const ParamSpec& spec = param_spec(id);
+    float v = static_cast<float>(value);
+    const ImGuiSliderFlags flags =
+        ImGuiSliderFlags_AlwaysClamp | (spec.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
+    const bool changed = ImGui::SliderFloat(label, &v, float(spec.min), float(spec.max), format, flags);
+    tooltip(tooltip_of(id) + " (ctrl+click to type a value)");
+    ItemLog::instance().note_last_item(label);
+    if (changed) value = std::clamp(double(v), spec.min, spec.max);
+    return changed;
+}
+
+}  // namespace
+
+bool colour_edit(const char* label, glm::vec3& colour, const char* tip, bool intensity) {
+    ImGui::PushID(label);
+    bool changed = false;
+    glm::vec3 edited = colour;
+    if (ImGui::ColorEdit3(label, &edited.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) {
+        colour = glm::clamp(edited, glm::vec3(0.0f), glm::vec3(float(kMaxColourComponent)));
+        changed = true;
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+    ItemLog::instance().note_last_item(label);
+    if (intensity) {
+        float level = std::max({colour.x, colour.y, colour.z});
+        const float before = level;
+        ImGui::SetNextItemWidth(ImGui::CalcItemWidth());
+        if (ImGui::SliderFloat("intensity", &level, 0.0f, float(kMaxColourComponent), "x %.3f",
+                               ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+            colour = before > 0.0f ? colour * (level / before) : glm::vec3(level);
+            colour = glm::clamp(colour, glm::vec3(0.0f), glm::vec3(float(kMaxColourComponent)));
+            changed = true;
+        }
+        ItemLog::instance().note_last_item(std::string(label) + "/intensity");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("%s: intensity multiplier (the largest component), HDR above 1", tip);
+        }
+    }
+    ImGui::PopID();
+    return changed;
+}
+
+bool direction_widget(const char* id, glm::vec3& direction, float radius) {
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 corner = ImGui::GetCursorScreenPos();
+    const ImVec2 size(2 * radius, 2 * radius);
+    ImGui::InvisibleButton(id, size);
+    ItemLog::instance().note_last_item(id);
+    const ImVec2 centre(corner.x + radius, corner.y + radius);
+    bool changed = false;
+    if (ImGui::IsItemActive()) {
+        const ImVec2 mouse = ImGui::GetIO().MousePos;
+        const glm::dvec3 d = direction_from_disc((mouse.x - centre.x) / radius,
+                                                 -(mouse.y - centre.y) / radius,
+                                                 ImGui::GetIO().KeyShift);
+        const glm::vec3 next(d);
+        if (next != direction) {
+            direction = next;
+            changed = true;
+        }
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("l - direction towards the light. Drag on the sphere to place the light "
+                          "as seen from the default camera; hold shift for the back hemisphere.");
+    }
+    // A shaded disc and the light's position on it: filled in front, a ring when behind.
+    draw->AddCircleFilled(centre, radius, IM_COL32(60, 60, 70, 255), 48);
+    draw->AddCircle(centre, radius, IM_COL32(150, 150, 160, 255), 48);
+    const glm::dvec3 d = glm::length(glm::dvec3(direction)) > 0.0
+                             ? glm::normalize(glm::dvec3(direction))
+                             : glm::dvec3(0.0, 0.0, 1.0);
+    const ImVec2 dot(centre.x + float(d.x) * radius, centre.y - float(d.y) * radius);
+    if (d.z >= 0.0) {
+        draw->AddCircleFilled(dot, 5.0f, IM_COL32(255, 230, 120, 255));
+    } else {
+        draw->AddCircle(dot, 5.0f, IM_COL32(255, 230, 120, 255), 16, 2.0f);
+    }
+    return changed;
+}
+
+bool draw_light_panel(DirectionalLight& light) {
+    bool changed = false;
+    changed |= colour_param("s_d diffuse", ParamId::LightDiffuse, light.diffuse, true);
+    changed |= colour_param("s_s specular", ParamId::LightSpecular, light.specular, true);
+    changed |= colour_param("s_a ambient", ParamId::LightAmbient, light.ambient, true);
+
+    ImGui::Separator();
+    ImGui::TextUnformatted("l, direction towards the light");
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    tooltip("The light is directional (infinitely far). Its direction points from the surface "
+            "towards the light. Azimuth 0, elevation 0 is straight towards the default camera "
+            "(+z); azimuth turns towards +x, elevation towards +y.");
+    Angles angles = angles_of(glm::dvec3(light.direction));
+    float az = float(angles.azimuth_deg), el = float(angles.elevation_deg);
+    bool angle_changed = ImGui::SliderFloat("azimuth", &az, -180.0f, 180.0f, "%.1f deg",
+                                            ImGuiSliderFlags_AlwaysClamp);
+    tooltip("l - azimuth of the direction towards the light (degrees)");
+    ItemLog::instance().note_last_item("azimuth");
+    angle_changed |= ImGui::SliderFloat("elevation", &el, -90.0f, 90.0f, "%.1f deg",
+                                        ImGuiSliderFlags_AlwaysClamp);
+    tooltip("l - elevation of the direction towards the light (degrees)");
+    if (angle_changed) {
+        light.direction = glm::vec3(direction_of({az, el}));
+        changed = true;
+    }
+    changed |= direction_widget("##light_direction", light.direction, 48.0f);
+    ImGui::SameLine();
+    ImGui::Text("l = (%.3f, %.3f, %.3f)", light.direction.x, light.direction.y, light.direction.z);
+    return changed;
+}
+
+bool draw_material_panel(Material& material, TermSwitches& terms) {
+    bool changed = false;
+    changed |= colour_param("m_d diffuse", ParamId::MaterialDiffuse, material.diffuse, false);
+    changed |= colour_param("m_s specular", ParamId::MaterialSpecular, material.specular, false);
+    changed |= colour_param("m_a ambient", ParamId::MaterialAmbient, material.ambient, false);
+    changed |= colour_param("m_e emissive", ParamId::MaterialEmissive, material.emissive, false);
+
+    double shininess = material.shininess;
+    if (slider_param("sh shininess", ParamId::Shininess, shininess, "%.3f")) {
+        material.shininess = static_cast<float>(shininess);
+        changed = true;
+    }
+    float exact = material.shininess;
+    const ParamSpec& spec = param_spec(ParamId::Shininess);
+    if (ImGui::InputFloat("sh exact", &exact, 0.0f, 0.0f, "%.6g",
+                          ImGuiInputTextFlags_EnterReturnsTrue)) {
+        material.shininess = std::clamp(exact, float(spec.min), float(spec.max));
+        changed = true;
+    }
+    tooltip("sh - shininess, typed exactly (Enter applies)");
+
+    ImGui::Separator();
+    ImGui::TextUnformatted("Terms drawn");
+    changed |= ImGui::Checkbox("diffuse", &terms.diffuse);
+    ItemLog::instance().note_last_item("term diffuse");
+    tooltip("max(n.l,0) s_d*m_d");
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("specular", &terms.specular);
+    ItemLog::instance().note_last_item("term specular");
+    tooltip("max(r.v,0)^sh s_s*m_s, zero where n.l <= 0");
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("ambient", &terms.ambient);
+    ItemLog::instance().note_last_item("term ambient");
+    tooltip("s_a*m_a");
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("emissive", &terms.emissive);
+    ItemLog::instance().note_last_item("term emissive");
+    tooltip("m_e");
+    return changed;
+}
+
+bool draw_view_panel(Scene& scene) {
+    bool changed = false;
+    changed |= combo("shape", scene.shape,
+                     std::array{Shape::Sphere, Shape::Cube, Shape::Plane, Shape::Torus},
+                     "preview shape");
+    int level = scene.tessellation;
+    if (ImGui::SliderInt("tessellation", &level, kMinTessellation, kMaxTessellation, "%d",
+                         ImGuiSliderFlags_AlwaysClamp)) {
+        scene.tessellation = level;
+        changed = true;
+    }
+    tooltip("subdivision level of the shape (sphere: 20*4^level triangles)");
+    changed |= colour_edit("background", scene.background, "background colour (linear)", false);
+    changed |= combo("tone map", scene.output.tone_map, std::array{ToneMap::Clamp, ToneMap::Reinhard},
+                     "what happens above 1: clamp, or Reinhard c/(1+c)");
+    changed |= combo("encoding", scene.output.encoding, std::array{Encoding::Linear, Encoding::Srgb},
+                     "pixel encoding: linear (as fixed-function GL) or sRGB");
+
+    if (ImGui::TreeNode("Model transform")) {
+        glm::vec3 scale(scene.model.scale), rotation(scene.model.rotation_deg);
+        const ParamSpec& s = param_spec(ParamId::ModelScale);
+        if (ImGui::DragFloat3("scale", &scale.x, 0.01f, float(s.min), float(s.max), "%.3f",
+                              ImGuiSliderFlags_AlwaysClamp)) {
+            scene.model.scale = glm::clamp(glm::dvec3(scale), s.min, s.max);
+            changed = true;
+        }
+        tooltip("non-uniform scale; normals go through transpose(inverse(mat3(model)))");
+        if (ImGui::DragFloat3("rotation", &rotation.x, 0.5f, -360.0f, 360.0f, "%.1f deg",
+                              ImGuiSliderFlags_AlwaysClamp)) {
+            scene.model.rotation_deg = glm::dvec3(rotation);
+            changed = true;
+        }
+        tooltip("Euler angles in degrees, applied about x, then y, then z");
+        ImGui::TreePop();
+    }
+    if (ImGui::TreeNode("Camera")) {
+        changed |= slider_param("distance", ParamId::CameraDistance, scene.camera.distance, "%.2f");
+        changed |= slider_param("azimuth##camera", ParamId::CameraAzimuth, scene.camera.azimuth_deg, "%.1f deg");
+        changed |= slider_param("elevation##camera", ParamId::CameraElevation, scene.camera.elevation_deg, "%.1f deg");
+        changed |= slider_param("field of view", ParamId::CameraFovY, scene.camera.fov_y_deg, "%.1f deg");
+        if (ImGui::Button("reset camera")) {
+            scene.camera = Camera{};
+            changed = true;
+        }
+        ImGui::TreePop();
+    }
+    return changed;
+}
+
+void draw_stats_panel(const FrameStats& stats) {
+    const auto plot = [](const char* label, const std::deque<float>& series) {
+        if (series.empty()) {
+            ImGui::Text("%s: -", label);
+            return;
+        }
+        std::vector<float> values(series.begin(), series.end());
+        std::vector<float> sorted = values;
+        std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+        char overlay[64];
+        std::snprintf(overlay, sizeof overlay, "last %.2f ms, median %.2f", values.back(),
+                      sorted[sorted.size() / 2]);
+        ImGui::PlotLines(label, values.data(), int(values.size()), 0, overlay, 0.0f, FLT_MAX,
+                         ImVec2(0, 40));
+    };
+    plot("CPU ms", stats.cpu_ms);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    tooltip("CPU time of the preview render call (submission), per drawn frame");
+    plot("GPU ms", stats.gpu_ms);
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    tooltip("GPU time of the preview draw (GL_TIME_ELAPSED query)");
+    ImGui::Text("triangles: %zu", stats.triangles);
+    ImGui::Text("preview: %d x %d", stats.preview_width, stats.preview_height);
+    ImGui::Text("shading: %s", stats.shading_mode.c_str());
+    ImGui::TextWrapped("GL: %s | %s", stats.gl_renderer.c_str(), stats.gl_version.c_str());
+}
+
+}  // namespace phonglab::ui

@@ -1,0 +1,42 @@
+// The editor's panels. Each edits plain data and returns whether it changed anything this
+// frame; widgets come from the parameter table (renderer/params.hpp), so a panel cannot produce
+// a value outside the domain. No GL here.
+#pragma once
+
+#include "renderer/model.hpp"
+
+#include <deque>
+#include <string>
+
+namespace phonglab::ui {
+
+bool draw_light_panel(DirectionalLight& light);
+bool draw_material_panel(Material& material, TermSwitches& terms);
+// Shape, tessellation, background, output mapping, model transform, camera.
+bool draw_view_panel(Scene& scene);
+
+struct FrameStats {
+    std::deque<float> cpu_ms;  // newest last
+    std::deque<float> gpu_ms;
+    std::size_t triangles = 0;
+    std::string shading_mode = "per-fragment Phong, world space";
+    std::string gl_renderer;
+    std::string gl_version;
+    int preview_width = 0, preview_height = 0;
+
+    static constexpr std::size_t kHistory = 120;
+    void push(std::deque<float>& series, float value) {
+        series.push_back(value);
+        if (series.size() > kHistory) series.pop_front();
+    }
+};
+void draw_stats_panel(const FrameStats& stats);
+
+// Widgets shared by the panels (exposed for tests).
+// A float RGB colour editor with HDR values, clamped to the parameter's range; `intensity`
+// adds a multiplier slider (the colour's largest component).
+bool colour_edit(const char* label, glm::vec3& colour, const char* tooltip, bool intensity);
+// The light-direction sphere: drag on the disc to place the light (shift: back hemisphere).
+bool direction_widget(const char* id, glm::vec3& direction, float radius);
+
+}  // namespace phonglab::ui
