@@ -122,6 +122,22 @@ Image read_window(int width, int height) {
     return image;
 }
 
+// Wall time of drawing the scene into a WxH target and waiting for it (glFinish), median of n.
+double median_draw_ms(gl::PhongRenderer& renderer, const Scene& scene, int width, int height, int n) {
+    const gl::OffscreenTarget target(width, height);
+    renderer.render(scene, target);  // warm-up: mesh upload, first-use compilation
+    glFinish();
+    std::vector<double> times;
+    for (int i = 0; i < n; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        renderer.render(scene, target);
+        glFinish();
+        times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+    std::nth_element(times.begin(), times.begin() + std::ptrdiff_t(times.size() / 2), times.end());
+    return times[times.size() / 2];
+}
+
 ImTextureID texture_id(GLuint texture) {
     return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture));
 }
@@ -304,6 +320,7 @@ int run_editor(const EditOptions& options) {
             ui::Commands commands = editor.frame(preview_frame, stats, presets);
             bool force_quit = false;
             std::optional<std::filesystem::path> window_shot;
+            std::optional<EditorScript::Step::Timing> time_preview;
             if (!script.finished()) {
                 EditorScript::Step step = script.step(editor);
                 if (step.error) {
@@ -315,6 +332,7 @@ int run_editor(const EditOptions& options) {
                 if (step.commands.screenshot) commands.screenshot = step.commands.screenshot;
                 force_quit |= step.force_quit;
                 window_shot = step.window_shot;
+                time_preview = step.time_preview;
             }
             ImGui::Render();
 
@@ -386,6 +404,14 @@ int run_editor(const EditOptions& options) {
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
                 }
+            }
+            if (time_preview) {
+                int w = time_preview->width, h = time_preview->height;
+                if (w == 0) glfwGetFramebufferSize(window, &w, &h);
+                std::cout << "time-preview " << w << "x" << h << ": median "
+                          << median_draw_ms(renderer, editor.scene(), w, h, time_preview->frames)
+                          << " ms over " << time_preview->frames << " draws (glFinish each)"
+                          << std::endl;
             }
             if (commands.open || commands.save || commands.screenshot) frames_to_draw = 3;
             if (commands.quit || force_quit) running = false;

@@ -58,6 +58,13 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         return std::nullopt;
     }
     if (verb == "terms") return need(args == 4, "terms D S A E (each 0 or 1)");
+    if (verb == "time-preview") {
+        double n = 0;
+        int w = 0, h = 0;
+        return need((args == 1 || (args == 2 && parse_size(line.words[2], w, h))) &&
+                        to_number(line.words[1], n) && n >= 1,
+                    "time-preview N [WxH]");
+    }
     if (verb == "screenshot") {
         int w = 0, h = 0;
         return need(args == 1 || (args == 2 && parse_size(line.words[2], w, h)), "screenshot PATH [WxH]");
@@ -117,6 +124,10 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         shot.path = line.words[1];
         if (line.words.size() == 3) parse_size(line.words[2], shot.width, shot.height);
         step.commands.screenshot = shot;
+    } else if (verb == "time-preview") {
+        Step::Timing timing{std::stoi(line.words[1]), 0, 0};
+        if (line.words.size() == 3) parse_size(line.words[2], timing.width, timing.height);
+        step.time_preview = timing;
     } else if (verb == "window-shot") {
         step.window_shot = std::filesystem::path(line.words[1]);
     } else if (verb == "open") {

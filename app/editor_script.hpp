@@ -5,6 +5,8 @@
 //   terms D S A E           switch terms on (1) or off (0): diffuse specular ambient emissive
 //   screenshot PATH [WxH]   save the preview as a PNG (as F12 does)
 //   window-shot PATH        save the whole window, UI included, as a PNG (for docs and demos)
+//   time-preview N [WxH]    draw the preview N times at WxH (default: the window's size) with
+//                           glFinish after each, and print the median time on stdout
 //   open PATH | save PATH   as the File menu
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
@@ -31,6 +33,11 @@ public:
         ui::Commands commands;
         bool force_quit = false;
         std::optional<std::filesystem::path> window_shot;
+        struct Timing {
+            int frames;
+            int width, height;  // 0: the window's framebuffer size
+        };
+        std::optional<Timing> time_preview;
         std::optional<std::string> error;  // a value refused at run time: "FILE:LINE: why"
     };
     // Runs the next command (or counts down a wait) against the editor.

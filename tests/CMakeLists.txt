@@ -43,9 +43,15 @@ phonglab_add_test(test_gl
   LABELS gl)
 
 phonglab_add_test(test_presets
-  SOURCES presets/test_preset_io.cpp
+  SOURCES
+    presets/test_preset_io.cpp
+    presets/test_preset_errors.cpp
+    presets/test_preset_save.cpp
+    presets/test_preset_migration.cpp
+    presets/test_preset_library.cpp
   LIBS phonglab_presets
   LABELS pure)
+target_compile_definitions(test_presets PRIVATE PHONGLAB_PRESET_TESTS_LISTED)
 
 phonglab_add_test(test_ui
   SOURCES

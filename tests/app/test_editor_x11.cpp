@@ -245,6 +245,35 @@ TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
     EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/imgui.ini"));
 }
 
+TEST_F(EditorX11, ScriptEditsSavesAndUndoes) {
+    std::ofstream(dir_ / "script.txt") << "# a demo script\n"
+                                          "set material.shininess 64\n"
+                                          "set light.diffuse 2 1 0.5\n"
+                                          "wait 2\n"
+                                          "undo\n"
+                                          "save " << (dir_ / "saved.json").string() << "\n"
+                                          "wait 2\n"
+                                          "quit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    // Saved, so quit does not ask: the editor exits by itself.
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const std::string saved = read_text(dir_ / "saved.json");
+    EXPECT_NE(saved.find("\"shininess\": 64"), std::string::npos) << saved;
+    // Each script line runs in its own frame, so each set is its own undo step: undo took back
+    // only the light change.
+    EXPECT_EQ(saved.find("\"diffuse\": [2, 1, 0.5]"), std::string::npos) << saved;
+}
+
+TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
+    std::ofstream(dir_ / "bad.txt") << "wait 1\nset material.shininess high\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    EXPECT_EQ(editor.wait_for(20s), 2);
+    EXPECT_NE(read_text(dir_ / "editor.log").find("bad.txt:2: not a number: \"high\""), std::string::npos)
+        << read_text(dir_ / "editor.log");
+}
+
 TEST(EditorNoDisplay, SaysSoAndExitsOne) {
     // `phonglab edit` and plain `phonglab` (which opens the editor) alike.
     for (const std::vector<std::string>& args :
