@@ -3,6 +3,8 @@
 #include "renderer/params.hpp"
 #include "ui/item_log.hpp"
 
+#include <imgui_internal.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -54,7 +56,8 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera) {
         zoom(camera, io.MouseWheel);
         result.camera_changed = true;
     }
-    if (ImGui::IsItemHovered() && !ImGui::IsItemActive()) {
+    // The help appears only after the pointer rests on the preview a while, not on every pass.
+    if (ImGui::IsItemHovered() && !ImGui::IsItemActive() && ImGui::GetCurrentContext()->HoveredIdTimer > 1.0f) {
         ImGui::SetTooltip("drag: orbit, wheel: zoom, double-click: reset camera");
     }
     return result;
