@@ -8,6 +8,7 @@
 // left byte-identical.
 #pragma once
 
+#include "renderer/atomic_file.hpp"
 #include "renderer/model.hpp"
 
 #include <cstdint>
@@ -95,12 +96,11 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 [[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
                                                    std::string_view name, const Scene& scene);
 
-// Test seam: the hook is asked before each step of a save and returns an errno value to make
-// that step fail as if the system call had (ENOSPC at Write: the first half of the bytes is
-// written, then the write fails), or 0 to let it run. Not thread-safe; for tests only.
-enum class SaveStep : unsigned char { CreateTemp, Write, Sync, Close, Rename };
-using SaveFaultHook = std::function<int(SaveStep)>;
-void set_save_fault_hook(SaveFaultHook hook);  // an empty hook switches it off
+// Test seam for every atomic write (renderer/atomic_file.hpp): the hook returns an errno to
+// make a step fail. For tests only.
+using SaveStep = WriteStep;
+using SaveFaultHook = WriteFaultHook;
+inline void set_save_fault_hook(SaveFaultHook hook) { set_write_fault_hook(std::move(hook)); }
 
 // A file name stem (no extension) for a preset name: letters, digits and most punctuation are
 // kept (UTF-8 too), spaces become '-', path separators and the characters Windows forbids

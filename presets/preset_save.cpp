@@ -2,31 +2,21 @@
 // safe file names (sanitize_file_name).
 #include "presets/preset_detail.hpp"
 #include "presets/preset_io.hpp"
+#include "renderer/atomic_file.hpp"
 #include "renderer/params.hpp"
 
-#include <atomic>
 #include <cerrno>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <string>
 
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 namespace phonglab {
 namespace detail {
 
-const char* not_regular_kind(unsigned mode) {
-    if (S_ISDIR(mode)) return "is a directory, not a regular file";
-    if (S_ISFIFO(mode)) return "is a FIFO (named pipe), not a regular file";
-    if (S_ISCHR(mode)) return "is a character device, not a regular file";
-    if (S_ISBLK(mode)) return "is a block device, not a regular file";
-    if (S_ISSOCK(mode)) return "is a socket, not a regular file";
-    if (S_ISLNK(mode)) return "is a symbolic link, not a regular file";
-    return "is not a regular file";
-}
+const char* not_regular_kind(unsigned mode) { return describe_not_regular(mode); }
 
 namespace {
 
@@ -164,59 +154,6 @@ bool is_object_key(std::string_view pointer) {
     return false;
 }
 
-// ---------------------------------------------------------------------------------------------
-// The atomic write
-// ---------------------------------------------------------------------------------------------
-
-SaveFaultHook& fault_hook() {
-    static SaveFaultHook hook;
-    return hook;
-}
-
-int injected(SaveStep step) {
-    const SaveFaultHook& hook = fault_hook();
-    return hook ? hook(step) : 0;
-}
-
-std::atomic<unsigned long> temp_counter{0};
-
-// The temporary file of a save: closed and removed unless it was renamed into place.
-struct TempFile {
-    std::string path;
-    int fd = -1;
-    bool renamed = false;
-    TempFile() = default;
-    TempFile(const TempFile&) = delete;
-    TempFile& operator=(const TempFile&) = delete;
-    ~TempFile() {
-        if (fd >= 0) ::close(fd);
-        if (!renamed && !path.empty()) ::unlink(path.c_str());
-    }
-};
-
-// Writes all of `data`; false with errno set on failure.
-bool write_all(int fd, std::string_view data) {
-    if (const int err = injected(SaveStep::Write)) {
-        const std::string_view half = data.substr(0, data.size() / 2);
-        [[maybe_unused]] const bool ignored = ::write(fd, half.data(), half.size()) >= 0;
-        errno = err;
-        return false;
-    }
-    while (!data.empty()) {
-        const ssize_t n = ::write(fd, data.data(), data.size());
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return false;
-        }
-        if (n == 0) {
-            errno = EIO;
-            return false;
-        }
-        data.remove_prefix(static_cast<std::size_t>(n));
-    }
-    return true;
-}
-
 // The first `max` bytes of `text`, cut between UTF-8 characters.
 std::string_view cut_utf8(std::string_view text, std::size_t max) {
     if (text.size() <= max) return text;
@@ -266,7 +203,6 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
     return out + "\n}\n";
 }
 
-void set_save_fault_hook(SaveFaultHook hook) { fault_hook() = std::move(hook); }
 
 std::optional<SaveError> save_preset(const std::filesystem::path& path, std::string_view name, const Scene& scene) {
     Preset preset;
@@ -277,71 +213,12 @@ std::optional<SaveError> save_preset(const std::filesystem::path& path, std::str
 
 std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset) {
     const std::string label = path.string();
-    bool replacing = false;
-    const auto fail = [&](const std::string& why) {
-        return SaveError{label + ": cannot save: " + why +
-                         (replacing ? " (the existing file is unchanged)" : " (nothing was written)")};
-    };
-
     auto serialized = serialize_preset(preset);
-    if (auto* error = std::get_if<SaveError>(&serialized)) return fail(error->message);
-    const std::string& text = std::get<std::string>(serialized);
-
-    const std::string file_name = path.filename().string();
-    if (file_name.empty() || file_name == "." || file_name == "..") return fail("not a file name");
-    struct stat target {};
-    if (::lstat(path.c_str(), &target) == 0) {
-        replacing = true;
-        if (S_ISLNK(target.st_mode)) return fail("is a symbolic link; refusing to replace it with a file");
-        if (!S_ISREG(target.st_mode)) return fail(std::string(detail::not_regular_kind(target.st_mode)) + "; refusing to replace it");
-    } else if (errno != ENOENT) {
-        return fail(std::strerror(errno));
+    if (auto* error = std::get_if<SaveError>(&serialized)) {
+        return SaveError{label + ": cannot save: " + error->message + " (nothing was written)"};
     }
-    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-
-    // The temporary file, beside the target so that the rename stays within one file system.
-    TempFile tmp;
-    int err = 0;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string candidate =
-            (folder / ("." + std::string(cut_utf8(file_name, 64)) + ".tmp-" + std::to_string(::getpid()) + "-" +
-                       std::to_string(temp_counter.fetch_add(1))))
-                .string();
-        err = injected(SaveStep::CreateTemp);
-        if (err == 0) {
-            const int fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOCTTY, 0666);
-            if (fd >= 0) {
-                tmp.fd = fd;
-                tmp.path = candidate;
-                break;
-            }
-            err = errno;
-        }
-        if (err != EEXIST) break;
-    }
-    if (tmp.fd < 0) return fail("cannot create a temporary file in " + folder.string() + ": " + std::strerror(err));
-    if (replacing) (void)::fchmod(tmp.fd, target.st_mode & 07777);  // keep the file's permissions
-
-    if (!write_all(tmp.fd, text)) return fail("cannot write the temporary file: " + std::string(std::strerror(errno)));
-    err = injected(SaveStep::Sync);
-    if (err == 0 && ::fsync(tmp.fd) != 0) err = errno;
-    if (err != 0) return fail("cannot sync the temporary file: " + std::string(std::strerror(err)));
-    err = injected(SaveStep::Close);
-    const int fd = tmp.fd;
-    tmp.fd = -1;
-    if (::close(fd) != 0 && err == 0) err = errno;
-    if (err != 0) return fail("cannot close the temporary file: " + std::string(std::strerror(err)));
-
-    err = injected(SaveStep::Rename);
-    if (err == 0 && ::rename(tmp.path.c_str(), path.c_str()) != 0) err = errno;
-    if (err != 0) return fail("cannot move the temporary file into place: " + std::string(std::strerror(err)));
-    tmp.renamed = true;
-
-    // Make the rename durable. Best effort: the new file is in place whatever happens here.
-    const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir >= 0) {
-        (void)::fsync(dir);
-        ::close(dir);
+    if (auto failure = write_file_atomically(path, std::get<std::string>(serialized))) {
+        return SaveError{label + ": cannot save: " + failure->describe()};
     }
     return std::nullopt;
 }

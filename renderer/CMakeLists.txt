@@ -7,6 +7,7 @@ add_library(phonglab_core STATIC
   mesh.cpp
   reference_renderer.cpp
   png_io.cpp
+  atomic_file.cpp
   image_compare.cpp
 )
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})

@@ -217,10 +217,6 @@ glm::dvec3 blend(const Curve& curve, const Basis& bv) {
     return bv[0] * curve[0] + bv[1] * curve[1] + bv[2] * curve[2] + bv[3] * curve[3];
 }
 
-glm::dvec3 evaluate_position(const ControlNet& net, double u, double v) {
-    return blend(blend_u(net, bernstein(u)), bernstein(v));
-}
-
 glm::dvec3 evaluate_cross(const ControlNet& net, double u, double v) {
     const Basis bu = bernstein(u);
     const Basis bv = bernstein(v);

@@ -1,8 +1,9 @@
 #include "renderer/png_io.hpp"
 
+#include "renderer/atomic_file.hpp"
+
 #include <png.h>
 
-#include <atomic>
 #include <cerrno>
 #include <csetjmp>
 #include <cstddef>
@@ -13,8 +14,6 @@
 #include <system_error>
 #include <vector>
 
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace phonglab {
 namespace {
@@ -31,7 +30,8 @@ constexpr std::size_t kMessageSize = 256;
 
 // Shared by the error callbacks (error_ptr) and the I/O callbacks (io_ptr).
 struct PngContext {
-    std::FILE* fp = nullptr;
+    std::FILE* fp = nullptr;                   // reading: the file
+    std::vector<unsigned char>* out = nullptr; // writing: the encoded bytes
     int io_errno = 0;        // errno of a failed read or write, 0 if none
     bool io_eof = false;     // a read ran past the end of the file
     char message[kMessageSize] = {};
@@ -63,23 +63,13 @@ void on_png_read(png_structp png, png_bytep data, png_size_t length) {
     }
 }
 
+// Encoding goes to memory; the file is written in one atomic step afterwards.
 void on_png_write(png_structp png, png_bytep data, png_size_t length) {
     auto* ctx = static_cast<PngContext*>(png_get_io_ptr(png));
-    errno = 0;
-    if (std::fwrite(data, 1, length, ctx->fp) != length) {
-        ctx->io_errno = errno != 0 ? errno : EIO;
-        png_error(png, "write error");
-    }
+    ctx->out->insert(ctx->out->end(), data, data + length);
 }
 
-void on_png_flush(png_structp png) {
-    auto* ctx = static_cast<PngContext*>(png_get_io_ptr(png));
-    errno = 0;
-    if (std::fflush(ctx->fp) != 0) {
-        ctx->io_errno = errno != 0 ? errno : EIO;
-        png_error(png, "write error");
-    }
-}
+void on_png_flush(png_structp) {}
 
 struct WriteJob {
     png_uint_32 width;
@@ -209,24 +199,6 @@ struct File {
     }
 };
 
-// The temporary file of a write: closed and removed unless the rename succeeded.
-struct TempFile {
-    std::filesystem::path path;
-    std::FILE* fp = nullptr;
-    bool keep = false;
-    TempFile() = default;
-    TempFile(const TempFile&) = delete;
-    TempFile& operator=(const TempFile&) = delete;
-    ~TempFile() {
-        if (fp != nullptr) {
-            std::fclose(fp);
-        }
-        if (!keep && !path.empty()) {
-            ::unlink(path.c_str());
-        }
-    }
-};
-
 // Keywords: 1-79 printable ASCII characters, no leading, trailing or doubled spaces (the PNG
 // rules, restricted to ASCII so that the Latin-1 keyword reads back as the same UTF-8 string).
 void check_keyword(const std::filesystem::path& path, const std::string& keyword) {
@@ -270,7 +242,6 @@ std::string latin1_to_utf8(const char* s, std::size_t n) {
     return out;
 }
 
-std::atomic<unsigned long> temp_counter{0};
 
 }  // namespace
 
@@ -292,19 +263,6 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngT
         if (value.find('\0') != std::string::npos) {
             fail(path, "text for keyword \"" + keyword + "\" contains a NUL character");
         }
-    }
-
-    const std::filesystem::path name = path.filename();
-    if (name.empty() || name == "." || name == "..") {
-        fail(path, "not a file name");
-    }
-    std::error_code ec;
-    const std::filesystem::file_status target = std::filesystem::status(path, ec);
-    if (std::filesystem::is_directory(target)) {
-        fail(path, "is a directory");
-    }
-    if (std::filesystem::exists(target) && !std::filesystem::is_regular_file(target)) {
-        fail(path, "exists and is not a regular file");  // never replace devices, FIFOs, sockets
     }
 
     // Prepare the libpng inputs: row pointers and text entries (pointing into `image`/`text`).
@@ -330,37 +288,10 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngT
         chunks.push_back(t);
     }
 
-    // Create the temporary file beside the target.
-    const std::filesystem::path dir = path.parent_path();
-    TempFile tmp;
-    int fd = -1;
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        const std::string tmp_name = name.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-                                     std::to_string(temp_counter.fetch_add(1));
-        const std::filesystem::path candidate = dir.empty() ? std::filesystem::path(tmp_name)
-                                                            : dir / tmp_name;
-        fd = ::open(candidate.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-        if (fd >= 0) {
-            tmp.path = candidate;
-            break;
-        }
-        if (errno != EEXIST) {
-            break;
-        }
-    }
-    if (fd < 0) {
-        fail(path, "cannot create temporary file: " + errno_text(errno));
-    }
-    tmp.fp = ::fdopen(fd, "wb");
-    if (tmp.fp == nullptr) {
-        const int err = errno;
-        ::close(fd);
-        fail(path, "cannot create temporary file: " + errno_text(err));
-    }
-
     // Encode.
+    std::vector<unsigned char> encoded;
     PngContext ctx;
-    ctx.fp = tmp.fp;
+    ctx.out = &encoded;
     WriteStructs ws;
     ws.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, on_png_error, on_png_warning);
     if (ws.png == nullptr) {
@@ -376,38 +307,10 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngT
                        rows.data(), chunks.empty() ? nullptr : chunks.data(),
                        static_cast<int>(chunks.size())};
     if (!encode_png(ws.png, ws.info, &job)) {
-        if (ctx.io_errno != 0) {
-            fail(path, "cannot write temporary file: " + errno_text(ctx.io_errno));
-        }
         fail(path, std::string("cannot encode PNG: ") + ctx.message);
     }
-
-    // Make the bytes durable, then move them into place.
-    errno = 0;
-    if (std::fflush(tmp.fp) != 0) {
-        fail(path, "cannot write temporary file: " + errno_text(errno != 0 ? errno : EIO));
-    }
-    if (::fsync(::fileno(tmp.fp)) != 0) {
-        fail(path, "cannot sync temporary file: " + errno_text(errno));
-    }
-    std::FILE* fp = tmp.fp;
-    tmp.fp = nullptr;
-    errno = 0;
-    if (std::fclose(fp) != 0) {
-        fail(path, "cannot close temporary file: " + errno_text(errno != 0 ? errno : EIO));
-    }
-    std::filesystem::rename(tmp.path, path, ec);
-    if (ec) {
-        fail(path, "cannot rename temporary file into place: " + ec.message());
-    }
-    tmp.keep = true;
-
-    // Best effort: make the rename itself durable.
-    const int dir_fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir_fd >= 0) {
-        ::fsync(dir_fd);
-        ::close(dir_fd);
-    }
+    const std::string_view bytes(reinterpret_cast<const char*>(encoded.data()), encoded.size());
+    if (auto failure = write_file_atomically(path, bytes)) fail(path, failure->describe());
 }
 
 Image read_png(const std::filesystem::path& path, PngText* text) {

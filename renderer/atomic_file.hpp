@@ -1,0 +1,38 @@
+// Writing a file so that nothing is ever lost: the bytes go to a new temporary file beside the
+// target (O_CREAT|O_EXCL), are written, fsync'ed and closed, then the temporary is renamed over
+// the target and the folder is fsync'ed (best effort: the file is in place by then). On any
+// failure the previous file is byte-identical and no temporary file is left. Only regular files
+// are replaced (never a directory, symbolic link, FIFO or device); an existing file keeps its
+// permission bits. Presets, exports and PNGs are all written through here.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace phonglab {
+
+struct WriteFailure {
+    std::string why;         // "cannot write the temporary file: No space left on device"
+    bool replacing = false;  // an existing file was there (and is unchanged)
+
+    // "<why> (the existing file is unchanged)" or "<why> (nothing was written)".
+    std::string describe() const;
+};
+
+[[nodiscard]] std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path,
+                                                                std::string_view data);
+
+// "is a directory, not a regular file", "is a FIFO (named pipe), not a regular file", ...
+const char* describe_not_regular(unsigned mode);
+
+// Test seam: the hook is asked before each step and returns an errno value to make that step
+// fail as if the system call had (ENOSPC at Write: the first half of the bytes is written,
+// then the write fails), or 0 to let it run. Not thread-safe; for tests only.
+enum class WriteStep : unsigned char { CreateTemp, Write, Sync, Close, Rename };
+using WriteFaultHook = std::function<int(WriteStep)>;
+void set_write_fault_hook(WriteFaultHook hook);  // an empty hook switches it off
+
+}  // namespace phonglab
