@@ -6,11 +6,10 @@ add_executable(phonglab
   editor_app.cpp
   editor_script.cpp
   preset_files.cpp
+  preset_commands.cpp
   user_dirs.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})
-target_compile_definitions(phonglab PRIVATE
-  PHONGLAB_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/presets/library")
 target_link_libraries(phonglab PRIVATE phonglab_gl phonglab_presets phonglab_ui CLI11::CLI11
   nlohmann_json::nlohmann_json PkgConfig::GLFW ${CMAKE_DL_LIBS})
 set_target_properties(phonglab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -209,7 +209,7 @@ int run_editor(const EditOptions& options) {
         }
     }
     const std::filesystem::path start_file =
-        options.preset.empty() ? library_preset_dir() / "default.json" : std::filesystem::path(options.preset);
+        options.preset.empty() ? library_dir() / "default.json" : std::filesystem::path(options.preset);
     Scene start_scene;
     {
         PresetResult result = load_preset(start_file);
@@ -281,7 +281,7 @@ int run_editor(const EditOptions& options) {
         Thumbnails thumbnails;
         ui::Editor editor(start_scene, start_file, user_preset_dir());
         std::filesystem::create_directories(user_preset_dir(), ec);
-        std::vector<ui::PresetEntry> presets = list_presets(library_preset_dir(), user_preset_dir());
+        std::vector<ui::PresetEntry> presets = list_presets(library_dir(), user_preset_dir());
 
         ui::FrameStats stats;
         stats.gl_renderer = info.renderer;
@@ -392,7 +392,7 @@ int run_editor(const EditOptions& options) {
                     editor.failed(*problem);
                 } else {
                     editor.saved(*commands.save);
-                    presets = list_presets(library_preset_dir(), user_preset_dir());
+                    presets = list_presets(library_dir(), user_preset_dir());
                 }
             }
             if (commands.screenshot) {

@@ -1,5 +1,6 @@
 // phonglab's command line: wires the renderer, the presets and the editor together.
 #include "app/editor_app.hpp"
+#include "app/preset_commands.hpp"
 #include "app/render_command.hpp"
 
 #include <CLI/CLI.hpp>
@@ -13,6 +14,8 @@ int main(int argc, char** argv) {
     phonglab::EditOptions edit_options;
     CLI::App* render = phonglab::add_render_command(app, render_options);
     CLI::App* edit = phonglab::add_edit_command(app, edit_options);
+    phonglab::PresetCommandOptions preset_options;
+    const phonglab::PresetCommands preset_commands = phonglab::add_preset_commands(app, preset_options);
     app.require_subcommand(0, 1);
 
     try {
@@ -26,6 +29,9 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (render->parsed()) return phonglab::run_render(render_options);
+    if (preset_commands.export_command->parsed()) return phonglab::run_export(preset_options);
+    if (preset_commands.import_command->parsed()) return phonglab::run_import(preset_options);
+    if (preset_commands.presets_command->parsed()) return phonglab::run_list_presets();
     (void)edit;
     return phonglab::run_editor(edit_options);
 }

@@ -15,6 +15,5 @@ std::filesystem::path xdg(const char* variable, const char* fallback_under_home)
 
 std::filesystem::path config_dir() { return xdg("XDG_CONFIG_HOME", ".config") / "phonglab"; }
 std::filesystem::path user_preset_dir() { return xdg("XDG_DATA_HOME", ".local/share") / "phonglab" / "presets"; }
-std::filesystem::path library_preset_dir() { return PHONGLAB_LIBRARY_DIR; }
 
 }  // namespace phonglab

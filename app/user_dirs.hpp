@@ -9,7 +9,5 @@ namespace phonglab {
 
 std::filesystem::path config_dir();
 std::filesystem::path user_preset_dir();
-// The built-in preset library shipped with the source tree.
-std::filesystem::path library_preset_dir();
 
 }  // namespace phonglab

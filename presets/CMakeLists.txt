@@ -4,6 +4,7 @@ add_library(phonglab_presets STATIC
   preset_library.cpp
   preset_migration.cpp
   json_position_index.cpp
+  preset_export.cpp
 )
 target_compile_options(phonglab_presets PRIVATE ${PHONGLAB_WARNINGS})
 # nlohmann_json is PUBLIC only so that tests (which check the schema and the migration step)

@@ -23,6 +23,17 @@ std::string triple(const glm::vec3& c, const char* separator = " ") {
     return number(c.x) + separator + number(c.y) + separator + number(c.z);
 }
 
+// A float literal for GLSL ("0.0", "76.8") or C++ ("0.0f"): always with a point or exponent.
+std::string literal(float value, const char* suffix) {
+    std::string text = number(value);
+    if (text.find_first_of(".e") == std::string::npos) text += ".0";
+    return text + suffix;
+}
+
+std::string literals(const glm::vec3& c, const char* suffix) {
+    return literal(c.x, suffix) + ", " + literal(c.y, suffix) + ", " + literal(c.z, suffix);
+}
+
 // A name safe as an MTL token or a C identifier.
 std::string identifier(const std::string& name, bool c_identifier) {
     std::string out;
@@ -87,16 +98,16 @@ ExportResult export_glsl(const std::string& name, const Material& m) {
         << "struct Material {\n    vec3 ambient;\n    vec3 diffuse;\n    vec3 specular;\n"
         << "    vec3 emissive;\n    float shininess;\n};\n"
         << "const Material " << id << " = Material(\n"
-        << "    vec3(" << triple(m.ambient, ", ") << "),\n"
-        << "    vec3(" << triple(m.diffuse, ", ") << "),\n"
-        << "    vec3(" << triple(m.specular, ", ") << "),\n"
-        << "    vec3(" << triple(m.emissive, ", ") << "),\n"
-        << "    " << number(m.shininess) << ");\n\n"
+        << "    vec3(" << literals(m.ambient, "") << "),\n"
+        << "    vec3(" << literals(m.diffuse, "") << "),\n"
+        << "    vec3(" << literals(m.specular, "") << "),\n"
+        << "    vec3(" << literals(m.emissive, "") << "),\n"
+        << "    " << literal(m.shininess, "") << ");\n\n"
         << "// C++ (glm), the same values, e.g. for glUniform3fv:\n"
         << "// struct Material { glm::vec3 ambient, diffuse, specular, emissive; float shininess; };\n"
-        << "// const Material " << id << "{{" << triple(m.ambient, "f, ") << "f}, {"
-        << triple(m.diffuse, "f, ") << "f}, {" << triple(m.specular, "f, ") << "f}, {"
-        << triple(m.emissive, "f, ") << "f}, " << number(m.shininess) << "f};\n";
+        << "// const Material " << id << "{{" << literals(m.ambient, "f") << "}, {"
+        << literals(m.diffuse, "f") << "}, {" << literals(m.specular, "f") << "}, {"
+        << literals(m.emissive, "f") << "}, " << literal(m.shininess, "f") << "};\n";
     return {out.str(), {}};
 }
 

@@ -8,6 +8,7 @@ packages=(
   libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev
   nlohmann-json3-dev libstb-dev python3-glad libcli11-dev libpng-dev libtinyobjloader-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
+  clang libclang-rt-14-dev
   xvfb xdotool x11-apps
 )
 

@@ -39,7 +39,7 @@ phonglab_add_test(test_gl
     gl/gl_test_support.cpp
     gl/test_gl_objects.cpp
     gl/test_phong_vs_reference.cpp
-  LIBS phonglab_gl
+  LIBS phonglab_gl phonglab_presets
   LABELS gl)
 
 phonglab_add_test(test_presets
@@ -49,6 +49,7 @@ phonglab_add_test(test_presets
     presets/test_preset_save.cpp
     presets/test_preset_migration.cpp
     presets/test_preset_library.cpp
+    presets/test_preset_export.cpp
   LIBS phonglab_presets
   LABELS pure)
 target_compile_definitions(test_presets PRIVATE PHONGLAB_PRESET_TESTS_LISTED)
@@ -74,3 +75,5 @@ phonglab_add_test(test_editor_x11
   LABELS gui)
 target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_editor_x11 phonglab)
+
+add_subdirectory(fuzz)

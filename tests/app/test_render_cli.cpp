@@ -498,4 +498,52 @@ TEST_F(RenderCli, UnknownSubcommandIsAUsageError) {
     EXPECT_TRUE(dir_entries(work_).empty());
 }
 
+// `phonglab export`, `import` and `presets`.
+TEST_F(RenderCli, ExportImportRoundTripThroughTheCommandLine) {
+    const fs::path gold = source_dir() / "presets" / "library" / "gold.json";
+    RunResult r = run({"export", gold.string(), "--format", "mtl", "-o", "gold.mtl"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    fs::create_directory(work_ / "imported");
+    r = run({"import", "gold.mtl", "-o", "imported"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.out, "imported/gold.json\n") << describe(r);
+    // The imported preset holds the very material block of the original (canonical text), and
+    // no light: an imported material keeps the user's light.
+    const auto material_block = [](const fs::path& path) {
+        std::ifstream in(path);
+        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const auto start = text.find("\"material\"");
+        return start == std::string::npos ? std::string() : text.substr(start, text.find('}', start) - start);
+    };
+    EXPECT_FALSE(material_block(gold).empty());
+    EXPECT_EQ(material_block(work_ / "imported" / "gold.json"), material_block(gold));
+    std::ifstream imported_file(work_ / "imported" / "gold.json");
+    const std::string imported_text((std::istreambuf_iterator<char>(imported_file)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(imported_text.find("\"light\""), std::string::npos) << imported_text;
+
+    r = run({"export", gold.string(), "--format", "threejs"});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("\"type\": \"MeshPhongMaterial\""), std::string::npos) << r.out;
+    EXPECT_NE(r.err.find("m_a"), std::string::npos) << "the ambient loss is reported: " << r.err;
+
+    r = run({"presets"});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("emerald"), std::string::npos) << r.out;
+}
+
+TEST_F(RenderCli, ExportAndImportRefuseBadInput) {
+    RunResult r = run({"export", default_preset().string(), "--format", "fbx"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--format"), std::string::npos) << r.err;
+    r = run({"export", "missing.json", "--format", "mtl"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+    { std::ofstream(work_ / "bad.mtl") << "newmtl x\nKd 1 1\n"; }
+    r = run({"import", "bad.mtl", "-o", "."});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("bad.mtl:2: Kd: expected 3 number(s), got 2"), std::string::npos) << r.err;
+    r = run({"import", "bad.mtl", "-o", "no-such-folder"});
+    EXPECT_EQ(r.exit_code, 2);
+}
+
 }  // namespace

@@ -130,3 +130,23 @@ TEST(PhongRenderer, SameSceneTwiceGivesTheSameBytes) {
 
 }  // namespace
 }  // namespace phonglab
+
+// The GLSL an export writes compiles as it stands in a real shader.
+#include "presets/preset_export.hpp"
+
+namespace phonglab {
+namespace {
+
+TEST(GlslExport, SnippetCompilesInAFragmentShader) {
+    testing::gl_context();
+    Material m;
+    m.emissive = {0.25f, 0.0f, 1.5f};
+    const std::string snippet = export_glsl("test material", m).text;
+    const std::string source = "#version 330 core\n" + snippet +
+                               "out vec4 colour;\n"
+                               "void main() { colour = vec4(test_material.diffuse * test_material.shininess, 1.0); }\n";
+    EXPECT_NO_THROW((void)gl::compile_shader(GL_FRAGMENT_SHADER, source, "export.frag"));
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -1,0 +1,26 @@
+// libFuzzer target for the preset loader: every input either loads or gives an error, never a
+// crash or a hang; what loads is in range and survives save -> load unchanged.
+#include "presets/preset_io.hpp"
+#include "renderer/params.hpp"
+
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    const phonglab::PresetResult result = phonglab::parse_preset(text, "fuzz.json");
+    if (const auto* error = std::get_if<phonglab::PresetError>(&result)) {
+        if (error->message.rfind("fuzz.json", 0) != 0) std::abort();  // errors name the file
+        return 0;
+    }
+    const phonglab::Preset& preset = std::get<phonglab::Preset>(result);
+    if (phonglab::validate(preset.scene)) std::abort();  // loaded values are in range
+    const auto saved = phonglab::serialize_preset(preset);
+    if (const auto* text_out = std::get_if<std::string>(&saved)) {
+        const phonglab::PresetResult again = phonglab::parse_preset(*text_out, "again.json");
+        const auto* reloaded = std::get_if<phonglab::Preset>(&again);
+        if (!reloaded || !(reloaded->scene == preset.scene)) std::abort();  // round trip
+    }
+    return 0;
+}
