@@ -47,7 +47,7 @@ Scene build_scene(const RenderOptions& options) {
         scene = preset.scene;
     }
     if (options.shape && !parse_shape(*options.shape, scene.shape)) {
-        throw UsageError{"--shape: must be sphere, cube, plane or torus, got \"" + *options.shape + "\""};
+        throw UsageError{"--shape: must be one of " + shape_names(false) + ", got \"" + *options.shape + "\""};
     }
     if (options.tessellation) {
         const ParamSpec& spec = param_spec(ParamId::Tessellation);
@@ -86,7 +86,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
     render->add_option("preset", options.preset, "Preset file (.json); omit for the defaults");
     render->add_option("-o,--output", options.output, "PNG file to write")->required();
     render->add_option("--size", options.size, "Image size as WIDTHxHEIGHT")->capture_default_str();
-    render->add_option("--shape", options.shape, "Preview shape: sphere, cube, plane, torus");
+    render->add_option("--shape", options.shape, "Preview shape: " + shape_names(false));
     render->add_option("--tessellation", options.tessellation,
                        "Subdivision level 0-7 of the shape (default 4)");
     render->add_option("--tone-map", options.tone_map,

@@ -268,7 +268,7 @@ Preset read_document(const json& doc, const Reader& read, const Scene& base, std
     preset.sections.view = false;
     if (const json* view = read.object(doc, "/view", false)) {
         preset.sections.view = true;
-        read.name(*view, "/view/shape", parse_shape, scene.shape, "\"sphere\", \"cube\", \"plane\", \"torus\"");
+        read.name(*view, "/view/shape", parse_shape, scene.shape, shape_names(true).c_str());
         read.param(*view, ParamId::Tessellation, scene, false);
         read.param(*view, ParamId::Background, scene, false);
         read.check_unknown(*view, "/view", unknown);

@@ -5,6 +5,8 @@ add_library(phonglab_core STATIC
   params.cpp
   camera.cpp
   mesh.cpp
+  mesh_teapot.cpp
+  mesh_obj.cpp
   reference_renderer.cpp
   png_io.cpp
   atomic_file.cpp
@@ -13,7 +15,7 @@ add_library(phonglab_core STATIC
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})
 target_compile_definitions(phonglab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE PNG::PNG)
+target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE PNG::PNG tinyobjloader::tinyobjloader)
 
 # phonglab_gl: everything that talks to OpenGL, through the glad loader.
 add_library(phonglab_gl STATIC

@@ -1,5 +1,7 @@
 #include "renderer/mesh.hpp"
 
+#include "renderer/mesh_teapot.hpp"
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -211,6 +213,7 @@ Mesh make_mesh(Shape shape, int level) {
         case Shape::Cube: return make_cube(level);
         case Shape::Plane: return make_plane(level);
         case Shape::Torus: return make_torus(level);
+        case Shape::Teapot: return make_teapot(std::max(level - 2, 0));
     }
     return make_sphere(level);
 }

@@ -28,7 +28,9 @@ inline constexpr int kMaxTessellation = 7;
 //   sphere: icosahedron subdivided `level` times, 20 * 4^level triangles, vertices on the sphere;
 //   cube:   each face a (2^level x 2^level) grid, flat normals;
 //   plane:  a (2^level x 2^level) grid;
-//   torus:  6 * 2^level segments around the ring, 3 * 2^level around the tube.
+//   torus:  6 * 2^level segments around the ring, 3 * 2^level around the tube;
+//   teapot: its 32 Bezier patches, each a grid of 2^(level-1) (at least 2) segments a side
+//           (mesh_teapot.hpp), so level 4 is about as many triangles as the level-4 sphere.
 Mesh make_mesh(Shape shape, int level);
 Mesh make_sphere(int level);
 Mesh make_cube(int level);

@@ -16,7 +16,6 @@
 #include <fstream>
 #include <limits>
 #include <optional>
-#include <regex>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -50,24 +49,30 @@ std::vector<std::string> nonempty_lines(const std::string& text) {
 }
 
 // The line number in one of tinyobjloader's messages ("... line 12.)", "line: 12"), if any.
-std::optional<std::size_t> line_in_message(const std::string& message) {
-    static const std::regex pattern{R"(line:?\s*([0-9]+))"};
-    std::smatch match;
-    if (!std::regex_search(message, match, pattern)) return std::nullopt;
-    std::size_t line = 0;
-    const std::string digits = match[1].str();
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), line);
-    if (ec != std::errc{} || end != digits.data() + digits.size() || line == 0) return std::nullopt;
-    return line;
+std::optional<std::size_t> line_in_message(std::string_view message) {
+    for (std::size_t at = message.find("line"); at != std::string_view::npos;
+         at = message.find("line", at + 4)) {
+        std::size_t pos = at + 4;
+        if (pos < message.size() && message[pos] == ':') ++pos;
+        while (pos < message.size() && (message[pos] == ' ' || message[pos] == '\t')) ++pos;
+        std::size_t line = 0;
+        const auto [end, ec] =
+            std::from_chars(message.data() + pos, message.data() + message.size(), line);
+        if (ec == std::errc{} && end != message.data() + pos && line > 0) return line;
+    }
+    return std::nullopt;
 }
 
 // tinyobjloader's parse failures, reworded: "Failed parse `f' line(e.g. zero value for face
 // index. line 3.)" becomes "malformed `f' line (an index is zero or not a number)".
 std::string reword_parse_error(const std::string& message) {
-    static const std::regex failed{R"(^Failed parse `(\w+)' line)"};
-    std::smatch match;
-    if (std::regex_search(message, match, failed)) {
-        return "malformed `" + match[1].str() + "' line (an index is zero or not a number)";
+    constexpr std::string_view prefix = "Failed parse `";
+    if (message.rfind(prefix, 0) == 0) {
+        const std::size_t end = message.find('\'', prefix.size());
+        if (end != std::string::npos) {
+            return "malformed `" + message.substr(prefix.size(), end - prefix.size()) +
+                   "' line (an index is zero or not a number)";
+        }
     }
     return message;
 }
@@ -329,7 +334,9 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         }
     }
     if (triangles.empty()) {
-        return fail("no faces (all " + std::to_string(zero_area) + " triangles have zero area)");
+        return fail(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
+                                   : "no faces (all " + std::to_string(zero_area) +
+                                         " triangles have zero area)");
     }
     if (zero_area > 0) {
         result.warnings.push_back(located(

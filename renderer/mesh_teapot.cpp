@@ -226,7 +226,7 @@ glm::dvec3 evaluate_cross(const ControlNet& net, double u, double v) {
 }
 
 // |dP/du x dP/dv| below this (data units; the teapot is about 6 units long, and the
-// smallest genuine value on the finest grid is about 1e-2) means a degenerate point.
+// smallest genuine value on the finest grid is about 3e-2) means a degenerate point.
 constexpr double kDegenerateCross = 1e-9;
 
 // The unit normal cross(dP/du, dP/dv) / |...| at (u, v), the outward one. At a degenerate
@@ -268,7 +268,8 @@ CollapsedEdges collapsed_edges(const ControlNet& net) {
 
 // Centre (of the bounding box) and scale (to radius 1) of the surface, measured on the
 // finest grid. Every level's grid (2 << level segments) is a subset of it, evaluated the
-// same way, so no level's vertex lies outside the unit sphere.
+// same way, so no level's vertex lies outside the unit sphere (up to float rounding) and the
+// placement does not change with the level.
 struct Placement {
     glm::dvec3 centre{0.0};
     double scale = 1.0;

@@ -6,8 +6,9 @@
 namespace phonglab {
 namespace {
 
-constexpr std::array<std::pair<Shape, std::string_view>, 4> kShapes{{
-    {Shape::Sphere, "sphere"}, {Shape::Cube, "cube"}, {Shape::Plane, "plane"}, {Shape::Torus, "torus"}}};
+constexpr std::array<std::pair<Shape, std::string_view>, 5> kShapes{{
+    {Shape::Sphere, "sphere"}, {Shape::Cube, "cube"}, {Shape::Plane, "plane"}, {Shape::Torus, "torus"},
+    {Shape::Teapot, "teapot"}}};
 constexpr std::array<std::pair<ToneMap, std::string_view>, 2> kToneMaps{{
     {ToneMap::Clamp, "clamp"}, {ToneMap::Reinhard, "reinhard"}}};
 constexpr std::array<std::pair<Encoding, std::string_view>, 2> kEncodings{{
@@ -39,6 +40,15 @@ std::string_view to_string(Shape shape) { return name_of(kShapes, shape); }
 std::string_view to_string(ToneMap tone_map) { return name_of(kToneMaps, tone_map); }
 std::string_view to_string(Encoding encoding) { return name_of(kEncodings, encoding); }
 bool parse_shape(std::string_view text, Shape& out) { return value_of(kShapes, text, out); }
+std::string shape_names(bool quoted) {
+    std::string out;
+    for (const auto& [shape, name] : kShapes) {
+        if (!out.empty()) out += ", ";
+        out += quoted ? "\"" + std::string(name) + "\"" : std::string(name);
+    }
+    return out;
+}
+bool has_analytic_form(Shape shape) { return shape != Shape::Teapot; }
 bool parse_tone_map(std::string_view text, ToneMap& out) { return value_of(kToneMaps, text, out); }
 bool parse_encoding(std::string_view text, Encoding& out) { return value_of(kEncodings, text, out); }
 

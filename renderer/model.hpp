@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 namespace phonglab {
@@ -48,8 +49,9 @@ struct Camera {
 
 // Every preview shape fits inside the unit sphere at the origin, so any rotation stays in view:
 // sphere radius 1; cube half-extent 1/sqrt(3); plane the square of half-extent 1/sqrt(2) in z=0
-// facing +z; torus in the xy plane (axis z), ring radius 0.7, tube radius 0.3.
-enum class Shape : std::uint8_t { Sphere, Cube, Plane, Torus };
+// facing +z; torus in the xy plane (axis z), ring radius 0.7, tube radius 0.3; the Utah teapot,
+// y up, spout towards +x, scaled into the unit sphere.
+enum class Shape : std::uint8_t { Sphere, Cube, Plane, Torus, Teapot };
 
 // Model transform as the editor edits it: scale, then rotate (Euler angles in degrees, applied
 // about x, then y, then z), then translate.
@@ -110,5 +112,9 @@ std::string_view to_string(Encoding encoding);
 bool parse_shape(std::string_view text, Shape& out);
 bool parse_tone_map(std::string_view text, ToneMap& out);
 bool parse_encoding(std::string_view text, Encoding& out);
+// Every shape's name, in order, separated by ", ", each in double quotes when `quoted`.
+std::string shape_names(bool quoted);
+// Whether the reference renderer knows the exact shape (the teapot is its patches' tessellation).
+bool has_analytic_form(Shape shape);
 
 }  // namespace phonglab

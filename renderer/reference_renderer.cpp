@@ -246,6 +246,7 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
                 case Shape::Cube: hit = intersect_box(origin, direction, kCubeHalfExtent, false); break;
                 case Shape::Plane: hit = intersect_box(origin, direction, kPlaneHalfExtent, true); break;
                 case Shape::Torus: hit = intersect_torus(origin, direction); break;
+                case Shape::Teapot: break;  // no exact form: render_reference uses the triangles
             }
             if (!hit || !setup.in_depth_range(ray, hit->t)) continue;
             Hit h;
@@ -270,7 +271,8 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
     out.linear.assign(count, glm::dvec3(scene.background));
     out.covered.assign(count, 0);
     const PixelSetup setup(scene, width, height);
-    if (geometry == ReferenceGeometry::SameTriangles) {
+    // A shape with no exact form (the teapot) is its own ground truth: its triangles.
+    if (geometry == ReferenceGeometry::SameTriangles || !has_analytic_form(scene.shape)) {
         std::vector<double> nearest(count, kInfinity);
         render_same_triangles(scene, setup, out, nearest);
     } else {

@@ -4,7 +4,8 @@
 //     (perspective-correct by construction). It differs from the GPU only in arithmetic, so it
 //     isolates the shading.
 //   * Analytic: ray-casts the exact shape (sphere, cube, plane, torus) with its exact normal.
-//     The ground truth: it measures everything, tessellation included.
+//     The ground truth: it measures everything, tessellation included. The teapot has no
+//     exact form here (it is defined by its patches), so Analytic gives its triangles.
 // Pixel (x, y), y counted from the top, is sampled at its centre, as GL rasterises.
 #pragma once
 

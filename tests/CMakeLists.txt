@@ -29,6 +29,8 @@ phonglab_add_test(test_renderer_core
     renderer/test_params.cpp
     renderer/test_camera.cpp
     renderer/test_mesh.cpp
+    renderer/test_mesh_teapot.cpp
+    renderer/test_mesh_obj.cpp
     renderer/test_png_io.cpp
     renderer/test_reference_renderer.cpp
   LIBS phonglab_core

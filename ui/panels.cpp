@@ -210,7 +210,7 @@ bool draw_material_panel(Material& material, TermSwitches& terms) {
 bool draw_view_panel(Scene& scene) {
     bool changed = false;
     changed |= combo("shape", scene.shape,
-                     std::array{Shape::Sphere, Shape::Cube, Shape::Plane, Shape::Torus},
+                     std::array{Shape::Sphere, Shape::Cube, Shape::Plane, Shape::Torus, Shape::Teapot},
                      "preview shape");
     int level = scene.tessellation;
     if (ImGui::SliderInt("tessellation", &level, kMinTessellation, kMaxTessellation, "%d",

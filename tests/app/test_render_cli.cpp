@@ -274,7 +274,7 @@ TEST_F(RenderCli, ReplacesAnExistingOutputFile) {
 }
 
 TEST_F(RenderCli, EveryShapeToneMapAndEncodingRenders) {
-    for (const char* shape : {"sphere", "cube", "plane", "torus"}) {
+    for (const char* shape : {"sphere", "cube", "plane", "torus", "teapot"}) {
         const Image img = render_ok({"--size", "32x32", "--shape", shape, "--tessellation", "2"},
                                     std::string(shape) + ".png");
         EXPECT_EQ(img.width, 32) << shape;
@@ -477,7 +477,7 @@ TEST_F(RenderCli, RenderHelpListsEveryOption) {
     for (const char* option : {"-o", "--output", "--size", "--shape", "--tessellation", "--tone-map", "--encoding"}) {
         EXPECT_NE(r.out.find(option), std::string::npos) << "help does not list " << option << "\n" << describe(r);
     }
-    for (const char* word : {"sphere", "cube", "plane", "torus", "clamp", "reinhard", "linear", "srgb", "512x512"}) {
+    for (const char* word : {"sphere", "cube", "plane", "torus", "teapot", "clamp", "reinhard", "linear", "srgb", "512x512"}) {
         EXPECT_NE(r.out.find(word), std::string::npos) << "help does not mention " << word << "\n" << describe(r);
     }
     EXPECT_TRUE(dir_entries(work_).empty());

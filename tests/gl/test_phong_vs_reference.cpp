@@ -125,6 +125,10 @@ const Case kCases[] = {
          s.material.emissive = {0.1f, 0.2f, 0.0f};
          s.terms = {true, false, false, true};
      }},
+    {"teapot", [](Scene& s) {
+         s.shape = Shape::Teapot;
+         s.model.rotation_deg = {20, -30, 0};
+     }},
     {"camera_orbit", [](Scene& s) {
          s.camera.azimuth_deg = 60;
          s.camera.elevation_deg = 35;

@@ -113,9 +113,9 @@ TEST(PresetErrors, BlockOfTheWrongType) {
 
 TEST(PresetErrors, BadNames) {
     EXPECT_EQ(error_of(replace(kDoc, "\"sphere\"", "\"cone\"")),
-              "test.json:16:14: /view/shape: must be one of \"sphere\", \"cube\", \"plane\", \"torus\", got \"cone\"");
+              "test.json:16:14: /view/shape: must be one of \"sphere\", \"cube\", \"plane\", \"torus\", \"teapot\", got \"cone\"");
     EXPECT_EQ(error_of(replace(kDoc, "\"sphere\"", "1")),
-              "test.json:16:14: /view/shape: must be one of \"sphere\", \"cube\", \"plane\", \"torus\", got 1");
+              "test.json:16:14: /view/shape: must be one of \"sphere\", \"cube\", \"plane\", \"torus\", \"teapot\", got 1");
     const std::string output = minimal("", R"(, "view": {"output": {"tone_map": "aces", "encoding": "srgb"}})");
     EXPECT_EQ(error_of(output), "test.json:" + at(output, "\"aces\"") +
                                     ": /view/output/tone_map: must be one of \"clamp\", \"reinhard\", got \"aces\"");

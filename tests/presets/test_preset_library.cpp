@@ -300,7 +300,8 @@ TEST(PresetSchema, RangesAreTheParameterTables) {
 TEST(PresetSchema, NamesAreTheLoadersNames) {
     const json s = schema();
     json shapes = json::array(), tone_maps = json::array(), encodings = json::array();
-    for (auto v : {phonglab::Shape::Sphere, phonglab::Shape::Cube, phonglab::Shape::Plane, phonglab::Shape::Torus}) {
+    for (auto v : {phonglab::Shape::Sphere, phonglab::Shape::Cube, phonglab::Shape::Plane, phonglab::Shape::Torus,
+                   phonglab::Shape::Teapot}) {
         shapes.push_back(std::string(phonglab::to_string(v)));
     }
     for (auto v : {phonglab::ToneMap::Clamp, phonglab::ToneMap::Reinhard}) tone_maps.push_back(std::string(phonglab::to_string(v)));

@@ -1,0 +1,260 @@
+#include "renderer/mesh_obj.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#ifndef PHONGLAB_SOURCE_DIR
+#error "PHONGLAB_SOURCE_DIR must name the source tree (the build defines it)"
+#endif
+
+namespace phonglab {
+namespace {
+
+std::filesystem::path fixture(const std::string& name) {
+    return std::filesystem::path{PHONGLAB_SOURCE_DIR} / "tests" / "renderer" / "fixtures" / name;
+}
+
+glm::dvec3 to_d(const glm::vec3& v) { return glm::dvec3{v}; }
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+    return text.rfind(prefix, 0) == 0;
+}
+
+double max_radius(const Mesh& mesh) {
+    double radius = 0.0;
+    for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(to_d(v.position)));
+    return radius;
+}
+
+// Index range, finite unit normals, and every triangle counter-clockwise around its normals.
+void check_mesh(const Mesh& mesh) {
+    ASSERT_FALSE(mesh.vertices.empty());
+    ASSERT_EQ(mesh.indices.size() % 3, 0U);
+    for (const std::uint32_t i : mesh.indices) ASSERT_LT(i, mesh.vertices.size());
+    for (const Vertex& v : mesh.vertices) {
+        ASSERT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) &&
+                    std::isfinite(v.normal.z));
+        ASSERT_NEAR(glm::length(to_d(v.normal)), 1.0, 1e-6);
+    }
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::dvec3 face = glm::cross(to_d(b.position) - to_d(a.position),
+                                           to_d(c.position) - to_d(a.position));
+        const glm::dvec3 normal = to_d(a.normal) + to_d(b.normal) + to_d(c.normal);
+        ASSERT_GT(glm::dot(face, normal), 0.0) << "triangle " << t / 3 << " winds inwards";
+    }
+}
+
+ObjLoadResult load_ok(const std::string& name, bool normalize = true) {
+    ObjLoadResult result = load_obj(fixture(name), normalize);
+    EXPECT_TRUE(result.mesh.has_value()) << result.error;
+    EXPECT_TRUE(result.error.empty()) << result.error;
+    return result;
+}
+
+void expect_error(const std::string& name, const std::string& what) {
+    const std::filesystem::path path = fixture(name);
+    const ObjLoadResult result = load_obj(path);
+    EXPECT_FALSE(result.mesh.has_value());
+    EXPECT_TRUE(starts_with(result.error, path.string() + ":")) << result.error;
+    EXPECT_NE(result.error.find(what), std::string::npos) << result.error;
+}
+
+TEST(LoadObj, CubeWithNormals) {
+    const ObjLoadResult result = load_ok("cube.obj");
+    ASSERT_TRUE(result.mesh);
+    const Mesh& mesh = *result.mesh;
+    EXPECT_TRUE(result.warnings.empty());
+    EXPECT_EQ(mesh.indices.size(), 3U * 12U);
+    EXPECT_EQ(mesh.vertices.size(), 24U);  // 8 corners x 3 face normals each
+    check_mesh(mesh);
+    EXPECT_NEAR(max_radius(mesh), 1.0, 1e-6);
+    // Centred at the origin: corners at +-1/sqrt(3), normals the file's axis normals.
+    const double h = 1.0 / std::sqrt(3.0);
+    for (const Vertex& v : mesh.vertices) {
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::abs(v.position[k]), h, 1e-6);
+        const glm::dvec3 n = to_d(v.normal);
+        EXPECT_NEAR(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0, 1e-6);
+        EXPECT_NEAR(glm::dot(n, to_d(v.position)), h, 1e-6);  // on its face, pointing out
+    }
+}
+
+TEST(LoadObj, CubeWithoutNormalisationKeepsFileCoordinates) {
+    const ObjLoadResult result = load_ok("cube.obj", /*normalize=*/false);
+    ASSERT_TRUE(result.mesh);
+    for (const Vertex& v : result.mesh->vertices) {
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_TRUE(v.position[k] == 1.0f || v.position[k] == 3.0f) << v.position[k];
+        }
+    }
+}
+
+TEST(LoadObj, TetrahedronGetsOutwardSmoothNormals) {
+    const ObjLoadResult result = load_ok("tetrahedron.obj");
+    ASSERT_TRUE(result.mesh);
+    const Mesh& mesh = *result.mesh;
+    EXPECT_EQ(mesh.indices.size(), 3U * 4U);
+    EXPECT_EQ(mesh.vertices.size(), 4U);  // one smooth normal per position
+    check_mesh(mesh);
+    EXPECT_NEAR(max_radius(mesh), 1.0, 1e-6);
+    // The regular tetrahedron's bounding box centre is its centre, so after normalisation
+    // every vertex is on the unit sphere and its smooth normal (the average of the three
+    // equal-area faces around it) points straight away from the centre.
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_NEAR(glm::length(to_d(v.position)), 1.0, 1e-6);
+        EXPECT_NEAR(glm::dot(to_d(v.normal), to_d(v.position)), 1.0, 1e-5);
+    }
+}
+
+TEST(LoadObj, QuadIsTriangulated) {
+    const ObjLoadResult result = load_ok("quad.obj");
+    ASSERT_TRUE(result.mesh);
+    const Mesh& mesh = *result.mesh;
+    EXPECT_EQ(mesh.indices.size(), 3U * 2U);
+    EXPECT_EQ(mesh.vertices.size(), 4U);
+    check_mesh(mesh);
+    EXPECT_NEAR(max_radius(mesh), 1.0, 1e-6);
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_NEAR(v.normal.z, 1.0, 1e-6);
+        EXPECT_NEAR(v.position.z, 0.0, 1e-6);  // the plane z = 2 is centred to z = 0
+        EXPECT_NEAR(std::abs(v.position.x), std::sqrt(0.5), 1e-6);
+    }
+}
+
+TEST(LoadObj, HexagonWithRelativeIndicesIsTriangulated) {
+    const ObjLoadResult result = load_ok("hexagon.obj");
+    ASSERT_TRUE(result.mesh);
+    const Mesh& mesh = *result.mesh;
+    EXPECT_EQ(mesh.indices.size(), 3U * 4U);
+    EXPECT_EQ(mesh.vertices.size(), 6U);
+    check_mesh(mesh);
+    EXPECT_NEAR(max_radius(mesh), 1.0, 1e-6);
+    for (const Vertex& v : mesh.vertices) EXPECT_NEAR(v.normal.z, 1.0, 1e-6);
+}
+
+TEST(LoadObj, BadPositionIndexNamesPathAndLine) {
+    expect_error("bad_index.obj", ":7: position index 5 out of range");
+}
+
+TEST(LoadObj, BadIndexInAQuadIsAnErrorToo) {
+    // tinyobjloader drops such a quad with only a warning.
+    expect_error("bad_index_quad.obj", ":7: position index 9 out of range");
+}
+
+TEST(LoadObj, BadNormalIndexNamesPathAndLine) {
+    expect_error("bad_normal_index.obj", ":7: normal index 2 out of range");
+}
+
+TEST(LoadObj, ZeroIndexIsAParseError) {
+    expect_error("zero_index.obj", ":6: malformed `f' line");
+}
+
+TEST(LoadObj, EmptyFileHasNoFaces) {
+    const std::filesystem::path path = fixture("empty.obj");
+    const ObjLoadResult result = load_obj(path);
+    EXPECT_FALSE(result.mesh.has_value());
+    EXPECT_EQ(result.error, path.string() + ": no faces");
+}
+
+TEST(LoadObj, PositionsOnlyHaveNoFaces) {
+    const std::filesystem::path path = fixture("no_faces.obj");
+    EXPECT_EQ(load_obj(path).error, path.string() + ": no faces");
+}
+
+TEST(LoadObj, MissingFile) {
+    expect_error("does_not_exist.obj", ": no such file");
+}
+
+TEST(LoadObj, DirectoryIsNotARegularFile) {
+    const std::filesystem::path path = fixture("");
+    const ObjLoadResult result = load_obj(path);
+    EXPECT_FALSE(result.mesh.has_value());
+    EXPECT_TRUE(starts_with(result.error, path.string() + ": not a regular file")) << result.error;
+}
+
+TEST(LoadObj, TooManyTriangles) {
+    const std::filesystem::path path = fixture("cube.obj");
+    EXPECT_TRUE(load_obj(path, true, 12).mesh.has_value());
+    const ObjLoadResult result = load_obj(path, true, 11);
+    EXPECT_FALSE(result.mesh.has_value());
+    EXPECT_EQ(result.error, path.string() + ": too many triangles: 12 (at most 11)");
+    EXPECT_EQ(kMaxObjTriangles, 20'000'000U);
+}
+
+// Writes `mesh` as OBJ (with or without its normals) to a temporary file.
+std::filesystem::path write_obj(const Mesh& mesh, const std::string& name, bool with_normals) {
+    const std::filesystem::path path = std::filesystem::path{::testing::TempDir()} / name;
+    std::ofstream out{path};
+    char line[160];
+    for (const Vertex& v : mesh.vertices) {
+        std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", static_cast<double>(v.position.x),
+                      static_cast<double>(v.position.y), static_cast<double>(v.position.z));
+        out << line;
+        if (!with_normals) continue;
+        std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", static_cast<double>(v.normal.x),
+                      static_cast<double>(v.normal.y), static_cast<double>(v.normal.z));
+        out << line;
+    }
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        out << 'f';
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t i = mesh.indices[t + k] + 1;
+            out << ' ' << i;
+            if (with_normals) out << "//" << i;
+        }
+        out << '\n';
+    }
+    return path;
+}
+
+TEST(LoadObj, TorusRoundTripsWithNormals) {
+    const Mesh torus = make_torus(2);
+    const std::filesystem::path path = write_obj(torus, "phonglab_torus_normals.obj", true);
+    const ObjLoadResult result = load_obj(path, /*normalize=*/false);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(result.mesh) << result.error;
+    const Mesh& mesh = *result.mesh;
+    EXPECT_EQ(mesh.vertices.size(), torus.vertices.size());
+    ASSERT_EQ(mesh.indices.size(), torus.indices.size());
+    for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
+        const Vertex& got = mesh.vertices[mesh.indices[k]];
+        const Vertex& want = torus.vertices[torus.indices[k]];
+        ASSERT_EQ(got.position, want.position) << "corner " << k;
+        ASSERT_NEAR(glm::length(to_d(got.normal) - to_d(want.normal)), 0.0, 1e-6) << "corner " << k;
+    }
+}
+
+TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
+    const Mesh torus = make_torus(3);
+    const std::filesystem::path path = write_obj(torus, "phonglab_torus_plain.obj", false);
+    const ObjLoadResult result = load_obj(path);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(result.mesh) << result.error;
+    const Mesh& mesh = *result.mesh;
+    EXPECT_EQ(mesh.vertices.size(), torus.vertices.size());  // one vertex per position
+    ASSERT_EQ(mesh.indices.size(), torus.indices.size());
+    check_mesh(mesh);
+    EXPECT_NEAR(max_radius(mesh), 1.0, 1e-6);  // the torus already spans radius 1
+    for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
+        const Vertex& got = mesh.vertices[mesh.indices[k]];
+        const Vertex& want = torus.vertices[torus.indices[k]];
+        ASSERT_NEAR(glm::length(to_d(got.position) - to_d(want.position)), 0.0, 1e-6);
+        ASSERT_GT(glm::dot(to_d(got.normal), to_d(want.normal)), 0.99) << "corner " << k;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab
