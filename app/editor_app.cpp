@@ -9,6 +9,7 @@
 #include "renderer/gl/loader.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/mesh_obj.hpp"
 #include "renderer/png_io.hpp"
 #include "ui/editor.hpp"
 #include "ui/item_log.hpp"
@@ -287,6 +288,8 @@ int run_editor(const EditOptions& options) {
         stats.gl_renderer = info.renderer;
         stats.gl_version = info.version;
         std::optional<Scene> rendered_scene;
+        std::optional<CustomMesh> obj_mesh;  // drawn instead of the shape when set
+        std::string rendered_mesh_key;
         std::string title, rects_written;
         int frames_to_draw = 3;  // ImGui settles hover and layout over a few frames
         bool running = true;
@@ -329,6 +332,7 @@ int run_editor(const EditOptions& options) {
                     force_quit = true;
                 }
                 if (step.commands.save) commands.save = step.commands.save;
+                if (step.commands.load_obj) commands.load_obj = step.commands.load_obj;
                 if (step.commands.screenshot) commands.screenshot = step.commands.screenshot;
                 force_quit |= step.force_quit;
                 window_shot = step.window_shot;
@@ -341,12 +345,13 @@ int run_editor(const EditOptions& options) {
             const ui::PreviewResult wanted = editor.preview_result();
             if (wanted.wanted_width > 0 &&
                 (!rendered_scene || !(*rendered_scene == editor.scene()) ||
+                 rendered_mesh_key != (obj_mesh ? obj_mesh->key : std::string()) ||
                  wanted.wanted_width != preview.width() || wanted.wanted_height != preview.height())) {
                 try {
                     preview.resize(wanted.wanted_width, wanted.wanted_height);
                     const auto start = std::chrono::steady_clock::now();
                     gpu_timer.begin();
-                    renderer.render(editor.scene(), preview);
+                    renderer.render(editor.scene(), preview, obj_mesh ? &*obj_mesh : nullptr);
                     gpu_timer.end();
                     const std::chrono::duration<float, std::milli> cpu = std::chrono::steady_clock::now() - start;
                     stats.push(stats.cpu_ms, cpu.count());
@@ -354,6 +359,7 @@ int run_editor(const EditOptions& options) {
                     stats.preview_width = preview.width();
                     stats.preview_height = preview.height();
                     rendered_scene = editor.scene();
+                    rendered_mesh_key = obj_mesh ? obj_mesh->key : std::string();
                     frames_to_draw = std::max(frames_to_draw, 1);
                 } catch (const gl::GlError& e) {
                     editor.failed(e.what());
@@ -379,6 +385,25 @@ int run_editor(const EditOptions& options) {
             glfwSwapBuffers(window);
 
             // Commands run after the frame is shown; their outcome shows in the next one.
+            if (commands.load_obj) {
+                ObjLoadResult obj = load_obj(*commands.load_obj);
+                if (!obj.mesh) {
+                    editor.failed(obj.error);  // the preview keeps what it showed
+                } else {
+                    std::error_code time_ec;
+                    const auto stamp = std::filesystem::last_write_time(*commands.load_obj, time_ec);
+                    obj_mesh = CustomMesh{commands.load_obj->string() + "@" +
+                                              std::to_string(stamp.time_since_epoch().count()),
+                                          std::move(*obj.mesh)};
+                    editor.obj_shown(*commands.load_obj);
+                    editor.info("showing " + commands.load_obj->string() +
+                                (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
+                }
+            }
+            if (commands.clear_obj) {
+                obj_mesh.reset();
+                editor.obj_shown(std::nullopt);
+            }
             if (commands.open) {
                 PresetResult result = load_preset(*commands.open, editor.scene());
                 if (auto* error = std::get_if<PresetError>(&result)) {
@@ -398,7 +423,8 @@ int run_editor(const EditOptions& options) {
             if (commands.screenshot) {
                 try {
                     const Image shot = renderer.render_image(editor.scene(), commands.screenshot->width,
-                                                             commands.screenshot->height);
+                                                             commands.screenshot->height,
+                                                             obj_mesh ? &*obj_mesh : nullptr);
                     write_png(commands.screenshot->path, shot);
                     editor.info("screenshot " + commands.screenshot->path.string());
                 } catch (const std::exception& e) {
@@ -413,7 +439,9 @@ int run_editor(const EditOptions& options) {
                           << " ms over " << time_preview->frames << " draws (glFinish each)"
                           << std::endl;
             }
-            if (commands.open || commands.save || commands.screenshot) frames_to_draw = 3;
+            if (commands.open || commands.save || commands.screenshot || commands.load_obj || commands.clear_obj) {
+                frames_to_draw = 3;
+            }
             if (commands.quit || force_quit) running = false;
 
             if (const std::string t = editor.title(); t != title) {

@@ -69,7 +69,9 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         int w = 0, h = 0;
         return need(args == 1 || (args == 2 && parse_size(line.words[2], w, h)), "screenshot PATH [WxH]");
     }
-    if (verb == "open" || verb == "save" || verb == "window-shot") return need(args == 1, verb + " PATH");
+    if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj") {
+        return need(args == 1, verb + " PATH");
+    }
     if (verb == "undo" || verb == "redo" || verb == "new" || verb == "quit" || verb == "quit!") {
         return need(args == 0, verb);
     }
@@ -130,6 +132,8 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         step.time_preview = timing;
     } else if (verb == "window-shot") {
         step.window_shot = std::filesystem::path(line.words[1]);
+    } else if (verb == "obj") {
+        step.commands.load_obj = std::filesystem::path(line.words[1]);
     } else if (verb == "open") {
         editor.open(line.words[1]);
     } else if (verb == "save") {

@@ -8,6 +8,7 @@
 //   time-preview N [WxH]    draw the preview N times at WxH (default: the window's size) with
 //                           glFinish after each, and print the median time on stdout
 //   open PATH | save PATH   as the File menu
+//   obj PATH                draw this OBJ file instead of the shape (as View's Load OBJ)
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
 //   quit!                   quit without asking

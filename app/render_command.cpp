@@ -3,6 +3,7 @@
 #include "presets/preset_io.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/headless/headless_context.hpp"
+#include "renderer/mesh_obj.hpp"
 #include "renderer/params.hpp"
 #include "renderer/png_io.hpp"
 
@@ -91,6 +92,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                        "Subdivision level 0-7 of the shape (default 4)");
     render->add_option("--tone-map", options.tone_map,
                        "What happens above 1: clamp (default) or reinhard (c/(1+c))");
+    render->add_option("--obj", options.obj,
+                       "Draw the mesh of this Wavefront OBJ file (centred, scaled into the unit "
+                       "sphere) instead of the shape");
     render->add_option("--encoding", options.encoding,
                        "Pixel encoding: linear (default, as fixed-function GL) or srgb");
     return render;
@@ -108,11 +112,22 @@ int run_render(const RenderOptions& options) {
         return 2;
     }
 
+    std::optional<CustomMesh> custom;
+    if (!options.obj.empty()) {
+        ObjLoadResult obj = load_obj(options.obj);
+        for (const std::string& warning : obj.warnings) std::cerr << "phonglab render: warning: " << warning << '\n';
+        if (!obj.mesh) {
+            std::cerr << "phonglab render: --obj: " << obj.error << '\n';
+            return 2;
+        }
+        custom = CustomMesh{options.obj, std::move(*obj.mesh)};
+    }
+
     Image image;
     try {
         HeadlessGl gl = create_headless_context();
         gl::PhongRenderer renderer;
-        image = renderer.render_image(scene, width, height);
+        image = renderer.render_image(scene, width, height, custom ? &*custom : nullptr);
     } catch (const gl::GlError& error) {
         std::cerr << "phonglab render: " << error.what() << '\n';
         return 1;

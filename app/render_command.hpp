@@ -20,6 +20,7 @@ struct RenderOptions {
     std::optional<int> tessellation;
     std::optional<std::string> tone_map;
     std::optional<std::string> encoding;
+    std::string obj;  // --obj FILE: draw this mesh instead of the shape
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);

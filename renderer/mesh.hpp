@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace phonglab {
@@ -19,6 +20,13 @@ struct Vertex {
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
+};
+
+// A mesh from a file (an OBJ, mesh_obj.hpp) drawn in place of the scene's shape. `key` names
+// it in caches: the same key must mean the same triangles.
+struct CustomMesh {
+    std::string key;
+    Mesh mesh;
 };
 
 inline constexpr int kMinTessellation = 0;

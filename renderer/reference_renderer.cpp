@@ -97,8 +97,10 @@ std::optional<glm::dvec3> intersect_triangle(const Ray& ray, const glm::dvec3& a
 }
 
 void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
-                           std::vector<double>& nearest) {
-    const Mesh mesh = make_mesh(scene.shape, scene.tessellation);
+                           std::vector<double>& nearest, const CustomMesh* custom) {
+    Mesh built;
+    if (!custom) built = make_mesh(scene.shape, scene.tessellation);
+    const Mesh& mesh = custom ? custom->mesh : built;
     const glm::dmat4 model = model_matrix(scene.model);
     const glm::dmat3 normals = normal_matrix(model);
 
@@ -263,7 +265,7 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
 }  // namespace
 
 ReferenceImage render_reference(const Scene& scene, int width, int height,
-                                ReferenceGeometry geometry) {
+                                ReferenceGeometry geometry, const CustomMesh* custom) {
     ReferenceImage out;
     out.width = width;
     out.height = height;
@@ -272,9 +274,9 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
     out.covered.assign(count, 0);
     const PixelSetup setup(scene, width, height);
     // A shape with no exact form (the teapot) is its own ground truth: its triangles.
-    if (geometry == ReferenceGeometry::SameTriangles || !has_analytic_form(scene.shape)) {
+    if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape)) {
         std::vector<double> nearest(count, kInfinity);
-        render_same_triangles(scene, setup, out, nearest);
+        render_same_triangles(scene, setup, out, nearest, custom);
     } else {
         render_analytic(scene, setup, out);
     }

@@ -31,9 +31,10 @@ struct ReferenceImage {
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
 
-// For SameTriangles the mesh is make_mesh(scene.shape, scene.tessellation).
+// For SameTriangles the mesh is make_mesh(scene.shape, scene.tessellation), or `custom` when
+// given; a custom mesh has no exact form, so Analytic gives its triangles too.
 ReferenceImage render_reference(const Scene& scene, int width, int height,
-                                ReferenceGeometry geometry);
+                                ReferenceGeometry geometry, const CustomMesh* custom = nullptr);
 
 // Output mapping (map_output) and 8-bit quantisation, exactly as the GPU's render target.
 Image encode_reference(const ReferenceImage& reference, const OutputSettings& output);

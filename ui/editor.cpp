@@ -137,6 +137,23 @@ void Editor::handle_shortcuts() {
     if (pressed('Q', true)) request_quit();
 }
 
+void Editor::draw_obj_controls() {
+    ImGui::TextUnformatted("Mesh from an OBJ file");
+    ImGui::SetNextItemWidth(-80);
+    const bool enter = ImGui::InputText("##obj_path", &obj_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("A Wavefront OBJ file, drawn centred and scaled into the unit sphere instead of "
+                          "the shape. A view choice: presets do not record it.");
+    }
+    ImGui::SameLine();
+    if ((ImGui::Button("Load OBJ") || enter) && !obj_input_.empty()) commands_.load_obj = std::filesystem::path(obj_input_);
+    if (obj_shown_) {
+        ImGui::TextDisabled("showing %s", obj_shown_->filename().string().c_str());
+        ImGui::SameLine();
+        if (ImGui::SmallButton("back to the shape")) commands_.clear_obj = true;
+    }
+}
+
 void Editor::draw_menu() {
     if (!ImGui::BeginMainMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
@@ -320,6 +337,8 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     place(ImVec2(924, 28), ImVec2(348, 420));
     if (ImGui::Begin("View", nullptr, kPanelFlags)) {
         draw_view_panel(scene_);
+        ImGui::Separator();
+        draw_obj_controls();
         ImGui::Separator();
         ImGui::TextUnformatted("Screenshot of the preview (F12)");
         ImGui::SetNextItemWidth(-1);

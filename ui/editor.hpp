@@ -40,6 +40,8 @@ struct ScreenshotRequest {
 };
 
 struct Commands {
+    std::optional<std::filesystem::path> load_obj;  // draw this OBJ file instead of the shape
+    bool clear_obj = false;                         // back to the scene's shape
     std::optional<std::filesystem::path> open;  // load this preset
     std::optional<std::filesystem::path> save;  // save the current state here
     std::optional<ScreenshotRequest> screenshot;
@@ -84,6 +86,9 @@ public:
     History& history() { return history_; }
 
     ScreenshotRequest& screenshot_settings() { return screenshot_; }
+    // The OBJ mesh the preview shows instead of the shape (a view choice, not part of presets).
+    void obj_shown(std::optional<std::filesystem::path> path) { obj_shown_ = std::move(path); }
+    const std::optional<std::filesystem::path>& obj() const { return obj_shown_; }
 
 private:
     enum class Pending { None, New, Open, Quit };
@@ -118,6 +123,9 @@ private:
     bool ask_open_ = false;
     bool save_then_continue_ = false;
     std::string path_input_;
+    std::string obj_input_;
+    std::optional<std::filesystem::path> obj_shown_;
+    void draw_obj_controls();
     std::string status_;
     bool status_is_error_ = false;
 };

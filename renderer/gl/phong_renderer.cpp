@@ -27,14 +27,19 @@ GLint PhongRenderer::uniform(const char* name) const {
     return glGetUniformLocation(program_.id(), name);
 }
 
-const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level) {
+const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level, const CustomMesh* custom) {
     level = std::clamp(level, kMinTessellation, kMaxTessellation);
+    const std::string key = custom ? custom->key : std::string();
     for (const GpuMesh& cached : meshes_) {
-        if (cached.shape == shape && cached.level == level) return cached;
+        if (custom ? cached.custom_key == key : (cached.custom_key.empty() && cached.shape == shape && cached.level == level)) {
+            return cached;
+        }
     }
 
-    const Mesh mesh = make_mesh(shape, level);
-    GpuMesh gpu{shape, level, make_vertex_array(), make_buffer(), make_buffer(),
+    Mesh built;
+    if (!custom) built = make_mesh(shape, level);
+    const Mesh& mesh = custom ? custom->mesh : built;
+    GpuMesh gpu{shape, level, key, make_vertex_array(), make_buffer(), make_buffer(),
                 static_cast<GLsizei>(mesh.indices.size())};
     glBindVertexArray(gpu.vertex_array.id());
     glBindBuffer(GL_ARRAY_BUFFER, gpu.vertices.id());
@@ -57,8 +62,8 @@ const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level) {
     return meshes_.back();
 }
 
-void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target) {
-    const GpuMesh& mesh = mesh_for(scene.shape, scene.tessellation);
+void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom) {
+    const GpuMesh& mesh = mesh_for(scene.shape, scene.tessellation, custom);
     triangles_ = std::size_t(mesh.index_count) / 3;
 
     const double aspect = double(target.width()) / double(target.height());
@@ -119,9 +124,9 @@ void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target) {
     check_errors("PhongRenderer::render");
 }
 
-Image PhongRenderer::render_image(const Scene& scene, int width, int height) {
+Image PhongRenderer::render_image(const Scene& scene, int width, int height, const CustomMesh* custom) {
     const OffscreenTarget target(width, height);
-    render(scene, target);
+    render(scene, target, custom);
     return target.read_pixels();
 }
 

@@ -4,8 +4,10 @@
 #include "renderer/gl/handles.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/image.hpp"
+#include "renderer/mesh.hpp"
 #include "renderer/model.hpp"
 
+#include <string>
 #include <vector>
 
 namespace phonglab::gl {
@@ -17,9 +19,10 @@ public:
     PhongRenderer();
 
     // Draws the scene into `target`, setting every piece of GL state it relies on first.
-    void render(const Scene& scene, const OffscreenTarget& target);
+    // `custom`, when given, is drawn instead of the scene's shape.
+    void render(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Convenience: a fresh target of the given size, rendered and read back top-down.
-    Image render_image(const Scene& scene, int width, int height);
+    Image render_image(const Scene& scene, int width, int height, const CustomMesh* custom = nullptr);
 
     GLuint program() const { return program_.id(); }
     // Triangles of the last shape drawn (0 before the first draw).
@@ -29,12 +32,13 @@ private:
     struct GpuMesh {
         Shape shape;
         int level;
+        std::string custom_key;  // empty for the built-in shapes
         VertexArray vertex_array;
         Buffer vertices;
         Buffer indices;
         GLsizei index_count = 0;
     };
-    const GpuMesh& mesh_for(Shape shape, int level);
+    const GpuMesh& mesh_for(Shape shape, int level, const CustomMesh* custom);
     GLint uniform(const char* name) const;
 
     Program program_;

@@ -54,8 +54,11 @@ struct Child {
         std::swap(pid, other.pid);
         return *this;
     }
+    // Asks politely (SIGTERM: Xvfb removes its lock and socket), then insists.
     ~Child() {
-        if (pid > 0) {
+        if (pid <= 0) return;
+        kill(pid, SIGTERM);
+        if (wait_for(std::chrono::milliseconds(3000)) == -1) {
             kill(pid, SIGKILL);
             waitpid(pid, nullptr, 0);
         }
@@ -86,6 +89,13 @@ struct Child {
             _exit(127);
         }
         return child;
+    }
+    bool running() {
+        int status = 0;
+        if (pid <= 0) return false;
+        if (waitpid(pid, &status, WNOHANG) == 0) return true;
+        pid = -1;  // exited, and reaped
+        return false;
     }
     // Exit status, or -1 if it did not exit in time.
     int wait_for(std::chrono::milliseconds timeout) {
@@ -127,19 +137,21 @@ protected:
         fs::create_directories(base ? base : "/tmp");
         std::string pattern = (fs::path(base ? base : "/tmp") / "editor-x11-XXXXXX").string();
         dir_ = mkdtemp(pattern.data());
-        // Xvfb picks a free display and tells us which through a pipe (-displayfd).
-        int fds[2];
-        ASSERT_EQ(pipe(fds), 0);
-        xvfb_ = Child::spawn({"Xvfb", "-displayfd", "3", "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
-                             {}, dir_ / "xvfb.log", dir_, fds[1]);
-        close(fds[1]);
-        char buffer[16] = {};
-        const ssize_t n = read(fds[0], buffer, sizeof buffer - 1);
-        close(fds[0]);
-        ASSERT_GT(n, 0) << read_text(dir_ / "xvfb.log");
-        display_ = ":" + std::string(buffer, std::size_t(n)).substr(0, std::string(buffer).find('\n'));
-        env_ = {"DISPLAY=" + display_, "XDG_CONFIG_HOME=" + (dir_ / "config").string(),
-                "XDG_DATA_HOME=" + (dir_ / "data").string()};
+        // A display number no server holds (no lock file), different per process; if the
+        // server still cannot start (a race with another test), try the next one.
+        for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) {
+            const int number = 100 + int((getpid() * 7 + attempt * 13) % 800);
+            if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
+            const std::string candidate = ":" + std::to_string(number);
+            xvfb_ = Child::spawn({"Xvfb", candidate, "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
+                                 {}, dir_ / "xvfb.log", dir_);
+            env_ = {"DISPLAY=" + candidate, "XDG_CONFIG_HOME=" + (dir_ / "config").string(),
+                    "XDG_DATA_HOME=" + (dir_ / "data").string()};
+            if (wait_until([&] { return xvfb_.running() && xdotool({"getmouselocation"}) == 0; }, 10s)) {
+                display_ = candidate;
+            }
+        }
+        ASSERT_FALSE(display_.empty()) << "Xvfb did not start: " << read_text(dir_ / "xvfb.log");
     }
     void TearDown() override {
         if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
@@ -263,6 +275,19 @@ TEST_F(EditorX11, ScriptEditsSavesAndUndoes) {
     // Each script line runs in its own frame, so each set is its own undo step: undo took back
     // only the light change.
     EXPECT_EQ(saved.find("\"diffuse\": [2, 1, 0.5]"), std::string::npos) << saved;
+}
+
+TEST_F(EditorX11, AnObjFileShowsInThePreviewAsRenderDrawsIt) {
+    const fs::path obj = fs::path(PHONGLAB_SOURCE_DIR) / "tests/renderer/fixtures/tetrahedron.obj";
+    std::ofstream(dir_ / "script.txt") << "obj " << obj.string() << "\nwait 2\nscreenshot shot.png 64x64\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    Child render = Child::spawn({PHONGLAB_EXE, "render", (fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json").string(),
+                                 "--obj", obj.string(), "--size", "64x64", "-o", "render.png"},
+                                env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    EXPECT_EQ(read_png(dir_ / "shot.png"), read_png(dir_ / "render.png"));
 }
 
 TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {

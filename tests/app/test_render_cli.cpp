@@ -546,4 +546,14 @@ TEST_F(RenderCli, ExportAndImportRefuseBadInput) {
     EXPECT_EQ(r.exit_code, 2);
 }
 
+TEST_F(RenderCli, RendersAnObjFileAndRefusesABadOne) {
+    const fs::path fixtures = source_dir() / "tests" / "renderer" / "fixtures";
+    const Image image = render_ok({"--obj", (fixtures / "cube.obj").string(), "--size", "48x48"}, "obj.png");
+    EXPECT_EQ(image.width, 48);
+    const RunResult r = run({"render", "--obj", (fixtures / "bad_index.obj").string(), "-o", "bad.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("bad_index.obj:"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(work_ / "bad.png"));
+}
+
 }  // namespace

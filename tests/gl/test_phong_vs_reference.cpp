@@ -11,6 +11,7 @@
 
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/image_compare.hpp"
+#include "renderer/mesh_obj.hpp"
 #include "renderer/reference_renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -138,6 +139,26 @@ const Case kCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Cases, PhongVsReference, ::testing::ValuesIn(kCases),
                          [](const auto& test) { return std::string(test.param.name); });
+
+// An OBJ mesh drawn instead of the shape matches the reference over the same triangles.
+TEST(PhongVsReferenceObj, ATetrahedronFromAFile) {
+    testing::gl_context();
+    ObjLoadResult obj = load_obj(std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/fixtures/tetrahedron.obj");
+    ASSERT_TRUE(obj.mesh.has_value()) << obj.error;
+    const CustomMesh custom{"tetrahedron", std::move(*obj.mesh)};
+    Scene scene;
+    scene.model.rotation_deg = {15, 30, 0};
+    gl::PhongRenderer renderer;
+    const Image actual = renderer.render_image(scene, kSize, kSize, &custom);
+    const ReferenceImage reference =
+        render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles, &custom);
+    const Comparison c = compare_images(actual, encode_reference(reference, scene.output),
+                                        classify_regions(kSize, kSize, reference.covered));
+    EXPECT_GT(c.interior.pixels, 1000u);
+    EXPECT_LE(c.interior.max_delta, kMaxInteriorDelta) << c.summary();
+    EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+    EXPECT_EQ(renderer.triangle_count(), custom.mesh.indices.size() / 3);
+}
 
 }  // namespace
 }  // namespace phonglab
