@@ -41,6 +41,7 @@ phonglab_add_test(test_gl
     gl/gl_test_support.cpp
     gl/test_gl_objects.cpp
     gl/test_phong_vs_reference.cpp
+    gl/test_library_renders.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 
