@@ -3,6 +3,7 @@
 #include "app/editor_script.hpp"
 #include "app/preset_files.hpp"
 #include "presets/preset_io.hpp"
+#include "presets/shot_metadata.hpp"
 #include "app/user_dirs.hpp"
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/gpu_timer.hpp"
@@ -213,7 +214,7 @@ int run_editor(const EditOptions& options) {
         options.preset.empty() ? library_dir() / "default.json" : std::filesystem::path(options.preset);
     Scene start_scene;
     {
-        PresetResult result = load_preset(start_file);
+        PresetResult result = load_scene_file(start_file);
         if (auto* error = std::get_if<PresetError>(&result)) {
             std::cerr << "phonglab edit: " << error->message << '\n';
             return 2;
@@ -405,7 +406,7 @@ int run_editor(const EditOptions& options) {
                 editor.obj_shown(std::nullopt);
             }
             if (commands.open) {
-                PresetResult result = load_preset(*commands.open, editor.scene());
+                PresetResult result = load_scene_file(*commands.open, editor.scene());
                 if (auto* error = std::get_if<PresetError>(&result)) {
                     editor.failed(error->message);
                 } else {
@@ -425,7 +426,11 @@ int run_editor(const EditOptions& options) {
                     const Image shot = renderer.render_image(editor.scene(), commands.screenshot->width,
                                                              commands.screenshot->height,
                                                              obj_mesh ? &*obj_mesh : nullptr);
-                    write_png(commands.screenshot->path, shot);
+                    const std::string name = editor.file() ? editor.file()->stem().string() : "untitled";
+                    const ShotSettings settings{commands.screenshot->width, commands.screenshot->height,
+                                                editor.obj() ? editor.obj()->string() : std::string(),
+                                                info.renderer, info.version};
+                    write_png(commands.screenshot->path, shot, shot_text(name, editor.scene(), settings));
                     editor.info("screenshot " + commands.screenshot->path.string());
                 } catch (const std::exception& e) {
                     editor.failed(e.what());

@@ -1,6 +1,7 @@
 #include "app/render_command.hpp"
 
 #include "presets/preset_io.hpp"
+#include "presets/shot_metadata.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/headless/headless_context.hpp"
 #include "renderer/mesh_obj.hpp"
@@ -9,14 +10,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <iostream>
+#include <map>
+
+#include <unistd.h>
 
 namespace phonglab {
 namespace {
 
+namespace fs = std::filesystem;
 constexpr int kMaxImageSide = 8192;
+constexpr const char* kDefaultSize = "512x512";
 
 struct UsageError {
     std::string message;
@@ -38,55 +45,186 @@ void parse_size(const std::string& text, int& width, int& height) {
     }
 }
 
-Scene build_scene(const RenderOptions& options) {
-    Scene scene;
-    if (!options.preset.empty()) {
-        PresetResult result = load_preset(options.preset);
-        if (auto* error = std::get_if<PresetError>(&result)) throw UsageError{error->message};
-        Preset& preset = std::get<Preset>(result);
-        for (const std::string& warning : preset.warnings) std::cerr << "phonglab: warning: " << warning << '\n';
-        scene = preset.scene;
+// The options that override what a file says, checked once before anything is rendered.
+struct Overrides {
+    std::optional<Shape> shape;
+    std::optional<int> tessellation;
+    std::optional<ToneMap> tone_map;
+    std::optional<Encoding> encoding;
+    std::optional<std::pair<int, int>> size;
+};
+
+Overrides check_overrides(const RenderOptions& options) {
+    Overrides o;
+    if (options.size) {
+        int w = 0, h = 0;
+        parse_size(*options.size, w, h);
+        o.size = std::pair{w, h};
     }
-    if (options.shape && !parse_shape(*options.shape, scene.shape)) {
-        throw UsageError{"--shape: must be one of " + shape_names(false) + ", got \"" + *options.shape + "\""};
+    if (options.shape) {
+        Shape s{};
+        if (!parse_shape(*options.shape, s)) {
+            throw UsageError{"--shape: must be one of " + shape_names(false) + ", got \"" + *options.shape + "\""};
+        }
+        o.shape = s;
     }
     if (options.tessellation) {
-        const ParamSpec& spec = param_spec(ParamId::Tessellation);
-        if (auto problem = check_scalar(spec, *options.tessellation)) {
+        if (auto problem = check_scalar(param_spec(ParamId::Tessellation), *options.tessellation)) {
             throw UsageError{"--tessellation: " + *problem};
         }
-        scene.tessellation = *options.tessellation;
+        o.tessellation = *options.tessellation;
     }
-    if (options.tone_map && !parse_tone_map(*options.tone_map, scene.output.tone_map)) {
-        throw UsageError{"--tone-map: must be clamp or reinhard, got \"" + *options.tone_map + "\""};
+    if (options.tone_map) {
+        ToneMap t{};
+        if (!parse_tone_map(*options.tone_map, t)) {
+            throw UsageError{"--tone-map: must be clamp or reinhard, got \"" + *options.tone_map + "\""};
+        }
+        o.tone_map = t;
     }
-    if (options.encoding && !parse_encoding(*options.encoding, scene.output.encoding)) {
-        throw UsageError{"--encoding: must be linear or srgb, got \"" + *options.encoding + "\""};
+    if (options.encoding) {
+        Encoding e{};
+        if (!parse_encoding(*options.encoding, e)) {
+            throw UsageError{"--encoding: must be linear or srgb, got \"" + *options.encoding + "\""};
+        }
+        o.encoding = e;
     }
-    if (auto problem = validate(scene)) throw UsageError{*problem};
-    return scene;
+    return o;
 }
 
-void check_output_path(const std::string& output) {
-    namespace fs = std::filesystem;
-    if (output.empty()) throw UsageError{"-o: the output file name is empty"};
-    const fs::path path(output);
+// One picture to make: where its scene comes from and where it goes.
+struct Job {
+    fs::path input;  // empty: the built-in defaults
+    fs::path output;
+};
+
+struct Prepared {
+    std::string name;
+    Scene scene;
+    int width = 0, height = 0;
+    std::string obj;
+};
+
+Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& options) {
+    Prepared p;
+    ShotSettings shot;
+    if (!job.input.empty()) {
+        PresetResult result = load_scene_file(job.input, Scene{}, &shot);
+        if (auto* error = std::get_if<PresetError>(&result)) throw UsageError{error->message};
+        Preset& preset = std::get<Preset>(result);
+        for (const std::string& warning : preset.warnings) std::cerr << "phonglab render: warning: " << warning << '\n';
+        p.scene = preset.scene;
+        p.name = preset.name.empty() ? job.input.stem().string() : preset.name;
+    } else {
+        p.name = "default";
+    }
+    if (o.shape) p.scene.shape = *o.shape;
+    if (o.tessellation) p.scene.tessellation = *o.tessellation;
+    if (o.tone_map) p.scene.output.tone_map = *o.tone_map;
+    if (o.encoding) p.scene.output.encoding = *o.encoding;
+    if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
+    if (o.size) {
+        std::tie(p.width, p.height) = *o.size;
+    } else if (shot.width > 0 && shot.height > 0 && shot.width <= kMaxImageSide && shot.height <= kMaxImageSide) {
+        p.width = shot.width;
+        p.height = shot.height;
+    } else {
+        parse_size(kDefaultSize, p.width, p.height);
+    }
+    p.obj = options.obj.empty() ? shot.obj : options.obj;
+    return p;
+}
+
+void check_output_file(const fs::path& path) {
     std::error_code ec;
-    if (fs::is_directory(path, ec)) throw UsageError{"-o " + output + ": is a directory"};
+    if (path.empty()) throw UsageError{"-o: the output file name is empty"};
+    if (fs::is_directory(path, ec)) throw UsageError{"-o " + path.string() + ": is a directory"};
     const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
     if (!fs::is_directory(parent, ec)) {
-        throw UsageError{"-o " + output + ": the folder " + parent.string() + " does not exist"};
+        throw UsageError{"-o " + path.string() + ": the folder " + parent.string() + " does not exist"};
     }
 }
+
+// Expands folders to the presets and PNGs directly in them, sorted.
+std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
+    std::vector<fs::path> files;
+    for (const std::string& input : inputs) {
+        std::error_code ec;
+        if (!fs::is_directory(input, ec)) {
+            files.emplace_back(input);
+            continue;
+        }
+        std::vector<fs::path> found;
+        for (const auto& entry : fs::directory_iterator(input, ec)) {
+            const std::string ext = entry.path().extension().string();
+            if (entry.is_regular_file(ec) && (ext == ".json" || ext == ".png")) found.push_back(entry.path());
+        }
+        std::sort(found.begin(), found.end());
+        files.insert(files.end(), found.begin(), found.end());
+    }
+    return files;
+}
+
+std::vector<Job> plan(const RenderOptions& options) {
+    const std::vector<fs::path> inputs = expand_inputs(options.inputs);
+    std::error_code ec;
+    const bool folder_input = std::any_of(options.inputs.begin(), options.inputs.end(),
+                                          [&](const std::string& i) { return fs::is_directory(i, ec); });
+    if (inputs.size() <= 1 && !folder_input) {
+        check_output_file(options.output);
+        return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
+    }
+    if (!fs::is_directory(options.output, ec)) {
+        std::string why = std::to_string(options.inputs.size()) + " inputs";
+        for (const std::string& i : options.inputs) {
+            if (fs::is_directory(i, ec)) why = i + " is a folder";
+        }
+        throw UsageError{"-o " + options.output + ": " + why + ", so -o must be an existing folder"};
+    }
+    std::vector<Job> jobs;
+    std::map<std::string, int> used;
+    for (const fs::path& input : inputs) {
+        std::string stem = input.stem().string();
+        if (int n = ++used[stem]; n > 1) stem += "-" + std::to_string(n);
+        jobs.push_back(Job{input, fs::path(options.output) / (stem + ".png")});
+    }
+    return jobs;
+}
+
+class Progress {
+public:
+    explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1) {}
+    void step(std::size_t index, const fs::path& input) const {
+        if (total_ <= 1) return;
+        const std::string name = input.filename().string();
+        if (tty_) {
+            constexpr int kWidth = 30;
+            const int filled = int((index + 1) * kWidth / total_);
+            std::cerr << "\r[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
+                      << "] " << index + 1 << "/" << total_ << " " << name << "\033[K" << std::flush;
+        } else {
+            std::cerr << "phonglab render: " << index + 1 << "/" << total_ << " " << name << '\n';
+        }
+    }
+    void done() const {
+        if (tty_ && total_ > 1) std::cerr << '\n';
+    }
+
+private:
+    std::size_t total_;
+    bool tty_;
+};
 
 }  // namespace
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
     CLI::App* render = app.add_subcommand(
-        "render", "Render a preset (or the built-in defaults) headless to a PNG file");
-    render->add_option("preset", options.preset, "Preset file (.json); omit for the defaults");
-    render->add_option("-o,--output", options.output, "PNG file to write")->required();
-    render->add_option("--size", options.size, "Image size as WIDTHxHEIGHT")->capture_default_str();
+        "render", "Render presets (or the defaults, or phonglab screenshots) headless to PNG files");
+    render->add_option("inputs", options.inputs,
+                       "Preset files (.json), phonglab PNGs (re-rendered from their metadata) or "
+                       "folders of them; none: the built-in defaults");
+    render->add_option("-o,--output", options.output,
+                       "PNG file to write; a folder when there are several inputs or a folder")->required();
+    render->add_option("--size", options.size, "Image size as WIDTHxHEIGHT (default: a screenshot's own, else 512x512)");
     render->add_option("--shape", options.shape, "Preview shape: " + shape_names(false));
     render->add_option("--tessellation", options.tessellation,
                        "Subdivision level 0-7 of the shape (default 4)");
@@ -101,45 +239,71 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
 }
 
 int run_render(const RenderOptions& options) {
-    Scene scene;
-    int width = 0, height = 0;
+    Overrides overrides;
+    std::vector<Job> jobs;
     try {
-        parse_size(options.size, width, height);
-        scene = build_scene(options);
-        check_output_path(options.output);
+        overrides = check_overrides(options);
+        jobs = plan(options);
     } catch (const UsageError& error) {
         std::cerr << "phonglab render: " << error.message << '\n';
         return 2;
     }
-
-    std::optional<CustomMesh> custom;
-    if (!options.obj.empty()) {
-        ObjLoadResult obj = load_obj(options.obj);
-        for (const std::string& warning : obj.warnings) std::cerr << "phonglab render: warning: " << warning << '\n';
-        if (!obj.mesh) {
-            std::cerr << "phonglab render: --obj: " << obj.error << '\n';
-            return 2;
-        }
-        custom = CustomMesh{options.obj, std::move(*obj.mesh)};
-    }
-
-    Image image;
-    try {
-        HeadlessGl gl = create_headless_context();
-        gl::PhongRenderer renderer;
-        image = renderer.render_image(scene, width, height, custom ? &*custom : nullptr);
-    } catch (const gl::GlError& error) {
-        std::cerr << "phonglab render: " << error.what() << '\n';
-        return 1;
-    }
-    try {
-        write_png(options.output, image);
-    } catch (const PngError& error) {
-        std::cerr << "phonglab render: " << error.what() << '\n';
+    const bool batch = jobs.size() > 1 || options.inputs.size() > 1;
+    if (jobs.empty()) {
+        std::cerr << "phonglab render: no presets or PNGs in " << options.inputs.front() << '\n';
         return 2;
     }
-    std::cout << options.output << '\n';
-    return 0;
+
+    std::optional<HeadlessGl> gl;
+    std::optional<gl::PhongRenderer> renderer;
+    std::map<std::string, CustomMesh> meshes;
+    std::vector<std::string> failures;
+    const Progress progress(jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        const Job& job = jobs[i];
+        progress.step(i, job.input);
+        try {
+            const Prepared p = prepare(job, overrides, options);
+            const CustomMesh* custom = nullptr;
+            if (!p.obj.empty()) {
+                auto it = meshes.find(p.obj);
+                if (it == meshes.end()) {
+                    ObjLoadResult obj = load_obj(p.obj);
+                    for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
+                    if (!obj.mesh) throw UsageError{"--obj: " + obj.error};
+                    it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;
+                }
+                custom = &it->second;
+            }
+            if (!gl) {
+                gl = create_headless_context();
+                renderer.emplace();
+            }
+            const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
+            const ShotSettings shot{p.width, p.height, p.obj, gl->info.renderer, gl->info.version};
+            write_png(job.output, image, shot_text(p.name, p.scene, shot));
+            if (!batch) std::cout << job.output.string() << '\n';
+        } catch (const UsageError& error) {
+            failures.push_back(error.message);
+            if (!batch) std::cerr << "phonglab render: " << error.message << '\n';
+        } catch (const PngError& error) {
+            failures.push_back(error.what());
+            if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
+        } catch (const gl::GlError& error) {
+            progress.done();
+            std::cerr << "phonglab render: " << error.what() << '\n';
+            return 1;
+        }
+    }
+    progress.done();
+    if (batch) {
+        std::cout << (jobs.size() - failures.size()) << " of " << jobs.size() << " rendered into " << options.output << '\n';
+        if (!failures.empty()) {
+            std::cerr << "phonglab render: " << failures.size() << " of " << jobs.size() << " failed:\n";
+            for (const std::string& f : failures) std::cerr << "  " << f << '\n';
+        }
+    }
+    return failures.empty() ? 0 : 2;
 }
 
 }  // namespace phonglab

@@ -1,10 +1,11 @@
-// `phonglab render`: a preset (or the defaults) rendered headless to a PNG.
+// `phonglab render`: presets (or the defaults, or phonglab screenshots) rendered headless to PNG.
 #pragma once
 
 #include "renderer/model.hpp"
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -13,9 +14,9 @@ class App;
 namespace phonglab {
 
 struct RenderOptions {
-    std::string preset;  // empty: the built-in defaults
-    std::string output;
-    std::string size = "512x512";
+    std::vector<std::string> inputs;  // presets, phonglab PNGs or folders; none: the defaults
+    std::string output;               // a PNG for one input, a folder for several or a folder
+    std::optional<std::string> size;  // default: the screenshot's size, else 512x512
     std::optional<std::string> shape;
     std::optional<int> tessellation;
     std::optional<std::string> tone_map;
@@ -24,8 +25,9 @@ struct RenderOptions {
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
-// Returns the process exit code: 0 success, 2 bad usage or input, 1 no GL context or a GL
-// failure. Messages go to stderr, one line each.
+// Returns the process exit code: 0 success, 2 bad usage or input (in a batch: any input that
+// failed; the others are still rendered), 1 no GL context or a GL failure. Messages go to
+// stderr, one line each.
 int run_render(const RenderOptions& options);
 
 }  // namespace phonglab

@@ -5,6 +5,7 @@ add_library(phonglab_presets STATIC
   preset_migration.cpp
   json_position_index.cpp
   preset_export.cpp
+  shot_metadata.cpp
 )
 target_compile_options(phonglab_presets PRIVATE ${PHONGLAB_WARNINGS})
 # nlohmann_json is PUBLIC only so that tests (which check the schema and the migration step)
@@ -12,6 +13,7 @@ target_compile_options(phonglab_presets PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_presets PUBLIC phonglab_core nlohmann_json::nlohmann_json)
 # The built-in library, found without configuration: the source tree's presets/library.
 target_compile_definitions(phonglab_presets PRIVATE
+  PHONGLAB_VERSION="${PROJECT_VERSION}"
   PHONGLAB_PRESET_LIBRARY_DIR="${CMAKE_CURRENT_SOURCE_DIR}/library")
 
 # Regenerates the classic materials of presets/library/ from the published table. A tool for

@@ -556,4 +556,51 @@ TEST_F(RenderCli, RendersAnObjFileAndRefusesABadOne) {
     EXPECT_FALSE(fs::exists(work_ / "bad.png"));
 }
 
+// Self-describing screenshots and batches.
+TEST_F(RenderCli, AScreenshotCarriesItsSettingsAndRendersAgainToTheSameBytes) {
+    const fs::path gold = source_dir() / "presets" / "library" / "gold.json";
+    RunResult r = run({"render", gold.string(), "--size", "40x30", "--shape", "torus", "-o", "shot.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    phonglab::PngText text;
+    (void)read_png(work_ / "shot.png", &text);
+    ASSERT_TRUE(text.count("phonglab.preset")) << "no preset chunk";
+    ASSERT_TRUE(text.count("phonglab.render")) << "no render chunk";
+    EXPECT_NE(text["phonglab.preset"].find("\"shape\": \"torus\""), std::string::npos) << text["phonglab.preset"];
+    EXPECT_NE(text["phonglab.render"].find("llvmpipe"), std::string::npos) << text["phonglab.render"];
+    // No --size: the screenshot's own size; same scene: the same bytes, metadata included.
+    r = run({"render", "shot.png", "-o", "again.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    std::ifstream a(work_ / "shot.png", std::ios::binary), b(work_ / "again.png", std::ios::binary);
+    const std::string bytes_a((std::istreambuf_iterator<char>(a)), {}), bytes_b((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(bytes_a.empty());
+    EXPECT_TRUE(bytes_a == bytes_b) << "re-rendering a screenshot must give the same file";
+}
+
+TEST_F(RenderCli, APngWithoutPhonglabSettingsIsRefused) {
+    phonglab::Image plain(4, 4);
+    write_png(work_ / "plain.png", plain);
+    const RunResult r = run({"render", "plain.png", "-o", "out.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("plain.png: not a phonglab screenshot"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(work_ / "out.png"));
+}
+
+TEST_F(RenderCli, ABatchKeepsGoingPastABadFileAndReportsItAtTheEnd) {
+    fs::create_directory(work_ / "in");
+    fs::create_directory(work_ / "out");
+    const fs::path library = source_dir() / "presets" / "library";
+    fs::copy_file(library / "gold.json", work_ / "in" / "a-gold.json");
+    fs::copy_file(library / "jade.json", work_ / "in" / "c-jade.json");
+    { std::ofstream(work_ / "in" / "b-broken.json") << "{ not json"; }
+    const RunResult r = run({"render", "in", "-o", "out", "--size", "16x16"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_TRUE(fs::exists(work_ / "out" / "a-gold.png"));
+    EXPECT_TRUE(fs::exists(work_ / "out" / "c-jade.png")) << "the batch stopped at the bad file";
+    EXPECT_FALSE(fs::exists(work_ / "out" / "b-broken.png"));
+    EXPECT_NE(r.err.find("1 of 3 failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("b-broken.json:1:"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("3/3 c-jade.json"), std::string::npos) << "plain progress lines when not a TTY: " << r.err;
+    EXPECT_NE(r.out.find("2 of 3 rendered"), std::string::npos) << r.out;
+}
+
 }  // namespace
