@@ -6,7 +6,7 @@ PHONGLAB := $(BUILD)/phonglab
 DEFAULT_PRESET := presets/library/default.json
 DEFAULT_PNG := $(BUILD)/phonglab-default.png
 
-.PHONY: run test build deps configure clean
+.PHONY: run test build deps configure clean update-goldens
 
 deps:
 	@./scripts/install-deps.sh
@@ -31,6 +31,16 @@ run: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300
+
+# Rewrites the golden images of tests/golden/ from the built-in library with this machine's
+# Mesa. Never run by the tests: a deliberate step, to be reviewed (git diff --stat, and look at
+# the pictures) before committing.
+GOLDEN_DIR := tests/golden
+update-goldens: build
+	rm -f $(GOLDEN_DIR)/*.png
+	$(PHONGLAB) render presets/library -o $(GOLDEN_DIR) --size 64x64
+	$(BUILD)/tests/test_gl --gtest_filter='GlContext.*' | sed -n 's/^\[gl\] //p' > $(GOLDEN_DIR)/MESA_VERSION
+	@echo "update-goldens: review the changes (git status $(GOLDEN_DIR)) before committing"
 
 clean:
 	rm -rf $(BUILD)

@@ -42,6 +42,7 @@ phonglab_add_test(test_gl
     gl/test_gl_objects.cpp
     gl/test_phong_vs_reference.cpp
     gl/test_library_renders.cpp
+    gl/test_goldens.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 
