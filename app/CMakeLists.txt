@@ -7,6 +7,7 @@ add_executable(phonglab
   editor_script.cpp
   preset_files.cpp
   preset_commands.cpp
+  ab_compare.cpp
   user_dirs.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})

@@ -5,9 +5,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string_view>
 #include <system_error>
 
@@ -129,8 +131,8 @@ int run_diff(const DiffCommandOptions& options) {
         std::cout << metrics_json(metrics, diff_options, pass, &settings);
     } else {
         std::cout << metrics_text(metrics, diff_options, pass);
-        std::cout << settings_text(settings, options.a, options.b);
         if (!options.output.empty()) std::cout << "heat map        " << options.output << '\n';
+        std::cout << settings_text(settings, options.a, options.b);
     }
     std::cout.flush();
     return pass ? 0 : 1;

@@ -1,5 +1,6 @@
 #include "app/editor_app.hpp"
 
+#include "app/ab_compare.hpp"
 #include "app/editor_script.hpp"
 #include "app/preset_files.hpp"
 #include "presets/preset_io.hpp"
@@ -290,6 +291,7 @@ int run_editor(const EditOptions& options) {
         stats.gl_version = info.version;
         std::optional<Scene> rendered_scene;
         std::optional<CustomMesh> obj_mesh;  // drawn instead of the shape when set
+        AbCompare ab;
         std::string rendered_mesh_key;
         std::string title, rects_written;
         int frames_to_draw = 3;  // ImGui settles hover and layout over a few frames
@@ -321,10 +323,11 @@ int run_editor(const EditOptions& options) {
                 editor.key_pressed(press.key, press.ctrl, press.shift);
             }
             key_queue.presses.clear();
-            ui::Commands commands = editor.frame(preview_frame, stats, presets);
+            ui::Commands commands = editor.frame(preview_frame, stats, presets, ab.a_frame(), ab.diff_frame());
             bool force_quit = false;
             std::optional<std::filesystem::path> window_shot;
             std::optional<EditorScript::Step::Timing> time_preview;
+            std::optional<std::filesystem::path> diff_shot;
             if (!script.finished()) {
                 EditorScript::Step step = script.step(editor);
                 if (step.error) {
@@ -334,6 +337,9 @@ int run_editor(const EditOptions& options) {
                 }
                 if (step.commands.save) commands.save = step.commands.save;
                 if (step.commands.load_obj) commands.load_obj = step.commands.load_obj;
+                if (step.commands.load_a) commands.load_a = step.commands.load_a;
+                commands.clear_a |= step.commands.clear_a;
+                diff_shot = step.diff_shot;
                 if (step.commands.screenshot) commands.screenshot = step.commands.screenshot;
                 force_quit |= step.force_quit;
                 window_shot = step.window_shot;
@@ -343,7 +349,9 @@ int run_editor(const EditOptions& options) {
 
             // The preview is drawn after the UI changed the scene and before the UI is drawn,
             // so an edit shows in the same frame.
-            const ui::PreviewResult wanted = editor.preview_result();
+            ui::PreviewResult wanted = editor.preview_result();
+            if (const auto size = ab.picture_size()) std::tie(wanted.wanted_width, wanted.wanted_height) = *size;
+            bool b_drawn = false;
             if (wanted.wanted_width > 0 &&
                 (!rendered_scene || !(*rendered_scene == editor.scene()) ||
                  rendered_mesh_key != (obj_mesh ? obj_mesh->key : std::string()) ||
@@ -362,9 +370,19 @@ int run_editor(const EditOptions& options) {
                     rendered_scene = editor.scene();
                     rendered_mesh_key = obj_mesh ? obj_mesh->key : std::string();
                     frames_to_draw = std::max(frames_to_draw, 1);
+                    b_drawn = true;
                 } catch (const gl::GlError& e) {
                     editor.failed(e.what());
                 }
+            }
+            try {
+                if (ab.update(renderer, editor.scene(), preview, editor.compare_mode(),
+                              obj_mesh ? &*obj_mesh : nullptr, b_drawn)) {
+                    editor.diff_metrics(ab.metrics());
+                    frames_to_draw = std::max(frames_to_draw, 1);
+                }
+            } catch (const gl::GlError& e) {
+                editor.failed(e.what());
             }
             if (auto gpu = gpu_timer.poll_ms()) stats.push(stats.gpu_ms, float(*gpu));
             if (thumbnails.render_missing(presets, renderer, 2)) frames_to_draw = std::max(frames_to_draw, 1);
@@ -401,6 +419,21 @@ int run_editor(const EditOptions& options) {
                                 (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
                 }
             }
+            if (commands.pin_a) {
+                ab.pin(*commands.pin_a);
+                editor.a_is(ui::ASource::Pinned, "pinned " + editor.title());
+            }
+            if (commands.load_a) {
+                if (auto problem = ab.load_picture(*commands.load_a)) {
+                    editor.failed(*problem);
+                } else {
+                    editor.a_is(ui::ASource::Picture, commands.load_a->string());
+                }
+            }
+            if (commands.clear_a) {
+                ab.clear();
+                editor.a_is(ui::ASource::None, "");
+            }
             if (commands.clear_obj) {
                 obj_mesh.reset();
                 editor.obj_shown(std::nullopt);
@@ -436,6 +469,15 @@ int run_editor(const EditOptions& options) {
                     editor.failed(e.what());
                 }
             }
+            if (diff_shot) {
+                try {
+                    if (!ab.diff_image()) throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
+                    write_png(*diff_shot, *ab.diff_image());
+                } catch (const PngError& e) {
+                    editor.failed(e.what());
+                    std::cerr << "phonglab edit: " << e.what() << '\n';
+                }
+            }
             if (time_preview) {
                 int w = time_preview->width, h = time_preview->height;
                 if (w == 0) glfwGetFramebufferSize(window, &w, &h);
@@ -444,7 +486,8 @@ int run_editor(const EditOptions& options) {
                           << " ms over " << time_preview->frames << " draws (glFinish each)"
                           << std::endl;
             }
-            if (commands.open || commands.save || commands.screenshot || commands.load_obj || commands.clear_obj) {
+            if (commands.open || commands.save || commands.screenshot || commands.load_obj || commands.clear_obj ||
+                commands.pin_a || commands.load_a || commands.clear_a) {
                 frames_to_draw = 3;
             }
             if (commands.quit || force_quit) running = false;

@@ -2,6 +2,7 @@
 
 #include "renderer/params.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -69,7 +70,14 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         int w = 0, h = 0;
         return need(args == 1 || (args == 2 && parse_size(line.words[2], w, h)), "screenshot PATH [WxH]");
     }
-    if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj") {
+    if (verb == "compare") {
+        static const std::vector<std::string> modes{"side-by-side", "split", "flip", "b", "diff"};
+        return need(args == 1 && std::find(modes.begin(), modes.end(), line.words[1]) != modes.end(),
+                    "compare side-by-side|split|flip|b|diff");
+    }
+    if (verb == "pin-a" || verb == "clear-a") return need(args == 0, verb);
+    if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
+        verb == "diff-shot") {
         return need(args == 1, verb + " PATH");
     }
     if (verb == "undo" || verb == "redo" || verb == "new" || verb == "quit" || verb == "quit!") {
@@ -132,6 +140,21 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         step.time_preview = timing;
     } else if (verb == "window-shot") {
         step.window_shot = std::filesystem::path(line.words[1]);
+    } else if (verb == "pin-a") {
+        editor.pin_a();
+    } else if (verb == "clear-a") {
+        step.commands.clear_a = true;
+    } else if (verb == "load-a") {
+        step.commands.load_a = std::filesystem::path(line.words[1]);
+    } else if (verb == "compare") {
+        const std::string& m = line.words[1];
+        editor.set_compare_mode(m == "side-by-side" ? ui::CompareMode::SideBySide
+                                : m == "split"      ? ui::CompareMode::Split
+                                : m == "flip"       ? ui::CompareMode::Flip
+                                : m == "diff"       ? ui::CompareMode::Diff
+                                                    : ui::CompareMode::Off);
+    } else if (verb == "diff-shot") {
+        step.diff_shot = std::filesystem::path(line.words[1]);
     } else if (verb == "obj") {
         step.commands.load_obj = std::filesystem::path(line.words[1]);
     } else if (verb == "open") {

@@ -9,6 +9,10 @@
 //                           glFinish after each, and print the median time on stdout
 //   open PATH | save PATH   as the File menu
 //   obj PATH                draw this OBJ file instead of the shape (as View's Load OBJ)
+//   pin-a | clear-a         pin the current state as A / forget A
+//   load-a PATH             A := the picture in a PNG
+//   compare MODE            side-by-side, split, flip, b or diff
+//   diff-shot PATH          save the diff heat map (with its legend) as a PNG
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
 //   quit!                   quit without asking
@@ -34,6 +38,7 @@ public:
         ui::Commands commands;
         bool force_quit = false;
         std::optional<std::filesystem::path> window_shot;
+        std::optional<std::filesystem::path> diff_shot;
         struct Timing {
             int frames;
             int width, height;  // 0: the window's framebuffer size

@@ -11,11 +11,13 @@ add_library(phonglab_core STATIC
   png_io.cpp
   atomic_file.cpp
   image_compare.cpp
+  image_diff.cpp
 )
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})
 target_compile_definitions(phonglab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE PNG::PNG tinyobjloader::tinyobjloader)
+target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE PNG::PNG tinyobjloader::tinyobjloader
+  nlohmann_json::nlohmann_json)
 
 # phonglab_gl: everything that talks to OpenGL, through the glad loader.
 add_library(phonglab_gl STATIC

@@ -19,8 +19,11 @@ glm::dmat4 view_matrix(const Camera& camera) {
 }
 
 glm::dmat4 projection_matrix(const Camera& camera, double aspect) {
-    return glm::perspective(glm::radians(camera.fov_y_deg), aspect, camera.near_plane,
-                            camera.far_plane);
+    // The field of view spans the smaller side, so a tall, narrow picture (side by side A/B)
+    // still shows the whole shape.
+    double fov = glm::radians(camera.fov_y_deg);
+    if (aspect < 1.0) fov = 2.0 * std::atan(std::tan(fov / 2.0) / aspect);
+    return glm::perspective(fov, aspect, camera.near_plane, camera.far_plane);
 }
 
 glm::dmat4 model_matrix(const Transform& transform) {

@@ -121,6 +121,10 @@ void Editor::handle_shortcuts() {
     // Shortcuts are for the editor, not for a text field being typed into or an open dialog.
     if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     if (pressed(keys::kF12)) commands_.screenshot = screenshot_;
+    if (pressed('P')) commands_.pin_a = scene_;
+    if (pressed('F') && a_source_ != ASource::None) {
+        compare_mode_ = compare_mode_ == CompareMode::Flip ? CompareMode::Off : CompareMode::Flip;
+    }
     if (pressed('Z', true, false)) undo();
     if (pressed('Z', true, true) || pressed('Y', true, false)) redo();
     if (pressed('N', true)) new_preset();
@@ -152,6 +156,33 @@ void Editor::draw_obj_controls() {
         ImGui::SameLine();
         if (ImGui::SmallButton("back to the shape")) commands_.clear_obj = true;
     }
+}
+
+void Editor::draw_compare_bar() {
+    if (ImGui::SmallButton("Pin as A")) commands_.pin_a = scene_;
+    ItemLog::instance().note_last_item("pin a");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("A := the current state; keep tweaking B (P)");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(150);
+    const bool enter = ImGui::InputTextWithHint("##a_png", "A from a PNG...", &a_path_input_,
+                                                ImGuiInputTextFlags_EnterReturnsTrue);
+    if (enter && !a_path_input_.empty()) commands_.load_a = std::filesystem::path(a_path_input_);
+    if (a_source_ == ASource::None) return;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Clear A")) commands_.clear_a = true;
+    static constexpr std::pair<CompareMode, const char*> kModes[] = {
+        {CompareMode::SideBySide, "side by side"}, {CompareMode::Split, "split"},
+        {CompareMode::Flip, "A (flip)"}, {CompareMode::Off, "B"}, {CompareMode::Diff, "diff"}};
+    ImGui::SameLine();
+    ImGui::TextDisabled("A: %s", a_label_.c_str());
+    bool first = true;
+    for (const auto& [mode, label] : kModes) {
+        if (!first) ImGui::SameLine();
+        first = false;
+        if (ImGui::RadioButton(label, compare_mode_ == mode)) compare_mode_ = mode;
+        ItemLog::instance().note_last_item(std::string("compare ") + label);
+    }
+    if (compare_mode_ == CompareMode::Diff && !diff_text_.empty()) ImGui::TextUnformatted(diff_text_.c_str());
 }
 
 void Editor::draw_menu() {
@@ -314,7 +345,8 @@ void Editor::draw_dialogs() {
 }
 
 Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
-                       const std::vector<PresetEntry>& presets) {
+                       const std::vector<PresetEntry>& presets, const PreviewFrame& a,
+                       const PreviewFrame& diff) {
     handle_shortcuts();
     draw_menu();
 
@@ -329,7 +361,13 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     place(ImVec2(356, 28), ImVec2(560, 560));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     if (ImGui::Begin("Preview", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) {
-        preview_ = draw_preview(preview, scene_.camera);
+        ImGui::SetCursorPos(ImVec2(ImGui::GetCursorPosX() + 4, ImGui::GetCursorPosY() + 2));
+        ImGui::BeginGroup();
+        draw_compare_bar();
+        ImGui::EndGroup();
+        const CompareFrames compare{a_source_ == ASource::None ? CompareMode::Off : compare_mode_, a, diff, split_};
+        preview_ = draw_preview(preview, scene_.camera, compare);
+        split_ = preview_.split;
     }
     ImGui::End();
     ImGui::PopStyleVar();

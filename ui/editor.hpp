@@ -39,7 +39,13 @@ struct ScreenshotRequest {
     int width = 512, height = 512;
 };
 
+// What A is, for the A/B comparison.
+enum class ASource : unsigned char { None, Pinned, Picture };
+
 struct Commands {
+    std::optional<Scene> pin_a;                  // A := this state (as it was when asked)
+    std::optional<std::filesystem::path> load_a; // A := a saved screenshot
+    bool clear_a = false;
     std::optional<std::filesystem::path> load_obj;  // draw this OBJ file instead of the shape
     bool clear_obj = false;                         // back to the scene's shape
     std::optional<std::filesystem::path> open;  // load this preset
@@ -54,8 +60,10 @@ public:
            std::filesystem::path user_preset_dir);
 
     // Builds the UI. `presets` is the browser's content (built-in library and user folder).
+    // `a` and `diff` are A's picture and the heat map, when there is an A (see compare()).
     Commands frame(const PreviewFrame& preview, const FrameStats& stats,
-                   const std::vector<PresetEntry>& presets);
+                   const std::vector<PresetEntry>& presets, const PreviewFrame& a = {},
+                   const PreviewFrame& diff = {});
 
     Scene& scene() { return scene_; }
     const Scene& scene() const { return scene_; }
@@ -86,6 +94,19 @@ public:
     History& history() { return history_; }
 
     ScreenshotRequest& screenshot_settings() { return screenshot_; }
+
+    // A/B: the app says what A is now and the metrics of the last diff.
+    void a_is(ASource source, std::string label) {
+        a_source_ = source;
+        a_label_ = std::move(label);
+        if (source == ASource::None) compare_mode_ = CompareMode::Off;
+        else if (compare_mode_ == CompareMode::Off) compare_mode_ = CompareMode::Split;
+    }
+    ASource a_source() const { return a_source_; }
+    void diff_metrics(std::string text) { diff_text_ = std::move(text); }
+    CompareMode compare_mode() const { return compare_mode_; }
+    void set_compare_mode(CompareMode mode) { if (a_source_ != ASource::None) compare_mode_ = mode; }
+    void pin_a() { commands_.pin_a = scene_; }
     // The OBJ mesh the preview shows instead of the shape (a view choice, not part of presets).
     void obj_shown(std::optional<std::filesystem::path> path) { obj_shown_ = std::move(path); }
     const std::optional<std::filesystem::path>& obj() const { return obj_shown_; }
@@ -124,6 +145,13 @@ private:
     bool save_then_continue_ = false;
     std::string path_input_;
     std::string obj_input_;
+    ASource a_source_ = ASource::None;
+    std::string a_label_;
+    std::string a_path_input_;
+    std::string diff_text_;
+    CompareMode compare_mode_ = CompareMode::Off;
+    float split_ = 0.5f;
+    void draw_compare_bar();
     std::optional<std::filesystem::path> obj_shown_;
     void draw_obj_controls();
     std::string status_;

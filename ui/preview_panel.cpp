@@ -26,24 +26,72 @@ void zoom(Camera& camera, float wheel) {
     camera.distance = std::clamp(camera.distance * std::pow(kZoomPerNotch, double(wheel)), d.min, d.max);
 }
 
-PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera) {
+namespace {
+
+// Draws a GL texture (origin bottom-left) over [x0, x1) of the picture at `corner`, showing the
+// same columns of the texture, so two textures drawn side by side line up like one picture.
+void draw_columns(ImDrawList* draw, const PreviewFrame& frame, ImVec2 corner, float x0, float x1,
+                  bool origin_top_left = false) {
+    if (frame.texture == nullptr || frame.width <= 0 || frame.height <= 0 || x1 <= x0) return;
+    const float w = float(frame.width);
+    const float v_top = origin_top_left ? 0.0f : 1.0f, v_bottom = origin_top_left ? 1.0f : 0.0f;
+    draw->AddImage(frame.texture, ImVec2(corner.x + x0, corner.y),
+                   ImVec2(corner.x + std::min(x1, w), corner.y + float(frame.height)),
+                   ImVec2(x0 / w, v_top), ImVec2(std::min(x1, w) / w, v_bottom));
+}
+
+}  // namespace
+
+PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare) {
     PreviewResult result;
+    result.split = compare.split;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    result.wanted_width = std::max(1, int(avail.x));
-    result.wanted_height = std::max(1, int(avail.y));
+    const int panel_width = std::max(1, int(avail.x));
+    const int panel_height = std::max(1, int(avail.y));
+    result.wanted_width = compare.mode == CompareMode::SideBySide ? std::max(1, panel_width / 2) : panel_width;
+    result.wanted_height = panel_height;
 
     const ImVec2 corner = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("##preview", ImVec2(float(result.wanted_width), float(result.wanted_height)),
+    ImGui::InvisibleButton("##preview", ImVec2(float(panel_width), float(panel_height)),
                            ImGuiButtonFlags_MouseButtonLeft);
     ItemLog::instance().note_last_item("preview");
-    if (frame.texture != nullptr && frame.width > 0 && frame.height > 0) {
-        // GL textures start at the bottom row: flip v.
-        ImGui::GetWindowDrawList()->AddImage(
-            frame.texture, corner,
-            ImVec2(corner.x + float(frame.width), corner.y + float(frame.height)), ImVec2(0, 1),
-            ImVec2(1, 0));
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const float full = float(frame.width);
+    switch (compare.mode) {
+        case CompareMode::Off: draw_columns(draw, frame, corner, 0, full); break;
+        case CompareMode::Flip: draw_columns(draw, compare.a, corner, 0, float(compare.a.width)); break;
+        case CompareMode::Diff: {
+            // The heat map carries its legend below the picture: shrink it to fit when needed.
+            const PreviewFrame& d = compare.diff;
+            if (d.texture == nullptr || d.height <= 0) break;
+            const float scale = std::min(1.0f, float(panel_height) / float(d.height));
+            draw->AddImage(d.texture, corner, ImVec2(corner.x + float(d.width) * scale, corner.y + float(d.height) * scale));
+            break;
+        }
+        case CompareMode::SideBySide:
+            draw_columns(draw, compare.a, corner, 0, float(compare.a.width));
+            draw_columns(draw, frame, ImVec2(corner.x + float(compare.a.width), corner.y), 0, full);
+            break;
+        case CompareMode::Split: {
+            const float line = compare.split * full;
+            draw_columns(draw, compare.a, corner, 0, line);
+            draw_columns(draw, frame, corner, line, full);
+            draw->AddLine(ImVec2(corner.x + line, corner.y), ImVec2(corner.x + line, corner.y + float(frame.height)),
+                          IM_COL32(255, 255, 255, 200), 1.0f);
+            break;
+        }
     }
     const ImGuiIO& io = ImGui::GetIO();
+    // In split mode a press near the line drags the line, elsewhere it orbits.
+    bool& dragging_line = *ImGui::GetStateStorage()->GetBoolRef(ImGui::GetID("##split_drag"), false);
+    if (compare.mode == CompareMode::Split && ImGui::IsItemActivated()) {
+        dragging_line = std::abs(io.MousePos.x - (corner.x + compare.split * full)) <= 6.0f;
+    }
+    if (!ImGui::IsItemActive()) dragging_line = false;
+    if (dragging_line) {
+        result.split = std::clamp((io.MousePos.x - corner.x) / std::max(1.0f, full), 0.0f, 1.0f);
+        return result;
+    }
     if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
         const Camera reset;
         camera = reset;

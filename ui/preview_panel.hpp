@@ -14,12 +14,29 @@ struct PreviewFrame {
     int width = 0, height = 0;      // size of what the texture holds
 };
 
-struct PreviewResult {
-    int wanted_width = 0, wanted_height = 0;  // the panel's content size, in pixels
-    bool camera_changed = false;
+// A/B comparison: A is a pinned state (or a loaded screenshot), B the live one.
+enum class CompareMode : unsigned char {
+    Off,         // B alone
+    SideBySide,  // A left, B right, each half the panel
+    Split,       // A left of a draggable line, B right of it, over one picture
+    Flip,        // A alone (toggle back and forth with B)
+    Diff,        // the heat map of |A - B| with its legend
 };
 
-PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera);
+struct CompareFrames {
+    CompareMode mode = CompareMode::Off;
+    PreviewFrame a;     // A, drawn as B is (same size and camera) or the loaded picture
+    PreviewFrame diff;  // heat map (origin top-left: an uploaded image)
+    float split = 0.5f; // where the split line is, 0..1 of the width
+};
+
+struct PreviewResult {
+    int wanted_width = 0, wanted_height = 0;  // size B (and A) should be drawn at, in pixels
+    bool camera_changed = false;
+    float split = 0.5f;  // the split line after this frame's drag
+};
+
+PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare = {});
 
 // The orbit arithmetic, separate so it can be tested without a window.
 void orbit(Camera& camera, float drag_dx, float drag_dy);

@@ -290,6 +290,37 @@ TEST_F(EditorX11, AnObjFileShowsInThePreviewAsRenderDrawsIt) {
     EXPECT_EQ(read_png(dir_ / "shot.png"), read_png(dir_ / "render.png"));
 }
 
+TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
+    // Shininess only changes the highlight (upper left, towards the light): the heat map must
+    // light up there and stay black on the background and on the far, dark side.
+    std::ofstream(dir_ / "script.txt") << "wait 3\npin-a\nset material.shininess 128\ncompare diff\nwait 3\n"
+                                          "diff-shot diff.png\nwait 1\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const Image diff = read_png(dir_ / "diff.png");
+    ASSERT_GT(diff.width, 100);
+    // The picture is a square-ish preview above the legend; the sphere sits in its middle.
+    const int w = diff.width;
+    const int h = std::min(diff.height, w);  // stay above the legend
+    const auto lit = [&](int x, int y) {
+        const std::uint8_t* p = diff.at(x, y);
+        return p[0] + p[1] + p[2] > 0;
+    };
+    EXPECT_FALSE(lit(2, 2)) << "background corner";
+    EXPECT_FALSE(lit(w - 3, 2)) << "background corner";
+    int upper_left = 0, lower_right = 0;
+    for (int y = 0; y < h * 9 / 10; ++y) {
+        for (int x = 0; x < w; ++x) {
+            if (!lit(x, y)) continue;
+            if (x < w / 2 && y < h / 2) ++upper_left;
+            if (x > w / 2 && y > h / 2) ++lower_right;
+        }
+    }
+    EXPECT_GT(upper_left, 200) << "the highlight region must differ";
+    EXPECT_EQ(lower_right, 0) << "the dark side must not differ";
+}
+
 TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
     std::ofstream(dir_ / "bad.txt") << "wait 1\nset material.shininess high\n";
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},
