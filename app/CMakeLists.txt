@@ -8,6 +8,7 @@ add_executable(phonglab
   preset_files.cpp
   preset_commands.cpp
   ab_compare.cpp
+  diff_command.cpp
   user_dirs.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})

@@ -1,4 +1,5 @@
 // phonglab's command line: wires the renderer, the presets and the editor together.
+#include "app/diff_command.hpp"
 #include "app/editor_app.hpp"
 #include "app/preset_commands.hpp"
 #include "app/render_command.hpp"
@@ -16,6 +17,8 @@ int main(int argc, char** argv) {
     CLI::App* edit = phonglab::add_edit_command(app, edit_options);
     phonglab::PresetCommandOptions preset_options;
     const phonglab::PresetCommands preset_commands = phonglab::add_preset_commands(app, preset_options);
+    phonglab::DiffCommandOptions diff_options;
+    CLI::App* diff = phonglab::add_diff_command(app, diff_options);
     app.require_subcommand(0, 1);
 
     try {
@@ -29,6 +32,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (render->parsed()) return phonglab::run_render(render_options);
+    if (diff->parsed()) return phonglab::run_diff(diff_options);
     if (preset_commands.export_command->parsed()) return phonglab::run_export(preset_options);
     if (preset_commands.import_command->parsed()) return phonglab::run_import(preset_options);
     if (preset_commands.presets_command->parsed()) return phonglab::run_list_presets();

@@ -33,7 +33,8 @@ phonglab_add_test(test_renderer_core
     renderer/test_mesh_obj.cpp
     renderer/test_png_io.cpp
     renderer/test_reference_renderer.cpp
-  LIBS phonglab_core
+    renderer/test_image_diff.cpp
+  LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS pure)
 
 phonglab_add_test(test_gl
@@ -67,8 +68,8 @@ phonglab_add_test(test_ui
   LABELS pure)
 
 phonglab_add_test(test_cli
-  SOURCES app/test_render_cli.cpp
-  LIBS phonglab_core
+  SOURCES app/test_render_cli.cpp app/test_diff_cli.cpp
+  LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_cli phonglab)
