@@ -52,6 +52,8 @@ struct Overrides {
     std::optional<ToneMap> tone_map;
     std::optional<Encoding> encoding;
     std::optional<std::pair<int, int>> size;
+    std::optional<ShadingFrequency> shading;
+    std::optional<SpecularModel> specular;
 };
 
 Overrides check_overrides(const RenderOptions& options) {
@@ -88,6 +90,20 @@ Overrides check_overrides(const RenderOptions& options) {
         }
         o.encoding = e;
     }
+    if (options.shading) {
+        ShadingFrequency f{};
+        if (!parse_frequency(*options.shading, f)) {
+            throw UsageError{"--shading: must be flat, vertex or fragment, got \"" + *options.shading + "\""};
+        }
+        o.shading = f;
+    }
+    if (options.specular) {
+        SpecularModel m{};
+        if (!parse_specular(*options.specular, m)) {
+            throw UsageError{"--specular: must be phong or blinn, got \"" + *options.specular + "\""};
+        }
+        o.specular = m;
+    }
     return o;
 }
 
@@ -121,6 +137,8 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (o.tessellation) p.scene.tessellation = *o.tessellation;
     if (o.tone_map) p.scene.output.tone_map = *o.tone_map;
     if (o.encoding) p.scene.output.encoding = *o.encoding;
+    if (o.shading) p.scene.quality.frequency = *o.shading;
+    if (o.specular) p.scene.quality.specular = *o.specular;
     if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
@@ -235,6 +253,10 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                        "sphere) instead of the shape");
     render->add_option("--encoding", options.encoding,
                        "Pixel encoding: linear (default, as fixed-function GL) or srgb");
+    render->add_option("--shading", options.shading,
+                       "Shading frequency: flat, vertex (Gouraud) or fragment (Phong shading, default)");
+    render->add_option("--specular", options.specular,
+                       "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
     return render;
 }
 

@@ -21,6 +21,8 @@ struct RenderOptions {
     std::optional<int> tessellation;
     std::optional<std::string> tone_map;
     std::optional<std::string> encoding;
+    std::optional<std::string> shading;   // flat, vertex, fragment
+    std::optional<std::string> specular;  // phong, blinn
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
 };
 

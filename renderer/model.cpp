@@ -13,6 +13,10 @@ constexpr std::array<std::pair<ToneMap, std::string_view>, 2> kToneMaps{{
     {ToneMap::Clamp, "clamp"}, {ToneMap::Reinhard, "reinhard"}}};
 constexpr std::array<std::pair<Encoding, std::string_view>, 2> kEncodings{{
     {Encoding::Linear, "linear"}, {Encoding::Srgb, "srgb"}}};
+constexpr std::array<std::pair<ShadingFrequency, std::string_view>, 3> kFrequencies{{
+    {ShadingFrequency::Flat, "flat"}, {ShadingFrequency::Vertex, "vertex"}, {ShadingFrequency::Fragment, "fragment"}}};
+constexpr std::array<std::pair<SpecularModel, std::string_view>, 2> kSpeculars{{
+    {SpecularModel::Phong, "phong"}, {SpecularModel::Blinn, "blinn"}}};
 
 template <class E, std::size_t N>
 std::string_view name_of(const std::array<std::pair<E, std::string_view>, N>& names, E value) {
@@ -51,5 +55,9 @@ std::string shape_names(bool quoted) {
 bool has_analytic_form(Shape shape) { return shape != Shape::Teapot; }
 bool parse_tone_map(std::string_view text, ToneMap& out) { return value_of(kToneMaps, text, out); }
 bool parse_encoding(std::string_view text, Encoding& out) { return value_of(kEncodings, text, out); }
+std::string_view to_string(ShadingFrequency f) { return name_of(kFrequencies, f); }
+std::string_view to_string(SpecularModel m) { return name_of(kSpeculars, m); }
+bool parse_frequency(std::string_view text, ShadingFrequency& out) { return value_of(kFrequencies, text, out); }
+bool parse_specular(std::string_view text, SpecularModel& out) { return value_of(kSpeculars, text, out); }
 
 }  // namespace phonglab

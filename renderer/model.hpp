@@ -91,6 +91,23 @@ struct TermSwitches {
     friend bool operator==(const TermSwitches&, const TermSwitches&) = default;
 };
 
+// How the model is evaluated: the speed-for-accuracy choices (README "Quality modes").
+enum class ShadingFrequency : std::uint8_t {
+    Flat,      // once per triangle: the triangle's own normal, v per pixel
+    Vertex,    // Gouraud: at the vertices, the colour interpolated
+    Fragment,  // Phong shading: the normal interpolated and renormalised per pixel
+};
+enum class SpecularModel : std::uint8_t {
+    Phong,  // max(r.v, 0)^sh
+    Blinn,  // max(n.h, 0)^(4 sh), h = normalize(l + v): 4 sh keeps the highlight close to Phong's
+};
+struct Quality {
+    ShadingFrequency frequency = ShadingFrequency::Fragment;
+    SpecularModel specular = SpecularModel::Phong;
+
+    friend bool operator==(const Quality&, const Quality&) = default;
+};
+
 struct Scene {
     Material material;
     DirectionalLight light;
@@ -101,6 +118,7 @@ struct Scene {
     glm::vec3 background{0.05f, 0.05f, 0.06f};  // linear, goes through the same output mapping
     OutputSettings output;
     TermSwitches terms;
+    Quality quality;
 
     friend bool operator==(const Scene&, const Scene&) = default;
 };
@@ -108,6 +126,10 @@ struct Scene {
 std::string_view to_string(Shape shape);
 std::string_view to_string(ToneMap tone_map);
 std::string_view to_string(Encoding encoding);
+std::string_view to_string(ShadingFrequency frequency);
+std::string_view to_string(SpecularModel model);
+bool parse_frequency(std::string_view text, ShadingFrequency& out);
+bool parse_specular(std::string_view text, SpecularModel& out);
 // Parse the names to_string gives; return false and leave `out` alone for anything else.
 bool parse_shape(std::string_view text, Shape& out);
 bool parse_tone_map(std::string_view text, ToneMap& out);

@@ -68,9 +68,10 @@ struct PhongTerms {
 
 // n: surface normal, v: direction from the surface towards the eye; neither need be unit
 // length (both are safe-normalised here, as in the shader). l comes from the light.
+// SpecularModel::Blinn uses max(n.h, 0)^(4 sh), h = normalize(l + v), with the same gate.
 template <class T>
 PhongTerms<T> shade_terms(const Material& material, const DirectionalLight& light, Vec3<T> n,
-                          Vec3<T> v) {
+                          Vec3<T> v, SpecularModel model = SpecularModel::Phong) {
     n = safe_normalize(n);
     v = safe_normalize(v);
     const Vec3<T> l = safe_normalize(Vec3<T>(light.direction));
@@ -79,8 +80,13 @@ PhongTerms<T> shade_terms(const Material& material, const DirectionalLight& ligh
     const T diffuse_factor = std::max(n_dot_l, T(0));
     T specular_factor = T(0);
     if (n_dot_l > T(0)) {
-        const Vec3<T> r = T(2) * n_dot_l * n - l;
-        specular_factor = safe_pow(std::max(glm::dot(r, v), T(0)), T(material.shininess));
+        if (model == SpecularModel::Blinn) {
+            const Vec3<T> h = safe_normalize(l + v);
+            specular_factor = safe_pow(std::max(glm::dot(n, h), T(0)), T(4) * T(material.shininess));
+        } else {
+            const Vec3<T> r = T(2) * n_dot_l * n - l;
+            specular_factor = safe_pow(std::max(glm::dot(r, v), T(0)), T(material.shininess));
+        }
     }
 
     PhongTerms<T> terms;

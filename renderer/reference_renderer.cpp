@@ -60,10 +60,13 @@ public:
         return depth >= scene_.camera.near_plane && depth <= scene_.camera.far_plane;
     }
 
-    glm::dvec3 shade_hit(const Hit& hit) const {
-        return shade_terms<double>(scene_.material, scene_.light, hit.normal, eye_ - hit.position)
+    // The model at a point, with the scene's specular model, or always Phong's for the truth.
+    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth) const {
+        const SpecularModel model = truth ? SpecularModel::Phong : scene_.quality.specular;
+        return shade_terms<double>(scene_.material, scene_.light, normal, eye_ - position, model)
             .sum(scene_.terms);
     }
+    glm::dvec3 shade_hit(const Hit& hit, bool truth) const { return shade_at(hit.position, hit.normal, truth); }
 
     const glm::dvec3& eye() const { return eye_; }
 
@@ -110,6 +113,13 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
         world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
         world_normal[i] = normals * glm::dvec3(mesh.vertices[i].normal);
     }
+    // Gouraud: the model at the vertices, its colour interpolated as the GPU interpolates.
+    const ShadingFrequency frequency = scene.quality.frequency;
+    std::vector<glm::dvec3> vertex_colour;
+    if (frequency == ShadingFrequency::Vertex) {
+        vertex_colour.resize(world.size());
+        for (std::size_t i = 0; i < world.size(); ++i) vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false);
+    }
 
     for (std::size_t tri = 0; tri + 2 < mesh.indices.size(); tri += 3) {
         const std::uint32_t ia = mesh.indices[tri], ib = mesh.indices[tri + 1],
@@ -138,8 +148,14 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
                 Hit h;
                 h.t = hit->x;
                 h.position = wa * world[ia] + wb * world[ib] + wc * world[ic];
-                h.normal = wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
-                out.linear[i] = setup.shade_hit(h);
+                if (frequency == ShadingFrequency::Vertex) {
+                    out.linear[i] = wa * vertex_colour[ia] + wb * vertex_colour[ib] + wc * vertex_colour[ic];
+                } else {
+                    h.normal = frequency == ShadingFrequency::Flat
+                                   ? glm::cross(world[ib] - world[ia], world[ic] - world[ia])
+                                   : wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
+                    out.linear[i] = setup.shade_hit(h, false);
+                }
                 out.covered[i] = 1;
             }
         }
@@ -256,7 +272,7 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
             h.position = glm::dvec3(model * glm::dvec4(hit->position, 1.0));
             h.normal = normals * hit->normal;
             const std::size_t i = out.index(x, y);
-            out.linear[i] = setup.shade_hit(h);
+            out.linear[i] = setup.shade_hit(h, true);
             out.covered[i] = 1;
         }
     }

@@ -3,7 +3,10 @@
 //     applied), interpolating their vertex normals with the ray's barycentric coordinates
 //     (perspective-correct by construction). It differs from the GPU only in arithmetic, so it
 //     isolates the shading.
-//   * Analytic: ray-casts the exact shape (sphere, cube, plane, torus) with its exact normal.
+//     It follows the scene's quality mode (flat, Gouraud or per-fragment; Phong or Blinn).
+//   * Analytic: ray-casts the exact shape (sphere, cube, plane, torus) with its exact normal,
+//     evaluating the Phong model per pixel whatever the quality mode: the truth every mode's
+//     error is measured against.
 //     The ground truth: it measures everything, tessellation included. The teapot has no
 //     exact form here (it is defined by its patches), so Analytic gives its triangles.
 // Pixel (x, y), y counted from the top, is sampled at its centre, as GL rasterises.

@@ -15,16 +15,48 @@
 
 namespace phonglab::gl {
 
-PhongRenderer::PhongRenderer() {
-    const Shader vertex = compile_shader(GL_VERTEX_SHADER, phonglab_shaders::phong_vert, "phong.vert");
+std::string shader_defines(const Quality& quality) {
+    std::string defines;
+    switch (quality.frequency) {
+        case ShadingFrequency::Flat: defines += "#define SHADING_FLAT\n"; break;
+        case ShadingFrequency::Vertex: defines += "#define SHADING_VERTEX\n"; break;
+        case ShadingFrequency::Fragment: defines += "#define SHADING_FRAGMENT\n"; break;
+    }
+    if (quality.specular == SpecularModel::Blinn) defines += "#define SPECULAR_BLINN\n";
+    return defines;
+}
+
+namespace {
+
+// The variant's source of one stage: version, defines, the shared code, the stage's file.
+std::string assemble(const Quality& quality, std::string_view stage) {
+    return "#version 330 core\n" + shader_defines(quality) + std::string(phonglab_shaders::phong_common_glsl) +
+           "\n" + std::string(stage);
+}
+
+unsigned variant_key(const Quality& quality) {
+    return unsigned(quality.frequency) * 2u + unsigned(quality.specular);
+}
+
+}  // namespace
+
+PhongRenderer::PhongRenderer() { program_for(Quality{}); }
+
+const Program& PhongRenderer::program_for(const Quality& quality) {
+    const unsigned key = variant_key(quality);
+    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+    const std::string name = "phong[" + std::string(to_string(quality.frequency)) + "," +
+                             std::string(to_string(quality.specular)) + "]";
+    const Shader vertex = compile_shader(GL_VERTEX_SHADER, assemble(quality, phonglab_shaders::phong_vert), name + ".vert");
     const Shader fragment =
-        compile_shader(GL_FRAGMENT_SHADER, phonglab_shaders::phong_frag, "phong.frag");
-    program_ = link_program(vertex, fragment, "phong");
+        compile_shader(GL_FRAGMENT_SHADER, assemble(quality, phonglab_shaders::phong_frag), name + ".frag");
+    Program program = link_program(vertex, fragment, name);
     check_errors("PhongRenderer: building the program");
+    return programs_.emplace(key, std::move(program)).first->second;
 }
 
 GLint PhongRenderer::uniform(const char* name) const {
-    return glGetUniformLocation(program_.id(), name);
+    return glGetUniformLocation(current_program_, name);
 }
 
 const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level, const CustomMesh* custom) {
@@ -94,7 +126,8 @@ void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target, co
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    glUseProgram(program_.id());
+    current_program_ = program_for(scene.quality).id();
+    glUseProgram(current_program_);
     glUniformMatrix4fv(uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model_f));
     glUniformMatrix4fv(uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     glUniformMatrix3fv(uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normals));

@@ -7,10 +7,14 @@
 #include "renderer/mesh.hpp"
 #include "renderer/model.hpp"
 
+#include <map>
 #include <string>
 #include <vector>
 
 namespace phonglab::gl {
+
+// The #define lines a quality mode prepends to the shader files.
+std::string shader_defines(const Quality& quality);
 
 class PhongRenderer {
 public:
@@ -24,7 +28,8 @@ public:
     // Convenience: a fresh target of the given size, rendered and read back top-down.
     Image render_image(const Scene& scene, int width, int height, const CustomMesh* custom = nullptr);
 
-    GLuint program() const { return program_.id(); }
+    // The program of a quality mode (built on first use, then kept).
+    const Program& program_for(const Quality& quality);
     // Triangles of the last shape drawn (0 before the first draw).
     std::size_t triangle_count() const { return triangles_; }
 
@@ -41,7 +46,8 @@ private:
     const GpuMesh& mesh_for(Shape shape, int level, const CustomMesh* custom);
     GLint uniform(const char* name) const;
 
-    Program program_;
+    std::map<unsigned, Program> programs_;
+    GLuint current_program_ = 0;
     std::vector<GpuMesh> meshes_;  // the shapes drawn lately, most recent last
     std::size_t triangles_ = 0;
     static constexpr std::size_t kMaxCachedMeshes = 6;

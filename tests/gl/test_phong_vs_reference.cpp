@@ -130,6 +130,19 @@ const Case kCases[] = {
          s.shape = Shape::Teapot;
          s.model.rotation_deg = {20, -30, 0};
      }},
+    {"flat_shading", [](Scene& s) {
+         s.quality.frequency = ShadingFrequency::Flat;
+         s.tessellation = 2;
+     }},
+    {"gouraud_shading", [](Scene& s) {
+         s.quality.frequency = ShadingFrequency::Vertex;
+         s.tessellation = 3;
+     }},
+    {"blinn_phong", [](Scene& s) { s.quality.specular = SpecularModel::Blinn; }},
+    {"gouraud_blinn_torus", [](Scene& s) {
+         s.shape = Shape::Torus;
+         s.quality = {ShadingFrequency::Vertex, SpecularModel::Blinn};
+     }},
     {"camera_orbit", [](Scene& s) {
          s.camera.azimuth_deg = 60;
          s.camera.elevation_deg = 35;
