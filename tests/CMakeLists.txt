@@ -34,6 +34,7 @@ phonglab_add_test(test_renderer_core
     renderer/test_png_io.cpp
     renderer/test_reference_renderer.cpp
     renderer/test_image_diff.cpp
+    renderer/test_bench_report.cpp
   LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS pure)
 
