@@ -40,6 +40,7 @@ void upload(const gl::Texture& texture, const Image& image, bool bottom_up) {
 AbCompare::AbCompare() : a_target_(1, 1), picture_texture_(gl::make_texture()), diff_texture_(gl::make_texture()) {}
 
 void AbCompare::pin(const Scene& scene) {
+    diff_stale_ = true;
     pinned_ = scene;
     picture_.reset();
     a_drawn_for_.reset();
@@ -61,6 +62,7 @@ std::optional<std::string> AbCompare::load_picture(const std::filesystem::path& 
 }
 
 void AbCompare::clear() {
+    diff_stale_ = true;
     pinned_.reset();
     picture_.reset();
     diff_image_.reset();
@@ -75,21 +77,28 @@ std::optional<std::pair<int, int>> AbCompare::picture_size() const {
 
 bool AbCompare::update(gl::PhongRenderer& renderer, const Scene& live, const gl::OffscreenTarget& b,
                        ui::CompareMode mode, const CustomMesh* custom, bool b_changed) {
-    if (!active() || mode == ui::CompareMode::Off) return false;
+    if (!active()) return false;
+    // Whatever the mode, remember that the diff is out of date; it is made when shown.
+    diff_stale_ |= b_changed;
+    if (mode == ui::CompareMode::Off) return false;
     bool changed = std::exchange(a_changed_, false);
     if (pinned_) {
         // A keeps its own edits and shares B's camera.
         Scene a = *pinned_;
         a.camera = live.camera;
-        if (!a_drawn_for_ || !(*a_drawn_for_ == a) || a_target_.width() != b.width() ||
-            a_target_.height() != b.height()) {
+        const std::string mesh_key = custom ? custom->key : std::string();
+        if (!a_drawn_for_ || !(*a_drawn_for_ == a) || a_mesh_key_ != mesh_key ||
+            a_target_.width() != b.width() || a_target_.height() != b.height()) {
             a_target_.resize(b.width(), b.height());
             renderer.render(a, a_target_, custom);
             a_drawn_for_ = a;
+            a_mesh_key_ = mesh_key;
             changed = true;
         }
     }
-    if (mode == ui::CompareMode::Diff && (changed || b_changed || !diff_image_)) {
+    diff_stale_ |= changed;
+    if (mode == ui::CompareMode::Diff && (diff_stale_ || !diff_image_)) {
+        diff_stale_ = false;
         const Image a_pixels = pinned_ ? a_target_.read_pixels() : *picture_;
         const Image b_pixels = b.read_pixels();
         if (a_pixels.width != b_pixels.width || a_pixels.height != b_pixels.height) {

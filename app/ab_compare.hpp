@@ -47,6 +47,8 @@ private:
     gl::Texture diff_texture_;
     std::optional<Image> diff_image_;
     std::optional<Scene> a_drawn_for_;  // A's scene with the camera it was drawn with
+    std::string a_mesh_key_;            // and the custom mesh (empty: the shape)
+    bool diff_stale_ = true;            // A or B changed since the diff was made
     bool a_changed_ = false;
     std::string metrics_;
 };

@@ -6,6 +6,7 @@
 #include "presets/preset_io.hpp"
 #include "presets/shot_metadata.hpp"
 #include "app/user_dirs.hpp"
+#include "renderer/atomic_file.hpp"
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/gpu_timer.hpp"
 #include "renderer/gl/loader.hpp"
@@ -79,13 +80,8 @@ WindowGeometry load_geometry(const std::filesystem::path& file) {
 void save_geometry(const std::filesystem::path& file, const WindowGeometry& g) {
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
-    const std::filesystem::path temp = file.string() + ".tmp";
-    {
-        std::ofstream out(temp);
-        out << nlohmann::json{{"width", g.width}, {"height", g.height}}.dump(2) << '\n';
-        if (!out) return;
-    }
-    std::filesystem::rename(temp, file, ec);
+    // A settings file that cannot be written costs only the remembered size: no message.
+    (void)write_file_atomically(file, nlohmann::json{{"width", g.width}, {"height", g.height}}.dump(2) + "\n");
 }
 
 bool parse_window_size(const std::string& text, WindowGeometry& g) {
@@ -98,15 +94,6 @@ bool parse_window_size(const std::string& text, WindowGeometry& g) {
     return true;
 }
 
-void write_text_atomically(const std::string& path, const std::string& text) {
-    const std::string temp = path + ".tmp";
-    {
-        std::ofstream out(temp);
-        out << text;
-    }
-    std::error_code ec;
-    std::filesystem::rename(temp, path, ec);
-}
 
 // The window's back buffer, top row first.
 Image read_window(int width, int height) {
@@ -126,14 +113,15 @@ Image read_window(int width, int height) {
 }
 
 // Wall time of drawing the scene into a WxH target and waiting for it (glFinish), median of n.
-double median_draw_ms(gl::PhongRenderer& renderer, const Scene& scene, int width, int height, int n) {
+double median_draw_ms(gl::PhongRenderer& renderer, const Scene& scene, int width, int height, int n,
+                      const CustomMesh* custom) {
     const gl::OffscreenTarget target(width, height);
-    renderer.render(scene, target);  // warm-up: mesh upload, first-use compilation
+    renderer.render(scene, target, custom);  // warm-up: mesh upload, first-use compilation
     glFinish();
     std::vector<double> times;
     for (int i = 0; i < n; ++i) {
         const auto start = std::chrono::steady_clock::now();
-        renderer.render(scene, target);
+        renderer.render(scene, target, custom);
         glFinish();
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
@@ -179,6 +167,9 @@ public:
         return missing;
     }
 
+    // A file that changed: its thumbnail is made again.
+    void forget(const std::filesystem::path& path) { targets_.erase(path); }
+
 private:
     std::map<std::filesystem::path, std::unique_ptr<gl::OffscreenTarget>> targets_;
 };
@@ -214,13 +205,16 @@ int run_editor(const EditOptions& options) {
     const std::filesystem::path start_file =
         options.preset.empty() ? library_dir() / "default.json" : std::filesystem::path(options.preset);
     Scene start_scene;
+    OpenFile open_file;
     {
         PresetResult result = load_scene_file(start_file);
         if (auto* error = std::get_if<PresetError>(&result)) {
             std::cerr << "phonglab edit: " << error->message << '\n';
             return 2;
         }
-        start_scene = std::get<Preset>(result).scene;
+        const Preset& preset = std::get<Preset>(result);
+        start_scene = preset.scene;
+        open_file = {preset.name, preset.sections};
     }
 
     const char* display = std::getenv("DISPLAY");
@@ -282,7 +276,10 @@ int run_editor(const EditOptions& options) {
         gl::OffscreenTarget preview(1, 1);
         gl::GpuTimer gpu_timer;
         Thumbnails thumbnails;
-        ui::Editor editor(start_scene, start_file, user_preset_dir());
+        const bool start_in_place = can_save_in_place(start_file);
+        ui::Editor editor(start_scene, start_in_place ? std::optional(start_file) : std::nullopt, user_preset_dir());
+        if (!start_in_place) editor.set_origin(start_file);
+        editor.set_same_as_saved([&open_file](const Scene& a, const Scene& b) { return same_when_saved(open_file, a, b); });
         std::filesystem::create_directories(user_preset_dir(), ec);
         std::vector<ui::PresetEntry> presets = list_presets(library_dir(), user_preset_dir());
 
@@ -298,7 +295,7 @@ int run_editor(const EditOptions& options) {
         bool running = true;
 
         while (running) {
-            const bool busy = !script.finished() || frames_to_draw > 0;
+            const bool busy = !script.finished() || frames_to_draw > 0 || editor.wants_frame();
             if (busy) {
                 glfwPollEvents();
             } else {
@@ -419,6 +416,7 @@ int run_editor(const EditOptions& options) {
                                 (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
                 }
             }
+            if (commands.started_new) open_file = OpenFile{};
             if (commands.pin_a) {
                 ab.pin(*commands.pin_a);
                 editor.a_is(ui::ASource::Pinned, "pinned " + editor.title());
@@ -443,14 +441,20 @@ int run_editor(const EditOptions& options) {
                 if (auto* error = std::get_if<PresetError>(&result)) {
                     editor.failed(error->message);
                 } else {
-                    editor.loaded(std::get<Preset>(result).scene, *commands.open);
+                    const Preset& preset = std::get<Preset>(result);
+                    open_file = {preset.name, preset.sections};
+                    editor.loaded(preset.scene, *commands.open, can_save_in_place(*commands.open));
                 }
             }
             if (commands.save) {
-                if (auto problem = save_scene(*commands.save, editor.scene())) {
+                if (!can_save_in_place(*commands.save)) {
+                    editor.failed(commands.save->string() + ": cannot save: a built-in preset or a PNG; "
+                                  "choose a file in your preset folder");
+                } else if (auto problem = save_scene(*commands.save, editor.scene(), open_file)) {
                     editor.failed(*problem);
                 } else {
                     editor.saved(*commands.save);
+                    thumbnails.forget(*commands.save);
                     presets = list_presets(library_dir(), user_preset_dir());
                 }
             }
@@ -482,7 +486,8 @@ int run_editor(const EditOptions& options) {
                 int w = time_preview->width, h = time_preview->height;
                 if (w == 0) glfwGetFramebufferSize(window, &w, &h);
                 std::cout << "time-preview " << w << "x" << h << ": median "
-                          << median_draw_ms(renderer, editor.scene(), w, h, time_preview->frames)
+                          << median_draw_ms(renderer, editor.scene(), w, h, time_preview->frames,
+                                            obj_mesh ? &*obj_mesh : nullptr)
                           << " ms over " << time_preview->frames << " draws (glFinish each)"
                           << std::endl;
             }
@@ -499,7 +504,7 @@ int run_editor(const EditOptions& options) {
             if (!options.widget_rects.empty()) {
                 const std::string text = ui::ItemLog::instance().to_text();
                 if (text != rects_written) {
-                    write_text_atomically(options.widget_rects, text);
+                    (void)write_file_atomically(options.widget_rects, text);
                     rects_written = text;
                 }
             }

@@ -22,6 +22,12 @@ bool to_number(const std::string& word, double& out) {
     return ec == std::errc{} && end == word.data() + word.size();
 }
 
+// A whole word that is an integer in [min, max].
+bool to_int(const std::string& word, int min, int max, int& out) {
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
+    return ec == std::errc{} && end == word.data() + word.size() && out >= min && out <= max;
+}
+
 bool parse_size(const std::string& text, int& w, int& h) {
     const auto x = text.find('x');
     if (x == std::string::npos) return false;
@@ -40,10 +46,8 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         if (ok) return std::nullopt;
         return "usage: " + usage;
     };
-    if (verb == "wait") {
-        double n = 0;
-        return need(args == 1 && to_number(line.words[1], n) && n >= 0, "wait N");
-    }
+    int n = 0;
+    if (verb == "wait") return need(args == 1 && to_int(line.words[1], 0, 1000000, n), "wait N (frames, 0 to 1000000)");
     if (verb == "set") {
         if (args < 2) return "usage: set KEY X [Y Z]";
         const ParamSpec* spec = find_param(line.words[1]);
@@ -58,13 +62,15 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         }
         return std::nullopt;
     }
-    if (verb == "terms") return need(args == 4, "terms D S A E (each 0 or 1)");
+    if (verb == "terms") {
+        const auto bit = [&](std::size_t i) { return line.words[i] == "0" || line.words[i] == "1"; };
+        return need(args == 4 && bit(1) && bit(2) && bit(3) && bit(4), "terms D S A E (each 0 or 1)");
+    }
     if (verb == "time-preview") {
-        double n = 0;
         int w = 0, h = 0;
         return need((args == 1 || (args == 2 && parse_size(line.words[2], w, h))) &&
-                        to_number(line.words[1], n) && n >= 1,
-                    "time-preview N [WxH]");
+                        to_int(line.words[1], 1, 10000, n),
+                    "time-preview N [WxH] (N draws, 1 to 10000)");
     }
     if (verb == "screenshot") {
         int w = 0, h = 0;

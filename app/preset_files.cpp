@@ -1,6 +1,6 @@
 #include "app/preset_files.hpp"
 
-#include "presets/preset_io.hpp"
+#include <algorithm>
 
 namespace phonglab {
 
@@ -19,8 +19,35 @@ std::vector<ui::PresetEntry> list_presets(const std::filesystem::path& library,
     return entries;
 }
 
-std::optional<std::string> save_scene(const std::filesystem::path& path, const Scene& scene) {
-    if (auto error = save_preset(path, path.stem().string(), scene)) return error->message;
+bool can_save_in_place(const std::filesystem::path& path) {
+    std::error_code ec;
+    const auto file = std::filesystem::weakly_canonical(path, ec);
+    const auto library = std::filesystem::weakly_canonical(library_dir(), ec);
+    const auto [end, unused] = std::mismatch(library.begin(), library.end(), file.begin(), file.end());
+    const bool in_library = end == library.end();
+    return !in_library && path.extension() != ".png";
+}
+
+bool same_when_saved(const OpenFile& file, const Scene& a, const Scene& b) {
+    const auto text = [&](const Scene& scene) {
+        Preset preset;
+        preset.name = file.name;
+        preset.scene = scene;
+        preset.sections = file.sections;
+        auto serialized = serialize_preset(preset);
+        auto* ok = std::get_if<std::string>(&serialized);
+        return ok ? *ok : std::get<SaveError>(serialized).message;
+    };
+    return text(a) == text(b);
+}
+
+std::optional<std::string> save_scene(const std::filesystem::path& path, const Scene& scene,
+                                      const OpenFile& file) {
+    Preset preset;
+    preset.name = file.name.empty() ? path.stem().string() : file.name;
+    preset.scene = scene;
+    preset.sections = file.sections;
+    if (auto error = save_preset(path, preset)) return error->message;
     return std::nullopt;
 }
 

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 
 #include <unistd.h>
 
@@ -189,6 +190,9 @@ std::vector<Job> plan(const RenderOptions& options) {
                                           [&](const std::string& i) { return fs::is_directory(i, ec); });
     if (inputs.size() <= 1 && !folder_input) {
         check_output_file(options.output);
+        if (!inputs.empty() && fs::weakly_canonical(inputs.front(), ec) == fs::weakly_canonical(options.output, ec)) {
+            throw UsageError{"-o " + options.output + ": is the input itself; write the picture elsewhere"};
+        }
         return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
     }
     if (!fs::is_directory(options.output, ec)) {
@@ -198,12 +202,19 @@ std::vector<Job> plan(const RenderOptions& options) {
         }
         throw UsageError{"-o " + options.output + ": " + why + ", so -o must be an existing folder"};
     }
+    // Every output name is decided before anything is written: names that clash (two inputs
+    // called gold, or gold and gold-2) get the next free -N, and no output replaces an input.
+    std::set<fs::path> taken;
+    for (const fs::path& input : inputs) taken.insert(fs::weakly_canonical(input, ec));
     std::vector<Job> jobs;
-    std::map<std::string, int> used;
     for (const fs::path& input : inputs) {
-        std::string stem = input.stem().string();
-        if (int n = ++used[stem]; n > 1) stem += "-" + std::to_string(n);
-        jobs.push_back(Job{input, fs::path(options.output) / (stem + ".png")});
+        const std::string stem = input.stem().string();
+        fs::path output = fs::path(options.output) / (stem + ".png");
+        for (int n = 2; taken.count(fs::weakly_canonical(output, ec)); ++n) {
+            output = fs::path(options.output) / (stem + "-" + std::to_string(n) + ".png");
+        }
+        taken.insert(fs::weakly_canonical(output, ec));
+        jobs.push_back(Job{input, output});
     }
     return jobs;
 }

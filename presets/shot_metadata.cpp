@@ -1,7 +1,10 @@
 #include "presets/shot_metadata.hpp"
 
+#include "renderer/params.hpp"
+
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 
 namespace phonglab {
@@ -80,30 +83,63 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
             return PresetError{where + "not valid JSON: " + e.what()};
         }
         if (!render.is_object()) return PresetError{where + "must be a JSON object"};
+        // Every value is checked: a damaged chunk is an error naming the field, never a crash
+        // and never an out-of-range scene.
+        const auto fail = [&](const std::string& pointer, const std::string& why) {
+            return PresetError{where + pointer + ": " + why};
+        };
         Scene& scene = preset->scene;
-        if (auto model = render.find("model"); model != render.end() && model->is_object()) {
-            if (auto v = read_vec(*model, "rotation_deg")) scene.model.rotation_deg = *v;
-            if (auto v = read_vec(*model, "translation")) scene.model.translation = *v;
-        }
-        if (auto camera = render.find("camera"); camera != render.end() && camera->is_object()) {
-            if (auto v = read_vec(*camera, "target")) scene.camera.target = *v;
-        }
-        if (auto terms = render.find("terms"); terms != render.end() && terms->is_object()) {
-            scene.terms.diffuse = terms->value("diffuse", true);
-            scene.terms.specular = terms->value("specular", true);
-            scene.terms.ambient = terms->value("ambient", true);
-            scene.terms.emissive = terms->value("emissive", true);
-        }
-        if (settings) {
-            if (auto size = render.find("size"); size != render.end() && size->is_array() && size->size() == 2 &&
-                                                 (*size)[0].is_number_integer() && (*size)[1].is_number_integer()) {
-                settings->width = (*size)[0].get<int>();
-                settings->height = (*size)[1].get<int>();
+        const auto vec_at = [&](const json& parent, const char* key, const std::string& pointer,
+                                double bound, glm::dvec3& out) -> std::optional<PresetError> {
+            const auto it = parent.find(key);
+            if (it == parent.end()) return std::nullopt;
+            const std::optional<glm::dvec3> v = read_vec(parent, key);
+            if (!v) return fail(pointer, "must be an array of 3 numbers");
+            for (int k = 0; k < 3; ++k) {
+                if (!std::isfinite((*v)[k]) || std::abs((*v)[k]) > bound) {
+                    return fail(pointer, "each component must be a finite number within +-" + std::to_string(int(bound)));
+                }
             }
-            settings->obj = render.value("obj", std::string());
-            settings->gl_renderer = render.value("gl_renderer", std::string());
-            settings->gl_version = render.value("gl_version", std::string());
+            out = *v;
+            return std::nullopt;
+        };
+        if (auto model = render.find("model"); model != render.end()) {
+            if (!model->is_object()) return fail("/model", "must be an object");
+            if (auto e = vec_at(*model, "rotation_deg", "/model/rotation_deg", 360.0, scene.model.rotation_deg)) return *e;
+            if (auto e = vec_at(*model, "translation", "/model/translation", 1000.0, scene.model.translation)) return *e;
         }
+        if (auto camera = render.find("camera"); camera != render.end()) {
+            if (!camera->is_object()) return fail("/camera", "must be an object");
+            if (auto e = vec_at(*camera, "target", "/camera/target", 1000.0, scene.camera.target)) return *e;
+        }
+        if (auto terms = render.find("terms"); terms != render.end()) {
+            if (!terms->is_object()) return fail("/terms", "must be an object");
+            for (auto [key, target] : {std::pair{"diffuse", &scene.terms.diffuse}, std::pair{"specular", &scene.terms.specular},
+                                       std::pair{"ambient", &scene.terms.ambient}, std::pair{"emissive", &scene.terms.emissive}}) {
+                const auto it = terms->find(key);
+                if (it == terms->end()) continue;
+                if (!it->is_boolean()) return fail(std::string("/terms/") + key, "must be true or false");
+                *target = it->get<bool>();
+            }
+        }
+        ShotSettings read;
+        if (auto size = render.find("size"); size != render.end()) {
+            if (!size->is_array() || size->size() != 2 || !(*size)[0].is_number_integer() ||
+                !(*size)[1].is_number_integer()) {
+                return fail("/size", "must be [width, height]");
+            }
+            read.width = (*size)[0].get<int>();
+            read.height = (*size)[1].get<int>();
+        }
+        for (auto [key, target] : {std::pair{"obj", &read.obj}, std::pair{"gl_renderer", &read.gl_renderer},
+                                   std::pair{"gl_version", &read.gl_version}}) {
+            const auto it = render.find(key);
+            if (it == render.end()) continue;
+            if (!it->is_string()) return fail(std::string("/") + key, "must be a string");
+            *target = it->get<std::string>();
+        }
+        if (auto problem = validate(scene)) return PresetError{where + *problem};
+        if (settings) *settings = read;
     }
     return result;
 }

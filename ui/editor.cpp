@@ -27,17 +27,32 @@ Editor::Editor(const Scene& scene, std::optional<std::filesystem::path> file,
     screenshot_.path = "phonglab-screenshot.png";
 }
 
-bool Editor::dirty() const { return !History::same_edit(scene_, saved_scene_); }
+bool Editor::dirty() const {
+    return same_as_saved_ ? !same_as_saved_(scene_, saved_scene_) : !History::same_edit(scene_, saved_scene_);
+}
 
 std::string Editor::title() const {
-    const std::string name = file_ ? file_->filename().string() : std::string("untitled");
+    std::string name = "untitled";
+    if (file_) name = file_->filename().string();
+    else if (origin_) name = origin_->filename().string() + " (read-only: Save asks where)";
     return name + (dirty() ? "*" : "") + " - phonglab";
 }
 
-void Editor::loaded(const Scene& scene, const std::filesystem::path& path) {
+std::string Editor::save_path_suggestion() const {
+    if (file_) return file_->string();
+    return (user_preset_dir_ / (origin_ ? origin_->stem().string() + ".json" : std::string("untitled.json"))).string();
+}
+
+void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place) {
     scene_ = scene;
     saved_scene_ = scene;
-    file_ = path;
+    if (save_in_place) {
+        file_ = path;
+        origin_.reset();
+    } else {
+        file_.reset();
+        origin_ = path;
+    }
     history_.commit(scene_);
     info("opened " + path.string());
 }
@@ -45,6 +60,7 @@ void Editor::loaded(const Scene& scene, const std::filesystem::path& path) {
 void Editor::saved(const std::filesystem::path& path) {
     saved_scene_ = scene_;
     file_ = path;
+    origin_.reset();
     info("saved " + path.string());
     if (save_then_continue_) {
         save_then_continue_ = false;
@@ -83,7 +99,9 @@ void Editor::run_pending() {
             scene_.camera = camera;
             saved_scene_ = scene_;
             file_.reset();
+            origin_.reset();
             history_.commit(scene_);
+            commands_.started_new = true;
             info("new preset");
             break;
         }
@@ -107,6 +125,12 @@ void Editor::undo() {
 void Editor::redo() {
     history_.commit(scene_);
     history_.redo(scene_);
+}
+
+bool Editor::wants_frame() const {
+    const Commands& c = commands_;
+    return c.quit || c.open || c.save || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
+           c.clear_a || c.started_new || !key_presses_.empty();
 }
 
 void Editor::key_pressed(int key, bool ctrl, bool shift) { key_presses_.push_back({key, ctrl, shift}); }
@@ -133,7 +157,7 @@ void Editor::handle_shortcuts() {
         ask_open_ = true;
     }
     if (pressed('S', true, true) || (pressed('S', true, false) && !file_)) {
-        path_input_ = file_ ? file_->string() : (user_preset_dir_ / "untitled.json").string();
+        path_input_ = save_path_suggestion();
         ask_save_as_ = true;
     } else if (pressed('S', true, false)) {
         commands_.save = *file_;
@@ -197,12 +221,12 @@ void Editor::draw_menu() {
             if (file_) {
                 commands_.save = *file_;
             } else {
-                path_input_ = (user_preset_dir_ / "untitled.json").string();
+                path_input_ = save_path_suggestion();
                 ask_save_as_ = true;
             }
         }
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
-            path_input_ = file_ ? file_->string() : (user_preset_dir_ / "untitled.json").string();
+            path_input_ = save_path_suggestion();
             ask_save_as_ = true;
         }
         ImGui::Separator();
@@ -293,7 +317,7 @@ void Editor::draw_dialogs() {
                 commands_.save = *file_;
             } else {
                 save_then_continue_ = true;
-                path_input_ = (user_preset_dir_ / "untitled.json").string();
+                path_input_ = save_path_suggestion();
                 ask_save_as_ = true;
             }
             ImGui::CloseCurrentPopup();

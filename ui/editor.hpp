@@ -12,6 +12,7 @@
 #include <imgui.h>
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,7 @@ struct Commands {
     std::optional<Scene> pin_a;                  // A := this state (as it was when asked)
     std::optional<std::filesystem::path> load_a; // A := a saved screenshot
     bool clear_a = false;
+    bool started_new = false;                    // New ran: the scene is the defaults, no file
     std::optional<std::filesystem::path> load_obj;  // draw this OBJ file instead of the shape
     bool clear_obj = false;                         // back to the scene's shape
     std::optional<std::filesystem::path> open;  // load this preset
@@ -70,10 +72,18 @@ public:
     PreviewResult preview_result() const { return preview_; }
     const std::optional<std::filesystem::path>& file() const { return file_; }
     bool dirty() const;
+    // What counts as unsaved: by default any edit but the camera; the app narrows it to what
+    // the file it will save actually stores.
+    void set_same_as_saved(std::function<bool(const Scene& current, const Scene& saved)> same) {
+        same_as_saved_ = std::move(same);
+    }
+    // Shown in the title when there is no file to save in place ("gold.json (built-in)").
+    void set_origin(std::optional<std::filesystem::path> origin) { origin_ = std::move(origin); }
     std::string title() const;  // "name* - phonglab" when dirty
 
-    // Outcomes the app reports back.
-    void loaded(const Scene& scene, const std::filesystem::path& path);  // one undo step
+    // Outcomes the app reports back. A file that must not be saved over (a built-in preset, a
+    // screenshot) is loaded with save_in_place false: Save then asks where, as Save As.
+    void loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place = true);  // one undo step
     void saved(const std::filesystem::path& path);
     void failed(const std::string& message);  // shown in the status bar; nothing changes
     void info(const std::string& message);
@@ -83,6 +93,10 @@ public:
     // from these, not from ImGui's key state, because ImGui 1.86 misses a press and release
     // that arrive between two frames; each press here acts exactly once.
     void key_pressed(int key, bool ctrl, bool shift);
+
+    // Whether an action asked for between frames (a script's quit, the close button) waits for
+    // the next frame to leave with its commands: the loop must not go to sleep before that.
+    bool wants_frame() const;
 
     // The window's close button: quits now when clean, asks first when dirty.
     void request_quit();
@@ -124,6 +138,8 @@ private:
     Scene scene_;
     Scene saved_scene_;  // what the file on disk holds (camera aside)
     std::optional<std::filesystem::path> file_;
+    std::optional<std::filesystem::path> origin_;
+    std::function<bool(const Scene&, const Scene&)> same_as_saved_;
     std::filesystem::path user_preset_dir_;
     History history_;
     PreviewResult preview_;
@@ -152,6 +168,7 @@ private:
     CompareMode compare_mode_ = CompareMode::Off;
     float split_ = 0.5f;
     void draw_compare_bar();
+    std::string save_path_suggestion() const;  // the file, else the user folder
     std::optional<std::filesystem::path> obj_shown_;
     void draw_obj_controls();
     std::string status_;

@@ -321,6 +321,56 @@ TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
     EXPECT_EQ(lower_right, 0) << "the dark side must not differ";
 }
 
+TEST_F(EditorX11, ABuiltInPresetIsNeverSavedOverAndASaveKeepsNameAndBlocks) {
+    const fs::path library = fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "library";
+    const std::string before = read_text(library / "black-plastic.json");
+    std::ofstream(dir_ / "script.txt") << "open " << (library / "black-plastic.json").string() << "\n"
+                                          "wait 2\nset material.shininess 40\nwait 2\n"
+                                          "save " << (library / "black-plastic.json").string() << "\n"
+                                          "wait 2\nsave mine.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    EXPECT_EQ(read_text(library / "black-plastic.json"), before) << "the built-in preset was written over";
+    const std::string mine = read_text(dir_ / "mine.json");
+    EXPECT_NE(mine.find("\"name\": \"black plastic\""), std::string::npos) << mine;
+    EXPECT_NE(mine.find("\"shininess\": 40"), std::string::npos) << mine;
+    EXPECT_EQ(mine.find("\"view\""), std::string::npos) << "a block the file never had was added:\n" << mine;
+}
+
+TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
+    std::ofstream(dir_ / "broken.json") << "{\"format\": \"phonglab.preset\", \"version\": 1, \"material\": 3}";
+    std::ofstream(dir_ / "script.txt") << "set material.shininess 50\nwait 2\nopen broken.json\nwait 1\n"
+                                          "compare b\nwait 2\nsave kept.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const std::string kept = read_text(dir_ / "kept.json");
+    EXPECT_NE(kept.find("\"shininess\": 50"), std::string::npos) << kept;
+    EXPECT_NE(kept.find("\"name\": \"default\""), std::string::npos) << kept;
+}
+
+TEST_F(EditorX11, ThePictureDiffFollowsEditsMadeInAnotherMode) {
+    std::ofstream(dir_ / "script.txt") << "wait 2\nscreenshot a.png 200x150\nwait 2\nload-a a.png\nwait 1\n"
+                                          "compare diff\nset material.diffuse 0.5 0.5 0.5\nwait 3\ndiff-shot d1.png\n"
+                                          "compare split\nset material.diffuse 0.1 0.1 0.1\nwait 3\n"
+                                          "compare diff\nwait 3\ndiff-shot d2.png\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    EXPECT_FALSE(read_png(dir_ / "d1.png") == read_png(dir_ / "d2.png")) << "the diff went stale";
+}
+
+TEST_F(EditorX11, ScriptNumbersAreCheckedBeforeTheWindowOpens) {
+    for (const char* line : {"wait 99999999999", "wait 2.5", "terms 1 1 1 x", "time-preview 0"}) {
+        std::ofstream(dir_ / "bad.txt") << line << "\n";
+        Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},
+                                    env_, dir_ / "editor.log", dir_);
+        EXPECT_EQ(editor.wait_for(20s), 2) << line << ": " << read_text(dir_ / "editor.log");
+        EXPECT_NE(read_text(dir_ / "editor.log").find("bad.txt:1: usage:"), std::string::npos) << read_text(dir_ / "editor.log");
+    }
+}
+
 TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
     std::ofstream(dir_ / "bad.txt") << "wait 1\nset material.shininess high\n";
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},

@@ -603,4 +603,41 @@ TEST_F(RenderCli, ABatchKeepsGoingPastABadFileAndReportsItAtTheEnd) {
     EXPECT_NE(r.out.find("2 of 3 rendered"), std::string::npos) << r.out;
 }
 
+TEST_F(RenderCli, BatchOutputNamesNeverClashAndNeverReplaceAnInput) {
+    const fs::path library = source_dir() / "presets" / "library";
+    for (const char* d : {"a", "b", "c", "out"}) fs::create_directory(work_ / d);
+    fs::copy_file(library / "gold.json", work_ / "a" / "gold.json");
+    fs::copy_file(library / "ruby.json", work_ / "b" / "gold.json");
+    fs::copy_file(library / "jade.json", work_ / "c" / "gold-2.json");
+    RunResult r = run({"render", "a/gold.json", "b/gold.json", "c/gold-2.json", "-o", "out", "--size", "8x8"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    std::size_t outputs = 0;
+    for (const auto& e : fs::directory_iterator(work_ / "out")) outputs += e.path().extension() == ".png";
+    EXPECT_EQ(outputs, 3u) << "an output was written over another";
+
+    // A screenshot re-rendered into its own folder must not replace itself.
+    r = run({"render", "a/gold.json", "-o", "a/shot.png", "--size", "8x8"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    r = run({"render", "a/shot.png", "-o", "a/shot.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("is the input itself"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, ADamagedScreenshotChunkIsAnErrorNotACrash) {
+    phonglab::Image image(4, 4);
+    phonglab::PngText text;
+    {
+        std::ifstream in(source_dir() / "presets" / "library" / "default.json");
+        text["phonglab.preset"] = std::string((std::istreambuf_iterator<char>(in)), {});
+    }
+    for (const char* chunk : {R"({"terms": {"diffuse": 1}})", R"({"obj": 5})", R"({"model": {"translation": [1e300, 0, 0]}})"}) {
+        text["phonglab.render"] = chunk;
+        write_png(work_ / "bad.png", image, text);
+        const RunResult r = run({"render", "bad.png", "-o", "out.png"});
+        EXPECT_EQ(r.exit_code, 2) << chunk << ": " << describe(r);
+        EXPECT_NE(r.err.find("bad.png [phonglab.render]: /"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(work_ / "out.png"));
+    }
+}
+
 }  // namespace
