@@ -12,9 +12,6 @@
 namespace phonglab {
 namespace {
 
-ImTextureID texture_id(GLuint texture) {
-    return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture));
-}
 
 // Uploads an image (top row first) into `texture`; bottom_up stores it as GL renders do
 // (row 0 at the bottom), so it draws like a render target.
@@ -123,14 +120,14 @@ bool AbCompare::update(gl::PhongRenderer& renderer, const Scene& live, const gl:
 }
 
 ui::PreviewFrame AbCompare::a_frame() const {
-    if (picture_) return {texture_id(picture_texture_.id()), picture_->width, picture_->height};
-    if (pinned_) return {texture_id(a_target_.colour_texture()), a_target_.width(), a_target_.height()};
+    if (picture_) return {ui::texture_id(picture_texture_.id()), picture_->width, picture_->height};
+    if (pinned_) return {ui::texture_id(a_target_.colour_texture()), a_target_.width(), a_target_.height()};
     return {};
 }
 
 ui::PreviewFrame AbCompare::diff_frame() const {
     if (!diff_image_) return {};
-    return {texture_id(diff_texture_.id()), diff_image_->width, diff_image_->height};
+    return {ui::texture_id(diff_texture_.id()), diff_image_->width, diff_image_->height};
 }
 
 }  // namespace phonglab

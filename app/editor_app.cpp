@@ -8,6 +8,7 @@
 #include "app/user_dirs.hpp"
 #include "renderer/atomic_file.hpp"
 #include "renderer/gl/debug.hpp"
+#include "renderer/params.hpp"
 #include "renderer/gl/gpu_timer.hpp"
 #include "renderer/gl/loader.hpp"
 #include "renderer/gl/offscreen_target.hpp"
@@ -85,12 +86,9 @@ void save_geometry(const std::filesystem::path& file, const WindowGeometry& g) {
 }
 
 bool parse_window_size(const std::string& text, WindowGeometry& g) {
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2) return false;
-    if (w < 320 || h < 240 || w > 8192 || h > 8192) return false;
-    g.width = w;
-    g.height = h;
+    const auto size = parse_image_size(text, 240, kMaxImageSide);
+    if (!size || size->first < 320) return false;
+    std::tie(g.width, g.height) = *size;
     return true;
 }
 
@@ -129,9 +127,6 @@ double median_draw_ms(gl::PhongRenderer& renderer, const Scene& scene, int width
     return times[times.size() / 2];
 }
 
-ImTextureID texture_id(GLuint texture) {
-    return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(texture));
-}
 
 // Thumbnails of the browser's presets, rendered a few per frame so start-up stays quick.
 class Thumbnails {
@@ -139,7 +134,7 @@ public:
     static constexpr int kSize = 64;
     ImTextureID get(const std::filesystem::path& path) const {
         auto it = targets_.find(path);
-        return it == targets_.end() ? nullptr : texture_id(it->second->colour_texture());
+        return it == targets_.end() ? nullptr : ui::texture_id(it->second->colour_texture());
     }
     // Renders at most `budget` missing thumbnails; returns whether any are still missing.
     bool render_missing(std::vector<ui::PresetEntry>& entries, gl::PhongRenderer& renderer, int budget) {
@@ -147,7 +142,7 @@ public:
         for (ui::PresetEntry& entry : entries) {
             if (entry.thumbnail) continue;
             if (auto it = targets_.find(entry.path); it != targets_.end()) {
-                entry.thumbnail = texture_id(it->second->colour_texture());
+                entry.thumbnail = ui::texture_id(it->second->colour_texture());
                 continue;
             }
             if (budget-- <= 0) {
@@ -161,7 +156,7 @@ public:
             scene.camera = Camera{};
             auto target = std::make_unique<gl::OffscreenTarget>(kSize, kSize);
             renderer.render(scene, *target);
-            entry.thumbnail = texture_id(target->colour_texture());
+            entry.thumbnail = ui::texture_id(target->colour_texture());
             targets_[entry.path] = std::move(target);
         }
         return missing;
@@ -314,7 +309,7 @@ int run_editor(const EditOptions& options) {
             ImGui_ImplOpenGL3_NewFrame();
             ImGui_ImplGlfw_NewFrame();
             ImGui::NewFrame();
-            const ui::PreviewFrame preview_frame{texture_id(preview.colour_texture()), preview.width(),
+            const ui::PreviewFrame preview_frame{ui::texture_id(preview.colour_texture()), preview.width(),
                                                  preview.height()};
             for (const KeyQueue::Press& press : key_queue.presses) {
                 editor.key_pressed(press.key, press.ctrl, press.shift);

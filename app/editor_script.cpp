@@ -29,12 +29,9 @@ bool to_int(const std::string& word, int min, int max, int& out) {
 }
 
 bool parse_size(const std::string& text, int& w, int& h) {
-    const auto x = text.find('x');
-    if (x == std::string::npos) return false;
-    const auto a = std::from_chars(text.data(), text.data() + x, w);
-    const auto b = std::from_chars(text.data() + x + 1, text.data() + text.size(), h);
-    return a.ec == std::errc{} && b.ec == std::errc{} && a.ptr == text.data() + x &&
-           b.ptr == text.data() + text.size() && w > 0 && h > 0 && w <= 8192 && h <= 8192;
+    const auto size = parse_image_size(text);
+    if (size) std::tie(w, h) = *size;
+    return size.has_value();
 }
 
 }  // namespace

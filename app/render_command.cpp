@@ -23,7 +23,6 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
-constexpr int kMaxImageSide = 8192;
 constexpr const char* kDefaultSize = "512x512";
 
 struct UsageError {
@@ -31,19 +30,12 @@ struct UsageError {
 };
 
 void parse_size(const std::string& text, int& width, int& height) {
-    const auto x = text.find('x');
-    const auto number = [&](std::string_view part, int& out) {
-        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
-        return ec == std::errc{} && end == part.data() + part.size() && !part.empty();
-    };
-    if (x == std::string::npos || !number(std::string_view(text).substr(0, x), width) ||
-        !number(std::string_view(text).substr(x + 1), height)) {
-        throw UsageError{"--size: expected WIDTHxHEIGHT such as 512x512, got \"" + text + "\""};
+    const auto size = parse_image_size(text);
+    if (!size) {
+        throw UsageError{"--size: expected WIDTHxHEIGHT with each side in [1, " + std::to_string(kMaxImageSide) +
+                         "], such as 512x512, got \"" + text + "\""};
     }
-    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
-        throw UsageError{"--size: each side must be in [1, " + std::to_string(kMaxImageSide) +
-                         "], got \"" + text + "\""};
-    }
+    std::tie(width, height) = *size;
 }
 
 // The options that override what a file says, checked once before anything is rendered.

@@ -1,4 +1,5 @@
 #include "renderer/mesh.hpp"
+#include "renderer/mesh_building.hpp"
 
 #include "renderer/mesh_teapot.hpp"
 
@@ -21,18 +22,8 @@ namespace {
 
 int clamp_level(int level) { return std::clamp(level, kMinTessellation, kMaxTessellation); }
 
-Vertex make_vertex(const glm::dvec3& position, const glm::dvec3& normal) {
-    return Vertex{glm::vec3{static_cast<float>(position.x), static_cast<float>(position.y),
-                            static_cast<float>(position.z)},
-                  glm::vec3{static_cast<float>(normal.x), static_cast<float>(normal.y),
-                            static_cast<float>(normal.z)}};
-}
-
-void push_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh.indices.push_back(a);
-    mesh.indices.push_back(b);
-    mesh.indices.push_back(c);
-}
+using mesh_building::make_vertex;
+using mesh_building::push_triangle;
 
 // One flat (N x N)-quad grid: position = half_extent * (offset + s * u + t * v) for s, t in
 // [-1, 1], with cross(u, v) == normal so the triangles wind counter-clockwise seen from the

@@ -1,5 +1,7 @@
 #include "renderer/mesh_teapot.hpp"
 
+#include "renderer/mesh_building.hpp"
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -313,18 +315,8 @@ const Placement& placement() {
     return value;
 }
 
-Vertex make_vertex(const glm::dvec3& position, const glm::dvec3& normal) {
-    return Vertex{glm::vec3{static_cast<float>(position.x), static_cast<float>(position.y),
-                            static_cast<float>(position.z)},
-                  glm::vec3{static_cast<float>(normal.x), static_cast<float>(normal.y),
-                            static_cast<float>(normal.z)}};
-}
-
-void push_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh.indices.push_back(a);
-    mesh.indices.push_back(b);
-    mesh.indices.push_back(c);
-}
+using mesh_building::make_vertex;
+using mesh_building::push_triangle;
 
 // How well triangle (a, b, c) agrees with its vertex normals: the cosine between its face
 // normal and the sum of the three vertex normals (1 best, <= 0 facing the wrong way).

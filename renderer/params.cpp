@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cassert>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -127,6 +128,21 @@ void set_param(Scene& scene, ParamId id, const glm::dvec3& value) {
 }
 
 glm::dvec3 default_param(ParamId id) { return get_param(Scene{}, id); }
+
+std::optional<std::pair<int, int>> parse_image_size(std::string_view text, int min_side, int max_side) {
+    const auto x = text.find('x');
+    if (x == std::string_view::npos) return std::nullopt;
+    const auto side = [&](std::string_view part) -> std::optional<int> {
+        int value = 0;
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+        if (part.empty() || ec != std::errc{} || end != part.data() + part.size()) return std::nullopt;
+        if (value < min_side || value > max_side) return std::nullopt;
+        return value;
+    };
+    const auto w = side(text.substr(0, x)), h = side(text.substr(x + 1));
+    if (!w || !h) return std::nullopt;
+    return std::pair{*w, *h};
+}
 
 std::optional<std::string> validate(const Scene& scene) {
     for (const ParamSpec& spec : kTable) {

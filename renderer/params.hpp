@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 
 namespace phonglab {
 
@@ -65,6 +66,12 @@ bool is_vector(ParamKind kind);
 glm::dvec3 get_param(const Scene& scene, ParamId id);
 void set_param(Scene& scene, ParamId id, const glm::dvec3& value);
 glm::dvec3 default_param(ParamId id);
+
+// Image sizes "WIDTHxHEIGHT" (512x512), each side in [min_side, max_side]; nothing when the
+// text is not exactly that. One parser for the command line, scripts and the window size.
+inline constexpr int kMaxImageSide = 8192;
+std::optional<std::pair<int, int>> parse_image_size(std::string_view text, int min_side = 1,
+                                                    int max_side = kMaxImageSide);
 
 // Validates a whole scene against the table. Returns the first problem as "<key>: <why>", or
 // nothing when every value is in range.

@@ -7,7 +7,14 @@
 
 #include <imgui.h>
 
+#include <cstdint>
+
 namespace phonglab::ui {
+
+// An OpenGL texture name as ImGui's backend wants it (no GL call: just the conversion).
+inline ImTextureID texture_id(unsigned gl_texture) {
+    return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(gl_texture));
+}
 
 struct PreviewFrame {
     ImTextureID texture = nullptr;  // GL texture, origin bottom-left

@@ -1,0 +1,21 @@
+// Small helpers shared by the mesh generators (mesh.cpp, mesh_teapot.cpp, mesh_obj.cpp):
+// geometry is computed in double and stored as float.
+#pragma once
+
+#include "renderer/mesh.hpp"
+
+#include <cstdint>
+
+namespace phonglab::mesh_building {
+
+inline Vertex make_vertex(const glm::dvec3& position, const glm::dvec3& normal) {
+    return Vertex{glm::vec3(position), glm::vec3(normal)};
+}
+
+inline void push_triangle(Mesh& mesh, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh.indices.push_back(a);
+    mesh.indices.push_back(b);
+    mesh.indices.push_back(c);
+}
+
+}  // namespace phonglab::mesh_building
