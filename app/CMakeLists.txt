@@ -9,6 +9,7 @@ add_executable(phonglab
   preset_commands.cpp
   ab_compare.cpp
   diff_command.cpp
+  bench_command.cpp
   user_dirs.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})

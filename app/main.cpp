@@ -1,4 +1,5 @@
 // phonglab's command line: wires the renderer, the presets and the editor together.
+#include "app/bench_command.hpp"
 #include "app/diff_command.hpp"
 #include "app/editor_app.hpp"
 #include "app/preset_commands.hpp"
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
     const phonglab::PresetCommands preset_commands = phonglab::add_preset_commands(app, preset_options);
     phonglab::DiffCommandOptions diff_options;
     CLI::App* diff = phonglab::add_diff_command(app, diff_options);
+    phonglab::BenchOptions bench_options;
+    CLI::App* bench = phonglab::add_bench_command(app, bench_options);
     app.require_subcommand(0, 1);
 
     try {
@@ -33,6 +36,7 @@ int main(int argc, char** argv) {
     }
     if (render->parsed()) return phonglab::run_render(render_options);
     if (diff->parsed()) return phonglab::run_diff(diff_options);
+    if (bench->parsed()) return phonglab::run_bench(bench_options);
     if (preset_commands.export_command->parsed()) return phonglab::run_export(preset_options);
     if (preset_commands.import_command->parsed()) return phonglab::run_import(preset_options);
     if (preset_commands.presets_command->parsed()) return phonglab::run_list_presets();

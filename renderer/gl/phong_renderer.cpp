@@ -29,27 +29,28 @@ std::string shader_defines(const Quality& quality) {
 namespace {
 
 // The variant's source of one stage: version, defines, the shared code, the stage's file.
-std::string assemble(const Quality& quality, std::string_view stage) {
-    return "#version 330 core\n" + shader_defines(quality) + std::string(phonglab_shaders::phong_common_glsl) +
-           "\n" + std::string(stage);
+std::string assemble(const Quality& quality, bool baseline, std::string_view stage) {
+    return "#version 330 core\n" + shader_defines(quality) + (baseline ? "#define BASELINE_CONSTANT\n" : "") +
+           std::string(phonglab_shaders::phong_common_glsl) + "\n" + std::string(stage);
 }
 
-unsigned variant_key(const Quality& quality) {
-    return unsigned(quality.frequency) * 2u + unsigned(quality.specular);
+unsigned variant_key(const Quality& quality, bool baseline) {
+    return (unsigned(quality.frequency) * 2u + unsigned(quality.specular)) * 2u + (baseline ? 1u : 0u);
 }
 
 }  // namespace
 
 PhongRenderer::PhongRenderer() { program_for(Quality{}); }
 
-const Program& PhongRenderer::program_for(const Quality& quality) {
-    const unsigned key = variant_key(quality);
+const Program& PhongRenderer::program_for(const Quality& quality, bool baseline) {
+    const unsigned key = variant_key(quality, baseline);
     if (auto it = programs_.find(key); it != programs_.end()) return it->second;
     const std::string name = "phong[" + std::string(to_string(quality.frequency)) + "," +
-                             std::string(to_string(quality.specular)) + "]";
-    const Shader vertex = compile_shader(GL_VERTEX_SHADER, assemble(quality, phonglab_shaders::phong_vert), name + ".vert");
+                             std::string(to_string(quality.specular)) + (baseline ? ",baseline" : "") + "]";
+    const Shader vertex =
+        compile_shader(GL_VERTEX_SHADER, assemble(quality, baseline, phonglab_shaders::phong_vert), name + ".vert");
     const Shader fragment =
-        compile_shader(GL_FRAGMENT_SHADER, assemble(quality, phonglab_shaders::phong_frag), name + ".frag");
+        compile_shader(GL_FRAGMENT_SHADER, assemble(quality, baseline, phonglab_shaders::phong_frag), name + ".frag");
     Program program = link_program(vertex, fragment, name);
     check_errors("PhongRenderer: building the program");
     return programs_.emplace(key, std::move(program)).first->second;
@@ -95,6 +96,14 @@ const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level, co
 }
 
 void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom) {
+    draw(scene, target, custom, false);
+}
+
+void PhongRenderer::render_baseline(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom) {
+    draw(scene, target, custom, true);
+}
+
+void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline) {
     const GpuMesh& mesh = mesh_for(scene.shape, scene.tessellation, custom);
     triangles_ = std::size_t(mesh.index_count) / 3;
 
@@ -126,7 +135,7 @@ void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target, co
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    current_program_ = program_for(scene.quality).id();
+    current_program_ = program_for(scene.quality, baseline).id();
     glUseProgram(current_program_);
     glUniformMatrix4fv(uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model_f));
     glUniformMatrix4fv(uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));

@@ -28,8 +28,11 @@ public:
     // Convenience: a fresh target of the given size, rendered and read back top-down.
     Image render_image(const Scene& scene, int width, int height, const CustomMesh* custom = nullptr);
 
-    // The program of a quality mode (built on first use, then kept).
-    const Program& program_for(const Quality& quality);
+    // The program of a quality mode (built on first use, then kept). `baseline`: the
+    // benchmark's constant-colour program (m_d, no lighting) over the same vertex stage.
+    const Program& program_for(const Quality& quality, bool baseline = false);
+    // Draws the scene with the baseline program: what drawing costs without the model.
+    void render_baseline(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Triangles of the last shape drawn (0 before the first draw).
     std::size_t triangle_count() const { return triangles_; }
 
@@ -45,6 +48,7 @@ private:
     };
     const GpuMesh& mesh_for(Shape shape, int level, const CustomMesh* custom);
     GLint uniform(const char* name) const;
+    void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline);
 
     std::map<unsigned, Program> programs_;
     GLuint current_program_ = 0;

@@ -10,7 +10,10 @@ in vec3 v_colour;
 out vec4 frag_colour;
 
 void main() {
-#if defined(SHADING_VERTEX)
+#if defined(BASELINE_CONSTANT)
+    // The benchmark's baseline: the same geometry and pixels, no lighting at all.
+    vec3 colour = u_material.diffuse;
+#elif defined(SHADING_VERTEX)
     vec3 colour = v_colour;
 #elif defined(SHADING_FLAT)
     // The face's normal from the screen-space derivatives of the position, turned to the side

@@ -4,6 +4,8 @@
 #include "renderer/image.hpp"
 #include "renderer/png_io.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -638,6 +640,24 @@ TEST_F(RenderCli, ADamagedScreenshotChunkIsAnErrorNotACrash) {
         EXPECT_NE(r.err.find("bad.png [phonglab.render]: /"), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(work_ / "out.png"));
     }
+}
+
+TEST_F(RenderCli, BenchMeasuresTheChosenModesAgainstTheTruth) {
+    RunResult r = run({"bench", "--size", "32x32", "--frames", "1", "--modes", "fragment/phong/L3,flat/blinn/L1",
+                       "--json", "--csv", "b.csv", "--plot", "b.svg"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const auto json = nlohmann::json::parse(r.out);
+    ASSERT_EQ(json["results"].size(), 2u) << r.out;
+    EXPECT_TRUE(json["baseline"].is_object());
+    // Finer, per-fragment shading is closer to the truth than coarse flat shading.
+    const auto mean = [&](std::size_t i) { return json["results"][i]["interior"]["mean_delta"].get<double>(); };
+    const bool first_is_fragment = json["results"][0]["mode"] == "fragment/phong/L3";
+    EXPECT_LT(mean(first_is_fragment ? 0 : 1), mean(first_is_fragment ? 1 : 0)) << r.out;
+    EXPECT_TRUE(fs::exists(work_ / "b.csv"));
+    EXPECT_TRUE(fs::exists(work_ / "b.svg"));
+    r = run({"bench", "--modes", "fragment/phong/L9"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("unknown mode \"fragment/phong/L9\""), std::string::npos) << r.err;
 }
 
 }  // namespace

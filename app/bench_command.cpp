@@ -1,0 +1,192 @@
+#include "app/bench_command.hpp"
+
+#include "presets/shot_metadata.hpp"
+#include "renderer/atomic_file.hpp"
+#include "renderer/bench_report.hpp"
+#include "renderer/gl/gpu_timer.hpp"
+#include "renderer/gl/offscreen_target.hpp"
+#include "renderer/gl/phong_renderer.hpp"
+#include "renderer/headless/headless_context.hpp"
+#include "renderer/image_compare.hpp"
+#include "renderer/params.hpp"
+#include "renderer/reference_renderer.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <thread>
+
+namespace phonglab {
+namespace {
+
+struct Mode {
+    std::string name;  // "fragment/phong/L4"
+    Quality quality;
+    int level;
+};
+
+// Every shading frequency and specular model, at a coarse-to-fine range of tessellations.
+std::vector<Mode> all_modes() {
+    std::vector<Mode> modes;
+    for (ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
+        for (SpecularModel s : {SpecularModel::Phong, SpecularModel::Blinn}) {
+            for (int level : {1, 2, 3, 4, 5}) {
+                modes.push_back({std::string(to_string(f)) + "/" + std::string(to_string(s)) + "/L" + std::to_string(level),
+                                 Quality{f, s}, level});
+            }
+        }
+    }
+    return modes;
+}
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// One timed frame: wall time with glFinish, submit time, GPU time (GL_TIME_ELAPSED; on
+// llvmpipe it covers only what the driver does inside the query, not the deferred raster).
+template <class Draw>
+void time_frame(Draw draw, gl::GpuTimer& timer, BenchResult& result) {
+    const auto start = Clock::now();
+    timer.begin();
+    draw();
+    timer.end();
+    result.submit_ms.push_back(ms_since(start));
+    glFinish();
+    result.frame_ms.push_back(ms_since(start));
+    if (auto gpu = timer.poll_ms()) result.gpu_ms.push_back(*gpu);
+}
+
+std::vector<std::uint8_t> mask_of(const std::vector<PixelRegion>& regions, PixelRegion wanted) {
+    std::vector<std::uint8_t> mask(regions.size());
+    for (std::size_t i = 0; i < regions.size(); ++i) mask[i] = regions[i] == wanted;
+    return mask;
+}
+
+}  // namespace
+
+CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
+    CLI::App* bench = app.add_subcommand(
+        "bench", "Time every quality mode and measure its error against the double-precision ground truth");
+    bench->add_option("preset", options.preset, "Preset file (.json) or phonglab PNG; omit for the defaults");
+    bench->add_option("--size", options.size, "Image size WxH")->capture_default_str();
+    bench->add_option("--frames", options.frames, "Timed frames per mode (after 2 warm-up frames)")
+        ->capture_default_str()->check(CLI::Range(1, 10000));
+    bench->add_option("--csv", options.csv, "Write every result as CSV");
+    bench->add_option("--plot", options.plot, "Write an SVG scatter plot of error against time");
+    bench->add_option("--modes", options.modes, "Comma-separated modes, e.g. fragment/phong/L4 (default: all)");
+    bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
+    return bench;
+}
+
+int run_bench(const BenchOptions& options) {
+    const auto size = parse_image_size(options.size);
+    if (!size) {
+        std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 512x512, got \"" << options.size << "\"\n";
+        return 2;
+    }
+    const auto [width, height] = *size;
+    Scene scene;
+    if (!options.preset.empty()) {
+        PresetResult loaded = load_scene_file(options.preset);
+        if (auto* error = std::get_if<PresetError>(&loaded)) {
+            std::cerr << "phonglab bench: " << error->message << '\n';
+            return 2;
+        }
+        scene = std::get<Preset>(loaded).scene;
+    }
+    std::vector<Mode> modes = all_modes();
+    if (!options.modes.empty()) {
+        std::set<std::string> wanted;
+        std::istringstream list(options.modes);
+        for (std::string name; std::getline(list, name, ',');) wanted.insert(name);
+        std::erase_if(modes, [&](const Mode& m) { return !wanted.erase(m.name) ; });
+        if (!wanted.empty()) {
+            std::cerr << "phonglab bench: --modes: unknown mode \"" << *wanted.begin()
+                      << "\" (modes are FREQUENCY/SPECULAR/LLEVEL, e.g. fragment/phong/L4)\n";
+            return 2;
+        }
+    }
+
+    try {
+        HeadlessGl gl = create_headless_context();
+        gl::PhongRenderer renderer;
+        const gl::OffscreenTarget target(width, height);
+
+        // The ground truth: the exact shape, the Phong model per pixel, in double.
+        const ReferenceImage truth = render_reference(scene, width, height, ReferenceGeometry::Analytic);
+        const Image expected = encode_reference(truth, scene.output);
+        const std::vector<PixelRegion> regions = classify_regions(width, height, truth.covered);
+        const auto interior = mask_of(regions, PixelRegion::Interior);
+        const auto silhouette = mask_of(regions, PixelRegion::Silhouette);
+
+        BenchReport report;
+        report.title = "phonglab bench: " + std::string(to_string(scene.shape)) +
+                       (options.preset.empty() ? std::string(", defaults") : ", " + options.preset);
+        report.machine = gl.info.renderer + "; " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
+        report.width = width;
+        report.height = height;
+        report.frames = options.frames;
+
+        // Every mode's scene, and two warm-up frames each (program JIT, mesh upload).
+        std::vector<Scene> scenes;
+        for (const Mode& mode : modes) {
+            Scene s = scene;
+            s.quality = mode.quality;
+            s.tessellation = mode.level;
+            scenes.push_back(s);
+        }
+        for (int i = 0; i < 2; ++i) {
+            renderer.render_baseline(scene, target);
+            for (const Scene& s : scenes) renderer.render(s, target);
+            glFinish();
+        }
+        // Frames are timed round-robin over the modes, so drift on a shared machine (clock
+        // changes, other load) falls on every mode alike instead of on whichever ran then.
+        BenchResult baseline;
+        baseline.mode = "constant colour, L" + std::to_string(scene.tessellation);
+        std::vector<BenchResult> results(modes.size());
+        std::vector<gl::GpuTimer> timers(modes.size() + 1);
+        for (int frame = 0; frame < options.frames; ++frame) {
+            time_frame([&] { renderer.render_baseline(scene, target); }, timers.back(), baseline);
+            for (std::size_t m = 0; m < modes.size(); ++m) {
+                time_frame([&] { renderer.render(scenes[m], target); }, timers[m], results[m]);
+            }
+            if (!options.json && frame % 5 == 0) std::cerr << "." << std::flush;
+        }
+        renderer.render_baseline(scene, target);
+        baseline.triangles = renderer.triangle_count();
+        report.baseline = baseline;
+        // The error of each mode, from one more frame each, read back.
+        for (std::size_t m = 0; m < modes.size(); ++m) {
+            renderer.render(scenes[m], target);
+            BenchResult& result = results[m];
+            result.mode = modes[m].name;
+            result.triangles = renderer.triangle_count();
+            const Image actual = target.read_pixels();
+            result.interior = error_stats(actual, expected, interior);
+            result.silhouette = error_stats(actual, expected, silhouette);
+            report.results.push_back(std::move(result));
+        }
+        if (!options.json) std::cerr << std::endl;
+
+        std::cout << (options.json ? to_json(report) : format_table(report));
+        for (const auto& [path, text] : {std::pair{options.csv, to_csv(report)}, std::pair{options.plot, to_svg(report)}}) {
+            if (path.empty()) continue;
+            if (auto failure = write_file_atomically(path, text)) {
+                std::cerr << "phonglab bench: " << path << ": cannot write: " << failure->describe() << '\n';
+                return 2;
+            }
+        }
+    } catch (const gl::GlError& e) {
+        std::cerr << "phonglab bench: " << e.what() << '\n';
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace phonglab

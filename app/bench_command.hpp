@@ -1,0 +1,25 @@
+// `phonglab bench`: every quality mode timed and measured against the ground truth.
+#pragma once
+
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace phonglab {
+
+struct BenchOptions {
+    std::string preset;            // empty: the defaults
+    std::string size = "512x512";
+    int frames = 20;               // timed frames per mode, after 2 warm-up frames
+    std::string csv, plot;         // files to write (optional)
+    std::string modes;             // comma-separated mode names; empty: all
+    bool json = false;
+};
+
+CLI::App* add_bench_command(CLI::App& app, BenchOptions& options);
+// Exit codes: 0 done, 2 bad usage or input, 1 no GL context.
+int run_bench(const BenchOptions& options);
+
+}  // namespace phonglab
