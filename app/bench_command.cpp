@@ -33,10 +33,9 @@ std::vector<Mode> all_modes() {
     std::vector<Mode> modes;
     for (ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
         for (SpecularModel s : {SpecularModel::Phong, SpecularModel::Blinn}) {
-            for (int level : {1, 2, 3, 4, 5}) {
-                modes.push_back({std::string(to_string(f)) + "/" + std::string(to_string(s)) + "/L" + std::to_string(level),
-                                 Quality{f, s}, level});
-            }
+            const std::string prefix = std::string(to_string(f)) + "/" + std::string(to_string(s));
+            for (int level : {1, 2, 3, 4, 5}) modes.push_back({prefix + "/L" + std::to_string(level), Quality{f, s, false}, level});
+            modes.push_back({prefix + "/auto", Quality{f, s, true}, 0});
         }
     }
     return modes;
@@ -78,7 +77,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
         ->capture_default_str()->check(CLI::Range(1, 10000));
     bench->add_option("--csv", options.csv, "Write every result as CSV");
     bench->add_option("--plot", options.plot, "Write an SVG scatter plot of error against time");
-    bench->add_option("--modes", options.modes, "Comma-separated modes, e.g. fragment/phong/L4 (default: all)");
+    bench->add_option("--modes", options.modes,
+                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5 or auto, "
+                      "e.g. fragment/phong/L4 (default: all)");
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
     return bench;
 }
@@ -107,7 +108,7 @@ int run_bench(const BenchOptions& options) {
         std::erase_if(modes, [&](const Mode& m) { return !wanted.erase(m.name) ; });
         if (!wanted.empty()) {
             std::cerr << "phonglab bench: --modes: unknown mode \"" << *wanted.begin()
-                      << "\" (modes are FREQUENCY/SPECULAR/LLEVEL, e.g. fragment/phong/L4)\n";
+                      << "\" (modes are FREQUENCY/SPECULAR/LEVEL, e.g. fragment/phong/L4 or vertex/blinn/auto)\n";
             return 2;
         }
     }

@@ -357,6 +357,8 @@ int run_editor(const EditOptions& options) {
                     const std::chrono::duration<float, std::milli> cpu = std::chrono::steady_clock::now() - start;
                     stats.push(stats.cpu_ms, cpu.count());
                     stats.triangles = renderer.triangle_count();
+                    stats.shading_mode = std::string(to_string(editor.scene().quality.frequency)) + " shading, " +
+                                         std::string(to_string(editor.scene().quality.specular)) + " specular, world space";
                     stats.preview_width = preview.width();
                     stats.preview_height = preview.height();
                     rendered_scene = editor.scene();

@@ -132,6 +132,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (o.encoding) p.scene.output.encoding = *o.encoding;
     if (o.shading) p.scene.quality.frequency = *o.shading;
     if (o.specular) p.scene.quality.specular = *o.specular;
+    if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
     if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
@@ -258,6 +259,8 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                        "Pixel encoding: linear (default, as fixed-function GL) or srgb");
     render->add_option("--shading", options.shading,
                        "Shading frequency: flat, vertex (Gouraud) or fragment (Phong shading, default)");
+    render->add_flag("--auto-tessellation", options.auto_tessellation,
+                     "Choose the tessellation level from the image size (at most 64 pixels per visible triangle)");
     render->add_option("--specular", options.specular,
                        "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
     return render;

@@ -23,6 +23,7 @@ struct RenderOptions {
     std::optional<std::string> encoding;
     std::optional<std::string> shading;   // flat, vertex, fragment
     std::optional<std::string> specular;  // phong, blinn
+    bool auto_tessellation = false;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
 };
 

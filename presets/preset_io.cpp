@@ -15,6 +15,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <initializer_list>
 #include <string>
 #include <system_error>
 
@@ -58,6 +59,9 @@ constexpr std::array kKeys{
     PresetKey{"/view/output", false},
     PresetKey{"/view/output/tone_map", false},
     PresetKey{"/view/output/encoding", false},
+    PresetKey{"/view/quality", false},
+    PresetKey{"/view/quality/shading", false},
+    PresetKey{"/view/quality/specular", false},
 };
 
 bool is_known(const std::string& pointer) {
@@ -81,6 +85,17 @@ std::string expectation(const ParamSpec& spec) {
     std::string text = check_scalar(spec, sample).value_or("must be a number");
     if (const auto got = text.rfind(", got "); got != std::string::npos) text.resize(got);
     return text;
+}
+
+// The names of `values` as the messages list them: "\"flat\", \"vertex\", \"fragment\"".
+template <class E>
+std::string quoted_names(std::initializer_list<E> values) {
+    std::string out;
+    for (const E value : values) {
+        if (!out.empty()) out += ", ";
+        out += "\"" + std::string(to_string(value)) + "\"";
+    }
+    return out;
 }
 
 class Reader {
@@ -287,6 +302,13 @@ Preset read_document(const json& doc, const Reader& read, const Scene& base, std
             read.name(*output, "/view/output/tone_map", parse_tone_map, scene.output.tone_map, "\"clamp\", \"reinhard\"");
             read.name(*output, "/view/output/encoding", parse_encoding, scene.output.encoding, "\"linear\", \"srgb\"");
             read.check_unknown(*output, "/view/output", unknown);
+        }
+        if (const json* quality = read.object(*view, "/view/quality", false)) {
+            read.name(*quality, "/view/quality/shading", parse_frequency, scene.quality.frequency,
+                      quoted_names({ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}).c_str());
+            read.name(*quality, "/view/quality/specular", parse_specular, scene.quality.specular,
+                      quoted_names({SpecularModel::Phong, SpecularModel::Blinn}).c_str());
+            read.check_unknown(*quality, "/view/quality", unknown);
         }
     }
     return preset;

@@ -136,6 +136,8 @@ std::string leaf_text(const Preset& preset, std::string_view pointer) {
     if (pointer == "/view/shape") return json_string(to_string(preset.scene.shape));
     if (pointer == "/view/output/tone_map") return json_string(to_string(preset.scene.output.tone_map));
     if (pointer == "/view/output/encoding") return json_string(to_string(preset.scene.output.encoding));
+    if (pointer == "/view/quality/shading") return json_string(to_string(preset.scene.quality.frequency));
+    if (pointer == "/view/quality/specular") return json_string(to_string(preset.scene.quality.specular));
     for (const ParamSpec& spec : param_table()) {
         if (detail::param_pointer(spec) == pointer) return param_text(preset.scene, spec.id);
     }

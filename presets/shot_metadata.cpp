@@ -49,6 +49,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
         {"camera", {{"target", vec(scene.camera.target)}}},
         {"terms", {{"diffuse", scene.terms.diffuse}, {"specular", scene.terms.specular},
                    {"ambient", scene.terms.ambient}, {"emissive", scene.terms.emissive}}},
+        {"auto_tessellation", scene.quality.auto_tessellation},
         {"obj", settings.obj},
         {"gl_renderer", settings.gl_renderer},
         {"gl_version", settings.gl_version},
@@ -121,6 +122,10 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
                 if (!it->is_boolean()) return fail(std::string("/terms/") + key, "must be true or false");
                 *target = it->get<bool>();
             }
+        }
+        if (auto it = render.find("auto_tessellation"); it != render.end()) {
+            if (!it->is_boolean()) return fail("/auto_tessellation", "must be true or false");
+            scene.quality.auto_tessellation = it->get<bool>();
         }
         ShotSettings read;
         if (auto size = render.find("size"); size != render.end()) {

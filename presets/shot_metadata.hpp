@@ -2,7 +2,8 @@
 // in PNG text chunks, everything needed to make it again:
 //   "phonglab.preset": the scene as a canonical preset (presets/preset_io.hpp), every block;
 //   "phonglab.render": what a preset does not hold, as JSON: the image size, the model's
-//                      rotation and translation, the camera target, the term switches, the OBJ
+//                      rotation and translation, the camera target, the term switches, whether
+//                      the tessellation level is automatic, the OBJ
 //                      file drawn instead of the shape (if any), and the GL renderer and
 //                      version and phonglab version it was made with (informative only).
 // `phonglab render SHOT.png` and `phonglab edit SHOT.png` read them back.

@@ -1,8 +1,12 @@
 #include "renderer/camera.hpp"
 
+#include "renderer/mesh.hpp"
+
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace phonglab {
@@ -38,6 +42,39 @@ glm::dmat4 model_matrix(const Transform& transform) {
 
 glm::dmat3 normal_matrix(const glm::dmat4& model) {
     return glm::transpose(glm::inverse(glm::dmat3{model}));
+}
+
+namespace {
+
+// Triangles of each shape at a level (mesh.hpp); the teapot's grows as 4^level too.
+double triangles_at(Shape shape, int level) {
+    const double four_to_the = std::pow(4.0, level);
+    switch (shape) {
+        case Shape::Sphere: return 20.0 * four_to_the;
+        case Shape::Cube: return 12.0 * four_to_the;
+        case Shape::Plane: return 2.0 * four_to_the;
+        case Shape::Torus: return 36.0 * four_to_the;
+        case Shape::Teapot: return 16.0 * four_to_the;
+    }
+    return 20.0 * four_to_the;
+}
+
+}  // namespace
+
+int effective_tessellation(const Scene& scene, int width, int height) {
+    if (!scene.quality.auto_tessellation) return std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
+    const double scale = std::max({scene.model.scale.x, scene.model.scale.y, scene.model.scale.z});
+    const double distance = std::max(glm::length(eye_position(scene.camera) - scene.model.translation), 1e-6);
+    const double radius = std::min(scale / distance, 0.999);  // sine of the bounding sphere's half-angle
+    const double aspect = double(width) / double(height);
+    double fov = glm::radians(scene.camera.fov_y_deg);
+    if (aspect < 1.0) fov = 2.0 * std::atan(std::tan(fov / 2.0) / aspect);
+    const double radius_px = std::tan(std::asin(radius)) / std::tan(fov / 2.0) * double(height) / 2.0;
+    const double area = std::acos(-1.0) * radius_px * radius_px;
+    for (int level = kMinTessellation; level < kMaxTessellation; ++level) {
+        if (area / (triangles_at(scene.shape, level) / 2.0) <= kAutoPixelsPerTriangle) return level;
+    }
+    return kMaxTessellation;
 }
 
 }  // namespace phonglab

@@ -18,4 +18,12 @@ glm::dmat4 model_matrix(const Transform& transform);
 // scale. Computed on the CPU in double so the shader does no per-vertex inverse().
 glm::dmat3 normal_matrix(const glm::dmat4& model);
 
+// The pixels-per-triangle target of the automatic tessellation level.
+inline constexpr double kAutoPixelsPerTriangle = 64.0;
+// The level a scene is drawn at in a width x height picture: Scene::tessellation, or with
+// Quality::auto_tessellation the coarsest level at which the shape's front half, projected
+// (its bounding sphere, scaled by the largest model scale, seen from the camera), has at most
+// kAutoPixelsPerTriangle pixels per triangle. The GPU and the CPU reference both use this.
+int effective_tessellation(const Scene& scene, int width, int height);
+
 }  // namespace phonglab

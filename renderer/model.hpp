@@ -104,6 +104,10 @@ enum class SpecularModel : std::uint8_t {
 struct Quality {
     ShadingFrequency frequency = ShadingFrequency::Fragment;
     SpecularModel specular = SpecularModel::Phong;
+    // Choose the tessellation level from the picture's size instead of Scene::tessellation:
+    // the coarsest level whose visible triangles cover at most kAutoPixelsPerTriangle pixels
+    // each (camera.hpp, effective_tessellation).
+    bool auto_tessellation = false;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };

@@ -102,7 +102,7 @@ std::optional<glm::dvec3> intersect_triangle(const Ray& ray, const glm::dvec3& a
 void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
                            std::vector<double>& nearest, const CustomMesh* custom) {
     Mesh built;
-    if (!custom) built = make_mesh(scene.shape, scene.tessellation);
+    if (!custom) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
     const Mesh& mesh = custom ? custom->mesh : built;
     const glm::dmat4 model = model_matrix(scene.model);
     const glm::dmat3 normals = normal_matrix(model);

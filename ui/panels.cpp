@@ -213,12 +213,22 @@ bool draw_view_panel(Scene& scene) {
                      std::array{Shape::Sphere, Shape::Cube, Shape::Plane, Shape::Torus, Shape::Teapot},
                      "preview shape");
     int level = scene.tessellation;
+    ImGui::BeginDisabled(scene.quality.auto_tessellation);
     if (ImGui::SliderInt("tessellation", &level, kMinTessellation, kMaxTessellation, "%d",
                          ImGuiSliderFlags_AlwaysClamp)) {
         scene.tessellation = level;
         changed = true;
     }
+    ImGui::EndDisabled();
     tooltip("subdivision level of the shape (sphere: 20*4^level triangles)");
+    changed |= ImGui::Checkbox("auto tessellation", &scene.quality.auto_tessellation);
+    tooltip("choose the level from the preview's size: the coarsest with at most 64 pixels per visible triangle");
+    changed |= combo("shading", scene.quality.frequency,
+                     std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},
+                     "shading frequency: flat (one normal per triangle), vertex (Gouraud: colour "
+                     "interpolated) or fragment (Phong shading: normal interpolated)");
+    changed |= combo("specular model", scene.quality.specular, std::array{SpecularModel::Phong, SpecularModel::Blinn},
+                     "phong: max(r.v,0)^sh; blinn: max(n.h,0)^(4 sh), h = normalize(l+v)");
     changed |= colour_edit("background", scene.background, "background colour (linear)", false);
     changed |= combo("tone map", scene.output.tone_map, std::array{ToneMap::Clamp, ToneMap::Reinhard},
                      "what happens above 1: clamp, or Reinhard c/(1+c)");

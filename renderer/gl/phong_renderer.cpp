@@ -104,7 +104,7 @@ void PhongRenderer::render_baseline(const Scene& scene, const OffscreenTarget& t
 }
 
 void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline) {
-    const GpuMesh& mesh = mesh_for(scene.shape, scene.tessellation, custom);
+    const GpuMesh& mesh = mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);
     triangles_ = std::size_t(mesh.index_count) / 3;
 
     const double aspect = double(target.width()) / double(target.height());

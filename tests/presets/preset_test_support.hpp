@@ -89,6 +89,7 @@ inline Scene distinctive_scene() {
     s.model.scale = {2.0, 2.0, 2.0};
     s.output.tone_map = phonglab::ToneMap::Reinhard;
     s.output.encoding = phonglab::Encoding::Srgb;
+    s.quality = {phonglab::ShadingFrequency::Vertex, phonglab::SpecularModel::Blinn};
     return s;
 }
 

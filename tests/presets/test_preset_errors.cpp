@@ -121,6 +121,50 @@ TEST(PresetErrors, BadNames) {
                                     ": /view/output/tone_map: must be one of \"clamp\", \"reinhard\", got \"aces\"");
 }
 
+// kDoc with a quality block on line 18: `    "quality": {"shading": "flat", "specular": "blinn"}`.
+std::string with_quality(const std::string& quality = R"({"shading": "flat", "specular": "blinn"})") {
+    return replace(kDoc, R"("camera": {"distance": 3})", "\"camera\": {\"distance\": 3},\n    \"quality\": " + quality);
+}
+
+TEST(PresetErrors, QualityLoads) {
+    const Preset p = expect_preset(parse_preset(with_quality(), "test.json"));
+    EXPECT_EQ(p.scene.quality, (phonglab::Quality{phonglab::ShadingFrequency::Flat, phonglab::SpecularModel::Blinn}));
+    EXPECT_TRUE(p.warnings.empty());
+}
+
+TEST(PresetErrors, BadQualityNames) {
+    EXPECT_EQ(error_of(with_quality(R"({"shading": "smooth", "specular": "blinn"})")),
+              "test.json:18:28: /view/quality/shading: must be one of \"flat\", \"vertex\", \"fragment\", got \"smooth\"");
+    EXPECT_EQ(error_of(with_quality(R"({"shading": "flat", "specular": "ward"})")),
+              "test.json:18:48: /view/quality/specular: must be one of \"phong\", \"blinn\", got \"ward\"");
+    // Names are case-sensitive, as everywhere in the format.
+    EXPECT_EQ(error_of(with_quality(R"({"shading": "Fragment"})")),
+              "test.json:18:28: /view/quality/shading: must be one of \"flat\", \"vertex\", \"fragment\", got \"Fragment\"");
+}
+
+TEST(PresetErrors, QualityOfTheWrongType) {
+    EXPECT_EQ(error_of(with_quality(R"({"shading": 2})")),
+              "test.json:18:28: /view/quality/shading: must be one of \"flat\", \"vertex\", \"fragment\", got 2");
+    EXPECT_EQ(error_of(with_quality(R"({"specular": ["phong"]})")),
+              "test.json:18:29: /view/quality/specular: must be one of \"phong\", \"blinn\", got [\"phong\"]");
+    EXPECT_EQ(error_of(with_quality(R"({"shading": null})")),
+              "test.json:18:28: /view/quality/shading: must be one of \"flat\", \"vertex\", \"fragment\", got null");
+    EXPECT_EQ(error_of(with_quality(R"("fragment")")), "test.json:18:16: /view/quality: must be an object, got \"fragment\"");
+    EXPECT_EQ(error_of(with_quality("[]")), "test.json:18:16: /view/quality: must be an object, got []");
+}
+
+TEST(PresetErrors, UnknownQualityKeysWarnAtTheKey) {
+    const std::string text = with_quality(R"({"shading": "vertex", "aa": 4, "specular": "blinn"})");
+    const Preset p = expect_preset(parse_preset(text, "u.json"));
+    EXPECT_EQ(p.warnings, std::vector<std::string>{"u.json:18:38: /view/quality/aa: unknown key, ignored"});
+    EXPECT_EQ(p.scene.quality, (phonglab::Quality{phonglab::ShadingFrequency::Vertex, phonglab::SpecularModel::Blinn}));
+}
+
+TEST(PresetErrors, DuplicateQualityKeyIsRefused) {
+    EXPECT_EQ(error_of(with_quality(R"({"shading": "flat", "shading": "vertex"})")),
+              "test.json:18:36: /view/quality/shading: duplicate key (first at 18:17)");
+}
+
 TEST(PresetErrors, OutOfRangeViewValues) {
     const std::string distance = replace(kDoc, R"("distance": 3)", R"("distance": 0)");
     EXPECT_EQ(error_of(distance), "test.json:17:28: /view/camera/distance: must be a number in [0.5, 50], got 0");

@@ -64,6 +64,7 @@ TEST(PresetIo, MinimalPresetReadsTheMaterialAndKeepsTheBaseForTheRest) {
     EXPECT_EQ(p.scene.tessellation, base.tessellation);
     EXPECT_EQ(p.scene.background, base.background);
     EXPECT_EQ(p.scene.output, base.output);
+    EXPECT_EQ(p.scene.quality, base.quality);
     EXPECT_TRUE(p.name.empty());
     EXPECT_TRUE(p.warnings.empty());
 }
@@ -89,7 +90,8 @@ TEST(PresetIo, ViewIsRead) {
     const std::string view = R"(, "view": {"shape": "torus", "tessellation": 3, "background": [0.2, 0.3, 0.4],)"
                              R"( "camera": {"distance": 5, "azimuth_deg": 45, "elevation_deg": 10, "fov_y_deg": 30},)"
                              R"( "model": {"scale": [1, 2, 3]},)"
-                             R"( "output": {"tone_map": "reinhard", "encoding": "srgb"}})";
+                             R"( "output": {"tone_map": "reinhard", "encoding": "srgb"},)"
+                             R"( "quality": {"shading": "flat", "specular": "phong"}})";
     const Scene base = distinctive_scene();
     const PresetResult r = parse_preset(minimal("", view), "v.json", base);
     const Preset p = expect_preset(r);
@@ -103,8 +105,43 @@ TEST(PresetIo, ViewIsRead) {
     EXPECT_EQ(p.scene.model.scale, glm::dvec3(1.0, 2.0, 3.0));
     EXPECT_EQ(p.scene.output.tone_map, phonglab::ToneMap::Reinhard);
     EXPECT_EQ(p.scene.output.encoding, phonglab::Encoding::Srgb);
+    EXPECT_EQ(p.scene.quality.frequency, phonglab::ShadingFrequency::Flat);
+    EXPECT_EQ(p.scene.quality.specular, phonglab::SpecularModel::Phong);
     EXPECT_EQ(p.scene.light, base.light);
     EXPECT_TRUE(p.warnings.empty());
+}
+
+TEST(PresetIo, QualityIsReadAndWhatItLeavesOutIsTheBases) {
+    const Scene base = distinctive_scene();  // vertex shading, Blinn specular
+    ASSERT_NE(base.quality, Scene{}.quality);
+    // A view without "quality", an empty "quality", and one key of it each.
+    const Preset none = expect_preset(parse_preset(minimal("", R"(, "view": {"shape": "torus"})"), "q.json", base));
+    EXPECT_EQ(none.scene.quality, base.quality);
+    const Preset empty = expect_preset(parse_preset(minimal("", R"(, "view": {"quality": {}})"), "q.json", base));
+    EXPECT_EQ(empty.scene.quality, base.quality);
+    EXPECT_TRUE(empty.warnings.empty());
+    const Preset shading =
+        expect_preset(parse_preset(minimal("", R"(, "view": {"quality": {"shading": "fragment"}})"), "q.json", base));
+    EXPECT_EQ(shading.scene.quality.frequency, phonglab::ShadingFrequency::Fragment);
+    EXPECT_EQ(shading.scene.quality.specular, base.quality.specular);
+    const Preset specular =
+        expect_preset(parse_preset(minimal("", R"(, "view": {"quality": {"specular": "phong"}})"), "q.json", base));
+    EXPECT_EQ(specular.scene.quality.frequency, base.quality.frequency);
+    EXPECT_EQ(specular.scene.quality.specular, phonglab::SpecularModel::Phong);
+    // With the built-in base, a preset without quality gives the defaults.
+    EXPECT_EQ(expect_preset(parse_preset(minimal(), "q.json")).scene.quality, Scene{}.quality);
+}
+
+TEST(PresetIo, EveryQualityNameParses) {
+    for (const auto frequency :
+         {phonglab::ShadingFrequency::Flat, phonglab::ShadingFrequency::Vertex, phonglab::ShadingFrequency::Fragment}) {
+        for (const auto specular : {phonglab::SpecularModel::Phong, phonglab::SpecularModel::Blinn}) {
+            const std::string view = R"(, "view": {"quality": {"shading": ")" + std::string(phonglab::to_string(frequency)) +
+                                     R"(", "specular": ")" + std::string(phonglab::to_string(specular)) + "\"}}";
+            const Preset p = expect_preset(parse_preset(minimal("", view), "q.json", distinctive_scene()));
+            EXPECT_EQ(p.scene.quality, (phonglab::Quality{frequency, specular})) << view;
+        }
+    }
 }
 
 TEST(PresetIo, EveryShapeNameParses) {
@@ -276,6 +313,11 @@ TEST(PresetIo, BadViewValues) {
     expect_parse_error(minimal("", R"(, "view": {"output": {"tone_map": "aces"}})"), "/view/output/tone_map");
     expect_parse_error(minimal("", R"(, "view": {"output": {"encoding": "gamma"}})"), "/view/output/encoding");
     expect_parse_error(minimal("", R"(, "view": {"camera": []})"), "/view/camera");
+    expect_parse_error(minimal("", R"(, "view": {"quality": "fast"})"), "/view/quality");
+    expect_parse_error(minimal("", R"(, "view": {"quality": {"shading": "smooth"}})"), "/view/quality/shading");
+    expect_parse_error(minimal("", R"(, "view": {"quality": {"shading": "Flat"}})"), "/view/quality/shading");
+    expect_parse_error(minimal("", R"(, "view": {"quality": {"specular": "cook-torrance"}})"), "/view/quality/specular");
+    expect_parse_error(minimal("", R"(, "view": {"quality": {"specular": true}})"), "/view/quality/specular");
 }
 
 TEST(PresetIo, NameNotAString) {

@@ -309,6 +309,32 @@ TEST(PresetSchema, NamesAreTheLoadersNames) {
     EXPECT_EQ(schema_at(s, "/view/shape")->at("enum"), shapes);
     EXPECT_EQ(schema_at(s, "/view/output/tone_map")->at("enum"), tone_maps);
     EXPECT_EQ(schema_at(s, "/view/output/encoding")->at("enum"), encodings);
+    json frequencies = json::array(), speculars = json::array();
+    for (auto v : {phonglab::ShadingFrequency::Flat, phonglab::ShadingFrequency::Vertex, phonglab::ShadingFrequency::Fragment}) {
+        frequencies.push_back(std::string(phonglab::to_string(v)));
+    }
+    for (auto v : {phonglab::SpecularModel::Phong, phonglab::SpecularModel::Blinn}) speculars.push_back(std::string(phonglab::to_string(v)));
+    EXPECT_EQ(schema_at(s, "/view/quality/shading")->at("enum"), frequencies);
+    EXPECT_EQ(schema_at(s, "/view/quality/specular")->at("enum"), speculars);
+    // And the loader takes each of them.
+    for (const json& shading : frequencies) {
+        for (const json& specular : speculars) {
+            const std::string view = R"(, "view": {"quality": {"shading": )" + shading.dump() + R"(, "specular": )" +
+                                     specular.dump() + "}}";
+            const Preset p = expect_preset(parse_preset(minimal("", view), "q.json"));
+            EXPECT_EQ(std::string(phonglab::to_string(p.scene.quality.frequency)), shading.get<std::string>());
+            EXPECT_EQ(std::string(phonglab::to_string(p.scene.quality.specular)), specular.get<std::string>());
+        }
+    }
+}
+
+TEST(PresetSchema, QualityIsAnOptionalClosedObject) {
+    const json s = schema();
+    const json* quality = schema_at(s, "/view/quality");
+    ASSERT_NE(quality, nullptr);
+    EXPECT_EQ(quality->at("type"), "object");
+    EXPECT_EQ(quality->at("additionalProperties"), false);
+    EXPECT_FALSE(quality->contains("required"));
 }
 
 }  // namespace

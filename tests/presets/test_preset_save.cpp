@@ -61,6 +61,7 @@ void expect_same_saved_values(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.camera.fov_y_deg, b.camera.fov_y_deg);
     EXPECT_EQ(a.model.scale, b.model.scale);
     EXPECT_EQ(a.output, b.output);
+    EXPECT_EQ(a.quality, b.quality);
 }
 
 const char* const kCanonicalDefaults = R"({
@@ -96,6 +97,10 @@ const char* const kCanonicalDefaults = R"({
     "output": {
       "tone_map": "clamp",
       "encoding": "linear"
+    },
+    "quality": {
+      "shading": "fragment",
+      "specular": "phong"
     }
   }
 }
@@ -205,7 +210,39 @@ TEST(PresetSave, EdgeValuesRoundTrip) {
     p.scene.tessellation = 7;
     p.scene.shape = phonglab::Shape::Torus;
     p.scene.output = {phonglab::ToneMap::Reinhard, phonglab::Encoding::Srgb};
+    p.scene.quality = {phonglab::ShadingFrequency::Flat, phonglab::SpecularModel::Blinn};
     expect_round_trip(p);
+}
+
+TEST(PresetSave, QualityIsWrittenWithTheViewInCanonicalForm) {
+    Preset p;
+    p.scene.quality = {phonglab::ShadingFrequency::Vertex, phonglab::SpecularModel::Blinn};
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "      \"encoding\": \"linear\"\n    },\n    \"quality\": {\n"
+                               "      \"shading\": \"vertex\",\n      \"specular\": \"blinn\"\n    }\n  }\n}\n"))
+        << text;
+    // The quality is part of the view: no view block, no quality.
+    p.sections.view = false;
+    EXPECT_FALSE(contains(text_of(p), "quality")) << text_of(p);
+}
+
+TEST(PresetSave, EveryQualityRoundTrips) {
+    for (const auto frequency :
+         {phonglab::ShadingFrequency::Flat, phonglab::ShadingFrequency::Vertex, phonglab::ShadingFrequency::Fragment}) {
+        for (const auto specular : {phonglab::SpecularModel::Phong, phonglab::SpecularModel::Blinn}) {
+            SCOPED_TRACE(std::string(phonglab::to_string(frequency)) + "/" + std::string(phonglab::to_string(specular)));
+            Preset p;
+            p.name = "q";
+            p.scene.quality = {frequency, specular};
+            const std::string text = text_of(p);
+            EXPECT_TRUE(contains(text, "\"shading\": \"" + std::string(phonglab::to_string(frequency)) + "\",\n")) << text;
+            EXPECT_TRUE(contains(text, "\"specular\": \"" + std::string(phonglab::to_string(specular)) + "\"\n")) << text;
+            expect_round_trip(p);
+            // And loading onto a base with another quality gives the file's.
+            const Preset back = expect_preset(parse_preset(text, "q.json", distinctive_scene()));
+            EXPECT_EQ(back.scene.quality, p.scene.quality);
+        }
+    }
 }
 
 TEST(PresetSave, RandomScenesRoundTrip) {
@@ -239,6 +276,7 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         s.camera.fov_y_deg = uniform(5, 120);
         s.model.scale = {uniform(1e-3, 1e3), uniform(1e-3, 1), uniform(1, 1e3)};
         s.output = {static_cast<phonglab::ToneMap>(rng() % 2), static_cast<phonglab::Encoding>(rng() % 2)};
+        s.quality = {static_cast<phonglab::ShadingFrequency>(rng() % 3), static_cast<phonglab::SpecularModel>(rng() % 2)};
         p.sections = {.light = (rng() % 2) == 0, .view = (rng() % 2) == 0};
         if (phonglab::validate(s)) continue;  // a zero-ish direction, rarely
         SCOPED_TRACE(i);
@@ -252,6 +290,7 @@ TEST(PresetSave, RandomScenesRoundTrip) {
             EXPECT_EQ(back.scene.camera, s.camera);
             EXPECT_EQ(back.scene.model.scale, s.model.scale);
             EXPECT_EQ(back.scene.background, s.background);
+            EXPECT_EQ(back.scene.quality, s.quality);
         }
         EXPECT_EQ(text_of(back), text);
         if (HasFailure()) break;
