@@ -143,6 +143,7 @@ const Case kCases[] = {
          s.shape = Shape::Torus;
          s.quality = {ShadingFrequency::Vertex, SpecularModel::Blinn};
      }},
+    {"auto_tessellation", [](Scene& s) { s.quality.auto_tessellation = true; }},
     {"camera_orbit", [](Scene& s) {
          s.camera.azimuth_deg = 60;
          s.camera.elevation_deg = 35;

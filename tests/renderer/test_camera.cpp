@@ -1,4 +1,5 @@
 #include "renderer/camera.hpp"
+#include "renderer/mesh.hpp"
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
@@ -53,6 +54,24 @@ TEST(ModelMatrix, ScalesThenRotatesThenTranslates) {
     t.translation = {0, 0, 5};
     const glm::dvec4 p = model_matrix(t) * glm::dvec4(1, 0, 0, 1);
     expect_near(glm::dvec3(p), {0, 2, 5});
+}
+
+TEST(AutomaticTessellation, GrowsWithThePictureAndStopsAtTheTarget) {
+    Scene scene;
+    EXPECT_EQ(effective_tessellation(scene, 512, 512), scene.tessellation) << "off: the scene's own level";
+    scene.quality.auto_tessellation = true;
+    EXPECT_EQ(effective_tessellation(scene, 512, 512), 4);
+    EXPECT_EQ(effective_tessellation(scene, 1024, 1024), 5);
+    int previous = kMinTessellation;
+    for (int size : {16, 64, 256, 1024, 4096}) {
+        const int level = effective_tessellation(scene, size, size);
+        EXPECT_GE(level, previous) << size;
+        previous = level;
+    }
+    // Closer or bigger means finer.
+    Scene near = scene;
+    near.camera.distance = 1.5;
+    EXPECT_GT(effective_tessellation(near, 512, 512), effective_tessellation(scene, 512, 512));
 }
 
 }  // namespace
