@@ -35,7 +35,8 @@ std::vector<Mode> all_modes() {
         for (SpecularModel s : {SpecularModel::Phong, SpecularModel::Blinn}) {
             const std::string prefix = std::string(to_string(f)) + "/" + std::string(to_string(s));
             for (int level : {1, 2, 3, 4, 5}) modes.push_back({prefix + "/L" + std::to_string(level), Quality{f, s, false}, level});
-            modes.push_back({prefix + "/auto", Quality{f, s, true}, 0});
+            modes.push_back({prefix + "/auto", Quality{f, s, true, false}, 0});
+            if (f == ShadingFrequency::Fragment) modes.push_back({prefix + "/exact", Quality{f, s, false, true}, 0});
         }
     }
     return modes;
@@ -78,7 +79,7 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     bench->add_option("--csv", options.csv, "Write every result as CSV");
     bench->add_option("--plot", options.plot, "Write an SVG scatter plot of error against time");
     bench->add_option("--modes", options.modes,
-                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5 or auto, "
+                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5, auto or exact (the ray-cast sphere), "
                       "e.g. fragment/phong/L4 (default: all)");
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
     return bench;

@@ -133,6 +133,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (o.shading) p.scene.quality.frequency = *o.shading;
     if (o.specular) p.scene.quality.specular = *o.specular;
     if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
+    if (options.exact_sphere) p.scene.quality.exact_sphere = true;
     if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
@@ -261,6 +262,8 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                        "Shading frequency: flat, vertex (Gouraud) or fragment (Phong shading, default)");
     render->add_flag("--auto-tessellation", options.auto_tessellation,
                      "Choose the tessellation level from the image size (at most 64 pixels per visible triangle)");
+    render->add_flag("--exact-sphere", options.exact_sphere,
+                     "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
     render->add_option("--specular", options.specular,
                        "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
     return render;

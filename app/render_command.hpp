@@ -24,6 +24,7 @@ struct RenderOptions {
     std::optional<std::string> shading;   // flat, vertex, fragment
     std::optional<std::string> specular;  // phong, blinn
     bool auto_tessellation = false;
+    bool exact_sphere = false;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
 };
 

@@ -50,6 +50,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
         {"terms", {{"diffuse", scene.terms.diffuse}, {"specular", scene.terms.specular},
                    {"ambient", scene.terms.ambient}, {"emissive", scene.terms.emissive}}},
         {"auto_tessellation", scene.quality.auto_tessellation},
+        {"exact_sphere", scene.quality.exact_sphere},
         {"obj", settings.obj},
         {"gl_renderer", settings.gl_renderer},
         {"gl_version", settings.gl_version},
@@ -123,9 +124,12 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
                 *target = it->get<bool>();
             }
         }
-        if (auto it = render.find("auto_tessellation"); it != render.end()) {
-            if (!it->is_boolean()) return fail("/auto_tessellation", "must be true or false");
-            scene.quality.auto_tessellation = it->get<bool>();
+        for (auto [key, target] : {std::pair{"auto_tessellation", &scene.quality.auto_tessellation},
+                                   std::pair{"exact_sphere", &scene.quality.exact_sphere}}) {
+            const auto it = render.find(key);
+            if (it == render.end()) continue;
+            if (!it->is_boolean()) return fail(std::string("/") + key, "must be true or false");
+            *target = it->get<bool>();
         }
         ShotSettings read;
         if (auto size = render.find("size"); size != render.end()) {

@@ -108,6 +108,10 @@ struct Quality {
     // the coarsest level whose visible triangles cover at most kAutoPixelsPerTriangle pixels
     // each (camera.hpp, effective_tessellation).
     bool auto_tessellation = false;
+    // The sphere drawn exactly: its bounding box rasterised, the analytic sphere ray-cast per
+    // pixel in the fragment shader (no tessellation error: the GPU's accuracy ceiling). Only
+    // for Shape::Sphere; shading is then per fragment whatever `frequency` says.
+    bool exact_sphere = false;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };

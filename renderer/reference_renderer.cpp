@@ -248,7 +248,7 @@ std::optional<ObjectHit> intersect_torus(const glm::dvec3& o, const glm::dvec3& 
     return std::nullopt;
 }
 
-void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out) {
+void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out, bool truth) {
     const glm::dmat4 model = model_matrix(scene.model);
     const glm::dmat4 inverse_model = glm::inverse(model);
     const glm::dmat3 normals = normal_matrix(model);
@@ -272,7 +272,7 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
             h.position = glm::dvec3(model * glm::dvec4(hit->position, 1.0));
             h.normal = normals * hit->normal;
             const std::size_t i = out.index(x, y);
-            out.linear[i] = setup.shade_hit(h, true);
+            out.linear[i] = setup.shade_hit(h, truth);
             out.covered[i] = 1;
         }
     }
@@ -290,11 +290,16 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
     out.covered.assign(count, 0);
     const PixelSetup setup(scene, width, height);
     // A shape with no exact form (the teapot) is its own ground truth: its triangles.
-    if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape)) {
+    // The exact sphere mode draws the analytic sphere: its "same triangles" are the exact shape,
+    // shaded with the scene's specular model.
+    const bool exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere && !custom;
+    if (exact_sphere) {
+        render_analytic(scene, setup, out, geometry == ReferenceGeometry::Analytic);
+    } else if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape)) {
         std::vector<double> nearest(count, kInfinity);
         render_same_triangles(scene, setup, out, nearest, custom);
     } else {
-        render_analytic(scene, setup, out);
+        render_analytic(scene, setup, out, true);
     }
     return out;
 }

@@ -222,6 +222,9 @@ bool draw_view_panel(Scene& scene) {
     ImGui::EndDisabled();
     tooltip("subdivision level of the shape (sphere: 20*4^level triangles)");
     changed |= ImGui::Checkbox("auto tessellation", &scene.quality.auto_tessellation);
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("exact sphere", &scene.quality.exact_sphere);
+    tooltip("ray-cast the analytic sphere per pixel: no tessellation error (spheres only)");
     tooltip("choose the level from the preview's size: the coarsest with at most 64 pixels per visible triangle");
     changed |= combo("shading", scene.quality.frequency,
                      std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},

@@ -23,6 +23,7 @@ std::string shader_defines(const Quality& quality) {
         case ShadingFrequency::Fragment: defines += "#define SHADING_FRAGMENT\n"; break;
     }
     if (quality.specular == SpecularModel::Blinn) defines += "#define SPECULAR_BLINN\n";
+    if (quality.exact_sphere) defines += "#define EXACT_SPHERE\n";
     return defines;
 }
 
@@ -35,7 +36,17 @@ std::string assemble(const Quality& quality, bool baseline, std::string_view sta
 }
 
 unsigned variant_key(const Quality& quality, bool baseline) {
-    return (unsigned(quality.frequency) * 2u + unsigned(quality.specular)) * 2u + (baseline ? 1u : 0u);
+    return ((unsigned(quality.frequency) * 2u + unsigned(quality.specular)) * 2u + (baseline ? 1u : 0u)) * 2u +
+           (quality.exact_sphere ? 1u : 0u);
+}
+
+// What a scene's draw actually uses: the exact sphere only for spheres, and it shades per pixel.
+Quality drawn_quality(const Scene& scene) {
+    Quality q = scene.quality;
+    q.auto_tessellation = false;
+    q.exact_sphere = q.exact_sphere && scene.shape == Shape::Sphere;
+    if (q.exact_sphere) q.frequency = ShadingFrequency::Fragment;
+    return q;
 }
 
 }  // namespace
@@ -104,7 +115,11 @@ void PhongRenderer::render_baseline(const Scene& scene, const OffscreenTarget& t
 }
 
 void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline) {
-    const GpuMesh& mesh = mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);
+    Quality quality = drawn_quality(scene);
+    if (custom) quality.exact_sphere = false;
+    const GpuMesh& mesh = quality.exact_sphere
+                              ? mesh_for(Shape::Cube, 0, nullptr)
+                              : mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);
     triangles_ = std::size_t(mesh.index_count) / 3;
 
     const double aspect = double(target.width()) / double(target.height());
@@ -135,7 +150,15 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    current_program_ = program_for(scene.quality, baseline).id();
+    current_program_ = program_for(quality, baseline).id();
+    if (quality.exact_sphere) {
+        // The box's far faces: they cover the sphere from outside and from inside alike.
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_FRONT);
+        const glm::mat4 inverse_model(glm::inverse(model));
+        glUseProgram(current_program_);
+        glUniformMatrix4fv(uniform("u_inverse_model"), 1, GL_FALSE, glm::value_ptr(inverse_model));
+    }
     glUseProgram(current_program_);
     glUniformMatrix4fv(uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model_f));
     glUniformMatrix4fv(uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));

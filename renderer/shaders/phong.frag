@@ -6,11 +6,37 @@ in vec3 v_world_normal;
 #ifdef SHADING_VERTEX
 in vec3 v_colour;
 #endif
+#ifdef EXACT_SPHERE
+in vec3 v_object_position;
+uniform mat4 u_model;
+uniform mat4 u_inverse_model;
+uniform mat3 u_normal_matrix;
+uniform mat4 u_view_projection;
+#endif
 
 out vec4 frag_colour;
 
 void main() {
-#if defined(BASELINE_CONSTANT)
+#if defined(EXACT_SPHERE)
+    // Ray-cast the unit sphere in object space, from the eye through this box fragment; the
+    // nearer root in front of the eye, with the stable pair of roots.
+    vec3 o = (u_inverse_model * vec4(u_eye, 1.0)).xyz;
+    vec3 d = v_object_position - o;
+    float a = dot(d, d);
+    float half_b = dot(o, d);
+    float c = dot(o, o) - 1.0;
+    float discriminant = half_b * half_b - a * c;
+    if (discriminant < 0.0) discard;
+    float q = -(half_b + (half_b < 0.0 ? -1.0 : 1.0) * sqrt(discriminant));
+    float t0 = q / a, t1 = c / q;
+    float t = min(t0, t1) > 0.0 ? min(t0, t1) : max(t0, t1);
+    if (!(t > 0.0)) discard;
+    vec3 p = o + t * d;
+    vec3 world = (u_model * vec4(p, 1.0)).xyz;
+    vec4 clip = u_view_projection * vec4(world, 1.0);
+    gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
+    vec3 colour = phong(u_normal_matrix * p, u_eye - world);
+#elif defined(BASELINE_CONSTANT)
     // The benchmark's baseline: the same geometry and pixels, no lighting at all.
     vec3 colour = u_material.diffuse;
 #elif defined(SHADING_VERTEX)

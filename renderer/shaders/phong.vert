@@ -11,12 +11,22 @@ uniform mat3 u_normal_matrix;
 
 out vec3 v_world_position;
 out vec3 v_world_normal;
+#ifdef EXACT_SPHERE
+out vec3 v_object_position;  // on the bounding box of the unit sphere
+#endif
 #ifdef SHADING_VERTEX
 out vec3 v_colour;  // linear, before the output mapping
 #endif
 
 void main() {
+#ifdef EXACT_SPHERE
+    // The cube mesh (half-extent 1/sqrt(3)) blown up to the unit sphere's bounding box.
+    vec3 object = a_position * 1.7320508075688772;
+    v_object_position = object;
+    vec4 world = u_model * vec4(object, 1.0);
+#else
     vec4 world = u_model * vec4(a_position, 1.0);
+#endif
     v_world_position = world.xyz;
     v_world_normal = u_normal_matrix * a_normal;
 #ifdef SHADING_VERTEX

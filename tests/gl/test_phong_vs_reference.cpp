@@ -144,6 +144,17 @@ const Case kCases[] = {
          s.quality = {ShadingFrequency::Vertex, SpecularModel::Blinn};
      }},
     {"auto_tessellation", [](Scene& s) { s.quality.auto_tessellation = true; }},
+    {"exact_sphere", [](Scene& s) { s.quality.exact_sphere = true; }},
+    {"exact_sphere_scaled_blinn", [](Scene& s) {
+         s.quality = {ShadingFrequency::Fragment, SpecularModel::Blinn, false, true};
+         s.model.scale = {1.2, 0.6, 0.9};
+         s.model.rotation_deg = {10, 20, 30};
+     }},
+    {"exact_sphere_camera_inside", [](Scene& s) {
+         s.quality.exact_sphere = true;
+         s.camera.distance = 0.8;  // the eye inside the sphere: only the box's far faces help
+         s.light.direction = {0, 0, -1};
+     }},
     {"camera_orbit", [](Scene& s) {
          s.camera.azimuth_deg = 60;
          s.camera.elevation_deg = 35;
