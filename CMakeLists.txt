@@ -33,6 +33,7 @@ add_subdirectory(renderer)
 add_subdirectory(presets)
 add_subdirectory(ui)
 add_subdirectory(app)
+add_subdirectory(bench)
 
 include(CTest)
 if(BUILD_TESTING)
