@@ -3,6 +3,7 @@
 // directory that is also the child's working directory; the inputs are written with write_png.
 #include "renderer/image.hpp"
 #include "renderer/png_io.hpp"
+#include "run_phonglab.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -32,74 +33,13 @@ namespace fs = std::filesystem;
 using phonglab::Image;
 using phonglab::PngText;
 
+using phonglab::testing::describe;
+using phonglab::testing::read_text;
+using phonglab::testing::run_phonglab;
+using phonglab::testing::RunResult;
+
 namespace {
 
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-struct RunResult {
-    int exit_code = -1;  // the exit status, or 128 + signal number when killed by a signal
-    bool signalled = false;
-    std::string out;
-    std::string err;
-};
-
-// Runs PHONGLAB_EXE with `args` (argv[1..]) in `cwd`; stdout and stderr go to files in
-// `capture`, which is not `cwd`.
-RunResult run_phonglab(const std::vector<std::string>& args, const fs::path& cwd,
-                       const fs::path& capture) {
-    const fs::path out_path = capture / "stdout.txt";
-    const fs::path err_path = capture / "stderr.txt";
-
-    std::vector<std::string> storage;
-    storage.reserve(args.size() + 1);
-    storage.emplace_back(PHONGLAB_EXE);
-    for (const std::string& a : args) storage.push_back(a);
-    std::vector<char*> argv;
-    for (std::string& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        ADD_FAILURE() << "fork failed: " << std::strerror(errno);
-        return {};
-    }
-    if (pid == 0) {
-        // Child: only async-signal-safe calls from here on.
-        const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-        if (out_fd < 0 || err_fd < 0 || null_fd < 0) ::_exit(126);
-        if (::dup2(null_fd, 0) < 0 || ::dup2(out_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) ::_exit(126);
-        if (::chdir(cwd.c_str()) != 0) ::_exit(126);
-        ::execve(argv[0], argv.data(), environ);
-        ::_exit(127);
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            ADD_FAILURE() << "waitpid failed: " << std::strerror(errno);
-            return {};
-        }
-    }
-    RunResult result;
-    if (WIFEXITED(status)) {
-        result.exit_code = WEXITSTATUS(status);
-    } else if (WIFSIGNALED(status)) {
-        result.signalled = true;
-        result.exit_code = 128 + WTERMSIG(status);
-    }
-    result.out = read_text(out_path);
-    result.err = read_text(err_path);
-    return result;
-}
-
-std::string describe(const RunResult& r) {
-    return "exit " + std::to_string(r.exit_code) + (r.signalled ? " (killed by a signal)" : "") +
-           "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err + "--------------";
-}
 
 // One line on stderr, ending in a newline.
 bool one_line(const std::string& text) {

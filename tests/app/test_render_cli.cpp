@@ -3,6 +3,7 @@
 // directory that is also the child's working directory.
 #include "renderer/image.hpp"
 #include "renderer/png_io.hpp"
+#include "run_phonglab.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -36,16 +37,16 @@ namespace fs = std::filesystem;
 using phonglab::Image;
 using phonglab::read_png;
 
+using phonglab::testing::describe;
+using phonglab::testing::read_text;
+using phonglab::testing::run_phonglab;
+using phonglab::testing::RunResult;
+
 namespace {
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
 // ---------------------------------------------------------------------------------------------
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 void write_text(const fs::path& p, const std::string& text) {
     std::ofstream out(p, std::ios::binary);
@@ -60,68 +61,6 @@ std::vector<std::string> dir_entries(const fs::path& dir) {
     return names;
 }
 
-struct RunResult {
-    int exit_code = -1;   // the exit status, or 128 + signal number when killed by a signal
-    bool signalled = false;
-    std::string out;
-    std::string err;
-};
-
-// Runs PHONGLAB_EXE with `args` (argv[1..]) in `cwd`, inheriting this process's environment
-// (ctest sets LP_NUM_THREADS, GALLIUM_DRIVER, ...). stdout and stderr go to files in `capture`,
-// which must not be `cwd`, so the captures never show up in the directory under test.
-RunResult run_phonglab(const std::vector<std::string>& args, const fs::path& cwd,
-                       const fs::path& capture) {
-    const fs::path out_path = capture / "stdout.txt";
-    const fs::path err_path = capture / "stderr.txt";
-
-    std::vector<std::string> storage;
-    storage.reserve(args.size() + 1);
-    storage.emplace_back(PHONGLAB_EXE);
-    for (const std::string& a : args) storage.push_back(a);
-    std::vector<char*> argv;
-    for (std::string& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
-
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-        ADD_FAILURE() << "fork failed: " << std::strerror(errno);
-        return {};
-    }
-    if (pid == 0) {
-        // Child: only async-signal-safe calls from here on.
-        const int out_fd = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        const int err_fd = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-        if (out_fd < 0 || err_fd < 0 || null_fd < 0) ::_exit(126);
-        if (::dup2(null_fd, 0) < 0 || ::dup2(out_fd, 1) < 0 || ::dup2(err_fd, 2) < 0) ::_exit(126);
-        if (::chdir(cwd.c_str()) != 0) ::_exit(126);
-        ::execve(argv[0], argv.data(), environ);
-        ::_exit(127);
-    }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) {
-            ADD_FAILURE() << "waitpid failed: " << std::strerror(errno);
-            return {};
-        }
-    }
-    RunResult result;
-    if (WIFEXITED(status)) {
-        result.exit_code = WEXITSTATUS(status);
-    } else if (WIFSIGNALED(status)) {
-        result.signalled = true;
-        result.exit_code = 128 + WTERMSIG(status);
-    }
-    result.out = read_text(out_path);
-    result.err = read_text(err_path);
-    return result;
-}
-
-std::string describe(const RunResult& r) {
-    return "exit " + std::to_string(r.exit_code) + (r.signalled ? " (killed by a signal)" : "") +
-           "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err + "--------------";
-}
 
 // Brightness (R + G + B) of every pixel, and helpers over quadrants.
 int brightness(const Image& img, int x, int y) {
