@@ -37,6 +37,11 @@ std::vector<Mode> all_modes() {
             for (int level : {1, 2, 3, 4, 5}) modes.push_back({prefix + "/L" + std::to_string(level), Quality{f, s, false}, level});
             modes.push_back({prefix + "/auto", Quality{f, s, true, false}, 0});
             if (f == ShadingFrequency::Fragment) modes.push_back({prefix + "/exact", Quality{f, s, false, true}, 0});
+            if (f == ShadingFrequency::Fragment && s == SpecularModel::Phong) {
+                for (int samples : {4, 8}) {
+                    modes.push_back({prefix + "/L4/msaa" + std::to_string(samples), Quality{f, s, false, false, samples}, 4});
+                }
+            }
         }
     }
     return modes;
@@ -121,7 +126,8 @@ int run_bench(const BenchOptions& options) {
 
         // The ground truth: the exact shape, the Phong model per pixel, in double.
         const ReferenceImage truth = render_reference(scene, width, height, ReferenceGeometry::Analytic);
-        const Image expected = encode_reference(truth, scene.output);
+        // Silhouette pixels of the truth are 4x4-supersampled: a perfectly antialiased edge.
+        const Image expected = encode_truth_with_smooth_edges(scene, truth, 4);
         const std::vector<PixelRegion> regions = classify_regions(width, height, truth.covered);
         const auto interior = mask_of(regions, PixelRegion::Interior);
         const auto silhouette = mask_of(regions, PixelRegion::Silhouette);

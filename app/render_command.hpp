@@ -25,6 +25,7 @@ struct RenderOptions {
     std::optional<std::string> specular;  // phong, blinn
     bool auto_tessellation = false;
     bool exact_sphere = false;
+    int msaa = 1;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
 };
 

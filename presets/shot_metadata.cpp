@@ -51,6 +51,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
                    {"ambient", scene.terms.ambient}, {"emissive", scene.terms.emissive}}},
         {"auto_tessellation", scene.quality.auto_tessellation},
         {"exact_sphere", scene.quality.exact_sphere},
+        {"msaa", scene.quality.msaa},
         {"obj", settings.obj},
         {"gl_renderer", settings.gl_renderer},
         {"gl_version", settings.gl_version},
@@ -130,6 +131,10 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
             if (it == render.end()) continue;
             if (!it->is_boolean()) return fail(std::string("/") + key, "must be true or false");
             *target = it->get<bool>();
+        }
+        if (auto it = render.find("msaa"); it != render.end()) {
+            if (!it->is_number_integer() || (*it != 1 && *it != 4 && *it != 8)) return fail("/msaa", "must be 1, 4 or 8");
+            scene.quality.msaa = it->get<int>();
         }
         ShotSettings read;
         if (auto size = render.find("size"); size != render.end()) {

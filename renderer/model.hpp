@@ -112,6 +112,9 @@ struct Quality {
     // pixel in the fragment shader (no tessellation error: the GPU's accuracy ceiling). Only
     // for Shape::Sphere; shading is then per fragment whatever `frequency` says.
     bool exact_sphere = false;
+    // Multisampling for silhouettes: 1 (off), 4 or 8 samples per pixel, resolved into the
+    // RGBA8 picture (the shading still runs once per pixel).
+    int msaa = 1;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };

@@ -1,6 +1,7 @@
 #include "renderer/reference_renderer.hpp"
 
 #include "renderer/camera.hpp"
+#include "renderer/image_compare.hpp"
 #include "renderer/phong_reference.hpp"
 
 #include <glm/geometric.hpp>
@@ -38,9 +39,11 @@ public:
                            view_matrix(scene.camera)),
           inverse_view_projection_(glm::inverse(view_projection_)) {}
 
-    Ray ray(int x, int y) const {
-        const double ndc_x = (x + 0.5) / width_ * 2.0 - 1.0;
-        const double ndc_y = 1.0 - (y + 0.5) / height_ * 2.0;
+    Ray ray(int x, int y) const { return ray_at(x + 0.5, y + 0.5); }
+    // Through any point of the picture (pixel units, y down).
+    Ray ray_at(double px, double py) const {
+        const double ndc_x = px / width_ * 2.0 - 1.0;
+        const double ndc_y = 1.0 - py / height_ * 2.0;
         const glm::dvec4 far_point = inverse_view_projection_ * glm::dvec4(ndc_x, ndc_y, 1.0, 1.0);
         return {eye_, glm::normalize(glm::dvec3(far_point) / far_point.w - eye_)};
     }
@@ -248,31 +251,47 @@ std::optional<ObjectHit> intersect_torus(const glm::dvec3& o, const glm::dvec3& 
     return std::nullopt;
 }
 
-void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out, bool truth) {
-    const glm::dmat4 model = model_matrix(scene.model);
-    const glm::dmat4 inverse_model = glm::inverse(model);
-    const glm::dmat3 normals = normal_matrix(model);
-    const glm::dvec3 origin = glm::dvec3(inverse_model * glm::dvec4(setup.eye(), 1.0));
+// The exact shape along one ray: the shaded colour, or nothing for a miss.
+class AnalyticCaster {
+public:
+    AnalyticCaster(const Scene& scene, const PixelSetup& setup)
+        : scene_(scene), setup_(setup), model_(model_matrix(scene.model)), inverse_model_(glm::inverse(model_)),
+          normals_(normal_matrix(model_)), origin_(glm::dvec3(inverse_model_ * glm::dvec4(setup.eye(), 1.0))) {}
 
+    std::optional<glm::dvec3> cast(const Ray& ray, bool truth) const {
+        const glm::dvec3 direction = glm::dvec3(inverse_model_ * glm::dvec4(ray.direction, 0.0));
+        std::optional<ObjectHit> hit;
+        switch (scene_.shape) {
+            case Shape::Sphere: hit = intersect_sphere(origin_, direction); break;
+            case Shape::Cube: hit = intersect_box(origin_, direction, kCubeHalfExtent, false); break;
+            case Shape::Plane: hit = intersect_box(origin_, direction, kPlaneHalfExtent, true); break;
+            case Shape::Torus: hit = intersect_torus(origin_, direction); break;
+            case Shape::Teapot: break;  // no exact form: render_reference uses the triangles
+        }
+        if (!hit || !setup_.in_depth_range(ray, hit->t)) return std::nullopt;
+        Hit h;
+        h.t = hit->t;
+        h.position = glm::dvec3(model_ * glm::dvec4(hit->position, 1.0));
+        h.normal = normals_ * hit->normal;
+        return setup_.shade_hit(h, truth);
+    }
+
+private:
+    const Scene& scene_;
+    const PixelSetup& setup_;
+    glm::dmat4 model_, inverse_model_;
+    glm::dmat3 normals_;
+    glm::dvec3 origin_;
+};
+
+void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out, bool truth) {
+    const AnalyticCaster caster(scene, setup);
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {
-            const Ray ray = setup.ray(x, y);
-            const glm::dvec3 direction = glm::dvec3(inverse_model * glm::dvec4(ray.direction, 0.0));
-            std::optional<ObjectHit> hit;
-            switch (scene.shape) {
-                case Shape::Sphere: hit = intersect_sphere(origin, direction); break;
-                case Shape::Cube: hit = intersect_box(origin, direction, kCubeHalfExtent, false); break;
-                case Shape::Plane: hit = intersect_box(origin, direction, kPlaneHalfExtent, true); break;
-                case Shape::Torus: hit = intersect_torus(origin, direction); break;
-                case Shape::Teapot: break;  // no exact form: render_reference uses the triangles
-            }
-            if (!hit || !setup.in_depth_range(ray, hit->t)) continue;
-            Hit h;
-            h.t = hit->t;
-            h.position = glm::dvec3(model * glm::dvec4(hit->position, 1.0));
-            h.normal = normals * hit->normal;
+            const auto colour = caster.cast(setup.ray(x, y), truth);
+            if (!colour) continue;
             const std::size_t i = out.index(x, y);
-            out.linear[i] = setup.shade_hit(h, truth);
+            out.linear[i] = *colour;
             out.covered[i] = 1;
         }
     }
@@ -302,6 +321,36 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
         render_analytic(scene, setup, out, true);
     }
     return out;
+}
+
+Image encode_truth_with_smooth_edges(const Scene& scene, const ReferenceImage& truth, int samples_per_axis) {
+    Image image = encode_reference(truth, scene.output);
+    if (samples_per_axis <= 1 || !has_analytic_form(scene.shape)) return image;
+    const PixelSetup setup(scene, truth.width, truth.height);
+    const AnalyticCaster caster(scene, setup);
+    const std::vector<PixelRegion> regions = classify_regions(truth.width, truth.height, truth.covered);
+    const glm::dvec3 background = map_output(glm::dvec3(scene.background), scene.output);
+    const int n = samples_per_axis;
+    for (int y = 0; y < truth.height; ++y) {
+        for (int x = 0; x < truth.width; ++x) {
+            if (regions[truth.index(x, y)] != PixelRegion::Silhouette) continue;
+            // The mean of n x n stratified samples of the output-mapped colour, as a
+            // multisample resolve averages the stored (mapped) samples.
+            glm::dvec3 sum(0.0);
+            for (int sy = 0; sy < n; ++sy) {
+                for (int sx = 0; sx < n; ++sx) {
+                    const auto c = caster.cast(setup.ray_at(x + (sx + 0.5) / n, y + (sy + 0.5) / n), true);
+                    sum += c ? map_output(*c, scene.output) : background;
+                }
+            }
+            const glm::dvec3 mean = sum / double(n * n);
+            std::uint8_t* px = image.at(x, y);
+            px[0] = quantize_unorm8(mean.x);
+            px[1] = quantize_unorm8(mean.y);
+            px[2] = quantize_unorm8(mean.z);
+        }
+    }
+    return image;
 }
 
 Image encode_reference(const ReferenceImage& reference, const OutputSettings& output) {

@@ -42,4 +42,9 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
 // Output mapping (map_output) and 8-bit quantisation, exactly as the GPU's render target.
 Image encode_reference(const ReferenceImage& reference, const OutputSettings& output);
 
+// The ground truth picture for silhouettes too: `truth` (an Analytic render of `scene`) encoded,
+// with every silhouette pixel replaced by the mean of samples_per_axis^2 stratified sub-pixel
+// samples of the output-mapped exact shape, the edge a perfectly antialiased picture has.
+Image encode_truth_with_smooth_edges(const Scene& scene, const ReferenceImage& truth, int samples_per_axis);
+
 }  // namespace phonglab

@@ -225,6 +225,13 @@ bool draw_view_panel(Scene& scene) {
     ImGui::SameLine();
     changed |= ImGui::Checkbox("exact sphere", &scene.quality.exact_sphere);
     tooltip("ray-cast the analytic sphere per pixel: no tessellation error (spheres only)");
+    static constexpr int kSamples[] = {1, 4, 8};
+    int msaa_index = scene.quality.msaa >= 8 ? 2 : scene.quality.msaa >= 4 ? 1 : 0;
+    if (ImGui::Combo("MSAA", &msaa_index, "off\0" "4x\0" "8x\0")) {
+        scene.quality.msaa = kSamples[msaa_index];
+        changed = true;
+    }
+    tooltip("multisampling for silhouettes: samples per pixel, shading still once per pixel");
     tooltip("choose the level from the preview's size: the coarsest with at most 64 pixels per visible triangle");
     changed |= combo("shading", scene.quality.frequency,
                      std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},

@@ -106,6 +106,30 @@ const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level, co
     return meshes_.back();
 }
 
+GLuint PhongRenderer::multisample_target(int width, int height, int samples) {
+    GLint max_samples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    samples = std::min(samples, int(max_samples));
+    if (!multisample_ || multisample_->width != width || multisample_->height != height ||
+        multisample_->samples != samples) {
+        Multisample m{width, height, samples, make_framebuffer(), make_renderbuffer(), make_renderbuffer()};
+        glBindRenderbuffer(GL_RENDERBUFFER, m.colour.id());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, m.depth.id());
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, m.framebuffer.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.colour.id());
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.depth.id());
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        check_errors("PhongRenderer: multisample buffers");
+        if (status != GL_FRAMEBUFFER_COMPLETE) throw GlError("PhongRenderer: multisample framebuffer incomplete");
+        multisample_.emplace(std::move(m));
+    }
+    return multisample_->framebuffer.id();
+}
+
 void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom) {
     draw(scene, target, custom, false);
 }
@@ -132,12 +156,18 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     const glm::vec3 light_direction(safe_normalize(glm::dvec3(scene.light.direction)));
 
     // Every piece of state this draw relies on, set here (the UI may have changed any of it).
-    target.bind();
+    const bool multisampled = scene.quality.msaa > 1;
+    if (multisampled) {
+        glBindFramebuffer(GL_FRAMEBUFFER, multisample_target(target.width(), target.height(), scene.quality.msaa));
+        glViewport(0, 0, target.width(), target.height());
+    } else {
+        target.bind();
+    }
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_STENCIL_TEST);
-    glDisable(GL_MULTISAMPLE);
+    if (multisampled) glEnable(GL_MULTISAMPLE); else glDisable(GL_MULTISAMPLE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
@@ -185,6 +215,14 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     glBindVertexArray(0);
     glUseProgram(0);
+    glDisable(GL_CULL_FACE);
+    if (multisampled) {
+        // Resolve: the samples of each pixel averaged into the target's RGBA8 picture.
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, multisample_->framebuffer.id());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
+        glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(),
+                          GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     check_errors("PhongRenderer::render");
 }

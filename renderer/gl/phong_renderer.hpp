@@ -8,6 +8,7 @@
 #include "renderer/model.hpp"
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,14 @@ private:
     void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline);
 
     std::map<unsigned, Program> programs_;
+    // The multisampled buffers drawn into before the resolve into the target (MSAA modes).
+    struct Multisample {
+        int width = 0, height = 0, samples = 0;
+        Framebuffer framebuffer;
+        Renderbuffer colour, depth;
+    };
+    std::optional<Multisample> multisample_;
+    GLuint multisample_target(int width, int height, int samples);
     GLuint current_program_ = 0;
     std::vector<GpuMesh> meshes_;  // the shapes drawn lately, most recent last
     std::size_t triangles_ = 0;

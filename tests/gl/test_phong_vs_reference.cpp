@@ -145,6 +145,11 @@ const Case kCases[] = {
      }},
     {"auto_tessellation", [](Scene& s) { s.quality.auto_tessellation = true; }},
     {"exact_sphere", [](Scene& s) { s.quality.exact_sphere = true; }},
+    {"msaa4", [](Scene& s) { s.quality.msaa = 4; }},
+    {"msaa8_torus", [](Scene& s) {
+         s.shape = Shape::Torus;
+         s.quality.msaa = 8;
+     }},
     {"exact_sphere_scaled_blinn", [](Scene& s) {
          s.quality = {ShadingFrequency::Fragment, SpecularModel::Blinn, false, true};
          s.model.scale = {1.2, 0.6, 0.9};
