@@ -1,7 +1,9 @@
 #include "app/ab_compare.hpp"
 
 #include "renderer/gl/debug.hpp"
+#include "renderer/image_compare.hpp"
 #include "renderer/image_diff.hpp"
+#include "renderer/reference_renderer.hpp"
 #include "renderer/png_io.hpp"
 
 #include <algorithm>
@@ -34,7 +36,31 @@ void upload(const gl::Texture& texture, const Image& image, bool bottom_up) {
 
 }  // namespace
 
-AbCompare::AbCompare() : a_target_(1, 1), picture_texture_(gl::make_texture()), diff_texture_(gl::make_texture()) {}
+AbCompare::AbCompare()
+    : a_target_(1, 1), picture_texture_(gl::make_texture()), diff_texture_(gl::make_texture()),
+      accuracy_texture_(gl::make_texture()) {}
+
+std::string AbCompare::measure_accuracy(const Scene& live, const gl::OffscreenTarget& b) {
+    const Image actual = b.read_pixels();
+    const ReferenceImage truth = render_reference(live, b.width(), b.height(), ReferenceGeometry::Analytic);
+    const Image expected = encode_truth_with_smooth_edges(live, truth, 4);
+    const DiffMetrics m = compare(actual, expected, DiffOptions{});
+    const std::vector<PixelRegion> regions = classify_regions(b.width(), b.height(), truth.covered);
+    const Comparison regions_compared = compare_images(actual, expected, regions);
+    accuracy_image_ = heat_map(actual, expected, std::max(1, m.max_delta_any));
+    upload(accuracy_texture_, *accuracy_image_, false);
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "against the truth: interior max %d, mean %.3f; silhouette max %d, mean %.3f (8-bit levels)",
+                  regions_compared.interior.max_delta, regions_compared.interior.mean_delta,
+                  regions_compared.silhouette.max_delta, regions_compared.silhouette.mean_delta);
+    return text;
+}
+
+ui::PreviewFrame AbCompare::accuracy_frame() const {
+    if (!accuracy_image_) return {};
+    return {ui::texture_id(accuracy_texture_.id()), accuracy_image_->width, accuracy_image_->height};
+}
 
 void AbCompare::pin(const Scene& scene) {
     diff_stale_ = true;

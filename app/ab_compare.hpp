@@ -34,6 +34,12 @@ public:
     bool update(gl::PhongRenderer& renderer, const Scene& live, const gl::OffscreenTarget& b,
                 ui::CompareMode mode, const CustomMesh* custom, bool b_changed);
 
+    // The picture in `b` against the ground truth of `live` (Analytic, silhouettes 4x4
+    // supersampled): returns the metrics line; the heat map is accuracy_frame().
+    std::string measure_accuracy(const Scene& live, const gl::OffscreenTarget& b);
+    ui::PreviewFrame accuracy_frame() const;
+    const std::optional<Image>& accuracy_image() const { return accuracy_image_; }
+
     ui::PreviewFrame a_frame() const;
     ui::PreviewFrame diff_frame() const;
     const std::string& metrics() const { return metrics_; }
@@ -46,6 +52,8 @@ private:
     gl::Texture picture_texture_;
     gl::Texture diff_texture_;
     std::optional<Image> diff_image_;
+    gl::Texture accuracy_texture_;
+    std::optional<Image> accuracy_image_;
     std::optional<Scene> a_drawn_for_;  // A's scene with the camera it was drawn with
     std::string a_mesh_key_;            // and the custom mesh (empty: the shape)
     bool diff_stale_ = true;            // A or B changed since the diff was made

@@ -320,6 +320,7 @@ int run_editor(const EditOptions& options) {
             std::optional<std::filesystem::path> window_shot;
             std::optional<EditorScript::Step::Timing> time_preview;
             std::optional<std::filesystem::path> diff_shot;
+            bool print_accuracy = false;
             if (!script.finished()) {
                 EditorScript::Step step = script.step(editor);
                 if (step.error) {
@@ -331,6 +332,10 @@ int run_editor(const EditOptions& options) {
                 if (step.commands.load_obj) commands.load_obj = step.commands.load_obj;
                 if (step.commands.load_a) commands.load_a = step.commands.load_a;
                 commands.clear_a |= step.commands.clear_a;
+                if (step.commands.measure_accuracy) {
+                    commands.measure_accuracy = true;
+                    print_accuracy = true;
+                }
                 diff_shot = step.diff_shot;
                 if (step.commands.screenshot) commands.screenshot = step.commands.screenshot;
                 force_quit |= step.force_quit;
@@ -414,6 +419,15 @@ int run_editor(const EditOptions& options) {
                 }
             }
             if (commands.started_new) open_file = OpenFile{};
+            if (commands.measure_accuracy) {
+                try {
+                    const std::string text = ab.measure_accuracy(editor.scene(), preview);
+                    editor.accuracy_result(text, ab.accuracy_frame());
+                    if (print_accuracy) std::cout << "measure-accuracy: " << text << std::endl;
+                } catch (const gl::GlError& e) {
+                    editor.failed(e.what());
+                }
+            }
             if (commands.pin_a) {
                 ab.pin(*commands.pin_a);
                 editor.a_is(ui::ASource::Pinned, "pinned " + editor.title());
@@ -489,7 +503,7 @@ int run_editor(const EditOptions& options) {
                           << std::endl;
             }
             if (commands.open || commands.save || commands.screenshot || commands.load_obj || commands.clear_obj ||
-                commands.pin_a || commands.load_a || commands.clear_a) {
+                commands.pin_a || commands.load_a || commands.clear_a || commands.measure_accuracy) {
                 frames_to_draw = 3;
             }
             if (commands.quit || force_quit) running = false;

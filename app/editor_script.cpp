@@ -78,7 +78,7 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         return need(args == 1 && std::find(modes.begin(), modes.end(), line.words[1]) != modes.end(),
                     "compare side-by-side|split|flip|b|diff");
     }
-    if (verb == "pin-a" || verb == "clear-a") return need(args == 0, verb);
+    if (verb == "pin-a" || verb == "clear-a" || verb == "measure-accuracy") return need(args == 0, verb);
     if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
         verb == "diff-shot") {
         return need(args == 1, verb + " PATH");
@@ -143,6 +143,8 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         step.time_preview = timing;
     } else if (verb == "window-shot") {
         step.window_shot = std::filesystem::path(line.words[1]);
+    } else if (verb == "measure-accuracy") {
+        step.commands.measure_accuracy = true;
     } else if (verb == "pin-a") {
         editor.pin_a();
     } else if (verb == "clear-a") {

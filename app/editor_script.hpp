@@ -13,6 +13,7 @@
 //   load-a PATH             A := the picture in a PNG
 //   compare MODE            side-by-side, split, flip, b or diff
 //   diff-shot PATH          save the diff heat map (with its legend) as a PNG
+//   measure-accuracy        as Stats' Measure accuracy (the metrics go to stdout)
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
 //   quit!                   quit without asking

@@ -130,7 +130,7 @@ void Editor::redo() {
 bool Editor::wants_frame() const {
     const Commands& c = commands_;
     return c.quit || c.open || c.save || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
-           c.clear_a || c.started_new || !key_presses_.empty();
+           c.clear_a || c.started_new || c.measure_accuracy || !key_presses_.empty();
 }
 
 void Editor::key_pressed(int key, bool ctrl, bool shift) { key_presses_.push_back({key, ctrl, shift}); }
@@ -417,7 +417,21 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     ImGui::End();
 
     place(ImVec2(924, 456), ImVec2(348, 336));
-    if (ImGui::Begin("Stats", nullptr, kPanelFlags)) draw_stats_panel(stats);
+    if (ImGui::Begin("Stats", nullptr, kPanelFlags)) {
+        draw_stats_panel(stats);
+        if (ImGui::Button("Measure accuracy")) commands_.measure_accuracy = true;
+        ItemLog::instance().note_last_item("measure accuracy");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("the preview against the double-precision ground truth (the exact shape, "
+                              "Phong per pixel, silhouettes supersampled): metrics and a heat map");
+        }
+        if (!accuracy_text_.empty()) ImGui::TextWrapped("%s", accuracy_text_.c_str());
+        if (accuracy_heat_.texture && accuracy_heat_.width > 0) {
+            const float w = std::min(ImGui::GetContentRegionAvail().x, float(accuracy_heat_.width));
+            const float h = w * float(accuracy_heat_.height) / float(accuracy_heat_.width);
+            ImGui::Image(accuracy_heat_.texture, ImVec2(w, h));
+        }
+    }
     ImGui::End();
 
     draw_browser(presets);

@@ -48,6 +48,7 @@ struct Commands {
     std::optional<std::filesystem::path> load_a; // A := a saved screenshot
     bool clear_a = false;
     bool started_new = false;                    // New ran: the scene is the defaults, no file
+    bool measure_accuracy = false;               // the preview against the ground truth
     std::optional<std::filesystem::path> load_obj;  // draw this OBJ file instead of the shape
     bool clear_obj = false;                         // back to the scene's shape
     std::optional<std::filesystem::path> open;  // load this preset
@@ -118,6 +119,11 @@ public:
     }
     ASource a_source() const { return a_source_; }
     void diff_metrics(std::string text) { diff_text_ = std::move(text); }
+    // The last "measure accuracy": metrics and a heat map of where the error sits.
+    void accuracy_result(std::string text, PreviewFrame heat_map) {
+        accuracy_text_ = std::move(text);
+        accuracy_heat_ = heat_map;
+    }
     CompareMode compare_mode() const { return compare_mode_; }
     void set_compare_mode(CompareMode mode) { if (a_source_ != ASource::None) compare_mode_ = mode; }
     void pin_a() { commands_.pin_a = scene_; }
@@ -165,6 +171,8 @@ private:
     std::string a_label_;
     std::string a_path_input_;
     std::string diff_text_;
+    std::string accuracy_text_;
+    PreviewFrame accuracy_heat_;
     CompareMode compare_mode_ = CompareMode::Off;
     float split_ = 0.5f;
     void draw_compare_bar();

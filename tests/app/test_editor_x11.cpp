@@ -371,6 +371,25 @@ TEST_F(EditorX11, ScriptNumbersAreCheckedBeforeTheWindowOpens) {
     }
 }
 
+TEST_F(EditorX11, MeasureAccuracyComparesThePreviewWithTheTruth) {
+    std::ofstream(dir_ / "script.txt") << "wait 3\nmeasure-accuracy\nwait 2\nset view.tessellation 1\nwait 2\n"
+                                          "measure-accuracy\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(60s), 0) << read_text(dir_ / "editor.log");
+    // Two lines, "... interior max M, mean X; ...": level 4 is close to the truth, level 1 far.
+    std::istringstream lines(read_text(dir_ / "editor.log"));
+    std::vector<double> means;
+    for (std::string line; std::getline(lines, line);) {
+        const auto at = line.find("interior max ");
+        if (line.rfind("measure-accuracy:", 0) != 0 || at == std::string::npos) continue;
+        means.push_back(std::stod(line.substr(line.find("mean ", at) + 5)));
+    }
+    ASSERT_EQ(means.size(), 2u) << read_text(dir_ / "editor.log");
+    EXPECT_LT(means[0], 0.3);
+    EXPECT_GT(means[1], means[0] * 5) << "a coarse sphere must measure worse";
+}
+
 TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
     std::ofstream(dir_ / "bad.txt") << "wait 1\nset material.shininess high\n";
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},
