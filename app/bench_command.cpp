@@ -41,6 +41,8 @@ std::vector<Mode> all_modes() {
                 for (int samples : {4, 8}) {
                     modes.push_back({prefix + "/L4/msaa" + std::to_string(samples), Quality{f, s, false, false, samples}, 4});
                 }
+                modes.push_back({prefix + "/L4/rgba16f", Quality{f, s, false, false, 1, true}, 4});
+                modes.push_back({prefix + "/L4/rgba16f/msaa4", Quality{f, s, false, false, 4, true}, 4});
             }
         }
     }

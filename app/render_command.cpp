@@ -135,6 +135,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
     if (options.exact_sphere) p.scene.quality.exact_sphere = true;
     p.scene.quality.msaa = options.msaa;
+    if (options.float_target) p.scene.quality.float_target = true;
     if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
@@ -265,6 +266,8 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                      "Choose the tessellation level from the image size (at most 64 pixels per visible triangle)");
     render->add_option("--msaa", options.msaa, "Samples per pixel for silhouettes: 1 (off), 4 or 8")
         ->check(CLI::IsMember({1, 4, 8}));
+    render->add_flag("--float-target", options.float_target,
+                     "Draw into RGBA16F and tone map in a second pass (HDR survives until tone mapping)");
     render->add_flag("--exact-sphere", options.exact_sphere,
                      "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
     render->add_option("--specular", options.specular,

@@ -26,6 +26,7 @@ struct RenderOptions {
     bool auto_tessellation = false;
     bool exact_sphere = false;
     int msaa = 1;
+    bool float_target = false;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
 };
 

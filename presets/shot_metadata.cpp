@@ -52,6 +52,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
         {"auto_tessellation", scene.quality.auto_tessellation},
         {"exact_sphere", scene.quality.exact_sphere},
         {"msaa", scene.quality.msaa},
+        {"float_target", scene.quality.float_target},
         {"obj", settings.obj},
         {"gl_renderer", settings.gl_renderer},
         {"gl_version", settings.gl_version},
@@ -126,7 +127,8 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
             }
         }
         for (auto [key, target] : {std::pair{"auto_tessellation", &scene.quality.auto_tessellation},
-                                   std::pair{"exact_sphere", &scene.quality.exact_sphere}}) {
+                                   std::pair{"exact_sphere", &scene.quality.exact_sphere},
+                                   std::pair{"float_target", &scene.quality.float_target}}) {
             const auto it = render.find(key);
             if (it == render.end()) continue;
             if (!it->is_boolean()) return fail(std::string("/") + key, "must be true or false");

@@ -36,6 +36,8 @@ phonglab_embed_files(phonglab_gl phonglab_shaders
   shaders/phong_common.glsl
   shaders/phong.vert
   shaders/phong.frag
+  shaders/tonemap.vert
+  shaders/tonemap.frag
 )
 target_compile_options(phonglab_gl PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core phonglab_glad PRIVATE PkgConfig::OSMESA)

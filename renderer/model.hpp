@@ -115,6 +115,9 @@ struct Quality {
     // Multisampling for silhouettes: 1 (off), 4 or 8 samples per pixel, resolved into the
     // RGBA8 picture (the shading still runs once per pixel).
     int msaa = 1;
+    // Draw into an RGBA16F buffer and apply the output mapping in a second pass, so values
+    // above 1 (and the multisample resolve) stay linear until tone mapping.
+    bool float_target = false;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };

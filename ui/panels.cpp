@@ -232,6 +232,8 @@ bool draw_view_panel(Scene& scene) {
         changed = true;
     }
     tooltip("multisampling for silhouettes: samples per pixel, shading still once per pixel");
+    changed |= ImGui::Checkbox("RGBA16F target", &scene.quality.float_target);
+    tooltip("draw linear HDR values into RGBA16F and tone map them in a second pass");
     tooltip("choose the level from the preview's size: the coarsest with at most 64 pixels per visible triangle");
     changed |= combo("shading", scene.quality.frequency,
                      std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},

@@ -24,6 +24,7 @@ std::string shader_defines(const Quality& quality) {
     }
     if (quality.specular == SpecularModel::Blinn) defines += "#define SPECULAR_BLINN\n";
     if (quality.exact_sphere) defines += "#define EXACT_SPHERE\n";
+    if (quality.float_target) defines += "#define LINEAR_OUTPUT\n";
     return defines;
 }
 
@@ -36,14 +37,15 @@ std::string assemble(const Quality& quality, bool baseline, std::string_view sta
 }
 
 unsigned variant_key(const Quality& quality, bool baseline) {
-    return ((unsigned(quality.frequency) * 2u + unsigned(quality.specular)) * 2u + (baseline ? 1u : 0u)) * 2u +
-           (quality.exact_sphere ? 1u : 0u);
+    return (((unsigned(quality.frequency) * 2u + unsigned(quality.specular)) * 2u + (baseline ? 1u : 0u)) * 2u +
+            (quality.exact_sphere ? 1u : 0u)) * 2u + (quality.float_target ? 1u : 0u);
 }
 
 // What a scene's draw actually uses: the exact sphere only for spheres, and it shades per pixel.
 Quality drawn_quality(const Scene& scene) {
     Quality q = scene.quality;
     q.auto_tessellation = false;
+    q.msaa = 1;
     q.exact_sphere = q.exact_sphere && scene.shape == Shape::Sphere;
     if (q.exact_sphere) q.frequency = ShadingFrequency::Fragment;
     return q;
@@ -51,7 +53,37 @@ Quality drawn_quality(const Scene& scene) {
 
 }  // namespace
 
-PhongRenderer::PhongRenderer() { program_for(Quality{}); }
+PhongRenderer::PhongRenderer() : empty_vertex_array_(make_vertex_array()) {
+    program_for(Quality{});
+    const std::string prefix = "#version 330 core\n" + std::string(phonglab_shaders::phong_common_glsl) + "\n";
+    const Shader vertex = compile_shader(GL_VERTEX_SHADER, prefix + std::string(phonglab_shaders::tonemap_vert), "tonemap.vert");
+    const Shader fragment = compile_shader(GL_FRAGMENT_SHADER, prefix + std::string(phonglab_shaders::tonemap_frag), "tonemap.frag");
+    tonemap_ = link_program(vertex, fragment, "tonemap");
+    check_errors("PhongRenderer: building the tone-mapping program");
+}
+
+GLuint PhongRenderer::float_target(int width, int height) {
+    if (!float_buffer_ || float_buffer_->width != width || float_buffer_->height != height) {
+        FloatBuffer f{width, height, make_framebuffer(), make_texture(), make_renderbuffer()};
+        glBindTexture(GL_TEXTURE_2D, f.colour.id());
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA16F, width, height, 0, GL_RGBA, GL_FLOAT, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glBindRenderbuffer(GL_RENDERBUFFER, f.depth.id());
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        glBindFramebuffer(GL_FRAMEBUFFER, f.framebuffer.id());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, f.colour.id(), 0);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, f.depth.id());
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        check_errors("PhongRenderer: RGBA16F buffer");
+        if (status != GL_FRAMEBUFFER_COMPLETE) throw GlError("PhongRenderer: RGBA16F framebuffer incomplete");
+        float_buffer_.emplace(std::move(f));
+    }
+    return float_buffer_->framebuffer.id();
+}
 
 const Program& PhongRenderer::program_for(const Quality& quality, bool baseline) {
     const unsigned key = variant_key(quality, baseline);
@@ -106,15 +138,15 @@ const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level, co
     return meshes_.back();
 }
 
-GLuint PhongRenderer::multisample_target(int width, int height, int samples) {
+GLuint PhongRenderer::multisample_target(int width, int height, int samples, GLenum format) {
     GLint max_samples = 1;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     samples = std::min(samples, int(max_samples));
     if (!multisample_ || multisample_->width != width || multisample_->height != height ||
-        multisample_->samples != samples) {
-        Multisample m{width, height, samples, make_framebuffer(), make_renderbuffer(), make_renderbuffer()};
+        multisample_->samples != samples || multisample_->format != format) {
+        Multisample m{width, height, samples, format, make_framebuffer(), make_renderbuffer(), make_renderbuffer()};
         glBindRenderbuffer(GL_RENDERBUFFER, m.colour.id());
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width, height);
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, format, width, height);
         glBindRenderbuffer(GL_RENDERBUFFER, m.depth.id());
         glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width, height);
         glBindRenderbuffer(GL_RENDERBUFFER, 0);
@@ -157,12 +189,17 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
 
     // Every piece of state this draw relies on, set here (the UI may have changed any of it).
     const bool multisampled = scene.quality.msaa > 1;
+    const bool linear = quality.float_target;
+    // Where this draw goes: the target, or the RGBA16F buffer, or multisampled buffers of
+    // either format, resolved afterwards.
+    const GLuint resolve_into = linear ? float_target(target.width(), target.height()) : target.framebuffer();
     if (multisampled) {
-        glBindFramebuffer(GL_FRAMEBUFFER, multisample_target(target.width(), target.height(), scene.quality.msaa));
-        glViewport(0, 0, target.width(), target.height());
+        glBindFramebuffer(GL_FRAMEBUFFER, multisample_target(target.width(), target.height(), scene.quality.msaa,
+                                                             linear ? GL_RGBA16F : GL_RGBA8));
     } else {
-        target.bind();
+        glBindFramebuffer(GL_FRAMEBUFFER, resolve_into);
     }
+    glViewport(0, 0, target.width(), target.height());
     glDisable(GL_BLEND);
     glDisable(GL_CULL_FACE);
     glDisable(GL_SCISSOR_TEST);
@@ -174,7 +211,9 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
 
-    const glm::dvec3 background = map_output(glm::dvec3(scene.background), scene.output);
+    // The background goes through the same output mapping: now, or in the tone-mapping pass.
+    const glm::dvec3 background =
+        linear ? glm::dvec3(scene.background) : map_output(glm::dvec3(scene.background), scene.output);
     glClearColor(static_cast<float>(background.x), static_cast<float>(background.y),
                  static_cast<float>(background.z), 1.0f);
     glClearDepth(1.0);
@@ -217,11 +256,28 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glUseProgram(0);
     glDisable(GL_CULL_FACE);
     if (multisampled) {
-        // Resolve: the samples of each pixel averaged into the target's RGBA8 picture.
+        // Resolve: the samples of each pixel averaged into the picture (RGBA8 or RGBA16F).
         glBindFramebuffer(GL_READ_FRAMEBUFFER, multisample_->framebuffer.id());
-        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target.framebuffer());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_into);
         glBlitFramebuffer(0, 0, target.width(), target.height(), 0, 0, target.width(), target.height(),
                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    if (linear) {
+        // The output mapping, from the linear RGBA16F picture into the RGBA8 target.
+        target.bind();
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_MULTISAMPLE);
+        glUseProgram(tonemap_.id());
+        glUniform1i(glGetUniformLocation(tonemap_.id(), "u_tone_map"), scene.output.tone_map == ToneMap::Reinhard ? 1 : 0);
+        glUniform1i(glGetUniformLocation(tonemap_.id(), "u_encoding"), scene.output.encoding == Encoding::Srgb ? 1 : 0);
+        glUniform1i(glGetUniformLocation(tonemap_.id(), "u_linear"), 0);
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, float_buffer_->colour.id());
+        glBindVertexArray(empty_vertex_array_.id());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        glBindVertexArray(0);
+        glBindTexture(GL_TEXTURE_2D, 0);
+        glUseProgram(0);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     check_errors("PhongRenderer::render");

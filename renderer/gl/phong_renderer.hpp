@@ -55,11 +55,23 @@ private:
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).
     struct Multisample {
         int width = 0, height = 0, samples = 0;
+        GLenum format = 0;
         Framebuffer framebuffer;
         Renderbuffer colour, depth;
     };
     std::optional<Multisample> multisample_;
-    GLuint multisample_target(int width, int height, int samples);
+    GLuint multisample_target(int width, int height, int samples, GLenum format);
+    // The RGBA16F picture of float_target modes, and the pass that maps it into the target.
+    struct FloatBuffer {
+        int width = 0, height = 0;
+        Framebuffer framebuffer;
+        Texture colour;
+        Renderbuffer depth;
+    };
+    std::optional<FloatBuffer> float_buffer_;
+    GLuint float_target(int width, int height);
+    Program tonemap_;
+    VertexArray empty_vertex_array_;
     GLuint current_program_ = 0;
     std::vector<GpuMesh> meshes_;  // the shapes drawn lately, most recent last
     std::size_t triangles_ = 0;

@@ -49,5 +49,9 @@ void main() {
 #else
     vec3 colour = phong(v_world_normal, u_eye - v_world_position);
 #endif
+#ifdef LINEAR_OUTPUT
+    frag_colour = vec4(colour, 1.0);  // an RGBA16F target: mapped later (tonemap.frag)
+#else
     frag_colour = vec4(map_output(colour), 1.0);
+#endif
 }

@@ -146,6 +146,16 @@ const Case kCases[] = {
     {"auto_tessellation", [](Scene& s) { s.quality.auto_tessellation = true; }},
     {"exact_sphere", [](Scene& s) { s.quality.exact_sphere = true; }},
     {"msaa4", [](Scene& s) { s.quality.msaa = 4; }},
+    {"float_target_hdr_reinhard", [](Scene& s) {
+         s.quality.float_target = true;
+         s.light.diffuse = {6, 6, 6};
+         s.output.tone_map = ToneMap::Reinhard;
+     }},
+    {"float_target_msaa4_srgb", [](Scene& s) {
+         s.quality.float_target = true;
+         s.quality.msaa = 4;
+         s.output.encoding = Encoding::Srgb;
+     }},
     {"msaa8_torus", [](Scene& s) {
          s.shape = Shape::Torus;
          s.quality.msaa = 8;
