@@ -59,9 +59,12 @@ void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     if (queue) queue->presses.push_back({key, (mods & GLFW_MOD_CONTROL) != 0, (mods & GLFW_MOD_SHIFT) != 0});
 }
 
+// What the editor remembers between runs (besides ImGui's panel layout): the window's size
+// and the quality mode last used.
 struct WindowGeometry {
     int width = 1280;
     int height = 800;
+    std::optional<Quality> quality;
 };
 
 WindowGeometry load_geometry(const std::filesystem::path& file) {
@@ -72,6 +75,19 @@ WindowGeometry load_geometry(const std::filesystem::path& file) {
         const auto json = nlohmann::json::parse(in);
         g.width = std::clamp(json.value("width", g.width), 320, 8192);
         g.height = std::clamp(json.value("height", g.height), 240, 8192);
+        if (const auto q = json.find("quality"); q != json.end() && q->is_object()) {
+            Quality quality;
+            if (!parse_frequency(q->value("shading", std::string("fragment")), quality.frequency) ||
+                !parse_specular(q->value("specular", std::string("phong")), quality.specular)) {
+                return g;
+            }
+            quality.auto_tessellation = q->value("auto_tessellation", false);
+            quality.exact_sphere = q->value("exact_sphere", false);
+            const int msaa = q->value("msaa", 1);
+            quality.msaa = msaa == 4 || msaa == 8 ? msaa : 1;
+            quality.float_target = q->value("float_target", false);
+            g.quality = quality;
+        }
     } catch (const nlohmann::json::exception&) {
         // A damaged settings file is not worth a word: the defaults do.
     }
@@ -82,7 +98,16 @@ void save_geometry(const std::filesystem::path& file, const WindowGeometry& g) {
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
     // A settings file that cannot be written costs only the remembered size: no message.
-    (void)write_file_atomically(file, nlohmann::json{{"width", g.width}, {"height", g.height}}.dump(2) + "\n");
+    nlohmann::json json{{"width", g.width}, {"height", g.height}};
+    if (g.quality) {
+        json["quality"] = {{"shading", std::string(to_string(g.quality->frequency))},
+                           {"specular", std::string(to_string(g.quality->specular))},
+                           {"auto_tessellation", g.quality->auto_tessellation},
+                           {"exact_sphere", g.quality->exact_sphere},
+                           {"msaa", g.quality->msaa},
+                           {"float_target", g.quality->float_target}};
+    }
+    (void)write_file_atomically(file, json.dump(2) + "\n");
 }
 
 bool parse_window_size(const std::string& text, WindowGeometry& g) {
@@ -210,6 +235,8 @@ int run_editor(const EditOptions& options) {
         const Preset& preset = std::get<Preset>(result);
         start_scene = preset.scene;
         open_file = {preset.name, preset.sections};
+        // The mode last used, unless the file says which it wants.
+        if (geometry.quality && !preset.sections.view) start_scene.quality = *geometry.quality;
     }
 
     const char* display = std::getenv("DISPLAY");
@@ -522,6 +549,7 @@ int run_editor(const EditOptions& options) {
         }
 
         glfwGetWindowSize(window, &geometry.width, &geometry.height);
+        geometry.quality = editor.scene().quality;
         save_geometry(config_dir() / "window.json", geometry);
         ImGui_ImplOpenGL3_Shutdown();
         ImGui_ImplGlfw_Shutdown();

@@ -62,6 +62,10 @@ constexpr std::array kKeys{
     PresetKey{"/view/quality", false},
     PresetKey{"/view/quality/shading", false},
     PresetKey{"/view/quality/specular", false},
+    PresetKey{"/view/quality/auto_tessellation", false},
+    PresetKey{"/view/quality/exact_sphere", false},
+    PresetKey{"/view/quality/msaa", false},
+    PresetKey{"/view/quality/float_target", false},
 };
 
 bool is_known(const std::string& pointer) {
@@ -177,6 +181,22 @@ public:
         if (!value->is_string() || !parse(value->get<std::string>(), out)) {
             throw Failure{pointer, std::string("must be one of ") + choices + ", got " + describe(pointer, *value)};
         }
+    }
+
+    void flag(const json& parent, const std::string& pointer, bool& out) const {
+        const json* value = find(parent, split(pointer).second);
+        if (!value) return;
+        if (!value->is_boolean()) throw Failure{pointer, "must be true or false, got " + describe(pointer, *value)};
+        out = value->get<bool>();
+    }
+
+    void samples(const json& parent, const std::string& pointer, int& out) const {
+        const json* value = find(parent, split(pointer).second);
+        if (!value) return;
+        if (!value->is_number_integer() || (*value != 1 && *value != 4 && *value != 8)) {
+            throw Failure{pointer, "must be 1, 4 or 8, got " + describe(pointer, *value)};
+        }
+        out = value->get<int>();
     }
 
     // Keys of `object` (at `pointer`) that the format does not have.
@@ -308,6 +328,10 @@ Preset read_document(const json& doc, const Reader& read, const Scene& base, std
                       quoted_names({ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}).c_str());
             read.name(*quality, "/view/quality/specular", parse_specular, scene.quality.specular,
                       quoted_names({SpecularModel::Phong, SpecularModel::Blinn}).c_str());
+            read.flag(*quality, "/view/quality/auto_tessellation", scene.quality.auto_tessellation);
+            read.flag(*quality, "/view/quality/exact_sphere", scene.quality.exact_sphere);
+            read.samples(*quality, "/view/quality/msaa", scene.quality.msaa);
+            read.flag(*quality, "/view/quality/float_target", scene.quality.float_target);
             read.check_unknown(*quality, "/view/quality", unknown);
         }
     }

@@ -138,6 +138,11 @@ std::string leaf_text(const Preset& preset, std::string_view pointer) {
     if (pointer == "/view/output/encoding") return json_string(to_string(preset.scene.output.encoding));
     if (pointer == "/view/quality/shading") return json_string(to_string(preset.scene.quality.frequency));
     if (pointer == "/view/quality/specular") return json_string(to_string(preset.scene.quality.specular));
+    const Quality& q = preset.scene.quality;
+    if (pointer == "/view/quality/auto_tessellation") return q.auto_tessellation ? "true" : "false";
+    if (pointer == "/view/quality/exact_sphere") return q.exact_sphere ? "true" : "false";
+    if (pointer == "/view/quality/msaa") return std::to_string(q.msaa);
+    if (pointer == "/view/quality/float_target") return q.float_target ? "true" : "false";
     for (const ParamSpec& spec : param_table()) {
         if (detail::param_pointer(spec) == pointer) return param_text(preset.scene, spec.id);
     }

@@ -390,6 +390,22 @@ TEST_F(EditorX11, MeasureAccuracyComparesThePreviewWithTheTruth) {
     EXPECT_GT(means[1], means[0] * 5) << "a coarse sphere must measure worse";
 }
 
+TEST_F(EditorX11, TheQualityModeIsRememberedBetweenRuns) {
+    fs::create_directories(dir_ / "config" / "phonglab");
+    std::ofstream(dir_ / "config" / "phonglab" / "window.json")
+        << R"({"width": 1280, "height": 800, "quality": {"shading": "flat", "specular": "blinn", "msaa": 4}})";
+    std::ofstream(dir_ / "script.txt") << "wait 2\nscreenshot shot.png 32x32\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    phonglab::PngText text;
+    (void)read_png(dir_ / "shot.png", &text);
+    EXPECT_NE(text["phonglab.preset"].find("\"shading\": \"flat\""), std::string::npos) << text["phonglab.preset"];
+    EXPECT_NE(text["phonglab.preset"].find("\"msaa\": 4"), std::string::npos) << text["phonglab.preset"];
+    const std::string saved = read_text(dir_ / "config" / "phonglab" / "window.json");
+    EXPECT_NE(saved.find("\"specular\": \"blinn\""), std::string::npos) << saved;
+}
+
 TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
     std::ofstream(dir_ / "bad.txt") << "wait 1\nset material.shininess high\n";
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},

@@ -100,7 +100,11 @@ const char* const kCanonicalDefaults = R"({
     },
     "quality": {
       "shading": "fragment",
-      "specular": "phong"
+      "specular": "phong",
+      "auto_tessellation": false,
+      "exact_sphere": false,
+      "msaa": 1,
+      "float_target": false
     }
   }
 }
@@ -219,11 +223,30 @@ TEST(PresetSave, QualityIsWrittenWithTheViewInCanonicalForm) {
     p.scene.quality = {phonglab::ShadingFrequency::Vertex, phonglab::SpecularModel::Blinn};
     const std::string text = text_of(p);
     EXPECT_TRUE(contains(text, "      \"encoding\": \"linear\"\n    },\n    \"quality\": {\n"
-                               "      \"shading\": \"vertex\",\n      \"specular\": \"blinn\"\n    }\n  }\n}\n"))
+                               "      \"shading\": \"vertex\",\n      \"specular\": \"blinn\",\n"
+                               "      \"auto_tessellation\": false,\n      \"exact_sphere\": false,\n"
+                               "      \"msaa\": 1,\n      \"float_target\": false\n    }\n  }\n}\n"))
         << text;
     // The quality is part of the view: no view block, no quality.
     p.sections.view = false;
     EXPECT_FALSE(contains(text_of(p), "quality")) << text_of(p);
+}
+
+TEST(PresetSave, TheQualitySwitchesRoundTripAndAreChecked) {
+    Preset p;
+    p.name = "switches";
+    p.scene.quality = {phonglab::ShadingFrequency::Fragment, phonglab::SpecularModel::Phong, true, true, 4, true};
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "\"msaa\": 4,\n")) << text;
+    expect_round_trip(p);
+    const Preset back = expect_preset(parse_preset(text, "s.json"));
+    EXPECT_EQ(back.scene.quality, p.scene.quality);
+    std::string bad = text;
+    bad.replace(bad.find("\"msaa\": 4"), 9, "\"msaa\": 3");
+    const auto result = parse_preset(bad, "s.json");
+    ASSERT_TRUE(std::holds_alternative<phonglab::PresetError>(result));
+    EXPECT_TRUE(contains(std::get<phonglab::PresetError>(result).message, "/view/quality/msaa: must be 1, 4 or 8, got 3"))
+        << std::get<phonglab::PresetError>(result).message;
 }
 
 TEST(PresetSave, EveryQualityRoundTrips) {
@@ -236,7 +259,7 @@ TEST(PresetSave, EveryQualityRoundTrips) {
             p.scene.quality = {frequency, specular};
             const std::string text = text_of(p);
             EXPECT_TRUE(contains(text, "\"shading\": \"" + std::string(phonglab::to_string(frequency)) + "\",\n")) << text;
-            EXPECT_TRUE(contains(text, "\"specular\": \"" + std::string(phonglab::to_string(specular)) + "\"\n")) << text;
+            EXPECT_TRUE(contains(text, "\"specular\": \"" + std::string(phonglab::to_string(specular)) + "\",\n")) << text;
             expect_round_trip(p);
             // And loading onto a base with another quality gives the file's.
             const Preset back = expect_preset(parse_preset(text, "q.json", distinctive_scene()));
