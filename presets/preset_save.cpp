@@ -3,6 +3,7 @@
 #include "presets/preset_detail.hpp"
 #include "presets/preset_io.hpp"
 #include "renderer/atomic_file.hpp"
+#include "renderer/utf8.hpp"
 #include "renderer/params.hpp"
 
 #include <cerrno>
@@ -161,13 +162,6 @@ bool is_object_key(std::string_view pointer) {
     return false;
 }
 
-// The first `max` bytes of `text`, cut between UTF-8 characters.
-std::string_view cut_utf8(std::string_view text, std::size_t max) {
-    if (text.size() <= max) return text;
-    std::size_t end = max;
-    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
-    return text.substr(0, end);
-}
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "renderer/atomic_file.hpp"
+#include "renderer/utf8.hpp"
 
 #include <atomic>
 #include <cerrno>
@@ -77,13 +78,6 @@ bool write_all(int fd, std::string_view data) {
     return true;
 }
 
-// The first `max` bytes of `text`, cut between UTF-8 characters.
-std::string_view cut_utf8(std::string_view text, std::size_t max) {
-    if (text.size() <= max) return text;
-    std::size_t end = max;
-    while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
-    return text.substr(0, end);
-}
 
 }  // namespace
 

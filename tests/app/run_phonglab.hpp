@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -95,5 +96,37 @@ inline std::string describe(const RunResult& r) {
     return "exit " + std::to_string(r.exit_code) + (r.signalled ? " (killed by a signal)" : "") +
            "\n--- stdout ---\n" + r.out + "--- stderr ---\n" + r.err + "--------------";
 }
+
+// A fresh working directory per test (under $PHONGLAB_TEST_OUTPUT_DIR when set), plus a
+// separate one for the captured output, removed afterwards.
+class CliTest : public ::testing::Test {
+protected:
+    explicit CliTest(const char* prefix) : prefix_(prefix) {}
+    void SetUp() override {
+        fs::path root = fs::temp_directory_path();
+        if (const char* dir = std::getenv("PHONGLAB_TEST_OUTPUT_DIR"); dir != nullptr && *dir != '\0') {
+            std::error_code ec;
+            fs::create_directories(dir, ec);
+            if (!ec) root = dir;
+        }
+        std::string tmpl = (root / (std::string(prefix_) + "-XXXXXX")).string();
+        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << "mkdtemp " << tmpl << ": " << std::strerror(errno);
+        root_ = tmpl;
+        work_ = root_ / "work";
+        capture_ = root_ / "capture";
+        fs::create_directory(work_);
+        fs::create_directory(capture_);
+    }
+
+    void TearDown() override {
+        std::error_code ec;
+        if (!root_.empty()) fs::remove_all(root_, ec);
+    }
+
+    fs::path root_, work_, capture_;
+
+private:
+    const char* prefix_;
+};
 
 }  // namespace phonglab::testing

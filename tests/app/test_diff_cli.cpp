@@ -67,28 +67,9 @@ std::string preset_json(int shininess) {
            std::to_string(shininess) + "}}";
 }
 
-class DiffCli : public ::testing::Test {
+class DiffCli : public phonglab::testing::CliTest {
 protected:
-    void SetUp() override {
-        fs::path root = fs::temp_directory_path();
-        if (const char* dir = std::getenv("PHONGLAB_TEST_OUTPUT_DIR"); dir != nullptr && *dir != '\0') {
-            std::error_code ec;
-            fs::create_directories(dir, ec);
-            if (!ec) root = dir;
-        }
-        std::string tmpl = (root / "diff-cli-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << "mkdtemp " << tmpl << ": " << std::strerror(errno);
-        root_ = tmpl;
-        work_ = root_ / "work";
-        capture_ = root_ / "capture";
-        fs::create_directory(work_);
-        fs::create_directory(capture_);
-    }
-
-    void TearDown() override {
-        std::error_code ec;
-        if (!root_.empty()) fs::remove_all(root_, ec);
-    }
+    DiffCli() : CliTest("diff-cli") {}
 
     RunResult diff(std::vector<std::string> args) {
         args.insert(args.begin(), "diff");
@@ -108,7 +89,6 @@ protected:
         write("b.png", b);
     }
 
-    fs::path root_, work_, capture_;
 };
 
 TEST_F(DiffCli, IdenticalImagesExitZero) {

@@ -102,28 +102,9 @@ fs::path default_preset() { return source_dir() / "presets" / "library" / "defau
 // Fixture: a fresh working directory per test (plus a separate one for the captured output).
 // ---------------------------------------------------------------------------------------------
 
-class RenderCli : public ::testing::Test {
+class RenderCli : public phonglab::testing::CliTest {
 protected:
-    void SetUp() override {
-        fs::path root = fs::temp_directory_path();
-        if (const char* dir = std::getenv("PHONGLAB_TEST_OUTPUT_DIR"); dir != nullptr && *dir != '\0') {
-            std::error_code ec;
-            fs::create_directories(dir, ec);
-            if (!ec) root = dir;
-        }
-        std::string tmpl = (root / "render-cli-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << "mkdtemp " << tmpl << ": " << std::strerror(errno);
-        root_ = tmpl;
-        work_ = root_ / "work";
-        capture_ = root_ / "capture";
-        fs::create_directory(work_);
-        fs::create_directory(capture_);
-    }
-
-    void TearDown() override {
-        std::error_code ec;
-        if (!root_.empty()) fs::remove_all(root_, ec);
-    }
+    RenderCli() : CliTest("render-cli") {}
 
     RunResult run(const std::vector<std::string>& args) { return run_phonglab(args, work_, capture_); }
 
@@ -158,9 +139,6 @@ protected:
         return path;
     }
 
-    fs::path root_;
-    fs::path work_;
-    fs::path capture_;
 };
 
 // A command that must fail with exit code 2, one non-empty line on stderr containing every
