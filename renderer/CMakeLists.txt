@@ -33,6 +33,7 @@ add_library(phonglab_gl STATIC
   headless/osmesa_context.cpp
 )
 phonglab_embed_files(phonglab_gl phonglab_shaders
+  shaders/phong_model.glsl
   shaders/phong_common.glsl
   shaders/phong.vert
   shaders/phong.frag

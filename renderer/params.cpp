@@ -1,9 +1,11 @@
 #include "renderer/params.hpp"
 
+#include "renderer/camera.hpp"
 #include "renderer/mesh.hpp"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cassert>
 #include <charconv>
@@ -19,7 +21,7 @@ constexpr std::array kTable{
     ParamSpec{ParamId::LightDiffuse, "light.diffuse", "s_d", "light diffuse", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::LightSpecular, "light.specular", "s_s", "light specular", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::LightAmbient, "light.ambient", "s_a", "light ambient", ParamKind::Colour, 0, kC, false},
-    ParamSpec{ParamId::LightDirection, "light.direction", "l", "direction towards the light", ParamKind::Direction, -1e6, 1e6, false},
+    ParamSpec{ParamId::LightDirection, "light.direction", "l", "direction towards the light", ParamKind::Direction, -1e30, 1e30, false},
     ParamSpec{ParamId::MaterialDiffuse, "material.diffuse", "m_d", "material diffuse", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::MaterialSpecular, "material.specular", "m_s", "material specular", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::MaterialAmbient, "material.ambient", "m_a", "material ambient", ParamKind::Colour, 0, kC, false},
@@ -30,11 +32,15 @@ constexpr std::array kTable{
     ParamSpec{ParamId::CameraFovY, "view.camera.fov_y_deg", "", "vertical field of view (degrees)", ParamKind::Scalar, 5, 120, false},
     ParamSpec{ParamId::CameraAzimuth, "view.camera.azimuth_deg", "", "camera azimuth (degrees)", ParamKind::Scalar, -360, 360, false},
     ParamSpec{ParamId::CameraElevation, "view.camera.elevation_deg", "", "camera elevation (degrees)", ParamKind::Scalar, -89, 89, false},
-    ParamSpec{ParamId::ModelScale, "view.model.scale", "", "model scale (per axis)", ParamKind::Scale, 1e-3, 1e3, true},
+    ParamSpec{ParamId::ModelScale, "view.model.scale", "", "model scale (per axis)", ParamKind::Scale, 1e-4, 1e4, true},
     ParamSpec{ParamId::Background, "view.background", "", "background colour", ParamKind::Colour, 0, kC, false},
 };
 
 std::string format_number(double value) {
+    // Whole numbers in full (1000000, not 1e+06), the rest as the shortest of 6 digits.
+    if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e15) {
+        return std::to_string(static_cast<long long>(value));
+    }
     std::ostringstream out;
     out << value;
     return out.str();
@@ -71,8 +77,11 @@ std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& v
                    *problem;
         }
     }
-    if (spec.kind == ParamKind::Direction && !(glm::dot(value, value) > 1e-12)) {
-        return std::string("must be a non-zero direction");
+    // The shading's safe_normalize (shaders/phong_model.glsl) gives no direction at all when
+    // every component is at most 1e-30 in size.
+    if (spec.kind == ParamKind::Direction &&
+        !(std::max({std::abs(value.x), std::abs(value.y), std::abs(value.z)}) > kMinDirectionComponent)) {
+        return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
     }
     return std::nullopt;
 }
@@ -150,6 +159,7 @@ std::optional<std::string> validate(const Scene& scene) {
         auto problem = is_vector(spec.kind) ? check_vec3(spec, value) : check_scalar(spec, value.x);
         if (problem) return std::string(spec.key) + ": " + *problem;
     }
+    if (auto problem = check_model_matrix(model_matrix(scene.model))) return "view.model: " + *problem;
     return std::nullopt;
 }
 

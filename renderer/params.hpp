@@ -48,7 +48,11 @@ struct ParamSpec {
 
 // Upper bound of any colour component (HDR values above 1 are allowed up to this).
 inline constexpr double kMaxColourComponent = 64.0;
-inline constexpr double kMaxShininess = 10000.0;
+// Shininess from 0 up to 1e5: the stable evaluation keeps the highlight accurate there (README
+// "At the extremes"); above it the highlight is narrower than a pixel of any practical picture.
+inline constexpr double kMaxShininess = 1e5;
+// A light direction needs one component larger than this in size (shaders/phong_model.glsl).
+inline constexpr double kMinDirectionComponent = 1e-30;
 
 std::span<const ParamSpec> param_table();
 const ParamSpec& param_spec(ParamId id);

@@ -250,7 +250,7 @@ bool draw_view_panel(Scene& scene) {
     if (ImGui::TreeNode("Model transform")) {
         glm::vec3 scale(scene.model.scale), rotation(scene.model.rotation_deg);
         const ParamSpec& s = param_spec(ParamId::ModelScale);
-        if (ImGui::DragFloat3("scale", &scale.x, 0.01f, float(s.min), float(s.max), "%.3f",
+        if (ImGui::DragFloat3("scale", &scale.x, 0.01f, float(s.min), float(s.max), "%.4g",
                               ImGuiSliderFlags_AlwaysClamp)) {
             scene.model.scale = glm::clamp(glm::dvec3(scale), s.min, s.max);
             changed = true;

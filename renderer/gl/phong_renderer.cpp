@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdio>
 
 namespace phonglab::gl {
 
@@ -31,15 +32,25 @@ std::string shader_defines(const Quality& quality) {
 namespace {
 
 // The variant's source of one stage: version, defines, the shared code, the stage's file.
-std::string assemble(const Quality& quality, bool baseline, std::string_view stage) {
-    return "#version 330 core\n" + shader_defines(quality) + (baseline ? "#define BASELINE_CONSTANT\n" : "") +
-           std::string(phonglab_shaders::phong_common_glsl) + "\n" + std::string(stage);
+std::string assemble(const std::string& defines, std::string_view stage) {
+    return "#version 330 core\n" + defines + shader_library() + "\n" + std::string(stage);
 }
 
-unsigned variant_key(const Quality& quality, bool baseline) {
-    return (((unsigned(quality.frequency) * 2u + unsigned(quality.specular)) * 2u + (baseline ? 1u : 0u)) * 2u +
-            (quality.exact_sphere ? 1u : 0u)) * 2u + (quality.float_target ? 1u : 0u);
+std::string glsl_float(float value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", double(value));
+    std::string literal(text);
+    if (literal.find_first_of(".e") == std::string::npos) literal += ".0";
+    return literal;
 }
+
+std::string glsl_vec3(const glm::vec3& v) {
+    return "vec3(" + glsl_float(v.x) + ", " + glsl_float(v.y) + ", " + glsl_float(v.z) + ")";
+}
+
+// Programs whose defines fold a scene's values: each edit of a value makes another, so only the
+// most recent few are kept.
+constexpr std::size_t kMaxFoldedPrograms = 8;
 
 // What a scene's draw actually uses: the exact sphere only for spheres, and it shades per pixel.
 Quality drawn_quality(const Scene& scene) {
@@ -53,9 +64,24 @@ Quality drawn_quality(const Scene& scene) {
 
 }  // namespace
 
+std::string shader_library() {
+    // phong_model.glsl is C++ too (renderer/phong_reference.hpp): these make it GLSL.
+    return "#define real float\n#define PL_FN\n#define PL_CONST const\n#define PL_REAL(x) float(x)\n" +
+           std::string(phonglab_shaders::phong_model_glsl) + "\n" + std::string(phonglab_shaders::phong_common_glsl) +
+           "\n";
+}
+
+std::string folded_scene_defines(const Material& m, const DirectionalLight& light) {
+    const glm::vec3 direction(safe_normalize(glm::dvec3(light.direction)));
+    return "#define FOLDED_MATERIAL Material(" + glsl_vec3(m.ambient) + ", " + glsl_vec3(m.diffuse) + ", " +
+           glsl_vec3(m.specular) + ", " + glsl_vec3(m.emissive) + ", " + glsl_float(m.shininess) + ")\n" +
+           "#define FOLDED_LIGHT DirectionalLight(" + glsl_vec3(direction) + ", " + glsl_vec3(light.ambient) + ", " +
+           glsl_vec3(light.diffuse) + ", " + glsl_vec3(light.specular) + ")\n";
+}
+
 PhongRenderer::PhongRenderer() : empty_vertex_array_(make_vertex_array()) {
     program_for(Quality{});
-    const std::string prefix = "#version 330 core\n" + std::string(phonglab_shaders::phong_common_glsl) + "\n";
+    const std::string prefix = "#version 330 core\n" + shader_library();
     const Shader vertex = compile_shader(GL_VERTEX_SHADER, prefix + std::string(phonglab_shaders::tonemap_vert), "tonemap.vert");
     const Shader fragment = compile_shader(GL_FRAGMENT_SHADER, prefix + std::string(phonglab_shaders::tonemap_frag), "tonemap.frag");
     tonemap_ = link_program(vertex, fragment, "tonemap");
@@ -85,18 +111,25 @@ GLuint PhongRenderer::float_target(int width, int height) {
     return float_buffer_->framebuffer.id();
 }
 
-const Program& PhongRenderer::program_for(const Quality& quality, bool baseline) {
-    const unsigned key = variant_key(quality, baseline);
-    if (auto it = programs_.find(key); it != programs_.end()) return it->second;
+const Program& PhongRenderer::program_for(const Quality& quality, bool baseline, const std::string& folded) {
+    const std::string defines = shader_defines(quality) + (baseline ? "#define BASELINE_CONSTANT\n" : "") + folded;
+    if (auto it = programs_.find(defines); it != programs_.end()) return it->second;
+    if (!folded.empty()) {
+        folded_order_.push_back(defines);
+        if (folded_order_.size() > kMaxFoldedPrograms) {
+            programs_.erase(folded_order_.front());
+            folded_order_.erase(folded_order_.begin());
+        }
+    }
     const std::string name = "phong[" + std::string(to_string(quality.frequency)) + "," +
-                             std::string(to_string(quality.specular)) + (baseline ? ",baseline" : "") + "]";
-    const Shader vertex =
-        compile_shader(GL_VERTEX_SHADER, assemble(quality, baseline, phonglab_shaders::phong_vert), name + ".vert");
+                             std::string(to_string(quality.specular)) + (baseline ? ",baseline" : "") +
+                             (folded.empty() ? "" : ",folded") + "]";
+    const Shader vertex = compile_shader(GL_VERTEX_SHADER, assemble(defines, phonglab_shaders::phong_vert), name + ".vert");
     const Shader fragment =
-        compile_shader(GL_FRAGMENT_SHADER, assemble(quality, baseline, phonglab_shaders::phong_frag), name + ".frag");
+        compile_shader(GL_FRAGMENT_SHADER, assemble(defines, phonglab_shaders::phong_frag), name + ".frag");
     Program program = link_program(vertex, fragment, name);
     check_errors("PhongRenderer: building the program");
-    return programs_.emplace(key, std::move(program)).first->second;
+    return programs_.emplace(defines, std::move(program)).first->second;
 }
 
 GLint PhongRenderer::uniform(const char* name) const {
@@ -219,7 +252,9 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    current_program_ = program_for(quality, baseline).id();
+    current_program_ =
+        program_for(quality, baseline, fold_constants_ ? folded_scene_defines(scene.material, scene.light) : std::string())
+            .id();
     if (quality.exact_sphere) {
         // The box's far faces: they cover the sphere from outside and from inside alike.
         glEnable(GL_CULL_FACE);

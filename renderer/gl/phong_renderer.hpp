@@ -17,6 +17,14 @@ namespace phonglab::gl {
 // The #define lines a quality mode prepends to the shader files.
 std::string shader_defines(const Quality& quality);
 
+// The code every phonglab shader starts with, after its #version and #defines: the model
+// (shaders/phong_model.glsl, shared with the CPU reference) and shaders/phong_common.glsl.
+std::string shader_library();
+
+// #defines that make a material and light compile-time constants (FOLDED_MATERIAL,
+// FOLDED_LIGHT in phong_common.glsl) instead of uniforms. The light direction is normalised.
+std::string folded_scene_defines(const Material& material, const DirectionalLight& light);
+
 class PhongRenderer {
 public:
     // Compiles the shaders embedded from renderer/shaders/. Needs a current GL 3.3 context.
@@ -31,7 +39,13 @@ public:
 
     // The program of a quality mode (built on first use, then kept). `baseline`: the
     // benchmark's constant-colour program (m_d, no lighting) over the same vertex stage.
-    const Program& program_for(const Quality& quality, bool baseline = false);
+    // `folded`: folded_scene_defines() of a scene, or empty for the uniforms.
+    const Program& program_for(const Quality& quality, bool baseline = false, const std::string& folded = {});
+
+    // Folded constants: each draw compiles (or reuses) a program with the scene's material and
+    // light as constants the compiler folds, instead of uniforms. For checking that both give
+    // the same pixels (tests/gl/test_stability_gpu.cpp); a new program per edited value.
+    void set_fold_constants(bool fold) { fold_constants_ = fold; }
     // Draws the scene with the baseline program: what drawing costs without the model.
     void render_baseline(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Triangles of the last shape drawn (0 before the first draw).
@@ -51,7 +65,9 @@ private:
     GLint uniform(const char* name) const;
     void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline);
 
-    std::map<unsigned, Program> programs_;
+    std::map<std::string, Program> programs_;  // by their #define lines
+    std::vector<std::string> folded_order_;    // the folded programs' keys, oldest first
+    bool fold_constants_ = false;
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).
     struct Multisample {
         int width = 0, height = 0, samples = 0;

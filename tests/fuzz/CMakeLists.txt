@@ -17,6 +17,7 @@ set(_fuzz_sources
   ${PROJECT_SOURCE_DIR}/presets/json_position_index.cpp
   ${PROJECT_SOURCE_DIR}/presets/preset_export.cpp
   ${PROJECT_SOURCE_DIR}/renderer/params.cpp
+  ${PROJECT_SOURCE_DIR}/renderer/camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/model.cpp
   ${PROJECT_SOURCE_DIR}/renderer/atomic_file.cpp
 )

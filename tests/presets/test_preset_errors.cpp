@@ -57,7 +57,7 @@ TEST(PresetErrors, TheDocumentItselfLoads) {
 
 TEST(PresetErrors, WrongTypeGivesFileLineColumnPointerAndValue) {
     EXPECT_EQ(error_of(replace(kDoc, "51.2", "\"high\"")),
-              "test.json:10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+              "test.json:10:18: /material/shininess: must be a number in [0, 100000], got \"high\"");
 }
 
 TEST(PresetErrors, ColourOfTheWrongType) {
@@ -94,14 +94,14 @@ TEST(PresetErrors, ComponentNotANumber) {
 TEST(PresetErrors, NumbersAreQuotedAsWritten) {
     // Not as a double would print them ("1e+300").
     const std::string text = replace(kDoc, "51.2", "1e300");
-    EXPECT_EQ(error_of(text), "test.json:10:18: /material/shininess: must be a number in [0, 10000], got 1e300");
+    EXPECT_EQ(error_of(text), "test.json:10:18: /material/shininess: must be a number in [0, 100000], got 1e300");
     EXPECT_EQ(error_of(replace(kDoc, "51.2", "-1")),
-              "test.json:10:18: /material/shininess: must be a number in [0, 10000], got -1");
+              "test.json:10:18: /material/shininess: must be a number in [0, 100000], got -1");
 }
 
 TEST(PresetErrors, ZeroDirectionIsReportedAtTheArray) {
     const std::string text = replace(kDoc, "[0, 3, 3]", "[0, 0.0, 0]");
-    EXPECT_EQ(error_of(text), "test.json:13:18: /light/direction: must be a non-zero direction");
+    EXPECT_EQ(error_of(text), "test.json:13:18: /light/direction: must be a non-zero direction (a component larger than 1e-30 in size)");
 }
 
 TEST(PresetErrors, BlockOfTheWrongType) {
@@ -173,7 +173,7 @@ TEST(PresetErrors, OutOfRangeViewValues) {
     const std::string text = minimal("", R"(, "view": {"tessellation": "4"})");
     EXPECT_EQ(error_of(text), "test.json:" + at(text, "\"4\"") + ": /view/tessellation: must be an integer in [0, 7], got \"4\"");
     const std::string scale = minimal("", R"(, "view": {"model": {"scale": [1, 0, 1]}})");
-    EXPECT_EQ(error_of(scale), "test.json:" + at(scale, "0, 1]") + ": /view/model/scale/1: must be a number in [0.001, 1000], got 0");
+    EXPECT_EQ(error_of(scale), "test.json:" + at(scale, "0, 1]") + ": /view/model/scale/1: must be a number in [0.0001, 10000], got 0");
 }
 
 TEST(PresetErrors, NameNotAString) {
@@ -302,7 +302,7 @@ TEST(PresetErrors, ColumnsCountCharactersNotBytes) {
 
 TEST(PresetErrors, ByteOrderMarkIsNotAColumn) {
     const std::string text = "\xEF\xBB\xBF" + replace(kDoc, "51.2", "\"high\"");
-    EXPECT_EQ(error_of(text), "test.json:10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+    EXPECT_EQ(error_of(text), "test.json:10:18: /material/shininess: must be a number in [0, 100000], got \"high\"");
     EXPECT_EQ(expect_preset(parse_preset("\xEF\xBB\xBF" + kDoc, "bom.json")).name, "gold");
 }
 
@@ -313,9 +313,9 @@ TEST(PresetErrors, CrLfAndTabs) {
         if (c == '\n') crlf += '\r';
         crlf += c;
     }
-    EXPECT_EQ(error_of(crlf), "test.json:10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+    EXPECT_EQ(error_of(crlf), "test.json:10:18: /material/shininess: must be a number in [0, 100000], got \"high\"");
     const std::string tabs = replace(text, "    \"shininess\"", "\t\"shininess\"");
-    EXPECT_EQ(error_of(tabs), "test.json:10:15: /material/shininess: must be a number in [0, 10000], got \"high\"");
+    EXPECT_EQ(error_of(tabs), "test.json:10:15: /material/shininess: must be a number in [0, 100000], got \"high\"");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -365,7 +365,7 @@ TEST_F(PresetFileErrors, FileErrorsGiveThePathToo) {
     const fs::path path = dir_ / "gold.json";
     write_text(path, replace(kDoc, "51.2", "\"high\""));
     EXPECT_EQ(expect_error(load_preset(path)),
-              path.string() + ":10:18: /material/shininess: must be a number in [0, 10000], got \"high\"");
+              path.string() + ":10:18: /material/shininess: must be a number in [0, 100000], got \"high\"");
 }
 
 TEST_F(PresetFileErrors, Directory) {

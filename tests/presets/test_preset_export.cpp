@@ -89,7 +89,7 @@ TEST(MtlImport, BadInputIsAnErrorNamingFileAndLine) {
               "a.mtl:2: Ks: component [1] must be a number in [0, 64], got -1");
     EXPECT_EQ(error_of(parse_mtl("newmtl x\nNs lots\n", "a.mtl")), "a.mtl:2: Ns: not a number: \"lots\"");
     EXPECT_EQ(error_of(parse_mtl("newmtl x\nNs 1e9\n", "a.mtl")),
-              "a.mtl:2: Ns: must be a number in [0, 10000], got 1e+09");
+              "a.mtl:2: Ns: must be a number in [0, 100000], got 1000000000");
     EXPECT_EQ(error_of(parse_mtl("newmtl x\nKd spectral a.rfl\n", "a.mtl")),
               "a.mtl:2: Kd: only RGB values are supported, got \"spectral\"");
     EXPECT_EQ(error_of(parse_mtl("# nothing\n", "a.mtl")), "a.mtl: no newmtl in the file");

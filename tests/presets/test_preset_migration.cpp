@@ -70,7 +70,7 @@ TEST(PresetMigration, AFormatKeyInAVersion0FileIsAccepted) {
 TEST(PresetMigration, ErrorsNameTheKeysAsTheFileWroteThem) {
     std::string text = replace(v0(), "\"ns\": 12.5", "\"ns\": \"high\"");
     EXPECT_EQ(expect_parse_error(text, ""),
-              "test.json:" + at(text, "\"high\"") + ": /ns: must be a number in [0, 10000], got \"high\"");
+              "test.json:" + at(text, "\"high\"") + ": /ns: must be a number in [0, 100000], got \"high\"");
     text = replace(v0(), "[0.4, 0.5, 0.6]", "[0.4, 0.5]");
     EXPECT_EQ(expect_parse_error(text, ""),
               "test.json:" + at(text, "[0.4, 0.5]") + ": /kd: must be an array of 3 numbers, got 2 elements: [0.4, 0.5]");
@@ -79,7 +79,7 @@ TEST(PresetMigration, ErrorsNameTheKeysAsTheFileWroteThem) {
               "test.json:" + at(text, "-0.2") + ": /ka/1: must be a number in [0, 64], got -0.2");
     text = v0(R"(, "light_dir": [0, 0, 0])");
     EXPECT_EQ(expect_parse_error(text, ""),
-              "test.json:" + at(text, "[0, 0, 0]") + ": /light_dir: must be a non-zero direction");
+              "test.json:" + at(text, "[0, 0, 0]") + ": /light_dir: must be a non-zero direction (a component larger than 1e-30 in size)");
     text = v0(R"(, "light_dir": "up")");
     EXPECT_EQ(expect_parse_error(text, ""),
               "test.json:" + at(text, "\"up\"") + ": /light_dir: must be an array of 3 numbers, got \"up\"");

@@ -51,7 +51,7 @@ TEST(ParamValidation, RefusesOutOfRangeAndNonFiniteValues) {
     const ParamSpec& sh = param_spec(ParamId::Shininess);
     EXPECT_EQ(check_scalar(sh, 0.0), std::nullopt);
     EXPECT_EQ(check_scalar(sh, kMaxShininess), std::nullopt);
-    EXPECT_EQ(*check_scalar(sh, -1.0), "must be a number in [0, 10000], got -1");
+    EXPECT_EQ(*check_scalar(sh, -1.0), "must be a number in [0, 100000], got -1");
     EXPECT_TRUE(check_scalar(sh, std::nextafter(kMaxShininess, 1e9)).has_value());
     EXPECT_TRUE(check_scalar(sh, std::numeric_limits<double>::quiet_NaN()).has_value());
     EXPECT_TRUE(check_scalar(sh, std::numeric_limits<double>::infinity()).has_value());
@@ -61,13 +61,13 @@ TEST(ParamValidation, RefusesOutOfRangeAndNonFiniteValues) {
     EXPECT_EQ(*check_vec3(colour, {0.5, -0.1, 0.5}), "component [1] must be a number in [0, 64], got -0.1");
     EXPECT_EQ(check_vec3(colour, {0.0, 64.0, 1.5}), std::nullopt);  // HDR up to the bound
     const ParamSpec& direction = param_spec(ParamId::LightDirection);
-    EXPECT_EQ(*check_vec3(direction, {0, 0, 0}), "must be a non-zero direction");
+    EXPECT_EQ(*check_vec3(direction, {0, 0, 0}), "must be a non-zero direction (a component larger than 1e-30 in size)");
 }
 
 TEST(ParamValidation, ValidateNamesTheKey) {
     Scene scene;
     scene.material.shininess = -3.0f;
-    EXPECT_EQ(*validate(scene), "material.shininess: must be a number in [0, 10000], got -3");
+    EXPECT_EQ(*validate(scene), "material.shininess: must be a number in [0, 100000], got -3");
     scene = Scene{};
     scene.model.scale = {1.0, 0.0, 1.0};
     EXPECT_EQ(validate(scene)->rfind("view.model.scale: component [1]", 0), 0u);

@@ -126,17 +126,18 @@ TYPED_TEST(ShadeTest, NoHighlightOnTheUnlitSide) {
     this->expect_near(shade<T>(m, l, this->up, this->up), {0, 0, 0});
 }
 
-TYPED_TEST(ShadeTest, ShininessZeroIsFlatSpecularOverTheLitSide) {
+TYPED_TEST(ShadeTest, ShininessZeroIsFlatSpecularWhereTheMirrorDirectionFacesTheViewer) {
     using T = TypeParam;
     Material m = black_material();
     m.specular = {0.5f, 0.5f, 0.5f};
     m.shininess = 0.0f;
     DirectionalLight l = black_light({0, 1, 1});
     l.specular = glm::vec3(1.0f);
-    // r.v > 0, and r.v < 0 (the viewer opposite the mirror direction): x^0 = 1 and 0^0 := 1.
+    // r.v > 0: x^0 = 1. r.v < 0 (the viewer opposite the mirror direction): max(r.v, 0)^0 is
+    // 0^0 := 0, the limit of 0^sh as sh goes to 0, so shininess 0 is that limit of the image.
     this->expect_near(shade<T>(m, l, this->up, this->up), {0.5, 0.5, 0.5});
     const Vec3<T> away{T(0), T(1), T(-1)};
-    this->expect_near(shade<T>(m, l, this->up, away), {0.5, 0.5, 0.5});
+    this->expect_near(shade<T>(m, l, this->up, away), {0.0, 0.0, 0.0});
 }
 
 TYPED_TEST(ShadeTest, ZeroVectorsGiveAmbientAndEmissiveOnlyAndNoNaN) {
@@ -148,17 +149,19 @@ TYPED_TEST(ShadeTest, ZeroVectorsGiveAmbientAndEmissiveOnlyAndNoNaN) {
     const Vec3<T> result = shade<T>(m, l, zero, this->up);
     const glm::dvec3 expected = glm::dvec3(l.ambient) * glm::dvec3(m.ambient) + glm::dvec3(m.emissive);
     this->expect_near(result, expected);
-    const Vec3<T> tiny{T(1e-20), T(0), T(0)};  // |x|^2 = 1e-40 is below the guard
+    const Vec3<T> tiny{T(1e-31), T(-1e-31), T(0)};  // components at most 1e-30: no direction
     this->expect_near(shade<T>(m, l, tiny, zero), expected);
     DirectionalLight no_direction = l;
     no_direction.direction = glm::vec3(0.0f);
     this->expect_near(shade<T>(m, no_direction, this->up, this->up), expected);
 }
 
-TEST(SafePow, DefinesZeroToTheZero) {
-    EXPECT_EQ(safe_pow(0.0, 0.0), 1.0);
+TEST(SafePow, DefinesZeroToTheZeroAsTheLimitFromAbove) {
+    EXPECT_EQ(safe_pow(0.0, 0.0), 0.0);
     EXPECT_EQ(safe_pow(0.0, 5.0), 0.0);
-    EXPECT_EQ(safe_pow(0.0f, 0.0f), 1.0f);
+    EXPECT_EQ(safe_pow(0.0f, 0.0f), 0.0f);
+    EXPECT_EQ(safe_pow(-0.5f, 2.0f), 0.0f);  // never a NaN from a negative base
+    EXPECT_EQ(safe_pow(0.5f, 0.0f), 1.0f);
     EXPECT_DOUBLE_EQ(safe_pow(0.5, 2.0), 0.25);
 }
 
