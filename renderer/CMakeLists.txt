@@ -8,6 +8,7 @@ add_library(phonglab_core STATIC
   mesh_teapot.cpp
   mesh_obj.cpp
   reference_renderer.cpp
+  stability.cpp
   png_io.cpp
   atomic_file.cpp
   image_compare.cpp
@@ -29,6 +30,7 @@ add_library(phonglab_gl STATIC
   gl/offscreen_target.cpp
   gl/gpu_timer.cpp
   gl/phong_renderer.cpp
+  gl/shading_probe.cpp
   headless/headless_context.cpp
   headless/osmesa_context.cpp
 )
@@ -39,6 +41,7 @@ phonglab_embed_files(phonglab_gl phonglab_shaders
   shaders/phong.frag
   shaders/tonemap.vert
   shaders/tonemap.frag
+  shaders/probe.frag
 )
 target_compile_options(phonglab_gl PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_gl PUBLIC phonglab_core phonglab_glad PRIVATE PkgConfig::OSMESA)

@@ -78,21 +78,24 @@ struct PhongTerms {
     }
 };
 
-// n: surface normal, v: direction from the surface towards the eye; neither need be unit
-// length (both are safe-normalised here, as in the shader). l comes from the light.
-// SpecularModel::Blinn uses max(n.h, 0)^(4 sh), h = normalize(l + v), with the same gate.
+// The diffuse and specular factors (x: max(n.l, 0), y: the gated specular power) at a point.
 // n: surface normal, v: direction from the surface towards the eye; neither need be unit
 // length (both are safe-normalised here, as in the shader). l comes from the light.
 // SpecularModel::Blinn uses max(n.h, 0)^(4 sh), h = normalize(l + v), with the same gate.
 template <class T>
+glm::vec<2, T, glm::defaultp> shading_factors(const Material& material, const DirectionalLight& light, Vec3<T> n,
+                                              Vec3<T> v, SpecularModel model = SpecularModel::Phong,
+                                              PowerForm form = PowerForm::Stable) {
+    using M = Model<T>;
+    return M::phong_factors(M::safe_normalize(n), M::safe_normalize(Vec3<T>(light.direction)), M::safe_normalize(v),
+                            T(material.shininess), model == SpecularModel::Blinn, form == PowerForm::Stable);
+}
+
+template <class T>
 PhongTerms<T> shade_terms(const Material& material, const DirectionalLight& light, Vec3<T> n,
                           Vec3<T> v, SpecularModel model = SpecularModel::Phong,
                           PowerForm form = PowerForm::Stable) {
-    using M = Model<T>;
-    const typename M::vec2 f =
-        M::phong_factors(M::safe_normalize(n), M::safe_normalize(Vec3<T>(light.direction)), M::safe_normalize(v),
-                         T(material.shininess), model == SpecularModel::Blinn, form == PowerForm::Stable);
-
+    const glm::vec<2, T, glm::defaultp> f = shading_factors(material, light, n, v, model, form);
     PhongTerms<T> terms;
     terms.diffuse = f.x * Vec3<T>(light.diffuse) * Vec3<T>(material.diffuse);
     terms.specular = f.y * Vec3<T>(light.specular) * Vec3<T>(material.specular);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <limits>
 #include <optional>
 
@@ -301,6 +302,9 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
 
 ReferenceImage render_reference(const Scene& scene, int width, int height,
                                 ReferenceGeometry geometry, const CustomMesh* custom) {
+    if (auto problem = check_model_matrix(model_matrix(scene.model))) {
+        throw std::invalid_argument("render_reference: " + *problem);
+    }
     ReferenceImage out;
     out.width = width;
     out.height = height;

@@ -35,7 +35,8 @@ struct ReferenceImage {
 };
 
 // For SameTriangles the mesh is make_mesh(scene.shape, scene.tessellation), or `custom` when
-// given; a custom mesh has no exact form, so Analytic gives its triangles too.
+// given; a custom mesh has no exact form, so Analytic gives its triangles too. Throws
+// std::invalid_argument for a model matrix check_model_matrix() refuses (camera.hpp).
 ReferenceImage render_reference(const Scene& scene, int width, int height,
                                 ReferenceGeometry geometry, const CustomMesh* custom = nullptr);
 

@@ -26,6 +26,7 @@ endfunction()
 phonglab_add_test(test_renderer_core
   SOURCES
     renderer/test_phong_reference.cpp
+    renderer/test_stability.cpp
     renderer/test_params.cpp
     renderer/test_camera.cpp
     renderer/test_mesh.cpp
@@ -45,6 +46,7 @@ phonglab_add_test(test_gl
     gl/test_phong_vs_reference.cpp
     gl/test_library_renders.cpp
     gl/test_goldens.cpp
+    gl/test_stability_gpu.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 

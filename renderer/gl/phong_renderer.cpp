@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
+#include <stdexcept>
 
 namespace phonglab::gl {
 
@@ -77,6 +78,25 @@ std::string folded_scene_defines(const Material& m, const DirectionalLight& ligh
            glsl_vec3(m.specular) + ", " + glsl_vec3(m.emissive) + ", " + glsl_float(m.shininess) + ")\n" +
            "#define FOLDED_LIGHT DirectionalLight(" + glsl_vec3(direction) + ", " + glsl_vec3(light.ambient) + ", " +
            glsl_vec3(light.diffuse) + ", " + glsl_vec3(light.specular) + ")\n";
+}
+
+void set_shading_uniforms(GLuint program, const Material& m, const DirectionalLight& l, const OutputSettings& output,
+                          const TermSwitches& terms) {
+    const auto at = [program](const char* name) { return glGetUniformLocation(program, name); };
+    const glm::vec3 direction(safe_normalize(glm::dvec3(l.direction)));
+    glUniform3fv(at("u_material.ambient"), 1, glm::value_ptr(m.ambient));
+    glUniform3fv(at("u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
+    glUniform3fv(at("u_material.specular"), 1, glm::value_ptr(m.specular));
+    glUniform3fv(at("u_material.emissive"), 1, glm::value_ptr(m.emissive));
+    glUniform1f(at("u_material.shininess"), m.shininess);
+    glUniform3fv(at("u_light.direction"), 1, glm::value_ptr(direction));
+    glUniform3fv(at("u_light.ambient"), 1, glm::value_ptr(l.ambient));
+    glUniform3fv(at("u_light.diffuse"), 1, glm::value_ptr(l.diffuse));
+    glUniform3fv(at("u_light.specular"), 1, glm::value_ptr(l.specular));
+    glUniform1i(at("u_tone_map"), output.tone_map == ToneMap::Reinhard ? 1 : 0);
+    glUniform1i(at("u_encoding"), output.encoding == Encoding::Srgb ? 1 : 0);
+    glUniform4f(at("u_terms"), terms.diffuse ? 1.0f : 0.0f, terms.specular ? 1.0f : 0.0f, terms.ambient ? 1.0f : 0.0f,
+                terms.emissive ? 1.0f : 0.0f);
 }
 
 PhongRenderer::PhongRenderer() : empty_vertex_array_(make_vertex_array()) {
@@ -213,12 +233,13 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
 
     const double aspect = double(target.width()) / double(target.height());
     const glm::dmat4 model = model_matrix(scene.model);
+    // Refused before anything is inverted or uploaded (a degenerate matrix has no normal matrix).
+    if (auto problem = check_model_matrix(model)) throw std::invalid_argument("PhongRenderer: " + *problem);
     const glm::mat4 model_f(model);
     const glm::mat4 view_projection(projection_matrix(scene.camera, aspect) *
                                     view_matrix(scene.camera));
     const glm::mat3 normals(normal_matrix(model));
     const glm::vec3 eye(eye_position(scene.camera));
-    const glm::vec3 light_direction(safe_normalize(glm::dvec3(scene.light.direction)));
 
     // Every piece of state this draw relies on, set here (the UI may have changed any of it).
     const bool multisampled = scene.quality.msaa > 1;
@@ -268,22 +289,7 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glUniformMatrix4fv(uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     glUniformMatrix3fv(uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normals));
     glUniform3fv(uniform("u_eye"), 1, glm::value_ptr(eye));
-    const Material& m = scene.material;
-    glUniform3fv(uniform("u_material.ambient"), 1, glm::value_ptr(m.ambient));
-    glUniform3fv(uniform("u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
-    glUniform3fv(uniform("u_material.specular"), 1, glm::value_ptr(m.specular));
-    glUniform3fv(uniform("u_material.emissive"), 1, glm::value_ptr(m.emissive));
-    glUniform1f(uniform("u_material.shininess"), m.shininess);
-    const DirectionalLight& l = scene.light;
-    glUniform3fv(uniform("u_light.direction"), 1, glm::value_ptr(light_direction));
-    glUniform3fv(uniform("u_light.ambient"), 1, glm::value_ptr(l.ambient));
-    glUniform3fv(uniform("u_light.diffuse"), 1, glm::value_ptr(l.diffuse));
-    glUniform3fv(uniform("u_light.specular"), 1, glm::value_ptr(l.specular));
-    glUniform1i(uniform("u_tone_map"), scene.output.tone_map == ToneMap::Reinhard ? 1 : 0);
-    glUniform1i(uniform("u_encoding"), scene.output.encoding == Encoding::Srgb ? 1 : 0);
-    const TermSwitches& t = scene.terms;
-    glUniform4f(uniform("u_terms"), t.diffuse ? 1.0f : 0.0f, t.specular ? 1.0f : 0.0f,
-                t.ambient ? 1.0f : 0.0f, t.emissive ? 1.0f : 0.0f);
+    set_shading_uniforms(current_program_, scene.material, scene.light, scene.output, scene.terms);
 
     glBindVertexArray(mesh.vertex_array.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

@@ -25,6 +25,11 @@ std::string shader_library();
 // FOLDED_LIGHT in phong_common.glsl) instead of uniforms. The light direction is normalised.
 std::string folded_scene_defines(const Material& material, const DirectionalLight& light);
 
+// Sets the uniforms of phong_common.glsl on `program`, which must be in use (a folded
+// program simply has no u_material or u_light to set).
+void set_shading_uniforms(GLuint program, const Material& material, const DirectionalLight& light,
+                          const OutputSettings& output, const TermSwitches& terms);
+
 class PhongRenderer {
 public:
     // Compiles the shaders embedded from renderer/shaders/. Needs a current GL 3.3 context.
@@ -32,6 +37,8 @@ public:
     PhongRenderer();
 
     // Draws the scene into `target`, setting every piece of GL state it relies on first.
+    // Throws std::invalid_argument, drawing nothing, for a model matrix check_model_matrix()
+    // refuses (camera.hpp).
     // `custom`, when given, is drawn instead of the scene's shape.
     void render(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Convenience: a fresh target of the given size, rendered and read back top-down.

@@ -81,6 +81,8 @@ PL_FN real specular_power(vec3 a, vec3 b, real e, bool stable) {
     return safe_pow(max(dot(a, b), PL_REAL(0)), e);
 }
 
+PL_CONST real kMinHalfVectorSquared = PL_REAL(1e-10);
+
 // The two factors of the model at one point, for unit (or zero) n, l and v:
 //   x = max(n.l, 0)                                   the diffuse factor
 //   y = max(r.v, 0)^sh, r = 2n(n.l) - l               the specular factor (Phong), or
@@ -91,7 +93,12 @@ PL_FN vec2 phong_factors(vec3 n, vec3 l, vec3 v, real shininess, bool blinn, boo
     real specular = PL_REAL(0);
     if (n_dot_l > PL_REAL(0)) {
         if (blinn) {
-            specular = specular_power(n, safe_normalize(l + v), PL_REAL(4) * shininess, stable);
+            // h has no reliable direction where v is within 1e-5 rad of -l (l + v is all
+            // rounding there): no highlight.
+            vec3 l_plus_v = l + v;
+            if (dot(l_plus_v, l_plus_v) > kMinHalfVectorSquared) {
+                specular = specular_power(n, safe_normalize(l_plus_v), PL_REAL(4) * shininess, stable);
+            }
         } else {
             specular = specular_power(PL_REAL(2) * n_dot_l * n - l, v, shininess, stable);
         }
