@@ -10,6 +10,7 @@ add_executable(phonglab
   ab_compare.cpp
   diff_command.cpp
   bench_command.cpp
+  bench_stability.cpp
   user_dirs.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})

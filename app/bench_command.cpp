@@ -1,5 +1,6 @@
 #include "app/bench_command.hpp"
 
+#include "app/bench_stability.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/atomic_file.hpp"
 #include "renderer/bench_report.hpp"
@@ -89,10 +90,21 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
                       "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5, auto or exact (the ray-cast sphere), "
                       "e.g. fragment/phong/L4 (default: all)");
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
+    bench->add_flag("--stability", options.stability,
+                    "Instead: the specular power in float, naive against stable, against double at shininess 1e3 to 1e6");
+    bench->add_option("--points", options.points, "Inputs per shininess for --stability")
+        ->capture_default_str()->check(CLI::Range(16, 1 << 22));
     return bench;
 }
 
 int run_bench(const BenchOptions& options) {
+    if (options.stability) {
+        if (!options.preset.empty() || !options.modes.empty() || !options.csv.empty() || !options.plot.empty()) {
+            std::cerr << "phonglab bench: --stability takes no preset, --modes, --csv or --plot (only --points, --json)\n";
+            return 2;
+        }
+        return run_stability_bench(options.json, options.points);
+    }
     const auto size = parse_image_size(options.size);
     if (!size) {
         std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 512x512, got \"" << options.size << "\"\n";

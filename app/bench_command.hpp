@@ -16,6 +16,8 @@ struct BenchOptions {
     std::string csv, plot;         // files to write (optional)
     std::string modes;             // comma-separated mode names; empty: all
     bool json = false;
+    bool stability = false;        // the naive-against-stable table instead (bench_stability.hpp)
+    int points = 65536;            // inputs per shininess for --stability
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchOptions& options);

@@ -131,10 +131,11 @@ GLuint PhongRenderer::float_target(int width, int height) {
     return float_buffer_->framebuffer.id();
 }
 
-const Program& PhongRenderer::program_for(const Quality& quality, bool baseline, const std::string& folded) {
-    const std::string defines = shader_defines(quality) + (baseline ? "#define BASELINE_CONSTANT\n" : "") + folded;
+const Program& PhongRenderer::program_for(const Quality& quality, bool baseline, const std::string& extra_defines) {
+    const std::string defines = shader_defines(quality) + (baseline ? "#define BASELINE_CONSTANT\n" : "") + extra_defines;
     if (auto it = programs_.find(defines); it != programs_.end()) return it->second;
-    if (!folded.empty()) {
+    const bool folded = extra_defines.find("FOLDED_MATERIAL") != std::string::npos;
+    if (folded) {
         folded_order_.push_back(defines);
         if (folded_order_.size() > kMaxFoldedPrograms) {
             programs_.erase(folded_order_.front());
@@ -143,7 +144,7 @@ const Program& PhongRenderer::program_for(const Quality& quality, bool baseline,
     }
     const std::string name = "phong[" + std::string(to_string(quality.frequency)) + "," +
                              std::string(to_string(quality.specular)) + (baseline ? ",baseline" : "") +
-                             (folded.empty() ? "" : ",folded") + "]";
+                             (folded ? ",folded" : "") + "]";
     const Shader vertex = compile_shader(GL_VERTEX_SHADER, assemble(defines, phonglab_shaders::phong_vert), name + ".vert");
     const Shader fragment =
         compile_shader(GL_FRAGMENT_SHADER, assemble(defines, phonglab_shaders::phong_frag), name + ".frag");
@@ -273,9 +274,9 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    current_program_ =
-        program_for(quality, baseline, fold_constants_ ? folded_scene_defines(scene.material, scene.light) : std::string())
-            .id();
+    const std::string extra = std::string(power_form_ == PowerForm::Naive ? "#define NAIVE_POWER\n" : "") +
+                              (fold_constants_ ? folded_scene_defines(scene.material, scene.light) : std::string());
+    current_program_ = program_for(quality, baseline, extra).id();
     if (quality.exact_sphere) {
         // The box's far faces: they cover the sphere from outside and from inside alike.
         glEnable(GL_CULL_FACE);

@@ -6,6 +6,7 @@
 #include "renderer/image.hpp"
 #include "renderer/mesh.hpp"
 #include "renderer/model.hpp"
+#include "renderer/phong_reference.hpp"
 
 #include <map>
 #include <optional>
@@ -46,13 +47,16 @@ public:
 
     // The program of a quality mode (built on first use, then kept). `baseline`: the
     // benchmark's constant-colour program (m_d, no lighting) over the same vertex stage.
-    // `folded`: folded_scene_defines() of a scene, or empty for the uniforms.
-    const Program& program_for(const Quality& quality, bool baseline = false, const std::string& folded = {});
+    // `extra_defines`: more #define lines, e.g. folded_scene_defines() of a scene.
+    const Program& program_for(const Quality& quality, bool baseline = false, const std::string& extra_defines = {});
 
     // Folded constants: each draw compiles (or reuses) a program with the scene's material and
     // light as constants the compiler folds, instead of uniforms. For checking that both give
     // the same pixels (tests/gl/test_stability_gpu.cpp); a new program per edited value.
     void set_fold_constants(bool fold) { fold_constants_ = fold; }
+    // PowerForm::Naive draws the specular power as pow(max(r.v, 0), sh) (NAIVE_POWER), for
+    // `phonglab bench --stability` to time and measure what the stable form costs and buys.
+    void set_power_form(PowerForm form) { power_form_ = form; }
     // Draws the scene with the baseline program: what drawing costs without the model.
     void render_baseline(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Triangles of the last shape drawn (0 before the first draw).
@@ -75,6 +79,7 @@ private:
     std::map<std::string, Program> programs_;  // by their #define lines
     std::vector<std::string> folded_order_;    // the folded programs' keys, oldest first
     bool fold_constants_ = false;
+    PowerForm power_form_ = PowerForm::Stable;
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).
     struct Multisample {
         int width = 0, height = 0, samples = 0;

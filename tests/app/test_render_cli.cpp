@@ -577,4 +577,26 @@ TEST_F(RenderCli, BenchMeasuresTheChosenModesAgainstTheTruth) {
     EXPECT_NE(r.err.find("unknown mode \"fragment/phong/L9\""), std::string::npos) << r.err;
 }
 
+TEST_F(RenderCli, BenchStabilityMeasuresNaiveAgainstStable) {
+    RunResult r = run({"bench", "--stability", "--points", "2048", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const auto json = nlohmann::json::parse(r.out);
+    ASSERT_EQ(json["rows"].size(), 8u) << r.out;  // 1e3, 1e4, 1e5, 1e6 x naive, stable
+    for (std::size_t i = 0; i < 8; i += 2) {
+        const auto& naive = json["rows"][i];
+        const auto& stable = json["rows"][i + 1];
+        ASSERT_EQ(naive["form"], "naive");
+        ASSERT_EQ(stable["form"], "stable");
+        for (const char* where : {"cpu_float", "gpu"}) {
+            EXPECT_LT(stable[where]["max"].get<double>() * 10, naive[where]["max"].get<double>())
+                << naive["shininess"] << " " << where;
+        }
+    }
+    ASSERT_EQ(json["pictures"].size(), 3u);
+    EXPECT_LE(json["pictures"][2]["stable"]["max_levels"].get<int>(), 1) << r.out;
+    r = run({"bench", "--stability", "--modes", "fragment/phong/L3"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--stability takes no preset"), std::string::npos) << r.err;
+}
+
 }  // namespace

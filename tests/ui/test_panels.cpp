@@ -99,7 +99,7 @@ TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
     imgui.frame(ui);
     const ui::Rect r = imgui.rect("Material/sh shininess");
     ASSERT_GT(r.x1, r.x0);
-    // Half-way along a logarithmic 0..10000 slider is about sqrt(10000) = 100, not 5000.
+    // Half-way along a logarithmic 0..100000 slider is about sqrt(100000) = 316, not 50000.
     imgui.click(ui, ImGuiHarness::centre(r));
     EXPECT_GT(material.shininess, 10.0f);
     EXPECT_LT(material.shininess, 1000.0f);
