@@ -73,8 +73,7 @@ int main(int argc, char** argv) {
 
     // --- The minimal program: one FBO, one VAO, one program, uniforms set once. ---
     const phonglab::Scene scene;
-    const std::string prefix = "#version 330 core\n#define SHADING_FRAGMENT\n" +
-                               std::string(phonglab_shaders::phong_common_glsl) + "\n";
+    const std::string prefix = "#version 330 core\n#define SHADING_FRAGMENT\n" + phonglab::gl::shader_library();
     const GLuint program = glCreateProgram();
     glAttachShader(program, compile(GL_VERTEX_SHADER, prefix + std::string(phonglab_shaders::phong_vert)));
     glAttachShader(program, compile(GL_FRAGMENT_SHADER, prefix + std::string(phonglab_shaders::phong_frag)));

@@ -85,3 +85,8 @@ target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:p
 add_dependencies(test_editor_x11 phonglab)
 
 add_subdirectory(fuzz)
+
+# A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
+# breaks it fails here instead of when someone next runs it by hand.
+add_test(NAME bench.minimal_osmesa_runs COMMAND phonglab_minimal_osmesa 64x64 2)
+set_tests_properties(bench.minimal_osmesa_runs PROPERTIES ENVIRONMENT "${PHONGLAB_TEST_ENV}" LABELS gl)
