@@ -11,6 +11,7 @@ add_executable(phonglab
   diff_command.cpp
   bench_command.cpp
   bench_stability.cpp
+  bench_specialisation.cpp
   user_dirs.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})

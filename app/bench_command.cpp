@@ -1,5 +1,6 @@
 #include "app/bench_command.hpp"
 
+#include "app/bench_specialisation.hpp"
 #include "app/bench_stability.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/atomic_file.hpp"
@@ -81,7 +82,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     CLI::App* bench = app.add_subcommand(
         "bench", "Time every quality mode and measure its error against the double-precision ground truth");
     bench->add_option("preset", options.preset, "Preset file (.json) or phonglab PNG; omit for the defaults");
-    bench->add_option("--size", options.size, "Image size WxH")->capture_default_str();
+    bench->add_option("--size", options.size, "Image size WxH")->capture_default_str()->each([&options](const std::string&) {
+        options.size_given = true;
+    });
     bench->add_option("--frames", options.frames, "Timed frames per mode (after 2 warm-up frames)")
         ->capture_default_str()->check(CLI::Range(1, 10000));
     bench->add_option("--csv", options.csv, "Write every result as CSV");
@@ -92,12 +95,24 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
     bench->add_flag("--stability", options.stability,
                     "Instead: the specular power in float, naive against stable, against double at shininess 1e3 to 1e6");
+    bench->add_flag("--specialisation", options.specialisation,
+                    "Instead: specialised shaders against the generic über-shader (1 light, 8 lights, specular off); "
+                    "--size defaults to 1024x1024 here");
     bench->add_option("--points", options.points, "Inputs per shininess for --stability")
         ->capture_default_str()->check(CLI::Range(16, 1 << 22));
     return bench;
 }
 
 int run_bench(const BenchOptions& options) {
+    if (options.specialisation) {
+        if (options.stability || !options.preset.empty() || !options.modes.empty() || !options.csv.empty() ||
+            !options.plot.empty()) {
+            std::cerr << "phonglab bench: --specialisation takes no preset, --stability, --modes, --csv or --plot "
+                         "(only --size, --frames, --json)\n";
+            return 2;
+        }
+        return run_specialisation_bench(options.size_given ? options.size : "1024x1024", options.frames, options.json);
+    }
     if (options.stability) {
         if (!options.preset.empty() || !options.modes.empty() || !options.csv.empty() || !options.plot.empty()) {
             std::cerr << "phonglab bench: --stability takes no preset, --modes, --csv or --plot (only --points, --json)\n";

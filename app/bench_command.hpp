@@ -18,6 +18,8 @@ struct BenchOptions {
     bool json = false;
     bool stability = false;        // the naive-against-stable table instead (bench_stability.hpp)
     int points = 65536;            // inputs per shininess for --stability
+    bool specialisation = false;   // specialised against generic shaders (bench_specialisation.hpp)
+    bool size_given = false;       // --size was on the command line
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchOptions& options);

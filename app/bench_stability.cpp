@@ -82,7 +82,7 @@ int run_stability_bench(bool json, int points) {
             const std::vector<ShadingInput> inputs = stability::highlight_inputs(sh, points, 20261213);
             Material m;
             m.shininess = static_cast<float>(sh);
-            DirectionalLight light;
+            Light light;
             light.direction = stability::kHighlightLight;
             for (PowerForm form : {PowerForm::Naive, PowerForm::Stable}) {
                 Row row{sh, form, {}, {}};
@@ -103,7 +103,7 @@ int run_stability_bench(bool json, int points) {
         for (double sh : {1e3, 1e4, 1e5}) {
             Scene scene;
             scene.material.shininess = static_cast<float>(sh);
-            scene.light.direction = {0.2f, 0.3f, 1.0f};  // the highlight well inside the disc
+            scene.lights[0].direction = {0.2f, 0.3f, 1.0f};  // the highlight well inside the disc
             const ReferenceImage reference = render_reference(scene, kSide, kSide, ReferenceGeometry::SameTriangles);
             const Image expected = encode_reference(reference, scene.output);
             std::vector<std::uint8_t> interior;

@@ -9,6 +9,7 @@
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/mesh.hpp"
 #include "renderer/params.hpp"
+#include "renderer/shader_features.hpp"
 
 #include "phonglab_shaders.hpp"
 
@@ -73,7 +74,10 @@ int main(int argc, char** argv) {
 
     // --- The minimal program: one FBO, one VAO, one program, uniforms set once. ---
     const phonglab::Scene scene;
-    const std::string prefix = "#version 330 core\n#define SHADING_FRAGMENT\n" + phonglab::gl::shader_library();
+    // The specialised shader of the default scene: one directional light, every term.
+    const std::string prefix = "#version 330 core\n" +
+                               phonglab::shader_defines(phonglab::shader_features(scene, phonglab::ShaderMode::Specialised)) +
+                               phonglab::gl::shader_library();
     const GLuint program = glCreateProgram();
     glAttachShader(program, compile(GL_VERTEX_SHADER, prefix + std::string(phonglab_shaders::phong_vert)));
     glAttachShader(program, compile(GL_FRAGMENT_SHADER, prefix + std::string(phonglab_shaders::phong_frag)));
@@ -105,7 +109,7 @@ int main(int argc, char** argv) {
     const glm::mat4 vp(phonglab::projection_matrix(scene.camera, double(width) / height) * phonglab::view_matrix(scene.camera));
     const glm::mat3 normals(phonglab::normal_matrix(phonglab::model_matrix(scene.model)));
     const glm::vec3 eye(phonglab::eye_position(scene.camera));
-    const glm::vec3 l(glm::normalize(glm::dvec3(scene.light.direction)));
+    const glm::vec3 l(glm::normalize(glm::dvec3(scene.lights[0].direction)));
     glUseProgram(program);
     const auto u = [&](const char* name) { return glGetUniformLocation(program, name); };
     glUniformMatrix4fv(u("u_model"), 1, GL_FALSE, glm::value_ptr(model));
@@ -118,11 +122,10 @@ int main(int argc, char** argv) {
     glUniform3fv(u("u_material.specular"), 1, glm::value_ptr(m.specular));
     glUniform3fv(u("u_material.emissive"), 1, glm::value_ptr(m.emissive));
     glUniform1f(u("u_material.shininess"), m.shininess);
-    glUniform3fv(u("u_light.direction"), 1, glm::value_ptr(l));
-    glUniform3fv(u("u_light.ambient"), 1, glm::value_ptr(scene.light.ambient));
-    glUniform3fv(u("u_light.diffuse"), 1, glm::value_ptr(scene.light.diffuse));
-    glUniform3fv(u("u_light.specular"), 1, glm::value_ptr(scene.light.specular));
-    glUniform4f(u("u_terms"), 1, 1, 1, 1);
+    glUniform3fv(u("u_lights[0].direction"), 1, glm::value_ptr(l));
+    glUniform3fv(u("u_lights[0].ambient"), 1, glm::value_ptr(scene.lights[0].ambient));
+    glUniform3fv(u("u_lights[0].diffuse"), 1, glm::value_ptr(scene.lights[0].diffuse));
+    glUniform3fv(u("u_lights[0].specular"), 1, glm::value_ptr(scene.lights[0].specular));
     glUniform1i(u("u_tone_map"), 0);
     glUniform1i(u("u_encoding"), 0);
 

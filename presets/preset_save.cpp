@@ -110,10 +110,10 @@ std::string json_string(std::string_view text) {
 // The value of one parameter, in the type the model stores it in.
 std::string param_text(const Scene& scene, ParamId id) {
     switch (id) {
-        case ParamId::LightDiffuse: return triple(scene.light.diffuse);
-        case ParamId::LightSpecular: return triple(scene.light.specular);
-        case ParamId::LightAmbient: return triple(scene.light.ambient);
-        case ParamId::LightDirection: return triple(scene.light.direction);
+        case ParamId::LightDiffuse: return triple(key_light(scene).diffuse);
+        case ParamId::LightSpecular: return triple(key_light(scene).specular);
+        case ParamId::LightAmbient: return triple(key_light(scene).ambient);
+        case ParamId::LightDirection: return triple(key_light(scene).direction);
         case ParamId::MaterialDiffuse: return triple(scene.material.diffuse);
         case ParamId::MaterialSpecular: return triple(scene.material.specular);
         case ParamId::MaterialAmbient: return triple(scene.material.ambient);
@@ -167,6 +167,13 @@ bool is_object_key(std::string_view pointer) {
 
 std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
     if (auto problem = validate(preset.scene)) return SaveError{*problem};
+    // Version 1 holds one directional light in "light"; refusing beats dropping the others.
+    const std::vector<Light>& lights = preset.scene.lights;
+    if (preset.sections.light && (lights.size() != 1 || lights.front().type != LightType::Directional)) {
+        return SaveError{"this preset format holds exactly one directional light (\"light\"); the scene has " +
+                         std::to_string(lights.size()) + (lights.size() == 1 ? " light" : " lights") +
+                         (lights.size() == 1 ? std::string(" of type ") + std::string(to_string(lights.front().type)) : "")};
+    }
     if (!detail::is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
 
     std::string out = "{";

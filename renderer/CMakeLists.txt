@@ -9,7 +9,9 @@ add_library(phonglab_core STATIC
   mesh_obj.cpp
   reference_renderer.cpp
   stability.cpp
+  shader_features.cpp
   png_io.cpp
+  image_file.cpp
   atomic_file.cpp
   image_compare.cpp
   image_diff.cpp
@@ -20,6 +22,9 @@ target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})
 target_compile_definitions(phonglab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(phonglab_core PUBLIC glm::glm PRIVATE PNG::PNG tinyobjloader::tinyobjloader
   nlohmann_json::nlohmann_json)
+# stb_image (Debian's libstb-dev: headers in /usr/include/stb, the implementations in -lstb).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+target_link_libraries(phonglab_core PRIVATE PkgConfig::STB)
 
 # phonglab_gl: everything that talks to OpenGL, through the glad loader.
 add_library(phonglab_gl STATIC

@@ -4,6 +4,7 @@
 #include "renderer/mesh_teapot.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <numbers>
 #include <unordered_map>
 #include <utility>
@@ -27,17 +29,20 @@ using mesh_building::push_triangle;
 
 // One flat (N x N)-quad grid: position = half_extent * (offset + s * u + t * v) for s, t in
 // [-1, 1], with cross(u, v) == normal so the triangles wind counter-clockwise seen from the
-// side the normal points to.
+// side the normal points to. Texture coordinates run 0..1 along u and v.
 void append_grid(Mesh& mesh, int divisions, double half_extent, const glm::dvec3& offset,
                  const glm::dvec3& u, const glm::dvec3& v, const glm::dvec3& normal) {
     const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
     const auto row = static_cast<std::uint32_t>(divisions + 1);
     const double n = static_cast<double>(divisions);
     for (int j = 0; j <= divisions; ++j) {
-        const double t = -1.0 + 2.0 * static_cast<double>(j) / n;
+        const double tex_v = static_cast<double>(j) / n;
+        const double t = -1.0 + 2.0 * tex_v;
         for (int i = 0; i <= divisions; ++i) {
-            const double s = -1.0 + 2.0 * static_cast<double>(i) / n;
-            mesh.vertices.push_back(make_vertex(half_extent * (offset + s * u + t * v), normal));
+            const double tex_u = static_cast<double>(i) / n;
+            const double s = -1.0 + 2.0 * tex_u;
+            mesh.vertices.push_back(make_vertex(half_extent * (offset + s * u + t * v), normal,
+                                                glm::dvec2{tex_u, tex_v}));
         }
     }
     const auto count = static_cast<std::uint32_t>(divisions);
@@ -51,6 +56,81 @@ void append_grid(Mesh& mesh, int divisions, double half_extent, const glm::dvec3
             push_triangle(mesh, a, c, d);
         }
     }
+}
+
+// Equirectangular texture coordinates of a unit vector, +y north (see mesh.hpp). A point on
+// the seam (x == 0, z < 0) gets u = 0 whatever the sign of its zero.
+glm::dvec2 sphere_uv(const glm::dvec3& n) {
+    const double two_pi = 2.0 * std::numbers::pi;
+    const bool on_seam = n.x == 0.0 && n.z < 0.0;
+    const double u = on_seam ? 0.0 : 0.5 + std::atan2(n.x, n.z) / two_pi;
+    const double v = 0.5 + std::asin(std::clamp(n.y, -1.0, 1.0)) / std::numbers::pi;
+    return {u, v};
+}
+
+bool is_pole(const glm::dvec3& n) { return n.x == 0.0 && n.z == 0.0; }
+
+// The sphere's vertices with texture coordinates. Each triangle's corners get their point's u,
+// except that a triangle whose corners are more than half a turn apart in u lies across the
+// seam, and its corners with u < 0.5 get u + 1; a pole corner takes the mean u of the other
+// two. Each distinct (point, u) is one vertex: a point keeps its index for the u its first
+// corner used, and every other u it needs becomes a copy appended after the points.
+Mesh sphere_with_uvs(const std::vector<glm::dvec3>& points,
+                     const std::vector<std::uint32_t>& triangles) {
+    std::vector<glm::dvec2> uv(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) uv[i] = sphere_uv(points[i]);
+
+    std::vector<double> corner_u(triangles.size());
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+        double lo = 1.0;
+        double hi = 0.0;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t p = triangles[t + k];
+            if (is_pole(points[p])) continue;
+            lo = std::min(lo, uv[p].x);
+            hi = std::max(hi, uv[p].x);
+        }
+        const bool across_seam = hi - lo > 0.5;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double u = uv[triangles[t + k]].x;
+            corner_u[t + k] = across_seam && u < 0.5 ? u + 1.0 : u;
+        }
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (!is_pole(points[triangles[t + k]])) continue;
+            corner_u[t + k] = 0.5 * (corner_u[t + (k + 1) % 3] + corner_u[t + (k + 2) % 3]);
+        }
+    }
+
+    // Which u each point's own vertex has: its first corner's.
+    constexpr double kUnset = -1.0;
+    std::vector<double> primary_u(points.size(), kUnset);
+    for (std::size_t c = 0; c < triangles.size(); ++c) {
+        if (primary_u[triangles[c]] == kUnset) primary_u[triangles[c]] = corner_u[c];
+    }
+
+    Mesh mesh;
+    mesh.vertices.reserve(points.size() + points.size() / 8);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        mesh.vertices.push_back(
+            make_vertex(points[i] * kSphereRadius, points[i], glm::dvec2{primary_u[i], uv[i].y}));
+    }
+    std::map<std::pair<std::uint32_t, double>, std::uint32_t> copies;
+    mesh.indices.reserve(triangles.size());
+    for (std::size_t c = 0; c < triangles.size(); ++c) {
+        const std::uint32_t p = triangles[c];
+        if (corner_u[c] == primary_u[p]) {
+            mesh.indices.push_back(p);
+            continue;
+        }
+        const auto [it, inserted] =
+            copies.try_emplace({p, corner_u[c]}, static_cast<std::uint32_t>(mesh.vertices.size()));
+        if (inserted) {
+            mesh.vertices.push_back(make_vertex(points[p] * kSphereRadius, points[p],
+                                                glm::dvec2{corner_u[c], uv[p].y}));
+        }
+        mesh.indices.push_back(it->second);
+    }
+    return mesh;
 }
 
 }  // namespace
@@ -103,11 +183,7 @@ Mesh make_sphere(int level) {
         triangles = std::move(next);
     }
 
-    Mesh mesh;
-    mesh.vertices.reserve(points.size());
-    for (const auto& n : points) mesh.vertices.push_back(make_vertex(n * kSphereRadius, n));
-    mesh.indices = std::move(triangles);
-    return mesh;
+    return sphere_with_uvs(points, triangles);
 }
 
 Mesh make_cube(int level) {
@@ -158,22 +234,30 @@ Mesh make_torus(int level) {
     const double small_r = kTorusTubeRadius;
 
     Mesh mesh;
-    mesh.vertices.reserve(static_cast<std::size_t>(ring_segments * tube_segments));
+    mesh.vertices.reserve(static_cast<std::size_t>((ring_segments + 1) * (tube_segments + 1)));
     mesh.indices.reserve(6 * static_cast<std::size_t>(ring_segments * tube_segments));
 
-    // Vertex (i, j) at index i * tube_segments + j; the seams are shared (i and j wrap).
-    for (int i = 0; i < ring_segments; ++i) {
-        const double u = two_pi * static_cast<double>(i) / static_cast<double>(ring_segments);
+    // Vertex (i, j) at index i * (tube_segments + 1) + j, texture coordinates
+    // (i / ring_segments, j / tube_segments). The last row and column repeat the first one's
+    // positions and normals exactly (the angles wrap) with u = 1 and v = 1: the seams.
+    for (int i = 0; i <= ring_segments; ++i) {
+        const int wrapped_i = i % ring_segments;
+        const double u =
+            two_pi * static_cast<double>(wrapped_i) / static_cast<double>(ring_segments);
         const double cu = std::cos(u);
         const double su = std::sin(u);
-        for (int j = 0; j < tube_segments; ++j) {
-            const double v = two_pi * static_cast<double>(j) / static_cast<double>(tube_segments);
+        const double tex_u = static_cast<double>(i) / static_cast<double>(ring_segments);
+        for (int j = 0; j <= tube_segments; ++j) {
+            const int wrapped_j = j % tube_segments;
+            const double v =
+                two_pi * static_cast<double>(wrapped_j) / static_cast<double>(tube_segments);
             const double cv = std::cos(v);
             const double sv = std::sin(v);
             const double ring = big_r + small_r * cv;
+            const double tex_v = static_cast<double>(j) / static_cast<double>(tube_segments);
             mesh.vertices.push_back(
                 make_vertex(glm::dvec3{ring * cu, ring * su, small_r * sv},
-                            glm::dvec3{cv * cu, cv * su, sv}));
+                            glm::dvec3{cv * cu, cv * su, sv}, glm::dvec2{tex_u, tex_v}));
         }
     }
 
@@ -181,9 +265,7 @@ Mesh make_torus(int level) {
     // counter-clockwise seen from outside.
     const auto nu = static_cast<std::uint32_t>(ring_segments);
     const auto nv = static_cast<std::uint32_t>(tube_segments);
-    const auto index = [nu, nv](std::uint32_t i, std::uint32_t j) {
-        return (i % nu) * nv + (j % nv);
-    };
+    const auto index = [nv](std::uint32_t i, std::uint32_t j) { return i * (nv + 1) + j; };
     for (std::uint32_t i = 0; i < nu; ++i) {
         for (std::uint32_t j = 0; j < nv; ++j) {
             const std::uint32_t a = index(i, j);

@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -94,22 +95,25 @@ struct BadIndex {
     std::string what;
 };
 
-// Finds the first face corner whose position or normal index is out of range, the way
-// tinyobjloader resolves them (1-based; negative = relative to the elements read so far).
-// tinyobjloader only warns about these (and silently drops quads that have one), without the
-// line, so the file is scanned again when it reported one.
+// Finds the first face corner whose position, texture coordinate or normal index is out of
+// range, the way tinyobjloader resolves them (1-based; negative = relative to the elements
+// read so far). tinyobjloader only warns about these (and silently drops quads that have
+// one), without the line, so the file is scanned again when it reported one.
 std::optional<BadIndex> find_bad_index(const fs::path& path, std::size_t position_count,
-                                       std::size_t normal_count) {
+                                       std::size_t texcoord_count, std::size_t normal_count) {
     std::ifstream in{path};
     std::string text;
     std::size_t number = 0;
     long long positions_seen = 0;
+    long long texcoords_seen = 0;
     long long normals_seen = 0;
     while (std::getline(in, text)) {
         ++number;
         const std::string_view line = trim(text);
         if (starts_with_keyword(line, "v")) {
             ++positions_seen;
+        } else if (starts_with_keyword(line, "vt")) {
+            ++texcoords_seen;
         } else if (starts_with_keyword(line, "vn")) {
             ++normals_seen;
         } else if (starts_with_keyword(line, "f")) {
@@ -141,6 +145,14 @@ std::optional<BadIndex> find_bad_index(const fs::path& path, std::size_t positio
                                      "position")) {
                     return bad;
                 }
+                if (slash1 != std::string_view::npos) {
+                    const std::size_t texcoord_end =
+                        slash2 == std::string_view::npos ? corner.size() : slash2;
+                    if (auto bad = check(corner.substr(slash1 + 1, texcoord_end - slash1 - 1),
+                                         texcoords_seen, texcoord_count, "texture coordinate")) {
+                        return bad;
+                    }
+                }
                 if (slash2 != std::string_view::npos) {
                     if (auto bad = check(corner.substr(slash2 + 1), normals_seen, normal_count,
                                          "normal")) {
@@ -155,7 +167,8 @@ std::optional<BadIndex> find_bad_index(const fs::path& path, std::size_t positio
 
 struct Corner {
     int position = 0;
-    int normal = -1;  // -1: none given
+    int normal = -1;    // -1: none given
+    int texcoord = -1;  // -1: none given
 };
 
 struct Triangle {
@@ -163,9 +176,11 @@ struct Triangle {
     glm::dvec3 face{0.0};  // cross(p1 - p0, p2 - p0): twice the area times the unit normal
 };
 
-// A deduplicated vertex: position index and the bits of the (unit, float) normal.
+// A deduplicated vertex: position index, texture coordinate index and the bits of the (unit,
+// float) normal.
 struct VertexKey {
     int position = 0;
+    int texcoord = -1;
     std::uint32_t nx = 0;
     std::uint32_t ny = 0;
     std::uint32_t nz = 0;
@@ -175,7 +190,8 @@ struct VertexKey {
 struct VertexKeyHash {
     std::size_t operator()(const VertexKey& key) const noexcept {
         std::uint64_t h = static_cast<std::uint32_t>(key.position);
-        for (const std::uint32_t word : {key.nx, key.ny, key.nz}) {
+        for (const std::uint32_t word :
+             {static_cast<std::uint32_t>(key.texcoord), key.nx, key.ny, key.nz}) {
             h ^= word + 0x9e3779b97f4a7c15ULL + (h << 6U) + (h >> 2U);
         }
         return static_cast<std::size_t>(h);
@@ -248,6 +264,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     for (const std::string& line : nonempty_lines(warn)) {
         if (line.find("Vertex indices out of bounds") != std::string::npos ||
             line.find("Vertex normal indices out of bounds") != std::string::npos ||
+            line.find("Vertex texcoord indices out of bounds") != std::string::npos ||
             line.find("invalid vertex index") != std::string::npos) {
             index_problem = true;  // reported below, with the line
             continue;
@@ -261,6 +278,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     // Check the indices and count the triangles.
     const std::size_t position_count = attrib.vertices.size() / 3;
     const std::size_t normal_count = attrib.normals.size() / 3;
+    const std::size_t texcoord_count = attrib.texcoords.size() / 2;
     std::size_t triangle_count = 0;
     for (const tinyobj::shape_t& shape : shapes) {
         std::size_t offset = 0;
@@ -272,7 +290,10 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
                     static_cast<std::size_t>(index.vertex_index) >= position_count ||
                     index.normal_index < -1 ||
                     (index.normal_index >= 0 &&
-                     static_cast<std::size_t>(index.normal_index) >= normal_count)) {
+                     static_cast<std::size_t>(index.normal_index) >= normal_count) ||
+                    index.texcoord_index < -1 ||
+                    (index.texcoord_index >= 0 &&
+                     static_cast<std::size_t>(index.texcoord_index) >= texcoord_count)) {
                     index_problem = true;
                 }
             }
@@ -280,7 +301,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         }
     }
     if (index_problem) {
-        if (const auto bad = find_bad_index(path, position_count, normal_count)) {
+        if (const auto bad = find_bad_index(path, position_count, texcoord_count, normal_count)) {
             return fail(bad->what, bad->line);
         }
         return fail("a face index is out of range");
@@ -307,7 +328,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         for (const unsigned int corners : shape.mesh.num_face_vertices) {
             const auto corner = [&](std::size_t k) {
                 const tinyobj::index_t& index = shape.mesh.indices[offset + k];
-                return Corner{index.vertex_index, index.normal_index};
+                return Corner{index.vertex_index, index.normal_index, index.texcoord_index};
             };
             for (std::size_t k = 1; k + 1 < corners; ++k) {
                 Triangle t{{corner(0), corner(k), corner(k + 1)}, glm::dvec3{0.0}};
@@ -366,7 +387,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         scale = 1.0 / radius;
     }
 
-    // Vertices, one per distinct (position index, normal).
+    // Vertices, one per distinct (position index, texture coordinate index, normal).
     Mesh mesh;
     mesh.indices.reserve(triangles.size() * 3);
     std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
@@ -385,15 +406,25 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
             const glm::dvec3 normal = n.value_or(fallback);
             const glm::vec3 nf{static_cast<float>(normal.x), static_cast<float>(normal.y),
                                static_cast<float>(normal.z)};
-            const VertexKey key{c.position, float_bits(nf.x), float_bits(nf.y), float_bits(nf.z)};
+            const VertexKey key{c.position, c.texcoord, float_bits(nf.x), float_bits(nf.y),
+                                float_bits(nf.z)};
             const auto [it, inserted] =
                 vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
             if (inserted) {
                 const glm::dvec3 p = (position(c.position) - centre) * scale;
+                glm::vec2 uv{0.0f};
+                if (c.texcoord >= 0) {
+                    const auto i = static_cast<std::size_t>(c.texcoord) * 2;
+                    uv = glm::vec2{static_cast<float>(attrib.texcoords[i]),
+                                   static_cast<float>(attrib.texcoords[i + 1])};
+                    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
+                        return fail("a texture coordinate is not a finite number");
+                    }
+                }
                 mesh.vertices.push_back(Vertex{
                     glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
                               static_cast<float>(p.z)},
-                    nf});
+                    nf, uv});
             }
             mesh.indices.push_back(it->second);
         }

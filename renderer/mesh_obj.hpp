@@ -30,13 +30,16 @@ struct ObjLoadResult {
 //     the same position index; a zero/non-finite normal is replaced by the triangle's own
 //     normal, or (0, 0, 1) if that is zero too, so no normal is ever NaN;
 //   - zero-area triangles are dropped (with a warning);
-//   - identical (position index, normal) corners become one vertex;
+//   - a corner's texture coordinates are the file's (vt) u and v as written (OBJ's v runs
+//     up, as GL's does; a third vt component is ignored), or (0, 0) when it names none;
+//   - identical (position index, texture coordinate index, normal) corners become one
+//     vertex, so a position whose faces name different vt stays several vertices;
 //   - normalize_to_unit_sphere: the bounding box of the used positions is centred at the
 //     origin and the mesh scaled so its farthest vertex is at distance 1.
-// Texture coordinates, materials and colours are ignored. Errors: a missing or unreadable
-// file, not a regular file, a parse failure, a vertex or normal index out of range, no
-// faces, more than max_triangles triangles, non-finite positions, or (when normalising) all
-// vertices at one point.
+// Materials and colours are ignored. Errors: a missing or unreadable file, not a regular
+// file, a parse failure, a position, texture coordinate or normal index out of range, no
+// faces, more than max_triangles triangles, non-finite positions or texture coordinates, or
+// (when normalising) all vertices at one point.
 ObjLoadResult load_obj(const std::filesystem::path& path, bool normalize_to_unit_sphere = true);
 ObjLoadResult load_obj(const std::filesystem::path& path, bool normalize_to_unit_sphere,
                        std::size_t max_triangles);

@@ -355,7 +355,8 @@ Mesh make_teapot(int level) {
     for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
         const ControlNet net = control_net(patch);
 
-        // Vertex (i, j) at u = i / segments, v = j / segments.
+        // Vertex (i, j) at u = i / segments, v = j / segments, which are also its texture
+        // coordinates.
         const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
         for (std::uint32_t i = 0; i < row; ++i) {
             const double u = static_cast<double>(i) / static_cast<double>(segments);
@@ -363,7 +364,7 @@ Mesh make_teapot(int level) {
             for (std::uint32_t j = 0; j < row; ++j) {
                 const double v = static_cast<double>(j) / static_cast<double>(segments);
                 const glm::dvec3 p = (blend(curve, basis[j]) - place.centre) * place.scale;
-                mesh.vertices.push_back(make_vertex(p, natural_normal(net, u, v)));
+                mesh.vertices.push_back(make_vertex(p, natural_normal(net, u, v), {u, v}));
             }
         }
 

@@ -33,6 +33,8 @@ int teapot_segments(int level);
 // vanishes (the two poles) the normal is taken a hair (1e-4 in u and v) inside the patch.
 // Triangles wind counter-clockwise seen from the side the normals point to, which is the
 // outside of the teapot for every patch.
+// A vertex's texture coordinates are its patch's parameters (u, v), 0..1 on every patch;
+// since cross(dP/du, dP/dv) points outwards, a texture reads unmirrored from outside.
 Mesh make_teapot(int level);
 
 }  // namespace phonglab

@@ -18,6 +18,9 @@ constexpr std::array<std::pair<ShadingFrequency, std::string_view>, 3> kFrequenc
 constexpr std::array<std::pair<SpecularModel, std::string_view>, 2> kSpeculars{{
     {SpecularModel::Phong, "phong"}, {SpecularModel::Blinn, "blinn"}}};
 
+constexpr std::array<std::pair<LightType, std::string_view>, 3> kLightTypes{{
+    {LightType::Directional, "directional"}, {LightType::Point, "point"}, {LightType::Spot, "spot"}}};
+
 template <class E, std::size_t N>
 std::string_view name_of(const std::array<std::pair<E, std::string_view>, N>& names, E value) {
     for (const auto& [e, name] : names) {
@@ -40,6 +43,16 @@ bool value_of(const std::array<std::pair<E, std::string_view>, N>& names, std::s
 
 }  // namespace
 
+const Light& key_light(const Scene& scene) {
+    static const Light kDefault;
+    return scene.lights.empty() ? kDefault : scene.lights.front();
+}
+
+Light& key_light(Scene& scene) {
+    if (scene.lights.empty()) scene.lights.emplace_back();
+    return scene.lights.front();
+}
+
 std::string_view to_string(Shape shape) { return name_of(kShapes, shape); }
 std::string_view to_string(ToneMap tone_map) { return name_of(kToneMaps, tone_map); }
 std::string_view to_string(Encoding encoding) { return name_of(kEncodings, encoding); }
@@ -57,6 +70,8 @@ bool parse_tone_map(std::string_view text, ToneMap& out) { return value_of(kTone
 bool parse_encoding(std::string_view text, Encoding& out) { return value_of(kEncodings, text, out); }
 std::string_view to_string(ShadingFrequency f) { return name_of(kFrequencies, f); }
 std::string_view to_string(SpecularModel m) { return name_of(kSpeculars, m); }
+std::string_view to_string(LightType t) { return name_of(kLightTypes, t); }
+bool parse_light_type(std::string_view text, LightType& out) { return value_of(kLightTypes, text, out); }
 bool parse_frequency(std::string_view text, ShadingFrequency& out) { return value_of(kFrequencies, text, out); }
 bool parse_specular(std::string_view text, SpecularModel& out) { return value_of(kSpeculars, text, out); }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace phonglab {
 
@@ -21,16 +22,35 @@ struct Material {
     friend bool operator==(const Material&, const Material&) = default;
 };
 
-// A light infinitely far away. `direction` points from the surface towards the light
-// (the "l" of the formula); it need not be normalised, the shading normalises it.
-struct DirectionalLight {
+// The kinds of light of the Phong model.
+enum class LightType : std::uint8_t {
+    Directional,  // infinitely far: l = normalize(direction) everywhere
+    Point,        // at `position`: l = normalize(position - p), attenuated with distance
+    Spot,         // a point light whose cone narrows around its axis
+};
+
+// One light. `direction` points from the surface towards the light (the "l" of the formula)
+// for a directional light, and along a spot's axis from what it lights towards the light
+// (so l equals it at the centre of the spot); it need not be normalised. Point and spot lights
+// are attenuated by 1 / (k_c + k_l d + k_q d^2) at distance d, and a spot by a smoothstep from
+// its outer cone (0) to its inner cone (1), half-angles in degrees. Every term of the light,
+// its ambient too, is attenuated (as fixed-function OpenGL does).
+struct Light {
+    LightType type = LightType::Directional;
     glm::vec3 direction{-1.0f, 1.0f, 1.0f};
+    glm::vec3 position{2.0f, 2.0f, 2.0f};    // point and spot
     glm::vec3 ambient{0.15f, 0.15f, 0.15f};  // s_a
     glm::vec3 diffuse{1.0f, 1.0f, 1.0f};     // s_d
     glm::vec3 specular{1.0f, 1.0f, 1.0f};    // s_s
+    glm::vec3 attenuation{1.0f, 0.0f, 0.0f};  // k_c, k_l, k_q (point and spot)
+    float inner_deg = 15.0f;                  // spot: full intensity inside this half-angle
+    float outer_deg = 25.0f;                  // spot: none outside this one
 
-    friend bool operator==(const DirectionalLight&, const DirectionalLight&) = default;
+    friend bool operator==(const Light&, const Light&) = default;
 };
+
+// The most lights a scene holds (the generic shader's array size).
+inline constexpr int kMaxLights = 8;
 
 // An orbit camera around `target`. Azimuth 0 and elevation 0 put the eye on +z looking down -z;
 // azimuth turns about +y (positive azimuth moves the eye towards +x), elevation raises the eye
@@ -124,7 +144,7 @@ struct Quality {
 
 struct Scene {
     Material material;
-    DirectionalLight light;
+    std::vector<Light> lights = std::vector<Light>(1);  // the lights that exist, 0 to kMaxLights of them
     Transform model;
     Camera camera;
     Shape shape = Shape::Sphere;
@@ -137,11 +157,18 @@ struct Scene {
     friend bool operator==(const Scene&, const Scene&) = default;
 };
 
+// The scene's first light: what a preset's "light" block and the editor's Light panel edit.
+// The const one is a default light when the scene has none; the other adds it then.
+const Light& key_light(const Scene& scene);
+Light& key_light(Scene& scene);
+
 std::string_view to_string(Shape shape);
 std::string_view to_string(ToneMap tone_map);
 std::string_view to_string(Encoding encoding);
 std::string_view to_string(ShadingFrequency frequency);
 std::string_view to_string(SpecularModel model);
+std::string_view to_string(LightType type);
+bool parse_light_type(std::string_view text, LightType& out);
 bool parse_frequency(std::string_view text, ShadingFrequency& out);
 bool parse_specular(std::string_view text, SpecularModel& out);
 // Parse the names to_string gives; return false and leave `out` alone for anything else.

@@ -36,6 +36,15 @@ constexpr std::array kTable{
     ParamSpec{ParamId::Background, "view.background", "", "background colour", ParamKind::Colour, 0, kC, false},
 };
 
+// The fields of point and spot lights, checked for every light (shared table rules: a
+// component outside [min, max] is refused with the same words).
+constexpr std::array kLightTable{
+    ParamSpec{ParamId::LightDirection, "position", "p_l", "light position", ParamKind::Scale, -kMaxLightPosition, kMaxLightPosition, false},
+    ParamSpec{ParamId::LightDirection, "attenuation", "k", "attenuation k_c, k_l, k_q", ParamKind::Scale, 0, 1000, true},
+    ParamSpec{ParamId::LightDirection, "inner_deg", "", "spot inner half-angle (degrees)", ParamKind::Scalar, 0, 90, false},
+    ParamSpec{ParamId::LightDirection, "outer_deg", "", "spot outer half-angle (degrees)", ParamKind::Scalar, 0, 90, false},
+};
+
 std::string format_number(double value) {
     // Whole numbers in full (1000000, not 1e+06), the rest as the shortest of 6 digits.
     if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e15) {
@@ -93,10 +102,10 @@ bool is_vector(ParamKind kind) {
 glm::dvec3 get_param(const Scene& scene, ParamId id) {
     const auto scalar = [](double v) { return glm::dvec3(v, 0.0, 0.0); };
     switch (id) {
-        case ParamId::LightDiffuse: return glm::dvec3(scene.light.diffuse);
-        case ParamId::LightSpecular: return glm::dvec3(scene.light.specular);
-        case ParamId::LightAmbient: return glm::dvec3(scene.light.ambient);
-        case ParamId::LightDirection: return glm::dvec3(scene.light.direction);
+        case ParamId::LightDiffuse: return glm::dvec3(key_light(scene).diffuse);
+        case ParamId::LightSpecular: return glm::dvec3(key_light(scene).specular);
+        case ParamId::LightAmbient: return glm::dvec3(key_light(scene).ambient);
+        case ParamId::LightDirection: return glm::dvec3(key_light(scene).direction);
         case ParamId::MaterialDiffuse: return glm::dvec3(scene.material.diffuse);
         case ParamId::MaterialSpecular: return glm::dvec3(scene.material.specular);
         case ParamId::MaterialAmbient: return glm::dvec3(scene.material.ambient);
@@ -117,10 +126,10 @@ void set_param(Scene& scene, ParamId id, const glm::dvec3& value) {
     const glm::vec3 colour(value);
     const auto single = static_cast<float>(value.x);
     switch (id) {
-        case ParamId::LightDiffuse: scene.light.diffuse = colour; return;
-        case ParamId::LightSpecular: scene.light.specular = colour; return;
-        case ParamId::LightAmbient: scene.light.ambient = colour; return;
-        case ParamId::LightDirection: scene.light.direction = colour; return;
+        case ParamId::LightDiffuse: key_light(scene).diffuse = colour; return;
+        case ParamId::LightSpecular: key_light(scene).specular = colour; return;
+        case ParamId::LightAmbient: key_light(scene).ambient = colour; return;
+        case ParamId::LightDirection: key_light(scene).direction = colour; return;
         case ParamId::MaterialDiffuse: scene.material.diffuse = colour; return;
         case ParamId::MaterialSpecular: scene.material.specular = colour; return;
         case ParamId::MaterialAmbient: scene.material.ambient = colour; return;
@@ -153,6 +162,37 @@ std::optional<std::pair<int, int>> parse_image_size(std::string_view text, int m
     return std::pair{*w, *h};
 }
 
+std::span<const ParamSpec> light_field_table() { return kLightTable; }
+
+std::optional<std::string> validate_lights(const std::vector<Light>& lights) {
+    if (lights.size() > std::size_t(kMaxLights)) {
+        return "lights: at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(lights.size());
+    }
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& l = lights[i];
+        const std::string name = "lights[" + std::to_string(i) + "].";
+        for (const auto& [id, field] : {std::pair{ParamId::LightDirection, "direction"}, std::pair{ParamId::LightAmbient, "ambient"},
+                                        std::pair{ParamId::LightDiffuse, "diffuse"}, std::pair{ParamId::LightSpecular, "specular"}}) {
+            Scene one;
+            one.lights = {l};
+            if (auto problem = check_vec3(param_spec(id), get_param(one, id))) return name + field + ": " + *problem;
+        }
+        if (auto problem = check_vec3(kLightTable[0], glm::dvec3(l.position))) return name + "position: " + *problem;
+        if (auto problem = check_vec3(kLightTable[1], glm::dvec3(l.attenuation))) return name + "attenuation: " + *problem;
+        if (!(l.attenuation.x >= kMinConstantAttenuation)) {
+            return name + "attenuation: k_c (component [0]) must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) stays finite, got " +
+                   format_number(l.attenuation.x);
+        }
+        if (auto problem = check_scalar(kLightTable[2], l.inner_deg)) return name + "inner_deg: " + *problem;
+        if (auto problem = check_scalar(kLightTable[3], l.outer_deg)) return name + "outer_deg: " + *problem;
+        if (l.inner_deg > l.outer_deg) {
+            return name + "inner_deg: must be at most outer_deg (" + format_number(l.outer_deg) + "), got " +
+                   format_number(l.inner_deg);
+        }
+    }
+    return std::nullopt;
+}
+
 std::optional<std::string> validate(const Scene& scene) {
     for (const ParamSpec& spec : kTable) {
         const glm::dvec3 value = get_param(scene, spec.id);
@@ -160,6 +200,7 @@ std::optional<std::string> validate(const Scene& scene) {
         if (problem) return std::string(spec.key) + ": " + *problem;
     }
     if (auto problem = check_model_matrix(model_matrix(scene.model))) return "view.model: " + *problem;
+    if (auto problem = validate_lights(scene.lights)) return *problem;
     return std::nullopt;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace phonglab {
 
@@ -76,6 +77,16 @@ glm::dvec3 default_param(ParamId id);
 inline constexpr int kMaxImageSide = 8192;
 std::optional<std::pair<int, int>> parse_image_size(std::string_view text, int min_side = 1,
                                                     int max_side = kMaxImageSide);
+
+// Point and spot lights: positions within this of the origin (each component), k_c at least this.
+inline constexpr double kMaxLightPosition = 1e4;
+inline constexpr double kMinConstantAttenuation = 1e-3;
+// The ranges of a light's other fields (position, attenuation, inner_deg, outer_deg), keyed by
+// field name; validate_lights() checks them for every light.
+std::span<const ParamSpec> light_field_table();
+// Every light of a list: at most kMaxLights, each field in range, inner_deg <= outer_deg.
+// Problems read "lights[1].attenuation: ...".
+std::optional<std::string> validate_lights(const std::vector<Light>& lights);
 
 // Validates a whole scene against the table. Returns the first problem as "<key>: <why>", or
 // nothing when every value is in range.

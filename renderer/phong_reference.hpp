@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace phonglab {
 
@@ -31,6 +32,8 @@ struct Model {
     static T dot(const vec3& a, const vec3& b) { return glm::dot(a, b); }
     static T abs(T x) { return std::abs(x); }
     static T max(T a, T b) { return a < b ? b : a; }
+    static T min(T a, T b) { return b < a ? b : a; }
+    static T sqrt(T x) { return std::sqrt(x); }
     static vec3 max(const vec3& a, const vec3& b) { return vec3(max(a.x, b.x), max(a.y, b.y), max(a.z, b.z)); }
     static vec3 min(const vec3& a, const vec3& b) {
         return vec3(b.x < a.x ? b.x : a.x, b.y < a.y ? b.y : a.y, b.z < a.z ? b.z : a.z);
@@ -61,51 +64,80 @@ enum class PowerForm : unsigned char { Stable, Naive };
 
 template <class T>
 struct PhongTerms {
-    Vec3<T> diffuse{0};   // max(n.l,0) s_d*m_d
-    Vec3<T> specular{0};  // max(r.v,0)^sh s_s*m_s, gated by n.l > 0
-    Vec3<T> ambient{0};   // s_a*m_a
+    Vec3<T> diffuse{0};   // sum over the lights of w max(n.l,0) s_d*m_d
+    Vec3<T> specular{0};  // w max(r.v,0)^sh s_s*m_s, gated by n.l > 0
+    Vec3<T> ambient{0};   // w s_a*m_a
     Vec3<T> emissive{0};  // m_e
+    // (w: each light's weight, its attenuation times its cone; 1 for a directional light)
 
-    Vec3<T> sum() const {
-        return glm::max(diffuse + specular + ambient + emissive, Vec3<T>(T(0)));
-    }
-    // The sum of the terms that are switched on (a switched-off term contributes exactly 0).
-    Vec3<T> sum(const TermSwitches& on) const {
+    // The sum of the terms that are switched on (a switched-off term contributes exactly 0),
+    // clamped to [0, kMaxLinear] as in the shader.
+    Vec3<T> sum(const TermSwitches& on = {}) const {
         const Vec3<T> zero(T(0));
-        return glm::max((on.diffuse ? diffuse : zero) + (on.specular ? specular : zero) +
-                            (on.ambient ? ambient : zero) + (on.emissive ? emissive : zero),
-                        zero);
+        const Vec3<T> total = (on.diffuse ? diffuse : zero) + (on.specular ? specular : zero) +
+                              (on.ambient ? ambient : zero) + (on.emissive ? emissive : zero);
+        return Model<T>::min(Model<T>::max(total, zero), Vec3<T>(Model<T>::kMaxLinear));
     }
 };
 
-// The diffuse and specular factors (x: max(n.l, 0), y: the gated specular power) at a point.
-// n: surface normal, v: direction from the surface towards the eye; neither need be unit
-// length (both are safe-normalised here, as in the shader). l comes from the light.
-// SpecularModel::Blinn uses max(n.h, 0)^(4 sh), h = normalize(l + v), with the same gate.
+// One light's factors at surface point p: x the diffuse factor max(n.l, 0), y the gated
+// specular power, z the light's weight (attenuation times cone). n: surface normal, v: from
+// the surface towards the eye; neither need be unit length (both are safe-normalised here, as
+// in the shader). SpecularModel::Blinn uses max(n.h, 0)^(4 sh), h = normalize(l + v).
 template <class T>
-glm::vec<2, T, glm::defaultp> shading_factors(const Material& material, const DirectionalLight& light, Vec3<T> n,
-                                              Vec3<T> v, SpecularModel model = SpecularModel::Phong,
-                                              PowerForm form = PowerForm::Stable) {
+Vec3<T> light_factors(const Material& material, const Light& light, const Vec3<T>& p, const Vec3<T>& n,
+                      const Vec3<T>& v, SpecularModel model = SpecularModel::Phong, PowerForm form = PowerForm::Stable) {
     using M = Model<T>;
-    return M::phong_factors(M::safe_normalize(n), M::safe_normalize(Vec3<T>(light.direction)), M::safe_normalize(v),
-                            T(material.shininess), model == SpecularModel::Blinn, form == PowerForm::Stable);
+    const double to_radians = 3.14159265358979323846 / 180.0;
+    return M::light_factors(static_cast<int>(light.type), Vec3<T>(light.position),
+                            M::safe_normalize(Vec3<T>(light.direction)), Vec3<T>(light.attenuation),
+                            static_cast<T>(std::cos(double(light.inner_deg) * to_radians)),
+                            static_cast<T>(std::cos(double(light.outer_deg) * to_radians)), p, M::safe_normalize(n),
+                            M::safe_normalize(v), T(material.shininess), model == SpecularModel::Blinn,
+                            form == PowerForm::Stable, true);
 }
 
+// The diffuse and specular factors (x, y) of a directional light (no position needed).
 template <class T>
-PhongTerms<T> shade_terms(const Material& material, const DirectionalLight& light, Vec3<T> n,
-                          Vec3<T> v, SpecularModel model = SpecularModel::Phong,
-                          PowerForm form = PowerForm::Stable) {
-    const glm::vec<2, T, glm::defaultp> f = shading_factors(material, light, n, v, model, form);
+glm::vec<2, T, glm::defaultp> shading_factors(const Material& material, const Light& light, Vec3<T> n,
+                                              Vec3<T> v, SpecularModel model = SpecularModel::Phong,
+                                              PowerForm form = PowerForm::Stable) {
+    const Vec3<T> f = light_factors(material, light, Vec3<T>(T(0)), n, v, model, form);
+    return {f.x, f.y};
+}
+
+// The terms of one light at p (the origin by default: enough for a directional light).
+template <class T>
+PhongTerms<T> shade_terms(const Material& material, const Light& light, Vec3<T> n, Vec3<T> v,
+                          SpecularModel model = SpecularModel::Phong, PowerForm form = PowerForm::Stable,
+                          Vec3<T> p = Vec3<T>(T(0))) {
+    const Vec3<T> f = light_factors(material, light, p, n, v, model, form);
     PhongTerms<T> terms;
-    terms.diffuse = f.x * Vec3<T>(light.diffuse) * Vec3<T>(material.diffuse);
-    terms.specular = f.y * Vec3<T>(light.specular) * Vec3<T>(material.specular);
-    terms.ambient = Vec3<T>(light.ambient) * Vec3<T>(material.ambient);
+    terms.diffuse = f.z * f.x * Vec3<T>(light.diffuse) * Vec3<T>(material.diffuse);
+    terms.specular = f.z * f.y * Vec3<T>(light.specular) * Vec3<T>(material.specular);
+    terms.ambient = f.z * Vec3<T>(light.ambient) * Vec3<T>(material.ambient);
     terms.emissive = Vec3<T>(material.emissive);
     return terms;
 }
 
+// Every light's terms at p, summed (the emissive term once).
 template <class T>
-Vec3<T> shade(const Material& material, const DirectionalLight& light, Vec3<T> n, Vec3<T> v) {
+PhongTerms<T> shade_lights(const Material& material, const std::vector<Light>& lights, const Vec3<T>& p,
+                           const Vec3<T>& n, const Vec3<T>& v, SpecularModel model = SpecularModel::Phong,
+                           PowerForm form = PowerForm::Stable) {
+    PhongTerms<T> total;
+    total.emissive = Vec3<T>(material.emissive);
+    for (const Light& light : lights) {
+        const PhongTerms<T> t = shade_terms(material, light, n, v, model, form, p);
+        total.diffuse += t.diffuse;
+        total.specular += t.specular;
+        total.ambient += t.ambient;
+    }
+    return total;
+}
+
+template <class T>
+Vec3<T> shade(const Material& material, const Light& light, Vec3<T> n, Vec3<T> v) {
     return shade_terms(material, light, n, v).sum();
 }
 

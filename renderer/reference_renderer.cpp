@@ -67,7 +67,7 @@ public:
     // The model at a point, with the scene's specular model, or always Phong's for the truth.
     glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth) const {
         const SpecularModel model = truth ? SpecularModel::Phong : scene_.quality.specular;
-        return shade_terms<double>(scene_.material, scene_.light, normal, eye_ - position, model)
+        return shade_lights<double>(scene_.material, scene_.lights, position, normal, eye_ - position, model)
             .sum(scene_.terms);
     }
     glm::dvec3 shade_hit(const Hit& hit, bool truth) const { return shade_at(hit.position, hit.normal, truth); }
@@ -101,6 +101,18 @@ std::optional<glm::dvec3> intersect_triangle(const Ray& ray, const glm::dvec3& a
     const double t = glm::dot(ac, q) * inv_det;
     if (t <= 0.0) return std::nullopt;
     return glm::dvec3(t, u, v);
+}
+
+// The distance in pixels from p to the nearest of the triangle's three edge lines.
+double distance_to_edges(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    double nearest = kInfinity;
+    const glm::dvec2 corners[3] = {a, b, c};
+    for (int e = 0; e < 3; ++e) {
+        const glm::dvec2 from = corners[e], edge = corners[(e + 1) % 3] - from;
+        const double length = glm::length(edge);
+        if (length > 0.0) nearest = std::min(nearest, std::abs(edge.x * (p.y - from.y) - edge.y * (p.x - from.x)) / length);
+    }
+    return nearest;
 }
 
 void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
@@ -148,6 +160,9 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
                 const std::size_t i = out.index(x, y);
                 if (!hit || hit->x >= nearest[i] || !setup.in_depth_range(ray, hit->x)) continue;
                 nearest[i] = hit->x;
+                if (frequency == ShadingFrequency::Flat && pa && pb && pc) {
+                    out.on_edge[i] = distance_to_edges(glm::dvec2(x + 0.5, y + 0.5), *pa, *pb, *pc) < 0.01;
+                }
                 const double wb = hit->y, wc = hit->z, wa = 1.0 - wb - wc;
                 Hit h;
                 h.t = hit->x;
@@ -311,6 +326,7 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
     const std::size_t count = static_cast<std::size_t>(width) * height;
     out.linear.assign(count, glm::dvec3(scene.background));
     out.covered.assign(count, 0);
+    out.on_edge.assign(count, 0);
     const PixelSetup setup(scene, width, height);
     // A shape with no exact form (the teapot) is its own ground truth: its triangles.
     // The exact sphere mode draws the analytic sphere: its "same triangles" are the exact shape,
@@ -325,6 +341,14 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
         render_analytic(scene, setup, out, true);
     }
     return out;
+}
+
+std::vector<PixelRegion> reference_regions(const ReferenceImage& reference) {
+    std::vector<PixelRegion> regions = classify_regions(reference.width, reference.height, reference.covered);
+    for (std::size_t i = 0; i < regions.size() && i < reference.on_edge.size(); ++i) {
+        if (reference.on_edge[i] && regions[i] == PixelRegion::Interior) regions[i] = PixelRegion::Silhouette;
+    }
+    return regions;
 }
 
 Image encode_truth_with_smooth_edges(const Scene& scene, const ReferenceImage& truth, int samples_per_axis) {

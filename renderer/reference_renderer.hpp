@@ -13,6 +13,7 @@
 #pragma once
 
 #include "renderer/image.hpp"
+#include "renderer/image_compare.hpp"
 #include "renderer/mesh.hpp"
 #include "renderer/model.hpp"
 
@@ -30,6 +31,10 @@ struct ReferenceImage {
     int height = 0;
     std::vector<glm::dvec3> linear;     // shaded colour before output mapping; background if no hit
     std::vector<std::uint8_t> covered;  // 1 where a ray hit the surface
+    // Flat shading only: 1 where the pixel centre is within 0.01 px of an edge of the triangle
+    // that covers it. Neighbouring faces have different colours there, and which one the GPU's
+    // rasteriser (fixed-point, 1/256 px) gives the pixel is a tie the reference cannot predict.
+    std::vector<std::uint8_t> on_edge;
 
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
 };
@@ -39,6 +44,10 @@ struct ReferenceImage {
 // std::invalid_argument for a model matrix check_model_matrix() refuses (camera.hpp).
 ReferenceImage render_reference(const Scene& scene, int width, int height,
                                 ReferenceGeometry geometry, const CustomMesh* custom = nullptr);
+
+// classify_regions() of the reference's coverage, with its on-edge pixels (flat shading) as
+// Silhouette too: reported, not asserted.
+std::vector<PixelRegion> reference_regions(const ReferenceImage& reference);
 
 // Output mapping (map_output) and 8-bit quantisation, exactly as the GPU's render target.
 Image encode_reference(const ReferenceImage& reference, const OutputSettings& output);

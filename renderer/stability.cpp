@@ -293,7 +293,7 @@ Expected expected(const Group& group, const Point& point) {
         }
     }
     const Material& m = group.material;
-    const DirectionalLight& li = group.light;
+    const Light& li = group.light;
     e.specular_slack = conditioning_slack(group, n, v);
     e.specular_colour = dvec3(li.specular) * dvec3(m.specular);
     e.scale = dvec3(li.diffuse) * dvec3(m.diffuse) + dvec3(li.specular) * dvec3(m.specular) +

@@ -34,7 +34,7 @@ struct Point {
 struct Group {
     std::string name;
     Material material;
-    DirectionalLight light;
+    Light light;
     SpecularModel specular = SpecularModel::Phong;
     std::vector<Point> points;
 };

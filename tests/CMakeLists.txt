@@ -33,6 +33,7 @@ phonglab_add_test(test_renderer_core
     renderer/test_mesh_teapot.cpp
     renderer/test_mesh_obj.cpp
     renderer/test_png_io.cpp
+    renderer/test_image_file.cpp
     renderer/test_reference_renderer.cpp
     renderer/test_image_diff.cpp
     renderer/test_bench_report.cpp
@@ -47,6 +48,7 @@ phonglab_add_test(test_gl
     gl/test_library_renders.cpp
     gl/test_goldens.cpp
     gl/test_stability_gpu.cpp
+    gl/test_lights.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 

@@ -375,7 +375,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     draw_menu();
 
     place(ImVec2(8, 28), ImVec2(340, 360));
-    if (ImGui::Begin("Light", nullptr, kPanelFlags)) draw_light_panel(scene_.light);
+    if (ImGui::Begin("Light", nullptr, kPanelFlags)) draw_light_panel(key_light(scene_));
     ImGui::End();
 
     place(ImVec2(8, 396), ImVec2(340, 396));

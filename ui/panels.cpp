@@ -134,7 +134,7 @@ bool direction_widget(const char* id, glm::vec3& direction, float radius) {
     return changed;
 }
 
-bool draw_light_panel(DirectionalLight& light) {
+bool draw_light_panel(Light& light) {
     bool changed = false;
     changed |= colour_param("s_d diffuse", ParamId::LightDiffuse, light.diffuse, true);
     changed |= colour_param("s_s specular", ParamId::LightSpecular, light.specular, true);

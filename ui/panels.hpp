@@ -10,7 +10,7 @@
 
 namespace phonglab::ui {
 
-bool draw_light_panel(DirectionalLight& light);
+bool draw_light_panel(Light& light);
 bool draw_material_panel(Material& material, TermSwitches& terms);
 // Shape, tessellation, background, output mapping, model transform, camera.
 bool draw_view_panel(Scene& scene);

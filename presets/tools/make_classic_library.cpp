@@ -77,10 +77,10 @@ int main(int argc, char** argv) {
         }
         m.emissive = glm::vec3(0.0f);
         m.shininess = static_cast<float>(published_shininess * 128.0);
-        preset.scene.light.direction = {0.0f, 3.0f, 3.0f};
-        preset.scene.light.ambient = glm::vec3(0.2f);
-        preset.scene.light.diffuse = glm::vec3(1.0f);
-        preset.scene.light.specular = glm::vec3(1.0f);
+        preset.scene.lights[0].direction = {0.0f, 3.0f, 3.0f};
+        preset.scene.lights[0].ambient = glm::vec3(0.2f);
+        preset.scene.lights[0].diffuse = glm::vec3(1.0f);
+        preset.scene.lights[0].specular = glm::vec3(1.0f);
         preset.sections = {.light = true, .view = false};
         const std::filesystem::path path = out_dir / (phonglab::sanitize_file_name(preset.name) + ".json");
         if (auto error = phonglab::save_preset(path, preset)) {

@@ -17,19 +17,6 @@
 
 namespace phonglab::gl {
 
-std::string shader_defines(const Quality& quality) {
-    std::string defines;
-    switch (quality.frequency) {
-        case ShadingFrequency::Flat: defines += "#define SHADING_FLAT\n"; break;
-        case ShadingFrequency::Vertex: defines += "#define SHADING_VERTEX\n"; break;
-        case ShadingFrequency::Fragment: defines += "#define SHADING_FRAGMENT\n"; break;
-    }
-    if (quality.specular == SpecularModel::Blinn) defines += "#define SPECULAR_BLINN\n";
-    if (quality.exact_sphere) defines += "#define EXACT_SPHERE\n";
-    if (quality.float_target) defines += "#define LINEAR_OUTPUT\n";
-    return defines;
-}
-
 namespace {
 
 // The variant's source of one stage: version, defines, the shared code, the stage's file.
@@ -49,19 +36,7 @@ std::string glsl_vec3(const glm::vec3& v) {
     return "vec3(" + glsl_float(v.x) + ", " + glsl_float(v.y) + ", " + glsl_float(v.z) + ")";
 }
 
-// Programs whose defines fold a scene's values: each edit of a value makes another, so only the
-// most recent few are kept.
-constexpr std::size_t kMaxFoldedPrograms = 8;
-
-// What a scene's draw actually uses: the exact sphere only for spheres, and it shades per pixel.
-Quality drawn_quality(const Scene& scene) {
-    Quality q = scene.quality;
-    q.auto_tessellation = false;
-    q.msaa = 1;
-    q.exact_sphere = q.exact_sphere && scene.shape == Shape::Sphere;
-    if (q.exact_sphere) q.frequency = ShadingFrequency::Fragment;
-    return q;
-}
+std::string glsl_int(int value) { return std::to_string(value); }
 
 }  // namespace
 
@@ -72,27 +47,69 @@ std::string shader_library() {
            "\n";
 }
 
-std::string folded_scene_defines(const Material& m, const DirectionalLight& light) {
-    const glm::vec3 direction(safe_normalize(glm::dvec3(light.direction)));
-    return "#define FOLDED_MATERIAL Material(" + glsl_vec3(m.ambient) + ", " + glsl_vec3(m.diffuse) + ", " +
-           glsl_vec3(m.specular) + ", " + glsl_vec3(m.emissive) + ", " + glsl_float(m.shininess) + ")\n" +
-           "#define FOLDED_LIGHT DirectionalLight(" + glsl_vec3(direction) + ", " + glsl_vec3(light.ambient) + ", " +
-           glsl_vec3(light.diffuse) + ", " + glsl_vec3(light.specular) + ")\n";
+namespace {
+
+// A light as the shader's struct Light holds it: direction unit, cone angles as cosines.
+struct GpuLight {
+    glm::vec3 position, direction, ambient, diffuse, specular, attenuation;
+    float cos_inner, cos_outer;
+    int type;
+};
+
+GpuLight gpu_light(const Light& l) {
+    const double to_radians = 3.14159265358979323846 / 180.0;
+    return {l.position,
+            glm::vec3(safe_normalize(glm::dvec3(l.direction))),
+            l.ambient,
+            l.diffuse,
+            l.specular,
+            l.attenuation,
+            static_cast<float>(std::cos(double(l.inner_deg) * to_radians)),
+            static_cast<float>(std::cos(double(l.outer_deg) * to_radians)),
+            static_cast<int>(l.type)};
 }
 
-void set_shading_uniforms(GLuint program, const Material& m, const DirectionalLight& l, const OutputSettings& output,
-                          const TermSwitches& terms) {
-    const auto at = [program](const char* name) { return glGetUniformLocation(program, name); };
-    const glm::vec3 direction(safe_normalize(glm::dvec3(l.direction)));
+}  // namespace
+
+std::string folded_scene_defines(const Material& m, const std::vector<Light>& lights, ShaderMode mode) {
+    std::string out = "#define FOLDED_MATERIAL Material(" + glsl_vec3(m.ambient) + ", " + glsl_vec3(m.diffuse) + ", " +
+                      glsl_vec3(m.specular) + ", " + glsl_vec3(m.emissive) + ", " + glsl_float(m.shininess) + ")\n";
+    // The generic shader's array has kMaxLights entries; the ones beyond the count are unused.
+    const std::size_t size = mode == ShaderMode::Generic ? std::size_t(kMaxLights) : lights.size();
+    if (size == 0) return out;
+    out += "#define FOLDED_LIGHTS Light[" + std::to_string(size) + "](";
+    for (std::size_t i = 0; i < size; ++i) {
+        const GpuLight g = gpu_light(i < lights.size() ? lights[i] : Light{});
+        out += std::string(i ? ", " : "") + "Light(" + glsl_vec3(g.position) + ", " + glsl_vec3(g.direction) + ", " +
+               glsl_vec3(g.ambient) + ", " + glsl_vec3(g.diffuse) + ", " + glsl_vec3(g.specular) + ", " +
+               glsl_vec3(g.attenuation) + ", " + glsl_float(g.cos_inner) + ", " + glsl_float(g.cos_outer) + ", " +
+               glsl_int(g.type) + ")";
+    }
+    return out + ")\n";
+}
+
+void set_shading_uniforms(GLuint program, const Material& m, const std::vector<Light>& lights,
+                          const OutputSettings& output, const TermSwitches& terms) {
+    const auto at = [program](const std::string& name) { return glGetUniformLocation(program, name.c_str()); };
     glUniform3fv(at("u_material.ambient"), 1, glm::value_ptr(m.ambient));
     glUniform3fv(at("u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
     glUniform3fv(at("u_material.specular"), 1, glm::value_ptr(m.specular));
     glUniform3fv(at("u_material.emissive"), 1, glm::value_ptr(m.emissive));
     glUniform1f(at("u_material.shininess"), m.shininess);
-    glUniform3fv(at("u_light.direction"), 1, glm::value_ptr(direction));
-    glUniform3fv(at("u_light.ambient"), 1, glm::value_ptr(l.ambient));
-    glUniform3fv(at("u_light.diffuse"), 1, glm::value_ptr(l.diffuse));
-    glUniform3fv(at("u_light.specular"), 1, glm::value_ptr(l.specular));
+    for (std::size_t i = 0; i < lights.size() && i < std::size_t(kMaxLights); ++i) {
+        const GpuLight g = gpu_light(lights[i]);
+        const std::string base = "u_lights[" + std::to_string(i) + "].";
+        glUniform3fv(at(base + "position"), 1, glm::value_ptr(g.position));
+        glUniform3fv(at(base + "direction"), 1, glm::value_ptr(g.direction));
+        glUniform3fv(at(base + "ambient"), 1, glm::value_ptr(g.ambient));
+        glUniform3fv(at(base + "diffuse"), 1, glm::value_ptr(g.diffuse));
+        glUniform3fv(at(base + "specular"), 1, glm::value_ptr(g.specular));
+        glUniform3fv(at(base + "attenuation"), 1, glm::value_ptr(g.attenuation));
+        glUniform1f(at(base + "cos_inner"), g.cos_inner);
+        glUniform1f(at(base + "cos_outer"), g.cos_outer);
+        glUniform1i(at(base + "type"), g.type);
+    }
+    glUniform1i(at("u_light_count"), static_cast<GLint>(std::min(lights.size(), std::size_t(kMaxLights))));
     glUniform1i(at("u_tone_map"), output.tone_map == ToneMap::Reinhard ? 1 : 0);
     glUniform1i(at("u_encoding"), output.encoding == Encoding::Srgb ? 1 : 0);
     glUniform4f(at("u_terms"), terms.diffuse ? 1.0f : 0.0f, terms.specular ? 1.0f : 0.0f, terms.ambient ? 1.0f : 0.0f,
@@ -100,8 +117,10 @@ void set_shading_uniforms(GLuint program, const Material& m, const DirectionalLi
 }
 
 PhongRenderer::PhongRenderer() : empty_vertex_array_(make_vertex_array()) {
-    program_for(Quality{});
-    const std::string prefix = "#version 330 core\n" + shader_library();
+    program_for(shader_features(Scene{}, ShaderMode::Specialised));
+    program_for(shader_features(Scene{}, ShaderMode::Generic));
+    // The tone-mapping pass maps any picture: its output mapping comes from uniforms.
+    const std::string prefix = "#version 330 core\n#define GENERIC_SHADER\n" + shader_library();
     const Shader vertex = compile_shader(GL_VERTEX_SHADER, prefix + std::string(phonglab_shaders::tonemap_vert), "tonemap.vert");
     const Shader fragment = compile_shader(GL_FRAGMENT_SHADER, prefix + std::string(phonglab_shaders::tonemap_frag), "tonemap.frag");
     tonemap_ = link_program(vertex, fragment, "tonemap");
@@ -131,25 +150,26 @@ GLuint PhongRenderer::float_target(int width, int height) {
     return float_buffer_->framebuffer.id();
 }
 
-const Program& PhongRenderer::program_for(const Quality& quality, bool baseline, const std::string& extra_defines) {
-    const std::string defines = shader_defines(quality) + (baseline ? "#define BASELINE_CONSTANT\n" : "") + extra_defines;
-    if (auto it = programs_.find(defines); it != programs_.end()) return it->second;
-    const bool folded = extra_defines.find("FOLDED_MATERIAL") != std::string::npos;
-    if (folded) {
-        folded_order_.push_back(defines);
-        if (folded_order_.size() > kMaxFoldedPrograms) {
-            programs_.erase(folded_order_.front());
-            folded_order_.erase(folded_order_.begin());
-        }
+const Program& PhongRenderer::program_for(const ShaderFeatures& features, const std::string& folded) {
+    const std::string defines = shader_defines(features) + folded;
+    // Least recently used last out: the one found moves to the back of the order.
+    if (auto it = programs_.find(defines); it != programs_.end()) {
+        program_order_.erase(std::find(program_order_.begin(), program_order_.end(), defines));
+        program_order_.push_back(defines);
+        return it->second;
     }
-    const std::string name = "phong[" + std::string(to_string(quality.frequency)) + "," +
-                             std::string(to_string(quality.specular)) + (baseline ? ",baseline" : "") +
-                             (folded ? ",folded" : "") + "]";
+    const std::string name = "phong[" + describe(features) + (folded.empty() ? "" : ", folded") + "]";
     const Shader vertex = compile_shader(GL_VERTEX_SHADER, assemble(defines, phonglab_shaders::phong_vert), name + ".vert");
     const Shader fragment =
         compile_shader(GL_FRAGMENT_SHADER, assemble(defines, phonglab_shaders::phong_frag), name + ".frag");
     Program program = link_program(vertex, fragment, name);
     check_errors("PhongRenderer: building the program");
+    ++programs_compiled_;
+    while (programs_.size() >= kMaxPrograms) {
+        programs_.erase(program_order_.front());
+        program_order_.erase(program_order_.begin());
+    }
+    program_order_.push_back(defines);
     return programs_.emplace(defines, std::move(program)).first->second;
 }
 
@@ -225,9 +245,11 @@ void PhongRenderer::render_baseline(const Scene& scene, const OffscreenTarget& t
 }
 
 void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline) {
-    Quality quality = drawn_quality(scene);
-    if (custom) quality.exact_sphere = false;
-    const GpuMesh& mesh = quality.exact_sphere
+    ShaderFeatures features = shader_features(scene, mode_);
+    if (custom) features.exact_sphere = false;
+    features.baseline = baseline;
+    features.naive_power = power_form_ == PowerForm::Naive;
+    const GpuMesh& mesh = features.exact_sphere
                               ? mesh_for(Shape::Cube, 0, nullptr)
                               : mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);
     triangles_ = std::size_t(mesh.index_count) / 3;
@@ -244,7 +266,7 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
 
     // Every piece of state this draw relies on, set here (the UI may have changed any of it).
     const bool multisampled = scene.quality.msaa > 1;
-    const bool linear = quality.float_target;
+    const bool linear = features.linear_output;
     // Where this draw goes: the target, or the RGBA16F buffer, or multisampled buffers of
     // either format, resolved afterwards.
     const GLuint resolve_into = linear ? float_target(target.width(), target.height()) : target.framebuffer();
@@ -274,10 +296,10 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    const std::string extra = std::string(power_form_ == PowerForm::Naive ? "#define NAIVE_POWER\n" : "") +
-                              (fold_constants_ ? folded_scene_defines(scene.material, scene.light) : std::string());
-    current_program_ = program_for(quality, baseline, extra).id();
-    if (quality.exact_sphere) {
+    current_program_ =
+        program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights, mode_) : std::string())
+            .id();
+    if (features.exact_sphere) {
         // The box's far faces: they cover the sphere from outside and from inside alike.
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
@@ -290,7 +312,7 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glUniformMatrix4fv(uniform("u_view_projection"), 1, GL_FALSE, glm::value_ptr(view_projection));
     glUniformMatrix3fv(uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normals));
     glUniform3fv(uniform("u_eye"), 1, glm::value_ptr(eye));
-    set_shading_uniforms(current_program_, scene.material, scene.light, scene.output, scene.terms);
+    set_shading_uniforms(current_program_, scene.material, scene.lights, scene.output, scene.terms);
 
     glBindVertexArray(mesh.vertex_array.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);

@@ -7,6 +7,7 @@
 #include "renderer/mesh.hpp"
 #include "renderer/model.hpp"
 #include "renderer/phong_reference.hpp"
+#include "renderer/shader_features.hpp"
 
 #include <map>
 #include <optional>
@@ -15,20 +16,17 @@
 
 namespace phonglab::gl {
 
-// The #define lines a quality mode prepends to the shader files.
-std::string shader_defines(const Quality& quality);
-
 // The code every phonglab shader starts with, after its #version and #defines: the model
 // (shaders/phong_model.glsl, shared with the CPU reference) and shaders/phong_common.glsl.
 std::string shader_library();
 
-// #defines that make a material and light compile-time constants (FOLDED_MATERIAL,
-// FOLDED_LIGHT in phong_common.glsl) instead of uniforms. The light direction is normalised.
-std::string folded_scene_defines(const Material& material, const DirectionalLight& light);
+// #defines that make a material and lights compile-time constants (FOLDED_MATERIAL,
+// FOLDED_LIGHTS in phong_common.glsl) instead of uniforms, for a shader of `mode`.
+std::string folded_scene_defines(const Material& material, const std::vector<Light>& lights, ShaderMode mode);
 
 // Sets the uniforms of phong_common.glsl on `program`, which must be in use (a folded
 // program simply has no u_material or u_light to set).
-void set_shading_uniforms(GLuint program, const Material& material, const DirectionalLight& light,
+void set_shading_uniforms(GLuint program, const Material& material, const std::vector<Light>& lights,
                           const OutputSettings& output, const TermSwitches& terms);
 
 class PhongRenderer {
@@ -45,10 +43,19 @@ public:
     // Convenience: a fresh target of the given size, rendered and read back top-down.
     Image render_image(const Scene& scene, int width, int height, const CustomMesh* custom = nullptr);
 
-    // The program of a quality mode (built on first use, then kept). `baseline`: the
-    // benchmark's constant-colour program (m_d, no lighting) over the same vertex stage.
-    // `extra_defines`: more #define lines, e.g. folded_scene_defines() of a scene.
-    const Program& program_for(const Quality& quality, bool baseline = false, const std::string& extra_defines = {});
+    // The program of a feature set (shader_features.hpp), built on first use and kept: at most
+    // kMaxPrograms of them, the least recently used dropped first. `folded`: the
+    // folded_scene_defines() of a scene, or empty for uniforms.
+    const Program& program_for(const ShaderFeatures& features, const std::string& folded = {});
+    // Programs compiled so far, and held now.
+    int programs_compiled() const { return programs_compiled_; }
+    std::size_t programs_held() const { return programs_.size(); }
+    static constexpr std::size_t kMaxPrograms = 24;
+
+    // Specialised (the default): a program for exactly the scene's features. Generic: the
+    // über-shader, the same program for every scene of a quality mode.
+    void set_shader_mode(ShaderMode mode) { mode_ = mode; }
+    ShaderMode shader_mode() const { return mode_; }
 
     // Folded constants: each draw compiles (or reuses) a program with the scene's material and
     // light as constants the compiler folds, instead of uniforms. For checking that both give
@@ -77,7 +84,9 @@ private:
     void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline);
 
     std::map<std::string, Program> programs_;  // by their #define lines
-    std::vector<std::string> folded_order_;    // the folded programs' keys, oldest first
+    std::vector<std::string> program_order_;   // their keys, least recently used first
+    int programs_compiled_ = 0;
+    ShaderMode mode_ = ShaderMode::Specialised;
     bool fold_constants_ = false;
     PowerForm power_form_ = PowerForm::Stable;
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).

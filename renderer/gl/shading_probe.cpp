@@ -3,6 +3,7 @@
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/gl/shader.hpp"
+#include "renderer/shader_features.hpp"
 
 #include "phonglab_shaders.hpp"
 
@@ -49,15 +50,20 @@ const Program& ShadingProbe::program(const std::string& defines) {
     return programs_.emplace(defines, link_program(vertex, fragment, "probe")).first->second;
 }
 
-std::vector<glm::vec4> ShadingProbe::evaluate(const Material& material, const DirectionalLight& light,
+std::vector<glm::vec4> ShadingProbe::evaluate(const Material& material, const Light& light,
                                               std::span<const ShadingInput> inputs, const ProbeSettings& settings) {
     std::vector<glm::vec4> results(inputs.size());
     if (inputs.empty()) return results;
-    std::string defines;
-    if (settings.specular == SpecularModel::Blinn) defines += "#define SPECULAR_BLINN\n";
-    if (settings.power == PowerForm::Naive) defines += "#define NAIVE_POWER\n";
+    // Exactly this light, every term compiled in.
+    ShaderFeatures features;
+    features.specular_model = settings.specular;
+    features.naive_power = settings.power == PowerForm::Naive;
+    features.lights = {light.type};
+    features.output = settings.output;
+    std::string defines = shader_defines(features);
     if (settings.mapped) defines += "#define PROBE_MAPPED\n";
-    if (settings.folding != ProbeFolding::Uniforms) defines += folded_scene_defines(material, light);
+    const std::vector<Light> lights{light};
+    if (settings.folding != ProbeFolding::Uniforms) defines += folded_scene_defines(material, lights, ShaderMode::Specialised);
 
     // One batch through the textures, or one one-pixel draw per input with its values folded.
     const bool fold_inputs = settings.folding == ProbeFolding::All;
@@ -101,7 +107,7 @@ std::vector<glm::vec4> ShadingProbe::evaluate(const Material& material, const Di
         }
         const Program& p = program(draw_defines);
         glUseProgram(p.id());
-        set_shading_uniforms(p.id(), material, light, settings.output, TermSwitches{});
+        set_shading_uniforms(p.id(), material, lights, settings.output, TermSwitches{});
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, normals.id());
         glActiveTexture(GL_TEXTURE1);

@@ -43,7 +43,7 @@ public:
 
     // One result per input: rgb = phong(n, v), linear (or mapped), every term switched on;
     // a = the specular factor. Throws ShaderError or GlError.
-    std::vector<glm::vec4> evaluate(const Material& material, const DirectionalLight& light,
+    std::vector<glm::vec4> evaluate(const Material& material, const Light& light,
                                     std::span<const ShadingInput> inputs, const ProbeSettings& settings);
 
 private:

@@ -35,7 +35,7 @@ void main() {
     vec3 world = (u_model * vec4(p, 1.0)).xyz;
     vec4 clip = u_view_projection * vec4(world, 1.0);
     gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
-    vec3 colour = phong(u_normal_matrix * p, u_eye - world);
+    vec3 colour = phong(world, u_normal_matrix * p, u_eye - world);
 #elif defined(BASELINE_CONSTANT)
     // The benchmark's baseline: the same geometry and pixels, no lighting at all.
     vec3 colour = u_material.diffuse;
@@ -45,9 +45,9 @@ void main() {
     // The face's normal from the screen-space derivatives of the position, turned to the side
     // the triangle's winding calls outside (what the CPU reference's cross(b - a, c - a) is).
     vec3 face = cross(dFdx(v_world_position), dFdy(v_world_position));
-    vec3 colour = phong(gl_FrontFacing ? face : -face, u_eye - v_world_position);
+    vec3 colour = phong(v_world_position, gl_FrontFacing ? face : -face, u_eye - v_world_position);
 #else
-    vec3 colour = phong(v_world_normal, u_eye - v_world_position);
+    vec3 colour = phong(v_world_position, v_world_normal, u_eye - v_world_position);
 #endif
 #ifdef LINEAR_OUTPUT
     frag_colour = vec4(colour, 1.0);  // an RGBA16F target: mapped later (tonemap.frag)

@@ -30,7 +30,7 @@ void main() {
     v_world_position = world.xyz;
     v_world_normal = u_normal_matrix * a_normal;
 #ifdef SHADING_VERTEX
-    v_colour = phong(v_world_normal, u_eye - world.xyz);
+    v_colour = phong(world.xyz, v_world_normal, u_eye - world.xyz);
 #endif
     gl_Position = u_view_projection * world;
 }

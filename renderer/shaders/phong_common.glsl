@@ -1,11 +1,17 @@
-// Shared by phong.vert, phong.frag and tonemap.frag (after the #version line, the variant's
-// #defines and phong_model.glsl, whose guards and factors are the CPU reference's too):
-//   I = max(n.l,0) s_d*m_d + spec s_s*m_s + s_a*m_a + m_e,
+// Shared by phong.vert, phong.frag, tonemap.frag and probe.frag (after the #version line, the
+// variant's #defines and phong_model.glsl, whose guards and factors are the CPU reference's too):
+//   I = m_e + sum over the lights of w (s_a*m_a + max(n.l,0) s_d*m_d + spec s_s*m_s),
 //   spec = max(r.v,0)^sh with r = 2n(n.l) - l            (Phong), or
 //        = max(n.h,0)^(4 sh) with h = normalize(l + v)   (SPECULAR_BLINN),
-//   zero where n.l <= 0.
-// FOLDED_MATERIAL and FOLDED_LIGHT, when defined, are the scene's values as constructor
-// expressions: the values are then constants the compiler folds, not uniforms.
+//   zero where n.l <= 0; w the light's attenuation times its spot cone (1 for directional).
+//
+// Two ways to build it (renderer/shader_features.hpp writes the #defines):
+//   specialised: LIGHT_COUNT lights of types LIGHT_TYPE_0.. unrolled below, and only the terms
+//     named by TERM_DIFFUSE, TERM_SPECULAR, TERM_AMBIENT, TERM_EMISSIVE;
+//   GENERIC_SHADER: up to 8 lights of any type in a loop (u_light_count, each light's type a
+//     uniform), every term computed and weighted by u_terms.
+// FOLDED_MATERIAL and FOLDED_LIGHTS, when defined, are the scene's values as constructor
+// expressions: constants the compiler folds, instead of uniforms.
 
 struct Material {
     vec3 ambient;   // m_a
@@ -14,24 +20,40 @@ struct Material {
     vec3 emissive;  // m_e
     float shininess;
 };
-struct DirectionalLight {
-    vec3 direction;  // l, unit length, towards the light (normalised on the CPU)
-    vec3 ambient;    // s_a
-    vec3 diffuse;    // s_d
-    vec3 specular;   // s_s
+struct Light {
+    vec3 position;     // point and spot
+    vec3 direction;    // unit: towards a directional light; a spot's axis, towards the spot
+    vec3 ambient;      // s_a
+    vec3 diffuse;      // s_d
+    vec3 specular;     // s_s
+    vec3 attenuation;  // k_c, k_l, k_q
+    float cos_inner;   // spot cone, cosines of the half-angles
+    float cos_outer;
+    int type;          // kDirectional, kPoint, kSpot
 };
+
+#ifdef GENERIC_SHADER
+#define LIGHT_ARRAY_SIZE 8
+#else
+#define LIGHT_ARRAY_SIZE LIGHT_COUNT
+#endif
 
 #ifdef FOLDED_MATERIAL
 const Material u_material = FOLDED_MATERIAL;
-const DirectionalLight u_light = FOLDED_LIGHT;
+#if LIGHT_ARRAY_SIZE > 0
+const Light u_lights[LIGHT_ARRAY_SIZE] = FOLDED_LIGHTS;
+#endif
 #else
 uniform Material u_material;
-uniform DirectionalLight u_light;
+#if LIGHT_ARRAY_SIZE > 0
+uniform Light u_lights[LIGHT_ARRAY_SIZE];
+#endif
 #endif
 uniform vec3 u_eye;
-uniform vec4 u_terms;     // 1 or 0: diffuse, specular, ambient, emissive switched on
-uniform int u_tone_map;   // 0 clamp, 1 Reinhard
-uniform int u_encoding;   // 0 linear, 1 sRGB
+uniform int u_light_count;  // GENERIC_SHADER: how many of u_lights exist
+uniform vec4 u_terms;       // GENERIC_SHADER: 1 or 0: diffuse, specular, ambient, emissive on
+uniform int u_tone_map;     // 0 clamp, 1 Reinhard
+uniform int u_encoding;     // 0 linear, 1 sRGB
 
 #ifdef SPECULAR_BLINN
 const bool kBlinn = true;
@@ -43,19 +65,95 @@ const bool kStablePower = false;  // pow(max(r.v, 0), sh): only for measuring wh
 #else
 const bool kStablePower = true;
 #endif
+#if defined(GENERIC_SHADER) || defined(TERM_SPECULAR)
+const bool kSpecularTerm = true;
+#else
+const bool kSpecularTerm = false;  // the power is never computed
+#endif
 
-// The linear colour of a surface point with normal n seen along v (towards the eye); neither
-// needs to be unit length.
-vec3 phong(vec3 n, vec3 v) {
-    vec2 f = phong_factors(safe_normalize(n), u_light.direction, safe_normalize(v), u_material.shininess,
-                           kBlinn, kStablePower);
-    vec3 diffuse = f.x * u_light.diffuse * u_material.diffuse;
-    vec3 specular = f.y * u_light.specular * u_material.specular;
-    vec3 ambient = u_light.ambient * u_material.ambient;
-    return max(u_terms.x * diffuse + u_terms.y * specular + u_terms.z * ambient +
-               u_terms.w * u_material.emissive, vec3(0.0));
+// One light's colour at p (n and v unit or zero); `type` a constant in specialised shaders.
+vec3 light_colour(Light light, int type, vec3 p, vec3 n, vec3 v) {
+    vec3 f = light_factors(type, light.position, light.direction, light.attenuation, light.cos_inner,
+                           light.cos_outer, p, n, v, u_material.shininess, kBlinn, kStablePower, kSpecularTerm);
+    vec3 c = vec3(0.0);
+#ifdef GENERIC_SHADER
+    c += u_terms.x * f.x * light.diffuse * u_material.diffuse;
+    c += u_terms.y * f.y * light.specular * u_material.specular;
+    c += u_terms.z * light.ambient * u_material.ambient;
+#else
+#ifdef TERM_DIFFUSE
+    c += f.x * light.diffuse * u_material.diffuse;
+#endif
+#ifdef TERM_SPECULAR
+    c += f.y * light.specular * u_material.specular;
+#endif
+#ifdef TERM_AMBIENT
+    c += light.ambient * u_material.ambient;
+#endif
+#endif
+    return f.z * c;
 }
 
+// The linear colour of surface point p with normal n seen along v (towards the eye); neither
+// needs to be unit length.
+vec3 phong(vec3 p, vec3 n, vec3 v) {
+    n = safe_normalize(n);
+    v = safe_normalize(v);
+    vec3 sum = vec3(0.0);
+#ifdef GENERIC_SHADER
+    for (int i = 0; i < LIGHT_ARRAY_SIZE; ++i) {
+        if (i >= u_light_count) break;
+        sum += light_colour(u_lights[i], u_lights[i].type, p, n, v);
+    }
+    sum += u_terms.w * u_material.emissive;
+#else
+#if LIGHT_COUNT > 0
+    sum += light_colour(u_lights[0], LIGHT_TYPE_0, p, n, v);
+#endif
+#if LIGHT_COUNT > 1
+    sum += light_colour(u_lights[1], LIGHT_TYPE_1, p, n, v);
+#endif
+#if LIGHT_COUNT > 2
+    sum += light_colour(u_lights[2], LIGHT_TYPE_2, p, n, v);
+#endif
+#if LIGHT_COUNT > 3
+    sum += light_colour(u_lights[3], LIGHT_TYPE_3, p, n, v);
+#endif
+#if LIGHT_COUNT > 4
+    sum += light_colour(u_lights[4], LIGHT_TYPE_4, p, n, v);
+#endif
+#if LIGHT_COUNT > 5
+    sum += light_colour(u_lights[5], LIGHT_TYPE_5, p, n, v);
+#endif
+#if LIGHT_COUNT > 6
+    sum += light_colour(u_lights[6], LIGHT_TYPE_6, p, n, v);
+#endif
+#if LIGHT_COUNT > 7
+    sum += light_colour(u_lights[7], LIGHT_TYPE_7, p, n, v);
+#endif
+#ifdef TERM_EMISSIVE
+    sum += u_material.emissive;
+#endif
+#endif
+    return min(max(sum, vec3(0.0)), vec3(kMaxLinear));
+}
+
+// The output mapping: from u_tone_map and u_encoding in the generic shader, compiled in
+// (OUTPUT_REINHARD, OUTPUT_SRGB) in a specialised one.
 vec3 map_output(vec3 c) {
+#ifdef GENERIC_SHADER
     return map_colour(c, u_tone_map == 1, u_encoding == 1);
+#else
+#ifdef OUTPUT_REINHARD
+    const bool reinhard = true;
+#else
+    const bool reinhard = false;
+#endif
+#ifdef OUTPUT_SRGB
+    const bool srgb = true;
+#else
+    const bool srgb = false;
+#endif
+    return map_colour(c, reinhard, srgb);
+#endif
 }

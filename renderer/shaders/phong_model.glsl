@@ -106,6 +106,53 @@ PL_FN vec2 phong_factors(vec3 n, vec3 l, vec3 v, real shininess, bool blinn, boo
     return vec2(max(n_dot_l, PL_REAL(0)), specular);
 }
 
+// --- Lights ---------------------------------------------------------------------------------
+// Light types, as LightType in renderer/model.hpp.
+PL_CONST int kDirectional = 0;
+PL_CONST int kPoint = 1;
+PL_CONST int kSpot = 2;
+
+// 1 / (k_c + k_l d + k_q d^2). Validation keeps k_c >= 1e-3; the floor here only makes the
+// guard unconditional.
+PL_CONST real kMinAttenuationDenominator = PL_REAL(1e-6);
+
+PL_FN real attenuation_at(vec3 k, real d) {
+    return PL_REAL(1) / max(k.x + (k.y + k.z * d) * d, kMinAttenuationDenominator);
+}
+
+// The spot's cone at a direction whose cosine to the axis is c: 0 outside the outer cone, 1
+// inside the inner, a smoothstep between (written out: GLSL's smoothstep is undefined when its
+// edges meet). Equal cones are a hard edge.
+PL_FN real spot_cone(real c, real cos_inner, real cos_outer) {
+    real width = cos_inner - cos_outer;
+    if (!(width > PL_REAL(1e-7))) return c >= cos_outer ? PL_REAL(1) : PL_REAL(0);
+    real t = min(max((c - cos_outer) / width, PL_REAL(0)), PL_REAL(1));
+    return t * t * (PL_REAL(3) - PL_REAL(2) * t);
+}
+
+// One light at surface point p with unit (or zero) n and v: x the diffuse factor, y the
+// specular factor, z the light's weight (attenuation times cone; 1 for a directional light),
+// which multiplies all three of its terms. `axis`: the light's direction, unit length (towards
+// the light: for a spot, from what it lights back to it). A point exactly at a point light has
+// no l: no diffuse, no highlight. `with_specular` false skips the power (a specular term that is
+// off or black).
+PL_FN vec3 light_factors(int type, vec3 position, vec3 axis, vec3 k, real cos_inner, real cos_outer, vec3 p,
+                         vec3 n, vec3 v, real shininess, bool blinn, bool stable, bool with_specular) {
+    vec3 l = axis;
+    real weight = PL_REAL(1);
+    if (type != kDirectional) {
+        vec3 to_light = position - p;
+        l = safe_normalize(to_light);
+        weight = attenuation_at(k, sqrt(dot(to_light, to_light)));
+        if (type == kSpot) weight = weight * spot_cone(dot(l, axis), cos_inner, cos_outer);
+    }
+    vec2 f = phong_factors(n, l, v, shininess, blinn, stable);
+    return vec3(f.x, with_specular ? f.y : PL_REAL(0), weight);
+}
+
+// The largest linear value a colour is given: half float's maximum, what an RGBA16F target holds.
+PL_CONST real kMaxLinear = PL_REAL(65504);
+
 // The output mapping: tone map (what happens above 1), then the encoding. In [0, 1].
 PL_FN real srgb_encode(real c) {
     return c <= PL_REAL(0.0031308) ? PL_REAL(12.92) * c

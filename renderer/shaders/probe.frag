@@ -1,7 +1,7 @@
 // The shading probe (renderer/gl/shading_probe.hpp): evaluates the model of phong_model.glsl at
 // arbitrary inputs, one per pixel of an RGBA32F target, so what the GPU computes can be
-// compared with the CPU reference number by number. rgb: phong(n, v), linear, or mapped with
-// PROBE_MAPPED; a: the specular factor. PROBE_N and PROBE_V, when defined, are the inputs as
+// compared with the CPU reference number by number. rgb: phong(0, n, v) with the scene's
+// lights, linear, or mapped with PROBE_MAPPED; a: the first light's specular factor. PROBE_N and PROBE_V, when defined, are the inputs as
 // constants (one pixel), so the compiler can fold the whole evaluation.
 
 uniform sampler2D u_normals;  // RGB32F: the n of each pixel, as the fragment shader would get it
@@ -18,9 +18,11 @@ void main() {
     vec3 n = texelFetch(u_normals, p, 0).xyz;
     vec3 v = texelFetch(u_views, p, 0).xyz;
 #endif
-    vec2 f = phong_factors(safe_normalize(n), u_light.direction, safe_normalize(v), u_material.shininess,
-                           kBlinn, kStablePower);
-    vec3 c = phong(n, v);
+    Light light = u_lights[0];
+    vec3 f = light_factors(light.type, light.position, light.direction, light.attenuation, light.cos_inner,
+                           light.cos_outer, vec3(0.0), safe_normalize(n), safe_normalize(v), u_material.shininess,
+                           kBlinn, kStablePower, true);
+    vec3 c = phong(vec3(0.0), n, v);
 #ifdef PROBE_MAPPED
     c = map_output(c);
 #endif

@@ -85,15 +85,15 @@ const Case kCases[] = {
     {"shininess_128", [](Scene& s) { s.material.shininess = 128; }},
     {"shininess_1024", [](Scene& s) {
          s.material.shininess = 1024;
-         s.light.direction = {0.2f, 0.3f, 1.0f};  // put the tiny highlight well inside the disc
+         s.lights[0].direction = {0.2f, 0.3f, 1.0f};  // put the tiny highlight well inside the disc
      }},
-    {"light_from_side", [](Scene& s) { s.light.direction = {1, 0, 0}; }},
-    {"light_from_behind", [](Scene& s) { s.light.direction = {0.3f, 0.2f, -1}; }},
-    {"light_head_on", [](Scene& s) { s.light.direction = {0, 0, 1}; }},
+    {"light_from_side", [](Scene& s) { s.lights[0].direction = {1, 0, 0}; }},
+    {"light_from_behind", [](Scene& s) { s.lights[0].direction = {0.3f, 0.2f, -1}; }},
+    {"light_head_on", [](Scene& s) { s.lights[0].direction = {0, 0, 1}; }},
     {"coloured_lights", [](Scene& s) {
-         s.light.diffuse = {1.0f, 0.4f, 0.1f};
-         s.light.specular = {0.2f, 0.5f, 1.0f};
-         s.light.ambient = {0.0f, 0.2f, 0.1f};
+         s.lights[0].diffuse = {1.0f, 0.4f, 0.1f};
+         s.lights[0].specular = {0.2f, 0.5f, 1.0f};
+         s.lights[0].ambient = {0.0f, 0.2f, 0.1f};
          s.material.diffuse = {0.6f, 0.8f, 0.9f};
          s.material.ambient = {1, 1, 1};
      }},
@@ -103,7 +103,7 @@ const Case kCases[] = {
      }},
     {"emissive_hdr_reinhard", [](Scene& s) {
          s.material.emissive = {0.5f, 0.1f, 0.0f};
-         s.light.diffuse = {4, 4, 4};
+         s.lights[0].diffuse = {4, 4, 4};
          s.output.tone_map = ToneMap::Reinhard;
      }},
     {"srgb_encoding", [](Scene& s) { s.output.encoding = Encoding::Srgb; }},
@@ -148,7 +148,7 @@ const Case kCases[] = {
     {"msaa4", [](Scene& s) { s.quality.msaa = 4; }},
     {"float_target_hdr_reinhard", [](Scene& s) {
          s.quality.float_target = true;
-         s.light.diffuse = {6, 6, 6};
+         s.lights[0].diffuse = {6, 6, 6};
          s.output.tone_map = ToneMap::Reinhard;
      }},
     {"float_target_msaa4_srgb", [](Scene& s) {
@@ -168,7 +168,7 @@ const Case kCases[] = {
     {"exact_sphere_camera_inside", [](Scene& s) {
          s.quality.exact_sphere = true;
          s.camera.distance = 0.8;  // the eye inside the sphere: only the box's far faces help
-         s.light.direction = {0, 0, -1};
+         s.lights[0].direction = {0, 0, -1};
      }},
     {"camera_orbit", [](Scene& s) {
          s.camera.azimuth_deg = 60;

@@ -118,7 +118,7 @@ TEST(StabilityGpu, TheStablePowerKeepsItsDigitsAtHighShininess) {
         const std::vector<ShadingInput> inputs = stability::highlight_inputs(sh, 16384, 5);
         Material m;
         m.shininess = static_cast<float>(sh);
-        DirectionalLight light;
+        Light light;
         light.direction = stability::kHighlightLight;
         stability::PowerError error[2];
         for (PowerForm form : {PowerForm::Stable, PowerForm::Naive}) {
@@ -188,14 +188,14 @@ std::vector<PictureCase> picture_cases() {
               std::pair{"light behind", glm::vec3(0.3f, 0.2f, -1.0f)}}) {
             Scene s;
             s.material.shininess = sh;
-            s.light.direction = direction;
+            s.lights[0].direction = direction;
             cases.push_back({"sh " + std::to_string(sh) + ", " + light_name, s});
         }
     }
     Scene hdr;
     hdr.material.diffuse = hdr.material.specular = hdr.material.ambient = hdr.material.emissive =
         glm::vec3(float(kMaxColourComponent));
-    hdr.light.diffuse = hdr.light.specular = glm::vec3(float(kMaxColourComponent));
+    hdr.lights[0].diffuse = hdr.lights[0].specular = glm::vec3(float(kMaxColourComponent));
     hdr.output.tone_map = ToneMap::Reinhard;
     cases.push_back({"colours at the HDR bound, Reinhard", hdr});
     for (const auto& [scale_name, scale, rotation] :

@@ -75,10 +75,10 @@ inline Scene distinctive_scene() {
     Scene s;
     s.material.ambient = {0.01f, 0.02f, 0.03f};
     s.material.shininess = 77.0f;
-    s.light.direction = {0.25f, -0.5f, 2.0f};
-    s.light.ambient = {0.33f, 0.34f, 0.35f};
-    s.light.diffuse = {2.0f, 3.0f, 4.0f};
-    s.light.specular = {0.6f, 0.7f, 0.8f};
+    s.lights[0].direction = {0.25f, -0.5f, 2.0f};
+    s.lights[0].ambient = {0.33f, 0.34f, 0.35f};
+    s.lights[0].diffuse = {2.0f, 3.0f, 4.0f};
+    s.lights[0].specular = {0.6f, 0.7f, 0.8f};
     s.shape = phonglab::Shape::Cube;
     s.tessellation = 6;
     s.background = {0.9f, 0.8f, 0.7f};

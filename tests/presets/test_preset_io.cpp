@@ -21,10 +21,10 @@ TEST(PresetIo, DefaultPresetLoadsWithItsValues) {
     EXPECT_EQ(s.material.specular, glm::vec3(0.5f, 0.5f, 0.5f));
     EXPECT_EQ(s.material.emissive, glm::vec3(0.0f));
     EXPECT_EQ(s.material.shininess, 32.0f);
-    EXPECT_EQ(s.light.direction, glm::vec3(-1.0f, 1.0f, 1.0f));
-    EXPECT_EQ(s.light.ambient, glm::vec3(0.15f));
-    EXPECT_EQ(s.light.diffuse, glm::vec3(1.0f));
-    EXPECT_EQ(s.light.specular, glm::vec3(1.0f));
+    EXPECT_EQ(s.lights[0].direction, glm::vec3(-1.0f, 1.0f, 1.0f));
+    EXPECT_EQ(s.lights[0].ambient, glm::vec3(0.15f));
+    EXPECT_EQ(s.lights[0].diffuse, glm::vec3(1.0f));
+    EXPECT_EQ(s.lights[0].specular, glm::vec3(1.0f));
     EXPECT_FALSE(phonglab::validate(s).has_value());
 }
 
@@ -32,7 +32,7 @@ TEST(PresetIo, DefaultPresetMatchesTheBuiltInDefaults) {
     // default.json states the same values as Scene{} (model.hpp); the two must not drift apart.
     const Preset p = expect_preset(load_preset(default_path(), distinctive_scene()));
     EXPECT_EQ(p.scene.material, Scene{}.material);
-    EXPECT_EQ(p.scene.light, Scene{}.light);
+    EXPECT_EQ(p.scene.lights, Scene{}.lights);
 }
 
 TEST(PresetIo, ParseAndLoadAgree) {
@@ -57,7 +57,7 @@ TEST(PresetIo, MinimalPresetReadsTheMaterialAndKeepsTheBaseForTheRest) {
     EXPECT_EQ(p.scene.material.emissive, glm::vec3(0.0f, 0.0f, 0.25f));
     EXPECT_EQ(p.scene.material.shininess, 12.5f);
     // No light, no view: every one of those values is the base's.
-    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_EQ(p.scene.lights, base.lights);
     EXPECT_EQ(p.scene.camera, base.camera);
     EXPECT_EQ(p.scene.model, base.model);
     EXPECT_EQ(p.scene.shape, base.shape);
@@ -71,7 +71,7 @@ TEST(PresetIo, MinimalPresetReadsTheMaterialAndKeepsTheBaseForTheRest) {
 
 TEST(PresetIo, DefaultBaseIsTheBuiltInScene) {
     const Preset p = expect_preset(parse_preset(minimal(), "m.json"));
-    EXPECT_EQ(p.scene.light, Scene{}.light);
+    EXPECT_EQ(p.scene.lights, Scene{}.lights);
     EXPECT_EQ(p.scene.camera, Scene{}.camera);
     EXPECT_EQ(p.scene.shape, Scene{}.shape);
 }
@@ -80,10 +80,10 @@ TEST(PresetIo, PartialLightKeepsTheBaseForTheMissingFields) {
     const Scene base = distinctive_scene();
     const PresetResult r = parse_preset(minimal("", R"(, "light": {"diffuse": [0.5, 0.5, 0.5]})"), "l.json", base);
     const Preset p = expect_preset(r);
-    EXPECT_EQ(p.scene.light.diffuse, glm::vec3(0.5f));
-    EXPECT_EQ(p.scene.light.direction, base.light.direction);
-    EXPECT_EQ(p.scene.light.ambient, base.light.ambient);
-    EXPECT_EQ(p.scene.light.specular, base.light.specular);
+    EXPECT_EQ(p.scene.lights[0].diffuse, glm::vec3(0.5f));
+    EXPECT_EQ(p.scene.lights[0].direction, base.lights[0].direction);
+    EXPECT_EQ(p.scene.lights[0].ambient, base.lights[0].ambient);
+    EXPECT_EQ(p.scene.lights[0].specular, base.lights[0].specular);
 }
 
 TEST(PresetIo, ViewIsRead) {
@@ -107,7 +107,7 @@ TEST(PresetIo, ViewIsRead) {
     EXPECT_EQ(p.scene.output.encoding, phonglab::Encoding::Srgb);
     EXPECT_EQ(p.scene.quality.frequency, phonglab::ShadingFrequency::Flat);
     EXPECT_EQ(p.scene.quality.specular, phonglab::SpecularModel::Phong);
-    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_EQ(p.scene.lights, base.lights);
     EXPECT_TRUE(p.warnings.empty());
 }
 
@@ -388,7 +388,7 @@ TEST_F(PresetFiles, LoadKeepsTheBaseForLeftOutParts) {
     const Scene base = distinctive_scene();
     const PresetResult r = load_preset(path, base);
     const Preset p = expect_preset(r);
-    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_EQ(p.scene.lights, base.lights);
     EXPECT_EQ(p.scene.shape, phonglab::Shape::Cube);
     EXPECT_EQ(p.scene.material.shininess, 12.5f);
 }

@@ -104,10 +104,10 @@ TEST(PresetLibrary, ClassicMaterialsCarryTheReferenceLighting) {
     for (const Classic& c : kClassics) {
         SCOPED_TRACE(c.file);
         const Preset p = load_library(c.file);
-        EXPECT_EQ(p.scene.light.direction, glm::vec3(0.0f, 3.0f, 3.0f));
-        EXPECT_EQ(p.scene.light.ambient, glm::vec3(0.2f));
-        EXPECT_EQ(p.scene.light.diffuse, glm::vec3(1.0f));
-        EXPECT_EQ(p.scene.light.specular, glm::vec3(1.0f));
+        EXPECT_EQ(p.scene.lights[0].direction, glm::vec3(0.0f, 3.0f, 3.0f));
+        EXPECT_EQ(p.scene.lights[0].ambient, glm::vec3(0.2f));
+        EXPECT_EQ(p.scene.lights[0].diffuse, glm::vec3(1.0f));
+        EXPECT_EQ(p.scene.lights[0].specular, glm::vec3(1.0f));
         EXPECT_EQ(p.sections, (phonglab::PresetSections{.light = true, .view = false})) << "no view: the user's stays";
     }
 }

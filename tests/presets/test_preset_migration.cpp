@@ -25,10 +25,10 @@ TEST(PresetMigration, V0FixtureLoadsAsTheLibrarysGold) {
     EXPECT_TRUE(old.warnings.empty());
     EXPECT_EQ(old.scene.material, gold.scene.material);
     EXPECT_EQ(old.scene.material.shininess, 51.2f);
-    EXPECT_EQ(old.scene.light.direction, glm::vec3(0.0f, 3.0f, 3.0f));
+    EXPECT_EQ(old.scene.lights[0].direction, glm::vec3(0.0f, 3.0f, 3.0f));
     // Version 0 had only the direction: the rest of the light, and the view, are the base's.
-    EXPECT_EQ(old.scene.light.ambient, base.light.ambient);
-    EXPECT_EQ(old.scene.light.diffuse, base.light.diffuse);
+    EXPECT_EQ(old.scene.lights[0].ambient, base.lights[0].ambient);
+    EXPECT_EQ(old.scene.lights[0].diffuse, base.lights[0].diffuse);
     EXPECT_EQ(old.scene.camera, base.camera);
     EXPECT_EQ(old.sections, (phonglab::PresetSections{.light = true, .view = false}));
     EXPECT_TRUE(old.name.empty());
@@ -42,7 +42,7 @@ TEST(PresetMigration, SavingAMigratedPresetWritesTheCurrentVersion) {
     const Preset now = expect_preset(parse_preset(std::get<std::string>(text), "now.json"));
     EXPECT_EQ(now.file_version, phonglab::kPresetVersion);
     EXPECT_EQ(now.scene.material, old.scene.material);
-    EXPECT_EQ(now.scene.light, old.scene.light);
+    EXPECT_EQ(now.scene.lights, old.scene.lights);
     EXPECT_TRUE(contains(std::get<std::string>(text), "\"version\": 1,\n")) << std::get<std::string>(text);
 }
 
@@ -52,7 +52,7 @@ TEST(PresetMigration, V0WithoutALightKeepsTheBaseLight) {
     EXPECT_EQ(p.scene.material.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
     EXPECT_EQ(p.scene.material.emissive, glm::vec3(0.0f, 0.0f, 0.25f));
     EXPECT_EQ(p.scene.material.shininess, 12.5f);
-    EXPECT_EQ(p.scene.light, base.light);
+    EXPECT_EQ(p.scene.lights, base.lights);
     EXPECT_FALSE(p.sections.light);
 }
 

@@ -51,7 +51,7 @@ struct ScopedFault {
 // not part of the format.
 void expect_same_saved_values(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.material, b.material);
-    EXPECT_EQ(a.light, b.light);
+    EXPECT_EQ(a.lights, b.lights);
     EXPECT_EQ(a.shape, b.shape);
     EXPECT_EQ(a.tessellation, b.tessellation);
     EXPECT_EQ(a.background, b.background);
@@ -181,7 +181,7 @@ TEST(PresetSave, RefusesWhatWouldNotLoad) {
     n.scene.material.diffuse.y = std::numeric_limits<float>::quiet_NaN();
     EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
     n.scene.material.diffuse.y = 0.5f;
-    n.scene.light.direction = glm::vec3(0.0f);
+    n.scene.lights[0].direction = glm::vec3(0.0f);
     EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
 }
 
@@ -205,7 +205,7 @@ TEST(PresetSave, EdgeValuesRoundTrip) {
     p.scene.material.specular = {std::nextafter(1.0f, 2.0f), std::nextafter(1.0f, 0.0f), 1e-38f};
     p.scene.material.emissive = {64.0f, 0.0f, 3.4028e-30f};
     p.scene.material.shininess = std::nextafter(10000.0f, 0.0f);
-    p.scene.light.direction = {-1e6f, 1e-30f, -0.0f};
+    p.scene.lights[0].direction = {-1e6f, 1e-30f, -0.0f};
     p.scene.camera.distance = std::nextafter(50.0, 0.0);
     p.scene.camera.azimuth_deg = -360.0;
     p.scene.camera.elevation_deg = 0.1 + 0.2;
@@ -286,10 +286,10 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         p.name = "scene " + std::to_string(i);
         Scene& s = p.scene;
         s.material = {colour(), colour(), colour(), colour(), i % 2 ? any_float(10000.0f) : static_cast<float>(uniform(0, 10000))};
-        s.light.direction = {static_cast<float>(uniform(-1e6, 1e6)), any_float(1e6f), -any_float(1.0f)};
-        s.light.ambient = colour();
-        s.light.diffuse = colour();
-        s.light.specular = colour();
+        s.lights[0].direction = {static_cast<float>(uniform(-1e6, 1e6)), any_float(1e6f), -any_float(1.0f)};
+        s.lights[0].ambient = colour();
+        s.lights[0].diffuse = colour();
+        s.lights[0].specular = colour();
         s.shape = static_cast<phonglab::Shape>(rng() % 4);
         s.tessellation = static_cast<int>(rng() % 8);
         s.background = colour();
@@ -307,7 +307,7 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         const Preset back = expect_preset(parse_preset(text, "rt.json"));
         EXPECT_EQ(back.scene.material, s.material);
         if (p.sections.light) {
-            EXPECT_EQ(back.scene.light, s.light);
+            EXPECT_EQ(back.scene.lights, s.lights);
         }
         if (p.sections.view) {
             EXPECT_EQ(back.scene.camera, s.camera);

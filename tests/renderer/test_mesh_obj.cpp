@@ -3,16 +3,21 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #ifndef PHONGLAB_SOURCE_DIR
 #error "PHONGLAB_SOURCE_DIR must name the source tree (the build defines it)"
@@ -154,6 +159,75 @@ TEST(LoadObj, BadIndexInAQuadIsAnErrorToo) {
     expect_error("bad_index_quad.obj", ":7: position index 9 out of range");
 }
 
+TEST(LoadObj, TextureCoordinatesAreReadAsWritten) {
+    const ObjLoadResult result = load_ok("quad_uv.obj", /*normalize=*/false);
+    ASSERT_TRUE(result.mesh);
+    const Mesh& mesh = *result.mesh;
+    EXPECT_TRUE(result.warnings.empty());
+    EXPECT_EQ(mesh.indices.size(), 3U * 2U);
+    ASSERT_EQ(mesh.vertices.size(), 4U);
+    check_mesh(mesh);
+    // Corner position -> the vt it names (v not flipped; the third vt component dropped).
+    const std::map<std::pair<float, float>, glm::vec2> expected = {
+        {{0.0f, 0.0f}, {0.25f, 0.0f}},
+        {{1.0f, 0.0f}, {1.0f, 0.0f}},
+        {{1.0f, 1.0f}, {1.0f, 1.0f}},
+        {{0.0f, 1.0f}, {0.0f, 1.0f}},
+    };
+    for (const Vertex& v : mesh.vertices) {
+        const auto it = expected.find({v.position.x, v.position.y});
+        ASSERT_NE(it, expected.end()) << v.position.x << ", " << v.position.y;
+        EXPECT_EQ(v.uv, it->second) << v.position.x << ", " << v.position.y;
+    }
+}
+
+TEST(LoadObj, FilesWithoutTextureCoordinatesGiveZeros) {
+    for (const char* name : {"cube.obj", "tetrahedron.obj", "quad.obj", "hexagon.obj"}) {
+        SCOPED_TRACE(name);
+        const ObjLoadResult result = load_ok(name);
+        ASSERT_TRUE(result.mesh);
+        for (const Vertex& v : result.mesh->vertices) ASSERT_EQ(v.uv, glm::vec2(0.0f));
+    }
+}
+
+TEST(LoadObj, APositionWithTwoTextureCoordinatesIsTwoVertices) {
+    const ObjLoadResult result = load_ok("uv_seam.obj", /*normalize=*/false);
+    ASSERT_TRUE(result.mesh);
+    const Mesh& mesh = *result.mesh;
+    EXPECT_EQ(mesh.indices.size(), 3U * 2U);
+    // Positions 1 and 4 once each, 2 once (the same vt in both triangles), 3 twice.
+    ASSERT_EQ(mesh.vertices.size(), 5U);
+    check_mesh(mesh);
+    const auto corner = [&mesh](std::size_t k) { return mesh.vertices[mesh.indices[k]]; };
+    EXPECT_EQ(mesh.indices[1], mesh.indices[3]);  // position 2 shared
+    EXPECT_NE(mesh.indices[2], mesh.indices[5]);  // position 3 split
+    EXPECT_EQ(corner(2).position, corner(5).position);
+    EXPECT_EQ(corner(2).normal, corner(5).normal);
+    EXPECT_EQ(corner(0).uv, glm::vec2(0.0f, 0.0f));
+    EXPECT_EQ(corner(1).uv, glm::vec2(0.5f, 0.0f));
+    EXPECT_EQ(corner(2).uv, glm::vec2(0.0f, 0.5f));
+    EXPECT_EQ(corner(4).uv, glm::vec2(0.5f, 0.5f));
+    EXPECT_EQ(corner(5).uv, glm::vec2(1.0f, 0.75f));
+}
+
+TEST(LoadObj, BadTextureCoordinateIndexNamesPathAndLine) {
+    const std::filesystem::path path = fixture("bad_texcoord_index.obj");
+    EXPECT_EQ(load_obj(path).error,
+              path.string() +
+                  ":8: texture coordinate index 3 out of range (the file has 2 texture "
+                  "coordinates)");
+    const std::filesystem::path relative = fixture("bad_texcoord_index_with_normal.obj");
+    EXPECT_EQ(load_obj(relative).error,
+              relative.string() +
+                  ":7: texture coordinate index -3 out of range (the file has 1 texture "
+                  "coordinate)");
+}
+
+TEST(LoadObj, InfiniteTextureCoordinateIsAnError) {
+    const std::filesystem::path path = fixture("infinite_texcoord.obj");
+    EXPECT_EQ(load_obj(path).error, path.string() + ": a texture coordinate is not a finite number");
+}
+
 TEST(LoadObj, BadNormalIndexNamesPathAndLine) {
     expect_error("bad_normal_index.obj", ":7: normal index 2 out of range");
 }
@@ -194,26 +268,46 @@ TEST(LoadObj, TooManyTriangles) {
     EXPECT_EQ(kMaxObjTriangles, 20'000'000U);
 }
 
-// Writes `mesh` as OBJ (with or without its normals) to a temporary file.
-std::filesystem::path write_obj(const Mesh& mesh, const std::string& name, bool with_normals) {
+// Writes `mesh` as OBJ to a temporary file: each vertex a `v`, and with_normals a `vn`,
+// with_uvs a `vt`, all with the vertex's index; or, weld_positions (without normals or
+// uvs), one `v` per distinct position, as a modelling program would write the same surface.
+std::filesystem::path write_obj(const Mesh& mesh, const std::string& name, bool with_normals,
+                                bool with_uvs = false, bool weld_positions = false) {
     const std::filesystem::path path = std::filesystem::path{::testing::TempDir()} / name;
     std::ofstream out{path};
     char line[160];
-    for (const Vertex& v : mesh.vertices) {
+    std::vector<std::uint32_t> position_of(mesh.vertices.size());
+    std::map<std::array<float, 3>, std::uint32_t> welded;
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const Vertex& v = mesh.vertices[i];
+        const std::array<float, 3> key{v.position.x, v.position.y, v.position.z};
+        const auto [it, inserted] =
+            welded.try_emplace(key, static_cast<std::uint32_t>(weld_positions ? welded.size() : i));
+        position_of[i] = weld_positions ? it->second : static_cast<std::uint32_t>(i);
+        if (weld_positions && !inserted) continue;
         std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", static_cast<double>(v.position.x),
                       static_cast<double>(v.position.y), static_cast<double>(v.position.z));
         out << line;
-        if (!with_normals) continue;
-        std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n", static_cast<double>(v.normal.x),
-                      static_cast<double>(v.normal.y), static_cast<double>(v.normal.z));
-        out << line;
+        if (with_normals) {
+            std::snprintf(line, sizeof line, "vn %.9g %.9g %.9g\n",
+                          static_cast<double>(v.normal.x), static_cast<double>(v.normal.y),
+                          static_cast<double>(v.normal.z));
+            out << line;
+        }
+        if (with_uvs) {
+            std::snprintf(line, sizeof line, "vt %.9g %.9g\n", static_cast<double>(v.uv.x),
+                          static_cast<double>(v.uv.y));
+            out << line;
+        }
     }
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
         out << 'f';
         for (std::size_t k = 0; k < 3; ++k) {
-            const std::uint32_t i = mesh.indices[t + k] + 1;
-            out << ' ' << i;
-            if (with_normals) out << "//" << i;
+            const std::uint32_t vertex = mesh.indices[t + k];
+            const std::uint32_t i = vertex + 1;  // OBJ counts from 1
+            out << ' ' << position_of[vertex] + 1;
+            if (with_uvs) out << '/' << i;
+            if (with_normals) out << (with_uvs ? "/" : "//") << i;
         }
         out << '\n';
     }
@@ -234,17 +328,41 @@ TEST(LoadObj, TorusRoundTripsWithNormals) {
         const Vertex& want = torus.vertices[torus.indices[k]];
         ASSERT_EQ(got.position, want.position) << "corner " << k;
         ASSERT_NEAR(glm::length(to_d(got.normal) - to_d(want.normal)), 0.0, 1e-6) << "corner " << k;
+        ASSERT_EQ(got.uv, glm::vec2(0.0f)) << "corner " << k;  // no vt in the file
+    }
+}
+
+TEST(LoadObj, SphereRoundTripsWithUvsAndNormals) {
+    const Mesh sphere = make_sphere(2);
+    const std::filesystem::path path =
+        write_obj(sphere, "phonglab_sphere_uvs.obj", /*with_normals=*/true, /*with_uvs=*/true);
+    const ObjLoadResult result = load_obj(path, /*normalize=*/false);
+    std::filesystem::remove(path);
+    ASSERT_TRUE(result.mesh) << result.error;
+    const Mesh& mesh = *result.mesh;
+    // The seam and pole copies differ from their originals only in uv: they stay apart.
+    EXPECT_EQ(mesh.vertices.size(), sphere.vertices.size());
+    ASSERT_EQ(mesh.indices.size(), sphere.indices.size());
+    for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
+        const Vertex& got = mesh.vertices[mesh.indices[k]];
+        const Vertex& want = sphere.vertices[sphere.indices[k]];
+        ASSERT_EQ(got.position, want.position) << "corner " << k;
+        ASSERT_EQ(got.uv, want.uv) << "corner " << k;
     }
 }
 
 TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
     const Mesh torus = make_torus(3);
-    const std::filesystem::path path = write_obj(torus, "phonglab_torus_plain.obj", false);
+    const std::filesystem::path path =
+        write_obj(torus, "phonglab_torus_plain.obj", /*with_normals=*/false, /*with_uvs=*/false,
+                  /*weld_positions=*/true);
     const ObjLoadResult result = load_obj(path);
     std::filesystem::remove(path);
     ASSERT_TRUE(result.mesh) << result.error;
     const Mesh& mesh = *result.mesh;
-    EXPECT_EQ(mesh.vertices.size(), torus.vertices.size());  // one vertex per position
+    // One vertex per position: the torus's seam copies (which differ only in uv) are one.
+    EXPECT_EQ(mesh.vertices.size(), 48U * 24U);
+    EXPECT_EQ(torus.vertices.size(), 49U * 25U);
     ASSERT_EQ(mesh.indices.size(), torus.indices.size());
     check_mesh(mesh);
     EXPECT_NEAR(max_radius(mesh), 1.0, 1e-6);  // the torus already spans radius 1

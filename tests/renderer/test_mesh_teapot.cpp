@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -264,6 +265,37 @@ TEST(Teapot, NormalsPointOutwards) {
     }
     EXPECT_EQ(inward, 0U);
     EXPECT_GT(outward, mesh.vertices.size() * 3 / 4);
+}
+
+// Vertex (i, j) of every patch has texture coordinates (i, j) / segments, exactly, and every
+// triangle winds counter-clockwise in texture space as it does seen from outside, so a
+// texture reads unmirrored on every patch.
+TEST(Teapot, UvsAreThePatchParameters) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        const auto row = static_cast<std::size_t>(c.segments + 1);
+        const auto segments = static_cast<double>(c.segments);
+        ASSERT_EQ(mesh.vertices.size(), static_cast<std::size_t>(kTeapotPatchCount) * row * row);
+        for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+            const std::size_t i = (k % (row * row)) / row;
+            const std::size_t j = k % row;
+            ASSERT_EQ(mesh.vertices[k].uv,
+                      glm::vec2(static_cast<double>(i) / segments,
+                                static_cast<double>(j) / segments))
+                << "vertex " << k;
+        }
+        for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+            const glm::dvec2 a{mesh.vertices[mesh.indices[t]].uv};
+            const glm::dvec2 b{mesh.vertices[mesh.indices[t + 1]].uv};
+            const glm::dvec2 d{mesh.vertices[mesh.indices[t + 2]].uv};
+            const double area = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
+            ASSERT_GT(area, 0.0) << "triangle " << t / 3;
+            // Each triangle stays inside one patch.
+            ASSERT_EQ(mesh.indices[t] / (row * row), mesh.indices[t + 1] / (row * row));
+            ASSERT_EQ(mesh.indices[t] / (row * row), mesh.indices[t + 2] / (row * row));
+        }
+    }
 }
 
 }  // namespace

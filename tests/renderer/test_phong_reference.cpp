@@ -15,8 +15,8 @@ Material black_material() {
     return m;
 }
 
-DirectionalLight black_light(glm::vec3 direction) {
-    DirectionalLight l;
+Light black_light(glm::vec3 direction) {
+    Light l;
     l.direction = direction;
     l.ambient = l.diffuse = l.specular = glm::vec3(0.0f);
     return l;
@@ -41,7 +41,7 @@ TYPED_TEST(ShadeTest, DiffuseAloneHeadOnIsProductOfColours) {
     using T = TypeParam;
     Material m = black_material();
     m.diffuse = {0.5f, 0.25f, 1.0f};
-    DirectionalLight l = black_light({0, 0, 5});  // not unit length: shade normalises
+    Light l = black_light({0, 0, 5});  // not unit length: shade normalises
     l.diffuse = {1.0f, 2.0f, 0.5f};
     this->expect_near(shade<T>(m, l, this->up, this->up), {0.5, 0.5, 0.5});
 }
@@ -50,7 +50,7 @@ TYPED_TEST(ShadeTest, DiffuseAloneAt45DegreesIsScaledByCosine) {
     using T = TypeParam;
     Material m = black_material();
     m.diffuse = {1.0f, 0.5f, 0.25f};
-    DirectionalLight l = black_light({0, 1, 1});
+    Light l = black_light({0, 1, 1});
     l.diffuse = {1, 1, 1};
     const double c = 1.0 / std::sqrt(2.0);
     this->expect_near(shade<T>(m, l, this->up, this->up), {c, 0.5 * c, 0.25 * c});
@@ -63,7 +63,7 @@ TYPED_TEST(ShadeTest, SpecularAloneFollowsReflectedRay) {
     Material m = black_material();
     m.specular = {1.0f, 0.5f, 2.0f};
     m.shininess = 8.0f;
-    DirectionalLight l = black_light({0, 1, 1});
+    Light l = black_light({0, 1, 1});
     l.specular = {0.5f, 1.0f, 1.0f};
     this->expect_near(shade<T>(m, l, this->up, this->up), {0.5 / 16, 0.5 / 16, 2.0 / 16});
     // Looking straight down the mirror direction gives the full highlight.
@@ -75,7 +75,7 @@ TYPED_TEST(ShadeTest, AmbientAloneIgnoresGeometry) {
     using T = TypeParam;
     Material m = black_material();
     m.ambient = {0.25f, 0.5f, 0.75f};
-    DirectionalLight l = black_light({0, 0, -1});  // light from behind: still ambient
+    Light l = black_light({0, 0, -1});  // light from behind: still ambient
     l.ambient = {0.5f, 0.5f, 0.25f};
     this->expect_near(shade<T>(m, l, this->up, this->up), {0.125, 0.25, 0.1875});
 }
@@ -95,7 +95,7 @@ TYPED_TEST(ShadeTest, AllFourTermsAddUp) {
     m.specular = {1.0f, 1.0f, 1.0f};
     m.emissive = {0.01f, 0.02f, 0.03f};
     m.shininess = 8.0f;
-    DirectionalLight l;
+    Light l;
     l.direction = {0, 1, 1};
     l.ambient = {1, 1, 1};
     l.diffuse = {1, 1, 1};
@@ -117,7 +117,7 @@ TYPED_TEST(ShadeTest, NoHighlightOnTheUnlitSide) {
     m.specular = m.diffuse = glm::vec3(1.0f);
     m.shininess = 1.0f;
     // Grazing light: n.l = 0, so r = -l; a viewer along -l would see r.v = 1 without the gate.
-    DirectionalLight l = black_light({1, 0, 0});
+    Light l = black_light({1, 0, 0});
     l.specular = l.diffuse = glm::vec3(1.0f);
     const Vec3<T> along_minus_l{T(-1), T(0), T(0)};
     this->expect_near(shade<T>(m, l, this->up, along_minus_l), {0, 0, 0});
@@ -131,7 +131,7 @@ TYPED_TEST(ShadeTest, ShininessZeroIsFlatSpecularWhereTheMirrorDirectionFacesThe
     Material m = black_material();
     m.specular = {0.5f, 0.5f, 0.5f};
     m.shininess = 0.0f;
-    DirectionalLight l = black_light({0, 1, 1});
+    Light l = black_light({0, 1, 1});
     l.specular = glm::vec3(1.0f);
     // r.v > 0: x^0 = 1. r.v < 0 (the viewer opposite the mirror direction): max(r.v, 0)^0 is
     // 0^0 := 0, the limit of 0^sh as sh goes to 0, so shininess 0 is that limit of the image.
@@ -144,14 +144,14 @@ TYPED_TEST(ShadeTest, ZeroVectorsGiveAmbientAndEmissiveOnlyAndNoNaN) {
     using T = TypeParam;
     Material m;  // defaults: every term non-zero except emission
     m.emissive = {0.1f, 0.1f, 0.1f};
-    DirectionalLight l;
+    Light l;
     const Vec3<T> zero{T(0)};
     const Vec3<T> result = shade<T>(m, l, zero, this->up);
     const glm::dvec3 expected = glm::dvec3(l.ambient) * glm::dvec3(m.ambient) + glm::dvec3(m.emissive);
     this->expect_near(result, expected);
     const Vec3<T> tiny{T(1e-31), T(-1e-31), T(0)};  // components at most 1e-30: no direction
     this->expect_near(shade<T>(m, l, tiny, zero), expected);
-    DirectionalLight no_direction = l;
+    Light no_direction = l;
     no_direction.direction = glm::vec3(0.0f);
     this->expect_near(shade<T>(m, no_direction, this->up, this->up), expected);
 }

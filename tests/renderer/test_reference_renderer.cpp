@@ -19,7 +19,7 @@ TEST(ReferenceRenderer, CentrePixelOfTheSphereIsTheHeadOnShade) {
     const Scene scene;
     const int size = 65;  // odd: the centre pixel's ray is the view axis
     const ReferenceImage image = render_reference(scene, size, size, ReferenceGeometry::Analytic);
-    const glm::dvec3 expected = shade<double>(scene.material, scene.light, {0, 0, 1}, {0, 0, 2});
+    const glm::dvec3 expected = shade<double>(scene.material, scene.lights[0], {0, 0, 1}, {0, 0, 2});
     const glm::dvec3 actual = image.linear[image.index(32, 32)];
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(actual[i], expected[i], 1e-12);
     EXPECT_EQ(image.covered[image.index(0, 0)], 0);
@@ -87,7 +87,7 @@ TEST(ReferenceRenderer, FinerTessellationConvergesToTheAnalyticSphereAndTorus) {
 TEST(ReferenceRenderer, NoPixelIsEverNonFinite) {
     Scene scene;
     scene.material.shininess = 0.0f;
-    scene.light.direction = {1, 0, 0};  // the horizon runs across the sphere
+    scene.lights[0].direction = {1, 0, 0};  // the horizon runs across the sphere
     scene.model.scale = {1e-3, 1.0, 2.0};
     for (Shape shape : {Shape::Sphere, Shape::Cube, Shape::Plane, Shape::Torus}) {
         scene.shape = shape;

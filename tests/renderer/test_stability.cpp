@@ -62,8 +62,8 @@ Material white(float shininess) {
     return m;
 }
 
-DirectionalLight light_towards(glm::vec3 direction) {
-    DirectionalLight l;
+Light light_towards(glm::vec3 direction) {
+    Light l;
     l.direction = direction;
     l.ambient = glm::vec3(0.0f);
     l.diffuse = l.specular = glm::vec3(1.0f);
@@ -131,7 +131,7 @@ TYPED_TEST(Edges, ZeroAndNonFiniteVectorsHaveNoDirection) {
     // A normal without direction: ambient and emissive only, whatever the view.
     Material m;
     m.emissive = glm::vec3(0.25f);
-    const DirectionalLight light;
+    const Light light;
     const Vec3<T> c = shade_terms<T>(m, light, Vec3<T>(nan, 0, 1), Vec3<T>(0, 0, 1)).sum();
     const dvec3 expected = dvec3(light.ambient) * dvec3(m.ambient) + dvec3(m.emissive);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(double(c[i]), expected[i], 1e-7);
@@ -143,7 +143,7 @@ TEST(Edges, ColoursAtTheBoundStayFiniteThroughEveryOutputMapping) {
     const float bound = static_cast<float>(kMaxColourComponent);
     Material m;
     m.ambient = m.diffuse = m.specular = m.emissive = glm::vec3(bound);
-    DirectionalLight l;
+    Light l;
     l.ambient = l.diffuse = l.specular = glm::vec3(bound);
     const Vec3<float> c = shade_terms<float>(m, l, {0, 0, 1}, {0, 0, 1}).sum();
     // 3 bound^2 + bound is the largest linear value: far below half float's 65504 (RGBA16F).
@@ -277,12 +277,12 @@ TEST(Domain, ShininessAndLightBounds) {
     scene.material.shininess = 2e5f;
     EXPECT_EQ(validate(scene).value_or(""), "material.shininess: must be a number in [0, 100000], got 200000");
     scene = Scene{};
-    scene.light.direction = {1e-31f, -9e-31f, 0.0f};
+    scene.lights[0].direction = {1e-31f, -9e-31f, 0.0f};
     EXPECT_EQ(validate(scene).value_or(""),
               "light.direction: must be a non-zero direction (a component larger than 1e-30 in size)");
-    scene.light.direction = {2e-30f, 0.0f, 0.0f};
+    scene.lights[0].direction = {2e-30f, 0.0f, 0.0f};
     EXPECT_FALSE(validate(scene));
-    scene.light.direction = {9e29f, -9e29f, 0.0f};  // 1e30f rounds above 1e30
+    scene.lights[0].direction = {9e29f, -9e29f, 0.0f};  // 1e30f rounds above 1e30
     EXPECT_FALSE(validate(scene));
 }
 

@@ -13,13 +13,13 @@ TEST(History, OneStepPerCommitUndoRedoAndTheCameraStaysPut) {
 
     scene.material.shininess = 64;
     EXPECT_TRUE(history.commit(scene));
-    scene.light.diffuse = {2, 2, 2};
+    scene.lights[0].diffuse = {2, 2, 2};
     EXPECT_TRUE(history.commit(scene));
     scene.camera.azimuth_deg = 40;  // view state: no step of its own
     EXPECT_FALSE(history.commit(scene));
 
     EXPECT_TRUE(history.undo(scene));
-    EXPECT_EQ(scene.light.diffuse, DirectionalLight{}.diffuse);
+    EXPECT_EQ(scene.lights[0].diffuse, Light{}.diffuse);
     EXPECT_EQ(scene.material.shininess, 64);
     EXPECT_EQ(scene.camera.azimuth_deg, 40) << "undo must not move the camera";
     EXPECT_TRUE(history.undo(scene));

@@ -16,7 +16,7 @@ using testing::ImGuiHarness;
 
 TEST(LightPanel, DraggingTheIntensityScalesTheColourKeepingItsHue) {
     ImGuiHarness imgui;
-    DirectionalLight light;
+    Light light;
     light.diffuse = {1.0f, 0.5f, 0.25f};
     bool changed = false;
     const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { changed |= ui::draw_light_panel(light); }); };
@@ -29,12 +29,12 @@ TEST(LightPanel, DraggingTheIntensityScalesTheColourKeepingItsHue) {
     EXPECT_NEAR(light.diffuse.y / light.diffuse.x, 0.5f, 1e-5f);
     EXPECT_NEAR(light.diffuse.z / light.diffuse.x, 0.25f, 1e-5f);
     EXPECT_LE(light.diffuse.x, float(kMaxColourComponent));
-    EXPECT_EQ(light.specular, DirectionalLight{}.specular) << "another parameter moved";
+    EXPECT_EQ(light.specular, Light{}.specular) << "another parameter moved";
 }
 
 TEST(LightPanel, DraggingOnTheSphereWidgetMovesTheLight) {
     ImGuiHarness imgui;
-    DirectionalLight light;
+    Light light;
     const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { ui::draw_light_panel(light); }); };
     imgui.frame(ui);
     const ui::Rect r = imgui.rect("Light/##light_direction");
@@ -51,7 +51,7 @@ TEST(LightPanel, DraggingOnTheSphereWidgetMovesTheLight) {
 
 TEST(LightPanel, AzimuthSliderTurnsTheLightTowardsPlusX) {
     ImGuiHarness imgui;
-    DirectionalLight light;
+    Light light;
     light.direction = {0, 0, 1};
     const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { ui::draw_light_panel(light); }); };
     imgui.frame(ui);

@@ -1,0 +1,154 @@
+#include "app/bench_specialisation.hpp"
+
+#include "renderer/gl/debug.hpp"
+#include "renderer/gl/offscreen_target.hpp"
+#include "renderer/gl/phong_renderer.hpp"
+#include "renderer/headless/headless_context.hpp"
+#include "renderer/image_compare.hpp"
+#include "renderer/params.hpp"
+#include "renderer/shader_features.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <vector>
+
+namespace phonglab {
+namespace {
+
+struct BenchScene {
+    const char* name;
+    Scene scene;
+};
+
+Light point_light(glm::vec3 position, glm::vec3 colour) {
+    Light l;
+    l.type = LightType::Point;
+    l.position = position;
+    l.diffuse = l.specular = colour;
+    l.ambient = 0.03f * colour;
+    l.attenuation = {1.0f, 0.1f, 0.05f};
+    return l;
+}
+
+Light spot_light(glm::vec3 position, glm::vec3 colour, float inner, float outer) {
+    Light l = point_light(position, colour);
+    l.type = LightType::Spot;
+    l.direction = position;  // aimed at the origin
+    l.inner_deg = inner;
+    l.outer_deg = outer;
+    return l;
+}
+
+std::vector<BenchScene> bench_scenes() {
+    Scene one;  // the default: one directional light
+    Scene eight;
+    eight.lights = {Light{},
+                    point_light({1.5f, 1.5f, 2.0f}, {1.0f, 0.6f, 0.3f}),
+                    point_light({-1.8f, -0.5f, 1.5f}, {0.3f, 0.6f, 1.0f}),
+                    point_light({0.0f, -2.0f, 1.0f}, {0.4f, 1.0f, 0.4f}),
+                    point_light({0.3f, 0.2f, 1.8f}, {0.8f, 0.8f, 0.8f}),
+                    spot_light({0.0f, 0.0f, 3.0f}, {1.0f, 1.0f, 0.6f}, 8.0f, 14.0f),
+                    spot_light({2.5f, 0.5f, 1.0f}, {0.6f, 0.2f, 1.0f}, 10.0f, 20.0f),
+                    spot_light({-1.0f, 2.5f, 1.5f}, {1.0f, 0.3f, 0.3f}, 5.0f, 25.0f)};
+    Scene no_specular;
+    no_specular.terms.specular = false;
+    return {{"1 directional light", one}, {"1 directional + 4 point + 3 spot", eight}, {"specular off", no_specular}};
+}
+
+double median(std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+}  // namespace
+
+int run_specialisation_bench(const std::string& size_text, int frames, bool json) {
+    const auto size = parse_image_size(size_text);
+    if (!size) {
+        std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 1024x1024, got \"" << size_text << "\"\n";
+        return 2;
+    }
+    const auto [width, height] = *size;
+    const std::vector<BenchScene> scenes = bench_scenes();
+    struct Row {
+        double specialised_ms, generic_ms;
+        int max_delta;
+        std::string features;
+    };
+    std::vector<Row> rows;
+    std::string renderer_name;
+    try {
+        HeadlessGl gl = create_headless_context();
+        renderer_name = gl.info.renderer;
+        gl::PhongRenderer specialised, generic;
+        generic.set_shader_mode(ShaderMode::Generic);
+        const gl::OffscreenTarget target(width, height);
+        gl::PhongRenderer* renderers[2] = {&specialised, &generic};
+        std::vector<double> times[3][2];
+        const auto frame = [&](gl::PhongRenderer& r, const Scene& s) {
+            const auto start = std::chrono::steady_clock::now();
+            r.render(s, target);
+            glFinish();
+            return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        };
+        // Two warm-up frames each (compilation, mesh upload), then round-robin.
+        for (int f = 0; f < frames + 2; ++f) {
+            for (std::size_t s = 0; s < scenes.size(); ++s) {
+                for (int r = 0; r < 2; ++r) {
+                    const double ms = frame(*renderers[r], scenes[s].scene);
+                    if (f >= 2) times[s][r].push_back(ms);
+                }
+            }
+            if (!json && f % 5 == 0) std::cerr << "." << std::flush;
+        }
+        if (!json) std::cerr << std::endl;
+        for (std::size_t s = 0; s < scenes.size(); ++s) {
+            specialised.render(scenes[s].scene, target);
+            const Image a = target.read_pixels();
+            generic.render(scenes[s].scene, target);
+            const Image b = target.read_pixels();
+            const Comparison c = compare_images(
+                a, b, std::vector<PixelRegion>(std::size_t(width) * std::size_t(height), PixelRegion::Interior));
+            rows.push_back({median(times[s][0]), median(times[s][1]), c.interior.max_delta,
+                            describe(shader_features(scenes[s].scene, ShaderMode::Specialised))});
+        }
+    } catch (const gl::GlError& e) {
+        std::cerr << "phonglab bench --specialisation: " << e.what() << '\n';
+        return 1;
+    }
+
+    if (json) {
+        nlohmann::json out;
+        out["size"] = size_text;
+        out["frames"] = frames;
+        out["gl_renderer"] = renderer_name;
+        for (std::size_t s = 0; s < rows.size(); ++s) {
+            out["rows"].push_back({{"scene", scenes[s].name},
+                                   {"features", rows[s].features},
+                                   {"specialised_ms", rows[s].specialised_ms},
+                                   {"generic_ms", rows[s].generic_ms},
+                                   {"speedup", rows[s].generic_ms / rows[s].specialised_ms},
+                                   {"max_delta_levels", rows[s].max_delta}});
+        }
+        std::cout << out.dump(2) << '\n';
+        return 0;
+    }
+    std::printf("phonglab bench --specialisation: %dx%d, the default sphere (L4), median of %d frames each, timed\n"
+                "round-robin with glFinish, on %s.\n"
+                "Specialised: a program for exactly the scene (lights unrolled, terms that are off or black left\n"
+                "out). Generic: the über-shader, %d lights of any type in a loop, terms behind uniforms.\n\n",
+                width, height, frames, renderer_name.c_str(), kMaxLights);
+    std::printf("%-34s %16s %12s %9s %10s\n", "scene", "specialised ms", "generic ms", "speedup", "max |d|");
+    for (std::size_t s = 0; s < rows.size(); ++s) {
+        std::printf("%-34s %16.2f %12.2f %8.2fx %10d\n", scenes[s].name, rows[s].specialised_ms, rows[s].generic_ms,
+                    rows[s].generic_ms / rows[s].specialised_ms, rows[s].max_delta);
+    }
+    std::printf("\nmax |d|: the largest difference between the two pictures, in 8-bit levels.\n");
+    return 0;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,93 @@
+#include "renderer/shader_features.hpp"
+
+#include <glm/common.hpp>
+
+namespace phonglab {
+namespace {
+
+bool black(const glm::vec3& c) { return !(c.x > 0.0f || c.y > 0.0f || c.z > 0.0f); }
+
+// Whether the product of the material colour and some light's colour can be non-zero.
+template <class LightColour>
+bool lit(const glm::vec3& material, const std::vector<Light>& lights, LightColour colour) {
+    if (black(material)) return false;
+    for (const Light& light : lights) {
+        if (!black(colour(light))) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
+    ShaderFeatures f;
+    f.mode = mode;
+    f.frequency = scene.quality.frequency;
+    f.specular_model = scene.quality.specular;
+    f.exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere;
+    if (f.exact_sphere) f.frequency = ShadingFrequency::Fragment;
+    f.linear_output = scene.quality.float_target;
+    if (mode == ShaderMode::Generic) return f;
+    for (const Light& light : scene.lights) f.lights.push_back(light.type);
+    const Material& m = scene.material;
+    const TermSwitches& on = scene.terms;
+    f.diffuse = on.diffuse && lit(m.diffuse, scene.lights, [](const Light& l) { return l.diffuse; });
+    f.specular = on.specular && lit(m.specular, scene.lights, [](const Light& l) { return l.specular; });
+    f.ambient = on.ambient && lit(m.ambient, scene.lights, [](const Light& l) { return l.ambient; });
+    f.emissive = on.emissive && !black(m.emissive);
+    f.output = scene.output;
+    return f;
+}
+
+std::string shader_defines(const ShaderFeatures& f) {
+    std::string d;
+    switch (f.frequency) {
+        case ShadingFrequency::Flat: d += "#define SHADING_FLAT\n"; break;
+        case ShadingFrequency::Vertex: d += "#define SHADING_VERTEX\n"; break;
+        case ShadingFrequency::Fragment: d += "#define SHADING_FRAGMENT\n"; break;
+    }
+    if (f.specular_model == SpecularModel::Blinn) d += "#define SPECULAR_BLINN\n";
+    if (f.exact_sphere) d += "#define EXACT_SPHERE\n";
+    if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
+    if (f.baseline) d += "#define BASELINE_CONSTANT\n";
+    if (f.naive_power) d += "#define NAIVE_POWER\n";
+    if (f.mode == ShaderMode::Generic) return d + "#define GENERIC_SHADER\n";
+    d += "#define LIGHT_COUNT " + std::to_string(f.lights.size()) + "\n";
+    for (std::size_t i = 0; i < f.lights.size(); ++i) {
+        d += "#define LIGHT_TYPE_" + std::to_string(i) + " " + std::to_string(int(f.lights[i])) + "\n";
+    }
+    if (f.diffuse) d += "#define TERM_DIFFUSE\n";
+    if (f.specular) d += "#define TERM_SPECULAR\n";
+    if (f.ambient) d += "#define TERM_AMBIENT\n";
+    if (f.emissive) d += "#define TERM_EMISSIVE\n";
+    if (f.output.tone_map == ToneMap::Reinhard) d += "#define OUTPUT_REINHARD\n";
+    if (f.output.encoding == Encoding::Srgb) d += "#define OUTPUT_SRGB\n";
+    return d;
+}
+
+std::string describe(const ShaderFeatures& f) {
+    std::string s = std::string(to_string(f.frequency)) + "/" + std::string(to_string(f.specular_model));
+    if (f.exact_sphere) s += ", exact sphere";
+    if (f.linear_output) s += ", rgba16f";
+    if (f.baseline) s += ", baseline";
+    if (f.naive_power) s += ", naive power";
+    if (f.mode == ShaderMode::Generic) return s + ", generic";
+    int count[3] = {0, 0, 0};
+    for (LightType t : f.lights) ++count[int(t)];
+    std::string lights;
+    for (LightType t : {LightType::Directional, LightType::Point, LightType::Spot}) {
+        if (count[int(t)] == 0) continue;
+        if (!lights.empty()) lights += " + ";
+        lights += std::to_string(count[int(t)]) + " " + std::string(to_string(t));
+    }
+    s += ", " + (lights.empty() ? std::string("no lights") : lights);
+    if (f.output.tone_map != ToneMap::Clamp) s += ", " + std::string(to_string(f.output.tone_map));
+    if (f.output.encoding != Encoding::Linear) s += ", " + std::string(to_string(f.output.encoding));
+    for (const auto& [on, name] : {std::pair{f.diffuse, "diffuse"}, std::pair{f.specular, "specular"},
+                                   std::pair{f.ambient, "ambient"}, std::pair{f.emissive, "emissive"}}) {
+        if (!on) s += std::string(", no ") + name;
+    }
+    return s;
+}
+
+}  // namespace phonglab

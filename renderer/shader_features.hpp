@@ -1,0 +1,45 @@
+// What a scene needs from the shader, and the #define lines that build exactly that: the
+// specialisation of renderer/shaders/phong_*.glsl. GL-free, so it is tested without a context;
+// renderer/gl/phong_renderer.cpp compiles and caches one program per distinct feature set.
+#pragma once
+
+#include "renderer/model.hpp"
+
+#include <string>
+#include <vector>
+
+namespace phonglab {
+
+enum class ShaderMode : unsigned char {
+    Specialised,  // only what the scene uses: its lights unrolled, terms that are off or black left out
+    Generic,      // the über-shader: up to kMaxLights lights of any type in a loop, terms behind uniforms
+};
+
+struct ShaderFeatures {
+    ShaderMode mode = ShaderMode::Specialised;
+    ShadingFrequency frequency = ShadingFrequency::Fragment;
+    SpecularModel specular_model = SpecularModel::Phong;
+    bool exact_sphere = false;
+    bool linear_output = false;  // an RGBA16F target, mapped in a second pass
+    bool baseline = false;       // the benchmark's constant-colour shader
+    bool naive_power = false;    // pow(max(r.v, 0), sh), for `bench --stability`
+    // Specialised only: the lights' types, in the scene's order, and the terms compiled in.
+    std::vector<LightType> lights;
+    bool diffuse = true, specular = true, ambient = true, emissive = true;
+    OutputSettings output;  // the output mapping, compiled in
+
+    friend bool operator==(const ShaderFeatures&, const ShaderFeatures&) = default;
+};
+
+// The features of a scene as drawn: the exact sphere only for spheres (and then per fragment),
+// a term only when it is switched on and can be non-zero (specular needs m_s and some light's
+// s_s non-black; diffuse m_d and some s_d; ambient m_a and some s_a; emissive m_e).
+ShaderFeatures shader_features(const Scene& scene, ShaderMode mode);
+
+// The #define lines of a feature set (LIGHT_COUNT, LIGHT_TYPE_i, TERM_*, GENERIC_SHADER, ...).
+std::string shader_defines(const ShaderFeatures& features);
+
+// A short name for logs and program labels: "fragment/phong, 1 directional + 2 point, no specular".
+std::string describe(const ShaderFeatures& features);
+
+}  // namespace phonglab
