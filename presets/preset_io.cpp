@@ -40,11 +40,24 @@ constexpr std::array kKeys{
     PresetKey{"/material/specular", true},
     PresetKey{"/material/emissive", true},
     PresetKey{"/material/shininess", true},
+    // The old single-light block: read (it edits the first light), never written.
     PresetKey{"/light", false},
     PresetKey{"/light/direction", false},
     PresetKey{"/light/ambient", false},
     PresetKey{"/light/diffuse", false},
     PresetKey{"/light/specular", false},
+    // The lights: an array of 0 to kMaxLights objects; "*" stands for every element.
+    PresetKey{"/lights", false},
+    PresetKey{"/lights/*", false},
+    PresetKey{"/lights/*/type", false},
+    PresetKey{"/lights/*/direction", false},
+    PresetKey{"/lights/*/position", false},
+    PresetKey{"/lights/*/ambient", false},
+    PresetKey{"/lights/*/diffuse", false},
+    PresetKey{"/lights/*/specular", false},
+    PresetKey{"/lights/*/attenuation", false},
+    PresetKey{"/lights/*/inner_deg", false},
+    PresetKey{"/lights/*/outer_deg", false},
     PresetKey{"/view", false},
     PresetKey{"/view/shape", false},
     PresetKey{"/view/tessellation", false},
@@ -153,6 +166,23 @@ public:
             if (required) throw Failure{parent_pointer, "missing required key \"" + key + "\""};
             return;
         }
+        set_param(scene, id, field(pointer, *value, spec, detail::stored_as_float(spec)));
+    }
+
+    // The member `key` of a light object (at `pointer`, "/lights/2/position") into `out`, when
+    // given: ranges of `spec`, read as floats (a Light stores floats).
+    void light_vec3(const json& light, const std::string& pointer, const ParamSpec& spec, glm::vec3& out) const {
+        if (const json* value = find(light, split(pointer).second)) out = glm::vec3(field(pointer, *value, spec, true));
+    }
+    void light_scalar(const json& light, const std::string& pointer, const ParamSpec& spec, float& out) const {
+        if (const json* value = find(light, split(pointer).second)) {
+            out = static_cast<float>(field(pointer, *value, spec, true).x);
+        }
+    }
+
+    // One value of `spec` (3 numbers, or one in x) at `pointer`, range-checked.
+    glm::dvec3 field(const std::string& pointer, const json& value_ref, const ParamSpec& spec, bool as_float) const {
+        const json* value = &value_ref;
         glm::dvec3 v(0.0);
         if (is_vector(spec.kind)) {
             if (!value->is_array()) {
@@ -164,13 +194,13 @@ public:
                                            describe(pointer, *value)};
             }
             for (std::size_t i = 0; i < 3; ++i) {
-                v[static_cast<int>(i)] = number(pointer + "/" + std::to_string(i), (*value)[i], spec);
+                v[static_cast<int>(i)] = number(pointer + "/" + std::to_string(i), (*value)[i], spec, as_float);
             }
             if (auto problem = check_vec3(spec, v)) throw Failure{pointer, *problem};
         } else {
-            v.x = number(pointer, *value, spec);
+            v.x = number(pointer, *value, spec, as_float);
         }
-        set_param(scene, id, v);
+        return v;
     }
 
     template <class E>
@@ -199,17 +229,28 @@ public:
         out = value->get<int>();
     }
 
-    // Keys of `object` (at `pointer`) that the format does not have.
-    void check_unknown(const json& object, const std::string& pointer, std::vector<std::string>& unknown) const {
+    // Keys of `object` (at `pointer`) that the format does not have. `pattern` is the pointer
+    // as preset_keys() writes it ("/lights/*" for "/lights/2"), when it differs.
+    void check_unknown(const json& object, const std::string& pointer, std::vector<std::string>& unknown,
+                       const std::string* pattern = nullptr) const {
         for (const auto& item : object.items()) {
-            const std::string child = pointer + "/" + detail::escape_pointer_segment(item.key());
-            if (!is_known(child)) unknown.push_back(log_.in_file(child));
+            const std::string segment = "/" + detail::escape_pointer_segment(item.key());
+            if (!is_known((pattern ? *pattern : pointer) + segment)) unknown.push_back(log_.in_file(pointer + segment));
         }
+    }
+
+    const json* member(const json& parent, const std::string& key) const { return find(parent, key); }
+
+    // A float as the shortest decimal that reads back as it (as saving writes it).
+    static std::string number_text(float value) {
+        char buffer[32];
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+        return std::string(buffer, result.ptr);
     }
 
 private:
     // One number of `spec`, range-checked, as the model will store it.
-    double number(const std::string& pointer, const json& value, const ParamSpec& spec) const {
+    double number(const std::string& pointer, const json& value, const ParamSpec& spec, bool as_float) const {
         if (!value.is_number()) throw Failure{pointer, expectation(spec) + ", got " + describe(pointer, value)};
         const double d = value.get<double>();
         if (auto problem = check_scalar(spec, d)) {
@@ -219,7 +260,7 @@ private:
             }
             throw Failure{pointer, why};
         }
-        if (detail::stored_as_float(spec)) {
+        if (as_float) {
             if (const auto* span = index_.find(log_.in_file(pointer))) {
                 const std::string_view token = index_.token(*span);
                 float f = 0.0f;
@@ -272,6 +313,58 @@ int read_version(const json& doc, const Reader& read) {
     return static_cast<int>(number);
 }
 
+// The "lights" array: it replaces the scene's lights; what a light leaves out is a new light's
+// value (model.hpp), whatever the scene had.
+std::vector<Light> read_lights(const json& lights, const Reader& read, std::vector<std::string>& unknown) {
+    const std::string max = std::to_string(kMaxLights);
+    if (!lights.is_array()) {
+        throw Failure{"/lights", "must be an array of at most " + max + " light objects, got " + read.describe("/lights", lights)};
+    }
+    if (lights.size() > std::size_t(kMaxLights)) {
+        throw Failure{"/lights", "at most " + max + " lights, got " + std::to_string(lights.size())};
+    }
+    const std::span<const ParamSpec> fields = light_field_table();
+    const auto field = [&](std::string_view name) -> const ParamSpec& {
+        for (const ParamSpec& spec : fields) {
+            if (spec.key == name) return spec;
+        }
+        return fields.front();
+    };
+    const std::string pattern = "/lights/*";
+    std::vector<Light> out;
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const std::string pointer = "/lights/" + std::to_string(i);
+        const json& item = lights[i];
+        if (!item.is_object()) throw Failure{pointer, "must be a light object, got " + read.describe(pointer, item)};
+        Light light;
+        read.name(item, pointer + "/type", parse_light_type, light.type,
+                  quoted_names({LightType::Directional, LightType::Point, LightType::Spot}).c_str());
+        read.light_vec3(item, pointer + "/direction", param_spec(ParamId::LightDirection), light.direction);
+        read.light_vec3(item, pointer + "/position", field("position"), light.position);
+        read.light_vec3(item, pointer + "/ambient", param_spec(ParamId::LightAmbient), light.ambient);
+        read.light_vec3(item, pointer + "/diffuse", param_spec(ParamId::LightDiffuse), light.diffuse);
+        read.light_vec3(item, pointer + "/specular", param_spec(ParamId::LightSpecular), light.specular);
+        read.light_vec3(item, pointer + "/attenuation", field("attenuation"), light.attenuation);
+        if (!(light.attenuation.x >= kMinConstantAttenuation)) {
+            throw Failure{pointer + "/attenuation/0",
+                          "k_c must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) stays finite, got " +
+                              read.describe(pointer + "/attenuation/0", item.at("attenuation").at(0))};
+        }
+        read.light_scalar(item, pointer + "/inner_deg", field("inner_deg"), light.inner_deg);
+        read.light_scalar(item, pointer + "/outer_deg", field("outer_deg"), light.outer_deg);
+        if (light.inner_deg > light.outer_deg) {
+            const bool inner_given = item.contains("inner_deg");
+            const std::string at = pointer + (inner_given ? "/inner_deg" : "/outer_deg");
+            const std::string got = read.describe(at, item.at(inner_given ? "inner_deg" : "outer_deg"));
+            throw Failure{at, inner_given ? "must be at most outer_deg (" + read.number_text(light.outer_deg) + "), got " + got
+                                          : "must be at least inner_deg (" + read.number_text(light.inner_deg) + "), got " + got};
+        }
+        read.check_unknown(item, pointer, unknown, &pattern);
+        out.push_back(light);
+    }
+    return out;
+}
+
 // Reads a version 1 document (already migrated) into a preset built on `base`.
 Preset read_document(const json& doc, const Reader& read, const Scene& base, std::vector<std::string>& unknown) {
     Preset preset;
@@ -291,13 +384,22 @@ Preset read_document(const json& doc, const Reader& read, const Scene& base, std
     read.check_unknown(material, "/material", unknown);
 
     preset.sections.light = false;
+    const json* lights = read.member(doc, "lights");
     if (const json* light = read.object(doc, "/light", false)) {
+        if (lights) {
+            throw Failure{"/lights", "a preset has \"light\" (the old single-light block) or \"lights\", not both"};
+        }
+        // The old block edits the first light (one is added when there is none); the others stay.
         preset.sections.light = true;
         for (ParamId id : {ParamId::LightDirection, ParamId::LightAmbient, ParamId::LightDiffuse,
                            ParamId::LightSpecular}) {
             read.param(*light, id, scene, false);
         }
         read.check_unknown(*light, "/light", unknown);
+    }
+    if (lights) {
+        preset.sections.light = true;
+        scene.lights = read_lights(*lights, read, unknown);
     }
 
     preset.sections.view = false;

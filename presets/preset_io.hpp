@@ -30,6 +30,8 @@ inline constexpr std::uintmax_t kMaxPresetBytes = 1u << 20;  // 1 MiB
 
 // Which optional blocks a preset file has. A loaded preset says what its file had; saving writes
 // the blocks that are set (the material is always written). A new Preset writes everything.
+// `light` is the light section: "lights" (or the old "light" block) in a file; saving writes
+// "lights", the whole list (possibly empty), never "light".
 struct PresetSections {
     bool light = true;
     bool view = true;
@@ -39,7 +41,7 @@ struct PresetSections {
 
 struct Preset {
     std::string name;
-    Scene scene;  // material always; light and view from the file where given, else the base
+    Scene scene;  // material always; lights and view from the file where given, else the base
     std::vector<std::string> warnings;  // "<file>:<line>:<column>: <pointer>: unknown key, ignored"
     PresetSections sections;
     int file_version = kPresetVersion;  // the version the file was written in (< 1: migrated)
@@ -62,7 +64,9 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
 
 // Every key of a version 1 preset the loader knows, as JSON pointers ("/material/shininess"),
 // objects before their members, in the canonical (saving) order. Leaf parameters are the keys of
-// the parameter table (renderer/params.hpp) with '.' read as '/'.
+// the parameter table (renderer/params.hpp) with '.' read as '/'. An array of objects is its
+// pointer, then "<pointer>/*" (every element), then "<pointer>/*/<member>" ("/lights/*/type").
+// "/light" and its members are the old single-light block: read, never written.
 struct PresetKey {
     std::string_view pointer;
     bool required;  // required whenever its enclosing object is present

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <sys/stat.h>
 
@@ -150,6 +152,42 @@ std::string leaf_text(const Preset& preset, std::string_view pointer) {
     return "null";  // a key in preset_keys() with no writer: the round-trip tests catch it
 }
 
+// One member of a light, named as in preset_keys() ("/lights/*/position" -> "position").
+std::string light_member_text(const Light& light, std::string_view member) {
+    if (member == "type") return json_string(to_string(light.type));
+    if (member == "direction") return triple(light.direction);
+    if (member == "position") return triple(light.position);
+    if (member == "ambient") return triple(light.ambient);
+    if (member == "diffuse") return triple(light.diffuse);
+    if (member == "specular") return triple(light.specular);
+    if (member == "attenuation") return triple(light.attenuation);
+    if (member == "inner_deg") return shortest(light.inner_deg);
+    if (member == "outer_deg") return shortest(light.outer_deg);
+    return "null";  // a key in preset_keys() with no writer: the round-trip tests catch it
+}
+
+// The "lights" array at indent level `depth`: every light with every member (whatever its
+// type, so a point light switched to directional and back keeps its position), members in the
+// order of preset_keys() ("/lights/*/..."); "[]" when there are none.
+std::string lights_text(const std::vector<Light>& lights, std::size_t depth) {
+    if (lights.empty()) return "[]";
+    constexpr std::string_view kPrefix = "/lights/*/";
+    const std::string outer(2 * depth, ' '), inner(2 * (depth + 1), ' '), member(2 * (depth + 2), ' ');
+    std::string out = "[";
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        out += (i == 0 ? "\n" : ",\n") + inner + "{";
+        bool first = true;
+        for (const PresetKey& key : preset_keys()) {
+            if (!key.pointer.starts_with(kPrefix)) continue;
+            const std::string_view name = key.pointer.substr(kPrefix.size());
+            out += (first ? "\n" : ",\n") + member + json_string(name) + ": " + light_member_text(lights[i], name);
+            first = false;
+        }
+        out += "\n" + inner + "}";
+    }
+    return out + "\n" + outer + "]";
+}
+
 std::string_view parent_of(std::string_view pointer) { return pointer.substr(0, pointer.rfind('/')); }
 
 bool is_object_key(std::string_view pointer) {
@@ -167,13 +205,6 @@ bool is_object_key(std::string_view pointer) {
 
 std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
     if (auto problem = validate(preset.scene)) return SaveError{*problem};
-    // Version 1 holds one directional light in "light"; refusing beats dropping the others.
-    const std::vector<Light>& lights = preset.scene.lights;
-    if (preset.sections.light && (lights.size() != 1 || lights.front().type != LightType::Directional)) {
-        return SaveError{"this preset format holds exactly one directional light (\"light\"); the scene has " +
-                         std::to_string(lights.size()) + (lights.size() == 1 ? " light" : " lights") +
-                         (lights.size() == 1 ? std::string(" of type ") + std::string(to_string(lights.front().type)) : "")};
-    }
     if (!detail::is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
 
     std::string out = "{";
@@ -185,9 +216,11 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
         const auto in = [&](std::string_view block) {
             return pointer == block || (pointer.starts_with(block) && pointer[block.size()] == '/');
         };
-        if ((!preset.sections.light && in("/light")) || (!preset.sections.view && in("/view"))) {
+        // "light" is the old single-light block: read, never written ("lights" holds them all).
+        if (in("/light") || (!preset.sections.light && in("/lights")) || (!preset.sections.view && in("/view"))) {
             continue;
         }
+        if (pointer.starts_with("/lights/")) continue;  // written with "/lights"
         while (open.back() != parent_of(pointer)) {
             open.pop_back();
             out += "\n" + indent() + "}";
@@ -195,7 +228,10 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
         }
         out += first ? "\n" : ",\n";
         out += indent() + json_string(pointer.substr(pointer.rfind('/') + 1)) + ": ";
-        if (is_object_key(pointer)) {
+        if (pointer == "/lights") {
+            out += lights_text(preset.scene.lights, open.size());
+            first = false;
+        } else if (is_object_key(pointer)) {
             out += "{";
             open.push_back(pointer);
             first = true;

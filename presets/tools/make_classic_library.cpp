@@ -1,5 +1,6 @@
-// Writes one canonical preset per row of the classic OpenGL material table into a folder,
-// through save_preset, so the files are exactly what the serializer writes. The table is
+// Writes one canonical preset per row of the classic OpenGL material table into a folder, and
+// default.json (the built-in defaults, no view), through save_preset, so the files are exactly
+// what the serializer writes. The table is
 // classic-materials.tsv: tab-separated name, ambient rgb, diffuse rgb, specular rgb, shininess in
 // [0, 1], after "#" comment lines and a header line. Maintainer tool; not built by default
 // (presets/CMakeLists.txt).
@@ -90,6 +91,21 @@ int main(int argc, char** argv) {
         std::cout << path.string() << '\n';
         ++written;
     }
+    if (written == 0) {
+        std::cerr << argv[1] << ": no materials in the table\n";
+        return 1;
+    }
+    // default.json: the built-in defaults (model.hpp), without a view, through the same serializer.
+    phonglab::Preset defaults;
+    defaults.name = "default";
+    defaults.sections = {.light = true, .view = false};
+    const std::filesystem::path default_path = out_dir / "default.json";
+    if (auto error = phonglab::save_preset(default_path, defaults)) {
+        std::cerr << error->message << '\n';
+        return 1;
+    }
+    std::cout << default_path.string() << '\n';
+    ++written;
     std::cerr << written << " presets written\n";
-    return written > 0 ? 0 : 1;
+    return 0;
 }

@@ -547,4 +547,120 @@ TEST(JsonPositionIndex, LineColumn) {
     EXPECT_EQ(line_column("ab", 99), "1:3");        // past the end: the end
 }
 
+// ---------------------------------------------------------------------------------------------
+// The lights: "/lights/<i>/<member>[/<component>]", the table's words
+// ---------------------------------------------------------------------------------------------
+
+// Line 5 "lights", 6 a directional light, 7 a point light, 8 a spot light.
+const std::string kLightsDoc = R"({
+  "format": "phonglab.preset",
+  "version": 1,
+  "material": {"ambient": [0, 0, 0], "diffuse": [1, 1, 1], "specular": [1, 1, 1], "emissive": [0, 0, 0], "shininess": 8},
+  "lights": [
+    {"type": "directional", "direction": [0, 3, 3]},
+    {"type": "point", "position": [1, 2, 3], "attenuation": [1, 0.5, 0.25]},
+    {"type": "spot", "position": [0, 4, 0], "direction": [0, 1, 0], "inner_deg": 10, "outer_deg": 20}
+  ]
+}
+)";
+
+TEST(PresetLightErrors, TheDocumentItselfLoads) {
+    const Preset p = expect_preset(parse_preset(kLightsDoc, "test.json"));
+    ASSERT_EQ(p.scene.lights.size(), 3u);
+    EXPECT_TRUE(p.warnings.empty());
+}
+
+TEST(PresetLightErrors, ConstantAttenuationBelowTheMinimumIsReportedAtTheComponent) {
+    const std::string text = replace(kLightsDoc, "[1, 0.5, 0.25]", "[0, 0.5, 0.25]");
+    EXPECT_EQ(error_of(text), "test.json:7:62: /lights/1/attenuation/0: k_c must be at least 0.001, so "
+                              "1 / (k_c + k_l d + k_q d^2) stays finite, got 0");
+    const std::string small = replace(kLightsDoc, "[1, 0.5, 0.25]", "[0.0009, 0.5, 0.25]");
+    EXPECT_EQ(error_of(small), "test.json:7:62: /lights/1/attenuation/0: k_c must be at least 0.001, so "
+                               "1 / (k_c + k_l d + k_q d^2) stays finite, got 0.0009");
+    // 0.001 itself is allowed.
+    expect_preset(parse_preset(replace(kLightsDoc, "[1, 0.5, 0.25]", "[0.001, 0.5, 0.25]"), "test.json"));
+}
+
+TEST(PresetLightErrors, AttenuationOutOfTheTablesRange) {
+    const std::string text = replace(kLightsDoc, "[1, 0.5, 0.25]", "[1, -0.5, 0.25]");
+    EXPECT_EQ(error_of(text), "test.json:" + at(text, "-0.5") + ": /lights/1/attenuation/1: must be a number in [0, 1000], got -0.5");
+    const std::string big = replace(kLightsDoc, "[1, 0.5, 0.25]", "[1, 0.5, 1e4]");
+    EXPECT_EQ(error_of(big), "test.json:" + at(big, "1e4") + ": /lights/1/attenuation/2: must be a number in [0, 1000], got 1e4");
+}
+
+TEST(PresetLightErrors, InnerConeWiderThanTheOuter) {
+    const std::string text = replace(kLightsDoc, "\"inner_deg\": 10", "\"inner_deg\": 30");
+    EXPECT_EQ(error_of(text), "test.json:8:82: /lights/2/inner_deg: must be at most outer_deg (20), got 30");
+    // Only the outer cone given, narrower than a new light's inner cone (15).
+    const std::string outer = replace(kLightsDoc, "\"inner_deg\": 10, \"outer_deg\": 20", "\"outer_deg\": 10");
+    EXPECT_EQ(error_of(outer), "test.json:" + at(outer, "10}") + ": /lights/2/outer_deg: must be at least inner_deg (15), got 10");
+    // Equal cones are a hard edge, allowed.
+    expect_preset(parse_preset(replace(kLightsDoc, "\"inner_deg\": 10", "\"inner_deg\": 20"), "test.json"));
+}
+
+TEST(PresetLightErrors, ConeAnglesOutOfRange) {
+    const std::string text = replace(kLightsDoc, "\"outer_deg\": 20", "\"outer_deg\": 95");
+    EXPECT_EQ(error_of(text), "test.json:" + at(text, "95") + ": /lights/2/outer_deg: must be a number in [0, 90], got 95");
+    const std::string negative = replace(kLightsDoc, "\"inner_deg\": 10", "\"inner_deg\": -1");
+    EXPECT_EQ(error_of(negative), "test.json:" + at(negative, "-1") + ": /lights/2/inner_deg: must be a number in [0, 90], got -1");
+    const std::string word = replace(kLightsDoc, "\"inner_deg\": 10", "\"inner_deg\": \"wide\"");
+    EXPECT_EQ(error_of(word), "test.json:" + at(word, "\"wide\"") + ": /lights/2/inner_deg: must be a number in [0, 90], got \"wide\"");
+}
+
+TEST(PresetLightErrors, PositionOutOfRange) {
+    const std::string text = replace(kLightsDoc, "[1, 2, 3]", "[1e5, 2, 3]");
+    EXPECT_EQ(error_of(text), "test.json:7:36: /lights/1/position/0: must be a number in [-10000, 10000], got 1e5");
+    const std::string count = replace(kLightsDoc, "[1, 2, 3]", "[1, 2]");
+    EXPECT_EQ(error_of(count), "test.json:7:35: /lights/1/position: must be an array of 3 numbers, got 2 elements: [1, 2]");
+}
+
+TEST(PresetLightErrors, ColoursAndDirectionUseTheParameterTable) {
+    const std::string colour = replace(kLightsDoc, "\"direction\": [0, 3, 3]", "\"diffuse\": [1, 65, 1]");
+    EXPECT_EQ(error_of(colour), "test.json:" + at(colour, "65") + ": /lights/0/diffuse/1: must be a number in [0, 64], got 65");
+    const std::string zero = replace(kLightsDoc, "[0, 1, 0]", "[0, 0, 0]");
+    EXPECT_EQ(error_of(zero), "test.json:" + at(zero, "[0, 0, 0]", zero.find("spot")) +
+                                  ": /lights/2/direction: must be a non-zero direction (a component larger than 1e-30 in size)");
+}
+
+TEST(PresetLightErrors, UnknownTypeName) {
+    const std::string text = replace(kLightsDoc, "\"point\"", "\"area\"");
+    EXPECT_EQ(error_of(text), "test.json:7:14: /lights/1/type: must be one of \"directional\", \"point\", \"spot\", got \"area\"");
+    const std::string number = replace(kLightsDoc, "\"point\"", "1");
+    EXPECT_EQ(error_of(number), "test.json:7:14: /lights/1/type: must be one of \"directional\", \"point\", \"spot\", got 1");
+}
+
+TEST(PresetLightErrors, MoreThanEightLights) {
+    std::string nine;
+    for (int i = 0; i < 9; ++i) nine += i ? ", {}" : "{}";
+    const std::string text = replace(kLightsDoc, kLightsDoc.substr(kLightsDoc.find("[\n    {\"type\""),
+                                                                  kLightsDoc.find("]\n}") + 1 - kLightsDoc.find("[\n    {\"type\"")),
+                                     "[" + nine + "]");
+    EXPECT_EQ(error_of(text), "test.json:5:13: /lights: at most 8 lights, got 9");
+    // Eight is fine.
+    const std::string eight = replace(text, "[{}, ", "[");
+    EXPECT_EQ(expect_preset(parse_preset(eight, "test.json")).scene.lights.size(), 8u);
+}
+
+TEST(PresetLightErrors, ListAndLightsOfTheWrongType) {
+    const std::string start = "[\n    {\"type\"";
+    const std::string list = kLightsDoc.substr(kLightsDoc.find(start), kLightsDoc.find("]\n}") + 1 - kLightsDoc.find(start));
+    EXPECT_EQ(error_of(replace(kLightsDoc, list, "{}")),
+              "test.json:5:13: /lights: must be an array of at most 8 light objects, got {}");
+    EXPECT_EQ(error_of(replace(kLightsDoc, "{\"type\": \"directional\", \"direction\": [0, 3, 3]}", "\"sun\"")),
+              "test.json:6:5: /lights/0: must be a light object, got \"sun\"");
+}
+
+TEST(PresetLightErrors, UnknownKeysInALightAreWarnedAboutAtTheKey) {
+    const std::string text = replace(kLightsDoc, "\"type\": \"point\", ", "\"type\": \"point\", \"colour\": [1, 1, 1], ");
+    const Preset p = expect_preset(parse_preset(text, "test.json"));
+    ASSERT_EQ(p.warnings.size(), 1u);
+    EXPECT_EQ(p.warnings[0], "test.json:7:23: /lights/1/colour: unknown key, ignored");
+    EXPECT_EQ(p.scene.lights[1].type, phonglab::LightType::Point);
+}
+
+TEST(PresetLightErrors, TheOldLightAndLightsTogetherAreAnError) {
+    const std::string text = replace(kLightsDoc, "  \"lights\": [", "  \"light\": {\"direction\": [0, 1, 0]},\n  \"lights\": [");
+    EXPECT_EQ(error_of(text), "test.json:6:13: /lights: a preset has \"light\" (the old single-light block) or \"lights\", not both");
+}
+
 }  // namespace

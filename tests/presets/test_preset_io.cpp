@@ -459,6 +459,113 @@ TEST_F(PresetFiles, UnreadableFile) {
     fs::permissions(path, fs::perms::owner_all);
 }
 
+// ---------------------------------------------------------------------------------------------
+// The lights
+// ---------------------------------------------------------------------------------------------
+
+// A base with three lights, none of them a default one.
+Scene three_light_scene() {
+    Scene s = distinctive_scene();
+    phonglab::Light point;
+    point.type = phonglab::LightType::Point;
+    point.position = {-3.0f, 1.0f, 0.5f};
+    point.attenuation = {0.5f, 0.25f, 0.125f};
+    phonglab::Light spot;
+    spot.type = phonglab::LightType::Spot;
+    spot.position = {0.0f, 5.0f, 0.0f};
+    spot.direction = {0.0f, 1.0f, 0.0f};
+    spot.inner_deg = 5.0f;
+    spot.outer_deg = 40.0f;
+    s.lights.push_back(point);
+    s.lights.push_back(spot);
+    return s;
+}
+
+TEST(PresetIoLights, EveryTypeIsReadWithEveryMember) {
+    const std::string lights =
+        R"(, "lights": [)"
+        R"({"type": "directional", "direction": [0, 3, 3], "ambient": [0.2, 0.2, 0.2], "diffuse": [1, 0.5, 0.25], "specular": [0.5, 0.5, 0.5]},)"
+        R"({"type": "point", "position": [1, -2, 3.5], "attenuation": [1, 0.09, 0.032], "diffuse": [2, 2, 2]},)"
+        R"({"type": "spot", "position": [0, 4, 0], "direction": [0, 1, 0], "inner_deg": 12.5, "outer_deg": 17.5,)"
+        R"( "attenuation": [0.5, 0, 0.1], "ambient": [0, 0, 0], "specular": [3, 3, 3]}])";
+    const Preset p = expect_preset(parse_preset(minimal("", lights), "l.json", three_light_scene()));
+    EXPECT_TRUE(p.sections.light);
+    EXPECT_TRUE(p.warnings.empty());
+    ASSERT_EQ(p.scene.lights.size(), 3u);
+    const phonglab::Light& d = p.scene.lights[0];
+    EXPECT_EQ(d.type, phonglab::LightType::Directional);
+    EXPECT_EQ(d.direction, glm::vec3(0.0f, 3.0f, 3.0f));
+    EXPECT_EQ(d.ambient, glm::vec3(0.2f));
+    EXPECT_EQ(d.diffuse, glm::vec3(1.0f, 0.5f, 0.25f));
+    EXPECT_EQ(d.specular, glm::vec3(0.5f));
+    const phonglab::Light& pt = p.scene.lights[1];
+    EXPECT_EQ(pt.type, phonglab::LightType::Point);
+    EXPECT_EQ(pt.position, glm::vec3(1.0f, -2.0f, 3.5f));
+    EXPECT_EQ(pt.attenuation, glm::vec3(1.0f, 0.09f, 0.032f));
+    EXPECT_EQ(pt.diffuse, glm::vec3(2.0f));
+    const phonglab::Light& sp = p.scene.lights[2];
+    EXPECT_EQ(sp.type, phonglab::LightType::Spot);
+    EXPECT_EQ(sp.position, glm::vec3(0.0f, 4.0f, 0.0f));
+    EXPECT_EQ(sp.direction, glm::vec3(0.0f, 1.0f, 0.0f));
+    EXPECT_EQ(sp.inner_deg, 12.5f);
+    EXPECT_EQ(sp.outer_deg, 17.5f);
+    EXPECT_EQ(sp.attenuation, glm::vec3(0.5f, 0.0f, 0.1f));
+    EXPECT_EQ(sp.ambient, glm::vec3(0.0f));
+    EXPECT_EQ(sp.specular, glm::vec3(3.0f));
+}
+
+TEST(PresetIoLights, WhatALightLeavesOutIsANewLightsValueNotTheBases) {
+    const Scene base = three_light_scene();
+    const Preset p = expect_preset(parse_preset(minimal("", R"(, "lights": [{}, {"type": "spot"}])"), "l.json", base));
+    ASSERT_EQ(p.scene.lights.size(), 2u) << "the list replaces the base's three";
+    EXPECT_EQ(p.scene.lights[0], phonglab::Light{});
+    phonglab::Light spot;
+    spot.type = phonglab::LightType::Spot;
+    EXPECT_EQ(p.scene.lights[1], spot);
+}
+
+TEST(PresetIoLights, AnEmptyListMeansNoLights) {
+    const Preset p = expect_preset(parse_preset(minimal("", R"(, "lights": [])"), "l.json", three_light_scene()));
+    EXPECT_TRUE(p.scene.lights.empty());
+    EXPECT_TRUE(p.sections.light);
+}
+
+TEST(PresetIoLights, LeftOutTheBasesLightsStay) {
+    const Scene base = three_light_scene();
+    const Preset p = expect_preset(parse_preset(minimal(), "l.json", base));
+    EXPECT_EQ(p.scene.lights, base.lights);
+    EXPECT_FALSE(p.sections.light);
+}
+
+TEST(PresetIoLights, TheOldLightBlockEditsTheFirstLightOnly) {
+    const Scene base = three_light_scene();
+    const Preset p = expect_preset(parse_preset(minimal("", R"(, "light": {"direction": [1, 0, 0], "diffuse": [0.5, 0.5, 0.5]})"),
+                                                "l.json", base));
+    EXPECT_TRUE(p.sections.light);
+    ASSERT_EQ(p.scene.lights.size(), 3u);
+    phonglab::Light first = base.lights[0];
+    first.direction = {1.0f, 0.0f, 0.0f};
+    first.diffuse = glm::vec3(0.5f);
+    EXPECT_EQ(p.scene.lights[0], first);
+    EXPECT_EQ(p.scene.lights[1], base.lights[1]);
+    EXPECT_EQ(p.scene.lights[2], base.lights[2]);
+    // With no light in the base, it adds one (a new light with the file's members).
+    Scene dark = base;
+    dark.lights.clear();
+    const Preset q = expect_preset(parse_preset(minimal("", R"(, "light": {"ambient": [0.3, 0.3, 0.3]})"), "l.json", dark));
+    ASSERT_EQ(q.scene.lights.size(), 1u);
+    phonglab::Light added;
+    added.ambient = glm::vec3(0.3f);
+    EXPECT_EQ(q.scene.lights[0], added);
+}
+
+TEST(PresetIoLights, TheOldLightBlockAndLightsTogetherAreRefused) {
+    const std::string both = R"(, "light": {}, "lights": [])";
+    EXPECT_EQ(expect_parse_error(minimal("", both), "not both"),
+              "test.json:1:" + at(minimal("", both), "[]", minimal("", both).find("lights")).substr(2) +
+                  ": /lights: a preset has \"light\" (the old single-light block) or \"lights\", not both");
+}
+
 }  // namespace
 
 // The other preset test files. Until tests/CMakeLists.txt lists them as sources of test_presets

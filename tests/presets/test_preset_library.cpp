@@ -201,15 +201,21 @@ json schema() {
     return json::parse(read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "phonglab.preset.schema.json"));
 }
 
-// The schema of the value at a preset pointer ("/material/shininess"), $ref resolved.
+// The schema of the value at a preset pointer ("/material/shininess", "/lights/*/type": "*" is
+// every element of an array, as preset_keys() writes it), $ref resolved.
 const json* schema_at(const json& root, std::string_view pointer) {
     const json* node = &root;
     std::size_t start = 1;
     while (start <= pointer.size() && !pointer.empty()) {
         const std::size_t end = std::min(pointer.find('/', start), pointer.size());
         const std::string key(pointer.substr(start, end - start));
-        if (!node->contains("properties") || !(*node)["properties"].contains(key)) return nullptr;
-        node = &(*node)["properties"][key];
+        if (key == "*") {
+            if (!node->contains("items")) return nullptr;
+            node = &(*node)["items"];
+        } else {
+            if (!node->contains("properties") || !(*node)["properties"].contains(key)) return nullptr;
+            node = &(*node)["properties"][key];
+        }
         start = end + 1;
     }
     if (node->contains("$ref")) {
@@ -220,6 +226,11 @@ const json* schema_at(const json& root, std::string_view pointer) {
 }
 
 void collect(const json& root, const json& node, const std::string& pointer, std::set<std::string>& out) {
+    if (node.value("type", "") == "array" && node.contains("items") && node["items"].contains("properties")) {
+        out.insert(pointer + "/*");  // an array of objects
+        collect(root, node["items"], pointer + "/*", out);
+        return;
+    }
     if (!node.contains("properties")) return;
     for (const auto& item : node["properties"].items()) {
         const std::string child = pointer + "/" + item.key();
@@ -295,6 +306,55 @@ TEST(PresetSchema, RangesAreTheParameterTables) {
             EXPECT_EQ(node->at("not").at("const"), json::parse("[0, 0, 0]"));
         }
     }
+}
+
+// The members of each light: the colours and the direction are the parameter table's light
+// entries, the rest light_field_table()'s; k_c has its own lower bound.
+TEST(PresetSchema, LightRangesAreTheTables) {
+    const json s = schema();
+    const json* lights = schema_at(s, "/lights");
+    ASSERT_NE(lights, nullptr);
+    EXPECT_EQ(lights->at("type"), "array");
+    EXPECT_EQ(lights->at("maxItems"), phonglab::kMaxLights);
+    EXPECT_FALSE(lights->contains("minItems")) << "no lights at all is a valid list";
+    EXPECT_EQ(s.at("not").at("required"), json::parse(R"(["light", "lights"])"));
+    const auto expect_range = [&](const std::string& pointer, const phonglab::ParamSpec& spec) {
+        SCOPED_TRACE(pointer);
+        const json* node = schema_at(s, pointer);
+        ASSERT_NE(node, nullptr);
+        const json* number = node;
+        if (phonglab::is_vector(spec.kind)) {
+            EXPECT_EQ(node->at("type"), "array");
+            EXPECT_EQ(node->at("minItems"), 3);
+            EXPECT_EQ(node->at("maxItems"), 3);
+            number = &node->at("items");
+        }
+        EXPECT_EQ(number->at("type"), "number");
+        EXPECT_EQ(number->at("minimum").get<double>(), spec.min);
+        EXPECT_EQ(number->at("maximum").get<double>(), spec.max);
+        if (spec.kind == phonglab::ParamKind::Direction) {
+            EXPECT_EQ(node->at("not").at("const"), json::parse("[0, 0, 0]"));
+        }
+    };
+    for (const auto& [id, name] : {std::pair{phonglab::ParamId::LightDirection, "direction"},
+                                   std::pair{phonglab::ParamId::LightAmbient, "ambient"},
+                                   std::pair{phonglab::ParamId::LightDiffuse, "diffuse"},
+                                   std::pair{phonglab::ParamId::LightSpecular, "specular"}}) {
+        expect_range(std::string("/lights/*/") + name, phonglab::param_spec(id));
+    }
+    for (const phonglab::ParamSpec& spec : phonglab::light_field_table()) {
+        expect_range("/lights/*/" + std::string(spec.key), spec);
+    }
+    const json& k_c = schema_at(s, "/lights/*/attenuation")->at("prefixItems").at(0);
+    EXPECT_EQ(k_c.at("minimum").get<double>(), phonglab::kMinConstantAttenuation);
+    EXPECT_EQ(k_c.at("maximum").get<double>(), 1000.0);
+    json types = json::array();
+    for (auto v : {phonglab::LightType::Directional, phonglab::LightType::Point, phonglab::LightType::Spot}) {
+        types.push_back(std::string(phonglab::to_string(v)));
+    }
+    EXPECT_EQ(schema_at(s, "/lights/*/type")->at("enum"), types);
+    // The old single-light block is still described (it still loads), as deprecated.
+    EXPECT_EQ(schema_at(s, "/light")->value("deprecated", false), true);
 }
 
 TEST(PresetSchema, NamesAreTheLoadersNames) {

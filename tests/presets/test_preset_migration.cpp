@@ -181,4 +181,28 @@ TEST(PresetMigration, AStepFailureNamesTheFilesPointer) {
     }
 }
 
+TEST(PresetMigration, V0LightDirIsTheFirstLightsDirectionAndSavesAsLights) {
+    Scene base = distinctive_scene();
+    phonglab::Light point;
+    point.type = phonglab::LightType::Point;
+    point.position = {1.0f, 2.0f, 3.0f};
+    base.lights.push_back(point);
+    const Preset p = expect_preset(parse_preset(v0(R"(, "light_dir": [0, 3, 3])"), "v0.json", base));
+    ASSERT_EQ(p.scene.lights.size(), 2u) << "the other lights stay";
+    phonglab::Light first = base.lights[0];
+    first.direction = {0.0f, 3.0f, 3.0f};
+    EXPECT_EQ(p.scene.lights[0], first);
+    EXPECT_EQ(p.scene.lights[1], point);
+    EXPECT_TRUE(p.sections.light);
+    // Saving writes version 1 with the whole list.
+    const auto saved = phonglab::serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<std::string>(saved));
+    const std::string& text = std::get<std::string>(saved);
+    EXPECT_TRUE(contains(text, "\"version\": 1,")) << text;
+    EXPECT_TRUE(contains(text, "\"lights\": [\n")) << text;
+    EXPECT_TRUE(contains(text, "\"type\": \"point\"")) << text;
+    const Preset back = expect_preset(parse_preset(text, "v1.json"));
+    EXPECT_EQ(back.scene.lights, p.scene.lights);
+}
+
 }  // namespace

@@ -75,12 +75,19 @@ const char* const kCanonicalDefaults = R"({
     "emissive": [0, 0, 0],
     "shininess": 32
   },
-  "light": {
-    "direction": [-1, 1, 1],
-    "ambient": [0.15, 0.15, 0.15],
-    "diffuse": [1, 1, 1],
-    "specular": [1, 1, 1]
-  },
+  "lights": [
+    {
+      "type": "directional",
+      "direction": [-1, 1, 1],
+      "position": [2, 2, 2],
+      "ambient": [0.15, 0.15, 0.15],
+      "diffuse": [1, 1, 1],
+      "specular": [1, 1, 1],
+      "attenuation": [1, 0, 0],
+      "inner_deg": 15,
+      "outer_deg": 25
+    }
+  ],
   "view": {
     "shape": "sphere",
     "tessellation": 4,
@@ -131,7 +138,7 @@ TEST(PresetSave, SectionsLeftOutAreNotWritten) {
     Preset p;
     p.sections = {.light = false, .view = false};
     const std::string text = text_of(p);
-    EXPECT_FALSE(contains(text, "\"light\"")) << text;
+    EXPECT_FALSE(contains(text, "\"light")) << text;
     EXPECT_FALSE(contains(text, "\"view\"")) << text;
     EXPECT_TRUE(contains(text, "    \"shininess\": 32\n  }\n}\n")) << text;
     p.sections = {.light = false, .view = true};
@@ -286,10 +293,21 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         p.name = "scene " + std::to_string(i);
         Scene& s = p.scene;
         s.material = {colour(), colour(), colour(), colour(), i % 2 ? any_float(10000.0f) : static_cast<float>(uniform(0, 10000))};
-        s.lights[0].direction = {static_cast<float>(uniform(-1e6, 1e6)), any_float(1e6f), -any_float(1.0f)};
-        s.lights[0].ambient = colour();
-        s.lights[0].diffuse = colour();
-        s.lights[0].specular = colour();
+        // 0 to kMaxLights lights of every type, every member random (a directional light's
+        // position and cone too: they are saved whatever the type).
+        s.lights.resize(rng() % (phonglab::kMaxLights + 1));
+        for (phonglab::Light& l : s.lights) {
+            l.type = static_cast<phonglab::LightType>(rng() % 3);
+            l.direction = {static_cast<float>(uniform(-1e6, 1e6)), any_float(1e6f), -any_float(1.0f)};
+            l.position = {static_cast<float>(uniform(-1e4, 1e4)), -any_float(1e4f), any_float(1.0f)};
+            l.ambient = colour();
+            l.diffuse = colour();
+            l.specular = colour();
+            l.attenuation = {std::max(0.001f, any_float(1000.0f)), any_float(1000.0f), static_cast<float>(uniform(0, 1))};
+            const float a = any_float(90.0f), b = static_cast<float>(uniform(0, 90));
+            l.inner_deg = std::min(a, b);
+            l.outer_deg = std::max(a, b);
+        }
         s.shape = static_cast<phonglab::Shape>(rng() % 4);
         s.tessellation = static_cast<int>(rng() % 8);
         s.background = colour();
@@ -318,6 +336,139 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         EXPECT_EQ(text_of(back), text);
         if (HasFailure()) break;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The lights
+// ---------------------------------------------------------------------------------------------
+
+std::vector<phonglab::Light> one_of_each_type() {
+    phonglab::Light sun;
+    sun.direction = {0.0f, 3.0f, 3.0f};
+    sun.ambient = glm::vec3(0.2f);
+    phonglab::Light bulb;
+    bulb.type = phonglab::LightType::Point;
+    bulb.position = {1.0f, -2.0f, 3.5f};
+    bulb.attenuation = {1.0f, 0.09f, 0.032f};
+    bulb.ambient = glm::vec3(0.0f);
+    phonglab::Light spot;
+    spot.type = phonglab::LightType::Spot;
+    spot.position = {0.0f, 4.0f, 0.0f};
+    spot.direction = {0.0f, 1.0f, 0.0f};
+    spot.inner_deg = 12.5f;
+    spot.outer_deg = 17.5f;
+    spot.attenuation = {0.001f, 0.0f, 0.1f};
+    return {sun, bulb, spot};
+}
+
+TEST(PresetSave, EveryLightTypeIsWrittenWithEveryMember) {
+    Preset p;
+    p.name = "three";
+    p.scene.lights = one_of_each_type();
+    p.sections.view = false;
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, R"(
+  "lights": [
+    {
+      "type": "directional",
+      "direction": [0, 3, 3],
+      "position": [2, 2, 2],
+      "ambient": [0.2, 0.2, 0.2],
+      "diffuse": [1, 1, 1],
+      "specular": [1, 1, 1],
+      "attenuation": [1, 0, 0],
+      "inner_deg": 15,
+      "outer_deg": 25
+    },
+    {
+      "type": "point",
+      "direction": [-1, 1, 1],
+      "position": [1, -2, 3.5],
+      "ambient": [0, 0, 0],
+      "diffuse": [1, 1, 1],
+      "specular": [1, 1, 1],
+      "attenuation": [1, 0.09, 0.032],
+      "inner_deg": 15,
+      "outer_deg": 25
+    },
+    {
+      "type": "spot",
+      "direction": [0, 1, 0],
+      "position": [0, 4, 0],
+      "ambient": [0.15, 0.15, 0.15],
+      "diffuse": [1, 1, 1],
+      "specular": [1, 1, 1],
+      "attenuation": [0.001, 0, 0.1],
+      "inner_deg": 12.5,
+      "outer_deg": 17.5
+    }
+  ]
+}
+)")) << text;
+    EXPECT_FALSE(contains(text, "\"light\"")) << "the old block is never written: " << text;
+    expect_round_trip(p);
+    // Each on its own.
+    for (const phonglab::Light& light : one_of_each_type()) {
+        SCOPED_TRACE(std::string(phonglab::to_string(light.type)));
+        Preset one;
+        one.scene.lights = {light};
+        expect_round_trip(one);
+    }
+}
+
+TEST(PresetSave, NoLightsRoundTripAsAnEmptyList) {
+    Preset p;
+    p.name = "dark";
+    p.scene.lights.clear();
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "  },\n  \"lights\": [],\n  \"view\": {\n")) << text;
+    expect_round_trip(p);
+    // Onto a base with lights: the empty list takes them away.
+    const Preset back = expect_preset(parse_preset(text, "dark.json", distinctive_scene()));
+    EXPECT_TRUE(back.scene.lights.empty());
+    p.sections.view = false;
+    EXPECT_TRUE(contains(text_of(p), "  },\n  \"lights\": []\n}\n")) << text_of(p);
+}
+
+TEST(PresetSave, EightLightsRoundTripAndNineAreRefused) {
+    Preset p;
+    p.scene.lights.clear();
+    for (int i = 0; i < phonglab::kMaxLights; ++i) p.scene.lights.push_back(one_of_each_type()[static_cast<std::size_t>(i % 3)]);
+    expect_round_trip(p);
+    p.scene.lights.push_back(phonglab::Light{});
+    const auto r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_EQ(std::get<SaveError>(r).message, "lights: at most 8 lights, got 9");
+}
+
+TEST(PresetSave, LightsOutOfRangeAreRefusedWithTheTablesWords) {
+    Preset p;
+    p.scene.lights = one_of_each_type();
+    p.scene.lights[2].inner_deg = 30.0f;
+    auto r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_EQ(std::get<SaveError>(r).message, "lights[2].inner_deg: must be at most outer_deg (17.5), got 30");
+    p.scene.lights = one_of_each_type();
+    p.scene.lights[1].attenuation.x = 0.0f;
+    r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_TRUE(starts_with(std::get<SaveError>(r).message, "lights[1].attenuation: k_c")) << std::get<SaveError>(r).message;
+}
+
+TEST(PresetSave, AnOldLightFileSavesAsLights) {
+    const std::string old = minimal("", R"(, "light": {"direction": [0, 3, 3], "ambient": [0.2, 0.2, 0.2]})");
+    const Preset loaded = expect_preset(parse_preset(old, "old.json"));
+    const std::string text = text_of(loaded);
+    EXPECT_TRUE(contains(text, "\"lights\": [\n    {\n      \"type\": \"directional\",\n      \"direction\": [0, 3, 3],\n"))
+        << text;
+    EXPECT_FALSE(contains(text, "\"light\"")) << text;
+    EXPECT_FALSE(contains(text, "\"view\"")) << "the file had no view: " << text;
+    const Preset back = expect_preset(parse_preset(text, "new.json"));
+    EXPECT_EQ(back.scene.lights, loaded.scene.lights);
+    EXPECT_EQ(text_of(back), text);
+    // The library's gold, which the old form used to carry, is the same light.
+    const Preset gold = expect_preset(load_preset(library_file("gold.json")));
+    EXPECT_EQ(gold.scene.lights, back.scene.lights);
 }
 
 // ---------------------------------------------------------------------------------------------
