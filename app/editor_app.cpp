@@ -13,6 +13,7 @@
 #include "renderer/gl/loader.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/shader_features.hpp"
 #include "renderer/mesh_obj.hpp"
 #include "renderer/png_io.hpp"
 #include "ui/editor.hpp"
@@ -35,6 +36,9 @@
 
 namespace phonglab {
 namespace {
+
+// How long the editor waits with nothing happening before it builds a pending program.
+constexpr double kSpecialiseAfterIdleSeconds = 0.25;
 
 static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
               ui::keys::kEnter == GLFW_KEY_ENTER && GLFW_KEY_S == 'S' && GLFW_KEY_Z == 'Z');
@@ -295,6 +299,9 @@ int run_editor(const EditOptions& options) {
         ui::ItemLog::instance().enable(!options.widget_rects.empty());
 
         gl::PhongRenderer renderer;
+        // Interactive use defers building a new feature set's program to an idle moment; a
+        // script (tests, batch) wants each frame drawn by the scene's own program.
+        renderer.set_defer_specialisation(options.script.empty());
         gl::OffscreenTarget preview(1, 1);
         gl::GpuTimer gpu_timer;
         Thumbnails thumbnails;
@@ -323,7 +330,20 @@ int run_editor(const EditOptions& options) {
             } else {
                 // Sleep until something happens: an idle editor uses no CPU. A text field being
                 // edited wakes twice a second for the cursor blink.
-                if (io.WantTextInput) glfwWaitEventsTimeout(0.5); else glfwWaitEvents();
+                if (renderer.has_pending()) {
+                    // A new feature set was drawn by the generic program: build its own program
+                    // once nothing has happened for a moment, where the stall cannot be seen.
+                    const double start = glfwGetTime();
+                    glfwWaitEventsTimeout(kSpecialiseAfterIdleSeconds);
+                    if (glfwGetTime() - start >= 0.95 * kSpecialiseAfterIdleSeconds) {
+                        renderer.build_pending();
+                        rendered_scene.reset();
+                    }
+                } else if (io.WantTextInput) {
+                    glfwWaitEventsTimeout(0.5);
+                } else {
+                    glfwWaitEvents();
+                }
                 frames_to_draw = 3;
             }
             if (frames_to_draw > 0) --frames_to_draw;
@@ -389,8 +409,8 @@ int run_editor(const EditOptions& options) {
                     const std::chrono::duration<float, std::milli> cpu = std::chrono::steady_clock::now() - start;
                     stats.push(stats.cpu_ms, cpu.count());
                     stats.triangles = renderer.triangle_count();
-                    stats.shading_mode = std::string(to_string(editor.scene().quality.frequency)) + " shading, " +
-                                         std::string(to_string(editor.scene().quality.specular)) + " specular, world space";
+                    // The program drawn: the scene's feature set (what the specialised shader holds).
+                    stats.shading_mode = describe(shader_features(editor.scene(), renderer.shader_mode()));
                     stats.preview_width = preview.width();
                     stats.preview_height = preview.height();
                     rendered_scene = editor.scene();

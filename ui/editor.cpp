@@ -240,6 +240,10 @@ void Editor::draw_menu() {
         if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z", false, history_.can_redo())) redo();
         ImGui::EndMenu();
     }
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Light markers", nullptr, &show_light_markers_);
+        ImGui::EndMenu();
+    }
     ImGui::Separator();
     ImGui::TextUnformatted(title().c_str());
     if (!status_.empty()) {
@@ -375,7 +379,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     draw_menu();
 
     place(ImVec2(8, 28), ImVec2(340, 360));
-    if (ImGui::Begin("Light", nullptr, kPanelFlags)) draw_light_panel(key_light(scene_));
+    if (ImGui::Begin("Light", nullptr, kPanelFlags)) draw_lights_panel(scene_.lights, selected_light_);
     ImGui::End();
 
     place(ImVec2(8, 396), ImVec2(340, 396));
@@ -390,7 +394,8 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
         draw_compare_bar();
         ImGui::EndGroup();
         const CompareFrames compare{a_source_ == ASource::None ? CompareMode::Off : compare_mode_, a, diff, split_};
-        preview_ = draw_preview(preview, scene_.camera, compare);
+        preview_ = draw_preview(preview, scene_.camera, compare,
+                                LightMarkers{show_light_markers_ ? &scene_.lights : nullptr, selected_light_});
         split_ = preview_.split;
     }
     ImGui::End();

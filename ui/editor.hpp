@@ -175,6 +175,8 @@ private:
     PreviewFrame accuracy_heat_;
     CompareMode compare_mode_ = CompareMode::Off;
     float split_ = 0.5f;
+    int selected_light_ = 0;  // the light the Light panel edits
+    bool show_light_markers_ = true;
     void draw_compare_bar();
     std::string save_path_suggestion() const;  // the file, else the user folder
     std::optional<std::filesystem::path> obj_shown_;

@@ -134,19 +134,60 @@ bool direction_widget(const char* id, glm::vec3& direction, float radius) {
     return changed;
 }
 
+namespace {
+
+// A vector of the light's within a range of light_field_table(), dragged per component.
+bool light_field(const char* label, std::size_t field, glm::vec3& value, float speed, const char* format,
+                 const char* tip) {
+    const ParamSpec& spec = light_field_table()[field];
+    glm::vec3 edited = value;
+    const bool changed = ImGui::DragFloat3(label, &edited.x, speed, float(spec.min), float(spec.max), format,
+                                           ImGuiSliderFlags_AlwaysClamp);
+    tooltip(tip);
+    ItemLog::instance().note_last_item(label);
+    if (changed) value = glm::clamp(edited, glm::vec3(float(spec.min)), glm::vec3(float(spec.max)));
+    return changed;
+}
+
+}  // namespace
+
 bool draw_light_panel(Light& light) {
     bool changed = false;
+    static constexpr std::array kTypes{LightType::Directional, LightType::Point, LightType::Spot};
+    changed |= combo("type", light.type, kTypes,
+                     "directional: infinitely far; point: at a position, attenuated; spot: a point light in a cone");
     changed |= colour_param("s_d diffuse", ParamId::LightDiffuse, light.diffuse, true);
     changed |= colour_param("s_s specular", ParamId::LightSpecular, light.specular, true);
     changed |= colour_param("s_a ambient", ParamId::LightAmbient, light.ambient, true);
 
+    if (light.type != LightType::Directional) {
+        ImGui::Separator();
+        changed |= light_field("position", 0, light.position, 0.02f, "%.3f", "p - where the light is (world space)");
+        changed |= light_field("k_c k_l k_q", 1, light.attenuation, 0.005f, "%.3f",
+                               "attenuation 1 / (k_c + k_l d + k_q d^2) at distance d; k_c at least 0.001");
+        light.attenuation.x = std::max(light.attenuation.x, float(kMinConstantAttenuation));
+    }
+    if (light.type == LightType::Spot) {
+        const ParamSpec& inner = light_field_table()[2];
+        const ParamSpec& outer = light_field_table()[3];
+        changed |= ImGui::SliderFloat("inner", &light.inner_deg, float(inner.min), float(inner.max), "%.1f deg",
+                                      ImGuiSliderFlags_AlwaysClamp);
+        tooltip("full intensity inside this half-angle of the axis");
+        changed |= ImGui::SliderFloat("outer", &light.outer_deg, float(outer.min), float(outer.max), "%.1f deg",
+                                      ImGuiSliderFlags_AlwaysClamp);
+        tooltip("no light outside this half-angle; a smooth step between the two");
+        if (light.inner_deg > light.outer_deg) light.inner_deg = light.outer_deg;
+    }
+    if (light.type == LightType::Point) return changed;
+
     ImGui::Separator();
-    ImGui::TextUnformatted("l, direction towards the light");
+    ImGui::TextUnformatted(light.type == LightType::Spot ? "the spot's axis, towards the light"
+                                                         : "l, direction towards the light");
     ImGui::SameLine();
     ImGui::TextDisabled("(?)");
-    tooltip("The light is directional (infinitely far). Its direction points from the surface "
-            "towards the light. Azimuth 0, elevation 0 is straight towards the default camera "
-            "(+z); azimuth turns towards +x, elevation towards +y.");
+    tooltip("A directional light is infinitely far; its direction points from the surface towards the light. "
+            "A spot's axis points from what it lights back towards the spot. Azimuth 0, elevation 0 is "
+            "straight towards the default camera (+z); azimuth turns towards +x, elevation towards +y.");
     Angles angles = angles_of(glm::dvec3(light.direction));
     float az = float(angles.azimuth_deg), el = float(angles.elevation_deg);
     bool angle_changed = ImGui::SliderFloat("azimuth", &az, -180.0f, 180.0f, "%.1f deg",
@@ -163,6 +204,76 @@ bool draw_light_panel(Light& light) {
     changed |= direction_widget("##light_direction", light.direction, 48.0f);
     ImGui::SameLine();
     ImGui::Text("l = (%.3f, %.3f, %.3f)", light.direction.x, light.direction.y, light.direction.z);
+    return changed;
+}
+
+bool draw_lights_panel(std::vector<Light>& lights, int& selected) {
+    bool changed = false;
+    const int count = int(lights.size());
+    selected = count == 0 ? -1 : std::clamp(selected, 0, count - 1);
+    // The list: one selectable row per light.
+    for (int i = 0; i < count; ++i) {
+        const std::string row = std::to_string(i + 1) + " " + std::string(to_string(lights[std::size_t(i)].type)) +
+                                "##light" + std::to_string(i);
+        if (ImGui::Selectable(row.c_str(), i == selected, 0, ImVec2(100, 0))) selected = i;
+        ItemLog::instance().note_last_item("light " + std::to_string(i + 1));
+        if ((i + 1) % 3 != 0 && i + 1 < count) ImGui::SameLine();
+    }
+    if (count == 0) ImGui::TextDisabled("no lights: only the emissive term shows");
+    const bool full = count >= kMaxLights;
+    ImGui::BeginDisabled(full);
+    if (ImGui::Button("add")) {
+        Light added;
+        if (count > 0) {  // a point light beside the shape, in view of the default camera
+            added.type = LightType::Point;
+            added.position = {0.9f, 0.8f, 0.6f};
+        }
+        lights.push_back(added);
+        selected = count;
+        changed = true;
+    }
+    ItemLog::instance().note_last_item("add light");
+    ImGui::SameLine();
+    if (ImGui::Button("duplicate") && selected >= 0) {
+        lights.insert(lights.begin() + selected + 1, lights[std::size_t(selected)]);
+        ++selected;
+        changed = true;
+    }
+    ItemLog::instance().note_last_item("duplicate light");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(selected < 0);
+    if (ImGui::Button("delete") && selected >= 0) {
+        lights.erase(lights.begin() + selected);
+        selected = std::min(selected, int(lights.size()) - 1);
+        changed = true;
+    }
+    ItemLog::instance().note_last_item("delete light");
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##up", ImGuiDir_Up) && selected > 0) {
+        std::swap(lights[std::size_t(selected)], lights[std::size_t(selected - 1)]);
+        --selected;
+        changed = true;
+    }
+    tooltip("move the light up the list");
+    ItemLog::instance().note_last_item("light up");
+    ImGui::SameLine();
+    if (ImGui::ArrowButton("##down", ImGuiDir_Down) && selected >= 0 && selected + 1 < int(lights.size())) {
+        std::swap(lights[std::size_t(selected)], lights[std::size_t(selected + 1)]);
+        ++selected;
+        changed = true;
+    }
+    tooltip("move the light down the list");
+    ItemLog::instance().note_last_item("light down");
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::TextDisabled("%d of %d", int(lights.size()), kMaxLights);
+    if (selected >= 0) {
+        ImGui::Separator();
+        ImGui::PushID(selected);
+        changed |= draw_light_panel(lights[std::size_t(selected)]);
+        ImGui::PopID();
+    }
     return changed;
 }
 

@@ -7,10 +7,16 @@
 
 #include <deque>
 #include <string>
+#include <vector>
 
 namespace phonglab::ui {
 
+// One light: its type, colours, and the controls its type uses (direction; position and
+// attenuation; the spot's cone).
 bool draw_light_panel(Light& light);
+// The scene's lights: a row per light to select one, add, duplicate, delete, move up and down
+// (at most kMaxLights), and the selected light's panel. `selected` is clamped to the list.
+bool draw_lights_panel(std::vector<Light>& lights, int& selected);
 bool draw_material_panel(Material& material, TermSwitches& terms);
 // Shape, tessellation, background, output mapping, model transform, camera.
 bool draw_view_panel(Scene& scene);

@@ -1,5 +1,6 @@
 #include "ui/preview_panel.hpp"
 
+#include "renderer/camera.hpp"
 #include "renderer/params.hpp"
 #include "ui/item_log.hpp"
 
@@ -7,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include <glm/geometric.hpp>
 
 namespace phonglab::ui {
 
@@ -40,9 +44,43 @@ void draw_columns(ImDrawList* draw, const PreviewFrame& frame, ImVec2 corner, fl
                    ImVec2(x0 / w, v_top), ImVec2(std::min(x1, w) / w, v_bottom));
 }
 
+void draw_markers(ImDrawList* draw, const LightMarkers& markers, const Camera& camera, ImVec2 corner, int width,
+                  int height) {
+    if (!markers.lights) return;
+    const ImVec2 lo = corner, hi(corner.x + float(width), corner.y + float(height));
+    draw->PushClipRect(lo, hi, true);
+    for (std::size_t i = 0; i < markers.lights->size(); ++i) {
+        const Light& light = (*markers.lights)[i];
+        if (light.type == LightType::Directional) continue;
+        const auto at = project_to_picture(camera, light.position, width, height);
+        if (!at) continue;
+        const bool selected = int(i) == markers.selected;
+        const ImU32 colour = selected ? IM_COL32(255, 230, 120, 255) : IM_COL32(255, 230, 120, 150);
+        const ImVec2 p(corner.x + at->x, corner.y + at->y);
+        draw->AddCircle(p, selected ? 7.0f : 5.0f, colour, 16, selected ? 2.0f : 1.5f);
+        if (light.type == LightType::Spot) {
+            const glm::vec3 axis = glm::normalize(light.direction);
+            if (const auto tip = project_to_picture(camera, light.position - 0.4f * axis, width, height)) {
+                draw->AddLine(p, ImVec2(corner.x + tip->x, corner.y + tip->y), colour, 1.5f);
+            }
+        }
+        const std::string number = std::to_string(i + 1);
+        draw->AddText(ImVec2(p.x + 8.0f, p.y - 8.0f), colour, number.c_str());
+    }
+    draw->PopClipRect();
+}
+
 }  // namespace
 
-PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare) {
+std::optional<ImVec2> project_to_picture(const Camera& camera, const glm::vec3& world, int width, int height) {
+    const glm::dvec4 clip = projection_matrix(camera, double(width) / double(height)) * view_matrix(camera) *
+                            glm::dvec4(glm::dvec3(world), 1.0);
+    if (!(clip.w > camera.near_plane)) return std::nullopt;
+    return ImVec2(float((clip.x / clip.w + 1.0) * 0.5 * width), float((1.0 - clip.y / clip.w) * 0.5 * height));
+}
+
+PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare,
+                           const LightMarkers& markers) {
     PreviewResult result;
     result.split = compare.split;
     const ImVec2 avail = ImGui::GetContentRegionAvail();
@@ -58,7 +96,10 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const float full = float(frame.width);
     switch (compare.mode) {
-        case CompareMode::Off: draw_columns(draw, frame, corner, 0, full); break;
+        case CompareMode::Off:
+            draw_columns(draw, frame, corner, 0, full);
+            draw_markers(draw, markers, camera, corner, frame.width, frame.height);
+            break;
         case CompareMode::Flip: draw_columns(draw, compare.a, corner, 0, float(compare.a.width)); break;
         case CompareMode::Diff: {
             // The heat map carries its legend below the picture: shrink it to fit when needed.

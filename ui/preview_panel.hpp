@@ -8,6 +8,8 @@
 #include <imgui.h>
 
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 namespace phonglab::ui {
 
@@ -43,7 +45,20 @@ struct PreviewResult {
     float split = 0.5f;  // the split line after this frame's drag
 };
 
-PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare = {});
+// Small markers over the live picture for the point and spot lights (a directional light has no
+// place): a ring at the light's position, numbered as in the Light panel, the selected one
+// brighter; a spot also gets a short stroke along its axis.
+struct LightMarkers {
+    const std::vector<Light>* lights = nullptr;  // nothing drawn when null
+    int selected = -1;
+};
+
+PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare = {},
+                           const LightMarkers& markers = {});
+
+// Where a world point lands in a width x height picture of `camera` (pixels, y down), or
+// nothing behind the camera. The markers' projection, exposed for tests.
+std::optional<ImVec2> project_to_picture(const Camera& camera, const glm::vec3& world, int width, int height);
 
 // The orbit arithmetic, separate so it can be tested without a window.
 void orbit(Camera& camera, float drag_dx, float drag_dy);

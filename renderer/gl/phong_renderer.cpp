@@ -249,6 +249,20 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     if (custom) features.exact_sphere = false;
     features.baseline = baseline;
     features.naive_power = power_form_ == PowerForm::Naive;
+    // Deferred: a feature set without a program yet is drawn by the generic program (built in
+    // the constructor), and its own program is built later, by build_pending().
+    fallback_ = false;
+    if (defer_ && mode_ == ShaderMode::Specialised && !fold_constants_ &&
+        !programs_.contains(shader_defines(features))) {
+        pending_ = features;
+        ShaderFeatures generic = shader_features(scene, ShaderMode::Generic);
+        generic.exact_sphere = features.exact_sphere;
+        generic.frequency = features.frequency;
+        generic.baseline = features.baseline;
+        generic.naive_power = features.naive_power;
+        features = generic;
+        fallback_ = true;
+    }
     const GpuMesh& mesh = features.exact_sphere
                               ? mesh_for(Shape::Cube, 0, nullptr)
                               : mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);
@@ -297,7 +311,8 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     current_program_ =
-        program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights, mode_) : std::string())
+        program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights, features.mode)
+                                              : std::string())
             .id();
     if (features.exact_sphere) {
         // The box's far faces: they cover the sphere from outside and from inside alike.
@@ -348,9 +363,19 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
 }
 
 Image PhongRenderer::render_image(const Scene& scene, int width, int height, const CustomMesh* custom) {
+    // A picture that is kept (a screenshot, a render) is always the scene's own program.
+    const bool defer = defer_;
+    defer_ = false;
     const OffscreenTarget target(width, height);
     render(scene, target, custom);
+    defer_ = defer;
     return target.read_pixels();
+}
+
+void PhongRenderer::build_pending() {
+    if (!pending_) return;
+    program_for(*pending_);
+    pending_.reset();
 }
 
 }  // namespace phonglab::gl

@@ -57,6 +57,17 @@ public:
     void set_shader_mode(ShaderMode mode) { mode_ = mode; }
     ShaderMode shader_mode() const { return mode_; }
 
+    // Deferred specialisation, for the editor: building a program costs a visible stall on
+    // llvmpipe (about 30 ms to link and 100 ms of JIT at its first draw), so with this on, a
+    // draw whose feature set has no program yet is drawn by the generic program instead (the
+    // same picture within 1 level) and the feature set waits in has_pending() until
+    // build_pending() (when the editor is idle). render_image() never defers.
+    void set_defer_specialisation(bool defer) { defer_ = defer; }
+    bool has_pending() const { return pending_.has_value(); }
+    void build_pending();
+    // Whether the last draw used the generic program in place of a pending specialised one.
+    bool last_draw_was_fallback() const { return fallback_; }
+
     // Folded constants: each draw compiles (or reuses) a program with the scene's material and
     // light as constants the compiler folds, instead of uniforms. For checking that both give
     // the same pixels (tests/gl/test_stability_gpu.cpp); a new program per edited value.
@@ -87,6 +98,9 @@ private:
     std::vector<std::string> program_order_;   // their keys, least recently used first
     int programs_compiled_ = 0;
     ShaderMode mode_ = ShaderMode::Specialised;
+    bool defer_ = false;
+    bool fallback_ = false;
+    std::optional<ShaderFeatures> pending_;
     bool fold_constants_ = false;
     PowerForm power_form_ = PowerForm::Stable;
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).

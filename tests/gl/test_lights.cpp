@@ -254,6 +254,31 @@ TEST(ProgramCache, TogglingATermTwiceCompilesOnceAndTheCacheStaysBounded) {
     EXPECT_EQ(renderer.programs_compiled(), generic);
 }
 
+TEST(ProgramCache, DeferredSpecialisationDrawsTheGenericProgramUntilBuilt) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    renderer.set_defer_specialisation(true);
+    Scene s;
+    (void)renderer.render_image(s, kSize, kSize);  // render_image never defers
+    EXPECT_FALSE(renderer.has_pending());
+    s.lights = eight_lights();
+    gl::OffscreenTarget target(kSize, kSize);
+    const int compiled = renderer.programs_compiled();
+    renderer.render(s, target);
+    EXPECT_TRUE(renderer.last_draw_was_fallback());
+    EXPECT_TRUE(renderer.has_pending());
+    EXPECT_EQ(renderer.programs_compiled(), compiled) << "the edit itself compiles nothing";
+    const Image fallback = target.read_pixels();
+    renderer.build_pending();
+    EXPECT_FALSE(renderer.has_pending());
+    EXPECT_EQ(renderer.programs_compiled(), compiled + 1);
+    renderer.render(s, target);
+    EXPECT_FALSE(renderer.last_draw_was_fallback());
+    const Comparison c = compare_images(target.read_pixels(), fallback,
+                                        std::vector<PixelRegion>(std::size_t(kSize) * kSize, PixelRegion::Interior));
+    EXPECT_LE(c.interior.max_delta, 1) << "the fallback is the same picture: " << c.summary();
+}
+
 TEST(LightValidation, RefusesWhatTheModelCannotDraw) {
     std::vector<Light> lights(1);
     lights[0].attenuation = {0.0f, 1.0f, 0.0f};

@@ -182,5 +182,83 @@ TEST(MaterialPanel, TermCheckboxesIsolateATerm) {
     EXPECT_EQ(material, Material{}) << "switching terms must not touch the material";
 }
 
+TEST(LightsPanel, AddDuplicateReorderAndDeleteLights) {
+    ImGuiHarness imgui;
+    std::vector<Light> lights(1);
+    int selected = 0;
+    bool changed = false;
+    const auto ui = [&] {
+        ImGuiHarness::in_window("Light", [&] { changed |= ui::draw_lights_panel(lights, selected); });
+    };
+    imgui.frame(ui);
+    const auto press = [&](const char* name) {
+        imgui.frame(ui);
+        const ui::Rect r = imgui.rect(std::string("Light/") + name);
+        ASSERT_GT(r.x1, r.x0) << name << " was not drawn";
+        changed = false;
+        imgui.click(ui, ImGuiHarness::centre(r));
+    };
+    press("add light");
+    ASSERT_EQ(lights.size(), 2u);
+    EXPECT_TRUE(changed);
+    EXPECT_EQ(lights[1].type, LightType::Point);  // the second light is a point light, in view
+    EXPECT_EQ(selected, 1);
+    press("duplicate light");
+    ASSERT_EQ(lights.size(), 3u);
+    EXPECT_EQ(lights[2], lights[1]);
+    EXPECT_EQ(selected, 2);
+    lights[2].diffuse = {0.2f, 0.4f, 0.6f};
+    press("light up");
+    EXPECT_EQ(selected, 1);
+    EXPECT_EQ(lights[1].diffuse, glm::vec3(0.2f, 0.4f, 0.6f));
+    press("light 1");
+    EXPECT_EQ(selected, 0);
+    press("delete light");
+    ASSERT_EQ(lights.size(), 2u);
+    EXPECT_EQ(lights[0].diffuse, glm::vec3(0.2f, 0.4f, 0.6f));
+    // At most kMaxLights: the add button does nothing at the limit.
+    lights.assign(std::size_t(kMaxLights), Light{});
+    press("add light");
+    EXPECT_EQ(lights.size(), std::size_t(kMaxLights));
+    EXPECT_FALSE(changed);
+    // Deleting every light leaves an empty list (emissive only), and the panel still draws.
+    for (int i = 0; i < kMaxLights; ++i) press("delete light");
+    EXPECT_TRUE(lights.empty());
+    EXPECT_EQ(selected, -1);
+    EXPECT_FALSE(validate_lights(lights));
+}
+
+TEST(LightsPanel, TheSpotConeCannotInvert) {
+    ImGuiHarness imgui;
+    Light light;
+    light.type = LightType::Spot;
+    const auto ui = [&] { ImGuiHarness::in_window("Light", [&] { ui::draw_light_panel(light); }); };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("Light/k_c k_l k_q");
+    ASSERT_GT(r.x1, r.x0) << "a spot shows its attenuation";
+    // Drag k_c far to the left: it stops at the minimum, never 0.
+    const ImVec2 kc(r.x0 + 10, ImGuiHarness::centre(r).y);
+    imgui.drag(ui, kc, ImVec2(kc.x - 3000, kc.y), 20);
+    EXPECT_EQ(light.attenuation.x, float(kMinConstantAttenuation));
+    light.inner_deg = 80.0f;
+    light.outer_deg = 10.0f;
+    imgui.frame(ui);
+    EXPECT_LE(light.inner_deg, light.outer_deg);
+    std::vector<Light> one{light};
+    EXPECT_FALSE(validate_lights(one));
+}
+
+TEST(LightMarkers, ProjectWherePixelsAre) {
+    Camera camera;  // eye (0, 0, 3) looking at the origin
+    const auto centre = ui::project_to_picture(camera, {0, 0, 0}, 200, 100);
+    ASSERT_TRUE(centre);
+    EXPECT_NEAR(centre->x, 100.0f, 1e-3f);
+    EXPECT_NEAR(centre->y, 50.0f, 1e-3f);
+    const auto up = ui::project_to_picture(camera, {0, 0.5f, 0}, 200, 100);
+    ASSERT_TRUE(up);
+    EXPECT_LT(up->y, 50.0f);  // y down in the picture
+    EXPECT_FALSE(ui::project_to_picture(camera, {0, 0, 4}, 200, 100));  // behind the eye
+}
+
 }  // namespace
 }  // namespace phonglab
