@@ -13,6 +13,7 @@
 #include "renderer/gl/loader.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/image_file.hpp"
 #include "renderer/shader_features.hpp"
 #include "renderer/mesh_obj.hpp"
 #include "renderer/png_io.hpp"
@@ -319,6 +320,7 @@ int run_editor(const EditOptions& options) {
         std::optional<CustomMesh> obj_mesh;  // drawn instead of the shape when set
         AbCompare ab;
         std::string rendered_mesh_key;
+        std::string texture_key;  // the resolved path of the texture tried last
         std::string title, rects_written;
         int frames_to_draw = 3;  // ImGui settles hover and layout over a few frames
         bool running = true;
@@ -393,6 +395,30 @@ int run_editor(const EditOptions& options) {
 
             // The preview is drawn after the UI changed the scene and before the UI is drawn,
             // so an edit shows in the same frame.
+            // The diffuse texture the material names, loaded when it changes (resolved against
+            // the preset's folder). A file that does not load says why; the preview keeps the
+            // plain colour (the renderer draws no texture it does not hold).
+            {
+                const std::string& named = editor.scene().material.diffuse_texture;
+                const std::string resolved =
+                    named.empty() ? std::string()
+                                  : resolve_texture_path(editor.file().value_or(std::filesystem::current_path() / "new.json"),
+                                                         named)
+                                        .string();
+                if (resolved != texture_key) {
+                    texture_key = resolved;
+                    renderer.set_diffuse_texture(nullptr, "");
+                    if (!resolved.empty()) {
+                        const ImageFileResult loaded = load_image_file(resolved);
+                        if (loaded.image) {
+                            renderer.set_diffuse_texture(&*loaded.image, resolved);
+                        } else {
+                            editor.failed(loaded.error);
+                        }
+                    }
+                    rendered_scene.reset();
+                }
+            }
             ui::PreviewResult wanted = editor.preview_result();
             if (const auto size = ab.picture_size()) std::tie(wanted.wanted_width, wanted.wanted_height) = *size;
             bool b_drawn = false;

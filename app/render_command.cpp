@@ -4,6 +4,7 @@
 #include "presets/shot_metadata.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/headless/headless_context.hpp"
+#include "renderer/image_file.hpp"
 #include "renderer/mesh_obj.hpp"
 #include "renderer/params.hpp"
 #include "renderer/png_io.hpp"
@@ -15,7 +16,12 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <variant>
 
 #include <unistd.h>
 
@@ -47,6 +53,7 @@ struct Overrides {
     std::optional<std::pair<int, int>> size;
     std::optional<ShadingFrequency> shading;
     std::optional<SpecularModel> specular;
+    std::optional<fs::path> texture;
 };
 
 Overrides check_overrides(const RenderOptions& options) {
@@ -97,6 +104,10 @@ Overrides check_overrides(const RenderOptions& options) {
         }
         o.specular = m;
     }
+    if (options.texture) {
+        if (options.texture->empty()) throw UsageError{"--texture: the file name is empty"};
+        o.texture = fs::path(*options.texture);
+    }
     return o;
 }
 
@@ -111,6 +122,10 @@ struct Prepared {
     Scene scene;
     int width = 0, height = 0;
     std::string obj;
+    // The diffuse texture to load (empty: none), and what to call it in a message about it
+    // ("--texture", or "<preset>: /material/diffuse_texture").
+    fs::path texture;
+    std::string texture_origin;
 };
 
 Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& options) {
@@ -136,6 +151,32 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (options.exact_sphere) p.scene.quality.exact_sphere = true;
     p.scene.quality.msaa = options.msaa;
     if (options.float_target) p.scene.quality.float_target = true;
+    // The texture: --texture (relative to the working folder), else the preset's (relative to
+    // the preset's folder). The picture's metadata records it as an absolute path, so that the
+    // PNG renders again from anywhere.
+    Material& material = p.scene.material;
+    if (o.texture) {
+        p.texture = *o.texture;
+        p.texture_origin = "--texture";
+    } else if (!material.diffuse_texture.empty()) {
+        p.texture = resolve_texture_path(job.input, material.diffuse_texture);
+        p.texture_origin = job.input.string() + ": /material/diffuse_texture";
+    }
+    if (options.texture_ambient) material.texture_ambient = true;
+    if (!p.texture.empty()) {
+        std::error_code ec;
+        const fs::path absolute = fs::absolute(p.texture, ec);
+        material.diffuse_texture = (ec ? p.texture : absolute).lexically_normal().string();
+        Preset probe;
+        probe.scene = p.scene;
+        const auto serialized = serialize_preset(probe);
+        if (const auto* error = std::get_if<SaveError>(&serialized)) {
+            throw UsageError{p.texture_origin + ": " + p.texture.string() + ": " + error->message};
+        }
+    } else {
+        material.diffuse_texture.clear();
+        material.texture_ambient = false;  // means nothing without a texture
+    }
     if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
@@ -272,6 +313,11 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                      "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
     render->add_option("--specular", options.specular,
                        "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
+    render->add_option("--texture", options.texture,
+                       "Diffuse texture (PNG, JPEG, BMP, TGA) multiplying m_d, instead of the preset's "
+                       "material.diffuse_texture; relative to the working folder");
+    render->add_flag("--texture-ambient", options.texture_ambient,
+                     "The diffuse texture multiplies m_a too (no effect without a texture)");
     return render;
 }
 
@@ -294,6 +340,9 @@ int run_render(const RenderOptions& options) {
     std::optional<HeadlessGl> gl;
     std::optional<gl::PhongRenderer> renderer;
     std::map<std::string, CustomMesh> meshes;
+    // The last texture loaded (a batch of presets sharing one loads it once).
+    std::string texture_key;
+    std::optional<Image> texture;
     std::vector<std::string> failures;
     const Progress progress(jobs.size());
     for (std::size_t i = 0; i < jobs.size(); ++i) {
@@ -312,10 +361,18 @@ int run_render(const RenderOptions& options) {
                 }
                 custom = &it->second;
             }
+            const std::string key = p.texture.string();
+            if (!p.texture.empty() && (!texture || texture_key != key)) {
+                ImageFileResult loaded = load_image_file(p.texture);
+                if (!loaded.image) throw UsageError{p.texture_origin + ": " + loaded.error};
+                texture = std::move(*loaded.image);
+                texture_key = key;
+            }
             if (!gl) {
                 gl = create_headless_context();
                 renderer.emplace();
             }
+            renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*texture, p.texture.empty() ? std::string() : key);
             const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
             const ShotSettings shot{p.width, p.height, p.obj, gl->info.renderer, gl->info.version};
             write_png(job.output, image, shot_text(p.name, p.scene, shot));

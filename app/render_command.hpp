@@ -28,6 +28,10 @@ struct RenderOptions {
     int msaa = 1;
     bool float_target = false;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
+    // --texture FILE: the diffuse texture instead of the preset's (relative to the working
+    // folder, where the preset's is relative to the preset's folder).
+    std::optional<std::string> texture;
+    bool texture_ambient = false;  // --texture-ambient: the texture multiplies m_a too
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);

@@ -40,6 +40,10 @@ constexpr std::array kKeys{
     PresetKey{"/material/specular", true},
     PresetKey{"/material/emissive", true},
     PresetKey{"/material/shininess", true},
+    // An image file (relative to the preset's folder, or absolute) whose colour multiplies m_d;
+    // "texture_ambient": it multiplies m_a too (only with a texture).
+    PresetKey{"/material/diffuse_texture", false},
+    PresetKey{"/material/texture_ambient", false},
     // The old single-light block: read (it edits the first light), never written.
     PresetKey{"/light", false},
     PresetKey{"/light/direction", false},
@@ -220,6 +224,25 @@ public:
         out = value->get<bool>();
     }
 
+    // A file path: a non-empty string without NUL characters (JSON has already made it UTF-8).
+    // Returns whether the key is there.
+    bool path(const json& parent, const std::string& pointer, std::string& out) const {
+        const json* value = find(parent, split(pointer).second);
+        if (!value) return false;
+        if (!value->is_string()) {
+            throw Failure{pointer, "must be a non-empty string (an image file path), got " + describe(pointer, *value)};
+        }
+        std::string text = value->get<std::string>();
+        if (text.empty()) {
+            throw Failure{pointer, "must be a non-empty string (an image file path), got " + describe(pointer, *value)};
+        }
+        if (text.find('\0') != std::string::npos) {
+            throw Failure{pointer, "a file path cannot hold a NUL character (\\u0000), got " + describe(pointer, *value)};
+        }
+        out = std::move(text);
+        return true;
+    }
+
     void samples(const json& parent, const std::string& pointer, int& out) const {
         const json* value = find(parent, split(pointer).second);
         if (!value) return;
@@ -365,8 +388,16 @@ std::vector<Light> read_lights(const json& lights, const Reader& read, std::vect
     return out;
 }
 
-// Reads a version 1 document (already migrated) into a preset built on `base`.
-Preset read_document(const json& doc, const Reader& read, const Scene& base, std::vector<std::string>& unknown) {
+// A warning about a key that is read but has no effect: its pointer (in the document) and why.
+struct Note {
+    std::string pointer;
+    std::string what;
+};
+
+// Reads a version 1 document (already migrated) into a preset built on `base`. Unknown keys go
+// to `unknown` (pointers in the file), other warnings to `notes`.
+Preset read_document(const json& doc, const Reader& read, const Scene& base, std::vector<std::string>& unknown,
+                     std::vector<Note>& notes) {
     Preset preset;
     preset.scene = base;
     Scene& scene = preset.scene;
@@ -380,6 +411,16 @@ Preset read_document(const json& doc, const Reader& read, const Scene& base, std
     for (ParamId id : {ParamId::MaterialAmbient, ParamId::MaterialDiffuse, ParamId::MaterialSpecular,
                        ParamId::MaterialEmissive, ParamId::Shininess}) {
         read.param(material, id, scene, true);
+    }
+    // The material is complete in a file: no texture given is no texture, whatever the base had.
+    scene.material.diffuse_texture.clear();
+    scene.material.texture_ambient = false;
+    const bool textured = read.path(material, "/material/diffuse_texture", scene.material.diffuse_texture);
+    read.flag(material, "/material/texture_ambient", scene.material.texture_ambient);
+    if (!textured && read.member(material, "texture_ambient")) {
+        // Meaningless without a texture, and never saved without one.
+        scene.material.texture_ambient = false;
+        notes.push_back({"/material/texture_ambient", "no diffuse_texture, ignored"});
     }
     read.check_unknown(material, "/material", unknown);
 
@@ -475,6 +516,12 @@ std::string where(const std::string& label, const std::string& text, const JsonP
 
 std::span<const PresetKey> preset_keys() { return kKeys; }
 
+std::filesystem::path resolve_texture_path(const std::filesystem::path& preset_file, const std::string& texture) {
+    const std::filesystem::path path(texture);
+    if (path.is_absolute()) return path;
+    return preset_file.parent_path() / path;
+}
+
 PresetResult parse_preset(const std::string& text, const std::string& file_label, const Scene& base) {
     if (text.empty()) return PresetError{file_label + ": the file is empty"};
     json doc;
@@ -517,14 +564,17 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
             }
             unknown = log.ignored;
         }
-        Preset preset = read_document(doc, read, base, unknown);
+        std::vector<Note> notes;
+        Preset preset = read_document(doc, read, base, unknown, notes);
         preset.file_version = version;
+        for (Note& note : notes) note.pointer = log.in_file(note.pointer);
+        for (const std::string& pointer : unknown) notes.push_back({pointer, "unknown key, ignored"});
         // In the order they appear in the file.
-        std::stable_sort(unknown.begin(), unknown.end(), [&](const std::string& a, const std::string& b) {
-            return offset_of(index, a, true) < offset_of(index, b, true);
+        std::stable_sort(notes.begin(), notes.end(), [&](const Note& a, const Note& b) {
+            return offset_of(index, a.pointer, true) < offset_of(index, b.pointer, true);
         });
-        for (const std::string& pointer : unknown) {
-            preset.warnings.push_back(where(file_label, text, index, pointer, true) + "unknown key, ignored");
+        for (const Note& note : notes) {
+            preset.warnings.push_back(where(file_label, text, index, note.pointer, true) + note.what);
         }
         return preset;
     } catch (const Failure& failure) {

@@ -73,6 +73,12 @@ struct PresetKey {
 };
 std::span<const PresetKey> preset_keys();
 
+// Where a preset's "material.diffuse_texture" is: an absolute path as it is, a relative one
+// joined to the folder of `preset_file` (the preset, or the phonglab PNG it was read from).
+// Purely lexical: nothing is looked up on disk. The Material keeps the text as the file gives
+// it; callers resolve it when they load the image.
+std::filesystem::path resolve_texture_path(const std::filesystem::path& preset_file, const std::string& texture);
+
 // ---------------------------------------------------------------------------------------------
 // Saving
 // ---------------------------------------------------------------------------------------------
@@ -85,7 +91,8 @@ struct SaveError {
 // one line, every float as the shortest decimal that reads back as the same float (doubles
 // likewise), a trailing newline. Loading it gives back the same values, so
 // save -> load -> save is byte-identical. Fails (and writes nothing) when the scene is out of
-// range (params.hpp) or the name is not valid UTF-8.
+// range (params.hpp), or the name or the diffuse texture path is not valid UTF-8 (or the path
+// holds a NUL). "diffuse_texture" and "texture_ambient" are written only with a texture.
 std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 
 // Writes serialize_preset(preset) to `path` atomically: a new file beside the target

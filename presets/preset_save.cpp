@@ -136,6 +136,8 @@ std::string leaf_text(const Preset& preset, std::string_view pointer) {
     if (pointer == "/format") return json_string(kPresetFormat);
     if (pointer == "/version") return std::to_string(kPresetVersion);
     if (pointer == "/name") return json_string(preset.name);
+    if (pointer == "/material/diffuse_texture") return json_string(preset.scene.material.diffuse_texture);
+    if (pointer == "/material/texture_ambient") return preset.scene.material.texture_ambient ? "true" : "false";
     if (pointer == "/view/shape") return json_string(to_string(preset.scene.shape));
     if (pointer == "/view/output/tone_map") return json_string(to_string(preset.scene.output.tone_map));
     if (pointer == "/view/output/encoding") return json_string(to_string(preset.scene.output.encoding));
@@ -206,6 +208,11 @@ bool is_object_key(std::string_view pointer) {
 std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
     if (auto problem = validate(preset.scene)) return SaveError{*problem};
     if (!detail::is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
+    const std::string& texture = preset.scene.material.diffuse_texture;
+    if (!detail::is_valid_utf8(texture)) return SaveError{"material.diffuse_texture: the path is not valid UTF-8"};
+    if (texture.find('\0') != std::string::npos) {
+        return SaveError{"material.diffuse_texture: the path holds a NUL character"};
+    }
 
     std::string out = "{";
     std::vector<std::string_view> open{""};  // the objects being written, innermost last
@@ -221,6 +228,11 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
             continue;
         }
         if (pointer.starts_with("/lights/")) continue;  // written with "/lights"
+        // The texture keys only with a texture (texture_ambient means nothing without one).
+        if ((pointer == "/material/diffuse_texture" || pointer == "/material/texture_ambient") &&
+            preset.scene.material.diffuse_texture.empty()) {
+            continue;
+        }
         while (open.back() != parent_of(pointer)) {
             open.pop_back();
             out += "\n" + indent() + "}";

@@ -18,6 +18,12 @@ struct Material {
     glm::vec3 specular{0.5f, 0.5f, 0.5f};  // m_s
     glm::vec3 emissive{0.0f, 0.0f, 0.0f};  // m_e
     float shininess = 32.0f;               // sh, the Phong exponent
+    // An optional image file (PNG, JPEG, BMP, TGA) whose colour multiplies m_d, sampled with
+    // mipmaps at the mesh's texture coordinates (sRGB-encoded texels, linearised when sampled).
+    // As a preset gives it: a path relative to the preset's folder, or absolute; empty: none.
+    // `texture_ambient`: it multiplies m_a too.
+    std::string diffuse_texture;
+    bool texture_ambient = false;
 
     friend bool operator==(const Material&, const Material&) = default;
 };

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 #include <limits>
 #include <optional>
 
@@ -29,13 +30,37 @@ struct Hit {
     double t = kInfinity;
     glm::dvec3 position{0.0};  // world space
     glm::dvec3 normal{0.0};    // world space, not normalised
+    glm::dvec2 uv{0.0};        // texture coordinates
 };
+
+double srgb_decode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+}  // namespace
+
+glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv) {
+    // GL_LINEAR on the base level with GL_REPEAT, texels decoded from sRGB before filtering;
+    // GL's row t = 0 is the image's last row.
+    const auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
+    const double x = uv.x * image.width - 0.5, y = uv.y * image.height - 0.5;
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    const double fx = x - x0, fy = y - y0;
+    const auto texel = [&](int i, int j) {
+        const std::uint8_t* p = &image.pixels[(std::size_t(image.height - 1 - wrap(j, image.height)) * std::size_t(image.width) +
+                                                std::size_t(wrap(i, image.width))) * 4];
+        return glm::dvec3(srgb_decode(p[0] / 255.0), srgb_decode(p[1] / 255.0), srgb_decode(p[2] / 255.0));
+    };
+    return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
+           fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
+}
+
+namespace {
 
 // Shared by both geometries: camera rays through pixel centres, shading of a hit.
 class PixelSetup {
 public:
-    PixelSetup(const Scene& scene, int width, int height)
-        : scene_(scene), width_(width), height_(height), eye_(eye_position(scene.camera)),
+    PixelSetup(const Scene& scene, int width, int height, const Image* texture)
+        : scene_(scene), texture_(scene.material.diffuse_texture.empty() ? nullptr : texture), width_(width),
+          height_(height), eye_(eye_position(scene.camera)),
           view_projection_(projection_matrix(scene.camera, double(width) / double(height)) *
                            view_matrix(scene.camera)),
           inverse_view_projection_(glm::inverse(view_projection_)) {}
@@ -64,18 +89,43 @@ public:
         return depth >= scene_.camera.near_plane && depth <= scene_.camera.far_plane;
     }
 
-    // The model at a point, with the scene's specular model, or always Phong's for the truth.
-    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth) const {
+    // The model at a point, with the scene's specular model, or always Phong's for the truth;
+    // the texture (when there is one) at uv multiplies m_d (and m_a with texture_ambient).
+    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth, const glm::dvec2& uv) const {
         const SpecularModel model = truth ? SpecularModel::Phong : scene_.quality.specular;
-        return shade_lights<double>(scene_.material, scene_.lights, position, normal, eye_ - position, model)
-            .sum(scene_.terms);
+        Material m = scene_.material;
+        if (texture_) {
+            const glm::dvec3 texel = sample_texture(*texture_, uv);
+            m.diffuse = glm::vec3(glm::dvec3(m.diffuse) * texel);
+            if (m.texture_ambient) m.ambient = glm::vec3(glm::dvec3(m.ambient) * texel);
+        }
+        return shade_lights<double>(m, scene_.lights, position, normal, eye_ - position, model).sum(scene_.terms);
     }
-    glm::dvec3 shade_hit(const Hit& hit, bool truth) const { return shade_at(hit.position, hit.normal, truth); }
+    glm::dvec3 shade_hit(const Hit& hit, bool truth) const { return shade_at(hit.position, hit.normal, truth, hit.uv); }
+
+    // Gouraud with a texture: the part of a vertex's colour the texture multiplies, and the rest.
+    std::pair<glm::dvec3, glm::dvec3> vertex_parts(const glm::dvec3& position, const glm::dvec3& normal) const {
+        const auto raw = [&](const Material& m) {
+            const PhongTerms<double> t =
+                shade_lights<double>(m, scene_.lights, position, normal, eye_ - position, scene_.quality.specular);
+            const TermSwitches& on = scene_.terms;
+            return (on.diffuse ? t.diffuse : glm::dvec3(0.0)) + (on.specular ? t.specular : glm::dvec3(0.0)) +
+                   (on.ambient ? t.ambient : glm::dvec3(0.0)) + (on.emissive ? t.emissive : glm::dvec3(0.0));
+        };
+        Material textured = scene_.material, plain = scene_.material;
+        textured.specular = textured.emissive = glm::vec3(0.0f);
+        if (!textured.texture_ambient) textured.ambient = glm::vec3(0.0f);
+        plain.diffuse = glm::vec3(0.0f);
+        if (plain.texture_ambient) plain.ambient = glm::vec3(0.0f);
+        return {raw(textured), raw(plain)};
+    }
+    const Image* texture() const { return texture_; }
 
     const glm::dvec3& eye() const { return eye_; }
 
 private:
     const Scene& scene_;
+    const Image* texture_;
     int width_;
     int height_;
     glm::dvec3 eye_;
@@ -131,10 +181,17 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     }
     // Gouraud: the model at the vertices, its colour interpolated as the GPU interpolates.
     const ShadingFrequency frequency = scene.quality.frequency;
-    std::vector<glm::dvec3> vertex_colour;
+    std::vector<glm::dvec3> vertex_colour, vertex_textured;
     if (frequency == ShadingFrequency::Vertex) {
         vertex_colour.resize(world.size());
-        for (std::size_t i = 0; i < world.size(); ++i) vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false);
+        if (setup.texture()) vertex_textured.resize(world.size());
+        for (std::size_t i = 0; i < world.size(); ++i) {
+            if (setup.texture()) {
+                std::tie(vertex_textured[i], vertex_colour[i]) = setup.vertex_parts(world[i], world_normal[i]);
+            } else {
+                vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false, glm::dvec2(0.0));
+            }
+        }
     }
 
     for (std::size_t tri = 0; tri + 2 < mesh.indices.size(); tri += 3) {
@@ -167,8 +224,14 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
                 Hit h;
                 h.t = hit->x;
                 h.position = wa * world[ia] + wb * world[ib] + wc * world[ic];
+                h.uv = wa * glm::dvec2(mesh.vertices[ia].uv) + wb * glm::dvec2(mesh.vertices[ib].uv) +
+                       wc * glm::dvec2(mesh.vertices[ic].uv);
                 if (frequency == ShadingFrequency::Vertex) {
                     out.linear[i] = wa * vertex_colour[ia] + wb * vertex_colour[ib] + wc * vertex_colour[ic];
+                    if (setup.texture()) {
+                        const glm::dvec3 textured = wa * vertex_textured[ia] + wb * vertex_textured[ib] + wc * vertex_textured[ic];
+                        out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*setup.texture(), h.uv) * textured, 0.0, 65504.0);
+                    }
                 } else {
                     h.normal = frequency == ShadingFrequency::Flat
                                    ? glm::cross(world[ib] - world[ia], world[ic] - world[ia])
@@ -289,6 +352,11 @@ public:
         h.t = hit->t;
         h.position = glm::dvec3(model_ * glm::dvec4(hit->position, 1.0));
         h.normal = normals_ * hit->normal;
+        if (scene_.shape == Shape::Sphere) {  // the mesh's sphere mapping (mesh.hpp)
+            const glm::dvec3& p = hit->position;
+            const double pi = 3.14159265358979323846;
+            h.uv = glm::dvec2(0.5 + std::atan2(p.x, p.z) / (2 * pi), 0.5 + std::asin(std::clamp(p.y, -1.0, 1.0)) / pi);
+        }
         return setup_.shade_hit(h, truth);
     }
 
@@ -316,7 +384,7 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
 }  // namespace
 
 ReferenceImage render_reference(const Scene& scene, int width, int height,
-                                ReferenceGeometry geometry, const CustomMesh* custom) {
+                                ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture) {
     if (auto problem = check_model_matrix(model_matrix(scene.model))) {
         throw std::invalid_argument("render_reference: " + *problem);
     }
@@ -327,14 +395,16 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
     out.linear.assign(count, glm::dvec3(scene.background));
     out.covered.assign(count, 0);
     out.on_edge.assign(count, 0);
-    const PixelSetup setup(scene, width, height);
+    const PixelSetup setup(scene, width, height, texture);
     // A shape with no exact form (the teapot) is its own ground truth: its triangles.
     // The exact sphere mode draws the analytic sphere: its "same triangles" are the exact shape,
     // shaded with the scene's specular model.
     const bool exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere && !custom;
     if (exact_sphere) {
         render_analytic(scene, setup, out, geometry == ReferenceGeometry::Analytic);
-    } else if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape)) {
+    } else if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape) ||
+               (setup.texture() && scene.shape != Shape::Sphere)) {
+        // (Textured, only the sphere's mapping has a closed form: the others use their triangles'.)
         std::vector<double> nearest(count, kInfinity);
         render_same_triangles(scene, setup, out, nearest, custom);
     } else {
@@ -354,7 +424,7 @@ std::vector<PixelRegion> reference_regions(const ReferenceImage& reference) {
 Image encode_truth_with_smooth_edges(const Scene& scene, const ReferenceImage& truth, int samples_per_axis) {
     Image image = encode_reference(truth, scene.output);
     if (samples_per_axis <= 1 || !has_analytic_form(scene.shape)) return image;
-    const PixelSetup setup(scene, truth.width, truth.height);
+    const PixelSetup setup(scene, truth.width, truth.height, nullptr);  // (the bench: untextured)
     const AnalyticCaster caster(scene, setup);
     const std::vector<PixelRegion> regions = classify_regions(truth.width, truth.height, truth.covered);
     const glm::dvec3 background = map_output(glm::dvec3(scene.background), scene.output);

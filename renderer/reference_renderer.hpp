@@ -42,8 +42,15 @@ struct ReferenceImage {
 // For SameTriangles the mesh is make_mesh(scene.shape, scene.tessellation), or `custom` when
 // given; a custom mesh has no exact form, so Analytic gives its triangles too. Throws
 // std::invalid_argument for a model matrix check_model_matrix() refuses (camera.hpp).
+// `texture`: the pixels of the material's diffuse texture (used only when the material names
+// one), sampled as the GPU samples a magnified texture: bilinear on the base level, repeating,
+// sRGB texels linearised before filtering (minified, the GPU's mipmaps differ: see README).
 ReferenceImage render_reference(const Scene& scene, int width, int height,
-                                ReferenceGeometry geometry, const CustomMesh* custom = nullptr);
+                                ReferenceGeometry geometry, const CustomMesh* custom = nullptr,
+                                const Image* texture = nullptr);
+
+// One texel lookup as above, at GL texture coordinates uv (t = 0 the image's last row).
+glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv);
 
 // classify_regions() of the reference's coverage, with its on-edge pixels (flat shading) as
 // Silhouette too: reported, not asserted.

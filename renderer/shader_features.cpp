@@ -27,6 +27,8 @@ ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
     f.exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere;
     if (f.exact_sphere) f.frequency = ShadingFrequency::Fragment;
     f.linear_output = scene.quality.float_target;
+    f.texture = !scene.material.diffuse_texture.empty();
+    f.texture_ambient = f.texture && scene.material.texture_ambient;
     if (mode == ShaderMode::Generic) return f;
     for (const Light& light : scene.lights) f.lights.push_back(light.type);
     const Material& m = scene.material;
@@ -51,6 +53,8 @@ std::string shader_defines(const ShaderFeatures& f) {
     if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
     if (f.baseline) d += "#define BASELINE_CONSTANT\n";
     if (f.naive_power) d += "#define NAIVE_POWER\n";
+    if (f.texture) d += "#define TEXTURE_DIFFUSE\n";
+    if (f.texture_ambient) d += "#define TEXTURE_AMBIENT\n";
     if (f.mode == ShaderMode::Generic) return d + "#define GENERIC_SHADER\n";
     d += "#define LIGHT_COUNT " + std::to_string(f.lights.size()) + "\n";
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
@@ -71,6 +75,7 @@ std::string describe(const ShaderFeatures& f) {
     if (f.linear_output) s += ", rgba16f";
     if (f.baseline) s += ", baseline";
     if (f.naive_power) s += ", naive power";
+    if (f.texture) s += f.texture_ambient ? ", texture (diffuse, ambient)" : ", texture";
     if (f.mode == ShaderMode::Generic) return s + ", generic";
     int count[3] = {0, 0, 0};
     for (LightType t : f.lights) ++count[int(t)];

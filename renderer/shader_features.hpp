@@ -23,6 +23,10 @@ struct ShaderFeatures {
     bool linear_output = false;  // an RGBA16F target, mapped in a second pass
     bool baseline = false;       // the benchmark's constant-colour shader
     bool naive_power = false;    // pow(max(r.v, 0), sh), for `bench --stability`
+    // The diffuse texture (both modes): the material names one (the renderer keeps this only
+    // while it holds the texture's pixels), and whether it multiplies m_a too.
+    bool texture = false;
+    bool texture_ambient = false;
     // Specialised only: the lights' types, in the scene's order, and the terms compiled in.
     std::vector<LightType> lights;
     bool diffuse = true, specular = true, ambient = true, emissive = true;

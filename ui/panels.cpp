@@ -6,12 +6,14 @@
 #include "ui/item_log.hpp"
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -315,6 +317,42 @@ bool draw_material_panel(Material& material, TermSwitches& terms) {
     changed |= ImGui::Checkbox("emissive", &terms.emissive);
     ItemLog::instance().note_last_item("term emissive");
     tooltip("m_e");
+
+    ImGui::Separator();
+    changed |= texture_controls(material);
+    return changed;
+}
+
+bool texture_controls(Material& material) {
+    bool changed = false;
+    // The field holds the text being typed (per widget); the material changes on Enter, so a
+    // half-typed path is never loaded. `shown` is the material's value the field last showed.
+    struct Field {
+        std::string text, shown;
+    };
+    static std::map<ImGuiID, Field> fields;
+    auto& [field, shown] = fields[ImGui::GetID("texture")];
+    if (shown != material.diffuse_texture) field = shown = material.diffuse_texture;
+    if (ImGui::InputTextWithHint("texture", "image file (Enter)", &field, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        material.diffuse_texture = shown = field;
+        changed = true;
+    }
+    ItemLog::instance().note_last_item("texture");
+    tooltip("a PNG, JPEG, BMP or TGA whose colour multiplies m_d at the shape's texture coordinates; relative to the "
+            "preset's folder. Enter applies; a file that does not load leaves the plain colour and says why.");
+    if (!material.diffuse_texture.empty()) {
+        changed |= ImGui::Checkbox("on m_a too", &material.texture_ambient);
+        ItemLog::instance().note_last_item("texture ambient");
+        tooltip("the texture multiplies m_a as well");
+        ImGui::SameLine();
+        if (ImGui::Button("no texture")) {
+            material.diffuse_texture.clear();
+            material.texture_ambient = false;
+            field = shown = "";
+            changed = true;
+        }
+        ItemLog::instance().note_last_item("no texture");
+    }
     return changed;
 }
 

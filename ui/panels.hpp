@@ -39,6 +39,9 @@ struct FrameStats {
 void draw_stats_panel(const FrameStats& stats);
 
 // Widgets shared by the panels (exposed for tests).
+// The diffuse texture: its file (applied on Enter), whether it multiplies m_a too, and a button
+// to drop it. Part of the Material panel.
+bool texture_controls(Material& material);
 // A float RGB colour editor with HDR values, clamped to the parameter's range; `intensity`
 // adds a multiplier slider (the colour's largest component).
 bool colour_edit(const char* label, glm::vec3& colour, const char* tooltip, bool intensity);

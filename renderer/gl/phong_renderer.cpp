@@ -205,6 +205,9 @@ const PhongRenderer::GpuMesh& PhongRenderer::mesh_for(Shape shape, int level, co
     glEnableVertexAttribArray(1);
     glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
                           reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex),
+                          reinterpret_cast<const void*>(offsetof(Vertex, uv)));
     glBindVertexArray(0);
     check_errors("PhongRenderer: uploading the mesh");
     if (meshes_.size() >= kMaxCachedMeshes) meshes_.erase(meshes_.begin());
@@ -249,6 +252,7 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     if (custom) features.exact_sphere = false;
     features.baseline = baseline;
     features.naive_power = power_form_ == PowerForm::Naive;
+    if (!has_diffuse_texture()) features.texture = features.texture_ambient = false;
     // Deferred: a feature set without a program yet is drawn by the generic program (built in
     // the constructor), and its own program is built later, by build_pending().
     fallback_ = false;
@@ -260,6 +264,8 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
         generic.frequency = features.frequency;
         generic.baseline = features.baseline;
         generic.naive_power = features.naive_power;
+        generic.texture = features.texture;
+        generic.texture_ambient = features.texture_ambient;
         features = generic;
         fallback_ = true;
     }
@@ -328,6 +334,11 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glUniformMatrix3fv(uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normals));
     glUniform3fv(uniform("u_eye"), 1, glm::value_ptr(eye));
     set_shading_uniforms(current_program_, scene.material, scene.lights, scene.output, scene.terms);
+    if (features.texture) {
+        glActiveTexture(GL_TEXTURE0);
+        glBindTexture(GL_TEXTURE_2D, diffuse_texture_.id());
+        glUniform1i(uniform("u_diffuse_texture"), 0);
+    }
 
     glBindVertexArray(mesh.vertex_array.id());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
@@ -370,6 +381,38 @@ Image PhongRenderer::render_image(const Scene& scene, int width, int height, con
     render(scene, target, custom);
     defer_ = defer;
     return target.read_pixels();
+}
+
+void PhongRenderer::set_diffuse_texture(const Image* image, const std::string& key) {
+    if (!image) {
+        diffuse_texture_ = Texture();
+        diffuse_texture_key_.clear();
+        return;
+    }
+    if (diffuse_texture_.id() != 0 && key == diffuse_texture_key_) return;
+    // GL's t = 0 is the bottom row: the rows go up bottom first. sRGB texels are linearised
+    // when sampled (before filtering); mipmaps for minification; repeat (the sphere's u runs
+    // past 1 at its seam).
+    const int w = image->width, h = image->height;
+    std::vector<std::uint8_t> rows(std::size_t(w) * std::size_t(h) * 4);
+    for (int y = 0; y < h; ++y) {
+        std::copy_n(image->pixels.begin() + std::ptrdiff_t(std::size_t(h - 1 - y) * std::size_t(w) * 4), std::size_t(w) * 4,
+                    rows.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(w) * 4));
+    }
+    Texture texture = make_texture();
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    check_errors("PhongRenderer: uploading the diffuse texture");
+    diffuse_texture_ = std::move(texture);
+    diffuse_texture_key_ = key;
 }
 
 void PhongRenderer::build_pending() {

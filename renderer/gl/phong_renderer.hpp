@@ -57,6 +57,12 @@ public:
     void set_shader_mode(ShaderMode mode) { mode_ = mode; }
     ShaderMode shader_mode() const { return mode_; }
 
+    // The diffuse texture's pixels (row 0 the top), uploaded with mipmaps when `key` (say, the
+    // resolved file path) differs from the last one; nullptr: none. A scene whose material names
+    // a texture is drawn with it only while one is set here; otherwise with the plain colour.
+    void set_diffuse_texture(const Image* image, const std::string& key);
+    bool has_diffuse_texture() const { return diffuse_texture_.id() != 0; }
+
     // Deferred specialisation, for the editor: building a program costs a visible stall on
     // llvmpipe (about 30 ms to link and 100 ms of JIT at its first draw), so with this on, a
     // draw whose feature set has no program yet is drawn by the generic program instead (the
@@ -101,6 +107,8 @@ private:
     bool defer_ = false;
     bool fallback_ = false;
     std::optional<ShaderFeatures> pending_;
+    Texture diffuse_texture_;
+    std::string diffuse_texture_key_;
     bool fold_constants_ = false;
     PowerForm power_form_ = PowerForm::Stable;
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).

@@ -3,8 +3,15 @@
 
 in vec3 v_world_position;
 in vec3 v_world_normal;
+in vec2 v_uv;
 #ifdef SHADING_VERTEX
 in vec3 v_colour;
+#ifdef TEXTURE_DIFFUSE
+in vec3 v_textured;
+#endif
+#endif
+#ifdef TEXTURE_DIFFUSE
+uniform sampler2D u_diffuse_texture;  // sRGB texels, linear when sampled; repeats
 #endif
 #ifdef EXACT_SPHERE
 in vec3 v_object_position;
@@ -15,6 +22,15 @@ uniform mat4 u_view_projection;
 #endif
 
 out vec4 frag_colour;
+
+// The diffuse texture's linear colour at uv, with the gradients the mip level comes from.
+vec3 texel_at(vec2 uv, vec2 dx, vec2 dy) {
+#ifdef TEXTURE_DIFFUSE
+    return textureGrad(u_diffuse_texture, uv, dx, dy).rgb;
+#else
+    return vec3(1.0);
+#endif
+}
 
 void main() {
 #if defined(EXACT_SPHERE)
@@ -35,19 +51,35 @@ void main() {
     vec3 world = (u_model * vec4(p, 1.0)).xyz;
     vec4 clip = u_view_projection * vec4(world, 1.0);
     gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
-    vec3 colour = phong(world, u_normal_matrix * p, u_eye - world);
+    // The sphere's own texture coordinates (renderer/mesh.hpp's): u from the longitude, v from
+    // the latitude. Their gradients come from whichever of u and u + 0.5 (mod 1) is continuous
+    // here, so the seam at the back does not pick the coarsest mip level.
+    const float kPi = 3.14159265358979;
+    float longitude = atan(p.x, p.z) / (2.0 * kPi);
+    vec2 uv = vec2(0.5 + longitude, 0.5 + asin(clamp(p.y, -1.0, 1.0)) / kPi);
+    vec2 alt = vec2(fract(longitude + 1.0), uv.y);
+    vec2 dx = dFdx(uv), dy = dFdy(uv), dx2 = dFdx(alt), dy2 = dFdy(alt);
+    if (abs(dx2.x) + abs(dy2.x) < abs(dx.x) + abs(dy.x)) {
+        dx = dx2;
+        dy = dy2;
+    }
+    vec3 colour = phong(world, u_normal_matrix * p, u_eye - world, texel_at(uv, dx, dy));
 #elif defined(BASELINE_CONSTANT)
     // The benchmark's baseline: the same geometry and pixels, no lighting at all.
     vec3 colour = u_material.diffuse;
+#elif defined(SHADING_VERTEX) && defined(TEXTURE_DIFFUSE)
+    vec3 colour = clamp_linear(v_colour + texel_at(v_uv, dFdx(v_uv), dFdy(v_uv)) * v_textured);
 #elif defined(SHADING_VERTEX)
     vec3 colour = v_colour;
 #elif defined(SHADING_FLAT)
     // The face's normal from the screen-space derivatives of the position, turned to the side
     // the triangle's winding calls outside (what the CPU reference's cross(b - a, c - a) is).
     vec3 face = cross(dFdx(v_world_position), dFdy(v_world_position));
-    vec3 colour = phong(v_world_position, gl_FrontFacing ? face : -face, u_eye - v_world_position);
+    vec3 colour = phong(v_world_position, gl_FrontFacing ? face : -face, u_eye - v_world_position,
+                        texel_at(v_uv, dFdx(v_uv), dFdy(v_uv)));
 #else
-    vec3 colour = phong(v_world_position, v_world_normal, u_eye - v_world_position);
+    vec3 colour = phong(v_world_position, v_world_normal, u_eye - v_world_position,
+                        texel_at(v_uv, dFdx(v_uv), dFdy(v_uv)));
 #endif
 #ifdef LINEAR_OUTPUT
     frag_colour = vec4(colour, 1.0);  // an RGBA16F target: mapped later (tonemap.frag)

@@ -4,6 +4,7 @@
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
 
 uniform mat4 u_model;
 uniform mat4 u_view_projection;
@@ -14,8 +15,12 @@ out vec3 v_world_normal;
 #ifdef EXACT_SPHERE
 out vec3 v_object_position;  // on the bounding box of the unit sphere
 #endif
+out vec2 v_uv;
 #ifdef SHADING_VERTEX
-out vec3 v_colour;  // linear, before the output mapping
+out vec3 v_colour;  // linear, before the output mapping (TEXTURE_DIFFUSE: the untextured part)
+#ifdef TEXTURE_DIFFUSE
+out vec3 v_textured;  // the part the texture multiplies
+#endif
 #endif
 
 void main() {
@@ -29,8 +34,14 @@ void main() {
 #endif
     v_world_position = world.xyz;
     v_world_normal = u_normal_matrix * a_normal;
+    v_uv = a_uv;
 #ifdef SHADING_VERTEX
-    v_colour = phong(world.xyz, v_world_normal, u_eye - world.xyz);
+#ifdef TEXTURE_DIFFUSE
+    v_colour = phong_plain_part(world.xyz, v_world_normal, u_eye - world.xyz);
+    v_textured = phong_textured_part(world.xyz, v_world_normal, u_eye - world.xyz);
+#else
+    v_colour = phong(world.xyz, v_world_normal, u_eye - world.xyz, vec3(1.0));
+#endif
 #endif
     gl_Position = u_view_projection * world;
 }

@@ -71,71 +71,102 @@ const bool kSpecularTerm = true;
 const bool kSpecularTerm = false;  // the power is never computed
 #endif
 
-// One light's colour at p (n and v unit or zero); `type` a constant in specialised shaders.
-vec3 light_colour(Light light, int type, vec3 p, vec3 n, vec3 v) {
+// One light's colour at p (n and v unit or zero) with material colours md, ms and ma (m_d and
+// m_a possibly times the diffuse texture); `type` a constant in specialised shaders.
+vec3 light_colour(Light light, int type, vec3 p, vec3 n, vec3 v, vec3 md, vec3 ms, vec3 ma) {
     vec3 f = light_factors(type, light.position, light.direction, light.attenuation, light.cos_inner,
                            light.cos_outer, p, n, v, u_material.shininess, kBlinn, kStablePower, kSpecularTerm);
     vec3 c = vec3(0.0);
 #ifdef GENERIC_SHADER
-    c += u_terms.x * f.x * light.diffuse * u_material.diffuse;
-    c += u_terms.y * f.y * light.specular * u_material.specular;
-    c += u_terms.z * light.ambient * u_material.ambient;
+    c += u_terms.x * f.x * light.diffuse * md;
+    c += u_terms.y * f.y * light.specular * ms;
+    c += u_terms.z * light.ambient * ma;
 #else
 #ifdef TERM_DIFFUSE
-    c += f.x * light.diffuse * u_material.diffuse;
+    c += f.x * light.diffuse * md;
 #endif
 #ifdef TERM_SPECULAR
-    c += f.y * light.specular * u_material.specular;
+    c += f.y * light.specular * ms;
 #endif
 #ifdef TERM_AMBIENT
-    c += light.ambient * u_material.ambient;
+    c += light.ambient * ma;
 #endif
 #endif
     return f.z * c;
 }
 
-// The linear colour of surface point p with normal n seen along v (towards the eye); neither
-// needs to be unit length.
-vec3 phong(vec3 p, vec3 n, vec3 v) {
+// The lights' sum at surface point p with normal n seen along v (towards the eye; neither needs
+// to be unit length), with material colours md, ms and ma, plus m_e when `emissive`; not clamped.
+vec3 light_sum(vec3 p, vec3 n, vec3 v, vec3 md, vec3 ms, vec3 ma, bool emissive) {
     n = safe_normalize(n);
     v = safe_normalize(v);
     vec3 sum = vec3(0.0);
 #ifdef GENERIC_SHADER
     for (int i = 0; i < LIGHT_ARRAY_SIZE; ++i) {
         if (i >= u_light_count) break;
-        sum += light_colour(u_lights[i], u_lights[i].type, p, n, v);
+        sum += light_colour(u_lights[i], u_lights[i].type, p, n, v, md, ms, ma);
     }
-    sum += u_terms.w * u_material.emissive;
+    if (emissive) sum += u_terms.w * u_material.emissive;
 #else
 #if LIGHT_COUNT > 0
-    sum += light_colour(u_lights[0], LIGHT_TYPE_0, p, n, v);
+    sum += light_colour(u_lights[0], LIGHT_TYPE_0, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 1
-    sum += light_colour(u_lights[1], LIGHT_TYPE_1, p, n, v);
+    sum += light_colour(u_lights[1], LIGHT_TYPE_1, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 2
-    sum += light_colour(u_lights[2], LIGHT_TYPE_2, p, n, v);
+    sum += light_colour(u_lights[2], LIGHT_TYPE_2, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 3
-    sum += light_colour(u_lights[3], LIGHT_TYPE_3, p, n, v);
+    sum += light_colour(u_lights[3], LIGHT_TYPE_3, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 4
-    sum += light_colour(u_lights[4], LIGHT_TYPE_4, p, n, v);
+    sum += light_colour(u_lights[4], LIGHT_TYPE_4, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 5
-    sum += light_colour(u_lights[5], LIGHT_TYPE_5, p, n, v);
+    sum += light_colour(u_lights[5], LIGHT_TYPE_5, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 6
-    sum += light_colour(u_lights[6], LIGHT_TYPE_6, p, n, v);
+    sum += light_colour(u_lights[6], LIGHT_TYPE_6, p, n, v, md, ms, ma);
 #endif
 #if LIGHT_COUNT > 7
-    sum += light_colour(u_lights[7], LIGHT_TYPE_7, p, n, v);
+    sum += light_colour(u_lights[7], LIGHT_TYPE_7, p, n, v, md, ms, ma);
 #endif
 #ifdef TERM_EMISSIVE
-    sum += u_material.emissive;
+    if (emissive) sum += u_material.emissive;
 #endif
 #endif
-    return min(max(sum, vec3(0.0)), vec3(kMaxLinear));
+    return sum;
+}
+
+vec3 clamp_linear(vec3 c) { return min(max(c, vec3(0.0)), vec3(kMaxLinear)); }
+
+// The linear colour of surface point p with normal n seen along v, `texel` the diffuse
+// texture's linear colour there (1 without a texture).
+vec3 phong(vec3 p, vec3 n, vec3 v, vec3 texel) {
+#ifdef TEXTURE_AMBIENT
+    vec3 ma = u_material.ambient * texel;
+#else
+    vec3 ma = u_material.ambient;
+#endif
+    return clamp_linear(light_sum(p, n, v, u_material.diffuse * texel, u_material.specular, ma, true));
+}
+
+// Gouraud with a texture: the part of the colour the texture multiplies (the m_d terms, and
+// the m_a terms with TEXTURE_AMBIENT) and the rest, each interpolated from the vertices.
+vec3 phong_textured_part(vec3 p, vec3 n, vec3 v) {
+#ifdef TEXTURE_AMBIENT
+    return light_sum(p, n, v, u_material.diffuse, vec3(0.0), u_material.ambient, false);
+#else
+    return light_sum(p, n, v, u_material.diffuse, vec3(0.0), vec3(0.0), false);
+#endif
+}
+vec3 phong_plain_part(vec3 p, vec3 n, vec3 v) {
+#ifdef TEXTURE_AMBIENT
+    return light_sum(p, n, v, vec3(0.0), u_material.specular, vec3(0.0), true);
+#else
+    return light_sum(p, n, v, vec3(0.0), u_material.specular, u_material.ambient, true);
+#endif
 }
 
 // The output mapping: from u_tone_map and u_encoding in the generic shader, compiled in

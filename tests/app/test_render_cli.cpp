@@ -98,6 +98,49 @@ Pixel brightest(const Image& img) {
 fs::path source_dir() { return fs::path(PHONGLAB_SOURCE_DIR); }
 fs::path default_preset() { return source_dir() / "presets" / "library" / "default.json"; }
 
+// A small texture: a 2-colour checkerboard of 8-pixel squares, opaque.
+Image checker_texture(int width, int height) {
+    Image image(width, height);
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            std::uint8_t* p = image.at(x, y);
+            const bool light = ((x / 8) + (y / 8)) % 2 == 0;
+            p[0] = light ? 230 : 40;
+            p[1] = light ? 200 : 60;
+            p[2] = light ? 120 : 30;
+            p[3] = 255;
+        }
+    }
+    return image;
+}
+
+// default.json with `members` ("\"diffuse_texture\": \"wood.png\"") added to its material.
+std::string preset_text_with_texture(const std::string& members) {
+    std::string text = read_text(default_preset());
+    const std::string from = "\"shininess\": 32";
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "default.json no longer has " << from;
+    if (at != std::string::npos) text.replace(at, from.size(), from + ",\n    " + members);
+    return text;
+}
+
+// The "phonglab.preset" chunk of a PNG, parsed ({} and a failure when there is none).
+nlohmann::json embedded_preset(const fs::path& png) {
+    phonglab::PngText text;
+    try {
+        (void)read_png(png, &text);
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << png << ": " << e.what();
+        return {};
+    }
+    const auto it = text.find("phonglab.preset");
+    if (it == text.end()) {
+        ADD_FAILURE() << png << ": no phonglab.preset chunk";
+        return {};
+    }
+    return nlohmann::json::parse(it->second);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Fixture: a fresh working directory per test (plus a separate one for the captured output).
 // ---------------------------------------------------------------------------------------------
@@ -277,6 +320,14 @@ void make_inputs(const fs::path& work) {
     text.replace(at, from.size(), "\"shininess\": -1");
     write_text(work / "negative-shininess.json", text);
     fs::create_directory(work / "existing-dir");
+    // Textures: a file that is no image, a PNG cut short, presets naming a missing texture and
+    // one of the wrong type.
+    write_text(work / "corrupt.png", "not an image at all\n");
+    write_png(work / "truncated.png", checker_texture(64, 64));
+    fs::resize_file(work / "truncated.png", 60);
+    write_text(work / "texture-missing.json", preset_text_with_texture("\"diffuse_texture\": \"maps/missing.png\""));
+    write_text(work / "texture-number.json", preset_text_with_texture("\"diffuse_texture\": 5"));
+    write_text(work / "texture-empty.json", preset_text_with_texture("\"diffuse_texture\": \"\""));
 }
 
 class RenderCliBad : public RenderCli, public ::testing::WithParamInterface<BadCase> {};
@@ -317,6 +368,20 @@ const BadCase kBadCases[] = {
     {"OutputIsADirectory", {"-o", "existing-dir"}, {"-o", "existing-dir", "directory"}},
     {"OutputIsADirectoryWithSlash", {"-o", "existing-dir/"}, {"-o", "existing-dir"}},
     {"OutputEmpty", {"-o", ""}, {}},
+    {"TextureMissing", {"-o", "OUT", "--texture", "no-such.png"},
+     {"--texture: no-such.png: cannot open: No such file or directory"}},
+    {"TextureNotAnImage", {"-o", "OUT", "--texture", "corrupt.png"},
+     {"--texture: corrupt.png: not an image stb_image can read"}},
+    {"TextureTruncated", {"-o", "OUT", "--texture", "truncated.png"}, {"--texture: truncated.png: "}},
+    {"TextureIsADirectory", {"-o", "OUT", "--texture", "existing-dir"}, {"--texture: existing-dir: is a directory"}},
+    {"TextureEmptyName", {"-o", "OUT", "--texture", ""}, {"--texture: the file name is empty"}},
+    {"TextureWithoutValue", {"-o", "OUT", "--texture"}, {"--texture"}},
+    {"PresetTextureMissing", {"texture-missing.json", "-o", "OUT"},
+     {"texture-missing.json: /material/diffuse_texture: maps/missing.png: cannot open: No such file or directory"}},
+    {"PresetTextureNotAString", {"texture-number.json", "-o", "OUT"},
+     {"texture-number.json:", "/material/diffuse_texture: must be a non-empty string (an image file path), got 5"}},
+    {"PresetTextureEmpty", {"texture-empty.json", "-o", "OUT"},
+     {"texture-empty.json:", "/material/diffuse_texture: must be a non-empty string (an image file path), got \"\""}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cases, RenderCliBad, ::testing::ValuesIn(kBadCases),
@@ -387,13 +452,135 @@ TEST_F(RenderCli, FailedCommandLeavesExistingOutputUntouched) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Diffuse textures: the preset's (relative to the preset's folder) or --texture's (relative to
+// the working folder), loaded before anything is drawn, recorded in the picture's metadata.
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(RenderCli, TextureErrorsAreOneExactLineAndWriteNothing) {
+    fs::create_directory(work_ / "presets");
+    write_text(work_ / "presets" / "wood.json", preset_text_with_texture("\"diffuse_texture\": \"maps/wood.png\""));
+    write_text(work_ / "corrupt.png", "not an image at all\n");
+    const std::vector<std::string> before = dir_entries(work_);
+    RunResult r = run({"render", "--texture", "missing.png", "-o", "out.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err, "phonglab render: --texture: missing.png: cannot open: No such file or directory\n");
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    // The preset's texture is looked for beside the preset, and named as it was looked for.
+    r = run({"render", "presets/wood.json", "-o", "out.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err, "phonglab render: presets/wood.json: /material/diffuse_texture: presets/maps/wood.png: "
+                     "cannot open: No such file or directory\n");
+    r = run({"render", "presets/wood.json", "--texture", "corrupt.png", "-o", "out.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err.rfind("phonglab render: --texture: corrupt.png: not an image stb_image can read: ", 0), 0u) << r.err;
+    EXPECT_EQ(dir_entries(work_), before);
+    // An existing output survives a bad texture byte for byte.
+    render_ok({"--size", "8x8"}, "keep.png");
+    const std::string original = read_text(work_ / "keep.png");
+    r = run({"render", "--texture", "corrupt.png", "-o", "keep.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_TRUE(read_text(work_ / "keep.png") == original);
+}
+
+TEST_F(RenderCli, APresetsTextureIsFoundBesideThePresetAndRecordedInTheMetadata) {
+    fs::create_directories(work_ / "presets" / "maps");
+    write_png(work_ / "presets" / "maps" / "wood.png", checker_texture(32, 32));
+    write_text(work_ / "presets" / "wood.json",
+               preset_text_with_texture("\"diffuse_texture\": \"maps/wood.png\",\n    \"texture_ambient\": true"));
+    const Image image = render_ok({"presets/wood.json", "--size", "24x24", "--tessellation", "2"}, "wood.png");
+    EXPECT_EQ(image.width, 24);
+    const nlohmann::json preset = embedded_preset(work_ / "wood.png");
+    const nlohmann::json& material = preset["material"];
+    ASSERT_TRUE(material.contains("diffuse_texture")) << preset.dump(2);
+    // Absolute in the picture, so that the PNG renders again from anywhere.
+    const fs::path recorded = material["diffuse_texture"].get<std::string>();
+    EXPECT_TRUE(recorded.is_absolute()) << recorded;
+    EXPECT_TRUE(fs::equivalent(recorded, work_ / "presets" / "maps" / "wood.png")) << recorded;
+    EXPECT_EQ(material["texture_ambient"], true) << preset.dump(2);
+    // In the canonical text, right after the shininess.
+    phonglab::PngText text;
+    (void)read_png(work_ / "wood.png", &text);
+    EXPECT_NE(text["phonglab.preset"].find("\"shininess\": 32,\n    \"diffuse_texture\": \"" + recorded.string() +
+                                          "\",\n    \"texture_ambient\": true\n  },\n"),
+              std::string::npos)
+        << text["phonglab.preset"];
+}
+
+TEST_F(RenderCli, TextureOptionOverridesThePresetsAndIsRecorded) {
+    write_png(work_ / "checker.png", checker_texture(16, 16));
+    // The preset's own texture does not exist: --texture replaces it, so it is never looked for.
+    write_text(work_ / "missing.json", preset_text_with_texture("\"diffuse_texture\": \"nowhere.png\""));
+    render_ok({"missing.json", "--texture", "checker.png", "--texture-ambient", "--size", "16x16"}, "a.png");
+    nlohmann::json material = embedded_preset(work_ / "a.png")["material"];
+    ASSERT_TRUE(material.contains("diffuse_texture")) << material.dump(2);
+    EXPECT_TRUE(fs::path(material["diffuse_texture"].get<std::string>()).is_absolute()) << material.dump(2);
+    EXPECT_TRUE(fs::equivalent(material["diffuse_texture"].get<std::string>(), work_ / "checker.png")) << material.dump(2);
+    EXPECT_EQ(material["texture_ambient"], true);
+    // Without a preset too; without --texture-ambient the flag stays off.
+    render_ok({"--texture", (work_ / "checker.png").string(), "--size", "16x16"}, "b.png");
+    material = embedded_preset(work_ / "b.png")["material"];
+    EXPECT_TRUE(fs::equivalent(material.value("diffuse_texture", ""), work_ / "checker.png")) << material.dump(2);
+    EXPECT_EQ(material["texture_ambient"], false);
+    // --texture-ambient without any texture changes nothing and records nothing.
+    render_ok({"--texture-ambient", "--size", "16x16"}, "c.png");
+    material = embedded_preset(work_ / "c.png")["material"];
+    EXPECT_FALSE(material.contains("diffuse_texture")) << material.dump(2);
+    EXPECT_FALSE(material.contains("texture_ambient")) << material.dump(2);
+}
+
+TEST_F(RenderCli, ATexturedScreenshotRendersAgainFromAnotherFolderToTheSameBytes) {
+    fs::create_directories(work_ / "presets" / "maps");
+    fs::create_directory(work_ / "shots");
+    write_png(work_ / "presets" / "maps" / "wood.png", checker_texture(32, 16));
+    write_text(work_ / "presets" / "wood.json", preset_text_with_texture("\"diffuse_texture\": \"maps/wood.png\""));
+    RunResult r = run({"render", "presets/wood.json", "--size", "20x20", "--tessellation", "2", "-o", "shots/shot.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    r = run({"render", "shots/shot.png", "-o", "again.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_TRUE(read_text(work_ / "shots" / "shot.png") == read_text(work_ / "again.png"));
+    // With the texture gone the screenshot is refused, naming the file.
+    fs::remove(work_ / "presets" / "maps" / "wood.png");
+    r = run({"render", "shots/shot.png", "-o", "third.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("shots/shot.png: /material/diffuse_texture: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("wood.png: cannot open: No such file or directory"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(work_ / "third.png"));
+}
+
+TEST_F(RenderCli, ABatchLoadsEachPresetsTextureAndReportsABadOne) {
+    fs::create_directories(work_ / "in" / "maps");
+    fs::create_directory(work_ / "out");
+    write_png(work_ / "in" / "maps" / "one.png", checker_texture(16, 16));
+    write_png(work_ / "in" / "maps" / "two.png", checker_texture(8, 8));
+    write_text(work_ / "in" / "a-one.json", preset_text_with_texture("\"diffuse_texture\": \"maps/one.png\""));
+    write_text(work_ / "in" / "b-plain.json", read_text(default_preset()));
+    write_text(work_ / "in" / "c-missing.json", preset_text_with_texture("\"diffuse_texture\": \"maps/none.png\""));
+    write_text(work_ / "in" / "d-two.json", preset_text_with_texture("\"diffuse_texture\": \"maps/two.png\""));
+    write_text(work_ / "in" / "e-one-again.json", preset_text_with_texture("\"diffuse_texture\": \"maps/one.png\""));
+    const RunResult r = run({"render", "in", "-o", "out", "--size", "12x12", "--tessellation", "1"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("1 of 5 failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("in/c-missing.json: /material/diffuse_texture: in/maps/none.png: cannot open"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(work_ / "out" / "c-missing.png"));
+    const auto texture_of = [&](const char* png) {
+        return embedded_preset(work_ / "out" / png)["material"].value("diffuse_texture", std::string());
+    };
+    EXPECT_TRUE(fs::equivalent(texture_of("a-one.png"), work_ / "in" / "maps" / "one.png"));
+    EXPECT_EQ(texture_of("b-plain.png"), "") << "a preset without a texture gets none from the one before";
+    EXPECT_TRUE(fs::equivalent(texture_of("d-two.png"), work_ / "in" / "maps" / "two.png"));
+    EXPECT_TRUE(fs::equivalent(texture_of("e-one-again.png"), work_ / "in" / "maps" / "one.png"));
+}
+
+// ---------------------------------------------------------------------------------------------
 // Help
 // ---------------------------------------------------------------------------------------------
 
 TEST_F(RenderCli, RenderHelpListsEveryOption) {
     const RunResult r = run({"render", "--help"});
     EXPECT_EQ(r.exit_code, 0) << describe(r);
-    for (const char* option : {"-o", "--output", "--size", "--shape", "--tessellation", "--tone-map", "--encoding"}) {
+    for (const char* option : {"-o", "--output", "--size", "--shape", "--tessellation", "--tone-map", "--encoding",
+                               "--texture", "--texture-ambient"}) {
         EXPECT_NE(r.out.find(option), std::string::npos) << "help does not list " << option << "\n" << describe(r);
     }
     for (const char* word : {"sphere", "cube", "plane", "torus", "teapot", "clamp", "reinhard", "linear", "srgb", "512x512"}) {

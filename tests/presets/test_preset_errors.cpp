@@ -180,6 +180,79 @@ TEST(PresetErrors, NameNotAString) {
     EXPECT_EQ(error_of(replace(kDoc, "\"gold\"", "5")), "test.json:4:11: /name: must be a string, got 5");
 }
 
+// The material's texture: "diffuse_texture" a non-empty path string, "texture_ambient" a boolean.
+std::string with_texture(const std::string& members) {
+    return replace(kDoc, "    \"shininess\": 51.2\n", "    \"shininess\": 51.2,\n" + members + "\n");
+}
+
+TEST(PresetErrors, TextureLoadsAsWritten) {
+    const Preset p = expect_preset(parse_preset(
+        with_texture("    \"diffuse_texture\": \"textures/wood grain.png\",\n    \"texture_ambient\": true"), "test.json",
+        distinctive_scene()));
+    EXPECT_TRUE(p.warnings.empty());
+    EXPECT_EQ(p.scene.material.diffuse_texture, "textures/wood grain.png");  // relative stays relative
+    EXPECT_TRUE(p.scene.material.texture_ambient);
+    const Preset utf8 = expect_preset(parse_preset(with_texture(R"(    "diffuse_texture": "/tmp/\u00e9t\u00e9/\u6728.png")"), "test.json"));
+    EXPECT_EQ(utf8.scene.material.diffuse_texture, "/tmp/été/木.png");
+    EXPECT_FALSE(utf8.scene.material.texture_ambient);
+}
+
+TEST(PresetErrors, NoTextureInTheFileIsNoTexture) {
+    // The material is complete in a file: a base's texture does not leak through.
+    Scene base = distinctive_scene();
+    base.material.diffuse_texture = "base.png";
+    base.material.texture_ambient = true;
+    const Preset p = expect_preset(parse_preset(kDoc, "test.json", base));
+    EXPECT_EQ(p.scene.material.diffuse_texture, "");
+    EXPECT_FALSE(p.scene.material.texture_ambient);
+}
+
+TEST(PresetErrors, TextureThatIsNoPath) {
+    EXPECT_EQ(error_of(with_texture(R"(    "diffuse_texture": 5)")),
+              "test.json:11:24: /material/diffuse_texture: must be a non-empty string (an image file path), got 5");
+    EXPECT_EQ(error_of(with_texture(R"(    "diffuse_texture": "")")),
+              "test.json:11:24: /material/diffuse_texture: must be a non-empty string (an image file path), got \"\"");
+    EXPECT_EQ(error_of(with_texture(R"(    "diffuse_texture": null)")),
+              "test.json:11:24: /material/diffuse_texture: must be a non-empty string (an image file path), got null");
+    EXPECT_EQ(error_of(with_texture(R"(    "diffuse_texture": ["a.png"])")),
+              "test.json:11:24: /material/diffuse_texture: must be a non-empty string (an image file path), got [\"a.png\"]");
+    EXPECT_EQ(error_of(with_texture(R"(    "diffuse_texture": true)")),
+              "test.json:11:24: /material/diffuse_texture: must be a non-empty string (an image file path), got true");
+    EXPECT_EQ(error_of(with_texture(R"(    "diffuse_texture": "a\u0000.png")")),
+              "test.json:11:24: /material/diffuse_texture: a file path cannot hold a NUL character (\\u0000), got \"a\\u0000.png\"");
+    // Invalid UTF-8 is not JSON at all.
+    const std::string bad = with_texture("    \"diffuse_texture\": \"a\xFF.png\"");
+    EXPECT_TRUE(contains(error_of(bad), "not valid JSON")) << error_of(bad);
+}
+
+TEST(PresetErrors, TextureAmbientMustBeABoolean) {
+    const std::string text = with_texture("    \"diffuse_texture\": \"a.png\",\n    \"texture_ambient\": 1");
+    EXPECT_EQ(error_of(text), "test.json:12:24: /material/texture_ambient: must be true or false, got 1");
+    EXPECT_EQ(error_of(with_texture(R"(    "texture_ambient": "yes")")),
+              "test.json:11:24: /material/texture_ambient: must be true or false, got \"yes\"");
+}
+
+TEST(PresetErrors, TextureAmbientWithoutATextureIsIgnoredWithAWarning) {
+    const Preset p = expect_preset(parse_preset(with_texture(R"(    "texture_ambient": true)"), "t.json"));
+    EXPECT_EQ(p.warnings, std::vector<std::string>{"t.json:11:5: /material/texture_ambient: no diffuse_texture, ignored"});
+    EXPECT_FALSE(p.scene.material.texture_ambient);
+    EXPECT_EQ(p.scene.material.diffuse_texture, "");
+    // In file order with the unknown keys.
+    const Preset q = expect_preset(parse_preset(
+        with_texture("    \"gloss\": 1,\n    \"texture_ambient\": false,\n    \"zeta\": 2"), "t.json"));
+    const std::vector<std::string> expected{
+        "t.json:11:5: /material/gloss: unknown key, ignored",
+        "t.json:12:5: /material/texture_ambient: no diffuse_texture, ignored",
+        "t.json:13:5: /material/zeta: unknown key, ignored",
+    };
+    EXPECT_EQ(q.warnings, expected);
+}
+
+TEST(PresetErrors, DuplicateTextureKeyIsRefused) {
+    EXPECT_EQ(error_of(with_texture("    \"diffuse_texture\": \"a.png\",\n    \"diffuse_texture\": \"b.png\"")),
+              "test.json:12:5: /material/diffuse_texture: duplicate key (first at 11:5)");
+}
+
 TEST(PresetErrors, LongValuesAreShortenedInMessages) {
     const std::string text = replace(kDoc, "51.2", "\"" + std::string(100, 'h') + "\"");
     const std::string m = error_of(text);

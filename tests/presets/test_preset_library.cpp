@@ -388,6 +388,23 @@ TEST(PresetSchema, NamesAreTheLoadersNames) {
     }
 }
 
+TEST(PresetSchema, TheTextureIsAnOptionalNonEmptyPathAndAFlag) {
+    const json s = schema();
+    const json* texture = schema_at(s, "/material/diffuse_texture");
+    ASSERT_NE(texture, nullptr);
+    EXPECT_EQ(texture->at("type"), "string");
+    EXPECT_EQ(texture->at("minLength"), 1);
+    EXPECT_EQ(texture->at("pattern"), std::string("^[^\\u0000]*$")) << "no NUL characters";
+    const json* ambient = schema_at(s, "/material/texture_ambient");
+    ASSERT_NE(ambient, nullptr);
+    EXPECT_EQ(ambient->at("type"), "boolean");
+    // What the schema allows the loader takes, as written.
+    const Preset p = expect_preset(parse_preset(
+        minimal(R"(, "diffuse_texture": "maps/\u6728.png", "texture_ambient": true)"), "t.json"));
+    EXPECT_EQ(p.scene.material.diffuse_texture, "maps/木.png");
+    EXPECT_TRUE(p.scene.material.texture_ambient);
+}
+
 TEST(PresetSchema, QualityIsAnOptionalClosedObject) {
     const json s = schema();
     const json* quality = schema_at(s, "/view/quality");

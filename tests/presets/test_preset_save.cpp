@@ -275,6 +275,19 @@ TEST(PresetSave, EveryQualityRoundTrips) {
     }
 }
 
+// A texture path from random pieces: folders, spaces, quotes and backslashes (escaped when
+// written), control characters, and UTF-8 of 2, 3 and 4 bytes; absolute or relative.
+std::string random_texture_name(std::mt19937& rng) {
+    static const char* const kPieces[] = {
+        "wood", "/", "../", "./", " ", "-", "_", ".png", ".jpg", "\"", "\\", "\t", "\x01", "\x1f", "\x7f",
+        "é", "ß", "木目", "テクスチャ", "\xF0\x9F\x98\x80", "\xF0\x9F\xA7\xB1", "Ω", "\xE2\x80\x8B",
+    };
+    std::string name = rng() % 4 == 0 ? "/" : "";
+    const std::size_t count = 1 + rng() % 8;
+    for (std::size_t k = 0; k < count; ++k) name += kPieces[rng() % std::size(kPieces)];
+    return name;
+}
+
 TEST(PresetSave, RandomScenesRoundTrip) {
     std::mt19937 rng(20240611);
     const auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
@@ -292,7 +305,13 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         Preset p;
         p.name = "scene " + std::to_string(i);
         Scene& s = p.scene;
-        s.material = {colour(), colour(), colour(), colour(), i % 2 ? any_float(10000.0f) : static_cast<float>(uniform(0, 10000))};
+        s.material = {colour(), colour(), colour(), colour(),
+                      i % 2 ? any_float(10000.0f) : static_cast<float>(uniform(0, 10000)), "", false};
+        // A texture in two of three: random pieces, ASCII, escapes and UTF-8 of every length.
+        if (rng() % 3 != 0) {
+            s.material.diffuse_texture = random_texture_name(rng);
+            s.material.texture_ambient = (rng() % 2) == 0;
+        }
         // 0 to kMaxLights lights of every type, every member random (a directional light's
         // position and cone too: they are saved whatever the type).
         s.lights.resize(rng() % (phonglab::kMaxLights + 1));
@@ -336,6 +355,71 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         EXPECT_EQ(text_of(back), text);
         if (HasFailure()) break;
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The diffuse texture
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetSave, TheTextureIsWrittenAfterTheShininessOnlyWhenThereIsOne) {
+    Preset p;
+    p.sections = {.light = false, .view = false};
+    p.scene.material.texture_ambient = true;  // means nothing without a texture: not written
+    EXPECT_FALSE(contains(text_of(p), "texture")) << text_of(p);
+    p.scene.material.diffuse_texture = "textures/wood.png";
+    EXPECT_TRUE(contains(text_of(p), "    \"shininess\": 32,\n    \"diffuse_texture\": \"textures/wood.png\",\n"
+                                     "    \"texture_ambient\": true\n  }\n}\n"))
+        << text_of(p);
+    p.scene.material.texture_ambient = false;
+    EXPECT_TRUE(contains(text_of(p), "\"diffuse_texture\": \"textures/wood.png\",\n    \"texture_ambient\": false\n  }\n"))
+        << text_of(p);
+    expect_round_trip(p);
+    // Before the lights and the view when they are written.
+    p.sections = {};
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "    \"texture_ambient\": false\n  },\n  \"lights\": [\n")) << text;
+    expect_round_trip(p);
+}
+
+TEST(PresetSave, TexturePathsAreKeptAsGivenAndEscaped) {
+    for (const std::string texture : {"wood.png", "../shared/wood.png", "/abs/path/to/wood.png", "C:\\maps\\wood.png",
+                                      "a \"quoted\" name\t.png", "木目/テクスチャ é \xF0\x9F\x98\x80.png", "\x01"}) {
+        SCOPED_TRACE(texture);
+        Preset p;
+        p.name = "t";
+        p.scene.material.diffuse_texture = texture;
+        p.scene.material.texture_ambient = texture.size() % 2 == 0;
+        expect_round_trip(p);
+        const Preset back = expect_preset(parse_preset(text_of(p), "t.json"));
+        EXPECT_EQ(back.scene.material.diffuse_texture, texture);
+        EXPECT_EQ(back.scene.material.texture_ambient, p.scene.material.texture_ambient);
+        EXPECT_TRUE(back.warnings.empty());
+    }
+    Preset p;
+    p.scene.material.diffuse_texture = "a \"b\" \\ \n";
+    EXPECT_TRUE(contains(text_of(p), R"("diffuse_texture": "a \"b\" \\ \n",)")) << text_of(p);
+}
+
+TEST(PresetSave, RefusesTexturePathsThatWouldNotLoad) {
+    Preset p;
+    p.scene.material.diffuse_texture = "wood\xFF.png";
+    auto r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_EQ(std::get<SaveError>(r).message, "material.diffuse_texture: the path is not valid UTF-8");
+    p.scene.material.diffuse_texture = std::string("wo\0od.png", 7);
+    r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_EQ(std::get<SaveError>(r).message, "material.diffuse_texture: the path holds a NUL character");
+}
+
+TEST(PresetSave, ResolveTexturePath) {
+    using phonglab::resolve_texture_path;
+    EXPECT_EQ(resolve_texture_path("presets/gold.json", "wood.png"), fs::path("presets/wood.png"));
+    EXPECT_EQ(resolve_texture_path("/home/a/presets/gold.json", "maps/wood.png"), fs::path("/home/a/presets/maps/wood.png"));
+    EXPECT_EQ(resolve_texture_path("/home/a/presets/gold.json", "../wood.png"), fs::path("/home/a/presets/../wood.png"));
+    EXPECT_EQ(resolve_texture_path("/home/a/presets/gold.json", "/srv/wood.png"), fs::path("/srv/wood.png"));
+    EXPECT_EQ(resolve_texture_path("gold.json", "wood.png"), fs::path("wood.png"));  // the working folder
+    EXPECT_EQ(resolve_texture_path("shots/gold.png", "木目.png"), fs::path("shots/木目.png"));
 }
 
 // ---------------------------------------------------------------------------------------------
