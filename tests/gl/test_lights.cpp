@@ -65,9 +65,11 @@ struct LightCase {
 };
 void PrintTo(const LightCase& c, std::ostream* out) { *out << c.name; }
 
-Comparison render_and_compare(gl::PhongRenderer& renderer, const Scene& scene, Image* actual_out = nullptr) {
+Comparison render_and_compare(gl::PhongRenderer& renderer, const Scene& scene, Image* actual_out = nullptr,
+                              const Image* texture = nullptr) {
     const Image actual = renderer.render_image(scene, kSize, kSize);
-    const ReferenceImage reference = render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles);
+    const ReferenceImage reference =
+        render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles, nullptr, texture);
     const Image expected = encode_reference(reference, scene.output);
     if (actual_out) *actual_out = actual;
     const Comparison c = compare_images(actual, expected, reference_regions(reference));
@@ -174,9 +176,17 @@ TEST(Specialisation, FeaturesFollowTheScene) {
 
 TEST(Specialisation, ACoveringSampleOfFeatureSetsCompilesAndMatchesTheReference) {
     // Every list of up to three light types (1 + 3 + 9 + 27 = 40), each with a different mix of
-    // terms, shading frequency and specular model; then the 16 term subsets on eight lights.
+    // terms, shading frequency, specular model and texture (none, on m_d, on m_d and m_a); then
+    // the 16 term subsets on eight lights. The texture is one colour, so its mipmaps are its
+    // base level and minified views compare exactly too.
     testing::gl_context();
     gl::PhongRenderer renderer;
+    Image texture(4, 4);
+    for (int i = 0; i < 16; ++i) {
+        std::uint8_t* p = texture.at(i % 4, i / 4);
+        p[0] = 200, p[1] = 150, p[2] = 90, p[3] = 255;
+    }
+    renderer.set_diffuse_texture(&texture, "one colour");
     const LightType types[] = {LightType::Directional, LightType::Point, LightType::Spot};
     const Light by_type[] = {directional({-1, 1, 1}), point({1.5f, 1.5f, 2.0f}, glm::vec3(1.2f)),
                              spot({0.3f, 0.2f, 3.0f}, glm::vec3(1.5f), 10.0f, 25.0f)};
@@ -194,6 +204,10 @@ TEST(Specialisation, ACoveringSampleOfFeatureSetsCompilesAndMatchesTheReference)
             s.terms = {(terms & 1) != 0, (terms & 2) != 0, (terms & 4) != 0, (terms & 8) != 0};
             s.quality.frequency = ShadingFrequency(index % 3);
             s.quality.specular = SpecularModel((index / 3) % 2);
+            if (index % 3 != 2 || index % 5 == 0) {
+                s.material.diffuse_texture = "one colour";
+                s.material.texture_ambient = index % 2 == 0;
+            }
             scenes.push_back(s);
         }
     }
@@ -207,12 +221,12 @@ TEST(Specialisation, ACoveringSampleOfFeatureSetsCompilesAndMatchesTheReference)
     int worst = 0;
     for (const Scene& s : scenes) {
         SCOPED_TRACE(describe(shader_features(s, ShaderMode::Specialised)));
-        const Comparison c = render_and_compare(renderer, s);
+        const Comparison c = render_and_compare(renderer, s, nullptr, &texture);
         EXPECT_LE(c.interior.max_delta, 2) << c.summary();
         EXPECT_EQ(c.background.max_delta, 0) << c.summary();
         worst = std::max(worst, c.interior.max_delta);
     }
-    std::cout << "[specialisation] " << scenes.size() << " feature sets, " << renderer.programs_compiled()
+    std::cout << "[specialisation] " << scenes.size() << " scenes, " << renderer.programs_compiled()
               << " programs compiled, worst interior |delta| " << worst << std::endl;
 }
 
