@@ -419,6 +419,11 @@ int run_editor(const EditOptions& options) {
                     rendered_scene.reset();
                 }
             }
+            const ShaderMode mode = editor.generic_shader() ? ShaderMode::Generic : ShaderMode::Specialised;
+            if (mode != renderer.shader_mode()) {
+                renderer.set_shader_mode(mode);
+                rendered_scene.reset();
+            }
             ui::PreviewResult wanted = editor.preview_result();
             if (const auto size = ab.picture_size()) std::tie(wanted.wanted_width, wanted.wanted_height) = *size;
             bool b_drawn = false;

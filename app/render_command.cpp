@@ -316,6 +316,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
     render->add_option("--texture", options.texture,
                        "Diffuse texture (PNG, JPEG, BMP, TGA) multiplying m_d, instead of the preset's "
                        "material.diffuse_texture; relative to the working folder");
+    render->add_flag("--generic-shader", options.generic_shader,
+                     "Draw with the generic uber-shader (all light types in a loop, terms behind uniforms) instead of "
+                     "the program specialised to the scene; the same picture within 1 level");
     render->add_flag("--texture-ambient", options.texture_ambient,
                      "The diffuse texture multiplies m_a too (no effect without a texture)");
     return render;
@@ -371,6 +374,7 @@ int run_render(const RenderOptions& options) {
             if (!gl) {
                 gl = create_headless_context();
                 renderer.emplace();
+                renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic : ShaderMode::Specialised);
             }
             renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*texture, p.texture.empty() ? std::string() : key);
             const Image image = renderer->render_image(p.scene, p.width, p.height, custom);

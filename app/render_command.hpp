@@ -32,6 +32,7 @@ struct RenderOptions {
     // folder, where the preset's is relative to the preset's folder).
     std::optional<std::string> texture;
     bool texture_ambient = false;  // --texture-ambient: the texture multiplies m_a too
+    bool generic_shader = false;   // --generic-shader: the über-shader instead of the specialised one
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);

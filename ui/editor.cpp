@@ -242,6 +242,11 @@ void Editor::draw_menu() {
     }
     if (ImGui::BeginMenu("View")) {
         ImGui::MenuItem("Light markers", nullptr, &show_light_markers_);
+        ImGui::MenuItem("Generic shader", nullptr, &generic_shader_);
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("draw with the uber-shader (8 lights of any type in a loop, terms behind uniforms) "
+                              "instead of the program built for this scene: compare the Stats' times");
+        }
         ImGui::EndMenu();
     }
     ImGui::Separator();

@@ -109,6 +109,8 @@ public:
     History& history() { return history_; }
 
     ScreenshotRequest& screenshot_settings() { return screenshot_; }
+    // View -> Generic shader: the app draws with the über-shader instead of the specialised one.
+    bool generic_shader() const { return generic_shader_; }
 
     // A/B: the app says what A is now and the metrics of the last diff.
     void a_is(ASource source, std::string label) {
@@ -177,6 +179,7 @@ private:
     float split_ = 0.5f;
     int selected_light_ = 0;  // the light the Light panel edits
     bool show_light_markers_ = true;
+    bool generic_shader_ = false;
     void draw_compare_bar();
     std::string save_path_suggestion() const;  // the file, else the user folder
     std::optional<std::filesystem::path> obj_shown_;

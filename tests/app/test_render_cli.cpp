@@ -764,6 +764,17 @@ TEST_F(RenderCli, BenchMeasuresTheChosenModesAgainstTheTruth) {
     EXPECT_NE(r.err.find("unknown mode \"fragment/phong/L9\""), std::string::npos) << r.err;
 }
 
+TEST_F(RenderCli, TheGenericShaderDrawsTheSamePicture) {
+    const Image specialised = render_ok({"--size", "64x64"}, "a.png");
+    const Image generic = render_ok({"--size", "64x64", "--generic-shader"}, "b.png");
+    ASSERT_EQ(specialised.pixels.size(), generic.pixels.size());
+    int worst = 0;
+    for (std::size_t i = 0; i < specialised.pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(int(specialised.pixels[i]) - int(generic.pixels[i])));
+    }
+    EXPECT_LE(worst, 1);
+}
+
 TEST_F(RenderCli, BenchStabilityMeasuresNaiveAgainstStable) {
     RunResult r = run({"bench", "--stability", "--points", "2048", "--json"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
