@@ -282,6 +282,26 @@ TEST(PresetSchema, EveryObjectRejectsUnknownKeys) {
     EXPECT_EQ(s.value("additionalProperties", true), false);
 }
 
+// The schema's node at `pointer` holds spec's range: a number (an integer for Integer), or an
+// array of 3 of them for vectors; a direction may not be [0, 0, 0].
+void expect_schema_range(const json& s, const std::string& pointer, const phonglab::ParamSpec& spec) {
+    const json* node = schema_at(s, pointer);
+    ASSERT_NE(node, nullptr);
+    const json* number = node;
+    if (phonglab::is_vector(spec.kind)) {
+        EXPECT_EQ(node->at("type"), "array");
+        EXPECT_EQ(node->at("minItems"), 3);
+        EXPECT_EQ(node->at("maxItems"), 3);
+        number = &node->at("items");
+    }
+    EXPECT_EQ(number->at("type"), spec.kind == phonglab::ParamKind::Integer ? "integer" : "number");
+    EXPECT_EQ(number->at("minimum").get<double>(), spec.min);
+    EXPECT_EQ(number->at("maximum").get<double>(), spec.max);
+    if (spec.kind == phonglab::ParamKind::Direction) {
+        EXPECT_EQ(node->at("not").at("const"), json::parse("[0, 0, 0]"));
+    }
+}
+
 TEST(PresetSchema, RangesAreTheParameterTables) {
     const json s = schema();
     for (const phonglab::ParamSpec& spec : phonglab::param_table()) {
@@ -290,21 +310,7 @@ TEST(PresetSchema, RangesAreTheParameterTables) {
         bool known = false;
         for (const phonglab::PresetKey& key : phonglab::preset_keys()) known = known || key.pointer == pointer;
         EXPECT_TRUE(known) << "the loader does not read this parameter";
-        const json* node = schema_at(s, pointer);
-        ASSERT_NE(node, nullptr);
-        const json* number = node;
-        if (phonglab::is_vector(spec.kind)) {
-            EXPECT_EQ(node->at("type"), "array");
-            EXPECT_EQ(node->at("minItems"), 3);
-            EXPECT_EQ(node->at("maxItems"), 3);
-            number = &node->at("items");
-        }
-        EXPECT_EQ(number->at("type"), spec.kind == phonglab::ParamKind::Integer ? "integer" : "number");
-        EXPECT_EQ(number->at("minimum").get<double>(), spec.min);
-        EXPECT_EQ(number->at("maximum").get<double>(), spec.max);
-        if (spec.kind == phonglab::ParamKind::Direction) {
-            EXPECT_EQ(node->at("not").at("const"), json::parse("[0, 0, 0]"));
-        }
+        expect_schema_range(s, pointer, spec);
     }
 }
 
@@ -320,21 +326,7 @@ TEST(PresetSchema, LightRangesAreTheTables) {
     EXPECT_EQ(s.at("not").at("required"), json::parse(R"(["light", "lights"])"));
     const auto expect_range = [&](const std::string& pointer, const phonglab::ParamSpec& spec) {
         SCOPED_TRACE(pointer);
-        const json* node = schema_at(s, pointer);
-        ASSERT_NE(node, nullptr);
-        const json* number = node;
-        if (phonglab::is_vector(spec.kind)) {
-            EXPECT_EQ(node->at("type"), "array");
-            EXPECT_EQ(node->at("minItems"), 3);
-            EXPECT_EQ(node->at("maxItems"), 3);
-            number = &node->at("items");
-        }
-        EXPECT_EQ(number->at("type"), "number");
-        EXPECT_EQ(number->at("minimum").get<double>(), spec.min);
-        EXPECT_EQ(number->at("maximum").get<double>(), spec.max);
-        if (spec.kind == phonglab::ParamKind::Direction) {
-            EXPECT_EQ(node->at("not").at("const"), json::parse("[0, 0, 0]"));
-        }
+        expect_schema_range(s, pointer, spec);
     };
     for (const auto& [id, name] : {std::pair{phonglab::ParamId::LightDirection, "direction"},
                                    std::pair{phonglab::ParamId::LightAmbient, "ambient"},
