@@ -6,6 +6,7 @@ add_executable(phonglab
   editor_app.cpp
   editor_script.cpp
   preset_files.cpp
+  recovery.cpp
   preset_commands.cpp
   ab_compare.cpp
   diff_command.cpp

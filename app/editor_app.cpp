@@ -3,6 +3,7 @@
 #include "app/ab_compare.hpp"
 #include "app/editor_script.hpp"
 #include "app/preset_files.hpp"
+#include "app/recovery.hpp"
 #include "presets/preset_io.hpp"
 #include "presets/shot_metadata.hpp"
 #include "app/user_dirs.hpp"
@@ -19,6 +20,7 @@
 #include "renderer/png_io.hpp"
 #include "ui/editor.hpp"
 #include "ui/item_log.hpp"
+#include "ui/recovery.hpp"
 
 #include <CLI/CLI.hpp>
 #include <GLFW/glfw3.h>
@@ -30,6 +32,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -40,6 +43,8 @@ namespace {
 
 // How long the editor waits with nothing happening before it builds a pending program.
 constexpr double kSpecialiseAfterIdleSeconds = 0.25;
+// How often an awake editor looks whether the open file changed on disk (and on every focus).
+constexpr double kDiskCheckSeconds = 2.0;
 
 static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
               ui::keys::kEnter == GLFW_KEY_ENTER && GLFW_KEY_S == 'S' && GLFW_KEY_Z == 'Z');
@@ -56,7 +61,20 @@ struct KeyQueue {
         bool ctrl, shift;
     };
     std::vector<Press> presses;
+    bool focus_gained = false;  // the window got the focus back: look at the open file
 };
+
+void on_focus(GLFWwindow* window, int focused) {
+    auto* queue = static_cast<KeyQueue*>(glfwGetWindowUserPointer(window));
+    if (queue && focused) queue->focus_gained = true;
+}
+
+// "mine.json (/home/me/...)", for the recovery question.
+std::string recovery_target(const Recovery& r) {
+    if (r.file) return r.file->filename().string() + " (" + r.file->string() + ")";
+    if (r.origin) return r.origin->filename().string() + " (read-only, Save asks where)";
+    return "an untitled preset";
+}
 
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
@@ -273,6 +291,7 @@ int run_editor(const EditOptions& options) {
     KeyQueue key_queue;
     glfwSetWindowUserPointer(window, &key_queue);
     glfwSetKeyCallback(window, on_key);  // before ImGui's backend, which chains to it
+    glfwSetWindowFocusCallback(window, on_focus);
 
     int exit_code = 0;
     {
@@ -313,6 +332,31 @@ int run_editor(const EditOptions& options) {
         std::filesystem::create_directories(user_preset_dir(), ec);
         std::vector<ui::PresetEntry> presets = list_presets(library_dir(), user_preset_dir());
 
+        // Crash recovery (ui/recovery.hpp, app/recovery.hpp). A file left by a run that did not
+        // exit cleanly is offered (a --script run answers with `recovery restore|discard`); until
+        // it is answered nothing writes over it or removes it.
+        const std::filesystem::path recovery_file = recovery_path();
+        ui::Autosave autosave;
+        std::optional<Recovery> pending_recovery;
+        if (auto found = read_recovery(recovery_file)) {
+            if (auto* recovery = std::get_if<Recovery>(&*found)) {
+                pending_recovery = *recovery;
+                editor.offer_recovery({recovery_target(*recovery), format_local_time(recovery->time)},
+                                      options.script.empty());
+                autosave.hold(true);
+            } else {
+                editor.info(std::get<std::string>(*found));
+            }
+        }
+        // The open file as it is on disk, to notice another program changing it.
+        std::optional<std::filesystem::path> stamped = editor.file();
+        FileStamp disk_stamp = stamped ? stamp_file(*stamped) : FileStamp{};
+        const auto restamp = [&] {
+            stamped = editor.file();
+            disk_stamp = stamped ? stamp_file(*stamped) : FileStamp{};
+        };
+        double last_disk_check = glfwGetTime();
+
         ui::FrameStats stats;
         stats.gl_renderer = info.renderer;
         stats.gl_version = info.version;
@@ -341,10 +385,15 @@ int run_editor(const EditOptions& options) {
                         renderer.build_pending();
                         rendered_scene.reset();
                     }
-                } else if (io.WantTextInput) {
-                    glfwWaitEventsTimeout(0.5);
                 } else {
-                    glfwWaitEvents();
+                    // Unsaved changes not yet in the recovery file: wake when the autosave is due.
+                    std::optional<double> timeout = autosave.wake_in(editor.scene(), editor.dirty(), glfwGetTime());
+                    if (io.WantTextInput) timeout = std::min(timeout.value_or(0.5), 0.5);
+                    if (timeout) {
+                        glfwWaitEventsTimeout(std::max(*timeout, 0.01));
+                    } else {
+                        glfwWaitEvents();
+                    }
                 }
                 frames_to_draw = 3;
             }
@@ -534,6 +583,40 @@ int run_editor(const EditOptions& options) {
                     open_file = {preset.name, preset.sections};
                     editor.loaded(preset.scene, *commands.open, can_save_in_place(*commands.open));
                 }
+                restamp();
+            }
+            if (commands.reload) {
+                PresetResult result = load_scene_file(*commands.reload, editor.scene());
+                if (auto* error = std::get_if<PresetError>(&result)) {
+                    editor.failed(error->message);
+                } else {
+                    const Preset& preset = std::get<Preset>(result);
+                    open_file = {preset.name, preset.sections};
+                    editor.loaded(preset.scene, *commands.reload);
+                    editor.info("reloaded " + commands.reload->string());
+                }
+                restamp();
+            }
+            if (commands.recovery && pending_recovery) {
+                if (*commands.recovery == ui::RecoveryChoice::Restore) {
+                    std::optional<Scene> on_disk;
+                    if (pending_recovery->file) {
+                        PresetResult result = load_scene_file(*pending_recovery->file);
+                        if (auto* preset = std::get_if<Preset>(&result)) on_disk = preset->scene;
+                    }
+                    open_file = pending_recovery->open_file;
+                    editor.recovered(pending_recovery->scene, pending_recovery->file, pending_recovery->origin,
+                                     on_disk);
+                    autosave.adopt(editor.scene(), editor.edits(), glfwGetTime());
+                    restamp();
+                } else {
+                    std::error_code remove_ec;
+                    std::filesystem::remove(recovery_file, remove_ec);
+                    editor.info("discarded the unsaved changes of the last run");
+                }
+                pending_recovery.reset();
+                autosave.hold(false);
+                frames_to_draw = 3;
             }
             if (commands.save) {
                 if (!can_save_in_place(*commands.save)) {
@@ -543,6 +626,7 @@ int run_editor(const EditOptions& options) {
                     editor.failed(*problem);
                 } else {
                     editor.saved(*commands.save);
+                    restamp();
                     thumbnails.forget(*commands.save);
                     presets = list_presets(library_dir(), user_preset_dir());
                 }
@@ -586,6 +670,39 @@ int run_editor(const EditOptions& options) {
             }
             if (commands.quit || force_quit) running = false;
 
+            // The open file changed on disk? On focus and every couple of seconds while awake.
+            const double now = glfwGetTime();
+            if (editor.file() != stamped) {
+                restamp();
+            } else if (stamped && (key_queue.focus_gained || now - last_disk_check >= kDiskCheckSeconds)) {
+                last_disk_check = now;
+                if (changed_since(*stamped, disk_stamp)) {
+                    editor.file_changed_on_disk();
+                    frames_to_draw = 3;
+                }
+            }
+            key_queue.focus_gained = false;
+            // The recovery file follows the unsaved state (ui/recovery.hpp says when).
+            if (running) {
+                switch (autosave.decide(editor.scene(), editor.dirty(), editor.edits(), now)) {
+                    case ui::AutosaveAction::None: break;
+                    case ui::AutosaveAction::Write: {
+                        const Recovery recovery{editor.scene(), editor.file(), editor.origin(), open_file, true,
+                                                std::int64_t(std::time(nullptr))};
+                        const auto problem = write_recovery(recovery_file, recovery);
+                        autosave.wrote(editor.scene(), editor.edits(), now, !problem);
+                        if (problem) editor.info(*problem);  // not failed(): that would cancel a dialog
+                        break;
+                    }
+                    case ui::AutosaveAction::Remove: {
+                        std::error_code remove_ec;
+                        std::filesystem::remove(recovery_file, remove_ec);
+                        autosave.removed();
+                        break;
+                    }
+                }
+            }
+
             if (const std::string t = editor.title(); t != title) {
                 glfwSetWindowTitle(window, t.c_str());
                 title = t;
@@ -599,6 +716,12 @@ int run_editor(const EditOptions& options) {
             }
         }
 
+        // A clean exit (saved, or unsaved changes discarded) leaves nothing to recover; a recovery
+        // file still waiting for an answer is kept.
+        if (!autosave.held()) {
+            std::error_code remove_ec;
+            std::filesystem::remove(recovery_file, remove_ec);
+        }
         glfwGetWindowSize(window, &geometry.width, &geometry.height);
         geometry.quality = editor.scene().quality;
         save_geometry(config_dir() / "window.json", geometry);

@@ -83,6 +83,10 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
         verb == "diff-shot") {
         return need(args == 1, verb + " PATH");
     }
+    if (verb == "recovery") {
+        return need(args == 1 && (line.words[1] == "restore" || line.words[1] == "discard"),
+                    "recovery restore|discard");
+    }
     if (verb == "undo" || verb == "redo" || verb == "new" || verb == "quit" || verb == "quit!") {
         return need(args == 0, verb);
     }
@@ -166,6 +170,9 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         editor.open(line.words[1]);
     } else if (verb == "save") {
         step.commands.save = std::filesystem::path(line.words[1]);
+    } else if (verb == "recovery") {
+        const auto choice = line.words[1] == "restore" ? ui::RecoveryChoice::Restore : ui::RecoveryChoice::Discard;
+        if (!editor.answer_recovery(choice)) step.error = where + "recovery: no recovery file was found at start";
     } else if (verb == "undo") {
         editor.undo();
     } else if (verb == "redo") {

@@ -14,6 +14,8 @@
 //   compare MODE            side-by-side, split, flip, b or diff
 //   diff-shot PATH          save the diff heat map (with its legend) as a PNG
 //   measure-accuracy        as Stats' Measure accuracy (the metrics go to stdout)
+//   recovery restore|discard  answer the start-up offer of a recovery file (a script run never
+//                           shows the dialog; without this line the file is left untouched)
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
 //   quit!                   quit without asking

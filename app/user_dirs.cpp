@@ -15,5 +15,6 @@ std::filesystem::path xdg(const char* variable, const char* fallback_under_home)
 
 std::filesystem::path config_dir() { return xdg("XDG_CONFIG_HOME", ".config") / "phonglab"; }
 std::filesystem::path user_preset_dir() { return xdg("XDG_DATA_HOME", ".local/share") / "phonglab" / "presets"; }
+std::filesystem::path state_dir() { return xdg("XDG_STATE_HOME", ".local/state") / "phonglab"; }
 
 }  // namespace phonglab

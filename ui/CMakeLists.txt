@@ -4,6 +4,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(phonglab_ui STATIC
   direction.cpp
   editor.cpp
+  recovery.cpp
   history.cpp
   item_log.cpp
   panels.cpp

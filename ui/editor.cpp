@@ -28,6 +28,7 @@ Editor::Editor(const Scene& scene, std::optional<std::filesystem::path> file,
 }
 
 bool Editor::dirty() const {
+    if (!saved_scene_known_) return true;
     return same_as_saved_ ? !same_as_saved_(scene_, saved_scene_) : !History::same_edit(scene_, saved_scene_);
 }
 
@@ -35,7 +36,7 @@ std::string Editor::title() const {
     std::string name = "untitled";
     if (file_) name = file_->filename().string();
     else if (origin_) name = origin_->filename().string() + " (read-only: Save asks where)";
-    return name + (dirty() ? "*" : "") + " - phonglab";
+    return name + (dirty() ? "*" : "") + (changed_on_disk_ ? " (changed on disk)" : "") + " - phonglab";
 }
 
 std::string Editor::save_path_suggestion() const {
@@ -53,12 +54,57 @@ void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool 
         file_.reset();
         origin_ = path;
     }
-    history_.commit(scene_);
+    saved_scene_known_ = true;
+    changed_on_disk_ = false;
+    if (history_.commit(scene_)) ++edits_;
     info("opened " + path.string());
+}
+
+void Editor::offer_recovery(RecoveryOffer offer, bool show) {
+    recovery_offer_ = std::move(offer);
+    ask_recovery_ = show;
+}
+
+bool Editor::answer_recovery(RecoveryChoice choice) {
+    if (!recovery_offer_) return false;
+    recovery_offer_.reset();
+    ask_recovery_ = false;
+    commands_.recovery = choice;
+    return true;
+}
+
+void Editor::recovered(const Scene& scene, std::optional<std::filesystem::path> file,
+                       std::optional<std::filesystem::path> origin, const std::optional<Scene>& on_disk) {
+    if (history_.commit(scene_)) ++edits_;  // an edit in progress stays its own step
+    scene_ = scene;  // camera included: the exact scene that was being edited
+    saved_scene_known_ = on_disk.has_value();
+    if (on_disk) saved_scene_ = *on_disk;
+    file_ = std::move(file);
+    origin_ = file_ ? std::nullopt : std::move(origin);
+    changed_on_disk_ = false;
+    if (history_.commit(scene_)) ++edits_;
+    info("restored the unsaved changes" + (file_ ? " to " + file_->filename().string() : std::string()));
+}
+
+void Editor::file_changed_on_disk() {
+    if (!file_) return;
+    ask_reload_ = true;
+}
+
+void Editor::save_clicked(bool then_continue) {
+    save_then_continue_ = then_continue;
+    if (file_ && !changed_on_disk_) {
+        commands_.save = *file_;
+    } else {
+        path_input_ = save_path_suggestion();
+        ask_save_as_ = true;
+    }
 }
 
 void Editor::saved(const std::filesystem::path& path) {
     saved_scene_ = scene_;
+    saved_scene_known_ = true;
+    changed_on_disk_ = false;
     file_ = path;
     origin_.reset();
     info("saved " + path.string());
@@ -98,9 +144,11 @@ void Editor::run_pending() {
             scene_ = Scene{};
             scene_.camera = camera;
             saved_scene_ = scene_;
+            saved_scene_known_ = true;
+            changed_on_disk_ = false;
             file_.reset();
             origin_.reset();
-            history_.commit(scene_);
+            if (history_.commit(scene_)) ++edits_;
             commands_.started_new = true;
             info("new preset");
             break;
@@ -118,19 +166,19 @@ void Editor::open(const std::filesystem::path& path) {
 }
 
 void Editor::undo() {
-    history_.commit(scene_);
-    history_.undo(scene_);
+    if (history_.commit(scene_)) ++edits_;
+    if (history_.undo(scene_)) ++edits_;
 }
 
 void Editor::redo() {
-    history_.commit(scene_);
-    history_.redo(scene_);
+    if (history_.commit(scene_)) ++edits_;
+    if (history_.redo(scene_)) ++edits_;
 }
 
 bool Editor::wants_frame() const {
     const Commands& c = commands_;
     return c.quit || c.open || c.save || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
-           c.clear_a || c.started_new || c.measure_accuracy || !key_presses_.empty();
+           c.clear_a || c.started_new || c.measure_accuracy || c.recovery || c.reload || !key_presses_.empty();
 }
 
 void Editor::key_pressed(int key, bool ctrl, bool shift) { key_presses_.push_back({key, ctrl, shift}); }
@@ -156,11 +204,11 @@ void Editor::handle_shortcuts() {
         path_input_ = user_preset_dir_.string() + "/";
         ask_open_ = true;
     }
-    if (pressed('S', true, true) || (pressed('S', true, false) && !file_)) {
+    if (pressed('S', true, true)) {
         path_input_ = save_path_suggestion();
         ask_save_as_ = true;
     } else if (pressed('S', true, false)) {
-        commands_.save = *file_;
+        save_clicked(false);
     }
     if (pressed('Q', true)) request_quit();
 }
@@ -217,14 +265,7 @@ void Editor::draw_menu() {
             path_input_ = user_preset_dir_.string() + "/";
             ask_open_ = true;
         }
-        if (ImGui::MenuItem("Save", "Ctrl+S")) {
-            if (file_) {
-                commands_.save = *file_;
-            } else {
-                path_input_ = save_path_suggestion();
-                ask_save_as_ = true;
-            }
-        }
+        if (ImGui::MenuItem("Save", "Ctrl+S")) save_clicked(false);
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
             path_input_ = save_path_suggestion();
             ask_save_as_ = true;
@@ -318,17 +359,62 @@ void Editor::draw_dialogs() {
         ImGui::OpenPopup("Open preset");
         ask_open_ = false;
     }
+    // These two come from outside (start-up, the file system): they wait until no other dialog
+    // is open, since opening one would close it.
+    const bool other_open = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+    if (ask_recovery_ && !other_open) {
+        ImGui::OpenPopup("Recover unsaved changes");
+        ask_recovery_ = false;
+    } else if (ask_reload_ && !other_open) {
+        ImGui::OpenPopup("File changed on disk");
+        ask_reload_ = false;
+    }
+    if (ImGui::BeginPopupModal("Recover unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        if (recovery_offer_) {
+            ImGui::Text("phonglab did not exit cleanly. Unsaved changes to %s were kept at %s.",
+                        recovery_offer_->belonged_to.c_str(), recovery_offer_->when.c_str());
+        }
+        if (ImGui::Button("Restore")) {
+            answer_recovery(RecoveryChoice::Restore);
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("restore");
+        ImGui::SameLine();
+        if (ImGui::Button("Discard")) {
+            answer_recovery(RecoveryChoice::Discard);
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("discard");
+        if (!recovery_offer_ && !commands_.recovery) ImGui::CloseCurrentPopup();  // answered by a script
+        ImGui::EndPopup();
+    }
+    if (ImGui::BeginPopupModal("File changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+        const std::string name = file_ ? file_->filename().string() : std::string("The file");
+        ImGui::Text("%s changed on disk.", name.c_str());
+        if (dirty()) {
+            ImGui::TextUnformatted("You have unsaved changes. Reload drops them; Keep mine keeps them, and Save "
+                                   "will ask before overwriting the changed file.");
+        } else {
+            ImGui::TextUnformatted("Reload it?");
+        }
+        if (ImGui::Button("Reload")) {
+            if (file_) commands_.reload = *file_;
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("reload");
+        ImGui::SameLine();
+        if (ImGui::Button("Keep mine")) {
+            changed_on_disk_ = true;
+            info(name + " changed on disk: keeping your version; Save asks before overwriting it");
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("keep mine");
+        ImGui::EndPopup();
+    }
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::Text("%s has unsaved changes.", file_ ? file_->filename().string().c_str() : "This preset");
         if (ImGui::Button("Save")) {
-            if (file_) {
-                save_then_continue_ = true;
-                commands_.save = *file_;
-            } else {
-                save_then_continue_ = true;
-                path_input_ = save_path_suggestion();
-                ask_save_as_ = true;
-            }
+            save_clicked(true);
             ImGui::CloseCurrentPopup();
         }
         ItemLog::instance().note_last_item("save");
@@ -350,6 +436,11 @@ void Editor::draw_dialogs() {
         ImGui::SetNextItemWidth(420);
         if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
         const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+        if (changed_on_disk_ && file_ && std::filesystem::path(path_input_) == *file_) {
+            ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
+                               "%s changed on disk since it was opened: saving here overwrites those changes.",
+                               file_->filename().string().c_str());
+        }
         if (ImGui::Button("Save") || enter) {
             commands_.save = std::filesystem::path(path_input_);
             ImGui::CloseCurrentPopup();
@@ -448,7 +539,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     draw_dialogs();
 
     // An edit is complete once no widget is held: that is one undo step.
-    if (!ImGui::IsAnyItemActive()) history_.commit(scene_);
+    if (!ImGui::IsAnyItemActive() && history_.commit(scene_)) ++edits_;
     key_presses_.clear();
     // Commands asked for between frames (request_quit from the window's close button, say)
     // leave with this frame's.

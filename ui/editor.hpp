@@ -11,6 +11,7 @@
 
 #include <imgui.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -43,6 +44,13 @@ struct ScreenshotRequest {
 // What A is, for the A/B comparison.
 enum class ASource : unsigned char { None, Pinned, Picture };
 
+// A recovery file left by a run that did not exit cleanly (see ui/recovery.hpp).
+struct RecoveryOffer {
+    std::string belonged_to;  // "mine.json", "default.json (built-in)", "an untitled preset"
+    std::string when;         // "2024-05-01 14:03:12"
+};
+enum class RecoveryChoice : unsigned char { Restore, Discard };
+
 struct Commands {
     std::optional<Scene> pin_a;                  // A := this state (as it was when asked)
     std::optional<std::filesystem::path> load_a; // A := a saved screenshot
@@ -54,6 +62,8 @@ struct Commands {
     std::optional<std::filesystem::path> open;  // load this preset
     std::optional<std::filesystem::path> save;  // save the current state here
     std::optional<ScreenshotRequest> screenshot;
+    std::optional<RecoveryChoice> recovery;      // the answer to offer_recovery()
+    std::optional<std::filesystem::path> reload; // the open file changed on disk: load it again
     bool quit = false;
 };
 
@@ -81,6 +91,30 @@ public:
     // Shown in the title when there is no file to save in place ("gold.json (built-in)").
     void set_origin(std::optional<std::filesystem::path> origin) { origin_ = std::move(origin); }
     std::string title() const;  // "name* - phonglab" when dirty
+
+    const std::optional<std::filesystem::path>& origin() const { return origin_; }
+    // Counts completed edits: one per undo step committed, undo, redo, load, New, restore.
+    std::uint64_t edits() const { return edits_; }
+
+    // Crash recovery. The app found a recovery file: the editor asks Restore / Discard in a
+    // modal (when `show`; a --script run answers with answer_recovery() instead) and returns
+    // the answer in Commands::recovery.
+    void offer_recovery(RecoveryOffer offer, bool show = true);
+    bool recovery_offered() const { return recovery_offer_.has_value(); }
+    // Answers the offer as the modal's buttons do; false when nothing is offered.
+    bool answer_recovery(RecoveryChoice choice);
+    // Restore: the recovered scene becomes one undo step, with `file` as the save target (or
+    // `origin` as the read-only file it came from). `on_disk` is what that file holds now, when
+    // it could be read: the editor is dirty unless the scene is the same; without it, dirty.
+    void recovered(const Scene& scene, std::optional<std::filesystem::path> file,
+                   std::optional<std::filesystem::path> origin, const std::optional<Scene>& on_disk);
+
+    // External changes. The open file changed on disk: the editor asks Reload / Keep mine. Reload
+    // comes back as Commands::reload (the app loads it and reports loaded()); Keep mine keeps the
+    // edits, and a later Save asks where (as Save As, warning that the file changed) rather than
+    // overwriting the changed file.
+    void file_changed_on_disk();
+    bool changed_on_disk() const { return changed_on_disk_; }  // kept mine: Save must ask
 
     // Outcomes the app reports back. A file that must not be saved over (a built-in preset, a
     // screenshot) is loaded with save_in_place false: Save then asks where, as Save As.
@@ -141,6 +175,7 @@ private:
     void draw_browser(const std::vector<PresetEntry>& presets);
     void draw_dialogs();
     void draw_status();
+    void save_clicked(bool then_continue);
     void handle_shortcuts();
 
     Scene scene_;
@@ -186,6 +221,12 @@ private:
     void draw_obj_controls();
     std::string status_;
     bool status_is_error_ = false;
+    std::uint64_t edits_ = 0;
+    bool saved_scene_known_ = true;  // false after restoring a file that could not be read
+    std::optional<RecoveryOffer> recovery_offer_;
+    bool ask_recovery_ = false;
+    bool ask_reload_ = false;
+    bool changed_on_disk_ = false;
 };
 
 }  // namespace phonglab::ui

@@ -146,7 +146,7 @@ protected:
             xvfb_ = Child::spawn({"Xvfb", candidate, "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
                                  {}, dir_ / "xvfb.log", dir_);
             env_ = {"DISPLAY=" + candidate, "XDG_CONFIG_HOME=" + (dir_ / "config").string(),
-                    "XDG_DATA_HOME=" + (dir_ / "data").string()};
+                    "XDG_DATA_HOME=" + (dir_ / "data").string(), "XDG_STATE_HOME=" + (dir_ / "state").string()};
             if (wait_until([&] { return xvfb_.running() && xdotool({"getmouselocation"}) == 0; }, 10s)) {
                 display_ = candidate;
             }
@@ -413,6 +413,45 @@ TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
     EXPECT_EQ(editor.wait_for(20s), 2);
     EXPECT_NE(read_text(dir_ / "editor.log").find("bad.txt:2: not a number: \"high\""), std::string::npos)
         << read_text(dir_ / "editor.log");
+}
+
+TEST_F(EditorX11, AfterAKillTheNextStartRestoresTheUnsavedSceneExactly) {
+    const fs::path mine = dir_ / "mine.json";
+    fs::copy_file(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json", mine);
+    const fs::path recovery = dir_ / "state/phonglab/recovery.json";
+    const std::string edits = "set material.shininess 77\nset light.diffuse 2 1 0.5\nset material.specular 0.25 0.5 0.75\n";
+
+    // Edit, let the autosave write the recovery file, then die without a chance to clean up.
+    std::ofstream(dir_ / "crash.txt") << edits << "wait 1000000\n";
+    Child crashed = Child::spawn({PHONGLAB_EXE, "edit", mine.string(), "--script", (dir_ / "crash.txt").string()},
+                                 env_, dir_ / "crash.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return read_text(recovery).find("0.25, 0.5, 0.75") != std::string::npos; }, 20s))
+        << "no recovery file after the edits:\n" << read_text(dir_ / "crash.log") << read_text(recovery);
+    kill(crashed.pid, SIGKILL);
+    EXPECT_EQ(crashed.wait_for(5s), 128 + SIGKILL);
+    const std::string kept = read_text(recovery);
+    EXPECT_NE(kept.find("\"file\": \"" + mine.string() + "\""), std::string::npos) << kept;
+    EXPECT_NE(kept.find("\"dirty\": true"), std::string::npos) << kept;
+    EXPECT_NE(mine.string(), recovery.string());
+
+    // A scripted run that does not answer must leave the recovery file as it is. It makes the
+    // reference: the same edits, saved.
+    std::ofstream(dir_ / "reference.txt") << edits << "wait 2\nsave expected.json\nwait 2\nquit\n";
+    Child reference = Child::spawn({PHONGLAB_EXE, "edit", mine.string(), "--script", (dir_ / "reference.txt").string()},
+                                   env_, dir_ / "reference.log", dir_);
+    ASSERT_EQ(reference.wait_for(30s), 0) << read_text(dir_ / "reference.log");
+    EXPECT_EQ(read_text(recovery), kept) << "a scripted run lost or changed the recovery file";
+
+    // The next start restores it: the saved scene is the edited one, byte for byte.
+    std::ofstream(dir_ / "restore.txt") << "recovery restore\nwait 2\nsave restored.json\nwait 2\nquit\n";
+    Child restored = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "restore.txt").string()},
+                                  env_, dir_ / "restore.log", dir_);
+    ASSERT_EQ(restored.wait_for(30s), 0) << read_text(dir_ / "restore.log");
+    EXPECT_NE(read_text(dir_ / "expected.json").find("\"shininess\": 77"), std::string::npos);
+    EXPECT_EQ(read_text(dir_ / "restored.json"), read_text(dir_ / "expected.json"));
+    EXPECT_FALSE(fs::exists(recovery)) << "a clean exit must remove the recovery file";
+    EXPECT_EQ(read_text(mine), read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json"))
+        << "the user's preset was written to";
 }
 
 TEST(EditorNoDisplay, SaysSoAndExitsOne) {

@@ -3,6 +3,7 @@
 #include "imgui_harness.hpp"
 
 #include "ui/editor.hpp"
+#include "ui/recovery.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,8 @@ struct EditorFixture : ::testing::Test {
         if (c.open) last.open = c.open;
         if (c.save) last.save = c.save;
         if (c.screenshot) last.screenshot = c.screenshot;
+        if (c.recovery) last.recovery = c.recovery;
+        if (c.reload) last.reload = c.reload;
         last.quit |= c.quit;
     };
 };
@@ -138,6 +141,151 @@ TEST_F(EditorFixture, F12AsksForAScreenshotAtTheChosenSize) {
     EXPECT_EQ(last.screenshot->path, "shot.png");
     EXPECT_EQ(last.screenshot->width, 320);
     EXPECT_EQ(last.screenshot->height, 200);
+}
+
+TEST(Autosave, WritesOnlyWhatIsDirtyAndNewAndRemovesWhenClean) {
+    ui::Autosave autosave(3.0);
+    Scene scene;
+    // Clean and idle: nothing to do, and the loop may sleep for good.
+    EXPECT_EQ(autosave.decide(scene, false, 0, 0.0), ui::AutosaveAction::None);
+    EXPECT_FALSE(autosave.wake_in(scene, false, 0.0).has_value());
+    // The first completed edit is written at once.
+    scene.material.shininess = 77;
+    EXPECT_EQ(autosave.decide(scene, true, 1, 1.0), ui::AutosaveAction::Write);
+    autosave.wrote(scene, 1, 1.0, true);
+    EXPECT_TRUE(autosave.file_written());
+    // Written and unchanged: idle, no writes, no wake-ups.
+    EXPECT_EQ(autosave.decide(scene, true, 1, 100.0), ui::AutosaveAction::None);
+    EXPECT_FALSE(autosave.wake_in(scene, true, 100.0).has_value());
+    // A change still in progress (a drag: no completed edit) waits for the interval...
+    scene.material.shininess = 78;
+    EXPECT_EQ(autosave.decide(scene, true, 1, 2.0), ui::AutosaveAction::None);
+    ASSERT_TRUE(autosave.wake_in(scene, true, 2.0).has_value());
+    EXPECT_NEAR(*autosave.wake_in(scene, true, 2.0), 2.0, 1e-9);
+    EXPECT_EQ(autosave.decide(scene, true, 1, 4.0), ui::AutosaveAction::Write);
+    // ... and a completed edit is written at once.
+    EXPECT_EQ(autosave.decide(scene, true, 2, 2.5), ui::AutosaveAction::Write);
+    autosave.wrote(scene, 2, 2.5, true);
+    // A failed write is retried after the interval, not in a busy loop.
+    scene.material.shininess = 79;
+    autosave.wrote(scene, 3, 3.0, false);
+    EXPECT_EQ(autosave.decide(scene, true, 3, 3.1), ui::AutosaveAction::None);
+    EXPECT_NEAR(*autosave.wake_in(scene, true, 3.1), 2.9, 1e-9);
+    // Clean again (saved, or undone back to the file): the file goes.
+    EXPECT_EQ(autosave.decide(scene, false, 4, 5.0), ui::AutosaveAction::Remove);
+    autosave.removed();
+    EXPECT_EQ(autosave.decide(scene, false, 4, 6.0), ui::AutosaveAction::None);
+    // Held (an earlier run's file awaits an answer): neither written nor removed.
+    autosave.hold(true);
+    EXPECT_EQ(autosave.decide(scene, true, 9, 9.0), ui::AutosaveAction::None);
+    EXPECT_FALSE(autosave.wake_in(scene, true, 9.0).has_value());
+}
+
+TEST_F(EditorFixture, RestoringARecoveryIsOneDirtyUndoStepWithTheOriginalFile) {
+    imgui.frame(ui);
+    editor.offer_recovery({"mine.json (/presets/mine.json)", "2024-05-01 14:03:12"});
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const ui::Rect restore = imgui.rect("Recover unsaved changes/restore");
+    ASSERT_GT(restore.x1, restore.x0) << "the recovery question did not open";
+    imgui.click(ui, ImGuiHarness::centre(restore));
+    ASSERT_TRUE(last.recovery.has_value());
+    EXPECT_EQ(*last.recovery, ui::RecoveryChoice::Restore);
+    EXPECT_FALSE(editor.recovery_offered());
+
+    const std::size_t steps = editor.history().size();
+    Scene recovered;
+    recovered.material.shininess = 77;
+    recovered.camera.distance = 5;
+    editor.recovered(recovered, std::filesystem::path("/presets/other.json"), std::nullopt, Scene{});
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene(), recovered) << "the exact scene, camera included";
+    EXPECT_EQ(editor.history().size(), steps + 1);
+    EXPECT_TRUE(editor.dirty());
+    EXPECT_EQ(editor.file(), std::filesystem::path("/presets/other.json"));
+    EXPECT_EQ(editor.title(), "other.json* - phonglab");
+    press_key('Z', true);
+    EXPECT_EQ(editor.scene().material.shininess, 32.0f);
+    press_key('Z', true, true);
+    EXPECT_EQ(editor.scene().material.shininess, 77.0f);
+
+    // Unreadable file on disk: dirty all the same, until saved.
+    editor.recovered(Scene{}, std::filesystem::path("/presets/gone.json"), std::nullopt, std::nullopt);
+    EXPECT_TRUE(editor.dirty());
+    editor.saved("/presets/gone.json");
+    EXPECT_FALSE(editor.dirty());
+}
+
+TEST_F(EditorFixture, DiscardingARecoveryAndAScriptAnswer) {
+    editor.offer_recovery({"an untitled preset", "2024-05-01 14:03:12"});
+    imgui.frame(ui);
+    imgui.frame(ui);
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("Recover unsaved changes/discard")));
+    ASSERT_TRUE(last.recovery.has_value());
+    EXPECT_EQ(*last.recovery, ui::RecoveryChoice::Discard);
+    EXPECT_EQ(editor.scene(), Scene{});
+    EXPECT_FALSE(editor.answer_recovery(ui::RecoveryChoice::Restore)) << "nothing is offered any more";
+
+    // A script's offer is not shown; the script answers.
+    last = {};
+    editor.offer_recovery({"an untitled preset", "now"}, /*show=*/false);
+    imgui.frame(ui);
+    imgui.frame(ui);
+    EXPECT_FALSE(ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) << "a script run must not show the dialog";
+    EXPECT_FALSE(last.recovery.has_value());
+    EXPECT_TRUE(editor.recovery_offered());
+    EXPECT_TRUE(editor.answer_recovery(ui::RecoveryChoice::Restore));
+    imgui.frame(ui);
+    ASSERT_TRUE(last.recovery.has_value());
+    EXPECT_EQ(*last.recovery, ui::RecoveryChoice::Restore);
+}
+
+TEST_F(EditorFixture, AnExternalChangeWithNoUnsavedChangesReloads) {
+    imgui.frame(ui);
+    editor.file_changed_on_disk();
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const ui::Rect reload = imgui.rect("File changed on disk/reload");
+    ASSERT_GT(reload.x1, reload.x0) << "the reload question did not open";
+    imgui.click(ui, ImGuiHarness::centre(reload));
+    ASSERT_TRUE(last.reload.has_value());
+    EXPECT_EQ(*last.reload, "/presets/mine.json");
+    Scene changed;
+    changed.material.shininess = 12;
+    const std::size_t steps = editor.history().size();
+    editor.loaded(changed, *last.reload);
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene(), changed);
+    EXPECT_FALSE(editor.dirty());
+    EXPECT_EQ(editor.history().size(), steps + 1) << "a reload is one undo step";
+}
+
+TEST_F(EditorFixture, AnExternalChangeNeverOverwritesUnsavedEditsOrTheFileSilently) {
+    editor.scene().material.shininess = 5;
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const Scene mine = editor.scene();
+    editor.file_changed_on_disk();
+    imgui.frame(ui);
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene(), mine) << "nothing happens before the user answers";
+    EXPECT_FALSE(last.reload.has_value());
+    const ui::Rect keep = imgui.rect("File changed on disk/keep mine");
+    ASSERT_GT(keep.x1, keep.x0);
+    imgui.click(ui, ImGuiHarness::centre(keep));
+    EXPECT_FALSE(last.reload.has_value());
+    EXPECT_EQ(editor.scene(), mine);
+    EXPECT_TRUE(editor.dirty());
+    EXPECT_TRUE(editor.changed_on_disk());
+    EXPECT_NE(editor.status().find("changed on disk"), std::string::npos) << editor.status();
+    EXPECT_EQ(editor.title(), "mine.json* (changed on disk) - phonglab");
+
+    // Ctrl+S does not write over the changed file: it asks where (as Save As).
+    press_key('S', true);
+    EXPECT_FALSE(last.save.has_value()) << "saved over a file changed on disk without asking";
+    // Saving (after the question) clears the mark.
+    editor.saved("/presets/mine.json");
+    EXPECT_FALSE(editor.changed_on_disk());
 }
 
 }  // namespace
