@@ -26,6 +26,7 @@ find_package(PNG REQUIRED)
 find_package(tinyobjloader REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
+include(Sanitize)
 include(Glad)
 include(EmbedFiles)
 

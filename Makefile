@@ -6,7 +6,8 @@ PHONGLAB := $(BUILD)/phonglab
 DEFAULT_PRESET := presets/library/default.json
 DEFAULT_PNG := $(BUILD)/phonglab-default.png
 
-.PHONY: run test build deps configure clean update-goldens
+.PHONY: run test test-normal test-sanitize build build-sanitize deps configure configure-sanitize \
+        clean update-goldens
 
 deps:
 	@./scripts/install-deps.sh
@@ -29,8 +30,35 @@ run: build
 	  $(PHONGLAB) render $(DEFAULT_PRESET) -o $(DEFAULT_PNG); \
 	fi
 
-test: build
+# `make test` runs the normal build's tests. `make test-sanitize` runs every test again (but the
+# fuzz targets, which run under ASan and UBSan in the normal build already) in a second build
+# with AddressSanitizer, LeakSanitizer and UBSan (cmake/Sanitize.cmake). It is not yet part of
+# `make test`: the editor X11 tests still report a leak from Mesa's unloaded DRI driver.
+test: test-normal
+
+test-normal: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300
+
+# The sanitizer suite, alone: build-sanitize/ with -DPHONGLAB_SANITIZE=ON. The sanitizer options
+# are also in every test's environment (so `cd build-sanitize && ctest` behaves the same); they
+# are exported here as well for the test discovery (gtest_discover_tests) the build runs.
+SANITIZE_BUILD ?= build-sanitize
+SANITIZE_ENV := \
+  ASAN_OPTIONS=detect_leaks=1:halt_on_error=1:abort_on_error=0:exitcode=23:check_initialization_order=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0
+
+$(SANITIZE_BUILD)/CMakeCache.txt: | deps
+	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPHONGLAB_SANITIZE=ON \
+	  -DPHONGLAB_WERROR=OFF
+
+configure-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
+
+build-sanitize: configure-sanitize
+	env $(SANITIZE_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS)
+
+test-sanitize: build-sanitize
+	cd $(SANITIZE_BUILD) && env $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) --timeout 600 -LE fuzz
 
 # Rewrites the golden images of tests/golden/ from the built-in library with this machine's
 # Mesa. Never run by the tests: a deliberate step, to be reviewed (git diff --stat, and look at
@@ -43,4 +71,4 @@ update-goldens: build
 	@echo "update-goldens: review the changes (git status $(GOLDEN_DIR)) before committing"
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) $(SANITIZE_BUILD)

@@ -8,10 +8,32 @@ set(PHONGLAB_TEST_ENV
   GALLIUM_DRIVER=llvmpipe
   PHONGLAB_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output
 )
+# The sanitizer build (PHONGLAB_SANITIZE, cmake/Sanitize.cmake): every test, and every phonglab
+# process a test starts, runs with the options that make a report fail it.
+if(PHONGLAB_SANITIZE)
+  list(APPEND PHONGLAB_TEST_ENV
+    ASAN_OPTIONS=${PHONGLAB_ASAN_OPTIONS}
+    UBSAN_OPTIONS=${PHONGLAB_UBSAN_OPTIONS}
+    LSAN_OPTIONS=${PHONGLAB_LSAN_OPTIONS})
+  # The editor (GLFW + GLX) gets Mesa's DRI driver from libGLX_mesa, which dlclose()s it when
+  # the display closes, before LeakSanitizer runs at exit: whatever the driver's globals still
+  # point to then looks leaked, from an "<unknown module>" that no suppression can name. Loading
+  # the driver up front keeps it mapped (its memory stays reachable, nothing to suppress);
+  # verify_asan_link_order=0 lets ASan start with the driver before libasan in the list.
+  find_file(PHONGLAB_DRI_SWRAST swrast_dri.so
+    PATHS /usr/lib/x86_64-linux-gnu/dri /usr/lib/dri /usr/lib64/dri NO_DEFAULT_PATH)
+  if(PHONGLAB_DRI_SWRAST)
+    set(PHONGLAB_GUI_TEST_ENV
+      LD_PRELOAD=${PHONGLAB_DRI_SWRAST}
+      ASAN_OPTIONS=${PHONGLAB_ASAN_OPTIONS}:verify_asan_link_order=0)
+  endif()
+endif()
 
-# phonglab_add_test(NAME SOURCES... [LIBS ...] [LABELS ...])
+# phonglab_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE...])
+# ENV adds to (or, for the same variable, overrides) PHONGLAB_TEST_ENV for this binary's tests.
 function(phonglab_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  set(_env ${PHONGLAB_TEST_ENV} ${ARG_ENV})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${PHONGLAB_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
@@ -19,7 +41,7 @@ function(phonglab_add_test name)
     PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name}
-    PROPERTIES ENVIRONMENT "${PHONGLAB_TEST_ENV}" LABELS "${ARG_LABELS}"
+    PROPERTIES ENVIRONMENT "${_env}" LABELS "${ARG_LABELS}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
@@ -83,11 +105,16 @@ add_dependencies(test_cli phonglab)
 phonglab_add_test(test_editor_x11
   SOURCES app/test_editor_x11.cpp
   LIBS phonglab_core
-  LABELS gui)
+  LABELS gui
+  ENV ${PHONGLAB_GUI_TEST_ENV})
 target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_editor_x11 phonglab)
 
-add_subdirectory(fuzz)
+# The libFuzzer targets are built with clang under ASan and UBSan already, in the normal build;
+# the sanitizer build does not build them again (`make test-sanitize` also runs ctest -LE fuzz).
+if(NOT PHONGLAB_SANITIZE)
+  add_subdirectory(fuzz)
+endif()
 
 # A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
 # breaks it fails here instead of when someone next runs it by hand.

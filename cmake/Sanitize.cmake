@@ -1,0 +1,27 @@
+# PHONGLAB_SANITIZE=ON builds every target of the project (libraries, the phonglab binary, the
+# bench fixture, the glad loader and every test) with AddressSanitizer, LeakSanitizer and
+# UndefinedBehaviorSanitizer. `make test-sanitize` configures build-sanitize/ with it and runs
+# ctest there (README, "Tests"). UB is not recoverable (-fno-sanitize-recover), so the first
+# report aborts the process and fails its test.
+#
+# The glad loader (generated C) is instrumented too: it is a table of function pointers filled
+# by GetProcAddress and gives no trouble; leaving it out would only hide our own calls through it.
+# Third-party libraries (Mesa, LLVM, GLFW, X11, libpng, gtest from Debian) are not rebuilt: ASan
+# still intercepts their malloc/free, so their leaks show up; tests/sanitizer/lsan.supp names the
+# few that are theirs.
+option(PHONGLAB_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(PHONGLAB_SANITIZE)
+  set(PHONGLAB_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  add_compile_options(${PHONGLAB_SANITIZE_FLAGS})
+  add_link_options(-fsanitize=address,undefined)
+  # The run-time options every test gets (tests/CMakeLists.txt adds them to PHONGLAB_TEST_ENV),
+  # so that `ctest` in the sanitizer build directory behaves like `make test-sanitize`:
+  # any report fails the test (exit code 23, no abort()/core dump), leaks are checked at exit,
+  # and only the third-party leaks of tests/sanitizer/lsan.supp are ignored.
+  set(PHONGLAB_ASAN_OPTIONS
+    "detect_leaks=1:halt_on_error=1:abort_on_error=0:exitcode=23:check_initialization_order=1")
+  set(PHONGLAB_UBSAN_OPTIONS "print_stacktrace=1:halt_on_error=1")
+  set(PHONGLAB_LSAN_OPTIONS
+    "suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0")
+endif()
