@@ -118,7 +118,6 @@ void set_shading_uniforms(GLuint program, const Material& m, const std::vector<L
 
 PhongRenderer::PhongRenderer() : empty_vertex_array_(make_vertex_array()) {
     program_for(shader_features(Scene{}, ShaderMode::Specialised));
-    program_for(shader_features(Scene{}, ShaderMode::Generic));
     // The tone-mapping pass maps any picture: its output mapping comes from uniforms.
     const std::string prefix = "#version 330 core\n#define GENERIC_SHADER\n" + shader_library();
     const Shader vertex = compile_shader(GL_VERTEX_SHADER, prefix + std::string(phonglab_shaders::tonemap_vert), "tonemap.vert");
@@ -253,8 +252,8 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     features.baseline = baseline;
     features.naive_power = power_form_ == PowerForm::Naive;
     if (!has_diffuse_texture()) features.texture = features.texture_ambient = false;
-    // Deferred: a feature set without a program yet is drawn by the generic program (built in
-    // the constructor), and its own program is built later, by build_pending().
+    // Deferred: a feature set without a program yet is drawn by the generic program (built when
+    // deferring was switched on), and its own program is built later, by build_pending().
     fallback_ = false;
     if (defer_ && mode_ == ShaderMode::Specialised && !fold_constants_ &&
         !programs_.contains(shader_defines(features))) {
@@ -413,6 +412,12 @@ void PhongRenderer::set_diffuse_texture(const Image* image, const std::string& k
     check_errors("PhongRenderer: uploading the diffuse texture");
     diffuse_texture_ = std::move(texture);
     diffuse_texture_key_ = key;
+}
+
+void PhongRenderer::set_defer_specialisation(bool defer) {
+    defer_ = defer;
+    // The fallback must be ready before the first edit needs it (for the default quality mode).
+    if (defer) program_for(shader_features(Scene{}, ShaderMode::Generic));
 }
 
 void PhongRenderer::build_pending() {

@@ -68,7 +68,8 @@ public:
     // draw whose feature set has no program yet is drawn by the generic program instead (the
     // same picture within 1 level) and the feature set waits in has_pending() until
     // build_pending() (when the editor is idle). render_image() never defers.
-    void set_defer_specialisation(bool defer) { defer_ = defer; }
+    // Switching it on builds the generic program of the default quality mode, the fallback.
+    void set_defer_specialisation(bool defer);
     bool has_pending() const { return pending_.has_value(); }
     void build_pending();
     // Whether the last draw used the generic program in place of a pending specialised one.
