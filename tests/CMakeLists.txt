@@ -72,6 +72,7 @@ phonglab_add_test(test_gl
     gl/test_stability_gpu.cpp
     gl/test_lights.cpp
     gl/test_texture.cpp
+    gl/test_soak.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 
