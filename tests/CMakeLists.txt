@@ -116,6 +116,7 @@ add_dependencies(test_editor_x11 phonglab)
 if(NOT PHONGLAB_SANITIZE)
   add_subdirectory(fuzz)
 endif()
+add_subdirectory(valgrind)
 
 # A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
 # breaks it fails here instead of when someone next runs it by hand.
