@@ -1,7 +1,10 @@
 // 8-bit RGBA images in top-down row order (row 0 is the top of the picture).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace phonglab {
@@ -11,14 +14,27 @@ struct Image {
     int height = 0;
     std::vector<std::uint8_t> pixels;  // width * height * 4 bytes, RGBA, rows top-down
 
+    // At most kMaxPixels (16384 x 16384, 1 GiB), so width * height * 4 cannot overflow;
+    // a negative side or more pixels throws std::length_error before anything is allocated.
+    static constexpr std::size_t kMaxPixels = std::size_t{1} << 28U;
     Image() = default;
-    Image(int w, int h) : width(w), height(h), pixels(static_cast<std::size_t>(w) * h * 4, 0) {}
+    Image(int w, int h) : width(w), height(h), pixels(checked_bytes(w, h), 0) {}
 
     std::uint8_t* at(int x, int y) { return &pixels[(static_cast<std::size_t>(y) * width + x) * 4]; }
     const std::uint8_t* at(int x, int y) const {
         return &pixels[(static_cast<std::size_t>(y) * width + x) * 4];
     }
     friend bool operator==(const Image&, const Image&) = default;
+
+private:
+    static std::size_t checked_bytes(int w, int h) {
+        if (w < 0 || h < 0 || (w > 0 && std::size_t(h) > kMaxPixels / std::size_t(w))) {
+            throw std::length_error("an image of " + std::to_string(w) + "x" + std::to_string(h) +
+                                    " pixels: phonglab handles at most " + std::to_string(kMaxPixels) +
+                                    " (16384 x 16384)");
+        }
+        return std::size_t(w) * std::size_t(h) * 4;
+    }
 };
 
 }  // namespace phonglab

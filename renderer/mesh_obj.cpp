@@ -30,6 +30,44 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The shares of a load its progress reports give: parsing the file (by bytes read) up to
+// kParsed, the triangles up to kTriangulated, the vertices (normals, welding) up to 1.
+constexpr double kParsed = 0.6, kTriangulated = 0.75;
+
+// The file as tinyobjloader reads it, telling `progress` how far it has got (the first 60% of
+// a load), about every 1%. When `progress` says stop, it gives end-of-file: the parse ends.
+class ProgressBuffer : public std::streambuf {
+public:
+    ProgressBuffer(std::streambuf& file, std::uintmax_t size, const ObjProgress& progress)
+        : file_(file), size_(size), progress_(progress), step_(std::max<std::uintmax_t>(size / 100, 1 << 16)) {}
+    bool cancelled() const { return cancelled_; }
+
+protected:
+    int_type underflow() override {
+        if (cancelled_) return traits_type::eof();
+        const std::streamsize got = file_.sgetn(chunk_.data(), std::streamsize(chunk_.size()));
+        if (got <= 0) return traits_type::eof();
+        read_ += std::uintmax_t(got);
+        if (progress_ && size_ > 0 && read_ >= next_report_) {
+            next_report_ = read_ + step_;
+            if (!progress_(kParsed * double(std::min(read_, size_)) / double(size_))) {
+                cancelled_ = true;
+                return traits_type::eof();
+            }
+        }
+        setg(chunk_.data(), chunk_.data(), chunk_.data() + got);
+        return traits_type::to_int_type(chunk_[0]);
+    }
+
+private:
+    std::streambuf& file_;
+    std::uintmax_t size_;
+    const ObjProgress& progress_;
+    std::uintmax_t step_, read_ = 0, next_report_ = 0;
+    std::array<char, 1 << 16> chunk_{};
+    bool cancelled_ = false;
+};
+
 std::string_view trim(std::string_view text) {
     const auto first = text.find_first_not_of(" \t\r\n");
     if (first == std::string_view::npos) return {};
@@ -216,7 +254,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere) {
 }
 
 ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
-                       std::size_t max_triangles) {
+                       std::size_t max_triangles, const ObjProgress& progress) {
     ObjLoadResult result;
     const std::string name = path.string();
     const auto located = [&name](std::optional<std::size_t> line, const std::string& what) {
@@ -235,12 +273,19 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     if (ec) return fail("cannot access the file: " + ec.message());
     if (fs::is_directory(status)) return fail("not a regular file (it is a directory)");
     if (!fs::is_regular_file(status)) return fail("not a regular file");
-    std::ifstream stream{path, std::ios::binary};
-    if (!stream) {
+    const std::uintmax_t file_bytes = fs::file_size(path, ec);
+    if (!ec && file_bytes > kMaxObjFileBytes) {
+        return fail("the file is " + std::to_string(file_bytes) + " bytes (at most " +
+                    std::to_string(kMaxObjFileBytes) + ")");
+    }
+    std::ifstream file{path, std::ios::binary};
+    if (!file) {
         const int code = errno;
         return fail("cannot open the file" +
                     (code != 0 ? ": " + std::generic_category().message(code) : std::string{}));
     }
+    ProgressBuffer buffer(*file.rdbuf(), ec ? 0 : file_bytes, progress);
+    std::istream stream(&buffer);
 
     // Parse. Materials are looked up next to the file (and ignored).
     tinyobj::attrib_t attrib;
@@ -254,6 +299,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream,
                                          &material_reader, /*triangulate=*/true,
                                          /*default_vcols_fallback=*/false);
+    if (buffer.cancelled()) return fail("cancelled");
     if (!parsed) {
         const std::vector<std::string> lines = nonempty_lines(err);
         const std::string message = lines.empty() ? "cannot parse the file" : lines.front();
@@ -307,6 +353,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         return fail("a face index is out of range");
     }
     if (triangle_count == 0) return fail("no faces");
+    if (progress && !progress(kParsed)) return fail("cancelled");
     if (triangle_count > max_triangles) {
         return fail("too many triangles: " + std::to_string(triangle_count) + " (at most " +
                     std::to_string(max_triangles) + ")");
@@ -387,12 +434,20 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         scale = 1.0 / radius;
     }
 
+    if (progress && !progress(kTriangulated)) return fail("cancelled");
+
     // Vertices, one per distinct (position index, texture coordinate index, normal).
+    const std::size_t report_every = std::max<std::size_t>(triangles.size() / 25, 4096);
+    std::size_t done = 0;
     Mesh mesh;
     mesh.indices.reserve(triangles.size() * 3);
     std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
     vertex_of.reserve(std::min(triangles.size() * 3, position_count * 2 + 16));
     for (const Triangle& t : triangles) {
+        if (progress && ++done % report_every == 0 &&
+            !progress(kTriangulated + (1.0 - kTriangulated) * double(done) / double(triangles.size()))) {
+            return fail("cancelled");
+        }
         const std::optional<glm::dvec3> face_normal = unit(t.face);
         const glm::dvec3 fallback = face_normal.value_or(glm::dvec3{0.0, 0.0, 1.0});
         for (const Corner& c : t.corners) {
@@ -430,8 +485,29 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         }
     }
 
+    if (progress && !progress(1.0)) return fail("cancelled");
     result.mesh = std::move(mesh);
     return result;
+}
+
+ObjLoadJob::ObjLoadJob(fs::path path, bool normalize_to_unit_sphere, std::size_t max_triangles)
+    : path_(std::move(path)), thread_([this, normalize_to_unit_sphere, max_triangles] {
+          result_ = load_obj(path_, normalize_to_unit_sphere, max_triangles, [this](double fraction) {
+              progress_.store(fraction, std::memory_order_relaxed);
+              return !cancel_.load(std::memory_order_relaxed);
+          });
+          done_.store(true, std::memory_order_release);
+      }) {}
+
+ObjLoadJob::~ObjLoadJob() {
+    cancel_.store(true, std::memory_order_relaxed);
+    thread_.join();
+}
+
+std::optional<ObjLoadResult> ObjLoadJob::poll() {
+    if (taken_ || !done_.load(std::memory_order_acquire)) return std::nullopt;
+    taken_ = true;
+    return std::move(result_);
 }
 
 }  // namespace phonglab

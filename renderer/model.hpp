@@ -5,6 +5,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -54,6 +55,12 @@ struct Light {
 
     friend bool operator==(const Light&, const Light&) = default;
 };
+
+// A spot's cone half-angle as the shading model takes it: its cosine, in double (the CPU
+// reference and the GPU's uniforms both start from this).
+inline double cone_cosine(float half_angle_deg) {
+    return std::cos(double(half_angle_deg) * (3.14159265358979323846 / 180.0));
+}
 
 // The most lights a scene holds (the generic shader's array size).
 inline constexpr int kMaxLights = 8;

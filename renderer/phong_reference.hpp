@@ -88,11 +88,10 @@ template <class T>
 Vec3<T> light_factors(const Material& material, const Light& light, const Vec3<T>& p, const Vec3<T>& n,
                       const Vec3<T>& v, SpecularModel model = SpecularModel::Phong, PowerForm form = PowerForm::Stable) {
     using M = Model<T>;
-    const double to_radians = 3.14159265358979323846 / 180.0;
     return M::light_factors(static_cast<int>(light.type), Vec3<T>(light.position),
                             M::safe_normalize(Vec3<T>(light.direction)), Vec3<T>(light.attenuation),
-                            static_cast<T>(std::cos(double(light.inner_deg) * to_radians)),
-                            static_cast<T>(std::cos(double(light.outer_deg) * to_radians)), p, M::safe_normalize(n),
+                            static_cast<T>(cone_cosine(light.inner_deg)), static_cast<T>(cone_cosine(light.outer_deg)),
+                            p, M::safe_normalize(n),
                             M::safe_normalize(v), T(material.shininess), model == SpecularModel::Blinn,
                             form == PowerForm::Stable, true);
 }

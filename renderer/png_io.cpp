@@ -363,10 +363,12 @@ Image read_png(const std::filesystem::path& path, PngText* text) {
     if (!decode_png_header(rs.png, rs.info, &header)) {
         fail(path, corrupt());
     }
-    if (header.width == 0 || header.height == 0 || header.width > 0x7fffffffu ||
-        header.height > 0x7fffffffu) {
+    // Checked before anything is allocated (a 24-byte header can claim 2^31 x 2^31 pixels).
+    if (header.width == 0 || header.height == 0 || header.width > png_uint_32(kMaxPngSide) ||
+        header.height > png_uint_32(kMaxPngSide)) {
         fail(path, "unsupported image size " + std::to_string(header.width) + "x" +
-                       std::to_string(header.height));
+                       std::to_string(header.height) + " (phonglab reads PNGs of 1 to " +
+                       std::to_string(kMaxPngSide) + " pixels a side)");
     }
     if (header.channels != 4 || header.bit_depth != 8 ||
         header.rowbytes != static_cast<png_size_t>(header.width) * 4) {

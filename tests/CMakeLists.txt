@@ -73,6 +73,7 @@ phonglab_add_test(test_gl
     gl/test_lights.cpp
     gl/test_texture.cpp
     gl/test_soak.cpp
+    gl/test_faults.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 

@@ -3,6 +3,7 @@
 #include "renderer/gl/debug.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <string>
 
@@ -16,20 +17,31 @@ OffscreenTarget::OffscreenTarget(int width, int height)
 
 void OffscreenTarget::resize(int width, int height) {
     if (width == width_ && height == height_) return;
-    allocate(width, height);
+    const int old_width = width_, old_height = height_;
+    try {
+        allocate(width, height);
+    } catch (const GlError&) {
+        // GL refused the storage after the size checks passed (out of memory): the old size
+        // again, so that the target stays usable at the size it had.
+        if (old_width > 0 && old_height > 0) {
+            while (glGetError() != GL_NO_ERROR) {
+            }
+            allocate(old_width, old_height);
+        }
+        throw;
+    }
 }
 
 void OffscreenTarget::allocate(int width, int height) {
+    // Checked before anything is allocated: a refused size leaves the target as it was.
     GLint max_renderbuffer = 0, max_texture = 0;
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
     const GLint max_size = std::min(max_renderbuffer, max_texture);
     if (width <= 0 || height <= 0 || width > max_size || height > max_size) {
-        throw GlError("OffscreenTarget: size " + std::to_string(width) + "x" +
-                      std::to_string(height) + " is outside 1.." + std::to_string(max_size));
+        throw GlError("cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
+                      " framebuffer: this GL takes 1 to " + std::to_string(max_size) + " pixels a side");
     }
-    width_ = width;
-    height_ = height;
     glBindTexture(GL_TEXTURE_2D, colour_.id());
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width, height, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
@@ -45,11 +57,15 @@ void OffscreenTarget::allocate(int width, int height) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    check_errors("OffscreenTarget");
+    const std::string what = "making a " + std::to_string(width) + "x" + std::to_string(height) + " framebuffer";
+    check_errors(what.c_str());
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        throw GlError("OffscreenTarget: framebuffer incomplete (status 0x" +
-                      std::to_string(status) + ")");
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "0x%04x", status);
+        throw GlError(what + ": the framebuffer is incomplete (status " + hex + ")");
     }
+    width_ = width;
+    height_ = height;
 }
 
 void OffscreenTarget::bind() const {

@@ -57,15 +57,14 @@ struct GpuLight {
 };
 
 GpuLight gpu_light(const Light& l) {
-    const double to_radians = 3.14159265358979323846 / 180.0;
     return {l.position,
             glm::vec3(safe_normalize(glm::dvec3(l.direction))),
             l.ambient,
             l.diffuse,
             l.specular,
             l.attenuation,
-            static_cast<float>(std::cos(double(l.inner_deg) * to_radians)),
-            static_cast<float>(std::cos(double(l.outer_deg) * to_radians)),
+            static_cast<float>(cone_cosine(l.inner_deg)),
+            static_cast<float>(cone_cosine(l.outer_deg)),
             static_cast<int>(l.type)};
 }
 
@@ -157,12 +156,26 @@ const Program& PhongRenderer::program_for(const ShaderFeatures& features, const 
         program_order_.push_back(defines);
         return it->second;
     }
+    // A variant that failed once fails again the same way: its error, without a recompile.
+    if (auto it = failed_programs_.find(defines); it != failed_programs_.end()) throw ShaderError(it->second);
     const std::string name = "phong[" + describe(features) + (folded.empty() ? "" : ", folded") + "]";
-    const Shader vertex = compile_shader(GL_VERTEX_SHADER, assemble(defines, phonglab_shaders::phong_vert), name + ".vert");
-    const Shader fragment =
-        compile_shader(GL_FRAGMENT_SHADER, assemble(defines, phonglab_shaders::phong_frag), name + ".frag");
-    Program program = link_program(vertex, fragment, name);
-    check_errors("PhongRenderer: building the program");
+    std::string vertex_source = assemble(defines, phonglab_shaders::phong_vert);
+    std::string fragment_source = assemble(defines, phonglab_shaders::phong_frag);
+    if (source_hook_) {
+        source_hook_(vertex_source, name + ".vert");
+        source_hook_(fragment_source, name + ".frag");
+    }
+    Program program;
+    try {
+        const Shader vertex = compile_shader(GL_VERTEX_SHADER, vertex_source, name + ".vert");
+        const Shader fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_source, name + ".frag");
+        program = link_program(vertex, fragment, name);
+        check_errors("PhongRenderer: building the program");
+    } catch (const GlError& e) {
+        if (failed_programs_.size() >= kMaxPrograms) failed_programs_.erase(failed_programs_.begin());
+        failed_programs_.emplace(defines, e.what());
+        throw ShaderError(e.what());
+    }
     ++programs_compiled_;
     while (programs_.size() >= kMaxPrograms) {
         programs_.erase(program_order_.front());
@@ -254,10 +267,12 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     if (!has_diffuse_texture()) features.texture = features.texture_ambient = false;
     // Deferred: a feature set without a program yet is drawn by the generic program (built when
     // deferring was switched on), and its own program is built later, by build_pending().
+    // A feature set whose program failed to build stays on the generic program (its error was
+    // thrown once, by build_pending()).
     fallback_ = false;
     if (defer_ && mode_ == ShaderMode::Specialised && !fold_constants_ &&
         !programs_.contains(shader_defines(features))) {
-        pending_ = features;
+        if (!failed_programs_.contains(shader_defines(features))) pending_ = features;
         ShaderFeatures generic = shader_features(scene, ShaderMode::Generic);
         generic.exact_sphere = features.exact_sphere;
         generic.frequency = features.frequency;
@@ -268,6 +283,12 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
         features = generic;
         fallback_ = true;
     }
+    // The program first: a variant that does not build throws here, before the target (and the
+    // picture it holds) is touched.
+    current_program_ =
+        program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights, features.mode)
+                                              : std::string())
+            .id();
     const GpuMesh& mesh = features.exact_sphere
                               ? mesh_for(Shape::Cube, 0, nullptr)
                               : mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);
@@ -315,10 +336,6 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-    current_program_ =
-        program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights, features.mode)
-                                              : std::string())
-            .id();
     if (features.exact_sphere) {
         // The box's far faces: they cover the sphere from outside and from inside alike.
         glEnable(GL_CULL_FACE);
@@ -374,11 +391,14 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
 
 Image PhongRenderer::render_image(const Scene& scene, int width, int height, const CustomMesh* custom) {
     // A picture that is kept (a screenshot, a render) is always the scene's own program.
-    const bool defer = defer_;
+    struct Restore {
+        bool& flag;
+        bool value;
+        ~Restore() { flag = value; }
+    } restore{defer_, defer_};
     defer_ = false;
     const OffscreenTarget target(width, height);
     render(scene, target, custom);
-    defer_ = defer;
     return target.read_pixels();
 }
 
@@ -393,6 +413,13 @@ void PhongRenderer::set_diffuse_texture(const Image* image, const std::string& k
     // when sampled (before filtering); mipmaps for minification; repeat (the sphere's u runs
     // past 1 at its seam).
     const int w = image->width, h = image->height;
+    // Checked before anything is allocated; a refused texture leaves the one held before.
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (w <= 0 || h <= 0 || w > max_size || h > max_size) {
+        throw GlError("the diffuse texture " + key + " is " + std::to_string(w) + "x" + std::to_string(h) +
+                      ": this GL takes textures of 1 to " + std::to_string(max_size) + " pixels a side");
+    }
     std::vector<std::uint8_t> rows(std::size_t(w) * std::size_t(h) * 4);
     for (int y = 0; y < h; ++y) {
         std::copy_n(image->pixels.begin() + std::ptrdiff_t(std::size_t(h - 1 - y) * std::size_t(w) * 4), std::size_t(w) * 4,
@@ -422,8 +449,14 @@ void PhongRenderer::set_defer_specialisation(bool defer) {
 
 void PhongRenderer::build_pending() {
     if (!pending_) return;
-    program_for(*pending_);
-    pending_.reset();
+    const ShaderFeatures features = *pending_;
+    pending_.reset();  // built or failed, it is not pending any more
+    program_for(features);
+}
+
+void PhongRenderer::set_source_hook(SourceHook hook) {
+    source_hook_ = std::move(hook);
+    failed_programs_.clear();  // what failed may have failed because of the hook
 }
 
 }  // namespace phonglab::gl

@@ -9,6 +9,7 @@
 #include "renderer/phong_reference.hpp"
 #include "renderer/shader_features.hpp"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -47,6 +48,16 @@ public:
     // kMaxPrograms of them, the least recently used dropped first. `folded`: the
     // folded_scene_defines() of a scene, or empty for uniforms.
     const Program& program_for(const ShaderFeatures& features, const std::string& folded = {});
+    // A feature set whose program does not compile or link throws ShaderError (the driver's log,
+    // each line followed by the generated source line it names) and is remembered: asking again
+    // throws the same error without compiling again. A draw that throws it has not touched its
+    // target. With deferral on (the editor), such a feature set is drawn by the generic program.
+    //
+    // Fault injection, for tests: `hook` edits the source of each stage of every phong program
+    // compiled from now on (programs already built are kept); empty: none. Setting it forgets
+    // earlier failures.
+    using SourceHook = std::function<void(std::string& source, const std::string& stage_name)>;
+    void set_source_hook(SourceHook hook);
     // Programs compiled so far, and held now.
     int programs_compiled() const { return programs_compiled_; }
     std::size_t programs_held() const { return programs_.size(); }
@@ -60,7 +71,10 @@ public:
     // The diffuse texture's pixels (row 0 the top), uploaded with mipmaps when `key` (say, the
     // resolved file path) differs from the last one; nullptr: none. A scene whose material names
     // a texture is drawn with it only while one is set here; otherwise with the plain colour.
+    // Throws GlError, keeping the texture held before, for an image larger than
+    // GL_MAX_TEXTURE_SIZE a side (checked before anything is allocated) or an upload GL refuses.
     void set_diffuse_texture(const Image* image, const std::string& key);
+    const std::string& diffuse_texture_key() const { return diffuse_texture_key_; }
     bool has_diffuse_texture() const { return diffuse_texture_.id() != 0; }
 
     // Deferred specialisation, for the editor: building a program costs a visible stall on
@@ -71,6 +85,7 @@ public:
     // Switching it on builds the generic program of the default quality mode, the fallback.
     void set_defer_specialisation(bool defer);
     bool has_pending() const { return pending_.has_value(); }
+    // Throws ShaderError when the pending program does not build; it is not pending after.
     void build_pending();
     // Whether the last draw used the generic program in place of a pending specialised one.
     bool last_draw_was_fallback() const { return fallback_; }
@@ -103,6 +118,8 @@ private:
 
     std::map<std::string, Program> programs_;  // by their #define lines
     std::vector<std::string> program_order_;   // their keys, least recently used first
+    std::map<std::string, std::string> failed_programs_;  // #define lines -> the error they gave
+    SourceHook source_hook_;
     int programs_compiled_ = 0;
     ShaderMode mode_ = ShaderMode::Specialised;
     bool defer_ = false;

@@ -18,6 +18,9 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include <chrono>
+#include <optional>
+#include <thread>
 
 #ifndef PHONGLAB_SOURCE_DIR
 #error "PHONGLAB_SOURCE_DIR must name the source tree (the build defines it)"
@@ -371,6 +374,92 @@ TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
         const Vertex& want = torus.vertices[torus.indices[k]];
         ASSERT_NEAR(glm::length(to_d(got.position) - to_d(want.position)), 0.0, 1e-6);
         ASSERT_GT(glm::dot(to_d(got.normal), to_d(want.normal)), 0.99) << "corner " << k;
+    }
+}
+
+// A grid of n x n quads (2 n^2 triangles) as OBJ: big enough that progress is reported often.
+std::filesystem::path write_grid_obj(const std::string& name, int n) {
+    const std::filesystem::path path = std::filesystem::path{::testing::TempDir()} / name;
+    std::ofstream out{path};
+    for (int j = 0; j <= n; ++j) {
+        for (int i = 0; i <= n; ++i) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
+    }
+    for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+            const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
+            out << "f " << a << ' ' << b << ' ' << d << "\nf " << a << ' ' << d << ' ' << c << '\n';
+        }
+    }
+    return path;
+}
+
+TEST(LoadObj, ProgressRisesToOneAndTheParseIsSixtyPercent) {
+    const std::filesystem::path path = write_grid_obj("progress.obj", 300);  // 180,000 triangles, ~5 MB
+    std::vector<double> reports;
+    const ObjLoadResult result = load_obj(path, true, kMaxObjTriangles, [&](double f) {
+        reports.push_back(f);
+        return true;
+    });
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    EXPECT_EQ(result.mesh->indices.size(), 3u * 180000u);
+    ASSERT_GE(reports.size(), 20u) << "about every 1% of the file";
+    EXPECT_TRUE(std::is_sorted(reports.begin(), reports.end()));
+    EXPECT_GE(reports.front(), 0.0);
+    EXPECT_LT(reports.front(), 0.1);
+    EXPECT_DOUBLE_EQ(reports.back(), 1.0);
+    EXPECT_NE(std::find(reports.begin(), reports.end(), 0.6), reports.end()) << "the parse ends at 60%";
+    EXPECT_NE(std::find(reports.begin(), reports.end(), 0.75), reports.end()) << "the triangles at 75%";
+    EXPECT_GE(std::count_if(reports.begin(), reports.end(), [](double f) { return f > 0.75 && f < 1.0; }), 10)
+        << "the vertices report as they go";
+}
+
+TEST(LoadObj, ALoadCanBeCancelled) {
+    const std::filesystem::path path = write_grid_obj("cancel.obj", 300);
+    int calls = 0;
+    const ObjLoadResult result = load_obj(path, true, kMaxObjTriangles, [&](double f) {
+        ++calls;
+        return f < 0.3;
+    });
+    EXPECT_FALSE(result.mesh.has_value());
+    EXPECT_EQ(result.error, path.string() + ": cancelled");
+    EXPECT_LT(calls, 40) << "the parse went on after it was told to stop";
+}
+
+TEST(LoadObj, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
+    // A sparse file: kMaxObjFileBytes + 1 bytes long, no disk used; reading it would take minutes.
+    const std::filesystem::path path = std::filesystem::path{::testing::TempDir()} / "huge.obj";
+    { std::ofstream(path) << "v 0 0 0\n"; }
+    std::filesystem::resize_file(path, kMaxObjFileBytes + 1);
+    const ObjLoadResult result = load_obj(path);
+    EXPECT_FALSE(result.mesh.has_value());
+    EXPECT_EQ(result.error, path.string() + ": the file is " + std::to_string(kMaxObjFileBytes + 1) + " bytes (at most " +
+                                std::to_string(kMaxObjFileBytes) + ")");
+    std::filesystem::remove(path);
+}
+
+TEST(ObjLoadJob, LoadsOnItsOwnThreadAndGivesTheResultOnce) {
+    const std::filesystem::path path = write_grid_obj("job.obj", 200);
+    ObjLoadJob job(path);
+    std::optional<ObjLoadResult> result;
+    for (int i = 0; i < 20000 && !result; ++i) {
+        result = job.poll();
+        if (!result) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_TRUE(result.has_value()) << "not done after 20 s";
+    ASSERT_TRUE(result->mesh.has_value()) << result->error;
+    EXPECT_EQ(result->mesh->indices.size(), 3u * 80000u);
+    EXPECT_DOUBLE_EQ(job.progress(), 1.0);
+    EXPECT_FALSE(job.poll().has_value()) << "given twice";
+    // The same as a load on this thread.
+    EXPECT_EQ(load_obj(path).mesh->indices, result->mesh->indices);
+}
+
+TEST(ObjLoadJob, DestroyingARunningJobCancelsItAndWaits) {
+    // Whether it stops at the next 1% or had finished, the destructor returns with the thread
+    // gone (under the sanitizer build, with every block freed).
+    const std::filesystem::path path = write_grid_obj("job-cancel.obj", 400);  // 320,000 triangles
+    for (int i = 0; i < 3; ++i) {
+        const ObjLoadJob job(path);
     }
 }
 

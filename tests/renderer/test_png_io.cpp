@@ -16,6 +16,7 @@
 
 namespace fs = std::filesystem;
 using phonglab::Image;
+using phonglab::kMaxPngSide;
 using phonglab::PngError;
 using phonglab::PngText;
 using phonglab::read_png;
@@ -428,6 +429,56 @@ TEST_F(PngIoTest, ReadCorruptPngThrows) {
     bytes[19] = 0;
     write_bytes(bad, bytes);
     expect_png_error([&] { read_png(bad); }, bad, "truncated or corrupt PNG");
+}
+
+// The CRC-32 of PNG chunks (ISO 3309, as zlib's crc32).
+std::uint32_t png_crc(const std::uint8_t* data, std::size_t size) {
+    std::uint32_t crc = 0xffffffffu;
+    for (std::size_t i = 0; i < size; ++i) {
+        crc ^= data[i];
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xedb88320u & (0u - (crc & 1u)));
+    }
+    return crc ^ 0xffffffffu;
+}
+
+TEST_F(PngIoTest, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
+    const fs::path good = dir_ / "good.png";
+    write_png(good, noisy_image(4, 4));
+    for (const auto& [w, h] : {std::pair{std::uint32_t(kMaxPngSide) + 1, 1u}, std::pair{1u, std::uint32_t(kMaxPngSide) + 1},
+                               std::pair{100000u, 100000u}, std::pair{0x7fffffffu, 0x7fffffffu}}) {
+        auto bytes = read_bytes(good);
+        // IHDR: length at 8, type at 12, width at 16, height at 20, CRC (of type and data) at 29.
+        for (int i = 0; i < 4; ++i) {
+            bytes[16 + i] = std::uint8_t(w >> (24 - 8 * i));
+            bytes[20 + i] = std::uint8_t(h >> (24 - 8 * i));
+        }
+        const std::uint32_t crc = png_crc(bytes.data() + 12, 17);
+        for (int i = 0; i < 4; ++i) bytes[29 + i] = std::uint8_t(crc >> (24 - 8 * i));
+        const fs::path huge = dir_ / "huge.png";
+        write_bytes(huge, bytes);
+        // libpng itself refuses sides over a million; below that, phonglab's limit speaks.
+        const std::string why = w > 1000000u || h > 1000000u
+                                    ? std::string("truncated or corrupt PNG")
+                                    : "unsupported image size " + std::to_string(w) + "x" + std::to_string(h) +
+                                          " (phonglab reads PNGs of 1 to " + std::to_string(kMaxPngSide) +
+                                          " pixels a side)";
+        expect_png_error([&] { read_png(huge); }, huge, why);
+    }
+}
+
+TEST(ImageSize, WidthTimesHeightTimesFourCannotOverflow) {
+    EXPECT_EQ(Image(16384, 2).pixels.size(), std::size_t{16384} * 2 * 4);
+    EXPECT_THROW(Image(16385, 16384), std::length_error);
+    EXPECT_THROW(Image(-1, 4), std::length_error);
+    EXPECT_THROW(Image(4, -1), std::length_error);
+    EXPECT_THROW(Image(0x7fffffff, 0x7fffffff), std::length_error);
+    try {
+        Image(100000, 100000);
+        ADD_FAILURE() << "made";
+    } catch (const std::length_error& e) {
+        EXPECT_STREQ(e.what(), "an image of 100000x100000 pixels: phonglab handles at most 268435456 (16384 x 16384)");
+    }
+    EXPECT_EQ(Image(0, 7).pixels.size(), 0u);
 }
 
 // ---------------------------------------------------------------------------------------------
