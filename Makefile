@@ -30,11 +30,11 @@ run: build
 	  $(PHONGLAB) render $(DEFAULT_PRESET) -o $(DEFAULT_PNG); \
 	fi
 
-# `make test` runs the normal build's tests. `make test-sanitize` runs every test again (but the
-# fuzz targets, which run under ASan and UBSan in the normal build already) in a second build
-# with AddressSanitizer, LeakSanitizer and UBSan (cmake/Sanitize.cmake). It is not yet part of
-# `make test`: the editor X11 tests still report a leak from Mesa's unloaded DRI driver.
-test: test-normal
+# `make test` runs the normal build's tests, then every test again (but the fuzz targets, which
+# run under ASan and UBSan in the normal build already) in a second build with AddressSanitizer,
+# LeakSanitizer and UBSan (cmake/Sanitize.cmake). `make test-normal` and `make test-sanitize`
+# run one half each.
+test: test-normal test-sanitize
 
 test-normal: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300

@@ -14,6 +14,8 @@ add_executable(phonglab
   bench_stability.cpp
   bench_specialisation.cpp
   user_dirs.cpp
+  sanitizer_support.cpp
+  fault_injection.cpp
 )
 target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab PRIVATE phonglab_gl phonglab_presets phonglab_ui CLI11::CLI11

@@ -2,8 +2,10 @@
 
 #include "app/ab_compare.hpp"
 #include "app/editor_script.hpp"
+#include "app/fault_injection.hpp"
 #include "app/preset_files.hpp"
 #include "app/recovery.hpp"
+#include "app/sanitizer_support.hpp"
 #include "presets/preset_io.hpp"
 #include "presets/shot_metadata.hpp"
 #include "app/user_dirs.hpp"
@@ -37,6 +39,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <sstream>
 
 namespace phonglab {
 namespace {
@@ -48,6 +51,47 @@ constexpr double kDiskCheckSeconds = 2.0;
 
 static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
               ui::keys::kEnter == GLFW_KEY_ENTER && GLFW_KEY_S == 'S' && GLFW_KEY_Z == 'Z');
+
+// What the preview was last asked to draw: a draw that failed is not tried again each frame,
+// only once something in it changes.
+struct PreviewRequest {
+    Scene scene;
+    std::string mesh_key;
+    ShaderMode mode;
+    bool texture;
+    int width, height;
+    bool operator==(const PreviewRequest&) const = default;
+};
+
+// A GL failure of the preview (a program that does not build, a framebuffer or texture GL
+// refuses): the whole message (for a shader, the driver's log with the generated source lines)
+// on stderr, and one line of it in the status bar, once per distinct message.
+class RenderProblem {
+public:
+    void report(ui::Editor& editor, const std::string& message) {
+        if (message == last_) return;
+        last_ = message;
+        std::cerr << "phonglab edit: " << message << '\n';
+        editor.failed(gist(message) + " (the preview keeps its last picture; the whole message is on stderr)");
+    }
+    void clear() { last_.clear(); }
+
+private:
+    // The first line, and for a driver's log its first error (without the stage's name).
+    static std::string gist(const std::string& message) {
+        std::istringstream in(message);
+        std::string out, line;
+        std::getline(in, out);
+        while (std::getline(in, line)) {
+            if (line.find("error") == std::string::npos) continue;
+            const std::size_t named = line.find(": ");
+            out += ": " + (named == std::string::npos ? line : line.substr(named + 2));
+            break;
+        }
+        return out;
+    }
+    std::string last_;
+};
 
 std::string g_glfw_error;
 void on_glfw_error(int code, const char* description) {
@@ -184,8 +228,10 @@ public:
         auto it = targets_.find(path);
         return it == targets_.end() ? nullptr : ui::texture_id(it->second->colour_texture());
     }
-    // Renders at most `budget` missing thumbnails; returns whether any are still missing.
-    bool render_missing(std::vector<ui::PresetEntry>& entries, gl::PhongRenderer& renderer, int budget) {
+    // Renders at most `budget` missing thumbnails; returns whether any are still missing. A
+    // thumbnail GL fails to draw stays blank (it is not tried again) and says why in `problem`.
+    bool render_missing(std::vector<ui::PresetEntry>& entries, gl::PhongRenderer& renderer, int budget,
+                        std::string& problem) {
         bool missing = false;
         for (ui::PresetEntry& entry : entries) {
             if (entry.thumbnail) continue;
@@ -203,7 +249,15 @@ public:
             scene.shape = Shape::Sphere;
             scene.camera = Camera{};
             auto target = std::make_unique<gl::OffscreenTarget>(kSize, kSize);
-            renderer.render(scene, *target);
+            try {
+                renderer.render(scene, *target);
+            } catch (const gl::GlError& e) {
+                problem = e.what();
+                target->bind();
+                glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+                glClear(GL_COLOR_BUFFER_BIT);
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            }
             entry.thumbnail = ui::texture_id(target->colour_texture());
             targets_[entry.path] = std::move(target);
         }
@@ -299,6 +353,7 @@ int run_editor(const EditOptions& options) {
         try {
             info = gl::load_gl(&glfwGetProcAddress);
             gl::enable_debug_output();
+            keep_gl_drivers_loaded_for_leak_reports();
         } catch (const gl::GlError& e) {
             std::cerr << "phonglab edit: " << e.what() << '\n';
             glfwDestroyWindow(window);
@@ -319,6 +374,7 @@ int run_editor(const EditOptions& options) {
         ui::ItemLog::instance().enable(!options.widget_rects.empty());
 
         gl::PhongRenderer renderer;
+        inject_faults_from_environment(renderer);
         // Interactive use defers building a new feature set's program to an idle moment; a
         // script (tests, batch) wants each frame drawn by the scene's own program.
         renderer.set_defer_specialisation(options.script.empty());
@@ -361,7 +417,10 @@ int run_editor(const EditOptions& options) {
         stats.gl_renderer = info.renderer;
         stats.gl_version = info.version;
         std::optional<Scene> rendered_scene;
+        std::optional<PreviewRequest> failed_request;  // the last draw of the preview that threw
+        RenderProblem render_problem;
         std::optional<CustomMesh> obj_mesh;  // drawn instead of the shape when set
+        std::unique_ptr<ObjLoadJob> obj_job;  // the OBJ file loading, if one is
         AbCompare ab;
         std::string rendered_mesh_key;
         std::string texture_key;  // the resolved path of the texture tried last
@@ -376,13 +435,21 @@ int run_editor(const EditOptions& options) {
             } else {
                 // Sleep until something happens: an idle editor uses no CPU. A text field being
                 // edited wakes twice a second for the cursor blink.
-                if (renderer.has_pending()) {
+                if (obj_job) {
+                    // An OBJ file is loading: a frame now and then, for its progress.
+                    glfwWaitEventsTimeout(0.1);
+                } else if (renderer.has_pending()) {
                     // A new feature set was drawn by the generic program: build its own program
                     // once nothing has happened for a moment, where the stall cannot be seen.
                     const double start = glfwGetTime();
                     glfwWaitEventsTimeout(kSpecialiseAfterIdleSeconds);
                     if (glfwGetTime() - start >= 0.95 * kSpecialiseAfterIdleSeconds) {
-                        renderer.build_pending();
+                        try {
+                            renderer.build_pending();
+                        } catch (const gl::GlError& e) {
+                            // The feature set stays on the generic program, which drew it.
+                            render_problem.report(editor, e.what());
+                        }
                         rendered_scene.reset();
                     }
                 } else {
@@ -417,6 +484,7 @@ int run_editor(const EditOptions& options) {
             bool force_quit = false;
             std::optional<std::filesystem::path> window_shot;
             std::optional<EditorScript::Step::Timing> time_preview;
+            std::optional<EditorScript::Step::Memory> memory;
             std::optional<std::filesystem::path> diff_shot;
             bool print_accuracy = false;
             if (!script.finished()) {
@@ -439,6 +507,7 @@ int run_editor(const EditOptions& options) {
                 force_quit |= step.force_quit;
                 window_shot = step.window_shot;
                 time_preview = step.time_preview;
+                memory = step.memory;
             }
             ImGui::Render();
 
@@ -460,7 +529,11 @@ int run_editor(const EditOptions& options) {
                     if (!resolved.empty()) {
                         const ImageFileResult loaded = load_image_file(resolved);
                         if (loaded.image) {
-                            renderer.set_diffuse_texture(&*loaded.image, resolved);
+                            try {
+                                renderer.set_diffuse_texture(&*loaded.image, resolved);
+                            } catch (const gl::GlError& e) {
+                                editor.failed(e.what());
+                            }
                         } else {
                             editor.failed(loaded.error);
                         }
@@ -476,7 +549,9 @@ int run_editor(const EditOptions& options) {
             ui::PreviewResult wanted = editor.preview_result();
             if (const auto size = ab.picture_size()) std::tie(wanted.wanted_width, wanted.wanted_height) = *size;
             bool b_drawn = false;
-            if (wanted.wanted_width > 0 &&
+            const PreviewRequest request{editor.scene(), obj_mesh ? obj_mesh->key : std::string(), renderer.shader_mode(),
+                                         renderer.has_diffuse_texture(), wanted.wanted_width, wanted.wanted_height};
+            if (wanted.wanted_width > 0 && !(failed_request && *failed_request == request) &&
                 (!rendered_scene || !(*rendered_scene == editor.scene()) ||
                  rendered_mesh_key != (obj_mesh ? obj_mesh->key : std::string()) ||
                  wanted.wanted_width != preview.width() || wanted.wanted_height != preview.height())) {
@@ -497,8 +572,14 @@ int run_editor(const EditOptions& options) {
                     rendered_mesh_key = obj_mesh ? obj_mesh->key : std::string();
                     frames_to_draw = std::max(frames_to_draw, 1);
                     b_drawn = true;
+                    failed_request.reset();
+                    render_problem.clear();
                 } catch (const gl::GlError& e) {
-                    editor.failed(e.what());
+                    // The preview keeps the last picture drawn (a draw that throws has not
+                    // touched it); the same request is not tried again until something changes.
+                    failed_request = request;
+                    render_problem.report(editor, e.what());
+                    frames_to_draw = std::max(frames_to_draw, 1);
                 }
             }
             try {
@@ -508,10 +589,16 @@ int run_editor(const EditOptions& options) {
                     frames_to_draw = std::max(frames_to_draw, 1);
                 }
             } catch (const gl::GlError& e) {
-                editor.failed(e.what());
+                render_problem.report(editor, e.what());
             }
             if (auto gpu = gpu_timer.poll_ms()) stats.push(stats.gpu_ms, float(*gpu));
-            if (thumbnails.render_missing(presets, renderer, 2)) frames_to_draw = std::max(frames_to_draw, 1);
+            {
+                std::string thumbnail_problem;
+                if (thumbnails.render_missing(presets, renderer, 2, thumbnail_problem)) {
+                    frames_to_draw = std::max(frames_to_draw, 1);
+                }
+                if (!thumbnail_problem.empty()) render_problem.report(editor, thumbnail_problem);
+            }
 
             int fb_width = 0, fb_height = 0;
             glfwGetFramebufferSize(window, &fb_width, &fb_height);
@@ -530,19 +617,39 @@ int run_editor(const EditOptions& options) {
             glfwSwapBuffers(window);
 
             // Commands run after the frame is shown; their outcome shows in the next one.
-            if (commands.load_obj) {
-                ObjLoadResult obj = load_obj(*commands.load_obj);
+            // An OBJ file loads on a thread of its own (a script's, at once, so that its next
+            // line sees it); the frames go on, showing how far it has got, and it shows when done.
+            const auto show_obj = [&](const std::filesystem::path& path, ObjLoadResult obj) {
                 if (!obj.mesh) {
                     editor.failed(obj.error);  // the preview keeps what it showed
+                    return;
+                }
+                std::error_code time_ec;
+                const auto stamp = std::filesystem::last_write_time(path, time_ec);
+                obj_mesh = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
+                                      std::move(*obj.mesh)};
+                editor.obj_shown(path);
+                editor.info("showing " + path.string() + (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
+                frames_to_draw = std::max(frames_to_draw, 3);
+            };
+            if (commands.load_obj) {
+                if (obj_job) {
+                    editor.failed("still loading " + obj_job->path().string() + ": one OBJ file at a time");
+                } else if (!options.script.empty()) {
+                    show_obj(*commands.load_obj, load_obj(*commands.load_obj));
                 } else {
-                    std::error_code time_ec;
-                    const auto stamp = std::filesystem::last_write_time(*commands.load_obj, time_ec);
-                    obj_mesh = CustomMesh{commands.load_obj->string() + "@" +
-                                              std::to_string(stamp.time_since_epoch().count()),
-                                          std::move(*obj.mesh)};
-                    editor.obj_shown(*commands.load_obj);
-                    editor.info("showing " + commands.load_obj->string() +
-                                (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
+                    obj_job = std::make_unique<ObjLoadJob>(*commands.load_obj);
+                }
+            }
+            if (obj_job) {
+                if (std::optional<ObjLoadResult> loaded = obj_job->poll()) {
+                    const std::filesystem::path path = obj_job->path();
+                    obj_job.reset();
+                    show_obj(path, std::move(*loaded));
+                } else {
+                    char percent[16];
+                    std::snprintf(percent, sizeof percent, "%.0f%%", 100.0 * obj_job->progress());
+                    editor.info("loading " + obj_job->path().string() + ": " + percent);
                 }
             }
             if (commands.started_new) open_file = OpenFile{};
@@ -663,6 +770,19 @@ int run_editor(const EditOptions& options) {
                                             obj_mesh ? &*obj_mesh : nullptr)
                           << " ms over " << time_preview->frames << " draws (glFinish each)"
                           << std::endl;
+            }
+            if (memory) {  // `memory PATH` (the editor soak): after the frame's GL work is done
+                glFinish();
+                std::vector<std::string> gl_errors;
+                try {
+                    gl::check_errors("memory");
+                } catch (const gl::GlError& e) {
+                    gl_errors.push_back(e.what());
+                }
+                for (const std::string& m : gl::take_debug_messages()) {
+                    if (m.find(", error,") != std::string::npos) gl_errors.push_back(m);
+                }
+                if (auto problem = append_memory_sample(*memory, gl_errors)) std::cerr << "phonglab edit: " << *problem << '\n';
             }
             if (commands.open || commands.save || commands.screenshot || commands.load_obj || commands.clear_obj ||
                 commands.pin_a || commands.load_a || commands.clear_a || commands.measure_accuracy) {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
+#include <malloc.h>
 #include <sstream>
 
 namespace phonglab {
@@ -26,6 +27,30 @@ bool to_number(const std::string& word, double& out) {
 bool to_int(const std::string& word, int min, int max, int& out) {
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
     return ec == std::errc{} && end == word.data() + word.size() && out >= min && out <= max;
+}
+
+// Resident set size of this process, KiB (Linux: /proc/self/status, VmRSS); -1 if unknown.
+long resident_kib() {
+    std::ifstream status("/proc/self/status");
+    for (std::string line; std::getline(status, line);) {
+        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+    }
+    return -1;
+}
+
+// Bytes malloc has handed out and not had back (all arenas, mmapped blocks included), KiB.
+long in_use_kib() {
+    const struct mallinfo2 info = mallinfo2();
+    return long((info.uordblks + info.hblkhd) / 1024);
+}
+
+// A GL error as the editor shows it in the status bar (gl::GlError's text: "where: GL_...",
+// with the KHR_debug messages after it).
+bool shows_gl_error(const std::string& status) {
+    for (const char* mark : {"GL_INVALID_", "GL_OUT_OF_MEMORY", "unknown GL error", "GL debug ("}) {
+        if (status.find(mark) != std::string::npos) return true;
+    }
+    return false;
 }
 
 bool parse_size(const std::string& text, int& w, int& h) {
@@ -80,7 +105,7 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
     }
     if (verb == "pin-a" || verb == "clear-a" || verb == "measure-accuracy") return need(args == 0, verb);
     if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
-        verb == "diff-shot") {
+        verb == "diff-shot" || verb == "memory") {
         return need(args == 1, verb + " PATH");
     }
     if (verb == "recovery") {
@@ -113,6 +138,7 @@ std::optional<std::string> EditorScript::load(const std::filesystem::path& path)
 
 EditorScript::Step EditorScript::step(ui::Editor& editor) {
     Step step;
+    ++frame_;
     if (wait_ > 0) {
         --wait_;
         return step;
@@ -162,6 +188,8 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
                                 : m == "flip"       ? ui::CompareMode::Flip
                                 : m == "diff"       ? ui::CompareMode::Diff
                                                     : ui::CompareMode::Off);
+    } else if (verb == "memory") {
+        step.memory = Step::Memory{line.words[1], frame_, shows_gl_error(editor.status()) ? editor.status() : ""};
     } else if (verb == "diff-shot") {
         step.diff_shot = std::filesystem::path(line.words[1]);
     } else if (verb == "obj") {
@@ -185,6 +213,22 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         step.force_quit = true;
     }
     return step;
+}
+
+std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory& memory,
+                                                const std::vector<std::string>& gl_errors) {
+    std::vector<std::string> errors = gl_errors;
+    if (!memory.status.empty()) errors.push_back("status bar: " + memory.status);
+    std::ofstream out(memory.path, std::ios::app);
+    out << "frame " << memory.frame << " in_use_kib " << in_use_kib() << " resident_kib " << resident_kib()
+        << " gl_errors " << errors.size() << '\n';
+    for (std::string error : errors) {
+        std::replace(error.begin(), error.end(), '\n', ' ');
+        out << "gl-error: " << error << '\n';
+    }
+    out.flush();
+    if (!out) return memory.path.string() + ": cannot write the memory sample";
+    return std::nullopt;
 }
 
 }  // namespace phonglab

@@ -16,6 +16,10 @@
 //   measure-accuracy        as Stats' Measure accuracy (the metrics go to stdout)
 //   recovery restore|discard  answer the start-up offer of a recovery file (a script run never
 //                           shows the dialog; without this line the file is left untouched)
+//   memory PATH             wait for the GL to finish (glFinish) and append one line to PATH:
+//                           "frame N in_use_kib X resident_kib Y gl_errors E" (malloc's bytes in
+//                           use, VmRSS, and the GL errors found since the last check, each then
+//                           on its own "gl-error: ..." line), for the editor soak test
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
 //   quit!                   quit without asking
@@ -47,6 +51,13 @@ public:
             int width, height;  // 0: the window's framebuffer size
         };
         std::optional<Timing> time_preview;
+        // `memory PATH`: the app waits for the GL (glFinish), then calls append_memory_sample.
+        struct Memory {
+            std::filesystem::path path;
+            int frame;           // frames the script has run, this one included
+            std::string status;  // the status bar's text when it shows a GL error, else empty
+        };
+        std::optional<Memory> memory;
         std::optional<std::string> error;  // a value refused at run time: "FILE:LINE: why"
     };
     // Runs the next command (or counts down a wait) against the editor.
@@ -63,6 +74,14 @@ private:
     std::vector<Line> lines_;
     std::size_t next_ = 0;
     int wait_ = 0;
+    int frame_ = 0;
 };
+
+// Appends the `memory` line (and a "gl-error: ..." line for each of gl_errors and for a GL error
+// in the status bar) to memory.path. Called after glFinish: llvmpipe frees the scenes it queued
+// once they are drawn, so what is measured is the editor's own memory (tests/gl/test_soak.cpp).
+// Returns why the file could not be written.
+std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory& memory,
+                                                const std::vector<std::string>& gl_errors);
 
 }  // namespace phonglab

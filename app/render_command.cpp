@@ -1,5 +1,6 @@
 #include "app/render_command.hpp"
 
+#include "app/fault_injection.hpp"
 #include "presets/preset_io.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/gl/phong_renderer.hpp"
@@ -357,7 +358,21 @@ int run_render(const RenderOptions& options) {
             if (!p.obj.empty()) {
                 auto it = meshes.find(p.obj);
                 if (it == meshes.end()) {
-                    ObjLoadResult obj = load_obj(p.obj);
+                    // On a terminal, how far a big file has got (a line rewritten in place).
+                    ObjProgress shown;
+                    int last_percent = -1;
+                    if (::isatty(STDERR_FILENO) == 1) {
+                        shown = [&](double fraction) {
+                            const int percent = int(100.0 * fraction);
+                            if (percent != last_percent) {
+                                last_percent = percent;
+                                std::cerr << "\rloading " << p.obj << ": " << percent << "%\033[K" << std::flush;
+                            }
+                            return true;
+                        };
+                    }
+                    ObjLoadResult obj = load_obj(p.obj, true, kMaxObjTriangles, shown);
+                    if (last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
                     for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
                     if (!obj.mesh) throw UsageError{"--obj: " + obj.error};
                     it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;
@@ -372,8 +387,16 @@ int run_render(const RenderOptions& options) {
                 texture_key = key;
             }
             if (!gl) {
-                gl = create_headless_context();
+                try {
+                    gl = create_headless_context();
+                } catch (const gl::GlError& error) {
+                    // Nothing can be drawn at all: stop before anything is written.
+                    progress.done();
+                    std::cerr << "phonglab render: " << error.what() << '\n';
+                    return 2;
+                }
                 renderer.emplace();
+                inject_faults_from_environment(*renderer);
                 renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic : ShaderMode::Specialised);
             }
             renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*texture, p.texture.empty() ? std::string() : key);
@@ -388,9 +411,10 @@ int run_render(const RenderOptions& options) {
             failures.push_back(error.what());
             if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
         } catch (const gl::GlError& error) {
-            progress.done();
-            std::cerr << "phonglab render: " << error.what() << '\n';
-            return 1;
+            // A program that does not build, a framebuffer or texture GL refuses: this picture
+            // fails (no file written), the context stays usable for the others.
+            failures.push_back(job.input.string() + ": " + error.what());
+            if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
         }
     }
     progress.done();

@@ -105,7 +105,7 @@ target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab
 add_dependencies(test_cli phonglab)
 
 phonglab_add_test(test_editor_x11
-  SOURCES app/test_editor_x11.cpp
+  SOURCES app/test_editor_x11.cpp app/test_editor_soak_x11.cpp
   LIBS phonglab_core
   LABELS gui
   ENV ${PHONGLAB_GUI_TEST_ENV})

@@ -350,6 +350,32 @@ TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
     EXPECT_NE(kept.find("\"name\": \"default\""), std::string::npos) << kept;
 }
 
+// A shader variant that does not compile (the test hook of app/fault_injection.hpp breaks every
+// program with an emissive term): the editor says why once, on stderr with the driver's log and
+// the source line, keeps the preview's last picture, and goes on working when the edit is undone.
+TEST_F(EditorX11, AShaderThatDoesNotCompileKeepsThePreviewAndTheEditorRunning) {
+    std::vector<std::string> env = env_;
+    env.push_back("PHONGLAB_BREAK_SHADER=#define TERM_EMISSIVE");
+    std::ofstream(dir_ / "script.txt") << "wait 3\npin-a\nwait 1\ncompare diff\nwait 3\ndiff-shot same.png\n"
+                                          "set material.emissive 0.3 0.2 0\nwait 4\ndiff-shot broken.png\n"
+                                          "set material.emissive 0 0 0\nset material.shininess 128\nwait 4\n"
+                                          "diff-shot mended.png\nsave kept.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env,
+                                dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const std::string log = read_text(dir_ / "editor.log");
+    const std::string failed = "].frag: compilation failed\n";
+    ASSERT_NE(log.find(failed), std::string::npos) << log;
+    EXPECT_EQ(log.find(failed), log.rfind(failed)) << "reported more than once:\n" << log;
+    EXPECT_NE(log.find(" | float phonglab_injected_fault = not_declared_on_purpose;"), std::string::npos) << log;
+    // The diff of B against A pinned before the edit: the same while the variant was broken (B
+    // kept its picture), another once the emissive term was gone and shininess moved.
+    const Image same = read_png(dir_ / "same.png");
+    EXPECT_TRUE(read_png(dir_ / "broken.png") == same) << "the preview changed while its program did not build";
+    EXPECT_FALSE(read_png(dir_ / "mended.png") == same) << "the preview stopped following edits";
+    EXPECT_NE(read_text(dir_ / "kept.json").find("\"shininess\": 128"), std::string::npos);
+}
+
 TEST_F(EditorX11, ThePictureDiffFollowsEditsMadeInAnotherMode) {
     std::ofstream(dir_ / "script.txt") << "wait 2\nscreenshot a.png 200x150\nwait 2\nload-a a.png\nwait 1\n"
                                           "compare diff\nset material.diffuse 0.5 0.5 0.5\nwait 3\ndiff-shot d1.png\n"

@@ -709,6 +709,65 @@ TEST_F(RenderCli, ABatchKeepsGoingPastABadFileAndReportsItAtTheEnd) {
     EXPECT_NE(r.out.find("2 of 3 rendered"), std::string::npos) << r.out;
 }
 
+// An environment variable set for the commands run in one scope (the child inherits it).
+class ScopedEnv {
+public:
+    ScopedEnv(const char* name, const char* value) : name_(name) { ::setenv(name, value, 1); }
+    ~ScopedEnv() { ::unsetenv(name_); }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+private:
+    const char* name_;
+};
+
+// Faults in the GL layer (issue 9): exit 2, the reason on stderr, no file written or replaced.
+TEST_F(RenderCli, AHeadlessContextThatCannotBeMadeExitsTwoAndReplacesNothing) {
+    render_ok({"--size", "8x8"}, "keep.png");
+    const std::string original = read_text(work_ / "keep.png");
+    const std::vector<std::string> before = dir_entries(work_);
+    // Mesa told to offer OpenGL 3.0 at most: OSMesa cannot make the 3.3 core context.
+    const ScopedEnv old_gl("MESA_GL_VERSION_OVERRIDE", "3.0");
+    const RunResult r = run({"render", "--size", "8x8", "-o", "keep.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err, "phonglab render: OSMesa: could not create an OpenGL 3.3 core context "
+                     "(OSMesaCreateContextAttribs failed)\n");
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_TRUE(read_text(work_ / "keep.png") == original);
+    EXPECT_EQ(dir_entries(work_), before);
+}
+
+TEST_F(RenderCli, AShaderVariantThatDoesNotCompileFailsItsOwnPictureOnly) {
+    fs::create_directory(work_ / "in");
+    fs::create_directory(work_ / "out");
+    std::string glowing = read_text(default_preset());
+    const std::string black = "\"emissive\": [0, 0, 0]";
+    ASSERT_NE(glowing.find(black), std::string::npos);
+    glowing.replace(glowing.find(black), black.size(), "\"emissive\": [0.2, 0.1, 0]");
+    fs::copy_file(default_preset(), work_ / "in" / "a-plain.json");
+    write_text(work_ / "in" / "b-glowing.json", glowing);
+    fs::copy_file(default_preset(), work_ / "in" / "c-plain.json");
+    // The test hook (app/fault_injection.hpp): programs with an emissive term do not compile.
+    const ScopedEnv broken("PHONGLAB_BREAK_SHADER", "#define TERM_EMISSIVE");
+    RunResult r = run({"render", "in/b-glowing.json", "--size", "8x8", "-o", "glow.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_TRUE(r.out.empty()) << describe(r);
+    EXPECT_FALSE(fs::exists(work_ / "glow.png"));
+    // The driver's log, and the generated line it names.
+    EXPECT_EQ(r.err.rfind("phonglab render: phong[", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find("].frag: compilation failed\n"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("error: `not_declared_on_purpose' undeclared"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(" | float phonglab_injected_fault = not_declared_on_purpose;"), std::string::npos) << r.err;
+    // In a batch the others are drawn, as without the fault.
+    r = run({"render", "in", "-o", "out", "--size", "8x8"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_TRUE(fs::exists(work_ / "out" / "a-plain.png"));
+    EXPECT_FALSE(fs::exists(work_ / "out" / "b-glowing.png"));
+    EXPECT_TRUE(fs::exists(work_ / "out" / "c-plain.png")) << "the batch stopped at the broken variant";
+    EXPECT_NE(r.err.find("1 of 3 failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.out.find("2 of 3 rendered"), std::string::npos) << r.out;
+}
+
 TEST_F(RenderCli, BatchOutputNamesNeverClashAndNeverReplaceAnInput) {
     const fs::path library = source_dir() / "presets" / "library";
     for (const char* d : {"a", "b", "c", "out"}) fs::create_directory(work_ / d);
