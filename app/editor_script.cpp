@@ -1,11 +1,11 @@
 #include "app/editor_script.hpp"
 
 #include "renderer/params.hpp"
+#include "renderer/process_memory.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <fstream>
-#include <malloc.h>
 #include <sstream>
 
 namespace phonglab {
@@ -27,21 +27,6 @@ bool to_number(const std::string& word, double& out) {
 bool to_int(const std::string& word, int min, int max, int& out) {
     const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
     return ec == std::errc{} && end == word.data() + word.size() && out >= min && out <= max;
-}
-
-// Resident set size of this process, KiB (Linux: /proc/self/status, VmRSS); -1 if unknown.
-long resident_kib() {
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);) {
-        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-    }
-    return -1;
-}
-
-// Bytes malloc has handed out and not had back (all arenas, mmapped blocks included), KiB.
-long in_use_kib() {
-    const struct mallinfo2 info = mallinfo2();
-    return long((info.uordblks + info.hblkhd) / 1024);
 }
 
 // A GL error as the editor shows it in the status bar (gl::GlError's text: "where: GL_...",
@@ -220,7 +205,7 @@ std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory
     std::vector<std::string> errors = gl_errors;
     if (!memory.status.empty()) errors.push_back("status bar: " + memory.status);
     std::ofstream out(memory.path, std::ios::app);
-    out << "frame " << memory.frame << " in_use_kib " << in_use_kib() << " resident_kib " << resident_kib()
+    out << "frame " << memory.frame << " in_use_kib " << malloc_in_use_kib() << " resident_kib " << resident_kib()
         << " gl_errors " << errors.size() << '\n';
     for (std::string error : errors) {
         std::replace(error.begin(), error.end(), '\n', ' ');

@@ -16,6 +16,7 @@ add_library(phonglab_core STATIC
   image_compare.cpp
   image_diff.cpp
   bench_report.cpp
+  process_memory.cpp
 )
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})

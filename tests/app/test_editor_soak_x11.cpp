@@ -21,6 +21,7 @@
 // Needs Xvfb (and xdotool, which the other X11 tests need too and this one uses to wait for the
 // server). Without them it skips, except under CI (CI=true), where it fails.
 #include "renderer/png_io.hpp"
+#include "x11_child.hpp"
 
 #include <gtest/gtest.h>
 
@@ -50,99 +51,15 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace std::chrono_literals;
+using testing::Child;
+using testing::read_text;
+using testing::wait_until;
 
 // Growth allowed between the two windows' peaks (calibration: README, "Soak").
 constexpr long kMaxInUseGrowthKiB = 4 * 1024;
 constexpr long kMaxResidentGrowthKiB = 24 * 1024;
 
 constexpr int kFrames = 2000, kBlock = 50, kWarmUp = 400, kSplit = 1200;
-
-bool on_path(const char* tool) {
-    const std::string command = std::string("command -v ") + tool + " >/dev/null 2>&1";
-    return std::system(command.c_str()) == 0;
-}
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// A child process (as tests/app/test_editor_x11.cpp's): stdout and stderr to one file.
-struct Child {
-    pid_t pid = -1;
-    Child() = default;
-    Child(Child&& other) noexcept : pid(std::exchange(other.pid, -1)) {}
-    Child& operator=(Child&& other) noexcept {
-        std::swap(pid, other.pid);
-        return *this;
-    }
-    ~Child() {
-        if (pid <= 0) return;
-        kill(pid, SIGTERM);
-        if (wait_for(3000ms) == -1) {
-            kill(pid, SIGKILL);
-            waitpid(pid, nullptr, 0);
-        }
-    }
-    static Child spawn(const std::vector<std::string>& argv, const std::vector<std::string>& env,
-                       const fs::path& out, const fs::path& cwd) {
-        std::vector<std::string> environment;
-        for (char** e = environ; *e; ++e) environment.emplace_back(*e);
-        for (const std::string& extra : env) {
-            const std::string key = extra.substr(0, extra.find('=') + 1);
-            std::erase_if(environment, [&](const std::string& e) { return e.rfind(key, 0) == 0; });
-            environment.push_back(extra);
-        }
-        Child child;
-        child.pid = fork();
-        if (child.pid == 0) {
-            if (chdir(cwd.c_str()) != 0) _exit(127);
-            const int fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-            dup2(fd, 1);
-            dup2(fd, 2);
-            std::vector<char*> args, envp;
-            for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-            args.push_back(nullptr);
-            for (const std::string& e : environment) envp.push_back(const_cast<char*>(e.c_str()));
-            envp.push_back(nullptr);
-            execvpe(args[0], args.data(), envp.data());
-            _exit(127);
-        }
-        return child;
-    }
-    bool running() {
-        int status = 0;
-        if (pid <= 0) return false;
-        if (waitpid(pid, &status, WNOHANG) == 0) return true;
-        pid = -1;
-        return false;
-    }
-    // Exit status, or -1 if it did not exit in time.
-    int wait_for(std::chrono::milliseconds timeout) {
-        const auto end = std::chrono::steady_clock::now() + timeout;
-        while (std::chrono::steady_clock::now() < end) {
-            int status = 0;
-            if (waitpid(pid, &status, WNOHANG) == pid) {
-                pid = -1;
-                return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-            }
-            std::this_thread::sleep_for(20ms);
-        }
-        return -1;
-    }
-};
-
-template <class Predicate>
-bool wait_until(Predicate done, std::chrono::milliseconds timeout) {
-    const auto end = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < end) {
-        if (done()) return true;
-        std::this_thread::sleep_for(50ms);
-    }
-    return done();
-}
 
 // The six presets the feature states open, each a different program and mesh.
 void write_presets(const fs::path& dir) {
@@ -285,11 +202,7 @@ TEST(EditorSoakX11, TwoThousandFramesOfRandomSliderChangesKeepMemoryFlatAndGlCle
     GTEST_SKIP() << "under AddressSanitizer malloc's counts and resident memory mean nothing (its quarantine "
                     "holds freed blocks); LeakSanitizer checks for leaks there";
 #endif
-    if (!on_path("Xvfb") || !on_path("xdotool")) {
-        const char* ci = std::getenv("CI");
-        if (ci && std::string(ci) == "true") FAIL() << "Xvfb or xdotool missing under CI";
-        GTEST_SKIP() << "Xvfb or xdotool not installed (scripts/install-deps.sh)";
-    }
+    REQUIRE_X11_TOOLS();
     const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
     fs::create_directories(base ? base : "/tmp");
     std::string pattern = (fs::path(base ? base : "/tmp") / "editor-soak-XXXXXX").string();

@@ -20,34 +20,18 @@
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/params.hpp"
+#include "renderer/process_memory.hpp"
 
 #include <glad/gl.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <fstream>
-#include <malloc.h>
 #include <iostream>
 #include <random>
 #include <string>
 
 namespace phonglab {
 namespace {
-
-// Resident set size of this process, KiB (Linux: /proc/self/status, VmRSS).
-long resident_kib() {
-    std::ifstream status("/proc/self/status");
-    for (std::string line; std::getline(status, line);) {
-        if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
-    }
-    return -1;
-}
-
-// Bytes malloc has handed out and not had back (all arenas, mmapped blocks included), KiB.
-long in_use_kib() {
-    const struct mallinfo2 info = mallinfo2();
-    return long((info.uordblks + info.hblkhd) / 1024);
-}
 
 // Growth allowed between the two windows' peaks.
 constexpr long kMaxInUseGrowthKiB = 1024;
@@ -98,7 +82,7 @@ TEST(Soak, TenThousandFramesOfRandomChangesKeepMemoryFlatAndGlClean) {
         }
         if (frame % 50 == 49 && frame >= kWarmUp) {  // the last frame of a feature set
             Peaks& peaks = frame < kWarmUp + kWindow ? first : second;
-            peaks.in_use = std::max(peaks.in_use, in_use_kib());
+            peaks.in_use = std::max(peaks.in_use, malloc_in_use_kib());
             peaks.resident = std::max(peaks.resident, resident_kib());
         }
     }
