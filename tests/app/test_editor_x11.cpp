@@ -283,6 +283,37 @@ TEST_F(EditorX11, AShaderThatDoesNotCompileKeepsThePreviewAndTheEditorRunning) {
     EXPECT_NE(read_text(dir_ / "kept.json").find("\"shininess\": 128"), std::string::npos);
 }
 
+// A texture file that does not load (corrupt): the editor goes on, draws the plain colour, and
+// keeps the scene as the preset gave it (the texture's name included), so a save loses nothing.
+TEST_F(EditorX11, ACorruptTextureLeavesThePlainColourAndTheSceneAsItWas) {
+    std::ofstream(dir_ / "corrupt.png") << "\x89PNG\r\n\x1a\n but nothing after the signature";
+    std::string textured = read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json");
+    const std::string anchor = "\"shininess\": 32";
+    ASSERT_NE(textured.find(anchor), std::string::npos);
+    textured.replace(textured.find(anchor), anchor.size(), anchor + ", \"diffuse_texture\": \"corrupt.png\"");
+    std::ofstream(dir_ / "textured.json") << textured;
+    std::ofstream(dir_ / "script.txt") << "open textured.json\nwait 3\nscreenshot shot.png 96x96\nwait 2\n"
+                                          "save kept.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env_,
+                                dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    // The plain colour: what `render` draws of the preset without a texture.
+    Child render = Child::spawn({PHONGLAB_EXE, "render", (fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json").string(),
+                                 "--size", "96x96", "-o", (dir_ / "plain.png").string()},
+                                env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    EXPECT_TRUE(read_png(dir_ / "shot.png") == read_png(dir_ / "plain.png"));
+    EXPECT_NE(read_text(dir_ / "kept.json").find("\"diffuse_texture\": \"corrupt.png\""), std::string::npos)
+        << read_text(dir_ / "kept.json");
+    // The command line refuses it outright.
+    Child refused = Child::spawn({PHONGLAB_EXE, "render", (dir_ / "textured.json").string(), "-o", (dir_ / "no.png").string()},
+                                 env_, dir_ / "refused.log", dir_);
+    EXPECT_EQ(refused.wait_for(30s), 2);
+    EXPECT_NE(read_text(dir_ / "refused.log").find("corrupt.png: not an image stb_image can read"), std::string::npos)
+        << read_text(dir_ / "refused.log");
+    EXPECT_FALSE(fs::exists(dir_ / "no.png"));
+}
+
 TEST_F(EditorX11, ThePictureDiffFollowsEditsMadeInAnotherMode) {
     std::ofstream(dir_ / "script.txt") << "wait 2\nscreenshot a.png 200x150\nwait 2\nload-a a.png\nwait 1\n"
                                           "compare diff\nset material.diffuse 0.5 0.5 0.5\nwait 3\ndiff-shot d1.png\n"
