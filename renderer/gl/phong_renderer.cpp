@@ -170,12 +170,14 @@ const Program& PhongRenderer::program_for(const ShaderFeatures& features, const 
         const Shader vertex = compile_shader(GL_VERTEX_SHADER, vertex_source, name + ".vert");
         const Shader fragment = compile_shader(GL_FRAGMENT_SHADER, fragment_source, name + ".frag");
         program = link_program(vertex, fragment, name);
-        check_errors("PhongRenderer: building the program");
-    } catch (const GlError& e) {
+    } catch (const ShaderError& e) {
+        // Only what the compiler or linker said is remembered: a GL error left over from some
+        // other call (below) must not mark a good variant as failed for good.
         if (failed_programs_.size() >= kMaxPrograms) failed_programs_.erase(failed_programs_.begin());
         failed_programs_.emplace(defines, e.what());
-        throw ShaderError(e.what());
+        throw;
     }
+    check_errors("PhongRenderer: building the program");
     ++programs_compiled_;
     while (programs_.size() >= kMaxPrograms) {
         programs_.erase(program_order_.front());
