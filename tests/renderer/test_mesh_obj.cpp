@@ -377,24 +377,30 @@ TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
     }
 }
 
-// A grid of n x n quads (2 n^2 triangles) as OBJ: big enough that progress is reported often.
-std::filesystem::path write_grid_obj(const std::string& name, int n) {
-    const std::filesystem::path path = std::filesystem::path{::testing::TempDir()} / name;
-    std::ofstream out{path};
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
-    }
-    for (int j = 0; j < n; ++j) {
-        for (int i = 0; i < n; ++i) {
-            const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
-            out << "f " << a << ' ' << b << ' ' << d << "\nf " << a << ' ' << d << ' ' << c << '\n';
+// A grid of n x n quads (2 n^2 triangles) as an OBJ file, removed with the object: big enough
+// that progress is reported often.
+struct GridObj {
+    std::filesystem::path path;
+    GridObj(const std::string& name, int n) : path(std::filesystem::path{::testing::TempDir()} / name) {
+        std::ofstream out{path};
+        for (int j = 0; j <= n; ++j) {
+            for (int i = 0; i <= n; ++i) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
+        }
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
+                out << "f " << a << ' ' << b << ' ' << d << "\nf " << a << ' ' << d << ' ' << c << '\n';
+            }
         }
     }
-    return path;
-}
+    ~GridObj() { std::filesystem::remove(path); }
+    GridObj(const GridObj&) = delete;
+    GridObj& operator=(const GridObj&) = delete;
+};
 
 TEST(LoadObj, ProgressRisesToOneAndTheParseIsSixtyPercent) {
-    const std::filesystem::path path = write_grid_obj("progress.obj", 300);  // 180,000 triangles, ~5 MB
+    const GridObj grid("progress.obj", 300);  // 180,000 triangles, ~5 MB
+    const std::filesystem::path& path = grid.path;
     std::vector<double> reports;
     const ObjLoadResult result = load_obj(path, true, kMaxObjTriangles, [&](double f) {
         reports.push_back(f);
@@ -414,7 +420,8 @@ TEST(LoadObj, ProgressRisesToOneAndTheParseIsSixtyPercent) {
 }
 
 TEST(LoadObj, ALoadCanBeCancelled) {
-    const std::filesystem::path path = write_grid_obj("cancel.obj", 300);
+    const GridObj grid("cancel.obj", 300);
+    const std::filesystem::path& path = grid.path;
     int calls = 0;
     const ObjLoadResult result = load_obj(path, true, kMaxObjTriangles, [&](double f) {
         ++calls;
@@ -438,7 +445,8 @@ TEST(LoadObj, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
 }
 
 TEST(ObjLoadJob, LoadsOnItsOwnThreadAndGivesTheResultOnce) {
-    const std::filesystem::path path = write_grid_obj("job.obj", 200);
+    const GridObj grid("job.obj", 200);
+    const std::filesystem::path& path = grid.path;
     ObjLoadJob job(path);
     std::optional<ObjLoadResult> result;
     for (int i = 0; i < 20000 && !result; ++i) {
@@ -457,7 +465,8 @@ TEST(ObjLoadJob, LoadsOnItsOwnThreadAndGivesTheResultOnce) {
 TEST(ObjLoadJob, DestroyingARunningJobCancelsItAndWaits) {
     // Whether it stops at the next 1% or had finished, the destructor returns with the thread
     // gone (under the sanitizer build, with every block freed).
-    const std::filesystem::path path = write_grid_obj("job-cancel.obj", 400);  // 320,000 triangles
+    const GridObj grid("job-cancel.obj", 400);  // 320,000 triangles
+    const std::filesystem::path& path = grid.path;
     for (int i = 0; i < 3; ++i) {
         const ObjLoadJob job(path);
     }
