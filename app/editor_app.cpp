@@ -60,7 +60,10 @@ struct PreviewRequest {
     ShaderMode mode;
     bool texture;
     int width, height;
-    bool operator==(const PreviewRequest&) const = default;
+    // Compared in place each frame: no copy of the scene unless a draw fails.
+    bool is(const Scene& s, const std::string& key, ShaderMode m, bool t, int w, int h) const {
+        return width == w && height == h && mode == m && texture == t && mesh_key == key && scene == s;
+    }
 };
 
 // A GL failure of the preview (a program that does not build, a framebuffer or texture GL
@@ -92,6 +95,8 @@ private:
     }
     std::string last_;
 };
+
+const std::string kNoMesh;  // the mesh key of the built-in shapes
 
 std::string g_glfw_error;
 void on_glfw_error(int code, const char* description) {
@@ -549,11 +554,14 @@ int run_editor(const EditOptions& options) {
             ui::PreviewResult wanted = editor.preview_result();
             if (const auto size = ab.picture_size()) std::tie(wanted.wanted_width, wanted.wanted_height) = *size;
             bool b_drawn = false;
-            const PreviewRequest request{editor.scene(), obj_mesh ? obj_mesh->key : std::string(), renderer.shader_mode(),
-                                         renderer.has_diffuse_texture(), wanted.wanted_width, wanted.wanted_height};
-            if (wanted.wanted_width > 0 && !(failed_request && *failed_request == request) &&
+            const std::string& mesh_key = obj_mesh ? obj_mesh->key : kNoMesh;
+            const bool failed_before =
+                failed_request && failed_request->is(editor.scene(), mesh_key, renderer.shader_mode(),
+                                                     renderer.has_diffuse_texture(), wanted.wanted_width,
+                                                     wanted.wanted_height);
+            if (wanted.wanted_width > 0 && !failed_before &&
                 (!rendered_scene || !(*rendered_scene == editor.scene()) ||
-                 rendered_mesh_key != (obj_mesh ? obj_mesh->key : std::string()) ||
+                 rendered_mesh_key != mesh_key ||
                  wanted.wanted_width != preview.width() || wanted.wanted_height != preview.height())) {
                 try {
                     preview.resize(wanted.wanted_width, wanted.wanted_height);
@@ -569,7 +577,7 @@ int run_editor(const EditOptions& options) {
                     stats.preview_width = preview.width();
                     stats.preview_height = preview.height();
                     rendered_scene = editor.scene();
-                    rendered_mesh_key = obj_mesh ? obj_mesh->key : std::string();
+                    rendered_mesh_key = mesh_key;
                     frames_to_draw = std::max(frames_to_draw, 1);
                     b_drawn = true;
                     failed_request.reset();
@@ -577,7 +585,9 @@ int run_editor(const EditOptions& options) {
                 } catch (const gl::GlError& e) {
                     // The preview keeps the last picture drawn (a draw that throws has not
                     // touched it); the same request is not tried again until something changes.
-                    failed_request = request;
+                    failed_request = PreviewRequest{editor.scene(), mesh_key, renderer.shader_mode(),
+                                                    renderer.has_diffuse_texture(), wanted.wanted_width,
+                                                    wanted.wanted_height};
                     render_problem.report(editor, e.what());
                     frames_to_draw = std::max(frames_to_draw, 1);
                 }
