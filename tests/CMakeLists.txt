@@ -74,6 +74,7 @@ phonglab_add_test(test_gl
     gl/test_texture.cpp
     gl/test_soak.cpp
     gl/test_faults.cpp
+    gl/test_speed_check.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 

@@ -11,6 +11,9 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <limits>
 #include <cstddef>
 #include <cstdio>
 #include <stdexcept>
@@ -179,10 +182,7 @@ const Program& PhongRenderer::program_for(const ShaderFeatures& features, const 
     }
     check_errors("PhongRenderer: building the program");
     ++programs_compiled_;
-    while (programs_.size() >= kMaxPrograms) {
-        programs_.erase(program_order_.front());
-        program_order_.erase(program_order_.begin());
-    }
+    while (programs_.size() >= kMaxPrograms) forget_program(program_order_.front());
     program_order_.push_back(defines);
     return programs_.emplace(defines, std::move(program)).first->second;
 }
@@ -261,28 +261,39 @@ void PhongRenderer::render_baseline(const Scene& scene, const OffscreenTarget& t
     draw(scene, target, custom, true);
 }
 
+ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features, const Scene& scene) const {
+    ShaderFeatures generic = shader_features(scene, ShaderMode::Generic);
+    generic.exact_sphere = features.exact_sphere;
+    generic.frequency = features.frequency;
+    generic.baseline = features.baseline;
+    generic.naive_power = features.naive_power;
+    generic.texture = features.texture;
+    generic.texture_ambient = features.texture_ambient;
+    return generic;
+}
+
 void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline) {
     ShaderFeatures features = shader_features(scene, mode_);
     if (custom) features.exact_sphere = false;
     features.baseline = baseline;
     features.naive_power = power_form_ == PowerForm::Naive;
     if (!has_diffuse_texture()) features.texture = features.texture_ambient = false;
-    // Deferred: a feature set without a program yet is drawn by the generic program (built when
-    // deferring was switched on), and its own program is built later, by build_pending().
-    // A feature set whose program failed to build stays on the generic program (its error was
-    // thrown once, by build_pending()).
     fallback_ = false;
-    if (defer_ && mode_ == ShaderMode::Specialised && !fold_constants_ &&
-        !programs_.contains(shader_defines(features))) {
-        if (!failed_programs_.contains(shader_defines(features))) pending_ = features;
-        ShaderFeatures generic = shader_features(scene, ShaderMode::Generic);
-        generic.exact_sphere = features.exact_sphere;
-        generic.frequency = features.frequency;
-        generic.baseline = features.baseline;
-        generic.naive_power = features.naive_power;
-        generic.texture = features.texture;
-        generic.texture_ambient = features.texture_ambient;
-        features = generic;
+    slower_fallback_ = false;
+    const bool specialised = mode_ == ShaderMode::Specialised && !fold_constants_;
+    const std::string defines = shader_defines(features);
+    if (specialised && std::find(slower_than_generic_.begin(), slower_than_generic_.end(), defines) !=
+                           slower_than_generic_.end()) {
+        // Its own program measured slower than the generic one here (the speed check).
+        features = generic_counterpart(features, scene);
+        fallback_ = slower_fallback_ = true;
+    } else if (defer_ && specialised && !programs_.contains(defines)) {
+        // Deferred: a feature set without a program yet is drawn by the generic program (built
+        // when deferring was switched on), and its own program is built later, by
+        // build_pending(). A feature set whose program failed to build stays on the generic
+        // program (its error was thrown once, by build_pending()).
+        if (!failed_programs_.contains(defines)) pending_ = features;
+        features = generic_counterpart(features, scene);
         fallback_ = true;
     }
     // The program first: a variant that does not build throws here, before the target (and the
@@ -291,6 +302,110 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
         program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights, features.mode)
                                               : std::string())
             .id();
+    paint(features, scene, target, custom);
+    if (speed_check_ && specialised && !fallback_ && !baseline &&
+        std::int64_t(target.width()) * target.height() >= kSpeedCheckMinPixels &&
+        std::find(speed_checked_.begin(), speed_checked_.end(), defines) == speed_checked_.end()) {
+        check_speed(features, scene, target, custom);
+    }
+}
+
+void PhongRenderer::forget_program(std::string defines) {
+    programs_.erase(defines);
+    program_order_.erase(std::remove(program_order_.begin(), program_order_.end(), defines), program_order_.end());
+    speed_checked_.erase(std::remove(speed_checked_.begin(), speed_checked_.end(), defines), speed_checked_.end());
+}
+
+void PhongRenderer::remember(std::vector<std::string>& keys, const std::string& defines) {
+    if (keys.size() >= kMaxPrograms) keys.erase(keys.begin());
+    keys.push_back(defines);
+}
+
+void PhongRenderer::set_speed_check(bool on, DrawTimer timer) {
+    speed_check_ = on;
+    draw_timer_ = std::move(timer);
+}
+
+void PhongRenderer::check_speed(ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
+                                const CustomMesh* custom) {
+    const std::string defines = shader_defines(features);
+    const ShaderFeatures generic = generic_counterpart(features, scene);
+    GLuint generic_program = 0;
+    try {
+        generic_program = program_for(generic).id();
+    } catch (const ShaderError&) {
+        // Nothing to measure against: the specialised program stays.
+        remember(speed_checked_, defines);
+        return;
+    }
+    const auto draw_with = [&](GLuint program, const ShaderFeatures& f) {
+        return [&, program] {
+            current_program_ = program;
+            paint(f, scene, target, custom);
+        };
+    };
+    const auto timed = [&](const std::function<void()>& draw, bool is_specialised) {
+        if (draw_timer_) return draw_timer_(draw, is_specialised);
+        glFinish();
+        const auto start = std::chrono::steady_clock::now();
+        draw();
+        glFinish();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    };
+    SpeedCheck check;
+    check.features = describe(features);
+    check.generic_ms = std::numeric_limits<double>::infinity();
+    // Each build, taken out of the cache while it is measured: all are held until the check
+    // ends, so that a new build's code cannot land where an earlier one's is.
+    std::vector<Program> builds;
+    builds.push_back(std::move(programs_.at(defines)));
+    forget_program(defines);
+    // Warm-up draws first (llvmpipe compiles a program's code at its first draw; the draw that
+    // called this was the first build's), then the two programs in turn, so that whatever else
+    // the machine does falls on both alike.
+    draw_with(generic_program, generic)();
+    std::size_t best = 0;
+    for (int build = 0;; ++build) {
+        const GLuint program = builds.back().id();
+        if (build > 0) draw_with(program, features)();
+        double ms = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < kSpeedCheckDraws; ++i) {
+            ms = std::min(ms, timed(draw_with(program, features), true));
+            check.generic_ms = std::min(check.generic_ms, timed(draw_with(generic_program, generic), false));
+        }
+        check.specialised_ms.push_back(ms);
+        if (ms < check.specialised_ms[best]) best = check.specialised_ms.size() - 1;
+        const double fastest = check.specialised_ms[best];
+        // Done: a build clearly faster; or, after one more build, one faster at all; or out of builds.
+        if (fastest * kSpeedCheckWanted <= check.generic_ms || (build > 0 && fastest < check.generic_ms) ||
+            build == kMaxSpeedRebuilds) {
+            break;
+        }
+        // Built again, its code lands somewhere else (and the program is the same).
+        program_for(features);
+        builds.push_back(std::move(programs_.at(defines)));
+        forget_program(defines);
+    }
+    check.kept_specialised = check.specialised_ms[best] < check.generic_ms;
+    if (check.kept_specialised) {
+        check.kept_build = best;
+        current_program_ = builds[best].id();
+        program_order_.push_back(defines);
+        programs_.emplace(defines, std::move(builds[best]));
+        remember(speed_checked_, defines);
+    } else {
+        remember(slower_than_generic_, defines);
+        features = generic;
+        current_program_ = generic_program;
+        fallback_ = slower_fallback_ = true;
+    }
+    if (speed_checks_.size() >= kMaxPrograms) speed_checks_.erase(speed_checks_.begin());
+    speed_checks_.push_back(std::move(check));
+    paint(features, scene, target, custom);  // the target ends with the chosen program's picture
+}
+
+void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
+                          const CustomMesh* custom) {
     const GpuMesh& mesh = features.exact_sphere
                               ? mesh_for(Shape::Cube, 0, nullptr)
                               : mesh_for(scene.shape, effective_tessellation(scene, target.width(), target.height()), custom);

@@ -87,8 +87,40 @@ public:
     bool has_pending() const { return pending_.has_value(); }
     // Throws ShaderError when the pending program does not build; it is not pending after.
     void build_pending();
-    // Whether the last draw used the generic program in place of a pending specialised one.
+    // Whether the last draw used the generic program in place of a specialised one: one pending,
+    // or one the speed check (below) found slower.
     bool last_draw_was_fallback() const { return fallback_; }
+
+    // The speed check, for the editor and `phonglab bench --specialisation`: a specialised
+    // program is a speed-up only if it measures as one, and on llvmpipe a program's speed
+    // depends on where its JIT code lands (README, "Specialisation"), so with this on, the first
+    // draw of each specialised program (into a target of at least kSpeedCheckMinPixels) also
+    // times it against the generic program on the same scene and target: a warm-up draw each
+    // (the JIT), then kSpeedCheckDraws timed draws of each in turn, the best of each compared.
+    // A build less than kSpeedCheckWanted times as fast as the generic program is built again
+    // (its code lands elsewhere), once if a build is faster at all, else up to kMaxSpeedRebuilds
+    // times; the fastest build is kept. If none is faster, the feature set is left to the generic
+    // program (the same picture within 1 level) for this renderer's life. Off by default: a
+    // check costs a few draws, and tests want each draw to be the program asked for.
+    // `timer`, for tests: returns the milliseconds it calls its draw in; empty: glFinish around
+    // the draw, timed by std::chrono::steady_clock.
+    using DrawTimer = std::function<double(const std::function<void()>& draw, bool specialised)>;
+    void set_speed_check(bool on, DrawTimer timer = {});
+    static constexpr int kSpeedCheckMinPixels = 256 * 256;
+    static constexpr int kSpeedCheckDraws = 2;
+    static constexpr double kSpeedCheckWanted = 1.15;
+    static constexpr int kMaxSpeedRebuilds = 3;
+    struct SpeedCheck {
+        std::string features;          // describe() of the specialised feature set
+        double generic_ms = 0;         // the generic program's best timed draw (of all builds')
+        std::vector<double> specialised_ms;  // each build's best timed draw, in order
+        bool kept_specialised = true;  // false: the feature set is drawn by the generic program
+        std::size_t kept_build = 0;    // which of them, when kept
+    };
+    // The checks made so far, oldest first (at most kMaxPrograms kept).
+    const std::vector<SpeedCheck>& speed_checks() const { return speed_checks_; }
+    // Whether the last draw used the generic program because its own measured slower.
+    bool last_draw_was_slower_fallback() const { return slower_fallback_; }
 
     // Folded constants: each draw compiles (or reuses) a program with the scene's material and
     // light as constants the compiler folds, instead of uniforms. For checking that both give
@@ -115,6 +147,18 @@ private:
     const GpuMesh& mesh_for(Shape shape, int level, const CustomMesh* custom);
     GLint uniform(const char* name) const;
     void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline);
+    // The draw itself, with current_program_ (built for `features`).
+    void paint(const ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
+               const CustomMesh* custom);
+    // The generic program's feature set that draws what `features` draws.
+    ShaderFeatures generic_counterpart(const ShaderFeatures& features, const Scene& scene) const;
+    // The speed check of the specialised program in current_program_, just drawn into `target`
+    // by a paint() that did not throw; may build it again, or switch `features` and
+    // current_program_ to the generic program. Ends with the target drawn by the program chosen.
+    void check_speed(ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
+                     const CustomMesh* custom);
+    void forget_program(std::string defines);
+    static void remember(std::vector<std::string>& keys, const std::string& defines);  // at most kMaxPrograms  // a copy: it may name an element of program_order_
 
     std::map<std::string, Program> programs_;  // by their #define lines
     std::vector<std::string> program_order_;   // their keys, least recently used first
@@ -128,6 +172,12 @@ private:
     Texture diffuse_texture_;
     std::string diffuse_texture_key_;
     bool fold_constants_ = false;
+    bool speed_check_ = false;
+    DrawTimer draw_timer_;
+    bool slower_fallback_ = false;
+    std::vector<SpeedCheck> speed_checks_;
+    std::vector<std::string> speed_checked_;     // #define lines of programs checked and kept
+    std::vector<std::string> slower_than_generic_;  // #define lines left to the generic program
     PowerForm power_form_ = PowerForm::Stable;
     // The multisampled buffers drawn into before the resolve into the target (MSAA modes).
     struct Multisample {
