@@ -14,6 +14,8 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace phonglab {
@@ -59,6 +61,12 @@ std::vector<BenchScene> bench_scenes() {
     return {{"1 directional light", one}, {"1 directional + 4 point + 3 spot", eight}, {"specular off", no_specular}};
 }
 
+std::string format_ms(double ms) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", ms);
+    return text;
+}
+
 double median(std::vector<double> v) {
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
     return v[v.size() / 2];
@@ -78,6 +86,7 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
         double specialised_ms, generic_ms;
         int max_delta;
         std::string features;
+        std::optional<gl::PhongRenderer::SpeedCheck> check;
     };
     std::vector<Row> rows;
     std::string renderer_name;
@@ -86,6 +95,10 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
         renderer_name = gl.info.renderer;
         gl::PhongRenderer specialised, generic;
         generic.set_shader_mode(ShaderMode::Generic);
+        // As in the editor: each specialised program is timed against the generic one at its
+        // first draw, built again while it measures slower, and left to the generic program if
+        // it stays slower (renderer/gl/phong_renderer.hpp, set_speed_check).
+        specialised.set_speed_check(true);
         const gl::OffscreenTarget target(width, height);
         gl::PhongRenderer* renderers[2] = {&specialised, &generic};
         std::vector<double> times[3][2];
@@ -114,7 +127,10 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
             const Comparison c = compare_images(
                 a, b, std::vector<PixelRegion>(std::size_t(width) * std::size_t(height), PixelRegion::Interior));
             rows.push_back({median(times[s][0]), median(times[s][1]), c.interior.max_delta,
-                            describe(shader_features(scenes[s].scene, ShaderMode::Specialised))});
+                            describe(shader_features(scenes[s].scene, ShaderMode::Specialised)), std::nullopt});
+            for (const auto& check : specialised.speed_checks()) {
+                if (check.features == rows.back().features) rows.back().check = check;
+            }
         }
     } catch (const gl::GlError& e) {
         std::cerr << "phonglab bench --specialisation: " << e.what() << '\n';
@@ -133,6 +149,13 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
                                    {"generic_ms", rows[s].generic_ms},
                                    {"speedup", rows[s].generic_ms / rows[s].specialised_ms},
                                    {"max_delta_levels", rows[s].max_delta}});
+            if (const auto& check = rows[s].check) {
+                out["rows"].back()["speed_check"] = {{"generic_ms", check->generic_ms},
+                                                     {"specialised_ms", check->specialised_ms},
+                                                     {"builds", check->specialised_ms.size()},
+                                                     {"kept_build", check->kept_build},
+                                                     {"kept_specialised", check->kept_specialised}};
+            }
         }
         std::cout << out.dump(2) << '\n';
         return 0;
@@ -148,6 +171,22 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
                     rows[s].generic_ms / rows[s].specialised_ms, rows[s].max_delta);
     }
     std::printf("\nmax |d|: the largest difference between the two pictures, in 8-bit levels.\n");
+    std::printf("\nSpeed check at each specialised program's first draw (best of %d draws, ms):\n",
+                gl::PhongRenderer::kSpeedCheckDraws);
+    for (std::size_t s = 0; s < rows.size(); ++s) {
+        const auto& check = rows[s].check;
+        if (!check) {
+            std::printf("  %-34s not checked\n", scenes[s].name);
+            continue;
+        }
+        std::string builds;
+        for (const double ms : check->specialised_ms) builds += (builds.empty() ? "" : ", ") + format_ms(ms);
+        std::printf("  %-34s generic %s; specialised %s: %s\n", scenes[s].name, format_ms(check->generic_ms).c_str(),
+                    builds.c_str(),
+                    !check->kept_specialised          ? "no build faster: drawn by the generic program"
+                    : check->specialised_ms.size() == 1 ? "kept"
+                                                        : ("kept build " + std::to_string(check->kept_build + 1)).c_str());
+    }
     return 0;
 }
 
