@@ -383,6 +383,8 @@ int run_editor(const EditOptions& options) {
         // Interactive use defers building a new feature set's program to an idle moment; a
         // script (tests, batch) wants each frame drawn by the scene's own program.
         renderer.set_defer_specialisation(options.script.empty());
+        // And keeps a specialised program only if it measures faster than the generic one here.
+        renderer.set_speed_check(options.script.empty());
         gl::OffscreenTarget preview(1, 1);
         gl::GpuTimer gpu_timer;
         Thumbnails thumbnails;
@@ -574,6 +576,7 @@ int run_editor(const EditOptions& options) {
                     stats.triangles = renderer.triangle_count();
                     // The program drawn: the scene's feature set (what the specialised shader holds).
                     stats.shading_mode = describe(shader_features(editor.scene(), renderer.shader_mode()));
+                    if (renderer.last_draw_was_slower_fallback()) stats.shading_mode += " (by the generic program: faster here)";
                     stats.preview_width = preview.width();
                     stats.preview_height = preview.height();
                     rendered_scene = editor.scene();
