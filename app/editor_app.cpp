@@ -576,7 +576,8 @@ int run_editor(const EditOptions& options) {
                     stats.triangles = renderer.triangle_count();
                     // The program drawn: the scene's feature set (what the specialised shader holds).
                     stats.shading_mode = describe(shader_features(editor.scene(), renderer.shader_mode()));
-                    if (renderer.last_draw_was_slower_fallback()) stats.shading_mode += " (by the generic program: faster here)";
+                    // First, where a narrow panel does not cut it off.
+                    if (renderer.last_draw_was_slower_fallback()) stats.shading_mode.insert(0, "generic, measured faster: ");
                     stats.preview_width = preview.width();
                     stats.preview_height = preview.height();
                     rendered_scene = editor.scene();
