@@ -16,6 +16,7 @@ add_library(phonglab_core STATIC
   image_compare.cpp
   image_diff.cpp
   bench_report.cpp
+  bench_scenes.cpp
   process_memory.cpp
 )
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})
