@@ -51,23 +51,41 @@ Image generic_picture(const Scene& scene) {
     return generic.render_image(scene, kSide, kSide);
 }
 
-TEST(SpeedCheck, IsOffByDefault) {
-    testing::gl_context();
+Image specialised_picture(const Scene& scene) {
+    gl::PhongRenderer plain;
+    return plain.render_image(scene, kSide, kSide);
+}
+
+// A renderer with the check on and a fake timer, and the scene it checks.
+class SpeedCheck : public ::testing::Test {
+protected:
+    // Draws the scene once, the fake timer answering `specialised` for the specialised draws;
+    // remembers the counts from before.
+    void draw_checked(std::function<double(int)> specialised) {
+        fake.specialised = std::move(specialised);
+        renderer.set_speed_check(true, fake.timer());
+        compiled_before = renderer.programs_compiled();
+        held_before = renderer.programs_held();
+        renderer.render(scene, target);
+    }
+    int timed_draws() const { return fake.specialised_draws + fake.generic_draws; }
+
+    bool context = (testing::gl_context(), true);
     gl::PhongRenderer renderer;
-    (void)renderer.render_image(three_lights(), kSide, kSide);
+    FakeTimer fake;
+    Scene scene = three_lights();
+    gl::OffscreenTarget target{kSide, kSide};
+    int compiled_before = 0;
+    std::size_t held_before = 0;
+};
+
+TEST_F(SpeedCheck, IsOffByDefault) {
+    (void)renderer.render_image(scene, kSide, kSide);
     EXPECT_TRUE(renderer.speed_checks().empty());
 }
 
-TEST(SpeedCheck, KeepsAFasterProgramAndChecksItOnce) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
-    FakeTimer fake{[](int) { return 4.0; }};
-    renderer.set_speed_check(true, fake.timer());
-    const Scene scene = three_lights();
-    const gl::OffscreenTarget target(kSide, kSide);
-    const int compiled_before = renderer.programs_compiled();
-    const std::size_t held_before = renderer.programs_held();
-    renderer.render(scene, target);
+TEST_F(SpeedCheck, KeepsAFasterProgramAndChecksItOnce) {
+    draw_checked([](int) { return 4.0; });
     ASSERT_EQ(renderer.speed_checks().size(), 1u);
     const auto& check = renderer.speed_checks().front();
     EXPECT_EQ(check.features, describe(shader_features(scene, ShaderMode::Specialised)));
@@ -83,23 +101,14 @@ TEST(SpeedCheck, KeepsAFasterProgramAndChecksItOnce) {
 
     renderer.render(scene, target);
     EXPECT_EQ(renderer.speed_checks().size(), 1u) << "a program is checked once";
-    EXPECT_EQ(fake.specialised_draws + fake.generic_draws, 2 * gl::PhongRenderer::kSpeedCheckDraws);
-    gl::PhongRenderer plain;
-    EXPECT_EQ(checked.pixels, plain.render_image(scene, kSide, kSide).pixels)
+    EXPECT_EQ(timed_draws(), 2 * gl::PhongRenderer::kSpeedCheckDraws);
+    EXPECT_EQ(checked.pixels, specialised_picture(scene).pixels)
         << "the picture after the check is the specialised program's";
 }
 
-TEST(SpeedCheck, BuildsASlowerProgramAgainUntilItIsFaster) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
+TEST_F(SpeedCheck, BuildsASlowerProgramAgainUntilItIsFaster) {
     // The first build's draws measure 15 ms, the next build's 4.
-    FakeTimer fake{[](int n) { return n < gl::PhongRenderer::kSpeedCheckDraws ? 15.0 : 4.0; }};
-    renderer.set_speed_check(true, fake.timer());
-    const Scene scene = three_lights();
-    const gl::OffscreenTarget target(kSide, kSide);
-    const int compiled_before = renderer.programs_compiled();
-    const std::size_t held_before = renderer.programs_held();
-    renderer.render(scene, target);
+    draw_checked([](int n) { return n < gl::PhongRenderer::kSpeedCheckDraws ? 15.0 : 4.0; });
     ASSERT_EQ(renderer.speed_checks().size(), 1u);
     const auto& check = renderer.speed_checks().front();
     EXPECT_TRUE(check.kept_specialised);
@@ -113,18 +122,10 @@ TEST(SpeedCheck, BuildsASlowerProgramAgainUntilItIsFaster) {
     EXPECT_EQ(renderer.programs_compiled(), compiled);
 }
 
-TEST(SpeedCheck, BuildsAProgramOnlyALittleFasterOnceMoreAndKeepsTheFasterBuild) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
+TEST_F(SpeedCheck, BuildsAProgramOnlyALittleFasterOnceMoreAndKeepsTheFasterBuild) {
     // 9 ms against the generic program's 10 is under kSpeedCheckWanted; the next build is 9.5.
     static_assert(9.0 * gl::PhongRenderer::kSpeedCheckWanted > 10.0);
-    FakeTimer fake{[](int n) { return n < gl::PhongRenderer::kSpeedCheckDraws ? 9.0 : 9.5; }};
-    renderer.set_speed_check(true, fake.timer());
-    const Scene scene = three_lights();
-    const gl::OffscreenTarget target(kSide, kSide);
-    const int compiled_before = renderer.programs_compiled();
-    const std::size_t held_before = renderer.programs_held();
-    renderer.render(scene, target);
+    draw_checked([](int n) { return n < gl::PhongRenderer::kSpeedCheckDraws ? 9.0 : 9.5; });
     ASSERT_EQ(renderer.speed_checks().size(), 1u);
     const auto& check = renderer.speed_checks().front();
     EXPECT_EQ(check.specialised_ms, (std::vector<double>{9.0, 9.5}));
@@ -133,23 +134,14 @@ TEST(SpeedCheck, BuildsAProgramOnlyALittleFasterOnceMoreAndKeepsTheFasterBuild) 
     EXPECT_EQ(renderer.programs_compiled(), compiled_before + 3);
     EXPECT_EQ(renderer.programs_held(), held_before + 2) << "the generic program and the build kept";
     EXPECT_FALSE(renderer.last_draw_was_fallback());
-    gl::PhongRenderer plain;
-    EXPECT_EQ(target.read_pixels().pixels, plain.render_image(scene, kSide, kSide).pixels);
+    EXPECT_EQ(target.read_pixels().pixels, specialised_picture(scene).pixels);
     const int compiled = renderer.programs_compiled();
     renderer.render(scene, target);
     EXPECT_EQ(renderer.programs_compiled(), compiled) << "the kept build is the cached program";
 }
 
-TEST(SpeedCheck, LeavesAFeatureSetToTheGenericProgramWhenNoBuildIsFaster) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
-    FakeTimer fake{[](int) { return 10.0; }};  // a tie is not faster
-    renderer.set_speed_check(true, fake.timer());
-    const Scene scene = three_lights();
-    const gl::OffscreenTarget target(kSide, kSide);
-    const int compiled_before = renderer.programs_compiled();
-    const std::size_t held_before = renderer.programs_held();
-    renderer.render(scene, target);
+TEST_F(SpeedCheck, LeavesAFeatureSetToTheGenericProgramWhenNoBuildIsFaster) {
+    draw_checked([](int) { return 10.0; });  // a tie is not faster
     ASSERT_EQ(renderer.speed_checks().size(), 1u);
     const auto& check = renderer.speed_checks().front();
     EXPECT_FALSE(check.kept_specialised);
@@ -163,10 +155,10 @@ TEST(SpeedCheck, LeavesAFeatureSetToTheGenericProgramWhenNoBuildIsFaster) {
 
     // For good: no new check, no new build, the same program.
     const int compiled = renderer.programs_compiled();
-    const int timed = fake.specialised_draws + fake.generic_draws;
+    const int timed = timed_draws();
     renderer.render(scene, target);
     EXPECT_EQ(renderer.programs_compiled(), compiled);
-    EXPECT_EQ(fake.specialised_draws + fake.generic_draws, timed);
+    EXPECT_EQ(timed_draws(), timed);
     EXPECT_TRUE(renderer.last_draw_was_slower_fallback());
     EXPECT_EQ(target.read_pixels().pixels, picture.pixels);
 
@@ -177,26 +169,18 @@ TEST(SpeedCheck, LeavesAFeatureSetToTheGenericProgramWhenNoBuildIsFaster) {
     EXPECT_EQ(renderer.speed_checks().size(), 2u);
 }
 
-TEST(SpeedCheck, SkipsSmallTargets) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
-    FakeTimer fake{[](int) { return 4.0; }};
+TEST_F(SpeedCheck, SkipsSmallTargets) {
+    fake.specialised = [](int) { return 4.0; };
     renderer.set_speed_check(true, fake.timer());
-    (void)renderer.render_image(three_lights(), 64, 64);  // a thumbnail: too few pixels to time
+    (void)renderer.render_image(scene, 64, 64);  // a thumbnail: too few pixels to time
     EXPECT_TRUE(renderer.speed_checks().empty());
-    (void)renderer.render_image(three_lights(), kSide, kSide);
+    (void)renderer.render_image(scene, kSide, kSide);
     EXPECT_EQ(renderer.speed_checks().size(), 1u);
 }
 
-TEST(SpeedCheck, RunsAfterADeferredBuild) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
+TEST_F(SpeedCheck, RunsAfterADeferredBuild) {
     renderer.set_defer_specialisation(true);
-    FakeTimer fake{[](int) { return 20.0; }};
-    renderer.set_speed_check(true, fake.timer());
-    const Scene scene = three_lights();
-    const gl::OffscreenTarget target(kSide, kSide);
-    renderer.render(scene, target);
+    draw_checked([](int) { return 20.0; });
     EXPECT_TRUE(renderer.has_pending());
     EXPECT_TRUE(renderer.speed_checks().empty()) << "the generic program drew it: nothing to check yet";
     renderer.build_pending();
@@ -208,11 +192,9 @@ TEST(SpeedCheck, RunsAfterADeferredBuild) {
     EXPECT_TRUE(renderer.last_draw_was_slower_fallback());
 }
 
-TEST(SpeedCheck, TimesRealDraws) {
-    testing::gl_context();
-    gl::PhongRenderer renderer;
+TEST_F(SpeedCheck, TimesRealDraws) {
     renderer.set_speed_check(true);
-    (void)renderer.render_image(three_lights(), kSide, kSide);
+    (void)renderer.render_image(scene, kSide, kSide);
     ASSERT_EQ(renderer.speed_checks().size(), 1u);
     const auto& check = renderer.speed_checks().front();
     EXPECT_GT(check.generic_ms, 0.0);
