@@ -57,8 +57,8 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
         gl::PhongRenderer specialised, generic;
         generic.set_shader_mode(ShaderMode::Generic);
         // As in the editor: each specialised program is timed against the generic one at its
-        // first draw, built again while it measures slower, and left to the generic program if
-        // it stays slower (renderer/gl/phong_renderer.hpp, set_speed_check).
+        // first draw, built again while it is not clearly faster (the fastest build kept), and
+        // left to the generic program if no build is faster (phong_renderer.hpp, set_speed_check).
         specialised.set_speed_check(true);
         const gl::OffscreenTarget target(width, height);
         gl::PhongRenderer* renderers[2] = {&specialised, &generic};

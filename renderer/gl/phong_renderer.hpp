@@ -93,7 +93,7 @@ public:
 
     // The speed check, for the editor and `phonglab bench --specialisation`: a specialised
     // program is a speed-up only if it measures as one, and on llvmpipe a program's speed
-    // depends on where its JIT code lands (README, "Specialisation"), so with this on, the first
+    // depends on where its JIT code lands (README, "The speed check"), so with this on, the first
     // draw of each specialised program (into a target of at least kSpeedCheckMinPixels) also
     // times it against the generic program on the same scene and target: a warm-up draw each
     // (the JIT), then kSpeedCheckDraws timed draws of each in turn, the best of each compared.
