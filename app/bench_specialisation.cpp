@@ -114,7 +114,9 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
                 out["rows"].back()["speed_check"] = {{"generic_ms", check->generic_ms},
                                                      {"specialised_ms", check->specialised_ms},
                                                      {"builds", check->specialised_ms.size()},
-                                                     {"kept_build", check->kept_build},
+                                                     {"kept_build", check->kept_specialised
+                                                                        ? nlohmann::json(check->kept_build)
+                                                                        : nlohmann::json(nullptr)},
                                                      {"kept_specialised", check->kept_specialised}};
             }
         }

@@ -453,6 +453,8 @@ int run_editor(const EditOptions& options) {
                     if (glfwGetTime() - start >= 0.95 * kSpecialiseAfterIdleSeconds) {
                         try {
                             renderer.build_pending();
+                            // The speed check of a program drawn already waits for now too.
+                            renderer.check_pending(editor.scene(), preview, obj_mesh ? &*obj_mesh : nullptr);
                         } catch (const gl::GlError& e) {
                             // The feature set stays on the generic program, which drew it.
                             render_problem.report(editor, e.what());

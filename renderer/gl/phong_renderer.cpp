@@ -41,6 +41,18 @@ std::string glsl_vec3(const glm::vec3& v) {
 
 std::string glsl_int(int value) { return std::to_string(value); }
 
+// Puts two flags back as they were when it goes out of scope.
+struct Restore {
+    bool& first;
+    bool& second;
+    bool first_value = first;
+    bool second_value = second;
+    ~Restore() {
+        first = first_value;
+        second = second_value;
+    }
+};
+
 }  // namespace
 
 std::string shader_library() {
@@ -282,8 +294,8 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     slower_fallback_ = false;
     const bool specialised = mode_ == ShaderMode::Specialised && !fold_constants_;
     const std::string defines = shader_defines(features);
-    if (specialised && std::find(slower_than_generic_.begin(), slower_than_generic_.end(), defines) !=
-                           slower_than_generic_.end()) {
+    if (speed_check_ && specialised &&
+        std::find(slower_than_generic_.begin(), slower_than_generic_.end(), defines) != slower_than_generic_.end()) {
         // Its own program measured slower than the generic one here (the speed check).
         features = generic_counterpart(features, scene);
         fallback_ = slower_fallback_ = true;
@@ -306,8 +318,21 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target, cons
     if (speed_check_ && specialised && !fallback_ && !baseline &&
         std::int64_t(target.width()) * target.height() >= kSpeedCheckMinPixels &&
         std::find(speed_checked_.begin(), speed_checked_.end(), defines) == speed_checked_.end()) {
-        check_speed(features, scene, target, custom);
+        // Deferring, the check waits for an idle moment too (check_pending()).
+        if (defer_) {
+            check_wanted_ = true;
+        } else {
+            check_speed(features, scene, target, custom);
+        }
     }
+}
+
+void PhongRenderer::check_pending(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom) {
+    if (!check_wanted_) return;
+    check_wanted_ = false;
+    const Restore restore{defer_, speed_check_};
+    defer_ = false;
+    draw(scene, target, custom, false);
 }
 
 void PhongRenderer::forget_program(std::string defines) {
@@ -365,33 +390,45 @@ void PhongRenderer::check_speed(ShaderFeatures& features, const Scene& scene, co
     // the machine does falls on both alike.
     draw_with(generic_program, generic)();
     std::size_t best = 0;
-    for (int build = 0;; ++build) {
-        const GLuint program = builds.back().id();
-        if (build > 0) draw_with(program, features)();
-        double ms = std::numeric_limits<double>::infinity();
-        for (int i = 0; i < kSpeedCheckDraws; ++i) {
-            ms = std::min(ms, timed(draw_with(program, features), true));
-            check.generic_ms = std::min(check.generic_ms, timed(draw_with(generic_program, generic), false));
+    const auto keep_best = [&] {
+        program_order_.push_back(defines);
+        programs_.emplace(defines, std::move(builds[best]));
+    };
+    try {
+        for (int build = 0;; ++build) {
+            const GLuint program = builds.back().id();
+            if (build > 0) draw_with(program, features)();
+            double ms = std::numeric_limits<double>::infinity();
+            for (int i = 0; i < kSpeedCheckDraws; ++i) {
+                ms = std::min(ms, timed(draw_with(program, features), true));
+                check.generic_ms = std::min(check.generic_ms, timed(draw_with(generic_program, generic), false));
+            }
+            check.specialised_ms.push_back(ms);
+            if (ms < check.specialised_ms[best]) best = check.specialised_ms.size() - 1;
+            const double fastest = check.specialised_ms[best];
+            // Done: a build clearly faster; or, after one more build, one faster at all; or out of builds.
+            if (fastest * kSpeedCheckWanted <= check.generic_ms || (build > 0 && fastest < check.generic_ms) ||
+                build == kMaxSpeedRebuilds) {
+                break;
+            }
+            // Built again, its code lands somewhere else (and the program is the same).
+            program_for(features);
+            builds.push_back(std::move(programs_.at(defines)));
+            forget_program(defines);
         }
-        check.specialised_ms.push_back(ms);
-        if (ms < check.specialised_ms[best]) best = check.specialised_ms.size() - 1;
-        const double fastest = check.specialised_ms[best];
-        // Done: a build clearly faster; or, after one more build, one faster at all; or out of builds.
-        if (fastest * kSpeedCheckWanted <= check.generic_ms || (build > 0 && fastest < check.generic_ms) ||
-            build == kMaxSpeedRebuilds) {
-            break;
-        }
-        // Built again, its code lands somewhere else (and the program is the same).
-        program_for(features);
-        builds.push_back(std::move(programs_.at(defines)));
-        forget_program(defines);
+    } catch (const ShaderError&) {
+        // A build again that does not build (a source hook set since, say): the builds measured
+        // decide, and the feature set is not marked failed, since one of them works.
+        failed_programs_.erase(defines);
+    } catch (...) {
+        keep_best();  // a draw that threw: the program stays, unchecked
+        throw;
     }
-    check.kept_specialised = check.specialised_ms[best] < check.generic_ms;
+    check.kept_specialised = !check.specialised_ms.empty() && check.specialised_ms[best] < check.generic_ms;
     if (check.kept_specialised) {
         check.kept_build = best;
         current_program_ = builds[best].id();
-        program_order_.push_back(defines);
-        programs_.emplace(defines, std::move(builds[best]));
+        keep_best();
         remember(speed_checked_, defines);
     } else {
         remember(slower_than_generic_, defines);
@@ -507,13 +544,11 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene, co
 }
 
 Image PhongRenderer::render_image(const Scene& scene, int width, int height, const CustomMesh* custom) {
-    // A picture that is kept (a screenshot, a render) is always the scene's own program.
-    struct Restore {
-        bool& flag;
-        bool value;
-        ~Restore() { flag = value; }
-    } restore{defer_, defer_};
+    // A picture that is kept (a screenshot, a render) is always the scene's own program, and
+    // no speed check holds it up (at a screenshot's size, say).
+    const Restore restore{defer_, speed_check_};
     defer_ = false;
+    speed_check_ = false;
     const OffscreenTarget target(width, height);
     render(scene, target, custom);
     return target.read_pixels();

@@ -84,9 +84,13 @@ public:
     // build_pending() (when the editor is idle). render_image() never defers.
     // Switching it on builds the generic program of the default quality mode, the fallback.
     void set_defer_specialisation(bool defer);
-    bool has_pending() const { return pending_.has_value(); }
+    // Also true while a speed check (below) waits for an idle moment.
+    bool has_pending() const { return pending_.has_value() || check_wanted_; }
     // Throws ShaderError when the pending program does not build; it is not pending after.
     void build_pending();
+    // With deferral on, the speed check of a specialised program's first draw also waits:
+    // this runs it, drawing the scene (the one drawn last, normally) into `target`.
+    void check_pending(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Whether the last draw used the generic program in place of a specialised one: one pending,
     // or one the speed check (below) found slower.
     bool last_draw_was_fallback() const { return fallback_; }
@@ -100,8 +104,10 @@ public:
     // A build less than kSpeedCheckWanted times as fast as the generic program is built again
     // (its code lands elsewhere), once if a build is faster at all, else up to kMaxSpeedRebuilds
     // times; the fastest build is kept. If none is faster, the feature set is left to the generic
-    // program (the same picture within 1 level) for this renderer's life. Off by default: a
-    // check costs a few draws, and tests want each draw to be the program asked for.
+    // program (the same picture within 1 level) while the check is on (the last kMaxPrograms
+    // such feature sets are remembered). render_image() neither checks nor leaves a feature set
+    // to the generic program. Off by default: a check costs a few draws, and tests want each
+    // draw to be the program asked for.
     // `timer`, for tests: returns the milliseconds it calls its draw in; empty: glFinish around
     // the draw, timed by std::chrono::steady_clock.
     using DrawTimer = std::function<double(const std::function<void()>& draw, bool specialised)>;
@@ -175,6 +181,7 @@ private:
     bool speed_check_ = false;
     DrawTimer draw_timer_;
     bool slower_fallback_ = false;
+    bool check_wanted_ = false;  // a deferred draw skipped a speed check (check_pending())
     std::vector<SpeedCheck> speed_checks_;
     std::vector<std::string> speed_checked_;     // #define lines of programs checked and kept
     std::vector<std::string> slower_than_generic_;  // #define lines left to the generic program
