@@ -5,6 +5,7 @@
 #include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
 #include "presets/preset_migration.hpp"
+#include "renderer/file_read.hpp"
 #include "renderer/params.hpp"
 
 #include <nlohmann/json.hpp>
@@ -582,57 +583,11 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
     }
 }
 
-namespace {
-
-struct Fd {
-    int fd = -1;
-    Fd() = default;
-    Fd(const Fd&) = delete;
-    Fd& operator=(const Fd&) = delete;
-    ~Fd() {
-        if (fd >= 0) ::close(fd);
-    }
-};
-
-std::string over_the_cap(std::uintmax_t size) {
-    return "the file is " + std::to_string(size) + " bytes, over the " + std::to_string(kMaxPresetBytes) +
-           "-byte limit for presets";
-}
-
-}  // namespace
-
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base) {
     const std::string label = path.string();
-    // O_NONBLOCK: opening a FIFO must not wait for a writer; the type is checked right after.
-    Fd file;
-    file.fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-    if (file.fd < 0) {
-        const int err = errno;
-        if (err == ENOENT) return PresetError{label + ": no such file"};
-        if (err == ENOTDIR) return PresetError{label + ": no such file (a part of the path is not a folder)"};
-        return PresetError{label + ": cannot open: " + std::strerror(err)};
-    }
-    struct stat st {};
-    if (::fstat(file.fd, &st) != 0) return PresetError{label + ": cannot read: " + std::strerror(errno)};
-    if (!S_ISREG(st.st_mode)) return PresetError{label + ": " + detail::not_regular_kind(st.st_mode)};
-    if (static_cast<std::uintmax_t>(st.st_size) > kMaxPresetBytes) {
-        return PresetError{label + ": " + over_the_cap(static_cast<std::uintmax_t>(st.st_size))};
-    }
-    const int flags = ::fcntl(file.fd, F_GETFL);
-    if (flags >= 0) ::fcntl(file.fd, F_SETFL, flags & ~O_NONBLOCK);
-
-    std::string text;
-    char buffer[65536];
-    for (;;) {
-        const ssize_t got = ::read(file.fd, buffer, sizeof buffer);
-        if (got < 0) {
-            if (errno == EINTR) continue;
-            return PresetError{label + ": read error: " + std::strerror(errno)};
-        }
-        if (got == 0) break;
-        text.append(buffer, static_cast<std::size_t>(got));
-        if (text.size() > kMaxPresetBytes) return PresetError{label + ": " + over_the_cap(text.size()) + " (and growing)"};
-    }
+    FileBytes file = read_regular_file(path, kMaxPresetBytes, "presets");
+    if (!file.bytes) return PresetError{label + ": " + file.error};
+    const std::string& text = *file.bytes;
     return parse_preset(text, label, base);
 }
 

@@ -13,6 +13,7 @@ add_library(phonglab_core STATIC
   png_io.cpp
   image_file.cpp
   atomic_file.cpp
+  file_read.cpp
   image_compare.cpp
   image_diff.cpp
   bench_report.cpp
