@@ -14,6 +14,7 @@ add_library(phonglab_core STATIC
   image_file.cpp
   atomic_file.cpp
   file_read.cpp
+  utf8.cpp
   image_compare.cpp
   image_diff.cpp
   bench_report.cpp
