@@ -20,6 +20,8 @@ set(_fuzz_sources
   ${PROJECT_SOURCE_DIR}/renderer/camera.cpp
   ${PROJECT_SOURCE_DIR}/renderer/model.cpp
   ${PROJECT_SOURCE_DIR}/renderer/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/renderer/file_read.cpp
+  ${PROJECT_SOURCE_DIR}/renderer/utf8.cpp
 )
 foreach(_target fuzz_preset fuzz_mtl)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/${_target})
