@@ -3,6 +3,7 @@
 #include "app/bench_specialisation.hpp"
 #include "app/bench_stability.hpp"
 #include "presets/shot_metadata.hpp"
+#include "renderer/file_read.hpp"
 #include "renderer/atomic_file.hpp"
 #include "renderer/bench_report.hpp"
 #include "renderer/gl/gpu_timer.hpp"
@@ -119,6 +120,20 @@ int run_bench(const BenchOptions& options) {
             return 2;
         }
         return run_stability_bench(options.json, options.points);
+    }
+    // No output may replace the preset the bench reads, nor the other output.
+    if (!options.csv.empty() && !options.plot.empty() &&
+        (options.csv == options.plot || same_file(options.csv, options.plot))) {
+        std::cerr << "phonglab bench: --csv and --plot name the same file " << options.plot << "\n";
+        return 2;
+    }
+    for (const auto& [flag, path] : {std::pair{"--csv", &options.csv}, std::pair{"--plot", &options.plot}}) {
+        const std::filesystem::path inputs[] = {options.preset};
+        if (!path->empty() && replaced_input(*path, inputs)) {
+            std::cerr << "phonglab bench: " << flag << " " << *path << ": is the preset " << options.preset
+                      << " itself; write it elsewhere (nothing was written)\n";
+            return 2;
+        }
     }
     const auto size = parse_image_size(options.size);
     if (!size) {

@@ -1,5 +1,6 @@
 #include "app/diff_command.hpp"
 
+#include "renderer/file_read.hpp"
 #include "renderer/image_diff.hpp"
 #include "renderer/png_io.hpp"
 
@@ -99,6 +100,15 @@ int run_diff(const DiffCommandOptions& options) {
         return 2;
     }
 
+    if (!options.output.empty()) {
+        const std::filesystem::path inputs[] = {options.a, options.b};
+        if (const auto input = replaced_input(options.output, inputs)) {
+            std::cerr << "phonglab diff: -o " << options.output << ": is the input " << input->string()
+                      << " itself; write the heat map elsewhere (nothing was written)\n";
+            return 2;
+        }
+    }
+
     Image a, b;
     PngText a_text, b_text;
     try {
@@ -112,6 +122,18 @@ int run_diff(const DiffCommandOptions& options) {
         std::cerr << "phonglab diff: " << options.a << " is " << size_text(a) << ", " << options.b
                   << " is " << size_text(b) << '\n';
         return 2;
+    }
+
+    if (!options.output.empty()) {
+        // The heat map is the picture plus a legend strip: it must still be a PNG phonglab reads.
+        const auto [map_width, map_height] = heat_map_size(a.width, a.height);
+        if (map_width > kMaxPngSide || map_height > kMaxPngSide) {
+            std::cerr << "phonglab diff: -o " << options.output << ": the heat map of " << size_text(a)
+                      << " pictures with its legend would be " << map_width << "x" << map_height
+                      << ", over the " << kMaxPngSide
+                      << " pixels a side phonglab reads; compare without -o (nothing was written)\n";
+            return 2;
+        }
     }
 
     const DiffMetrics metrics = compare(a, b, diff_options);

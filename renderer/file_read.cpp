@@ -121,4 +121,12 @@ bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
     return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
+std::optional<std::filesystem::path> replaced_input(const std::filesystem::path& output,
+                                                    std::span<const std::filesystem::path> inputs) {
+    for (const std::filesystem::path& input : inputs) {
+        if (!input.empty() && same_file(output, input)) return input;
+    }
+    return std::nullopt;
+}
+
 }  // namespace phonglab

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -67,5 +68,12 @@ std::string over_size_limit(std::uintmax_t size, std::uintmax_t max_bytes, std::
 // True when `a` and `b` are the same existing file (device and inode, so through symbolic
 // links, hard links and any spelling of the path). False when either does not exist.
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+
+// The first of `inputs` that writing `output` would replace (same_file), if any. Every command
+// that writes asks this of each output before it starts, so that no run can lose a file it
+// was given to read: `diff A.png B.png -o B.png`, `export P.json -o ./P.json`, a symbolic link
+// or hard link to an input.
+std::optional<std::filesystem::path> replaced_input(const std::filesystem::path& output,
+                                                    std::span<const std::filesystem::path> inputs);
 
 }  // namespace phonglab

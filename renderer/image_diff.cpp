@@ -253,12 +253,16 @@ std::array<std::uint8_t, 3> heat_colour(int delta, int scale_max) {
 
 int heat_map_legend_height(int width) { return 1 + 20 * legend_unit(width); }
 
+std::pair<int, int> heat_map_size(int width, int height) {
+    return {std::max(width, kMinLegendWidth), height + heat_map_legend_height(width)};
+}
+
 Image heat_map(const Image& a, const Image& b, int scale_max) {
     assert(a.width == b.width && a.height == b.height && "heat_map: sizes differ");
     scale_max = clamp_scale(scale_max);
     const int u = legend_unit(a.width);
-    const int width = std::max(a.width, kMinLegendWidth);
-    Image out(width, a.height + heat_map_legend_height(a.width));
+    const auto [width, height] = heat_map_size(a.width, a.height);
+    Image out(width, height);
 
     // The picture; columns beyond the input's width are legend grey.
     fill(out, 0, 0, width, a.height, kLegendGrey);

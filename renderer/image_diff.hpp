@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phonglab {
@@ -103,6 +104,8 @@ bool within_tolerance(const DiffMetrics& metrics, const DiffOptions& options);
 // scale_max and its label fits) and scale_max.
 Image heat_map(const Image& a, const Image& b, int scale_max);
 int heat_map_legend_height(int width);  // rows added below the picture
+// The size of heat_map()'s picture for inputs of width x height (the legend strip included).
+std::pair<int, int> heat_map_size(int width, int height);
 // The ramp colour of a max-channel difference of `delta` levels, as heat_map draws it.
 std::array<std::uint8_t, 3> heat_colour(int delta, int scale_max);
 
