@@ -25,6 +25,12 @@ struct WriteFailure {
 [[nodiscard]] std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path,
                                                                 std::string_view data);
 
+// True for the name of one of write_file_atomically's temporary files (".NAME.tmp-PID-N"). An
+// interrupt (SIGINT, SIGTERM, SIGHUP) removes the temporary files of the writes under way;
+// only SIGKILL or a crash can leave one, and every listing of presets and pictures skips
+// these names, so such a file is never taken for data.
+bool is_atomic_temp_name(std::string_view file_name);
+
 // "is a directory, not a regular file", "is a FIFO (named pipe), not a regular file", ...
 const char* describe_not_regular(unsigned mode);
 
