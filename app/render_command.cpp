@@ -4,6 +4,8 @@
 #include "presets/preset_io.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/atomic_file.hpp"
+#include "renderer/file_read.hpp"
 #include "renderer/headless/headless_context.hpp"
 #include "renderer/image_file.hpp"
 #include "renderer/mesh_obj.hpp"
@@ -122,7 +124,11 @@ struct Prepared {
     std::string name;
     Scene scene;
     int width = 0, height = 0;
+    // The OBJ to draw (empty: the shape), as an absolute path: a screenshot records it so, and
+    // renders again from any folder. `obj_origin` names where it came from, for messages
+    // ("--obj", or "<shot.png>: phonglab.render: obj").
     std::string obj;
+    std::string obj_origin;
     // The diffuse texture to load (empty: none), and what to call it in a message about it
     // ("--texture", or "<preset>: /material/diffuse_texture").
     fs::path texture;
@@ -150,7 +156,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (o.specular) p.scene.quality.specular = *o.specular;
     if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
     if (options.exact_sphere) p.scene.quality.exact_sphere = true;
-    p.scene.quality.msaa = options.msaa;
+    if (options.msaa) p.scene.quality.msaa = *options.msaa;
     if (options.float_target) p.scene.quality.float_target = true;
     // The texture: --texture (relative to the working folder), else the preset's (relative to
     // the preset's folder). The picture's metadata records it as an absolute path, so that the
@@ -187,7 +193,21 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     } else {
         parse_size(kDefaultSize, p.width, p.height);
     }
-    p.obj = options.obj.empty() ? shot.obj : options.obj;
+    // The OBJ: --obj (relative to the working folder), else the screenshot's (recorded absolute;
+    // a relative one, from a screenshot of an older phonglab, relative to the screenshot's folder).
+    fs::path obj;
+    if (!options.obj.empty()) {
+        obj = options.obj;
+        p.obj_origin = "--obj";
+    } else if (!shot.obj.empty()) {
+        obj = fs::path(shot.obj).is_absolute() ? fs::path(shot.obj) : job.input.parent_path() / shot.obj;
+        p.obj_origin = job.input.string() + ": phonglab.render: obj";
+    }
+    if (!obj.empty()) {
+        std::error_code ec;
+        const fs::path absolute = fs::absolute(obj, ec);
+        p.obj = (ec ? obj : absolute).lexically_normal().string();
+    }
     return p;
 }
 
@@ -213,6 +233,7 @@ std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
         std::vector<fs::path> found;
         for (const auto& entry : fs::directory_iterator(input, ec)) {
             const std::string ext = entry.path().extension().string();
+            if (is_atomic_temp_name(entry.path().filename().string())) continue;  // an interrupted write's
             if (entry.is_regular_file(ec) && (ext == ".json" || ext == ".png")) found.push_back(entry.path());
         }
         std::sort(found.begin(), found.end());
@@ -228,7 +249,8 @@ std::vector<Job> plan(const RenderOptions& options) {
                                           [&](const std::string& i) { return fs::is_directory(i, ec); });
     if (inputs.size() <= 1 && !folder_input) {
         check_output_file(options.output);
-        if (!inputs.empty() && fs::weakly_canonical(inputs.front(), ec) == fs::weakly_canonical(options.output, ec)) {
+        if (!inputs.empty() && (replaced_input(options.output, inputs) ||
+                                fs::weakly_canonical(inputs.front(), ec) == fs::weakly_canonical(options.output, ec))) {
             throw UsageError{"-o " + options.output + ": is the input itself; write the picture elsewhere"};
         }
         return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
@@ -248,7 +270,7 @@ std::vector<Job> plan(const RenderOptions& options) {
     for (const fs::path& input : inputs) {
         const std::string stem = input.stem().string();
         fs::path output = fs::path(options.output) / (stem + ".png");
-        for (int n = 2; taken.count(fs::weakly_canonical(output, ec)); ++n) {
+        for (int n = 2; taken.count(fs::weakly_canonical(output, ec)) || replaced_input(output, inputs); ++n) {
             output = fs::path(options.output) / (stem + "-" + std::to_string(n) + ".png");
         }
         taken.insert(fs::weakly_canonical(output, ec));
@@ -374,7 +396,7 @@ int run_render(const RenderOptions& options) {
                     ObjLoadResult obj = load_obj(p.obj, true, kMaxObjTriangles, shown);
                     if (last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
                     for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
-                    if (!obj.mesh) throw UsageError{"--obj: " + obj.error};
+                    if (!obj.mesh) throw UsageError{p.obj_origin + ": " + obj.error};
                     it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;
                 }
                 custom = &it->second;
@@ -400,6 +422,12 @@ int run_render(const RenderOptions& options) {
                 renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic : ShaderMode::Specialised);
             }
             renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*texture, p.texture.empty() ? std::string() : key);
+            // Nor may the picture replace a file this job reads: its texture or its OBJ.
+            const fs::path read_too[] = {p.texture, fs::path(p.obj)};
+            if (const auto input = replaced_input(job.output, read_too)) {
+                throw UsageError{"-o " + job.output.string() + ": is " + input->string() +
+                                 ", which this picture reads; write the picture elsewhere"};
+            }
             const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
             const ShotSettings shot{p.width, p.height, p.obj, gl->info.renderer, gl->info.version};
             write_png(job.output, image, shot_text(p.name, p.scene, shot));

@@ -25,7 +25,7 @@ struct RenderOptions {
     std::optional<std::string> specular;  // phong, blinn
     bool auto_tessellation = false;
     bool exact_sphere = false;
-    int msaa = 1;
+    std::optional<int> msaa;  // --msaa 1|4|8; absent: the file's (a preset's view.quality.msaa, a screenshot's)
     bool float_target = false;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
     // --texture FILE: the diffuse texture instead of the preset's (relative to the working
