@@ -15,6 +15,7 @@
 #include "renderer/gl/gpu_timer.hpp"
 #include "renderer/gl/loader.hpp"
 #include "renderer/gl/offscreen_target.hpp"
+#include "renderer/file_read.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/image_file.hpp"
 #include "renderer/shader_features.hpp"
@@ -431,6 +432,18 @@ int run_editor(const EditOptions& options) {
         AbCompare ab;
         std::string rendered_mesh_key;
         std::string texture_key;  // the resolved path of the texture tried last
+        // No file the editor writes may replace one it reads: the open preset (but for Save), the
+        // texture, the OBJ shown. Throws PngError naming both; nothing is written then.
+        const auto refuse_inputs = [&](const std::filesystem::path& out, bool preset_too) {
+            const std::filesystem::path inputs[] = {std::filesystem::path(texture_key),
+                                                    editor.obj().value_or(std::filesystem::path()),
+                                                    preset_too ? editor.file().value_or(std::filesystem::path())
+                                                               : std::filesystem::path()};
+            if (const auto input = replaced_input(out, inputs)) {
+                throw PngError(out.string() + ": is " + input->string() +
+                               ", which the editor reads; write elsewhere (nothing was written)");
+            }
+        };
         std::string title, rects_written;
         int frames_to_draw = 3;  // ImGui settles hover and layout over a few frames
         bool running = true;
@@ -625,6 +638,7 @@ int run_editor(const EditOptions& options) {
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             if (window_shot) {
                 try {
+                    refuse_inputs(*window_shot, true);
                     write_png(*window_shot, read_window(fb_width, fb_height));
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
@@ -742,9 +756,17 @@ int run_editor(const EditOptions& options) {
                 frames_to_draw = 3;
             }
             if (commands.save) {
+                std::string reads;
+                try {
+                    refuse_inputs(*commands.save, false);
+                } catch (const PngError& e) {
+                    reads = e.what();
+                }
                 if (!can_save_in_place(*commands.save)) {
                     editor.failed(commands.save->string() + ": cannot save: a built-in preset or a PNG; "
                                   "choose a file in your preset folder");
+                } else if (!reads.empty()) {
+                    editor.failed(reads);
                 } else if (auto problem = save_scene(*commands.save, editor.scene(), open_file)) {
                     editor.failed(*problem);
                 } else {
@@ -761,8 +783,10 @@ int run_editor(const EditOptions& options) {
                                                              obj_mesh ? &*obj_mesh : nullptr);
                     const std::string name = editor.file() ? editor.file()->stem().string() : "untitled";
                     const ShotSettings settings{commands.screenshot->width, commands.screenshot->height,
-                                                editor.obj() ? editor.obj()->string() : std::string(),
+                                                editor.obj() ? std::filesystem::absolute(*editor.obj()).lexically_normal().string()
+                                                             : std::string(),
                                                 info.renderer, info.version};
+                    refuse_inputs(commands.screenshot->path, true);
                     write_png(commands.screenshot->path, shot, shot_text(name, editor.scene(), settings));
                     editor.info("screenshot " + commands.screenshot->path.string());
                 } catch (const std::exception& e) {
@@ -772,6 +796,7 @@ int run_editor(const EditOptions& options) {
             if (diff_shot) {
                 try {
                     if (!ab.diff_image()) throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
+                    refuse_inputs(*diff_shot, true);
                     write_png(*diff_shot, *ab.diff_image());
                 } catch (const PngError& e) {
                     editor.failed(e.what());
