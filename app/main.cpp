@@ -7,7 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <exception>
 #include <iostream>
+#include <new>
 
 int main(int argc, char** argv) {
     CLI::App app{"phonglab: tweak Phong materials and lights, and prove what they look like.\n"
@@ -34,12 +36,43 @@ int main(int argc, char** argv) {
         std::cerr << "phonglab: " << e.what() << " (see phonglab --help)\n";
         return 2;
     }
-    if (render->parsed()) return phonglab::run_render(render_options);
-    if (diff->parsed()) return phonglab::run_diff(diff_options);
-    if (bench->parsed()) return phonglab::run_bench(bench_options);
-    if (preset_commands.export_command->parsed()) return phonglab::run_export(preset_options);
-    if (preset_commands.import_command->parsed()) return phonglab::run_import(preset_options);
-    if (preset_commands.presets_command->parsed()) return phonglab::run_list_presets();
-    (void)edit;
-    return phonglab::run_editor(edit_options);
+    // No exception leaves main: each command reports its own failures (exit 2 for bad input,
+    // 1 for GL); anything that still escapes one is a bug or the machine running out of memory,
+    // and ends as exit 1 with one line, never as std::terminate's abort (134).
+    const char* command = "phonglab edit";
+    try {
+        if (render->parsed()) {
+            command = "phonglab render";
+            return phonglab::run_render(render_options);
+        }
+        if (diff->parsed()) {
+            command = "phonglab diff";
+            return phonglab::run_diff(diff_options);
+        }
+        if (bench->parsed()) {
+            command = "phonglab bench";
+            return phonglab::run_bench(bench_options);
+        }
+        if (preset_commands.export_command->parsed()) {
+            command = "phonglab export";
+            return phonglab::run_export(preset_options);
+        }
+        if (preset_commands.import_command->parsed()) {
+            command = "phonglab import";
+            return phonglab::run_import(preset_options);
+        }
+        if (preset_commands.presets_command->parsed()) {
+            command = "phonglab presets";
+            return phonglab::run_list_presets();
+        }
+        (void)edit;
+        return phonglab::run_editor(edit_options);
+    } catch (const std::bad_alloc&) {
+        std::cerr << command << ": out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << command << ": internal error: " << e.what() << '\n';
+    } catch (...) {
+        std::cerr << command << ": internal error (an unknown exception)\n";
+    }
+    return 1;
 }
