@@ -609,6 +609,11 @@ void PhongRenderer::build_pending() {
 void PhongRenderer::set_source_hook(SourceHook hook) {
     source_hook_ = std::move(hook);
     failed_programs_.clear();  // what failed may have failed because of the hook
+    // The programs built so far (the default scene's, from the constructor) were built without
+    // it: drop them, so that every program drawn from now on is the hook's.
+    programs_.clear();
+    program_order_.clear();
+    speed_checked_.clear();
 }
 
 }  // namespace phonglab::gl

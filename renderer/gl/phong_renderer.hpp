@@ -54,8 +54,8 @@ public:
     // target. With deferral on (the editor), such a feature set is drawn by the generic program.
     //
     // Fault injection, for tests: `hook` edits the source of each stage of every phong program
-    // compiled from now on (programs already built are kept); empty: none. Setting it forgets
-    // earlier failures.
+    // compiled from now on; empty: none. Setting it drops the programs already built (they are
+    // built again, with the hook, when next drawn) and forgets earlier failures.
     using SourceHook = std::function<void(std::string& source, const std::string& stage_name)>;
     void set_source_hook(SourceHook hook);
     // Programs compiled so far, and held now.
