@@ -59,6 +59,7 @@ phonglab_add_test(test_renderer_core
     renderer/test_reference_renderer.cpp
     renderer/test_image_diff.cpp
     renderer/test_bench_report.cpp
+    renderer/test_file_safety.cpp
   LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS pure)
 
@@ -99,7 +100,7 @@ phonglab_add_test(test_ui
   LABELS pure)
 
 phonglab_add_test(test_cli
-  SOURCES app/test_render_cli.cpp app/test_diff_cli.cpp
+  SOURCES app/test_render_cli.cpp app/test_diff_cli.cpp app/test_file_safety_cli.cpp
   LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")

@@ -1,0 +1,228 @@
+// The file-safety units: the one opening path (renderer/file_read.hpp), file identity, the
+// interrupt clean-up of atomic writes (renderer/atomic_file.hpp) and printable_field
+// (renderer/utf8.hpp).
+#include "renderer/atomic_file.hpp"
+#include "renderer/file_read.hpp"
+#include "renderer/utf8.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <future>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using namespace phonglab;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+class FileSafety : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string tmpl = (fs::temp_directory_path() / "phonglab-file-safety-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
+        dir_ = tmpl;
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir_, ec);
+    }
+    fs::path dir_;
+};
+
+// Runs `open` on a thread and fails (instead of hanging the suite) if it takes over 5 s.
+template <class F>
+auto within_5s(F&& f) {
+    auto future = std::async(std::launch::async, std::forward<F>(f));
+    if (future.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
+        ADD_FAILURE() << "did not return within 5 s (it waits on the file)";
+        std::_Exit(1);  // the thread is stuck in open() or read(): nothing else can end it
+    }
+    return future.get();
+}
+
+}  // namespace
+
+TEST_F(FileSafety, AFifoIsRefusedAtOnceWithoutWaitingForAWriter) {
+    const fs::path fifo = dir_ / "preset.json";
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
+    const FileBytes result = within_5s([&] { return read_regular_file(fifo, 1 << 20, "presets"); });
+    EXPECT_FALSE(result.bytes);
+    EXPECT_EQ(result.error, "is a FIFO (named pipe), not a regular file");
+}
+
+TEST_F(FileSafety, DevicesAndFoldersAreRefusedBeforeAnythingIsRead) {
+    FileBytes zero = within_5s([] { return read_regular_file("/dev/zero", 1 << 20, "presets"); });
+    EXPECT_EQ(zero.error, "is a character device, not a regular file");
+    FileBytes folder = read_regular_file(dir_, 1 << 20, "presets");
+    EXPECT_EQ(folder.error, "is a directory, not a regular file");
+    FileBytes missing = read_regular_file(dir_ / "nope.json", 1 << 20, "presets");
+    EXPECT_EQ(missing.error, "no such file");
+    FileBytes under_a_file = read_regular_file(dir_ / "nope.json" / "x", 1 << 20, "presets");
+    EXPECT_EQ(under_a_file.error, "no such file");
+    write_text(dir_ / "plain", "x");
+    FileBytes through_a_file = read_regular_file(dir_ / "plain" / "x", 1 << 20, "presets");
+    EXPECT_EQ(through_a_file.error, "no such file (a part of the path is not a folder)");
+    EXPECT_EQ(read_regular_file("", 10, "presets").error, "no file name given");
+}
+
+TEST_F(FileSafety, TheSizeLimitIsCheckedByStatBeforeReading) {
+    // A sparse file of 600 MiB: refused by its size, without reading (or allocating) any of it.
+    const fs::path big = dir_ / "big.png";
+    {
+        const int fd = ::open(big.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        ASSERT_GE(fd, 0);
+        ASSERT_EQ(::ftruncate(fd, off_t{600} << 20), 0);
+        ::close(fd);
+    }
+    InputFile file = InputFile::open(big, std::uintmax_t{512} << 20, "textures");
+    EXPECT_FALSE(file.is_open());
+    EXPECT_EQ(file.error(), "the file is 629145600 bytes, over the 536870912-byte limit for textures");
+
+    write_text(dir_ / "ten", "0123456789");
+    EXPECT_EQ(read_regular_file(dir_ / "ten", 10, "tests").bytes.value_or("?"), "0123456789");
+    EXPECT_EQ(read_regular_file(dir_ / "ten", 9, "tests").error,
+              "the file is 10 bytes, over the 9-byte limit for tests");
+}
+
+TEST_F(FileSafety, AReadStopsPastTheLimitWhenTheFileGrowsAfterItWasOpened) {
+    write_text(dir_ / "growing", "abc");
+    InputFile file = InputFile::open(dir_ / "growing", 5, "tests");
+    ASSERT_TRUE(file.is_open()) << file.error();
+    {
+        std::ofstream more(dir_ / "growing", std::ios::app);
+        more << "defghij";
+    }
+    EXPECT_FALSE(file.read_all());
+    EXPECT_NE(file.error().find("over the 5-byte limit for tests (and growing)"), std::string::npos) << file.error();
+}
+
+TEST_F(FileSafety, SameFileSeesThroughLinksAndSpellings) {
+    write_text(dir_ / "a.json", "{}");
+    write_text(dir_ / "b.json", "{}");
+    fs::create_symlink(dir_ / "a.json", dir_ / "link.json");
+    fs::create_hard_link(dir_ / "a.json", dir_ / "hard.json");
+    EXPECT_TRUE(same_file(dir_ / "a.json", dir_ / "link.json"));
+    EXPECT_TRUE(same_file(dir_ / "a.json", dir_ / "hard.json"));
+    EXPECT_TRUE(same_file(dir_ / "a.json", dir_ / "." / "a.json"));
+    EXPECT_TRUE(same_file(dir_ / "a.json", dir_ / ".." / dir_.filename() / "a.json"));
+    EXPECT_FALSE(same_file(dir_ / "a.json", dir_ / "b.json"));
+    EXPECT_FALSE(same_file(dir_ / "a.json", dir_ / "missing.json"));
+
+    const fs::path inputs[] = {dir_ / "b.json", dir_ / "a.json"};
+    EXPECT_EQ(replaced_input(dir_ / "link.json", inputs).value_or(""), dir_ / "a.json");
+    EXPECT_FALSE(replaced_input(dir_ / "new.json", inputs));
+}
+
+// The interrupt clean-up: a write interrupted between writing its temporary file and renaming
+// it leaves the old file byte-identical and no temporary file, and the process still ends by
+// the signal. Each case runs in a child process (the signal ends it).
+namespace {
+
+struct Interrupted {
+    bool signalled = false;
+    int signal = 0;
+    int exit_code = -1;
+};
+
+Interrupted write_and_raise(const fs::path& target, int signal_number, bool ignore_first) {
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        if (ignore_first) std::signal(signal_number, SIG_IGN);
+        set_write_fault_hook([signal_number](WriteStep step) {
+            if (step == WriteStep::Rename) std::raise(signal_number);
+            return 0;
+        });
+        const auto failure = write_file_atomically(target, "the new text\n");
+        ::_exit(failure ? 3 : 0);
+    }
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    Interrupted result;
+    result.signalled = WIFSIGNALED(status);
+    if (result.signalled) result.signal = WTERMSIG(status);
+    if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+    return result;
+}
+
+}  // namespace
+
+TEST_F(FileSafety, AnInterruptedWriteLeavesNoTemporaryFileAndTheOldFileIntact) {
+    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+        SCOPED_TRACE(strsignal(signal_number));
+        write_text(dir_ / "gold.json", "the old text\n");
+        const Interrupted r = write_and_raise(dir_ / "gold.json", signal_number, false);
+        EXPECT_TRUE(r.signalled) << "exit " << r.exit_code;
+        EXPECT_EQ(r.signal, signal_number);
+        EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+        EXPECT_EQ(read_text(dir_ / "gold.json"), "the old text\n");
+    }
+}
+
+TEST_F(FileSafety, AnIgnoredSignalStaysIgnoredAndTheWriteCompletes) {
+    // As under nohup: SIGHUP ignored before the first write.
+    write_text(dir_ / "gold.json", "the old text\n");
+    const Interrupted r = write_and_raise(dir_ / "gold.json", SIGHUP, true);
+    EXPECT_FALSE(r.signalled);
+    EXPECT_EQ(r.exit_code, 0);
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+    EXPECT_EQ(read_text(dir_ / "gold.json"), "the new text\n");
+}
+
+TEST(AtomicTempNames, AreRecognisedSoThatListingsSkipThem) {
+    EXPECT_TRUE(is_atomic_temp_name(".gold.json.tmp-123-0"));
+    EXPECT_TRUE(is_atomic_temp_name(".shot.png.tmp-99999-12"));
+    EXPECT_FALSE(is_atomic_temp_name("gold.json"));
+    EXPECT_FALSE(is_atomic_temp_name(".gold.json"));
+    EXPECT_FALSE(is_atomic_temp_name("gold.json.tmp-123-0"));
+    EXPECT_FALSE(is_atomic_temp_name(".gold.json.tmp-12a-0"));
+    EXPECT_FALSE(is_atomic_temp_name(".gold.json.tmp-123-"));
+    EXPECT_FALSE(is_atomic_temp_name(".tmp-1-2"));
+}
+
+TEST(PrintableField, EscapesControlBytesAndInvalidUtf8AndCutsLongFields) {
+    EXPECT_EQ(printable_field("gold"), "gold");
+    EXPECT_EQ(printable_field("caf\xC3\xA9 \xE6\x97\xA5"), "caf\xC3\xA9 \xE6\x97\xA5");  // kept as is
+    EXPECT_EQ(printable_field("\x1b]0;pwned\x07"), "\\x1b]0;pwned\\x07");
+    EXPECT_EQ(printable_field("a\nb\tc\x7f"), "a\\x0ab\\x09c\\x7f");
+    EXPECT_EQ(printable_field("Latin-1 \xE9t\xE9"), "Latin-1 \\xe9t\\xe9");
+    EXPECT_EQ(printable_field("\xC0\xAF"), "\\xc0\\xaf");            // overlong
+    EXPECT_EQ(printable_field("\xED\xA0\x80"), "\\xed\\xa0\\x80");    // a surrogate
+    EXPECT_EQ(printable_field(std::string("a\0b", 3)), "a\\x00b");
+    const std::string huge(10'000'000, 'k');
+    const std::string cut = printable_field(huge, 60);
+    EXPECT_EQ(cut, std::string(60, 'k') + "... (10000000 bytes)");
+    // Cut between characters, never inside one.
+    EXPECT_EQ(printable_field("ab\xC3\xA9", 3), "ab... (4 bytes)");
+}
