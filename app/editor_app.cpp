@@ -142,10 +142,10 @@ struct WindowGeometry {
 
 WindowGeometry load_geometry(const std::filesystem::path& file) {
     WindowGeometry g;
-    std::ifstream in(file);
-    if (!in) return g;
+    const FileBytes text = read_regular_file(file, std::uintmax_t{1} << 20, "window settings");
+    if (!text.bytes) return g;
     try {
-        const auto json = nlohmann::json::parse(in);
+        const auto json = nlohmann::json::parse(*text.bytes);
         g.width = std::clamp(json.value("width", g.width), 320, 8192);
         g.height = std::clamp(json.value("height", g.height), 240, 8192);
         if (const auto q = json.find("quality"); q != json.end() && q->is_object()) {
@@ -409,7 +409,10 @@ int run_editor(const EditOptions& options) {
                                       options.script.empty());
                 autosave.hold(true);
             } else {
-                editor.info(std::get<std::string>(*found));
+                // A recovery file that cannot be read (damaged, a FIFO, too big) is left exactly as
+                // it is: never written over, never removed at exit. This run keeps no recovery.
+                editor.info(std::get<std::string>(*found) + "; left as it is, and this run keeps no recovery file");
+                autosave.hold(true);
             }
         }
         // The open file as it is on disk, to notice another program changing it.

@@ -1,5 +1,6 @@
 #include "app/editor_script.hpp"
 
+#include "renderer/file_read.hpp"
 #include "renderer/params.hpp"
 #include "renderer/process_memory.hpp"
 
@@ -105,8 +106,9 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
 
 std::optional<std::string> EditorScript::load(const std::filesystem::path& path) {
     path_ = path;
-    std::ifstream in(path);
-    if (!in) return path.string() + ": cannot open the script";
+    FileBytes file = read_regular_file(path, kMaxScriptBytes, "editor scripts");
+    if (!file.bytes) return path.string() + ": " + file.error;
+    std::istringstream in(*file.bytes);
     std::string text;
     int number = 0;
     while (std::getline(in, text)) {

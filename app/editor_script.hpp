@@ -28,12 +28,16 @@
 
 #include "ui/editor.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace phonglab {
+
+// The largest script load() reads (a FIFO, a device or a bigger file is refused unread).
+inline constexpr std::uintmax_t kMaxScriptBytes = std::uintmax_t{16} << 20;
 
 class EditorScript {
 public:

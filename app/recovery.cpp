@@ -3,6 +3,7 @@
 #include "app/user_dirs.hpp"
 #include "presets/preset_io.hpp"
 #include "renderer/atomic_file.hpp"
+#include "renderer/file_read.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -99,11 +100,13 @@ std::optional<std::string> write_recovery(const std::filesystem::path& path, con
 
 std::optional<std::variant<Recovery, std::string>> read_recovery(const std::filesystem::path& path) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::variant<Recovery, std::string>(path.string() + ": cannot read the recovery file");
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return parse_recovery(text, path.string());
+    if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return std::nullopt;
+    // Through the one opening path: a FIFO or device put there is refused, never waited on.
+    FileBytes file = read_regular_file(path, kMaxRecoveryBytes, "recovery files");
+    if (!file.bytes) {
+        return std::variant<Recovery, std::string>(path.string() + ": cannot read the recovery file: " + file.error);
+    }
+    return parse_recovery(*file.bytes, path.string());
 }
 
 std::string format_local_time(std::int64_t unix_seconds) {
@@ -123,9 +126,9 @@ FileStamp stamp_file(const std::filesystem::path& path) {
     if (ec) return stamp;
     stamp.mtime = std::filesystem::last_write_time(path, ec);
     if (ec) return stamp;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return stamp;
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    FileBytes file = read_regular_file(path, kMaxStampedBytes, "change detection");
+    if (!file.bytes) return stamp;
+    const std::string& text = *file.bytes;
     stamp.exists = true;
     stamp.size = text.size();
     stamp.hash = fnv1a(text);

@@ -44,6 +44,8 @@ std::variant<Recovery, std::string> parse_recovery(const std::string& text, cons
 // Writes `recovery` to `path` atomically (creating the folder); returns an error message.
 std::optional<std::string> write_recovery(const std::filesystem::path& path, const Recovery& recovery);
 // nullopt: there is no file; else the recovery or why it cannot be read.
+// The largest recovery file read (it holds one canonical preset, at most 1 MiB, and a few fields).
+inline constexpr std::uintmax_t kMaxRecoveryBytes = std::uintmax_t{4} << 20;
 std::optional<std::variant<Recovery, std::string>> read_recovery(const std::filesystem::path& path);
 
 // "2024-05-01 14:03:12", local time.
@@ -57,6 +59,8 @@ struct FileStamp {
     std::filesystem::file_time_type mtime{};
     std::uint64_t hash = 0;
 };
+// Files over kMaxStampedBytes (or not regular files) are stamped as absent: never read whole.
+inline constexpr std::uintmax_t kMaxStampedBytes = std::uintmax_t{64} << 20;
 FileStamp stamp_file(const std::filesystem::path& path);
 // Whether the file's content now differs from `known`: size and mtime first; when they differ,
 // the content hash decides. `known` becomes the current stamp, so one change is reported once. A

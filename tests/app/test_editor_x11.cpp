@@ -21,6 +21,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -377,6 +378,27 @@ TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
     EXPECT_EQ(editor.wait_for(20s), 2);
     EXPECT_NE(read_text(dir_ / "editor.log").find("bad.txt:2: not a number: \"high\""), std::string::npos)
         << read_text(dir_ / "editor.log");
+}
+
+// Every file the editor reads at start-up goes through the one opening path: a FIFO put where
+// the recovery file, the window settings or the script is must be refused at once, not waited on.
+TEST_F(EditorX11, FifosWhereItsOwnFilesBelongNeverHangTheEditor) {
+    fs::create_directories(dir_ / "state/phonglab");
+    fs::create_directories(dir_ / "config/phonglab");
+    ASSERT_EQ(::mkfifo((dir_ / "state/phonglab/recovery.json").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((dir_ / "config/phonglab/window.json").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((dir_ / "script-fifo").c_str(), 0600), 0);
+    Child fifo_script = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script-fifo").string()}, env_,
+                                     dir_ / "script.log", dir_);
+    EXPECT_EQ(fifo_script.wait_for(20s), 2) << read_text(dir_ / "script.log");
+    EXPECT_NE(read_text(dir_ / "script.log").find("is a FIFO (named pipe), not a regular file"), std::string::npos);
+
+    std::ofstream(dir_ / "quit.txt") << "wait 2\nscreenshot shot.png 16x16\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "quit.txt").string()}, env_,
+                                dir_ / "editor.log", dir_);
+    EXPECT_EQ(editor.wait_for(60s), 0) << read_text(dir_ / "editor.log");
+    EXPECT_TRUE(fs::exists(dir_ / "shot.png")) << read_text(dir_ / "editor.log");
+    EXPECT_TRUE(fs::is_fifo(dir_ / "state/phonglab/recovery.json")) << "the FIFO was replaced or removed";
 }
 
 TEST_F(EditorX11, AfterAKillTheNextStartRestoresTheUnsavedSceneExactly) {
