@@ -140,15 +140,18 @@ int run_bench(const BenchOptions& options) {
         std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 512x512, got \"" << options.size << "\"\n";
         return 2;
     }
-    const auto [width, height] = *size;
+    auto [width, height] = *size;
     Scene scene;
     if (!options.preset.empty()) {
-        PresetResult loaded = load_scene_file(options.preset);
+        ShotSettings shot;
+        PresetResult loaded = load_scene_file(options.preset, Scene{}, &shot);
         if (auto* error = std::get_if<PresetError>(&loaded)) {
             std::cerr << "phonglab bench: " << error->message << '\n';
             return 2;
         }
         scene = std::get<Preset>(loaded).scene;
+        // A screenshot's own size, unless --size was given (a default never overrides the file).
+        if (!options.size_given && shot.width > 0 && shot.height > 0) std::tie(width, height) = std::pair{shot.width, shot.height};
     }
     std::vector<Mode> modes = all_modes();
     if (!options.modes.empty()) {

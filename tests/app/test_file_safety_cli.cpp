@@ -156,6 +156,17 @@ TEST_F(FileSafetyCli, AFlagThatWasNotGivenNeverOverridesTheScreenshotsMsaa) {
     EXPECT_FALSE(phonglab::read_png(work_ / "aliased.png").pixels == phonglab::read_png(work_ / "shot.png").pixels);
 }
 
+TEST_F(FileSafetyCli, BenchOfAScreenshotUsesItsSizeUnlessSizeIsGiven) {
+    RunResult r = run({"render", "--size", "16x8", "-o", "shot.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    r = run({"bench", "shot.png", "--frames", "1", "--modes", "fragment/phong/L1", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("\"width\": 16,\n  \"height\": 8,"), std::string::npos) << r.out.substr(0, 300);
+    r = run({"bench", "shot.png", "--size", "8x4", "--frames", "1", "--modes", "fragment/phong/L1", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.out.find("\"width\": 8,\n  \"height\": 4,"), std::string::npos) << r.out.substr(0, 300);
+}
+
 TEST_F(FileSafetyCli, AScreenshotOfAnObjRendersAgainFromAnotherFolder) {
     fs::create_directory(work_ / "models");
     fs::create_directory(work_ / "elsewhere");
