@@ -1,9 +1,13 @@
 #include "renderer/png_io.hpp"
 
+#include "tests/renderer/child_with_deadline.hpp"
+#include "tests/renderer/png_chunks.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -15,8 +19,14 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+namespace chunks = phonglab::png_chunks;
+namespace child = phonglab::testing_child;
 using phonglab::Image;
 using phonglab::kMaxPngSide;
+using phonglab::kMaxPngTextBytes;
+using phonglab::kMaxPngTextChunkBytes;
+using phonglab::min_png_file_bytes;
 using phonglab::PngError;
 using phonglab::PngText;
 using phonglab::read_png;
@@ -464,6 +474,155 @@ TEST_F(PngIoTest, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
                                           " pixels a side)";
         expect_png_error([&] { read_png(huge); }, huge, why);
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Files that are not regular files, and files that claim more than they hold: refused at once.
+// Each read runs in a child with a deadline, so a regression fails instead of hanging the suite
+// (a FIFO blocks an open() for reading until a writer comes) or swelling the test's memory.
+// ---------------------------------------------------------------------------------------------
+
+std::string read_png_error(const fs::path& p) {
+    try {
+        const Image image = read_png(p);
+        return "read " + std::to_string(image.width) + "x" + std::to_string(image.height);
+    } catch (const PngError& e) {
+        return e.what();
+    }
+}
+
+TEST_F(PngIoTest, AFifoIsRefusedWithoutBlocking) {
+    const fs::path p = dir_ / "pipe.png";
+    ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
+    const child::Outcome outcome = child::run([&] { return read_png_error(p); }, 5s);
+    ASSERT_TRUE(outcome.finished) << "read_png blocked on a FIFO: " << outcome.text;
+    EXPECT_EQ(outcome.text, p.string() + ": is a FIFO (named pipe), not a regular file");
+}
+
+TEST_F(PngIoTest, ACharacterDeviceIsRefusedWithoutReadingIt) {
+    const child::Outcome outcome = child::run([&] { return read_png_error("/dev/zero"); }, 5s);
+    ASSERT_TRUE(outcome.finished) << outcome.text;
+    EXPECT_EQ(outcome.text, "/dev/zero: is a character device, not a regular file");
+}
+
+// The IHDR of a 4x4 picture rewritten to claim 16384 x 16384 (CRC mended): the 1 GiB buffer for
+// that picture must not be allocated (zero-filled) for a file of a few hundred bytes.
+TEST_F(PngIoTest, AHeaderClaimingMoreThanTheFileCanHoldIsRefusedBeforeAllocating) {
+    const fs::path good = dir_ / "good.png";
+    write_png(good, noisy_image(4, 4), {{"Comment", std::string(1600, 'y')}});
+    std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(good));
+    ASSERT_EQ(parts.front().type, "IHDR");
+    for (int i = 0; i < 4; ++i) {
+        parts.front().data[std::size_t(i)] = std::uint8_t(16384u >> (24 - 8 * i));
+        parts.front().data[std::size_t(4 + i)] = std::uint8_t(16384u >> (24 - 8 * i));
+    }
+    const fs::path forged = dir_ / "forged.png";
+    chunks::write_file(forged, chunks::join(parts));
+    const std::uintmax_t size = fs::file_size(forged);
+    ASSERT_LT(size, 2000u);
+    const child::Outcome outcome = child::run([&] { return read_png_error(forged); }, 5s);
+    ASSERT_TRUE(outcome.finished) << outcome.text;
+    EXPECT_EQ(outcome.text, forged.string() +
+                                ": truncated or corrupt PNG: the header claims 16384x16384 pixels, which take at "
+                                "least 1040463 bytes even at deflate's best ratio (1032:1), but the file is " +
+                                std::to_string(size) + " bytes");
+    EXPECT_LT(outcome.peak_growth_kib, 64 * 1024) << "the claimed picture was allocated";
+    EXPECT_LT(outcome.seconds, 1.0);
+}
+
+// The bound with numbers: the image data of a 16384 x 16384 RGBA picture is 16384 rows of a
+// filter byte and 65536 bytes, 1,073,758,208 bytes; at 1032:1 that is 1,040,463 bytes. Measured
+// (not in a test: 18 s and 2 GiB): write_png() of a solid 16384 x 16384 picture, libpng at level
+// 6, is 1,095,571 bytes; zlib at level 9 compresses the same filtered rows to 1,071,231 bytes.
+// Both are above the bound, as every valid file is.
+TEST(PngBound, IsTheImageDataAtDeflatesBestRatio) {
+    EXPECT_EQ(min_png_file_bytes(16384, 16384, 32), 1040463u);
+    EXPECT_LT(min_png_file_bytes(16384, 16384, 32), 1071231u);
+    EXPECT_EQ(min_png_file_bytes(4096, 4096, 32), (4096u + 4096u * 4096u * 4u) / 1032u);
+    EXPECT_EQ(min_png_file_bytes(1, 1, 1), 0u);
+    EXPECT_EQ(min_png_file_bytes(16384, 16384, 1), (16384u + 16384u * 16384u / 8u) / 1032u);
+    EXPECT_EQ(min_png_file_bytes(0xffffffffu, 0xffffffffu, 64), UINTMAX_MAX / 1032);  // saturates
+}
+
+// A real, highly compressible picture as libpng writes it passes the bound and reads back.
+TEST_F(PngIoTest, ASolidPictureAsLibpngWritesItIsWithinTheBound) {
+    Image solid(4096, 4096);
+    for (std::size_t i = 0; i < solid.pixels.size(); i += 4) {
+        solid.pixels[i] = 200;
+        solid.pixels[i + 1] = 120;
+        solid.pixels[i + 2] = 40;
+        solid.pixels[i + 3] = 255;
+    }
+    const fs::path p = dir_ / "solid.png";
+    write_png(p, solid);
+    EXPECT_GT(fs::file_size(p), min_png_file_bytes(4096, 4096, 32));  // 75,737 > 65,031 bytes
+    EXPECT_TRUE(read_png(p) == solid);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Text chunks: held to kMaxPngTextBytes, and those libpng drops are said
+// ---------------------------------------------------------------------------------------------
+
+TEST_F(PngIoTest, ATextChunkLibpngDroppedIsReportedAndLeftOut) {
+    const fs::path good = dir_ / "good.png";
+    write_png(good, asymmetric_image(5, 3), {{"Comment", "kept"}, {"Title", "a title"}});
+    std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(good));
+    chunks::Chunk* title = chunks::find_text(parts, "Title");
+    ASSERT_NE(title, nullptr);
+    title->data.back() ^= 0x20;  // the CRC left as it was
+    title->keep_crc = true;
+    const fs::path bad = dir_ / "bad.png";
+    chunks::write_file(bad, chunks::join(parts));
+    PngText text;
+    std::vector<std::string> dropped{"stale"};
+    EXPECT_EQ(read_png(bad, &text, &dropped), asymmetric_image(5, 3));
+    EXPECT_EQ(text, (PngText{{"Comment", "kept"}}));
+    EXPECT_EQ(dropped, std::vector<std::string>{"tEXt \"Title\": CRC error"});
+}
+
+TEST_F(PngIoTest, WarningsAboutOtherChunksAreNotDroppedText) {
+    const fs::path good = dir_ / "good.png";
+    write_png(good, asymmetric_image(5, 3), {{"Comment", "kept"}});
+    std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(good));
+    chunks::Chunk unknown{"prVt", {1, 2, 3}};  // an unknown ancillary chunk with a bad CRC
+    unknown.keep_crc = true;
+    unknown.crc = 0;
+    parts.insert(parts.begin() + 1, unknown);
+    const fs::path p = dir_ / "unknown.png";
+    chunks::write_file(p, chunks::join(parts));
+    PngText text;
+    std::vector<std::string> dropped;
+    EXPECT_EQ(read_png(p, &text, &dropped), asymmetric_image(5, 3));
+    EXPECT_EQ(text, (PngText{{"Comment", "kept"}}));
+    EXPECT_TRUE(dropped.empty()) << dropped.front();
+}
+
+TEST_F(PngIoTest, TextIsHeldToTheLimit) {
+    const std::string at_limit(kMaxPngTextBytes, 'a');
+    const std::string over_limit(kMaxPngTextBytes + 100, 'b');  // a chunk within kMaxPngTextChunkBytes
+    const fs::path p = dir_ / "limit.png";
+    write_png(p, asymmetric_image(2, 2), {{"at", at_limit}, {"over", over_limit}});
+    PngText text;
+    std::vector<std::string> dropped;
+    read_png(p, &text, &dropped);
+    EXPECT_EQ(text.size(), 1u);
+    EXPECT_TRUE(text["at"] == at_limit);
+    EXPECT_EQ(dropped, std::vector<std::string>{"tEXt \"over\": 1048676 bytes of text, over the 1048576-byte limit"});
+}
+
+// A text chunk too large to be read is refused when its length is read, before libpng
+// allocates it (libpng 1.6.39 only warns, "chunk data is too large", then reads it whole).
+TEST_F(PngIoTest, ATextChunkTooLargeToReadIsRefusedUnread) {
+    const fs::path p = dir_ / "huge-text.png";
+    write_png(p, asymmetric_image(2, 2), {{"Comment", std::string(std::size_t{4} << 20, 'c')}});
+    const std::string chunk = std::to_string(std::string("Comment").size() + 1 + (std::size_t{4} << 20));
+    const child::Outcome outcome = child::run([&] { return read_png_error(p); }, 5s);
+    ASSERT_TRUE(outcome.finished) << outcome.text;
+    EXPECT_EQ(outcome.text, p.string() + ": a tEXt chunk of " + chunk + " bytes, over the " +
+                                std::to_string(kMaxPngTextChunkBytes) +
+                                "-byte limit for PNG text chunks (1048576 bytes of text and room for its keyword); "
+                                "not read");
+    EXPECT_LT(outcome.peak_growth_kib, 2 * 1024) << "the chunk was read";
 }
 
 TEST(ImageSize, WidthTimesHeightTimesFourCannotOverflow) {
