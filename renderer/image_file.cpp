@@ -1,68 +1,36 @@
 #include "renderer/image_file.hpp"
 
+#include "renderer/file_read.hpp"
+
 #include <stb_image.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cstddef>
-#include <cstdio>
 #include <memory>
 #include <string>
 #include <system_error>
 #include <utility>
-#include <vector>
+
+#include <sys/stat.h>
 
 namespace phonglab {
 namespace {
 
 std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
 
-struct FileCloser {
-    void operator()(std::FILE* fp) const { std::fclose(fp); }
-};
-
 struct StbiFree {
     void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
 };
 
-// The whole file, or why not. Read in chunks up to one byte past the limit, so a file that
-// does not say its size (a pipe, a device) cannot run away either.
-struct FileBytes {
-    std::vector<stbi_uc> bytes;
-    std::string error;
-};
-
-FileBytes read_file(const std::filesystem::path& path) {
-    FileBytes result;
-    errno = 0;
-    const std::unique_ptr<std::FILE, FileCloser> file{std::fopen(path.c_str(), "rb")};
-    if (!file) {
-        result.error = "cannot open: " + errno_text(errno != 0 ? errno : EIO);
-        return result;
-    }
-    constexpr std::size_t kChunk = std::size_t{1} << 20U;
-    std::size_t size = 0;
-    for (;;) {
-        const std::size_t want = std::min(kChunk, kMaxImageFileBytes + 1 - size);
-        result.bytes.resize(size + want);
-        const std::size_t got = std::fread(result.bytes.data() + size, 1, want, file.get());
-        size += got;
-        if (got < want) {
-            if (std::ferror(file.get())) {
-                result.error = "cannot read: " + errno_text(errno != 0 ? errno : EIO);
-                return result;
-            }
-            break;  // end of file
-        }
-        if (size > kMaxImageFileBytes) {
-            result.error = "is too large: more than " +
-                           std::to_string(kMaxImageFileBytes >> 20U) + " MiB";
-            return result;
-        }
-    }
-    result.bytes.resize(size);
-    return result;
+// The whole file, or why not: through InputFile, which refuses a FIFO or a device at once and a
+// file over kMaxImageFileBytes by its size, before reading. A missing file and a folder keep the
+// words texture messages have always had ("cannot open: No such file or directory").
+FileBytes read_texture_file(const std::filesystem::path& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0) return FileBytes{std::nullopt, "cannot open: " + errno_text(errno)};
+    if (S_ISDIR(st.st_mode)) return FileBytes{std::nullopt, "is a directory"};
+    return read_regular_file(path, kMaxImageFileBytes, "textures");
 }
 
 }  // namespace
@@ -75,14 +43,13 @@ ImageFileResult load_image_file(const std::filesystem::path& path) {
         return result;
     };
 
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return fail("is a directory");
-    FileBytes file = read_file(path);
-    if (!file.error.empty()) return fail(file.error);
-    if (file.bytes.empty()) return fail("is empty");
-    // The chunked read stops one byte past kMaxImageFileBytes (512 MiB < INT_MAX).
+    const FileBytes file = read_texture_file(path);
+    if (!file.bytes) return fail(file.error);
+    if (file.bytes->empty()) return fail("is empty");
+    // InputFile reads at most kMaxImageFileBytes (512 MiB < INT_MAX).
     static_assert(kMaxImageFileBytes < static_cast<std::size_t>(INT_MAX));
-    const int length = static_cast<int>(file.bytes.size());
+    const int length = static_cast<int>(file.bytes->size());
+    const auto* data = reinterpret_cast<const stbi_uc*>(file.bytes->data());
 
     // The header first, so a huge picture is refused before anything is allocated for it.
     int width = 0;
@@ -92,7 +59,7 @@ ImageFileResult load_image_file(const std::filesystem::path& path) {
         const char* text = stbi_failure_reason();
         return std::string{text != nullptr ? text : "unknown error"};
     };
-    if (stbi_info_from_memory(file.bytes.data(), length, &width, &height, &channels) == 0) {
+    if (stbi_info_from_memory(data, length, &width, &height, &channels) == 0) {
         return fail("not an image stb_image can read: " + reason());
     }
     if (width > kMaxImageFileSide || height > kMaxImageFileSide) {
@@ -101,7 +68,7 @@ ImageFileResult load_image_file(const std::filesystem::path& path) {
     }
 
     const std::unique_ptr<stbi_uc, StbiFree> pixels{stbi_load_from_memory(
-        file.bytes.data(), length, &width, &height, &channels, STBI_rgb_alpha)};
+        data, length, &width, &height, &channels, STBI_rgb_alpha)};
     if (!pixels) return fail("not an image stb_image can read: " + reason());
 
     Image image;

@@ -14,7 +14,8 @@ namespace phonglab {
 
 inline constexpr int kMaxImageFileSide = 8192;
 // Bigger than any file a kMaxImageFileSide-square picture needs in the formats above (an
-// uncompressed 8192 x 8192 RGBA BMP or TGA is 256 MiB); also stops reading endless files.
+// uncompressed 8192 x 8192 RGBA BMP or TGA is 256 MiB). A bigger file is refused by its size,
+// before a byte of it is read.
 inline constexpr std::size_t kMaxImageFileBytes = std::size_t{512} << 20U;
 
 struct ImageFileResult {
@@ -22,11 +23,16 @@ struct ImageFileResult {
     std::string error;           // empty on success; else "<path>: <what>"
 };
 
-// Reads and decodes the whole file. Errors, each "<path>: <what>":
-//   "is a directory", "cannot open: <strerror>", "cannot read: <strerror>", "is empty",
-//   "is too large: more than 512 MiB" (the file),
+// Opens the file through InputFile (renderer/file_read.hpp), reads it whole and decodes it.
+// Errors, each "<path>: <what>":
+//   "cannot open: <strerror>", "is a directory",
+//   "is a FIFO (named pipe), not a regular file" (and the like for devices and sockets: refused
+//   at once, without waiting for a writer or reading the device),
+//   "the file is <N> bytes, over the 536870912-byte limit for textures" (by the file's size,
+//   before reading), "read error: <strerror>", "is empty",
 //   "not an image stb_image can read: <stbi_failure_reason()>",
-//   "is too large: <W>x<H> (at most 8192 a side)" (the picture).
+//   "is too large: <W>x<H> (at most 8192 a side)" (the picture, from its header, before it is
+//   decoded).
 ImageFileResult load_image_file(const std::filesystem::path& path);
 
 }  // namespace phonglab

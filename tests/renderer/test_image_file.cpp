@@ -2,8 +2,11 @@
 
 #include "renderer/png_io.hpp"
 
+#include "tests/renderer/child_with_deadline.hpp"
+
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -11,10 +14,15 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace std::chrono_literals;
 
 // A file in the test's temporary folder, removed when the test ends.
 class TempFile {
@@ -127,6 +135,46 @@ TEST(ImageFile, MissingFile) {
 TEST(ImageFile, Directory) {
     const fs::path dir = fs::path{::testing::TempDir()};
     expect_error(dir, "is a directory");
+}
+
+// Each of these runs in a child with a deadline: a FIFO blocks an open() for reading until a
+// writer comes, and reading /dev/zero or a file over the limit takes seconds and a buffer of the
+// limit's size; a regression fails the test instead of hanging it or swelling its memory.
+std::string load_error(const fs::path& path) {
+    const ImageFileResult result = load_image_file(path);
+    return result.image ? "loaded" : result.error;
+}
+
+TEST(ImageFile, AFifoIsRefusedWithoutBlocking) {
+    const TempFile file{"pipe.png"};
+    ASSERT_EQ(::mkfifo(file.path().c_str(), 0600), 0);
+    const testing_child::Outcome outcome = testing_child::run([&] { return load_error(file.path()); }, 5s);
+    ASSERT_TRUE(outcome.finished) << "load_image_file blocked on a FIFO: " << outcome.text;
+    EXPECT_EQ(outcome.text, file.path().string() + ": is a FIFO (named pipe), not a regular file");
+}
+
+TEST(ImageFile, ACharacterDeviceIsRefusedWithoutReadingIt) {
+    const testing_child::Outcome outcome = testing_child::run([&] { return load_error("/dev/zero"); }, 5s);
+    ASSERT_TRUE(outcome.finished) << outcome.text;
+    EXPECT_EQ(outcome.text, "/dev/zero: is a character device, not a regular file");
+    EXPECT_LT(outcome.peak_growth_kib, 16 * 1024);
+}
+
+// A sparse file (no disk used) of 600 MiB: refused by its size before a byte is read.
+TEST(ImageFile, AFileOverTheSizeLimitIsRefusedBeforeReading) {
+    const TempFile file{"huge.png"};
+    {
+        const int fd = ::open(file.path().c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+        ASSERT_GE(fd, 0);
+        ASSERT_EQ(::ftruncate(fd, off_t{600} << 20), 0);
+        ::close(fd);
+    }
+    const testing_child::Outcome outcome = testing_child::run([&] { return load_error(file.path()); }, 5s);
+    ASSERT_TRUE(outcome.finished) << outcome.text;
+    EXPECT_EQ(outcome.text, file.path().string() + ": the file is 629145600 bytes, over the 536870912-byte limit "
+                                                   "for textures");
+    EXPECT_LT(outcome.peak_growth_kib, 16 * 1024) << "the file was read";
+    EXPECT_LT(outcome.seconds, 0.5);
 }
 
 TEST(ImageFile, EmptyFile) {
