@@ -1,37 +1,205 @@
 #include "presets/shot_metadata.hpp"
 
+#include "renderer/file_read.hpp"
 #include "renderer/params.hpp"
+#include "renderer/utf8.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
 
 namespace phonglab {
 namespace {
 
 using nlohmann::json;
 
+// phonglab.preset holds a preset: the PNG reader's text limit is the preset file's.
+static_assert(kMaxPngTextBytes == kMaxPresetBytes);
+
 json vec(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 
+// Whether the file begins with the PNG signature. Read through InputFile, so that a FIFO or a
+// device is neither waited on nor read; for those, and for a file that cannot be opened, the
+// answer is no, and load_preset() says why in the words it uses for presets.
 bool is_png(const std::filesystem::path& path) {
-    std::ifstream in(path, std::ios::binary);
+    InputFile file = InputFile::open(path, UINTMAX_MAX, "PNG files");
+    if (!file.is_open()) return false;
     char signature[8] = {};
-    in.read(signature, 8);
+    std::size_t got = 0;
+    while (got < sizeof signature) {
+        const long long n = file.read(signature + got, sizeof signature - got);
+        if (n <= 0) break;
+        got += static_cast<std::size_t>(n);
+    }
     static constexpr char kPng[8] = {'\x89', 'P', 'N', 'G', '\r', '\n', '\x1a', '\n'};
-    return in.gcount() == 8 && std::equal(signature, signature + 8, kPng);
+    return got == sizeof signature && std::equal(signature, signature + 8, kPng);
 }
 
-std::optional<glm::dvec3> read_vec(const json& object, const char* key) {
-    const auto it = object.find(key);
-    if (it == object.end() || !it->is_array() || it->size() != 3) return std::nullopt;
-    glm::dvec3 v;
-    for (int i = 0; i < 3; ++i) {
-        if (!(*it)[std::size_t(i)].is_number()) return std::nullopt;
-        v[i] = (*it)[std::size_t(i)].get<double>();
-    }
-    return v;
+// A value as a message quotes it: a string in quotes, anything else as JSON, each cut and with
+// control bytes escaped (printable_field).
+std::string describe(const json& value) {
+    if (value.is_string()) return "\"" + printable_field(value.get_ref<const std::string&>(), 40) + "\"";
+    return printable_field(value.dump(-1, ' ', false, json::error_handler_t::replace), 40);
 }
+
+// The longest OBJ path a screenshot may name (Linux's PATH_MAX).
+constexpr std::size_t kMaxObjPathBytes = 4096;
+
+// phonglab.render read into `scene` and `settings`. Every field phonglab has written since its
+// first screenshots (size, model, camera, terms, obj) is required; the quality switches, added
+// later, may be missing (the preset's view settings then stand); the GL strings and the
+// phonglab version are informative. A bad value is an error naming the field, never a default;
+// a key this version does not know is a warning, for screenshots from a newer phonglab.
+class RenderChunk {
+public:
+    explicit RenderChunk(std::string where) : where_(std::move(where)) {}
+
+    std::optional<PresetError> read(const std::string& text, Scene& scene, ShotSettings& settings,
+                                    std::vector<std::string>& warnings) const {
+        json render;
+        try {
+            render = json::parse(text);
+        } catch (const json::exception& e) {
+            return PresetError{where_ + "not valid JSON: " + printable_field(e.what(), 300)};
+        }
+        if (!render.is_object()) return PresetError{where_ + "must be a JSON object, got " + describe(render)};
+        try {
+            const json& size = required(render, "", "size");
+            if (!is_size(size)) {
+                fail("/size", "must be [width, height], whole numbers from 1 to " + std::to_string(kMaxImageSide) +
+                                  ", got " + describe(size));
+            }
+            settings.width = size[0].get<int>();
+            settings.height = size[1].get<int>();
+
+            const json& model = object(required(render, "", "model"), "/model");
+            scene.model.rotation_deg = vec3(required(model, "/model", "rotation_deg"), "/model/rotation_deg", 360.0);
+            scene.model.translation = vec3(required(model, "/model", "translation"), "/model/translation", 1000.0);
+            unknown_keys(model, "/model", {"rotation_deg", "translation"}, warnings);
+
+            const json& camera = object(required(render, "", "camera"), "/camera");
+            scene.camera.target = vec3(required(camera, "/camera", "target"), "/camera/target", 1000.0);
+            unknown_keys(camera, "/camera", {"target"}, warnings);
+
+            const json& terms = object(required(render, "", "terms"), "/terms");
+            for (auto [key, target] : {std::pair{"diffuse", &scene.terms.diffuse}, std::pair{"specular", &scene.terms.specular},
+                                       std::pair{"ambient", &scene.terms.ambient}, std::pair{"emissive", &scene.terms.emissive}}) {
+                *target = boolean(required(terms, "/terms", key), std::string("/terms/") + key);
+            }
+            unknown_keys(terms, "/terms", {"diffuse", "specular", "ambient", "emissive"}, warnings);
+
+            for (auto [key, target] : {std::pair{"auto_tessellation", &scene.quality.auto_tessellation},
+                                       std::pair{"exact_sphere", &scene.quality.exact_sphere},
+                                       std::pair{"float_target", &scene.quality.float_target}}) {
+                if (const auto it = render.find(key); it != render.end()) *target = boolean(*it, std::string("/") + key);
+            }
+            if (const auto it = render.find("msaa"); it != render.end()) {
+                if (!it->is_number_integer() || (*it != 1 && *it != 4 && *it != 8)) {
+                    fail("/msaa", "must be 1, 4 or 8, got " + describe(*it));
+                }
+                scene.quality.msaa = it->get<int>();
+            }
+
+            settings.obj = obj_path(required(render, "", "obj"));
+            for (auto [key, target] : {std::pair{"gl_renderer", &settings.gl_renderer},
+                                       std::pair{"gl_version", &settings.gl_version}}) {
+                if (const auto it = render.find(key); it != render.end()) *target = string(*it, std::string("/") + key);
+            }
+            if (const auto it = render.find("phonglab_version"); it != render.end()) (void)string(*it, "/phonglab_version");
+            unknown_keys(render, "", {"size", "model", "camera", "terms", "auto_tessellation", "exact_sphere", "msaa",
+                                      "float_target", "obj", "gl_renderer", "gl_version", "phonglab_version"},
+                         warnings);
+        } catch (const PresetError& error) {
+            return error;
+        }
+        return std::nullopt;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& pointer, const std::string& why) const {
+        throw PresetError{where_ + pointer + ": " + why};
+    }
+
+    const json& required(const json& parent, const std::string& pointer, const char* key) const {
+        const auto it = parent.find(key);
+        if (it == parent.end()) {
+            throw PresetError{where_ + (pointer.empty() ? "" : pointer + ": ") + "missing required key \"" + key + "\""};
+        }
+        return *it;
+    }
+
+    const json& object(const json& value, const std::string& pointer) const {
+        if (!value.is_object()) fail(pointer, "must be an object, got " + describe(value));
+        return value;
+    }
+
+    static bool is_size(const json& size) {
+        if (!size.is_array() || size.size() != 2) return false;
+        return std::all_of(size.begin(), size.end(), [](const json& side) {
+            if (!side.is_number_integer()) return false;
+            if (side.is_number_unsigned()) return side.get<std::uint64_t>() <= std::uint64_t(kMaxImageSide) && side.get<std::uint64_t>() >= 1;
+            const std::int64_t n = side.get<std::int64_t>();
+            return n >= 1 && n <= kMaxImageSide;
+        });
+    }
+
+    glm::dvec3 vec3(const json& value, const std::string& pointer, double bound) const {
+        const std::string rule = "must be an array of 3 finite numbers within +-" + std::to_string(int(bound)) + ", got ";
+        if (!value.is_array() || value.size() != 3) fail(pointer, rule + describe(value));
+        glm::dvec3 v{};
+        for (int k = 0; k < 3; ++k) {
+            const json& component = value[std::size_t(k)];
+            if (!component.is_number()) fail(pointer, rule + describe(value));
+            v[k] = component.get<double>();
+            if (!std::isfinite(v[k]) || std::abs(v[k]) > bound) fail(pointer, rule + describe(value));
+        }
+        return v;
+    }
+
+    bool boolean(const json& value, const std::string& pointer) const {
+        if (!value.is_boolean()) fail(pointer, "must be true or false, got " + describe(value));
+        return value.get<bool>();
+    }
+
+    std::string string(const json& value, const std::string& pointer) const {
+        if (!value.is_string()) fail(pointer, "must be a string, got " + describe(value));
+        return value.get<std::string>();
+    }
+
+    // The OBJ drawn instead of the shape ("" for none). Its path is quoted in messages and
+    // opened: no control bytes (NUL included), no longer than a path can be.
+    std::string obj_path(const json& value) const {
+        if (!value.is_string()) {
+            fail("/obj", "must be a string (an OBJ file path, or \"\" for the scene's shape), got " + describe(value));
+        }
+        const std::string& path = value.get_ref<const std::string&>();
+        if (path.size() > kMaxObjPathBytes) {
+            fail("/obj", "must be a file path of at most " + std::to_string(kMaxObjPathBytes) + " bytes, got " +
+                             std::to_string(path.size()) + " bytes");
+        }
+        for (const char c : path) {
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+                fail("/obj", "a file path cannot hold control characters, got " + describe(value));
+            }
+        }
+        return path;
+    }
+
+    void unknown_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known,
+                      std::vector<std::string>& warnings) const {
+        for (const auto& item : object.items()) {
+            const bool is_known = std::any_of(known.begin(), known.end(), [&](const char* k) { return item.key() == k; });
+            if (!is_known) warnings.push_back(where_ + pointer + "/" + printable_field(item.key(), 60) + ": unknown key, ignored");
+        }
+    }
+
+    std::string where_;  // "<file> [phonglab.render]: "
+};
 
 }  // namespace
 
@@ -66,97 +234,39 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
     if (!is_png(path)) return load_preset(path, base);
     const std::string label = path.string();
     PngText text;
+    std::vector<std::string> dropped;
     try {
-        (void)read_png(path, &text);
+        (void)read_png(path, &text, &dropped);
     } catch (const PngError& e) {
         return PresetError{e.what()};
     }
+    // A text chunk libpng dropped may have been one of phonglab's: never "not a screenshot",
+    // never a screenshot read without it.
+    const std::string damaged = label + ": damaged screenshot metadata: ";
+    if (!dropped.empty()) {
+        const std::size_t more = dropped.size() - 1;
+        return PresetError{damaged + (more == 0 ? "a text chunk was dropped (" + dropped.front() + ")"
+                                                : std::to_string(dropped.size()) + " text chunks were dropped (" +
+                                                      dropped.front() + "; and " + std::to_string(more) + " more)")};
+    }
     const auto preset_chunk = text.find(kShotPresetKey);
-    if (preset_chunk == text.end()) {
+    const auto render_chunk = text.find(kShotRenderKey);
+    if (preset_chunk == text.end() && render_chunk == text.end()) {
         return PresetError{label + ": not a phonglab screenshot (no \"" + kShotPresetKey + "\" text chunk)"};
+    }
+    if (preset_chunk == text.end() || render_chunk == text.end()) {
+        return PresetError{damaged + "no \"" + (preset_chunk == text.end() ? kShotPresetKey : kShotRenderKey) +
+                           "\" text chunk (a phonglab screenshot has both " + kShotPresetKey + " and " +
+                           kShotRenderKey + ")"};
     }
     PresetResult result = parse_preset(preset_chunk->second, label + " [" + kShotPresetKey + "]", base);
     auto* preset = std::get_if<Preset>(&result);
     if (!preset) return result;
-    if (const auto render_chunk = text.find(kShotRenderKey); render_chunk != text.end()) {
-        const std::string where = label + " [" + kShotRenderKey + "]: ";
-        json render;
-        try {
-            render = json::parse(render_chunk->second);
-        } catch (const json::exception& e) {
-            return PresetError{where + "not valid JSON: " + e.what()};
-        }
-        if (!render.is_object()) return PresetError{where + "must be a JSON object"};
-        // Every value is checked: a damaged chunk is an error naming the field, never a crash
-        // and never an out-of-range scene.
-        const auto fail = [&](const std::string& pointer, const std::string& why) {
-            return PresetError{where + pointer + ": " + why};
-        };
-        Scene& scene = preset->scene;
-        const auto vec_at = [&](const json& parent, const char* key, const std::string& pointer,
-                                double bound, glm::dvec3& out) -> std::optional<PresetError> {
-            const auto it = parent.find(key);
-            if (it == parent.end()) return std::nullopt;
-            const std::optional<glm::dvec3> v = read_vec(parent, key);
-            if (!v) return fail(pointer, "must be an array of 3 numbers");
-            for (int k = 0; k < 3; ++k) {
-                if (!std::isfinite((*v)[k]) || std::abs((*v)[k]) > bound) {
-                    return fail(pointer, "each component must be a finite number within +-" + std::to_string(int(bound)));
-                }
-            }
-            out = *v;
-            return std::nullopt;
-        };
-        if (auto model = render.find("model"); model != render.end()) {
-            if (!model->is_object()) return fail("/model", "must be an object");
-            if (auto e = vec_at(*model, "rotation_deg", "/model/rotation_deg", 360.0, scene.model.rotation_deg)) return *e;
-            if (auto e = vec_at(*model, "translation", "/model/translation", 1000.0, scene.model.translation)) return *e;
-        }
-        if (auto camera = render.find("camera"); camera != render.end()) {
-            if (!camera->is_object()) return fail("/camera", "must be an object");
-            if (auto e = vec_at(*camera, "target", "/camera/target", 1000.0, scene.camera.target)) return *e;
-        }
-        if (auto terms = render.find("terms"); terms != render.end()) {
-            if (!terms->is_object()) return fail("/terms", "must be an object");
-            for (auto [key, target] : {std::pair{"diffuse", &scene.terms.diffuse}, std::pair{"specular", &scene.terms.specular},
-                                       std::pair{"ambient", &scene.terms.ambient}, std::pair{"emissive", &scene.terms.emissive}}) {
-                const auto it = terms->find(key);
-                if (it == terms->end()) continue;
-                if (!it->is_boolean()) return fail(std::string("/terms/") + key, "must be true or false");
-                *target = it->get<bool>();
-            }
-        }
-        for (auto [key, target] : {std::pair{"auto_tessellation", &scene.quality.auto_tessellation},
-                                   std::pair{"exact_sphere", &scene.quality.exact_sphere},
-                                   std::pair{"float_target", &scene.quality.float_target}}) {
-            const auto it = render.find(key);
-            if (it == render.end()) continue;
-            if (!it->is_boolean()) return fail(std::string("/") + key, "must be true or false");
-            *target = it->get<bool>();
-        }
-        if (auto it = render.find("msaa"); it != render.end()) {
-            if (!it->is_number_integer() || (*it != 1 && *it != 4 && *it != 8)) return fail("/msaa", "must be 1, 4 or 8");
-            scene.quality.msaa = it->get<int>();
-        }
-        ShotSettings read;
-        if (auto size = render.find("size"); size != render.end()) {
-            if (!size->is_array() || size->size() != 2 || !(*size)[0].is_number_integer() ||
-                !(*size)[1].is_number_integer()) {
-                return fail("/size", "must be [width, height]");
-            }
-            read.width = (*size)[0].get<int>();
-            read.height = (*size)[1].get<int>();
-        }
-        for (auto [key, target] : {std::pair{"obj", &read.obj}, std::pair{"gl_renderer", &read.gl_renderer},
-                                   std::pair{"gl_version", &read.gl_version}}) {
-            const auto it = render.find(key);
-            if (it == render.end()) continue;
-            if (!it->is_string()) return fail(std::string("/") + key, "must be a string");
-            *target = it->get<std::string>();
-        }
-        if (auto problem = validate(scene)) return PresetError{where + *problem};
-        if (settings) *settings = read;
-    }
+    const std::string where = label + " [" + kShotRenderKey + "]: ";
+    ShotSettings read;
+    if (auto error = RenderChunk(where).read(render_chunk->second, preset->scene, read, preset->warnings)) return *error;
+    if (auto problem = validate(preset->scene)) return PresetError{where + *problem};
+    if (settings) *settings = read;
     return result;
 }
 

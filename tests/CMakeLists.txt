@@ -86,6 +86,7 @@ phonglab_add_test(test_presets
     presets/test_preset_migration.cpp
     presets/test_preset_library.cpp
     presets/test_preset_export.cpp
+    presets/test_shot_metadata.cpp
   LIBS phonglab_presets
   LABELS pure)
 target_compile_definitions(test_presets PRIVATE PHONGLAB_PRESET_TESTS_LISTED)
