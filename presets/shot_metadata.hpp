@@ -28,9 +28,18 @@ struct ShotSettings {
 
 PngText shot_text(const std::string& name, const Scene& scene, const ShotSettings& settings);
 
-// Reads a preset file or a phonglab PNG (recognised by its signature). For a PNG, `settings`
-// (when given) receives its size, OBJ and GL strings. Errors name the file; a PNG without
-// phonglab's chunks is an error ("not a phonglab screenshot").
+// Reads a preset file or a phonglab PNG (recognised by its signature, read through InputFile:
+// a FIFO or a device is refused at once, in load_preset()'s words). For a PNG, `settings` (when
+// given, and only on success) receives its size, OBJ and GL strings. Errors name the file:
+//   "not a phonglab screenshot (no "phonglab.preset" text chunk)": a PNG with neither chunk;
+//   "damaged screenshot metadata: ...": a text chunk libpng dropped (a CRC error, compressed
+//     text inflating past kMaxPngTextBytes, more than kMaxPngTextChunks chunks), or only one
+//     of phonglab's two chunks;
+//   "<file> [phonglab.render]: <pointer>: ...": a field of phonglab.render missing or bad. The
+//     size (1 to kMaxImageSide a side), model, camera, terms and OBJ are required, as every
+//     screenshot has them; the quality switches may be missing (the preset's then stand); a
+//     key this version does not know is a warning in the preset's `warnings`.
+// A text chunk over kMaxPngTextChunkBytes is refused unread (renderer/png_io.hpp).
 PresetResult load_scene_file(const std::filesystem::path& path, const Scene& base = Scene{},
                              ShotSettings* settings = nullptr);
 
