@@ -118,8 +118,9 @@ void on_png_warning(png_structp png, png_const_charp message) {
     report_dropped_text(ctx, message != nullptr ? message : "unknown libpng warning");
 }
 
-// A text chunk that ended without libpng keeping it, or saying why (past the chunk cache, libpng
-// skips chunks without a word).
+// Called when the next chunk begins (a PNG ends with IEND, so every text chunk has one after
+// it): a text chunk that ended without libpng keeping it or saying why (past the chunk cache,
+// libpng skips chunks without a word) gets its line too.
 void finish_chunk(PngContext* ctx, png_structp png) noexcept {
     const ChunkTracker& t = ctx->chunks;
     if (t.text && !t.reported && stored_text_chunks(ctx, png) == t.stored_before) {
@@ -538,7 +539,6 @@ Image read_png(const std::filesystem::path& path, PngText* text, std::vector<std
     if (!decode_png_body(rs.png, rs.info, rows.data())) {
         fail(path, corrupt());
     }
-    finish_chunk(&ctx, rs.png);  // the last chunk (IEND) has no chunk after it to finish it
 
     if (text != nullptr) text->clear();
     png_textp chunks = nullptr;
