@@ -53,14 +53,15 @@ constexpr std::size_t kMaxObjPathBytes = 4096;
 // phonglab.render read into `scene` and `settings`. Every field phonglab has written since its
 // first screenshots (size, model, camera, terms, obj) is required; the quality switches, added
 // later, may be missing (the preset's view settings then stand); the GL strings and the
-// phonglab version are informative. A bad value is an error naming the field, never a default;
-// a key this version does not know is a warning, for screenshots from a newer phonglab.
+// phonglab version are informative. A bad value is an error naming the field, never a default
+// (bad values are named before missing keys); a key this version does not know is a warning,
+// for screenshots from a newer phonglab. One RenderChunk reads one chunk.
 class RenderChunk {
 public:
     explicit RenderChunk(std::string where) : where_(std::move(where)) {}
 
     std::optional<PresetError> read(const std::string& text, Scene& scene, ShotSettings& settings,
-                                    std::vector<std::string>& warnings) const {
+                                    std::vector<std::string>& warnings) {
         json render;
         try {
             render = json::parse(text);
@@ -69,30 +70,36 @@ public:
         }
         if (!render.is_object()) return PresetError{where_ + "must be a JSON object, got " + describe(render)};
         try {
-            const json& size = required(render, "", "size");
-            if (!is_size(size)) {
-                fail("/size", "must be [width, height], whole numbers from 1 to " + std::to_string(kMaxImageSide) +
-                                  ", got " + describe(size));
+            if (const json* size = required(render, "", "size")) {
+                if (!is_size(*size)) {
+                    fail("/size", "must be [width, height], whole numbers from 1 to " + std::to_string(kMaxImageSide) +
+                                      ", got " + describe(*size));
+                }
+                settings.width = (*size)[0].get<int>();
+                settings.height = (*size)[1].get<int>();
             }
-            settings.width = size[0].get<int>();
-            settings.height = size[1].get<int>();
-
-            const json& model = object(required(render, "", "model"), "/model");
-            scene.model.rotation_deg = vec3(required(model, "/model", "rotation_deg"), "/model/rotation_deg", 360.0);
-            scene.model.translation = vec3(required(model, "/model", "translation"), "/model/translation", 1000.0);
-            unknown_keys(model, "/model", {"rotation_deg", "translation"}, warnings);
-
-            const json& camera = object(required(render, "", "camera"), "/camera");
-            scene.camera.target = vec3(required(camera, "/camera", "target"), "/camera/target", 1000.0);
-            unknown_keys(camera, "/camera", {"target"}, warnings);
-
-            const json& terms = object(required(render, "", "terms"), "/terms");
-            for (auto [key, target] : {std::pair{"diffuse", &scene.terms.diffuse}, std::pair{"specular", &scene.terms.specular},
-                                       std::pair{"ambient", &scene.terms.ambient}, std::pair{"emissive", &scene.terms.emissive}}) {
-                *target = boolean(required(terms, "/terms", key), std::string("/terms/") + key);
+            if (const json* model = object(required(render, "", "model"), "/model")) {
+                if (const json* v = required(*model, "/model", "rotation_deg")) {
+                    scene.model.rotation_deg = vec3(*v, "/model/rotation_deg", 360.0);
+                }
+                if (const json* v = required(*model, "/model", "translation")) {
+                    scene.model.translation = vec3(*v, "/model/translation", 1000.0);
+                }
+                unknown_keys(*model, "/model", {"rotation_deg", "translation"}, warnings);
             }
-            unknown_keys(terms, "/terms", {"diffuse", "specular", "ambient", "emissive"}, warnings);
-
+            if (const json* camera = object(required(render, "", "camera"), "/camera")) {
+                if (const json* v = required(*camera, "/camera", "target")) {
+                    scene.camera.target = vec3(*v, "/camera/target", 1000.0);
+                }
+                unknown_keys(*camera, "/camera", {"target"}, warnings);
+            }
+            if (const json* terms = object(required(render, "", "terms"), "/terms")) {
+                for (auto [key, target] : {std::pair{"diffuse", &scene.terms.diffuse}, std::pair{"specular", &scene.terms.specular},
+                                           std::pair{"ambient", &scene.terms.ambient}, std::pair{"emissive", &scene.terms.emissive}}) {
+                    if (const json* v = required(*terms, "/terms", key)) *target = boolean(*v, std::string("/terms/") + key);
+                }
+                unknown_keys(*terms, "/terms", {"diffuse", "specular", "ambient", "emissive"}, warnings);
+            }
             for (auto [key, target] : {std::pair{"auto_tessellation", &scene.quality.auto_tessellation},
                                        std::pair{"exact_sphere", &scene.quality.exact_sphere},
                                        std::pair{"float_target", &scene.quality.float_target}}) {
@@ -104,8 +111,7 @@ public:
                 }
                 scene.quality.msaa = it->get<int>();
             }
-
-            settings.obj = obj_path(required(render, "", "obj"));
+            if (const json* obj = required(render, "", "obj")) settings.obj = obj_path(*obj);
             for (auto [key, target] : {std::pair{"gl_renderer", &settings.gl_renderer},
                                        std::pair{"gl_version", &settings.gl_version}}) {
                 if (const auto it = render.find(key); it != render.end()) *target = string(*it, std::string("/") + key);
@@ -114,6 +120,8 @@ public:
             unknown_keys(render, "", {"size", "model", "camera", "terms", "auto_tessellation", "exact_sphere", "msaa",
                                       "float_target", "obj", "gl_renderer", "gl_version", "phonglab_version"},
                          warnings);
+            // A bad value is named first; then the first key missing.
+            if (!missing_.empty()) throw PresetError{where_ + missing_.front()};
         } catch (const PresetError& error) {
             return error;
         }
@@ -121,20 +129,21 @@ public:
     }
 
 private:
-    [[noreturn]] void fail(const std::string& pointer, const std::string& why) const {
+    [[noreturn]] void fail(const std::string& pointer, const std::string& why) {
         throw PresetError{where_ + pointer + ": " + why};
     }
 
-    const json& required(const json& parent, const std::string& pointer, const char* key) const {
+    // The value at `key`, or nullptr when it is missing (noted, and reported once every value
+    // that is there has been checked).
+    const json* required(const json& parent, const std::string& pointer, const char* key) {
         const auto it = parent.find(key);
-        if (it == parent.end()) {
-            throw PresetError{where_ + (pointer.empty() ? "" : pointer + ": ") + "missing required key \"" + key + "\""};
-        }
-        return *it;
+        if (it != parent.end()) return &*it;
+        missing_.push_back((pointer.empty() ? "" : pointer + ": ") + "missing required key \"" + key + "\"");
+        return nullptr;
     }
 
-    const json& object(const json& value, const std::string& pointer) const {
-        if (!value.is_object()) fail(pointer, "must be an object, got " + describe(value));
+    const json* object(const json* value, const std::string& pointer) {
+        if (value != nullptr && !value->is_object()) fail(pointer, "must be an object, got " + describe(*value));
         return value;
     }
 
@@ -148,7 +157,7 @@ private:
         });
     }
 
-    glm::dvec3 vec3(const json& value, const std::string& pointer, double bound) const {
+    glm::dvec3 vec3(const json& value, const std::string& pointer, double bound) {
         const std::string rule = "must be an array of 3 finite numbers within +-" + std::to_string(int(bound)) + ", got ";
         if (!value.is_array() || value.size() != 3) fail(pointer, rule + describe(value));
         glm::dvec3 v{};
@@ -161,19 +170,19 @@ private:
         return v;
     }
 
-    bool boolean(const json& value, const std::string& pointer) const {
+    bool boolean(const json& value, const std::string& pointer) {
         if (!value.is_boolean()) fail(pointer, "must be true or false, got " + describe(value));
         return value.get<bool>();
     }
 
-    std::string string(const json& value, const std::string& pointer) const {
+    std::string string(const json& value, const std::string& pointer) {
         if (!value.is_string()) fail(pointer, "must be a string, got " + describe(value));
         return value.get<std::string>();
     }
 
     // The OBJ drawn instead of the shape ("" for none). Its path is quoted in messages and
     // opened: no control bytes (NUL included), no longer than a path can be.
-    std::string obj_path(const json& value) const {
+    std::string obj_path(const json& value) {
         if (!value.is_string()) {
             fail("/obj", "must be a string (an OBJ file path, or \"\" for the scene's shape), got " + describe(value));
         }
@@ -191,7 +200,7 @@ private:
     }
 
     void unknown_keys(const json& object, const std::string& pointer, std::initializer_list<const char*> known,
-                      std::vector<std::string>& warnings) const {
+                      std::vector<std::string>& warnings) {
         for (const auto& item : object.items()) {
             const bool is_known = std::any_of(known.begin(), known.end(), [&](const char* k) { return item.key() == k; });
             if (!is_known) warnings.push_back(where_ + pointer + "/" + printable_field(item.key(), 60) + ": unknown key, ignored");
@@ -199,6 +208,7 @@ private:
     }
 
     std::string where_;  // "<file> [phonglab.render]: "
+    std::vector<std::string> missing_;  // "missing required key" messages, in reading order
 };
 
 }  // namespace
