@@ -270,8 +270,15 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
                            kShotRenderKey + ")"};
     }
     PresetResult result = parse_preset(preset_chunk->second, label + " [" + kShotPresetKey + "]", base);
+    // parse_preset quotes what it read as it found it (a key, the token of a parse error): made
+    // printable here, as everything phonglab quotes from a PNG is. Safe text comes out as it was.
+    const auto printable = [](std::string& line) { line = printable_field(line, line.size()); };
     auto* preset = std::get_if<Preset>(&result);
-    if (!preset) return result;
+    if (!preset) {
+        printable(std::get<PresetError>(result).message);
+        return result;
+    }
+    for (std::string& warning : preset->warnings) printable(warning);
     const std::string where = label + " [" + kShotRenderKey + "]: ";
     ShotSettings read;
     if (auto error = RenderChunk(where).read(render_chunk->second, preset->scene, read, preset->warnings)) return *error;

@@ -363,5 +363,26 @@ TEST_F(ShotMetadata, AParseErrorQuotesTheChunkSafely) {
     EXPECT_NE(error.find("\\x7f"), std::string::npos) << error;
 }
 
+// parse_preset's messages quote the chunk's bytes as it found them (an unknown key, the token of
+// a parse error); read from a PNG, they are made printable too.
+TEST_F(ShotMetadata, ThePresetChunksMessagesQuoteItSafely) {
+    PngText text = shot();
+    std::string& preset = text[kShotPresetKey];
+    preset.insert(preset.find('{') + 1, "\"\\u001b]0;title\\u0007\": 1, ");
+    const fs::path warned = write_shot("warned.png", text);
+    const PresetResult result = load_scene_file(warned);
+    ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
+    ASSERT_EQ(std::get<Preset>(result).warnings.size(), 1u);
+    EXPECT_EQ(std::get<Preset>(result).warnings[0], warned.string() + " [phonglab.preset]:1:2: /\\x1b]0;title\\x07: unknown key, ignored");
+
+    text = shot();
+    text[kShotPresetKey] = "{\x7f}";
+    const fs::path broken = write_shot("broken.png", text);
+    const std::string error = error_of(load_scene_file(broken));
+    EXPECT_EQ(error.rfind(broken.string() + " [phonglab.preset]:1:2: not valid JSON: ", 0), 0u) << error;
+    EXPECT_EQ(error.find('\x7f'), std::string::npos) << error;
+    EXPECT_NE(error.find("'{\\x7f'"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace phonglab
