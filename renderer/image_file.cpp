@@ -1,6 +1,7 @@
 #include "renderer/image_file.hpp"
 
 #include "renderer/file_read.hpp"
+#include "renderer/utf8.hpp"
 
 #include <stb_image.h>
 
@@ -37,8 +38,11 @@ FileBytes read_texture_file(const std::filesystem::path& path) {
 
 ImageFileResult load_image_file(const std::filesystem::path& path) {
     ImageFileResult result;
+    // The path may come from a file (a preset's, or a screenshot's, material.diffuse_texture):
+    // quoted printable, whole.
     const auto fail = [&](const std::string& what) {
-        result.error = path.string() + ": " + what;
+        const std::string name = path.string();
+        result.error = printable_field(name, name.size()) + ": " + what;
         result.image.reset();
         return result;
     };

@@ -20,7 +20,7 @@ inline constexpr std::size_t kMaxImageFileBytes = std::size_t{512} << 20U;
 
 struct ImageFileResult {
     std::optional<Image> image;  // set exactly when the file loaded
-    std::string error;           // empty on success; else "<path>: <what>"
+    std::string error;           // empty on success; else "<path>: <what>", the path printable_field()ed
 };
 
 // Opens the file through InputFile (renderer/file_read.hpp), reads it whole and decodes it.

@@ -132,6 +132,15 @@ TEST(ImageFile, MissingFile) {
     expect_error(file.path(), "cannot open: No such file or directory");
 }
 
+// A texture's path may come from a file (a screenshot's preset): control bytes in it are quoted
+// escaped, so a message cannot set the terminal's title.
+TEST(ImageFile, ThePathIsQuotedPrintable) {
+    const fs::path path = fs::path{::testing::TempDir()} / "tex\x1b]0;title\x07.png";
+    const ImageFileResult result = load_image_file(path);
+    EXPECT_EQ(result.error, (fs::path{::testing::TempDir()} / "tex\\x1b]0;title\\x07.png").string() +
+                                ": cannot open: No such file or directory");
+}
+
 TEST(ImageFile, Directory) {
     const fs::path dir = fs::path{::testing::TempDir()};
     expect_error(dir, "is a directory");
