@@ -10,7 +10,8 @@
 #include <cassert>
 #include <charconv>
 #include <cmath>
-#include <sstream>
+#include <limits>
+#include <span>
 
 namespace phonglab {
 namespace {
@@ -45,14 +46,84 @@ constexpr std::array kLightTable{
     ParamSpec{ParamId::LightDirection, "outer_deg", "", "spot outer half-angle (degrees)", ParamKind::Scalar, 0, 90, false},
 };
 
-std::string format_number(double value) {
-    // Whole numbers in full (1000000, not 1e+06), the rest as the shortest of 6 digits.
-    if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e15) {
+// Every range of both tables lies within float, so no value that passes the range check in
+// double becomes infinite where a field rounds it to float.
+constexpr bool fits_in_float(std::span<const ParamSpec> table) {
+    constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+    for (const ParamSpec& spec : table) {
+        if (!(spec.min >= -kFloatMax && spec.max <= kFloatMax)) return false;
+    }
+    return true;
+}
+static_assert(fits_in_float(kTable) && fits_in_float(kLightTable), "a range end beyond float");
+
+// Whole numbers in full (1000000, not 1e+06), the rest with the fewest significant digits that
+// read back as the same value, in printf's %g layout (0.0001, 1e-05, 1.0000000000000002e+30): a
+// message shows exactly why a value fails.
+template <class T>
+std::string format_exact(T value) {
+    if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < T(1e15)) {
         return std::to_string(static_cast<long long>(value));
     }
-    std::ostringstream out;
-    out << value;
-    return out.str();
+    char buffer[64];
+    std::string text;
+    for (int digits = 1; digits <= std::numeric_limits<T>::max_digits10; ++digits) {
+        const auto printed = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, digits);
+        text.assign(buffer, printed.ptr);
+        T back{};
+        const auto read = std::from_chars(text.data(), text.data() + text.size(), back);
+        if (read.ec == std::errc{} && back == value) break;
+    }
+    return text;
+}
+
+std::string format_number(double value) { return format_exact(value); }
+
+// Fields of the model stored as float (colours, the direction, shininess, the background, and
+// every field of a light); the rest are double (camera, model scale) or int (tessellation).
+bool stored_as_float(ParamId id) {
+    switch (id) {
+        case ParamId::Shininess: return true;
+        case ParamId::Tessellation:
+        case ParamId::CameraDistance:
+        case ParamId::CameraFovY:
+        case ParamId::CameraAzimuth:
+        case ParamId::CameraElevation:
+        case ParamId::ModelScale: return false;
+        default: return is_vector(param_spec(id).kind);
+    }
+}
+
+// The shading's safe_normalize (shaders/phong_model.glsl) gives no direction at all when every
+// component is at most 1e-30 in size.
+std::optional<std::string> direction_problem(const ParamSpec& spec, const glm::dvec3& value) {
+    if (spec.kind == ParamKind::Direction &&
+        !(std::max({std::abs(value.x), std::abs(value.y), std::abs(value.z)}) > kMinDirectionComponent)) {
+        return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
+    }
+    return std::nullopt;
+}
+
+// What a field holds, checked: a float field takes any float that an in-range value rounds to,
+// so [min, max] with each end rounded to float (1e30 is held as 1.0000000150474662e30, in range);
+// the message is check_scalar's, the value printed as the shortest text of the float.
+std::optional<std::string> check_stored(const ParamSpec& spec, double value, bool as_float) {
+    if (!as_float) return check_scalar(spec, value);
+    const auto low = static_cast<double>(static_cast<float>(spec.min));
+    const auto high = static_cast<double>(static_cast<float>(spec.max));
+    if (std::isfinite(value) && value >= low && value <= high) return std::nullopt;
+    const std::string range = "[" + format_number(spec.min) + ", " + format_number(spec.max) + "]";
+    return "must be a number in " + range + ", got " + format_exact(static_cast<float>(value));
+}
+
+std::optional<std::string> check_stored_vec3(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+    static constexpr std::array<const char*, 3> kComponent{"[0]", "[1]", "[2]"};
+    for (int i = 0; i < 3; ++i) {
+        if (auto problem = check_stored(spec, value[i], as_float)) {
+            return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " + *problem;
+        }
+    }
+    return direction_problem(spec, value);
 }
 
 }  // namespace
@@ -86,13 +157,7 @@ std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& v
                    *problem;
         }
     }
-    // The shading's safe_normalize (shaders/phong_model.glsl) gives no direction at all when
-    // every component is at most 1e-30 in size.
-    if (spec.kind == ParamKind::Direction &&
-        !(std::max({std::abs(value.x), std::abs(value.y), std::abs(value.z)}) > kMinDirectionComponent)) {
-        return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
-    }
-    return std::nullopt;
+    return direction_problem(spec, value);
 }
 
 bool is_vector(ParamKind kind) {
@@ -175,19 +240,19 @@ std::optional<std::string> validate_lights(const std::vector<Light>& lights) {
                                         std::pair{ParamId::LightDiffuse, "diffuse"}, std::pair{ParamId::LightSpecular, "specular"}}) {
             Scene one;
             one.lights = {l};
-            if (auto problem = check_vec3(param_spec(id), get_param(one, id))) return name + field + ": " + *problem;
+            if (auto problem = check_stored_vec3(param_spec(id), get_param(one, id), true)) return name + field + ": " + *problem;
         }
-        if (auto problem = check_vec3(kLightTable[0], glm::dvec3(l.position))) return name + "position: " + *problem;
-        if (auto problem = check_vec3(kLightTable[1], glm::dvec3(l.attenuation))) return name + "attenuation: " + *problem;
+        if (auto problem = check_stored_vec3(kLightTable[0], glm::dvec3(l.position), true)) return name + "position: " + *problem;
+        if (auto problem = check_stored_vec3(kLightTable[1], glm::dvec3(l.attenuation), true)) return name + "attenuation: " + *problem;
         if (!(l.attenuation.x >= kMinConstantAttenuation)) {
             return name + "attenuation: k_c (component [0]) must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) stays finite, got " +
-                   format_number(l.attenuation.x);
+                   format_exact(l.attenuation.x);
         }
-        if (auto problem = check_scalar(kLightTable[2], l.inner_deg)) return name + "inner_deg: " + *problem;
-        if (auto problem = check_scalar(kLightTable[3], l.outer_deg)) return name + "outer_deg: " + *problem;
+        if (auto problem = check_stored(kLightTable[2], l.inner_deg, true)) return name + "inner_deg: " + *problem;
+        if (auto problem = check_stored(kLightTable[3], l.outer_deg, true)) return name + "outer_deg: " + *problem;
         if (l.inner_deg > l.outer_deg) {
-            return name + "inner_deg: must be at most outer_deg (" + format_number(l.outer_deg) + "), got " +
-                   format_number(l.inner_deg);
+            return name + "inner_deg: must be at most outer_deg (" + format_exact(l.outer_deg) + "), got " +
+                   format_exact(l.inner_deg);
         }
     }
     return std::nullopt;
@@ -196,7 +261,8 @@ std::optional<std::string> validate_lights(const std::vector<Light>& lights) {
 std::optional<std::string> validate(const Scene& scene) {
     for (const ParamSpec& spec : kTable) {
         const glm::dvec3 value = get_param(scene, spec.id);
-        auto problem = is_vector(spec.kind) ? check_vec3(spec, value) : check_scalar(spec, value.x);
+        const bool as_float = stored_as_float(spec.id);
+        auto problem = is_vector(spec.kind) ? check_stored_vec3(spec, value, as_float) : check_stored(spec, value.x, as_float);
         if (problem) return std::string(spec.key) + ": " + *problem;
     }
     if (auto problem = check_model_matrix(model_matrix(scene.model))) return "view.model: " + *problem;

@@ -58,8 +58,12 @@ inline constexpr double kMinDirectionComponent = 1e-30;
 std::span<const ParamSpec> param_table();
 const ParamSpec& param_spec(ParamId id);
 
-// Checks one value against its spec; returns an explanation ("must be a number in [0, 10000],
-// got -1") or nothing when it is valid. Non-finite values are always invalid.
+// Checks one value against its spec, in double, on the value as read (a file's number, a
+// script's), before anything rounds it to the float a field may store it in; returns an
+// explanation ("must be a number in [0, 10000], got -1") or nothing when it is valid.
+// Non-finite values are always invalid. Numbers in messages are exact: whole numbers in full,
+// the rest as the shortest text that reads back as the same double ("[-1e+30, 1e+30], got
+// 1.0000000000000001e+30"). check_vec3 checks each component, then that a Direction is not zero.
 std::optional<std::string> check_scalar(const ParamSpec& spec, double value);
 std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value);
 
@@ -89,7 +93,13 @@ std::span<const ParamSpec> light_field_table();
 std::optional<std::string> validate_lights(const std::vector<Light>& lights);
 
 // Validates a whole scene against the table. Returns the first problem as "<key>: <why>", or
-// nothing when every value is in range.
+// nothing when every value is in range. A field stored as float (colours, the direction,
+// shininess, the background, every field of a light) holds an in-range value rounded to float,
+// which may lie just outside the range in double (1e30 is held as 1.0000000150474662e30): such a
+// field is checked against its range with both ends rounded to float, so that whatever passed
+// check_scalar before rounding passes validate() after it; its value is printed as the shortest
+// text of the float. Every range lies within float (a static_assert in params.cpp), so rounding
+// never makes a checked value infinite.
 std::optional<std::string> validate(const Scene& scene);
 
 }  // namespace phonglab
