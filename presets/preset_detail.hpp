@@ -2,8 +2,12 @@
 #pragma once
 
 #include "renderer/params.hpp"
+#include "renderer/utf8.hpp"
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 
 namespace phonglab::detail {
 
@@ -27,6 +31,30 @@ inline bool stored_as_float(const ParamSpec& spec) {
 
 // "is a directory, not a regular file" and the like, for an st_mode that is not S_ISREG.
 const char* not_regular_kind(unsigned mode);
+
+// A file's name as messages show it: control bytes and invalid UTF-8 escaped (a file name can
+// hold ESC), cut only past kMaxLabelBytes.
+inline constexpr std::size_t kMaxLabelBytes = 4096;
+inline std::string message_label(std::string_view path) { return printable_field(path, kMaxLabelBytes); }
+
+// The encoding of a text that is UTF-16 or UTF-32 rather than UTF-8, or nothing. By its byte
+// order mark, else by the zero bytes of its first character, which in a preset or an MTL file is
+// ASCII (as RFC 4627 section 3 tells JSON's encodings apart): 00 00 00 xx is UTF-32BE,
+// xx 00 00 00 UTF-32LE, 00 xx UTF-16BE, xx 00 UTF-16LE.
+inline std::optional<std::string_view> wide_encoding(std::string_view text) {
+    using namespace std::string_view_literals;
+    const auto starts = [&](std::string_view prefix) { return text.substr(0, prefix.size()) == prefix; };
+    if (starts("\x00\x00\xFE\xFF"sv)) return "UTF-32BE"sv;
+    if (starts("\xFF\xFE\x00\x00"sv)) return "UTF-32LE"sv;
+    if (starts("\xFE\xFF"sv)) return "UTF-16BE"sv;
+    if (starts("\xFF\xFE"sv)) return "UTF-16LE"sv;
+    const auto zero = [&](std::size_t i) { return text[i] == '\0'; };
+    if (text.size() >= 4 && zero(0) && zero(1) && zero(2) && !zero(3)) return "UTF-32BE"sv;
+    if (text.size() >= 4 && !zero(0) && zero(1) && zero(2) && zero(3)) return "UTF-32LE"sv;
+    if (text.size() >= 2 && zero(0) && !zero(1)) return "UTF-16BE"sv;
+    if (text.size() >= 2 && !zero(0) && zero(1)) return "UTF-16LE"sv;
+    return std::nullopt;
+}
 
 // Whether `text` is valid UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
 bool is_valid_utf8(std::string_view text);

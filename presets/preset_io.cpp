@@ -7,6 +7,7 @@
 #include "presets/preset_migration.hpp"
 #include "renderer/file_read.hpp"
 #include "renderer/params.hpp"
+#include "renderer/utf8.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -125,7 +126,7 @@ public:
     Reader(const JsonPositionIndex& index, const MigrationLog& log) : index_(index), log_(log) {}
 
     // A value for messages: as written in the file (whitespace runs shown as one space), cut
-    // after 40 bytes (between characters). Never dumps a whole container: a hostile file can
+    // after 40 bytes (between characters), control bytes escaped (renderer/utf8.hpp). Never dumps a whole container: a hostile file can
     // nest deeper than a recursive printer's stack.
     std::string describe(const std::string& pointer, const json& value) const {
         std::string text;
@@ -146,7 +147,7 @@ public:
             while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;
             text = text.substr(0, cut) + "...";
         }
-        return text;
+        return printable_field(text, text.size());  // JSON strings may hold DEL as it is
     }
 
     const json* object(const json& parent, const std::string& pointer, bool required) const {
@@ -171,24 +172,41 @@ public:
             if (required) throw Failure{parent_pointer, "missing required key \"" + key + "\""};
             return;
         }
-        set_param(scene, id, field(pointer, *value, spec, detail::stored_as_float(spec)));
+        set_param(scene, id, field(pointer, *value, spec, detail::stored_as_float(spec)).stored);
     }
 
     // The member `key` of a light object (at `pointer`, "/lights/2/position") into `out`, when
-    // given: ranges of `spec`, read as floats (a Light stores floats).
-    void light_vec3(const json& light, const std::string& pointer, const ParamSpec& spec, glm::vec3& out) const {
-        if (const json* value = find(light, split(pointer).second)) out = glm::vec3(field(pointer, *value, spec, true));
-    }
-    void light_scalar(const json& light, const std::string& pointer, const ParamSpec& spec, float& out) const {
+    // given: ranges of `spec`, stored as floats (a Light stores floats). `as_read`, when given,
+    // gets the value as the file wrote it (in double), for checks that compare fields.
+    void light_vec3(const json& light, const std::string& pointer, const ParamSpec& spec, glm::vec3& out,
+                    glm::dvec3* as_read = nullptr) const {
         if (const json* value = find(light, split(pointer).second)) {
-            out = static_cast<float>(field(pointer, *value, spec, true).x);
+            const Value v = field(pointer, *value, spec, true);
+            out = glm::vec3(v.stored);
+            if (as_read) *as_read = v.as_read;
+        }
+    }
+    void light_scalar(const json& light, const std::string& pointer, const ParamSpec& spec, float& out,
+                      double& as_read) const {
+        if (const json* value = find(light, split(pointer).second)) {
+            const Value v = field(pointer, *value, spec, true);
+            out = static_cast<float>(v.stored.x);
+            as_read = v.as_read.x;
         }
     }
 
-    // One value of `spec` (3 numbers, or one in x) at `pointer`, range-checked.
-    glm::dvec3 field(const std::string& pointer, const json& value_ref, const ParamSpec& spec, bool as_float) const {
+    // A value of `spec` (3 numbers, or one in x): as the file writes it, in double, which is what
+    // the ranges are checked on, and as the model stores it (rounded to float where it holds
+    // floats). Scalars are in x.
+    struct Value {
+        glm::dvec3 as_read{0.0};
+        glm::dvec3 stored{0.0};
+    };
+
+    // One value of `spec` at `pointer`, range-checked before anything is rounded.
+    Value field(const std::string& pointer, const json& value_ref, const ParamSpec& spec, bool as_float) const {
         const json* value = &value_ref;
-        glm::dvec3 v(0.0);
+        Value v;
         if (is_vector(spec.kind)) {
             if (!value->is_array()) {
                 throw Failure{pointer, "must be an array of 3 numbers, got " + describe(pointer, *value)};
@@ -199,11 +217,15 @@ public:
                                            describe(pointer, *value)};
             }
             for (std::size_t i = 0; i < 3; ++i) {
-                v[static_cast<int>(i)] = number(pointer + "/" + std::to_string(i), (*value)[i], spec, as_float);
+                const std::string component = pointer + "/" + std::to_string(i);
+                const int c = static_cast<int>(i);
+                v.as_read[c] = number(component, (*value)[i], spec);
+                v.stored[c] = as_float ? rounded(component, v.as_read[c]) : v.as_read[c];
             }
-            if (auto problem = check_vec3(spec, v)) throw Failure{pointer, *problem};
+            if (auto problem = check_vec3(spec, v.as_read)) throw Failure{pointer, *problem};
         } else {
-            v.x = number(pointer, *value, spec, as_float);
+            v.as_read.x = number(pointer, *value, spec);
+            v.stored.x = as_float ? rounded(pointer, v.as_read.x) : v.as_read.x;
         }
         return v;
     }
@@ -265,16 +287,9 @@ public:
 
     const json* member(const json& parent, const std::string& key) const { return find(parent, key); }
 
-    // A float as the shortest decimal that reads back as it (as saving writes it).
-    static std::string number_text(float value) {
-        char buffer[32];
-        const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-        return std::string(buffer, result.ptr);
-    }
-
 private:
-    // One number of `spec`, range-checked, as the model will store it.
-    double number(const std::string& pointer, const json& value, const ParamSpec& spec, bool as_float) const {
+    // One number of `spec` as the file writes it (the nearest double), range-checked.
+    double number(const std::string& pointer, const json& value, const ParamSpec& spec) const {
         if (!value.is_number()) throw Failure{pointer, expectation(spec) + ", got " + describe(pointer, value)};
         const double d = value.get<double>();
         if (auto problem = check_scalar(spec, d)) {
@@ -284,16 +299,20 @@ private:
             }
             throw Failure{pointer, why};
         }
-        if (as_float) {
-            if (const auto* span = index_.find(log_.in_file(pointer))) {
-                const std::string_view token = index_.token(*span);
-                float f = 0.0f;
-                const auto result = std::from_chars(token.data(), token.data() + token.size(), f);
-                if (result.ec == std::errc() && result.ptr == token.data() + token.size()) return f;
-            }
-            return static_cast<double>(static_cast<float>(d));
-        }
         return d;
+    }
+
+    // The number at `pointer` (`d` as read) as a float holds it: the float nearest to the
+    // file's decimal text (not to `d`, which would round twice), so that the shortest text of a
+    // float, as saving writes it, loads back as the same float.
+    double rounded(const std::string& pointer, double d) const {
+        if (const auto* span = index_.find(log_.in_file(pointer))) {
+            const std::string_view token = index_.token(*span);
+            float f = 0.0f;
+            const auto result = std::from_chars(token.data(), token.data() + token.size(), f);
+            if (result.ec == std::errc() && result.ptr == token.data() + token.size()) return f;
+        }
+        return static_cast<double>(static_cast<float>(d));
     }
 
     static std::pair<std::string, std::string> split(const std::string& pointer) {
@@ -368,20 +387,23 @@ std::vector<Light> read_lights(const json& lights, const Reader& read, std::vect
         read.light_vec3(item, pointer + "/ambient", param_spec(ParamId::LightAmbient), light.ambient);
         read.light_vec3(item, pointer + "/diffuse", param_spec(ParamId::LightDiffuse), light.diffuse);
         read.light_vec3(item, pointer + "/specular", param_spec(ParamId::LightSpecular), light.specular);
-        read.light_vec3(item, pointer + "/attenuation", field("attenuation"), light.attenuation);
-        if (!(light.attenuation.x >= kMinConstantAttenuation)) {
+        // Compared as read, in double, like every range.
+        glm::dvec3 attenuation(light.attenuation);
+        double inner = light.inner_deg, outer = light.outer_deg;
+        read.light_vec3(item, pointer + "/attenuation", field("attenuation"), light.attenuation, &attenuation);
+        if (!(attenuation.x >= kMinConstantAttenuation)) {
             throw Failure{pointer + "/attenuation/0",
                           "k_c must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) stays finite, got " +
                               read.describe(pointer + "/attenuation/0", item.at("attenuation").at(0))};
         }
-        read.light_scalar(item, pointer + "/inner_deg", field("inner_deg"), light.inner_deg);
-        read.light_scalar(item, pointer + "/outer_deg", field("outer_deg"), light.outer_deg);
-        if (light.inner_deg > light.outer_deg) {
+        read.light_scalar(item, pointer + "/inner_deg", field("inner_deg"), light.inner_deg, inner);
+        read.light_scalar(item, pointer + "/outer_deg", field("outer_deg"), light.outer_deg, outer);
+        if (inner > outer) {
             const bool inner_given = item.contains("inner_deg");
             const std::string at = pointer + (inner_given ? "/inner_deg" : "/outer_deg");
             const std::string got = read.describe(at, item.at(inner_given ? "inner_deg" : "outer_deg"));
-            throw Failure{at, inner_given ? "must be at most outer_deg (" + read.number_text(light.outer_deg) + "), got " + got
-                                          : "must be at least inner_deg (" + read.number_text(light.inner_deg) + "), got " + got};
+            throw Failure{at, inner_given ? "must be at most outer_deg (" + format_number(outer) + "), got " + got
+                                          : "must be at least inner_deg (" + format_number(inner) + "), got " + got};
         }
         read.check_unknown(item, pointer, unknown, &pattern);
         out.push_back(light);
@@ -489,7 +511,7 @@ std::string nlohmann_reason(const std::string& what, bool strip_location) {
     if (strip_location) {
         if (auto colon = text.find(": "); colon != std::string::npos) text = text.substr(colon + 2);
     }
-    return text;
+    return printable_field(text, 200);  // "last read: '...'" quotes the file's bytes
 }
 
 // Where a pointer of the file is: the value's offset (or its key's, when `at_key`), or the nearest
@@ -509,8 +531,9 @@ std::size_t offset_of(const JsonPositionIndex& index, const std::string& file_po
 // "<label>:<line>:<column>: <pointer>: "
 std::string where(const std::string& label, const std::string& text, const JsonPositionIndex& index,
                   const std::string& file_pointer, bool at_key = false) {
+    // A key can hold any character ("\u001b" in the file): the pointer is escaped.
     return label + ":" + detail::line_column(text, offset_of(index, file_pointer, at_key)) + ": " +
-           (file_pointer.empty() ? "/" : file_pointer) + ": ";
+           (file_pointer.empty() ? "/" : printable_field(file_pointer, detail::kMaxLabelBytes)) + ": ";
 }
 
 }  // namespace
@@ -523,8 +546,17 @@ std::filesystem::path resolve_texture_path(const std::filesystem::path& preset_f
     return preset_file.parent_path() / path;
 }
 
-PresetResult parse_preset(const std::string& text, const std::string& file_label, const Scene& base) {
+PresetResult parse_preset(const std::string& text, const std::string& name, const Scene& base) {
+    const std::string file_label = detail::message_label(name);
     if (text.empty()) return PresetError{file_label + ": the file is empty"};
+    // Before nlohmann, which takes a NUL for the end of the text and UTF-16 for garbage.
+    if (const auto encoding = detail::wide_encoding(text)) {
+        return PresetError{file_label + ": the file is " + std::string(*encoding) + "; presets must be UTF-8"};
+    }
+    if (const auto nul = text.find('\0'); nul != std::string::npos) {
+        return PresetError{file_label + ":" + detail::line_column(text, nul) +
+                           ": a NUL byte; presets must be UTF-8 text without NUL bytes"};
+    }
     json doc;
     try {
         doc = json::parse(text);
@@ -537,7 +569,7 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
         const JsonPositionIndex index(text);
         if (const auto& overflow = index.overflow()) {
             return PresetError{where(file_label, text, index, overflow->pointer) + "the number " +
-                               std::string(index.token(overflow->span)) +
+                               printable_field(index.token(overflow->span)) +
                                " is out of the range of a double (not a finite number)"};
         }
         return PresetError{file_label + ": not valid JSON: " + nlohmann_reason(e.what(), false)};
@@ -584,11 +616,9 @@ PresetResult parse_preset(const std::string& text, const std::string& file_label
 }
 
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base) {
-    const std::string label = path.string();
     FileBytes file = read_regular_file(path, kMaxPresetBytes, "presets");
-    if (!file.bytes) return PresetError{label + ": " + file.error};
-    const std::string& text = *file.bytes;
-    return parse_preset(text, label, base);
+    if (!file.bytes) return PresetError{detail::message_label(path.string()) + ": " + file.error};
+    return parse_preset(*file.bytes, path.string(), base);
 }
 
 }  // namespace phonglab

@@ -57,7 +57,13 @@ using PresetResult = std::variant<Preset, PresetError>;
 // Errors name the file (the path, or `file_label`), the line and column (1-based, columns in
 // characters) and the JSON pointer ("/" for the document) of the offending value; a missing key
 // is reported at the object that lacks it. Files must be regular files of at most
-// kMaxPresetBytes; FIFOs and devices are refused without blocking.
+// kMaxPresetBytes; FIFOs and devices are refused without blocking. Every number is checked
+// against its range (renderer/params.hpp) as the file writes it, in double, before a field that
+// holds floats rounds it. The text must be UTF-8: a file in UTF-16 or UTF-32 (by its byte order
+// mark, or by the zero bytes of its first character) is refused naming the encoding ("x.json:
+// the file is UTF-16LE; presets must be UTF-8"), a NUL byte anywhere at its line:column. What a
+// message quotes of a file (the file's name, a value, a key) has control bytes and invalid UTF-8
+// escaped (renderer/utf8.hpp), and long values are cut.
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base = Scene{});
 PresetResult parse_preset(const std::string& text, const std::string& file_label,
                           const Scene& base = Scene{});
@@ -138,8 +144,9 @@ struct LibraryEntry {
 std::filesystem::path library_dir();
 
 // The loadable presets ("*.json" regular files, not hidden) directly in `dir`, sorted by name,
-// then path. Files that do not load are left out; their errors (and a missing or unreadable
-// folder) go to `problems` when given.
+// then path. Being hidden, a stale temporary file of an atomic write (".gold.json.tmp-PID-N")
+// is never listed, whatever it holds. Files that do not load are left out; their errors (and a
+// missing or unreadable folder) go to `problems` when given.
 std::vector<LibraryEntry> list_library(const std::filesystem::path& dir,
                                        std::vector<std::string>* problems = nullptr);
 

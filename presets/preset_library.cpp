@@ -1,6 +1,8 @@
 // The built-in library: where it is and what is in it.
 #include "presets/preset_io.hpp"
 
+#include "presets/preset_detail.hpp"
+
 #include <algorithm>
 #include <system_error>
 #include <tuple>
@@ -22,16 +24,19 @@ std::vector<LibraryEntry> list_library(const std::filesystem::path& dir, std::ve
     std::error_code ec;
     fs::directory_iterator it(dir, ec);
     if (ec) {
-        report(dir.string() + ": cannot list the folder: " + ec.message());
+        report(detail::message_label(dir.string()) + ": cannot list the folder: " + ec.message());
         return entries;
     }
     for (const fs::directory_iterator end; it != end; it.increment(ec)) {
         if (ec) {
-            report(dir.string() + ": cannot list the folder: " + ec.message());
+            report(detail::message_label(dir.string()) + ": cannot list the folder: " + ec.message());
             break;
         }
         const fs::path& path = it->path();
         const std::string file_name = path.filename().string();
+        // Hidden files are never listed, and so never a stale temporary file of an atomic write
+        // (".gold.json.tmp-PID-N", renderer/atomic_file.cpp): it may hold a whole valid preset,
+        // but it is no one's data.
         if (path.extension() != ".json" || file_name.starts_with(".")) continue;
         std::error_code type_ec;
         if (!it->is_regular_file(type_ec)) continue;  // never open FIFOs or devices here

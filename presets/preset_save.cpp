@@ -268,7 +268,7 @@ std::optional<SaveError> save_preset(const std::filesystem::path& path, std::str
 }
 
 std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset) {
-    const std::string label = path.string();
+    const std::string label = detail::message_label(path.string());
     auto serialized = serialize_preset(preset);
     if (auto* error = std::get_if<SaveError>(&serialized)) {
         return SaveError{label + ": cannot save: " + error->message + " (nothing was written)"};

@@ -77,8 +77,6 @@ std::string format_exact(T value) {
     return text;
 }
 
-std::string format_number(double value) { return format_exact(value); }
-
 // Fields of the model stored as float (colours, the direction, shininess, the background, and
 // every field of a light); the rest are double (camera, model scale) or int (tessellation).
 bool stored_as_float(ParamId id) {
@@ -127,6 +125,8 @@ std::optional<std::string> check_stored_vec3(const ParamSpec& spec, const glm::d
 }
 
 }  // namespace
+
+std::string format_number(double value) { return format_exact(value); }
 
 std::span<const ParamSpec> param_table() { return kTable; }
 

@@ -65,6 +65,9 @@ const ParamSpec& param_spec(ParamId id);
 // the rest as the shortest text that reads back as the same double ("[-1e+30, 1e+30], got
 // 1.0000000000000001e+30"). check_vec3 checks each component, then that a Direction is not zero.
 std::optional<std::string> check_scalar(const ParamSpec& spec, double value);
+// A number as these messages print it: whole numbers in full (100000), the rest with the fewest
+// significant digits that read back as the same double, in printf's %g layout (0.0001, 1e-05).
+std::string format_number(double value);
 std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value);
 
 bool is_vector(ParamKind kind);

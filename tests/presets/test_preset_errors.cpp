@@ -4,8 +4,14 @@
 #include "preset_test_support.hpp"
 
 #include "presets/json_position_index.hpp"
+#include "presets/preset_detail.hpp"
 
+#include <nlohmann/json.hpp>
+
+#include <charconv>
 #include <chrono>
+#include <limits>
+#include <tuple>
 #include <csignal>
 #include <thread>
 
@@ -734,6 +740,197 @@ TEST(PresetLightErrors, UnknownKeysInALightAreWarnedAboutAtTheKey) {
 TEST(PresetLightErrors, TheOldLightAndLightsTogetherAreAnError) {
     const std::string text = replace(kLightsDoc, "  \"lights\": [", "  \"light\": {\"direction\": [0, 1, 0]},\n  \"lights\": [");
     EXPECT_EQ(error_of(text), "test.json:6:13: /lights: a preset has \"light\" (the old single-light block) or \"lights\", not both");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Ranges in double, on the number as written, before anything is rounded to float
+// ---------------------------------------------------------------------------------------------
+
+// A preset with every block, so that every parameter and light field has a place: the old
+// single-light block when `old_light`, else one spot light (cones 0 to 90, so either may reach
+// either edge).
+nlohmann::json edge_document(bool old_light) {
+    nlohmann::json doc = nlohmann::json::parse(minimal());
+    if (old_light) {
+        doc["light"] = nlohmann::json::parse(R"({"direction": [0, 1, 1], "ambient": [0, 0, 0], "diffuse": [1, 1, 1],
+                                                 "specular": [1, 1, 1]})");
+    } else {
+        doc["lights"] = nlohmann::json::parse(R"([{"type": "spot", "direction": [0, 1, 0], "position": [0, 4, 0],
+            "ambient": [0, 0, 0], "diffuse": [1, 1, 1], "specular": [1, 1, 1], "attenuation": [1, 0, 0],
+            "inner_deg": 0, "outer_deg": 90}])");
+    }
+    doc["view"] = nlohmann::json::parse(R"({"tessellation": 3, "background": [0, 0, 0],
+        "camera": {"distance": 3, "azimuth_deg": 0, "elevation_deg": 0, "fov_y_deg": 45},
+        "model": {"scale": [1, 1, 1]}})");
+    return doc;
+}
+
+struct EdgePlace {
+    std::string pointer;  // of the value ("/lights/0/attenuation")
+    phonglab::ParamSpec spec;
+    bool old_light;
+};
+
+// Every place a preset holds a number of the tables: the parameters (the old light block's
+// too), and each member of a light.
+std::vector<EdgePlace> edge_places() {
+    std::vector<EdgePlace> places;
+    for (const phonglab::ParamSpec& spec : phonglab::param_table()) {
+        const std::string pointer = phonglab::detail::param_pointer(spec);
+        places.push_back({pointer, spec, pointer.starts_with("/light/")});
+        if (pointer.starts_with("/light/")) places.push_back({"/lights/0/" + pointer.substr(7), spec, false});
+    }
+    for (const phonglab::ParamSpec& spec : phonglab::light_field_table()) {
+        places.push_back({"/lights/0/" + std::string(spec.key), spec, false});
+    }
+    return places;
+}
+
+// The numbers of "... in [a, b], got c": a, b and c, each read back whole.
+std::vector<double> range_numbers(const std::string& message) {
+    std::vector<double> out;
+    const auto open = message.find("in [");
+    const auto comma = message.find(", ", open);
+    const auto close = message.find("], got ", comma);
+    if (open == std::string::npos || comma == std::string::npos || close == std::string::npos) return out;
+    for (const std::string& text : {message.substr(open + 4, comma - open - 4), message.substr(comma + 2, close - comma - 2),
+                                   message.substr(close + 7)}) {
+        double value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (ec != std::errc{} || end != text.data() + text.size()) return {};
+        out.push_back(value);
+    }
+    return out;
+}
+
+TEST(PresetRanges, EveryEdgeLoadsAndTheNextDoubleBeyondIsRefusedInTheTablesWords) {
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    for (const EdgePlace& place : edge_places()) {
+        const phonglab::ParamSpec& spec = place.spec;
+        const bool vector = phonglab::is_vector(spec.kind);
+        // k_c has its own lower bound: the table's edges are tried on k_l.
+        const int component = place.pointer.ends_with("/attenuation") ? 1 : 0;
+        const std::string at_value = place.pointer + (vector ? "/" + std::to_string(component) : "");
+        const auto document = [&](double value) {
+            nlohmann::json doc = edge_document(place.old_light);
+            const nlohmann::json::json_pointer pointer(place.pointer);
+            if (vector) {
+                doc[pointer] = {1.0, 1.0, 1.0};
+                doc[pointer][std::size_t(component)] = value;
+            } else {
+                doc[pointer] = value;
+            }
+            return doc.dump(2);
+        };
+        for (const double edge : {spec.min, spec.max}) {
+            SCOPED_TRACE(at_value + " = " + std::to_string(edge));
+            const std::string text = document(edge);
+            const Preset p = expect_preset(parse_preset(text, "test.json"));
+            EXPECT_EQ(phonglab::validate(p.scene), std::nullopt) << "what loads is valid once rounded";
+            const auto saved = phonglab::serialize_preset(p);
+            ASSERT_TRUE(std::holds_alternative<std::string>(saved)) << std::get<phonglab::SaveError>(saved).message;
+            EXPECT_EQ(expect_preset(parse_preset(std::get<std::string>(saved), "saved.json")).scene, p.scene);
+        }
+        for (const double beyond : {std::nextafter(spec.min, -kInf), std::nextafter(spec.max, kInf)}) {
+            SCOPED_TRACE(at_value + " just beyond an edge");
+            const std::string message = expect_parse_error(document(beyond), ": " + at_value + ": must be a number in [");
+            const std::vector<double> n = range_numbers(message);
+            ASSERT_EQ(n.size(), 3u) << message;
+            EXPECT_EQ(n[0], spec.min) << message;
+            EXPECT_EQ(n[1], spec.max) << message;
+            EXPECT_EQ(n[2], beyond) << message;
+        }
+    }
+}
+
+TEST(PresetRanges, TheDocumentedDirectionEdgeLoads) {
+    const Preset p = expect_preset(parse_preset(replace(kDoc, "[0, 3, 3]", "[1e30, -1e30, 3]"), "test.json"));
+    EXPECT_EQ(p.scene.lights[0].direction, glm::vec3(1e30f, -1e30f, 3.0f));
+    EXPECT_EQ(phonglab::validate(p.scene), std::nullopt);
+    EXPECT_EQ(error_of(replace(kDoc, "[0, 3, 3]", "[1.0000000000000001e30, 3, 3]")),
+              "test.json:13:19: /light/direction/0: must be a number in [-1e+30, 1e+30], got 1.0000000000000001e30");
+}
+
+// 0.00099999999999999 is below the bound, though the float nearest to it is the float nearest
+// to 0.001: the check is on the number as written.
+TEST(PresetRanges, ConstantAttenuationIsCheckedBeforeRounding) {
+    const std::string text = replace(kLightsDoc, "[1, 0.5, 0.25]", "[0.00099999999999999, 0.5, 0.25]");
+    EXPECT_EQ(error_of(text), "test.json:7:62: /lights/1/attenuation/0: k_c must be at least 0.001, so "
+                              "1 / (k_c + k_l d + k_q d^2) stays finite, got 0.00099999999999999");
+}
+
+// ---------------------------------------------------------------------------------------------
+// NUL bytes and encodings other than UTF-8
+// ---------------------------------------------------------------------------------------------
+
+TEST(PresetEncoding, ANulByteAnywhereIsRefusedAtItsPosition) {
+    const std::string after = kDoc + std::string(1, '\0') + "garbage";
+    EXPECT_EQ(error_of(after), "test.json:" + at(after, std::string(1, '\0')) +
+                                   ": a NUL byte; presets must be UTF-8 text without NUL bytes");
+    EXPECT_EQ(at(after, std::string(1, '\0')), "20:1");
+    const std::string inside = replace(kDoc, "\"gold\"", std::string("\"go\0ld\"", 7));
+    EXPECT_EQ(error_of(inside), "test.json:4:14: a NUL byte; presets must be UTF-8 text without NUL bytes");
+    EXPECT_EQ(error_of(std::string(1, '\0')), "test.json:1:1: a NUL byte; presets must be UTF-8 text without NUL bytes");
+    // "\u0000" in a string is JSON's own escape, not a NUL byte in the file: the name holds it.
+    EXPECT_EQ(expect_preset(parse_preset(replace(kDoc, "\"gold\"", "\"go\\u0000ld\""), "test.json")).name,
+              std::string("go\0ld", 5));
+}
+
+// nlohmann's own message quotes what it read ("last read: '...'"): escaped and cut.
+TEST(PresetEncoding, TheJsonParsersMessageIsEscapedAndCut) {
+    const std::string raw = replace(kDoc, "\"gold\"", "\"gold\x1b]0;title\x07\"");
+    const std::string message = error_of(raw);
+    EXPECT_TRUE(starts_with(message, "test.json:4:")) << message;
+    EXPECT_EQ(message.find('\x1b'), std::string::npos) << message;
+    const std::string long_string = replace(kDoc, "\"gold\"", "\"" + std::string(1 << 20, 'g') + "\xff\"");
+    const std::string cut = error_of(long_string);
+    EXPECT_LT(cut.size(), 400u) << cut.substr(0, 400);
+    EXPECT_EQ(cut.find('\xff'), std::string::npos) << cut.substr(0, 400);
+}
+
+// `text` (ASCII) in UTF-16 or UTF-32, either byte order, with the encoding's byte order mark
+// when `bom`.
+std::string encode(const std::string& text, int width, bool big_endian, bool bom) {
+    std::string out;
+    const auto unit = [&](unsigned value) {
+        for (int i = 0; i < width; ++i) {
+            const int shift = 8 * (big_endian ? width - 1 - i : i);
+            out.push_back(static_cast<char>((value >> shift) & 0xFFu));
+        }
+    };
+    if (bom) unit(0xFEFFu);
+    for (const char c : text) unit(static_cast<unsigned char>(c));
+    return out;
+}
+
+TEST(PresetEncoding, Utf16AndUtf32AreNamedWithOrWithoutAByteOrderMark) {
+    for (const auto& [width, big_endian, name] : {std::tuple{2, false, "UTF-16LE"}, std::tuple{2, true, "UTF-16BE"},
+                                                  std::tuple{4, false, "UTF-32LE"}, std::tuple{4, true, "UTF-32BE"}}) {
+        for (const bool bom : {true, false}) {
+            SCOPED_TRACE(std::string(name) + (bom ? " with" : " without") + " a byte order mark");
+            EXPECT_EQ(error_of(encode(kDoc, width, big_endian, bom)),
+                      std::string("test.json: the file is ") + name + "; presets must be UTF-8");
+            EXPECT_EQ(error_of(encode("{}", width, big_endian, bom)),
+                      std::string("test.json: the file is ") + name + "; presets must be UTF-8");
+        }
+    }
+    // UTF-8, with or without its byte order mark, is what presets are.
+    EXPECT_EQ(expect_preset(parse_preset("\xEF\xBB\xBF" + kDoc, "bom.json")).name, "gold");
+}
+
+TEST_F(PresetFileErrors, AUtf16FileIsNamedAsSuch) {
+    const fs::path path = dir_ / "x.json";
+    write_text(path, encode(kDoc, 2, false, true));
+    EXPECT_EQ(expect_error(load_preset(path)), path.string() + ": the file is UTF-16LE; presets must be UTF-8");
+}
+
+// A file name holding control bytes is escaped where a message quotes it.
+TEST_F(PresetFileErrors, AFileNameWithControlBytesIsEscapedInMessages) {
+    const fs::path path = dir_ / "evil\x1b]0;title\x07.json";
+    write_text(path, replace(kDoc, "51.2", "\"high\""));
+    const std::string message = expect_error(load_preset(path));
+    EXPECT_EQ(message, dir_.string() + "/evil\\x1b]0;title\\x07.json:10:18: /material/shininess: must be a number in "
+                                       "[0, 100000], got \"high\"");
 }
 
 }  // namespace

@@ -186,6 +186,27 @@ TEST_F(PresetLibraryFiles, ListLibrarySkipsWhatIsNotALoadablePreset) {
     EXPECT_EQ(phonglab::list_library(dir_), expected);  // problems are optional
 }
 
+// An atomic write that never finished (a crash, a full disk) can leave its temporary file,
+// ".NAME.tmp-PID-N", beside the target, holding a whole valid preset: it is never listed.
+TEST_F(PresetLibraryFiles, ListLibraryIgnoresStaleTemporaryFiles) {
+    write_text(dir_ / "gold.json", minimal("", R"(, "name": "gold")"));
+    write_text(dir_ / ".gold.json.tmp-123-0", minimal("", R"(, "name": "gold, unfinished")"));
+    write_text(dir_ / ".jade.json.tmp-4567-12", minimal("", R"(, "name": "jade, unfinished")"));
+    std::vector<std::string> problems;
+    const std::vector<LibraryEntry> expected{{"gold", dir_ / "gold.json"}};
+    EXPECT_EQ(phonglab::list_library(dir_, &problems), expected);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+// Names and paths from a folder are escaped where a message shows them.
+TEST_F(PresetLibraryFiles, ListLibraryProblemsEscapeFileNames) {
+    write_text(dir_ / "bad\x1b[2J.json", "{");
+    std::vector<std::string> problems;
+    EXPECT_TRUE(phonglab::list_library(dir_, &problems).empty());
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_TRUE(starts_with(problems[0], dir_.string() + "/bad\\x1b[2J.json:1:2: not valid JSON")) << problems[0];
+}
+
 TEST_F(PresetLibraryFiles, ListLibraryOfAMissingFolder) {
     std::vector<std::string> problems;
     EXPECT_TRUE(phonglab::list_library(dir_ / "absent", &problems).empty());
