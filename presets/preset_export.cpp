@@ -1,13 +1,20 @@
 #include "presets/preset_export.hpp"
 
+#include "presets/json_position_index.hpp"
+#include "presets/preset_detail.hpp"
+#include "renderer/file_read.hpp"
 #include "renderer/params.hpp"
+#include "renderer/utf8.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <set>
 #include <sstream>
+
+#include <sys/stat.h>
 
 namespace phonglab {
 namespace {
@@ -59,6 +66,16 @@ int srgb_hex(const glm::vec3& linear) {
 
 float max_component(const glm::vec3& c) { return std::max({c.x, c.y, c.z}); }
 
+// A name as a comment quotes it: on one line, whatever it holds.
+std::string comment_name(const std::string& name) { return printable_field(name, 200); }
+
+// Whether anything is at `path` (a dangling symbolic link too); an error other than "no such
+// file" counts as something, so that nothing is written over what cannot be seen.
+bool something_at(const std::filesystem::path& path) {
+    struct stat st {};
+    return ::lstat(path.c_str(), &st) == 0 || errno != ENOENT;
+}
+
 }  // namespace
 
 bool parse_export_format(std::string_view text, ExportFormat& out) {
@@ -72,7 +89,7 @@ bool parse_export_format(std::string_view text, ExportFormat& out) {
 ExportResult export_mtl(const std::string& name, const Material& m) {
     ExportResult r;
     std::ostringstream out;
-    out << "# phonglab material \"" << name << "\" (linear RGB)\n"
+    out << "# phonglab material \"" << comment_name(name) << "\" (linear RGB)\n"
         << "newmtl " << identifier(name, false) << '\n'
         << "Ka " << triple(m.ambient) << '\n'
         << "Kd " << triple(m.diffuse) << '\n'
@@ -92,7 +109,7 @@ ExportResult export_mtl(const std::string& name, const Material& m) {
 ExportResult export_glsl(const std::string& name, const Material& m) {
     const std::string id = identifier(name, true);
     std::ostringstream out;
-    out << "// phonglab material \"" << name << "\": linear RGB, for\n"
+    out << "// phonglab material \"" << comment_name(name) << "\": linear RGB, for\n"
         << "//   I = max(n.l,0) s_d*m_d + max(r.v,0)^sh s_s*m_s + s_a*m_a + m_e\n"
         << "// GLSL:\n"
         << "struct Material {\n    vec3 ambient;\n    vec3 diffuse;\n    vec3 specular;\n"
@@ -156,7 +173,16 @@ ExportResult export_material(ExportFormat format, const std::string& name, const
     return {};
 }
 
-std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& file_label) {
+std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& name_of_file) {
+    const std::string file_label = detail::message_label(name_of_file);
+    if (const auto encoding = detail::wide_encoding(text)) {
+        return MtlError{file_label + ": the file is " + std::string(*encoding) + "; MTL files must be UTF-8"};
+    }
+    if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+        return MtlError{file_label + ":" + detail::line_column(text, nul) +
+                        ": a NUL byte; MTL files must be UTF-8 text without NUL bytes"};
+    }
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8's byte order mark
     MtlImport result;
     MtlMaterial* current = nullptr;
     std::istringstream in{std::string(text)};
@@ -173,18 +199,20 @@ std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::st
         std::vector<std::string> args;
         for (std::string w; words >> w;) args.push_back(w);
 
+        // What a message quotes of the line: escaped and cut.
+        const std::string shown_keyword = printable_field(keyword);
         if (keyword == "newmtl") {
             if (args.empty()) return MtlError{where() + "newmtl needs a name"};
             std::string name = args[0];
             for (std::size_t i = 1; i < args.size(); ++i) name += " " + args[i];
-            MtlMaterial m{name, Material{}};
+            MtlMaterial m{name, Material{}, file_label + ":" + std::to_string(number_of_line)};
             m.material.ambient = m.material.diffuse = m.material.specular = m.material.emissive = glm::vec3(0.0f);
             m.material.shininess = 0.0f;
             result.materials.push_back(std::move(m));
             current = &result.materials.back();
             continue;
         }
-        if (!current) return MtlError{where() + "\"" + keyword + "\" before any newmtl"};
+        if (!current) return MtlError{where() + "\"" + shown_keyword + "\" before any newmtl"};
         const auto parse = [&](std::size_t count, std::vector<double>& out) -> std::optional<MtlError> {
             if (!args.empty() && (args[0] == "spectral" || args[0] == "xyz")) {
                 return MtlError{where() + keyword + ": only RGB values are supported, got \"" + args[0] + "\""};
@@ -197,7 +225,7 @@ std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::st
                 double v = 0;
                 const auto [end, ec] = std::from_chars(a.data(), a.data() + a.size(), v);
                 if (ec != std::errc{} || end != a.data() + a.size() || !std::isfinite(v)) {
-                    return MtlError{where() + keyword + ": not a number: \"" + a + "\""};
+                    return MtlError{where() + keyword + ": not a number: \"" + printable_field(a) + "\""};
                 }
                 out.push_back(v);
             }
@@ -240,10 +268,10 @@ std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::st
             std::vector<double> v;
             error = parse(1, v);
             if (!error && v[0] != 2.0) {
-                result.warnings.push_back(where() + "illum " + args[0] + " read as illum 2 (Phong with highlights)");
+                result.warnings.push_back(where() + "illum " + printable_field(args[0]) + " read as illum 2 (Phong with highlights)");
             }
         } else {
-            result.warnings.push_back(where() + "\"" + keyword + "\" is not used by phonglab, ignored");
+            result.warnings.push_back(where() + "\"" + shown_keyword + "\" is not used by phonglab, ignored");
         }
         if (error) return *error;
     }
@@ -252,18 +280,58 @@ std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::st
 }
 
 std::variant<MtlImport, MtlError> load_mtl(const std::filesystem::path& path) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return MtlError{path.string() + ": no such file"};
-    if (!std::filesystem::is_regular_file(status)) return MtlError{path.string() + ": not a regular file"};
-    if (std::filesystem::file_size(path, ec) > kMaxPresetBytes * 16) {
-        return MtlError{path.string() + ": the file is over the 16 MiB limit for MTL files"};
+    FileBytes file = read_regular_file(path, kMaxMtlBytes, "MTL files");
+    if (!file.bytes) return MtlError{detail::message_label(path.string()) + ": " + file.error};
+    return parse_mtl(*file.bytes, path.string());
+}
+
+std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
+                                                const std::filesystem::path& folder, bool replace_existing) {
+    // Every name first: a clash inside the MTL, an existing file or the MTL itself is settled
+    // before anything is written.
+    std::set<std::string> taken;
+    std::vector<ImportedFile> plan;
+    for (const MtlMaterial& m : mtl.materials) {
+        const std::string stem = sanitize_file_name(m.name);
+        ImportedFile file;
+        for (int n = 1;; ++n) {
+            const std::string name = (n == 1 ? stem : stem + "-" + std::to_string(n)) + ".json";
+            if (taken.count(name) != 0) continue;
+            const std::filesystem::path candidate = folder / name;
+            if (something_at(candidate)) {
+                if (!replace_existing) {
+                    if (file.kept.empty()) file.kept = candidate;
+                    continue;
+                }
+                if (same_file(candidate, mtl_path)) {
+                    return MtlError{detail::message_label(candidate.string()) +
+                                    ": is the MTL file being imported; not replaced (nothing written)"};
+                }
+            }
+            taken.insert(name);
+            file.path = candidate;
+            break;
+        }
+        plan.push_back(std::move(file));
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return MtlError{path.string() + ": cannot open"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parse_mtl(text.str(), path.string());
+    ImportReport report;
+    for (std::size_t i = 0; i < mtl.materials.size(); ++i) {
+        const MtlMaterial& m = mtl.materials[i];
+        Preset preset;
+        preset.name = m.name;
+        preset.scene.material = m.material;
+        preset.sections = {false, false};  // a material alone: light and view stay the user's
+        if (auto error = save_preset(plan[i].path, preset)) {
+            report.errors.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": " + error->message);
+            continue;
+        }
+        report.written.push_back(plan[i]);
+    }
+    return report;
+}
+
+std::string describe_kept(const ImportedFile& file) {
+    return detail::message_label(file.kept.string()) + " exists; wrote " + detail::message_label(file.path.string());
 }
 
 }  // namespace phonglab

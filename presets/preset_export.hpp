@@ -1,9 +1,12 @@
 // Material presets for other tools: Wavefront MTL (export and import), a GLSL/C++ snippet and
 // three.js MeshPhongMaterial JSON. See README "Export and import" for what each can carry.
+// Importing writes one preset per material and never replaces a file unless asked to, and never
+// the MTL file itself (import_mtl).
 #pragma once
 
 #include "presets/preset_io.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -20,14 +23,20 @@ struct ExportResult {
     std::vector<std::string> warnings;  // what the format could not carry
 };
 
+// A material's name is quoted in a comment of the MTL and GLSL texts, escaped and cut as messages
+// quote a file's bytes (renderer/utf8.hpp), so that no name can end the comment's line.
 ExportResult export_mtl(const std::string& name, const Material& material);
 ExportResult export_glsl(const std::string& name, const Material& material);
 ExportResult export_threejs(const std::string& name, const Material& material);
 ExportResult export_material(ExportFormat format, const std::string& name, const Material& material);
 
+// MTL files are read whole: at most this many bytes (more is refused before a byte is read).
+inline constexpr std::uintmax_t kMaxMtlBytes = std::uintmax_t(64) << 20;  // 64 MiB
+
 struct MtlMaterial {
     std::string name;
     Material material;
+    std::string origin;  // "<file>:<line>" of its newmtl statement, for messages
 };
 struct MtlImport {
     std::vector<MtlMaterial> materials;
@@ -39,8 +48,43 @@ struct MtlError {
 
 // Reads newmtl blocks: Ka, Kd, Ks, Ke (RGB; "spectral" and "xyz" forms are refused), Ns, d,
 // illum. Other statements (maps, Ni, Tf, ...) warn and are ignored. Values are checked against
-// the parameter table. `file_label` names the file in messages.
+// the parameter table, in double as written, before they are rounded to float. A UTF-8 byte
+// order mark at the start is skipped. `file_label`
+// names the file in messages. Text in UTF-16 or UTF-32 is refused naming the encoding ("a.mtl:
+// the file is UTF-16LE; MTL files must be UTF-8"), a NUL byte anywhere at its line:column.
+// Whatever a message quotes of the file (keywords, values, the file's name) has its control
+// bytes and invalid UTF-8 escaped and is cut after 60 bytes (renderer/utf8.hpp printable_field).
 std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& file_label);
+// A regular file of at most kMaxMtlBytes, opened as every input is (renderer/file_read.hpp): a
+// FIFO, device or folder is refused at once.
 std::variant<MtlImport, MtlError> load_mtl(const std::filesystem::path& path);
+
+// ---------------------------------------------------------------------------------------------
+// Import: one preset per material in a folder
+// ---------------------------------------------------------------------------------------------
+
+struct ImportedFile {
+    std::filesystem::path path;  // the preset written
+    std::filesystem::path kept;  // when set: the first existing file whose name was passed over
+};
+struct ImportReport {
+    std::vector<ImportedFile> written;  // in the MTL's order
+    // One line per material not written: "<file>:<line>: newmtl \"<name>\": <path>: cannot save: ..."
+    std::vector<std::string> errors;
+};
+
+// Writes each material of `mtl` (read from `mtl_path`) as a preset of that material alone (no
+// light, no view) to `folder`, named sanitize_file_name(name) + ".json"; materials whose names
+// give the same file name get -2, -3, ... in the MTL's order. Every name is decided before
+// anything is written. Unless `replace_existing`, nothing that exists in `folder` (a file, a
+// folder, a link, dangling or not) is replaced: the material takes the next free -N and `kept`
+// names what was there. With `replace_existing`, existing presets are replaced (atomically, by
+// save_preset), but never the MTL file itself (the same file by device and inode, however it is
+// spelt): then nothing is written and the result is an error. A material that cannot be saved
+// is an entry in `errors`; the others are still written.
+std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
+                                                const std::filesystem::path& folder, bool replace_existing);
+// "out/gold.json exists; wrote out/gold-2.json"
+std::string describe_kept(const ImportedFile& file);
 
 }  // namespace phonglab

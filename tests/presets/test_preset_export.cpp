@@ -4,7 +4,19 @@
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <thread>
+#include <tuple>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 namespace phonglab {
 namespace {
@@ -26,6 +38,11 @@ MtlImport imported(const std::variant<MtlImport, MtlError>& result) {
 }
 
 std::string error_of(const std::variant<MtlImport, MtlError>& result) {
+    const auto* error = std::get_if<MtlError>(&result);
+    return error ? error->message : std::string("(no error)");
+}
+
+std::string error_of_import(const std::variant<ImportReport, MtlError>& result) {
     const auto* error = std::get_if<MtlError>(&result);
     return error ? error->message : std::string("(no error)");
 }
@@ -96,7 +113,276 @@ TEST(MtlImport, BadInputIsAnErrorNamingFileAndLine) {
     EXPECT_EQ(error_of(parse_mtl("newmtl\n", "a.mtl")), "a.mtl:1: newmtl needs a name");
     EXPECT_EQ(error_of(load_mtl("/nonexistent/x.mtl")), "/nonexistent/x.mtl: no such file");
     EXPECT_EQ(error_of(load_mtl(std::filesystem::temp_directory_path())),
-              std::filesystem::temp_directory_path().string() + ": not a regular file");
+              std::filesystem::temp_directory_path().string() + ": is a directory, not a regular file");
+}
+
+// ---------------------------------------------------------------------------------------------
+// What a message shows of an MTL file is escaped and cut; NUL bytes and UTF-16/32 are refused
+// ---------------------------------------------------------------------------------------------
+
+// Whether `text` is one line that a terminal shows as it is: no byte below 0x20, no DEL.
+bool printable_line(const std::string& text) {
+    return std::none_of(text.begin(), text.end(), [](char c) {
+        return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7F;
+    });
+}
+
+TEST(MtlMessages, ControlBytesInKeywordsAndValuesAreEscaped) {
+    const std::string title = "\x1b]0;pwned\x07";  // sets a terminal's title when printed
+    EXPECT_EQ(error_of(parse_mtl(title + " 1\n", "a.mtl")), "a.mtl:1: \"\\x1b]0;pwned\\x07\" before any newmtl");
+    const MtlImport r = imported(parse_mtl("newmtl x\n" + title + " 1\nillum 2\n", "a.mtl"));
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_EQ(r.warnings[0], "a.mtl:2: \"\\x1b]0;pwned\\x07\" is not used by phonglab, ignored");
+    EXPECT_EQ(error_of(parse_mtl("newmtl x\nNs \x1b[31mred\n", "a.mtl")), "a.mtl:2: Ns: not a number: \"\\x1b[31mred\"");
+    EXPECT_EQ(error_of(parse_mtl("newmtl x\nKd \xff 1 1\n", "a.mtl")), "a.mtl:2: Kd: not a number: \"\\xff\"");
+    // The file's own name too.
+    EXPECT_EQ(error_of(parse_mtl("# nothing\n", "a\x1b[2J.mtl")), "a\\x1b[2J.mtl: no newmtl in the file");
+}
+
+TEST(MtlMessages, AHugeKeywordOrValueIsCutToOneShortLine) {
+    const std::string huge(1 << 20, 'k');
+    const MtlImport r = imported(parse_mtl("newmtl x\n" + huge + "\x1b 1\n", "a.mtl"));
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_LT(r.warnings[0].size(), 300u) << r.warnings[0].substr(0, 300);
+    EXPECT_TRUE(printable_line(r.warnings[0])) << r.warnings[0].substr(0, 300);
+    EXPECT_NE(r.warnings[0].find("(1048577 bytes)"), std::string::npos) << r.warnings[0].substr(0, 300);
+    for (const std::string& text : {huge + " 1\n", "newmtl x\nNs " + huge + "\n", "newmtl x\nKd spectral " + huge + "\n",
+                                    "newmtl x\nillum 2\nKa xyz\n" + huge + "\n"}) {
+        const std::string message = error_of(parse_mtl(text, "a.mtl"));
+        EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
+        EXPECT_TRUE(printable_line(message)) << message.substr(0, 300);
+    }
+}
+
+// What a material's name can do to the text exported for it: nothing but be its name.
+TEST(MtlMessages, ANameCannotBreakTheCommentItIsQuotedIn) {
+    const std::string name = "evil\nnewmtl injected\n\x1b]0;t\x07";
+    const ExportResult mtl = export_mtl(name, gold());
+    std::size_t newmtl = 0;
+    for (std::size_t at = 0; (at = mtl.text.find("\nnewmtl ", at)) != std::string::npos; ++at) ++newmtl;
+    EXPECT_EQ(newmtl, 1u) << mtl.text;
+    EXPECT_EQ(mtl.text.find('\x1b'), std::string::npos) << mtl.text;
+    const MtlImport back = imported(parse_mtl(mtl.text, "x.mtl"));
+    ASSERT_EQ(back.materials.size(), 1u);
+    EXPECT_EQ(back.materials[0].material, gold());
+    const ExportResult glsl = export_glsl("x\n#error injected", gold());
+    EXPECT_EQ(glsl.text.find("\n#error"), std::string::npos) << glsl.text;
+}
+
+TEST(MtlEncoding, ANulByteIsRefusedAtItsLineAndColumn) {
+    EXPECT_EQ(error_of(parse_mtl(std::string("newmtl x\nKd 1 \0 1\n", 18), "a.mtl")),
+              "a.mtl:2:6: a NUL byte; MTL files must be UTF-8 text without NUL bytes");
+    EXPECT_EQ(error_of(parse_mtl(std::string("newmtl x\n\0garbage", 17), "a.mtl")),
+              "a.mtl:2:1: a NUL byte; MTL files must be UTF-8 text without NUL bytes");
+}
+
+TEST(MtlEncoding, Utf16AndUtf32AreNamed) {
+    const std::string text = "newmtl x\nKd 1 1 1\n";
+    for (const auto& [width, big_endian, name] : {std::tuple{2, false, "UTF-16LE"}, std::tuple{2, true, "UTF-16BE"},
+                                                  std::tuple{4, false, "UTF-32LE"}, std::tuple{4, true, "UTF-32BE"}}) {
+        for (const bool bom : {true, false}) {
+            std::string wide;
+            const auto unit = [&](unsigned value) {
+                for (int i = 0; i < width; ++i) {
+                    wide.push_back(static_cast<char>((value >> (8 * (big_endian ? width - 1 - i : i))) & 0xFFu));
+                }
+            };
+            if (bom) unit(0xFEFFu);
+            for (const char c : text) unit(static_cast<unsigned char>(c));
+            EXPECT_EQ(error_of(parse_mtl(wide, "a.mtl")), std::string("a.mtl: the file is ") + name + "; MTL files must be UTF-8")
+                << (bom ? "with" : "without") << " a byte order mark";
+        }
+    }
+    // UTF-8's own byte order mark is fine.
+    EXPECT_EQ(imported(parse_mtl("\xEF\xBB\xBF" + text, "a.mtl")).materials.size(), 1u);
+}
+
+class MtlFiles : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string tmpl = (std::filesystem::temp_directory_path() / "mtl-files-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
+        dir_ = tmpl;
+    }
+    void TearDown() override {
+        std::error_code ec;
+        if (!dir_.empty()) std::filesystem::remove_all(dir_, ec);
+    }
+    static void write(const std::filesystem::path& path, const std::string& text) {
+        std::ofstream out(path, std::ios::binary);
+        out << text;
+        ASSERT_TRUE(out.good()) << path;
+    }
+    static std::string read(const std::filesystem::path& path) {
+        std::ifstream in(path, std::ios::binary);
+        return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    }
+    std::filesystem::path dir_;
+};
+
+// Read through the one opening path (renderer/file_read.hpp): a FIFO is refused at once, and
+// the size limit is checked before a byte is read.
+TEST_F(MtlFiles, AFifoIsRefusedWithoutBlocking) {
+    const std::filesystem::path path = dir_ / "pipe.mtl";
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0) << std::strerror(errno);
+    if (child == 0) {
+        const std::string message = error_of(load_mtl(path));
+        ::_exit(message == path.string() + ": is a FIFO (named pipe), not a regular file" ? 0 : 1);
+    }
+    int status = 0;
+    pid_t done = 0;
+    for (int i = 0; i < 500 && done == 0; ++i) {
+        done = ::waitpid(child, &status, WNOHANG);
+        if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (done == 0) {
+        ::kill(child, SIGKILL);
+        ::waitpid(child, &status, 0);
+        FAIL() << "load_mtl blocked on a FIFO";
+    }
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "wrong or no error for a FIFO";
+    EXPECT_EQ(error_of(load_mtl("/dev/zero")), "/dev/zero: is a character device, not a regular file");
+}
+
+TEST_F(MtlFiles, OverTheSizeLimit) {
+    const std::filesystem::path path = dir_ / "big.mtl";
+    write(path, "newmtl x\n");
+    std::filesystem::resize_file(path, kMaxMtlBytes + 1);  // sparse: costs no disk
+    EXPECT_EQ(error_of(load_mtl(path)), path.string() + ": the file is " + std::to_string(kMaxMtlBytes + 1) +
+                                            " bytes, over the 67108864-byte limit for MTL files");
+    std::filesystem::resize_file(path, 9);
+    EXPECT_EQ(imported(load_mtl(path)).materials.size(), 1u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// import_mtl: an existing file is never replaced unless asked to; never the MTL itself
+// ---------------------------------------------------------------------------------------------
+
+MtlImport materials(const std::vector<std::string>& names) {
+    std::string text;
+    for (const std::string& name : names) text += "newmtl " + name + "\nKd 0.5 0.25 0.125\nNs 10\n";
+    return imported(parse_mtl(text, "lib.mtl"));
+}
+
+ImportReport imported_files(const std::variant<ImportReport, MtlError>& result) {
+    if (const auto* error = std::get_if<MtlError>(&result)) ADD_FAILURE() << error->message;
+    const auto* ok = std::get_if<ImportReport>(&result);
+    return ok ? *ok : ImportReport{};
+}
+
+TEST_F(MtlFiles, ImportNumbersPastExistingFilesAndKeepsThemByteIdentical) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    write(out / "gold.json", "my own gold, not even JSON");
+    write(out / "gold-2.json", "{}");
+    write(out / "jade.json", "jade");
+    const ImportReport r = imported_files(import_mtl(materials({"gold", "gold", "jade", "ruby"}), dir_ / "lib.mtl", out, false));
+    ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+    ASSERT_EQ(r.written.size(), 4u);
+    // Each takes the next name that is neither on disk nor given to an earlier material; `kept`
+    // is the first existing file it passed over.
+    EXPECT_EQ(r.written[0].path, out / "gold-3.json");
+    EXPECT_EQ(r.written[0].kept, out / "gold.json");
+    EXPECT_EQ(r.written[1].path, out / "gold-4.json");
+    EXPECT_EQ(r.written[1].kept, out / "gold.json");
+    EXPECT_EQ(r.written[2].path, out / "jade-2.json");
+    EXPECT_EQ(r.written[2].kept, out / "jade.json");
+    EXPECT_EQ(r.written[3].path, out / "ruby.json");
+    EXPECT_TRUE(r.written[3].kept.empty());
+    EXPECT_EQ(describe_kept(r.written[0]), (out / "gold.json").string() + " exists; wrote " + (out / "gold-3.json").string());
+    EXPECT_EQ(read(out / "gold.json"), "my own gold, not even JSON");
+    EXPECT_EQ(read(out / "gold-2.json"), "{}");
+    EXPECT_EQ(read(out / "jade.json"), "jade");
+    for (const ImportedFile& file : r.written) {
+        PresetResult loaded = load_preset(file.path);
+        ASSERT_TRUE(std::holds_alternative<Preset>(loaded)) << std::get<PresetError>(loaded).message;
+        EXPECT_EQ(std::get<Preset>(loaded).scene.material.diffuse, glm::vec3(0.5f, 0.25f, 0.125f));
+    }
+}
+
+// A clash inside the MTL alone is numbered as it always was, without a word.
+TEST_F(MtlFiles, ImportNumbersAClashInsideTheMtlPastAnExistingFile) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    write(out / "gold-2.json", "mine");
+    const ImportReport r = imported_files(import_mtl(materials({"gold", "gold"}), dir_ / "lib.mtl", out, false));
+    ASSERT_EQ(r.written.size(), 2u);
+    EXPECT_EQ(r.written[0].path, out / "gold.json");
+    EXPECT_TRUE(r.written[0].kept.empty());
+    EXPECT_EQ(r.written[1].path, out / "gold-3.json");
+    EXPECT_EQ(r.written[1].kept, out / "gold-2.json");
+    EXPECT_EQ(read(out / "gold-2.json"), "mine");
+}
+
+// Anything there counts as taken: a folder, a symbolic link (dangling too), a FIFO.
+TEST_F(MtlFiles, ImportNeverWritesOverAnythingThatExists) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    std::filesystem::create_directory(out / "a.json");
+    std::filesystem::create_symlink("nowhere.json", out / "b.json");
+    ASSERT_EQ(::mkfifo((out / "c.json").c_str(), 0600), 0);
+    const ImportReport r = imported_files(import_mtl(materials({"a", "b", "c"}), dir_ / "lib.mtl", out, false));
+    ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+    ASSERT_EQ(r.written.size(), 3u);
+    EXPECT_EQ(r.written[0].path, out / "a-2.json");
+    EXPECT_EQ(r.written[1].path, out / "b-2.json");
+    EXPECT_EQ(r.written[2].path, out / "c-2.json");
+    EXPECT_TRUE(std::filesystem::is_symlink(out / "b.json"));
+    EXPECT_FALSE(std::filesystem::exists(out / "nowhere.json"));
+}
+
+TEST_F(MtlFiles, ImportWithReplaceWritesOverExistingPresets) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    write(out / "gold.json", "old");
+    const ImportReport r = imported_files(import_mtl(materials({"gold", "gold"}), dir_ / "lib.mtl", out, true));
+    ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+    ASSERT_EQ(r.written.size(), 2u);
+    EXPECT_EQ(r.written[0].path, out / "gold.json");
+    EXPECT_TRUE(r.written[0].kept.empty());
+    EXPECT_EQ(r.written[1].path, out / "gold-2.json");  // clashes inside the MTL are still numbered
+    EXPECT_NE(read(out / "gold.json"), "old");
+    EXPECT_TRUE(std::holds_alternative<Preset>(load_preset(out / "gold.json")));
+}
+
+// The MTL itself is never an output, however it is spelt: by default it is an existing file
+// like any other (numbered past), with replace the whole import is refused before anything is
+// written.
+TEST_F(MtlFiles, ImportNeverWritesOverTheMtlItself) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    const std::string text = "newmtl gold\nKd 1 1 1\nnewmtl ruby\nKd 1 0 0\n";
+    write(out / "gold.json", text);  // an MTL file that happens to have this name
+    std::filesystem::create_symlink(out / "gold.json", dir_ / "lib.mtl");
+    for (const std::filesystem::path& input : {out / "gold.json", dir_ / "lib.mtl", out / "." / "gold.json"}) {
+        SCOPED_TRACE(input.string());
+        const MtlImport mtl = imported(load_mtl(input));
+        EXPECT_EQ(error_of_import(import_mtl(mtl, input, out, true)),
+                  (out / "gold.json").string() + ": is the MTL file being imported; not replaced (nothing written)");
+        EXPECT_FALSE(std::filesystem::exists(out / "ruby.json")) << "nothing is written";
+        EXPECT_EQ(read(out / "gold.json"), text);
+    }
+    const ImportReport r = imported_files(import_mtl(imported(load_mtl(dir_ / "lib.mtl")), dir_ / "lib.mtl", out, false));
+    ASSERT_EQ(r.written.size(), 2u);
+    EXPECT_EQ(r.written[0].path, out / "gold-2.json");
+    EXPECT_EQ(read(out / "gold.json"), text);
+}
+
+// A material that cannot be saved is named (escaped) with its line; the others are written.
+TEST_F(MtlFiles, ImportNamesAMaterialThatCannotBeSaved) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    const MtlImport mtl = imported(parse_mtl("newmtl ok\nKd 1 1 1\nnewmtl caf\xe9\x1b[2J\nKd 1 1 1\n", "lib.mtl"));
+    const ImportReport r = imported_files(import_mtl(mtl, dir_ / "lib.mtl", out, false));
+    ASSERT_EQ(r.written.size(), 1u);
+    EXPECT_EQ(r.written[0].path, out / "ok.json");
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0], "lib.mtl:3: newmtl \"caf\\xe9\\x1b[2J\": " + (out / "caf[2J.json").string() +
+                               ": cannot save: the name is not valid UTF-8 (nothing was written)");
+    EXPECT_TRUE(printable_line(r.errors[0])) << r.errors[0];
 }
 
 TEST(ThreejsExport, IsMeshPhongMaterialJsonWithSrgbHexColours) {
