@@ -99,7 +99,7 @@ phonglab_add_test(test_ui
   LABELS pure)
 
 phonglab_add_test(test_cli
-  SOURCES app/test_render_cli.cpp app/test_diff_cli.cpp
+  SOURCES app/test_render_cli.cpp app/test_diff_cli.cpp app/test_import_cli.cpp
   LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
