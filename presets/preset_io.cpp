@@ -223,6 +223,10 @@ public:
                 v.stored[c] = as_float ? rounded(component, v.as_read[c]) : v.as_read[c];
             }
             if (auto problem = check_vec3(spec, v.as_read)) throw Failure{pointer, *problem};
+            if (spec.kind == ParamKind::Direction && as_float && !has_float_direction(v.stored)) {
+                throw Failure{pointer, "must be a non-zero direction: no component is larger than 1e-30 in size once "
+                                       "rounded to float, as the shading takes it"};
+            }
         } else {
             v.as_read.x = number(pointer, *value, spec);
             v.stored.x = as_float ? rounded(pointer, v.as_read.x) : v.as_read.x;

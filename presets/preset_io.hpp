@@ -98,7 +98,7 @@ struct SaveError {
 // likewise), a trailing newline. Loading it gives back the same values, so
 // save -> load -> save is byte-identical. Fails (and writes nothing) when the scene is out of
 // range (params.hpp), or the name or the diffuse texture path is not valid UTF-8 (or the path
-// holds a NUL). "diffuse_texture" and "texture_ambient" are written only with a texture.
+// holds a NUL), or the text would be over kMaxPresetBytes (it would never load again). "diffuse_texture" and "texture_ambient" are written only with a texture.
 std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 
 // Writes serialize_preset(preset) to `path` atomically: a new file beside the target

@@ -256,7 +256,13 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
         open.pop_back();
         out += "\n" + indent() + "}";
     }
-    return out + "\n}\n";
+    out += "\n}\n";
+    if (out.size() > kMaxPresetBytes) {
+        return SaveError{"the preset would be " + std::to_string(out.size()) + " bytes, over the " +
+                         std::to_string(kMaxPresetBytes) + "-byte limit for presets (the name is " +
+                         std::to_string(preset.name.size()) + " bytes)"};
+    }
+    return out;
 }
 
 

@@ -92,13 +92,17 @@ bool stored_as_float(ParamId id) {
     }
 }
 
+double largest_component(const glm::dvec3& value) {
+    return std::max({std::abs(value.x), std::abs(value.y), std::abs(value.z)});
+}
+
 // The shading's safe_normalize (shaders/phong_model.glsl) gives no direction at all when every
-// component is at most 1e-30 in size.
-std::optional<std::string> direction_problem(const ParamSpec& spec, const glm::dvec3& value) {
-    if (spec.kind == ParamKind::Direction &&
-        !(std::max({std::abs(value.x), std::abs(value.y), std::abs(value.z)}) > kMinDirectionComponent)) {
-        return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
-    }
+// component is at most 1e-30 in size: for a value as read, 1e-30 in double; for one held as
+// floats, 1e-30 as a float, as the shading compares it.
+std::optional<std::string> direction_problem(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+    if (spec.kind != ParamKind::Direction) return std::nullopt;
+    const bool none = as_float ? !has_float_direction(value) : !(largest_component(value) > kMinDirectionComponent);
+    if (none) return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
     return std::nullopt;
 }
 
@@ -121,7 +125,7 @@ std::optional<std::string> check_stored_vec3(const ParamSpec& spec, const glm::d
             return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " + *problem;
         }
     }
-    return direction_problem(spec, value);
+    return direction_problem(spec, value, as_float);
 }
 
 }  // namespace
@@ -157,7 +161,11 @@ std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& v
                    *problem;
         }
     }
-    return direction_problem(spec, value);
+    return direction_problem(spec, value, false);
+}
+
+bool has_float_direction(const glm::dvec3& stored) {
+    return largest_component(stored) > static_cast<double>(static_cast<float>(kMinDirectionComponent));
 }
 
 bool is_vector(ParamKind kind) {

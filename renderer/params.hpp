@@ -72,6 +72,12 @@ std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& v
 
 bool is_vector(ParamKind kind);
 
+// Whether a direction held as floats (each component a float, widened) has one as the shading
+// sees it: a component larger in size than 1e-30 as a float (1.0000000031710769e-30,
+// shaders/phong_model.glsl kMinComponent). A direction that passes check_vec3 in double can round
+// to one that has none (1.000000001e-30 rounds to 1e-30f); validate() checks float directions so.
+bool has_float_direction(const glm::dvec3& stored);
+
 // The value of one parameter in a scene, widened to double (scalars in x, y = z = 0), and the
 // default: the value in a default-constructed Scene, whose member initialisers (model.hpp) are
 // the one place defaults are written.

@@ -851,6 +851,19 @@ TEST(PresetRanges, TheDocumentedDirectionEdgeLoads) {
               "test.json:13:19: /light/direction/0: must be a number in [-1e+30, 1e+30], got 1.0000000000000001e30");
 }
 
+// 1.000000001e-30 is larger than 1e-30, but the float nearest to it is 1e-30f, which the
+// shading takes for no direction: refused, saying so. The next float up loads and saves back.
+TEST(PresetRanges, ADirectionThatRoundsToNoneIsRefused) {
+    EXPECT_EQ(error_of(replace(kDoc, "[0, 3, 3]", "[1.000000001e-30, 0, -1e-30]")),
+              "test.json:13:18: /light/direction: must be a non-zero direction: no component is larger than 1e-30 in "
+              "size once rounded to float, as the shading takes it");
+    const Preset p = expect_preset(parse_preset(replace(kDoc, "[0, 3, 3]", "[1.0000001e-30, 0, 0]"), "test.json"));
+    EXPECT_EQ(phonglab::validate(p.scene), std::nullopt);
+    const auto saved = phonglab::serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<std::string>(saved)) << std::get<phonglab::SaveError>(saved).message;
+    EXPECT_EQ(expect_preset(parse_preset(std::get<std::string>(saved), "saved.json")).scene, p.scene);
+}
+
 // 0.00099999999999999 is below the bound, though the float nearest to it is the float nearest
 // to 0.001: the check is on the number as written.
 TEST(PresetRanges, ConstantAttenuationIsCheckedBeforeRounding) {

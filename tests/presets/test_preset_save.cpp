@@ -190,6 +190,26 @@ TEST(PresetSave, RefusesWhatWouldNotLoad) {
     n.scene.material.diffuse.y = 0.5f;
     n.scene.lights[0].direction = glm::vec3(0.0f);
     EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+    // 1e-30f is above 1e-30 in double, but no direction to the shading; saved as "1e-30" it would
+    // not load again.
+    n.scene.lights[0].direction = glm::vec3(1e-30f, 0.0f, 0.0f);
+    EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+}
+
+// A preset over the loader's size limit would save and never load again: refused (an MTL's
+// newmtl line can be 64 MiB long).
+TEST(PresetSave, RefusesWhatWouldBeOverTheLoadersSizeLimit) {
+    Preset p;
+    p.name = std::string(phonglab::kMaxPresetBytes, 'n');
+    const auto r = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
+    EXPECT_TRUE(starts_with(std::get<SaveError>(r).message, "the preset would be ")) << std::get<SaveError>(r).message;
+    EXPECT_TRUE(contains(std::get<SaveError>(r).message, " bytes, over the 1048576-byte limit for presets"))
+        << std::get<SaveError>(r).message;
+    p.name = std::string(phonglab::kMaxPresetBytes / 2, 'n');
+    const auto fits = serialize_preset(p);
+    ASSERT_TRUE(std::holds_alternative<std::string>(fits));
+    EXPECT_EQ(expect_preset(parse_preset(std::get<std::string>(fits), "big.json")).name, p.name);
 }
 
 // save -> load -> save is byte-identical, and the load gives back every value exactly.

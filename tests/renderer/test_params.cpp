@@ -184,5 +184,20 @@ TEST(ParamEdges, AFloatFieldHoldingARoundedEdgeIsValid) {
     EXPECT_EQ(validate(scene).value_or(""), "material.diffuse: component [1] must be a number in [0, 64], got -0.1");
 }
 
+// The shading tells a direction from none in float, against 1e-30f (1.0000000031710769e-30):
+// a direction held as floats needs a component above that, which 1e-30f itself is not (in
+// double it is above 1e-30).
+TEST(ParamEdges, AFloatDirectionIsCheckedAsTheShadingChecksIt) {
+    EXPECT_FALSE(has_float_direction({1e-30f, 0.0, -1e-30f}));
+    EXPECT_TRUE(has_float_direction({0.0, std::nextafter(1e-30f, 1.0f), 0.0}));
+    EXPECT_TRUE(has_float_direction({0.0, 0.0, -2e-30f}));
+    Scene scene;
+    scene.lights[0].direction = {1e-30f, 0.0f, 0.0f};
+    EXPECT_EQ(validate(scene).value_or(""),
+              "light.direction: must be a non-zero direction (a component larger than 1e-30 in size)");
+    scene.lights[0].direction = {std::nextafter(1e-30f, 1.0f), 0.0f, 0.0f};
+    EXPECT_EQ(validate(scene), std::nullopt);
+}
+
 }  // namespace
 }  // namespace phonglab
