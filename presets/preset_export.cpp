@@ -268,7 +268,8 @@ std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::st
             std::vector<double> v;
             error = parse(1, v);
             if (!error && v[0] != 2.0) {
-                result.warnings.push_back(where() + "illum " + printable_field(args[0]) + " read as illum 2 (Phong with highlights)");
+                result.warnings.push_back(where() + "illum " + printable_field(args[0]) +
+                                          " read as illum 2 (Phong with highlights)");
             }
         } else {
             result.warnings.push_back(where() + "\"" + shown_keyword + "\" is not used by phonglab, ignored");

@@ -126,8 +126,8 @@ public:
     Reader(const JsonPositionIndex& index, const MigrationLog& log) : index_(index), log_(log) {}
 
     // A value for messages: as written in the file (whitespace runs shown as one space), cut
-    // after 40 bytes (between characters), control bytes escaped (renderer/utf8.hpp). Never dumps a whole container: a hostile file can
-    // nest deeper than a recursive printer's stack.
+    // after 40 bytes (between characters), control bytes escaped (renderer/utf8.hpp). Never
+    // dumps a whole container: a hostile file can nest deeper than a recursive printer's stack.
     std::string describe(const std::string& pointer, const json& value) const {
         std::string text;
         if (const auto* span = index_.find(log_.in_file(pointer))) {
