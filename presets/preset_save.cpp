@@ -256,7 +256,13 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
         open.pop_back();
         out += "\n" + indent() + "}";
     }
-    return out + "\n}\n";
+    out += "\n}\n";
+    if (out.size() > kMaxPresetBytes) {
+        return SaveError{"the preset would be " + std::to_string(out.size()) + " bytes, over the " +
+                         std::to_string(kMaxPresetBytes) + "-byte limit for presets (the name is " +
+                         std::to_string(preset.name.size()) + " bytes)"};
+    }
+    return out;
 }
 
 
@@ -268,7 +274,7 @@ std::optional<SaveError> save_preset(const std::filesystem::path& path, std::str
 }
 
 std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset) {
-    const std::string label = path.string();
+    const std::string label = detail::message_label(path.string());
     auto serialized = serialize_preset(preset);
     if (auto* error = std::get_if<SaveError>(&serialized)) {
         return SaveError{label + ": cannot save: " + error->message + " (nothing was written)"};
