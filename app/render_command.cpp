@@ -11,6 +11,7 @@
 #include "renderer/mesh_obj.hpp"
 #include "renderer/params.hpp"
 #include "renderer/png_io.hpp"
+#include "renderer/utf8.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -33,6 +34,9 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr const char* kDefaultSize = "512x512";
+
+// A path as a message shows it: control bytes and invalid UTF-8 escaped, very long ones cut.
+std::string shown(const fs::path& path) { return printable_field(path.string(), 1024); }
 
 struct UsageError {
     std::string message;
@@ -167,7 +171,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
         p.texture_origin = "--texture";
     } else if (!material.diffuse_texture.empty()) {
         p.texture = resolve_texture_path(job.input, material.diffuse_texture);
-        p.texture_origin = job.input.string() + ": /material/diffuse_texture";
+        p.texture_origin = shown(job.input) + ": /material/diffuse_texture";
     }
     if (options.texture_ambient) material.texture_ambient = true;
     if (!p.texture.empty()) {
@@ -178,13 +182,13 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
         probe.scene = p.scene;
         const auto serialized = serialize_preset(probe);
         if (const auto* error = std::get_if<SaveError>(&serialized)) {
-            throw UsageError{p.texture_origin + ": " + p.texture.string() + ": " + error->message};
+            throw UsageError{p.texture_origin + ": " + shown(p.texture) + ": " + error->message};
         }
     } else {
         material.diffuse_texture.clear();
         material.texture_ambient = false;  // means nothing without a texture
     }
-    if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : job.input.string()) + ": " + *problem};
+    if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : shown(job.input)) + ": " + *problem};
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
     } else if (shot.width > 0 && shot.height > 0 && shot.width <= kMaxImageSide && shot.height <= kMaxImageSide) {
@@ -201,7 +205,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
         p.obj_origin = "--obj";
     } else if (!shot.obj.empty()) {
         obj = fs::path(shot.obj).is_absolute() ? fs::path(shot.obj) : job.input.parent_path() / shot.obj;
-        p.obj_origin = job.input.string() + ": phonglab.render: obj";
+        p.obj_origin = shown(job.input) + ": phonglab.render: obj";
     }
     if (!obj.empty()) {
         std::error_code ec;
@@ -214,10 +218,10 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
 void check_output_file(const fs::path& path) {
     std::error_code ec;
     if (path.empty()) throw UsageError{"-o: the output file name is empty"};
-    if (fs::is_directory(path, ec)) throw UsageError{"-o " + path.string() + ": is a directory"};
+    if (fs::is_directory(path, ec)) throw UsageError{"-o " + shown(path) + ": is a directory"};
     const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
     if (!fs::is_directory(parent, ec)) {
-        throw UsageError{"-o " + path.string() + ": the folder " + parent.string() + " does not exist"};
+        throw UsageError{"-o " + shown(path) + ": the folder " + shown(parent) + " does not exist"};
     }
 }
 
@@ -233,7 +237,10 @@ std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
         std::vector<fs::path> found;
         for (const auto& entry : fs::directory_iterator(input, ec)) {
             const std::string ext = entry.path().extension().string();
-            if (is_atomic_temp_name(entry.path().filename().string())) continue;  // an interrupted write's
+            // Hidden files are skipped, as the preset library skips them: so is a stale temporary
+            // file of an interrupted write (".NAME.tmp-PID-N").
+            const std::string file_name = entry.path().filename().string();
+            if (file_name.starts_with(".") || is_atomic_temp_name(file_name)) continue;
             if (entry.is_regular_file(ec) && (ext == ".json" || ext == ".png")) found.push_back(entry.path());
         }
         std::sort(found.begin(), found.end());
@@ -251,16 +258,16 @@ std::vector<Job> plan(const RenderOptions& options) {
         check_output_file(options.output);
         if (!inputs.empty() && (replaced_input(options.output, inputs) ||
                                 fs::weakly_canonical(inputs.front(), ec) == fs::weakly_canonical(options.output, ec))) {
-            throw UsageError{"-o " + options.output + ": is the input itself; write the picture elsewhere"};
+            throw UsageError{"-o " + shown(options.output) + ": is the input itself; write the picture elsewhere"};
         }
         return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
     }
     if (!fs::is_directory(options.output, ec)) {
         std::string why = std::to_string(options.inputs.size()) + " inputs";
         for (const std::string& i : options.inputs) {
-            if (fs::is_directory(i, ec)) why = i + " is a folder";
+            if (fs::is_directory(i, ec)) why = shown(i) + " is a folder";
         }
-        throw UsageError{"-o " + options.output + ": " + why + ", so -o must be an existing folder"};
+        throw UsageError{"-o " + shown(options.output) + ": " + why + ", so -o must be an existing folder"};
     }
     // Every output name is decided before anything is written: names that clash (two inputs
     // called gold, or gold and gold-2) get the next free -N, and no output replaces an input.
@@ -284,7 +291,7 @@ public:
     explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1) {}
     void step(std::size_t index, const fs::path& input) const {
         if (total_ <= 1) return;
-        const std::string name = input.filename().string();
+        const std::string name = shown(input.filename());
         if (tty_) {
             constexpr int kWidth = 30;
             const int filled = int((index + 1) * kWidth / total_);
@@ -359,7 +366,7 @@ int run_render(const RenderOptions& options) {
     }
     const bool batch = jobs.size() > 1 || options.inputs.size() > 1;
     if (jobs.empty()) {
-        std::cerr << "phonglab render: no presets or PNGs in " << options.inputs.front() << '\n';
+        std::cerr << "phonglab render: no presets or PNGs in " << shown(options.inputs.front()) << '\n';
         return 2;
     }
 
@@ -425,7 +432,7 @@ int run_render(const RenderOptions& options) {
             // Nor may the picture replace a file this job reads: its texture or its OBJ.
             const fs::path read_too[] = {p.texture, fs::path(p.obj)};
             if (const auto input = replaced_input(job.output, read_too)) {
-                throw UsageError{"-o " + job.output.string() + ": is " + input->string() +
+                throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
                                  ", which this picture reads; write the picture elsewhere"};
             }
             const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
@@ -441,7 +448,7 @@ int run_render(const RenderOptions& options) {
         } catch (const gl::GlError& error) {
             // A program that does not build, a framebuffer or texture GL refuses: this picture
             // fails (no file written), the context stays usable for the others.
-            failures.push_back(job.input.string() + ": " + error.what());
+            failures.push_back(shown(job.input) + ": " + error.what());
             if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
         }
     }

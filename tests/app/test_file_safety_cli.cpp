@@ -156,6 +156,23 @@ TEST_F(FileSafetyCli, AFlagThatWasNotGivenNeverOverridesTheScreenshotsMsaa) {
     EXPECT_FALSE(phonglab::read_png(work_ / "aliased.png").pixels == phonglab::read_png(work_ / "shot.png").pixels);
 }
 
+TEST_F(FileSafetyCli, ABatchSkipsHiddenAndTemporaryFilesAndEscapesTheNamesItShows) {
+    fs::create_directory(work_ / "in");
+    fs::create_directory(work_ / "out");
+    const fs::path lib = source_dir() / "presets" / "library";
+    fs::copy_file(lib / "gold.json", work_ / "in" / "gold.json");
+    fs::copy_file(lib / "ruby.json", work_ / "in" / ".hidden.json");
+    fs::copy_file(lib / "jade.json", work_ / "in" / ".jade.json.tmp-4242-0");
+    write_text(work_ / "in" / "bad\x1b]0;title\x07.json", "{ not json");
+    const RunResult r = run({"render", "in", "-o", "out", "--size", "8x8"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.out.find("1 of 2 rendered"), std::string::npos) << describe(r);
+    EXPECT_TRUE(fs::exists(work_ / "out" / "gold.png"));
+    EXPECT_FALSE(fs::exists(work_ / "out" / ".hidden.png"));
+    for (const char c : r.err) EXPECT_FALSE(c == '\x1b' || c == '\x07') << "a raw control byte reached stderr: " << r.err;
+    EXPECT_NE(r.err.find("bad\\x1b]0;title\\x07.json"), std::string::npos) << r.err;
+}
+
 TEST_F(FileSafetyCli, BenchOfAScreenshotUsesItsSizeUnlessSizeIsGiven) {
     RunResult r = run({"render", "--size", "16x8", "-o", "shot.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
