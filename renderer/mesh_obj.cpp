@@ -1,6 +1,7 @@
 #include "renderer/mesh_obj.hpp"
 
-#include <tiny_obj_loader.h>
+#include "renderer/file_read.hpp"
+#include "renderer/utf8.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -9,20 +10,29 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <fstream>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <system_error>
 #include <unordered_map>
 #include <utility>
 #include <vector>
+
+// [SECTION] index
+//   Reading       ObjReader: the file through InputFile, line by line, reporting progress
+//   Numbers       strict floats and indices, with the messages that quote them
+//   Parsing       ParsedObj: v, vt, vn, f (and o g s usemtl mtllib l p passed over)
+//   Triangulation quads as before, convex polygons as fans, others by ear clipping
+//   load_obj      triangles, normals, vertices
+//   ObjLoadJob
 
 namespace phonglab {
 
@@ -34,180 +44,730 @@ namespace fs = std::filesystem;
 // kParsed, the triangles up to kTriangulated, the vertices (normals, welding) up to 1.
 constexpr double kParsed = 0.6, kTriangulated = 0.75;
 
-// The file as tinyobjloader reads it, telling `progress` how far it has got (the first 60% of
-// a load), about every 1%. When `progress` says stop, it gives end-of-file: the parse ends.
-class ProgressBuffer : public std::streambuf {
-public:
-    ProgressBuffer(std::streambuf& file, std::uintmax_t size, const ObjProgress& progress)
-        : file_(file), size_(size), progress_(progress), step_(std::max<std::uintmax_t>(size / 100, 1 << 16)) {}
-    bool cancelled() const { return cancelled_; }
+// Bytes of a file quoted in a message: escaped, and cut so that a message stays one short line.
+constexpr std::size_t kQuoted = 60;
 
-protected:
-    int_type underflow() override {
-        if (cancelled_) return traits_type::eof();
-        const std::streamsize got = file_.sgetn(chunk_.data(), std::streamsize(chunk_.size()));
-        if (got <= 0) return traits_type::eof();
+std::string quoted(std::string_view text) { return "\"" + printable_field(text, kQuoted) + "\""; }
+
+// =============================================================================================
+// [SECTION] Reading
+// =============================================================================================
+
+// The lines of an open file, read in chunks of 64 KiB through InputFile (which holds it to its
+// size limit), telling `progress` how far it has got (the first 60% of a load) about every 1%.
+// A line is as long as it is: it stays in the buffer, which grows to hold it.
+class ObjReader {
+public:
+    ObjReader(InputFile& file, const ObjProgress& progress)
+        : file_(file),
+          progress_(progress),
+          size_(file.size()),
+          step_(std::max<std::uintmax_t>(file.size() / 100, kChunk)),
+          buffer_(kInitialBuffer) {}
+
+    // The next line, without its end ("\n" or "\r\n"); false at the end of the file, on a read
+    // error (error() says what) or when the progress callback cancelled the load.
+    bool next(std::string_view& line) {
+        for (;;) {
+            const char* start = buffer_.data() + begin_;
+            if (const void* nl = std::memchr(start + scanned_, '\n', end_ - begin_ - scanned_)) {
+                const std::size_t length = std::size_t(static_cast<const char*>(nl) - start);
+                line = std::string_view{start, length};
+                begin_ += length + 1;
+                scanned_ = 0;
+                if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+                return true;
+            }
+            scanned_ = end_ - begin_;
+            if (at_end_) {
+                if (begin_ == end_) return false;
+                line = std::string_view{start, end_ - begin_};
+                begin_ = end_;
+                scanned_ = 0;
+                if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+                return true;
+            }
+            if (!fill()) return false;
+        }
+    }
+
+    bool cancelled() const { return cancelled_; }
+    const std::string& error() const { return error_; }
+
+private:
+    static constexpr std::size_t kChunk = 1 << 16;
+    static constexpr std::size_t kInitialBuffer = 1 << 20;
+
+    // Reads the next chunk behind what is buffered: false on an error or a cancel.
+    bool fill() {
+        if (buffer_.size() - end_ < kChunk) {
+            // Keep only the line being read, at the front; grow when it fills half the buffer.
+            std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+            end_ -= begin_;
+            begin_ = 0;
+            if (buffer_.size() - end_ < kChunk || end_ > buffer_.size() / 2) buffer_.resize(buffer_.size() * 2);
+        }
+        const long long got = file_.read(buffer_.data() + end_, kChunk);
+        if (got < 0) {
+            error_ = file_.error();
+            return false;
+        }
+        if (got == 0) {
+            at_end_ = true;
+            return true;
+        }
+        end_ += std::size_t(got);
         read_ += std::uintmax_t(got);
         if (progress_ && size_ > 0 && read_ >= next_report_) {
             next_report_ = read_ + step_;
             if (!progress_(kParsed * double(std::min(read_, size_)) / double(size_))) {
                 cancelled_ = true;
-                return traits_type::eof();
+                return false;
             }
         }
-        setg(chunk_.data(), chunk_.data(), chunk_.data() + got);
-        return traits_type::to_int_type(chunk_[0]);
+        return true;
     }
+
+    InputFile& file_;
+    const ObjProgress& progress_;
+    std::uintmax_t size_, step_, read_ = 0, next_report_ = 0;
+    std::vector<char> buffer_;
+    std::size_t begin_ = 0, end_ = 0, scanned_ = 0;  // the unread bytes; of them, known not '\n'
+    bool at_end_ = false, cancelled_ = false;
+    std::string error_;
+};
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+
+// The words of a line, up to the end or a '#' that starts one (a comment).
+class Words {
+public:
+    explicit Words(std::string_view line) : rest_(line) {}
+    bool next(std::string_view& word) {
+        std::size_t i = 0;
+        while (i < rest_.size() && is_space(rest_[i])) ++i;
+        if (i == rest_.size() || rest_[i] == '#') return false;
+        std::size_t end = i;
+        while (end < rest_.size() && !is_space(rest_[end])) ++end;
+        word = rest_.substr(i, end - i);
+        rest_.remove_prefix(end);
+        return true;
+    }
+    std::string_view rest() const { return rest_; }
 
 private:
-    std::streambuf& file_;
-    std::uintmax_t size_;
-    const ObjProgress& progress_;
-    std::uintmax_t step_, read_ = 0, next_report_ = 0;
-    std::array<char, 1 << 16> chunk_{};
-    bool cancelled_ = false;
+    std::string_view rest_;
 };
 
-std::string_view trim(std::string_view text) {
-    const auto first = text.find_first_not_of(" \t\r\n");
-    if (first == std::string_view::npos) return {};
-    const auto last = text.find_last_not_of(" \t\r\n");
-    return text.substr(first, last - first + 1);
-}
+// =============================================================================================
+// [SECTION] Numbers
+// =============================================================================================
 
-std::vector<std::string> nonempty_lines(const std::string& text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t end = std::min(text.find('\n', start), text.size());
-        const std::string_view line = trim(std::string_view{text}.substr(start, end - start));
-        if (!line.empty()) lines.emplace_back(line);
-        start = end + 1;
+// `text` as a finite float, or why not ("\"abc\" is not a number").
+bool parse_float(std::string_view text, float& value, std::string& why) {
+    std::string_view digits = text;
+    if (digits.size() > 1 && digits.front() == '+' && digits[1] != '-') digits.remove_prefix(1);
+    const char* first = digits.data();
+    const char* last = first + digits.size();
+    const auto [end, ec] = std::from_chars(first, last, value, std::chars_format::general);
+    if (end != last || digits.empty() || (ec != std::errc{} && ec != std::errc::result_out_of_range)) {
+        why = quoted(text) + " is not a number";
+        return false;
     }
-    return lines;
-}
-
-// The line number in one of tinyobjloader's messages ("... line 12.)", "line: 12"), if any.
-std::optional<std::size_t> line_in_message(std::string_view message) {
-    for (std::size_t at = message.find("line"); at != std::string_view::npos;
-         at = message.find("line", at + 4)) {
-        std::size_t pos = at + 4;
-        if (pos < message.size() && message[pos] == ':') ++pos;
-        while (pos < message.size() && (message[pos] == ' ' || message[pos] == '\t')) ++pos;
-        std::size_t line = 0;
-        const auto [end, ec] =
-            std::from_chars(message.data() + pos, message.data() + message.size(), line);
-        if (ec == std::errc{} && end != message.data() + pos && line > 0) return line;
-    }
-    return std::nullopt;
-}
-
-// tinyobjloader's parse failures, reworded: "Failed parse `f' line(e.g. zero value for face
-// index. line 3.)" becomes "malformed `f' line (an index is zero or not a number)".
-std::string reword_parse_error(const std::string& message) {
-    constexpr std::string_view prefix = "Failed parse `";
-    if (message.rfind(prefix, 0) == 0) {
-        const std::size_t end = message.find('\'', prefix.size());
-        if (end != std::string::npos) {
-            return "malformed `" + message.substr(prefix.size(), end - prefix.size()) +
-                   "' line (an index is zero or not a number)";
+    if (ec == std::errc::result_out_of_range) {
+        // Too large for a float, or so small it is zero (which is fine).
+        double wide = 0.0;
+        const auto [wide_end, wide_ec] = std::from_chars(first, last, wide, std::chars_format::general);
+        (void)wide_end;
+        if (wide_ec == std::errc::result_out_of_range) {
+            wide = std::strtod(std::string(digits).c_str(), nullptr);  // +-HUGE_VAL or about 0
         }
+        if (std::abs(wide) > 1.0) {
+            why = quoted(text) + " is too large for a float (at most 3.4e38)";
+            return false;
+        }
+        value = std::signbit(wide) ? -0.0f : 0.0f;
+        return true;
     }
-    return message;
+    if (!std::isfinite(value)) {
+        why = quoted(text) + " is not a finite number";
+        return false;
+    }
+    return true;
 }
 
-bool parse_int(std::string_view text, long long& value) {
-    if (text.empty()) return false;
-    if (text.front() == '+') text.remove_prefix(1);
+// The numbers after a keyword: at most `max` of them parsed into `out` (more are only counted);
+// false with `why` at the first that is not a finite float.
+bool parse_floats(Words& words, float* out, std::size_t max, std::size_t& count, std::string& why) {
+    count = 0;
+    std::string_view word;
+    float ignored = 0.0f;
+    while (words.next(word)) {
+        if (!parse_float(word, count < max ? out[count] : ignored, why)) return false;
+        ++count;
+    }
+    return true;
+}
+
+// An OBJ index: a non-zero integer that fits an int ("+5" and "-3" too).
+bool parse_index(std::string_view text, int& value) {
+    if (text.size() > 1 && text.front() == '+' && text[1] != '-') text.remove_prefix(1);
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    return ec == std::errc{} && end == text.data() + text.size();
+    return !text.empty() && ec == std::errc{} && end == text.data() + text.size();
 }
 
-bool starts_with_keyword(std::string_view line, std::string_view keyword) {
-    return line.size() > keyword.size() && line.substr(0, keyword.size()) == keyword &&
-           (line[keyword.size()] == ' ' || line[keyword.size()] == '\t');
-}
-
-struct BadIndex {
-    std::size_t line = 0;
-    std::string what;
-};
-
-// Finds the first face corner whose position, texture coordinate or normal index is out of
-// range, the way tinyobjloader resolves them (1-based; negative = relative to the elements
-// read so far). tinyobjloader only warns about these (and silently drops quads that have
-// one), without the line, so the file is scanned again when it reported one.
-std::optional<BadIndex> find_bad_index(const fs::path& path, std::size_t position_count,
-                                       std::size_t texcoord_count, std::size_t normal_count) {
-    std::ifstream in{path};
-    std::string text;
-    std::size_t number = 0;
-    long long positions_seen = 0;
-    long long texcoords_seen = 0;
-    long long normals_seen = 0;
-    while (std::getline(in, text)) {
-        ++number;
-        const std::string_view line = trim(text);
-        if (starts_with_keyword(line, "v")) {
-            ++positions_seen;
-        } else if (starts_with_keyword(line, "vt")) {
-            ++texcoords_seen;
-        } else if (starts_with_keyword(line, "vn")) {
-            ++normals_seen;
-        } else if (starts_with_keyword(line, "f")) {
-            std::size_t pos = 1;
-            while (pos < line.size()) {
-                const std::size_t start = line.find_first_not_of(" \t", pos);
-                if (start == std::string_view::npos) break;
-                const std::size_t end = std::min(line.find_first_of(" \t", start), line.size());
-                const std::string_view corner = line.substr(start, end - start);
-                pos = end;
-
-                const std::size_t slash1 = corner.find('/');
-                const std::size_t slash2 =
-                    slash1 == std::string_view::npos ? slash1 : corner.find('/', slash1 + 1);
-                const auto check = [&](std::string_view field, long long seen, std::size_t count,
-                                       const char* kind) -> std::optional<BadIndex> {
-                    long long index = 0;
-                    if (!parse_int(field, index) || index == 0) return std::nullopt;
-                    const long long resolved = index > 0 ? index - 1 : seen + index;
-                    if (resolved >= 0 && resolved < static_cast<long long>(count)) {
-                        return std::nullopt;
-                    }
-                    return BadIndex{number, std::string{kind} + " index " + std::string{field} +
-                                                " out of range (the file has " +
-                                                std::to_string(count) + " " + kind +
-                                                (count == 1 ? "" : "s") + ")"};
-                };
-                if (auto bad = check(corner.substr(0, slash1), positions_seen, position_count,
-                                     "position")) {
-                    return bad;
-                }
-                if (slash1 != std::string_view::npos) {
-                    const std::size_t texcoord_end =
-                        slash2 == std::string_view::npos ? corner.size() : slash2;
-                    if (auto bad = check(corner.substr(slash1 + 1, texcoord_end - slash1 - 1),
-                                         texcoords_seen, texcoord_count, "texture coordinate")) {
-                        return bad;
-                    }
-                }
-                if (slash2 != std::string_view::npos) {
-                    if (auto bad = check(corner.substr(slash2 + 1), normals_seen, normal_count,
-                                         "normal")) {
-                        return bad;
-                    }
-                }
-            }
-        }
-    }
-    return std::nullopt;
-}
+// =============================================================================================
+// [SECTION] Parsing
+// =============================================================================================
 
 struct Corner {
     int position = 0;
     int normal = -1;    // -1: none given
     int texcoord = -1;  // -1: none given
 };
+
+struct Face {
+    std::uint32_t first = 0;  // its corners: corners[first, next face's first)
+    std::uint32_t line = 0;
+};
+
+// What the parse keeps: elements, and the faces' corners as 0-based indices (negative ones
+// resolved; positive ones may still be past the end: see check_forward_indices).
+struct ParsedObj {
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec2> texcoords;
+    std::vector<glm::vec3> normals;
+    std::vector<Corner> corners;
+    std::vector<Face> faces;
+    std::size_t triangle_count = 0;  // of all faces, also those not kept (over the limit)
+    bool over_limit = false;         // more than max_triangles: corners no longer kept
+};
+
+// An index that named an element not read yet when its line was parsed (legal: OBJ only asks
+// for the element to exist). Kept when it is larger than all kept before, which is enough to
+// find the first line naming one past the end once the counts are known.
+struct ForwardIndex {
+    std::uint32_t line = 0;
+    int index = 0;  // as written, 1-based
+};
+
+struct ElementKind {
+    const char* name;  // "position", "texture coordinate", "normal"
+    std::vector<ForwardIndex> forward;
+};
+
+std::string plural(std::size_t count, const std::string& noun) {
+    return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+}
+
+std::string out_of_range(const ElementKind& kind, std::string_view written, std::size_t count) {
+    return std::string{kind.name} + " index " + printable_field(written, kQuoted) + " out of range (the file has " +
+           plural(count, kind.name) + ")";
+}
+
+class ObjParser {
+public:
+    ObjParser(const fs::path& path, std::size_t max_triangles) : path_(path), max_triangles_(max_triangles) {}
+
+    // One line; false with error() set when it is not valid OBJ.
+    bool line(std::string_view text, std::size_t number) {
+        line_ = number;
+        Words words{text};
+        std::string_view keyword;
+        if (!words.next(keyword)) return true;
+        if (keyword == "v") return vertex(words);
+        if (keyword == "vt") return texcoord(words);
+        if (keyword == "vn") return normal(words);
+        if (keyword == "f") return face(words);
+        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" || keyword == "mtllib" ||
+            keyword == "l" || keyword == "p") {
+            return true;  // names, groups, smoothing, materials, lines and points: not drawn
+        }
+        if (ignored_++ == 0) {
+            first_ignored_line_ = number;
+            first_ignored_ = quoted(keyword);
+        }
+        return true;
+    }
+
+    // After the last line: an index past the end of its elements, as an error; warnings.
+    bool finish() {
+        // The first line (and, on it, position before texture coordinate before normal) that
+        // names an element past the end.
+        std::optional<std::pair<std::uint32_t, std::string>> first;
+        const std::array<std::size_t, 3> counts{parsed_.positions.size(), parsed_.texcoords.size(),
+                                                parsed_.normals.size()};
+        for (std::size_t k = 0; k < kinds_.size(); ++k) {
+            for (const ForwardIndex& f : kinds_[k].forward) {
+                if (std::size_t(f.index) <= counts[k]) continue;
+                if (!first || f.line < first->first) {
+                    first = {f.line, out_of_range(kinds_[k], std::to_string(f.index), counts[k])};
+                }
+                break;
+            }
+        }
+        if (first) {
+            error_ = first->second;
+            error_line_ = first->first;
+            return false;
+        }
+        if (ignored_ > 0) {
+            warn(first_ignored_line_, "ignored " + plural(ignored_, "line") + " phonglab does not read, the first " +
+                                          first_ignored_);
+        }
+        if (short_faces_ > 0) {
+            warn(first_short_face_, "ignored " + plural(short_faces_, "face") + " of fewer than 3 corners");
+        }
+        return true;
+    }
+
+    ParsedObj& parsed() { return parsed_; }
+    const std::string& error() const { return error_; }
+    std::size_t error_line() const { return error_line_; }
+    std::vector<std::string>& warnings() { return warnings_; }
+
+private:
+    bool fail(std::string what) {
+        error_ = std::move(what);
+        error_line_ = line_;
+        return false;
+    }
+    void warn(std::size_t line, const std::string& what) {
+        warnings_.push_back(path_.string() + ":" + std::to_string(line) + ": " + what);
+    }
+
+    bool vertex(Words& words) {
+        std::array<float, 3> xyz{};
+        std::size_t count = 0;
+        std::string why;
+        if (!parse_floats(words, xyz.data(), xyz.size(), count, why)) return fail("v: " + why);
+        if (count != 3 && count != 4 && count != 6) {
+            return fail("v: expected 3 numbers (x y z; or x y z w, or x y z r g b), got " + std::to_string(count));
+        }
+        parsed_.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
+        return true;
+    }
+
+    bool texcoord(Words& words) {
+        std::array<float, 2> uv{};
+        std::size_t count = 0;
+        std::string why;
+        if (!parse_floats(words, uv.data(), uv.size(), count, why)) return fail("vt: " + why);
+        if (count < 1 || count > 3) {
+            return fail("vt: expected 1 to 3 numbers (u [v [w]]), got " + std::to_string(count));
+        }
+        parsed_.texcoords.emplace_back(uv[0], uv[1]);
+        return true;
+    }
+
+    bool normal(Words& words) {
+        std::array<float, 3> xyz{};
+        std::size_t count = 0;
+        std::string why;
+        if (!parse_floats(words, xyz.data(), xyz.size(), count, why)) return fail("vn: " + why);
+        if (count != 3) return fail("vn: expected 3 numbers (x y z), got " + std::to_string(count));
+        parsed_.normals.emplace_back(xyz[0], xyz[1], xyz[2]);
+        return true;
+    }
+
+    // One index of a corner, 0-based into `count` elements read so far (`kind` keeps it when it
+    // names one not read yet); false (with the error set) when it is not an index or names an
+    // element before the first.
+    bool resolve(std::string_view text, std::size_t kind, std::size_t count, int& out) {
+        int index = 0;
+        if (!parse_index(text, index)) return fail("malformed `f' line: " + quoted(text) + " is not an index");
+        if (index == 0) {
+            return fail("malformed `f' line: index 0 in " + quoted(text) +
+                        " (indices count from 1, or back from -1 for the last)");
+        }
+        if (index < 0) {
+            const long long resolved = static_cast<long long>(count) + index;
+            if (resolved < 0) return fail(out_of_range(kinds_[kind], text, count));
+            out = static_cast<int>(resolved);
+            return true;
+        }
+        if (std::size_t(index) > count) {
+            std::vector<ForwardIndex>& forward = kinds_[kind].forward;
+            if (forward.empty() || index > forward.back().index) {
+                forward.push_back({static_cast<std::uint32_t>(line_), index});
+            }
+        }
+        out = index - 1;
+        return true;
+    }
+
+    bool face(Words& words) {
+        const std::size_t first = parsed_.corners.size();
+        std::size_t corners = 0;
+        std::string_view word;
+        while (words.next(word)) {
+            const std::size_t slash1 = word.find('/');
+            const std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : word.find('/', slash1 + 1);
+            if (slash1 == 0 || (slash2 != std::string_view::npos && word.find('/', slash2 + 1) != std::string_view::npos)) {
+                return fail("malformed `f' line: " + quoted(word) + " is not a corner (v, v/vt, v//vn or v/vt/vn)");
+            }
+            Corner c;
+            if (!resolve(word.substr(0, slash1), 0, parsed_.positions.size(), c.position)) return false;
+            if (slash1 != std::string_view::npos) {
+                const std::size_t texcoord_end = slash2 == std::string_view::npos ? word.size() : slash2;
+                const std::string_view texcoord = word.substr(slash1 + 1, texcoord_end - slash1 - 1);
+                if (!texcoord.empty() && !resolve(texcoord, 1, parsed_.texcoords.size(), c.texcoord)) return false;
+            }
+            if (slash2 != std::string_view::npos && slash2 + 1 < word.size()) {
+                if (!resolve(word.substr(slash2 + 1), 2, parsed_.normals.size(), c.normal)) return false;
+            }
+            if (!parsed_.over_limit) parsed_.corners.push_back(c);
+            ++corners;
+        }
+        if (corners < 3) {
+            if (short_faces_++ == 0) first_short_face_ = line_;
+            if (!parsed_.over_limit) parsed_.corners.resize(first);
+            return true;
+        }
+        parsed_.triangle_count += corners - 2;
+        if (parsed_.over_limit) return true;
+        if (parsed_.triangle_count > max_triangles_) {
+            // Too many: the load fails once the whole file is checked; keep nothing more.
+            parsed_.over_limit = true;
+            parsed_.corners = {};
+            parsed_.faces = {};
+            return true;
+        }
+        parsed_.faces.push_back({static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(line_)});
+        return true;
+    }
+
+    const fs::path& path_;
+    std::size_t max_triangles_;
+    ParsedObj parsed_;
+    std::array<ElementKind, 3> kinds_{{{"position", {}}, {"texture coordinate", {}}, {"normal", {}}}};
+    std::size_t line_ = 0;
+    std::string error_;
+    std::size_t error_line_ = 0;
+    std::vector<std::string> warnings_;
+    std::size_t ignored_ = 0, first_ignored_line_ = 0;
+    std::string first_ignored_;
+    std::size_t short_faces_ = 0, first_short_face_ = 0;
+};
+
+// =============================================================================================
+// [SECTION] Triangulation
+// =============================================================================================
+
+using Triple = std::array<std::uint32_t, 3>;  // corners of one polygon, 0-based
+
+// tinyobjloader's split of a quad (kept so that quads load exactly as they did): along the
+// shorter diagonal, measured in float; [0 1 2][0 2 3] or [0 1 3][1 2 3].
+void split_quad(const std::array<glm::vec3, 4>& p, std::vector<Triple>& out) {
+    const glm::vec3 e02 = p[2] - p[0];
+    const glm::vec3 e13 = p[3] - p[1];
+    const float sqr02 = e02.x * e02.x + e02.y * e02.y + e02.z * e02.z;
+    const float sqr13 = e13.x * e13.x + e13.y * e13.y + e13.z * e13.z;
+    if (sqr02 < sqr13) {
+        out.push_back({0, 1, 2});
+        out.push_back({0, 2, 3});
+    } else {
+        out.push_back({0, 1, 3});
+        out.push_back({1, 2, 3});
+    }
+}
+
+struct Point2 {
+    double x = 0.0, y = 0.0;
+};
+
+// Twice the signed area of (a, b, c): positive when they turn counter-clockwise.
+double orient(const Point2& a, const Point2& b, const Point2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+// Whether the polygon (counter-clockwise) is convex, allowing corners that turn the wrong way
+// by no more than float rounding could make them: every corner within `tolerance` of turning
+// left (none turning back), and the edge directions going round exactly once. O(N).
+bool nearly_convex(std::span<const Point2> p, double tolerance) {
+    const std::size_t n = p.size();
+    // The edges that have a length, in order.
+    std::size_t first = 0;
+    while (first < n && p[first].x == p[(first + 1) % n].x && p[first].y == p[(first + 1) % n].y) ++first;
+    if (first == n) return false;
+    int winding = 0;
+    std::size_t i = first;
+    Point2 e{p[(i + 1) % n].x - p[i].x, p[(i + 1) % n].y - p[i].y};
+    std::size_t steps = 0;
+    do {
+        // The next edge with a length after edge i.
+        std::size_t j = (i + 1) % n;
+        Point2 f{p[(j + 1) % n].x - p[j].x, p[(j + 1) % n].y - p[j].y};
+        while (f.x == 0.0 && f.y == 0.0) {
+            j = (j + 1) % n;
+            f = Point2{p[(j + 1) % n].x - p[j].x, p[(j + 1) % n].y - p[j].y};
+        }
+        const double cross = e.x * f.y - e.y * f.x;
+        const double dot = e.x * f.x + e.y * f.y;
+        if (cross < 0.0 || dot < 0.0) {
+            const double chord = std::hypot(e.x + f.x, e.y + f.y);  // from before the corner to after
+            if (cross < -tolerance * chord) return false;           // turns right
+            if (dot < 0.0 && cross <= tolerance * chord) return false;  // turns back
+        }
+        // Winding of the edge directions around the origin (Sunday's crossing rule).
+        if (e.y <= 0.0) {
+            if (f.y > 0.0 && cross > 0.0) ++winding;
+        } else if (f.y <= 0.0 && cross < 0.0) {
+            --winding;
+        }
+        e = f;
+        i = j;
+    } while (i != first && ++steps <= n);
+    return winding == 1;
+}
+
+// Ear clipping of a counter-clockwise polygon. Only reflex corners can lie inside an ear, so an
+// ear test asks a k-d tree over them (leaves of a few corners, each node its bounding box) and
+// visits only the nodes the ear's triangle touches: a few for a small ear, and few for a long
+// thin one too (a uniform grid would visit every cell along it, and some polygons, a comb with
+// a straight back, can only be cut into fans of such ears). Corners that stop being reflex are
+// skipped, and the tree is rebuilt when half of those in it are gone.
+//
+// After an ear it tries the corner before (whose angle just shrank), otherwise the next, so a
+// spiral, whose only ears are at its ends, stays linear. When a whole round finds no ear, a
+// relaxed round lets corners on an edge or a corner of the ear, and ears of no area, pass; when
+// that finds none either (the polygon crosses or folds onto itself), or the work grows past a
+// bound, the rest becomes a fan: false.
+class EarClipper {
+public:
+    explicit EarClipper(std::span<const Point2> points) : p_(points), n_(points.size()) {}
+
+    bool run(std::vector<Triple>& out) {
+        next_.resize(n_);
+        prev_.resize(n_);
+        reflex_.assign(n_, 0);
+        for (std::uint32_t i = 0; i < n_; ++i) {
+            next_[i] = (i + 1) % std::uint32_t(n_);
+            prev_[i] = (i + std::uint32_t(n_) - 1) % std::uint32_t(n_);
+        }
+        for (std::uint32_t i = 0; i < n_; ++i) {
+            if (orient(p_[prev_[i]], p_[i], p_[next_[i]]) <= 0.0) {
+                reflex_[i] = 1;
+                ++reflex_alive_;
+            }
+        }
+        build_tree();
+        // Bound on the work (ear tests and tree nodes and corners looked at): far above what
+        // simple polygons need (tens per corner), low enough that a tangle of 100,000 corners
+        // ends in about a second.
+        const double log_n = std::log2(double(n_) + 2.0);
+        const std::uint64_t budget = std::uint64_t(64.0 * double(n_) * log_n) + 100'000;
+
+        std::size_t remaining = n_;
+        std::uint32_t v = 0;
+        std::size_t failures = 0;
+        bool relaxed = false;
+        while (remaining > 3) {
+            if (work_ > budget) return fan_rest(v, out);
+            ++work_;
+            if (is_ear(v, relaxed)) {
+                const std::uint32_t a = prev_[v];
+                const std::uint32_t c = next_[v];
+                out.push_back({a, v, c});
+                next_[a] = c;
+                prev_[c] = a;
+                if (reflex_[v]) {
+                    reflex_[v] = 0;
+                    --reflex_alive_;
+                }
+                update(a);
+                update(c);
+                --remaining;
+                if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
+                v = a;
+                failures = 0;
+                relaxed = false;
+                continue;
+            }
+            v = next_[v];
+            if (++failures >= remaining) {
+                if (relaxed) return fan_rest(v, out);
+                relaxed = true;
+                failures = 0;
+            }
+        }
+        out.push_back({prev_[v], v, next_[v]});
+        return true;
+    }
+
+private:
+    struct Node {
+        Point2 lo, hi;                   // bounding box of its corners
+        std::uint32_t begin = 0, end = 0;  // its corners: items_[begin, end)
+        std::uint32_t left = 0;          // children left and left + 1... or 0: a leaf
+        std::uint32_t right = 0;
+    };
+    static constexpr std::uint32_t kLeaf = 8;
+
+    // A corner that was reflex and now turns left leaves the tree (lazily: it is skipped).
+    void update(std::uint32_t i) {
+        if (reflex_[i] && orient(p_[prev_[i]], p_[i], p_[next_[i]]) > 0.0) {
+            reflex_[i] = 0;
+            --reflex_alive_;
+        }
+    }
+
+    void build_tree() {
+        items_.clear();
+        nodes_.clear();
+        reflex_in_tree_ = reflex_alive_;
+        if (reflex_alive_ == 0) return;
+        for (std::uint32_t i = 0; i < n_; ++i) {
+            if (reflex_[i]) items_.push_back(i);
+        }
+        nodes_.reserve(2 * (items_.size() / kLeaf + 1));
+        build(0, std::uint32_t(items_.size()));
+    }
+
+    std::uint32_t build(std::uint32_t begin, std::uint32_t end) {
+        const auto index = std::uint32_t(nodes_.size());
+        nodes_.emplace_back();
+        Point2 lo{std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+        Point2 hi{std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+        for (std::uint32_t k = begin; k < end; ++k) {
+            const Point2& q = p_[items_[k]];
+            lo = Point2{std::min(lo.x, q.x), std::min(lo.y, q.y)};
+            hi = Point2{std::max(hi.x, q.x), std::max(hi.y, q.y)};
+        }
+        std::uint32_t left = 0, right = 0;
+        if (end - begin > kLeaf) {
+            // Split at the median along the box's longer side.
+            const bool by_x = hi.x - lo.x >= hi.y - lo.y;
+            const std::uint32_t middle = begin + (end - begin) / 2;
+            std::nth_element(items_.begin() + begin, items_.begin() + middle, items_.begin() + end,
+                             [this, by_x](std::uint32_t s, std::uint32_t t) {
+                                 return by_x ? p_[s].x < p_[t].x : p_[s].y < p_[t].y;
+                             });
+            left = build(begin, middle);
+            right = build(middle, end);
+        }
+        nodes_[index] = Node{lo, hi, begin, end, left, right};
+        return index;
+    }
+
+    // Whether the (closed) box may meet the triangle a, b, c (counter-clockwise): not wholly to
+    // one side of its bounding box or of one of its edges.
+    static bool touches(const Node& node, const Point2& a, const Point2& b, const Point2& c) {
+        if (node.hi.x < std::min({a.x, b.x, c.x}) || node.lo.x > std::max({a.x, b.x, c.x}) ||
+            node.hi.y < std::min({a.y, b.y, c.y}) || node.lo.y > std::max({a.y, b.y, c.y})) {
+            return false;
+        }
+        const std::array<Point2, 4> box{node.lo, Point2{node.hi.x, node.lo.y}, node.hi, Point2{node.lo.x, node.hi.y}};
+        for (const auto& [s, t] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+            if (std::all_of(box.begin(), box.end(), [&](const Point2& q) { return orient(s, t, q) < 0.0; })) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    bool is_ear(std::uint32_t v, bool relaxed) {
+        const std::uint32_t a = prev_[v];
+        const std::uint32_t c = next_[v];
+        const Point2& pa = p_[a];
+        const Point2& pv = p_[v];
+        const Point2& pc = p_[c];
+        const double turn = orient(pa, pv, pc);
+        if (relaxed ? turn < 0.0 : turn <= 0.0) return false;
+        if (reflex_alive_ == 0) return true;
+        const auto same = [](const Point2& s, const Point2& t) { return s.x == t.x && s.y == t.y; };
+        std::array<std::uint32_t, 64> stack{};
+        std::size_t depth = 0;
+        stack[depth++] = 0;
+        while (depth > 0) {
+            const Node& node = nodes_[stack[--depth]];
+            ++work_;
+            if (!touches(node, pa, pv, pc)) continue;
+            if (node.left != 0) {
+                stack[depth++] = node.left;
+                stack[depth++] = node.right;
+                continue;
+            }
+            for (std::uint32_t k = node.begin; k < node.end; ++k) {
+                const std::uint32_t q = items_[k];
+                ++work_;
+                if (!reflex_[q] || q == a || q == v || q == c) continue;
+                const Point2& pq = p_[q];
+                if (same(pq, pa) || same(pq, pv) || same(pq, pc)) continue;
+                const double s0 = orient(pa, pv, pq), s1 = orient(pv, pc, pq), s2 = orient(pc, pa, pq);
+                const bool inside =
+                    relaxed ? (s0 > 0.0 && s1 > 0.0 && s2 > 0.0) : (s0 >= 0.0 && s1 >= 0.0 && s2 >= 0.0);
+                if (inside) return false;
+            }
+        }
+        return true;
+    }
+
+    bool fan_rest(std::uint32_t v, std::vector<Triple>& out) const {
+        for (std::uint32_t u = next_[v]; next_[u] != v; u = next_[u]) out.push_back({v, u, next_[u]});
+        return false;
+    }
+
+    std::span<const Point2> p_;
+    std::size_t n_;
+    std::vector<std::uint32_t> next_, prev_;
+    std::vector<std::uint8_t> reflex_;  // reflex (or straight) and still in the polygon
+    std::size_t reflex_alive_ = 0, reflex_in_tree_ = 0;
+    std::uint64_t work_ = 0;
+    std::vector<std::uint32_t> items_;  // the reflex corners when the tree was built
+    std::vector<Node> nodes_;           // nodes_[0]: the root
+};
+
+// The triangles of one face of `corners` (positions p), as corner numbers wound as the face is:
+// a triangle as it is, a quad along its shorter diagonal, a larger polygon by a fan when it is
+// (nearly) convex in its plane and by ear clipping when not. False when the polygon could not be
+// triangulated properly (it crosses itself or folds onto itself) and became a fan.
+bool triangulate(std::span<const glm::vec3> p, std::vector<Triple>& out) {
+    const std::size_t n = p.size();
+    if (n == 3) {
+        out.push_back({0, 1, 2});
+        return true;
+    }
+    if (n == 4) {
+        split_quad({p[0], p[1], p[2], p[3]}, out);
+        return true;
+    }
+    const auto fan = [&] {
+        for (std::uint32_t k = 1; k + 1 < n; ++k) out.push_back({0, k, k + 1});
+    };
+    // The polygon's plane: Newell's normal (twice the area projected on each axis).
+    const glm::dvec3 origin{p[0]};
+    glm::dvec3 normal{0.0};
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+        normal += glm::cross(glm::dvec3{p[k]} - origin, glm::dvec3{p[k + 1]} - origin);
+    }
+    const glm::dvec3 size = glm::abs(normal);
+    if (!(size.x + size.y + size.z > 0.0) || !std::isfinite(size.x + size.y + size.z)) {
+        fan();  // no area: its triangles have none either (and are dropped)
+        return true;
+    }
+    // Projected on the axis plane the normal is most along, turned counter-clockwise: the
+    // coordinates stay the file's floats.
+    const int axis = size.x >= size.y && size.x >= size.z ? 0 : (size.y >= size.z ? 1 : 2);
+    const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+    const double flip = normal[axis] < 0.0 ? -1.0 : 1.0;
+    std::vector<Point2> points(n);
+    double largest = 0.0;
+    for (std::size_t k = 0; k < n; ++k) {
+        points[k] = Point2{flip * double(p[k][u]), double(p[k][w])};
+        largest = std::max({largest, std::abs(points[k].x), std::abs(points[k].y)});
+    }
+    // A corner off by a few float roundings of the largest coordinate still counts as convex.
+    if (nearly_convex(points, largest * 0x1p-22)) {
+        fan();
+        return true;
+    }
+    return EarClipper{points}.run(out);
+}
+
+// =============================================================================================
+// [SECTION] load_obj
+// =============================================================================================
 
 struct Triangle {
     std::array<Corner, 3> corners;
@@ -266,140 +826,78 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         return result;
     };
 
-    // The file itself.
-    std::error_code ec;
-    const fs::file_status status = fs::status(path, ec);
-    if (status.type() == fs::file_type::not_found) return fail("no such file");
-    if (ec) return fail("cannot access the file: " + ec.message());
-    if (fs::is_directory(status)) return fail("not a regular file (it is a directory)");
-    if (!fs::is_regular_file(status)) return fail("not a regular file");
-    const std::uintmax_t file_bytes = fs::file_size(path, ec);
-    if (!ec && file_bytes > kMaxObjFileBytes) {
-        return fail("the file is " + std::to_string(file_bytes) + " bytes (at most " +
-                    std::to_string(kMaxObjFileBytes) + ")");
-    }
-    std::ifstream file{path, std::ios::binary};
-    if (!file) {
-        const int code = errno;
-        return fail("cannot open the file" +
-                    (code != 0 ? ": " + std::generic_category().message(code) : std::string{}));
-    }
-    ProgressBuffer buffer(*file.rdbuf(), ec ? 0 : file_bytes, progress);
-    std::istream stream(&buffer);
-
-    // Parse. Materials are looked up next to the file (and ignored).
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> materials;
-    std::string warn;
-    std::string err;
-    std::string material_dir = path.parent_path().string();
-    if (!material_dir.empty() && material_dir.back() != '/') material_dir += '/';
-    tinyobj::MaterialFileReader material_reader{material_dir};
-    const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &stream,
-                                         &material_reader, /*triangulate=*/true,
-                                         /*default_vcols_fallback=*/false);
-    if (buffer.cancelled()) return fail("cancelled");
-    if (!parsed) {
-        const std::vector<std::string> lines = nonempty_lines(err);
-        const std::string message = lines.empty() ? "cannot parse the file" : lines.front();
-        return fail(reword_parse_error(message), line_in_message(message));
-    }
-
-    bool index_problem = false;
-    for (const std::string& line : nonempty_lines(warn)) {
-        if (line.find("Vertex indices out of bounds") != std::string::npos ||
-            line.find("Vertex normal indices out of bounds") != std::string::npos ||
-            line.find("Vertex texcoord indices out of bounds") != std::string::npos ||
-            line.find("invalid vertex index") != std::string::npos) {
-            index_problem = true;  // reported below, with the line
-            continue;
+    // Parse, streaming the file through the one opening path.
+    InputFile file = InputFile::open(path, kMaxObjFileBytes, "OBJ files");
+    if (!file.is_open()) return fail(file.error());
+    ObjParser parser{path, max_triangles};
+    {
+        ObjReader reader{file, progress};
+        std::string_view text;
+        std::size_t number = 0;
+        while (reader.next(text)) {
+            if (!parser.line(text, ++number)) return fail(parser.error(), parser.error_line());
         }
-        result.warnings.push_back(located(line_in_message(line), line));
+        if (reader.cancelled()) return fail("cancelled");
+        if (!reader.error().empty()) return fail(reader.error());
     }
-    for (const std::string& line : nonempty_lines(err)) {
-        result.warnings.push_back(located(line_in_message(line), line));
-    }
-
-    // Check the indices and count the triangles.
-    const std::size_t position_count = attrib.vertices.size() / 3;
-    const std::size_t normal_count = attrib.normals.size() / 3;
-    const std::size_t texcoord_count = attrib.texcoords.size() / 2;
-    std::size_t triangle_count = 0;
-    for (const tinyobj::shape_t& shape : shapes) {
-        std::size_t offset = 0;
-        for (const unsigned int corners : shape.mesh.num_face_vertices) {
-            if (corners >= 3) triangle_count += corners - 2;
-            for (std::size_t k = 0; k < corners && offset + k < shape.mesh.indices.size(); ++k) {
-                const tinyobj::index_t& index = shape.mesh.indices[offset + k];
-                if (index.vertex_index < 0 ||
-                    static_cast<std::size_t>(index.vertex_index) >= position_count ||
-                    index.normal_index < -1 ||
-                    (index.normal_index >= 0 &&
-                     static_cast<std::size_t>(index.normal_index) >= normal_count) ||
-                    index.texcoord_index < -1 ||
-                    (index.texcoord_index >= 0 &&
-                     static_cast<std::size_t>(index.texcoord_index) >= texcoord_count)) {
-                    index_problem = true;
-                }
-            }
-            offset += corners;
-        }
-    }
-    if (index_problem) {
-        if (const auto bad = find_bad_index(path, position_count, texcoord_count, normal_count)) {
-            return fail(bad->what, bad->line);
-        }
-        return fail("a face index is out of range");
-    }
-    if (triangle_count == 0) return fail("no faces");
+    if (!parser.finish()) return fail(parser.error(), parser.error_line());
+    result.warnings = std::move(parser.warnings());
+    ParsedObj& obj = parser.parsed();
+    if (obj.triangle_count == 0) return fail("no faces");
     if (progress && !progress(kParsed)) return fail("cancelled");
-    if (triangle_count > max_triangles) {
-        return fail("too many triangles: " + std::to_string(triangle_count) + " (at most " +
+    if (obj.over_limit) {
+        return fail("too many triangles: " + std::to_string(obj.triangle_count) + " (at most " +
                     std::to_string(max_triangles) + ")");
     }
 
-    // Triangles (fans of whatever tinyobjloader left as polygons), face normals, and the
-    // area-weighted sums of face normals per position index.
-    const auto position = [&attrib](int index) {
-        const auto i = static_cast<std::size_t>(index) * 3;
-        return glm::dvec3{attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
-    };
+    // Triangles, face normals, and the area-weighted sums of face normals per position index.
+    const std::vector<glm::vec3>& positions = obj.positions;
+    const std::size_t position_count = positions.size();
+    const auto position = [&positions](int index) { return glm::dvec3{positions[std::size_t(index)]}; };
     std::vector<Triangle> triangles;
-    triangles.reserve(triangle_count);
+    triangles.reserve(obj.triangle_count);
     std::vector<glm::dvec3> smooth(position_count, glm::dvec3{0.0});
     std::vector<bool> used(position_count, false);
     std::size_t zero_area = 0;
-    for (const tinyobj::shape_t& shape : shapes) {
-        std::size_t offset = 0;
-        for (const unsigned int corners : shape.mesh.num_face_vertices) {
-            const auto corner = [&](std::size_t k) {
-                const tinyobj::index_t& index = shape.mesh.indices[offset + k];
-                return Corner{index.vertex_index, index.normal_index, index.texcoord_index};
-            };
-            for (std::size_t k = 1; k + 1 < corners; ++k) {
-                Triangle t{{corner(0), corner(k), corner(k + 1)}, glm::dvec3{0.0}};
-                const glm::dvec3 p0 = position(t.corners[0].position);
-                const glm::dvec3 p1 = position(t.corners[1].position);
-                const glm::dvec3 p2 = position(t.corners[2].position);
-                for (const glm::dvec3& p : {p0, p1, p2}) {
-                    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-                        return fail("a vertex position is not a finite number");
-                    }
-                }
-                t.face = glm::cross(p1 - p0, p2 - p0);
-                if (!(glm::length(t.face) > 0.0)) {
-                    ++zero_area;
-                    continue;
-                }
-                for (const Corner& c : t.corners) {
-                    smooth[static_cast<std::size_t>(c.position)] += t.face;
-                    used[static_cast<std::size_t>(c.position)] = true;
-                }
-                triangles.push_back(t);
-            }
-            offset += corners;
+    std::size_t tangled = 0, first_tangled = 0, first_tangled_corners = 0;
+    std::vector<Triple> split;
+    std::vector<glm::vec3> polygon;
+    for (std::size_t f = 0; f < obj.faces.size(); ++f) {
+        const std::size_t first = obj.faces[f].first;
+        const std::size_t end = f + 1 < obj.faces.size() ? obj.faces[f + 1].first : obj.corners.size();
+        const std::span<const Corner> corners{obj.corners.data() + first, end - first};
+        polygon.clear();
+        for (const Corner& c : corners) polygon.push_back(positions[std::size_t(c.position)]);
+        split.clear();
+        if (!triangulate(polygon, split) && tangled++ == 0) {
+            first_tangled = obj.faces[f].line;
+            first_tangled_corners = corners.size();
         }
+        for (const Triple& k : split) {
+            Triangle t{{corners[k[0]], corners[k[1]], corners[k[2]]}, glm::dvec3{0.0}};
+            const glm::dvec3 p0 = position(t.corners[0].position);
+            const glm::dvec3 p1 = position(t.corners[1].position);
+            const glm::dvec3 p2 = position(t.corners[2].position);
+            t.face = glm::cross(p1 - p0, p2 - p0);
+            if (!(glm::length(t.face) > 0.0)) {
+                ++zero_area;
+                continue;
+            }
+            for (const Corner& c : t.corners) {
+                smooth[static_cast<std::size_t>(c.position)] += t.face;
+                used[static_cast<std::size_t>(c.position)] = true;
+            }
+            triangles.push_back(t);
+        }
+    }
+    obj.corners = {};
+    obj.faces = {};
+    if (tangled > 0) {
+        result.warnings.push_back(located(
+            first_tangled, "a polygon of " + std::to_string(first_tangled_corners) +
+                               " corners crosses or folds onto itself: drawn as a fan, which may cover "
+                               "the wrong area" +
+                               (tangled > 1 ? " (" + std::to_string(tangled) + " such polygons)" : std::string{})));
     }
     if (triangles.empty()) {
         return fail(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
@@ -453,8 +951,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
         for (const Corner& c : t.corners) {
             std::optional<glm::dvec3> n;
             if (c.normal >= 0) {
-                const auto i = static_cast<std::size_t>(c.normal) * 3;
-                n = unit(glm::dvec3{attrib.normals[i], attrib.normals[i + 1], attrib.normals[i + 2]});
+                n = unit(glm::dvec3{obj.normals[static_cast<std::size_t>(c.normal)]});
             } else {
                 n = unit(smooth[static_cast<std::size_t>(c.position)]);
             }
@@ -467,15 +964,8 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
                 vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
             if (inserted) {
                 const glm::dvec3 p = (position(c.position) - centre) * scale;
-                glm::vec2 uv{0.0f};
-                if (c.texcoord >= 0) {
-                    const auto i = static_cast<std::size_t>(c.texcoord) * 2;
-                    uv = glm::vec2{static_cast<float>(attrib.texcoords[i]),
-                                   static_cast<float>(attrib.texcoords[i + 1])};
-                    if (!std::isfinite(uv.x) || !std::isfinite(uv.y)) {
-                        return fail("a texture coordinate is not a finite number");
-                    }
-                }
+                const glm::vec2 uv =
+                    c.texcoord >= 0 ? obj.texcoords[static_cast<std::size_t>(c.texcoord)] : glm::vec2{0.0f};
                 mesh.vertices.push_back(Vertex{
                     glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
                               static_cast<float>(p.z)},
@@ -489,6 +979,10 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     result.mesh = std::move(mesh);
     return result;
 }
+
+// =============================================================================================
+// [SECTION] ObjLoadJob
+// =============================================================================================
 
 ObjLoadJob::ObjLoadJob(fs::path path, bool normalize_to_unit_sphere, std::size_t max_triangles)
     : path_(std::move(path)), thread_([this, normalize_to_unit_sphere, max_triangles] {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -19,8 +20,16 @@
 #include <utility>
 #include <vector>
 #include <chrono>
+#include <future>
+#include <memory>
+#include <numeric>
 #include <optional>
+#include <system_error>
 #include <thread>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #ifndef PHONGLAB_SOURCE_DIR
 #error "PHONGLAB_SOURCE_DIR must name the source tree (the build defines it)"
@@ -228,7 +237,7 @@ TEST(LoadObj, BadTextureCoordinateIndexNamesPathAndLine) {
 
 TEST(LoadObj, InfiniteTextureCoordinateIsAnError) {
     const std::filesystem::path path = fixture("infinite_texcoord.obj");
-    EXPECT_EQ(load_obj(path).error, path.string() + ": a texture coordinate is not a finite number");
+    EXPECT_EQ(load_obj(path).error, path.string() + ":5: vt: \"1e999\" is too large for a float (at most 3.4e38)");
 }
 
 TEST(LoadObj, BadNormalIndexNamesPathAndLine) {
@@ -259,7 +268,7 @@ TEST(LoadObj, DirectoryIsNotARegularFile) {
     const std::filesystem::path path = fixture("");
     const ObjLoadResult result = load_obj(path);
     EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_TRUE(starts_with(result.error, path.string() + ": not a regular file")) << result.error;
+    EXPECT_EQ(result.error, path.string() + ": is a directory, not a regular file");
 }
 
 TEST(LoadObj, TooManyTriangles) {
@@ -439,9 +448,380 @@ TEST(LoadObj, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
     std::filesystem::resize_file(path, kMaxObjFileBytes + 1);
     const ObjLoadResult result = load_obj(path);
     EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_EQ(result.error, path.string() + ": the file is " + std::to_string(kMaxObjFileBytes + 1) + " bytes (at most " +
-                                std::to_string(kMaxObjFileBytes) + ")");
+    EXPECT_EQ(result.error, path.string() + ": the file is " + std::to_string(kMaxObjFileBytes + 1) +
+                                " bytes, over the " + std::to_string(kMaxObjFileBytes) + "-byte limit for OBJ files");
     std::filesystem::remove(path);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue 14: nothing lost, nothing hung. Files the tests write live in a folder of their own.
+// ---------------------------------------------------------------------------------------------
+
+// A fresh folder under the test temp dir, removed with the object.
+struct TempFolder {
+    std::filesystem::path path;
+    explicit TempFolder(const std::string& name)
+        : path(std::filesystem::path{::testing::TempDir()} / ("phonglab_obj_" + name)) {
+        std::filesystem::remove_all(path);
+        std::filesystem::create_directories(path);
+    }
+    ~TempFolder() {
+        std::error_code ec;
+        std::filesystem::remove_all(path, ec);
+    }
+    TempFolder(const TempFolder&) = delete;
+    TempFolder& operator=(const TempFolder&) = delete;
+    std::filesystem::path write(const std::string& name, const std::string& text) const {
+        const std::filesystem::path file = path / name;
+        std::filesystem::create_directories(file.parent_path());
+        std::ofstream(file, std::ios::binary) << text;
+        return file;
+    }
+};
+
+// load_obj on a thread of its own, given `limit`: a load that blocks (opening a FIFO) or runs
+// away (reading /dev/zero) fails the test instead of hanging it. Nothing when it did not finish
+// in time (the thread is left to the end of the process).
+std::optional<ObjLoadResult> load_within(const std::filesystem::path& path,
+                                         std::chrono::seconds limit = std::chrono::seconds{20}) {
+    auto promise = std::make_shared<std::promise<ObjLoadResult>>();
+    std::future<ObjLoadResult> done = promise->get_future();
+    std::thread([promise, path] { promise->set_value(load_obj(path)); }).detach();
+    if (done.wait_for(limit) != std::future_status::ready) return std::nullopt;
+    return done.get();
+}
+
+// A message that is safe to print: one line, no control bytes, not a flood.
+void expect_printable_line(const std::string& message) {
+    EXPECT_LT(message.size(), 300U) << message.size() << " bytes";
+    for (const char c : message) {
+        ASSERT_GE(static_cast<unsigned char>(c), 0x20) << "a control byte in: " << message.substr(0, 300);
+        ASSERT_NE(static_cast<unsigned char>(c), 0x7F) << message.substr(0, 300);
+    }
+}
+
+constexpr const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+// --- One opening path --------------------------------------------------------------------------
+
+TEST(LoadObj, AFifoIsRefusedAtOnceWithOneLine) {
+    const TempFolder folder("fifo");
+    const std::filesystem::path path = folder.path / "pipe.obj";
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    const std::optional<ObjLoadResult> result = load_within(path, std::chrono::seconds{10});
+    if (!result) {
+        const int writer = ::open(path.c_str(), O_WRONLY | O_NONBLOCK);  // let the reader go
+        if (writer >= 0) ::close(writer);
+        FAIL() << "load_obj waited on the FIFO";
+    }
+    EXPECT_FALSE(result->mesh.has_value());
+    EXPECT_EQ(result->error, path.string() + ": is a FIFO (named pipe), not a regular file");
+}
+
+TEST(LoadObj, ADeviceIsRefusedAtOnce) {
+    const std::optional<ObjLoadResult> result = load_within("/dev/zero", std::chrono::seconds{10});
+    ASSERT_TRUE(result.has_value()) << "load_obj read /dev/zero";
+    EXPECT_FALSE(result->mesh.has_value());
+    EXPECT_EQ(result->error, "/dev/zero: is a character device, not a regular file");
+}
+
+// --- Strict numbers ----------------------------------------------------------------------------
+
+struct BadStatement {
+    const char* statement;
+    const char* message;  // after "<path>:5: "
+};
+
+constexpr BadStatement kBadStatements[] = {
+    {"v nan 0 0", "v: \"nan\" is not a finite number"},
+    {"v inf 0 0", "v: \"inf\" is not a finite number"},
+    {"v 0 -infinity 0", "v: \"-infinity\" is not a finite number"},
+    {"v abc 0 0", "v: \"abc\" is not a number"},
+    {"v 1 2", "v: expected 3 numbers (x y z; or x y z w, or x y z r g b), got 2"},
+    {"v 1 2 3 4 5", "v: expected 3 numbers (x y z; or x y z w, or x y z r g b), got 5"},
+    {"v 1e39 0 0", "v: \"1e39\" is too large for a float (at most 3.4e38)"},
+    {"v 0 0 -1e999", "v: \"-1e999\" is too large for a float (at most 3.4e38)"},
+    {"v 0x10 0 0", "v: \"0x10\" is not a number"},
+    {"v 1,5 0 0", "v: \"1,5\" is not a number"},
+    {"v 1 2 3abc", "v: \"3abc\" is not a number"},
+    {"vt abc 0", "vt: \"abc\" is not a number"},
+    {"vt", "vt: expected 1 to 3 numbers (u [v [w]]), got 0"},
+    {"vt 0 0 0 0", "vt: expected 1 to 3 numbers (u [v [w]]), got 4"},
+    {"vt 1e999 0", "vt: \"1e999\" is too large for a float (at most 3.4e38)"},
+    {"vn 0 nan 1", "vn: \"nan\" is not a finite number"},
+    {"vn 0 1", "vn: expected 3 numbers (x y z), got 2"},
+    {"vn 0 0 1 0", "vn: expected 3 numbers (x y z), got 4"},
+    {"f 1 2 x", "malformed `f' line: \"x\" is not an index"},
+    {"f 1 2 3.5", "malformed `f' line: \"3.5\" is not an index"},
+    {"f 1/1/1/1 2 3", "malformed `f' line: \"1/1/1/1\" is not a corner (v, v/vt, v//vn or v/vt/vn)"},
+    {"f 1 2 /1", "malformed `f' line: \"/1\" is not a corner (v, v/vt, v//vn or v/vt/vn)"},
+    {"f 1 2 99999999999", "malformed `f' line: \"99999999999\" is not an index"},
+};
+
+TEST(LoadObj, EveryNumberIsParsedStrictly) {
+    const TempFolder folder("strict");
+    for (const BadStatement& bad : kBadStatements) {
+        SCOPED_TRACE(bad.statement);
+        const std::filesystem::path path = folder.write(
+            "bad.obj", std::string("# line 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\n") + bad.statement +
+                           "\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n");
+        const ObjLoadResult result = load_obj(path);
+        EXPECT_FALSE(result.mesh.has_value());
+        EXPECT_EQ(result.error, path.string() + ":5: " + bad.message);
+    }
+}
+
+TEST(LoadObj, LegalVertexFormsStillLoad) {
+    const TempFolder folder("legal");
+    // w, vertex colours, a one-component vt, signs, exponents, leading/trailing dots, tabs,
+    // CRLF, trailing comments: legal OBJ, loaded as written (w and colours ignored).
+    const std::filesystem::path path = folder.write(
+        "legal.obj",
+        "v 0 0 0 1\r\n"
+        "v\t+1.0   0 0   0.5 0.25 1  # a red-ish vertex\n"
+        "v 0 1. .0\n"
+        "v -.5 -2.5e-1 1E0 1\n"
+        "vt 0.5\n"
+        "vt 0.25 0.75 0\n"
+        "vn 0 0 1\n"
+        "f 1/1/1 2/2/1 3/1/1\n"
+        "f 1 3 4\n");
+    const ObjLoadResult result = load_obj(path, /*normalize=*/false);
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+    const Mesh& mesh = *result.mesh;
+    ASSERT_EQ(mesh.indices.size(), 6U);
+    const auto corner = [&mesh](std::size_t k) { return mesh.vertices[mesh.indices[k]]; };
+    EXPECT_EQ(corner(1).position, glm::vec3(1.0f, 0.0f, 0.0f));
+    EXPECT_EQ(corner(0).uv, glm::vec2(0.5f, 0.0f));
+    EXPECT_EQ(corner(1).uv, glm::vec2(0.25f, 0.75f));
+    EXPECT_EQ(corner(5).position, glm::vec3(-0.5f, -0.25f, 1.0f));
+}
+
+TEST(LoadObj, OtherStatementsPassThroughAndUnknownOnesAreNamedOnce) {
+    const TempFolder folder("statements");
+    const std::filesystem::path path = folder.write(
+        "statements.obj",
+        "o thing\ng part one\ns 1\nusemtl none\nv 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\np 3\n"
+        "s off\nf 1 2 3\ncstype bspline\ndeg 3\n");
+    const ObjLoadResult result = load_obj(path);
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    EXPECT_EQ(result.warnings,
+              std::vector<std::string>{path.string() +
+                                       ":12: ignored 2 lines phonglab does not read, the first \"cstype\""});
+}
+
+// --- Messages ------------------------------------------------------------------------------------
+
+TEST(LoadObj, MessagesQuoteTheFileSafely) {
+    const TempFolder folder("messages");
+    const std::string big(1 << 20, '7');
+    const std::vector<std::string> statements{"v \x1b]0;pwned\x07 0 0", "v 1 " + big + "x 0", "f 1 2 \x1b[2J",
+                                              "f 1 2 " + big, "vt " + std::string(1 << 20, 'a')};
+    for (const std::string& statement : statements) {
+        SCOPED_TRACE(statement.substr(0, 40));
+        const std::filesystem::path path = folder.write("bad.obj", std::string(kTriangle) + statement + "\n");
+        const ObjLoadResult result = load_obj(path);
+        EXPECT_FALSE(result.mesh.has_value());
+        EXPECT_TRUE(starts_with(result.error, path.string() + ":5: ")) << result.error.substr(0, 300);
+        expect_printable_line(result.error);
+    }
+    // An unknown keyword of 10 MB, and one with escapes: warnings, short and clean.
+    for (const std::string& keyword : {std::string(10 << 20, 'k'), std::string("\x1b]0;pwned\x07")}) {
+        const std::filesystem::path path = folder.write("odd.obj", std::string(kTriangle) + keyword + " 1 2\n");
+        const ObjLoadResult result = load_obj(path);
+        ASSERT_TRUE(result.mesh.has_value()) << result.error.substr(0, 300);
+        ASSERT_EQ(result.warnings.size(), 1U);
+        expect_printable_line(result.warnings[0]);
+    }
+}
+
+// --- Triangulation -------------------------------------------------------------------------------
+
+using Polygon2 = std::vector<glm::dvec2>;
+
+double signed_area(const Polygon2& polygon) {
+    double twice = 0.0;
+    for (std::size_t i = 0; i < polygon.size(); ++i) {
+        const glm::dvec2& a = polygon[i];
+        const glm::dvec2& b = polygon[(i + 1) % polygon.size()];
+        twice += a.x * b.y - a.y * b.x;
+    }
+    return 0.5 * twice;
+}
+
+// A strictly convex polygon with integer corners (exact in a float): its edges are the
+// primitive vectors (a, b) with a^2 + b^2 <= r^2 in order of angle.
+Polygon2 lattice_convex_polygon(int r) {
+    std::vector<glm::ivec2> edges;
+    for (int a = -r; a <= r; ++a) {
+        for (int b = -r; b <= r; ++b) {
+            if ((a != 0 || b != 0) && a * a + b * b <= r * r && std::gcd(a, b) == 1) edges.emplace_back(a, b);
+        }
+    }
+    std::sort(edges.begin(), edges.end(), [](const glm::ivec2& p, const glm::ivec2& q) {
+        return std::atan2(p.y, p.x) < std::atan2(q.y, q.x);
+    });
+    Polygon2 polygon;
+    glm::dvec2 at{0.0};
+    for (const glm::ivec2& e : edges) {
+        polygon.push_back(at);
+        at += glm::dvec2(e);
+    }
+    return polygon;
+}
+
+// A star: the tips of lattice_convex_polygon(r) scaled by 4, and between each two a corner half
+// way from the centre to the middle of their edge (integers still).
+Polygon2 lattice_star_polygon(int r) {
+    Polygon2 tips = lattice_convex_polygon(r);
+    glm::dvec2 centre{0.0};
+    for (glm::dvec2& t : tips) {
+        t *= 4.0;
+        centre += t;
+    }
+    centre = 2.0 * glm::round(centre / double(tips.size()) / 2.0);  // even coordinates
+    Polygon2 star;
+    for (std::size_t k = 0; k < tips.size(); ++k) {
+        const glm::dvec2 middle = 0.5 * (tips[k] + tips[(k + 1) % tips.size()]);
+        star.push_back(tips[k]);
+        star.push_back(centre + 0.5 * (middle - centre));
+    }
+    return star;
+}
+
+// `polygon` as one face; the plane z = 0 (x y 0), or "xz" (x 0 y), optionally written clockwise.
+std::filesystem::path write_polygon(const TempFolder& folder, const Polygon2& polygon, bool in_xz = false) {
+    std::string text;
+    char line[96];
+    for (const glm::dvec2& p : polygon) {
+        if (in_xz) std::snprintf(line, sizeof line, "v %.17g 0 %.17g\n", p.x, p.y);
+        else std::snprintf(line, sizeof line, "v %.17g %.17g 0\n", p.x, p.y);
+        text += line;
+    }
+    text += "# the face\nf";
+    for (std::size_t k = 0; k < polygon.size(); ++k) text += ' ' + std::to_string(k + 1);
+    text += '\n';
+    return folder.write("polygon.obj", text);
+}
+
+bool inside(const Polygon2& polygon, glm::dvec2 p) {  // even-odd rule
+    bool in = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+        const glm::dvec2& a = polygon[i];
+        const glm::dvec2& b = polygon[j];
+        if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+    return in;
+}
+
+// Loads `polygon` as one face and checks its triangulation: N - 2 triangles, all wound as the
+// polygon is, areas adding up to the polygon's, each triangle's centroid inside the polygon.
+void check_triangulation(const Polygon2& polygon, bool in_xz = false, bool check_inside = true) {
+    const TempFolder folder("polygon");
+    const std::filesystem::path path = write_polygon(folder, polygon, in_xz);
+    const ObjLoadResult result = load_obj(path, /*normalize=*/false);
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
+    const Mesh& mesh = *result.mesh;
+    ASSERT_EQ(mesh.indices.size(), 3 * (polygon.size() - 2));
+    const double area = signed_area(polygon);
+    double sum = 0.0;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        std::array<glm::dvec2, 3> p;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const glm::vec3& q = mesh.vertices[mesh.indices[t + k]].position;
+            p[k] = in_xz ? glm::dvec2(q.x, q.z) : glm::dvec2(q.x, q.y);
+        }
+        const double twice = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x);
+        // In the xz plane, (x, z) is clockwise seen from +y: a face wound like the polygon in (x, z)
+        // has the same sign there.
+        ASSERT_GT(twice * area, 0.0) << "triangle " << t / 3 << " is wound against the polygon";
+        sum += 0.5 * twice;
+        if (check_inside) {
+            ASSERT_TRUE(inside(polygon, (p[0] + p[1] + p[2]) / 3.0)) << "triangle " << t / 3 << " lies outside";
+        }
+    }
+    EXPECT_NEAR(sum, area, 1e-9 * std::abs(area));
+}
+
+TEST(LoadObj, AHundredThousandCornerConvexPolygonIsAFan) {
+    const Polygon2 polygon = lattice_convex_polygon(229);
+    ASSERT_GE(polygon.size(), 100'000U);
+    for (const glm::dvec2& p : polygon) ASSERT_LT(std::max(std::abs(p.x), std::abs(p.y)), 16'777'216.0);
+    check_triangulation(polygon, false, /*check_inside=*/false);
+}
+
+TEST(LoadObj, ATwentyThousandCornerStarIsEarClipped) {
+    const Polygon2 star = lattice_star_polygon(72);
+    ASSERT_GE(star.size(), 19'000U);
+    ASSERT_LE(star.size(), 21'000U);
+    check_triangulation(star, false, /*check_inside=*/false);
+    Polygon2 reversed(star.rbegin(), star.rend());
+    check_triangulation(reversed, /*in_xz=*/true, /*check_inside=*/false);
+}
+
+TEST(LoadObj, ConcavePolygonsHaveNoTriangleOutside) {
+    const Polygon2 u_shape{{0, 0}, {3, 0}, {3, 3}, {2, 3}, {2, 1}, {1, 1}, {1, 3}, {0, 3}};
+    const Polygon2 l_shape{{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 4}, {0, 4}};
+    // A comb: five teeth, corners on the spine collinear.
+    Polygon2 comb{{0, 0}, {10, 0}};
+    for (int k = 4; k >= 0; --k) {
+        comb.push_back({2 * k + 2, 5});
+        comb.push_back({2 * k + 1, 5});
+        comb.push_back({2 * k + 1, 1});
+        if (k > 0) comb.push_back({2 * k, 1});
+    }
+    comb.push_back({0, 1});
+    for (const Polygon2* polygon : std::vector<const Polygon2*>{&u_shape, &l_shape, &comb}) {
+        SCOPED_TRACE(polygon->size());
+        check_triangulation(*polygon);
+        check_triangulation(Polygon2(polygon->rbegin(), polygon->rend()));
+        check_triangulation(*polygon, /*in_xz=*/true);
+        // Each starting corner.
+        Polygon2 rotated = *polygon;
+        for (std::size_t k = 1; k < rotated.size(); ++k) {
+            std::rotate(rotated.begin(), rotated.begin() + 1, rotated.end());
+            check_triangulation(rotated);
+        }
+    }
+}
+
+TEST(LoadObj, ASelfIntersectingPolygonTerminatesWithAWarning) {
+    // Random corners in random order: crossing itself everywhere.
+    Polygon2 polygon;
+    std::uint32_t seed = 12345;
+    const auto next = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return double(seed >> 16U) / 65536.0 * 1000.0;
+    };
+    for (int k = 0; k < 5000; ++k) polygon.push_back({std::floor(next()), std::floor(next())});
+    const TempFolder folder("tangle");
+    const std::filesystem::path path = write_polygon(folder, polygon);
+    const ObjLoadResult result = load_obj(path, /*normalize=*/false);
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    EXPECT_LE(result.mesh->indices.size(), 3 * (polygon.size() - 2));
+    ASSERT_FALSE(result.warnings.empty());
+    EXPECT_NE(std::find_if(result.warnings.begin(), result.warnings.end(),
+                           [&](const std::string& w) {
+                               return starts_with(w, path.string() + ":5002: a polygon of 5000 corners");
+                           }),
+              result.warnings.end())
+        << result.warnings.front();
+}
+
+TEST(LoadObj, QuadsSplitAlongTheirShorterDiagonalAsBefore) {
+    const TempFolder folder("quads");
+    // A kite whose diagonal 2-4 is shorter than 1-3, and one whose 1-3 is shorter.
+    const std::filesystem::path path = folder.write(
+        "quads.obj", "v 0 0 0\nv 2 -1 0\nv 4 0 0\nv 2 1 0\nf 1 2 3 4\nv 0 0 1\nv 1 -2 1\nv 2 0 1\nv 1 2 1\nf 5 6 7 8\n");
+    const ObjLoadResult result = load_obj(path, /*normalize=*/false);
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    std::vector<glm::vec3> corners;
+    for (const std::uint32_t i : result.mesh->indices) corners.push_back(result.mesh->vertices[i].position);
+    const std::vector<glm::vec3> expected{{0, 0, 0}, {2, -1, 0}, {2, 1, 0}, {2, -1, 0}, {4, 0, 0}, {2, 1, 0},
+                                          {0, 0, 1}, {1, -2, 1}, {2, 0, 1}, {0, 0, 1}, {2, 0, 1}, {1, 2, 1}};
+    EXPECT_EQ(corners, expected);
 }
 
 TEST(ObjLoadJob, LoadsOnItsOwnThreadAndGivesTheResultOnce) {
