@@ -3,6 +3,8 @@
 #include "renderer/file_read.hpp"
 #include "renderer/utf8.hpp"
 
+#include <tiny_obj_loader.h>
+
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -17,8 +19,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
+#include <set>
 #include <span>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -29,6 +35,7 @@
 // [SECTION] index
 //   Reading       ObjReader: the file through InputFile, line by line, reporting progress
 //   Numbers       strict floats and indices, with the messages that quote them
+//   Materials     MtlReader: the files mtllib names, through InputFile, for tinyobjloader
 //   Parsing       ParsedObj: v, vt, vn, f (and o g s usemtl mtllib l p passed over)
 //   Triangulation quads as before, convex polygons as fans, others by ear clipping
 //   load_obj      triangles, normals, vertices
@@ -217,6 +224,63 @@ bool parse_index(std::string_view text, int& value) {
 }
 
 // =============================================================================================
+// [SECTION] Materials
+// =============================================================================================
+
+// The material libraries an OBJ names, for tinyobjloader (instead of its MaterialFileReader,
+// which opens any path it is given and reads it to the end): each file is opened through
+// InputFile, so a FIFO, device or folder is refused at once and a file over kMaxMtlFileBytes is
+// refused before it is read; the bytes are then parsed from memory. A relative name is looked up
+// in the OBJ file's folder. On failure `err` says why (without the name).
+class MtlReader final : public tinyobj::MaterialReader {
+public:
+    explicit MtlReader(fs::path folder) : folder_(std::move(folder)) {}
+
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* material_ids, std::string* warn, std::string* err) override {
+        const fs::path named{name};
+        FileBytes file = read_regular_file(named.is_absolute() ? named : folder_ / named, kMaxMtlFileBytes,
+                                           "MTL files");
+        if (!file.bytes) {
+            if (err) *err = file.error;
+            return false;
+        }
+        std::istringstream in{std::move(*file.bytes)};
+        std::string mtl_err;
+        tinyobj::LoadMtl(material_ids, materials, &in, warn, &mtl_err);
+        if (warn && !mtl_err.empty()) *warn += mtl_err;
+        return true;
+    }
+
+private:
+    fs::path folder_;
+};
+
+// More material libraries than this in one OBJ are not read (each may be kMaxMtlFileBytes).
+constexpr std::size_t kMaxMtlFiles = 16;
+
+// The file names of an mtllib statement: separated by spaces, a space kept where a '\' escapes it
+// (as tinyobjloader reads them).
+std::vector<std::string> mtllib_names(std::string_view rest) {
+    std::vector<std::string> names;
+    std::string name;
+    for (std::size_t i = 0; i < rest.size(); ++i) {
+        const char c = rest[i];
+        if (c == '\\' && i + 1 < rest.size() && rest[i + 1] == ' ') {
+            name += ' ';
+            ++i;
+        } else if (is_space(c)) {
+            if (!name.empty()) names.push_back(std::move(name));
+            name.clear();
+        } else {
+            name += c;
+        }
+    }
+    if (!name.empty()) names.push_back(std::move(name));
+    return names;
+}
+
+// =============================================================================================
 // [SECTION] Parsing
 // =============================================================================================
 
@@ -279,8 +343,12 @@ public:
         if (keyword == "vt") return texcoord(words);
         if (keyword == "vn") return normal(words);
         if (keyword == "f") return face(words);
-        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" || keyword == "mtllib" ||
-            keyword == "l" || keyword == "p") {
+        if (keyword == "mtllib") {
+            mtllib(words.rest());
+            return true;
+        }
+        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" || keyword == "l" ||
+            keyword == "p") {
             return true;  // names, groups, smoothing, materials, lines and points: not drawn
         }
         if (ignored_++ == 0) {
@@ -437,6 +505,38 @@ private:
         return true;
     }
 
+    // Each library is parsed (and its materials ignored); one that cannot be read is a warning.
+    void mtllib(std::string_view rest) {
+        for (const std::string& name : mtllib_names(rest)) {
+            if (mtl_names_.count(name) > 0) continue;
+            const std::string label = "mtllib " + printable_field(name, kQuoted) + ": ";
+            if (mtl_names_.size() == kMaxMtlFiles) {
+                if (!mtl_files_capped_) {
+                    warn(line_, label + "more than " + std::to_string(kMaxMtlFiles) +
+                                    " material libraries; this and later ones ignored");
+                }
+                mtl_files_capped_ = true;
+                return;
+            }
+            mtl_names_.insert(name);
+            std::string warn_text;
+            std::string err_text;
+            if (!mtl_reader_(name, &materials_, &material_ids_, &warn_text, &err_text)) {
+                warn(line_, label + err_text + "; materials ignored");
+                continue;
+            }
+            // tinyobjloader's own warnings about the library quote it: one line each, escaped.
+            std::size_t start = 0;
+            while (start < warn_text.size()) {
+                std::size_t end = warn_text.find('\n', start);
+                if (end == std::string::npos) end = warn_text.size();
+                const std::string_view one = std::string_view{warn_text}.substr(start, end - start);
+                if (!one.empty()) warn(line_, label + printable_field(one, 160));
+                start = end + 1;
+            }
+        }
+    }
+
     const fs::path& path_;
     std::size_t max_triangles_;
     ParsedObj parsed_;
@@ -448,6 +548,11 @@ private:
     std::size_t ignored_ = 0, first_ignored_line_ = 0;
     std::string first_ignored_;
     std::size_t short_faces_ = 0, first_short_face_ = 0;
+    MtlReader mtl_reader_{path_.parent_path()};
+    std::set<std::string> mtl_names_;  // the libraries read (or tried), at most kMaxMtlFiles
+    bool mtl_files_capped_ = false;
+    std::vector<tinyobj::material_t> materials_;
+    std::map<std::string, int> material_ids_;
 };
 
 // =============================================================================================

@@ -21,6 +21,8 @@ inline constexpr std::size_t kMaxObjTriangles = 20'000'000;
 // Files larger than this are refused before they are read (a 20-million-triangle OBJ with
 // normals and texture coordinates is about 1.5 GB; one of positions and faces about 0.7 GB).
 inline constexpr std::uintmax_t kMaxObjFileBytes = std::uintmax_t{2} << 30U;
+// A material library (mtllib) larger than this is not read (a warning; materials are ignored).
+inline constexpr std::uintmax_t kMaxMtlFileBytes = std::uintmax_t{64} << 20U;
 
 // How far a load has got, 0 to 1 (parsing the file is the first 60%), called every 1-4% or so;
 // returning false cancels the load (its result: the error "<path>: cancelled").

@@ -525,6 +525,126 @@ TEST(LoadObj, ADeviceIsRefusedAtOnce) {
     EXPECT_EQ(result->error, "/dev/zero: is a character device, not a regular file");
 }
 
+// --- mtllib: held to the same checks, a warning at worst -----------------------------------------
+
+// An OBJ whose line 3 is `mtllib <name>`, and the warnings of loading it (which must succeed).
+std::vector<std::string> mtllib_warnings(const TempFolder& folder, const std::string& name,
+                                         std::filesystem::path* obj_path = nullptr) {
+    const std::filesystem::path path =
+        folder.write("model.obj", "# a triangle\n# and a material library\nmtllib " + name + "\n" + kTriangle);
+    if (obj_path) *obj_path = path;
+    const std::optional<ObjLoadResult> result = load_within(path);
+    if (!result) {
+        ADD_FAILURE() << "mtllib " << name << ": the load did not finish";
+        return {};
+    }
+    EXPECT_TRUE(result->mesh.has_value()) << result->error;
+    for (const std::string& w : result->warnings) expect_printable_line(w);
+    return result->warnings;
+}
+
+TEST(LoadObj, MtllibNamingADeviceIsAWarningNotARunawayRead) {
+    const TempFolder folder("mtl_device");
+    std::filesystem::path obj;
+    std::vector<std::string> warnings = mtllib_warnings(folder, "/dev/zero", &obj);
+    EXPECT_EQ(warnings,
+              std::vector<std::string>{obj.string() +
+                                       ":3: mtllib /dev/zero: is a character device, not a regular file; "
+                                       "materials ignored"});
+    // The same through a relative name (a link beside the OBJ file).
+    std::filesystem::create_symlink("/dev/zero", folder.path / "zero.mtl");
+    warnings = mtllib_warnings(folder, "zero.mtl", &obj);
+    EXPECT_EQ(warnings,
+              std::vector<std::string>{obj.string() +
+                                       ":3: mtllib zero.mtl: is a character device, not a regular file; "
+                                       "materials ignored"});
+}
+
+TEST(LoadObj, MtllibNamingAFifoIsAWarningNotAHang) {
+    const TempFolder folder("mtl_fifo");
+    ASSERT_EQ(::mkfifo((folder.path / "pipe.mtl").c_str(), 0600), 0);
+    const std::filesystem::path path = folder.write("model.obj", std::string("mtllib pipe.mtl\n") + kTriangle);
+    const std::optional<ObjLoadResult> result = load_within(path, std::chrono::seconds{10});
+    if (!result) {
+        const int writer = ::open((folder.path / "pipe.mtl").c_str(), O_WRONLY | O_NONBLOCK);
+        if (writer >= 0) ::close(writer);
+        FAIL() << "load_obj waited on the FIFO that mtllib names";
+    }
+    ASSERT_TRUE(result->mesh.has_value()) << result->error;
+    EXPECT_EQ(result->warnings, std::vector<std::string>{path.string() +
+                                                         ":1: mtllib pipe.mtl: is a FIFO (named pipe), not a "
+                                                         "regular file; materials ignored"});
+}
+
+TEST(LoadObj, MissingOrDirectoryMtllibIsAWarningNamingTheLine) {
+    const TempFolder folder("mtl_missing");
+    std::filesystem::path obj;
+    std::vector<std::string> warnings = mtllib_warnings(folder, "missing.mtl", &obj);
+    EXPECT_EQ(warnings,
+              std::vector<std::string>{obj.string() + ":3: mtllib missing.mtl: no such file; materials ignored"});
+    std::filesystem::create_directories(folder.path / "folder.mtl");
+    warnings = mtllib_warnings(folder, "folder.mtl", &obj);
+    EXPECT_EQ(warnings,
+              std::vector<std::string>{obj.string() +
+                                       ":3: mtllib folder.mtl: is a directory, not a regular file; materials "
+                                       "ignored"});
+}
+
+TEST(LoadObj, MtllibOverTheSizeLimitIsRefusedBeforeItIsRead) {
+    const TempFolder folder("mtl_huge");
+    const std::filesystem::path mtl = folder.write("huge.mtl", "newmtl a\n");
+    std::filesystem::resize_file(mtl, kMaxMtlFileBytes + 1);  // sparse
+    std::filesystem::path obj;
+    const std::vector<std::string> warnings = mtllib_warnings(folder, "huge.mtl", &obj);
+    EXPECT_EQ(warnings,
+              std::vector<std::string>{obj.string() + ":3: mtllib huge.mtl: the file is " +
+                                       std::to_string(kMaxMtlFileBytes + 1) + " bytes, over the " +
+                                       std::to_string(kMaxMtlFileBytes) +
+                                       "-byte limit for MTL files; materials ignored"});
+    EXPECT_EQ(kMaxMtlFileBytes, std::uintmax_t{64} << 20U);
+}
+
+TEST(LoadObj, RelativeMtllibIsReadFromTheObjFolderAndAGoodOneIsSilent) {
+    const TempFolder folder("mtl_relative");
+    folder.write("sub/mats/good.mtl", "newmtl red\nKd 1 0 0\n");
+    const std::filesystem::path path =
+        folder.write("sub/model.obj", std::string("mtllib mats/good.mtl\nusemtl red\n") + kTriangle);
+    const std::optional<ObjLoadResult> result = load_within(path);
+    ASSERT_TRUE(result.has_value());
+    ASSERT_TRUE(result->mesh.has_value()) << result->error;
+    EXPECT_TRUE(result->warnings.empty()) << result->warnings.front();
+}
+
+TEST(LoadObj, MtllibWarningsQuoteTheNameSafely) {
+    const TempFolder folder("mtl_escape");
+    std::filesystem::path obj;
+    const std::vector<std::string> warnings = mtllib_warnings(folder, "\x1b]0;pwned\x07.mtl", &obj);
+    ASSERT_EQ(warnings.size(), 1U);
+    EXPECT_EQ(warnings[0], obj.string() + ":3: mtllib \\x1b]0;pwned\\x07.mtl: no such file; materials ignored");
+    const std::vector<std::string> long_name = mtllib_warnings(folder, std::string(1 << 20, 'm'));
+    ASSERT_EQ(long_name.size(), 1U);
+    // tinyobjloader's warnings about a library quote it too.
+    folder.write("both.mtl", "newmtl \x1b]0;pwned\x07\nd 0.5\nTr 0.5\n");
+    const std::vector<std::string> from_mtl = mtllib_warnings(folder, "both.mtl", &obj);
+    ASSERT_EQ(from_mtl.size(), 1U);
+    EXPECT_TRUE(starts_with(from_mtl[0], obj.string() + ":3: mtllib both.mtl: Both `d` and `Tr`")) << from_mtl[0];
+    EXPECT_NE(from_mtl[0].find("\\x1b]0;pwned\\x07"), std::string::npos) << from_mtl[0];
+}
+
+TEST(LoadObj, AtMostSixteenMaterialLibrariesAreRead) {
+    const TempFolder folder("mtl_many");
+    std::string text;
+    for (int k = 0; k < 20; ++k) text += "mtllib missing" + std::to_string(k) + ".mtl\n";
+    const std::filesystem::path path = folder.write("many.obj", text + kTriangle);
+    const ObjLoadResult result = load_obj(path);
+    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_EQ(result.warnings.size(), 17U);
+    EXPECT_EQ(result.warnings[15], path.string() + ":16: mtllib missing15.mtl: no such file; materials ignored");
+    EXPECT_EQ(result.warnings[16], path.string() +
+                                       ":17: mtllib missing16.mtl: more than 16 material libraries; this and later "
+                                       "ones ignored");
+}
+
 // --- Strict numbers ----------------------------------------------------------------------------
 
 struct BadStatement {
