@@ -358,10 +358,14 @@ int run_render(const RenderOptions& options) {
             if (!p.obj.empty()) {
                 auto it = meshes.find(p.obj);
                 if (it == meshes.end()) {
-                    // On a terminal, how far a big file has got (a line rewritten in place).
+                    // How far a big file has got: on a terminal a line rewritten in place; off
+                    // one (a pipe, CI), as batch progress does, plain lines, one at each tenth,
+                    // for files of 1 MiB or more (smaller ones load in a moment).
                     ObjProgress shown;
                     int last_percent = -1;
+                    bool rewritten = false;
                     if (::isatty(STDERR_FILENO) == 1) {
+                        rewritten = true;
                         shown = [&](double fraction) {
                             const int percent = int(100.0 * fraction);
                             if (percent != last_percent) {
@@ -370,9 +374,23 @@ int run_render(const RenderOptions& options) {
                             }
                             return true;
                         };
+                    } else {
+                        constexpr std::uintmax_t kProgressLinesFrom = std::uintmax_t{1} << 20U;
+                        std::error_code size_error;
+                        const std::uintmax_t bytes = fs::file_size(p.obj, size_error);
+                        if (!size_error && bytes >= kProgressLinesFrom) {
+                            shown = [&](double fraction) {
+                                const int percent = 10 * int(10.0 * fraction);
+                                if (percent > last_percent && percent > 0) {
+                                    last_percent = percent;
+                                    std::cerr << "phonglab render: loading " << p.obj << ": " << percent << "%\n";
+                                }
+                                return true;
+                            };
+                        }
                     }
                     ObjLoadResult obj = load_obj(p.obj, true, kMaxObjTriangles, shown);
-                    if (last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
+                    if (rewritten && last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
                     for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
                     if (!obj.mesh) throw UsageError{"--obj: " + obj.error};
                     it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;

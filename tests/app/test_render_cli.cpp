@@ -662,6 +662,46 @@ TEST_F(RenderCli, RendersAnObjFileAndRefusesABadOne) {
     EXPECT_FALSE(fs::exists(work_ / "bad.png"));
 }
 
+// Off a terminal (stderr is a file here) a big OBJ's load reports as batch progress does: plain
+// lines, one at each tenth; a small file's says nothing.
+TEST_F(RenderCli, ObjProgressOffATerminalIsAFewPlainLines) {
+    {
+        std::ofstream out(work_ / "grid.obj");
+        const int n = 300;  // 180,000 triangles, about 4.5 MB
+        for (int j = 0; j <= n; ++j) {
+            for (int i = 0; i <= n; ++i) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
+        }
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
+                out << "f " << a << ' ' << b << ' ' << d << "\nf " << a << ' ' << d << ' ' << c << '\n';
+            }
+        }
+    }
+    RunResult r = run({"render", "--obj", "grid.obj", "--size", "16x16", "-o", "grid.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find('\033'), std::string::npos) << r.err;
+    std::vector<std::string> lines;
+    for (std::size_t start = 0, end = 0; start < r.err.size(); start = end + 1) {
+        end = std::min(r.err.find('\n', start), r.err.size());
+        const std::string line = r.err.substr(start, end - start);
+        if (line.find("loading") != std::string::npos) lines.push_back(line);
+    }
+    ASSERT_GE(lines.size(), 3U) << r.err;
+    EXPECT_LE(lines.size(), 10U) << r.err;
+    for (const std::string& line : lines) {
+        EXPECT_EQ(line.rfind("phonglab render: loading grid.obj: ", 0), 0U) << line;
+        EXPECT_EQ(line.back(), '%') << line;
+    }
+    EXPECT_EQ(lines.back(), "phonglab render: loading grid.obj: 100%");
+
+    const fs::path cube = source_dir() / "tests" / "renderer" / "fixtures" / "cube.obj";
+    r = run({"render", "--obj", cube.string(), "--size", "16x16", "-o", "cube.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.err.find("loading"), std::string::npos) << r.err;
+}
+
 // Self-describing screenshots and batches.
 TEST_F(RenderCli, AScreenshotCarriesItsSettingsAndRendersAgainToTheSameBytes) {
     const fs::path gold = source_dir() / "presets" / "library" / "gold.json";
