@@ -1,6 +1,13 @@
-// Triangle meshes from Wavefront OBJ files (parsed by tinyobjloader), in the conventions of
-// mesh.hpp: counter-clockwise triangles (as the file winds them), unit normals, and by
-// default the shape centred and scaled into the unit sphere.
+// Triangle meshes from Wavefront OBJ files, in the conventions of mesh.hpp: counter-clockwise
+// triangles (as the file winds them), unit normals, and by default the shape centred and scaled
+// into the unit sphere.
+//
+// The parser is phonglab's own (mesh_obj.cpp), strict, and reads the statements phonglab uses:
+// v, vt, vn and f; o, g, s, usemtl, l and p are passed over, mtllib is read (below), anything
+// else is ignored with one warning. The file is opened through InputFile (file_read.hpp), so a
+// FIFO, device or folder is refused at once and the size limit is checked before a byte is read,
+// and streamed (read once, in chunks). Every message that quotes the file's bytes quotes them
+// through printable_field (utf8.hpp): escaped, and cut.
 #pragma once
 
 #include "renderer/mesh.hpp"
@@ -22,6 +29,7 @@ inline constexpr std::size_t kMaxObjTriangles = 20'000'000;
 // normals and texture coordinates is about 1.5 GB; one of positions and faces about 0.7 GB).
 inline constexpr std::uintmax_t kMaxObjFileBytes = std::uintmax_t{2} << 30U;
 // A material library (mtllib) larger than this is not read (a warning; materials are ignored).
+// Real ones are kilobytes; one per material, each a few lines.
 inline constexpr std::uintmax_t kMaxMtlFileBytes = std::uintmax_t{64} << 20U;
 
 // How far a load has got, 0 to 1 (parsing the file is the first 60%), called every 1-4% or so;
@@ -36,8 +44,16 @@ struct ObjLoadResult {
 };
 
 // Loads every face of every object/group in the file into one mesh:
-//   - polygons are triangulated (quads along their shorter diagonal, larger polygons by ear
-//     clipping), keeping the file's winding;
+//   - numbers are read strictly: a v is x y z (or x y z w, or x y z r g b; w and colours are
+//     ignored), a vt u [v [w]], a vn x y z, each a finite float; an f corner is v, v/vt, v//vn
+//     or v/vt/vn, each a non-zero index (negative: counted back from the last element read);
+//     anything else is an error naming the line ("model.obj:12: v: \"abc\" is not a number");
+//   - polygons are triangulated keeping the file's winding: a quad along its shorter diagonal
+//     (as tinyobjloader, which phonglab used before, split them), a larger polygon by a fan when
+//     it is convex, or convex but for float rounding, in its plane (Newell's normal), else by ear
+//     clipping (near O(N log N): a k-d tree over the reflex corners). A polygon that crosses or
+//     folds onto itself, where no ear is left, is finished as a fan, with a warning naming its
+//     line; a face of fewer than 3 corners is dropped with a warning;
 //   - a corner's normal is the file's (vn) normal when the corner names one, otherwise the
 //     smooth normal: the area-weighted average of the face normals of all triangles that use
 //     the same position index; a zero/non-finite normal is replaced by the triangle's own
@@ -49,10 +65,13 @@ struct ObjLoadResult {
 //     vertex, so a position whose faces name different vt stays several vertices;
 //   - normalize_to_unit_sphere: the bounding box of the used positions is centred at the
 //     origin and the mesh scaled so its farthest vertex is at distance 1.
-// Materials and colours are ignored. Errors: a missing or unreadable file, not a regular
-// file, a parse failure, a position, texture coordinate or normal index out of range, no
-// faces, more than max_triangles triangles (or a file over kMaxObjFileBytes), non-finite positions or texture coordinates, or
-// (when normalising) all vertices at one point.
+// Materials and colours are ignored, but each mtllib file is opened as the OBJ file is (through
+// InputFile: a regular file of at most kMaxMtlFileBytes; a relative name from the OBJ file's
+// folder; at most 16 of them) and parsed by tinyobjloader; one that cannot be read is a warning
+// ("model.obj:3: mtllib x.mtl: no such file; materials ignored"), never an error.
+// Errors: a missing or unreadable file, not a regular file, a file over kMaxObjFileBytes, a
+// malformed statement or number, a position, texture coordinate or normal index out of range,
+// no faces, more than max_triangles triangles, or (when normalising) all vertices at one point.
 ObjLoadResult load_obj(const std::filesystem::path& path, bool normalize_to_unit_sphere = true);
 ObjLoadResult load_obj(const std::filesystem::path& path, bool normalize_to_unit_sphere,
                        std::size_t max_triangles, const ObjProgress& progress = {});
