@@ -112,7 +112,9 @@ private:
             std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
             end_ -= begin_;
             begin_ = 0;
-            if (buffer_.size() - end_ < kChunk || end_ > buffer_.size() / 2) buffer_.resize(buffer_.size() * 2);
+            if (buffer_.size() - end_ < kChunk || end_ > buffer_.size() / 2) {
+                buffer_.resize(buffer_.size() * 2);
+            }
         }
         const long long got = file_.read(buffer_.data() + end_, kChunk);
         if (got < 0) {
@@ -177,16 +179,15 @@ bool parse_float(std::string_view text, float& value, std::string& why) {
     const char* first = digits.data();
     const char* last = first + digits.size();
     const auto [end, ec] = std::from_chars(first, last, value, std::chars_format::general);
-    if (end != last || digits.empty() || (ec != std::errc{} && ec != std::errc::result_out_of_range)) {
+    const bool out_of_range = ec == std::errc::result_out_of_range;
+    if (end != last || digits.empty() || (ec != std::errc{} && !out_of_range)) {
         why = quoted(text) + " is not a number";
         return false;
     }
-    if (ec == std::errc::result_out_of_range) {
+    if (out_of_range) {
         // Too large for a float, or so small it is zero (which is fine).
         double wide = 0.0;
-        const auto [wide_end, wide_ec] = std::from_chars(first, last, wide, std::chars_format::general);
-        (void)wide_end;
-        if (wide_ec == std::errc::result_out_of_range) {
+        if (std::from_chars(first, last, wide, std::chars_format::general).ec != std::errc{}) {
             wide = std::strtod(std::string(digits).c_str(), nullptr);  // +-HUGE_VAL or about 0
         }
         if (std::abs(wide) > 1.0) {
@@ -237,10 +238,11 @@ public:
     explicit MtlReader(fs::path folder) : folder_(std::move(folder)) {}
 
     bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* material_ids, std::string* warn, std::string* err) override {
+                    std::map<std::string, int>* material_ids, std::string* warn,
+                    std::string* err) override {
         const fs::path named{name};
-        FileBytes file = read_regular_file(named.is_absolute() ? named : folder_ / named, kMaxMtlFileBytes,
-                                           "MTL files");
+        FileBytes file = read_regular_file(named.is_absolute() ? named : folder_ / named,
+                                           kMaxMtlFileBytes, "MTL files");
         if (!file.bytes) {
             if (err) *err = file.error;
             return false;
@@ -296,7 +298,7 @@ struct Face {
 };
 
 // What the parse keeps: elements, and the faces' corners as 0-based indices (negative ones
-// resolved; positive ones may still be past the end: see check_forward_indices).
+// resolved; positive ones may still be past the end: ObjParser::finish checks them).
 struct ParsedObj {
     std::vector<glm::vec3> positions;
     std::vector<glm::vec2> texcoords;
@@ -325,17 +327,19 @@ std::string plural(std::size_t count, const std::string& noun) {
 }
 
 std::string out_of_range(const ElementKind& kind, std::string_view written, std::size_t count) {
-    return std::string{kind.name} + " index " + printable_field(written, kQuoted) + " out of range (the file has " +
-           plural(count, kind.name) + ")";
+    return std::string{kind.name} + " index " + printable_field(written, kQuoted) +
+           " out of range (the file has " + plural(count, kind.name) + ")";
 }
 
 class ObjParser {
 public:
-    ObjParser(const fs::path& path, std::size_t max_triangles) : path_(path), max_triangles_(max_triangles) {}
+    ObjParser(const fs::path& path, std::size_t max_triangles)
+        : path_(path), max_triangles_(max_triangles) {}
 
     // One line; false with error() set when it is not valid OBJ.
     bool line(std::string_view text, std::size_t number) {
         line_ = number;
+        if (number == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a BOM
         Words words{text};
         std::string_view keyword;
         if (!words.next(keyword)) return true;
@@ -347,8 +351,8 @@ public:
             mtllib(words.rest());
             return true;
         }
-        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" || keyword == "l" ||
-            keyword == "p") {
+        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" ||
+            keyword == "l" || keyword == "p") {
             return true;  // names, groups, smoothing, materials, lines and points: not drawn
         }
         if (ignored_++ == 0) {
@@ -380,11 +384,12 @@ public:
             return false;
         }
         if (ignored_ > 0) {
-            warn(first_ignored_line_, "ignored " + plural(ignored_, "line") + " phonglab does not read, the first " +
-                                          first_ignored_);
+            warn(first_ignored_line_, "ignored " + plural(ignored_, "line") +
+                                          " phonglab does not read, the first " + first_ignored_);
         }
         if (short_faces_ > 0) {
-            warn(first_short_face_, "ignored " + plural(short_faces_, "face") + " of fewer than 3 corners");
+            warn(first_short_face_,
+                 "ignored " + plural(short_faces_, "face") + " of fewer than 3 corners");
         }
         return true;
     }
@@ -410,7 +415,8 @@ private:
         std::string why;
         if (!parse_floats(words, xyz.data(), xyz.size(), count, why)) return fail("v: " + why);
         if (count != 3 && count != 4 && count != 6) {
-            return fail("v: expected 3 numbers (x y z; or x y z w, or x y z r g b), got " + std::to_string(count));
+            return fail("v: expected 3 numbers (x y z; or x y z w, or x y z r g b), got " +
+                        std::to_string(count));
         }
         parsed_.positions.emplace_back(xyz[0], xyz[1], xyz[2]);
         return true;
@@ -443,7 +449,9 @@ private:
     // element before the first.
     bool resolve(std::string_view text, std::size_t kind, std::size_t count, int& out) {
         int index = 0;
-        if (!parse_index(text, index)) return fail("malformed `f' line: " + quoted(text) + " is not an index");
+        if (!parse_index(text, index)) {
+            return fail("malformed `f' line: " + quoted(text) + " is not an index");
+        }
         if (index == 0) {
             return fail("malformed `f' line: index 0 in " + quoted(text) +
                         " (indices count from 1, or back from -1 for the last)");
@@ -464,26 +472,36 @@ private:
         return true;
     }
 
+    // A corner: v, v/vt, v//vn or v/vt/vn (and v/ or v/vt/, with nothing after the slash).
+    bool corner(std::string_view word, Corner& c) {
+        constexpr auto npos = std::string_view::npos;
+        const std::size_t slash1 = word.find('/');
+        const std::size_t slash2 = slash1 == npos ? npos : word.find('/', slash1 + 1);
+        if (slash1 == 0 || (slash2 != npos && word.find('/', slash2 + 1) != npos)) {
+            return fail("malformed `f' line: " + quoted(word) +
+                        " is not a corner (v, v/vt, v//vn or v/vt/vn)");
+        }
+        if (!resolve(word.substr(0, slash1), 0, parsed_.positions.size(), c.position)) return false;
+        if (slash1 != npos) {
+            const std::size_t texcoord_end = slash2 == npos ? word.size() : slash2;
+            const std::string_view texcoord = word.substr(slash1 + 1, texcoord_end - slash1 - 1);
+            if (!texcoord.empty() && !resolve(texcoord, 1, parsed_.texcoords.size(), c.texcoord)) {
+                return false;
+            }
+        }
+        if (slash2 != npos && slash2 + 1 < word.size()) {
+            return resolve(word.substr(slash2 + 1), 2, parsed_.normals.size(), c.normal);
+        }
+        return true;
+    }
+
     bool face(Words& words) {
         const std::size_t first = parsed_.corners.size();
         std::size_t corners = 0;
         std::string_view word;
         while (words.next(word)) {
-            const std::size_t slash1 = word.find('/');
-            const std::size_t slash2 = slash1 == std::string_view::npos ? slash1 : word.find('/', slash1 + 1);
-            if (slash1 == 0 || (slash2 != std::string_view::npos && word.find('/', slash2 + 1) != std::string_view::npos)) {
-                return fail("malformed `f' line: " + quoted(word) + " is not a corner (v, v/vt, v//vn or v/vt/vn)");
-            }
             Corner c;
-            if (!resolve(word.substr(0, slash1), 0, parsed_.positions.size(), c.position)) return false;
-            if (slash1 != std::string_view::npos) {
-                const std::size_t texcoord_end = slash2 == std::string_view::npos ? word.size() : slash2;
-                const std::string_view texcoord = word.substr(slash1 + 1, texcoord_end - slash1 - 1);
-                if (!texcoord.empty() && !resolve(texcoord, 1, parsed_.texcoords.size(), c.texcoord)) return false;
-            }
-            if (slash2 != std::string_view::npos && slash2 + 1 < word.size()) {
-                if (!resolve(word.substr(slash2 + 1), 2, parsed_.normals.size(), c.normal)) return false;
-            }
+            if (!corner(word, c)) return false;
             if (!parsed_.over_limit) parsed_.corners.push_back(c);
             ++corners;
         }
@@ -501,7 +519,7 @@ private:
             parsed_.faces = {};
             return true;
         }
-        parsed_.faces.push_back({static_cast<std::uint32_t>(first), static_cast<std::uint32_t>(line_)});
+        parsed_.faces.push_back({std::uint32_t(first), std::uint32_t(line_)});
         return true;
     }
 
@@ -540,7 +558,8 @@ private:
     const fs::path& path_;
     std::size_t max_triangles_;
     ParsedObj parsed_;
-    std::array<ElementKind, 3> kinds_{{{"position", {}}, {"texture coordinate", {}}, {"normal", {}}}};
+    std::array<ElementKind, 3> kinds_{
+        {{"position", {}}, {"texture coordinate", {}}, {"normal", {}}}};
     std::size_t line_ = 0;
     std::string error_;
     std::size_t error_line_ = 0;
@@ -593,7 +612,8 @@ bool nearly_convex(std::span<const Point2> p, double tolerance) {
     const std::size_t n = p.size();
     // The edges that have a length, in order.
     std::size_t first = 0;
-    while (first < n && p[first].x == p[(first + 1) % n].x && p[first].y == p[(first + 1) % n].y) ++first;
+    const auto same = [](const Point2& s, const Point2& t) { return s.x == t.x && s.y == t.y; };
+    while (first < n && same(p[first], p[(first + 1) % n])) ++first;
     if (first == n) return false;
     int winding = 0;
     std::size_t i = first;
@@ -610,8 +630,9 @@ bool nearly_convex(std::span<const Point2> p, double tolerance) {
         const double cross = e.x * f.y - e.y * f.x;
         const double dot = e.x * f.x + e.y * f.y;
         if (cross < 0.0 || dot < 0.0) {
-            const double chord = std::hypot(e.x + f.x, e.y + f.y);  // from before the corner to after
-            if (cross < -tolerance * chord) return false;           // turns right
+            // The corner's distance from the chord from before it to after it, times the chord.
+            const double chord = std::hypot(e.x + f.x, e.y + f.y);
+            if (cross < -tolerance * chord) return false;               // turns right
             if (dot < 0.0 && cross <= tolerance * chord) return false;  // turns back
         }
         // Winding of the edge directions around the origin (Sunday's crossing rule).
@@ -762,11 +783,11 @@ private:
             node.hi.y < std::min({a.y, b.y, c.y}) || node.lo.y > std::max({a.y, b.y, c.y})) {
             return false;
         }
-        const std::array<Point2, 4> box{node.lo, Point2{node.hi.x, node.lo.y}, node.hi, Point2{node.lo.x, node.hi.y}};
+        const std::array<Point2, 4> box{node.lo, Point2{node.hi.x, node.lo.y}, node.hi,
+                                        Point2{node.lo.x, node.hi.y}};
         for (const auto& [s, t] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
-            if (std::all_of(box.begin(), box.end(), [&](const Point2& q) { return orient(s, t, q) < 0.0; })) {
-                return false;
-            }
+            const auto outside = [&s, &t](const Point2& q) { return orient(s, t, q) < 0.0; };
+            if (std::all_of(box.begin(), box.end(), outside)) return false;
         }
         return true;
     }
@@ -799,9 +820,11 @@ private:
                 if (!reflex_[q] || q == a || q == v || q == c) continue;
                 const Point2& pq = p_[q];
                 if (same(pq, pa) || same(pq, pv) || same(pq, pc)) continue;
-                const double s0 = orient(pa, pv, pq), s1 = orient(pv, pc, pq), s2 = orient(pc, pa, pq);
-                const bool inside =
-                    relaxed ? (s0 > 0.0 && s1 > 0.0 && s2 > 0.0) : (s0 >= 0.0 && s1 >= 0.0 && s2 >= 0.0);
+                const double s0 = orient(pa, pv, pq);
+                const double s1 = orient(pv, pc, pq);
+                const double s2 = orient(pc, pa, pq);
+                const bool inside = relaxed ? (s0 > 0.0 && s1 > 0.0 && s2 > 0.0)
+                                            : (s0 >= 0.0 && s1 >= 0.0 && s2 >= 0.0);
                 if (inside) return false;
             }
         }
@@ -809,7 +832,9 @@ private:
     }
 
     bool fan_rest(std::uint32_t v, std::vector<Triple>& out) const {
-        for (std::uint32_t u = next_[v]; next_[u] != v; u = next_[u]) out.push_back({v, u, next_[u]});
+        for (std::uint32_t u = next_[v]; next_[u] != v; u = next_[u]) {
+            out.push_back({v, u, next_[u]});
+        }
         return false;
     }
 
@@ -958,7 +983,9 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     // Triangles, face normals, and the area-weighted sums of face normals per position index.
     const std::vector<glm::vec3>& positions = obj.positions;
     const std::size_t position_count = positions.size();
-    const auto position = [&positions](int index) { return glm::dvec3{positions[std::size_t(index)]}; };
+    const auto position = [&positions](int index) {
+        return glm::dvec3{positions[std::size_t(index)]};
+    };
     std::vector<Triangle> triangles;
     triangles.reserve(obj.triangle_count);
     std::vector<glm::dvec3> smooth(position_count, glm::dvec3{0.0});
@@ -969,7 +996,8 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     std::vector<glm::vec3> polygon;
     for (std::size_t f = 0; f < obj.faces.size(); ++f) {
         const std::size_t first = obj.faces[f].first;
-        const std::size_t end = f + 1 < obj.faces.size() ? obj.faces[f + 1].first : obj.corners.size();
+        const std::size_t end =
+            f + 1 < obj.faces.size() ? obj.faces[f + 1].first : obj.corners.size();
         const std::span<const Corner> corners{obj.corners.data() + first, end - first};
         polygon.clear();
         for (const Corner& c : corners) polygon.push_back(positions[std::size_t(c.position)]);
@@ -998,11 +1026,12 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     obj.corners = {};
     obj.faces = {};
     if (tangled > 0) {
+        const std::string more =
+            tangled > 1 ? " (" + std::to_string(tangled) + " such polygons)" : std::string{};
         result.warnings.push_back(located(
             first_tangled, "a polygon of " + std::to_string(first_tangled_corners) +
-                               " corners crosses or folds onto itself: drawn as a fan, which may cover "
-                               "the wrong area" +
-                               (tangled > 1 ? " (" + std::to_string(tangled) + " such polygons)" : std::string{})));
+                               " corners crosses or folds onto itself: drawn as a fan, which may "
+                               "cover the wrong area" + more));
     }
     if (triangles.empty()) {
         return fail(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
@@ -1070,7 +1099,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
             if (inserted) {
                 const glm::dvec3 p = (position(c.position) - centre) * scale;
                 const glm::vec2 uv =
-                    c.texcoord >= 0 ? obj.texcoords[static_cast<std::size_t>(c.texcoord)] : glm::vec2{0.0f};
+                    c.texcoord >= 0 ? obj.texcoords[std::size_t(c.texcoord)] : glm::vec2{0.0f};
                 mesh.vertices.push_back(Vertex{
                     glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
                               static_cast<float>(p.z)},

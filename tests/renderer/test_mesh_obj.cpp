@@ -693,11 +693,12 @@ TEST(LoadObj, EveryNumberIsParsedStrictly) {
 
 TEST(LoadObj, LegalVertexFormsStillLoad) {
     const TempFolder folder("legal");
-    // w, vertex colours, a one-component vt, signs, exponents, leading/trailing dots, tabs,
-    // CRLF, trailing comments: legal OBJ, loaded as written (w and colours ignored).
+    // A byte order mark, w, vertex colours, a one-component vt, signs, exponents, leading and
+    // trailing dots, tabs, CRLF, trailing comments: legal OBJ, loaded as written (w and colours
+    // ignored).
     const std::filesystem::path path = folder.write(
         "legal.obj",
-        "v 0 0 0 1\r\n"
+        "\xEF\xBB\xBFv 0 0 0 1\r\n"
         "v\t+1.0   0 0   0.5 0.25 1  # a red-ish vertex\n"
         "v 0 1. .0\n"
         "v -.5 -2.5e-1 1E0 1\n"
@@ -853,9 +854,8 @@ void check_triangulation(const Polygon2& polygon, bool in_xz = false, bool check
             const glm::vec3& q = mesh.vertices[mesh.indices[t + k]].position;
             p[k] = in_xz ? glm::dvec2(q.x, q.z) : glm::dvec2(q.x, q.y);
         }
+        // In the polygon's own coordinates (x y, or x z): wound as the polygon is.
         const double twice = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[1].y - p[0].y) * (p[2].x - p[0].x);
-        // In the xz plane, (x, z) is clockwise seen from +y: a face wound like the polygon in (x, z)
-        // has the same sign there.
         ASSERT_GT(twice * area, 0.0) << "triangle " << t / 3 << " is wound against the polygon";
         sum += 0.5 * twice;
         if (check_inside) {
