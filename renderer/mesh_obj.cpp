@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory>
@@ -654,11 +655,15 @@ bool nearly_convex(std::span<const Point2> p, double tolerance) {
 // a straight back, can only be cut into fans of such ears). Corners that stop being reflex are
 // skipped, and the tree is rebuilt when half of those in it are gone.
 //
-// After an ear it tries the corner before (whose angle just shrank), otherwise the next, so a
-// spiral, whose only ears are at its ends, stays linear. When a whole round finds no ear, a
-// relaxed round lets corners on an edge or a corner of the ear, and ears of no area, pass; when
-// that finds none either (the polygon crosses or folds onto itself), or the work grows past a
-// bound, the rest becomes a fan: false.
+// The corners to try wait in a queue, taken in rounds: the first round is every corner in
+// order; cutting an ear queues its two neighbours (whose angles just shrank) for the next
+// round, and a neighbour of an ear cut in this round waits for the next one too. So one round
+// cuts every other corner of a convex run, as earcut does, and ears stay compact instead of
+// fanning out from one corner into long slivers; and a spiral, whose only ears are where the
+// last ones were cut, stays linear. When the queue runs dry the remaining corners are queued
+// again; when such a round cuts nothing, a relaxed one lets corners on an edge or a corner of
+// the ear, and ears of no area, pass; when that cuts nothing either (the polygon crosses or
+// folds onto itself), or the work grows past a bound, the rest becomes a fan: false.
 class EarClipper {
 public:
     explicit EarClipper(std::span<const Point2> points) : p_(points), n_(points.size()) {}
@@ -684,40 +689,73 @@ public:
         const double log_n = std::log2(double(n_) + 2.0);
         const std::uint64_t budget = std::uint64_t(64.0 * double(n_) * log_n) + 100'000;
 
+        std::vector<std::uint8_t> removed(n_, 0), queued(n_, 0);
+        std::vector<std::uint32_t> touched(n_, 0);  // the round in which a neighbour was cut
+        std::deque<std::uint32_t> queue;
+        const auto enqueue = [&](std::uint32_t v) {
+            if (!queued[v]) {
+                queued[v] = 1;
+                queue.push_back(v);
+            }
+        };
         std::size_t remaining = n_;
-        std::uint32_t v = 0;
-        std::size_t failures = 0;
+        std::uint32_t alive = 0;  // a corner still in the polygon
+        std::uint32_t round = 1;
+        std::size_t left_in_round = 0;
+        std::size_t cut_since_refill = 0;
         bool relaxed = false;
         while (remaining > 3) {
-            if (work_ > budget) return fan_rest(v, out);
-            ++work_;
-            if (is_ear(v, relaxed)) {
-                const std::uint32_t a = prev_[v];
-                const std::uint32_t c = next_[v];
-                out.push_back({a, v, c});
-                next_[a] = c;
-                prev_[c] = a;
-                if (reflex_[v]) {
-                    reflex_[v] = 0;
-                    --reflex_alive_;
+            if (work_ > budget) return fan_rest(alive, out);
+            if (left_in_round == 0) {
+                if (queue.empty()) {
+                    // Every corner again; after a round that cut nothing, relaxed; then give up.
+                    if (round > 1 && cut_since_refill == 0) {
+                        if (relaxed) return fan_rest(alive, out);
+                        relaxed = true;
+                    }
+                    cut_since_refill = 0;
+                    std::uint32_t v = alive;
+                    do {
+                        enqueue(v);
+                        v = next_[v];
+                    } while (v != alive);
                 }
-                update(a);
-                update(c);
-                --remaining;
-                if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
-                v = a;
-                failures = 0;
-                relaxed = false;
+                ++round;
+                left_in_round = queue.size();
+            }
+            const std::uint32_t v = queue.front();
+            queue.pop_front();
+            --left_in_round;
+            queued[v] = 0;
+            if (removed[v]) continue;
+            if (touched[v] == round) {
+                enqueue(v);  // a neighbour was cut in this round: next round
                 continue;
             }
-            v = next_[v];
-            if (++failures >= remaining) {
-                if (relaxed) return fan_rest(v, out);
-                relaxed = true;
-                failures = 0;
+            ++work_;
+            if (!is_ear(v, relaxed)) continue;
+            const std::uint32_t a = prev_[v];
+            const std::uint32_t c = next_[v];
+            out.push_back({a, v, c});
+            next_[a] = c;
+            prev_[c] = a;
+            removed[v] = 1;
+            if (reflex_[v]) {
+                reflex_[v] = 0;
+                --reflex_alive_;
             }
+            update(a);
+            update(c);
+            --remaining;
+            ++cut_since_refill;
+            relaxed = false;
+            alive = c;
+            touched[a] = touched[c] = round;
+            enqueue(a);
+            enqueue(c);
+            if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
         }
-        out.push_back({prev_[v], v, next_[v]});
+        out.push_back({prev_[alive], alive, next_[alive]});
         return true;
     }
 

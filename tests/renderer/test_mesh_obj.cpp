@@ -907,6 +907,48 @@ TEST(LoadObj, ConcavePolygonsHaveNoTriangleOutside) {
     }
 }
 
+// A band of width 2 along a square spiral of `turns` segments (left turns, lengths 4, 4, 8, 8,
+// 12, ...), integers: its only ears are near its two ends at first.
+Polygon2 spiral_polygon(int turns) {
+    const std::array<glm::dvec2, 4> direction{{{1, 0}, {0, 1}, {-1, 0}, {0, -1}}};
+    const auto left = [](glm::dvec2 d) { return glm::dvec2(-d.y, d.x); };
+    std::vector<glm::dvec2> centre{{0, 0}};
+    for (int i = 0; i < turns; ++i) centre.push_back(centre.back() + double(4 * (i / 2 + 1)) * direction[i % 4]);
+    Polygon2 outer, inner;
+    for (std::size_t k = 0; k < centre.size(); ++k) {
+        const glm::dvec2 in = left(direction[(k == 0 ? 0 : k - 1) % 4]);
+        const glm::dvec2 out = left(direction[std::min<std::size_t>(k, centre.size() - 2) % 4]);
+        const glm::dvec2 offset = in == out ? in : in + out;
+        outer.push_back(centre[k] - offset);
+        inner.push_back(centre[k] + offset);
+    }
+    outer.insert(outer.end(), inner.rbegin(), inner.rend());
+    return outer;
+}
+
+// A comb of `teeth` teeth 50 high on a straight back: every triangle of the back is a sliver.
+Polygon2 comb_polygon(int teeth) {
+    Polygon2 comb{{0, 0}, {2 * teeth, 0}};
+    for (int k = teeth - 1; k >= 0; --k) {
+        comb.push_back({2 * k + 2, 50});
+        comb.push_back({2 * k + 1, 50});
+        comb.push_back({2 * k + 1, 1});
+        if (k > 0) comb.push_back({2 * k, 1});
+    }
+    comb.push_back({0, 1});
+    return comb;
+}
+
+TEST(LoadObj, SpiralsAndCombsAreEarClipped) {
+    check_triangulation(spiral_polygon(60));
+    check_triangulation(comb_polygon(300));
+    // Big ones (without the quadratic inside check): near linear, no fallback to a fan.
+    const Polygon2 spiral = spiral_polygon(10'000);
+    ASSERT_EQ(spiral.size(), 20'002U);
+    check_triangulation(spiral, false, /*check_inside=*/false);
+    check_triangulation(comb_polygon(5'000), false, /*check_inside=*/false);
+}
+
 TEST(LoadObj, ASelfIntersectingPolygonTerminatesWithAWarning) {
     // Random corners in random order: crossing itself everywhere.
     Polygon2 polygon;
