@@ -5,6 +5,7 @@
 
 #include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
+#include "tests/renderer/child_with_deadline.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -456,26 +457,15 @@ TEST_F(PresetFileErrors, Directory) {
 TEST_F(PresetFileErrors, FifoIsRefusedWithoutBlocking) {
     const fs::path path = dir_ / "pipe.json";
     ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0) << std::strerror(errno);
-    if (child == 0) {
-        const PresetResult r = load_preset(path);
-        const auto* error = std::get_if<PresetError>(&r);
-        ::_exit(error && error->message == path.string() + ": is a FIFO (named pipe), not a regular file" ? 0 : 1);
-    }
-    int status = 0;
-    pid_t done = 0;
-    for (int i = 0; i < 500 && done == 0; ++i) {
-        done = ::waitpid(child, &status, WNOHANG);
-        if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    if (done == 0) {
-        ::kill(child, SIGKILL);
-        ::waitpid(child, &status, 0);
-        FAIL() << "load_preset blocked on a FIFO";
-    }
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 0) << "wrong or no error for a FIFO";
+    const auto outcome = phonglab::testing_child::run(
+        [&] {
+            const PresetResult r = load_preset(path);
+            const auto* error = std::get_if<PresetError>(&r);
+            return error ? error->message : std::string("(loaded)");
+        },
+        std::chrono::seconds(5));
+    ASSERT_TRUE(outcome.finished) << "load_preset blocked on a FIFO: " << outcome.text;
+    EXPECT_EQ(outcome.text, path.string() + ": is a FIFO (named pipe), not a regular file");
 }
 
 TEST_F(PresetFileErrors, CharacterDevice) {

@@ -1,5 +1,6 @@
 // Export to MTL, GLSL/C++ and three.js, and MTL import.
 #include "presets/preset_export.hpp"
+#include "tests/renderer/child_with_deadline.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
@@ -225,25 +226,9 @@ protected:
 TEST_F(MtlFiles, AFifoIsRefusedWithoutBlocking) {
     const std::filesystem::path path = dir_ / "pipe.mtl";
     ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0) << std::strerror(errno);
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0) << std::strerror(errno);
-    if (child == 0) {
-        const std::string message = error_of(load_mtl(path));
-        ::_exit(message == path.string() + ": is a FIFO (named pipe), not a regular file" ? 0 : 1);
-    }
-    int status = 0;
-    pid_t done = 0;
-    for (int i = 0; i < 500 && done == 0; ++i) {
-        done = ::waitpid(child, &status, WNOHANG);
-        if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-    if (done == 0) {
-        ::kill(child, SIGKILL);
-        ::waitpid(child, &status, 0);
-        FAIL() << "load_mtl blocked on a FIFO";
-    }
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 0) << "wrong or no error for a FIFO";
+    const auto outcome = phonglab::testing_child::run([&] { return error_of(load_mtl(path)); }, std::chrono::seconds(5));
+    ASSERT_TRUE(outcome.finished) << "load_mtl blocked on a FIFO: " << outcome.text;
+    EXPECT_EQ(outcome.text, path.string() + ": is a FIFO (named pipe), not a regular file");
     EXPECT_EQ(error_of(load_mtl("/dev/zero")), "/dev/zero: is a character device, not a regular file");
 }
 

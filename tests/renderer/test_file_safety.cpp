@@ -4,6 +4,7 @@
 #include "renderer/atomic_file.hpp"
 #include "renderer/file_read.hpp"
 #include "renderer/utf8.hpp"
+#include "tests/renderer/child_with_deadline.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -61,30 +61,22 @@ protected:
     fs::path dir_;
 };
 
-// Runs `open` on a thread and fails (instead of hanging the suite) if it takes over 5 s.
-template <class F>
-auto within_5s(F&& f) {
-    auto future = std::async(std::launch::async, std::forward<F>(f));
-    if (future.wait_for(std::chrono::seconds(5)) != std::future_status::ready) {
-        ADD_FAILURE() << "did not return within 5 s (it waits on the file)";
-        std::_Exit(1);  // the thread is stuck in open() or read(): nothing else can end it
-    }
-    return future.get();
-}
-
 }  // namespace
 
 TEST_F(FileSafety, AFifoIsRefusedAtOnceWithoutWaitingForAWriter) {
     const fs::path fifo = dir_ / "preset.json";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
-    const FileBytes result = within_5s([&] { return read_regular_file(fifo, 1 << 20, "presets"); });
-    EXPECT_FALSE(result.bytes);
-    EXPECT_EQ(result.error, "is a FIFO (named pipe), not a regular file");
+    const auto outcome = testing_child::run([&] { return read_regular_file(fifo, 1 << 20, "presets").error; },
+                                            std::chrono::seconds(5));
+    ASSERT_TRUE(outcome.finished) << outcome.text;
+    EXPECT_EQ(outcome.text, "is a FIFO (named pipe), not a regular file");
 }
 
 TEST_F(FileSafety, DevicesAndFoldersAreRefusedBeforeAnythingIsRead) {
-    FileBytes zero = within_5s([] { return read_regular_file("/dev/zero", 1 << 20, "presets"); });
-    EXPECT_EQ(zero.error, "is a character device, not a regular file");
+    const auto zero = testing_child::run([] { return read_regular_file("/dev/zero", 1 << 20, "presets").error; },
+                                         std::chrono::seconds(5));
+    ASSERT_TRUE(zero.finished) << zero.text;
+    EXPECT_EQ(zero.text, "is a character device, not a regular file");
     FileBytes folder = read_regular_file(dir_, 1 << 20, "presets");
     EXPECT_EQ(folder.error, "is a directory, not a regular file");
     FileBytes missing = read_regular_file(dir_ / "nope.json", 1 << 20, "presets");
