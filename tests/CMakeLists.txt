@@ -60,7 +60,7 @@ phonglab_add_test(test_renderer_core
     renderer/test_image_diff.cpp
     renderer/test_bench_report.cpp
     renderer/test_file_safety.cpp
-  LIBS phonglab_core nlohmann_json::nlohmann_json
+  LIBS phonglab_core nlohmann_json::nlohmann_json PkgConfig::STB
   LABELS pure)
 
 phonglab_add_test(test_gl
