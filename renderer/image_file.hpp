@@ -32,7 +32,11 @@ struct ImageFileResult {
 //   before reading), "read error: <strerror>", "is empty",
 //   "not an image stb_image can read: <stbi_failure_reason()>",
 //   "is too large: <W>x<H> (at most 8192 a side)" (the picture, from its header, before it is
-//   decoded).
+//   decoded),
+//   "truncated or corrupt: a <W>x<H> <format> needs at least <N> bytes, the file has <M>" (the
+//   header claims more than a file of this size can hold in its format: uncompressed BMP and
+//   TGA pixels in full, RLE TGA at 128 pixels a packet, PNG at deflate's best ratio, a bound
+//   no valid JPEG or GIF goes under; before the picture is allocated).
 ImageFileResult load_image_file(const std::filesystem::path& path);
 
 }  // namespace phonglab

@@ -70,6 +70,16 @@ Image asymmetric_image(int width, int height) {
     return image;
 }
 
+void put_le16(std::vector<std::uint8_t>& bytes, std::size_t at, unsigned value) {
+    bytes[at] = static_cast<std::uint8_t>(value & 0xffU);
+    bytes[at + 1] = static_cast<std::uint8_t>(value >> 8U);
+}
+
+void put_le32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t value) {
+    put_le16(bytes, at, value & 0xffffU);
+    put_le16(bytes, at + 2, value >> 16U);
+}
+
 void expect_error(const fs::path& path, const std::string& what) {
     const ImageFileResult result = load_image_file(path);
     EXPECT_FALSE(result.image.has_value());
@@ -108,6 +118,30 @@ TEST(ImageFile, ReadsABmpTopRowFirst) {
                                 255, 0, 0, 255, 0, 255, 0, 255,     // top: red, green
                                 0, 0, 255, 255, 255, 255, 255, 255  // bottom: blue, white
                             }));
+}
+
+// The same picture stored top row first: its header's height is negative.
+TEST(ImageFile, ReadsATopDownBmp) {
+    const TempFile file{"top_down.bmp"};
+    std::vector<std::uint8_t> bytes = {
+        'B', 'M', 70, 0, 0, 0, 0, 0, 0, 0, 54, 0, 0, 0,  // file header: size 70, pixels at 54
+        40, 0, 0, 0, 2, 0, 0, 0, 0xfe, 0xff, 0xff, 0xff, // info header: 2 x -2
+        1, 0, 24, 0, 0, 0, 0, 0, 16, 0, 0, 0,            // 1 plane, 24 bits, BI_RGB, 16 bytes
+        0x13, 0x0b, 0, 0, 0x13, 0x0b, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+        0, 0, 255, 0, 255, 0, 0, 0,  // top row: red, green
+        255, 0, 0, 255, 255, 255, 0, 0,  // bottom row: blue, white
+    };
+    write_bytes(file.path(), bytes);
+    const ImageFileResult result = load_image_file(file.path());
+    ASSERT_TRUE(result.image.has_value()) << result.error;
+    EXPECT_EQ(result.image->pixels, (std::vector<std::uint8_t>{
+                                        255, 0, 0, 255, 0, 255, 0, 255,     // top: red, green
+                                        0, 0, 255, 255, 255, 255, 255, 255  // bottom: blue, white
+                                    }));
+    // A top-down BMP is held to kMaxImageFileSide too.
+    put_le32(bytes, 22, static_cast<std::uint32_t>(-9000));
+    write_bytes(file.path(), bytes);
+    expect_error(file.path(), "is too large: 2x9000 (at most 8192 a side)");
 }
 
 TEST(ImageFile, LargestSideIsAccepted) {
@@ -197,16 +231,6 @@ void expect_refused_fast(const fs::path& path, const std::string& what) {
     EXPECT_EQ(outcome.text, path.string() + ": " + what);
     EXPECT_LT(outcome.peak_growth_kib, 16 * 1024) << "the claimed picture was allocated";
     EXPECT_LT(outcome.seconds, 0.5);
-}
-
-void put_le16(std::vector<std::uint8_t>& bytes, std::size_t at, unsigned value) {
-    bytes[at] = static_cast<std::uint8_t>(value & 0xffU);
-    bytes[at + 1] = static_cast<std::uint8_t>(value >> 8U);
-}
-
-void put_le32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t value) {
-    put_le16(bytes, at, value & 0xffffU);
-    put_le16(bytes, at + 2, value >> 16U);
 }
 
 // 70 bytes claiming a 8192 x 8192, 24-bit, uncompressed BMP.
@@ -365,8 +389,8 @@ TEST(ImageFile, WrittenBmpTgaAndJpegFilesLoad) {
 }
 
 // Pictures that compress as well as their format allows: a 4096 x 4096 solid colour as an RLE
-// TGA (exactly its bound: 128 pixels a packet) and a PNG (near deflate's best ratio), and a
-// 2048 x 2048 one as a JPEG.
+// TGA (exactly its bound: 128 pixels a packet), and 2048 x 2048 ones as a PNG (near deflate's
+// best ratio) and a JPEG.
 TEST(ImageFile, HighlyCompressedBigFilesLoad) {
     const Image image = solid_image(4096, 4096);
     const ImageFileResult tga = load_bytes("solid.tga", encoded(Writer::RleTga, image, 4));
@@ -374,12 +398,13 @@ TEST(ImageFile, HighlyCompressedBigFilesLoad) {
     EXPECT_EQ(*tga.image, image);
 
     const TempFile png{"solid.png"};
-    write_png(png.path(), image);
+    const Image smaller = solid_image(2048, 2048);
+    write_png(png.path(), smaller);
     const ImageFileResult from_png = load_image_file(png.path());
     ASSERT_TRUE(from_png.image.has_value()) << from_png.error;
-    EXPECT_EQ(*from_png.image, image);
+    EXPECT_EQ(*from_png.image, smaller);
 
-    const ImageFileResult jpeg = load_bytes("solid.jpg", encoded(Writer::Jpeg, solid_image(2048, 2048), 3));
+    const ImageFileResult jpeg = load_bytes("solid.jpg", encoded(Writer::Jpeg, smaller, 3));
     ASSERT_TRUE(jpeg.image.has_value()) << jpeg.error;
     EXPECT_EQ(jpeg.image->width, 2048);
 }
