@@ -91,6 +91,7 @@ std::filesystem::path resolve_texture_path(const std::filesystem::path& preset_f
 
 struct SaveError {
     std::string message;  // "<path>: cannot save: <why>", one line
+    bool exists = false;  // Replace::Never: something is at the path (and is unchanged)
 };
 
 // The canonical text of a preset: 2-space indent, keys in the order of preset_keys(), arrays on
@@ -106,9 +107,13 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 // folder is fsync'ed (best effort: the file is in place by then). On any failure the previous
 // file is byte-identical and no temporary file is left. Refuses to replace anything but a
 // regular file (directories, symbolic links, FIFOs, devices). An existing target's permission
-// bits are kept. Returns nothing on success.
+// bits are kept. With Replace::Never nothing at `path` is ever replaced, not even a file another
+// process creates there while the save is under way (renderer/atomic_file.hpp): the error then
+// says `exists` ("<path>: cannot save: exists; not replaced (the existing file is unchanged)").
+// Returns nothing on success.
 [[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
-                                                   const Preset& preset);
+                                                   const Preset& preset,
+                                                   Replace replace = Replace::Allowed);
 // A preset named `name` holding `scene`, every block written.
 [[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
                                                    std::string_view name, const Scene& scene);

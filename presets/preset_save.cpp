@@ -273,14 +273,14 @@ std::optional<SaveError> save_preset(const std::filesystem::path& path, std::str
     return save_preset(path, preset);
 }
 
-std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset) {
+std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset, Replace replace) {
     const std::string label = detail::message_label(path.string());
     auto serialized = serialize_preset(preset);
     if (auto* error = std::get_if<SaveError>(&serialized)) {
         return SaveError{label + ": cannot save: " + error->message + " (nothing was written)"};
     }
-    if (auto failure = write_file_atomically(path, std::get<std::string>(serialized))) {
-        return SaveError{label + ": cannot save: " + failure->describe()};
+    if (auto failure = write_file_atomically(path, std::get<std::string>(serialized), replace)) {
+        return SaveError{label + ": cannot save: " + failure->describe(), failure->exists};
     }
     return std::nullopt;
 }

@@ -16,7 +16,7 @@
 namespace phonglab {
 
 std::string WriteFailure::describe() const {
-    return why + (replacing ? " (the existing file is unchanged)" : " (nothing was written)");
+    return why + (replacing || exists ? " (the existing file is unchanged)" : " (nothing was written)");
 }
 
 const char* describe_not_regular(unsigned mode) {
@@ -185,14 +185,17 @@ bool write_all(int fd, std::string_view data) {
 
 void set_write_fault_hook(WriteFaultHook hook) { fault_hook() = std::move(hook); }
 
-std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text,
+                                                  Replace replace) {
     bool replacing = false;
     const auto fail = [&](const std::string& why) { return WriteFailure{why, replacing}; };
+    const auto exists = [&] { return WriteFailure{"exists; not replaced", false, true}; };
 
     const std::string file_name = path.filename().string();
     if (file_name.empty() || file_name == "." || file_name == "..") return fail("not a file name");
     struct stat target {};
     if (::lstat(path.c_str(), &target) == 0) {
+        if (replace == Replace::Never) return exists();
         replacing = true;
         if (S_ISLNK(target.st_mode)) return fail("is a symbolic link; refusing to replace it with a file");
         if (!S_ISREG(target.st_mode)) return fail(std::string(describe_not_regular(target.st_mode)) + "; refusing to replace it");

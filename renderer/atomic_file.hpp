@@ -4,6 +4,12 @@
 // failure the previous file is byte-identical and no temporary file is left. Only regular files
 // are replaced (never a directory, symbolic link, FIFO or device); an existing file keeps its
 // permission bits. Presets, exports and PNGs are all written through here.
+//
+// With Replace::Never the write creates the target and never replaces anything: the last step
+// publishes the temporary file only where nothing is at the target, atomically
+// (renameat2 with RENAME_NOREPLACE, or link(2) then unlink of the temporary name where the file
+// system does not support that flag), so a file another process creates at the target at any
+// moment, up to the last instant, is left as it is and the failure says `exists`.
 #pragma once
 
 #include <filesystem>
@@ -14,16 +20,23 @@
 
 namespace phonglab {
 
+enum class Replace : unsigned char {
+    Allowed,  // an existing regular file is replaced (atomically)
+    Never,    // only a new file is created; anything at the target (a file, folder, link) stays
+};
+
 struct WriteFailure {
     std::string why;         // "cannot write the temporary file: No space left on device"
     bool replacing = false;  // an existing file was there (and is unchanged)
+    bool exists = false;     // Replace::Never only: something is at the target (and is unchanged)
 
     // "<why> (the existing file is unchanged)" or "<why> (nothing was written)".
     std::string describe() const;
 };
 
 [[nodiscard]] std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path,
-                                                                std::string_view data);
+                                                                std::string_view data,
+                                                                Replace replace = Replace::Allowed);
 
 // True for the name of one of write_file_atomically's temporary files (".NAME.tmp-PID-N"). An
 // interrupt (SIGINT, SIGTERM, SIGHUP) removes the temporary files of the writes under way;
@@ -40,5 +53,8 @@ const char* describe_not_regular(unsigned mode);
 enum class WriteStep : unsigned char { CreateTemp, Write, Sync, Close, Rename };
 using WriteFaultHook = std::function<int(WriteStep)>;
 void set_write_fault_hook(WriteFaultHook hook);  // an empty hook switches it off
+// Test seam: Replace::Never publishes through link(2) + unlink, as where renameat2 answers
+// EINVAL or ENOSYS (file systems without RENAME_NOREPLACE). Not thread-safe; for tests only.
+void set_no_replace_link_fallback(bool forced);
 
 }  // namespace phonglab
