@@ -57,6 +57,27 @@ int injected(WriteStep step) {
 
 std::atomic<unsigned long> temp_counter{0};
 
+bool& link_fallback_forced() {
+    static bool forced = false;
+    return forced;
+}
+
+// Moves `from` to `to` only where nothing is at `to`, atomically: 0, or the errno (EEXIST when
+// something is there). RENAME_NOREPLACE where the file system has it; elsewhere a hard link,
+// which fails with EEXIST just as atomically, then the temporary name is removed (the file is
+// in place by then whatever that unlink says).
+int publish_without_replacing(const char* from, const char* to) {
+    int err = EINVAL;
+    if (!link_fallback_forced()) {
+        if (::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_NOREPLACE) == 0) return 0;
+        err = errno;
+    }
+    if (err != EINVAL && err != ENOSYS) return err;
+    if (::link(from, to) != 0) return errno;
+    (void)::unlink(from);
+    return 0;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Temporary files that an interrupt must not leave behind. Each write registers its temporary
 // file's path in a slot while the file exists; SIGINT, SIGTERM and SIGHUP remove every
@@ -184,6 +205,7 @@ bool write_all(int fd, std::string_view data) {
 }  // namespace
 
 void set_write_fault_hook(WriteFaultHook hook) { fault_hook() = std::move(hook); }
+void set_no_replace_link_fallback(bool forced) { link_fallback_forced() = forced; }
 
 std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text,
                                                   Replace replace) {
@@ -242,7 +264,13 @@ std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& p
     if (err != 0) return fail("cannot close the temporary file: " + std::string(std::strerror(err)));
 
     err = injected(WriteStep::Rename);
-    if (err == 0 && ::rename(tmp.path.c_str(), path.c_str()) != 0) err = errno;
+    if (err == 0 && replace == Replace::Never) {
+        err = publish_without_replacing(tmp.path.c_str(), path.c_str());
+    } else if (err == 0 && ::rename(tmp.path.c_str(), path.c_str()) != 0) {
+        err = errno;
+    }
+    // Created meanwhile by somebody else, after the check above: left as it is.
+    if (err == EEXIST && replace == Replace::Never) return exists();
     if (err != 0) return fail("cannot move the temporary file into place: " + std::string(std::strerror(err)));
     tmp.renamed = true;
     unregister_temp_file(tmp.slot);
