@@ -772,6 +772,50 @@ TEST_F(PresetSaveFiles, PathWithoutAFolderIsTheWorkingDirectory) {
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"plain.json"});
 }
 
+// save_preset(..., Replace::Never): what import uses so that no file is ever replaced.
+TEST_F(PresetSaveFiles, NoReplaceCreatesTheFile) {
+    ASSERT_FALSE(save_preset(target_, preset_, phonglab::Replace::Never).has_value());
+    EXPECT_EQ(read_text(target_), text_of(preset_));
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+TEST_F(PresetSaveFiles, NoReplaceLeavesAnExistingFileAndSaysItExists) {
+    write_old();
+    const auto error = save_preset(target_, preset_, phonglab::Replace::Never);
+    ASSERT_TRUE(error.has_value());
+    EXPECT_TRUE(error->exists);
+    EXPECT_EQ(error->message, target_.string() + ": cannot save: exists; not replaced (the existing file is unchanged)");
+    expect_old_untouched();
+}
+
+// The racing process: the file appears after save_preset looked, just before the last step.
+TEST_F(PresetSaveFiles, NoReplaceLeavesAFileCreatedBehindItsBack) {
+    for (const bool link_fallback : {false, true}) {
+        SCOPED_TRACE(link_fallback ? "link(2) fallback" : "renameat2(RENAME_NOREPLACE)");
+        fs::remove(target_);
+        phonglab::set_no_replace_link_fallback(link_fallback);
+        const ScopedFault fault([&](SaveStep step) {
+            if (step == SaveStep::Rename) write_old();
+            return 0;
+        });
+        const auto error = save_preset(target_, preset_, phonglab::Replace::Never);
+        phonglab::set_no_replace_link_fallback(false);
+        ASSERT_TRUE(error.has_value());
+        EXPECT_TRUE(error->exists);
+        EXPECT_EQ(error->message,
+                  target_.string() + ": cannot save: exists; not replaced (the existing file is unchanged)");
+        expect_old_untouched();
+    }
+}
+
+TEST_F(PresetSaveFiles, AnOrdinaryFailureIsNotExists) {
+    write_old();
+    const ScopedFault fault([](SaveStep step) { return step == SaveStep::Sync ? EIO : 0; });
+    const auto error = save_preset(target_, preset_);
+    ASSERT_TRUE(error.has_value());
+    EXPECT_FALSE(error->exists);
+}
+
 // ---------------------------------------------------------------------------------------------
 // File names
 // ---------------------------------------------------------------------------------------------

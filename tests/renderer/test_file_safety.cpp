@@ -200,6 +200,94 @@ TEST_F(FileSafety, AnIgnoredSignalStaysIgnoredAndTheWriteCompletes) {
     EXPECT_EQ(read_text(dir_ / "gold.json"), "the new text\n");
 }
 
+// Replace::Never: the write creates the target or leaves what is there. Each case runs through
+// both ways of publishing: renameat2(RENAME_NOREPLACE) and the link(2) fallback.
+class NoReplaceWrite : public FileSafety, public ::testing::WithParamInterface<bool> {
+protected:
+    void SetUp() override {
+        FileSafety::SetUp();
+        set_no_replace_link_fallback(GetParam());
+    }
+    void TearDown() override {
+        set_no_replace_link_fallback(false);
+        set_write_fault_hook({});
+        FileSafety::TearDown();
+    }
+};
+
+TEST_P(NoReplaceWrite, CreatesAFileThatIsNotThere) {
+    EXPECT_FALSE(write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never).has_value());
+    EXPECT_EQ(read_text(dir_ / "gold.json"), "new\n");
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"}) << "a temporary file was left";
+    EXPECT_EQ(fs::hard_link_count(dir_ / "gold.json"), 1u);
+}
+
+TEST_P(NoReplaceWrite, LeavesAnExistingFileAndSaysItExists) {
+    write_text(dir_ / "gold.json", "old\n");
+    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
+    ASSERT_TRUE(failure.has_value());
+    EXPECT_TRUE(failure->exists);
+    EXPECT_EQ(failure->describe(), "exists; not replaced (the existing file is unchanged)");
+    EXPECT_EQ(read_text(dir_ / "gold.json"), "old\n");
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
+}
+
+TEST_P(NoReplaceWrite, LeavesADanglingLinkOrAFolder) {
+    fs::create_symlink("nowhere", dir_ / "a.json");
+    fs::create_directory(dir_ / "b.json");
+    for (const char* name : {"a.json", "b.json"}) {
+        const auto failure = write_file_atomically(dir_ / name, "new\n", Replace::Never);
+        ASSERT_TRUE(failure.has_value()) << name;
+        EXPECT_TRUE(failure->exists) << name;
+    }
+    EXPECT_TRUE(fs::is_symlink(dir_ / "a.json"));
+    EXPECT_FALSE(fs::exists(dir_ / "nowhere"));
+    EXPECT_TRUE(fs::is_empty(dir_ / "b.json"));
+    EXPECT_EQ(names_in(dir_), (std::vector<std::string>{"a.json", "b.json"}));
+}
+
+// Another process creates the target after the writer looked and before it publishes (the
+// fault hook is called just before the last step).
+TEST_P(NoReplaceWrite, LeavesAFileCreatedJustBeforeTheLastStep) {
+    set_write_fault_hook([&](WriteStep step) {
+        if (step == WriteStep::Rename) write_text(dir_ / "gold.json", "the racer's\n");
+        return 0;
+    });
+    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
+    ASSERT_TRUE(failure.has_value());
+    EXPECT_TRUE(failure->exists);
+    EXPECT_EQ(failure->describe(), "exists; not replaced (the existing file is unchanged)");
+    EXPECT_EQ(read_text(dir_ / "gold.json"), "the racer's\n");
+    EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"}) << "a temporary file was left";
+}
+
+TEST_P(NoReplaceWrite, AFailedLastStepIsNotExists) {
+    set_write_fault_hook([](WriteStep step) { return step == WriteStep::Rename ? EXDEV : 0; });
+    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
+    ASSERT_TRUE(failure.has_value());
+    EXPECT_FALSE(failure->exists);
+    EXPECT_EQ(failure->describe(),
+              "cannot move the temporary file into place: Invalid cross-device link (nothing was written)");
+    EXPECT_TRUE(names_in(dir_).empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(Publish, NoReplaceWrite, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& p) {
+                             return p.param ? "LinkFallback" : "RenameNoReplace";
+                         });
+
+// Replace::Allowed (every writer but import's) still replaces, the racer's file too.
+TEST_F(FileSafety, TheDefaultModeReplacesAFileCreatedJustBeforeTheLastStep) {
+    set_write_fault_hook([&](WriteStep step) {
+        if (step == WriteStep::Rename) write_text(dir_ / "gold.json", "the racer's\n");
+        return 0;
+    });
+    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n");
+    set_write_fault_hook({});
+    EXPECT_FALSE(failure.has_value());
+    EXPECT_EQ(read_text(dir_ / "gold.json"), "new\n");
+}
+
 TEST(AtomicTempNames, AreRecognisedSoThatListingsSkipThem) {
     EXPECT_TRUE(is_atomic_temp_name(".gold.json.tmp-123-0"));
     EXPECT_TRUE(is_atomic_temp_name(".shot.png.tmp-99999-12"));
