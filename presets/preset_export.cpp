@@ -76,6 +76,36 @@ bool something_at(const std::filesystem::path& path) {
     return ::lstat(path.c_str(), &st) == 0 || errno != ENOENT;
 }
 
+// A material's output file while an import is planned and written.
+struct PlannedFile {
+    ImportedFile file;
+    std::string stem;  // sanitize_file_name of the material's name
+    int number = 1;    // of file.path: 1 is "<stem>.json", N is "<stem>-N.json"
+};
+
+// Gives `planned` the first name numbered planned.number or above that no other material was
+// given and, unless `replace_existing`, that nothing in `folder` has (`kept` then names the first
+// existing file passed over); the name is added to `taken`.
+void take_next_free_name(PlannedFile& planned, const std::filesystem::path& folder, bool replace_existing,
+                         std::set<std::string>& taken) {
+    for (int n = planned.number;; ++n) {
+        const std::string name = (n == 1 ? planned.stem : planned.stem + "-" + std::to_string(n)) + ".json";
+        if (taken.count(name) != 0) continue;
+        const std::filesystem::path candidate = folder / name;
+        if (!replace_existing && something_at(candidate)) {
+            if (planned.file.kept.empty()) planned.file.kept = candidate;
+            continue;
+        }
+        taken.insert(name);
+        planned.file.path = candidate;
+        planned.number = n;
+        return;
+    }
+}
+
+// How many names one material tries when other processes keep creating them first.
+constexpr int kImportNameTries = 1000;
+
 }  // namespace
 
 bool parse_export_format(std::string_view text, ExportFormat& out) {
@@ -291,42 +321,42 @@ std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std:
     // Every name first: a clash inside the MTL, an existing file or the MTL itself is settled
     // before anything is written.
     std::set<std::string> taken;
-    std::vector<ImportedFile> plan;
+    std::vector<PlannedFile> plan;
     for (const MtlMaterial& m : mtl.materials) {
-        const std::string stem = sanitize_file_name(m.name);
-        ImportedFile file;
-        for (int n = 1;; ++n) {
-            const std::string name = (n == 1 ? stem : stem + "-" + std::to_string(n)) + ".json";
-            if (taken.count(name) != 0) continue;
-            const std::filesystem::path candidate = folder / name;
-            if (something_at(candidate)) {
-                if (!replace_existing) {
-                    if (file.kept.empty()) file.kept = candidate;
-                    continue;
-                }
-                if (same_file(candidate, mtl_path)) {
-                    return MtlError{detail::message_label(candidate.string()) +
-                                    ": is the MTL file being imported; not replaced (nothing written)"};
-                }
-            }
-            taken.insert(name);
-            file.path = candidate;
-            break;
+        PlannedFile planned;
+        planned.stem = sanitize_file_name(m.name);
+        take_next_free_name(planned, folder, replace_existing, taken);
+        const std::filesystem::path& path = planned.file.path;
+        if (replace_existing && something_at(path) && same_file(path, mtl_path)) {
+            return MtlError{detail::message_label(path.string()) +
+                            ": is the MTL file being imported; not replaced (nothing written)"};
         }
-        plan.push_back(std::move(file));
+        plan.push_back(std::move(planned));
     }
+    // Without `replace_existing` each file is created, never replaced: a file that another
+    // process makes at the chosen name before the save publishes (Replace::Never) is left as
+    // it is, and the material takes the next free number.
+    const Replace replace = replace_existing ? Replace::Allowed : Replace::Never;
     ImportReport report;
     for (std::size_t i = 0; i < mtl.materials.size(); ++i) {
         const MtlMaterial& m = mtl.materials[i];
+        PlannedFile& planned = plan[i];
         Preset preset;
         preset.name = m.name;
         preset.scene.material = m.material;
         preset.sections = {false, false};  // a material alone: light and view stay the user's
-        if (auto error = save_preset(plan[i].path, preset)) {
+        std::optional<SaveError> error = save_preset(planned.file.path, preset, replace);
+        for (int tries = 1; error && error->exists && tries < kImportNameTries; ++tries) {
+            if (planned.file.kept.empty()) planned.file.kept = planned.file.path;
+            ++planned.number;
+            take_next_free_name(planned, folder, false, taken);
+            error = save_preset(planned.file.path, preset, replace);
+        }
+        if (error) {
             report.errors.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": " + error->message);
             continue;
         }
-        report.written.push_back(plan[i]);
+        report.written.push_back(planned.file);
     }
     return report;
 }

@@ -78,7 +78,9 @@ struct ImportReport {
 // give the same file name get -2, -3, ... in the MTL's order. Every name is decided before
 // anything is written. Unless `replace_existing`, nothing that exists in `folder` (a file, a
 // folder, a link, dangling or not) is replaced: the material takes the next free -N and `kept`
-// names what was there. With `replace_existing`, existing presets are replaced (atomically, by
+// names what was there. Each file is then created with Replace::Never, so a file another process
+// makes at the chosen name before the save publishes is left as it is too, and the material
+// takes the next free -N (up to 1000 names). With `replace_existing`, existing presets are replaced (atomically, by
 // save_preset), but never the MTL file itself (the same file by device and inode, however it is
 // spelt): then nothing is written and the result is an error. A material that cannot be saved
 // is an entry in `errors`; the others are still written.

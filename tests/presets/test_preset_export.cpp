@@ -371,6 +371,39 @@ TEST_F(MtlFiles, ImportNeverWritesOverTheMtlItself) {
     EXPECT_EQ(read(out / "gold.json"), text);
 }
 
+// Another process creates the very file a save is about to publish, between the check of which
+// names are free and the last step (simulated by the fault hook at WriteStep::Rename, which finds
+// the target's name from the temporary file beside it). The racer's file stays byte-identical and
+// the material takes the next free number.
+TEST_F(MtlFiles, ImportTakesTheNextNumberWhenAFileAppearsBeforeItIsPublished) {
+    const std::filesystem::path out = dir_ / "out";
+    std::filesystem::create_directory(out);
+    write(out / "gold.json", "my own gold");
+    std::vector<std::filesystem::path> raced;
+    set_save_fault_hook([&](SaveStep step) {
+        if (step != SaveStep::Rename || !raced.empty()) return 0;
+        for (const auto& entry : std::filesystem::directory_iterator(out)) {
+            const std::string name = entry.path().filename().string();
+            if (!is_atomic_temp_name(name)) continue;
+            raced.push_back(out / name.substr(1, name.rfind(".tmp-") - 1));
+            write(raced.back(), "the racer's bytes");
+        }
+        return 0;
+    });
+    const auto result = import_mtl(materials({"gold", "ruby"}), dir_ / "lib.mtl", out, false);
+    set_save_fault_hook({});
+    const ImportReport r = imported_files(result);
+    ASSERT_EQ(raced, std::vector<std::filesystem::path>{out / "gold-2.json"});
+    ASSERT_TRUE(r.errors.empty()) << r.errors.front();
+    ASSERT_EQ(r.written.size(), 2u);
+    EXPECT_EQ(r.written[0].path, out / "gold-3.json");
+    EXPECT_EQ(r.written[0].kept, out / "gold.json");
+    EXPECT_EQ(r.written[1].path, out / "ruby.json");
+    EXPECT_EQ(read(out / "gold.json"), "my own gold");
+    EXPECT_EQ(read(out / "gold-2.json"), "the racer's bytes");
+    EXPECT_TRUE(std::holds_alternative<Preset>(load_preset(out / "gold-3.json")));
+}
+
 // A material that cannot be saved is named (escaped) with its line; the others are written.
 TEST_F(MtlFiles, ImportNamesAMaterialThatCannotBeSaved) {
     const std::filesystem::path out = dir_ / "out";
