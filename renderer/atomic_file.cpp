@@ -16,7 +16,7 @@
 namespace phonglab {
 
 std::string WriteFailure::describe() const {
-    return why + (replacing ? " (the existing file is unchanged)" : " (nothing was written)");
+    return why + (replacing || exists ? " (the existing file is unchanged)" : " (nothing was written)");
 }
 
 const char* describe_not_regular(unsigned mode) {
@@ -56,6 +56,27 @@ int injected(WriteStep step) {
 }
 
 std::atomic<unsigned long> temp_counter{0};
+
+bool& link_fallback_forced() {
+    static bool forced = false;
+    return forced;
+}
+
+// Moves `from` to `to` only where nothing is at `to`, atomically: 0, or the errno (EEXIST when
+// something is there). RENAME_NOREPLACE where the file system has it; elsewhere a hard link,
+// which fails with EEXIST just as atomically, then the temporary name is removed (the file is
+// in place by then whatever that unlink says).
+int publish_without_replacing(const char* from, const char* to) {
+    int err = EINVAL;
+    if (!link_fallback_forced()) {
+        if (::renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_NOREPLACE) == 0) return 0;
+        err = errno;
+    }
+    if (err != EINVAL && err != ENOSYS) return err;
+    if (::link(from, to) != 0) return errno;
+    (void)::unlink(from);
+    return 0;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Temporary files that an interrupt must not leave behind. Each write registers its temporary
@@ -184,15 +205,19 @@ bool write_all(int fd, std::string_view data) {
 }  // namespace
 
 void set_write_fault_hook(WriteFaultHook hook) { fault_hook() = std::move(hook); }
+void set_no_replace_link_fallback(bool forced) { link_fallback_forced() = forced; }
 
-std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text) {
+std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text,
+                                                  Replace replace) {
     bool replacing = false;
     const auto fail = [&](const std::string& why) { return WriteFailure{why, replacing}; };
+    const auto exists = [&] { return WriteFailure{"exists; not replaced", false, true}; };
 
     const std::string file_name = path.filename().string();
     if (file_name.empty() || file_name == "." || file_name == "..") return fail("not a file name");
     struct stat target {};
     if (::lstat(path.c_str(), &target) == 0) {
+        if (replace == Replace::Never) return exists();
         replacing = true;
         if (S_ISLNK(target.st_mode)) return fail("is a symbolic link; refusing to replace it with a file");
         if (!S_ISREG(target.st_mode)) return fail(std::string(describe_not_regular(target.st_mode)) + "; refusing to replace it");
@@ -239,7 +264,13 @@ std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& p
     if (err != 0) return fail("cannot close the temporary file: " + std::string(std::strerror(err)));
 
     err = injected(WriteStep::Rename);
-    if (err == 0 && ::rename(tmp.path.c_str(), path.c_str()) != 0) err = errno;
+    if (err == 0 && replace == Replace::Never) {
+        err = publish_without_replacing(tmp.path.c_str(), path.c_str());
+    } else if (err == 0 && ::rename(tmp.path.c_str(), path.c_str()) != 0) {
+        err = errno;
+    }
+    // Created meanwhile by somebody else, after the check above: left as it is.
+    if (err == EEXIST && replace == Replace::Never) return exists();
     if (err != 0) return fail("cannot move the temporary file into place: " + std::string(std::strerror(err)));
     tmp.renamed = true;
     unregister_temp_file(tmp.slot);
