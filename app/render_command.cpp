@@ -390,16 +390,17 @@ int run_render(const RenderOptions& options) {
                     // How far a big file has got: on a terminal a line rewritten in place; off
                     // one (a pipe, CI), as batch progress does, plain lines, one at each tenth,
                     // for files of 1 MiB or more (smaller ones load in a moment).
-                    ObjProgress shown;
+                    ObjProgress report;
+                    const std::string name = shown(fs::path(p.obj).filename());
                     int last_percent = -1;
                     bool rewritten = false;
                     if (::isatty(STDERR_FILENO) == 1) {
                         rewritten = true;
-                        shown = [&](double fraction) {
+                        report = [&](double fraction) {
                             const int percent = int(100.0 * fraction);
                             if (percent != last_percent) {
                                 last_percent = percent;
-                                std::cerr << "\rloading " << p.obj << ": " << percent << "%\033[K" << std::flush;
+                                std::cerr << "\rloading " << name << ": " << percent << "%\033[K" << std::flush;
                             }
                             return true;
                         };
@@ -408,17 +409,17 @@ int run_render(const RenderOptions& options) {
                         std::error_code size_error;
                         const std::uintmax_t bytes = fs::file_size(p.obj, size_error);
                         if (!size_error && bytes >= kProgressLinesFrom) {
-                            shown = [&](double fraction) {
+                            report = [&](double fraction) {
                                 const int percent = 10 * int(10.0 * fraction);
                                 if (percent > last_percent && percent > 0) {
                                     last_percent = percent;
-                                    std::cerr << "phonglab render: loading " << p.obj << ": " << percent << "%\n";
+                                    std::cerr << "phonglab render: loading " << name << ": " << percent << "%\n";
                                 }
                                 return true;
                             };
                         }
                     }
-                    ObjLoadResult obj = load_obj(p.obj, true, kMaxObjTriangles, shown);
+                    ObjLoadResult obj = load_obj(p.obj, true, kMaxObjTriangles, report);
                     if (rewritten && last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
                     for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
                     if (!obj.mesh) throw UsageError{p.obj_origin + ": " + obj.error};
