@@ -5,6 +5,13 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# ccache, where it is installed, for faster rebuilds (the Makefile sets CCACHE_BASEDIR so that a
+# fresh clone elsewhere hits the same cache). Optional: nothing needs it.
+find_program(PHONGLAB_CCACHE ccache)
+if(PHONGLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${PHONGLAB_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${PHONGLAB_CCACHE})
+endif()
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()

@@ -1,5 +1,7 @@
 # The two commands of the README. Both install what is missing, then build; both idempotent.
 BUILD ?= build
+# Paths below the checkout count as relative for ccache (CMakeLists.txt uses it when installed).
+export CCACHE_BASEDIR := $(CURDIR)
 JOBS ?= 2
 BUILD_TYPE ?= RelWithDebInfo
 PHONGLAB := $(BUILD)/phonglab
