@@ -134,10 +134,14 @@ def main():
         write("fifo-tex.json", preset.replace('"material": {', '"material": {\n "diffuse_texture": "fifo",').encode())
         r = run(["render", "fifo-tex.json", "--size", "8x8", "-o", "x.png"], d, timeout=10)
         row("FIFO named in a preset", r, r[0] == 2)
-        write("fifo-shot.png", png(8, 8, [text_chunk("phonglab.preset", preset.encode()),
-                                          text_chunk("phonglab.render", b'{"size": [8, 8], "obj": "fifo"}')]))
+        # A real screenshot of an OBJ, whose OBJ is then replaced by a FIFO.
+        os.mkdir("shot-models")
+        write("shot-models/m.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+        run(["render", "--obj", "shot-models/m.obj", "--size", "8x8", "-o", "fifo-shot.png"], d)
+        os.remove("shot-models/m.obj")
+        os.mkfifo("shot-models/m.obj")
         r = run(["render", "fifo-shot.png", "-o", "x.png"], d, timeout=10)
-        row("FIFO named in a screenshot", r, r[0] == 2)
+        row("FIFO named in a screenshot", r, r[0] == 2 and "FIFO" in r[3])
 
         write("zero.obj", b"mtllib /dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
         r = run(["render", "--obj", "zero.obj", "--size", "8x8", "-o", "x.png"], d, timeout=20)
@@ -183,7 +187,23 @@ def main():
         r = run(["render", os.path.join(d, "obj-shot.png"), "-o", "again.png"], os.path.join(d, "elsewhere"))
         row("screenshot with --obj, re-rendered elsewhere", r, r[0] == 0)
 
-        write("huge-chunk.png", png(4, 4, [text_chunk("phonglab.preset", b" " * (100 << 20) + preset.encode())]))
+        # Streamed to the file, so that the probe itself holds no 100 MB (a child's peak RSS
+        # counts the forked parent's pages until exec).
+        small = png(4, 4)
+        with open("huge-chunk.png", "wb") as f:
+            f.write(small[:33])  # signature and IHDR
+            data_len = len(b"phonglab.preset\x00") + (100 << 20) + len(preset.encode())
+            f.write(struct.pack(">I", data_len) + b"tEXt")
+            crc = zlib.crc32(b"tEXt" + b"phonglab.preset\x00")
+            block = b" " * (1 << 20)
+            f.write(b"phonglab.preset\x00")
+            for _ in range(100):
+                f.write(block)
+                crc = zlib.crc32(block, crc)
+            f.write(preset.encode())
+            crc = zlib.crc32(preset.encode(), crc)
+            f.write(struct.pack(">I", crc & 0xFFFFFFFF))
+            f.write(small[33:])
         r = run(["render", "huge-chunk.png", "-o", "x.png"], d)
         row(f"100 MB phonglab.preset chunk (peak RSS {r[2]:.0f} MiB)", r, r[0] == 2)
         write("bad-crc.png", png(4, 4, [text_chunk("phonglab.preset", preset.encode(), crc=1)]))
