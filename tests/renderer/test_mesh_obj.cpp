@@ -457,11 +457,13 @@ TEST(LoadObj, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
 // Issue 14: nothing lost, nothing hung. Files the tests write live in a folder of their own.
 // ---------------------------------------------------------------------------------------------
 
-// A fresh folder under the test temp dir, removed with the object.
+// A fresh folder under the test temp dir, removed with the object. Its name holds the process
+// id: ctest runs each test in a process of its own, two at a time, and tests share names.
 struct TempFolder {
     std::filesystem::path path;
     explicit TempFolder(const std::string& name)
-        : path(std::filesystem::path{::testing::TempDir()} / ("phonglab_obj_" + name)) {
+        : path(std::filesystem::path{::testing::TempDir()} /
+               ("phonglab_obj_" + name + "_" + std::to_string(::getpid()))) {
         std::filesystem::remove_all(path);
         std::filesystem::create_directories(path);
     }
