@@ -308,6 +308,7 @@ Corpus make_corpus(const fs::path& work) {
 struct CommandLine {
     std::vector<std::string> args;
     std::set<std::string> outputs;  // files a successful run may write (relative to work)
+    bool one_is_success = false;    // diff: exit 1 is a comparison that found differences
 };
 
 CommandLine random_command(std::mt19937& rng, const Corpus& c) {
@@ -352,6 +353,7 @@ CommandLine random_command(std::mt19937& rng, const Corpus& c) {
         }
         case 2:  // diff
             a = {"diff", pick(c.pngs), pick(c.pngs)};
+            line.one_is_success = true;
             if (chance(0.5)) output("-o", c.outputs);
             if (chance(0.3)) a.insert(a.end(), {"--max-delta", pick({"0", "5", "255", "256", "-1", "x"})});
             if (chance(0.2)) a.insert(a.end(), {"--mean-delta", pick({"0", "0.5", "nan", "-1", "1e400"})});
@@ -435,7 +437,8 @@ TEST_F(FileSafetyCli, RandomCommandLinesOverHostileFilesNeverHangLoseDataOrCrash
                                       (fs::exists(work_ / o) && fs::exists(work_ / name) &&
                                        fs::equivalent(work_ / o, work_ / name)));
             });
-            if (named_output && r.exit_code == 0) continue;
+            const bool succeeded = r.exit_code == 0 || (line.one_is_success && r.exit_code == 1);
+            if (named_output && succeeded) continue;
             const auto it = after.find(name);
             EXPECT_TRUE(it != after.end() && it->second == bytes)
                 << name << " was " << (it == after.end() ? "removed" : "changed") << "\n" << describe(r);
