@@ -614,15 +614,17 @@ TEST_F(PngIoTest, TextIsHeldToTheLimit) {
 // allocates it (libpng 1.6.39 only warns, "chunk data is too large", then reads it whole).
 TEST_F(PngIoTest, ATextChunkTooLargeToReadIsRefusedUnread) {
     const fs::path p = dir_ / "huge-text.png";
-    write_png(p, asymmetric_image(2, 2), {{"Comment", std::string(std::size_t{4} << 20, 'c')}});
-    const std::string chunk = std::to_string(std::string("Comment").size() + 1 + (std::size_t{4} << 20));
+    // 32 MiB of text against a bound of 8 MiB of growth: room for the sanitizers' own overhead
+    // (3 MiB seen under ASan), none for reading the chunk.
+    write_png(p, asymmetric_image(2, 2), {{"Comment", std::string(std::size_t{32} << 20, 'c')}});
+    const std::string chunk = std::to_string(std::string("Comment").size() + 1 + (std::size_t{32} << 20));
     const child::Outcome outcome = child::run([&] { return read_png_error(p); }, 5s);
     ASSERT_TRUE(outcome.finished) << outcome.text;
     EXPECT_EQ(outcome.text, p.string() + ": a tEXt chunk of " + chunk + " bytes, over the " +
                                 std::to_string(kMaxPngTextChunkBytes) +
                                 "-byte limit for PNG text chunks (1048576 bytes of text and room for its keyword); "
                                 "not read");
-    EXPECT_LT(outcome.peak_growth_kib, 2 * 1024) << "the chunk was read";
+    EXPECT_LT(outcome.peak_growth_kib, 8 * 1024) << "the chunk was read";
 }
 
 TEST(ImageSize, WidthTimesHeightTimesFourCannotOverflow) {
