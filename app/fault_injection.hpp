@@ -1,4 +1,4 @@
-// Fault injection for the tests of the CLI and the editor (issue 9): a shader variant that does
+// Fault injection for the tests of the CLI and the editor: a shader variant that does
 // not compile, as a future variant or a driver quirk might give, on demand.
 #pragma once
 

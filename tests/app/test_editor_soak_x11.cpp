@@ -1,4 +1,4 @@
-// Editor soak (issue 9): the real editor, in a window under Xvfb, runs a 2,000-frame script of
+// Editor soak: the real editor, in a window under Xvfb, runs a 2,000-frame script of
 // random slider changes (a `set` nearly every frame: colours, shininess, light direction, camera,
 // scale, background, now and then an undo or a redo) with a new feature set every 50
 // frames: save, open one of six presets written here (light types and counts, shape, shading

@@ -761,7 +761,7 @@ private:
     const char* name_;
 };
 
-// Faults in the GL layer (issue 9): exit 2, the reason on stderr, no file written or replaced.
+// Faults in the GL layer: exit 2, the reason on stderr, no file written or replaced.
 TEST_F(RenderCli, AHeadlessContextThatCannotBeMadeExitsTwoAndReplacesNothing) {
     render_ok({"--size", "8x8"}, "keep.png");
     const std::string original = read_text(work_ / "keep.png");

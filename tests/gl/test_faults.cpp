@@ -1,4 +1,4 @@
-// Faults in the GL layer (issue 9): a shader variant that does not compile or link, a
+// Faults in the GL layer: a shader variant that does not compile or link, a
 // framebuffer GL cannot make at the size asked, a texture larger than GL takes. Each gives a
 // message that says what and why, and what was there before survives: the picture in the
 // target, the programs already built, the texture held, the target's size.

@@ -1,4 +1,4 @@
-// Soak: the headless renderer draws 10,000 frames with random parameter changes (issue 9). After
+// Soak: the headless renderer draws 10,000 frames with random parameter changes. After
 // a warm-up that builds every program the run can meet, the frames are cut into two windows of
 // 4,000, and the second window's peak memory must not exceed the first's: malloc's bytes in use
 // by more than kMaxInUseGrowthKiB, resident memory by more than kMaxResidentGrowthKiB. GL must

@@ -454,7 +454,7 @@ TEST(LoadObj, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Issue 14: nothing lost, nothing hung. Files the tests write live in a folder of their own.
+// Nothing lost, nothing hung: the opening path, strict numbers, triangulation. Files the tests write live in a folder of their own.
 // ---------------------------------------------------------------------------------------------
 
 // A fresh folder under the test temp dir, removed with the object. Its name holds the process
