@@ -4,6 +4,7 @@
 #include "renderer/image.hpp"
 #include "renderer/png_io.hpp"
 #include "run_phonglab.hpp"
+#include "tests/renderer/grid_obj.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -665,19 +666,7 @@ TEST_F(RenderCli, RendersAnObjFileAndRefusesABadOne) {
 // Off a terminal (stderr is a file here) a big OBJ's load reports as batch progress does: plain
 // lines, one at each tenth; a small file's says nothing.
 TEST_F(RenderCli, ObjProgressOffATerminalIsAFewPlainLines) {
-    {
-        std::ofstream out(work_ / "grid.obj");
-        const int n = 300;  // 180,000 triangles, about 4.5 MB
-        for (int j = 0; j <= n; ++j) {
-            for (int i = 0; i <= n; ++i) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
-        }
-        for (int j = 0; j < n; ++j) {
-            for (int i = 0; i < n; ++i) {
-                const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
-                out << "f " << a << ' ' << b << ' ' << d << "\nf " << a << ' ' << d << ' ' << c << '\n';
-            }
-        }
-    }
+    phonglab::testing_obj::write_grid_obj(work_ / "grid.obj", 300);  // 180,000 triangles, about 4.5 MB
     RunResult r = run({"render", "--obj", "grid.obj", "--size", "16x16", "-o", "grid.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_EQ(r.err.find('\r'), std::string::npos) << r.err;

@@ -1,4 +1,5 @@
 #include "renderer/mesh_obj.hpp"
+#include "tests/renderer/grid_obj.hpp"
 
 #include <gtest/gtest.h>
 
@@ -391,16 +392,7 @@ TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
 struct GridObj {
     std::filesystem::path path;
     GridObj(const std::string& name, int n) : path(std::filesystem::path{::testing::TempDir()} / name) {
-        std::ofstream out{path};
-        for (int j = 0; j <= n; ++j) {
-            for (int i = 0; i <= n; ++i) out << "v " << i << ' ' << j << ' ' << (i * j) % 7 << '\n';
-        }
-        for (int j = 0; j < n; ++j) {
-            for (int i = 0; i < n; ++i) {
-                const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 1, d = c + 1;
-                out << "f " << a << ' ' << b << ' ' << d << "\nf " << a << ' ' << d << ' ' << c << '\n';
-            }
-        }
+        testing_obj::write_grid_obj(path, n);
     }
     ~GridObj() { std::filesystem::remove(path); }
     GridObj(const GridObj&) = delete;
