@@ -104,6 +104,51 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     return bench;
 }
 
+namespace {
+
+// No output may replace the preset the bench reads, nor the other output; says why not.
+bool outputs_are_safe(const BenchOptions& options) {
+    if (!options.csv.empty() && !options.plot.empty() &&
+        (options.csv == options.plot || same_file(options.csv, options.plot))) {
+        std::cerr << "phonglab bench: --csv and --plot name the same file " << options.plot << "\n";
+        return false;
+    }
+    for (const auto& [flag, path] : {std::pair{"--csv", &options.csv}, std::pair{"--plot", &options.plot}}) {
+        const std::filesystem::path inputs[] = {options.preset};
+        if (!path->empty() && replaced_input(*path, inputs)) {
+            std::cerr << "phonglab bench: " << flag << " " << *path << ": is the preset " << options.preset
+                      << " itself; write it elsewhere (nothing was written)\n";
+            return false;
+        }
+    }
+    return true;
+}
+
+// The bench's scene (the defaults, a preset's or a screenshot's) and size (--size, else a
+// screenshot's own, else the default); says why not.
+bool load_bench_scene(const BenchOptions& options, Scene& scene, int& width, int& height) {
+    const auto size = parse_image_size(options.size);
+    if (!size) {
+        std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 512x512, got \"" << options.size << "\"\n";
+        return false;
+    }
+    std::tie(width, height) = *size;
+    if (!options.preset.empty()) {
+        ShotSettings shot;
+        PresetResult loaded = load_scene_file(options.preset, Scene{}, &shot);
+        if (auto* error = std::get_if<PresetError>(&loaded)) {
+            std::cerr << "phonglab bench: " << error->message << '\n';
+            return false;
+        }
+        scene = std::get<Preset>(loaded).scene;
+        // A screenshot's own size, unless --size was given (a default never overrides the file).
+        if (!options.size_given && shot.width > 0 && shot.height > 0) std::tie(width, height) = std::pair{shot.width, shot.height};
+    }
+    return true;
+}
+
+}  // namespace
+
 int run_bench(const BenchOptions& options) {
     if (options.specialisation) {
         if (options.stability || !options.preset.empty() || !options.modes.empty() || !options.csv.empty() ||
@@ -121,38 +166,10 @@ int run_bench(const BenchOptions& options) {
         }
         return run_stability_bench(options.json, options.points);
     }
-    // No output may replace the preset the bench reads, nor the other output.
-    if (!options.csv.empty() && !options.plot.empty() &&
-        (options.csv == options.plot || same_file(options.csv, options.plot))) {
-        std::cerr << "phonglab bench: --csv and --plot name the same file " << options.plot << "\n";
-        return 2;
-    }
-    for (const auto& [flag, path] : {std::pair{"--csv", &options.csv}, std::pair{"--plot", &options.plot}}) {
-        const std::filesystem::path inputs[] = {options.preset};
-        if (!path->empty() && replaced_input(*path, inputs)) {
-            std::cerr << "phonglab bench: " << flag << " " << *path << ": is the preset " << options.preset
-                      << " itself; write it elsewhere (nothing was written)\n";
-            return 2;
-        }
-    }
-    const auto size = parse_image_size(options.size);
-    if (!size) {
-        std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 512x512, got \"" << options.size << "\"\n";
-        return 2;
-    }
-    auto [width, height] = *size;
+    if (!outputs_are_safe(options)) return 2;
     Scene scene;
-    if (!options.preset.empty()) {
-        ShotSettings shot;
-        PresetResult loaded = load_scene_file(options.preset, Scene{}, &shot);
-        if (auto* error = std::get_if<PresetError>(&loaded)) {
-            std::cerr << "phonglab bench: " << error->message << '\n';
-            return 2;
-        }
-        scene = std::get<Preset>(loaded).scene;
-        // A screenshot's own size, unless --size was given (a default never overrides the file).
-        if (!options.size_given && shot.width > 0 && shot.height > 0) std::tie(width, height) = std::pair{shot.width, shot.height};
-    }
+    int width = 0, height = 0;
+    if (!load_bench_scene(options, scene, width, height)) return 2;
     std::vector<Mode> modes = all_modes();
     if (!options.modes.empty()) {
         std::set<std::string> wanted;

@@ -256,8 +256,7 @@ std::vector<Job> plan(const RenderOptions& options) {
                                           [&](const std::string& i) { return fs::is_directory(i, ec); });
     if (inputs.size() <= 1 && !folder_input) {
         check_output_file(options.output);
-        if (!inputs.empty() && (replaced_input(options.output, inputs) ||
-                                fs::weakly_canonical(inputs.front(), ec) == fs::weakly_canonical(options.output, ec))) {
+        if (replaced_input(options.output, inputs)) {
             throw UsageError{"-o " + shown(options.output) + ": is the input itself; write the picture elsewhere"};
         }
         return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
@@ -309,6 +308,45 @@ private:
     std::size_t total_;
     bool tty_;
 };
+
+// Loads the OBJ of a picture, showing how far a big file has got.
+ObjLoadResult load_obj_showing_progress(const std::string& path) {
+    // How far a big file has got: on a terminal a line rewritten in place; off
+    // one (a pipe, CI), as batch progress does, plain lines, one at each tenth,
+    // for files of 1 MiB or more (smaller ones load in a moment).
+    ObjProgress report;
+    const std::string name = shown(fs::path(path).filename());
+    int last_percent = -1;
+    bool rewritten = false;
+    if (::isatty(STDERR_FILENO) == 1) {
+        rewritten = true;
+        report = [&](double fraction) {
+            const int percent = int(100.0 * fraction);
+            if (percent != last_percent) {
+                last_percent = percent;
+                std::cerr << "\rloading " << name << ": " << percent << "%\033[K" << std::flush;
+            }
+            return true;
+        };
+    } else {
+        constexpr std::uintmax_t kProgressLinesFrom = std::uintmax_t{1} << 20U;
+        std::error_code size_error;
+        const std::uintmax_t bytes = fs::file_size(path, size_error);
+        if (!size_error && bytes >= kProgressLinesFrom) {
+            report = [&](double fraction) {
+                const int percent = 10 * int(10.0 * fraction);
+                if (percent > last_percent && percent > 0) {
+                    last_percent = percent;
+                    std::cerr << "phonglab render: loading " << name << ": " << percent << "%\n";
+                }
+                return true;
+            };
+        }
+    }
+    ObjLoadResult obj = load_obj(path, true, kMaxObjTriangles, report);
+    if (rewritten && last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
+    return obj;
+}
 
 }  // namespace
 
@@ -387,40 +425,7 @@ int run_render(const RenderOptions& options) {
             if (!p.obj.empty()) {
                 auto it = meshes.find(p.obj);
                 if (it == meshes.end()) {
-                    // How far a big file has got: on a terminal a line rewritten in place; off
-                    // one (a pipe, CI), as batch progress does, plain lines, one at each tenth,
-                    // for files of 1 MiB or more (smaller ones load in a moment).
-                    ObjProgress report;
-                    const std::string name = shown(fs::path(p.obj).filename());
-                    int last_percent = -1;
-                    bool rewritten = false;
-                    if (::isatty(STDERR_FILENO) == 1) {
-                        rewritten = true;
-                        report = [&](double fraction) {
-                            const int percent = int(100.0 * fraction);
-                            if (percent != last_percent) {
-                                last_percent = percent;
-                                std::cerr << "\rloading " << name << ": " << percent << "%\033[K" << std::flush;
-                            }
-                            return true;
-                        };
-                    } else {
-                        constexpr std::uintmax_t kProgressLinesFrom = std::uintmax_t{1} << 20U;
-                        std::error_code size_error;
-                        const std::uintmax_t bytes = fs::file_size(p.obj, size_error);
-                        if (!size_error && bytes >= kProgressLinesFrom) {
-                            report = [&](double fraction) {
-                                const int percent = 10 * int(10.0 * fraction);
-                                if (percent > last_percent && percent > 0) {
-                                    last_percent = percent;
-                                    std::cerr << "phonglab render: loading " << name << ": " << percent << "%\n";
-                                }
-                                return true;
-                            };
-                        }
-                    }
-                    ObjLoadResult obj = load_obj(p.obj, true, kMaxObjTriangles, report);
-                    if (rewritten && last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
+                    ObjLoadResult obj = load_obj_showing_progress(p.obj);
                     for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
                     if (!obj.mesh) throw UsageError{p.obj_origin + ": " + obj.error};
                     it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;

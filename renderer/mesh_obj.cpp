@@ -975,7 +975,91 @@ std::optional<glm::dvec3> unit(const glm::dvec3& n) {
     return u;
 }
 
+// The triangles of every face (triangulated), with their face normals; per position, the
+// area-weighted sum of the face normals around it and whether any triangle uses it; and what
+// triangulation met: zero-area triangles dropped, polygons that cross themselves.
+struct TriangleSet {
+    std::vector<Triangle> triangles;
+    std::vector<glm::dvec3> smooth;
+    std::vector<bool> used;
+    std::size_t zero_area = 0;
+    std::size_t tangled = 0, first_tangled = 0, first_tangled_corners = 0;
+};
+
+TriangleSet build_triangles(const ParsedObj& obj) {
+    const std::vector<glm::vec3>& positions = obj.positions;
+    const std::size_t position_count = positions.size();
+    const auto position = [&positions](int index) {
+        return glm::dvec3{positions[std::size_t(index)]};
+    };
+    TriangleSet set;
+    std::vector<Triangle>& triangles = set.triangles;
+    triangles.reserve(obj.triangle_count);
+    set.smooth.assign(position_count, glm::dvec3{0.0});
+    set.used.assign(position_count, false);
+    std::vector<Triple> split;
+    std::vector<glm::vec3> polygon;
+    for (std::size_t f = 0; f < obj.faces.size(); ++f) {
+        const std::size_t first = obj.faces[f].first;
+        const std::size_t end =
+            f + 1 < obj.faces.size() ? obj.faces[f + 1].first : obj.corners.size();
+        const std::span<const Corner> corners{obj.corners.data() + first, end - first};
+        polygon.clear();
+        for (const Corner& c : corners) polygon.push_back(positions[std::size_t(c.position)]);
+        split.clear();
+        if (!triangulate(polygon, split) && set.tangled++ == 0) {
+            set.first_tangled = obj.faces[f].line;
+            set.first_tangled_corners = corners.size();
+        }
+        for (const Triple& k : split) {
+            Triangle t{{corners[k[0]], corners[k[1]], corners[k[2]]}, glm::dvec3{0.0}};
+            const glm::dvec3 p0 = position(t.corners[0].position);
+            const glm::dvec3 p1 = position(t.corners[1].position);
+            const glm::dvec3 p2 = position(t.corners[2].position);
+            t.face = glm::cross(p1 - p0, p2 - p0);
+            if (!(glm::length(t.face) > 0.0)) {
+                ++set.zero_area;
+                continue;
+            }
+            for (const Corner& c : t.corners) {
+                set.smooth[static_cast<std::size_t>(c.position)] += t.face;
+                set.used[static_cast<std::size_t>(c.position)] = true;
+            }
+            triangles.push_back(t);
+        }
+    }
+    return set;
+}
+
+// The warning for polygons that cross or fold onto themselves: the first one's corners, and how many.
+std::string tangled_warning(std::size_t tangled, std::size_t first_corners) {
+    const std::string more = tangled > 1 ? " (" + std::to_string(tangled) + " such polygons)" : std::string{};
+    return "a polygon of " + std::to_string(first_corners) +
+           " corners crosses or folds onto itself: drawn as a fan, which may cover the wrong area" + more;
+}
+
+// The centre of the bounding box of the used positions and the scale that brings the farthest
+// of them to distance 1; nothing when the model has no extent.
+std::optional<std::pair<glm::dvec3, double>> unit_sphere_placement(const std::vector<glm::vec3>& positions,
+                                                                   const std::vector<bool>& used) {
+    glm::dvec3 lo{std::numeric_limits<double>::max()};
+    glm::dvec3 hi{std::numeric_limits<double>::lowest()};
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (!used[i]) continue;
+        lo = glm::min(lo, glm::dvec3{positions[i]});
+        hi = glm::max(hi, glm::dvec3{positions[i]});
+    }
+    const glm::dvec3 centre = 0.5 * (lo + hi);
+    double radius = 0.0;
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+        if (used[i]) radius = std::max(radius, glm::length(glm::dvec3{positions[i]} - centre));
+    }
+    if (!(radius > 0.0) || !std::isfinite(radius)) return std::nullopt;
+    return std::pair{centre, 1.0 / radius};
+}
+
 }  // namespace
+
 
 ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere) {
     return load_obj(path, normalize_to_unit_sphere, kMaxObjTriangles);
@@ -1024,53 +1108,15 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     const auto position = [&positions](int index) {
         return glm::dvec3{positions[std::size_t(index)]};
     };
-    std::vector<Triangle> triangles;
-    triangles.reserve(obj.triangle_count);
-    std::vector<glm::dvec3> smooth(position_count, glm::dvec3{0.0});
-    std::vector<bool> used(position_count, false);
-    std::size_t zero_area = 0;
-    std::size_t tangled = 0, first_tangled = 0, first_tangled_corners = 0;
-    std::vector<Triple> split;
-    std::vector<glm::vec3> polygon;
-    for (std::size_t f = 0; f < obj.faces.size(); ++f) {
-        const std::size_t first = obj.faces[f].first;
-        const std::size_t end =
-            f + 1 < obj.faces.size() ? obj.faces[f + 1].first : obj.corners.size();
-        const std::span<const Corner> corners{obj.corners.data() + first, end - first};
-        polygon.clear();
-        for (const Corner& c : corners) polygon.push_back(positions[std::size_t(c.position)]);
-        split.clear();
-        if (!triangulate(polygon, split) && tangled++ == 0) {
-            first_tangled = obj.faces[f].line;
-            first_tangled_corners = corners.size();
-        }
-        for (const Triple& k : split) {
-            Triangle t{{corners[k[0]], corners[k[1]], corners[k[2]]}, glm::dvec3{0.0}};
-            const glm::dvec3 p0 = position(t.corners[0].position);
-            const glm::dvec3 p1 = position(t.corners[1].position);
-            const glm::dvec3 p2 = position(t.corners[2].position);
-            t.face = glm::cross(p1 - p0, p2 - p0);
-            if (!(glm::length(t.face) > 0.0)) {
-                ++zero_area;
-                continue;
-            }
-            for (const Corner& c : t.corners) {
-                smooth[static_cast<std::size_t>(c.position)] += t.face;
-                used[static_cast<std::size_t>(c.position)] = true;
-            }
-            triangles.push_back(t);
-        }
-    }
+    TriangleSet set = build_triangles(obj);
+    std::vector<Triangle>& triangles = set.triangles;
+    const std::vector<glm::dvec3>& smooth = set.smooth;
+    const std::vector<bool>& used = set.used;
+    const std::size_t zero_area = set.zero_area, tangled = set.tangled;
+    const std::size_t first_tangled = set.first_tangled, first_tangled_corners = set.first_tangled_corners;
     obj.corners = {};
     obj.faces = {};
-    if (tangled > 0) {
-        const std::string more =
-            tangled > 1 ? " (" + std::to_string(tangled) + " such polygons)" : std::string{};
-        result.warnings.push_back(located(
-            first_tangled, "a polygon of " + std::to_string(first_tangled_corners) +
-                               " corners crosses or folds onto itself: drawn as a fan, which may "
-                               "cover the wrong area" + more));
-    }
+    if (tangled > 0) result.warnings.push_back(located(first_tangled, tangled_warning(tangled, first_tangled_corners)));
     if (triangles.empty()) {
         return fail(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
                                    : "no faces (all " + std::to_string(zero_area) +
@@ -1086,22 +1132,9 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
     glm::dvec3 centre{0.0};
     double scale = 1.0;
     if (normalize_to_unit_sphere) {
-        glm::dvec3 lo{std::numeric_limits<double>::max()};
-        glm::dvec3 hi{std::numeric_limits<double>::lowest()};
-        for (std::size_t i = 0; i < position_count; ++i) {
-            if (!used[i]) continue;
-            lo = glm::min(lo, position(static_cast<int>(i)));
-            hi = glm::max(hi, position(static_cast<int>(i)));
-        }
-        centre = 0.5 * (lo + hi);
-        double radius = 0.0;
-        for (std::size_t i = 0; i < position_count; ++i) {
-            if (used[i]) radius = std::max(radius, glm::length(position(static_cast<int>(i)) - centre));
-        }
-        if (!(radius > 0.0) || !std::isfinite(radius)) {
-            return fail("cannot scale to the unit sphere: the model has no extent");
-        }
-        scale = 1.0 / radius;
+        const auto placement = unit_sphere_placement(positions, used);
+        if (!placement) return fail("cannot scale to the unit sphere: the model has no extent");
+        std::tie(centre, scale) = *placement;
     }
 
     if (progress && !progress(kTriangulated)) return fail("cancelled");

@@ -446,6 +446,39 @@ std::uintmax_t min_png_file_bytes(std::uint32_t width, std::uint32_t height, uns
     return image_data / kBestDeflateRatio;
 }
 
+namespace {
+
+// The text chunks libpng kept, into `text` (when given; a later chunk of the same keyword wins);
+// one line in `dropped` for each whose text is over kMaxPngTextBytes.
+void collect_text(png_structp png, png_infop info, PngText* text, std::vector<std::string>& dropped) {
+    png_textp chunks = nullptr;
+    const int count = png_get_text(png, info, &chunks, nullptr);
+    for (int i = 0; i < count; ++i) {
+        const png_text& t = chunks[i];
+        if (t.key == nullptr) {
+            continue;
+        }
+        const std::string keyword = latin1_to_utf8(t.key, std::strlen(t.key));
+        const bool itxt = t.compression == PNG_ITXT_COMPRESSION_NONE || t.compression == PNG_ITXT_COMPRESSION_zTXt;
+        const std::size_t length = t.text == nullptr ? 0 : itxt ? t.itxt_length : t.text_length;
+        if (length > kMaxPngTextBytes) {  // inflated to just under libpng's limit, over this one
+            const char* type = itxt ? "iTXt" : t.compression == PNG_TEXT_COMPRESSION_zTXt ? "zTXt" : "tEXt";
+            dropped.push_back(std::string(type) + " \"" + printable_field(keyword, 80) + "\": " +
+                                  std::to_string(length) + " bytes of text, over the " +
+                                  std::to_string(kMaxPngTextBytes) + "-byte limit");
+            continue;
+        }
+        if (text == nullptr) continue;
+        std::string value;
+        if (t.text != nullptr) {
+            value = itxt ? std::string(t.text, length) : latin1_to_utf8(t.text, length);
+        }
+        text->insert_or_assign(keyword, std::move(value));  // a later chunk wins
+    }
+}
+
+}  // namespace
+
 Image read_png(const std::filesystem::path& path, PngText* text, std::vector<std::string>* dropped_text) {
     // A missing file and a folder keep the words these messages have always had; InputFile
     // refuses the rest (FIFOs, devices, sizes) at once, without blocking.
@@ -541,30 +574,7 @@ Image read_png(const std::filesystem::path& path, PngText* text, std::vector<std
     }
 
     if (text != nullptr) text->clear();
-    png_textp chunks = nullptr;
-    const int count = png_get_text(rs.png, rs.info, &chunks, nullptr);
-    for (int i = 0; i < count; ++i) {
-        const png_text& t = chunks[i];
-        if (t.key == nullptr) {
-            continue;
-        }
-        const std::string keyword = latin1_to_utf8(t.key, std::strlen(t.key));
-        const bool itxt = t.compression == PNG_ITXT_COMPRESSION_NONE || t.compression == PNG_ITXT_COMPRESSION_zTXt;
-        const std::size_t length = t.text == nullptr ? 0 : itxt ? t.itxt_length : t.text_length;
-        if (length > kMaxPngTextBytes) {  // inflated to just under libpng's limit, over this one
-            const char* type = itxt ? "iTXt" : t.compression == PNG_TEXT_COMPRESSION_zTXt ? "zTXt" : "tEXt";
-            ctx.dropped.push_back(std::string(type) + " \"" + printable_field(keyword, 80) + "\": " +
-                                  std::to_string(length) + " bytes of text, over the " +
-                                  std::to_string(kMaxPngTextBytes) + "-byte limit");
-            continue;
-        }
-        if (text == nullptr) continue;
-        std::string value;
-        if (t.text != nullptr) {
-            value = itxt ? std::string(t.text, length) : latin1_to_utf8(t.text, length);
-        }
-        text->insert_or_assign(keyword, std::move(value));  // a later chunk wins
-    }
+    collect_text(rs.png, rs.info, text, ctx.dropped);
     if (dropped_text != nullptr) *dropped_text = std::move(ctx.dropped);
     return image;
 }
