@@ -4,6 +4,8 @@ BUILD ?= build
 export CCACHE_BASEDIR := $(CURDIR)
 JOBS ?= 2
 BUILD_TYPE ?= RelWithDebInfo
+# Extra cmake arguments for both build trees (scripts/measure_make_test.sh passes a launcher).
+CMAKE_ARGS ?=
 PHONGLAB := $(BUILD)/phonglab
 DEFAULT_PRESET := presets/library/default.json
 DEFAULT_PNG := $(BUILD)/phonglab-default.png
@@ -15,7 +17,7 @@ deps:
 	@./scripts/install-deps.sh
 
 $(BUILD)/CMakeCache.txt: | deps
-	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPHONGLAB_WERROR=ON
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPHONGLAB_WERROR=ON $(CMAKE_ARGS)
 
 configure: deps $(BUILD)/CMakeCache.txt
 
@@ -52,7 +54,7 @@ SANITIZE_ENV := \
 
 $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPHONGLAB_SANITIZE=ON \
-	  -DPHONGLAB_WERROR=OFF
+	  -DPHONGLAB_WERROR=OFF $(CMAKE_ARGS)
 
 configure-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
 
