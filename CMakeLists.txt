@@ -37,6 +37,7 @@ include(Sanitize)
 include(Glad)
 include(EmbedFiles)
 
+add_subdirectory(core)
 add_subdirectory(renderer)
 add_subdirectory(presets)
 add_subdirectory(ui)

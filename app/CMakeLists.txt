@@ -1,23 +1,25 @@
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
-add_executable(phonglab
-  main.cpp
-  render_command.cpp
-  editor_app.cpp
-  editor_script.cpp
-  preset_files.cpp
-  recovery.cpp
-  preset_commands.cpp
-  ab_compare.cpp
-  diff_command.cpp
-  bench_command.cpp
-  bench_stability.cpp
-  bench_specialisation.cpp
+# phonglab_app: the commands (cli/), the editor's window and loop (editor/) and what they share.
+# A library, so that tests link it; the executable is main.cpp alone.
+add_library(phonglab_app STATIC
+  cli/render_command.cpp
+  cli/diff_command.cpp
+  cli/preset_commands.cpp
+  cli/preset_files.cpp
+  editor/editor_app.cpp
+  editor/editor_script.cpp
+  editor/recovery.cpp
+  editor/ab_compare.cpp
   user_dirs.cpp
   sanitizer_support.cpp
   fault_injection.cpp
 )
-target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})
-target_link_libraries(phonglab PRIVATE phonglab_gl phonglab_presets phonglab_ui CLI11::CLI11
+target_compile_options(phonglab_app PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab_app PUBLIC phonglab_gl phonglab_presets phonglab_ui CLI11::CLI11
   nlohmann_json::nlohmann_json PkgConfig::GLFW ${CMAKE_DL_LIBS})
+
+add_executable(phonglab main.cpp)
+target_compile_options(phonglab PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab PRIVATE phonglab_app phonglab_bench)
 set_target_properties(phonglab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

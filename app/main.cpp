@@ -1,9 +1,9 @@
 // phonglab's command line: wires the renderer, the presets and the editor together.
-#include "app/bench_command.hpp"
-#include "app/diff_command.hpp"
-#include "app/editor_app.hpp"
-#include "app/preset_commands.hpp"
-#include "app/render_command.hpp"
+#include "bench/bench_command.hpp"
+#include "app/cli/diff_command.hpp"
+#include "app/editor/editor_app.hpp"
+#include "app/cli/preset_commands.hpp"
+#include "app/cli/render_command.hpp"
 
 #include <CLI/CLI.hpp>
 

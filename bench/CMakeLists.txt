@@ -1,8 +1,20 @@
-# Benchmark fixtures (not tests: run by hand, numbers quoted in README and notes).
-add_executable(phonglab_minimal_osmesa minimal_osmesa.cpp)
+# phonglab_bench: `phonglab bench` (bench_command, with its stability and specialisation
+# modes), the built-in benchmark scenes and the reports (tables, CSV, the SVG plot).
+add_library(phonglab_bench STATIC
+  bench_report.cpp
+  bench_scenes.cpp
+  bench_command.cpp
+  bench_stability.cpp
+  bench_specialisation.cpp
+)
+target_compile_options(phonglab_bench PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab_bench PUBLIC phonglab_app CLI11::CLI11)
+
+# Probes (not tests: run by hand, numbers quoted in README and notes).
+add_executable(phonglab_minimal_osmesa probes/minimal_osmesa.cpp)
 target_compile_options(phonglab_minimal_osmesa PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_minimal_osmesa PRIVATE phonglab_gl PkgConfig::OSMESA)
 
-add_executable(phonglab_jit_placement_probe jit_placement_probe.cpp)
+add_executable(phonglab_jit_placement_probe probes/jit_placement_probe.cpp)
 target_compile_options(phonglab_jit_placement_probe PRIVATE ${PHONGLAB_WARNINGS})
-target_link_libraries(phonglab_jit_placement_probe PRIVATE phonglab_gl)
+target_link_libraries(phonglab_jit_placement_probe PRIVATE phonglab_bench)

@@ -1,8 +1,8 @@
 // Small helpers the preset sources share. Internal to phonglab_presets.
 #pragma once
 
-#include "renderer/params.hpp"
-#include "renderer/utf8.hpp"
+#include "core/scene/params.hpp"
+#include "core/support/utf8.hpp"
 
 #include <cstddef>
 #include <optional>

@@ -2,9 +2,9 @@
 
 #include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
-#include "renderer/file_read.hpp"
-#include "renderer/params.hpp"
-#include "renderer/utf8.hpp"
+#include "core/support/file_read.hpp"
+#include "core/scene/params.hpp"
+#include "core/support/utf8.hpp"
 
 #include <algorithm>
 #include <cerrno>

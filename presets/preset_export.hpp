@@ -24,7 +24,7 @@ struct ExportResult {
 };
 
 // A material's name is quoted in a comment of the MTL and GLSL texts, escaped and cut as messages
-// quote a file's bytes (renderer/utf8.hpp), so that no name can end the comment's line.
+// quote a file's bytes (core/support/utf8.hpp), so that no name can end the comment's line.
 ExportResult export_mtl(const std::string& name, const Material& material);
 ExportResult export_glsl(const std::string& name, const Material& material);
 ExportResult export_threejs(const std::string& name, const Material& material);
@@ -53,9 +53,9 @@ struct MtlError {
 // names the file in messages. Text in UTF-16 or UTF-32 is refused naming the encoding ("a.mtl:
 // the file is UTF-16LE; MTL files must be UTF-8"), a NUL byte anywhere at its line:column.
 // Whatever a message quotes of the file (keywords, values, the file's name) has its control
-// bytes and invalid UTF-8 escaped and is cut after 60 bytes (renderer/utf8.hpp printable_field).
+// bytes and invalid UTF-8 escaped and is cut after 60 bytes (core/support/utf8.hpp printable_field).
 std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& file_label);
-// A regular file of at most kMaxMtlBytes, opened as every input is (renderer/file_read.hpp): a
+// A regular file of at most kMaxMtlBytes, opened as every input is (core/support/file_read.hpp): a
 // FIFO, device or folder is refused at once.
 std::variant<MtlImport, MtlError> load_mtl(const std::filesystem::path& path);
 

@@ -5,9 +5,9 @@
 #include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
 #include "presets/preset_migration.hpp"
-#include "renderer/file_read.hpp"
-#include "renderer/params.hpp"
-#include "renderer/utf8.hpp"
+#include "core/support/file_read.hpp"
+#include "core/scene/params.hpp"
+#include "core/support/utf8.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -126,7 +126,7 @@ public:
     Reader(const JsonPositionIndex& index, const MigrationLog& log) : index_(index), log_(log) {}
 
     // A value for messages: as written in the file (whitespace runs shown as one space), cut
-    // after 40 bytes (between characters), control bytes escaped (renderer/utf8.hpp). Never
+    // after 40 bytes (between characters), control bytes escaped (core/support/utf8.hpp). Never
     // dumps a whole container: a hostile file can nest deeper than a recursive printer's stack.
     std::string describe(const std::string& pointer, const json& value) const {
         std::string text;
@@ -361,7 +361,7 @@ int read_version(const json& doc, const Reader& read) {
 }
 
 // The "lights" array: it replaces the scene's lights; what a light leaves out is a new light's
-// value (model.hpp), whatever the scene had.
+// value (scene.hpp), whatever the scene had.
 std::vector<Light> read_lights(const json& lights, const Reader& read, std::vector<std::string>& unknown) {
     const std::string max = std::to_string(kMaxLights);
     if (!lights.is_array()) {

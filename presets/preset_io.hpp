@@ -8,8 +8,8 @@
 // left byte-identical.
 #pragma once
 
-#include "renderer/atomic_file.hpp"
-#include "renderer/model.hpp"
+#include "core/support/atomic_file.hpp"
+#include "core/scene/scene.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -58,19 +58,19 @@ using PresetResult = std::variant<Preset, PresetError>;
 // characters) and the JSON pointer ("/" for the document) of the offending value; a missing key
 // is reported at the object that lacks it. Files must be regular files of at most
 // kMaxPresetBytes; FIFOs and devices are refused without blocking. Every number is checked
-// against its range (renderer/params.hpp) as the file writes it, in double, before a field that
+// against its range (core/scene/params.hpp) as the file writes it, in double, before a field that
 // holds floats rounds it. The text must be UTF-8: a file in UTF-16 or UTF-32 (by its byte order
 // mark, or by the zero bytes of its first character) is refused naming the encoding ("x.json:
 // the file is UTF-16LE; presets must be UTF-8"), a NUL byte anywhere at its line:column. What a
 // message quotes of a file (the file's name, a value, a key) has control bytes and invalid UTF-8
-// escaped (renderer/utf8.hpp), and long values are cut.
+// escaped (core/support/utf8.hpp), and long values are cut.
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base = Scene{});
 PresetResult parse_preset(const std::string& text, const std::string& file_label,
                           const Scene& base = Scene{});
 
 // Every key of a version 1 preset the loader knows, as JSON pointers ("/material/shininess"),
 // objects before their members, in the canonical (saving) order. Leaf parameters are the keys of
-// the parameter table (renderer/params.hpp) with '.' read as '/'. An array of objects is its
+// the parameter table (core/scene/params.hpp) with '.' read as '/'. An array of objects is its
 // pointer, then "<pointer>/*" (every element), then "<pointer>/*/<member>" ("/lights/*/type").
 // "/light" and its members are the old single-light block: read, never written.
 struct PresetKey {
@@ -108,7 +108,7 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 // file is byte-identical and no temporary file is left. Refuses to replace anything but a
 // regular file (directories, symbolic links, FIFOs, devices). An existing target's permission
 // bits are kept. With Replace::Never nothing at `path` is ever replaced, not even a file another
-// process creates there while the save is under way (renderer/atomic_file.hpp): the error then
+// process creates there while the save is under way (core/support/atomic_file.hpp): the error then
 // says `exists` ("<path>: cannot save: exists; not replaced (the existing file is unchanged)").
 // Returns nothing on success.
 [[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
@@ -118,7 +118,7 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 [[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
                                                    std::string_view name, const Scene& scene);
 
-// Test seam for every atomic write (renderer/atomic_file.hpp): the hook returns an errno to
+// Test seam for every atomic write (core/support/atomic_file.hpp): the hook returns an errno to
 // make a step fail. For tests only.
 using SaveStep = WriteStep;
 using SaveFaultHook = WriteFaultHook;

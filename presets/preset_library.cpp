@@ -35,7 +35,7 @@ std::vector<LibraryEntry> list_library(const std::filesystem::path& dir, std::ve
         const fs::path& path = it->path();
         const std::string file_name = path.filename().string();
         // Hidden files are never listed, and so never a stale temporary file of an atomic write
-        // (".gold.json.tmp-PID-N", renderer/atomic_file.cpp): it may hold a whole valid preset,
+        // (".gold.json.tmp-PID-N", core/support/atomic_file.cpp): it may hold a whole valid preset,
         // but it is no one's data.
         if (path.extension() != ".json" || file_name.starts_with(".")) continue;
         std::error_code type_ec;

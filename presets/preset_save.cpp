@@ -2,9 +2,9 @@
 // safe file names (sanitize_file_name).
 #include "presets/preset_detail.hpp"
 #include "presets/preset_io.hpp"
-#include "renderer/atomic_file.hpp"
-#include "renderer/utf8.hpp"
-#include "renderer/params.hpp"
+#include "core/support/atomic_file.hpp"
+#include "core/support/utf8.hpp"
+#include "core/scene/params.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -126,7 +126,7 @@ std::string param_text(const Scene& scene, ParamId id) {
         case ParamId::CameraFovY: return shortest(scene.camera.fov_y_deg);
         case ParamId::CameraAzimuth: return shortest(scene.camera.azimuth_deg);
         case ParamId::CameraElevation: return shortest(scene.camera.elevation_deg);
-        case ParamId::ModelScale: return triple(scene.model.scale);
+        case ParamId::ModelScale: return triple(scene.transform.scale);
         case ParamId::Background: return triple(scene.background);
     }
     return "null";

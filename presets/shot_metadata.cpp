@@ -1,8 +1,8 @@
 #include "presets/shot_metadata.hpp"
 
-#include "renderer/file_read.hpp"
-#include "renderer/params.hpp"
-#include "renderer/utf8.hpp"
+#include "core/support/file_read.hpp"
+#include "core/scene/params.hpp"
+#include "core/support/utf8.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -80,10 +80,10 @@ public:
             }
             if (const json* model = object(required(render, "", "model"), "/model")) {
                 if (const json* v = required(*model, "/model", "rotation_deg")) {
-                    scene.model.rotation_deg = vec3(*v, "/model/rotation_deg", 360.0);
+                    scene.transform.rotation_deg = vec3(*v, "/model/rotation_deg", 360.0);
                 }
                 if (const json* v = required(*model, "/model", "translation")) {
-                    scene.model.translation = vec3(*v, "/model/translation", 1000.0);
+                    scene.transform.translation = vec3(*v, "/model/translation", 1000.0);
                 }
                 unknown_keys(*model, "/model", {"rotation_deg", "translation"}, warnings);
             }
@@ -223,7 +223,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
     }
     const json render = {
         {"size", {settings.width, settings.height}},
-        {"model", {{"rotation_deg", vec(scene.model.rotation_deg)}, {"translation", vec(scene.model.translation)}}},
+        {"model", {{"rotation_deg", vec(scene.transform.rotation_deg)}, {"translation", vec(scene.transform.translation)}}},
         {"camera", {{"target", vec(scene.camera.target)}}},
         {"terms", {{"diffuse", scene.terms.diffuse}, {"specular", scene.terms.specular},
                    {"ambient", scene.terms.ambient}, {"emissive", scene.terms.emissive}}},

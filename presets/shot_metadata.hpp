@@ -10,7 +10,7 @@
 #pragma once
 
 #include "presets/preset_io.hpp"
-#include "renderer/png_io.hpp"
+#include "core/imaging/png_io.hpp"
 
 #include <filesystem>
 #include <string>
@@ -39,7 +39,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
 //     size (1 to kMaxImageSide a side), model, camera, terms and OBJ are required, as every
 //     screenshot has them; the quality switches may be missing (the preset's then stand); a
 //     key this version does not know is a warning in the preset's `warnings`.
-// A text chunk over kMaxPngTextChunkBytes is refused unread (renderer/png_io.hpp).
+// A text chunk over kMaxPngTextChunkBytes is refused unread (core/imaging/png_io.hpp).
 PresetResult load_scene_file(const std::filesystem::path& path, const Scene& base = Scene{},
                              ShotSettings* settings = nullptr);
 

@@ -3,7 +3,7 @@
 // renderer/gl/phong_renderer.cpp compiles and caches one program per distinct feature set.
 #pragma once
 
-#include "renderer/model.hpp"
+#include "core/scene/scene.hpp"
 
 #include <string>
 #include <vector>

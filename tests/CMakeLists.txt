@@ -45,37 +45,40 @@ function(phonglab_add_test name)
     DISCOVERY_TIMEOUT 30)
 endfunction()
 
-phonglab_add_test(test_renderer_core
+# One test executable per layer (fewer, larger executables link faster); tests/ mirrors the tree,
+# and tests/support/ holds what several test files share.
+phonglab_add_test(test_core
   SOURCES
-    renderer/test_phong_reference.cpp
-    renderer/test_stability.cpp
-    renderer/test_params.cpp
-    renderer/test_camera.cpp
-    renderer/test_mesh.cpp
-    renderer/test_mesh_teapot.cpp
-    renderer/test_mesh_obj.cpp
-    renderer/test_png_io.cpp
-    renderer/test_image_file.cpp
-    renderer/test_reference_renderer.cpp
-    renderer/test_image_diff.cpp
-    renderer/test_bench_report.cpp
-    renderer/test_file_safety.cpp
-  LIBS phonglab_core nlohmann_json::nlohmann_json PkgConfig::STB
+    core/scene/test_params.cpp
+    core/scene/test_camera.cpp
+    core/geometry/test_mesh.cpp
+    core/geometry/test_mesh_teapot.cpp
+    core/geometry/test_mesh_obj.cpp
+    core/imaging/test_png_io.cpp
+    core/imaging/test_image_file.cpp
+    core/imaging/test_image_diff.cpp
+    core/support/test_file_safety.cpp
+    core/support/test_result.cpp
+    renderer/reference/test_phong_reference.cpp
+    renderer/reference/test_stability.cpp
+    renderer/reference/test_reference_renderer.cpp
+    bench/test_bench_report.cpp
+  LIBS phonglab_reference phonglab_bench nlohmann_json::nlohmann_json PkgConfig::STB
   LABELS pure)
 
 phonglab_add_test(test_gl
   SOURCES
-    gl/gl_test_support.cpp
-    gl/test_gl_objects.cpp
-    gl/test_phong_vs_reference.cpp
-    gl/test_library_renders.cpp
-    gl/test_goldens.cpp
-    gl/test_stability_gpu.cpp
-    gl/test_lights.cpp
-    gl/test_texture.cpp
-    gl/test_soak.cpp
-    gl/test_faults.cpp
-    gl/test_speed_check.cpp
+    support/gl_test_support.cpp
+    renderer/gl/test_gl_objects.cpp
+    renderer/gl/test_phong_vs_reference.cpp
+    renderer/gl/test_library_renders.cpp
+    renderer/gl/test_goldens.cpp
+    renderer/gl/test_stability_gpu.cpp
+    renderer/gl/test_lights.cpp
+    renderer/gl/test_texture.cpp
+    renderer/gl/test_soak.cpp
+    renderer/gl/test_faults.cpp
+    renderer/gl/test_speed_check.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 
@@ -90,7 +93,6 @@ phonglab_add_test(test_presets
     presets/test_shot_metadata.cpp
   LIBS phonglab_presets
   LABELS pure)
-target_compile_definitions(test_presets PRIVATE PHONGLAB_PRESET_TESTS_LISTED)
 
 phonglab_add_test(test_ui
   SOURCES
@@ -101,14 +103,18 @@ phonglab_add_test(test_ui
   LABELS pure)
 
 phonglab_add_test(test_cli
-  SOURCES app/test_render_cli.cpp app/test_diff_cli.cpp app/test_file_safety_cli.cpp app/test_import_cli.cpp
+  SOURCES
+    app/cli/test_render_cli.cpp
+    app/cli/test_diff_cli.cpp
+    app/cli/test_file_safety_cli.cpp
+    app/cli/test_import_cli.cpp
   LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS cli)
 target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_cli phonglab)
 
 phonglab_add_test(test_editor_x11
-  SOURCES app/test_editor_x11.cpp app/test_editor_soak_x11.cpp
+  SOURCES app/editor/test_editor_x11.cpp app/editor/test_editor_soak_x11.cpp
   LIBS phonglab_core
   LABELS gui
   ENV ${PHONGLAB_GUI_TEST_ENV})

@@ -1,4 +1,4 @@
-// Directions as azimuth/elevation, with the camera's convention (renderer/model.hpp): azimuth 0
+// Directions as azimuth/elevation, with the camera's convention (core/scene/scene.hpp): azimuth 0
 // and elevation 0 point along +z (towards the default eye), azimuth turns towards +x,
 // elevation towards +y. Angles in degrees.
 #pragma once

@@ -4,7 +4,7 @@
 // (loaded, saved, failed), so a failed load or save leaves the editor exactly as it was.
 #pragma once
 
-#include "renderer/model.hpp"
+#include "core/scene/scene.hpp"
 #include "ui/history.hpp"
 #include "ui/panels.hpp"
 #include "ui/preview_panel.hpp"

@@ -4,7 +4,7 @@
 // not an edit: it is neither undone nor part of a step.
 #pragma once
 
-#include "renderer/model.hpp"
+#include "core/scene/scene.hpp"
 
 #include <cstddef>
 #include <vector>

@@ -1,7 +1,7 @@
 #include "ui/panels.hpp"
 
-#include "renderer/mesh.hpp"
-#include "renderer/params.hpp"
+#include "core/geometry/mesh.hpp"
+#include "core/scene/params.hpp"
 #include "ui/direction.hpp"
 #include "ui/item_log.hpp"
 
@@ -397,17 +397,17 @@ bool draw_view_panel(Scene& scene) {
                      "pixel encoding: linear (as fixed-function GL) or sRGB");
 
     if (ImGui::TreeNode("Model transform")) {
-        glm::vec3 scale(scene.model.scale), rotation(scene.model.rotation_deg);
+        glm::vec3 scale(scene.transform.scale), rotation(scene.transform.rotation_deg);
         const ParamSpec& s = param_spec(ParamId::ModelScale);
         if (ImGui::DragFloat3("scale", &scale.x, 0.01f, float(s.min), float(s.max), "%.4g",
                               ImGuiSliderFlags_AlwaysClamp)) {
-            scene.model.scale = glm::clamp(glm::dvec3(scale), s.min, s.max);
+            scene.transform.scale = glm::clamp(glm::dvec3(scale), s.min, s.max);
             changed = true;
         }
         tooltip("non-uniform scale; normals go through transpose(inverse(mat3(model)))");
         if (ImGui::DragFloat3("rotation", &rotation.x, 0.5f, -360.0f, 360.0f, "%.1f deg",
                               ImGuiSliderFlags_AlwaysClamp)) {
-            scene.model.rotation_deg = glm::dvec3(rotation);
+            scene.transform.rotation_deg = glm::dvec3(rotation);
             changed = true;
         }
         tooltip("Euler angles in degrees, applied about x, then y, then z");

@@ -1,9 +1,9 @@
 // The editor's panels. Each edits plain data and returns whether it changed anything this
-// frame; widgets come from the parameter table (renderer/params.hpp), so a panel cannot produce
+// frame; widgets come from the parameter table (core/scene/params.hpp), so a panel cannot produce
 // a value outside the domain. No GL here.
 #pragma once
 
-#include "renderer/model.hpp"
+#include "core/scene/scene.hpp"
 
 #include <deque>
 #include <string>

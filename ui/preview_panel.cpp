@@ -1,7 +1,7 @@
 #include "ui/preview_panel.hpp"
 
-#include "renderer/camera.hpp"
-#include "renderer/params.hpp"
+#include "core/scene/camera.hpp"
+#include "core/scene/params.hpp"
 #include "ui/item_log.hpp"
 
 #include <imgui_internal.h>

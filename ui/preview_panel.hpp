@@ -3,7 +3,7 @@
 // a double click resets.
 #pragma once
 
-#include "renderer/model.hpp"
+#include "core/scene/scene.hpp"
 
 #include <imgui.h>
 

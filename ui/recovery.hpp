@@ -1,5 +1,5 @@
 // When the editor writes its crash-recovery file (see README "The editor"). Pure logic: the app
-// does the file I/O (app/recovery.hpp) and asks this what to do after each frame.
+// does the file I/O (app/editor/recovery.hpp) and asks this what to do after each frame.
 //
 // - Write when the state is dirty and differs from what was last written, and either an edit
 //   completed since the last write (an undo step, an undo/redo, a load) or `interval` seconds
@@ -10,7 +10,7 @@
 //   pending, sleep until an event (glfwWaitEvents), so an idle editor uses no CPU.
 #pragma once
 
-#include "renderer/model.hpp"
+#include "core/scene/scene.hpp"
 
 #include <cstdint>
 #include <optional>

@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
         std::cerr << argv[1] << ": no materials in the table\n";
         return 1;
     }
-    // default.json: the built-in defaults (model.hpp), without a view, through the same serializer.
+    // default.json: the built-in defaults (scene.hpp), without a view, through the same serializer.
     phonglab::Preset defaults;
     defaults.name = "default";
     defaults.sections = {.light = true, .view = false};

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "renderer/gl/handles.hpp"
-#include "renderer/image.hpp"
+#include "core/imaging/image.hpp"
 
 namespace phonglab::gl {
 

@@ -1,10 +1,10 @@
 #include "renderer/gl/phong_renderer.hpp"
 
-#include "renderer/camera.hpp"
+#include "core/scene/camera.hpp"
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/shader.hpp"
-#include "renderer/mesh.hpp"
-#include "renderer/phong_reference.hpp"
+#include "core/geometry/mesh.hpp"
+#include "renderer/reference/phong_reference.hpp"
 
 #include "phonglab_shaders.hpp"
 
@@ -56,7 +56,7 @@ struct Restore {
 }  // namespace
 
 std::string shader_library() {
-    // phong_model.glsl is C++ too (renderer/phong_reference.hpp): these make it GLSL.
+    // phong_model.glsl is C++ too (renderer/reference/phong_reference.hpp): these make it GLSL.
     return "#define real float\n#define PL_FN\n#define PL_CONST const\n#define PL_REAL(x) float(x)\n" +
            std::string(phonglab_shaders::phong_model_glsl) + "\n" + std::string(phonglab_shaders::phong_common_glsl) +
            "\n";
@@ -449,7 +449,7 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene, co
     triangles_ = std::size_t(mesh.index_count) / 3;
 
     const double aspect = double(target.width()) / double(target.height());
-    const glm::dmat4 model = model_matrix(scene.model);
+    const glm::dmat4 model = model_matrix(scene.transform);
     // Refused before anything is inverted or uploaded (a degenerate matrix has no normal matrix).
     if (auto problem = check_model_matrix(model)) throw std::invalid_argument("PhongRenderer: " + *problem);
     const glm::mat4 model_f(model);

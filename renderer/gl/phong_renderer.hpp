@@ -3,10 +3,10 @@
 
 #include "renderer/gl/handles.hpp"
 #include "renderer/gl/offscreen_target.hpp"
-#include "renderer/image.hpp"
-#include "renderer/mesh.hpp"
-#include "renderer/model.hpp"
-#include "renderer/phong_reference.hpp"
+#include "core/imaging/image.hpp"
+#include "core/geometry/mesh.hpp"
+#include "core/scene/scene.hpp"
+#include "renderer/reference/phong_reference.hpp"
 #include "renderer/shader_features.hpp"
 
 #include <functional>
@@ -130,7 +130,7 @@ public:
 
     // Folded constants: each draw compiles (or reuses) a program with the scene's material and
     // light as constants the compiler folds, instead of uniforms. For checking that both give
-    // the same pixels (tests/gl/test_stability_gpu.cpp); a new program per edited value.
+    // the same pixels (tests/renderer/gl/test_stability_gpu.cpp); a new program per edited value.
     void set_fold_constants(bool fold) { fold_constants_ = fold; }
     // PowerForm::Naive draws the specular power as pow(max(r.v, 0), sh) (NAIVE_POWER), for
     // `phonglab bench --stability` to time and measure what the stable form costs and buys.

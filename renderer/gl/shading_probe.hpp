@@ -7,9 +7,9 @@
 #pragma once
 
 #include "renderer/gl/handles.hpp"
-#include "renderer/model.hpp"
-#include "renderer/phong_reference.hpp"
-#include "renderer/stability.hpp"
+#include "core/scene/scene.hpp"
+#include "renderer/reference/phong_reference.hpp"
+#include "renderer/reference/stability.hpp"
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>

@@ -51,7 +51,7 @@ void main() {
     vec3 world = (u_model * vec4(p, 1.0)).xyz;
     vec4 clip = u_view_projection * vec4(world, 1.0);
     gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
-    // The sphere's own texture coordinates (renderer/mesh.hpp's): u from the longitude, v from
+    // The sphere's own texture coordinates (core/geometry/mesh.hpp's): u from the longitude, v from
     // the latitude. Their gradients come from whichever of u and u + 0.5 (mod 1) is continuous
     // here, so the seam at the back does not pick the coarsest mip level.
     const float kPi = 3.14159265358979;

@@ -2,7 +2,7 @@
 //
 // This file is GLSL and C++ at the same time. The shaders get it after a prefix that defines
 //   real = float,  PL_FN = (nothing),  PL_CONST = const,  PL_REAL(x) = float(x)
-// and renderer/phong_reference.hpp includes it inside `template <class T> struct Model` with
+// and renderer/reference/phong_reference.hpp includes it inside `template <class T> struct Model` with
 //   real = T,  PL_FN = static,  PL_CONST = static constexpr,  PL_REAL(x) = static_cast<T>(x)
 // and the GLSL built-ins it uses (dot, abs, max, min, sqrt, inversesqrt, pow, exp, log) as
 // static members forwarding to glm and <cmath>. So use only those built-ins here, write every
@@ -107,7 +107,7 @@ PL_FN vec2 phong_factors(vec3 n, vec3 l, vec3 v, real shininess, bool blinn, boo
 }
 
 // --- Lights ---------------------------------------------------------------------------------
-// Light types, as LightType in renderer/model.hpp.
+// Light types, as LightType in core/scene/scene.hpp.
 PL_CONST int kDirectional = 0;
 PL_CONST int kPoint = 1;
 PL_CONST int kSpot = 2;

@@ -16,12 +16,12 @@ set(_fuzz_sources
   ${PROJECT_SOURCE_DIR}/presets/preset_migration.cpp
   ${PROJECT_SOURCE_DIR}/presets/json_position_index.cpp
   ${PROJECT_SOURCE_DIR}/presets/preset_export.cpp
-  ${PROJECT_SOURCE_DIR}/renderer/params.cpp
-  ${PROJECT_SOURCE_DIR}/renderer/camera.cpp
-  ${PROJECT_SOURCE_DIR}/renderer/model.cpp
-  ${PROJECT_SOURCE_DIR}/renderer/atomic_file.cpp
-  ${PROJECT_SOURCE_DIR}/renderer/file_read.cpp
-  ${PROJECT_SOURCE_DIR}/renderer/utf8.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/params.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/camera.cpp
+  ${PROJECT_SOURCE_DIR}/core/scene/scene.cpp
+  ${PROJECT_SOURCE_DIR}/core/support/atomic_file.cpp
+  ${PROJECT_SOURCE_DIR}/core/support/file_read.cpp
+  ${PROJECT_SOURCE_DIR}/core/support/utf8.cpp
 )
 foreach(_target fuzz_preset fuzz_mtl)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/${_target})

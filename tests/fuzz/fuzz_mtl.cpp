@@ -1,7 +1,7 @@
 // libFuzzer target for the MTL importer: every input imports or gives an error naming the file;
 // what imports is in range and survives export -> import unchanged.
 #include "presets/preset_export.hpp"
-#include "renderer/params.hpp"
+#include "core/scene/params.hpp"
 
 #include <cstdint>
 #include <cstdlib>

@@ -1,7 +1,7 @@
 // libFuzzer target for the preset loader: every input either loads or gives an error, never a
 // crash or a hang; what loads is in range and survives save -> load unchanged.
 #include "presets/preset_io.hpp"
-#include "renderer/params.hpp"
+#include "core/scene/params.hpp"
 
 #include <cstdint>
 #include <cstdlib>

@@ -1,11 +1,11 @@
 // Strict loading that explains itself: every error and warning names the file, LINE:COLUMN and
 // the JSON pointer of the field, exactly; special files never block; a failed load changes
 // nothing. Also the position index (presets/json_position_index.hpp) on its own.
-#include "preset_test_support.hpp"
+#include "tests/support/preset_test_support.hpp"
 
 #include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
-#include "tests/renderer/child_with_deadline.hpp"
+#include "tests/support/child_with_deadline.hpp"
 
 #include <nlohmann/json.hpp>
 

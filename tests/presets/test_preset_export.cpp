@@ -1,6 +1,6 @@
 // Export to MTL, GLSL/C++ and three.js, and MTL import.
 #include "presets/preset_export.hpp"
-#include "tests/renderer/child_with_deadline.hpp"
+#include "tests/support/child_with_deadline.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
@@ -221,7 +221,7 @@ protected:
     std::filesystem::path dir_;
 };
 
-// Read through the one opening path (renderer/file_read.hpp): a FIFO is refused at once, and
+// Read through the one opening path (core/support/file_read.hpp): a FIFO is refused at once, and
 // the size limit is checked before a byte is read.
 TEST_F(MtlFiles, AFifoIsRefusedWithoutBlocking) {
     const std::filesystem::path path = dir_ / "pipe.mtl";

@@ -1,6 +1,6 @@
 // Preset reading: parse_preset (text) and load_preset (files), their values, their errors and
 // the guarantee that a failed load changes nothing.
-#include "preset_test_support.hpp"
+#include "tests/support/preset_test_support.hpp"
 
 namespace {
 
@@ -29,7 +29,7 @@ TEST(PresetIo, DefaultPresetLoadsWithItsValues) {
 }
 
 TEST(PresetIo, DefaultPresetMatchesTheBuiltInDefaults) {
-    // default.json states the same values as Scene{} (model.hpp); the two must not drift apart.
+    // default.json states the same values as Scene{} (scene.hpp); the two must not drift apart.
     const Preset p = expect_preset(load_preset(default_path(), distinctive_scene()));
     EXPECT_EQ(p.scene.material, Scene{}.material);
     EXPECT_EQ(p.scene.lights, Scene{}.lights);
@@ -59,7 +59,7 @@ TEST(PresetIo, MinimalPresetReadsTheMaterialAndKeepsTheBaseForTheRest) {
     // No light, no view: every one of those values is the base's.
     EXPECT_EQ(p.scene.lights, base.lights);
     EXPECT_EQ(p.scene.camera, base.camera);
-    EXPECT_EQ(p.scene.model, base.model);
+    EXPECT_EQ(p.scene.transform, base.transform);
     EXPECT_EQ(p.scene.shape, base.shape);
     EXPECT_EQ(p.scene.tessellation, base.tessellation);
     EXPECT_EQ(p.scene.background, base.background);
@@ -102,7 +102,7 @@ TEST(PresetIo, ViewIsRead) {
     EXPECT_EQ(p.scene.camera.azimuth_deg, 45.0);
     EXPECT_EQ(p.scene.camera.elevation_deg, 10.0);
     EXPECT_EQ(p.scene.camera.fov_y_deg, 30.0);
-    EXPECT_EQ(p.scene.model.scale, glm::dvec3(1.0, 2.0, 3.0));
+    EXPECT_EQ(p.scene.transform.scale, glm::dvec3(1.0, 2.0, 3.0));
     EXPECT_EQ(p.scene.output.tone_map, phonglab::ToneMap::Reinhard);
     EXPECT_EQ(p.scene.output.encoding, phonglab::Encoding::Srgb);
     EXPECT_EQ(p.scene.quality.frequency, phonglab::ShadingFrequency::Flat);
@@ -567,12 +567,3 @@ TEST(PresetIoLights, TheOldLightBlockAndLightsTogetherAreRefused) {
 }
 
 }  // namespace
-
-// The other preset test files. Until tests/CMakeLists.txt lists them as sources of test_presets
-// (and defines PHONGLAB_PRESET_TESTS_LISTED), they are compiled as part of this file.
-#ifndef PHONGLAB_PRESET_TESTS_LISTED
-#include "test_preset_errors.cpp"  // NOLINT(bugprone-suspicious-include)
-#include "test_preset_save.cpp"    // NOLINT(bugprone-suspicious-include)
-#include "test_preset_migration.cpp"  // NOLINT(bugprone-suspicious-include)
-#include "test_preset_library.cpp"    // NOLINT(bugprone-suspicious-include)
-#endif

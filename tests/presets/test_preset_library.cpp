@@ -1,7 +1,7 @@
 // The built-in library (presets/library/): every classic material against the published table
 // (typed in here, not read from the reference file), the reference lighting, canonical form
 // (load -> save gives the shipped bytes), list_library, and the JSON Schema against the loader.
-#include "preset_test_support.hpp"
+#include "tests/support/preset_test_support.hpp"
 
 #include "presets/preset_detail.hpp"
 

@@ -1,6 +1,6 @@
 // Version 0 (the pre-release layout) to version 1: the fixture, the step on its own, and errors
 // that name the keys as the old file wrote them.
-#include "preset_test_support.hpp"
+#include "tests/support/preset_test_support.hpp"
 
 #include "presets/preset_migration.hpp"
 

@@ -1,7 +1,7 @@
 // Saving: the canonical text (shortest floats, fixed key order), save -> load -> save identity,
 // the atomic write and every way it can fail (injected through set_save_fault_hook), and
 // sanitize_file_name.
-#include "preset_test_support.hpp"
+#include "tests/support/preset_test_support.hpp"
 
 #include "presets/preset_detail.hpp"
 
@@ -59,7 +59,7 @@ void expect_same_saved_values(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.camera.azimuth_deg, b.camera.azimuth_deg);
     EXPECT_EQ(a.camera.elevation_deg, b.camera.elevation_deg);
     EXPECT_EQ(a.camera.fov_y_deg, b.camera.fov_y_deg);
-    EXPECT_EQ(a.model.scale, b.model.scale);
+    EXPECT_EQ(a.transform.scale, b.transform.scale);
     EXPECT_EQ(a.output, b.output);
     EXPECT_EQ(a.quality, b.quality);
 }
@@ -151,7 +151,7 @@ TEST(PresetSave, FloatsAreTheShortestDecimalThatReadsBack) {
     p.scene.material.ambient = {1e-5f, 64.0f, 0.07568f};
     p.scene.material.shininess = static_cast<float>(0.21794872 * 128.0);
     p.scene.camera.distance = 10.0 / 3.0;  // a double: 16-17 digits
-    p.scene.model.scale = {0.001, 2.5, 1e3};
+    p.scene.transform.scale = {0.001, 2.5, 1e3};
     const std::string text = text_of(p);
     EXPECT_TRUE(contains(text, "\"diffuse\": [0.8, 0.1, 0.33333334]")) << text;
     EXPECT_TRUE(contains(text, "\"ambient\": [1e-05, 64, 0.07568]")) << text;
@@ -237,7 +237,7 @@ TEST(PresetSave, EdgeValuesRoundTrip) {
     p.scene.camera.azimuth_deg = -360.0;
     p.scene.camera.elevation_deg = 0.1 + 0.2;
     p.scene.camera.fov_y_deg = 5.0;
-    p.scene.model.scale = {1e-3, std::nextafter(1e3, 0.0), 1.0 / 7.0};
+    p.scene.transform.scale = {1e-3, std::nextafter(1e3, 0.0), 1.0 / 7.0};
     p.scene.tessellation = 7;
     p.scene.shape = phonglab::Shape::Torus;
     p.scene.output = {phonglab::ToneMap::Reinhard, phonglab::Encoding::Srgb};
@@ -354,7 +354,7 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         s.camera.azimuth_deg = uniform(-360, 360);
         s.camera.elevation_deg = uniform(-89, 89);
         s.camera.fov_y_deg = uniform(5, 120);
-        s.model.scale = {uniform(1e-3, 1e3), uniform(1e-3, 1), uniform(1, 1e3)};
+        s.transform.scale = {uniform(1e-3, 1e3), uniform(1e-3, 1), uniform(1, 1e3)};
         s.output = {static_cast<phonglab::ToneMap>(rng() % 2), static_cast<phonglab::Encoding>(rng() % 2)};
         s.quality = {static_cast<phonglab::ShadingFrequency>(rng() % 3), static_cast<phonglab::SpecularModel>(rng() % 2)};
         p.sections = {.light = (rng() % 2) == 0, .view = (rng() % 2) == 0};
@@ -368,7 +368,7 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         }
         if (p.sections.view) {
             EXPECT_EQ(back.scene.camera, s.camera);
-            EXPECT_EQ(back.scene.model.scale, s.model.scale);
+            EXPECT_EQ(back.scene.transform.scale, s.transform.scale);
             EXPECT_EQ(back.scene.background, s.background);
             EXPECT_EQ(back.scene.quality, s.quality);
         }

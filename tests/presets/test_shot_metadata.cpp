@@ -3,12 +3,12 @@
 // refused at once; a text chunk libpng dropped, or one too large, is reported as damaged
 // metadata, never as "not a phonglab screenshot"; every field of phonglab.render is checked,
 // and a bad or missing one is an error naming the field, never a silent default. Damaged files
-// are real screenshots with bytes edited (tests/renderer/png_chunks.hpp).
+// are real screenshots with bytes edited (tests/support/png_chunks.hpp).
 #include "presets/shot_metadata.hpp"
 
-#include "renderer/png_io.hpp"
-#include "tests/renderer/child_with_deadline.hpp"
-#include "tests/renderer/png_chunks.hpp"
+#include "core/imaging/png_io.hpp"
+#include "tests/support/child_with_deadline.hpp"
+#include "tests/support/png_chunks.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -79,8 +79,8 @@ std::string error_of(const PresetResult& result) {
 
 TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     Scene scene;
-    scene.model.rotation_deg = {10, -20, 30};
-    scene.model.translation = {0.5, 0, -1};
+    scene.transform.rotation_deg = {10, -20, 30};
+    scene.transform.translation = {0.5, 0, -1};
     scene.camera.target = {0, 0.25, 0};
     scene.terms.specular = false;
     const fs::path path = write_shot("a.png", shot_text("a", scene, ShotSettings{64, 48, "/models/cube.obj", "r", "v"}));
@@ -88,8 +88,8 @@ TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     const PresetResult result = load_scene_file(path, Scene{}, &settings);
     ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
     const Scene& back = std::get<Preset>(result).scene;
-    EXPECT_EQ(back.model.rotation_deg, scene.model.rotation_deg);
-    EXPECT_EQ(back.model.translation, scene.model.translation);
+    EXPECT_EQ(back.transform.rotation_deg, scene.transform.rotation_deg);
+    EXPECT_EQ(back.transform.translation, scene.transform.translation);
     EXPECT_EQ(back.camera.target, scene.camera.target);
     EXPECT_FALSE(back.terms.specular);
     EXPECT_EQ(settings.width, 64);

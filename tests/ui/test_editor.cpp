@@ -1,6 +1,6 @@
 // The editor's frame logic with ImGui and no backend: undo steps per completed edit, the dirty
 // marker, confirmation before discarding changes, and that a failure changes nothing.
-#include "imgui_harness.hpp"
+#include "tests/support/imgui_harness.hpp"
 
 #include "ui/editor.hpp"
 #include "ui/recovery.hpp"

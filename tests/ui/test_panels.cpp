@@ -1,7 +1,7 @@
 // Panel logic with ImGui and no backend: feed input, run frames, assert on the parameters.
-#include "imgui_harness.hpp"
+#include "tests/support/imgui_harness.hpp"
 
-#include "renderer/params.hpp"
+#include "core/scene/params.hpp"
 #include "ui/direction.hpp"
 #include "ui/panels.hpp"
 #include "ui/preview_panel.hpp"

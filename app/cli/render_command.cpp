@@ -1,0 +1,490 @@
+#include "app/cli/render_command.hpp"
+
+#include "app/fault_injection.hpp"
+#include "presets/preset_io.hpp"
+#include "presets/shot_metadata.hpp"
+#include "renderer/gl/phong_renderer.hpp"
+#include "core/support/atomic_file.hpp"
+#include "core/support/file_read.hpp"
+#include "renderer/headless/headless_context.hpp"
+#include "core/imaging/image_file.hpp"
+#include "core/geometry/mesh_obj.hpp"
+#include "core/scene/params.hpp"
+#include "core/imaging/png_io.hpp"
+#include "core/support/utf8.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <variant>
+
+#include <unistd.h>
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kDefaultSize = "512x512";
+
+// A path as a message shows it: control bytes and invalid UTF-8 escaped, very long ones cut.
+std::string shown(const fs::path& path) { return printable_field(path.string(), 1024); }
+
+struct UsageError {
+    std::string message;
+};
+
+void parse_size(const std::string& text, int& width, int& height) {
+    const auto size = parse_image_size(text);
+    if (!size) {
+        throw UsageError{"--size: expected WIDTHxHEIGHT with each side in [1, " + std::to_string(kMaxImageSide) +
+                         "], such as 512x512, got \"" + text + "\""};
+    }
+    std::tie(width, height) = *size;
+}
+
+// The options that override what a file says, checked once before anything is rendered.
+struct Overrides {
+    std::optional<Shape> shape;
+    std::optional<int> tessellation;
+    std::optional<ToneMap> tone_map;
+    std::optional<Encoding> encoding;
+    std::optional<std::pair<int, int>> size;
+    std::optional<ShadingFrequency> shading;
+    std::optional<SpecularModel> specular;
+    std::optional<fs::path> texture;
+};
+
+Overrides check_overrides(const RenderOptions& options) {
+    Overrides o;
+    if (options.size) {
+        int w = 0, h = 0;
+        parse_size(*options.size, w, h);
+        o.size = std::pair{w, h};
+    }
+    if (options.shape) {
+        Shape s{};
+        if (!parse_shape(*options.shape, s)) {
+            throw UsageError{"--shape: must be one of " + shape_names(false) + ", got \"" + *options.shape + "\""};
+        }
+        o.shape = s;
+    }
+    if (options.tessellation) {
+        if (auto problem = check_scalar(param_spec(ParamId::Tessellation), *options.tessellation)) {
+            throw UsageError{"--tessellation: " + *problem};
+        }
+        o.tessellation = *options.tessellation;
+    }
+    if (options.tone_map) {
+        ToneMap t{};
+        if (!parse_tone_map(*options.tone_map, t)) {
+            throw UsageError{"--tone-map: must be clamp or reinhard, got \"" + *options.tone_map + "\""};
+        }
+        o.tone_map = t;
+    }
+    if (options.encoding) {
+        Encoding e{};
+        if (!parse_encoding(*options.encoding, e)) {
+            throw UsageError{"--encoding: must be linear or srgb, got \"" + *options.encoding + "\""};
+        }
+        o.encoding = e;
+    }
+    if (options.shading) {
+        ShadingFrequency f{};
+        if (!parse_frequency(*options.shading, f)) {
+            throw UsageError{"--shading: must be flat, vertex or fragment, got \"" + *options.shading + "\""};
+        }
+        o.shading = f;
+    }
+    if (options.specular) {
+        SpecularModel m{};
+        if (!parse_specular(*options.specular, m)) {
+            throw UsageError{"--specular: must be phong or blinn, got \"" + *options.specular + "\""};
+        }
+        o.specular = m;
+    }
+    if (options.texture) {
+        if (options.texture->empty()) throw UsageError{"--texture: the file name is empty"};
+        o.texture = fs::path(*options.texture);
+    }
+    return o;
+}
+
+// One picture to make: where its scene comes from and where it goes.
+struct Job {
+    fs::path input;  // empty: the built-in defaults
+    fs::path output;
+};
+
+struct Prepared {
+    std::string name;
+    Scene scene;
+    int width = 0, height = 0;
+    // The OBJ to draw (empty: the shape), as an absolute path: a screenshot records it so, and
+    // renders again from any folder. `obj_origin` names where it came from, for messages
+    // ("--obj", or "<shot.png>: phonglab.render: obj").
+    std::string obj;
+    std::string obj_origin;
+    // The diffuse texture to load (empty: none), and what to call it in a message about it
+    // ("--texture", or "<preset>: /material/diffuse_texture").
+    fs::path texture;
+    std::string texture_origin;
+};
+
+Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& options) {
+    Prepared p;
+    ShotSettings shot;
+    if (!job.input.empty()) {
+        PresetResult result = load_scene_file(job.input, Scene{}, &shot);
+        if (auto* error = std::get_if<PresetError>(&result)) throw UsageError{error->message};
+        Preset& preset = std::get<Preset>(result);
+        for (const std::string& warning : preset.warnings) std::cerr << "phonglab render: warning: " << warning << '\n';
+        p.scene = preset.scene;
+        p.name = preset.name.empty() ? job.input.stem().string() : preset.name;
+    } else {
+        p.name = "default";
+    }
+    if (o.shape) p.scene.shape = *o.shape;
+    if (o.tessellation) p.scene.tessellation = *o.tessellation;
+    if (o.tone_map) p.scene.output.tone_map = *o.tone_map;
+    if (o.encoding) p.scene.output.encoding = *o.encoding;
+    if (o.shading) p.scene.quality.frequency = *o.shading;
+    if (o.specular) p.scene.quality.specular = *o.specular;
+    if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
+    if (options.exact_sphere) p.scene.quality.exact_sphere = true;
+    if (options.msaa) p.scene.quality.msaa = *options.msaa;
+    if (options.float_target) p.scene.quality.float_target = true;
+    // The texture: --texture (relative to the working folder), else the preset's (relative to
+    // the preset's folder). The picture's metadata records it as an absolute path, so that the
+    // PNG renders again from anywhere.
+    Material& material = p.scene.material;
+    if (o.texture) {
+        p.texture = *o.texture;
+        p.texture_origin = "--texture";
+    } else if (!material.diffuse_texture.empty()) {
+        p.texture = resolve_texture_path(job.input, material.diffuse_texture);
+        p.texture_origin = shown(job.input) + ": /material/diffuse_texture";
+    }
+    if (options.texture_ambient) material.texture_ambient = true;
+    if (!p.texture.empty()) {
+        std::error_code ec;
+        const fs::path absolute = fs::absolute(p.texture, ec);
+        material.diffuse_texture = (ec ? p.texture : absolute).lexically_normal().string();
+        Preset probe;
+        probe.scene = p.scene;
+        const auto serialized = serialize_preset(probe);
+        if (const auto* error = std::get_if<SaveError>(&serialized)) {
+            throw UsageError{p.texture_origin + ": " + shown(p.texture) + ": " + error->message};
+        }
+    } else {
+        material.diffuse_texture.clear();
+        material.texture_ambient = false;  // means nothing without a texture
+    }
+    if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : shown(job.input)) + ": " + *problem};
+    if (o.size) {
+        std::tie(p.width, p.height) = *o.size;
+    } else if (shot.width > 0 && shot.height > 0 && shot.width <= kMaxImageSide && shot.height <= kMaxImageSide) {
+        p.width = shot.width;
+        p.height = shot.height;
+    } else {
+        parse_size(kDefaultSize, p.width, p.height);
+    }
+    // The OBJ: --obj (relative to the working folder), else the screenshot's (recorded absolute;
+    // a relative one, from a screenshot of an older phonglab, relative to the screenshot's folder).
+    fs::path obj;
+    if (!options.obj.empty()) {
+        obj = options.obj;
+        p.obj_origin = "--obj";
+    } else if (!shot.obj.empty()) {
+        obj = fs::path(shot.obj).is_absolute() ? fs::path(shot.obj) : job.input.parent_path() / shot.obj;
+        p.obj_origin = shown(job.input) + ": phonglab.render: obj";
+    }
+    if (!obj.empty()) {
+        std::error_code ec;
+        const fs::path absolute = fs::absolute(obj, ec);
+        p.obj = (ec ? obj : absolute).lexically_normal().string();
+    }
+    return p;
+}
+
+void check_output_file(const fs::path& path) {
+    std::error_code ec;
+    if (path.empty()) throw UsageError{"-o: the output file name is empty"};
+    if (fs::is_directory(path, ec)) throw UsageError{"-o " + shown(path) + ": is a directory"};
+    const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    if (!fs::is_directory(parent, ec)) {
+        throw UsageError{"-o " + shown(path) + ": the folder " + shown(parent) + " does not exist"};
+    }
+}
+
+// Expands folders to the presets and PNGs directly in them, sorted.
+std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
+    std::vector<fs::path> files;
+    for (const std::string& input : inputs) {
+        std::error_code ec;
+        if (!fs::is_directory(input, ec)) {
+            files.emplace_back(input);
+            continue;
+        }
+        std::vector<fs::path> found;
+        for (const auto& entry : fs::directory_iterator(input, ec)) {
+            const std::string ext = entry.path().extension().string();
+            // Hidden files are skipped, as the preset library skips them: so is a stale temporary
+            // file of an interrupted write (".NAME.tmp-PID-N").
+            const std::string file_name = entry.path().filename().string();
+            if (file_name.starts_with(".") || is_atomic_temp_name(file_name)) continue;
+            if (entry.is_regular_file(ec) && (ext == ".json" || ext == ".png")) found.push_back(entry.path());
+        }
+        std::sort(found.begin(), found.end());
+        files.insert(files.end(), found.begin(), found.end());
+    }
+    return files;
+}
+
+std::vector<Job> plan(const RenderOptions& options) {
+    const std::vector<fs::path> inputs = expand_inputs(options.inputs);
+    std::error_code ec;
+    const bool folder_input = std::any_of(options.inputs.begin(), options.inputs.end(),
+                                          [&](const std::string& i) { return fs::is_directory(i, ec); });
+    if (inputs.size() <= 1 && !folder_input) {
+        check_output_file(options.output);
+        if (replaced_input(options.output, inputs)) {
+            throw UsageError{"-o " + shown(options.output) + ": is the input itself; write the picture elsewhere"};
+        }
+        return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
+    }
+    if (!fs::is_directory(options.output, ec)) {
+        std::string why = std::to_string(options.inputs.size()) + " inputs";
+        for (const std::string& i : options.inputs) {
+            if (fs::is_directory(i, ec)) why = shown(i) + " is a folder";
+        }
+        throw UsageError{"-o " + shown(options.output) + ": " + why + ", so -o must be an existing folder"};
+    }
+    // Every output name is decided before anything is written: names that clash (two inputs
+    // called gold, or gold and gold-2) get the next free -N, and no output replaces an input.
+    std::set<fs::path> taken;
+    for (const fs::path& input : inputs) taken.insert(fs::weakly_canonical(input, ec));
+    std::vector<Job> jobs;
+    for (const fs::path& input : inputs) {
+        const std::string stem = input.stem().string();
+        fs::path output = fs::path(options.output) / (stem + ".png");
+        for (int n = 2; taken.count(fs::weakly_canonical(output, ec)) || replaced_input(output, inputs); ++n) {
+            output = fs::path(options.output) / (stem + "-" + std::to_string(n) + ".png");
+        }
+        taken.insert(fs::weakly_canonical(output, ec));
+        jobs.push_back(Job{input, output});
+    }
+    return jobs;
+}
+
+class Progress {
+public:
+    explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) == 1) {}
+    void step(std::size_t index, const fs::path& input) const {
+        if (total_ <= 1) return;
+        const std::string name = shown(input.filename());
+        if (tty_) {
+            constexpr int kWidth = 30;
+            const int filled = int((index + 1) * kWidth / total_);
+            std::cerr << "\r[" << std::string(std::size_t(filled), '#') << std::string(std::size_t(kWidth - filled), '.')
+                      << "] " << index + 1 << "/" << total_ << " " << name << "\033[K" << std::flush;
+        } else {
+            std::cerr << "phonglab render: " << index + 1 << "/" << total_ << " " << name << '\n';
+        }
+    }
+    void done() const {
+        if (tty_ && total_ > 1) std::cerr << '\n';
+    }
+
+private:
+    std::size_t total_;
+    bool tty_;
+};
+
+// Loads the OBJ of a picture, showing how far a big file has got.
+ObjLoadResult load_obj_showing_progress(const std::string& path) {
+    // How far a big file has got: on a terminal a line rewritten in place; off
+    // one (a pipe, CI), as batch progress does, plain lines, one at each tenth,
+    // for files of 1 MiB or more (smaller ones load in a moment).
+    ObjProgress report;
+    const std::string name = shown(fs::path(path).filename());
+    int last_percent = -1;
+    bool rewritten = false;
+    if (::isatty(STDERR_FILENO) == 1) {
+        rewritten = true;
+        report = [&](double fraction) {
+            const int percent = int(100.0 * fraction);
+            if (percent != last_percent) {
+                last_percent = percent;
+                std::cerr << "\rloading " << name << ": " << percent << "%\033[K" << std::flush;
+            }
+            return true;
+        };
+    } else {
+        constexpr std::uintmax_t kProgressLinesFrom = std::uintmax_t{1} << 20U;
+        std::error_code size_error;
+        const std::uintmax_t bytes = fs::file_size(path, size_error);
+        if (!size_error && bytes >= kProgressLinesFrom) {
+            report = [&](double fraction) {
+                const int percent = 10 * int(10.0 * fraction);
+                if (percent > last_percent && percent > 0) {
+                    last_percent = percent;
+                    std::cerr << "phonglab render: loading " << name << ": " << percent << "%\n";
+                }
+                return true;
+            };
+        }
+    }
+    ObjLoadResult obj = load_obj(path, true, kMaxObjTriangles, report);
+    if (rewritten && last_percent >= 0) std::cerr << "\r\033[K" << std::flush;
+    return obj;
+}
+
+}  // namespace
+
+CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
+    CLI::App* render = app.add_subcommand(
+        "render", "Render presets (or the defaults, or phonglab screenshots) headless to PNG files");
+    render->add_option("inputs", options.inputs,
+                       "Preset files (.json), phonglab PNGs (re-rendered from their metadata) or "
+                       "folders of them; none: the built-in defaults");
+    render->add_option("-o,--output", options.output,
+                       "PNG file to write; a folder when there are several inputs or a folder")->required();
+    render->add_option("--size", options.size, "Image size as WIDTHxHEIGHT (default: a screenshot's own, else 512x512)");
+    render->add_option("--shape", options.shape, "Preview shape: " + shape_names(false));
+    render->add_option("--tessellation", options.tessellation,
+                       "Subdivision level 0-7 of the shape (default 4)");
+    render->add_option("--tone-map", options.tone_map,
+                       "What happens above 1: clamp (default) or reinhard (c/(1+c))");
+    render->add_option("--obj", options.obj,
+                       "Draw the mesh of this Wavefront OBJ file (centred, scaled into the unit "
+                       "sphere) instead of the shape");
+    render->add_option("--encoding", options.encoding,
+                       "Pixel encoding: linear (default, as fixed-function GL) or srgb");
+    render->add_option("--shading", options.shading,
+                       "Shading frequency: flat, vertex (Gouraud) or fragment (Phong shading, default)");
+    render->add_flag("--auto-tessellation", options.auto_tessellation,
+                     "Choose the tessellation level from the image size (at most 64 pixels per visible triangle)");
+    render->add_option("--msaa", options.msaa, "Samples per pixel for silhouettes: 1 (off), 4 or 8")
+        ->check(CLI::IsMember({1, 4, 8}));
+    render->add_flag("--float-target", options.float_target,
+                     "Draw into RGBA16F and tone map in a second pass (HDR survives until tone mapping)");
+    render->add_flag("--exact-sphere", options.exact_sphere,
+                     "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
+    render->add_option("--specular", options.specular,
+                       "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
+    render->add_option("--texture", options.texture,
+                       "Diffuse texture (PNG, JPEG, BMP, TGA) multiplying m_d, instead of the preset's "
+                       "material.diffuse_texture; relative to the working folder");
+    render->add_flag("--generic-shader", options.generic_shader,
+                     "Draw with the generic uber-shader (all light types in a loop, terms behind uniforms) instead of "
+                     "the program specialised to the scene; the same picture within 1 level");
+    render->add_flag("--texture-ambient", options.texture_ambient,
+                     "The diffuse texture multiplies m_a too (no effect without a texture)");
+    return render;
+}
+
+int run_render(const RenderOptions& options) {
+    Overrides overrides;
+    std::vector<Job> jobs;
+    try {
+        overrides = check_overrides(options);
+        jobs = plan(options);
+    } catch (const UsageError& error) {
+        std::cerr << "phonglab render: " << error.message << '\n';
+        return 2;
+    }
+    const bool batch = jobs.size() > 1 || options.inputs.size() > 1;
+    if (jobs.empty()) {
+        std::cerr << "phonglab render: no presets or PNGs in " << shown(options.inputs.front()) << '\n';
+        return 2;
+    }
+
+    std::optional<HeadlessGl> gl;
+    std::optional<gl::PhongRenderer> renderer;
+    std::map<std::string, CustomMesh> meshes;
+    // The last texture loaded (a batch of presets sharing one loads it once).
+    std::string texture_key;
+    std::optional<Image> texture;
+    std::vector<std::string> failures;
+    const Progress progress(jobs.size());
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+        const Job& job = jobs[i];
+        progress.step(i, job.input);
+        try {
+            const Prepared p = prepare(job, overrides, options);
+            const CustomMesh* custom = nullptr;
+            if (!p.obj.empty()) {
+                auto it = meshes.find(p.obj);
+                if (it == meshes.end()) {
+                    ObjLoadResult obj = load_obj_showing_progress(p.obj);
+                    for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
+                    if (!obj.mesh) throw UsageError{p.obj_origin + ": " + obj.error};
+                    it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;
+                }
+                custom = &it->second;
+            }
+            const std::string key = p.texture.string();
+            if (!p.texture.empty() && (!texture || texture_key != key)) {
+                ImageFileResult loaded = load_image_file(p.texture);
+                if (!loaded.image) throw UsageError{p.texture_origin + ": " + loaded.error};
+                texture = std::move(*loaded.image);
+                texture_key = key;
+            }
+            if (!gl) {
+                try {
+                    gl = create_headless_context();
+                } catch (const gl::GlError& error) {
+                    // Nothing can be drawn at all: stop before anything is written.
+                    progress.done();
+                    std::cerr << "phonglab render: " << error.what() << '\n';
+                    return 2;
+                }
+                renderer.emplace();
+                inject_faults_from_environment(*renderer);
+                renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic : ShaderMode::Specialised);
+            }
+            renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*texture, p.texture.empty() ? std::string() : key);
+            // Nor may the picture replace a file this job reads: its texture or its OBJ.
+            const fs::path read_too[] = {p.texture, fs::path(p.obj)};
+            if (const auto input = replaced_input(job.output, read_too)) {
+                throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
+                                 ", which this picture reads; write the picture elsewhere"};
+            }
+            const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
+            const ShotSettings shot{p.width, p.height, p.obj, gl->info.renderer, gl->info.version};
+            write_png(job.output, image, shot_text(p.name, p.scene, shot));
+            if (!batch) std::cout << job.output.string() << '\n';
+        } catch (const UsageError& error) {
+            failures.push_back(error.message);
+            if (!batch) std::cerr << "phonglab render: " << error.message << '\n';
+        } catch (const PngError& error) {
+            failures.push_back(error.what());
+            if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
+        } catch (const gl::GlError& error) {
+            // A program that does not build, a framebuffer or texture GL refuses: this picture
+            // fails (no file written), the context stays usable for the others.
+            failures.push_back(shown(job.input) + ": " + error.what());
+            if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
+        }
+    }
+    progress.done();
+    if (batch) {
+        std::cout << (jobs.size() - failures.size()) << " of " << jobs.size() << " rendered into " << options.output << '\n';
+        if (!failures.empty()) {
+            std::cerr << "phonglab render: " << failures.size() << " of " << jobs.size() << " failed:\n";
+            for (const std::string& f : failures) std::cerr << "  " << f << '\n';
+        }
+    }
+    return failures.empty() ? 0 : 2;
+}
+
+}  // namespace phonglab

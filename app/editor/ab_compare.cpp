@@ -1,0 +1,159 @@
+#include "app/editor/ab_compare.hpp"
+
+#include "renderer/gl/debug.hpp"
+#include "core/imaging/image_compare.hpp"
+#include "core/imaging/image_diff.hpp"
+#include "renderer/reference/reference_renderer.hpp"
+#include "core/imaging/png_io.hpp"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
+#include <utility>
+
+namespace phonglab {
+namespace {
+
+
+// Uploads an image (top row first) into `texture`; bottom_up stores it as GL renders do
+// (row 0 at the bottom), so it draws like a render target.
+void upload(const gl::Texture& texture, const Image& image, bool bottom_up) {
+    std::vector<std::uint8_t> rows(image.pixels.size());
+    const std::size_t row = std::size_t(image.width) * 4;
+    for (int y = 0; y < image.height; ++y) {
+        const int source = bottom_up ? image.height - 1 - y : y;
+        std::copy_n(image.pixels.begin() + std::ptrdiff_t(std::size_t(source) * row), row,
+                    rows.begin() + std::ptrdiff_t(std::size_t(y) * row));
+    }
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    gl::check_errors("AbCompare: uploading a texture");
+}
+
+}  // namespace
+
+AbCompare::AbCompare()
+    : a_target_(1, 1), picture_texture_(gl::make_texture()), diff_texture_(gl::make_texture()),
+      accuracy_texture_(gl::make_texture()) {}
+
+std::string AbCompare::measure_accuracy(const Scene& live, const gl::OffscreenTarget& b) {
+    const Image actual = b.read_pixels();
+    const ReferenceImage truth = render_reference(live, b.width(), b.height(), ReferenceGeometry::Analytic);
+    const Image expected = encode_truth_with_smooth_edges(live, truth, 4);
+    const DiffMetrics m = compare(actual, expected, DiffOptions{});
+    const std::vector<PixelRegion> regions = classify_regions(b.width(), b.height(), truth.covered);
+    const Comparison regions_compared = compare_images(actual, expected, regions);
+    accuracy_image_ = heat_map(actual, expected, std::max(1, m.max_delta_any));
+    upload(accuracy_texture_, *accuracy_image_, false);
+    char text[256];
+    std::snprintf(text, sizeof text,
+                  "against the truth: interior max %d, mean %.3f; silhouette max %d, mean %.3f (8-bit levels)",
+                  regions_compared.interior.max_delta, regions_compared.interior.mean_delta,
+                  regions_compared.silhouette.max_delta, regions_compared.silhouette.mean_delta);
+    return text;
+}
+
+ui::PreviewFrame AbCompare::accuracy_frame() const {
+    if (!accuracy_image_) return {};
+    return {ui::texture_id(accuracy_texture_.id()), accuracy_image_->width, accuracy_image_->height};
+}
+
+void AbCompare::pin(const Scene& scene) {
+    diff_stale_ = true;
+    pinned_ = scene;
+    picture_.reset();
+    a_drawn_for_.reset();
+    diff_image_.reset();
+}
+
+std::optional<std::string> AbCompare::load_picture(const std::filesystem::path& path) {
+    try {
+        Image image = read_png(path);
+        upload(picture_texture_, image, true);
+        picture_ = std::move(image);
+        pinned_.reset();
+        a_changed_ = true;
+        diff_image_.reset();
+        return std::nullopt;
+    } catch (const PngError& e) {
+        return std::string(e.what());
+    }
+}
+
+void AbCompare::clear() {
+    diff_stale_ = true;
+    pinned_.reset();
+    picture_.reset();
+    diff_image_.reset();
+    a_drawn_for_.reset();
+    metrics_.clear();
+}
+
+std::optional<std::pair<int, int>> AbCompare::picture_size() const {
+    if (!picture_) return std::nullopt;
+    return std::pair{picture_->width, picture_->height};
+}
+
+bool AbCompare::update(gl::PhongRenderer& renderer, const Scene& live, const gl::OffscreenTarget& b,
+                       ui::CompareMode mode, const CustomMesh* custom, bool b_changed) {
+    if (!active()) return false;
+    // Whatever the mode, remember that the diff is out of date; it is made when shown.
+    diff_stale_ |= b_changed;
+    if (mode == ui::CompareMode::Off) return false;
+    bool changed = std::exchange(a_changed_, false);
+    if (pinned_) {
+        // A keeps its own edits and shares B's camera.
+        Scene a = *pinned_;
+        a.camera = live.camera;
+        const std::string mesh_key = custom ? custom->key : std::string();
+        if (!a_drawn_for_ || !(*a_drawn_for_ == a) || a_mesh_key_ != mesh_key ||
+            a_target_.width() != b.width() || a_target_.height() != b.height()) {
+            a_target_.resize(b.width(), b.height());
+            renderer.render(a, a_target_, custom);
+            a_drawn_for_ = a;
+            a_mesh_key_ = mesh_key;
+            changed = true;
+        }
+    }
+    diff_stale_ |= changed;
+    if (mode == ui::CompareMode::Diff && (diff_stale_ || !diff_image_)) {
+        diff_stale_ = false;
+        const Image a_pixels = pinned_ ? a_target_.read_pixels() : *picture_;
+        const Image b_pixels = b.read_pixels();
+        if (a_pixels.width != b_pixels.width || a_pixels.height != b_pixels.height) {
+            metrics_ = "sizes differ: A " + std::to_string(a_pixels.width) + "x" + std::to_string(a_pixels.height) +
+                       ", B " + std::to_string(b_pixels.width) + "x" + std::to_string(b_pixels.height);
+            diff_image_.reset();
+        } else {
+            const DiffOptions options;
+            const DiffMetrics m = compare(a_pixels, b_pixels, options);
+            diff_image_ = heat_map(a_pixels, b_pixels, std::max(1, m.max_delta_any));
+            upload(diff_texture_, *diff_image_, false);
+            char text[160];
+            std::snprintf(text, sizeof text, "max %d, mean %.3f, PSNR %s dB, %zu px differ (%.2f%%)",
+                          m.max_delta_any, m.mean_delta_all,
+                          m.identical() ? "inf" : std::to_string(int(m.psnr_db * 10) / 10.0).substr(0, 5).c_str(),
+                          m.over_threshold, 100.0 * m.over_fraction);
+            metrics_ = text;
+        }
+        changed = true;
+    }
+    return changed;
+}
+
+ui::PreviewFrame AbCompare::a_frame() const {
+    if (picture_) return {ui::texture_id(picture_texture_.id()), picture_->width, picture_->height};
+    if (pinned_) return {ui::texture_id(a_target_.colour_texture()), a_target_.width(), a_target_.height()};
+    return {};
+}
+
+ui::PreviewFrame AbCompare::diff_frame() const {
+    if (!diff_image_) return {};
+    return {ui::texture_id(diff_texture_.id()), diff_image_->width, diff_image_->height};
+}
+
+}  // namespace phonglab

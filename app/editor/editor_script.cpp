@@ -1,0 +1,221 @@
+#include "app/editor/editor_script.hpp"
+
+#include "core/support/file_read.hpp"
+#include "core/scene/params.hpp"
+#include "core/support/process_memory.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+namespace phonglab {
+namespace {
+
+const ParamSpec* find_param(const std::string& key) {
+    for (const ParamSpec& spec : param_table()) {
+        if (spec.key == key) return &spec;
+    }
+    return nullptr;
+}
+
+bool to_number(const std::string& word, double& out) {
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
+    return ec == std::errc{} && end == word.data() + word.size();
+}
+
+// A whole word that is an integer in [min, max].
+bool to_int(const std::string& word, int min, int max, int& out) {
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), out);
+    return ec == std::errc{} && end == word.data() + word.size() && out >= min && out <= max;
+}
+
+// A GL error as the editor shows it in the status bar (gl::GlError's text: "where: GL_...",
+// with the KHR_debug messages after it).
+bool shows_gl_error(const std::string& status) {
+    for (const char* mark : {"GL_INVALID_", "GL_OUT_OF_MEMORY", "unknown GL error", "GL debug ("}) {
+        if (status.find(mark) != std::string::npos) return true;
+    }
+    return false;
+}
+
+bool parse_size(const std::string& text, int& w, int& h) {
+    const auto size = parse_image_size(text);
+    if (size) std::tie(w, h) = *size;
+    return size.has_value();
+}
+
+}  // namespace
+
+std::optional<std::string> EditorScript::check(const Line& line) const {
+    const std::string& verb = line.words[0];
+    const std::size_t args = line.words.size() - 1;
+    const auto need = [&](bool ok, const std::string& usage) -> std::optional<std::string> {
+        if (ok) return std::nullopt;
+        return "usage: " + usage;
+    };
+    int n = 0;
+    if (verb == "wait") return need(args == 1 && to_int(line.words[1], 0, 1000000, n), "wait N (frames, 0 to 1000000)");
+    if (verb == "set") {
+        if (args < 2) return "usage: set KEY X [Y Z]";
+        const ParamSpec* spec = find_param(line.words[1]);
+        if (!spec) return "unknown parameter \"" + line.words[1] + "\"";
+        const std::size_t components = is_vector(spec->kind) ? 3 : 1;
+        if (args - 1 != components) {
+            return spec->key.data() + std::string(" takes ") + std::to_string(components) + " number(s)";
+        }
+        for (std::size_t i = 2; i < line.words.size(); ++i) {
+            double v = 0;
+            if (!to_number(line.words[i], v)) return "not a number: \"" + line.words[i] + "\"";
+        }
+        return std::nullopt;
+    }
+    if (verb == "terms") {
+        const auto bit = [&](std::size_t i) { return line.words[i] == "0" || line.words[i] == "1"; };
+        return need(args == 4 && bit(1) && bit(2) && bit(3) && bit(4), "terms D S A E (each 0 or 1)");
+    }
+    if (verb == "time-preview") {
+        int w = 0, h = 0;
+        return need((args == 1 || (args == 2 && parse_size(line.words[2], w, h))) &&
+                        to_int(line.words[1], 1, 10000, n),
+                    "time-preview N [WxH] (N draws, 1 to 10000)");
+    }
+    if (verb == "screenshot") {
+        int w = 0, h = 0;
+        return need(args == 1 || (args == 2 && parse_size(line.words[2], w, h)), "screenshot PATH [WxH]");
+    }
+    if (verb == "compare") {
+        static const std::vector<std::string> modes{"side-by-side", "split", "flip", "b", "diff"};
+        return need(args == 1 && std::find(modes.begin(), modes.end(), line.words[1]) != modes.end(),
+                    "compare side-by-side|split|flip|b|diff");
+    }
+    if (verb == "pin-a" || verb == "clear-a" || verb == "measure-accuracy") return need(args == 0, verb);
+    if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
+        verb == "diff-shot" || verb == "memory") {
+        return need(args == 1, verb + " PATH");
+    }
+    if (verb == "recovery") {
+        return need(args == 1 && (line.words[1] == "restore" || line.words[1] == "discard"),
+                    "recovery restore|discard");
+    }
+    if (verb == "undo" || verb == "redo" || verb == "new" || verb == "quit" || verb == "quit!") {
+        return need(args == 0, verb);
+    }
+    return "unknown command \"" + verb + "\"";
+}
+
+std::optional<std::string> EditorScript::load(const std::filesystem::path& path) {
+    path_ = path;
+    FileBytes file = read_regular_file(path, kMaxScriptBytes, "editor scripts");
+    if (!file.bytes) return path.string() + ": " + file.error;
+    std::istringstream in(*file.bytes);
+    std::string text;
+    int number = 0;
+    while (std::getline(in, text)) {
+        ++number;
+        std::istringstream words(text);
+        Line line{number, {}};
+        for (std::string w; words >> w;) line.words.push_back(w);
+        if (line.words.empty() || line.words[0][0] == '#') continue;
+        if (auto problem = check(line)) return path.string() + ":" + std::to_string(number) + ": " + *problem;
+        lines_.push_back(std::move(line));
+    }
+    return std::nullopt;
+}
+
+EditorScript::Step EditorScript::step(ui::Editor& editor) {
+    Step step;
+    ++frame_;
+    if (wait_ > 0) {
+        --wait_;
+        return step;
+    }
+    if (next_ >= lines_.size()) return step;
+    const Line& line = lines_[next_++];
+    const std::string& verb = line.words[0];
+    const auto where = path_.string() + ":" + std::to_string(line.number) + ": ";
+    if (verb == "wait") {
+        wait_ = std::stoi(line.words[1]);
+    } else if (verb == "set") {
+        const ParamSpec& spec = *find_param(line.words[1]);
+        glm::dvec3 v(0.0);
+        for (std::size_t i = 2; i < line.words.size(); ++i) to_number(line.words[i], v[int(i - 2)]);
+        auto problem = is_vector(spec.kind) ? check_vec3(spec, v) : check_scalar(spec, v.x);
+        if (problem) {
+            step.error = where + std::string(spec.key) + ": " + *problem;
+        } else {
+            set_param(editor.scene(), spec.id, v);
+        }
+    } else if (verb == "terms") {
+        TermSwitches& t = editor.scene().terms;
+        t = {line.words[1] == "1", line.words[2] == "1", line.words[3] == "1", line.words[4] == "1"};
+    } else if (verb == "screenshot") {
+        ui::ScreenshotRequest shot = editor.screenshot_settings();
+        shot.path = line.words[1];
+        if (line.words.size() == 3) parse_size(line.words[2], shot.width, shot.height);
+        step.commands.screenshot = shot;
+    } else if (verb == "time-preview") {
+        Step::Timing timing{std::stoi(line.words[1]), 0, 0};
+        if (line.words.size() == 3) parse_size(line.words[2], timing.width, timing.height);
+        step.time_preview = timing;
+    } else if (verb == "window-shot") {
+        step.window_shot = std::filesystem::path(line.words[1]);
+    } else if (verb == "measure-accuracy") {
+        step.commands.measure_accuracy = true;
+    } else if (verb == "pin-a") {
+        editor.pin_a();
+    } else if (verb == "clear-a") {
+        step.commands.clear_a = true;
+    } else if (verb == "load-a") {
+        step.commands.load_a = std::filesystem::path(line.words[1]);
+    } else if (verb == "compare") {
+        const std::string& m = line.words[1];
+        editor.set_compare_mode(m == "side-by-side" ? ui::CompareMode::SideBySide
+                                : m == "split"      ? ui::CompareMode::Split
+                                : m == "flip"       ? ui::CompareMode::Flip
+                                : m == "diff"       ? ui::CompareMode::Diff
+                                                    : ui::CompareMode::Off);
+    } else if (verb == "memory") {
+        step.memory = Step::Memory{line.words[1], frame_, shows_gl_error(editor.status()) ? editor.status() : ""};
+    } else if (verb == "diff-shot") {
+        step.diff_shot = std::filesystem::path(line.words[1]);
+    } else if (verb == "obj") {
+        step.commands.load_obj = std::filesystem::path(line.words[1]);
+    } else if (verb == "open") {
+        editor.open(line.words[1]);
+    } else if (verb == "save") {
+        step.commands.save = std::filesystem::path(line.words[1]);
+    } else if (verb == "recovery") {
+        const auto choice = line.words[1] == "restore" ? ui::RecoveryChoice::Restore : ui::RecoveryChoice::Discard;
+        if (!editor.answer_recovery(choice)) step.error = where + "recovery: no recovery file was found at start";
+    } else if (verb == "undo") {
+        editor.undo();
+    } else if (verb == "redo") {
+        editor.redo();
+    } else if (verb == "new") {
+        editor.new_preset();
+    } else if (verb == "quit") {
+        editor.request_quit();
+    } else if (verb == "quit!") {
+        step.force_quit = true;
+    }
+    return step;
+}
+
+std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory& memory,
+                                                const std::vector<std::string>& gl_errors) {
+    std::vector<std::string> errors = gl_errors;
+    if (!memory.status.empty()) errors.push_back("status bar: " + memory.status);
+    std::ofstream out(memory.path, std::ios::app);
+    out << "frame " << memory.frame << " in_use_kib " << malloc_in_use_kib() << " resident_kib " << resident_kib()
+        << " gl_errors " << errors.size() << '\n';
+    for (std::string error : errors) {
+        std::replace(error.begin(), error.end(), '\n', ' ');
+        out << "gl-error: " << error << '\n';
+    }
+    out.flush();
+    if (!out) return memory.path.string() + ": cannot write the memory sample";
+    return std::nullopt;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,153 @@
+#include "app/editor/recovery.hpp"
+
+#include "app/user_dirs.hpp"
+#include "presets/preset_io.hpp"
+#include "core/support/atomic_file.hpp"
+#include "core/support/file_read.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ctime>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace phonglab {
+namespace {
+
+constexpr const char* kFormat = "phonglab.recovery";
+constexpr int kVersion = 1;
+
+nlohmann::json path_or_null(const std::optional<std::filesystem::path>& path) {
+    return path ? nlohmann::json(path->string()) : nlohmann::json(nullptr);
+}
+
+std::optional<std::filesystem::path> path_from(const nlohmann::json& json, const char* key) {
+    const auto it = json.find(key);
+    if (it == json.end() || it->is_null()) return std::nullopt;
+    return std::filesystem::path(it->get<std::string>());
+}
+
+std::uint64_t fnv1a(const std::string& bytes) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const char c : bytes) {
+        h ^= std::uint8_t(c);
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+}  // namespace
+
+std::filesystem::path recovery_path() { return state_dir() / "recovery.json"; }
+
+std::variant<std::string, std::string> recovery_text(const Recovery& recovery) {
+    Preset preset;
+    preset.name = recovery.open_file.name;
+    preset.scene = recovery.scene;
+    preset.sections = PresetSections{};  // every block: the exact scene
+    auto serialized = serialize_preset(preset);
+    if (auto* error = std::get_if<SaveError>(&serialized)) {
+        return std::variant<std::string, std::string>(std::in_place_index<1>, error->message);
+    }
+    const nlohmann::json json{{"format", kFormat},
+                              {"version", kVersion},
+                              {"time", recovery.time},
+                              {"file", path_or_null(recovery.file)},
+                              {"origin", path_or_null(recovery.origin)},
+                              {"dirty", recovery.dirty},
+                              {"name", recovery.open_file.name},
+                              {"sections",
+                               {{"light", recovery.open_file.sections.light}, {"view", recovery.open_file.sections.view}}},
+                              {"preset", std::get<std::string>(serialized)}};
+    return std::variant<std::string, std::string>(std::in_place_index<0>, json.dump(1) + "\n");
+}
+
+std::variant<Recovery, std::string> parse_recovery(const std::string& text, const std::string& label) {
+    try {
+        const auto json = nlohmann::json::parse(text);
+        if (!json.is_object() || json.value("format", std::string()) != kFormat ||
+            json.value("version", 0) != kVersion) {
+            return label + ": not a phonglab recovery file (version " + std::to_string(kVersion) + ")";
+        }
+        Recovery recovery;
+        recovery.time = json.at("time").get<std::int64_t>();
+        recovery.file = path_from(json, "file");
+        recovery.origin = path_from(json, "origin");
+        recovery.dirty = json.at("dirty").get<bool>();
+        recovery.open_file.name = json.at("name").get<std::string>();
+        recovery.open_file.sections.light = json.at("sections").at("light").get<bool>();
+        recovery.open_file.sections.view = json.at("sections").at("view").get<bool>();
+        PresetResult preset = parse_preset(json.at("preset").get<std::string>(), label + " (preset)");
+        if (auto* error = std::get_if<PresetError>(&preset)) return error->message;
+        recovery.scene = std::get<Preset>(preset).scene;
+        return recovery;
+    } catch (const nlohmann::json::exception& e) {
+        return label + ": damaged recovery file: " + e.what();
+    }
+}
+
+std::optional<std::string> write_recovery(const std::filesystem::path& path, const Recovery& recovery) {
+    auto text = recovery_text(recovery);
+    if (text.index() == 1) return std::get<1>(text);
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (auto failure = write_file_atomically(path, std::get<0>(text))) {
+        return path.string() + ": cannot keep the unsaved changes: " + failure->describe();
+    }
+    return std::nullopt;
+}
+
+std::optional<std::variant<Recovery, std::string>> read_recovery(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return std::nullopt;
+    // Through the one opening path: a FIFO or device put there is refused, never waited on.
+    FileBytes file = read_regular_file(path, kMaxRecoveryBytes, "recovery files");
+    if (!file.bytes) {
+        return std::variant<Recovery, std::string>(path.string() + ": cannot read the recovery file: " + file.error);
+    }
+    return parse_recovery(*file.bytes, path.string());
+}
+
+std::string format_local_time(std::int64_t unix_seconds) {
+    const std::time_t t = std::time_t(unix_seconds);
+    std::tm local{};
+    localtime_r(&t, &local);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M:%S", &local);
+    return buffer;
+}
+
+FileStamp stamp_file(const std::filesystem::path& path) {
+    FileStamp stamp;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return stamp;
+    stamp.size = std::filesystem::file_size(path, ec);
+    if (ec) return stamp;
+    stamp.mtime = std::filesystem::last_write_time(path, ec);
+    if (ec) return stamp;
+    FileBytes file = read_regular_file(path, kMaxStampedBytes, "change detection");
+    if (!file.bytes) return stamp;
+    const std::string& text = *file.bytes;
+    stamp.exists = true;
+    stamp.size = text.size();
+    stamp.hash = fnv1a(text);
+    return stamp;
+}
+
+bool changed_since(const std::filesystem::path& path, FileStamp& known) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return false;  // gone: nothing to reload
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) return false;
+    const auto mtime = std::filesystem::last_write_time(path, ec);
+    if (ec) return false;
+    if (known.exists && size == known.size && mtime == known.mtime) return false;
+    const FileStamp now = stamp_file(path);
+    if (!now.exists) return false;
+    const bool changed = !known.exists || now.hash != known.hash || now.size != known.size;
+    known = now;
+    return changed;
+}
+
+}  // namespace phonglab

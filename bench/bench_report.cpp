@@ -1,0 +1,764 @@
+#include "bench/bench_report.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <numeric>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+
+namespace phonglab {
+namespace {
+
+using OrderedJson = nlohmann::ordered_json;
+
+// ---------------------------------------------------------------------------------------------
+// Number formatting: std::to_chars only (locale-independent, deterministic).
+// ---------------------------------------------------------------------------------------------
+
+std::string non_finite(double value) {
+    if (std::isnan(value)) return "nan";
+    return value > 0 ? "inf" : "-inf";
+}
+
+// Fixed notation with `decimals` digits after the point; "-0.000" is printed "0.000".
+std::string fixed(double value, int decimals) {
+    if (!std::isfinite(value)) return non_finite(value);
+    if (value == 0.0) value = 0.0;  // folds -0 into +0
+    std::array<char, 512> buffer{};
+    const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
+                                            std::chars_format::fixed, decimals);
+    if (error != std::errc{}) return non_finite(std::numeric_limits<double>::quiet_NaN());
+    std::string text(buffer.data(), end);
+    // A value that rounds to zero must not read "-0.00".
+    if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+    return text;
+}
+
+// The shortest text that reads back as the same double.
+std::string shortest(double value) {
+    if (!std::isfinite(value)) return non_finite(value);
+    if (value == 0.0) value = 0.0;
+    std::array<char, 64> buffer{};
+    const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+    if (error != std::errc{}) return non_finite(std::numeric_limits<double>::quiet_NaN());
+    return std::string(buffer.data(), end);
+}
+
+// An integer as an integer, anything else with 2 decimals.
+std::string integer_or_fixed2(double value) {
+    if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < 1e15) {
+        return fixed(value, 0);
+    }
+    return fixed(value, 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Per-result derived values
+// ---------------------------------------------------------------------------------------------
+
+bool has_time(const BenchResult& result) {
+    return std::any_of(result.frame_ms.begin(), result.frame_ms.end(),
+                       [](double v) { return !std::isnan(v); });
+}
+
+bool has_samples(const std::vector<double>& samples) {
+    return std::any_of(samples.begin(), samples.end(), [](double v) { return !std::isnan(v); });
+}
+
+double median_time(const BenchResult& result) { return summarize(result.frame_ms).median; }
+
+// Whether the result can be placed on the (time, error) plane.
+bool placeable(const BenchResult& result) {
+    return has_time(result) && !std::isnan(median_time(result)) &&
+           !std::isnan(result.interior.mean_delta);
+}
+
+// The baseline median when a ratio can be formed against it.
+std::optional<double> baseline_median(const BenchReport& report) {
+    if (!report.baseline || !has_time(*report.baseline)) return std::nullopt;
+    const double median = median_time(*report.baseline);
+    if (!(median > 0.0) || !std::isfinite(median)) return std::nullopt;
+    return median;
+}
+
+std::optional<double> ratio_of(const BenchResult& result, const std::optional<double>& base) {
+    if (!base || !has_time(result)) return std::nullopt;
+    return median_time(result) / *base;
+}
+
+// Result indices sorted by median time ascending; ties by mode, then input order; results
+// without frame samples last (in input order).
+std::vector<std::size_t> time_order(const std::vector<BenchResult>& results) {
+    std::vector<std::size_t> order(results.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::vector<double> medians(results.size());
+    std::vector<bool> timed(results.size());
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        timed[i] = has_time(results[i]);
+        medians[i] = timed[i] ? median_time(results[i]) : 0.0;
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        if (timed[a] != timed[b]) return bool(timed[a]);
+        if (timed[a] && medians[a] != medians[b]) return medians[a] < medians[b];
+        return results[a].mode < results[b].mode;
+    });
+    return order;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Text helpers
+// ---------------------------------------------------------------------------------------------
+
+// Display width: UTF-8 code points (continuation bytes 10xxxxxx do not count).
+std::size_t display_width(std::string_view text) {
+    return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
+        return (static_cast<unsigned char>(c) & 0xC0u) != 0x80u;
+    }));
+}
+
+std::string pad(const std::string& text, std::size_t width, bool left_align) {
+    const std::size_t w = display_width(text);
+    if (w >= width) return text;
+    const std::string fill(width - w, ' ');
+    return left_align ? text + fill : fill + text;
+}
+
+std::string csv_field(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    quoted += '"';
+    return quoted;
+}
+
+std::string xml_escape(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&apos;"; break;
+            default:
+                // XML 1.0 forbids most control characters, even escaped.
+                if (static_cast<unsigned char>(c) < 0x20u && c != '\t' && c != '\n' && c != '\r') {
+                    out += '?';
+                } else {
+                    out += c;
+                }
+        }
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// JSON helpers
+// ---------------------------------------------------------------------------------------------
+
+OrderedJson json_number(double value) {
+    if (std::isnan(value)) return nullptr;
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    return value;
+}
+
+OrderedJson json_samples(const std::vector<double>& samples, bool null_when_empty) {
+    if (null_when_empty && samples.empty()) return nullptr;
+    const TimeSummary s = summarize(samples);
+    OrderedJson values = OrderedJson::array();
+    for (double v : samples) values.push_back(json_number(v));
+    OrderedJson j = OrderedJson::object();
+    j["count"] = samples.size();
+    j["median"] = json_number(s.median);
+    j["p10"] = json_number(s.p10);
+    j["p90"] = json_number(s.p90);
+    j["min"] = json_number(s.min);
+    j["max"] = json_number(s.max);
+    j["samples"] = std::move(values);
+    return j;
+}
+
+OrderedJson json_errors(const ErrorStats& e) {
+    OrderedJson j = OrderedJson::object();
+    j["max_delta"] = e.max_delta;
+    j["mean_delta"] = json_number(e.mean_delta);
+    j["p99_delta"] = json_number(e.p99_delta);
+    j["psnr_db"] = json_number(e.psnr_db);
+    j["pixels"] = e.pixels;
+    return j;
+}
+
+OrderedJson json_result(const BenchResult& r, bool pareto, const std::optional<double>& ratio) {
+    OrderedJson j = OrderedJson::object();
+    j["mode"] = r.mode;
+    j["triangles"] = r.triangles;
+    j["pareto"] = pareto;
+    j["ratio"] = ratio ? json_number(*ratio) : OrderedJson(nullptr);
+    j["frame_ms"] = json_samples(r.frame_ms, false);
+    j["gpu_ms"] = json_samples(r.gpu_ms, true);
+    j["submit_ms"] = json_samples(r.submit_ms, true);
+    j["interior"] = json_errors(r.interior);
+    j["silhouette"] = json_errors(r.silhouette);
+    return j;
+}
+
+// ---------------------------------------------------------------------------------------------
+// SVG helpers
+// ---------------------------------------------------------------------------------------------
+
+// A "nice" step (1, 2 or 5 x 10^k) that splits [0, max] into at most ~6 intervals.
+double nice_step(double max) {
+    const double raw = max / 5.0;
+    const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+    const double fraction = raw / magnitude;
+    double nice = 10.0;
+    if (fraction <= 1.0) nice = 1.0;
+    else if (fraction <= 2.0) nice = 2.0;
+    else if (fraction <= 5.0) nice = 5.0;
+    return nice * magnitude;
+}
+
+// Decimals needed to print multiples of `step` exactly enough.
+int decimals_for(double step) {
+    const double d = -std::floor(std::log10(step) + 1e-9);
+    return d > 0 ? static_cast<int>(std::min(d, 12.0)) : 0;
+}
+
+struct LinearAxis {
+    double max = 1.0, step = 0.2;
+    int decimals = 1;
+};
+
+LinearAxis linear_axis(double data_max) {
+    LinearAxis axis;
+    if (!(data_max > 0.0) || !std::isfinite(data_max)) return axis;  // 0 .. 1 by 0.2
+    axis.step = nice_step(data_max);
+    const double intervals = std::max(1.0, std::ceil(data_max / axis.step - 1e-9));
+    axis.max = intervals * axis.step;
+    axis.decimals = decimals_for(axis.step);
+    return axis;
+}
+
+std::string svg_num(double value) { return fixed(value, 2); }
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Statistics
+// ---------------------------------------------------------------------------------------------
+
+TimeSummary summarize(const std::vector<double>& samples) {
+    std::vector<double> v;
+    v.reserve(samples.size());
+    for (double s : samples) {
+        if (!std::isnan(s)) v.push_back(s);
+    }
+    TimeSummary summary;
+    if (v.empty()) return summary;
+    std::sort(v.begin(), v.end());
+    const auto percentile = [&v](double p) {
+        const double h = static_cast<double>(v.size() - 1) * p;
+        const double lower = std::floor(h);
+        const auto i = static_cast<std::size_t>(lower);
+        if (i + 1 >= v.size()) return v.back();
+        const double t = h - lower;
+        if (t == 0.0) return v[i];
+        return v[i] + t * (v[i + 1] - v[i]);
+    };
+    summary.median = percentile(0.5);
+    summary.p10 = percentile(0.1);
+    summary.p90 = percentile(0.9);
+    summary.min = v.front();
+    summary.max = v.back();
+    return summary;
+}
+
+ErrorStats error_stats(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask) {
+    if (a.width != b.width || a.height != b.height) {
+        throw std::invalid_argument("error_stats: the images differ in size");
+    }
+    const std::size_t count = static_cast<std::size_t>(std::max(a.width, 0)) *
+                              static_cast<std::size_t>(std::max(a.height, 0));
+    if (mask.size() != count) {
+        throw std::invalid_argument("error_stats: the mask length is not width * height");
+    }
+    if (a.pixels.size() < count * 4 || b.pixels.size() < count * 4) {
+        throw std::invalid_argument("error_stats: an image has fewer pixels than its size");
+    }
+
+    // A histogram of the 256 possible values makes every statistic exact and O(pixels).
+    std::array<std::uint64_t, 256> histogram{};
+    std::size_t pixels = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        if (mask[i] == 0) continue;
+        ++pixels;
+        const std::uint8_t* p = &a.pixels[i * 4];
+        const std::uint8_t* q = &b.pixels[i * 4];
+        for (int c = 0; c < 3; ++c) {
+            const int d = p[c] > q[c] ? p[c] - q[c] : q[c] - p[c];
+            ++histogram[static_cast<std::size_t>(d)];
+        }
+    }
+
+    ErrorStats stats;
+    stats.pixels = pixels;
+    if (pixels == 0) return stats;
+
+    const std::uint64_t values = static_cast<std::uint64_t>(pixels) * 3u;
+    std::uint64_t sum = 0, sum_sq = 0;
+    for (std::size_t d = 0; d < histogram.size(); ++d) {
+        if (histogram[d] == 0) continue;
+        stats.max_delta = static_cast<int>(d);
+        sum += histogram[d] * d;
+        sum_sq += histogram[d] * d * d;
+    }
+    stats.mean_delta = static_cast<double>(sum) / static_cast<double>(values);
+
+    // Nearest rank: the value at 1-based rank ceil(99 * values / 100), in integers.
+    const std::uint64_t rank = (99u * values + 99u) / 100u;
+    std::uint64_t seen = 0;
+    for (std::size_t d = 0; d < histogram.size(); ++d) {
+        seen += histogram[d];
+        if (seen >= rank) {
+            stats.p99_delta = static_cast<double>(d);
+            break;
+        }
+    }
+
+    if (sum_sq == 0) {
+        stats.psnr_db = std::numeric_limits<double>::infinity();
+    } else {
+        const double mse = static_cast<double>(sum_sq) / static_cast<double>(values);
+        stats.psnr_db = 10.0 * std::log10(255.0 * 255.0 / mse);
+    }
+    return stats;
+}
+
+std::vector<bool> pareto_front(const std::vector<BenchResult>& results) {
+    const std::size_t n = results.size();
+    std::vector<bool> ok(n);
+    std::vector<double> time(n), error(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        ok[i] = placeable(results[i]);
+        time[i] = ok[i] ? median_time(results[i]) : 0.0;
+        error[i] = results[i].interior.mean_delta;
+    }
+    std::vector<bool> front(n, false);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!ok[i]) continue;
+        bool dominated = false;
+        for (std::size_t j = 0; j < n && !dominated; ++j) {
+            if (j == i || !ok[j]) continue;
+            dominated = time[j] <= time[i] && error[j] <= error[i] &&
+                        (time[j] < time[i] || error[j] < error[i]);
+        }
+        front[i] = !dominated;
+    }
+    return front;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Table
+// ---------------------------------------------------------------------------------------------
+
+std::string format_table(const BenchReport& report) {
+    const std::vector<bool> front = pareto_front(report.results);
+    const std::optional<double> base = baseline_median(report);
+
+    const std::vector<std::string> header{"", "mode", "median ms", "p10-p90 ms", "ratio",
+                                          "gpu ms", "submit ms", "int max", "int mean",
+                                          "int p99", "int PSNR", "sil max", "sil mean",
+                                          "sil p99", "tris"};
+    const std::size_t columns = header.size();
+    std::vector<std::vector<std::string>> rows;
+
+    const auto median_or_dash = [](const std::vector<double>& samples) {
+        return has_samples(samples) ? fixed(summarize(samples).median, 3) : std::string("-");
+    };
+    const auto row_of = [&](const BenchResult& r, const std::string& mark) {
+        const TimeSummary t = summarize(r.frame_ms);
+        const bool timed = has_time(r);
+        const std::optional<double> ratio = ratio_of(r, base);
+        return std::vector<std::string>{
+            mark,
+            r.mode,
+            timed ? fixed(t.median, 3) : "-",
+            timed ? fixed(t.p10, 3) + "-" + fixed(t.p90, 3) : "-",
+            ratio ? fixed(*ratio, 2) : "-",
+            median_or_dash(r.gpu_ms),
+            median_or_dash(r.submit_ms),
+            std::to_string(r.interior.max_delta),
+            fixed(r.interior.mean_delta, 3),
+            integer_or_fixed2(r.interior.p99_delta),
+            fixed(r.interior.psnr_db, 2),
+            std::to_string(r.silhouette.max_delta),
+            fixed(r.silhouette.mean_delta, 3),
+            integer_or_fixed2(r.silhouette.p99_delta),
+            std::to_string(r.triangles),
+        };
+    };
+
+    if (report.baseline) rows.push_back(row_of(*report.baseline, "b"));
+    for (std::size_t i : time_order(report.results)) {
+        rows.push_back(row_of(report.results[i], front[i] ? "*" : ""));
+    }
+
+    std::vector<std::size_t> widths(columns, 0);
+    for (std::size_t c = 0; c < columns; ++c) widths[c] = display_width(header[c]);
+    for (const auto& row : rows) {
+        for (std::size_t c = 0; c < columns; ++c) {
+            widths[c] = std::max(widths[c], display_width(row[c]));
+        }
+    }
+
+    // Columns 0 (mark) and 1 (mode) are text; the rest are numbers.
+    const auto line = [&](const std::vector<std::string>& cells) {
+        std::string text;
+        for (std::size_t c = 0; c < columns; ++c) {
+            if (c > 0) text += "  ";
+            text += pad(cells[c], widths[c], c <= 1);
+        }
+        while (!text.empty() && text.back() == ' ') text.pop_back();
+        return text + "\n";
+    };
+
+    std::string out;
+    if (!report.title.empty() || !report.machine.empty()) {
+        std::vector<std::string> parts;
+        if (!report.title.empty()) parts.push_back(report.title);
+        if (!report.machine.empty()) parts.push_back(report.machine);
+        if (report.width > 0 && report.height > 0) {
+            parts.push_back(std::to_string(report.width) + "x" + std::to_string(report.height));
+        }
+        if (report.frames > 0) parts.push_back(std::to_string(report.frames) + " frames");
+        std::string context;
+        for (std::size_t i = 0; i < parts.size(); ++i) {
+            if (i > 0) context += " | ";
+            context += parts[i];
+        }
+        out += context + "\n";
+    }
+    out += line(header);
+    std::size_t total = 0;
+    for (std::size_t c = 0; c < columns; ++c) total += widths[c] + (c > 0 ? 2 : 0);
+    out += std::string(total, '-') + "\n";
+    for (const auto& row : rows) out += line(row);
+
+    std::string legend =
+        "* = Pareto-optimal (no other mode is as fast and as accurate: median frame time vs "
+        "interior mean |d|); ratio = median / baseline median";
+    if (report.baseline) {
+        legend += " (b = baseline " + report.baseline->mode +
+                  (base ? ", " + fixed(*base, 3) + " ms" : std::string(", no usable time")) + ")";
+    } else {
+        legend += " (no baseline: '-')";
+    }
+    legend += "; errors in 8-bit levels, int = interior, sil = silhouette";
+    out += legend + "\n";
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// CSV
+// ---------------------------------------------------------------------------------------------
+
+std::string to_csv(const BenchReport& report) {
+    const std::vector<bool> front = pareto_front(report.results);
+    const std::optional<double> base = baseline_median(report);
+
+    std::string out =
+        "kind,mode,frames,median_ms,p10_ms,p90_ms,min_ms,max_ms,ratio,gpu_median_ms,gpu_p10_ms,"
+        "gpu_p90_ms,submit_median_ms,submit_p10_ms,submit_p90_ms,pareto,interior_max,"
+        "interior_mean,interior_p99,interior_psnr_db,interior_pixels,silhouette_max,"
+        "silhouette_mean,silhouette_p99,silhouette_psnr_db,silhouette_pixels,triangles\n";
+
+    const auto stats3 = [](const std::vector<double>& samples, std::string& row) {
+        if (!has_samples(samples)) {
+            row += ",,,";
+            return;
+        }
+        const TimeSummary s = summarize(samples);
+        row += "," + shortest(s.median) + "," + shortest(s.p10) + "," + shortest(s.p90);
+    };
+    const auto errors = [](const ErrorStats& e, std::string& row) {
+        row += "," + std::to_string(e.max_delta) + "," + shortest(e.mean_delta) + "," +
+               shortest(e.p99_delta) + "," + shortest(e.psnr_db) + "," + std::to_string(e.pixels);
+    };
+    const auto add = [&](const BenchResult& r, const char* kind, bool pareto) {
+        std::string row = std::string(kind) + "," + csv_field(r.mode) + "," +
+                          std::to_string(r.frame_ms.size());
+        if (has_time(r)) {
+            const TimeSummary t = summarize(r.frame_ms);
+            row += "," + shortest(t.median) + "," + shortest(t.p10) + "," + shortest(t.p90) + "," +
+                   shortest(t.min) + "," + shortest(t.max);
+        } else {
+            row += ",,,,,";
+        }
+        const std::optional<double> ratio = ratio_of(r, base);
+        row += "," + (ratio ? shortest(*ratio) : std::string());
+        stats3(r.gpu_ms, row);
+        stats3(r.submit_ms, row);
+        row += pareto ? ",1" : ",0";
+        errors(r.interior, row);
+        errors(r.silhouette, row);
+        row += "," + std::to_string(r.triangles);
+        out += row + "\n";
+    };
+
+    if (report.baseline) add(*report.baseline, "baseline", false);
+    for (std::size_t i = 0; i < report.results.size(); ++i) {
+        add(report.results[i], "mode", front[i]);
+    }
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// JSON
+// ---------------------------------------------------------------------------------------------
+
+std::string to_json(const BenchReport& report) {
+    const std::vector<bool> front = pareto_front(report.results);
+    const std::optional<double> base = baseline_median(report);
+
+    OrderedJson j = OrderedJson::object();
+    j["title"] = report.title;
+    j["machine"] = report.machine;
+    j["width"] = report.width;
+    j["height"] = report.height;
+    j["frames"] = report.frames;
+    j["baseline"] = report.baseline ? json_result(*report.baseline, false,
+                                                  base ? std::optional<double>(1.0) : std::nullopt)
+                                    : OrderedJson(nullptr);
+    OrderedJson results = OrderedJson::array();
+    OrderedJson pareto_modes = OrderedJson::array();
+    for (std::size_t i = 0; i < report.results.size(); ++i) {
+        const BenchResult& r = report.results[i];
+        results.push_back(json_result(r, front[i], ratio_of(r, base)));
+        if (front[i]) pareto_modes.push_back(r.mode);
+    }
+    j["results"] = std::move(results);
+    j["pareto_modes"] = std::move(pareto_modes);
+    // Invalid UTF-8 in a mode or title is replaced rather than thrown on.
+    return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+// ---------------------------------------------------------------------------------------------
+// SVG
+// ---------------------------------------------------------------------------------------------
+
+std::string to_svg(const BenchReport& report) {
+    constexpr double kWidth = 860, kHeight = 560;
+    constexpr double kLeft = 90, kRight = 40, kTop = 80, kBottom = 70;
+    constexpr double kPlotW = kWidth - kLeft - kRight, kPlotH = kHeight - kTop - kBottom;
+
+    const std::vector<bool> front = pareto_front(report.results);
+
+    // The points that can be drawn.
+    struct Point {
+        double time, error;
+        std::size_t index;
+    };
+    std::vector<Point> points;
+    for (std::size_t i = 0; i < report.results.size(); ++i) {
+        const BenchResult& r = report.results[i];
+        if (!placeable(r)) continue;
+        const double t = median_time(r);
+        if (!std::isfinite(t) || !std::isfinite(r.interior.mean_delta)) continue;
+        points.push_back({t, r.interior.mean_delta, i});
+    }
+    std::optional<double> baseline_time;
+    if (report.baseline && has_time(*report.baseline)) {
+        const double t = median_time(*report.baseline);
+        if (std::isfinite(t)) baseline_time = t;
+    }
+
+    // X range over the plotted times (results and baseline).
+    std::vector<double> times;
+    for (const Point& p : points) times.push_back(p.time);
+    if (baseline_time) times.push_back(*baseline_time);
+    double t_min = 0, t_max = 0;
+    if (!times.empty()) {
+        t_min = *std::min_element(times.begin(), times.end());
+        t_max = *std::max_element(times.begin(), times.end());
+    }
+    const bool log_x = !times.empty() && t_min > 0.0 && t_max / t_min > 20.0;
+
+    double x_lo = 0, x_hi = 1;
+    LinearAxis x_linear;
+    int decade_lo = 0, decade_hi = 0;
+    if (log_x) {
+        decade_lo = static_cast<int>(std::floor(std::log10(t_min) + 1e-12));
+        decade_hi = static_cast<int>(std::ceil(std::log10(t_max) - 1e-12));
+        if (decade_hi <= decade_lo) decade_hi = decade_lo + 1;
+        x_lo = decade_lo;
+        x_hi = decade_hi;
+    } else {
+        x_linear = linear_axis(t_max);
+        x_lo = 0;
+        x_hi = x_linear.max;
+    }
+    double e_max = 0;
+    for (const Point& p : points) e_max = std::max(e_max, p.error);
+    const LinearAxis y_axis = linear_axis(e_max);
+
+    const auto sx = [&](double t) {
+        const double v = log_x ? std::log10(t) : t;
+        return kLeft + (v - x_lo) / (x_hi - x_lo) * kPlotW;
+    };
+    const auto sy = [&](double e) { return kTop + kPlotH - e / y_axis.max * kPlotH; };
+
+    std::string s;
+    s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + fixed(kWidth, 0) +
+         "\" height=\"" + fixed(kHeight, 0) + "\" viewBox=\"0 0 " + fixed(kWidth, 0) + " " +
+         fixed(kHeight, 0) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    s += "<title>" + xml_escape(report.title.empty() ? "phonglab bench" : report.title) +
+         "</title>\n";
+    s += "<rect x=\"0\" y=\"0\" width=\"" + fixed(kWidth, 0) + "\" height=\"" +
+         fixed(kHeight, 0) + "\" fill=\"#ffffff\"/>\n";
+
+    // Title and machine line.
+    s += "<text x=\"" + svg_num(kWidth / 2) +
+         "\" y=\"28\" text-anchor=\"middle\" font-size=\"18\" font-weight=\"bold\">" +
+         xml_escape(report.title.empty() ? "phonglab bench" : report.title) + "</text>\n";
+    std::string sub = report.machine;
+    if (report.width > 0 && report.height > 0) {
+        sub += std::string(sub.empty() ? "" : " | ") + std::to_string(report.width) + "x" +
+               std::to_string(report.height);
+    }
+    if (report.frames > 0) {
+        sub += std::string(sub.empty() ? "" : " | ") + std::to_string(report.frames) + " frames";
+    }
+    s += "<text class=\"machine\" x=\"" + svg_num(kWidth / 2) +
+         "\" y=\"50\" text-anchor=\"middle\" fill=\"#555555\">" + xml_escape(sub) + "</text>\n";
+
+    // Grid, ticks and tick labels.
+    s += "<g class=\"axes\" stroke=\"#000000\" stroke-width=\"1\">\n";
+    s += "<line x1=\"" + svg_num(kLeft) + "\" y1=\"" + svg_num(kTop + kPlotH) + "\" x2=\"" +
+         svg_num(kLeft + kPlotW) + "\" y2=\"" + svg_num(kTop + kPlotH) + "\"/>\n";
+    s += "<line x1=\"" + svg_num(kLeft) + "\" y1=\"" + svg_num(kTop) + "\" x2=\"" + svg_num(kLeft) +
+         "\" y2=\"" + svg_num(kTop + kPlotH) + "\"/>\n";
+    s += "</g>\n";
+
+    std::string grid, ticks, labels;
+    const auto x_tick = [&](double px, const std::string& label) {
+        grid += "<line x1=\"" + svg_num(px) + "\" y1=\"" + svg_num(kTop) + "\" x2=\"" + svg_num(px) +
+                "\" y2=\"" + svg_num(kTop + kPlotH) + "\"/>\n";
+        ticks += "<line x1=\"" + svg_num(px) + "\" y1=\"" + svg_num(kTop + kPlotH) + "\" x2=\"" +
+                 svg_num(px) + "\" y2=\"" + svg_num(kTop + kPlotH + 5) + "\"/>\n";
+        labels += "<text x=\"" + svg_num(px) + "\" y=\"" + svg_num(kTop + kPlotH + 19) +
+                  "\" text-anchor=\"middle\">" + xml_escape(label) + "</text>\n";
+    };
+    if (log_x) {
+        for (int k = decade_lo; k <= decade_hi; ++k) {
+            x_tick(sx(std::pow(10.0, k)), fixed(std::pow(10.0, k), k < 0 ? -k : 0));
+        }
+    } else {
+        const int n = static_cast<int>(std::lround(x_linear.max / x_linear.step));
+        for (int i = 0; i <= n; ++i) {
+            const double v = i * x_linear.step;
+            x_tick(sx(v), fixed(v, x_linear.decimals));
+        }
+    }
+    {
+        const int n = static_cast<int>(std::lround(y_axis.max / y_axis.step));
+        for (int i = 0; i <= n; ++i) {
+            const double v = i * y_axis.step;
+            const double py = sy(v);
+            grid += "<line x1=\"" + svg_num(kLeft) + "\" y1=\"" + svg_num(py) + "\" x2=\"" +
+                    svg_num(kLeft + kPlotW) + "\" y2=\"" + svg_num(py) + "\"/>\n";
+            ticks += "<line x1=\"" + svg_num(kLeft - 5) + "\" y1=\"" + svg_num(py) + "\" x2=\"" +
+                     svg_num(kLeft) + "\" y2=\"" + svg_num(py) + "\"/>\n";
+            labels += "<text x=\"" + svg_num(kLeft - 8) + "\" y=\"" + svg_num(py + 4) +
+                      "\" text-anchor=\"end\">" + fixed(v, y_axis.decimals) + "</text>\n";
+        }
+    }
+    s += "<g class=\"grid\" stroke=\"#e0e0e0\" stroke-width=\"1\">\n" + grid + "</g>\n";
+    s += "<g class=\"ticks\" stroke=\"#000000\" stroke-width=\"1\">\n" + ticks + "</g>\n";
+    s += "<g class=\"tick-labels\">\n" + labels + "</g>\n";
+
+    // Axis labels.
+    s += "<text class=\"x-label\" x=\"" + svg_num(kLeft + kPlotW / 2) + "\" y=\"" +
+         svg_num(kHeight - 22) + "\" text-anchor=\"middle\">median frame time (ms, " +
+         std::string(log_x ? "log10" : "linear") + " scale)</text>\n";
+    s += "<text class=\"y-label\" x=\"" + svg_num(22) + "\" y=\"" + svg_num(kTop + kPlotH / 2) +
+         "\" text-anchor=\"middle\" transform=\"rotate(-90 " + svg_num(22) + " " +
+         svg_num(kTop + kPlotH / 2) +
+         ")\">interior mean |\xCE\x94| (8-bit levels, linear scale)</text>\n";
+
+    // Baseline.
+    if (baseline_time) {
+        const double px = sx(*baseline_time);
+        s += "<g class=\"baseline\">\n<line x1=\"" + svg_num(px) + "\" y1=\"" + svg_num(kTop) +
+             "\" x2=\"" + svg_num(px) + "\" y2=\"" + svg_num(kTop + kPlotH) +
+             "\" stroke=\"#888888\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
+        s += "<text x=\"" + svg_num(px + 4) + "\" y=\"" + svg_num(kTop + 12) +
+             "\" fill=\"#666666\">baseline " + xml_escape(report.baseline->mode) + " (" +
+             fixed(*baseline_time, 3) + " ms)</text>\n</g>\n";
+    }
+
+    // Pareto front: a step line through the front points in time order.
+    std::vector<Point> front_points;
+    for (const Point& p : points) {
+        if (front[p.index]) front_points.push_back(p);
+    }
+    std::stable_sort(front_points.begin(), front_points.end(), [](const Point& a, const Point& b) {
+        if (a.time != b.time) return a.time < b.time;
+        return a.error > b.error;
+    });
+    std::string steps;
+    for (std::size_t i = 0; i < front_points.size(); ++i) {
+        if (i > 0) {
+            steps += " " + svg_num(sx(front_points[i].time)) + "," +
+                     svg_num(sy(front_points[i - 1].error));
+        }
+        steps += (i > 0 ? " " : "") + svg_num(sx(front_points[i].time)) + "," +
+                 svg_num(sy(front_points[i].error));
+    }
+    s += "<polyline class=\"pareto-front\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" "
+         "points=\"" + steps + "\"/>\n";
+
+    // Points and labels.
+    s += "<g class=\"points\">\n";
+    for (const Point& p : points) {
+        const double px = sx(p.time), py = sy(p.error);
+        const bool on_front = front[p.index];
+        s += "<circle cx=\"" + svg_num(px) + "\" cy=\"" + svg_num(py) + "\" r=\"4\" fill=\"" +
+             (on_front ? "#d62728" : "#1f77b4") + "\" stroke=\"#000000\" stroke-width=\"0.5\"/>\n";
+        const bool right_side = px > kLeft + kPlotW * 0.75;
+        s += "<text x=\"" + svg_num(right_side ? px - 7 : px + 7) + "\" y=\"" + svg_num(py - 6) +
+             "\"" + (right_side ? " text-anchor=\"end\"" : "") + ">" +
+             xml_escape(report.results[p.index].mode) + "</text>\n";
+    }
+    s += "</g>\n";
+
+    // Legend.
+    s += "<g class=\"legend\">\n";
+    // Swatches are squares, so that the only <circle> elements are the results' points.
+    s += "<rect x=\"" + svg_num(kLeft + 6) + "\" y=\"" + svg_num(kTop - 18) +
+         "\" width=\"8\" height=\"8\" fill=\"#d62728\"/>\n";
+    s += "<text x=\"" + svg_num(kLeft + 18) + "\" y=\"" + svg_num(kTop - 10) +
+         "\">Pareto-optimal (step line: Pareto front)</text>\n";
+    s += "<rect x=\"" + svg_num(kLeft + 286) + "\" y=\"" + svg_num(kTop - 18) +
+         "\" width=\"8\" height=\"8\" fill=\"#1f77b4\"/>\n";
+    s += "<text x=\"" + svg_num(kLeft + 298) + "\" y=\"" + svg_num(kTop - 10) +
+         "\">dominated</text>\n";
+    s += "</g>\n";
+    if (points.empty()) {
+        s += "<text x=\"" + svg_num(kLeft + kPlotW / 2) + "\" y=\"" + svg_num(kTop + kPlotH / 2) +
+             "\" text-anchor=\"middle\" fill=\"#888888\">no results</text>\n";
+    }
+    s += "</svg>\n";
+    return s;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,31 @@
+# phonglab_core: the GL-free core. Never includes GL, ImGui or GLFW.
+#   scene/     the scene, its parameter table and validation, the camera
+#   geometry/  meshes: the built-in shapes, the teapot, OBJ files
+#   imaging/   images: PNG files, texture files, comparison and difference images
+#   support/   files (atomic writes, bounded reads), UTF-8, process memory
+add_library(phonglab_core STATIC
+  scene/scene.cpp
+  scene/params.cpp
+  scene/camera.cpp
+  geometry/mesh.cpp
+  geometry/mesh_teapot.cpp
+  geometry/mesh_obj.cpp
+  imaging/png_io.cpp
+  imaging/image_file.cpp
+  imaging/image_compare.cpp
+  imaging/image_diff.cpp
+  support/atomic_file.cpp
+  support/file_read.cpp
+  support/utf8.cpp
+  support/process_memory.cpp
+)
+target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})
+target_compile_definitions(phonglab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+# Threads: ObjLoadJob (geometry/mesh_obj.hpp) loads an OBJ file on a thread of its own.
+find_package(Threads REQUIRED)
+target_link_libraries(phonglab_core PUBLIC glm::glm Threads::Threads PRIVATE PNG::PNG tinyobjloader::tinyobjloader
+  nlohmann_json::nlohmann_json)
+# stb_image (Debian's libstb-dev: headers in /usr/include/stb, the implementations in -lstb).
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
+target_link_libraries(phonglab_core PRIVATE PkgConfig::STB)

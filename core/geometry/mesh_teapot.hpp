@@ -1,0 +1,40 @@
+// The Utah teapot: Martin Newell's 32 bicubic Bezier patches (306 control points, the
+// classic dataset as published by Frank Crow, "The Origins of the Teapot", IEEE CG&A 7(1),
+// 1987), tessellated into a Mesh (see mesh.hpp for the conventions).
+//
+// Object space: +y up (lid), spout towards +x, handle towards -x, symmetric about the
+// xy-plane; the bounding box of the surface is centred at the origin and the surface is
+// scaled so its farthest point is at distance 1 (measured on the finest tessellation, so
+// every level fits in the unit sphere and level kMaxTessellation touches it).
+//
+// This version includes the bottom (patches 28..31); it is still not a closed surface: the
+// lid floats in the rim opening, and the spout and handle pass through the body.
+#pragma once
+
+#include "core/geometry/mesh.hpp"
+
+#include <cstddef>
+
+namespace phonglab {
+
+inline constexpr int kTeapotPatchCount = 32;
+
+// Quads per patch side: 2 << level (level clamped to [kMinTessellation, kMaxTessellation]),
+// so level 0 gives 2 x 2 quads per patch and level 7 gives 256 x 256.
+int teapot_segments(int level);
+
+// Each patch is a (segments + 1)^2 grid of vertices (contiguous, patch after patch, no
+// vertices shared between patches) and two triangles per quad, except that the 8 patches
+// with a collapsed edge (the lid knob's top and the bottom's centre: 4 + 4 patches) drop the
+// one zero-area triangle of each quad along that edge:
+//   vertices  = 32 * (segments + 1)^2
+//   triangles = 64 * segments^2 - 8 * segments
+// Normals are the exact surface normals cross(dP/du, dP/dv), normalised; where that
+// vanishes (the two poles) the normal is taken a hair (1e-4 in u and v) inside the patch.
+// Triangles wind counter-clockwise seen from the side the normals point to, which is the
+// outside of the teapot for every patch.
+// A vertex's texture coordinates are its patch's parameters (u, v), 0..1 on every patch;
+// since cross(dP/du, dP/dv) points outwards, a texture reads unmirrored from outside.
+Mesh make_teapot(int level);
+
+}  // namespace phonglab

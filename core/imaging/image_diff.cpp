@@ -1,0 +1,469 @@
+#include "core/imaging/image_diff.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <string_view>
+
+namespace phonglab {
+namespace {
+
+using Json = nlohmann::json;
+using OrderedJson = nlohmann::ordered_json;
+
+int channel_delta(const std::uint8_t* p, const std::uint8_t* q, int c) {
+    return std::abs(int(p[c]) - int(q[c]));
+}
+
+// Max-channel |delta| over R, G, B (alpha ignored).
+int pixel_delta(const std::uint8_t* p, const std::uint8_t* q) {
+    return std::max({channel_delta(p, q, 0), channel_delta(p, q, 1), channel_delta(p, q, 2)});
+}
+
+// Whether some pixel of the 3x3 neighbourhood of (x, y) in `image` (clipped at the border)
+// is within `threshold` of `colour`.
+bool near_match(const std::uint8_t* colour, const Image& image, int x, int y, int threshold) {
+    for (int ny = std::max(0, y - 1); ny <= std::min(image.height - 1, y + 1); ++ny) {
+        for (int nx = std::max(0, x - 1); nx <= std::min(image.width - 1, x + 1); ++nx) {
+            if (pixel_delta(colour, image.at(nx, ny)) <= threshold) return true;
+        }
+    }
+    return false;
+}
+
+// Relative slack for the threshold comparisons: a limit typed as the exact value passes.
+bool at_most(double value, double limit) {
+    return value <= limit || value <= limit + std::abs(limit) * 1e-12;
+}
+
+std::string format_number(double value) {
+    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Heat map
+// ---------------------------------------------------------------------------------------------
+
+using Rgb = std::array<std::uint8_t, 3>;
+
+// Evenly spaced stops of increasing lightness (Rec. 709 luma 36, 70, 83, 99, 212, 255).
+constexpr std::array<Rgb, 6> kRamp{{
+    {20, 30, 140},    // dark blue: one level of difference
+    {40, 60, 255},    // blue
+    {190, 40, 200},   // magenta
+    {255, 60, 30},    // red
+    {255, 220, 0},    // yellow
+    {255, 255, 255},  // white: scale_max and above
+}};
+
+Rgb ramp_at(double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    const double position = u * double(kRamp.size() - 1);
+    const auto lower = std::min(static_cast<std::size_t>(position), kRamp.size() - 2);
+    const double t = position - double(lower);
+    Rgb out{};
+    for (std::size_t c = 0; c < 3; ++c) {
+        const double from = kRamp[lower][c], to = kRamp[lower + 1][c];
+        const double v = from + (to - from) * t;
+        out[c] = static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+    }
+    return out;
+}
+
+int clamp_scale(int scale_max) { return std::clamp(scale_max, 1, 255); }
+
+// 3x5 digits, one row per entry, bit 2 = left column.
+constexpr std::array<std::array<std::uint8_t, 5>, 10> kDigits{{
+    {0b111, 0b101, 0b101, 0b101, 0b111},  // 0
+    {0b010, 0b110, 0b010, 0b010, 0b111},  // 1
+    {0b111, 0b001, 0b111, 0b100, 0b111},  // 2
+    {0b111, 0b001, 0b111, 0b001, 0b111},  // 3
+    {0b101, 0b101, 0b111, 0b001, 0b001},  // 4
+    {0b111, 0b100, 0b111, 0b001, 0b111},  // 5
+    {0b111, 0b100, 0b111, 0b101, 0b111},  // 6
+    {0b111, 0b001, 0b001, 0b001, 0b001},  // 7
+    {0b111, 0b101, 0b111, 0b101, 0b111},  // 8
+    {0b111, 0b101, 0b111, 0b001, 0b111},  // 9
+}};
+
+constexpr int kMinLegendWidth = 64;
+constexpr Rgb kSeparatorGrey{128, 128, 128};
+constexpr Rgb kLegendGrey{80, 80, 80};
+constexpr Rgb kInk{255, 255, 255};
+
+int legend_unit(int width) { return std::clamp(width / 200, 1, 4); }
+
+void put(Image& image, int x, int y, const Rgb& colour) {
+    if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
+    std::uint8_t* p = image.at(x, y);
+    p[0] = colour[0];
+    p[1] = colour[1];
+    p[2] = colour[2];
+    p[3] = 255;
+}
+
+void fill(Image& image, int x0, int y0, int w, int h, const Rgb& colour) {
+    for (int y = y0; y < y0 + h; ++y) {
+        for (int x = x0; x < x0 + w; ++x) put(image, x, y, colour);
+    }
+}
+
+int text_width(const std::string& text, int unit) { return (4 * int(text.size()) - 1) * unit; }
+
+void draw_text(Image& image, int x0, int y0, const std::string& text, int unit) {
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const auto& glyph = kDigits[static_cast<std::size_t>(text[i] - '0')];
+        const int gx = x0 + int(i) * 4 * unit;
+        for (int row = 0; row < 5; ++row) {
+            for (int col = 0; col < 3; ++col) {
+                if ((glyph[static_cast<std::size_t>(row)] >> (2 - col)) & 1) {
+                    fill(image, gx + col * unit, y0 + row * unit, unit, unit, kInk);
+                }
+            }
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Settings
+// ---------------------------------------------------------------------------------------------
+
+std::string dump(const Json& value) {
+    return value.dump(-1, ' ', false, Json::error_handler_t::replace);
+}
+
+std::string escape_pointer_token(const std::string& token) {
+    std::string out;
+    for (const char ch : token) {
+        if (ch == '~') out += "~0";
+        else if (ch == '/') out += "~1";
+        else out += ch;
+    }
+    return out;
+}
+
+void diff_json(const std::string& chunk, const std::string& pointer, const Json* a, const Json* b,
+               std::vector<SettingDifference>& out) {
+    if (a != nullptr && b != nullptr) {
+        if (a->is_object() && b->is_object()) {
+            std::set<std::string> keys;
+            for (const auto& item : a->items()) keys.insert(item.key());
+            for (const auto& item : b->items()) keys.insert(item.key());
+            for (const std::string& key : keys) {
+                const auto ia = a->find(key);
+                const auto ib = b->find(key);
+                diff_json(chunk, pointer + "/" + escape_pointer_token(key),
+                          ia != a->end() ? &*ia : nullptr, ib != b->end() ? &*ib : nullptr, out);
+            }
+            return;
+        }
+        if (a->is_array() && b->is_array()) {
+            const std::size_t n = std::max(a->size(), b->size());
+            for (std::size_t i = 0; i < n; ++i) {
+                diff_json(chunk, pointer + "/" + std::to_string(i), i < a->size() ? &(*a)[i] : nullptr,
+                          i < b->size() ? &(*b)[i] : nullptr, out);
+            }
+            return;
+        }
+        if (*a == *b) return;
+    }
+    out.push_back({chunk, pointer, a != nullptr ? dump(*a) : std::string(),
+                   b != nullptr ? dump(*b) : std::string()});
+}
+
+Json parse_or_string(const std::string& text) {
+    Json value = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (value.is_discarded()) return Json(text);
+    return value;
+}
+
+OrderedJson value_of(const std::string& text) {
+    return OrderedJson::parse(text, nullptr, /*allow_exceptions=*/false);
+}
+
+}  // namespace
+
+DiffMetrics compare(const Image& a, const Image& b, const DiffOptions& options) {
+    assert(a.width == b.width && a.height == b.height && "compare: sizes differ");
+    DiffMetrics m;
+    m.width = a.width;
+    m.height = a.height;
+    m.pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
+    std::array<std::uint64_t, 3> sums{};
+    std::uint64_t squares = 0;
+    const int threshold = options.max_delta;
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            const std::uint8_t* pa = a.at(x, y);
+            const std::uint8_t* pb = b.at(x, y);
+            int pixel_max = 0;
+            for (std::size_t c = 0; c < 3; ++c) {
+                const int d = channel_delta(pa, pb, int(c));
+                sums[c] += static_cast<std::uint64_t>(d);
+                squares += static_cast<std::uint64_t>(d * d);
+                m.max_delta[c] = std::max(m.max_delta[c], d);
+                pixel_max = std::max(pixel_max, d);
+            }
+            if (pixel_max > m.max_delta_any) {
+                m.max_delta_any = pixel_max;
+                m.worst_x = x;
+                m.worst_y = y;
+                std::copy(pa, pa + 4, m.worst_a.begin());
+                std::copy(pb, pb + 4, m.worst_b.begin());
+            }
+            if (pixel_max > threshold) {
+                const bool matched = options.aa_tolerant && near_match(pa, b, x, y, threshold) &&
+                                     near_match(pb, a, x, y, threshold);
+                if (!matched) ++m.over_threshold;
+            }
+        }
+    }
+    if (m.pixels > 0) {
+        const double n = double(m.pixels);
+        for (std::size_t c = 0; c < 3; ++c) m.mean_delta[c] = double(sums[c]) / n;
+        m.mean_delta_all = double(sums[0] + sums[1] + sums[2]) / (3.0 * n);
+        m.over_fraction = double(m.over_threshold) / n;
+        if (squares > 0) {
+            const double mse = double(squares) / (3.0 * n);
+            m.psnr_db = 10.0 * std::log10(255.0 * 255.0 / mse);
+        }
+    }
+    return m;
+}
+
+bool within_tolerance(const DiffMetrics& metrics, const DiffOptions& options) {
+    return at_most(metrics.over_fraction, options.max_fail_fraction) &&
+           at_most(metrics.mean_delta_all, options.mean_delta);
+}
+
+std::array<std::uint8_t, 3> heat_colour(int delta, int scale_max) {
+    if (delta <= 0) return {0, 0, 0};
+    scale_max = clamp_scale(scale_max);
+    if (scale_max == 1) return kRamp.front();
+    return ramp_at(double(delta - 1) / double(scale_max - 1));
+}
+
+int heat_map_legend_height(int width) { return 1 + 20 * legend_unit(width); }
+
+std::pair<int, int> heat_map_size(int width, int height) {
+    return {std::max(width, kMinLegendWidth), height + heat_map_legend_height(width)};
+}
+
+Image heat_map(const Image& a, const Image& b, int scale_max) {
+    assert(a.width == b.width && a.height == b.height && "heat_map: sizes differ");
+    scale_max = clamp_scale(scale_max);
+    const int u = legend_unit(a.width);
+    const auto [width, height] = heat_map_size(a.width, a.height);
+    Image out(width, height);
+
+    // The picture; columns beyond the input's width are legend grey.
+    fill(out, 0, 0, width, a.height, kLegendGrey);
+    for (int y = 0; y < a.height; ++y) {
+        for (int x = 0; x < a.width; ++x) {
+            put(out, x, y, heat_colour(pixel_delta(a.at(x, y), b.at(x, y)), scale_max));
+        }
+    }
+
+    // The legend strip.
+    const int top = a.height;
+    fill(out, 0, top, width, 1, kSeparatorGrey);
+    const int strip = top + 1;
+    fill(out, 0, strip, width, 20 * u, kLegendGrey);
+    const int bar_y = strip + 2 * u, bar_h = 8 * u;
+    const int tick_y = bar_y + bar_h, tick_h = 2 * u;
+    const int text_y = tick_y + tick_h + u;
+
+    const int margin = 6 * u;  // room for half of a 3-digit label at either end
+    const int swatch_x = margin, swatch_w = 4 * u;
+    const int ramp_x0 = swatch_x + swatch_w + 4 * u;
+    const int ramp_x1 = width - 1 - margin;  // inclusive; ramp_x1 > ramp_x0 since width >= 64
+    fill(out, swatch_x, bar_y, swatch_w, bar_h, heat_colour(0, scale_max));
+    for (int x = ramp_x0; x <= ramp_x1; ++x) {
+        const double t = double(x - ramp_x0) / double(ramp_x1 - ramp_x0);
+        const int level = 1 + int(std::lround(t * double(scale_max - 1)));
+        fill(out, x, bar_y, 1, bar_h, heat_colour(level, scale_max));
+    }
+    const auto level_x = [&](int level) {
+        if (scale_max == 1) return ramp_x0;
+        return ramp_x0 + int(std::lround(double(level - 1) / double(scale_max - 1) *
+                                         double(ramp_x1 - ramp_x0)));
+    };
+
+    struct Label {
+        int tick_x;
+        std::string text;
+    };
+    std::vector<Label> labels{{swatch_x + swatch_w / 2, "0"}, {level_x(1), "1"}};
+    if (scale_max > 1) labels.push_back({level_x(scale_max), std::to_string(scale_max)});
+    const int mid = scale_max / 2;
+    if (mid > 1 && mid < scale_max) labels.push_back({level_x(mid), std::to_string(mid)});
+
+    std::vector<std::pair<int, int>> used;  // drawn label extents [x0, x1)
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+        const Label& label = labels[i];
+        const int w = text_width(label.text, u);
+        const int x0 = std::clamp(label.tick_x - w / 2, 0, width - w);
+        const bool optional = i >= 3;  // the middle label gives way
+        const bool overlaps = std::any_of(used.begin(), used.end(), [&](const auto& extent) {
+            return x0 < extent.second + u && extent.first < x0 + w + u;
+        });
+        if (optional && overlaps) continue;
+        fill(out, label.tick_x - (u - 1) / 2, tick_y, u, tick_h, kInk);
+        draw_text(out, x0, text_y, label.text, u);
+        used.emplace_back(x0, x0 + w);
+    }
+    return out;
+}
+
+std::vector<SettingDifference> json_differences(const std::string& chunk, const std::string& a_text,
+                                                const std::string& b_text) {
+    const Json a = parse_or_string(a_text);
+    const Json b = parse_or_string(b_text);
+    std::vector<SettingDifference> out;
+    diff_json(chunk, "", &a, &b, out);
+    return out;
+}
+
+SettingsComparison compare_settings(const PngText& a, const PngText& b,
+                                    const std::vector<std::string>& keys) {
+    SettingsComparison result;
+    for (const std::string& key : keys) {
+        const auto ia = a.find(key);
+        const auto ib = b.find(key);
+        if (ia != a.end() && ib != b.end()) {
+            result.compared.push_back(key);
+            for (SettingDifference& d : json_differences(key, ia->second, ib->second)) {
+                result.differences.push_back(std::move(d));
+            }
+        } else if (ia != a.end()) {
+            result.only_in_a.push_back(key);
+        } else if (ib != b.end()) {
+            result.only_in_b.push_back(key);
+        }
+    }
+    return result;
+}
+
+std::string metrics_json(const DiffMetrics& m, const DiffOptions& options, bool pass,
+                         const SettingsComparison* settings) {
+    OrderedJson j;
+    j["pass"] = pass;
+    j["identical"] = m.identical();
+    j["width"] = m.width;
+    j["height"] = m.height;
+    j["pixels"] = m.pixels;
+    j["max_delta"] = m.max_delta;
+    j["max_delta_any"] = m.max_delta_any;
+    j["mean_delta"] = m.mean_delta;
+    j["mean_delta_all"] = m.mean_delta_all;
+    if (std::isinf(m.psnr_db)) j["psnr_db"] = "inf";
+    else j["psnr_db"] = m.psnr_db;
+    j["over_threshold"] = m.over_threshold;
+    j["over_fraction"] = m.over_fraction;
+    if (m.worst_x >= 0) {
+        OrderedJson worst;
+        worst["x"] = m.worst_x;
+        worst["y"] = m.worst_y;
+        worst["a"] = m.worst_a;
+        worst["b"] = m.worst_b;
+        j["worst"] = worst;
+    } else {
+        j["worst"] = nullptr;
+    }
+    OrderedJson opts;
+    opts["max_delta"] = options.max_delta;
+    if (std::isfinite(options.mean_delta)) opts["mean_delta"] = options.mean_delta;
+    else opts["mean_delta"] = nullptr;
+    opts["max_fail_fraction"] = options.max_fail_fraction;
+    opts["aa_tolerant"] = options.aa_tolerant;
+    j["options"] = opts;
+    if (settings != nullptr) {
+        j["settings_compared"] = settings->compared;
+        OrderedJson list = OrderedJson::array();
+        for (const SettingDifference& d : settings->differences) {
+            OrderedJson item;
+            item["chunk"] = d.chunk;
+            item["pointer"] = d.pointer;
+            if (!d.a.empty()) item["a"] = value_of(d.a);
+            if (!d.b.empty()) item["b"] = value_of(d.b);
+            list.push_back(std::move(item));
+        }
+        j["settings_differ"] = std::move(list);
+    }
+    return j.dump(2, ' ', false, OrderedJson::error_handler_t::replace) + "\n";
+}
+
+std::string metrics_text(const DiffMetrics& m, const DiffOptions& options, bool pass) {
+    std::string out;
+    const auto line = [&](std::string_view label, const std::string& value) {
+        std::string padded(label);
+        padded.resize(std::max<std::size_t>(16, padded.size() + 1), ' ');
+        out += padded + value + "\n";
+    };
+    line("size", std::to_string(m.width) + "x" + std::to_string(m.height) + ", " +
+                     std::to_string(m.pixels) + " pixels");
+    line("max |delta|", std::to_string(m.max_delta_any) + " (r " + std::to_string(m.max_delta[0]) +
+                            ", g " + std::to_string(m.max_delta[1]) + ", b " +
+                            std::to_string(m.max_delta[2]) + ")");
+    line("mean |delta|", format_number(m.mean_delta_all) + " (r " + format_number(m.mean_delta[0]) +
+                             ", g " + format_number(m.mean_delta[1]) + ", b " +
+                             format_number(m.mean_delta[2]) + ")");
+    line("PSNR", format_number(m.psnr_db) + " dB");
+    line("over threshold", std::to_string(m.over_threshold) +
+                               (m.over_threshold == 1 ? " pixel, " : " pixels, ") +
+                               format_number(100.0 * m.over_fraction) + "% (max-channel |delta| > " +
+                               std::to_string(options.max_delta) +
+                               (options.aa_tolerant ? ", aa-tolerant)" : ")"));
+    if (m.worst_x >= 0) {
+        const auto rgba = [](const std::array<std::uint8_t, 4>& p) {
+            return std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) +
+                   " " + std::to_string(p[3]);
+        };
+        line("worst pixel", "(" + std::to_string(m.worst_x) + ", " + std::to_string(m.worst_y) +
+                                "): a " + rgba(m.worst_a) + ", b " + rgba(m.worst_b));
+    } else {
+        line("worst pixel", "none (RGB identical)");
+    }
+    line("tolerance", "max-delta " + std::to_string(options.max_delta) + ", max-fail-fraction " +
+                          format_number(options.max_fail_fraction) + ", mean-delta " +
+                          (std::isfinite(options.mean_delta) ? format_number(options.mean_delta)
+                                                             : std::string("not checked")) +
+                          ", aa-tolerant " + (options.aa_tolerant ? "on" : "off"));
+    line("result", pass ? "PASS" : "FAIL");
+    return out;
+}
+
+std::string settings_text(const SettingsComparison& settings, const std::string& a_name,
+                          const std::string& b_name) {
+    std::string out;
+    for (const SettingDifference& d : settings.differences) {
+        out += "settings differ: " + (d.pointer.empty() ? std::string("(whole document)") : d.pointer) +
+               ": " + (d.a.empty() ? "(absent)" : d.a) + " -> " + (d.b.empty() ? "(absent)" : d.b) +
+               " (" + d.chunk + ")\n";
+    }
+    for (const std::string& chunk : settings.compared) {
+        const bool any = std::any_of(settings.differences.begin(), settings.differences.end(),
+                                     [&](const SettingDifference& d) { return d.chunk == chunk; });
+        if (!any) out += "settings: identical (" + chunk + ")\n";
+    }
+    for (const std::string& chunk : settings.only_in_a) {
+        out += "settings: " + chunk + " recorded in " + a_name + " only\n";
+    }
+    for (const std::string& chunk : settings.only_in_b) {
+        out += "settings: " + chunk + " recorded in " + b_name + " only\n";
+    }
+    if (settings.compared.empty() && settings.only_in_a.empty() && settings.only_in_b.empty()) {
+        out += "settings: not recorded\n";
+    }
+    return out;
+}
+
+}  // namespace phonglab

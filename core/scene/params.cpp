@@ -1,0 +1,281 @@
+#include "core/scene/params.hpp"
+
+#include "core/scene/camera.hpp"
+#include "core/geometry/mesh.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <span>
+
+namespace phonglab {
+namespace {
+
+constexpr double kC = kMaxColourComponent;
+
+constexpr std::array kTable{
+    ParamSpec{ParamId::LightDiffuse, "light.diffuse", "s_d", "light diffuse", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::LightSpecular, "light.specular", "s_s", "light specular", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::LightAmbient, "light.ambient", "s_a", "light ambient", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::LightDirection, "light.direction", "l", "direction towards the light", ParamKind::Direction, -1e30, 1e30, false},
+    ParamSpec{ParamId::MaterialDiffuse, "material.diffuse", "m_d", "material diffuse", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaterialSpecular, "material.specular", "m_s", "material specular", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaterialAmbient, "material.ambient", "m_a", "material ambient", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaterialEmissive, "material.emissive", "m_e", "material emissive", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::Shininess, "material.shininess", "sh", "shininess (Phong exponent)", ParamKind::Scalar, 0, kMaxShininess, true},
+    ParamSpec{ParamId::Tessellation, "view.tessellation", "", "tessellation level", ParamKind::Integer, kMinTessellation, kMaxTessellation, false},
+    ParamSpec{ParamId::CameraDistance, "view.camera.distance", "", "camera distance", ParamKind::Scalar, 0.5, 50, true},
+    ParamSpec{ParamId::CameraFovY, "view.camera.fov_y_deg", "", "vertical field of view (degrees)", ParamKind::Scalar, 5, 120, false},
+    ParamSpec{ParamId::CameraAzimuth, "view.camera.azimuth_deg", "", "camera azimuth (degrees)", ParamKind::Scalar, -360, 360, false},
+    ParamSpec{ParamId::CameraElevation, "view.camera.elevation_deg", "", "camera elevation (degrees)", ParamKind::Scalar, -89, 89, false},
+    ParamSpec{ParamId::ModelScale, "view.model.scale", "", "model scale (per axis)", ParamKind::Scale, 1e-4, 1e4, true},
+    ParamSpec{ParamId::Background, "view.background", "", "background colour", ParamKind::Colour, 0, kC, false},
+};
+
+// The fields of point and spot lights, checked for every light (shared table rules: a
+// component outside [min, max] is refused with the same words).
+constexpr std::array kLightTable{
+    ParamSpec{ParamId::LightDirection, "position", "p_l", "light position", ParamKind::Scale, -kMaxLightPosition, kMaxLightPosition, false},
+    ParamSpec{ParamId::LightDirection, "attenuation", "k", "attenuation k_c, k_l, k_q", ParamKind::Scale, 0, 1000, true},
+    ParamSpec{ParamId::LightDirection, "inner_deg", "", "spot inner half-angle (degrees)", ParamKind::Scalar, 0, 90, false},
+    ParamSpec{ParamId::LightDirection, "outer_deg", "", "spot outer half-angle (degrees)", ParamKind::Scalar, 0, 90, false},
+};
+
+// Every range of both tables lies within float, so no value that passes the range check in
+// double becomes infinite where a field rounds it to float.
+constexpr bool fits_in_float(std::span<const ParamSpec> table) {
+    constexpr double kFloatMax = static_cast<double>(std::numeric_limits<float>::max());
+    for (const ParamSpec& spec : table) {
+        if (!(spec.min >= -kFloatMax && spec.max <= kFloatMax)) return false;
+    }
+    return true;
+}
+static_assert(fits_in_float(kTable) && fits_in_float(kLightTable), "a range end beyond float");
+
+// Whole numbers in full (1000000, not 1e+06), the rest with the fewest significant digits that
+// read back as the same value, in printf's %g layout (0.0001, 1e-05, 1.0000000000000002e+30): a
+// message shows exactly why a value fails.
+template <class T>
+std::string format_exact(T value) {
+    if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < T(1e15)) {
+        return std::to_string(static_cast<long long>(value));
+    }
+    char buffer[64];
+    std::string text;
+    for (int digits = 1; digits <= std::numeric_limits<T>::max_digits10; ++digits) {
+        const auto printed = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, digits);
+        text.assign(buffer, printed.ptr);
+        T back{};
+        const auto read = std::from_chars(text.data(), text.data() + text.size(), back);
+        if (read.ec == std::errc{} && back == value) break;
+    }
+    return text;
+}
+
+// Fields of the model stored as float (colours, the direction, shininess, the background, and
+// every field of a light); the rest are double (camera, model scale) or int (tessellation).
+bool stored_as_float(ParamId id) {
+    switch (id) {
+        case ParamId::Shininess: return true;
+        case ParamId::Tessellation:
+        case ParamId::CameraDistance:
+        case ParamId::CameraFovY:
+        case ParamId::CameraAzimuth:
+        case ParamId::CameraElevation:
+        case ParamId::ModelScale: return false;
+        default: return is_vector(param_spec(id).kind);
+    }
+}
+
+double largest_component(const glm::dvec3& value) {
+    return std::max({std::abs(value.x), std::abs(value.y), std::abs(value.z)});
+}
+
+// The shading's safe_normalize (shaders/phong_model.glsl) gives no direction at all when every
+// component is at most 1e-30 in size: for a value as read, 1e-30 in double; for one held as
+// floats, 1e-30 as a float, as the shading compares it.
+std::optional<std::string> direction_problem(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+    if (spec.kind != ParamKind::Direction) return std::nullopt;
+    const bool none = as_float ? !has_float_direction(value) : !(largest_component(value) > kMinDirectionComponent);
+    if (none) return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
+    return std::nullopt;
+}
+
+// What a field holds, checked: a float field takes any float that an in-range value rounds to,
+// so [min, max] with each end rounded to float (1e30 is held as 1.0000000150474662e30, in range);
+// the message is check_scalar's, the value printed as the shortest text of the float.
+std::optional<std::string> check_stored(const ParamSpec& spec, double value, bool as_float) {
+    if (!as_float) return check_scalar(spec, value);
+    const auto low = static_cast<double>(static_cast<float>(spec.min));
+    const auto high = static_cast<double>(static_cast<float>(spec.max));
+    if (std::isfinite(value) && value >= low && value <= high) return std::nullopt;
+    const std::string range = "[" + format_number(spec.min) + ", " + format_number(spec.max) + "]";
+    return "must be a number in " + range + ", got " + format_exact(static_cast<float>(value));
+}
+
+std::optional<std::string> check_stored_vec3(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+    static constexpr std::array<const char*, 3> kComponent{"[0]", "[1]", "[2]"};
+    for (int i = 0; i < 3; ++i) {
+        if (auto problem = check_stored(spec, value[i], as_float)) {
+            return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " + *problem;
+        }
+    }
+    return direction_problem(spec, value, as_float);
+}
+
+}  // namespace
+
+std::string format_number(double value) { return format_exact(value); }
+
+std::span<const ParamSpec> param_table() { return kTable; }
+
+const ParamSpec& param_spec(ParamId id) {
+    for (const ParamSpec& spec : kTable) {
+        if (spec.id == id) return spec;
+    }
+    assert(!"param_spec: id missing from the table");
+    return kTable.front();
+}
+
+std::optional<std::string> check_scalar(const ParamSpec& spec, double value) {
+    const std::string range = "[" + format_number(spec.min) + ", " + format_number(spec.max) + "]";
+    if (!std::isfinite(value) || value < spec.min || value > spec.max) {
+        return "must be a number in " + range + ", got " + format_number(value);
+    }
+    if (spec.kind == ParamKind::Integer && value != std::floor(value)) {
+        return "must be an integer in " + range + ", got " + format_number(value);
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value) {
+    static constexpr std::array<const char*, 3> kComponent{"[0]", "[1]", "[2]"};
+    for (int i = 0; i < 3; ++i) {
+        if (auto problem = check_scalar(spec, value[i])) {
+            return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " +
+                   *problem;
+        }
+    }
+    return direction_problem(spec, value, false);
+}
+
+bool has_float_direction(const glm::dvec3& stored) {
+    return largest_component(stored) > static_cast<double>(static_cast<float>(kMinDirectionComponent));
+}
+
+bool is_vector(ParamKind kind) {
+    return kind == ParamKind::Colour || kind == ParamKind::Direction || kind == ParamKind::Scale;
+}
+
+glm::dvec3 get_param(const Scene& scene, ParamId id) {
+    const auto scalar = [](double v) { return glm::dvec3(v, 0.0, 0.0); };
+    switch (id) {
+        case ParamId::LightDiffuse: return glm::dvec3(key_light(scene).diffuse);
+        case ParamId::LightSpecular: return glm::dvec3(key_light(scene).specular);
+        case ParamId::LightAmbient: return glm::dvec3(key_light(scene).ambient);
+        case ParamId::LightDirection: return glm::dvec3(key_light(scene).direction);
+        case ParamId::MaterialDiffuse: return glm::dvec3(scene.material.diffuse);
+        case ParamId::MaterialSpecular: return glm::dvec3(scene.material.specular);
+        case ParamId::MaterialAmbient: return glm::dvec3(scene.material.ambient);
+        case ParamId::MaterialEmissive: return glm::dvec3(scene.material.emissive);
+        case ParamId::Shininess: return scalar(scene.material.shininess);
+        case ParamId::Tessellation: return scalar(scene.tessellation);
+        case ParamId::CameraDistance: return scalar(scene.camera.distance);
+        case ParamId::CameraFovY: return scalar(scene.camera.fov_y_deg);
+        case ParamId::CameraAzimuth: return scalar(scene.camera.azimuth_deg);
+        case ParamId::CameraElevation: return scalar(scene.camera.elevation_deg);
+        case ParamId::ModelScale: return scene.transform.scale;
+        case ParamId::Background: return glm::dvec3(scene.background);
+    }
+    return glm::dvec3(0.0);
+}
+
+void set_param(Scene& scene, ParamId id, const glm::dvec3& value) {
+    const glm::vec3 colour(value);
+    const auto single = static_cast<float>(value.x);
+    switch (id) {
+        case ParamId::LightDiffuse: key_light(scene).diffuse = colour; return;
+        case ParamId::LightSpecular: key_light(scene).specular = colour; return;
+        case ParamId::LightAmbient: key_light(scene).ambient = colour; return;
+        case ParamId::LightDirection: key_light(scene).direction = colour; return;
+        case ParamId::MaterialDiffuse: scene.material.diffuse = colour; return;
+        case ParamId::MaterialSpecular: scene.material.specular = colour; return;
+        case ParamId::MaterialAmbient: scene.material.ambient = colour; return;
+        case ParamId::MaterialEmissive: scene.material.emissive = colour; return;
+        case ParamId::Shininess: scene.material.shininess = single; return;
+        case ParamId::Tessellation: scene.tessellation = static_cast<int>(std::lround(value.x)); return;
+        case ParamId::CameraDistance: scene.camera.distance = value.x; return;
+        case ParamId::CameraFovY: scene.camera.fov_y_deg = value.x; return;
+        case ParamId::CameraAzimuth: scene.camera.azimuth_deg = value.x; return;
+        case ParamId::CameraElevation: scene.camera.elevation_deg = value.x; return;
+        case ParamId::ModelScale: scene.transform.scale = value; return;
+        case ParamId::Background: scene.background = colour; return;
+    }
+}
+
+glm::dvec3 default_param(ParamId id) { return get_param(Scene{}, id); }
+
+std::optional<std::pair<int, int>> parse_image_size(std::string_view text, int min_side, int max_side) {
+    const auto x = text.find('x');
+    if (x == std::string_view::npos) return std::nullopt;
+    const auto side = [&](std::string_view part) -> std::optional<int> {
+        int value = 0;
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+        if (part.empty() || ec != std::errc{} || end != part.data() + part.size()) return std::nullopt;
+        if (value < min_side || value > max_side) return std::nullopt;
+        return value;
+    };
+    const auto w = side(text.substr(0, x)), h = side(text.substr(x + 1));
+    if (!w || !h) return std::nullopt;
+    return std::pair{*w, *h};
+}
+
+std::span<const ParamSpec> light_field_table() { return kLightTable; }
+
+std::optional<std::string> validate_lights(const std::vector<Light>& lights) {
+    if (lights.size() > std::size_t(kMaxLights)) {
+        return "lights: at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(lights.size());
+    }
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Light& l = lights[i];
+        const std::string name = "lights[" + std::to_string(i) + "].";
+        for (const auto& [id, field] : {std::pair{ParamId::LightDirection, "direction"}, std::pair{ParamId::LightAmbient, "ambient"},
+                                        std::pair{ParamId::LightDiffuse, "diffuse"}, std::pair{ParamId::LightSpecular, "specular"}}) {
+            Scene one;
+            one.lights = {l};
+            if (auto problem = check_stored_vec3(param_spec(id), get_param(one, id), true)) return name + field + ": " + *problem;
+        }
+        if (auto problem = check_stored_vec3(kLightTable[0], glm::dvec3(l.position), true)) return name + "position: " + *problem;
+        if (auto problem = check_stored_vec3(kLightTable[1], glm::dvec3(l.attenuation), true)) return name + "attenuation: " + *problem;
+        if (!(l.attenuation.x >= kMinConstantAttenuation)) {
+            return name + "attenuation: k_c (component [0]) must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) stays finite, got " +
+                   format_exact(l.attenuation.x);
+        }
+        if (auto problem = check_stored(kLightTable[2], l.inner_deg, true)) return name + "inner_deg: " + *problem;
+        if (auto problem = check_stored(kLightTable[3], l.outer_deg, true)) return name + "outer_deg: " + *problem;
+        if (l.inner_deg > l.outer_deg) {
+            return name + "inner_deg: must be at most outer_deg (" + format_exact(l.outer_deg) + "), got " +
+                   format_exact(l.inner_deg);
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<std::string> validate(const Scene& scene) {
+    for (const ParamSpec& spec : kTable) {
+        const glm::dvec3 value = get_param(scene, spec.id);
+        const bool as_float = stored_as_float(spec.id);
+        auto problem = is_vector(spec.kind) ? check_stored_vec3(spec, value, as_float) : check_stored(spec, value.x, as_float);
+        if (problem) return std::string(spec.key) + ": " + *problem;
+    }
+    if (auto problem = check_model_matrix(model_matrix(scene.transform))) return "view.model: " + *problem;
+    if (auto problem = validate_lights(scene.lights)) return *problem;
+    return std::nullopt;
+}
+
+}  // namespace phonglab

@@ -1,0 +1,469 @@
+#include "renderer/reference/reference_renderer.hpp"
+
+#include "core/scene/camera.hpp"
+#include "core/imaging/image_compare.hpp"
+#include "renderer/reference/phong_reference.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+#include <limits>
+#include <optional>
+
+namespace phonglab {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Ray {
+    glm::dvec3 origin;
+    glm::dvec3 direction;  // world space, unit length
+};
+
+struct Hit {
+    double t = kInfinity;
+    glm::dvec3 position{0.0};  // world space
+    glm::dvec3 normal{0.0};    // world space, not normalised
+    glm::dvec2 uv{0.0};        // texture coordinates
+};
+
+double srgb_decode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+
+}  // namespace
+
+glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv) {
+    // GL_LINEAR on the base level with GL_REPEAT, texels decoded from sRGB before filtering;
+    // GL's row t = 0 is the image's last row.
+    const auto wrap = [](int i, int n) { return ((i % n) + n) % n; };
+    const double x = uv.x * image.width - 0.5, y = uv.y * image.height - 0.5;
+    const int x0 = static_cast<int>(std::floor(x)), y0 = static_cast<int>(std::floor(y));
+    const double fx = x - x0, fy = y - y0;
+    const auto texel = [&](int i, int j) {
+        const std::uint8_t* p = &image.pixels[(std::size_t(image.height - 1 - wrap(j, image.height)) * std::size_t(image.width) +
+                                                std::size_t(wrap(i, image.width))) * 4];
+        return glm::dvec3(srgb_decode(p[0] / 255.0), srgb_decode(p[1] / 255.0), srgb_decode(p[2] / 255.0));
+    };
+    return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
+           fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
+}
+
+namespace {
+
+// Shared by both geometries: camera rays through pixel centres, shading of a hit.
+class PixelSetup {
+public:
+    PixelSetup(const Scene& scene, int width, int height, const Image* texture)
+        : scene_(scene), texture_(scene.material.diffuse_texture.empty() ? nullptr : texture), width_(width),
+          height_(height), eye_(eye_position(scene.camera)),
+          view_projection_(projection_matrix(scene.camera, double(width) / double(height)) *
+                           view_matrix(scene.camera)),
+          inverse_view_projection_(glm::inverse(view_projection_)) {}
+
+    Ray ray(int x, int y) const { return ray_at(x + 0.5, y + 0.5); }
+    // Through any point of the picture (pixel units, y down).
+    Ray ray_at(double px, double py) const {
+        const double ndc_x = px / width_ * 2.0 - 1.0;
+        const double ndc_y = 1.0 - py / height_ * 2.0;
+        const glm::dvec4 far_point = inverse_view_projection_ * glm::dvec4(ndc_x, ndc_y, 1.0, 1.0);
+        return {eye_, glm::normalize(glm::dvec3(far_point) / far_point.w - eye_)};
+    }
+
+    // Pixel coordinates (x right, y down) of a world point, or nothing behind the near plane.
+    std::optional<glm::dvec2> project(const glm::dvec3& world) const {
+        const glm::dvec4 clip = view_projection_ * glm::dvec4(world, 1.0);
+        if (clip.w <= scene_.camera.near_plane) return std::nullopt;
+        return glm::dvec2((clip.x / clip.w + 1.0) * 0.5 * width_,
+                          (1.0 - clip.y / clip.w) * 0.5 * height_);
+    }
+
+    bool in_depth_range(const Ray& ray, double t) const {
+        // Depth along the view axis, as the GL clip planes test it.
+        const glm::dvec3 forward = glm::normalize(scene_.camera.target - eye_);
+        const double depth = t * glm::dot(ray.direction, forward);
+        return depth >= scene_.camera.near_plane && depth <= scene_.camera.far_plane;
+    }
+
+    // The model at a point, with the scene's specular model, or always Phong's for the truth;
+    // the texture (when there is one) at uv multiplies m_d (and m_a with texture_ambient).
+    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth, const glm::dvec2& uv) const {
+        const SpecularModel model = truth ? SpecularModel::Phong : scene_.quality.specular;
+        Material m = scene_.material;
+        if (texture_) {
+            const glm::dvec3 texel = sample_texture(*texture_, uv);
+            m.diffuse = glm::vec3(glm::dvec3(m.diffuse) * texel);
+            if (m.texture_ambient) m.ambient = glm::vec3(glm::dvec3(m.ambient) * texel);
+        }
+        return shade_lights<double>(m, scene_.lights, position, normal, eye_ - position, model).sum(scene_.terms);
+    }
+    glm::dvec3 shade_hit(const Hit& hit, bool truth) const { return shade_at(hit.position, hit.normal, truth, hit.uv); }
+
+    // Gouraud with a texture: the part of a vertex's colour the texture multiplies, and the rest.
+    std::pair<glm::dvec3, glm::dvec3> vertex_parts(const glm::dvec3& position, const glm::dvec3& normal) const {
+        const auto raw = [&](const Material& m) {
+            const PhongTerms<double> t =
+                shade_lights<double>(m, scene_.lights, position, normal, eye_ - position, scene_.quality.specular);
+            const TermSwitches& on = scene_.terms;
+            return (on.diffuse ? t.diffuse : glm::dvec3(0.0)) + (on.specular ? t.specular : glm::dvec3(0.0)) +
+                   (on.ambient ? t.ambient : glm::dvec3(0.0)) + (on.emissive ? t.emissive : glm::dvec3(0.0));
+        };
+        Material textured = scene_.material, plain = scene_.material;
+        textured.specular = textured.emissive = glm::vec3(0.0f);
+        if (!textured.texture_ambient) textured.ambient = glm::vec3(0.0f);
+        plain.diffuse = glm::vec3(0.0f);
+        if (plain.texture_ambient) plain.ambient = glm::vec3(0.0f);
+        return {raw(textured), raw(plain)};
+    }
+    const Image* texture() const { return texture_; }
+
+    const glm::dvec3& eye() const { return eye_; }
+
+private:
+    const Scene& scene_;
+    const Image* texture_;
+    int width_;
+    int height_;
+    glm::dvec3 eye_;
+    glm::dmat4 view_projection_;
+    glm::dmat4 inverse_view_projection_;
+};
+
+// Möller–Trumbore; returns t and the barycentric weights of b and c.
+std::optional<glm::dvec3> intersect_triangle(const Ray& ray, const glm::dvec3& a,
+                                             const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 ab = b - a;
+    const glm::dvec3 ac = c - a;
+    const glm::dvec3 p = glm::cross(ray.direction, ac);
+    const double det = glm::dot(ab, p);
+    if (std::abs(det) < 1e-300) return std::nullopt;
+    const double inv_det = 1.0 / det;
+    const glm::dvec3 s = ray.origin - a;
+    const double u = glm::dot(s, p) * inv_det;
+    if (u < 0.0 || u > 1.0) return std::nullopt;
+    const glm::dvec3 q = glm::cross(s, ab);
+    const double v = glm::dot(ray.direction, q) * inv_det;
+    if (v < 0.0 || u + v > 1.0) return std::nullopt;
+    const double t = glm::dot(ac, q) * inv_det;
+    if (t <= 0.0) return std::nullopt;
+    return glm::dvec3(t, u, v);
+}
+
+// The distance in pixels from p to the nearest of the triangle's three edge lines.
+double distance_to_edges(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+    double nearest = kInfinity;
+    const glm::dvec2 corners[3] = {a, b, c};
+    for (int e = 0; e < 3; ++e) {
+        const glm::dvec2 from = corners[e], edge = corners[(e + 1) % 3] - from;
+        const double length = glm::length(edge);
+        if (length > 0.0) nearest = std::min(nearest, std::abs(edge.x * (p.y - from.y) - edge.y * (p.x - from.x)) / length);
+    }
+    return nearest;
+}
+
+void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
+                           std::vector<double>& nearest, const CustomMesh* custom) {
+    Mesh built;
+    if (!custom) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
+    const Mesh& mesh = custom ? custom->mesh : built;
+    const glm::dmat4 model = model_matrix(scene.transform);
+    const glm::dmat3 normals = normal_matrix(model);
+
+    std::vector<glm::dvec3> world(mesh.vertices.size());
+    std::vector<glm::dvec3> world_normal(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
+        world_normal[i] = normals * glm::dvec3(mesh.vertices[i].normal);
+    }
+    // Gouraud: the model at the vertices, its colour interpolated as the GPU interpolates.
+    const ShadingFrequency frequency = scene.quality.frequency;
+    std::vector<glm::dvec3> vertex_colour, vertex_textured;
+    if (frequency == ShadingFrequency::Vertex) {
+        vertex_colour.resize(world.size());
+        if (setup.texture()) vertex_textured.resize(world.size());
+        for (std::size_t i = 0; i < world.size(); ++i) {
+            if (setup.texture()) {
+                std::tie(vertex_textured[i], vertex_colour[i]) = setup.vertex_parts(world[i], world_normal[i]);
+            } else {
+                vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false, glm::dvec2(0.0));
+            }
+        }
+    }
+
+    for (std::size_t tri = 0; tri + 2 < mesh.indices.size(); tri += 3) {
+        const std::uint32_t ia = mesh.indices[tri], ib = mesh.indices[tri + 1],
+                            ic = mesh.indices[tri + 2];
+        // Screen bounding box of the triangle, one pixel of margin; whole image if it crosses
+        // the near plane.
+        int x0 = 0, y0 = 0, x1 = out.width - 1, y1 = out.height - 1;
+        const auto pa = setup.project(world[ia]), pb = setup.project(world[ib]),
+                   pc = setup.project(world[ic]);
+        if (pa && pb && pc) {
+            const glm::dvec2 lo = glm::min(*pa, glm::min(*pb, *pc));
+            const glm::dvec2 hi = glm::max(*pa, glm::max(*pb, *pc));
+            x0 = std::max(x0, static_cast<int>(std::floor(lo.x)) - 1);
+            y0 = std::max(y0, static_cast<int>(std::floor(lo.y)) - 1);
+            x1 = std::min(x1, static_cast<int>(std::ceil(hi.x)) + 1);
+            y1 = std::min(y1, static_cast<int>(std::ceil(hi.y)) + 1);
+        }
+        for (int y = y0; y <= y1; ++y) {
+            for (int x = x0; x <= x1; ++x) {
+                const Ray ray = setup.ray(x, y);
+                const auto hit = intersect_triangle(ray, world[ia], world[ib], world[ic]);
+                const std::size_t i = out.index(x, y);
+                if (!hit || hit->x >= nearest[i] || !setup.in_depth_range(ray, hit->x)) continue;
+                nearest[i] = hit->x;
+                if (frequency == ShadingFrequency::Flat && pa && pb && pc) {
+                    out.on_edge[i] = distance_to_edges(glm::dvec2(x + 0.5, y + 0.5), *pa, *pb, *pc) < 0.01;
+                }
+                const double wb = hit->y, wc = hit->z, wa = 1.0 - wb - wc;
+                Hit h;
+                h.t = hit->x;
+                h.position = wa * world[ia] + wb * world[ib] + wc * world[ic];
+                h.uv = wa * glm::dvec2(mesh.vertices[ia].uv) + wb * glm::dvec2(mesh.vertices[ib].uv) +
+                       wc * glm::dvec2(mesh.vertices[ic].uv);
+                if (frequency == ShadingFrequency::Vertex) {
+                    out.linear[i] = wa * vertex_colour[ia] + wb * vertex_colour[ib] + wc * vertex_colour[ic];
+                    if (setup.texture()) {
+                        const glm::dvec3 textured = wa * vertex_textured[ia] + wb * vertex_textured[ib] + wc * vertex_textured[ic];
+                        out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*setup.texture(), h.uv) * textured, 0.0, 65504.0);
+                    }
+                } else {
+                    h.normal = frequency == ShadingFrequency::Flat
+                                   ? glm::cross(world[ib] - world[ia], world[ic] - world[ia])
+                                   : wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
+                    out.linear[i] = setup.shade_hit(h, false);
+                }
+                out.covered[i] = 1;
+            }
+        }
+    }
+}
+
+// Exact shapes, intersected in object space. `direction` need not be unit length; t is in
+// units of it, so the world hit is model * (origin + t direction) for the same t.
+struct ObjectHit {
+    double t;
+    glm::dvec3 position;
+    glm::dvec3 normal;
+};
+
+std::optional<ObjectHit> intersect_sphere(const glm::dvec3& o, const glm::dvec3& d) {
+    const double a = glm::dot(d, d);
+    const double half_b = glm::dot(o, d);
+    const double c = glm::dot(o, o) - kSphereRadius * kSphereRadius;
+    const double discriminant = half_b * half_b - a * c;
+    if (discriminant < 0.0) return std::nullopt;
+    const double root = std::sqrt(discriminant);
+    // Numerically stable pair of roots.
+    const double q = -(half_b + std::copysign(root, half_b));
+    double t0 = q / a, t1 = c / q;
+    if (t0 > t1) std::swap(t0, t1);
+    const double t = t0 > 0.0 ? t0 : t1;
+    if (!(t > 0.0)) return std::nullopt;
+    const glm::dvec3 p = o + t * d;
+    return ObjectHit{t, p, p / kSphereRadius};
+}
+
+std::optional<ObjectHit> intersect_box(const glm::dvec3& o, const glm::dvec3& d, double h,
+                                       bool flat) {
+    double t_near = -kInfinity, t_far = kInfinity;
+    int axis_near = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (flat && axis == 2) continue;
+        if (d[axis] == 0.0) {
+            if (std::abs(o[axis]) > h) return std::nullopt;
+            continue;
+        }
+        double ta = (-h - o[axis]) / d[axis], tb = (h - o[axis]) / d[axis];
+        if (ta > tb) std::swap(ta, tb);
+        if (ta > t_near) {
+            t_near = ta;
+            axis_near = axis;
+        }
+        t_far = std::min(t_far, tb);
+    }
+    if (flat) {
+        // The plane z = 0 within the square: one intersection, normal +z whichever side.
+        if (d.z == 0.0) return std::nullopt;
+        const double t = -o.z / d.z;
+        if (!(t > 0.0) || t < t_near || t > t_far) return std::nullopt;
+        return ObjectHit{t, o + t * d, glm::dvec3(0.0, 0.0, 1.0)};
+    }
+    if (t_near > t_far || t_far <= 0.0 || t_near <= 0.0) return std::nullopt;
+    glm::dvec3 normal(0.0);
+    normal[axis_near] = d[axis_near] > 0.0 ? -1.0 : 1.0;
+    return ObjectHit{t_near, o + t_near * d, normal};
+}
+
+double torus_distance(const glm::dvec3& p) {
+    const double ring = std::sqrt(p.x * p.x + p.y * p.y) - kTorusRingRadius;
+    return std::sqrt(ring * ring + p.z * p.z) - kTorusTubeRadius;
+}
+
+std::optional<ObjectHit> intersect_torus(const glm::dvec3& o, const glm::dvec3& d_raw) {
+    // Sphere tracing of the exact signed distance, in object space with a unit direction,
+    // started where the ray enters the bounding sphere.
+    const double scale = glm::length(d_raw);
+    const glm::dvec3 d = d_raw / scale;
+    const double bound = kTorusRingRadius + kTorusTubeRadius;
+    const double half_b = glm::dot(o, d);
+    const double c = glm::dot(o, o) - bound * bound;
+    const double discriminant = half_b * half_b - c;
+    if (discriminant < 0.0) return std::nullopt;
+    const double t_exit = -half_b + std::sqrt(discriminant);
+    double t = std::max(0.0, -half_b - std::sqrt(discriminant));
+    for (int step = 0; step < 2000 && t <= t_exit; ++step) {
+        const double distance = torus_distance(o + t * d);
+        if (distance < 1e-13) {
+            const glm::dvec3 p = o + t * d;
+            const glm::dvec3 ring_point =
+                kTorusRingRadius * glm::normalize(glm::dvec3(p.x, p.y, 0.0));
+            return ObjectHit{t / scale, p, glm::normalize(p - ring_point)};
+        }
+        t += distance;
+    }
+    return std::nullopt;
+}
+
+// The exact shape along one ray: the shaded colour, or nothing for a miss.
+class AnalyticCaster {
+public:
+    AnalyticCaster(const Scene& scene, const PixelSetup& setup)
+        : scene_(scene), setup_(setup), model_(model_matrix(scene.transform)), inverse_model_(glm::inverse(model_)),
+          normals_(normal_matrix(model_)), origin_(glm::dvec3(inverse_model_ * glm::dvec4(setup.eye(), 1.0))) {}
+
+    std::optional<glm::dvec3> cast(const Ray& ray, bool truth) const {
+        const glm::dvec3 direction = glm::dvec3(inverse_model_ * glm::dvec4(ray.direction, 0.0));
+        std::optional<ObjectHit> hit;
+        switch (scene_.shape) {
+            case Shape::Sphere: hit = intersect_sphere(origin_, direction); break;
+            case Shape::Cube: hit = intersect_box(origin_, direction, kCubeHalfExtent, false); break;
+            case Shape::Plane: hit = intersect_box(origin_, direction, kPlaneHalfExtent, true); break;
+            case Shape::Torus: hit = intersect_torus(origin_, direction); break;
+            case Shape::Teapot: break;  // no exact form: render_reference uses the triangles
+        }
+        if (!hit || !setup_.in_depth_range(ray, hit->t)) return std::nullopt;
+        Hit h;
+        h.t = hit->t;
+        h.position = glm::dvec3(model_ * glm::dvec4(hit->position, 1.0));
+        h.normal = normals_ * hit->normal;
+        if (scene_.shape == Shape::Sphere) {  // the mesh's sphere mapping (mesh.hpp)
+            const glm::dvec3& p = hit->position;
+            const double pi = 3.14159265358979323846;
+            h.uv = glm::dvec2(0.5 + std::atan2(p.x, p.z) / (2 * pi), 0.5 + std::asin(std::clamp(p.y, -1.0, 1.0)) / pi);
+        }
+        return setup_.shade_hit(h, truth);
+    }
+
+private:
+    const Scene& scene_;
+    const PixelSetup& setup_;
+    glm::dmat4 model_, inverse_model_;
+    glm::dmat3 normals_;
+    glm::dvec3 origin_;
+};
+
+void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out, bool truth) {
+    const AnalyticCaster caster(scene, setup);
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            const auto colour = caster.cast(setup.ray(x, y), truth);
+            if (!colour) continue;
+            const std::size_t i = out.index(x, y);
+            out.linear[i] = *colour;
+            out.covered[i] = 1;
+        }
+    }
+}
+
+}  // namespace
+
+ReferenceImage render_reference(const Scene& scene, int width, int height,
+                                ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture) {
+    if (auto problem = check_model_matrix(model_matrix(scene.transform))) {
+        throw std::invalid_argument("render_reference: " + *problem);
+    }
+    ReferenceImage out;
+    out.width = width;
+    out.height = height;
+    const std::size_t count = static_cast<std::size_t>(width) * height;
+    out.linear.assign(count, glm::dvec3(scene.background));
+    out.covered.assign(count, 0);
+    out.on_edge.assign(count, 0);
+    const PixelSetup setup(scene, width, height, texture);
+    // A shape with no exact form (the teapot) is its own ground truth: its triangles.
+    // The exact sphere mode draws the analytic sphere: its "same triangles" are the exact shape,
+    // shaded with the scene's specular model.
+    const bool exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere && !custom;
+    if (exact_sphere) {
+        render_analytic(scene, setup, out, geometry == ReferenceGeometry::Analytic);
+    } else if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape) ||
+               (setup.texture() && scene.shape != Shape::Sphere)) {
+        // (Textured, only the sphere's mapping has a closed form: the others use their triangles'.)
+        std::vector<double> nearest(count, kInfinity);
+        render_same_triangles(scene, setup, out, nearest, custom);
+    } else {
+        render_analytic(scene, setup, out, true);
+    }
+    return out;
+}
+
+std::vector<PixelRegion> reference_regions(const ReferenceImage& reference) {
+    std::vector<PixelRegion> regions = classify_regions(reference.width, reference.height, reference.covered);
+    for (std::size_t i = 0; i < regions.size() && i < reference.on_edge.size(); ++i) {
+        if (reference.on_edge[i] && regions[i] == PixelRegion::Interior) regions[i] = PixelRegion::Silhouette;
+    }
+    return regions;
+}
+
+Image encode_truth_with_smooth_edges(const Scene& scene, const ReferenceImage& truth, int samples_per_axis) {
+    Image image = encode_reference(truth, scene.output);
+    if (samples_per_axis <= 1 || !has_analytic_form(scene.shape)) return image;
+    const PixelSetup setup(scene, truth.width, truth.height, nullptr);  // (the bench: untextured)
+    const AnalyticCaster caster(scene, setup);
+    const std::vector<PixelRegion> regions = classify_regions(truth.width, truth.height, truth.covered);
+    const glm::dvec3 background = map_output(glm::dvec3(scene.background), scene.output);
+    const int n = samples_per_axis;
+    for (int y = 0; y < truth.height; ++y) {
+        for (int x = 0; x < truth.width; ++x) {
+            if (regions[truth.index(x, y)] != PixelRegion::Silhouette) continue;
+            // The mean of n x n stratified samples of the output-mapped colour, as a
+            // multisample resolve averages the stored (mapped) samples.
+            glm::dvec3 sum(0.0);
+            for (int sy = 0; sy < n; ++sy) {
+                for (int sx = 0; sx < n; ++sx) {
+                    const auto c = caster.cast(setup.ray_at(x + (sx + 0.5) / n, y + (sy + 0.5) / n), true);
+                    sum += c ? map_output(*c, scene.output) : background;
+                }
+            }
+            const glm::dvec3 mean = sum / double(n * n);
+            std::uint8_t* px = image.at(x, y);
+            px[0] = quantize_unorm8(mean.x);
+            px[1] = quantize_unorm8(mean.y);
+            px[2] = quantize_unorm8(mean.z);
+        }
+    }
+    return image;
+}
+
+Image encode_reference(const ReferenceImage& reference, const OutputSettings& output) {
+    Image image(reference.width, reference.height);
+    for (int y = 0; y < reference.height; ++y) {
+        for (int x = 0; x < reference.width; ++x) {
+            const glm::dvec3 c = map_output(reference.linear[reference.index(x, y)], output);
+            std::uint8_t* px = image.at(x, y);
+            px[0] = quantize_unorm8(c.x);
+            px[1] = quantize_unorm8(c.y);
+            px[2] = quantize_unorm8(c.z);
+            px[3] = 255;
+        }
+    }
+    return image;
+}
+
+}  // namespace phonglab

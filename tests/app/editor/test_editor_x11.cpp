@@ -1,0 +1,458 @@
+// The editor end to end, in a real window under Xvfb, driven by real X input events (xdotool):
+// open a preset, screenshot (F12), drag the s_d intensity slider, screenshot again, check the
+// lit region got brighter, quit with Ctrl+Q, answer the unsaved-changes question with D
+// (discard) and check the process exits 0. Also: the editor's screenshot is the very picture
+// `phonglab render` writes, and `phonglab edit` with no display says so.
+//
+// Needs Xvfb and xdotool (scripts/install-deps.sh installs them). Without them the tests skip
+// with a message, except under CI (CI=true), where they fail.
+#include "core/imaging/png_io.hpp"
+#include "tests/support/x11_child.hpp"
+
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <utility>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace phonglab {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using testing::Child;
+using testing::on_path;
+using testing::read_text;
+using testing::wait_until;
+
+class EditorX11 : public ::testing::Test {
+protected:
+    void SetUp() override {
+        REQUIRE_X11_TOOLS();
+        const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
+        fs::create_directories(base ? base : "/tmp");
+        std::string pattern = (fs::path(base ? base : "/tmp") / "editor-x11-XXXXXX").string();
+        dir_ = mkdtemp(pattern.data());
+        // A display number no server holds (no lock file), different per process; if the
+        // server still cannot start (a race with another test), try the next one.
+        for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) {
+            const int number = 100 + int((getpid() * 7 + attempt * 13) % 800);
+            if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
+            const std::string candidate = ":" + std::to_string(number);
+            xvfb_ = Child::spawn({"Xvfb", candidate, "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
+                                 {}, dir_ / "xvfb.log", dir_);
+            env_ = {"DISPLAY=" + candidate, "XDG_CONFIG_HOME=" + (dir_ / "config").string(),
+                    "XDG_DATA_HOME=" + (dir_ / "data").string(), "XDG_STATE_HOME=" + (dir_ / "state").string()};
+            if (wait_until([&] { return xvfb_.running() && xdotool({"getmouselocation"}) == 0; }, 10s)) {
+                display_ = candidate;
+            }
+        }
+        ASSERT_FALSE(display_.empty()) << "Xvfb did not start: " << read_text(dir_ / "xvfb.log");
+    }
+    void TearDown() override {
+        if (!HasFailure() && !dir_.empty()) fs::remove_all(dir_);
+    }
+
+    int xdotool(const std::vector<std::string>& args) {
+        std::vector<std::string> argv{"xdotool"};
+        argv.insert(argv.end(), args.begin(), args.end());
+        Child c = Child::spawn(argv, env_, dir_ / "xdotool.log", dir_);
+        return c.wait_for(10s);
+    }
+
+    // The item log the editor writes with --widget-rects: name -> centre.
+    std::optional<std::pair<int, int>> widget(const std::string& name) {
+        std::istringstream in(read_text(dir_ / "rects.txt"));
+        std::string line;
+        while (std::getline(in, line)) {
+            std::istringstream words(line);
+            std::string key;
+            float x0, y0, x1, y1;
+            // Names may contain spaces: the four numbers are the last words.
+            const auto last = line.rfind(' ', line.rfind(' ', line.rfind(' ', line.rfind(' ') - 1) - 1) - 1);
+            key = line.substr(0, last);
+            std::istringstream numbers(line.substr(last));
+            if (key == name && (numbers >> x0 >> y0 >> x1 >> y1)) {
+                return std::pair{int((x0 + x1) / 2), int((y0 + y1) / 2)};
+            }
+        }
+        return std::nullopt;
+    }
+
+    fs::path dir_;
+    std::string display_;
+    std::vector<std::string> env_;
+    Child xvfb_;
+};
+
+// Mean of the pixels that are not background (the shape), over RGB.
+double shape_mean(const Image& image) {
+    const std::uint8_t* bg = image.at(0, 0);
+    double sum = 0;
+    std::size_t count = 0;
+    for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            if (p[0] == bg[0] && p[1] == bg[1] && p[2] == bg[2]) continue;
+            sum += p[0] + p[1] + p[2];
+            ++count;
+        }
+    }
+    return count ? sum / (3.0 * double(count)) : 0.0;
+}
+
+TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
+    const fs::path preset = fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", preset.string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return widget("Light/s_d diffuse/intensity").has_value(); }, 20s))
+        << "the editor never drew its light panel:\n" << read_text(dir_ / "editor.log");
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
+
+    const fs::path shot = dir_ / "phonglab-screenshot.png";
+    // Focus and F12: the first screenshot.
+    const auto [px, py] = *widget("Preview/preview");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py)}), 0);
+    ASSERT_EQ(xdotool({"key", "F12"}), 0);
+    ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << read_text(dir_ / "editor.log");
+    const Image before = read_png(shot);
+    fs::remove(shot);
+
+    // The same picture `phonglab render` writes for the same preset, size and camera.
+    Child render = Child::spawn({PHONGLAB_EXE, "render", preset.string(), "-o", (dir_ / "render.png").string()},
+                                env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    EXPECT_EQ(read_png(dir_ / "render.png"), before) << "editor screenshot differs from render";
+
+    // Lower s_d first is impossible from 1.0 to the left edge?  No: drag the intensity slider of
+    // s_d to the right, from x1.0 towards x4: the diffuse term grows.
+    const auto [ix, iy] = *widget("Light/s_d diffuse/intensity");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(ix), std::to_string(iy)}), 0);
+    ASSERT_EQ(xdotool({"mousedown", "1"}), 0);
+    for (int step = 1; step <= 5; ++step) {
+        ASSERT_EQ(xdotool({"mousemove", std::to_string(ix + 12 * step), std::to_string(iy)}), 0);
+    }
+    ASSERT_EQ(xdotool({"mouseup", "1"}), 0);
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py)}), 0);
+    ASSERT_EQ(xdotool({"key", "F12"}), 0);
+    ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << read_text(dir_ / "editor.log");
+    const Image after = read_png(shot);
+    EXPECT_GT(shape_mean(after), shape_mean(before) + 5.0)
+        << "raising s_d must brighten the lit shape: before " << shape_mean(before) << ", after "
+        << shape_mean(after);
+
+    // Quit: the scene is dirty, so the editor asks; D discards, the process exits 0.
+    ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
+    EXPECT_EQ(editor.wait_for(1500ms), -1) << "quit without asking about unsaved changes";
+    ASSERT_TRUE(wait_until([&] { return widget("Unsaved changes/discard").has_value(); }, 10s));
+    ASSERT_EQ(xdotool({"key", "d"}), 0);
+    EXPECT_EQ(editor.wait_for(15s), 0) << read_text(dir_ / "editor.log");
+    // Window size and panel layout persist in the user's config folder.
+    EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/window.json"));
+    EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/imgui.ini"));
+}
+
+TEST_F(EditorX11, ScriptEditsSavesAndUndoes) {
+    std::ofstream(dir_ / "script.txt") << "# a demo script\n"
+                                          "set material.shininess 64\n"
+                                          "set light.diffuse 2 1 0.5\n"
+                                          "wait 2\n"
+                                          "undo\n"
+                                          "save " << (dir_ / "saved.json").string() << "\n"
+                                          "wait 2\n"
+                                          "quit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    // Saved, so quit does not ask: the editor exits by itself.
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const std::string saved = read_text(dir_ / "saved.json");
+    EXPECT_NE(saved.find("\"shininess\": 64"), std::string::npos) << saved;
+    // Each script line runs in its own frame, so each set is its own undo step: undo took back
+    // only the light change.
+    EXPECT_EQ(saved.find("\"diffuse\": [2, 1, 0.5]"), std::string::npos) << saved;
+}
+
+TEST_F(EditorX11, AnObjFileShowsInThePreviewAsRenderDrawsIt) {
+    const fs::path obj = fs::path(PHONGLAB_SOURCE_DIR) / "tests/core/geometry/fixtures/tetrahedron.obj";
+    std::ofstream(dir_ / "script.txt") << "obj " << obj.string() << "\nwait 2\nscreenshot shot.png 64x64\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    Child render = Child::spawn({PHONGLAB_EXE, "render", (fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json").string(),
+                                 "--obj", obj.string(), "--size", "64x64", "-o", "render.png"},
+                                env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    EXPECT_EQ(read_png(dir_ / "shot.png"), read_png(dir_ / "render.png"));
+}
+
+TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
+    // Shininess only changes the highlight (upper left, towards the light): the heat map must
+    // light up there and stay black on the background and on the far, dark side.
+    std::ofstream(dir_ / "script.txt") << "wait 3\npin-a\nset material.shininess 128\ncompare diff\nwait 3\n"
+                                          "diff-shot diff.png\nwait 1\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const Image diff = read_png(dir_ / "diff.png");
+    ASSERT_GT(diff.width, 100);
+    // The picture is a square-ish preview above the legend; the sphere sits in its middle.
+    const int w = diff.width;
+    const int h = std::min(diff.height, w);  // stay above the legend
+    const auto lit = [&](int x, int y) {
+        const std::uint8_t* p = diff.at(x, y);
+        return p[0] + p[1] + p[2] > 0;
+    };
+    EXPECT_FALSE(lit(2, 2)) << "background corner";
+    EXPECT_FALSE(lit(w - 3, 2)) << "background corner";
+    int upper_left = 0, lower_right = 0;
+    for (int y = 0; y < h * 9 / 10; ++y) {
+        for (int x = 0; x < w; ++x) {
+            if (!lit(x, y)) continue;
+            if (x < w / 2 && y < h / 2) ++upper_left;
+            if (x > w / 2 && y > h / 2) ++lower_right;
+        }
+    }
+    EXPECT_GT(upper_left, 200) << "the highlight region must differ";
+    EXPECT_EQ(lower_right, 0) << "the dark side must not differ";
+}
+
+TEST_F(EditorX11, ABuiltInPresetIsNeverSavedOverAndASaveKeepsNameAndBlocks) {
+    const fs::path library = fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "library";
+    const std::string before = read_text(library / "black-plastic.json");
+    std::ofstream(dir_ / "script.txt") << "open " << (library / "black-plastic.json").string() << "\n"
+                                          "wait 2\nset material.shininess 40\nwait 2\n"
+                                          "save " << (library / "black-plastic.json").string() << "\n"
+                                          "wait 2\nsave mine.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    EXPECT_EQ(read_text(library / "black-plastic.json"), before) << "the built-in preset was written over";
+    const std::string mine = read_text(dir_ / "mine.json");
+    EXPECT_NE(mine.find("\"name\": \"black plastic\""), std::string::npos) << mine;
+    EXPECT_NE(mine.find("\"shininess\": 40"), std::string::npos) << mine;
+    EXPECT_EQ(mine.find("\"view\""), std::string::npos) << "a block the file never had was added:\n" << mine;
+}
+
+TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
+    std::ofstream(dir_ / "broken.json") << "{\"format\": \"phonglab.preset\", \"version\": 1, \"material\": 3}";
+    std::ofstream(dir_ / "script.txt") << "set material.shininess 50\nwait 2\nopen broken.json\nwait 1\n"
+                                          "compare b\nwait 2\nsave kept.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const std::string kept = read_text(dir_ / "kept.json");
+    EXPECT_NE(kept.find("\"shininess\": 50"), std::string::npos) << kept;
+    EXPECT_NE(kept.find("\"name\": \"default\""), std::string::npos) << kept;
+}
+
+// A shader variant that does not compile (the test hook of app/fault_injection.hpp breaks every
+// program with an emissive term): the editor says why once, on stderr with the driver's log and
+// the source line, keeps the preview's last picture, and goes on working when the edit is undone.
+TEST_F(EditorX11, AShaderThatDoesNotCompileKeepsThePreviewAndTheEditorRunning) {
+    std::vector<std::string> env = env_;
+    env.push_back("PHONGLAB_BREAK_SHADER=#define TERM_EMISSIVE");
+    std::ofstream(dir_ / "script.txt") << "wait 3\npin-a\nwait 1\ncompare diff\nwait 3\ndiff-shot same.png\n"
+                                          "set material.emissive 0.3 0.2 0\nwait 4\ndiff-shot broken.png\n"
+                                          "set material.emissive 0 0 0\nset material.shininess 128\nwait 4\n"
+                                          "diff-shot mended.png\nsave kept.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env,
+                                dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const std::string log = read_text(dir_ / "editor.log");
+    const std::string failed = "].frag: compilation failed\n";
+    ASSERT_NE(log.find(failed), std::string::npos) << log;
+    EXPECT_EQ(log.find(failed), log.rfind(failed)) << "reported more than once:\n" << log;
+    EXPECT_NE(log.find(" | float phonglab_injected_fault = not_declared_on_purpose;"), std::string::npos) << log;
+    // The diff of B against A pinned before the edit: the same while the variant was broken (B
+    // kept its picture), another once the emissive term was gone and shininess moved.
+    const Image same = read_png(dir_ / "same.png");
+    EXPECT_TRUE(read_png(dir_ / "broken.png") == same) << "the preview changed while its program did not build";
+    EXPECT_FALSE(read_png(dir_ / "mended.png") == same) << "the preview stopped following edits";
+    EXPECT_NE(read_text(dir_ / "kept.json").find("\"shininess\": 128"), std::string::npos);
+}
+
+// A texture file that does not load (corrupt): the editor goes on, draws the plain colour, and
+// keeps the scene as the preset gave it (the texture's name included), so a save loses nothing.
+TEST_F(EditorX11, ACorruptTextureLeavesThePlainColourAndTheSceneAsItWas) {
+    std::ofstream(dir_ / "corrupt.png") << "\x89PNG\r\n\x1a\n but nothing after the signature";
+    std::string textured = read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json");
+    const std::string anchor = "\"shininess\": 32";
+    ASSERT_NE(textured.find(anchor), std::string::npos);
+    textured.replace(textured.find(anchor), anchor.size(), anchor + ", \"diffuse_texture\": \"corrupt.png\"");
+    std::ofstream(dir_ / "textured.json") << textured;
+    std::ofstream(dir_ / "script.txt") << "open textured.json\nwait 3\nscreenshot shot.png 96x96\nwait 2\n"
+                                          "save kept.json\nwait 2\nquit\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env_,
+                                dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    // The plain colour: what `render` draws of the preset without a texture.
+    Child render = Child::spawn({PHONGLAB_EXE, "render", (fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json").string(),
+                                 "--size", "96x96", "-o", (dir_ / "plain.png").string()},
+                                env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    EXPECT_TRUE(read_png(dir_ / "shot.png") == read_png(dir_ / "plain.png"));
+    EXPECT_NE(read_text(dir_ / "kept.json").find("\"diffuse_texture\": \"corrupt.png\""), std::string::npos)
+        << read_text(dir_ / "kept.json");
+    // The command line refuses it outright.
+    Child refused = Child::spawn({PHONGLAB_EXE, "render", (dir_ / "textured.json").string(), "-o", (dir_ / "no.png").string()},
+                                 env_, dir_ / "refused.log", dir_);
+    EXPECT_EQ(refused.wait_for(30s), 2);
+    EXPECT_NE(read_text(dir_ / "refused.log").find("corrupt.png: not an image stb_image can read"), std::string::npos)
+        << read_text(dir_ / "refused.log");
+    EXPECT_FALSE(fs::exists(dir_ / "no.png"));
+}
+
+TEST_F(EditorX11, ThePictureDiffFollowsEditsMadeInAnotherMode) {
+    std::ofstream(dir_ / "script.txt") << "wait 2\nscreenshot a.png 200x150\nwait 2\nload-a a.png\nwait 1\n"
+                                          "compare diff\nset material.diffuse 0.5 0.5 0.5\nwait 3\ndiff-shot d1.png\n"
+                                          "compare split\nset material.diffuse 0.1 0.1 0.1\nwait 3\n"
+                                          "compare diff\nwait 3\ndiff-shot d2.png\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    EXPECT_FALSE(read_png(dir_ / "d1.png") == read_png(dir_ / "d2.png")) << "the diff went stale";
+}
+
+TEST_F(EditorX11, ScriptNumbersAreCheckedBeforeTheWindowOpens) {
+    for (const char* line : {"wait 99999999999", "wait 2.5", "terms 1 1 1 x", "time-preview 0"}) {
+        std::ofstream(dir_ / "bad.txt") << line << "\n";
+        Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},
+                                    env_, dir_ / "editor.log", dir_);
+        EXPECT_EQ(editor.wait_for(20s), 2) << line << ": " << read_text(dir_ / "editor.log");
+        EXPECT_NE(read_text(dir_ / "editor.log").find("bad.txt:1: usage:"), std::string::npos) << read_text(dir_ / "editor.log");
+    }
+}
+
+TEST_F(EditorX11, MeasureAccuracyComparesThePreviewWithTheTruth) {
+    std::ofstream(dir_ / "script.txt") << "wait 3\nmeasure-accuracy\nwait 2\nset view.tessellation 1\nwait 2\n"
+                                          "measure-accuracy\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(60s), 0) << read_text(dir_ / "editor.log");
+    // Two lines, "... interior max M, mean X; ...": level 4 is close to the truth, level 1 far.
+    std::istringstream lines(read_text(dir_ / "editor.log"));
+    std::vector<double> means;
+    for (std::string line; std::getline(lines, line);) {
+        const auto at = line.find("interior max ");
+        if (line.rfind("measure-accuracy:", 0) != 0 || at == std::string::npos) continue;
+        means.push_back(std::stod(line.substr(line.find("mean ", at) + 5)));
+    }
+    ASSERT_EQ(means.size(), 2u) << read_text(dir_ / "editor.log");
+    EXPECT_LT(means[0], 0.3);
+    EXPECT_GT(means[1], means[0] * 5) << "a coarse sphere must measure worse";
+}
+
+TEST_F(EditorX11, TheQualityModeIsRememberedBetweenRuns) {
+    fs::create_directories(dir_ / "config" / "phonglab");
+    std::ofstream(dir_ / "config" / "phonglab" / "window.json")
+        << R"({"width": 1280, "height": 800, "quality": {"shading": "flat", "specular": "blinn", "msaa": 4}})";
+    std::ofstream(dir_ / "script.txt") << "wait 2\nscreenshot shot.png 32x32\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    phonglab::PngText text;
+    (void)read_png(dir_ / "shot.png", &text);
+    EXPECT_NE(text["phonglab.preset"].find("\"shading\": \"flat\""), std::string::npos) << text["phonglab.preset"];
+    EXPECT_NE(text["phonglab.preset"].find("\"msaa\": 4"), std::string::npos) << text["phonglab.preset"];
+    const std::string saved = read_text(dir_ / "config" / "phonglab" / "window.json");
+    EXPECT_NE(saved.find("\"specular\": \"blinn\""), std::string::npos) << saved;
+}
+
+TEST_F(EditorX11, ABadScriptLineIsAUsageErrorNamingTheLine) {
+    std::ofstream(dir_ / "bad.txt") << "wait 1\nset material.shininess high\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "bad.txt").string()},
+                                env_, dir_ / "editor.log", dir_);
+    EXPECT_EQ(editor.wait_for(20s), 2);
+    EXPECT_NE(read_text(dir_ / "editor.log").find("bad.txt:2: not a number: \"high\""), std::string::npos)
+        << read_text(dir_ / "editor.log");
+}
+
+// Every file the editor reads at start-up goes through the one opening path: a FIFO put where
+// the recovery file, the window settings or the script is must be refused at once, not waited on.
+TEST_F(EditorX11, FifosWhereItsOwnFilesBelongNeverHangTheEditor) {
+    fs::create_directories(dir_ / "state/phonglab");
+    fs::create_directories(dir_ / "config/phonglab");
+    ASSERT_EQ(::mkfifo((dir_ / "state/phonglab/recovery.json").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((dir_ / "config/phonglab/window.json").c_str(), 0600), 0);
+    ASSERT_EQ(::mkfifo((dir_ / "script-fifo").c_str(), 0600), 0);
+    Child fifo_script = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script-fifo").string()}, env_,
+                                     dir_ / "script.log", dir_);
+    EXPECT_EQ(fifo_script.wait_for(20s), 2) << read_text(dir_ / "script.log");
+    EXPECT_NE(read_text(dir_ / "script.log").find("is a FIFO (named pipe), not a regular file"), std::string::npos);
+
+    std::ofstream(dir_ / "quit.txt") << "wait 2\nscreenshot shot.png 16x16\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "quit.txt").string()}, env_,
+                                dir_ / "editor.log", dir_);
+    EXPECT_EQ(editor.wait_for(60s), 0) << read_text(dir_ / "editor.log");
+    EXPECT_TRUE(fs::exists(dir_ / "shot.png")) << read_text(dir_ / "editor.log");
+    EXPECT_TRUE(fs::is_fifo(dir_ / "state/phonglab/recovery.json")) << "the FIFO was replaced or removed";
+}
+
+TEST_F(EditorX11, AfterAKillTheNextStartRestoresTheUnsavedSceneExactly) {
+    const fs::path mine = dir_ / "mine.json";
+    fs::copy_file(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json", mine);
+    const fs::path recovery = dir_ / "state/phonglab/recovery.json";
+    const std::string edits = "set material.shininess 77\nset light.diffuse 2 1 0.5\nset material.specular 0.25 0.5 0.75\n";
+
+    // Edit, let the autosave write the recovery file, then die without a chance to clean up.
+    std::ofstream(dir_ / "crash.txt") << edits << "wait 1000000\n";
+    Child crashed = Child::spawn({PHONGLAB_EXE, "edit", mine.string(), "--script", (dir_ / "crash.txt").string()},
+                                 env_, dir_ / "crash.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return read_text(recovery).find("0.25, 0.5, 0.75") != std::string::npos; }, 20s))
+        << "no recovery file after the edits:\n" << read_text(dir_ / "crash.log") << read_text(recovery);
+    kill(crashed.pid, SIGKILL);
+    EXPECT_EQ(crashed.wait_for(5s), 128 + SIGKILL);
+    const std::string kept = read_text(recovery);
+    EXPECT_NE(kept.find("\"file\": \"" + mine.string() + "\""), std::string::npos) << kept;
+    EXPECT_NE(kept.find("\"dirty\": true"), std::string::npos) << kept;
+    EXPECT_NE(mine.string(), recovery.string());
+
+    // A scripted run that does not answer must leave the recovery file as it is. It makes the
+    // reference: the same edits, saved.
+    std::ofstream(dir_ / "reference.txt") << edits << "wait 2\nsave expected.json\nwait 2\nquit\n";
+    Child reference = Child::spawn({PHONGLAB_EXE, "edit", mine.string(), "--script", (dir_ / "reference.txt").string()},
+                                   env_, dir_ / "reference.log", dir_);
+    ASSERT_EQ(reference.wait_for(30s), 0) << read_text(dir_ / "reference.log");
+    EXPECT_EQ(read_text(recovery), kept) << "a scripted run lost or changed the recovery file";
+
+    // The next start restores it: the saved scene is the edited one, byte for byte.
+    std::ofstream(dir_ / "restore.txt") << "recovery restore\nwait 2\nsave restored.json\nwait 2\nquit\n";
+    Child restored = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "restore.txt").string()},
+                                  env_, dir_ / "restore.log", dir_);
+    ASSERT_EQ(restored.wait_for(30s), 0) << read_text(dir_ / "restore.log");
+    EXPECT_NE(read_text(dir_ / "expected.json").find("\"shininess\": 77"), std::string::npos);
+    EXPECT_EQ(read_text(dir_ / "restored.json"), read_text(dir_ / "expected.json"));
+    EXPECT_FALSE(fs::exists(recovery)) << "a clean exit must remove the recovery file";
+    EXPECT_EQ(read_text(mine), read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json"))
+        << "the user's preset was written to";
+}
+
+TEST(EditorNoDisplay, SaysSoAndExitsOne) {
+    // `phonglab edit` and plain `phonglab` (which opens the editor) alike.
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{PHONGLAB_EXE, "edit"}, std::vector<std::string>{PHONGLAB_EXE}}) {
+        const fs::path out = fs::temp_directory_path() / ("phonglab-nodisplay-" + std::to_string(getpid()));
+        Child editor = Child::spawn(args, {"DISPLAY=", "WAYLAND_DISPLAY="}, out, fs::temp_directory_path());
+        EXPECT_EQ(editor.wait_for(20s), 1) << args.size();
+        const std::string text = read_text(out);
+        fs::remove(out);
+        EXPECT_NE(text.find("phonglab edit: no display"), std::string::npos) << text;
+        EXPECT_EQ(text.find("GLFW"), std::string::npos) << "a GLFW error leaked: " << text;
+    }
+}
+
+}  // namespace
+}  // namespace phonglab

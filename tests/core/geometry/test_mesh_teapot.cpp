@@ -1,0 +1,302 @@
+#include "core/geometry/mesh_teapot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace phonglab {
+namespace {
+
+glm::dvec3 to_d(const glm::vec3& v) { return glm::dvec3{v}; }
+
+struct Counts {
+    int level;
+    int segments;
+    std::size_t vertices;
+    std::size_t triangles;
+};
+
+// 32 * (s + 1)^2 vertices, 64 * s^2 - 8 * s triangles (8 patches with a collapsed edge).
+constexpr Counts kCounts[] = {
+    {0, 2, 288, 240},
+    {1, 4, 800, 992},
+    {2, 8, 2592, 4032},
+    {3, 16, 9248, 16256},
+};
+
+const Vertex& max_by(const Mesh& mesh, double (*key)(const Vertex&)) {
+    return *std::max_element(mesh.vertices.begin(), mesh.vertices.end(),
+                             [key](const Vertex& a, const Vertex& b) { return key(a) < key(b); });
+}
+
+TEST(Teapot, SegmentsAndClamping) {
+    EXPECT_EQ(teapot_segments(0), 2);
+    EXPECT_EQ(teapot_segments(3), 16);
+    EXPECT_EQ(teapot_segments(-5), 2);
+    EXPECT_EQ(teapot_segments(kMaxTessellation), 256);
+    EXPECT_EQ(teapot_segments(99), 256);
+    const Mesh clamped = make_teapot(-1);
+    EXPECT_EQ(clamped.vertices.size(), 288U);
+    EXPECT_EQ(clamped.indices.size(), 3U * 240U);
+}
+
+TEST(Teapot, Counts) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        EXPECT_EQ(teapot_segments(c.level), c.segments);
+        EXPECT_EQ(mesh.vertices.size(), c.vertices);
+        EXPECT_EQ(mesh.indices.size(), 3 * c.triangles);
+        for (const std::uint32_t i : mesh.indices) ASSERT_LT(i, mesh.vertices.size());
+    }
+}
+
+TEST(Teapot, NormalsAreFiniteAndUnit) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        for (const Vertex& v : mesh.vertices) {
+            ASSERT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) &&
+                        std::isfinite(v.normal.z));
+            ASSERT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.position.y) &&
+                        std::isfinite(v.position.z));
+            ASSERT_NEAR(glm::length(to_d(v.normal)), 1.0, 1e-6);
+        }
+    }
+}
+
+// Every triangle has non-zero area and winds counter-clockwise around its vertex normals
+// (the same criterion as the built-in shapes' test), and for nearly all no vertex normal
+// faces away from the triangle.
+TEST(Teapot, WindingAgreesWithNormals) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        std::size_t rough = 0;
+        for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+            const Vertex& a = mesh.vertices[mesh.indices[t]];
+            const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+            const Vertex& d = mesh.vertices[mesh.indices[t + 2]];
+            const glm::dvec3 face = glm::cross(to_d(b.position) - to_d(a.position),
+                                               to_d(d.position) - to_d(a.position));
+            ASSERT_GT(glm::length(face), 0.0) << "zero-area triangle " << t / 3;
+            const glm::dvec3 normal = to_d(a.normal) + to_d(b.normal) + to_d(d.normal);
+            ASSERT_GT(glm::dot(face, normal), 0.0) << "triangle " << t / 3 << " winds inwards";
+            const glm::dvec3 f = glm::normalize(face);
+            for (const Vertex* v : {&a, &b, &d}) {
+                if (glm::dot(f, to_d(v->normal)) < 0.0) {
+                    ++rough;
+                    break;
+                }
+            }
+        }
+        // Levels 0 and 1 have a few triangles across the spout's lip and the knob, where the
+        // surface turns a lot within one quad (16 of 240 and 4 of 992 at the time of writing).
+        const std::size_t triangles = mesh.indices.size() / 3;
+        EXPECT_LE(rough, c.level == 0 ? triangles / 10 : c.level == 1 ? triangles / 100 : 0U);
+    }
+}
+
+TEST(Teapot, FitsTheUnitSphere) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        double radius = 0.0;
+        glm::dvec3 lo{1e9};
+        glm::dvec3 hi{-1e9};
+        for (const Vertex& v : mesh.vertices) {
+            radius = std::max(radius, glm::length(to_d(v.position)));
+            lo = glm::min(lo, to_d(v.position));
+            hi = glm::max(hi, to_d(v.position));
+        }
+        EXPECT_LE(radius, 1.0 + 1e-6);
+        EXPECT_GT(radius, 0.95);
+        // Centred: the bounding box is (nearly: it is measured on the finest level) symmetric.
+        EXPECT_NEAR(lo.y, -hi.y, 1e-3);
+        EXPECT_NEAR(lo.z, -hi.z, 1e-6);
+        EXPECT_NEAR(lo.x, -hi.x, 5e-3);
+    }
+}
+
+TEST(Teapot, SpoutTowardsPlusXHandleTowardsMinusX) {
+    const Mesh mesh = make_teapot(3);
+    const auto y_key = [](const Vertex& v) { return static_cast<double>(v.position.y); };
+    const double top = y_key(max_by(mesh, y_key));
+    const double bottom = y_key(max_by(mesh, [](const Vertex& v) {
+        return -static_cast<double>(v.position.y);
+    }));
+    const double third = (top - bottom) / 3.0;
+
+    // The spout's tip is the farthest point along +x, in the mirror plane, high up (the tip is
+    // at 2.4 of the 3.15 units of the data's height: the upper third).
+    const Vertex& spout = max_by(mesh, [](const Vertex& v) { return static_cast<double>(v.position.x); });
+    EXPECT_GT(spout.position.x, 0.9);
+    EXPECT_NEAR(spout.position.z, 0.0, 1e-3);
+    EXPECT_GT(spout.position.y, bottom + 2.0 * third);
+
+    // The handle's outermost point is along -x, in the middle third of the height.
+    const Vertex& handle =
+        max_by(mesh, [](const Vertex& v) { return -static_cast<double>(v.position.x); });
+    EXPECT_LT(handle.position.x, -0.9);
+    EXPECT_NEAR(handle.position.z, 0.0, 1e-3);
+    EXPECT_GT(handle.position.y, bottom + third);
+    EXPECT_LT(handle.position.y, top - third);
+    EXPECT_LT(handle.normal.x, -0.9);  // facing away from the body
+
+    // The body is wider across z than the pot is tall, but less than the spout-to-handle span.
+    const Vertex& side = max_by(mesh, [](const Vertex& v) { return static_cast<double>(v.position.z); });
+    EXPECT_LT(side.position.z, 0.9 * spout.position.x);
+    EXPECT_GT(side.normal.z, 0.9);
+}
+
+TEST(Teapot, LidUpBottomDown) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        const auto y_key = [](const Vertex& v) { return static_cast<double>(v.position.y); };
+        const Vertex& lid = max_by(mesh, y_key);
+        // The knob's apex is on the teapot's axis, which the bounding box centring puts a
+        // little off x = 0 (the spout reaches farther out than the handle).
+        EXPECT_NEAR(lid.position.x, 0.0, 0.1);
+        EXPECT_NEAR(lid.position.z, 0.0, 1e-6);
+        const Vertex& base = max_by(mesh, [](const Vertex& v) { return -static_cast<double>(v.position.y); });
+        EXPECT_NEAR(base.position.x, lid.position.x, 1e-5);
+        EXPECT_NEAR(base.position.z, 0.0, 1e-6);
+
+        // Every vertex at the two poles (where the patch derivatives vanish) has the axis as
+        // its normal, pointing out.
+        std::size_t apex = 0;
+        std::size_t centre = 0;
+        for (const Vertex& v : mesh.vertices) {
+            if (v.position.y > lid.position.y - 1e-6f) {
+                ++apex;
+                EXPECT_GT(v.normal.y, 0.999f);
+            }
+            if (v.position.y < base.position.y + 1e-6f &&
+                std::abs(v.position.x - base.position.x) < 1e-5f && std::abs(v.position.z) < 1e-5f) {
+                ++centre;
+                EXPECT_LT(v.normal.y, -0.999f);
+            }
+        }
+        const auto ring = static_cast<std::size_t>(4 * (teapot_segments(c.level) + 1));
+        EXPECT_EQ(apex, ring);    // 4 patches meet at the apex, each with a whole collapsed edge
+        EXPECT_EQ(centre, ring);  // likewise at the bottom's centre
+    }
+}
+
+// For every vertex (x, y, z) there is one at (x, y, -z) with the mirrored normal.
+TEST(Teapot, SymmetricAboutTheXYPlane) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        std::vector<Vertex> sorted = mesh.vertices;
+        std::sort(sorted.begin(), sorted.end(),
+                  [](const Vertex& a, const Vertex& b) { return a.position.x < b.position.x; });
+        constexpr float kTolerance = 1e-5f;
+        for (const Vertex& v : mesh.vertices) {
+            const glm::vec3 mirror{v.position.x, v.position.y, -v.position.z};
+            const glm::vec3 mirror_normal{v.normal.x, v.normal.y, -v.normal.z};
+            auto it = std::lower_bound(
+                sorted.begin(), sorted.end(), mirror.x - kTolerance,
+                [](const Vertex& a, float x) { return a.position.x < x; });
+            bool found = false;
+            for (; it != sorted.end() && it->position.x <= mirror.x + kTolerance; ++it) {
+                if (glm::length(it->position - mirror) < kTolerance &&
+                    glm::length(it->normal - mirror_normal) < 1e-3f) {
+                    found = true;
+                    break;
+                }
+            }
+            ASSERT_TRUE(found) << "no mirror image of (" << v.position.x << ", " << v.position.y
+                               << ", " << v.position.z << ")";
+        }
+    }
+}
+
+// Outward normals, checked without knowing the shape: from each vertex cast a ray along its
+// normal and one against it. A vertex where only the ray against the normal escapes the
+// teapot has an inward normal; where only the ray along it escapes, an outward one.
+bool ray_hits(const glm::dvec3& origin, const glm::dvec3& dir, const glm::dvec3& a,
+              const glm::dvec3& b, const glm::dvec3& c) {
+    const glm::dvec3 e1 = b - a;
+    const glm::dvec3 e2 = c - a;
+    const glm::dvec3 p = glm::cross(dir, e2);
+    const double det = glm::dot(e1, p);
+    if (std::abs(det) < 1e-15) return false;
+    const double inv = 1.0 / det;
+    const glm::dvec3 s = origin - a;
+    const double u = glm::dot(s, p) * inv;
+    if (u < 0.0 || u > 1.0) return false;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(dir, q) * inv;
+    if (v < 0.0 || u + v > 1.0) return false;
+    return glm::dot(e2, q) * inv > 1e-4;
+}
+
+TEST(Teapot, NormalsPointOutwards) {
+    const Mesh mesh = make_teapot(1);
+    const auto escapes = [&mesh](const glm::dvec3& origin, const glm::dvec3& dir) {
+        for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+            if (ray_hits(origin, dir, to_d(mesh.vertices[mesh.indices[t]].position),
+                         to_d(mesh.vertices[mesh.indices[t + 1]].position),
+                         to_d(mesh.vertices[mesh.indices[t + 2]].position))) {
+                return false;
+            }
+        }
+        return true;
+    };
+    std::size_t outward = 0;
+    std::size_t inward = 0;
+    for (const Vertex& v : mesh.vertices) {
+        const glm::dvec3 p = to_d(v.position);
+        const glm::dvec3 n = to_d(v.normal);
+        const bool out = escapes(p + 1e-3 * n, n);
+        const bool in = escapes(p - 1e-3 * n, -n);
+        if (out && !in) ++outward;
+        if (in && !out) ++inward;
+    }
+    EXPECT_EQ(inward, 0U);
+    EXPECT_GT(outward, mesh.vertices.size() * 3 / 4);
+}
+
+// Vertex (i, j) of every patch has texture coordinates (i, j) / segments, exactly, and every
+// triangle winds counter-clockwise in texture space as it does seen from outside, so a
+// texture reads unmirrored on every patch.
+TEST(Teapot, UvsAreThePatchParameters) {
+    for (const Counts& c : kCounts) {
+        SCOPED_TRACE(c.level);
+        const Mesh mesh = make_teapot(c.level);
+        const auto row = static_cast<std::size_t>(c.segments + 1);
+        const auto segments = static_cast<double>(c.segments);
+        ASSERT_EQ(mesh.vertices.size(), static_cast<std::size_t>(kTeapotPatchCount) * row * row);
+        for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+            const std::size_t i = (k % (row * row)) / row;
+            const std::size_t j = k % row;
+            ASSERT_EQ(mesh.vertices[k].uv,
+                      glm::vec2(static_cast<double>(i) / segments,
+                                static_cast<double>(j) / segments))
+                << "vertex " << k;
+        }
+        for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+            const glm::dvec2 a{mesh.vertices[mesh.indices[t]].uv};
+            const glm::dvec2 b{mesh.vertices[mesh.indices[t + 1]].uv};
+            const glm::dvec2 d{mesh.vertices[mesh.indices[t + 2]].uv};
+            const double area = (b.x - a.x) * (d.y - a.y) - (b.y - a.y) * (d.x - a.x);
+            ASSERT_GT(area, 0.0) << "triangle " << t / 3;
+            // Each triangle stays inside one patch.
+            ASSERT_EQ(mesh.indices[t] / (row * row), mesh.indices[t + 1] / (row * row));
+            ASSERT_EQ(mesh.indices[t] / (row * row), mesh.indices[t + 2] / (row * row));
+        }
+    }
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -1,0 +1,204 @@
+// The GPU image against the CPU reference image of the same scene, per pixel.
+//
+// Tolerances (8-bit levels, per channel), against the same-triangles reference:
+//   interior pixels   max |delta| <= 2  (float shading arithmetic on llvmpipe, Mesa 22.3)
+//   background        max |delta| == 0  (the clear colour goes through the same mapping)
+//   silhouette pixels (within 1 px of the edge of the reference's coverage) are reported, not
+//   asserted: whether a pixel centre on an edge is covered depends on float rasterisation.
+// The difference to the analytic ground truth (tessellation included) is reported, not asserted.
+// On failure the actual, expected and diff PNGs go to build/test-output/.
+#include "tests/support/gl_test_support.hpp"
+
+#include "renderer/gl/phong_renderer.hpp"
+#include "core/imaging/image_compare.hpp"
+#include "core/geometry/mesh_obj.hpp"
+#include "renderer/reference/reference_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace phonglab {
+namespace {
+
+constexpr int kSize = 128;
+constexpr int kMaxInteriorDelta = 2;
+
+struct Case {
+    const char* name;
+    std::function<void(Scene&)> setup;
+};
+// Keeps gtest from printing the case as raw bytes in test names and logs.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+
+void print_case(const char* name, const Comparison& triangles, const Comparison& analytic) {
+    std::ostringstream line;
+    line << std::fixed << std::setprecision(4) << "[phong-vs-reference] " << std::left
+         << std::setw(22) << name << " same-triangles interior max " << triangles.interior.max_delta
+         << " mean " << triangles.interior.mean_delta << " | silhouette max "
+         << triangles.silhouette.max_delta << " mean " << triangles.silhouette.mean_delta
+         << " | analytic interior max " << analytic.interior.max_delta << " mean "
+         << analytic.interior.mean_delta << " silhouette max " << analytic.silhouette.max_delta;
+    std::cout << line.str() << std::endl;
+    ::testing::Test::RecordProperty("same_triangles", triangles.summary());
+    ::testing::Test::RecordProperty("analytic", analytic.summary());
+}
+
+class PhongVsReference : public ::testing::TestWithParam<Case> {};
+
+TEST_P(PhongVsReference, MatchesTheSameTrianglesReference) {
+    testing::gl_context();
+    Scene scene;
+    GetParam().setup(scene);
+
+    gl::PhongRenderer renderer;
+    const Image actual = renderer.render_image(scene, kSize, kSize);
+
+    const ReferenceImage triangles =
+        render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles);
+    const Image expected = encode_reference(triangles, scene.output);
+    const Comparison c = compare_images(actual, expected, classify_regions(kSize, kSize, triangles.covered));
+
+    const ReferenceImage truth = render_reference(scene, kSize, kSize, ReferenceGeometry::Analytic);
+    const Comparison a = compare_images(actual, encode_reference(truth, scene.output),
+                                        classify_regions(kSize, kSize, truth.covered));
+    print_case(GetParam().name, c, a);
+
+    EXPECT_GT(c.interior.pixels, 500u) << "the shape should fill part of the picture";
+    const bool ok = c.interior.max_delta <= kMaxInteriorDelta && c.background.max_delta == 0;
+    EXPECT_LE(c.interior.max_delta, kMaxInteriorDelta) << c.summary();
+    EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+    if (!ok) {
+        ADD_FAILURE() << "images written to "
+                      << testing::write_failure_images(std::string("phong-") + GetParam().name,
+                                                       actual, expected);
+    }
+}
+
+const Case kCases[] = {
+    {"shininess_1", [](Scene& s) { s.material.shininess = 1; }},
+    {"shininess_8", [](Scene& s) { s.material.shininess = 8; }},
+    {"shininess_32", [](Scene& s) { s.material.shininess = 32; }},
+    {"shininess_128", [](Scene& s) { s.material.shininess = 128; }},
+    {"shininess_1024", [](Scene& s) {
+         s.material.shininess = 1024;
+         s.lights[0].direction = {0.2f, 0.3f, 1.0f};  // put the tiny highlight well inside the disc
+     }},
+    {"light_from_side", [](Scene& s) { s.lights[0].direction = {1, 0, 0}; }},
+    {"light_from_behind", [](Scene& s) { s.lights[0].direction = {0.3f, 0.2f, -1}; }},
+    {"light_head_on", [](Scene& s) { s.lights[0].direction = {0, 0, 1}; }},
+    {"coloured_lights", [](Scene& s) {
+         s.lights[0].diffuse = {1.0f, 0.4f, 0.1f};
+         s.lights[0].specular = {0.2f, 0.5f, 1.0f};
+         s.lights[0].ambient = {0.0f, 0.2f, 0.1f};
+         s.material.diffuse = {0.6f, 0.8f, 0.9f};
+         s.material.ambient = {1, 1, 1};
+     }},
+    {"non_uniform_scale", [](Scene& s) {
+         s.transform.scale = {1.3, 0.5, 0.8};
+         s.transform.rotation_deg = {20, 30, 40};
+     }},
+    {"emissive_hdr_reinhard", [](Scene& s) {
+         s.material.emissive = {0.5f, 0.1f, 0.0f};
+         s.lights[0].diffuse = {4, 4, 4};
+         s.output.tone_map = ToneMap::Reinhard;
+     }},
+    {"srgb_encoding", [](Scene& s) { s.output.encoding = Encoding::Srgb; }},
+    {"shininess_0", [](Scene& s) { s.material.shininess = 0; }},
+    {"cube", [](Scene& s) {
+         s.shape = Shape::Cube;
+         s.transform.rotation_deg = {30, 40, 0};
+     }},
+    {"plane", [](Scene& s) {
+         s.shape = Shape::Plane;
+         s.transform.rotation_deg = {-50, 0, 0};
+         s.material.shininess = 8;
+     }},
+    {"torus", [](Scene& s) {
+         s.shape = Shape::Torus;
+         s.transform.rotation_deg = {-40, 10, 0};
+     }},
+    {"specular_alone", [](Scene& s) { s.terms = {false, true, false, false}; }},
+    {"diffuse_and_emissive_only", [](Scene& s) {
+         s.material.emissive = {0.1f, 0.2f, 0.0f};
+         s.terms = {true, false, false, true};
+     }},
+    {"teapot", [](Scene& s) {
+         s.shape = Shape::Teapot;
+         s.transform.rotation_deg = {20, -30, 0};
+     }},
+    {"flat_shading", [](Scene& s) {
+         s.quality.frequency = ShadingFrequency::Flat;
+         s.tessellation = 2;
+     }},
+    {"gouraud_shading", [](Scene& s) {
+         s.quality.frequency = ShadingFrequency::Vertex;
+         s.tessellation = 3;
+     }},
+    {"blinn_phong", [](Scene& s) { s.quality.specular = SpecularModel::Blinn; }},
+    {"gouraud_blinn_torus", [](Scene& s) {
+         s.shape = Shape::Torus;
+         s.quality = {ShadingFrequency::Vertex, SpecularModel::Blinn};
+     }},
+    {"auto_tessellation", [](Scene& s) { s.quality.auto_tessellation = true; }},
+    {"exact_sphere", [](Scene& s) { s.quality.exact_sphere = true; }},
+    {"msaa4", [](Scene& s) { s.quality.msaa = 4; }},
+    {"float_target_hdr_reinhard", [](Scene& s) {
+         s.quality.float_target = true;
+         s.lights[0].diffuse = {6, 6, 6};
+         s.output.tone_map = ToneMap::Reinhard;
+     }},
+    {"float_target_msaa4_srgb", [](Scene& s) {
+         s.quality.float_target = true;
+         s.quality.msaa = 4;
+         s.output.encoding = Encoding::Srgb;
+     }},
+    {"msaa8_torus", [](Scene& s) {
+         s.shape = Shape::Torus;
+         s.quality.msaa = 8;
+     }},
+    {"exact_sphere_scaled_blinn", [](Scene& s) {
+         s.quality = {ShadingFrequency::Fragment, SpecularModel::Blinn, false, true};
+         s.transform.scale = {1.2, 0.6, 0.9};
+         s.transform.rotation_deg = {10, 20, 30};
+     }},
+    {"exact_sphere_camera_inside", [](Scene& s) {
+         s.quality.exact_sphere = true;
+         s.camera.distance = 0.8;  // the eye inside the sphere: only the box's far faces help
+         s.lights[0].direction = {0, 0, -1};
+     }},
+    {"camera_orbit", [](Scene& s) {
+         s.camera.azimuth_deg = 60;
+         s.camera.elevation_deg = 35;
+         s.camera.distance = 2.6;
+     }},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cases, PhongVsReference, ::testing::ValuesIn(kCases),
+                         [](const auto& test) { return std::string(test.param.name); });
+
+// An OBJ mesh drawn instead of the shape matches the reference over the same triangles.
+TEST(PhongVsReferenceObj, ATetrahedronFromAFile) {
+    testing::gl_context();
+    ObjLoadResult obj = load_obj(std::string(PHONGLAB_SOURCE_DIR) + "/tests/core/geometry/fixtures/tetrahedron.obj");
+    ASSERT_TRUE(obj.mesh.has_value()) << obj.error;
+    const CustomMesh custom{"tetrahedron", std::move(*obj.mesh)};
+    Scene scene;
+    scene.transform.rotation_deg = {15, 30, 0};
+    gl::PhongRenderer renderer;
+    const Image actual = renderer.render_image(scene, kSize, kSize, &custom);
+    const ReferenceImage reference =
+        render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles, &custom);
+    const Comparison c = compare_images(actual, encode_reference(reference, scene.output),
+                                        classify_regions(kSize, kSize, reference.covered));
+    EXPECT_GT(c.interior.pixels, 1000u);
+    EXPECT_LE(c.interior.max_delta, kMaxInteriorDelta) << c.summary();
+    EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+    EXPECT_EQ(renderer.triangle_count(), custom.mesh.indices.size() / 3);
+}
+
+}  // namespace
+}  // namespace phonglab
