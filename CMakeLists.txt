@@ -16,6 +16,13 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
+# Build speed, measured by scripts/measure_make_test.sh (README "Tests"): line tables (-g1)
+# instead of full debug information, which cost a third of the compile time for the same
+# backtraces and line numbers. PHONGLAB_DEBUG_INFO=-g (or BUILD_TYPE=Debug) for a debugger.
+set(PHONGLAB_DEBUG_INFO -g1 CACHE STRING "Debug information flag of RelWithDebInfo builds")
+set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 ${PHONGLAB_DEBUG_INFO} -DNDEBUG")
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 ${PHONGLAB_DEBUG_INFO} -DNDEBUG")
+
 option(PHONGLAB_WERROR "Treat warnings as errors" OFF)
 set(PHONGLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(PHONGLAB_WERROR)

@@ -11,7 +11,9 @@
 # few that are theirs.
 option(PHONGLAB_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 if(PHONGLAB_SANITIZE)
-  set(PHONGLAB_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+  # -O1, as ASan's documentation advises: UBSan's checks make optimisation slow (a test file
+  # took 54 s at -O1, over 70 s at -O2), and -O1 keeps the stack traces exact.
+  set(PHONGLAB_SANITIZE_FLAGS -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
   add_compile_options(${PHONGLAB_SANITIZE_FLAGS})
   add_link_options(-fsanitize=address,undefined)

@@ -35,7 +35,9 @@ function(phonglab_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   set(_env ${PHONGLAB_TEST_ENV} ${ARG_ENV})
   add_executable(${name} ${ARG_SOURCES})
-  target_compile_options(${name} PRIVATE ${PHONGLAB_WARNINGS})
+  # Test code itself is compiled without optimisation: what it tests (the libraries) is built as
+  # the program is, and -O0 compiles a test file about three times faster than -O2.
+  target_compile_options(${name} PRIVATE ${PHONGLAB_WARNINGS} -O0)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

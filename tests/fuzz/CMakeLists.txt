@@ -23,20 +23,46 @@ set(_fuzz_sources
   ${PROJECT_SOURCE_DIR}/core/support/file_read.cpp
   ${PROJECT_SOURCE_DIR}/core/support/utf8.cpp
 )
+# Each source is compiled once, to an object of its own (in parallel, with a depfile so that a
+# header change rebuilds what includes it), and both fuzzers link the shared objects. Line
+# tables only (-gline-tables-only): enough for the sanitizers' stack traces.
+set(_fuzz_flags -std=c++20 -O1 -gline-tables-only -fsanitize=fuzzer-no-link,address,undefined
+    -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}
+    -DGLM_FORCE_XYZW_ONLY -DGLM_ENABLE_EXPERIMENTAL
+    -DPHONGLAB_PRESET_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/presets/library")
+function(phonglab_fuzz_object source out_var)
+  file(RELATIVE_PATH _rel ${PROJECT_SOURCE_DIR} ${source})
+  string(MAKE_C_IDENTIFIER ${_rel} _id)
+  set(_obj ${CMAKE_CURRENT_BINARY_DIR}/objects/${_id}.o)
+  add_custom_command(
+    OUTPUT ${_obj}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/objects
+    COMMAND ${PHONGLAB_CLANGXX} ${_fuzz_flags} -MD -MF ${_obj}.d -c ${source} -o ${_obj}
+    DEPENDS ${source}
+    DEPFILE ${_obj}.d
+    COMMENT "Compiling ${_rel} for the fuzzers (clang, libFuzzer, ASan, UBSan)"
+    VERBATIM)
+  set(${out_var} ${_obj} PARENT_SCOPE)
+endfunction()
+set(_shared_objects "")
+foreach(_source ${_fuzz_sources})
+  phonglab_fuzz_object(${_source} _obj)
+  list(APPEND _shared_objects ${_obj})
+endforeach()
+# One target holds every rule (an output listed by two targets could be built twice at once).
+set(_fuzzers "")
 foreach(_target fuzz_preset fuzz_mtl)
+  phonglab_fuzz_object(${CMAKE_CURRENT_SOURCE_DIR}/${_target}.cpp _main)
   set(_out ${CMAKE_CURRENT_BINARY_DIR}/${_target})
   add_custom_command(
     OUTPUT ${_out}
-    COMMAND ${PHONGLAB_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-            -fno-sanitize-recover=undefined -I${PROJECT_SOURCE_DIR}
-            -DGLM_FORCE_XYZW_ONLY -DGLM_ENABLE_EXPERIMENTAL
-            -DPHONGLAB_PRESET_LIBRARY_DIR="${PROJECT_SOURCE_DIR}/presets/library"
-            ${CMAKE_CURRENT_SOURCE_DIR}/${_target}.cpp ${_fuzz_sources} -o ${_out}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_target}.cpp ${_fuzz_sources}
-    COMMENT "Building ${_target} with clang (libFuzzer, ASan, UBSan)"
+    COMMAND ${PHONGLAB_CLANGXX} -fsanitize=fuzzer,address,undefined ${_main} ${_shared_objects} -o ${_out}
+    DEPENDS ${_main} ${_shared_objects}
+    COMMENT "Linking ${_target}"
     VERBATIM)
-  add_custom_target(${_target}_build ALL DEPENDS ${_out})
+  list(APPEND _fuzzers ${_out})
 endforeach()
+add_custom_target(phonglab_fuzzers ALL DEPENDS ${_fuzzers})
 
 # Each run: fresh working corpus seeded from the shipped files, fixed seed, bounded time,
 # 5 s per input at most (a hang is a failure), then every regression input replayed.
