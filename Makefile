@@ -38,7 +38,19 @@ run: build
 # run under ASan and UBSan in the normal build already) in a second build with AddressSanitizer,
 # LeakSanitizer and UBSan (cmake/Sanitize.cmake). `make test-normal` and `make test-sanitize`
 # run one half each.
-test: test-normal test-sanitize
+#
+# The normal suite leaves about half of the CPU idle (its editor tests wait on X events and
+# child processes), so `make test` builds the sanitizer tree beside it at the lowest priority
+# (nice 19: it takes only the time the tests leave), its output in $(SANITIZE_BUILD)/build.log.
+test: build configure-sanitize
+	@echo "make test: building $(SANITIZE_BUILD)/ at low priority while the normal suite runs (log: $(SANITIZE_BUILD)/build.log)"
+	@env $(SANITIZE_ENV) nice -n 19 cmake --build $(SANITIZE_BUILD) -j $(JOBS) > $(SANITIZE_BUILD)/build.log 2>&1 & \
+	  build_pid=$$!; \
+	  (cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300); tests=$$?; \
+	  wait $$build_pid; built=$$?; \
+	  if [ $$built -ne 0 ]; then tail -n 60 $(SANITIZE_BUILD)/build.log; echo "make test: the sanitizer build failed (log: $(SANITIZE_BUILD)/build.log)"; fi; \
+	  [ $$tests -eq 0 ] && [ $$built -eq 0 ]
+	@$(MAKE) --no-print-directory test-sanitize
 
 test-normal: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300

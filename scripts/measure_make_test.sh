@@ -1,51 +1,53 @@
 #!/usr/bin/env bash
 # Where `make test`'s time goes on a fresh clone: clones the committed HEAD of this checkout into
-# a new folder, runs the phases of `make test` one by one with ccache off, and prints the wall
-# time of each phase, the slowest compiles and links, and ctest's time per label.
+# a new folder and runs `make test` there as CI does, with ccache off, every output line stamped
+# with the seconds since the start. Prints the wall time of each phase, the slowest compiles and
+# links of each build tree and the slowest tests of each suite.
 #   scripts/measure_make_test.sh [WORKDIR]      (default: a new folder under /tmp)
-# Takes as long as a CI run (the point). The log of every phase stays in WORKDIR.
+# Takes as long as a CI run (the point). The logs stay in WORKDIR.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-$(mktemp -d /tmp/phonglab-measure.XXXXXX)}
 mkdir -p "$work"
+rm -rf "$work/clone"
 git clone -q "$src" "$work/clone"
 cd "$work/clone"
 export CCACHE_DISABLE=1
+export PHONGLAB_COMPILE_LOG="$work/compiles.txt"
+: > "$PHONGLAB_COMPILE_LOG"
 launcher="$work/clone/scripts/time_compile.sh"
-args="-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher -DCMAKE_C_COMPILER_LAUNCHER=$launcher"
-summary="$work/summary.txt"
-: > "$summary"
-phase() {
-  local name=$1; shift
-  local log="$work/$name.log"
-  local t0 t1
-  t0=$(date +%s.%N)
-  if ! PHONGLAB_COMPILE_LOG="$work/$name.compiles" "$@" > "$log" 2>&1; then
-    echo "measure: phase $name failed, see $log" >&2
-    tail -30 "$log" >&2
-    exit 1
-  fi
-  t1=$(date +%s.%N)
-  awk -v n="$name" -v a="$t0" -v b="$t1" 'BEGIN { printf "%-20s %7.1f s\n", n, b - a }' | tee -a "$summary"
-}
-total0=$(date +%s.%N)
-phase configure          make configure CMAKE_ARGS="$args"
-phase build              make build CMAKE_ARGS="$args"
-phase ctest              make test-normal CMAKE_ARGS="$args"
-phase configure-sanitize make configure-sanitize CMAKE_ARGS="$args"
-phase build-sanitize     make build-sanitize CMAKE_ARGS="$args"
-phase ctest-sanitize     make test-sanitize CMAKE_ARGS="$args"
-total1=$(date +%s.%N)
-awk -v a="$total0" -v b="$total1" 'BEGIN { printf "%-20s %7.1f s\n", "total", b - a }' | tee -a "$summary"
-for b in build build-sanitize; do
-  f="$work/$b.compiles"
-  [ -s "$f" ] || continue
-  echo "== $b: $(wc -l < "$f") compiles and links, $(awk '{ s += $1 } END { printf "%.0f", s }' "$f") s of CPU in all; slowest:" | tee -a "$summary"
-  sort -rn "$f" | head -12 | sed 's|'"$work/clone/"'||' | tee -a "$summary"
-done
-for c in ctest ctest-sanitize; do
-  echo "== $c: time per label (summed over tests)" | tee -a "$summary"
-  sed -n '/Label Time Summary/,/^$/p' "$work/$c.log" | tee -a "$summary"
-  grep -E 'tests passed|Total Test time' "$work/$c.log" | tee -a "$summary"
-done
+start=$(date +%s.%N)
+status=0
+make test CMAKE_ARGS="-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher -DCMAKE_C_COMPILER_LAUNCHER=$launcher" 2>&1 |
+  while IFS= read -r line; do
+    printf '%s %s\n' "$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.1f", b - a }')" "$line"
+  done > "$work/make-test.log" || status=$?
+end=$(date +%s.%N)
+log="$work/make-test.log"
+sanitize_log="$work/clone/build-sanitize/build.log"
+# Phase marks: the first line of each step as the Makefile prints it.
+mark() { grep -m1 -E "$1" "$log" | cut -d' ' -f1; }
+t_configure=$(mark ' -- Configuring done' || true)
+t_overlap=$(mark 'make test: building build-sanitize' || true)
+t_normal_done=$(grep -E 'Total Test time' "$log" | head -1 | cut -d' ' -f1 || true)
+t_sanitize_tests=$(grep -E ' Test project ' "$log" | sed -n 2p | cut -d' ' -f1 || true)
+sanitize_end=$(stat -c %Y "$sanitize_log" 2>/dev/null || echo 0)
+{
+  echo "make test on a fresh clone: $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }') s (exit $status)"
+  echo "  configure and build ($t_configure s to configure): until ${t_overlap:-?} s"
+  echo "  normal suite, sanitizer tree building beside it (nice 19): ${t_overlap:-?} s to ${t_normal_done:-?} s;" \
+       "the sanitizer build ended at $(awk -v a="$start" -v b="$sanitize_end" 'BEGIN { printf "%.0f", b - a }') s"
+  echo "  sanitizer suite: from ${t_sanitize_tests:-?} s to the end"
+  grep -E 'tests passed|Total Test time' "$log" | sed 's/^/  /'
+  for tree in build build-sanitize; do
+    f="$work/$tree.compiles"
+    grep -E " $work/clone/$tree(/|\$)" "$PHONGLAB_COMPILE_LOG" > "$f" || true
+    echo "== $tree/: $(wc -l < "$f") compiles and links, $(awk '{ s += $1 } END { printf "%.0f", s }' "$f") s summed; slowest:"
+    sort -rn "$f" | head -10 | awk -v w="$work/clone/" '{ sub(w, "", $2); printf "  %7.1f s  %s\n", $1, $2 }'
+  done
+  echo "== slowest tests (both suites):"
+  grep -E 'Test +#[0-9]+: ' "$log" | sed -E 's/.*Test +#[0-9]+: ([^ ]+) .* ([0-9.]+) sec$/\2 \1/' | sort -rn | head -12 |
+    awk '{ printf "  %7.1f s  %s\n", $1, $2 }'
+} | tee "$work/summary.txt"
 echo "measure: logs in $work"
+exit "$status"
