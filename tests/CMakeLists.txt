@@ -29,6 +29,8 @@ if(PHONGLAB_SANITIZE)
   endif()
 endif()
 
+find_program(PHONGLAB_ENV_PROGRAM env REQUIRED)
+
 # phonglab_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE...])
 # ENV adds to (or, for the same variable, overrides) PHONGLAB_TEST_ENV for this binary's tests.
 function(phonglab_add_test name)
@@ -42,10 +44,43 @@ function(phonglab_add_test name)
   target_compile_definitions(${name} PRIVATE
     PHONGLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     PHONGLAB_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name}
-    PROPERTIES ENVIRONMENT "${_env}" LABELS "${ARG_LABELS}"
-    DISCOVERY_TIMEOUT 30)
+  # The environment goes in front of the command as `env VAR=VALUE... test ...` (through the
+  # target's CROSSCOMPILING_EMULATOR, which gtest_discover_tests puts before every discovered
+  # test and the discovery run alike), not as the ENVIRONMENT property: gtest_discover_tests
+  # flattens PROPERTIES into one list, so a multi-valued ENVIRONMENT kept only its first
+  # variable and swallowed the LABELS after it.
+  set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${PHONGLAB_ENV_PROGRAM};${_env}")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
 endfunction()
+
+# ctest starts tests in the order they are declared (a fresh clone has no timings to go by), so
+# the slow ones come first: the editor soak, the fuzzers, valgrind, the command-line property
+# test. Started last, one of them would run alone at the end on an otherwise idle machine.
+phonglab_add_test(test_cli
+  SOURCES
+    app/cli/test_render_cli.cpp
+    app/cli/test_diff_cli.cpp
+    app/cli/test_file_safety_cli.cpp
+    app/cli/test_import_cli.cpp
+  LIBS phonglab_core nlohmann_json::nlohmann_json
+  LABELS cli)
+target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
+add_dependencies(test_cli phonglab)
+
+phonglab_add_test(test_editor_x11
+  SOURCES app/editor/test_editor_soak_x11.cpp app/editor/test_editor_x11.cpp
+  LIBS phonglab_core
+  LABELS gui
+  ENV ${PHONGLAB_GUI_TEST_ENV})
+target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
+add_dependencies(test_editor_x11 phonglab)
+
+# The libFuzzer targets are built with clang under ASan and UBSan already, in the normal build;
+# the sanitizer build does not build them again (`make test-sanitize` also runs ctest -LE fuzz).
+if(NOT PHONGLAB_SANITIZE)
+  add_subdirectory(fuzz)
+endif()
+add_subdirectory(valgrind)
 
 # One test executable per layer (fewer, larger executables link faster); tests/ mirrors the tree,
 # and tests/support/ holds what several test files share.
@@ -103,32 +138,6 @@ phonglab_add_test(test_ui
     ui/test_editor.cpp
   LIBS phonglab_ui
   LABELS pure)
-
-phonglab_add_test(test_cli
-  SOURCES
-    app/cli/test_render_cli.cpp
-    app/cli/test_diff_cli.cpp
-    app/cli/test_file_safety_cli.cpp
-    app/cli/test_import_cli.cpp
-  LIBS phonglab_core nlohmann_json::nlohmann_json
-  LABELS cli)
-target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
-add_dependencies(test_cli phonglab)
-
-phonglab_add_test(test_editor_x11
-  SOURCES app/editor/test_editor_x11.cpp app/editor/test_editor_soak_x11.cpp
-  LIBS phonglab_core
-  LABELS gui
-  ENV ${PHONGLAB_GUI_TEST_ENV})
-target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
-add_dependencies(test_editor_x11 phonglab)
-
-# The libFuzzer targets are built with clang under ASan and UBSan already, in the normal build;
-# the sanitizer build does not build them again (`make test-sanitize` also runs ctest -LE fuzz).
-if(NOT PHONGLAB_SANITIZE)
-  add_subdirectory(fuzz)
-endif()
-add_subdirectory(valgrind)
 
 # A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
 # breaks it fails here instead of when someone next runs it by hand.
