@@ -19,6 +19,8 @@ add_library(phonglab_gl STATIC
   gl/gpu_timer.cpp
   gl/phong_renderer.cpp
   gl/shading_probe.cpp
+  gl/window_frame.cpp
+  gl/image_texture.cpp
   headless/headless_context.cpp
   headless/osmesa_context.cpp
 )

@@ -1,6 +1,6 @@
 #include "app/editor/ab_compare.hpp"
 
-#include "renderer/gl/debug.hpp"
+#include "renderer/gl/image_texture.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/imaging/image_diff.hpp"
 #include "renderer/reference/reference_renderer.hpp"
@@ -14,24 +14,10 @@
 namespace phonglab {
 namespace {
 
-
 // Uploads an image (top row first) into `texture`; bottom_up stores it as GL renders do
 // (row 0 at the bottom), so it draws like a render target.
 void upload(const gl::Texture& texture, const Image& image, bool bottom_up) {
-    std::vector<std::uint8_t> rows(image.pixels.size());
-    const std::size_t row = std::size_t(image.width) * 4;
-    for (int y = 0; y < image.height; ++y) {
-        const int source = bottom_up ? image.height - 1 - y : y;
-        std::copy_n(image.pixels.begin() + std::ptrdiff_t(std::size_t(source) * row), row,
-                    rows.begin() + std::ptrdiff_t(std::size_t(y) * row));
-    }
-    glBindTexture(GL_TEXTURE_2D, texture.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    gl::check_errors("AbCompare: uploading a texture");
+    gl::upload_image(texture, image, bottom_up, "AbCompare: uploading a texture");
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include "renderer/gl/offscreen_target.hpp"
 #include "core/support/file_read.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/window_frame.hpp"
 #include "core/imaging/image_file.hpp"
 #include "renderer/shader_features.hpp"
 #include "core/geometry/mesh_obj.hpp"
@@ -191,34 +192,17 @@ bool parse_window_size(const std::string& text, WindowGeometry& g) {
 }
 
 
-// The window's back buffer, top row first.
-Image read_window(int width, int height) {
-    Image image(width, height);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-    glReadBuffer(GL_BACK);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> rows(image.pixels.size());
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
-    const std::size_t row = std::size_t(width) * 4;
-    for (int y = 0; y < height; ++y) {
-        std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
-                    image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
-    }
-    for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
-    return image;
-}
-
 // Wall time of drawing the scene into a WxH target and waiting for it (glFinish), median of n.
 double median_draw_ms(gl::PhongRenderer& renderer, const Scene& scene, int width, int height, int n,
                       const CustomMesh* custom) {
     const gl::OffscreenTarget target(width, height);
     renderer.render(scene, target, custom);  // warm-up: mesh upload, first-use compilation
-    glFinish();
+    gl::finish();
     std::vector<double> times;
     for (int i = 0; i < n; ++i) {
         const auto start = std::chrono::steady_clock::now();
         renderer.render(scene, target, custom);
-        glFinish();
+        gl::finish();
         times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     }
     std::nth_element(times.begin(), times.begin() + std::ptrdiff_t(times.size() / 2), times.end());
@@ -259,10 +243,7 @@ public:
                 renderer.render(scene, *target);
             } catch (const gl::GlError& e) {
                 problem = e.what();
-                target->bind();
-                glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-                glClear(GL_COLOR_BUFFER_BIT);
-                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                gl::clear_target(*target, glm::vec4(0.0f));
             }
             entry.thumbnail = ui::texture_id(target->colour_texture());
             targets_[entry.path] = std::move(target);
@@ -634,15 +615,12 @@ int run_editor(const EditOptions& options) {
 
             int fb_width = 0, fb_height = 0;
             glfwGetFramebufferSize(window, &fb_width, &fb_height);
-            glBindFramebuffer(GL_FRAMEBUFFER, 0);
-            glViewport(0, 0, fb_width, fb_height);
-            glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
-            glClear(GL_COLOR_BUFFER_BIT);
+            gl::clear_window(fb_width, fb_height, glm::vec4(0.1f, 0.1f, 0.11f, 1.0f));
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
             if (window_shot) {
                 try {
                     refuse_inputs(*window_shot, true);
-                    write_png(*window_shot, read_window(fb_width, fb_height));
+                    write_png(*window_shot, gl::read_window(fb_width, fb_height));
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
                 }
@@ -816,7 +794,7 @@ int run_editor(const EditOptions& options) {
                           << std::endl;
             }
             if (memory) {  // `memory PATH` (the editor soak): after the frame's GL work is done
-                glFinish();
+                gl::finish();
                 std::vector<std::string> gl_errors;
                 try {
                     gl::check_errors("memory");

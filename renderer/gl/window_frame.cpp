@@ -1,0 +1,45 @@
+#include "renderer/gl/window_frame.hpp"
+
+#include <glad/gl.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace phonglab::gl {
+
+void clear_window(int width, int height, const glm::vec4& colour) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, width, height);
+    glClearColor(colour.x, colour.y, colour.z, colour.w);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
+void clear_target(const OffscreenTarget& target, const glm::vec4& colour) {
+    target.bind();
+    glClearColor(colour.x, colour.y, colour.z, colour.w);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void finish() { glFinish(); }
+
+Image read_window(int width, int height) {
+    Image image(width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<std::uint8_t> rows(image.pixels.size());
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    // GL's rows are bottom-up: the last row read is the picture's top.
+    const std::size_t row = std::size_t(width) * 4;
+    for (int y = 0; y < height; ++y) {
+        std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
+                    image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
+    }
+    for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
+    return image;
+}
+
+}  // namespace phonglab::gl
