@@ -56,7 +56,7 @@ void AbCompare::pin(const Scene& scene) {
     diff_image_.reset();
 }
 
-std::optional<std::string> AbCompare::load_picture(const std::filesystem::path& path) {
+Status AbCompare::load_picture(const std::filesystem::path& path) {
     try {
         Image image = read_png(path);
         upload(picture_texture_, image, true);
@@ -64,9 +64,9 @@ std::optional<std::string> AbCompare::load_picture(const std::filesystem::path& 
         pinned_.reset();
         a_changed_ = true;
         diff_image_.reset();
-        return std::nullopt;
+        return {};
     } catch (const PngError& e) {
-        return std::string(e.what());
+        return Error{e.what()};
     }
 }
 

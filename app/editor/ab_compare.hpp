@@ -8,6 +8,7 @@
 #include "renderer/gl/phong_renderer.hpp"
 #include "core/imaging/image.hpp"
 #include "core/geometry/mesh.hpp"
+#include "core/support/result.hpp"
 #include "ui/preview_panel.hpp"
 
 #include <filesystem>
@@ -22,8 +23,8 @@ public:
 
     void pin(const Scene& scene);
     // A := the picture in a PNG (any PNG; a phonglab screenshot shows its own camera).
-    // Returns an error naming the file, and changes nothing then.
-    std::optional<std::string> load_picture(const std::filesystem::path& path);
+    // An error names the file, and nothing changes then.
+    Status load_picture(const std::filesystem::path& path);
     void clear();
     bool active() const { return pinned_.has_value() || picture_.has_value(); }
     // A loaded picture fixes the size B is drawn at, so the two line up pixel for pixel.

@@ -281,8 +281,8 @@ int run_editor(const EditOptions& options) {
     }
     EditorScript script;
     if (!options.script.empty()) {
-        if (auto problem = script.load(options.script)) {
-            std::cerr << "phonglab edit: " << *problem << '\n';
+        if (const Status loaded = script.load(options.script); !loaded) {
+            std::cerr << "phonglab edit: " << loaded.error().message << '\n';
             return 2;
         }
     }
@@ -383,8 +383,9 @@ int run_editor(const EditOptions& options) {
         const std::filesystem::path recovery_file = recovery_path();
         ui::Autosave autosave;
         std::optional<Recovery> pending_recovery;
-        if (auto found = read_recovery(recovery_file)) {
-            if (auto* recovery = std::get_if<Recovery>(&*found)) {
+        if (Result<std::optional<Recovery>> found = read_recovery(recovery_file); !found || *found) {
+            if (found) {
+                const Recovery* recovery = &**found;
                 pending_recovery = *recovery;
                 editor.offer_recovery({recovery_target(*recovery), format_local_time(recovery->time)},
                                       options.script.empty());
@@ -392,7 +393,7 @@ int run_editor(const EditOptions& options) {
             } else {
                 // A recovery file that cannot be read (damaged, a FIFO, too big) is left exactly as
                 // it is: never written over, never removed at exit. This run keeps no recovery.
-                editor.info(std::get<std::string>(*found) + "; left as it is, and this run keeps no recovery file");
+                editor.info(found.error().message + "; left as it is, and this run keeps no recovery file");
                 autosave.hold(true);
             }
         }
@@ -678,8 +679,8 @@ int run_editor(const EditOptions& options) {
                 editor.a_is(ui::ASource::Pinned, "pinned " + editor.title());
             }
             if (commands.load_a) {
-                if (auto problem = ab.load_picture(*commands.load_a)) {
-                    editor.failed(*problem);
+                if (const Status loaded = ab.load_picture(*commands.load_a); !loaded) {
+                    editor.failed(loaded.error().message);
                 } else {
                     editor.a_is(ui::ASource::Picture, commands.load_a->string());
                 }
@@ -804,7 +805,9 @@ int run_editor(const EditOptions& options) {
                 for (const std::string& m : gl::take_debug_messages()) {
                     if (m.find(", error,") != std::string::npos) gl_errors.push_back(m);
                 }
-                if (auto problem = append_memory_sample(*memory, gl_errors)) std::cerr << "phonglab edit: " << *problem << '\n';
+                if (const Status sampled = append_memory_sample(*memory, gl_errors); !sampled) {
+                    std::cerr << "phonglab edit: " << sampled.error().message << '\n';
+                }
             }
             if (commands.open || commands.save || commands.screenshot || commands.load_obj || commands.clear_obj ||
                 commands.pin_a || commands.load_a || commands.clear_a || commands.measure_accuracy) {
@@ -831,9 +834,9 @@ int run_editor(const EditOptions& options) {
                     case ui::AutosaveAction::Write: {
                         const Recovery recovery{editor.scene(), editor.file(), editor.origin(), open_file, true,
                                                 std::int64_t(std::time(nullptr))};
-                        const auto problem = write_recovery(recovery_file, recovery);
-                        autosave.wrote(editor.scene(), editor.edits(), now, !problem);
-                        if (problem) editor.info(*problem);  // not failed(): that would cancel a dialog
+                        const Status written = write_recovery(recovery_file, recovery);
+                        autosave.wrote(editor.scene(), editor.edits(), now, written.ok());
+                        if (!written) editor.info(written.error().message);  // not failed(): that would cancel a dialog
                         break;
                     }
                     case ui::AutosaveAction::Remove: {

@@ -47,28 +47,31 @@ bool parse_size(const std::string& text, int& w, int& h) {
 
 }  // namespace
 
-std::optional<std::string> EditorScript::check(const Line& line) const {
+Status EditorScript::check(const Line& line) const {
     const std::string& verb = line.words[0];
     const std::size_t args = line.words.size() - 1;
-    const auto need = [&](bool ok, const std::string& usage) -> std::optional<std::string> {
-        if (ok) return std::nullopt;
-        return "usage: " + usage;
+    const auto need = [&](bool ok, const std::string& usage) -> Status {
+        if (ok) return {};
+        return Error{"usage: " + usage};
     };
     int n = 0;
     if (verb == "wait") return need(args == 1 && to_int(line.words[1], 0, 1000000, n), "wait N (frames, 0 to 1000000)");
     if (verb == "set") {
-        if (args < 2) return "usage: set KEY X [Y Z]";
+        if (args < 2) return Error{"usage: set KEY X [Y Z]"};
         const ParamSpec* spec = find_param(line.words[1]);
-        if (!spec) return "unknown parameter \"" + line.words[1] + "\"";
+        if (!spec) return Error{"unknown parameter \"" + line.words[1] + "\""};
         const std::size_t components = is_vector(spec->kind) ? 3 : 1;
         if (args - 1 != components) {
-            return spec->key.data() + std::string(" takes ") + std::to_string(components) + " number(s)";
+            return Error{std::string(spec->key) + " takes " + std::to_string(components) +
+                         " number(s)"};
         }
         for (std::size_t i = 2; i < line.words.size(); ++i) {
             double v = 0;
-            if (!to_number(line.words[i], v)) return "not a number: \"" + line.words[i] + "\"";
+            if (!to_number(line.words[i], v)) {
+                return Error{"not a number: \"" + line.words[i] + "\""};
+            }
         }
-        return std::nullopt;
+        return {};
     }
     if (verb == "terms") {
         const auto bit = [&](std::size_t i) { return line.words[i] == "0" || line.words[i] == "1"; };
@@ -101,13 +104,13 @@ std::optional<std::string> EditorScript::check(const Line& line) const {
     if (verb == "undo" || verb == "redo" || verb == "new" || verb == "quit" || verb == "quit!") {
         return need(args == 0, verb);
     }
-    return "unknown command \"" + verb + "\"";
+    return Error{"unknown command \"" + verb + "\""};
 }
 
-std::optional<std::string> EditorScript::load(const std::filesystem::path& path) {
+Status EditorScript::load(const std::filesystem::path& path) {
     path_ = path;
     FileBytes file = read_regular_file(path, kMaxScriptBytes, "editor scripts");
-    if (!file.bytes) return path.string() + ": " + file.error;
+    if (!file.bytes) return Error{path.string() + ": " + file.error};
     std::istringstream in(*file.bytes);
     std::string text;
     int number = 0;
@@ -117,10 +120,13 @@ std::optional<std::string> EditorScript::load(const std::filesystem::path& path)
         Line line{number, {}};
         for (std::string w; words >> w;) line.words.push_back(w);
         if (line.words.empty() || line.words[0][0] == '#') continue;
-        if (auto problem = check(line)) return path.string() + ":" + std::to_string(number) + ": " + *problem;
+        if (const Status checked = check(line); !checked) {
+            return Error{path.string() + ":" + std::to_string(number) + ": " +
+                         checked.error().message};
+        }
         lines_.push_back(std::move(line));
     }
-    return std::nullopt;
+    return {};
 }
 
 EditorScript::Step EditorScript::step(ui::Editor& editor) {
@@ -202,8 +208,8 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
     return step;
 }
 
-std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory& memory,
-                                                const std::vector<std::string>& gl_errors) {
+Status append_memory_sample(const EditorScript::Step::Memory& memory,
+                            const std::vector<std::string>& gl_errors) {
     std::vector<std::string> errors = gl_errors;
     if (!memory.status.empty()) errors.push_back("status bar: " + memory.status);
     std::ofstream out(memory.path, std::ios::app);
@@ -214,8 +220,8 @@ std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory
         out << "gl-error: " << error << '\n';
     }
     out.flush();
-    if (!out) return memory.path.string() + ": cannot write the memory sample";
-    return std::nullopt;
+    if (!out) return Error{memory.path.string() + ": cannot write the memory sample"};
+    return {};
 }
 
 }  // namespace phonglab

@@ -26,6 +26,7 @@
 // Blank lines and lines starting with # are skipped.
 #pragma once
 
+#include "core/support/result.hpp"
 #include "ui/editor.hpp"
 
 #include <cstdint>
@@ -41,8 +42,8 @@ inline constexpr std::uintmax_t kMaxScriptBytes = std::uintmax_t{16} << 20;
 
 class EditorScript {
 public:
-    // Reads and checks every line; returns "FILE:LINE: why" for the first bad one.
-    std::optional<std::string> load(const std::filesystem::path& path);
+    // Reads and checks every line; the error is "FILE:LINE: why" for the first bad one.
+    Status load(const std::filesystem::path& path);
     bool finished() const { return next_ >= lines_.size() && wait_ == 0; }
 
     struct Step {
@@ -72,7 +73,7 @@ private:
         int number;
         std::vector<std::string> words;
     };
-    std::optional<std::string> check(const Line& line) const;
+    Status check(const Line& line) const;  // the error says why, without the file and line
 
     std::filesystem::path path_;
     std::vector<Line> lines_;
@@ -84,8 +85,8 @@ private:
 // Appends the `memory` line (and a "gl-error: ..." line for each of gl_errors and for a GL error
 // in the status bar) to memory.path. Called after glFinish: llvmpipe frees the scenes it queued
 // once they are drawn, so what is measured is the editor's own memory (tests/renderer/gl/test_soak.cpp).
-// Returns why the file could not be written.
-std::optional<std::string> append_memory_sample(const EditorScript::Step::Memory& memory,
-                                                const std::vector<std::string>& gl_errors);
+// The error says that the file could not be written.
+Status append_memory_sample(const EditorScript::Step::Memory& memory,
+                            const std::vector<std::string>& gl_errors);
 
 }  // namespace phonglab

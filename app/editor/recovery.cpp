@@ -41,15 +41,13 @@ std::uint64_t fnv1a(const std::string& bytes) {
 
 std::filesystem::path recovery_path() { return state_dir() / "recovery.json"; }
 
-std::variant<std::string, std::string> recovery_text(const Recovery& recovery) {
+Result<std::string> recovery_text(const Recovery& recovery) {
     Preset preset;
     preset.name = recovery.open_file.name;
     preset.scene = recovery.scene;
     preset.sections = PresetSections{};  // every block: the exact scene
     auto serialized = serialize_preset(preset);
-    if (auto* error = std::get_if<SaveError>(&serialized)) {
-        return std::variant<std::string, std::string>(std::in_place_index<1>, error->message);
-    }
+    if (auto* error = std::get_if<SaveError>(&serialized)) return Error{error->message};
     const nlohmann::json json{{"format", kFormat},
                               {"version", kVersion},
                               {"time", recovery.time},
@@ -60,15 +58,16 @@ std::variant<std::string, std::string> recovery_text(const Recovery& recovery) {
                               {"sections",
                                {{"light", recovery.open_file.sections.light}, {"view", recovery.open_file.sections.view}}},
                               {"preset", std::get<std::string>(serialized)}};
-    return std::variant<std::string, std::string>(std::in_place_index<0>, json.dump(1) + "\n");
+    return json.dump(1) + "\n";
 }
 
-std::variant<Recovery, std::string> parse_recovery(const std::string& text, const std::string& label) {
+Result<Recovery> parse_recovery(const std::string& text, const std::string& label) {
     try {
         const auto json = nlohmann::json::parse(text);
         if (!json.is_object() || json.value("format", std::string()) != kFormat ||
             json.value("version", 0) != kVersion) {
-            return label + ": not a phonglab recovery file (version " + std::to_string(kVersion) + ")";
+            return Error{label + ": not a phonglab recovery file (version " +
+                         std::to_string(kVersion) + ")"};
         }
         Recovery recovery;
         recovery.time = json.at("time").get<std::int64_t>();
@@ -79,34 +78,36 @@ std::variant<Recovery, std::string> parse_recovery(const std::string& text, cons
         recovery.open_file.sections.light = json.at("sections").at("light").get<bool>();
         recovery.open_file.sections.view = json.at("sections").at("view").get<bool>();
         PresetResult preset = parse_preset(json.at("preset").get<std::string>(), label + " (preset)");
-        if (auto* error = std::get_if<PresetError>(&preset)) return error->message;
+        if (auto* error = std::get_if<PresetError>(&preset)) return Error{error->message};
         recovery.scene = std::get<Preset>(preset).scene;
         return recovery;
     } catch (const nlohmann::json::exception& e) {
-        return label + ": damaged recovery file: " + e.what();
+        return Error{label + ": damaged recovery file: " + e.what()};
     }
 }
 
-std::optional<std::string> write_recovery(const std::filesystem::path& path, const Recovery& recovery) {
-    auto text = recovery_text(recovery);
-    if (text.index() == 1) return std::get<1>(text);
+Status write_recovery(const std::filesystem::path& path, const Recovery& recovery) {
+    const Result<std::string> text = recovery_text(recovery);
+    if (!text) return text.error();
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    if (auto failure = write_file_atomically(path, std::get<0>(text))) {
-        return path.string() + ": cannot keep the unsaved changes: " + failure->describe();
+    if (auto failure = write_file_atomically(path, *text)) {
+        return Error{path.string() + ": cannot keep the unsaved changes: " + failure->describe()};
     }
-    return std::nullopt;
+    return {};
 }
 
-std::optional<std::variant<Recovery, std::string>> read_recovery(const std::filesystem::path& path) {
+Result<std::optional<Recovery>> read_recovery(const std::filesystem::path& path) {
     std::error_code ec;
-    if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) return std::nullopt;
+    if (!std::filesystem::exists(std::filesystem::symlink_status(path, ec))) {
+        return std::optional<Recovery>();
+    }
     // Through the one opening path: a FIFO or device put there is refused, never waited on.
     FileBytes file = read_regular_file(path, kMaxRecoveryBytes, "recovery files");
-    if (!file.bytes) {
-        return std::variant<Recovery, std::string>(path.string() + ": cannot read the recovery file: " + file.error);
-    }
-    return parse_recovery(*file.bytes, path.string());
+    if (!file.bytes) return Error{path.string() + ": cannot read the recovery file: " + file.error};
+    Result<Recovery> recovery = parse_recovery(*file.bytes, path.string());
+    if (!recovery) return recovery.error();
+    return std::optional<Recovery>(std::move(*recovery));
 }
 
 std::string format_local_time(std::int64_t unix_seconds) {

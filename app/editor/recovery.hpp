@@ -16,12 +16,12 @@
 
 #include "app/cli/preset_files.hpp"
 #include "core/scene/scene.hpp"
+#include "core/support/result.hpp"
 
 #include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
-#include <variant>
 
 namespace phonglab {
 
@@ -36,17 +36,18 @@ struct Recovery {
     std::int64_t time = 0;  // Unix seconds
 };
 
-// The file's text; an error message when the scene cannot be serialised (out of range).
-std::variant<std::string, std::string> recovery_text(const Recovery& recovery);
-// Reads one back; an error message naming the file when it is not a recovery file.
-std::variant<Recovery, std::string> parse_recovery(const std::string& text, const std::string& label);
+// The file's text; an error when the scene cannot be serialised (out of range).
+Result<std::string> recovery_text(const Recovery& recovery);
+// Reads one back; an error naming the file (`label`) when it is not a recovery file.
+Result<Recovery> parse_recovery(const std::string& text, const std::string& label);
 
-// Writes `recovery` to `path` atomically (creating the folder); returns an error message.
-std::optional<std::string> write_recovery(const std::filesystem::path& path, const Recovery& recovery);
-// nullopt: there is no file; else the recovery or why it cannot be read.
+// Writes `recovery` to `path` atomically (creating the folder); an error naming the file.
+Status write_recovery(const std::filesystem::path& path, const Recovery& recovery);
 // The largest recovery file read (it holds one canonical preset, at most 1 MiB, and a few fields).
 inline constexpr std::uintmax_t kMaxRecoveryBytes = std::uintmax_t{4} << 20;
-std::optional<std::variant<Recovery, std::string>> read_recovery(const std::filesystem::path& path);
+// The recovery at `path`: nullopt when there is no file there, an error naming the file when it
+// cannot be read or is not a recovery file.
+Result<std::optional<Recovery>> read_recovery(const std::filesystem::path& path);
 
 // "2024-05-01 14:03:12", local time.
 std::string format_local_time(std::int64_t unix_seconds);
