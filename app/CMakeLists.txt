@@ -8,6 +8,14 @@ add_library(phonglab_app STATIC
   cli/preset_commands.cpp
   cli/preset_files.cpp
   editor/editor_app.cpp
+  editor/editor_session.cpp
+  editor/editor_preview.cpp
+  editor/editor_commands.cpp
+  editor/disk_watch.cpp
+  editor/render_problem.cpp
+  editor/thumbnails.cpp
+  editor/window_input.cpp
+  editor/window_settings.cpp
   editor/editor_script.cpp
   editor/recovery.cpp
   editor/ab_compare.cpp

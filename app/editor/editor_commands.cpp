@@ -1,0 +1,271 @@
+// EditorSession's command handlers: what the frame's UI (ui::Commands) and script line asked for,
+// carried out after the frame is shown; each reports its outcome back to the editor.
+#include "app/editor/editor_session.hpp"
+
+#include "app/user_dirs.hpp"
+#include "core/imaging/png_io.hpp"
+#include "core/support/file_read.hpp"
+#include "presets/shot_metadata.hpp"
+#include "renderer/gl/debug.hpp"
+#include "renderer/gl/window_frame.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <system_error>
+#include <variant>
+
+namespace phonglab {
+namespace {
+
+// Wall time of drawing the scene into a WxH target and waiting for it (glFinish), median of n.
+double median_draw_ms(gl::PhongRenderer& renderer, const Scene& scene, int width, int height, int n,
+                      const CustomMesh* custom) {
+    const gl::OffscreenTarget target(width, height);
+    renderer.render(scene, target, custom);  // warm-up: mesh upload, first-use compilation
+    gl::finish();
+    std::vector<double> times;
+    for (int i = 0; i < n; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        renderer.render(scene, target, custom);
+        gl::finish();
+        const auto took = std::chrono::steady_clock::now() - start;
+        times.push_back(std::chrono::duration<double, std::milli>(took).count());
+    }
+    std::nth_element(times.begin(), times.begin() + std::ptrdiff_t(times.size() / 2), times.end());
+    return times[times.size() / 2];
+}
+
+}  // namespace
+
+void EditorSession::carry_out_commands() {
+    const ui::Commands& c = asked_.commands;
+    if (c.load_obj) load_obj(*c.load_obj);
+    if (obj_job_) poll_obj_load();
+    if (c.started_new) open_file_ = OpenFile{};
+    if (c.measure_accuracy) measure_accuracy();
+    if (c.pin_a) pin_a(*c.pin_a);
+    if (c.load_a) load_a(*c.load_a);
+    if (c.clear_a) clear_a();
+    if (c.clear_obj) clear_obj();
+    if (c.open) open_preset(*c.open, false);
+    if (c.reload) open_preset(*c.reload, true);
+    if (c.recovery && pending_recovery_) answer_recovery(*c.recovery);
+    if (c.save) save(*c.save);
+    if (c.screenshot) take_screenshot(*c.screenshot);
+    if (asked_.diff_shot) save_diff_shot(*asked_.diff_shot);
+    if (asked_.time_preview) time_preview(*asked_.time_preview);
+    if (asked_.memory) sample_memory(*asked_.memory);
+    if (c.open || c.save || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
+        c.clear_a || c.measure_accuracy) {
+        frames_to_draw_ = 3;
+    }
+    if (c.quit || asked_.force_quit) {
+        quitting_ = true;
+        glfwSetWindowShouldClose(window_, GLFW_TRUE);
+    }
+}
+
+// An OBJ file loads on a thread of its own (a script's, at once, so that its next line sees it);
+// the frames go on, showing how far it has got, and it shows when done.
+void EditorSession::load_obj(const std::filesystem::path& path) {
+    if (obj_job_) {
+        editor_.failed("still loading " + obj_job_->path().string() + ": one OBJ file at a time");
+    } else if (!interactive_) {
+        show_obj(path, phonglab::load_obj(path));
+    } else {
+        obj_job_ = std::make_unique<ObjLoadJob>(path);
+    }
+}
+
+void EditorSession::poll_obj_load() {
+    if (std::optional<ObjLoadResult> loaded = obj_job_->poll()) {
+        const std::filesystem::path path = obj_job_->path();
+        obj_job_.reset();
+        show_obj(path, std::move(*loaded));
+    } else {
+        char percent[16];
+        std::snprintf(percent, sizeof percent, "%.0f%%", 100.0 * obj_job_->progress());
+        editor_.info("loading " + obj_job_->path().string() + ": " + percent);
+    }
+}
+
+void EditorSession::show_obj(const std::filesystem::path& path, ObjLoadResult obj) {
+    if (!obj.mesh) {
+        editor_.failed(obj.error);  // the preview keeps what it showed
+        return;
+    }
+    std::error_code time_ec;
+    const auto stamp = std::filesystem::last_write_time(path, time_ec);
+    obj_mesh_ = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
+                           std::move(*obj.mesh)};
+    editor_.obj_shown(path);
+    editor_.info("showing " + path.string() +
+                 (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
+    frames_to_draw_ = std::max(frames_to_draw_, 3);
+}
+
+void EditorSession::measure_accuracy() {
+    try {
+        const std::string text = ab_.measure_accuracy(editor_.scene(), preview_);
+        editor_.accuracy_result(text, ab_.accuracy_frame());
+        if (asked_.print_accuracy) std::cout << "measure-accuracy: " << text << std::endl;
+    } catch (const gl::GlError& e) {
+        editor_.failed(e.what());
+    }
+}
+
+void EditorSession::pin_a(const Scene& scene) {
+    ab_.pin(scene);
+    editor_.a_is(ui::ASource::Pinned, "pinned " + editor_.title());
+}
+
+void EditorSession::load_a(const std::filesystem::path& path) {
+    if (const Status loaded = ab_.load_picture(path); !loaded) {
+        editor_.failed(loaded.error().message);
+    } else {
+        editor_.a_is(ui::ASource::Picture, path.string());
+    }
+}
+
+void EditorSession::clear_a() {
+    ab_.clear();
+    editor_.a_is(ui::ASource::None, "");
+}
+
+void EditorSession::clear_obj() {
+    obj_mesh_.reset();
+    editor_.obj_shown(std::nullopt);
+}
+
+// File > Open, and Reload when the open file changed on disk. A reload is of the file saved in
+// place already; an opened file is saved in place unless it is a built-in preset or a PNG.
+void EditorSession::open_preset(const std::filesystem::path& path, bool reload) {
+    PresetResult result = load_scene_file(path, editor_.scene());
+    if (auto* error = std::get_if<PresetError>(&result)) {
+        editor_.failed(error->message);
+    } else {
+        const Preset& preset = std::get<Preset>(result);
+        open_file_ = {preset.name, preset.sections};
+        editor_.loaded(preset.scene, path, reload || can_save_in_place(path));
+        if (reload) editor_.info("reloaded " + path.string());
+    }
+    disk_watch_.restamp(editor_.file());
+}
+
+void EditorSession::answer_recovery(ui::RecoveryChoice choice) {
+    if (choice == ui::RecoveryChoice::Restore) {
+        std::optional<Scene> on_disk;
+        if (pending_recovery_->file) {
+            PresetResult result = load_scene_file(*pending_recovery_->file);
+            if (auto* preset = std::get_if<Preset>(&result)) on_disk = preset->scene;
+        }
+        open_file_ = pending_recovery_->open_file;
+        editor_.recovered(pending_recovery_->scene, pending_recovery_->file,
+                          pending_recovery_->origin, on_disk);
+        autosave_.adopt(editor_.scene(), editor_.edits(), glfwGetTime());
+        disk_watch_.restamp(editor_.file());
+    } else {
+        remove_recovery_file();
+        editor_.info("discarded the unsaved changes of the last run");
+    }
+    pending_recovery_.reset();
+    autosave_.hold(false);
+    frames_to_draw_ = 3;
+}
+
+void EditorSession::save(const std::filesystem::path& path) {
+    std::string reads;
+    try {
+        refuse_inputs(path, false);
+    } catch (const PngError& e) {
+        reads = e.what();
+    }
+    if (!can_save_in_place(path)) {
+        editor_.failed(path.string() + ": cannot save: a built-in preset or a PNG; "
+                       "choose a file in your preset folder");
+    } else if (!reads.empty()) {
+        editor_.failed(reads);
+    } else if (auto problem = save_scene(path, editor_.scene(), open_file_)) {
+        editor_.failed(*problem);
+    } else {
+        editor_.saved(path);
+        disk_watch_.restamp(editor_.file());
+        thumbnails_.forget(path);
+        presets_ = list_presets(library_dir(), user_preset_dir());
+    }
+}
+
+void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
+    try {
+        const Image shot =
+            renderer_.render_image(editor_.scene(), request.width, request.height, custom_mesh());
+        const std::string name = editor_.file() ? editor_.file()->stem().string() : "untitled";
+        const std::string obj =
+            editor_.obj() ? std::filesystem::absolute(*editor_.obj()).lexically_normal().string()
+                          : std::string();
+        const ShotSettings settings{request.width, request.height, obj, info_.renderer,
+                                    info_.version};
+        refuse_inputs(request.path, true);
+        write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
+        editor_.info("screenshot " + request.path.string());
+    } catch (const std::exception& e) {
+        editor_.failed(e.what());
+    }
+}
+
+void EditorSession::save_diff_shot(const std::filesystem::path& path) {
+    try {
+        if (!ab_.diff_image()) {
+            throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
+        }
+        refuse_inputs(path, true);
+        write_png(path, *ab_.diff_image());
+    } catch (const PngError& e) {
+        editor_.failed(e.what());
+        std::cerr << "phonglab edit: " << e.what() << '\n';
+    }
+}
+
+void EditorSession::time_preview(const EditorScript::Step::Timing& timing) {
+    int w = timing.width, h = timing.height;
+    if (w == 0) glfwGetFramebufferSize(window_, &w, &h);
+    std::cout << "time-preview " << w << "x" << h << ": median "
+              << median_draw_ms(renderer_, editor_.scene(), w, h, timing.frames, custom_mesh())
+              << " ms over " << timing.frames << " draws (glFinish each)" << std::endl;
+}
+
+// `memory PATH` (the editor soak): after the frame's GL work is done.
+void EditorSession::sample_memory(const EditorScript::Step::Memory& memory) {
+    gl::finish();
+    std::vector<std::string> gl_errors;
+    try {
+        gl::check_errors("memory");
+    } catch (const gl::GlError& e) {
+        gl_errors.push_back(e.what());
+    }
+    for (const std::string& m : gl::take_debug_messages()) {
+        if (m.find(", error,") != std::string::npos) gl_errors.push_back(m);
+    }
+    if (const Status sampled = append_memory_sample(memory, gl_errors); !sampled) {
+        std::cerr << "phonglab edit: " << sampled.error().message << '\n';
+    }
+}
+
+// No file the editor writes may replace one it reads: the open preset (but for Save), the
+// texture, the OBJ shown. Throws PngError naming both; nothing is written then.
+void EditorSession::refuse_inputs(const std::filesystem::path& out, bool preset_too) const {
+    const std::filesystem::path none;
+    const std::filesystem::path inputs[] = {
+        std::filesystem::path(texture_key_), editor_.obj().value_or(none),
+        preset_too ? editor_.file().value_or(none) : none};
+    if (const auto input = replaced_input(out, inputs)) {
+        throw PngError(out.string() + ": is " + input->string() +
+                       ", which the editor reads; write elsewhere (nothing was written)");
+    }
+}
+
+}  // namespace phonglab
