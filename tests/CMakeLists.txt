@@ -113,6 +113,12 @@ phonglab_add_test(test_cli
 target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_cli phonglab)
 
+# The editor's logic that needs no window: the script parser and the recovery file.
+phonglab_add_test(test_app
+  SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp
+  LIBS phonglab_app
+  LABELS pure)
+
 phonglab_add_test(test_editor_x11
   SOURCES app/editor/test_editor_x11.cpp app/editor/test_editor_soak_x11.cpp
   LIBS phonglab_core
