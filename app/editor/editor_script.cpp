@@ -148,7 +148,7 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         for (std::size_t i = 2; i < line.words.size(); ++i) to_number(line.words[i], v[int(i - 2)]);
         auto problem = is_vector(spec.kind) ? check_vec3(spec, v) : check_scalar(spec, v.x);
         if (problem) {
-            step.error = where + std::string(spec.key) + ": " + *problem;
+            step.error = Error{where + std::string(spec.key) + ": " + *problem};
         } else {
             set_param(editor.scene(), spec.id, v);
         }
@@ -193,7 +193,9 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         step.commands.save = std::filesystem::path(line.words[1]);
     } else if (verb == "recovery") {
         const auto choice = line.words[1] == "restore" ? ui::RecoveryChoice::Restore : ui::RecoveryChoice::Discard;
-        if (!editor.answer_recovery(choice)) step.error = where + "recovery: no recovery file was found at start";
+        if (!editor.answer_recovery(choice)) {
+            step.error = Error{where + "recovery: no recovery file was found at start"};
+        }
     } else if (verb == "undo") {
         editor.undo();
     } else if (verb == "redo") {

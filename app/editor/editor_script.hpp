@@ -63,7 +63,7 @@ public:
             std::string status;  // the status bar's text when it shows a GL error, else empty
         };
         std::optional<Memory> memory;
-        std::optional<std::string> error;  // a value refused at run time: "FILE:LINE: why"
+        std::optional<Error> error;  // a value refused at run time: "FILE:LINE: why"
     };
     // Runs the next command (or counts down a wait) against the editor.
     Step step(ui::Editor& editor);

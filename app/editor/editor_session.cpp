@@ -148,7 +148,7 @@ void EditorSession::take_script_step() {
     EditorScript::Step step = script_.step(editor_);
     ui::Commands& commands = asked_.commands;
     if (step.error) {
-        std::cerr << "phonglab edit: " << *step.error << '\n';
+        std::cerr << "phonglab edit: " << step.error->message << '\n';
         exit_code_ = 2;
         asked_.force_quit = true;
     }

@@ -203,7 +203,7 @@ TEST_F(EditorScriptTest, AValueOutOfRangeIsRefusedWhenItRuns) {
     script_.step(editor);
     const EditorScript::Step step = script_.step(editor);
     ASSERT_TRUE(step.error);
-    EXPECT_EQ(*step.error,
+    EXPECT_EQ(step.error->message,
               at(2) + "material.shininess: must be a number in [0, 100000], got 200000");
     EXPECT_EQ(editor.scene().material.shininess, before);
 }
@@ -213,7 +213,7 @@ TEST_F(EditorScriptTest, RecoveryWithoutAnOfferIsAnErrorWhenItRuns) {
     ui::Editor editor = make_editor();
     const EditorScript::Step step = script_.step(editor);
     ASSERT_TRUE(step.error);
-    EXPECT_EQ(*step.error, at(1) + "recovery: no recovery file was found at start");
+    EXPECT_EQ(step.error->message, at(1) + "recovery: no recovery file was found at start");
 }
 
 TEST_F(EditorScriptTest, AMemorySampleIsAppendedAsOneLinePerError) {
