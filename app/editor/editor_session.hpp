@@ -68,10 +68,10 @@ public:
     void draw_preview();
     // The script's window-shot, once the UI is drawn into the window's back buffer.
     void take_window_shot(int width, int height);
-    // What the frame's UI and script asked for.
+    // What the frame's UI and script asked for; a quit marks the window to close.
     void carry_out_commands();
-    // The open file's changes on disk, the recovery file, the window's title, the widget log;
-    // the window is marked to close when the editor quits.
+    // The open file's changes on disk, the recovery file (left alone when quitting), the
+    // window's title, the widget log.
     void finish_frame();
     // After the last frame: the recovery file (removed on a clean exit) and the window settings.
     void shut_down();
