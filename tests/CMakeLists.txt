@@ -139,6 +139,12 @@ phonglab_add_test(test_ui
   LIBS phonglab_ui
   LABELS pure)
 
+# The editor's logic that needs no window: the script parser and the recovery file.
+phonglab_add_test(test_app
+  SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp
+  LIBS phonglab_app
+  LABELS pure)
+
 # A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
 # breaks it fails here instead of when someone next runs it by hand.
 add_test(NAME bench.minimal_osmesa_runs COMMAND phonglab_minimal_osmesa 64x64 2)
