@@ -1,5 +1,7 @@
 #include "app/fault_injection.hpp"
 
+#include "renderer/gl/renderer_seams.hpp"
+
 #include <cstdlib>
 #include <string>
 
@@ -8,7 +10,8 @@ namespace phonglab {
 void inject_faults_from_environment(gl::PhongRenderer& renderer) {
     const char* text = std::getenv("PHONGLAB_BREAK_SHADER");
     if (!text || !*text) return;
-    renderer.set_source_hook([needle = std::string(text)](std::string& source, const std::string& stage) {
+    gl::RendererSeams seams(renderer);
+    seams.set_source_hook([needle = std::string(text)](std::string& source, const std::string& stage) {
         if (!stage.ends_with(".frag") || source.find(needle) == std::string::npos) return;
         // After the last #define line: the variant's own lines, before the shared library.
         std::size_t at = source.find('\n');  // after #version

@@ -9,6 +9,7 @@
 #include "renderer/gl/gpu_timer.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "renderer/headless/headless_context.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/params.hpp"
@@ -213,7 +214,7 @@ int run_bench(const BenchOptions& options) {
             scenes.push_back(s);
         }
         for (int i = 0; i < 2; ++i) {
-            renderer.render_baseline(scene, target);
+            gl::RendererSeams(renderer).render_baseline(scene, target);
             for (const Scene& s : scenes) renderer.render(s, target);
             glFinish();
         }
@@ -224,13 +225,13 @@ int run_bench(const BenchOptions& options) {
         std::vector<BenchResult> results(modes.size());
         std::vector<gl::GpuTimer> timers(modes.size() + 1);
         for (int frame = 0; frame < options.frames; ++frame) {
-            time_frame([&] { renderer.render_baseline(scene, target); }, timers.back(), baseline);
+            time_frame([&] { gl::RendererSeams(renderer).render_baseline(scene, target); }, timers.back(), baseline);
             for (std::size_t m = 0; m < modes.size(); ++m) {
                 time_frame([&] { renderer.render(scenes[m], target); }, timers[m], results[m]);
             }
             if (!options.json && frame % 5 == 0) std::cerr << "." << std::flush;
         }
-        renderer.render_baseline(scene, target);
+        gl::RendererSeams(renderer).render_baseline(scene, target);
         baseline.triangles = renderer.triangle_count();
         report.baseline = baseline;
         // The error of each mode, from one more frame each, read back.

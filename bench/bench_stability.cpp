@@ -3,6 +3,7 @@
 #include "bench/bench_report.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "renderer/gl/shading_probe.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "renderer/reference/reference_renderer.hpp"
@@ -98,7 +99,7 @@ int run_stability_bench(bool json, int points) {
         }
         constexpr int kSide = 512, kFrames = 15;
         gl::PhongRenderer naive, stable;
-        naive.set_power_form(PowerForm::Naive);
+        gl::RendererSeams(naive).set_power_form(PowerForm::Naive);
         const gl::OffscreenTarget target(kSide, kSide);
         for (double sh : {1e3, 1e4, 1e5}) {
             Scene scene;

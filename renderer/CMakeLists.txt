@@ -18,6 +18,11 @@ add_library(phonglab_gl STATIC
   gl/offscreen_target.cpp
   gl/gpu_timer.cpp
   gl/phong_renderer.cpp
+  gl/program_cache.cpp
+  gl/speed_check.cpp
+  gl/draw_buffers.cpp
+  gl/mesh_cache.cpp
+  gl/renderer_seams.cpp
   gl/shading_probe.cpp
   headless/headless_context.cpp
   headless/osmesa_context.cpp

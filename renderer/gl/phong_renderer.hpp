@@ -1,17 +1,19 @@
 // The GPU Phong renderer: OpenGL 3.3 core, per-fragment lighting in world space.
 #pragma once
 
+#include "renderer/gl/draw_buffers.hpp"
 #include "renderer/gl/handles.hpp"
+#include "renderer/gl/mesh_cache.hpp"
 #include "renderer/gl/offscreen_target.hpp"
+#include "renderer/gl/program_cache.hpp"
+#include "renderer/gl/speed_check.hpp"
 #include "core/imaging/image.hpp"
 #include "core/geometry/mesh.hpp"
 #include "core/scene/scene.hpp"
 #include "renderer/reference/phong_reference.hpp"
 #include "renderer/shader_features.hpp"
 
-#include <functional>
-#include <map>
-#include <optional>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,13 +25,21 @@ std::string shader_library();
 
 // #defines that make a material and lights compile-time constants (FOLDED_MATERIAL,
 // FOLDED_LIGHTS in phong_common.glsl) instead of uniforms, for a shader of `mode`.
-std::string folded_scene_defines(const Material& material, const std::vector<Light>& lights, ShaderMode mode);
+std::string folded_scene_defines(const Material& material, const std::vector<Light>& lights,
+                                 ShaderMode mode);
 
 // Sets the uniforms of phong_common.glsl on `program`, which must be in use (a folded
 // program simply has no u_material or u_light to set).
-void set_shading_uniforms(GLuint program, const Material& material, const std::vector<Light>& lights,
-                          const OutputSettings& output, const TermSwitches& terms);
+void set_shading_uniforms(GLuint program, const Material& material,
+                          const std::vector<Light>& lights, const OutputSettings& output,
+                          const TermSwitches& terms);
 
+class RendererSeams;
+
+// Draws a scene with the Phong model. It composes the program cache (program_cache.hpp: the
+// programs by feature set, their failures, deferral), the speed check (speed_check.hpp), the
+// draw buffers (draw_buffers.hpp: MSAA and RGBA16F) and the mesh cache (mesh_cache.hpp), and
+// holds the diffuse texture. What only benches and tests use is in renderer_seams.hpp.
 class PhongRenderer {
 public:
     // Compiles the shaders embedded from renderer/shaders/. Needs a current GL 3.3 context.
@@ -40,9 +50,11 @@ public:
     // Throws std::invalid_argument, drawing nothing, for a model matrix check_model_matrix()
     // refuses (camera.hpp).
     // `custom`, when given, is drawn instead of the scene's shape.
-    void render(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
+    void render(const Scene& scene, const OffscreenTarget& target,
+                const CustomMesh* custom = nullptr);
     // Convenience: a fresh target of the given size, rendered and read back top-down.
-    Image render_image(const Scene& scene, int width, int height, const CustomMesh* custom = nullptr);
+    Image render_image(const Scene& scene, int width, int height,
+                       const CustomMesh* custom = nullptr);
 
     // The program of a feature set (shader_features.hpp), built on first use and kept: at most
     // kMaxPrograms of them, the least recently used dropped first. `folded`: the
@@ -52,16 +64,11 @@ public:
     // each line followed by the generated source line it names) and is remembered: asking again
     // throws the same error without compiling again. A draw that throws it has not touched its
     // target. With deferral on (the editor), such a feature set is drawn by the generic program.
-    //
-    // Fault injection, for tests: `hook` edits the source of each stage of every phong program
-    // compiled from now on; empty: none. Setting it drops the programs already built (they are
-    // built again, with the hook, when next drawn) and forgets earlier failures.
-    using SourceHook = std::function<void(std::string& source, const std::string& stage_name)>;
-    void set_source_hook(SourceHook hook);
+    // (Fault injection: RendererSeams::set_source_hook.)
     // Programs compiled so far, and held now.
-    int programs_compiled() const { return programs_compiled_; }
-    std::size_t programs_held() const { return programs_.size(); }
-    static constexpr std::size_t kMaxPrograms = 24;
+    int programs_compiled() const { return programs_.compiled(); }
+    std::size_t programs_held() const { return programs_.held(); }
+    static constexpr std::size_t kMaxPrograms = ProgramCache::kMaxPrograms;
 
     // Specialised (the default): a program for exactly the scene's features. Generic: the
     // über-shader, the same program for every scene of a quality mode.
@@ -85,12 +92,13 @@ public:
     // Switching it on builds the generic program of the default quality mode, the fallback.
     void set_defer_specialisation(bool defer);
     // Also true while a speed check (below) waits for an idle moment.
-    bool has_pending() const { return pending_.has_value() || check_wanted_; }
+    bool has_pending() const { return programs_.has_pending() || speed_check_.wanted(); }
     // Throws ShaderError when the pending program does not build; it is not pending after.
-    void build_pending();
+    void build_pending() { programs_.build_pending(); }
     // With deferral on, the speed check of a specialised program's first draw also waits:
     // this runs it, drawing the scene (the one drawn last, normally) into `target`.
-    void check_pending(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
+    void check_pending(const Scene& scene, const OffscreenTarget& target,
+                       const CustomMesh* custom = nullptr);
     // Whether the last draw used the generic program in place of a specialised one: one pending,
     // or one the speed check (below) found slower.
     bool last_draw_was_fallback() const { return fallback_; }
@@ -107,55 +115,36 @@ public:
     // program (the same picture within 1 level) while the check is on (the last kMaxPrograms
     // such feature sets are remembered). render_image() neither checks nor leaves a feature set
     // to the generic program. Off by default: a check costs a few draws, and tests want each
-    // draw to be the program asked for.
-    // `timer`, for tests: returns the milliseconds it calls its draw in; empty: glFinish around
-    // the draw, timed by std::chrono::steady_clock.
-    using DrawTimer = std::function<double(const std::function<void()>& draw, bool specialised)>;
-    void set_speed_check(bool on, DrawTimer timer = {});
-    static constexpr int kSpeedCheckMinPixels = 256 * 256;
-    static constexpr int kSpeedCheckDraws = 2;
-    static constexpr double kSpeedCheckWanted = 1.15;
-    static constexpr int kMaxSpeedRebuilds = 3;
-    struct SpeedCheck {
-        std::string features;          // describe() of the specialised feature set
-        double generic_ms = 0;         // the generic program's best timed draw (of all builds')
-        std::vector<double> specialised_ms;  // each build's best timed draw, in order
-        bool kept_specialised = true;  // false: the feature set is drawn by the generic program
-        std::size_t kept_build = 0;    // which of them, when kept
-    };
+    // draw to be the program asked for. (A fake timer, for tests: RendererSeams::set_speed_check.)
+    void set_speed_check(bool on);
+    static constexpr int kSpeedCheckMinPixels = SpeedChecker::kMinPixels;
+    static constexpr int kSpeedCheckDraws = SpeedChecker::kDraws;
+    static constexpr double kSpeedCheckWanted = SpeedChecker::kWanted;
+    static constexpr int kMaxSpeedRebuilds = SpeedChecker::kMaxRebuilds;
+    using SpeedCheck = SpeedCheckResult;
     // The checks made so far, oldest first (at most kMaxPrograms kept).
-    const std::vector<SpeedCheck>& speed_checks() const { return speed_checks_; }
+    const std::vector<SpeedCheck>& speed_checks() const { return speed_check_.results(); }
     // Whether the last draw used the generic program because its own measured slower.
     bool last_draw_was_slower_fallback() const { return slower_fallback_; }
 
-    // Folded constants: each draw compiles (or reuses) a program with the scene's material and
-    // light as constants the compiler folds, instead of uniforms. For checking that both give
-    // the same pixels (tests/renderer/gl/test_stability_gpu.cpp); a new program per edited value.
-    void set_fold_constants(bool fold) { fold_constants_ = fold; }
-    // PowerForm::Naive draws the specular power as pow(max(r.v, 0), sh) (NAIVE_POWER), for
-    // `phonglab bench --stability` to time and measure what the stable form costs and buys.
-    void set_power_form(PowerForm form) { power_form_ = form; }
-    // Draws the scene with the baseline program: what drawing costs without the model.
-    void render_baseline(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
     // Triangles of the last shape drawn (0 before the first draw).
     std::size_t triangle_count() const { return triangles_; }
 
 private:
-    struct GpuMesh {
-        Shape shape;
-        int level;
-        std::string custom_key;  // empty for the built-in shapes
-        VertexArray vertex_array;
-        Buffer vertices;
-        Buffer indices;
-        GLsizei index_count = 0;
-    };
-    const GpuMesh& mesh_for(Shape shape, int level, const CustomMesh* custom);
-    GLint uniform(const char* name) const;
-    void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, bool baseline);
+    friend class RendererSeams;
+
+    void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom,
+              bool baseline);
+    // The feature set a draw of `scene` asks for, before any fallback.
+    ShaderFeatures draw_features(const Scene& scene, const CustomMesh* custom, bool baseline) const;
+    // Switches `features` to the generic program's where the speed check or deferral says so.
+    void choose_fallback(ShaderFeatures& features, const Scene& scene, bool specialised);
     // The draw itself, with current_program_ (built for `features`).
     void paint(const ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
                const CustomMesh* custom);
+    // The uniforms of current_program_, in use, for a draw of `scene` with `model`.
+    void set_draw_uniforms(const ShaderFeatures& features, const Scene& scene,
+                           const glm::dmat4& model, double aspect);
     // The generic program's feature set that draws what `features` draws.
     ShaderFeatures generic_counterpart(const ShaderFeatures& features, const Scene& scene) const;
     // The speed check of the specialised program in current_program_, just drawn into `target`
@@ -163,53 +152,21 @@ private:
     // current_program_ to the generic program. Ends with the target drawn by the program chosen.
     void check_speed(ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
                      const CustomMesh* custom);
-    void forget_program(std::string defines);
-    static void remember(std::vector<std::string>& keys, const std::string& defines);  // at most kMaxPrograms  // a copy: it may name an element of program_order_
+    GLint uniform(const char* name) const;
 
-    std::map<std::string, Program> programs_;  // by their #define lines
-    std::vector<std::string> program_order_;   // their keys, least recently used first
-    std::map<std::string, std::string> failed_programs_;  // #define lines -> the error they gave
-    SourceHook source_hook_;
-    int programs_compiled_ = 0;
+    SpeedChecker speed_check_;
+    ProgramCache programs_;  // tells speed_check_ of each program it drops
+    MeshCache meshes_;
+    DrawBuffers buffers_;
     ShaderMode mode_ = ShaderMode::Specialised;
-    bool defer_ = false;
     bool fallback_ = false;
-    std::optional<ShaderFeatures> pending_;
+    bool slower_fallback_ = false;
     Texture diffuse_texture_;
     std::string diffuse_texture_key_;
-    bool fold_constants_ = false;
-    bool speed_check_ = false;
-    DrawTimer draw_timer_;
-    bool slower_fallback_ = false;
-    bool check_wanted_ = false;  // a deferred draw skipped a speed check (check_pending())
-    std::vector<SpeedCheck> speed_checks_;
-    std::vector<std::string> speed_checked_;     // #define lines of programs checked and kept
-    std::vector<std::string> slower_than_generic_;  // #define lines left to the generic program
-    PowerForm power_form_ = PowerForm::Stable;
-    // The multisampled buffers drawn into before the resolve into the target (MSAA modes).
-    struct Multisample {
-        int width = 0, height = 0, samples = 0;
-        GLenum format = 0;
-        Framebuffer framebuffer;
-        Renderbuffer colour, depth;
-    };
-    std::optional<Multisample> multisample_;
-    GLuint multisample_target(int width, int height, int samples, GLenum format);
-    // The RGBA16F picture of float_target modes, and the pass that maps it into the target.
-    struct FloatBuffer {
-        int width = 0, height = 0;
-        Framebuffer framebuffer;
-        Texture colour;
-        Renderbuffer depth;
-    };
-    std::optional<FloatBuffer> float_buffer_;
-    GLuint float_target(int width, int height);
-    Program tonemap_;
-    VertexArray empty_vertex_array_;
+    bool fold_constants_ = false;        // RendererSeams::set_fold_constants
+    PowerForm power_form_ = PowerForm::Stable;  // RendererSeams::set_power_form
     GLuint current_program_ = 0;
-    std::vector<GpuMesh> meshes_;  // the shapes drawn lately, most recent last
     std::size_t triangles_ = 0;
-    static constexpr std::size_t kMaxCachedMeshes = 6;
 };
 
 }  // namespace phonglab::gl

@@ -7,6 +7,7 @@
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "renderer/gl/shader.hpp"
 
 #include <glad/gl.h>
@@ -56,7 +57,7 @@ TEST(GlFaults, AVariantThatDoesNotCompileSaysWhyWithItsSourceLineAndLeavesThePic
     const Image before = target.read_pixels();
     const int compiled = renderer.programs_compiled();
 
-    renderer.set_source_hook(break_two_light_fragments);
+    gl::RendererSeams(renderer).set_source_hook(break_two_light_fragments);
     const std::string message = message_of([&] { renderer.render(other_scene(), target); });
     // The variant by name, the driver's log line, and the generated line it points at.
     EXPECT_TRUE(Contains(message, "].frag: compilation failed"));
@@ -74,7 +75,7 @@ TEST(GlFaults, AVariantThatDoesNotCompileSaysWhyWithItsSourceLineAndLeavesThePic
     EXPECT_EQ(target.read_pixels(), before);
 
     // Without the hook the variant builds, and draws what a fresh renderer draws.
-    renderer.set_source_hook({});
+    gl::RendererSeams(renderer).set_source_hook({});
     renderer.render(other_scene(), target);
     gl::PhongRenderer fresh;
     EXPECT_EQ(target.read_pixels(), fresh.render_image(other_scene(), 48, 48));
@@ -84,7 +85,7 @@ TEST(GlFaults, AVariantThatDoesNotLinkSaysSo) {
     testing::gl_context();
     gl::PhongRenderer renderer;
     // The fragment shader calls a function it only declares: it compiles, and fails to link.
-    renderer.set_source_hook([](std::string& source, const std::string& stage) {
+    gl::RendererSeams(renderer).set_source_hook([](std::string& source, const std::string& stage) {
         if (!stage.ends_with(".frag") || source.find("#define LIGHT_COUNT 2\n") == std::string::npos) return;
         source.insert(source.find('\n') + 1, "float phonglab_declared_never_defined(float x);\n");
         const std::size_t main_at = source.rfind("void main()");
@@ -101,7 +102,7 @@ TEST(GlFaults, WithDeferralABrokenVariantStaysOnTheGenericProgramAndItsErrorCome
     testing::gl_context();
     gl::PhongRenderer renderer;
     renderer.set_defer_specialisation(true);
-    renderer.set_source_hook(break_two_light_fragments);
+    gl::RendererSeams(renderer).set_source_hook(break_two_light_fragments);
     const gl::OffscreenTarget target(48, 48);
 
     renderer.render(other_scene(), target);
@@ -187,7 +188,7 @@ TEST(GlFaults, RenderImageKeepsDeferralOnAfterAFailure) {
     testing::gl_context();
     gl::PhongRenderer renderer;
     renderer.set_defer_specialisation(true);
-    renderer.set_source_hook(break_two_light_fragments);
+    gl::RendererSeams(renderer).set_source_hook(break_two_light_fragments);
     EXPECT_THROW((void)renderer.render_image(other_scene(), 16, 16), gl::ShaderError);
     // Still deferring: a new feature set is drawn by the generic program.
     Scene three = other_scene();

@@ -7,6 +7,7 @@
 #include "tests/support/gl_test_support.hpp"
 
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "renderer/shader_features.hpp"
 
 #include <gtest/gtest.h>
@@ -49,7 +50,7 @@ constexpr const char* kRebuildSwizzle = "brg";
 struct Tints {
     bool broken_rebuilds = false;
     std::map<std::string, int> builds;  // by program name
-    gl::PhongRenderer::SourceHook hook() {
+    gl::RendererSeams::SourceHook hook() {
         return [this](std::string& source, const std::string& stage) {
             if (!stage.ends_with(".frag")) return;
             if (stage.find(", generic") != std::string::npos) return swizzle_output(source, kGenericSwizzle);
@@ -64,7 +65,7 @@ struct Tints {
 Image picture(const Scene& scene, ShaderMode mode, const std::string& swizzle) {
     gl::PhongRenderer renderer;
     renderer.set_shader_mode(mode);
-    renderer.set_source_hook([&](std::string& source, const std::string& stage) {
+    gl::RendererSeams(renderer).set_source_hook([&](std::string& source, const std::string& stage) {
         if (stage.ends_with(".frag")) swizzle_output(source, swizzle);
     });
     return renderer.render_image(scene, kSide, kSide);
@@ -76,7 +77,7 @@ struct FakeTimer {
     std::function<double(int)> specialised;
     double generic = 10.0;
     int specialised_draws = 0, generic_draws = 0;
-    gl::PhongRenderer::DrawTimer timer() {
+    gl::RendererSeams::DrawTimer timer() {
         return [this](const std::function<void()>& draw, bool is_specialised) {
             draw();
             return is_specialised ? specialised(specialised_draws++) : (++generic_draws, generic);
@@ -87,13 +88,13 @@ struct FakeTimer {
 // A renderer with the check on, a fake timer and the tints, and the scene it checks.
 class SpeedCheck : public ::testing::Test {
 protected:
-    SpeedCheck() { renderer.set_source_hook(tints.hook()); }
+    SpeedCheck() { gl::RendererSeams(renderer).set_source_hook(tints.hook()); }
 
     // Draws the scene once, the fake timer answering `specialised` for the specialised draws;
     // remembers the counts from before.
     void draw_checked(std::function<double(int)> specialised) {
         fake.specialised = std::move(specialised);
-        renderer.set_speed_check(true, fake.timer());
+        gl::RendererSeams(renderer).set_speed_check(true, fake.timer());
         compiled_before = renderer.programs_compiled();
         held_before = renderer.programs_held();
         renderer.render(scene, target);
@@ -242,7 +243,7 @@ TEST_F(SpeedCheck, ARebuildThatDoesNotBuildLeavesTheBuildMeasured) {
 
 TEST_F(SpeedCheck, SkipsSmallTargets) {
     fake.specialised = [](int) { return 4.0; };
-    renderer.set_speed_check(true, fake.timer());
+    gl::RendererSeams(renderer).set_speed_check(true, fake.timer());
     const gl::OffscreenTarget thumbnail(64, 64);  // too few pixels to time
     renderer.render(scene, thumbnail);
     EXPECT_TRUE(renderer.speed_checks().empty());

@@ -11,6 +11,7 @@
 #include "tests/support/gl_test_support.hpp"
 
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "renderer/gl/shading_probe.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/params.hpp"
@@ -215,7 +216,7 @@ std::vector<PictureCase> picture_cases() {
 TEST(StabilityGpuPictures, ExtremeScenesMatchTheReferenceWithUniformsAndFoldedConstants) {
     testing::gl_context();
     gl::PhongRenderer uniforms, folded;
-    folded.set_fold_constants(true);
+    gl::RendererSeams(folded).set_fold_constants(true);
     for (const PictureCase& c : picture_cases()) {
         ASSERT_FALSE(validate(c.scene)) << c.name;
         Image a, b;

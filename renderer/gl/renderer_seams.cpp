@@ -1,0 +1,23 @@
+#include "renderer/gl/renderer_seams.hpp"
+
+#include <utility>
+
+namespace phonglab::gl {
+
+void RendererSeams::set_source_hook(SourceHook hook) {
+    renderer_.programs_.set_source_hook(std::move(hook));
+    // The programs dropped were checked without the hook: each is checked again when next built.
+    renderer_.speed_check_.forget_checked();
+}
+
+void RendererSeams::set_speed_check(bool on, DrawTimer timer) {
+    renderer_.speed_check_.set_on(on);
+    renderer_.speed_check_.set_timer(std::move(timer));
+}
+
+void RendererSeams::render_baseline(const Scene& scene, const OffscreenTarget& target,
+                                    const CustomMesh* custom) {
+    renderer_.draw(scene, target, custom, true);
+}
+
+}  // namespace phonglab::gl
