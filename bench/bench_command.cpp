@@ -11,6 +11,7 @@
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/gl/renderer_seams.hpp"
 #include "renderer/headless/headless_context.hpp"
+#include "core/support/result.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/params.hpp"
 #include "renderer/reference/reference_renderer.hpp"
@@ -35,18 +36,24 @@ struct Mode {
 // Every shading frequency and specular model, at a coarse-to-fine range of tessellations.
 std::vector<Mode> all_modes() {
     std::vector<Mode> modes;
-    for (ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
+    for (ShadingFrequency f :
+         {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
         for (SpecularModel s : {SpecularModel::Phong, SpecularModel::Blinn}) {
             const std::string prefix = std::string(to_string(f)) + "/" + std::string(to_string(s));
-            for (int level : {1, 2, 3, 4, 5}) modes.push_back({prefix + "/L" + std::to_string(level), Quality{f, s, false}, level});
+            for (int level : {1, 2, 3, 4, 5})
+                modes.push_back(
+                    {prefix + "/L" + std::to_string(level), Quality{f, s, false}, level});
             modes.push_back({prefix + "/auto", Quality{f, s, true, false}, 0});
-            if (f == ShadingFrequency::Fragment) modes.push_back({prefix + "/exact", Quality{f, s, false, true}, 0});
+            if (f == ShadingFrequency::Fragment)
+                modes.push_back({prefix + "/exact", Quality{f, s, false, true}, 0});
             if (f == ShadingFrequency::Fragment && s == SpecularModel::Phong) {
                 for (int samples : {4, 8}) {
-                    modes.push_back({prefix + "/L4/msaa" + std::to_string(samples), Quality{f, s, false, false, samples}, 4});
+                    modes.push_back({prefix + "/L4/msaa" + std::to_string(samples),
+                                     Quality{f, s, false, false, samples}, 4});
                 }
                 modes.push_back({prefix + "/L4/rgba16f", Quality{f, s, false, false, 1, true}, 4});
-                modes.push_back({prefix + "/L4/rgba16f/msaa4", Quality{f, s, false, false, 4, true}, 4});
+                modes.push_back(
+                    {prefix + "/L4/rgba16f/msaa4", Quality{f, s, false, false, 4, true}, 4});
             }
         }
     }
@@ -82,178 +89,262 @@ std::vector<std::uint8_t> mask_of(const std::vector<PixelRegion>& regions, Pixel
 
 CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     CLI::App* bench = app.add_subcommand(
-        "bench", "Time every quality mode and measure its error against the double-precision ground truth");
-    bench->add_option("preset", options.preset, "Preset file (.json) or phonglab PNG; omit for the defaults");
-    bench->add_option("--size", options.size, "Image size WxH")->capture_default_str()->each([&options](const std::string&) {
-        options.size_given = true;
-    });
+        "bench",
+        "Time every quality mode and measure its error against the double-precision ground truth");
+    bench->add_option("preset", options.preset,
+                      "Preset file (.json) or phonglab PNG; omit for the defaults");
+    bench->add_option("--size", options.size, "Image size WxH")
+        ->capture_default_str()
+        ->each([&options](const std::string&) { options.size_given = true; });
     bench->add_option("--frames", options.frames, "Timed frames per mode (after 2 warm-up frames)")
-        ->capture_default_str()->check(CLI::Range(1, 10000));
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10000));
     bench->add_option("--csv", options.csv, "Write every result as CSV");
     bench->add_option("--plot", options.plot, "Write an SVG scatter plot of error against time");
     bench->add_option("--modes", options.modes,
-                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5, auto or exact (the ray-cast sphere), "
+                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5, auto or "
+                      "exact (the ray-cast sphere), "
                       "e.g. fragment/phong/L4 (default: all)");
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
     bench->add_flag("--stability", options.stability,
-                    "Instead: the specular power in float, naive against stable, against double at shininess 1e3 to 1e6");
+                    "Instead: the specular power in float, naive against stable, against double at "
+                    "shininess 1e3 to 1e6");
     bench->add_flag("--specialisation", options.specialisation,
-                    "Instead: specialised shaders against the generic über-shader (1 light, 8 lights, specular off); "
+                    "Instead: specialised shaders against the generic über-shader (1 light, 8 "
+                    "lights, specular off); "
                     "--size defaults to 1024x1024 here");
     bench->add_option("--points", options.points, "Inputs per shininess for --stability")
-        ->capture_default_str()->check(CLI::Range(16, 1 << 22));
+        ->capture_default_str()
+        ->check(CLI::Range(16, 1 << 22));
     return bench;
 }
 
 namespace {
 
-// No output may replace the preset the bench reads, nor the other output; says why not.
-bool outputs_are_safe(const BenchOptions& options) {
-    if (!options.csv.empty() && !options.plot.empty() &&
-        (options.csv == options.plot || same_file(options.csv, options.plot))) {
-        std::cerr << "phonglab bench: --csv and --plot name the same file " << options.plot << "\n";
-        return false;
-    }
-    for (const auto& [flag, path] : {std::pair{"--csv", &options.csv}, std::pair{"--plot", &options.plot}}) {
-        const std::filesystem::path inputs[] = {options.preset};
-        if (!path->empty() && replaced_input(*path, inputs)) {
-            std::cerr << "phonglab bench: " << flag << " " << *path << ": is the preset " << options.preset
-                      << " itself; write it elsewhere (nothing was written)\n";
-            return false;
+// Each flag that --specialisation and --stability refuse; empty when none is given.
+Status check_variant_flags(const BenchOptions& options) {
+    if (options.specialisation) {
+        if (options.stability || !options.preset.empty() || !options.modes.empty() ||
+            !options.csv.empty() || !options.plot.empty()) {
+            return Error{
+                "--specialisation takes no preset, --stability, --modes, --csv or --plot "
+                "(only --size, --frames, --json)"};
+        }
+    } else if (options.stability) {
+        if (!options.preset.empty() || !options.modes.empty() || !options.csv.empty() ||
+            !options.plot.empty()) {
+            return Error{
+                "--stability takes no preset, --modes, --csv or --plot (only --points, --json)"};
         }
     }
-    return true;
+    return {};
 }
 
-// The bench's scene (the defaults, a preset's or a screenshot's) and size (--size, else a
-// screenshot's own, else the default); says why not.
-bool load_bench_scene(const BenchOptions& options, Scene& scene, int& width, int& height) {
-    const auto size = parse_image_size(options.size);
-    if (!size) {
-        std::cerr << "phonglab bench: --size: expected WIDTHxHEIGHT such as 512x512, got \"" << options.size << "\"\n";
-        return false;
+// No output may replace the preset the bench reads, nor the other output.
+Status check_outputs(const BenchOptions& options) {
+    if (!options.csv.empty() && !options.plot.empty() &&
+        (options.csv == options.plot || same_file(options.csv, options.plot))) {
+        return Error{"--csv and --plot name the same file " + options.plot};
     }
-    std::tie(width, height) = *size;
+    for (const auto& [flag, path] :
+         {std::pair{"--csv", &options.csv}, std::pair{"--plot", &options.plot}}) {
+        const std::filesystem::path inputs[] = {options.preset};
+        if (!path->empty() && replaced_input(*path, inputs)) {
+            return Error{std::string(flag) + " " + *path + ": is the preset " + options.preset +
+                         " itself; write it elsewhere (nothing was written)"};
+        }
+    }
+    return {};
+}
+
+// What the bench draws: the scene (the defaults, a preset's or a screenshot's), its size (--size,
+// else a screenshot's own, else the default) and the modes (--modes, else all).
+struct BenchSetup {
+    Scene scene;
+    int width = 0, height = 0;
+    std::vector<Mode> modes;
+};
+
+Status load_bench_scene(const BenchOptions& options, BenchSetup& setup) {
+    const auto size = parse_image_size(options.size);
+    if (!size)
+        return Error{"--size: expected WIDTHxHEIGHT such as 512x512, got \"" + options.size + "\""};
+    std::tie(setup.width, setup.height) = *size;
     if (!options.preset.empty()) {
         ShotSettings shot;
         PresetResult loaded = load_scene_file(options.preset, Scene{}, &shot);
-        if (auto* error = std::get_if<PresetError>(&loaded)) {
-            std::cerr << "phonglab bench: " << error->message << '\n';
-            return false;
-        }
-        scene = std::get<Preset>(loaded).scene;
+        if (auto* error = std::get_if<PresetError>(&loaded)) return Error{error->message};
+        setup.scene = std::get<Preset>(loaded).scene;
         // A screenshot's own size, unless --size was given (a default never overrides the file).
-        if (!options.size_given && shot.width > 0 && shot.height > 0) std::tie(width, height) = std::pair{shot.width, shot.height};
+        if (!options.size_given && shot.width > 0 && shot.height > 0) {
+            std::tie(setup.width, setup.height) = std::pair{shot.width, shot.height};
+        }
     }
-    return true;
+    return {};
+}
+
+// The modes a comma-separated --modes list names, in all_modes() order; empty: all.
+Result<std::vector<Mode>> select_modes(const std::string& list_text) {
+    std::vector<Mode> modes = all_modes();
+    if (list_text.empty()) return modes;
+    std::set<std::string> wanted;
+    std::istringstream list(list_text);
+    for (std::string name; std::getline(list, name, ',');) wanted.insert(name);
+    std::erase_if(modes, [&](const Mode& m) { return !wanted.erase(m.name); });
+    if (!wanted.empty()) {
+        return Error{
+            "--modes: unknown mode \"" + *wanted.begin() +
+            "\" (modes are FREQUENCY/SPECULAR/LEVEL, e.g. fragment/phong/L4 or vertex/blinn/auto)"};
+    }
+    return modes;
+}
+
+Result<BenchSetup> prepare_bench(const BenchOptions& options) {
+    if (Status safe = check_outputs(options); !safe) return safe.error();
+    BenchSetup setup;
+    if (Status loaded = load_bench_scene(options, setup); !loaded) return loaded.error();
+    Result<std::vector<Mode>> modes = select_modes(options.modes);
+    if (!modes) return modes.error();
+    setup.modes = std::move(modes).value();
+    return setup;
+}
+
+// The ground truth: the exact shape, the Phong model per pixel, in double; silhouette pixels
+// 4x4-supersampled (a perfectly antialiased edge); the masks of the interior and silhouette.
+struct BenchTruth {
+    Image expected;
+    std::vector<std::uint8_t> interior, silhouette;
+};
+
+BenchTruth bench_truth(const BenchSetup& setup) {
+    const ReferenceImage truth =
+        render_reference(setup.scene, setup.width, setup.height, ReferenceGeometry::Analytic);
+    const std::vector<PixelRegion> regions =
+        classify_regions(setup.width, setup.height, truth.covered);
+    return {encode_truth_with_smooth_edges(setup.scene, truth, 4),
+            mask_of(regions, PixelRegion::Interior), mask_of(regions, PixelRegion::Silhouette)};
+}
+
+BenchReport report_heading(const BenchOptions& options, const BenchSetup& setup,
+                           const HeadlessGl& gl) {
+    BenchReport report;
+    report.title = "phonglab bench: " + std::string(to_string(setup.scene.shape)) +
+                   (options.preset.empty() ? std::string(", defaults") : ", " + options.preset);
+    report.machine =
+        gl.info.renderer + "; " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
+    report.width = setup.width;
+    report.height = setup.height;
+    report.frames = options.frames;
+    return report;
+}
+
+// Every mode's scene.
+std::vector<Scene> mode_scenes(const BenchSetup& setup) {
+    std::vector<Scene> scenes;
+    for (const Mode& mode : setup.modes) {
+        Scene s = setup.scene;
+        s.quality = mode.quality;
+        s.tessellation = mode.level;
+        scenes.push_back(s);
+    }
+    return scenes;
+}
+
+// The timed frames of the baseline and of each mode's scene, after two warm-up frames each
+// (program JIT, mesh upload).
+struct BenchTimes {
+    BenchResult baseline;
+    std::vector<BenchResult> results;
+};
+
+BenchTimes time_modes(gl::PhongRenderer& renderer, const gl::OffscreenTarget& target,
+                      const Scene& scene, const std::vector<Scene>& scenes, int frames,
+                      bool quiet) {
+    gl::RendererSeams seams(renderer);
+    for (int i = 0; i < 2; ++i) {
+        seams.render_baseline(scene, target);
+        for (const Scene& s : scenes) renderer.render(s, target);
+        glFinish();
+    }
+    // Frames are timed round-robin over the modes, so drift on a shared machine (clock
+    // changes, other load) falls on every mode alike instead of on whichever ran then.
+    BenchTimes times;
+    times.baseline.mode = "constant colour, L" + std::to_string(scene.tessellation);
+    times.results.resize(scenes.size());
+    std::vector<gl::GpuTimer> timers(scenes.size() + 1);
+    for (int frame = 0; frame < frames; ++frame) {
+        time_frame([&] { seams.render_baseline(scene, target); }, timers.back(), times.baseline);
+        for (std::size_t m = 0; m < scenes.size(); ++m) {
+            time_frame([&] { renderer.render(scenes[m], target); }, timers[m], times.results[m]);
+        }
+        if (!quiet && frame % 5 == 0) std::cerr << "." << std::flush;
+    }
+    return times;
+}
+
+// The report of every mode: its times, and its error from one more frame each, read back.
+BenchReport measure_modes(const BenchOptions& options, const BenchSetup& setup,
+                          const HeadlessGl& gl) {
+    gl::PhongRenderer renderer;
+    const gl::OffscreenTarget target(setup.width, setup.height);
+    const BenchTruth truth = bench_truth(setup);
+    BenchReport report = report_heading(options, setup, gl);
+    const std::vector<Scene> scenes = mode_scenes(setup);
+    BenchTimes times =
+        time_modes(renderer, target, setup.scene, scenes, options.frames, options.json);
+    gl::RendererSeams(renderer).render_baseline(setup.scene, target);
+    times.baseline.triangles = renderer.triangle_count();
+    report.baseline = times.baseline;
+    for (std::size_t m = 0; m < setup.modes.size(); ++m) {
+        renderer.render(scenes[m], target);
+        BenchResult& result = times.results[m];
+        result.mode = setup.modes[m].name;
+        result.triangles = renderer.triangle_count();
+        const Image actual = target.read_pixels();
+        result.interior = error_stats(actual, truth.expected, truth.interior);
+        result.silhouette = error_stats(actual, truth.expected, truth.silhouette);
+        report.results.push_back(std::move(result));
+    }
+    if (!options.json) std::cerr << std::endl;
+    return report;
+}
+
+// The table (or JSON) on stdout, and the --csv and --plot files.
+Status write_report(const BenchOptions& options, const BenchReport& report) {
+    std::cout << (options.json ? to_json(report) : format_table(report));
+    for (const auto& [path, text] :
+         {std::pair{options.csv, to_csv(report)}, std::pair{options.plot, to_svg(report)}}) {
+        if (path.empty()) continue;
+        if (auto failure = write_file_atomically(path, text)) {
+            return Error{path + ": cannot write: " + failure->describe()};
+        }
+    }
+    return {};
 }
 
 }  // namespace
 
 int run_bench(const BenchOptions& options) {
+    if (Status flags = check_variant_flags(options); !flags) {
+        std::cerr << "phonglab bench: " << flags.error().message << "\n";
+        return 2;
+    }
     if (options.specialisation) {
-        if (options.stability || !options.preset.empty() || !options.modes.empty() || !options.csv.empty() ||
-            !options.plot.empty()) {
-            std::cerr << "phonglab bench: --specialisation takes no preset, --stability, --modes, --csv or --plot "
-                         "(only --size, --frames, --json)\n";
-            return 2;
-        }
-        return run_specialisation_bench(options.size_given ? options.size : "1024x1024", options.frames, options.json);
+        return run_specialisation_bench(options.size_given ? options.size : "1024x1024",
+                                        options.frames, options.json);
     }
-    if (options.stability) {
-        if (!options.preset.empty() || !options.modes.empty() || !options.csv.empty() || !options.plot.empty()) {
-            std::cerr << "phonglab bench: --stability takes no preset, --modes, --csv or --plot (only --points, --json)\n";
-            return 2;
-        }
-        return run_stability_bench(options.json, options.points);
+    if (options.stability) return run_stability_bench(options.json, options.points);
+    const Result<BenchSetup> setup = prepare_bench(options);
+    if (!setup) {
+        std::cerr << "phonglab bench: " << setup.error().message << '\n';
+        return 2;
     }
-    if (!outputs_are_safe(options)) return 2;
-    Scene scene;
-    int width = 0, height = 0;
-    if (!load_bench_scene(options, scene, width, height)) return 2;
-    std::vector<Mode> modes = all_modes();
-    if (!options.modes.empty()) {
-        std::set<std::string> wanted;
-        std::istringstream list(options.modes);
-        for (std::string name; std::getline(list, name, ',');) wanted.insert(name);
-        std::erase_if(modes, [&](const Mode& m) { return !wanted.erase(m.name) ; });
-        if (!wanted.empty()) {
-            std::cerr << "phonglab bench: --modes: unknown mode \"" << *wanted.begin()
-                      << "\" (modes are FREQUENCY/SPECULAR/LEVEL, e.g. fragment/phong/L4 or vertex/blinn/auto)\n";
-            return 2;
-        }
-    }
-
     try {
         HeadlessGl gl = create_headless_context();
-        gl::PhongRenderer renderer;
-        const gl::OffscreenTarget target(width, height);
-
-        // The ground truth: the exact shape, the Phong model per pixel, in double.
-        const ReferenceImage truth = render_reference(scene, width, height, ReferenceGeometry::Analytic);
-        // Silhouette pixels of the truth are 4x4-supersampled: a perfectly antialiased edge.
-        const Image expected = encode_truth_with_smooth_edges(scene, truth, 4);
-        const std::vector<PixelRegion> regions = classify_regions(width, height, truth.covered);
-        const auto interior = mask_of(regions, PixelRegion::Interior);
-        const auto silhouette = mask_of(regions, PixelRegion::Silhouette);
-
-        BenchReport report;
-        report.title = "phonglab bench: " + std::string(to_string(scene.shape)) +
-                       (options.preset.empty() ? std::string(", defaults") : ", " + options.preset);
-        report.machine = gl.info.renderer + "; " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
-        report.width = width;
-        report.height = height;
-        report.frames = options.frames;
-
-        // Every mode's scene, and two warm-up frames each (program JIT, mesh upload).
-        std::vector<Scene> scenes;
-        for (const Mode& mode : modes) {
-            Scene s = scene;
-            s.quality = mode.quality;
-            s.tessellation = mode.level;
-            scenes.push_back(s);
-        }
-        for (int i = 0; i < 2; ++i) {
-            gl::RendererSeams(renderer).render_baseline(scene, target);
-            for (const Scene& s : scenes) renderer.render(s, target);
-            glFinish();
-        }
-        // Frames are timed round-robin over the modes, so drift on a shared machine (clock
-        // changes, other load) falls on every mode alike instead of on whichever ran then.
-        BenchResult baseline;
-        baseline.mode = "constant colour, L" + std::to_string(scene.tessellation);
-        std::vector<BenchResult> results(modes.size());
-        std::vector<gl::GpuTimer> timers(modes.size() + 1);
-        for (int frame = 0; frame < options.frames; ++frame) {
-            time_frame([&] { gl::RendererSeams(renderer).render_baseline(scene, target); }, timers.back(), baseline);
-            for (std::size_t m = 0; m < modes.size(); ++m) {
-                time_frame([&] { renderer.render(scenes[m], target); }, timers[m], results[m]);
-            }
-            if (!options.json && frame % 5 == 0) std::cerr << "." << std::flush;
-        }
-        gl::RendererSeams(renderer).render_baseline(scene, target);
-        baseline.triangles = renderer.triangle_count();
-        report.baseline = baseline;
-        // The error of each mode, from one more frame each, read back.
-        for (std::size_t m = 0; m < modes.size(); ++m) {
-            renderer.render(scenes[m], target);
-            BenchResult& result = results[m];
-            result.mode = modes[m].name;
-            result.triangles = renderer.triangle_count();
-            const Image actual = target.read_pixels();
-            result.interior = error_stats(actual, expected, interior);
-            result.silhouette = error_stats(actual, expected, silhouette);
-            report.results.push_back(std::move(result));
-        }
-        if (!options.json) std::cerr << std::endl;
-
-        std::cout << (options.json ? to_json(report) : format_table(report));
-        for (const auto& [path, text] : {std::pair{options.csv, to_csv(report)}, std::pair{options.plot, to_svg(report)}}) {
-            if (path.empty()) continue;
-            if (auto failure = write_file_atomically(path, text)) {
-                std::cerr << "phonglab bench: " << path << ": cannot write: " << failure->describe() << '\n';
-                return 2;
-            }
+        const BenchReport report = measure_modes(options, *setup, gl);
+        if (Status written = write_report(options, report); !written) {
+            std::cerr << "phonglab bench: " << written.error().message << '\n';
+            return 2;
         }
     } catch (const gl::GlError& e) {
         std::cerr << "phonglab bench: " << e.what() << '\n';
