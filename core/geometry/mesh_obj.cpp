@@ -669,6 +669,39 @@ public:
     explicit EarClipper(std::span<const Point2> points) : p_(points), n_(points.size()) {}
 
     bool run(std::vector<Triple>& out) {
+        link_corners();
+        build_tree();
+        // Bound on the work (ear tests and tree nodes and corners looked at): far above what
+        // simple polygons need (tens per corner), low enough that a tangle of 100,000 corners
+        // ends in about a second.
+        const double log_n = std::log2(double(n_) + 2.0);
+        const std::uint64_t budget = std::uint64_t(64.0 * double(n_) * log_n) + 100'000;
+        removed_.assign(n_, 0);
+        queued_.assign(n_, 0);
+        touched_.assign(n_, 0);
+        remaining_ = n_;
+        while (remaining_ > 3) {
+            if (work_ > budget) return fan_rest(alive_, out);
+            if (left_in_round_ == 0 && !start_round()) return fan_rest(alive_, out);
+            const std::uint32_t v = queue_.front();
+            queue_.pop_front();
+            --left_in_round_;
+            queued_[v] = 0;
+            if (removed_[v]) continue;
+            if (touched_[v] == round_) {
+                enqueue(v);  // a neighbour was cut in this round: next round
+                continue;
+            }
+            ++work_;
+            if (is_ear(v, relaxed_)) cut_ear(v, out);
+        }
+        out.push_back({prev_[alive_], alive_, next_[alive_]});
+        return true;
+    }
+
+private:
+    // The polygon as a ring of corners, and which of them are reflex.
+    void link_corners() {
         next_.resize(n_);
         prev_.resize(n_);
         reflex_.assign(n_, 0);
@@ -682,84 +715,59 @@ public:
                 ++reflex_alive_;
             }
         }
-        build_tree();
-        // Bound on the work (ear tests and tree nodes and corners looked at): far above what
-        // simple polygons need (tens per corner), low enough that a tangle of 100,000 corners
-        // ends in about a second.
-        const double log_n = std::log2(double(n_) + 2.0);
-        const std::uint64_t budget = std::uint64_t(64.0 * double(n_) * log_n) + 100'000;
+    }
 
-        std::vector<std::uint8_t> removed(n_, 0), queued(n_, 0);
-        std::vector<std::uint32_t> touched(n_, 0);  // the round in which a neighbour was cut
-        std::deque<std::uint32_t> queue;
-        const auto enqueue = [&](std::uint32_t v) {
-            if (!queued[v]) {
-                queued[v] = 1;
-                queue.push_back(v);
-            }
-        };
-        std::size_t remaining = n_;
-        std::uint32_t alive = 0;  // a corner still in the polygon
-        std::uint32_t round = 1;
-        std::size_t left_in_round = 0;
-        std::size_t cut_since_refill = 0;
-        bool relaxed = false;
-        while (remaining > 3) {
-            if (work_ > budget) return fan_rest(alive, out);
-            if (left_in_round == 0) {
-                if (queue.empty()) {
-                    // Every corner again; after a round that cut nothing, relaxed; then give up.
-                    if (round > 1 && cut_since_refill == 0) {
-                        if (relaxed) return fan_rest(alive, out);
-                        relaxed = true;
-                    }
-                    cut_since_refill = 0;
-                    std::uint32_t v = alive;
-                    do {
-                        enqueue(v);
-                        v = next_[v];
-                    } while (v != alive);
-                }
-                ++round;
-                left_in_round = queue.size();
-            }
-            const std::uint32_t v = queue.front();
-            queue.pop_front();
-            --left_in_round;
-            queued[v] = 0;
-            if (removed[v]) continue;
-            if (touched[v] == round) {
-                enqueue(v);  // a neighbour was cut in this round: next round
-                continue;
-            }
-            ++work_;
-            if (!is_ear(v, relaxed)) continue;
-            const std::uint32_t a = prev_[v];
-            const std::uint32_t c = next_[v];
-            out.push_back({a, v, c});
-            next_[a] = c;
-            prev_[c] = a;
-            removed[v] = 1;
-            if (reflex_[v]) {
-                reflex_[v] = 0;
-                --reflex_alive_;
-            }
-            update(a);
-            update(c);
-            --remaining;
-            ++cut_since_refill;
-            relaxed = false;
-            alive = c;
-            touched[a] = touched[c] = round;
-            enqueue(a);
-            enqueue(c);
-            if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
+    void enqueue(std::uint32_t v) {
+        if (!queued_[v]) {
+            queued_[v] = 1;
+            queue_.push_back(v);
         }
-        out.push_back({prev_[alive], alive, next_[alive]});
+    }
+
+    // The next round: what is queued, or, when nothing is, every corner again (relaxed after a
+    // round that cut nothing). False when a relaxed round cut nothing either: give up.
+    bool start_round() {
+        if (queue_.empty()) {
+            if (round_ > 1 && cut_since_refill_ == 0) {
+                if (relaxed_) return false;
+                relaxed_ = true;
+            }
+            cut_since_refill_ = 0;
+            std::uint32_t v = alive_;
+            do {
+                enqueue(v);
+                v = next_[v];
+            } while (v != alive_);
+        }
+        ++round_;
+        left_in_round_ = queue_.size();
         return true;
     }
 
-private:
+    // Cuts the ear at `v`: its triangle out, its neighbours joined and queued for the next round.
+    void cut_ear(std::uint32_t v, std::vector<Triple>& out) {
+        const std::uint32_t a = prev_[v];
+        const std::uint32_t c = next_[v];
+        out.push_back({a, v, c});
+        next_[a] = c;
+        prev_[c] = a;
+        removed_[v] = 1;
+        if (reflex_[v]) {
+            reflex_[v] = 0;
+            --reflex_alive_;
+        }
+        update(a);
+        update(c);
+        --remaining_;
+        ++cut_since_refill_;
+        relaxed_ = false;
+        alive_ = c;
+        touched_[a] = touched_[c] = round_;
+        enqueue(a);
+        enqueue(c);
+        if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
+    }
+
     struct Node {
         Point2 lo, hi;                   // bounding box of its corners
         std::uint32_t begin = 0, end = 0;  // its corners: items_[begin, end)
@@ -884,6 +892,17 @@ private:
     std::uint64_t work_ = 0;
     std::vector<std::uint32_t> items_;  // the reflex corners when the tree was built
     std::vector<Node> nodes_;           // nodes_[0]: the root
+    // The rounds: the corners to try, in order; per corner whether it is cut, whether it is
+    // queued, and the round in which a neighbour of it was last cut.
+    std::vector<std::uint8_t> removed_, queued_;
+    std::vector<std::uint32_t> touched_;
+    std::deque<std::uint32_t> queue_;
+    std::size_t remaining_ = 0;       // corners still in the polygon
+    std::uint32_t alive_ = 0;         // one of them
+    std::uint32_t round_ = 1;
+    std::size_t left_in_round_ = 0;   // queued corners of this round still to try
+    std::size_t cut_since_refill_ = 0;
+    bool relaxed_ = false;            // corners on an edge, and ears of no area, pass
 };
 
 // The triangles of one face of `corners` (positions p), as corner numbers wound as the face is:
