@@ -12,6 +12,7 @@ namespace phonglab::ui {
 namespace {
 
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoCollapse;
+constexpr ImGuiWindowFlags kDialogFlags = ImGuiWindowFlags_AlwaysAutoResize;
 
 void place(const ImVec2& pos, const ImVec2& size) {
     ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
@@ -347,6 +348,16 @@ void Editor::draw_browser(const std::vector<PresetEntry>& presets) {
 }
 
 void Editor::draw_dialogs() {
+    open_asked_dialogs();
+    draw_recovery_dialog();
+    draw_reload_dialog();
+    draw_unsaved_dialog();
+    draw_save_as_dialog();
+    draw_open_dialog();
+}
+
+// Opens the dialogs asked for since the last frame.
+void Editor::open_asked_dialogs() {
     if (ask_discard_) {
         ImGui::OpenPopup("Unsaved changes");
         ask_discard_ = false;
@@ -369,103 +380,119 @@ void Editor::draw_dialogs() {
         ImGui::OpenPopup("File changed on disk");
         ask_reload_ = false;
     }
-    if (ImGui::BeginPopupModal("Recover unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        if (recovery_offer_) {
-            ImGui::Text("phonglab did not exit cleanly. Unsaved changes to %s were kept at %s.",
-                        recovery_offer_->belonged_to.c_str(), recovery_offer_->when.c_str());
-        }
-        if (ImGui::Button("Restore")) {
-            answer_recovery(RecoveryChoice::Restore);
-            ImGui::CloseCurrentPopup();
-        }
-        ItemLog::instance().note_last_item("restore");
-        ImGui::SameLine();
-        if (ImGui::Button("Discard")) {
-            answer_recovery(RecoveryChoice::Discard);
-            ImGui::CloseCurrentPopup();
-        }
-        ItemLog::instance().note_last_item("discard");
-        if (!recovery_offer_ && !commands_.recovery) ImGui::CloseCurrentPopup();  // answered by a script
-        ImGui::EndPopup();
+}
+
+// The recovery file of a run that did not exit cleanly: restore it or discard it.
+void Editor::draw_recovery_dialog() {
+    if (!ImGui::BeginPopupModal("Recover unsaved changes", nullptr, kDialogFlags)) return;
+    if (recovery_offer_) {
+        ImGui::Text("phonglab did not exit cleanly. Unsaved changes to %s were kept at %s.",
+                    recovery_offer_->belonged_to.c_str(), recovery_offer_->when.c_str());
     }
-    if (ImGui::BeginPopupModal("File changed on disk", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        const std::string name = file_ ? file_->filename().string() : std::string("The file");
-        ImGui::Text("%s changed on disk.", name.c_str());
-        if (dirty()) {
-            ImGui::TextUnformatted("You have unsaved changes. Reload drops them; Keep mine keeps them, and Save "
-                                   "will ask before overwriting the changed file.");
-        } else {
-            ImGui::TextUnformatted("Reload it?");
-        }
-        if (ImGui::Button("Reload")) {
-            if (file_) commands_.reload = *file_;
-            ImGui::CloseCurrentPopup();
-        }
-        ItemLog::instance().note_last_item("reload");
-        ImGui::SameLine();
-        if (ImGui::Button("Keep mine")) {
-            changed_on_disk_ = true;
-            info(name + " changed on disk: keeping your version; Save asks before overwriting it");
-            ImGui::CloseCurrentPopup();
-        }
-        ItemLog::instance().note_last_item("keep mine");
-        ImGui::EndPopup();
+    if (ImGui::Button("Restore")) {
+        answer_recovery(RecoveryChoice::Restore);
+        ImGui::CloseCurrentPopup();
     }
-    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::Text("%s has unsaved changes.", file_ ? file_->filename().string().c_str() : "This preset");
-        if (ImGui::Button("Save")) {
-            save_clicked(true);
-            ImGui::CloseCurrentPopup();
-        }
-        ItemLog::instance().note_last_item("save");
-        ImGui::SameLine();
-        if (ImGui::Button("Discard") || pressed('D')) {
-            ImGui::CloseCurrentPopup();
-            run_pending();
-        }
-        ItemLog::instance().note_last_item("discard");
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel") || pressed(keys::kEscape)) {
-            pending_ = Pending::None;
-            ImGui::CloseCurrentPopup();
-        }
-        ItemLog::instance().note_last_item("cancel");
-        ImGui::EndPopup();
+    ItemLog::instance().note_last_item("restore");
+    ImGui::SameLine();
+    if (ImGui::Button("Discard")) {
+        answer_recovery(RecoveryChoice::Discard);
+        ImGui::CloseCurrentPopup();
     }
-    if (ImGui::BeginPopupModal("Save preset as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::SetNextItemWidth(420);
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
-        if (changed_on_disk_ && file_ && std::filesystem::path(path_input_) == *file_) {
-            ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
-                               "%s changed on disk since it was opened: saving here overwrites those changes.",
-                               file_->filename().string().c_str());
-        }
-        if (ImGui::Button("Save") || enter) {
-            commands_.save = std::filesystem::path(path_input_);
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel")) {
-            save_then_continue_ = false;
-            pending_ = Pending::None;
-            ImGui::CloseCurrentPopup();
-        }
-        ImGui::EndPopup();
+    ItemLog::instance().note_last_item("discard");
+    // Answered by a script.
+    if (!recovery_offer_ && !commands_.recovery) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+}
+
+// The open file changed on disk: reload it, or keep the edited scene.
+void Editor::draw_reload_dialog() {
+    if (!ImGui::BeginPopupModal("File changed on disk", nullptr, kDialogFlags)) return;
+    const std::string name = file_ ? file_->filename().string() : std::string("The file");
+    ImGui::Text("%s changed on disk.", name.c_str());
+    if (dirty()) {
+        ImGui::TextUnformatted("You have unsaved changes. Reload drops them; Keep mine keeps them, "
+                               "and Save will ask before overwriting the changed file.");
+    } else {
+        ImGui::TextUnformatted("Reload it?");
     }
-    if (ImGui::BeginPopupModal("Open preset", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-        ImGui::SetNextItemWidth(420);
-        if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-        const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
-        ImGui::TextDisabled("or pick one in the Presets panel");
-        if (ImGui::Button("Open") || enter) {
-            ImGui::CloseCurrentPopup();
-            open(std::filesystem::path(path_input_));
-        }
-        ImGui::SameLine();
-        if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
-        ImGui::EndPopup();
+    if (ImGui::Button("Reload")) {
+        if (file_) commands_.reload = *file_;
+        ImGui::CloseCurrentPopup();
     }
+    ItemLog::instance().note_last_item("reload");
+    ImGui::SameLine();
+    if (ImGui::Button("Keep mine")) {
+        changed_on_disk_ = true;
+        info(name + " changed on disk: keeping your version; Save asks before overwriting it");
+        ImGui::CloseCurrentPopup();
+    }
+    ItemLog::instance().note_last_item("keep mine");
+    ImGui::EndPopup();
+}
+
+// Before New, Open or Quit drops unsaved changes: save them, discard them, or stay.
+void Editor::draw_unsaved_dialog() {
+    if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, kDialogFlags)) return;
+    const std::string name = file_ ? file_->filename().string() : std::string("This preset");
+    ImGui::Text("%s has unsaved changes.", name.c_str());
+    if (ImGui::Button("Save")) {
+        save_clicked(true);
+        ImGui::CloseCurrentPopup();
+    }
+    ItemLog::instance().note_last_item("save");
+    ImGui::SameLine();
+    if (ImGui::Button("Discard") || pressed('D')) {
+        ImGui::CloseCurrentPopup();
+        run_pending();
+    }
+    ItemLog::instance().note_last_item("discard");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || pressed(keys::kEscape)) {
+        pending_ = Pending::None;
+        ImGui::CloseCurrentPopup();
+    }
+    ItemLog::instance().note_last_item("cancel");
+    ImGui::EndPopup();
+}
+
+void Editor::draw_save_as_dialog() {
+    if (!ImGui::BeginPopupModal("Save preset as", nullptr, kDialogFlags)) return;
+    ImGui::SetNextItemWidth(420);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (changed_on_disk_ && file_ && std::filesystem::path(path_input_) == *file_) {
+        ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
+                           "%s changed on disk since it was opened: saving here overwrites those "
+                           "changes.",
+                           file_->filename().string().c_str());
+    }
+    if (ImGui::Button("Save") || enter) {
+        commands_.save = std::filesystem::path(path_input_);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+        save_then_continue_ = false;
+        pending_ = Pending::None;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+void Editor::draw_open_dialog() {
+    if (!ImGui::BeginPopupModal("Open preset", nullptr, kDialogFlags)) return;
+    ImGui::SetNextItemWidth(420);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::TextDisabled("or pick one in the Presets panel");
+    if (ImGui::Button("Open") || enter) {
+        ImGui::CloseCurrentPopup();
+        open(std::filesystem::path(path_input_));
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
 }
 
 Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,

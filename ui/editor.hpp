@@ -174,6 +174,12 @@ private:
     void draw_menu();
     void draw_browser(const std::vector<PresetEntry>& presets);
     void draw_dialogs();
+    void open_asked_dialogs();
+    void draw_recovery_dialog();
+    void draw_reload_dialog();
+    void draw_unsaved_dialog();
+    void draw_save_as_dialog();
+    void draw_open_dialog();
     void draw_status();
     void save_clicked(bool then_continue);
     void handle_shortcuts();
