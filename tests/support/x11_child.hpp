@@ -1,6 +1,7 @@
 // What the editor's X11 tests share (tests/app/editor/test_editor_x11.cpp, test_editor_soak_x11.cpp):
 // child processes (Xvfb, the editor, xdotool) with extra environment and their output in a
-// file, waiting for things, and the check that Xvfb and xdotool exist.
+// file, waiting for things, the check that Xvfb and xdotool exist, a folder for a test's files
+// and starting an Xvfb server.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -121,6 +122,51 @@ bool wait_until(Predicate done, std::chrono::milliseconds timeout) {
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     return done();
+}
+
+// A new folder "<stem>-XXXXXX" for one test's files, in PHONGLAB_TEST_OUTPUT_DIR (or /tmp).
+inline std::filesystem::path make_test_dir(const std::string& stem) {
+    const char* variable = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
+    const std::filesystem::path base = variable ? variable : "/tmp";
+    std::filesystem::create_directories(base);
+    std::string pattern = (base / (stem + "-XXXXXX")).string();
+    return mkdtemp(pattern.data());
+}
+
+// An Xvfb server (1280x800x24, no TCP) and what its clients need in their environment:
+// DISPLAY, and XDG_CONFIG_HOME, XDG_DATA_HOME and XDG_STATE_HOME in the test's folder.
+struct XvfbDisplay {
+    Child server;
+    std::string display;            // ":N"; empty when no server started
+    std::vector<std::string> env;
+};
+
+// Starts Xvfb in `dir` (its output in xvfb.log) on a display number no server holds (no lock
+// file), different per process (and per `offset`, for two tests that may run at once); when the
+// server still cannot start (a race with another test), tries the next number, 20 in all. A
+// server has started once xdotool can talk to it.
+inline XvfbDisplay start_xvfb(const std::filesystem::path& dir, int offset = 0) {
+    using namespace std::chrono_literals;
+    XvfbDisplay x;
+    const auto xdotool_ok = [&] {
+        Child c = Child::spawn({"xdotool", "getmouselocation"}, x.env, dir / "xdotool.log", dir);
+        return c.wait_for(10s) == 0;
+    };
+    for (int attempt = 0; attempt < 20 && x.display.empty(); ++attempt) {
+        const int number = 100 + int((getpid() * 7 + attempt * 13 + offset) % 800);
+        if (std::filesystem::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
+        const std::string candidate = ":" + std::to_string(number);
+        x.server = Child::spawn(
+            {"Xvfb", candidate, "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, {},
+            dir / "xvfb.log", dir);
+        x.env = {"DISPLAY=" + candidate, "XDG_CONFIG_HOME=" + (dir / "config").string(),
+                 "XDG_DATA_HOME=" + (dir / "data").string(),
+                 "XDG_STATE_HOME=" + (dir / "state").string()};
+        if (wait_until([&] { return x.server.running() && xdotool_ok(); }, 10s)) {
+            x.display = candidate;
+        }
+    }
+    return x;
 }
 
 }  // namespace phonglab::testing

@@ -203,29 +203,12 @@ TEST(EditorSoakX11, TwoThousandFramesOfRandomSliderChangesKeepMemoryFlatAndGlCle
                     "holds freed blocks); LeakSanitizer checks for leaks there";
 #endif
     REQUIRE_X11_TOOLS();
-    const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
-    fs::create_directories(base ? base : "/tmp");
-    std::string pattern = (fs::path(base ? base : "/tmp") / "editor-soak-XXXXXX").string();
-    const fs::path dir = mkdtemp(pattern.data());
+    const fs::path dir = testing::make_test_dir("editor-soak");
 
-    // Xvfb on a display number no server holds, as EditorX11 starts it.
-    Child xvfb;
-    std::vector<std::string> env;
-    const auto xdotool_ok = [&] {
-        Child c = Child::spawn({"xdotool", "getmouselocation"}, env, dir / "xdotool.log", dir);
-        return c.wait_for(10s) == 0;
-    };
-    bool started = false;
-    for (int attempt = 0; attempt < 20 && !started; ++attempt) {
-        const int number = 100 + int((getpid() * 7 + attempt * 13 + 401) % 800);
-        if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
-        const std::string display = ":" + std::to_string(number);
-        xvfb = Child::spawn({"Xvfb", display, "-screen", "0", "1280x800x24", "-nolisten", "tcp"}, {},
-                            dir / "xvfb.log", dir);
-        env = {"DISPLAY=" + display, "XDG_CONFIG_HOME=" + (dir / "config").string(),
-               "XDG_DATA_HOME=" + (dir / "data").string(), "XDG_STATE_HOME=" + (dir / "state").string()};
-        started = wait_until([&] { return xvfb.running() && xdotool_ok(); }, 10s);
-    }
+    // Xvfb as EditorX11 starts it, on other display numbers (the two may run at once).
+    testing::XvfbDisplay xvfb = testing::start_xvfb(dir, 401);
+    const std::vector<std::string>& env = xvfb.env;
+    const bool started = !xvfb.display.empty();
     ASSERT_TRUE(started) << "Xvfb did not start: " << read_text(dir / "xvfb.log");
 
     write_presets(dir);

@@ -41,24 +41,11 @@ class EditorX11 : public ::testing::Test {
 protected:
     void SetUp() override {
         REQUIRE_X11_TOOLS();
-        const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
-        fs::create_directories(base ? base : "/tmp");
-        std::string pattern = (fs::path(base ? base : "/tmp") / "editor-x11-XXXXXX").string();
-        dir_ = mkdtemp(pattern.data());
-        // A display number no server holds (no lock file), different per process; if the
-        // server still cannot start (a race with another test), try the next one.
-        for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) {
-            const int number = 100 + int((getpid() * 7 + attempt * 13) % 800);
-            if (fs::exists("/tmp/.X" + std::to_string(number) + "-lock")) continue;
-            const std::string candidate = ":" + std::to_string(number);
-            xvfb_ = Child::spawn({"Xvfb", candidate, "-screen", "0", "1280x800x24", "-nolisten", "tcp"},
-                                 {}, dir_ / "xvfb.log", dir_);
-            env_ = {"DISPLAY=" + candidate, "XDG_CONFIG_HOME=" + (dir_ / "config").string(),
-                    "XDG_DATA_HOME=" + (dir_ / "data").string(), "XDG_STATE_HOME=" + (dir_ / "state").string()};
-            if (wait_until([&] { return xvfb_.running() && xdotool({"getmouselocation"}) == 0; }, 10s)) {
-                display_ = candidate;
-            }
-        }
+        dir_ = testing::make_test_dir("editor-x11");
+        testing::XvfbDisplay x = testing::start_xvfb(dir_);
+        xvfb_ = std::move(x.server);
+        display_ = x.display;
+        env_ = std::move(x.env);
         ASSERT_FALSE(display_.empty()) << "Xvfb did not start: " << read_text(dir_ / "xvfb.log");
     }
     void TearDown() override {
