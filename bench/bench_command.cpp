@@ -136,11 +136,11 @@ bool load_bench_scene(const BenchOptions& options, Scene& scene, int& width, int
     if (!options.preset.empty()) {
         ShotSettings shot;
         PresetResult loaded = load_scene_file(options.preset, Scene{}, &shot);
-        if (auto* error = std::get_if<PresetError>(&loaded)) {
-            std::cerr << "phonglab bench: " << error->message << '\n';
+        if (!loaded.ok()) {
+            std::cerr << "phonglab bench: " << loaded.error().message << '\n';
             return false;
         }
-        scene = std::get<Preset>(loaded).scene;
+        scene = loaded.value().scene;
         // A screenshot's own size, unless --size was given (a default never overrides the file).
         if (!options.size_given && shot.width > 0 && shot.height > 0) std::tie(width, height) = std::pair{shot.width, shot.height};
     }

@@ -203,121 +203,189 @@ ExportResult export_material(ExportFormat format, const std::string& name, const
     return {};
 }
 
-std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& name_of_file) {
-    const std::string file_label = detail::message_label(name_of_file);
+namespace {
+
+// Text an MTL reader can take: not UTF-16 or UTF-32, no NUL byte.
+Status check_mtl_text(std::string_view text, const std::string& file_label) {
     if (const auto encoding = detail::wide_encoding(text)) {
-        return MtlError{file_label + ": the file is " + std::string(*encoding) + "; MTL files must be UTF-8"};
+        return Error{file_label + ": the file is " + std::string(*encoding) +
+                     "; MTL files must be UTF-8"};
     }
     if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
-        return MtlError{file_label + ":" + detail::line_column(text, nul) +
-                        ": a NUL byte; MTL files must be UTF-8 text without NUL bytes"};
+        return Error{file_label + ":" + detail::line_column(text, nul) +
+                     ": a NUL byte; MTL files must be UTF-8 text without NUL bytes"};
     }
-    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8's byte order mark
-    MtlImport result;
-    MtlMaterial* current = nullptr;
-    std::istringstream in{std::string(text)};
-    std::string line;
-    int number_of_line = 0;
-    const auto where = [&] { return file_label + ":" + std::to_string(number_of_line) + ": "; };
-    while (std::getline(in, line)) {
-        ++number_of_line;
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-        std::istringstream words(line);
-        std::string keyword;
-        if (!(words >> keyword)) continue;
-        std::vector<std::string> args;
-        for (std::string w; words >> w;) args.push_back(w);
-
-        // What a message quotes of the line: escaped and cut.
-        const std::string shown_keyword = printable_field(keyword);
-        if (keyword == "newmtl") {
-            if (args.empty()) return MtlError{where() + "newmtl needs a name"};
-            std::string name = args[0];
-            for (std::size_t i = 1; i < args.size(); ++i) name += " " + args[i];
-            MtlMaterial m{name, Material{}, file_label + ":" + std::to_string(number_of_line)};
-            m.material.ambient = m.material.diffuse = m.material.specular = m.material.emissive = glm::vec3(0.0f);
-            m.material.shininess = 0.0f;
-            result.materials.push_back(std::move(m));
-            current = &result.materials.back();
-            continue;
-        }
-        if (!current) return MtlError{where() + "\"" + shown_keyword + "\" before any newmtl"};
-        const auto parse = [&](std::size_t count, std::vector<double>& out) -> std::optional<MtlError> {
-            if (!args.empty() && (args[0] == "spectral" || args[0] == "xyz")) {
-                return MtlError{where() + keyword + ": only RGB values are supported, got \"" + args[0] + "\""};
-            }
-            if (args.size() != count && !(count == 3 && args.size() == 1)) {
-                return MtlError{where() + keyword + ": expected " + std::to_string(count) + " number(s), got " +
-                                std::to_string(args.size())};
-            }
-            for (const std::string& a : args) {
-                double v = 0;
-                const auto [end, ec] = std::from_chars(a.data(), a.data() + a.size(), v);
-                if (ec != std::errc{} || end != a.data() + a.size() || !std::isfinite(v)) {
-                    return MtlError{where() + keyword + ": not a number: \"" + printable_field(a) + "\""};
-                }
-                out.push_back(v);
-            }
-            if (out.size() == 1 && count == 3) out.assign(3, out[0]);  // "Kd 0.5" means grey
-            return std::nullopt;
-        };
-        const auto colour = [&](ParamId id, glm::vec3& target) -> std::optional<MtlError> {
-            std::vector<double> v;
-            if (auto e = parse(3, v)) return e;
-            if (auto problem = check_vec3(param_spec(id), {v[0], v[1], v[2]})) {
-                return MtlError{where() + keyword + ": " + *problem};
-            }
-            target = glm::vec3(float(v[0]), float(v[1]), float(v[2]));
-            return std::nullopt;
-        };
-        std::optional<MtlError> error;
-        Material& m = current->material;
-        if (keyword == "Ka") error = colour(ParamId::MaterialAmbient, m.ambient);
-        else if (keyword == "Kd") error = colour(ParamId::MaterialDiffuse, m.diffuse);
-        else if (keyword == "Ks") error = colour(ParamId::MaterialSpecular, m.specular);
-        else if (keyword == "Ke") error = colour(ParamId::MaterialEmissive, m.emissive);
-        else if (keyword == "Ns") {
-            std::vector<double> v;
-            error = parse(1, v);
-            if (!error) {
-                if (auto problem = check_scalar(param_spec(ParamId::Shininess), v[0])) {
-                    error = MtlError{where() + "Ns: " + *problem};
-                } else {
-                    m.shininess = float(v[0]);
-                }
-            }
-        } else if (keyword == "d" || keyword == "Tr") {
-            std::vector<double> v;
-            error = parse(1, v);
-            const double opacity = keyword == "d" ? (error ? 1.0 : v[0]) : (error ? 1.0 : 1.0 - v[0]);
-            if (!error && opacity < 1.0) {
-                result.warnings.push_back(where() + "transparency is not modelled; the material is opaque");
-            }
-        } else if (keyword == "illum") {
-            std::vector<double> v;
-            error = parse(1, v);
-            if (!error && v[0] != 2.0) {
-                result.warnings.push_back(where() + "illum " + printable_field(args[0]) +
-                                          " read as illum 2 (Phong with highlights)");
-            }
-        } else {
-            result.warnings.push_back(where() + "\"" + shown_keyword + "\" is not used by phonglab, ignored");
-        }
-        if (error) return *error;
-    }
-    if (result.materials.empty()) return MtlError{file_label + ": no newmtl in the file"};
-    return result;
+    return {};
 }
 
-std::variant<MtlImport, MtlError> load_mtl(const std::filesystem::path& path) {
+// One statement of an MTL file: its keyword and the words after it.
+struct MtlStatement {
+    int line = 0;
+    std::string keyword;
+    std::vector<std::string> args;
+};
+
+// The statement on `line` (without its end), up to a '#'; false when the line has none.
+bool split_mtl_line(std::string line, int number, MtlStatement& out) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream words(line);
+    out.line = number;
+    out.args.clear();
+    if (!(words >> out.keyword)) return false;
+    for (std::string w; words >> w;) out.args.push_back(w);
+    return true;
+}
+
+// Reads an MTL file's statements, in order, into the materials they describe.
+class MtlReader {
+public:
+    explicit MtlReader(std::string file_label) : file_label_(std::move(file_label)) {}
+
+    Status read(const MtlStatement& statement) {
+        statement_ = &statement;
+        if (statement.keyword == "newmtl") return new_material();
+        if (result_.materials.empty()) {
+            return Error{where() + "\"" + printable_field(statement.keyword) +
+                         "\" before any newmtl"};
+        }
+        Material& m = result_.materials.back().material;
+        const std::string& keyword = statement.keyword;
+        if (keyword == "Ka") return colour(ParamId::MaterialAmbient, m.ambient);
+        if (keyword == "Kd") return colour(ParamId::MaterialDiffuse, m.diffuse);
+        if (keyword == "Ks") return colour(ParamId::MaterialSpecular, m.specular);
+        if (keyword == "Ke") return colour(ParamId::MaterialEmissive, m.emissive);
+        if (keyword == "Ns") return shininess(m.shininess);
+        if (keyword == "d" || keyword == "Tr") return opacity();
+        if (keyword == "illum") return illumination();
+        result_.warnings.push_back(where() + "\"" + printable_field(keyword) +
+                                   "\" is not used by phonglab, ignored");
+        return {};
+    }
+
+    // What was read; an error when it holds no material.
+    Result<MtlImport> finish() && {
+        if (result_.materials.empty()) return Error{file_label_ + ": no newmtl in the file"};
+        return std::move(result_);
+    }
+
+private:
+    std::string where() const {
+        return file_label_ + ":" + std::to_string(statement_->line) + ": ";
+    }
+
+    // newmtl NAME: a new material, black and matte until its statements say otherwise.
+    Status new_material() {
+        const std::vector<std::string>& args = statement_->args;
+        if (args.empty()) return Error{where() + "newmtl needs a name"};
+        std::string name = args[0];
+        for (std::size_t i = 1; i < args.size(); ++i) name += " " + args[i];
+        MtlMaterial m{name, Material{}, file_label_ + ":" + std::to_string(statement_->line)};
+        Material& black = m.material;
+        black.ambient = black.diffuse = black.specular = black.emissive = glm::vec3(0.0f);
+        black.shininess = 0.0f;
+        result_.materials.push_back(std::move(m));
+        return {};
+    }
+
+    // The statement's `count` numbers (one given for three means a grey: "Kd 0.5").
+    Result<std::vector<double>> numbers(std::size_t count) const {
+        const std::string& keyword = statement_->keyword;
+        const std::vector<std::string>& args = statement_->args;
+        if (!args.empty() && (args[0] == "spectral" || args[0] == "xyz")) {
+            return Error{where() + keyword + ": only RGB values are supported, got \"" + args[0] +
+                         "\""};
+        }
+        if (args.size() != count && !(count == 3 && args.size() == 1)) {
+            return Error{where() + keyword + ": expected " + std::to_string(count) +
+                         " number(s), got " + std::to_string(args.size())};
+        }
+        std::vector<double> out;
+        for (const std::string& a : args) {
+            double v = 0;
+            const auto [end, ec] = std::from_chars(a.data(), a.data() + a.size(), v);
+            if (ec != std::errc{} || end != a.data() + a.size() || !std::isfinite(v)) {
+                return Error{where() + keyword + ": not a number: \"" + printable_field(a) + "\""};
+            }
+            out.push_back(v);
+        }
+        if (out.size() == 1 && count == 3) out.assign(3, out[0]);
+        return out;
+    }
+
+    Status colour(ParamId id, glm::vec3& target) const {
+        const Result<std::vector<double>> v = numbers(3);
+        if (!v.ok()) return v.error();
+        const Status checked = check_vec3(param_spec(id), {(*v)[0], (*v)[1], (*v)[2]});
+        if (!checked.ok()) {
+            return Error{where() + statement_->keyword + ": " + checked.error().message};
+        }
+        target = glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2]));
+        return {};
+    }
+
+    Status shininess(float& target) const {
+        const Result<std::vector<double>> v = numbers(1);
+        if (!v.ok()) return v.error();
+        const Status checked = check_scalar(param_spec(ParamId::Shininess), (*v)[0]);
+        if (!checked.ok()) return Error{where() + "Ns: " + checked.error().message};
+        target = float((*v)[0]);
+        return {};
+    }
+
+    // d (opacity) or Tr (transparency): read, and a warning when not opaque.
+    Status opacity() {
+        const Result<std::vector<double>> v = numbers(1);
+        if (!v.ok()) return v.error();
+        const double opacity = statement_->keyword == "d" ? (*v)[0] : 1.0 - (*v)[0];
+        if (opacity < 1.0) {
+            result_.warnings.push_back(where() +
+                                       "transparency is not modelled; the material is opaque");
+        }
+        return {};
+    }
+
+    // illum: every model is read as 2, with a warning for the others.
+    Status illumination() {
+        const Result<std::vector<double>> v = numbers(1);
+        if (!v.ok()) return v.error();
+        if ((*v)[0] != 2.0) {
+            result_.warnings.push_back(where() + "illum " + printable_field(statement_->args[0]) +
+                                       " read as illum 2 (Phong with highlights)");
+        }
+        return {};
+    }
+
+    std::string file_label_;
+    MtlImport result_;
+    const MtlStatement* statement_ = nullptr;  // the one being read
+};
+
+}  // namespace
+
+Result<MtlImport> parse_mtl(std::string_view text, const std::string& name_of_file) {
+    const std::string file_label = detail::message_label(name_of_file);
+    if (const Status usable = check_mtl_text(text, file_label); !usable.ok()) return usable.error();
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8's byte order mark
+    MtlReader reader{file_label};
+    std::istringstream in{std::string(text)};
+    std::string line;
+    MtlStatement statement;
+    for (int number = 1; std::getline(in, line); ++number) {
+        if (!split_mtl_line(line, number, statement)) continue;
+        if (const Status read = reader.read(statement); !read.ok()) return read.error();
+    }
+    return std::move(reader).finish();
+}
+
+Result<MtlImport> load_mtl(const std::filesystem::path& path) {
     FileBytes file = read_regular_file(path, kMaxMtlBytes, "MTL files");
-    if (!file.bytes) return MtlError{detail::message_label(path.string()) + ": " + file.error};
+    if (!file.bytes) return Error{detail::message_label(path.string()) + ": " + file.error};
     return parse_mtl(*file.bytes, path.string());
 }
 
-std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
-                                                const std::filesystem::path& folder, bool replace_existing) {
+Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
+                                const std::filesystem::path& folder, bool replace_existing) {
     // Every name first: a clash inside the MTL, an existing file or the MTL itself is settled
     // before anything is written.
     std::set<std::string> taken;
@@ -328,8 +396,8 @@ std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std:
         take_next_free_name(planned, folder, replace_existing, taken);
         const std::filesystem::path& path = planned.file.path;
         if (replace_existing && something_at(path) && same_file(path, mtl_path)) {
-            return MtlError{detail::message_label(path.string()) +
-                            ": is the MTL file being imported; not replaced (nothing written)"};
+            return Error{detail::message_label(path.string()) +
+                         ": is the MTL file being imported; not replaced (nothing written)"};
         }
         plan.push_back(std::move(planned));
     }
@@ -345,15 +413,17 @@ std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std:
         preset.name = m.name;
         preset.scene.material = m.material;
         preset.sections = {false, false};  // a material alone: light and view stay the user's
-        std::optional<SaveError> error = save_preset(planned.file.path, preset, replace);
-        for (int tries = 1; error && error->exists && tries < kImportNameTries; ++tries) {
+        Result<void, SaveError> saved = save_preset(planned.file.path, preset, replace);
+        for (int tries = 1; !saved.ok() && saved.error().exists && tries < kImportNameTries;
+             ++tries) {
             if (planned.file.kept.empty()) planned.file.kept = planned.file.path;
             ++planned.number;
             take_next_free_name(planned, folder, false, taken);
-            error = save_preset(planned.file.path, preset, replace);
+            saved = save_preset(planned.file.path, preset, replace);
         }
-        if (error) {
-            report.errors.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": " + error->message);
+        if (!saved.ok()) {
+            report.errors.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": " +
+                                    saved.error().message);
             continue;
         }
         report.written.push_back(planned.file);

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
-#include <variant>
 #include <vector>
 
 namespace phonglab {
@@ -42,9 +41,6 @@ struct MtlImport {
     std::vector<MtlMaterial> materials;
     std::vector<std::string> warnings;  // "<file>:<line>: ..." for statements phonglab ignores
 };
-struct MtlError {
-    std::string message;  // "<file>:<line>: <why>"
-};
 
 // Reads newmtl blocks: Ka, Kd, Ks, Ke (RGB; "spectral" and "xyz" forms are refused), Ns, d,
 // illum. Other statements (maps, Ni, Tf, ...) warn and are ignored. Values are checked against
@@ -54,10 +50,11 @@ struct MtlError {
 // the file is UTF-16LE; MTL files must be UTF-8"), a NUL byte anywhere at its line:column.
 // Whatever a message quotes of the file (keywords, values, the file's name) has its control
 // bytes and invalid UTF-8 escaped and is cut after 60 bytes (core/support/utf8.hpp printable_field).
-std::variant<MtlImport, MtlError> parse_mtl(std::string_view text, const std::string& file_label);
+// Errors read "<file>:<line>: <why>".
+Result<MtlImport> parse_mtl(std::string_view text, const std::string& file_label);
 // A regular file of at most kMaxMtlBytes, opened as every input is (core/support/file_read.hpp): a
 // FIFO, device or folder is refused at once.
-std::variant<MtlImport, MtlError> load_mtl(const std::filesystem::path& path);
+Result<MtlImport> load_mtl(const std::filesystem::path& path);
 
 // ---------------------------------------------------------------------------------------------
 // Import: one preset per material in a folder
@@ -84,8 +81,8 @@ struct ImportReport {
 // save_preset), but never the MTL file itself (the same file by device and inode, however it is
 // spelt): then nothing is written and the result is an error. A material that cannot be saved
 // is an entry in `errors`; the others are still written.
-std::variant<ImportReport, MtlError> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
-                                                const std::filesystem::path& folder, bool replace_existing);
+Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
+                                const std::filesystem::path& folder, bool replace_existing);
 // "out/gold.json exists; wrote out/gold-2.json"
 std::string describe_kept(const ImportedFile& file);
 

@@ -94,8 +94,8 @@ bool is_known(const std::string& pointer) {
     return false;
 }
 
-// Thrown inside the reader, caught at the top and turned into a PresetError. `pointer` is in
-// the (possibly migrated) document.
+// Thrown inside the reader, caught at the top and turned into the result's Error. `pointer` is
+// in the (possibly migrated) document.
 struct Failure {
     std::string pointer;
     std::string why;
@@ -105,7 +105,8 @@ struct Failure {
 // "got" part, so that the same words describe values of the wrong type.
 std::string expectation(const ParamSpec& spec) {
     const double sample = spec.kind == ParamKind::Integer ? spec.min + 0.5 : std::nan("");
-    std::string text = check_scalar(spec, sample).value_or("must be a number");
+    const Status checked = check_scalar(spec, sample);
+    std::string text = checked.ok() ? std::string("must be a number") : checked.error().message;
     if (const auto got = text.rfind(", got "); got != std::string::npos) text.resize(got);
     return text;
 }
@@ -222,7 +223,8 @@ public:
                 v.as_read[c] = number(component, (*value)[i], spec);
                 v.stored[c] = as_float ? rounded(component, v.as_read[c]) : v.as_read[c];
             }
-            if (auto problem = check_vec3(spec, v.as_read)) throw Failure{pointer, *problem};
+            const Status checked = check_vec3(spec, v.as_read);
+            if (!checked.ok()) throw Failure{pointer, checked.error().message};
             if (spec.kind == ParamKind::Direction && as_float && !has_float_direction(v.stored)) {
                 throw Failure{pointer, "must be a non-zero direction: no component is larger than 1e-30 in size once "
                                        "rounded to float, as the shading takes it"};
@@ -296,8 +298,8 @@ private:
     double number(const std::string& pointer, const json& value, const ParamSpec& spec) const {
         if (!value.is_number()) throw Failure{pointer, expectation(spec) + ", got " + describe(pointer, value)};
         const double d = value.get<double>();
-        if (auto problem = check_scalar(spec, d)) {
-            std::string why = *problem;
+        if (const Status checked = check_scalar(spec, d); !checked.ok()) {
+            std::string why = checked.error().message;
             if (const auto got = why.rfind(", got "); got != std::string::npos) {
                 why = why.substr(0, got) + ", got " + describe(pointer, value);
             }
@@ -421,25 +423,15 @@ struct Note {
     std::string what;
 };
 
-// Reads a version 1 document (already migrated) into a preset built on `base`. Unknown keys go
-// to `unknown` (pointers in the file), other warnings to `notes`.
-Preset read_document(const json& doc, const Reader& read, const Scene& base, std::vector<std::string>& unknown,
-                     std::vector<Note>& notes) {
-    Preset preset;
-    preset.scene = base;
-    Scene& scene = preset.scene;
-    if (auto name = doc.find("name"); name != doc.end()) {
-        if (!name->is_string()) throw Failure{"/name", "must be a string, got " + read.describe("/name", *name)};
-        preset.name = name->get<std::string>();
-    }
-    read.check_unknown(doc, "", unknown);
-
+// The "material" block: complete in a file, so no texture given is no texture, whatever the
+// base had. A texture_ambient without a texture is a note.
+void read_material(const json& doc, const Reader& read, Scene& scene,
+                   std::vector<std::string>& unknown, std::vector<Note>& notes) {
     const json& material = *read.object(doc, "/material", true);
     for (ParamId id : {ParamId::MaterialAmbient, ParamId::MaterialDiffuse, ParamId::MaterialSpecular,
                        ParamId::MaterialEmissive, ParamId::Shininess}) {
         read.param(material, id, scene, true);
     }
-    // The material is complete in a file: no texture given is no texture, whatever the base had.
     scene.material.diffuse_texture.clear();
     scene.material.texture_ambient = false;
     const bool textured = read.path(material, "/material/diffuse_texture", scene.material.diffuse_texture);
@@ -450,61 +442,93 @@ Preset read_document(const json& doc, const Reader& read, const Scene& base, std
         notes.push_back({"/material/texture_ambient", "no diffuse_texture, ignored"});
     }
     read.check_unknown(material, "/material", unknown);
+}
 
-    preset.sections.light = false;
+// The light section: "lights", or "light" (the old single-light block, which edits the first
+// light; one is added when there is none; the others stay). Returns whether the file has one.
+bool read_light_section(const json& doc, const Reader& read, Scene& scene,
+                        std::vector<std::string>& unknown) {
     const json* lights = read.member(doc, "lights");
-    if (const json* light = read.object(doc, "/light", false)) {
+    const json* light = read.object(doc, "/light", false);
+    if (light) {
         if (lights) {
-            throw Failure{"/lights", "a preset has \"light\" (the old single-light block) or \"lights\", not both"};
+            throw Failure{"/lights", "a preset has \"light\" (the old single-light block) or "
+                                     "\"lights\", not both"};
         }
-        // The old block edits the first light (one is added when there is none); the others stay.
-        preset.sections.light = true;
         for (ParamId id : {ParamId::LightDirection, ParamId::LightAmbient, ParamId::LightDiffuse,
                            ParamId::LightSpecular}) {
             read.param(*light, id, scene, false);
         }
         read.check_unknown(*light, "/light", unknown);
     }
-    if (lights) {
-        preset.sections.light = true;
-        scene.lights = read_lights(*lights, read, unknown);
-    }
+    if (lights) scene.lights = read_lights(*lights, read, unknown);
+    return light || lights;
+}
 
-    preset.sections.view = false;
-    if (const json* view = read.object(doc, "/view", false)) {
-        preset.sections.view = true;
-        read.name(*view, "/view/shape", parse_shape, scene.shape, shape_names(true).c_str());
-        read.param(*view, ParamId::Tessellation, scene, false);
-        read.param(*view, ParamId::Background, scene, false);
-        read.check_unknown(*view, "/view", unknown);
-        if (const json* camera = read.object(*view, "/view/camera", false)) {
-            for (ParamId id : {ParamId::CameraDistance, ParamId::CameraAzimuth, ParamId::CameraElevation,
-                               ParamId::CameraFovY}) {
-                read.param(*camera, id, scene, false);
-            }
-            read.check_unknown(*camera, "/view/camera", unknown);
-        }
-        if (const json* model = read.object(*view, "/view/model", false)) {
-            read.param(*model, ParamId::ModelScale, scene, false);
-            read.check_unknown(*model, "/view/model", unknown);
-        }
-        if (const json* output = read.object(*view, "/view/output", false)) {
-            read.name(*output, "/view/output/tone_map", parse_tone_map, scene.output.tone_map, "\"clamp\", \"reinhard\"");
-            read.name(*output, "/view/output/encoding", parse_encoding, scene.output.encoding, "\"linear\", \"srgb\"");
-            read.check_unknown(*output, "/view/output", unknown);
-        }
-        if (const json* quality = read.object(*view, "/view/quality", false)) {
-            read.name(*quality, "/view/quality/shading", parse_frequency, scene.quality.frequency,
-                      quoted_names({ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}).c_str());
-            read.name(*quality, "/view/quality/specular", parse_specular, scene.quality.specular,
-                      quoted_names({SpecularModel::Phong, SpecularModel::Blinn}).c_str());
-            read.flag(*quality, "/view/quality/auto_tessellation", scene.quality.auto_tessellation);
-            read.flag(*quality, "/view/quality/exact_sphere", scene.quality.exact_sphere);
-            read.samples(*quality, "/view/quality/msaa", scene.quality.msaa);
-            read.flag(*quality, "/view/quality/float_target", scene.quality.float_target);
-            read.check_unknown(*quality, "/view/quality", unknown);
-        }
+// "view/output" and "view/quality": the picture's encoding and how it is drawn.
+void read_output_and_quality(const json& view, const Reader& read, Scene& scene,
+                             std::vector<std::string>& unknown) {
+    if (const json* output = read.object(view, "/view/output", false)) {
+        read.name(*output, "/view/output/tone_map", parse_tone_map, scene.output.tone_map,
+                  "\"clamp\", \"reinhard\"");
+        read.name(*output, "/view/output/encoding", parse_encoding, scene.output.encoding,
+                  "\"linear\", \"srgb\"");
+        read.check_unknown(*output, "/view/output", unknown);
     }
+    if (const json* quality = read.object(view, "/view/quality", false)) {
+        read.name(*quality, "/view/quality/shading", parse_frequency, scene.quality.frequency,
+                  quoted_names({ShadingFrequency::Flat, ShadingFrequency::Vertex,
+                                ShadingFrequency::Fragment}).c_str());
+        read.name(*quality, "/view/quality/specular", parse_specular, scene.quality.specular,
+                  quoted_names({SpecularModel::Phong, SpecularModel::Blinn}).c_str());
+        read.flag(*quality, "/view/quality/auto_tessellation", scene.quality.auto_tessellation);
+        read.flag(*quality, "/view/quality/exact_sphere", scene.quality.exact_sphere);
+        read.samples(*quality, "/view/quality/msaa", scene.quality.msaa);
+        read.flag(*quality, "/view/quality/float_target", scene.quality.float_target);
+        read.check_unknown(*quality, "/view/quality", unknown);
+    }
+}
+
+// The "view" block; returns whether the file has one.
+bool read_view(const json& doc, const Reader& read, Scene& scene,
+               std::vector<std::string>& unknown) {
+    const json* view = read.object(doc, "/view", false);
+    if (!view) return false;
+    read.name(*view, "/view/shape", parse_shape, scene.shape, shape_names(true).c_str());
+    read.param(*view, ParamId::Tessellation, scene, false);
+    read.param(*view, ParamId::Background, scene, false);
+    read.check_unknown(*view, "/view", unknown);
+    if (const json* camera = read.object(*view, "/view/camera", false)) {
+        for (ParamId id : {ParamId::CameraDistance, ParamId::CameraAzimuth,
+                           ParamId::CameraElevation, ParamId::CameraFovY}) {
+            read.param(*camera, id, scene, false);
+        }
+        read.check_unknown(*camera, "/view/camera", unknown);
+    }
+    if (const json* model = read.object(*view, "/view/model", false)) {
+        read.param(*model, ParamId::ModelScale, scene, false);
+        read.check_unknown(*model, "/view/model", unknown);
+    }
+    read_output_and_quality(*view, read, scene, unknown);
+    return true;
+}
+
+// Reads a version 1 document (already migrated) into a preset built on `base`. Unknown keys go
+// to `unknown` (pointers in the file), other warnings to `notes`.
+Preset read_document(const json& doc, const Reader& read, const Scene& base,
+                     std::vector<std::string>& unknown, std::vector<Note>& notes) {
+    Preset preset;
+    preset.scene = base;
+    if (auto name = doc.find("name"); name != doc.end()) {
+        if (!name->is_string()) {
+            throw Failure{"/name", "must be a string, got " + read.describe("/name", *name)};
+        }
+        preset.name = name->get<std::string>();
+    }
+    read.check_unknown(doc, "", unknown);
+    read_material(doc, read, preset.scene, unknown, notes);
+    preset.sections.light = read_light_section(doc, read, preset.scene, unknown);
+    preset.sections.view = read_view(doc, read, preset.scene, unknown);
     return preset;
 }
 
@@ -540,6 +564,41 @@ std::string where(const std::string& label, const std::string& text, const JsonP
            (file_pointer.empty() ? "/" : printable_field(file_pointer, detail::kMaxLabelBytes)) + ": ";
 }
 
+// Text nlohmann can take, checked before it, which takes a NUL for the end of the text and
+// UTF-16 for garbage: not empty, not UTF-16 or UTF-32, no NUL byte.
+Status check_preset_text(const std::string& text, const std::string& file_label) {
+    if (text.empty()) return Error{file_label + ": the file is empty"};
+    if (const auto encoding = detail::wide_encoding(text)) {
+        return Error{file_label + ": the file is " + std::string(*encoding) +
+                     "; presets must be UTF-8"};
+    }
+    if (const auto nul = text.find('\0'); nul != std::string::npos) {
+        return Error{file_label + ":" + detail::line_column(text, nul) +
+                     ": a NUL byte; presets must be UTF-8 text without NUL bytes"};
+    }
+    return {};
+}
+
+// The JSON document of `text`, or where and why it is not valid JSON.
+Result<json> parse_json(const std::string& text, const std::string& file_label) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        return Error{file_label + ":" + detail::line_column(text, e.byte > 0 ? e.byte - 1 : 0) +
+                     ": not valid JSON: " + nlohmann_reason(e.what(), true)};
+    } catch (const json::exception& e) {
+        // A number too large for a double (1e400) is out_of_range 406, which has no position:
+        // find the number with the position index.
+        const JsonPositionIndex index(text);
+        if (const auto& overflow = index.overflow()) {
+            return Error{where(file_label, text, index, overflow->pointer) + "the number " +
+                         printable_field(index.token(overflow->span)) +
+                         " is out of the range of a double (not a finite number)"};
+        }
+        return Error{file_label + ": not valid JSON: " + nlohmann_reason(e.what(), false)};
+    }
+}
+
 }  // namespace
 
 std::span<const PresetKey> preset_keys() { return kKeys; }
@@ -552,38 +611,18 @@ std::filesystem::path resolve_texture_path(const std::filesystem::path& preset_f
 
 PresetResult parse_preset(const std::string& text, const std::string& name, const Scene& base) {
     const std::string file_label = detail::message_label(name);
-    if (text.empty()) return PresetError{file_label + ": the file is empty"};
-    // Before nlohmann, which takes a NUL for the end of the text and UTF-16 for garbage.
-    if (const auto encoding = detail::wide_encoding(text)) {
-        return PresetError{file_label + ": the file is " + std::string(*encoding) + "; presets must be UTF-8"};
-    }
-    if (const auto nul = text.find('\0'); nul != std::string::npos) {
-        return PresetError{file_label + ":" + detail::line_column(text, nul) +
-                           ": a NUL byte; presets must be UTF-8 text without NUL bytes"};
-    }
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        return PresetError{file_label + ":" + detail::line_column(text, e.byte > 0 ? e.byte - 1 : 0) +
-                           ": not valid JSON: " + nlohmann_reason(e.what(), true)};
-    } catch (const json::exception& e) {
-        // A number too large for a double (1e400) is out_of_range 406, which has no position:
-        // find the number with the position index.
-        const JsonPositionIndex index(text);
-        if (const auto& overflow = index.overflow()) {
-            return PresetError{where(file_label, text, index, overflow->pointer) + "the number " +
-                               printable_field(index.token(overflow->span)) +
-                               " is out of the range of a double (not a finite number)"};
-        }
-        return PresetError{file_label + ": not valid JSON: " + nlohmann_reason(e.what(), false)};
-    }
+    const Status usable = check_preset_text(text, file_label);
+    if (!usable.ok()) return usable.error();
+    Result<json> parsed = parse_json(text, file_label);
+    if (!parsed.ok()) return parsed.error();
+    json doc = std::move(parsed).value();
 
     const JsonPositionIndex index(text);
     if (!index.duplicates().empty()) {
         const auto& duplicate = index.duplicates().front();
-        return PresetError{where(file_label, text, index, duplicate.pointer, true) +
-                           "duplicate key (first at " + detail::line_column(text, duplicate.first_key) + ")"};
+        return Error{where(file_label, text, index, duplicate.pointer, true) +
+                     "duplicate key (first at " + detail::line_column(text, duplicate.first_key) +
+                     ")"};
     }
 
     MigrationLog log;
@@ -594,11 +633,12 @@ PresetResult parse_preset(const std::string& text, const std::string& name, cons
         if (!doc.is_object()) throw Failure{"", "the document must be a JSON object, got " + read.describe("", doc)};
         const int version = read_version(doc, read);
         if (version < kPresetVersion) {
-            try {
-                doc = detail::migrate(std::move(doc), version, log);
-            } catch (const detail::MigrationFailure& failure) {
-                return PresetError{where(file_label, text, index, failure.pointer) + failure.why};
+            detail::MigrationResult migrated = detail::migrate(std::move(doc), version, log);
+            if (!migrated.ok()) {
+                const detail::MigrationFailure& failure = migrated.error();
+                return Error{where(file_label, text, index, failure.pointer) + failure.why};
             }
+            doc = std::move(migrated).value();
             unknown = log.ignored;
         }
         std::vector<Note> notes;
@@ -615,13 +655,13 @@ PresetResult parse_preset(const std::string& text, const std::string& name, cons
         }
         return preset;
     } catch (const Failure& failure) {
-        return PresetError{where(file_label, text, index, log.in_file(failure.pointer)) + failure.why};
+        return Error{where(file_label, text, index, log.in_file(failure.pointer)) + failure.why};
     }
 }
 
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base) {
     FileBytes file = read_regular_file(path, kMaxPresetBytes, "presets");
-    if (!file.bytes) return PresetError{detail::message_label(path.string()) + ": " + file.error};
+    if (!file.bytes) return Error{detail::message_label(path.string()) + ": " + file.error};
     return parse_preset(*file.bytes, path.string(), base);
 }
 

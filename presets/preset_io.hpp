@@ -9,16 +9,15 @@
 #pragma once
 
 #include "core/support/atomic_file.hpp"
+#include "core/support/result.hpp"
 #include "core/scene/scene.hpp"
 
 #include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
-#include <variant>
 #include <vector>
 
 namespace phonglab {
@@ -47,11 +46,9 @@ struct Preset {
     int file_version = kPresetVersion;  // the version the file was written in (< 1: migrated)
 };
 
-struct PresetError {
-    std::string message;  // "<file>[:<line>:<column>]: [<json pointer>: ]<what is wrong>", one line
-};
-
-using PresetResult = std::variant<Preset, PresetError>;
+// A loaded preset, or why there is none: an Error whose message is one line,
+// "<file>[:<line>:<column>]: [<json pointer>: ]<what is wrong>".
+using PresetResult = Result<Preset>;
 
 // `base` gives the values of everything the file leaves out (light and view are optional).
 // Errors name the file (the path, or `file_label`), the line and column (1-based, columns in
@@ -100,7 +97,7 @@ struct SaveError {
 // save -> load -> save is byte-identical. Fails (and writes nothing) when the scene is out of
 // range (params.hpp), or the name or the diffuse texture path is not valid UTF-8 (or the path
 // holds a NUL), or the text would be over kMaxPresetBytes (it would never load again). "diffuse_texture" and "texture_ambient" are written only with a texture.
-std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
+Result<std::string, SaveError> serialize_preset(const Preset& preset);
 
 // Writes serialize_preset(preset) to `path` atomically: a new file beside the target
 // (O_CREAT|O_EXCL), written, flushed, fsync'ed and closed, then renamed over the target, then the
@@ -110,13 +107,11 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset);
 // bits are kept. With Replace::Never nothing at `path` is ever replaced, not even a file another
 // process creates there while the save is under way (core/support/atomic_file.hpp): the error then
 // says `exists` ("<path>: cannot save: exists; not replaced (the existing file is unchanged)").
-// Returns nothing on success.
-[[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
-                                                   const Preset& preset,
-                                                   Replace replace = Replace::Allowed);
+Result<void, SaveError> save_preset(const std::filesystem::path& path, const Preset& preset,
+                                    Replace replace = Replace::Allowed);
 // A preset named `name` holding `scene`, every block written.
-[[nodiscard]] std::optional<SaveError> save_preset(const std::filesystem::path& path,
-                                                   std::string_view name, const Scene& scene);
+Result<void, SaveError> save_preset(const std::filesystem::path& path, std::string_view name,
+                                    const Scene& scene);
 
 // Test seam for every atomic write (core/support/atomic_file.hpp): the hook returns an errno to
 // make a step fail. For tests only.

@@ -40,12 +40,12 @@ std::vector<LibraryEntry> list_library(const std::filesystem::path& dir, std::ve
         if (path.extension() != ".json" || file_name.starts_with(".")) continue;
         std::error_code type_ec;
         if (!it->is_regular_file(type_ec)) continue;  // never open FIFOs or devices here
-        PresetResult result = load_preset(path);
-        if (const auto* error = std::get_if<PresetError>(&result)) {
-            report(error->message);
+        const PresetResult result = load_preset(path);
+        if (!result.ok()) {
+            report(result.error().message);
             continue;
         }
-        const Preset& preset = std::get<Preset>(result);
+        const Preset& preset = result.value();
         entries.push_back(LibraryEntry{preset.name.empty() ? path.stem().string() : preset.name, path});
     }
     std::sort(entries.begin(), entries.end(), [](const LibraryEntry& a, const LibraryEntry& b) {

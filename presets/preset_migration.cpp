@@ -44,7 +44,8 @@ std::string MigrationLog::in_file(const std::string& pointer) const {
     return p;
 }
 
-json migrate_v0_to_v1(const json& doc, PointerMap& map, std::vector<std::string>& ignored) {
+MigrationResult migrate_v0_to_v1(const json& doc, PointerMap& map,
+                                 std::vector<std::string>& ignored) {
     static constexpr std::array<std::pair<const char*, const char*>, 5> kMaterial{{
         {"ka", "ambient"},
         {"kd", "diffuse"},
@@ -56,8 +57,8 @@ json migrate_v0_to_v1(const json& doc, PointerMap& map, std::vector<std::string>
     for (const auto& [old_key, new_key] : kMaterial) {
         const auto it = doc.find(old_key);
         if (it == doc.end()) {
-            throw MigrationFailure{"", std::string("missing required key \"") + old_key +
-                                           "\" (version 0 layout)"};
+            return MigrationFailure{"", std::string("missing required key \"") + old_key +
+                                            "\" (version 0 layout)"};
         }
         material[new_key] = *it;
         map.add(std::string("/material/") + new_key, std::string("/") + old_key);
@@ -83,17 +84,18 @@ json migrate_v0_to_v1(const json& doc, PointerMap& map, std::vector<std::string>
     return out;
 }
 
-json migrate(json doc, int from_version, MigrationLog& log) {
+MigrationResult migrate(json doc, int from_version, MigrationLog& log) {
     log.from_version = from_version;
     for (int version = from_version; version < kPresetVersion; ++version) {
         PointerMap map;
         std::vector<std::string> ignored;
-        try {
-            doc = kSteps[static_cast<std::size_t>(version)](doc, map, ignored);
-        } catch (MigrationFailure& failure) {
+        MigrationResult step = kSteps[static_cast<std::size_t>(version)](doc, map, ignored);
+        if (!step.ok()) {
+            MigrationFailure failure = step.error();
             failure.pointer = log.in_file(failure.pointer);
-            throw;
+            return failure;
         }
+        doc = std::move(step).value();
         for (const std::string& pointer : ignored) log.ignored.push_back(log.in_file(pointer));
         log.steps.push_back(std::move(map));
     }

@@ -2,6 +2,8 @@
 // phonglab_presets (and its tests); see README "Preset format" for what each version was.
 #pragma once
 
+#include "core/support/result.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -37,21 +39,22 @@ struct MigrationLog {
 };
 
 // One step, version N to N + 1. `doc` is an object of version N; keys the step does not know go
-// to `ignored` (pointers in `doc`). Throws MigrationFailure.
-using MigrationStep = nlohmann::json (*)(const nlohmann::json& doc, PointerMap& map,
-                                         std::vector<std::string>& ignored);
+// to `ignored` (pointers in `doc`). Fails with a MigrationFailure.
+using MigrationResult = Result<nlohmann::json, MigrationFailure>;
+using MigrationStep = MigrationResult (*)(const nlohmann::json& doc, PointerMap& map,
+                                          std::vector<std::string>& ignored);
 
 // Version 0, the pre-release layout: a flat object, no "format",
 //   {"version": 0, "ka": [r,g,b], "kd": [...], "ks": [...], "ke": [...], "ns": 51.2,
 //    "light_dir": [x,y,z]}          (light_dir optional)
 // to version 1: ka/kd/ks/ke/ns -> /material/ambient, diffuse, specular, emissive, shininess;
 // light_dir -> /light/direction. Types and ranges are left to the version 1 reader.
-nlohmann::json migrate_v0_to_v1(const nlohmann::json& doc, PointerMap& map,
-                                std::vector<std::string>& ignored);
+MigrationResult migrate_v0_to_v1(const nlohmann::json& doc, PointerMap& map,
+                                 std::vector<std::string>& ignored);
 
 // Applies the steps from `from_version` (0 <= from_version <= kPresetVersion) up to
-// kPresetVersion, one after the other, and records each step's pointer map in `log`. Throws
-// MigrationFailure, its pointer already translated to the file's.
-nlohmann::json migrate(nlohmann::json doc, int from_version, MigrationLog& log);
+// kPresetVersion, one after the other, and records each step's pointer map in `log`. Fails with
+// the first step's MigrationFailure, its pointer already translated to the file's.
+MigrationResult migrate(nlohmann::json doc, int from_version, MigrationLog& log);
 
 }  // namespace phonglab::detail

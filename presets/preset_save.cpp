@@ -205,8 +205,10 @@ bool is_object_key(std::string_view pointer) {
 
 }  // namespace
 
-std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
-    if (auto problem = validate(preset.scene)) return SaveError{*problem};
+Result<std::string, SaveError> serialize_preset(const Preset& preset) {
+    if (const Status valid = validate(preset.scene); !valid.ok()) {
+        return SaveError{valid.error().message};
+    }
     if (!detail::is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
     const std::string& texture = preset.scene.material.diffuse_texture;
     if (!detail::is_valid_utf8(texture)) return SaveError{"material.diffuse_texture: the path is not valid UTF-8"};
@@ -266,23 +268,26 @@ std::variant<std::string, SaveError> serialize_preset(const Preset& preset) {
 }
 
 
-std::optional<SaveError> save_preset(const std::filesystem::path& path, std::string_view name, const Scene& scene) {
+Result<void, SaveError> save_preset(const std::filesystem::path& path, std::string_view name,
+                                    const Scene& scene) {
     Preset preset;
     preset.name = std::string(name);
     preset.scene = scene;
     return save_preset(path, preset);
 }
 
-std::optional<SaveError> save_preset(const std::filesystem::path& path, const Preset& preset, Replace replace) {
+Result<void, SaveError> save_preset(const std::filesystem::path& path, const Preset& preset,
+                                    Replace replace) {
     const std::string label = detail::message_label(path.string());
-    auto serialized = serialize_preset(preset);
-    if (auto* error = std::get_if<SaveError>(&serialized)) {
-        return SaveError{label + ": cannot save: " + error->message + " (nothing was written)"};
+    const Result<std::string, SaveError> serialized = serialize_preset(preset);
+    if (!serialized.ok()) {
+        return SaveError{label + ": cannot save: " + serialized.error().message +
+                         " (nothing was written)"};
     }
-    if (auto failure = write_file_atomically(path, std::get<std::string>(serialized), replace)) {
+    if (auto failure = write_file_atomically(path, serialized.value(), replace)) {
         return SaveError{label + ": cannot save: " + failure->describe(), failure->exists};
     }
-    return std::nullopt;
+    return {};
 }
 
 // ---------------------------------------------------------------------------------------------

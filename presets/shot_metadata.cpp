@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <optional>
 #include <utility>
 #include <vector>
 
@@ -55,20 +54,23 @@ constexpr std::size_t kMaxObjPathBytes = 4096;
 // later, may be missing (the preset's view settings then stand); the GL strings and the
 // phonglab version are informative. A bad value is an error naming the field, never a default
 // (bad values are named before missing keys); a key this version does not know is a warning,
-// for screenshots from a newer phonglab. One RenderChunk reads one chunk.
+// for screenshots from a newer phonglab. One RenderChunk reads one chunk; inside it, a bad value
+// is thrown as the Error that read() returns.
 class RenderChunk {
 public:
     explicit RenderChunk(std::string where) : where_(std::move(where)) {}
 
-    std::optional<PresetError> read(const std::string& text, Scene& scene, ShotSettings& settings,
-                                    std::vector<std::string>& warnings) {
+    Status read(const std::string& text, Scene& scene, ShotSettings& settings,
+                std::vector<std::string>& warnings) {
         json render;
         try {
             render = json::parse(text);
         } catch (const json::exception& e) {
-            return PresetError{where_ + "not valid JSON: " + printable_field(e.what(), 300)};
+            return Error{where_ + "not valid JSON: " + printable_field(e.what(), 300)};
         }
-        if (!render.is_object()) return PresetError{where_ + "must be a JSON object, got " + describe(render)};
+        if (!render.is_object()) {
+            return Error{where_ + "must be a JSON object, got " + describe(render)};
+        }
         try {
             if (const json* size = required(render, "", "size")) {
                 if (!is_size(*size)) {
@@ -121,16 +123,16 @@ public:
                                       "float_target", "obj", "gl_renderer", "gl_version", "phonglab_version"},
                          warnings);
             // A bad value is named first; then the first key missing.
-            if (!missing_.empty()) throw PresetError{where_ + missing_.front()};
-        } catch (const PresetError& error) {
+            if (!missing_.empty()) throw Error{where_ + missing_.front()};
+        } catch (const Error& error) {
             return error;
         }
-        return std::nullopt;
+        return {};
     }
 
 private:
     [[noreturn]] void fail(const std::string& pointer, const std::string& why) {
-        throw PresetError{where_ + pointer + ": " + why};
+        throw Error{where_ + pointer + ": " + why};
     }
 
     // The value at `key`, or nullptr when it is missing (noted, and reported once every value
@@ -218,8 +220,8 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
     Preset preset;
     preset.name = name;
     preset.scene = scene;
-    if (auto serialized = serialize_preset(preset); std::holds_alternative<std::string>(serialized)) {
-        text[kShotPresetKey] = std::get<std::string>(serialized);
+    if (const auto serialized = serialize_preset(preset); serialized.ok()) {
+        text[kShotPresetKey] = serialized.value();
     }
     const json render = {
         {"size", {settings.width, settings.height}},
@@ -248,41 +250,46 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
     try {
         (void)read_png(path, &text, &dropped);
     } catch (const PngError& e) {
-        return PresetError{e.what()};
+        return Error{e.what()};
     }
     // A text chunk libpng dropped may have been one of phonglab's: never "not a screenshot",
     // never a screenshot read without it.
     const std::string damaged = label + ": damaged screenshot metadata: ";
     if (!dropped.empty()) {
         const std::size_t more = dropped.size() - 1;
-        return PresetError{damaged + (more == 0 ? "a text chunk was dropped (" + dropped.front() + ")"
-                                                : std::to_string(dropped.size()) + " text chunks were dropped (" +
-                                                      dropped.front() + "; and " + std::to_string(more) + " more)")};
+        if (more == 0) return Error{damaged + "a text chunk was dropped (" + dropped.front() + ")"};
+        return Error{damaged + std::to_string(dropped.size()) + " text chunks were dropped (" +
+                     dropped.front() + "; and " + std::to_string(more) + " more)"};
     }
     const auto preset_chunk = text.find(kShotPresetKey);
     const auto render_chunk = text.find(kShotRenderKey);
     if (preset_chunk == text.end() && render_chunk == text.end()) {
-        return PresetError{label + ": not a phonglab screenshot (no \"" + kShotPresetKey + "\" text chunk)"};
+        return Error{label + ": not a phonglab screenshot (no \"" + kShotPresetKey +
+                     "\" text chunk)"};
     }
     if (preset_chunk == text.end() || render_chunk == text.end()) {
-        return PresetError{damaged + "no \"" + (preset_chunk == text.end() ? kShotPresetKey : kShotRenderKey) +
-                           "\" text chunk (a phonglab screenshot has both " + kShotPresetKey + " and " +
-                           kShotRenderKey + ")"};
+        const char* missing = preset_chunk == text.end() ? kShotPresetKey : kShotRenderKey;
+        return Error{damaged + "no \"" + missing +
+                     "\" text chunk (a phonglab screenshot has both " + kShotPresetKey + " and " +
+                     kShotRenderKey + ")"};
     }
     PresetResult result = parse_preset(preset_chunk->second, label + " [" + kShotPresetKey + "]", base);
     // parse_preset quotes what it read as it found it (a key, the token of a parse error): made
     // printable here, as everything phonglab quotes from a PNG is. Safe text comes out as it was.
     const auto printable = [](std::string& line) { line = printable_field(line, line.size()); };
-    auto* preset = std::get_if<Preset>(&result);
-    if (!preset) {
-        printable(std::get<PresetError>(result).message);
+    if (!result.ok()) {
+        printable(result.error().message);
         return result;
     }
-    for (std::string& warning : preset->warnings) printable(warning);
+    Preset& preset = result.value();
+    for (std::string& warning : preset.warnings) printable(warning);
     const std::string where = label + " [" + kShotRenderKey + "]: ";
     ShotSettings read;
-    if (auto error = RenderChunk(where).read(render_chunk->second, preset->scene, read, preset->warnings)) return *error;
-    if (auto problem = validate(preset->scene)) return PresetError{where + *problem};
+    const Status render =
+        RenderChunk(where).read(render_chunk->second, preset.scene, read, preset.warnings);
+    if (!render.ok()) return render.error();
+    const Status valid = validate(preset.scene);
+    if (!valid.ok()) return Error{where + valid.error().message};
     if (settings) *settings = read;
     return result;
 }

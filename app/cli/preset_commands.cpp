@@ -50,12 +50,12 @@ int run_export(const PresetCommandOptions& options) {
                   << ": is the preset being exported; not replaced (nothing written)\n";
         return 2;
     }
-    PresetResult loaded = load_preset(options.input);
-    if (auto* error = std::get_if<PresetError>(&loaded)) {
-        std::cerr << "phonglab export: " << error->message << '\n';
+    const PresetResult loaded = load_preset(options.input);
+    if (!loaded.ok()) {
+        std::cerr << "phonglab export: " << loaded.error().message << '\n';
         return 2;
     }
-    const Preset& preset = std::get<Preset>(loaded);
+    const Preset& preset = loaded.value();
     const std::string name = preset.name.empty() ? std::filesystem::path(options.input).stem().string() : preset.name;
     const ExportResult result = export_material(format, name, preset.scene.material);
     for (const std::string& warning : result.warnings) {
@@ -74,12 +74,12 @@ int run_export(const PresetCommandOptions& options) {
 }
 
 int run_import(const PresetCommandOptions& options) {
-    auto parsed = load_mtl(options.input);
-    if (auto* error = std::get_if<MtlError>(&parsed)) {
-        std::cerr << "phonglab import: " << error->message << '\n';
+    const Result<MtlImport> parsed = load_mtl(options.input);
+    if (!parsed.ok()) {
+        std::cerr << "phonglab import: " << parsed.error().message << '\n';
         return 2;
     }
-    const MtlImport& mtl = std::get<MtlImport>(parsed);
+    const MtlImport& mtl = parsed.value();
     for (const std::string& warning : mtl.warnings) std::cerr << "phonglab import: warning: " << warning << '\n';
     const std::filesystem::path folder(options.output);
     std::error_code ec;
@@ -87,12 +87,12 @@ int run_import(const PresetCommandOptions& options) {
         std::cerr << "phonglab import: -o " << shown(options.output) << ": not a folder\n";
         return 2;
     }
-    auto imported = import_mtl(mtl, options.input, folder, options.force);
-    if (auto* error = std::get_if<MtlError>(&imported)) {
-        std::cerr << "phonglab import: " << error->message << '\n';
+    const Result<ImportReport> imported = import_mtl(mtl, options.input, folder, options.force);
+    if (!imported.ok()) {
+        std::cerr << "phonglab import: " << imported.error().message << '\n';
         return 2;
     }
-    const ImportReport& report = std::get<ImportReport>(imported);
+    const ImportReport& report = imported.value();
     for (const ImportedFile& file : report.written) {
         if (!file.kept.empty()) std::cerr << "phonglab import: " << describe_kept(file) << '\n';
         std::cout << shown(file.path.string()) << '\n';

@@ -34,9 +34,8 @@ bool same_when_saved(const OpenFile& file, const Scene& a, const Scene& b) {
         preset.name = file.name;
         preset.scene = scene;
         preset.sections = file.sections;
-        auto serialized = serialize_preset(preset);
-        auto* ok = std::get_if<std::string>(&serialized);
-        return ok ? *ok : std::get<SaveError>(serialized).message;
+        const auto serialized = serialize_preset(preset);
+        return serialized.ok() ? serialized.value() : serialized.error().message;
     };
     return text(a) == text(b);
 }
@@ -47,7 +46,7 @@ std::optional<std::string> save_scene(const std::filesystem::path& path, const S
     preset.name = file.name.empty() ? path.stem().string() : file.name;
     preset.scene = scene;
     preset.sections = file.sections;
-    if (auto error = save_preset(path, preset)) return error->message;
+    if (const auto saved = save_preset(path, preset); !saved.ok()) return saved.error().message;
     return std::nullopt;
 }
 

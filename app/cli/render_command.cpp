@@ -78,9 +78,8 @@ Overrides check_overrides(const RenderOptions& options) {
         o.shape = s;
     }
     if (options.tessellation) {
-        if (auto problem = check_scalar(param_spec(ParamId::Tessellation), *options.tessellation)) {
-            throw UsageError{"--tessellation: " + *problem};
-        }
+        const Status level = check_scalar(param_spec(ParamId::Tessellation), *options.tessellation);
+        if (!level.ok()) throw UsageError{"--tessellation: " + level.error().message};
         o.tessellation = *options.tessellation;
     }
     if (options.tone_map) {
@@ -143,9 +142,9 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     Prepared p;
     ShotSettings shot;
     if (!job.input.empty()) {
-        PresetResult result = load_scene_file(job.input, Scene{}, &shot);
-        if (auto* error = std::get_if<PresetError>(&result)) throw UsageError{error->message};
-        Preset& preset = std::get<Preset>(result);
+        const PresetResult result = load_scene_file(job.input, Scene{}, &shot);
+        if (!result.ok()) throw UsageError{result.error().message};
+        const Preset& preset = result.value();
         for (const std::string& warning : preset.warnings) std::cerr << "phonglab render: warning: " << warning << '\n';
         p.scene = preset.scene;
         p.name = preset.name.empty() ? job.input.stem().string() : preset.name;
@@ -181,14 +180,18 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
         Preset probe;
         probe.scene = p.scene;
         const auto serialized = serialize_preset(probe);
-        if (const auto* error = std::get_if<SaveError>(&serialized)) {
-            throw UsageError{p.texture_origin + ": " + shown(p.texture) + ": " + error->message};
+        if (!serialized.ok()) {
+            throw UsageError{p.texture_origin + ": " + shown(p.texture) + ": " +
+                             serialized.error().message};
         }
     } else {
         material.diffuse_texture.clear();
         material.texture_ambient = false;  // means nothing without a texture
     }
-    if (auto problem = validate(p.scene)) throw UsageError{(job.input.empty() ? std::string("defaults") : shown(job.input)) + ": " + *problem};
+    if (const Status valid = validate(p.scene); !valid.ok()) {
+        throw UsageError{(job.input.empty() ? std::string("defaults") : shown(job.input)) + ": " +
+                         valid.error().message};
+    }
     if (o.size) {
         std::tie(p.width, p.height) = *o.size;
     } else if (shot.width > 0 && shot.height > 0 && shot.width <= kMaxImageSide && shot.height <= kMaxImageSide) {
@@ -348,6 +351,86 @@ ObjLoadResult load_obj_showing_progress(const std::string& path) {
     return obj;
 }
 
+// What the pictures of one run share: the OBJ meshes loaded, the last texture loaded (a batch of
+// presets sharing one loads it once), and the GL context and renderer, made for the first
+// picture that gets as far as drawing.
+struct RenderSession {
+    std::optional<HeadlessGl> gl;
+    std::optional<gl::PhongRenderer> renderer;
+    std::map<std::string, CustomMesh> meshes;
+    std::string texture_key;
+    std::optional<Image> texture;
+};
+
+// Thrown when no GL context can be made: no picture can be drawn at all.
+struct NoContext {
+    std::string message;
+};
+
+// The mesh of the OBJ a picture draws instead of the shape (loaded once a run), or nullptr.
+const CustomMesh* mesh_for(RenderSession& session, const Prepared& p) {
+    if (p.obj.empty()) return nullptr;
+    auto it = session.meshes.find(p.obj);
+    if (it == session.meshes.end()) {
+        ObjLoadResult obj = load_obj_showing_progress(p.obj);
+        for (const std::string& w : obj.warnings) {
+            std::cerr << "phonglab render: warning: " << w << '\n';
+        }
+        if (!obj.mesh.ok()) throw UsageError{p.obj_origin + ": " + obj.mesh.error().message};
+        it = session.meshes.emplace(p.obj, CustomMesh{p.obj, std::move(obj.mesh).value()}).first;
+    }
+    return &it->second;
+}
+
+// Loads the picture's texture, unless it is the one loaded last.
+void load_texture(RenderSession& session, const Prepared& p) {
+    const std::string key = p.texture.string();
+    if (!p.texture.empty() && (!session.texture || session.texture_key != key)) {
+        ImageFileResult loaded = load_image_file(p.texture);
+        if (!loaded.image) throw UsageError{p.texture_origin + ": " + loaded.error};
+        session.texture = std::move(*loaded.image);
+        session.texture_key = key;
+    }
+}
+
+// The context and the renderer, made once, for the first picture drawn.
+void start_gl(RenderSession& session, const RenderOptions& options) {
+    if (session.gl) return;
+    try {
+        session.gl = create_headless_context();
+    } catch (const gl::GlError& error) {
+        throw NoContext{error.what()};
+    }
+    session.renderer.emplace();
+    inject_faults_from_environment(*session.renderer);
+    session.renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic
+                                                             : ShaderMode::Specialised);
+}
+
+// Draws one picture and writes it. Throws UsageError, PngError or gl::GlError when this picture
+// fails, NoContext when none can be drawn.
+void render_job(RenderSession& session, const Job& job, const Overrides& overrides,
+                const RenderOptions& options, bool batch) {
+    const Prepared p = prepare(job, overrides, options);
+    const CustomMesh* custom = mesh_for(session, p);
+    load_texture(session, p);
+    start_gl(session, options);
+    const std::string key = p.texture.string();
+    session.renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*session.texture,
+                                          p.texture.empty() ? std::string() : key);
+    // Nor may the picture replace a file this job reads: its texture or its OBJ.
+    const fs::path read_too[] = {p.texture, fs::path(p.obj)};
+    if (const auto input = replaced_input(job.output, read_too)) {
+        throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
+                         ", which this picture reads; write the picture elsewhere"};
+    }
+    const Image image = session.renderer->render_image(p.scene, p.width, p.height, custom);
+    const ShotSettings shot{p.width, p.height, p.obj, session.gl->info.renderer,
+                            session.gl->info.version};
+    write_png(job.output, image, shot_text(p.name, p.scene, shot));
+    if (!batch) std::cout << job.output.string() << '\n';
+}
+
 }  // namespace
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
@@ -408,61 +491,19 @@ int run_render(const RenderOptions& options) {
         return 2;
     }
 
-    std::optional<HeadlessGl> gl;
-    std::optional<gl::PhongRenderer> renderer;
-    std::map<std::string, CustomMesh> meshes;
-    // The last texture loaded (a batch of presets sharing one loads it once).
-    std::string texture_key;
-    std::optional<Image> texture;
+    RenderSession session;
     std::vector<std::string> failures;
     const Progress progress(jobs.size());
     for (std::size_t i = 0; i < jobs.size(); ++i) {
         const Job& job = jobs[i];
         progress.step(i, job.input);
         try {
-            const Prepared p = prepare(job, overrides, options);
-            const CustomMesh* custom = nullptr;
-            if (!p.obj.empty()) {
-                auto it = meshes.find(p.obj);
-                if (it == meshes.end()) {
-                    ObjLoadResult obj = load_obj_showing_progress(p.obj);
-                    for (const std::string& w : obj.warnings) std::cerr << "phonglab render: warning: " << w << '\n';
-                    if (!obj.mesh) throw UsageError{p.obj_origin + ": " + obj.error};
-                    it = meshes.emplace(p.obj, CustomMesh{p.obj, std::move(*obj.mesh)}).first;
-                }
-                custom = &it->second;
-            }
-            const std::string key = p.texture.string();
-            if (!p.texture.empty() && (!texture || texture_key != key)) {
-                ImageFileResult loaded = load_image_file(p.texture);
-                if (!loaded.image) throw UsageError{p.texture_origin + ": " + loaded.error};
-                texture = std::move(*loaded.image);
-                texture_key = key;
-            }
-            if (!gl) {
-                try {
-                    gl = create_headless_context();
-                } catch (const gl::GlError& error) {
-                    // Nothing can be drawn at all: stop before anything is written.
-                    progress.done();
-                    std::cerr << "phonglab render: " << error.what() << '\n';
-                    return 2;
-                }
-                renderer.emplace();
-                inject_faults_from_environment(*renderer);
-                renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic : ShaderMode::Specialised);
-            }
-            renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*texture, p.texture.empty() ? std::string() : key);
-            // Nor may the picture replace a file this job reads: its texture or its OBJ.
-            const fs::path read_too[] = {p.texture, fs::path(p.obj)};
-            if (const auto input = replaced_input(job.output, read_too)) {
-                throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
-                                 ", which this picture reads; write the picture elsewhere"};
-            }
-            const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
-            const ShotSettings shot{p.width, p.height, p.obj, gl->info.renderer, gl->info.version};
-            write_png(job.output, image, shot_text(p.name, p.scene, shot));
-            if (!batch) std::cout << job.output.string() << '\n';
+            render_job(session, job, overrides, options, batch);
+        } catch (const NoContext& error) {
+            // Nothing can be drawn at all: stop before anything is written.
+            progress.done();
+            std::cerr << "phonglab render: " << error.message << '\n';
+            return 2;
         } catch (const UsageError& error) {
             failures.push_back(error.message);
             if (!batch) std::cerr << "phonglab render: " << error.message << '\n';

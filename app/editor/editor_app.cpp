@@ -251,7 +251,7 @@ public:
             }
             Scene scene;
             PresetResult result = load_preset(entry.path);
-            if (auto* preset = std::get_if<Preset>(&result)) scene = preset->scene;
+            if (result.ok()) scene = result.value().scene;
             scene.shape = Shape::Sphere;
             scene.camera = Camera{};
             auto target = std::make_unique<gl::OffscreenTarget>(kSize, kSize);
@@ -311,11 +311,11 @@ int run_editor(const EditOptions& options) {
     OpenFile open_file;
     {
         PresetResult result = load_scene_file(start_file);
-        if (auto* error = std::get_if<PresetError>(&result)) {
-            std::cerr << "phonglab edit: " << error->message << '\n';
+        if (!result.ok()) {
+            std::cerr << "phonglab edit: " << result.error().message << '\n';
             return 2;
         }
-        const Preset& preset = std::get<Preset>(result);
+        const Preset& preset = result.value();
         start_scene = preset.scene;
         open_file = {preset.name, preset.sections};
         // The mode last used, unless the file says which it wants.
@@ -653,8 +653,8 @@ int run_editor(const EditOptions& options) {
             // An OBJ file loads on a thread of its own (a script's, at once, so that its next
             // line sees it); the frames go on, showing how far it has got, and it shows when done.
             const auto show_obj = [&](const std::filesystem::path& path, ObjLoadResult obj) {
-                if (!obj.mesh) {
-                    editor.failed(obj.error);  // the preview keeps what it showed
+                if (!obj.mesh.ok()) {
+                    editor.failed(obj.mesh.error().message);  // the preview keeps what it showed
                     return;
                 }
                 std::error_code time_ec;
@@ -716,10 +716,10 @@ int run_editor(const EditOptions& options) {
             }
             if (commands.open) {
                 PresetResult result = load_scene_file(*commands.open, editor.scene());
-                if (auto* error = std::get_if<PresetError>(&result)) {
-                    editor.failed(error->message);
+                if (!result.ok()) {
+                    editor.failed(result.error().message);
                 } else {
-                    const Preset& preset = std::get<Preset>(result);
+                    const Preset& preset = result.value();
                     open_file = {preset.name, preset.sections};
                     editor.loaded(preset.scene, *commands.open, can_save_in_place(*commands.open));
                 }
@@ -727,10 +727,10 @@ int run_editor(const EditOptions& options) {
             }
             if (commands.reload) {
                 PresetResult result = load_scene_file(*commands.reload, editor.scene());
-                if (auto* error = std::get_if<PresetError>(&result)) {
-                    editor.failed(error->message);
+                if (!result.ok()) {
+                    editor.failed(result.error().message);
                 } else {
-                    const Preset& preset = std::get<Preset>(result);
+                    const Preset& preset = result.value();
                     open_file = {preset.name, preset.sections};
                     editor.loaded(preset.scene, *commands.reload);
                     editor.info("reloaded " + commands.reload->string());
@@ -742,7 +742,7 @@ int run_editor(const EditOptions& options) {
                     std::optional<Scene> on_disk;
                     if (pending_recovery->file) {
                         PresetResult result = load_scene_file(*pending_recovery->file);
-                        if (auto* preset = std::get_if<Preset>(&result)) on_disk = preset->scene;
+                        if (result.ok()) on_disk = result.value().scene;
                     }
                     open_file = pending_recovery->open_file;
                     editor.recovered(pending_recovery->scene, pending_recovery->file, pending_recovery->origin,

@@ -140,9 +140,9 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         const ParamSpec& spec = *find_param(line.words[1]);
         glm::dvec3 v(0.0);
         for (std::size_t i = 2; i < line.words.size(); ++i) to_number(line.words[i], v[int(i - 2)]);
-        auto problem = is_vector(spec.kind) ? check_vec3(spec, v) : check_scalar(spec, v.x);
-        if (problem) {
-            step.error = where + std::string(spec.key) + ": " + *problem;
+        const Status checked = is_vector(spec.kind) ? check_vec3(spec, v) : check_scalar(spec, v.x);
+        if (!checked.ok()) {
+            step.error = where + std::string(spec.key) + ": " + checked.error().message;
         } else {
             set_param(editor.scene(), spec.id, v);
         }

@@ -47,8 +47,9 @@ std::variant<std::string, std::string> recovery_text(const Recovery& recovery) {
     preset.scene = recovery.scene;
     preset.sections = PresetSections{};  // every block: the exact scene
     auto serialized = serialize_preset(preset);
-    if (auto* error = std::get_if<SaveError>(&serialized)) {
-        return std::variant<std::string, std::string>(std::in_place_index<1>, error->message);
+    if (!serialized.ok()) {
+        return std::variant<std::string, std::string>(std::in_place_index<1>,
+                                                      serialized.error().message);
     }
     const nlohmann::json json{{"format", kFormat},
                               {"version", kVersion},
@@ -59,7 +60,7 @@ std::variant<std::string, std::string> recovery_text(const Recovery& recovery) {
                               {"name", recovery.open_file.name},
                               {"sections",
                                {{"light", recovery.open_file.sections.light}, {"view", recovery.open_file.sections.view}}},
-                              {"preset", std::get<std::string>(serialized)}};
+                              {"preset", serialized.value()}};
     return std::variant<std::string, std::string>(std::in_place_index<0>, json.dump(1) + "\n");
 }
 
@@ -79,8 +80,8 @@ std::variant<Recovery, std::string> parse_recovery(const std::string& text, cons
         recovery.open_file.sections.light = json.at("sections").at("light").get<bool>();
         recovery.open_file.sections.view = json.at("sections").at("view").get<bool>();
         PresetResult preset = parse_preset(json.at("preset").get<std::string>(), label + " (preset)");
-        if (auto* error = std::get_if<PresetError>(&preset)) return error->message;
-        recovery.scene = std::get<Preset>(preset).scene;
+        if (!preset.ok()) return preset.error().message;
+        recovery.scene = preset.value().scene;
         return recovery;
     } catch (const nlohmann::json::exception& e) {
         return label + ": damaged recovery file: " + e.what();

@@ -29,6 +29,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -1077,6 +1078,153 @@ std::optional<std::pair<glm::dvec3, double>> unit_sphere_placement(const std::ve
     return std::pair{centre, 1.0 / radius};
 }
 
+// One load of a file: its steps, each failing with a message that names the file (and the line,
+// where there is one); the warnings they give, in order.
+class ObjLoad {
+public:
+    ObjLoad(const fs::path& path, const ObjProgress& progress)
+        : path_(path), name_(path.string()), progress_(progress) {}
+
+    Result<Mesh> mesh(bool normalize_to_unit_sphere, std::size_t max_triangles) {
+        Result<ParsedObj> parsed = parse(max_triangles);
+        if (!parsed.ok()) return parsed.error();
+        ParsedObj& obj = parsed.value();
+        const Result<TriangleSet> set = triangles(obj);
+        if (!set.ok()) return set.error();
+        // Placement: centre of the bounding box of the used positions, radius 1.
+        glm::dvec3 centre{0.0};
+        double scale = 1.0;
+        if (normalize_to_unit_sphere) {
+            const auto placement = unit_sphere_placement(obj.positions, set->used);
+            if (!placement) {
+                return error("cannot scale to the unit sphere: the model has no extent");
+            }
+            std::tie(centre, scale) = *placement;
+        }
+        if (cancelled(kTriangulated)) return error("cancelled");
+        Result<Mesh> mesh = vertices(obj, *set, centre, scale);
+        if (mesh.ok() && cancelled(1.0)) return error("cancelled");
+        return mesh;
+    }
+
+    std::vector<std::string>& warnings() { return warnings_; }
+
+private:
+    Error error(const std::string& what, std::optional<std::size_t> line = {}) const {
+        return Error{located(line, what)};
+    }
+    std::string located(std::optional<std::size_t> line, const std::string& what) const {
+        return line ? name_ + ":" + std::to_string(*line) + ": " + what : name_ + ": " + what;
+    }
+    // Tells `progress` how far the load has got; true when it cancels the load.
+    bool cancelled(double fraction) const { return progress_ && !progress_(fraction); }
+
+    // The file parsed, streamed through the one opening path: the first 60% of the progress.
+    Result<ParsedObj> parse(std::size_t max_triangles) {
+        InputFile file = InputFile::open(path_, kMaxObjFileBytes, "OBJ files");
+        if (!file.is_open()) return error(file.error());
+        ObjParser parser{path_, max_triangles};
+        ObjReader reader{file, progress_};
+        std::string_view text;
+        std::size_t number = 0;
+        while (reader.next(text)) {
+            if (!parser.line(text, ++number)) return error(parser.error(), parser.error_line());
+        }
+        if (reader.cancelled()) return error("cancelled");
+        if (!reader.error().empty()) return error(reader.error());
+        if (!parser.finish()) return error(parser.error(), parser.error_line());
+        warnings_ = std::move(parser.warnings());
+        ParsedObj& obj = parser.parsed();
+        if (obj.triangle_count == 0) return error("no faces");
+        if (cancelled(kParsed)) return error("cancelled");
+        if (obj.over_limit) {
+            return error("too many triangles: " + std::to_string(obj.triangle_count) +
+                         " (at most " + std::to_string(max_triangles) + ")");
+        }
+        return std::move(obj);
+    }
+
+    // Triangles, face normals, and the area-weighted sums of face normals per position index;
+    // the faces' corners are let go once they are triangles.
+    Result<TriangleSet> triangles(ParsedObj& obj) {
+        TriangleSet set = build_triangles(obj);
+        obj.corners = {};
+        obj.faces = {};
+        if (set.tangled > 0) {
+            warnings_.push_back(located(set.first_tangled,
+                                        tangled_warning(set.tangled, set.first_tangled_corners)));
+        }
+        const std::size_t zero_area = set.zero_area;
+        if (set.triangles.empty()) {
+            return error(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
+                                        : "no faces (all " + std::to_string(zero_area) +
+                                              " triangles have zero area)");
+        }
+        if (zero_area > 0) {
+            const std::string plural = zero_area == 1 ? "" : "s";
+            warnings_.push_back(located(std::nullopt, "dropped " + std::to_string(zero_area) +
+                                                          " zero-area triangle" + plural));
+        }
+        return set;
+    }
+
+    // Vertices, one per distinct (position index, texture coordinate index, normal), each
+    // position moved by -centre and scaled by `scale`: the last 25% of the progress.
+    Result<Mesh> vertices(const ParsedObj& obj, const TriangleSet& set, const glm::dvec3& centre,
+                          double scale) {
+        const std::vector<Triangle>& triangles = set.triangles;
+        const std::size_t report_every = std::max<std::size_t>(triangles.size() / 25, 4096);
+        const auto fraction = [&](std::size_t count) {
+            return kTriangulated + (1.0 - kTriangulated) * double(count) / double(triangles.size());
+        };
+        std::size_t done = 0;
+        Mesh mesh;
+        mesh.indices.reserve(triangles.size() * 3);
+        std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
+        vertex_of.reserve(std::min(triangles.size() * 3, obj.positions.size() * 2 + 16));
+        for (const Triangle& t : triangles) {
+            if (++done % report_every == 0 && cancelled(fraction(done))) return error("cancelled");
+            const glm::dvec3 fallback = unit(t.face).value_or(glm::dvec3{0.0, 0.0, 1.0});
+            for (const Corner& c : t.corners) {
+                const glm::vec3 nf = corner_normal(obj, set, c, fallback);
+                const VertexKey key{c.position, c.texcoord, float_bits(nf.x), float_bits(nf.y),
+                                    float_bits(nf.z)};
+                const auto [it, inserted] =
+                    vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
+                if (inserted) {
+                    const glm::dvec3 at{obj.positions[std::size_t(c.position)]};
+                    const glm::dvec3 p = (at - centre) * scale;
+                    const glm::vec2 uv =
+                        c.texcoord >= 0 ? obj.texcoords[std::size_t(c.texcoord)] : glm::vec2{0.0f};
+                    mesh.vertices.push_back(Vertex{
+                        glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
+                                  static_cast<float>(p.z)},
+                        nf, uv});
+                }
+                mesh.indices.push_back(it->second);
+            }
+        }
+        return mesh;
+    }
+
+    // A corner's normal: the file's, or the smooth one of its position; `fallback` (its
+    // triangle's) when that is zero or not finite.
+    static glm::vec3 corner_normal(const ParsedObj& obj, const TriangleSet& set, const Corner& c,
+                                   const glm::dvec3& fallback) {
+        const std::optional<glm::dvec3> n =
+            c.normal >= 0 ? unit(glm::dvec3{obj.normals[static_cast<std::size_t>(c.normal)]})
+                          : unit(set.smooth[static_cast<std::size_t>(c.position)]);
+        const glm::dvec3 normal = n.value_or(fallback);
+        return glm::vec3{static_cast<float>(normal.x), static_cast<float>(normal.y),
+                         static_cast<float>(normal.z)};
+    }
+
+    const fs::path& path_;
+    std::string name_;
+    const ObjProgress& progress_;
+    std::vector<std::string> warnings_;
+};
+
 }  // namespace
 
 
@@ -1086,122 +1234,9 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere) {
 
 ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
                        std::size_t max_triangles, const ObjProgress& progress) {
-    ObjLoadResult result;
-    const std::string name = path.string();
-    const auto located = [&name](std::optional<std::size_t> line, const std::string& what) {
-        return line ? name + ":" + std::to_string(*line) + ": " + what : name + ": " + what;
-    };
-    const auto fail = [&](const std::string& what, std::optional<std::size_t> line = {}) {
-        result.error = located(line, what);
-        result.mesh.reset();
-        return result;
-    };
-
-    // Parse, streaming the file through the one opening path.
-    InputFile file = InputFile::open(path, kMaxObjFileBytes, "OBJ files");
-    if (!file.is_open()) return fail(file.error());
-    ObjParser parser{path, max_triangles};
-    {
-        ObjReader reader{file, progress};
-        std::string_view text;
-        std::size_t number = 0;
-        while (reader.next(text)) {
-            if (!parser.line(text, ++number)) return fail(parser.error(), parser.error_line());
-        }
-        if (reader.cancelled()) return fail("cancelled");
-        if (!reader.error().empty()) return fail(reader.error());
-    }
-    if (!parser.finish()) return fail(parser.error(), parser.error_line());
-    result.warnings = std::move(parser.warnings());
-    ParsedObj& obj = parser.parsed();
-    if (obj.triangle_count == 0) return fail("no faces");
-    if (progress && !progress(kParsed)) return fail("cancelled");
-    if (obj.over_limit) {
-        return fail("too many triangles: " + std::to_string(obj.triangle_count) + " (at most " +
-                    std::to_string(max_triangles) + ")");
-    }
-
-    // Triangles, face normals, and the area-weighted sums of face normals per position index.
-    const std::vector<glm::vec3>& positions = obj.positions;
-    const std::size_t position_count = positions.size();
-    const auto position = [&positions](int index) {
-        return glm::dvec3{positions[std::size_t(index)]};
-    };
-    TriangleSet set = build_triangles(obj);
-    std::vector<Triangle>& triangles = set.triangles;
-    const std::vector<glm::dvec3>& smooth = set.smooth;
-    const std::vector<bool>& used = set.used;
-    const std::size_t zero_area = set.zero_area, tangled = set.tangled;
-    const std::size_t first_tangled = set.first_tangled, first_tangled_corners = set.first_tangled_corners;
-    obj.corners = {};
-    obj.faces = {};
-    if (tangled > 0) result.warnings.push_back(located(first_tangled, tangled_warning(tangled, first_tangled_corners)));
-    if (triangles.empty()) {
-        return fail(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
-                                   : "no faces (all " + std::to_string(zero_area) +
-                                         " triangles have zero area)");
-    }
-    if (zero_area > 0) {
-        result.warnings.push_back(located(
-            std::nullopt, "dropped " + std::to_string(zero_area) + " zero-area triangle" +
-                              (zero_area == 1 ? "" : "s")));
-    }
-
-    // Placement: centre of the bounding box of the used positions, radius 1.
-    glm::dvec3 centre{0.0};
-    double scale = 1.0;
-    if (normalize_to_unit_sphere) {
-        const auto placement = unit_sphere_placement(positions, used);
-        if (!placement) return fail("cannot scale to the unit sphere: the model has no extent");
-        std::tie(centre, scale) = *placement;
-    }
-
-    if (progress && !progress(kTriangulated)) return fail("cancelled");
-
-    // Vertices, one per distinct (position index, texture coordinate index, normal).
-    const std::size_t report_every = std::max<std::size_t>(triangles.size() / 25, 4096);
-    std::size_t done = 0;
-    Mesh mesh;
-    mesh.indices.reserve(triangles.size() * 3);
-    std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
-    vertex_of.reserve(std::min(triangles.size() * 3, position_count * 2 + 16));
-    for (const Triangle& t : triangles) {
-        if (progress && ++done % report_every == 0 &&
-            !progress(kTriangulated + (1.0 - kTriangulated) * double(done) / double(triangles.size()))) {
-            return fail("cancelled");
-        }
-        const std::optional<glm::dvec3> face_normal = unit(t.face);
-        const glm::dvec3 fallback = face_normal.value_or(glm::dvec3{0.0, 0.0, 1.0});
-        for (const Corner& c : t.corners) {
-            std::optional<glm::dvec3> n;
-            if (c.normal >= 0) {
-                n = unit(glm::dvec3{obj.normals[static_cast<std::size_t>(c.normal)]});
-            } else {
-                n = unit(smooth[static_cast<std::size_t>(c.position)]);
-            }
-            const glm::dvec3 normal = n.value_or(fallback);
-            const glm::vec3 nf{static_cast<float>(normal.x), static_cast<float>(normal.y),
-                               static_cast<float>(normal.z)};
-            const VertexKey key{c.position, c.texcoord, float_bits(nf.x), float_bits(nf.y),
-                                float_bits(nf.z)};
-            const auto [it, inserted] =
-                vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
-            if (inserted) {
-                const glm::dvec3 p = (position(c.position) - centre) * scale;
-                const glm::vec2 uv =
-                    c.texcoord >= 0 ? obj.texcoords[std::size_t(c.texcoord)] : glm::vec2{0.0f};
-                mesh.vertices.push_back(Vertex{
-                    glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
-                              static_cast<float>(p.z)},
-                    nf, uv});
-            }
-            mesh.indices.push_back(it->second);
-        }
-    }
-
-    if (progress && !progress(1.0)) return fail("cancelled");
-    result.mesh = std::move(mesh);
-    return result;
+    ObjLoad load{path, progress};
+    Result<Mesh> mesh = load.mesh(normalize_to_unit_sphere, max_triangles);
+    return ObjLoadResult{std::move(mesh), std::move(load.warnings())};
 }
 
 // =============================================================================================

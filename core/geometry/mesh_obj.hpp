@@ -11,6 +11,7 @@
 #pragma once
 
 #include "core/geometry/mesh.hpp"
+#include "core/support/result.hpp"
 
 #include <atomic>
 #include <cstddef>
@@ -36,10 +37,10 @@ inline constexpr std::uintmax_t kMaxMtlFileBytes = std::uintmax_t{64} << 20U;
 // returning false cancels the load (its result: the error "<path>: cancelled").
 using ObjProgress = std::function<bool(double fraction)>;
 
+// The mesh, or why the file did not load, and beside it the warnings, which a file that fails
+// may have given too (an mtllib that cannot be read, before a face index out of range).
 struct ObjLoadResult {
-    std::optional<Mesh> mesh;           // set exactly when the file loaded
-    std::string error;                  // empty on success; else "<path>: <what>" or
-                                        // "<path>:<line>: <what>"
+    Result<Mesh> mesh;                  // the error: "<path>: <what>" or "<path>:<line>: <what>"
     std::vector<std::string> warnings;  // each "<path>: <what>" (or "<path>:<line>: <what>")
 };
 
@@ -99,7 +100,7 @@ private:
     std::atomic<bool> cancel_{false};
     std::atomic<bool> done_{false};
     bool taken_ = false;
-    ObjLoadResult result_;
+    std::optional<ObjLoadResult> result_;  // set by the thread when it is done
     std::thread thread_;  // last: it starts when everything above exists
 };
 

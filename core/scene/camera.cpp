@@ -45,10 +45,12 @@ glm::dmat3 normal_matrix(const glm::dmat4& model) {
     return glm::transpose(glm::inverse(glm::dmat3{model}));
 }
 
-std::optional<std::string> check_model_matrix(const glm::dmat4& model) {
+Status check_model_matrix(const glm::dmat4& model) {
     for (int c = 0; c < 4; ++c) {
         for (int r = 0; r < 4; ++r) {
-            if (!std::isfinite(model[c][r])) return std::string("the model matrix has a non-finite entry");
+            if (!std::isfinite(model[c][r])) {
+                return Error{"the model matrix has a non-finite entry"};
+            }
         }
     }
     const double det = glm::determinant(glm::dmat3{model});
@@ -57,9 +59,9 @@ std::optional<std::string> check_model_matrix(const glm::dmat4& model) {
         std::snprintf(text, sizeof text,
                       "the model matrix is degenerate: |det| = %.3g is below %.0e, too small to invert", std::abs(det),
                       kMinModelDeterminant);
-        return std::string(text);
+        return Error{text};
     }
-    return std::nullopt;
+    return {};
 }
 
 namespace {

@@ -2,12 +2,11 @@
 #pragma once
 
 #include "core/scene/scene.hpp"
+#include "core/support/result.hpp"
 
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 
-#include <optional>
-#include <string>
 
 namespace phonglab {
 
@@ -26,9 +25,9 @@ glm::dmat3 normal_matrix(const glm::dmat4& model);
 // passes with a margin; below this the inverse has entries above ~1e13 and float normals lose
 // their direction.
 inline constexpr double kMinModelDeterminant = 1e-13;
-// Why a model matrix cannot be drawn (an entry not finite, or |det| below the minimum), or
-// nothing. validate() and both renderers check it before anything is inverted or uploaded.
-std::optional<std::string> check_model_matrix(const glm::dmat4& model);
+// Fails saying why a model matrix cannot be drawn (an entry not finite, or |det| below the
+// minimum). validate() and both renderers check it before anything is inverted or uploaded.
+Status check_model_matrix(const glm::dmat4& model);
 
 // The pixels-per-triangle target of the automatic tessellation level.
 inline constexpr double kAutoPixelsPerTriangle = 64.0;

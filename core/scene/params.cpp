@@ -99,33 +99,49 @@ double largest_component(const glm::dvec3& value) {
 // The shading's safe_normalize (shaders/phong_model.glsl) gives no direction at all when every
 // component is at most 1e-30 in size: for a value as read, 1e-30 in double; for one held as
 // floats, 1e-30 as a float, as the shading compares it.
-std::optional<std::string> direction_problem(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
-    if (spec.kind != ParamKind::Direction) return std::nullopt;
+Status check_direction(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+    if (spec.kind != ParamKind::Direction) return {};
     const bool none = as_float ? !has_float_direction(value) : !(largest_component(value) > kMinDirectionComponent);
-    if (none) return std::string("must be a non-zero direction (a component larger than 1e-30 in size)");
-    return std::nullopt;
+    if (none) return Error{"must be a non-zero direction (a component larger than 1e-30 in size)"};
+    return {};
 }
 
 // What a field holds, checked: a float field takes any float that an in-range value rounds to,
 // so [min, max] with each end rounded to float (1e30 is held as 1.0000000150474662e30, in range);
 // the message is check_scalar's, the value printed as the shortest text of the float.
-std::optional<std::string> check_stored(const ParamSpec& spec, double value, bool as_float) {
+Status check_stored(const ParamSpec& spec, double value, bool as_float) {
     if (!as_float) return check_scalar(spec, value);
     const auto low = static_cast<double>(static_cast<float>(spec.min));
     const auto high = static_cast<double>(static_cast<float>(spec.max));
-    if (std::isfinite(value) && value >= low && value <= high) return std::nullopt;
+    if (std::isfinite(value) && value >= low && value <= high) return {};
     const std::string range = "[" + format_number(spec.min) + ", " + format_number(spec.max) + "]";
-    return "must be a number in " + range + ", got " + format_exact(static_cast<float>(value));
+    return Error{"must be a number in " + range + ", got " +
+                 format_exact(static_cast<float>(value))};
 }
 
-std::optional<std::string> check_stored_vec3(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+// `problem` with `prefix` in front of its message ("lights[1].position: " + ...).
+Status prefixed(const std::string& prefix, const Status& problem) {
+    if (problem.ok()) return {};
+    return Error{prefix + problem.error().message};
+}
+
+// Each component of `value` checked by `check` (check_scalar or check_stored), then its direction.
+template <class Check>
+Status check_components(const ParamSpec& spec, const glm::dvec3& value, bool as_float,
+                        Check check) {
     static constexpr std::array<const char*, 3> kComponent{"[0]", "[1]", "[2]"};
-    for (int i = 0; i < 3; ++i) {
-        if (auto problem = check_stored(spec, value[i], as_float)) {
-            return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " + *problem;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const Status checked = check(value[int(i)]);
+        if (!checked.ok()) {
+            return prefixed(std::string("component ") + kComponent[i] + " ", checked);
         }
     }
-    return direction_problem(spec, value, as_float);
+    return check_direction(spec, value, as_float);
+}
+
+Status check_stored_vec3(const ParamSpec& spec, const glm::dvec3& value, bool as_float) {
+    return check_components(spec, value, as_float,
+                            [&](double v) { return check_stored(spec, v, as_float); });
 }
 
 }  // namespace
@@ -142,26 +158,19 @@ const ParamSpec& param_spec(ParamId id) {
     return kTable.front();
 }
 
-std::optional<std::string> check_scalar(const ParamSpec& spec, double value) {
+Status check_scalar(const ParamSpec& spec, double value) {
     const std::string range = "[" + format_number(spec.min) + ", " + format_number(spec.max) + "]";
     if (!std::isfinite(value) || value < spec.min || value > spec.max) {
-        return "must be a number in " + range + ", got " + format_number(value);
+        return Error{"must be a number in " + range + ", got " + format_number(value)};
     }
     if (spec.kind == ParamKind::Integer && value != std::floor(value)) {
-        return "must be an integer in " + range + ", got " + format_number(value);
+        return Error{"must be an integer in " + range + ", got " + format_number(value)};
     }
-    return std::nullopt;
+    return {};
 }
 
-std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value) {
-    static constexpr std::array<const char*, 3> kComponent{"[0]", "[1]", "[2]"};
-    for (int i = 0; i < 3; ++i) {
-        if (auto problem = check_scalar(spec, value[i])) {
-            return std::string("component ") + kComponent[static_cast<std::size_t>(i)] + " " +
-                   *problem;
-        }
-    }
-    return direction_problem(spec, value, false);
+Status check_vec3(const ParamSpec& spec, const glm::dvec3& value) {
+    return check_components(spec, value, false, [&](double v) { return check_scalar(spec, v); });
 }
 
 bool has_float_direction(const glm::dvec3& stored) {
@@ -237,45 +246,64 @@ std::optional<std::pair<int, int>> parse_image_size(std::string_view text, int m
 
 std::span<const ParamSpec> light_field_table() { return kLightTable; }
 
-std::optional<std::string> validate_lights(const std::vector<Light>& lights) {
-    if (lights.size() > std::size_t(kMaxLights)) {
-        return "lights: at most " + std::to_string(kMaxLights) + " lights, got " + std::to_string(lights.size());
+namespace {
+
+// One light's fields, checked as they are held (floats); messages name the field ("position: ").
+Status validate_light(const Light& light) {
+    Scene one;
+    one.lights = {light};
+    for (const auto& [id, field] : {std::pair{ParamId::LightDirection, "direction"},
+                                    std::pair{ParamId::LightAmbient, "ambient"},
+                                    std::pair{ParamId::LightDiffuse, "diffuse"},
+                                    std::pair{ParamId::LightSpecular, "specular"}}) {
+        const Status checked = check_stored_vec3(param_spec(id), get_param(one, id), true);
+        if (!checked.ok()) return prefixed(std::string(field) + ": ", checked);
     }
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-        const Light& l = lights[i];
-        const std::string name = "lights[" + std::to_string(i) + "].";
-        for (const auto& [id, field] : {std::pair{ParamId::LightDirection, "direction"}, std::pair{ParamId::LightAmbient, "ambient"},
-                                        std::pair{ParamId::LightDiffuse, "diffuse"}, std::pair{ParamId::LightSpecular, "specular"}}) {
-            Scene one;
-            one.lights = {l};
-            if (auto problem = check_stored_vec3(param_spec(id), get_param(one, id), true)) return name + field + ": " + *problem;
-        }
-        if (auto problem = check_stored_vec3(kLightTable[0], glm::dvec3(l.position), true)) return name + "position: " + *problem;
-        if (auto problem = check_stored_vec3(kLightTable[1], glm::dvec3(l.attenuation), true)) return name + "attenuation: " + *problem;
-        if (!(l.attenuation.x >= kMinConstantAttenuation)) {
-            return name + "attenuation: k_c (component [0]) must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) stays finite, got " +
-                   format_exact(l.attenuation.x);
-        }
-        if (auto problem = check_stored(kLightTable[2], l.inner_deg, true)) return name + "inner_deg: " + *problem;
-        if (auto problem = check_stored(kLightTable[3], l.outer_deg, true)) return name + "outer_deg: " + *problem;
-        if (l.inner_deg > l.outer_deg) {
-            return name + "inner_deg: must be at most outer_deg (" + format_exact(l.outer_deg) + "), got " +
-                   format_exact(l.inner_deg);
-        }
+    Status checked = check_stored_vec3(kLightTable[0], glm::dvec3(light.position), true);
+    if (!checked.ok()) return prefixed("position: ", checked);
+    checked = check_stored_vec3(kLightTable[1], glm::dvec3(light.attenuation), true);
+    if (!checked.ok()) return prefixed("attenuation: ", checked);
+    if (!(light.attenuation.x >= kMinConstantAttenuation)) {
+        return Error{"attenuation: k_c (component [0]) must be at least 0.001, so "
+                     "1 / (k_c + k_l d + k_q d^2) stays finite, got " +
+                     format_exact(light.attenuation.x)};
     }
-    return std::nullopt;
+    checked = check_stored(kLightTable[2], light.inner_deg, true);
+    if (!checked.ok()) return prefixed("inner_deg: ", checked);
+    checked = check_stored(kLightTable[3], light.outer_deg, true);
+    if (!checked.ok()) return prefixed("outer_deg: ", checked);
+    if (light.inner_deg > light.outer_deg) {
+        return Error{"inner_deg: must be at most outer_deg (" + format_exact(light.outer_deg) +
+                     "), got " + format_exact(light.inner_deg)};
+    }
+    return {};
 }
 
-std::optional<std::string> validate(const Scene& scene) {
+}  // namespace
+
+Status validate_lights(const std::vector<Light>& lights) {
+    if (lights.size() > std::size_t(kMaxLights)) {
+        return Error{"lights: at most " + std::to_string(kMaxLights) + " lights, got " +
+                     std::to_string(lights.size())};
+    }
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const Status checked = validate_light(lights[i]);
+        if (!checked.ok()) return prefixed("lights[" + std::to_string(i) + "].", checked);
+    }
+    return {};
+}
+
+Status validate(const Scene& scene) {
     for (const ParamSpec& spec : kTable) {
         const glm::dvec3 value = get_param(scene, spec.id);
         const bool as_float = stored_as_float(spec.id);
-        auto problem = is_vector(spec.kind) ? check_stored_vec3(spec, value, as_float) : check_stored(spec, value.x, as_float);
-        if (problem) return std::string(spec.key) + ": " + *problem;
+        const Status checked = is_vector(spec.kind) ? check_stored_vec3(spec, value, as_float)
+                                                    : check_stored(spec, value.x, as_float);
+        if (!checked.ok()) return prefixed(std::string(spec.key) + ": ", checked);
     }
-    if (auto problem = check_model_matrix(model_matrix(scene.transform))) return "view.model: " + *problem;
-    if (auto problem = validate_lights(scene.lights)) return *problem;
-    return std::nullopt;
+    const Status model = check_model_matrix(model_matrix(scene.transform));
+    if (!model.ok()) return prefixed("view.model: ", model);
+    return validate_lights(scene.lights);
 }
 
 }  // namespace phonglab

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/scene/scene.hpp"
+#include "core/support/result.hpp"
 
 #include <optional>
 #include <span>
@@ -59,16 +60,16 @@ std::span<const ParamSpec> param_table();
 const ParamSpec& param_spec(ParamId id);
 
 // Checks one value against its spec, in double, on the value as read (a file's number, a
-// script's), before anything rounds it to the float a field may store it in; returns an
-// explanation ("must be a number in [0, 10000], got -1") or nothing when it is valid.
+// script's), before anything rounds it to the float a field may store it in; fails with an
+// explanation ("must be a number in [0, 10000], got -1"), succeeds when it is valid.
 // Non-finite values are always invalid. Numbers in messages are exact: whole numbers in full,
 // the rest as the shortest text that reads back as the same double ("[-1e+30, 1e+30], got
 // 1.0000000000000001e+30"). check_vec3 checks each component, then that a Direction is not zero.
-std::optional<std::string> check_scalar(const ParamSpec& spec, double value);
+Status check_scalar(const ParamSpec& spec, double value);
 // A number as these messages print it: whole numbers in full (100000), the rest with the fewest
 // significant digits that read back as the same double, in printf's %g layout (0.0001, 1e-05).
 std::string format_number(double value);
-std::optional<std::string> check_vec3(const ParamSpec& spec, const glm::dvec3& value);
+Status check_vec3(const ParamSpec& spec, const glm::dvec3& value);
 
 bool is_vector(ParamKind kind);
 
@@ -99,16 +100,16 @@ inline constexpr double kMinConstantAttenuation = 1e-3;
 std::span<const ParamSpec> light_field_table();
 // Every light of a list: at most kMaxLights, each field in range, inner_deg <= outer_deg.
 // Problems read "lights[1].attenuation: ...".
-std::optional<std::string> validate_lights(const std::vector<Light>& lights);
+Status validate_lights(const std::vector<Light>& lights);
 
-// Validates a whole scene against the table. Returns the first problem as "<key>: <why>", or
-// nothing when every value is in range. A field stored as float (colours, the direction,
+// Validates a whole scene against the table. Fails with the first problem as "<key>: <why>";
+// succeeds when every value is in range. A field stored as float (colours, the direction,
 // shininess, the background, every field of a light) holds an in-range value rounded to float,
 // which may lie just outside the range in double (1e30 is held as 1.0000000150474662e30): such a
 // field is checked against its range with both ends rounded to float, so that whatever passed
 // check_scalar before rounding passes validate() after it; its value is printed as the shortest
 // text of the float. Every range lies within float (a static_assert in params.cpp), so rounding
 // never makes a checked value infinite.
-std::optional<std::string> validate(const Scene& scene);
+Status validate(const Scene& scene);
 
 }  // namespace phonglab

@@ -84,8 +84,8 @@ int main(int argc, char** argv) {
         preset.scene.lights[0].specular = glm::vec3(1.0f);
         preset.sections = {.light = true, .view = false};
         const std::filesystem::path path = out_dir / (phonglab::sanitize_file_name(preset.name) + ".json");
-        if (auto error = phonglab::save_preset(path, preset)) {
-            std::cerr << error->message << '\n';
+        if (const auto saved = phonglab::save_preset(path, preset); !saved.ok()) {
+            std::cerr << saved.error().message << '\n';
             return 1;
         }
         std::cout << path.string() << '\n';
@@ -100,8 +100,8 @@ int main(int argc, char** argv) {
     defaults.name = "default";
     defaults.sections = {.light = true, .view = false};
     const std::filesystem::path default_path = out_dir / "default.json";
-    if (auto error = phonglab::save_preset(default_path, defaults)) {
-        std::cerr << error->message << '\n';
+    if (const auto saved = phonglab::save_preset(default_path, defaults); !saved.ok()) {
+        std::cerr << saved.error().message << '\n';
         return 1;
     }
     std::cout << default_path.string() << '\n';

@@ -451,7 +451,8 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene, co
     const double aspect = double(target.width()) / double(target.height());
     const glm::dmat4 model = model_matrix(scene.transform);
     // Refused before anything is inverted or uploaded (a degenerate matrix has no normal matrix).
-    if (auto problem = check_model_matrix(model)) throw std::invalid_argument("PhongRenderer: " + *problem);
+    const Status drawable = check_model_matrix(model);
+    if (!drawable.ok()) throw std::invalid_argument("PhongRenderer: " + drawable.error().message);
     const glm::mat4 model_f(model);
     const glm::mat4 view_projection(projection_matrix(scene.camera, aspect) *
                                     view_matrix(scene.camera));

@@ -385,8 +385,8 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
 
 ReferenceImage render_reference(const Scene& scene, int width, int height,
                                 ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture) {
-    if (auto problem = check_model_matrix(model_matrix(scene.transform))) {
-        throw std::invalid_argument("render_reference: " + *problem);
+    if (const Status drawable = check_model_matrix(model_matrix(scene.transform)); !drawable.ok()) {
+        throw std::invalid_argument("render_reference: " + drawable.error().message);
     }
     ReferenceImage out;
     out.width = width;

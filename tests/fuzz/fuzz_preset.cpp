@@ -10,17 +10,16 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
     const phonglab::PresetResult result = phonglab::parse_preset(text, "fuzz.json");
-    if (const auto* error = std::get_if<phonglab::PresetError>(&result)) {
-        if (error->message.rfind("fuzz.json", 0) != 0) std::abort();  // errors name the file
+    if (!result.ok()) {
+        if (result.error().message.rfind("fuzz.json", 0) != 0) std::abort();  // errors name the file
         return 0;
     }
-    const phonglab::Preset& preset = std::get<phonglab::Preset>(result);
-    if (phonglab::validate(preset.scene)) std::abort();  // loaded values are in range
+    const phonglab::Preset& preset = result.value();
+    if (!phonglab::validate(preset.scene).ok()) std::abort();  // loaded values are in range
     const auto saved = phonglab::serialize_preset(preset);
-    if (const auto* text_out = std::get_if<std::string>(&saved)) {
-        const phonglab::PresetResult again = phonglab::parse_preset(*text_out, "again.json");
-        const auto* reloaded = std::get_if<phonglab::Preset>(&again);
-        if (!reloaded || !(reloaded->scene == preset.scene)) std::abort();  // round trip
+    if (saved.ok()) {
+        const phonglab::PresetResult again = phonglab::parse_preset(saved.value(), "again.json");
+        if (!again.ok() || !(again->scene == preset.scene)) std::abort();  // round trip
     }
     return 0;
 }

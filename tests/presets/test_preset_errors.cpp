@@ -460,8 +460,7 @@ TEST_F(PresetFileErrors, FifoIsRefusedWithoutBlocking) {
     const auto outcome = phonglab::testing_child::run(
         [&] {
             const PresetResult r = load_preset(path);
-            const auto* error = std::get_if<PresetError>(&r);
-            return error ? error->message : std::string("(loaded)");
+            return r.ok() ? std::string("(loaded)") : r.error().message;
         },
         std::chrono::seconds(5));
     ASSERT_TRUE(outcome.finished) << "load_preset blocked on a FIFO: " << outcome.text;
@@ -816,10 +815,10 @@ TEST(PresetRanges, EveryEdgeLoadsAndTheNextDoubleBeyondIsRefusedInTheTablesWords
             SCOPED_TRACE(at_value + " = " + std::to_string(edge));
             const std::string text = document(edge);
             const Preset p = expect_preset(parse_preset(text, "test.json"));
-            EXPECT_EQ(phonglab::validate(p.scene), std::nullopt) << "what loads is valid once rounded";
+            EXPECT_TRUE(phonglab::validate(p.scene).ok()) << "what loads is valid once rounded";
             const auto saved = phonglab::serialize_preset(p);
-            ASSERT_TRUE(std::holds_alternative<std::string>(saved)) << std::get<phonglab::SaveError>(saved).message;
-            EXPECT_EQ(expect_preset(parse_preset(std::get<std::string>(saved), "saved.json")).scene, p.scene);
+            ASSERT_TRUE(saved.ok()) << saved.error().message;
+            EXPECT_EQ(expect_preset(parse_preset(saved.value(), "saved.json")).scene, p.scene);
         }
         for (const double beyond : {std::nextafter(spec.min, -kInf), std::nextafter(spec.max, kInf)}) {
             SCOPED_TRACE(at_value + " just beyond an edge");
@@ -836,7 +835,7 @@ TEST(PresetRanges, EveryEdgeLoadsAndTheNextDoubleBeyondIsRefusedInTheTablesWords
 TEST(PresetRanges, TheDocumentedDirectionEdgeLoads) {
     const Preset p = expect_preset(parse_preset(replace(kDoc, "[0, 3, 3]", "[1e30, -1e30, 3]"), "test.json"));
     EXPECT_EQ(p.scene.lights[0].direction, glm::vec3(1e30f, -1e30f, 3.0f));
-    EXPECT_EQ(phonglab::validate(p.scene), std::nullopt);
+    EXPECT_TRUE(phonglab::validate(p.scene).ok());
     EXPECT_EQ(error_of(replace(kDoc, "[0, 3, 3]", "[1.0000000000000001e30, 3, 3]")),
               "test.json:13:19: /light/direction/0: must be a number in [-1e+30, 1e+30], got 1.0000000000000001e30");
 }
@@ -848,10 +847,10 @@ TEST(PresetRanges, ADirectionThatRoundsToNoneIsRefused) {
               "test.json:13:18: /light/direction: must be a non-zero direction: no component is larger than 1e-30 in "
               "size once rounded to float, as the shading takes it");
     const Preset p = expect_preset(parse_preset(replace(kDoc, "[0, 3, 3]", "[1.0000001e-30, 0, 0]"), "test.json"));
-    EXPECT_EQ(phonglab::validate(p.scene), std::nullopt);
+    EXPECT_TRUE(phonglab::validate(p.scene).ok());
     const auto saved = phonglab::serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<std::string>(saved)) << std::get<phonglab::SaveError>(saved).message;
-    EXPECT_EQ(expect_preset(parse_preset(std::get<std::string>(saved), "saved.json")).scene, p.scene);
+    ASSERT_TRUE(saved.ok()) << saved.error().message;
+    EXPECT_EQ(expect_preset(parse_preset(saved.value(), "saved.json")).scene, p.scene);
 }
 
 // 0.00099999999999999 is below the bound, though the float nearest to it is the float nearest

@@ -32,20 +32,17 @@ Material gold() {
     return m;
 }
 
-MtlImport imported(const std::variant<MtlImport, MtlError>& result) {
-    if (const auto* error = std::get_if<MtlError>(&result)) ADD_FAILURE() << error->message;
-    const auto* ok = std::get_if<MtlImport>(&result);
-    return ok ? *ok : MtlImport{};
+MtlImport imported(const Result<MtlImport>& result) {
+    if (!result.ok()) ADD_FAILURE() << result.error().message;
+    return result.ok() ? result.value() : MtlImport{};
 }
 
-std::string error_of(const std::variant<MtlImport, MtlError>& result) {
-    const auto* error = std::get_if<MtlError>(&result);
-    return error ? error->message : std::string("(no error)");
+std::string error_of(const Result<MtlImport>& result) {
+    return result.ok() ? std::string("(no error)") : result.error().message;
 }
 
-std::string error_of_import(const std::variant<ImportReport, MtlError>& result) {
-    const auto* error = std::get_if<MtlError>(&result);
-    return error ? error->message : std::string("(no error)");
+std::string error_of_import(const Result<ImportReport>& result) {
+    return result.ok() ? std::string("(no error)") : result.error().message;
 }
 
 TEST(MtlExport, WritesThePhongStatements) {
@@ -65,8 +62,8 @@ TEST(MtlRoundTrip, EveryLibraryMaterialComesBackExactly) {
     int count = 0;
     for (const LibraryEntry& entry : list_library(library_dir())) {
         PresetResult loaded = load_preset(entry.path);
-        ASSERT_TRUE(std::holds_alternative<Preset>(loaded)) << entry.path;
-        const Material& m = std::get<Preset>(loaded).scene.material;
+        ASSERT_TRUE(loaded.ok()) << entry.path;
+        const Material& m = loaded.value().scene.material;
         const MtlImport back = imported(parse_mtl(export_mtl(entry.name, m).text, "x.mtl"));
         ASSERT_EQ(back.materials.size(), 1u) << entry.name;
         EXPECT_EQ(back.materials[0].material, m) << entry.name;
@@ -252,10 +249,9 @@ MtlImport materials(const std::vector<std::string>& names) {
     return imported(parse_mtl(text, "lib.mtl"));
 }
 
-ImportReport imported_files(const std::variant<ImportReport, MtlError>& result) {
-    if (const auto* error = std::get_if<MtlError>(&result)) ADD_FAILURE() << error->message;
-    const auto* ok = std::get_if<ImportReport>(&result);
-    return ok ? *ok : ImportReport{};
+ImportReport imported_files(const Result<ImportReport>& result) {
+    if (!result.ok()) ADD_FAILURE() << result.error().message;
+    return result.ok() ? result.value() : ImportReport{};
 }
 
 TEST_F(MtlFiles, ImportNumbersPastExistingFilesAndKeepsThemByteIdentical) {
@@ -283,8 +279,8 @@ TEST_F(MtlFiles, ImportNumbersPastExistingFilesAndKeepsThemByteIdentical) {
     EXPECT_EQ(read(out / "jade.json"), "jade");
     for (const ImportedFile& file : r.written) {
         PresetResult loaded = load_preset(file.path);
-        ASSERT_TRUE(std::holds_alternative<Preset>(loaded)) << std::get<PresetError>(loaded).message;
-        EXPECT_EQ(std::get<Preset>(loaded).scene.material.diffuse, glm::vec3(0.5f, 0.25f, 0.125f));
+        ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+        EXPECT_EQ(loaded.value().scene.material.diffuse, glm::vec3(0.5f, 0.25f, 0.125f));
     }
 }
 
@@ -330,7 +326,7 @@ TEST_F(MtlFiles, ImportWithReplaceWritesOverExistingPresets) {
     EXPECT_TRUE(r.written[0].kept.empty());
     EXPECT_EQ(r.written[1].path, out / "gold-2.json");  // clashes inside the MTL are still numbered
     EXPECT_NE(read(out / "gold.json"), "old");
-    EXPECT_TRUE(std::holds_alternative<Preset>(load_preset(out / "gold.json")));
+    EXPECT_TRUE(load_preset(out / "gold.json").ok());
 }
 
 // The MTL itself is never an output, however it is spelt: by default it is an existing file
@@ -386,7 +382,7 @@ TEST_F(MtlFiles, ImportTakesTheNextNumberWhenAFileAppearsBeforeItIsPublished) {
     EXPECT_EQ(r.written[1].path, out / "ruby.json");
     EXPECT_EQ(read(out / "gold.json"), "my own gold");
     EXPECT_EQ(read(out / "gold-2.json"), "the racer's bytes");
-    EXPECT_TRUE(std::holds_alternative<Preset>(load_preset(out / "gold-3.json")));
+    EXPECT_TRUE(load_preset(out / "gold-3.json").ok());
 }
 
 // A material that cannot be saved is named (escaped) with its line; the others are written.

@@ -25,7 +25,7 @@ TEST(PresetIo, DefaultPresetLoadsWithItsValues) {
     EXPECT_EQ(s.lights[0].ambient, glm::vec3(0.15f));
     EXPECT_EQ(s.lights[0].diffuse, glm::vec3(1.0f));
     EXPECT_EQ(s.lights[0].specular, glm::vec3(1.0f));
-    EXPECT_FALSE(phonglab::validate(s).has_value());
+    EXPECT_TRUE(phonglab::validate(s).ok());
 }
 
 TEST(PresetIo, DefaultPresetMatchesTheBuiltInDefaults) {
@@ -360,7 +360,7 @@ TEST(PresetIo, FailedParseLeavesTheBaseUnchanged) {
     const Scene base = distinctive_scene();
     const Scene copy = base;
     const PresetResult r = parse_preset(text, "f.json", base);
-    EXPECT_TRUE(std::holds_alternative<PresetError>(r));
+    EXPECT_FALSE(r.ok());
     EXPECT_EQ(base, copy);
 }
 

@@ -140,8 +140,8 @@ TEST_F(PresetLibraryFiles, EveryShippedFileIsCanonical) {
         const std::string shipped = read_text(path);
         const Preset p = expect_preset(load_preset(path));
         const fs::path copy = dir_ / path.filename();
-        const auto error = phonglab::save_preset(copy, p);
-        ASSERT_FALSE(error.has_value()) << error->message;
+        const auto saved = phonglab::save_preset(copy, p);
+        ASSERT_TRUE(saved.ok()) << saved.error().message;
         EXPECT_EQ(read_text(copy), shipped);
         const Preset again = expect_preset(load_preset(copy));
         EXPECT_EQ(again.scene, p.scene);

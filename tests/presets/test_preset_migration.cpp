@@ -38,12 +38,12 @@ TEST(PresetMigration, SavingAMigratedPresetWritesTheCurrentVersion) {
     Preset old = expect_preset(load_preset(fixture("v0-gold.json")));
     old.name = "gold";
     const auto text = phonglab::serialize_preset(old);
-    ASSERT_TRUE(std::holds_alternative<std::string>(text));
-    const Preset now = expect_preset(parse_preset(std::get<std::string>(text), "now.json"));
+    ASSERT_TRUE(text.ok());
+    const Preset now = expect_preset(parse_preset(text.value(), "now.json"));
     EXPECT_EQ(now.file_version, phonglab::kPresetVersion);
     EXPECT_EQ(now.scene.material, old.scene.material);
     EXPECT_EQ(now.scene.lights, old.scene.lights);
-    EXPECT_TRUE(contains(std::get<std::string>(text), "\"version\": 1,\n")) << std::get<std::string>(text);
+    EXPECT_TRUE(contains(text.value(), "\"version\": 1,\n")) << text.value();
 }
 
 TEST(PresetMigration, V0WithoutALightKeepsTheBaseLight) {
@@ -128,7 +128,7 @@ TEST(PresetMigration, TheV0StepMovesEveryKey) {
                                      "ke": [0, 0, 1], "ns": 10, "light_dir": [0, 3, 3], "x": 1})");
     phonglab::detail::PointerMap map;
     std::vector<std::string> ignored;
-    const json now = phonglab::detail::migrate_v0_to_v1(old, map, ignored);
+    const json now = phonglab::detail::migrate_v0_to_v1(old, map, ignored).value();
     const json expected = json::parse(R"({"format": "phonglab.preset", "version": 1,
         "material": {"ambient": [1, 2, 3], "diffuse": [4, 5, 6], "specular": [7, 8, 9], "emissive": [0, 0, 1],
                      "shininess": 10},
@@ -158,24 +158,25 @@ TEST(PresetMigration, PointerMapRulesMatchWholeSegments) {
 TEST(PresetMigration, TheLoopAppliesOneStepPerVersion) {
     const json old = json::parse(v0());
     phonglab::detail::MigrationLog log;
-    const json now = phonglab::detail::migrate(old, 0, log);
+    const json now = phonglab::detail::migrate(old, 0, log).value();
     EXPECT_EQ(log.steps.size(), static_cast<std::size_t>(phonglab::kPresetVersion));
     EXPECT_EQ(now.at("version"), phonglab::kPresetVersion);
     EXPECT_EQ(log.in_file("/material/diffuse/1"), "/kd/1");
 
     phonglab::detail::MigrationLog none;
     const json current = json::parse(minimal());
-    EXPECT_EQ(phonglab::detail::migrate(current, phonglab::kPresetVersion, none), current);
+    EXPECT_EQ(phonglab::detail::migrate(current, phonglab::kPresetVersion, none).value(), current);
     EXPECT_TRUE(none.steps.empty());
     EXPECT_EQ(none.in_file("/material/diffuse/1"), "/material/diffuse/1");
 }
 
 TEST(PresetMigration, AStepFailureNamesTheFilesPointer) {
     phonglab::detail::MigrationLog log;
-    try {
-        phonglab::detail::migrate(json::parse(R"({"version": 0, "ka": [1, 1, 1]})"), 0, log);
+    const auto migrated = phonglab::detail::migrate(json::parse(R"({"version": 0, "ka": [1, 1, 1]})"), 0, log);
+    if (migrated.ok()) {
         ADD_FAILURE() << "expected a MigrationFailure";
-    } catch (const phonglab::detail::MigrationFailure& failure) {
+    } else {
+        const phonglab::detail::MigrationFailure& failure = migrated.error();
         EXPECT_EQ(failure.pointer, "");
         EXPECT_EQ(failure.why, "missing required key \"kd\" (version 0 layout)");
     }
@@ -196,8 +197,8 @@ TEST(PresetMigration, V0LightDirIsTheFirstLightsDirectionAndSavesAsLights) {
     EXPECT_TRUE(p.sections.light);
     // Saving writes version 1 with the whole list.
     const auto saved = phonglab::serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<std::string>(saved));
-    const std::string& text = std::get<std::string>(saved);
+    ASSERT_TRUE(saved.ok());
+    const std::string& text = saved.value();
     EXPECT_TRUE(contains(text, "\"version\": 1,")) << text;
     EXPECT_TRUE(contains(text, "\"lights\": [\n")) << text;
     EXPECT_TRUE(contains(text, "\"type\": \"point\"")) << text;

@@ -23,20 +23,20 @@ using phonglab::serialize_preset;
 
 std::string text_of(const Preset& preset) {
     auto result = serialize_preset(preset);
-    if (const auto* error = std::get_if<SaveError>(&result)) {
-        ADD_FAILURE() << "cannot serialise: " << error->message;
+    if (!result.ok()) {
+        ADD_FAILURE() << "cannot serialise: " << result.error().message;
         return "";
     }
-    return std::get<std::string>(result);
+    return result.value();
 }
 
-std::string save_error_of(const std::optional<SaveError>& result) {
-    if (!result) {
+std::string save_error_of(const phonglab::Result<void, SaveError>& result) {
+    if (result.ok()) {
         ADD_FAILURE() << "expected the save to fail";
         return "";
     }
-    EXPECT_EQ(result->message.find('\n'), std::string::npos) << result->message;
-    return result->message;
+    EXPECT_EQ(result.error().message.find('\n'), std::string::npos) << result.error().message;
+    return result.error().message;
 }
 
 // Installs a fault hook for the scope of a test.
@@ -175,25 +175,25 @@ TEST(PresetSave, RefusesWhatWouldNotLoad) {
     Preset p;
     p.name = "bad\xFF";
     auto r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_EQ(std::get<SaveError>(r).message, "the name is not valid UTF-8");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message, "the name is not valid UTF-8");
 
     Preset q;
     q.scene.material.shininess = -1.0f;
     r = serialize_preset(q);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_TRUE(starts_with(std::get<SaveError>(r).message, "material.shininess: ")) << std::get<SaveError>(r).message;
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(starts_with(r.error().message, "material.shininess: ")) << r.error().message;
 
     Preset n;
     n.scene.material.diffuse.y = std::numeric_limits<float>::quiet_NaN();
-    EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+    EXPECT_FALSE(serialize_preset(n).ok());
     n.scene.material.diffuse.y = 0.5f;
     n.scene.lights[0].direction = glm::vec3(0.0f);
-    EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+    EXPECT_FALSE(serialize_preset(n).ok());
     // 1e-30f is above 1e-30 in double, but no direction to the shading; saved as "1e-30" it would
     // not load again.
     n.scene.lights[0].direction = glm::vec3(1e-30f, 0.0f, 0.0f);
-    EXPECT_TRUE(std::holds_alternative<SaveError>(serialize_preset(n)));
+    EXPECT_FALSE(serialize_preset(n).ok());
 }
 
 // A preset over the loader's size limit would save and never load again: refused (an MTL's
@@ -202,14 +202,14 @@ TEST(PresetSave, RefusesWhatWouldBeOverTheLoadersSizeLimit) {
     Preset p;
     p.name = std::string(phonglab::kMaxPresetBytes, 'n');
     const auto r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_TRUE(starts_with(std::get<SaveError>(r).message, "the preset would be ")) << std::get<SaveError>(r).message;
-    EXPECT_TRUE(contains(std::get<SaveError>(r).message, " bytes, over the 1048576-byte limit for presets"))
-        << std::get<SaveError>(r).message;
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(starts_with(r.error().message, "the preset would be ")) << r.error().message;
+    EXPECT_TRUE(contains(r.error().message, " bytes, over the 1048576-byte limit for presets"))
+        << r.error().message;
     p.name = std::string(phonglab::kMaxPresetBytes / 2, 'n');
     const auto fits = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<std::string>(fits));
-    EXPECT_EQ(expect_preset(parse_preset(std::get<std::string>(fits), "big.json")).name, p.name);
+    ASSERT_TRUE(fits.ok());
+    EXPECT_EQ(expect_preset(parse_preset(fits.value(), "big.json")).name, p.name);
 }
 
 // save -> load -> save is byte-identical, and the load gives back every value exactly.
@@ -271,9 +271,9 @@ TEST(PresetSave, TheQualitySwitchesRoundTripAndAreChecked) {
     std::string bad = text;
     bad.replace(bad.find("\"msaa\": 4"), 9, "\"msaa\": 3");
     const auto result = parse_preset(bad, "s.json");
-    ASSERT_TRUE(std::holds_alternative<phonglab::PresetError>(result));
-    EXPECT_TRUE(contains(std::get<phonglab::PresetError>(result).message, "/view/quality/msaa: must be 1, 4 or 8, got 3"))
-        << std::get<phonglab::PresetError>(result).message;
+    ASSERT_FALSE(result.ok());
+    EXPECT_TRUE(contains(result.error().message, "/view/quality/msaa: must be 1, 4 or 8, got 3"))
+        << result.error().message;
 }
 
 TEST(PresetSave, EveryQualityRoundTrips) {
@@ -358,7 +358,7 @@ TEST(PresetSave, RandomScenesRoundTrip) {
         s.output = {static_cast<phonglab::ToneMap>(rng() % 2), static_cast<phonglab::Encoding>(rng() % 2)};
         s.quality = {static_cast<phonglab::ShadingFrequency>(rng() % 3), static_cast<phonglab::SpecularModel>(rng() % 2)};
         p.sections = {.light = (rng() % 2) == 0, .view = (rng() % 2) == 0};
-        if (phonglab::validate(s)) continue;  // a zero-ish direction, rarely
+        if (!phonglab::validate(s).ok()) continue;  // a zero-ish direction, rarely
         SCOPED_TRACE(i);
         const std::string text = text_of(p);
         const Preset back = expect_preset(parse_preset(text, "rt.json"));
@@ -424,12 +424,12 @@ TEST(PresetSave, RefusesTexturePathsThatWouldNotLoad) {
     Preset p;
     p.scene.material.diffuse_texture = "wood\xFF.png";
     auto r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_EQ(std::get<SaveError>(r).message, "material.diffuse_texture: the path is not valid UTF-8");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message, "material.diffuse_texture: the path is not valid UTF-8");
     p.scene.material.diffuse_texture = std::string("wo\0od.png", 7);
     r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_EQ(std::get<SaveError>(r).message, "material.diffuse_texture: the path holds a NUL character");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message, "material.diffuse_texture: the path holds a NUL character");
 }
 
 TEST(PresetSave, ResolveTexturePath) {
@@ -541,8 +541,8 @@ TEST(PresetSave, EightLightsRoundTripAndNineAreRefused) {
     expect_round_trip(p);
     p.scene.lights.push_back(phonglab::Light{});
     const auto r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_EQ(std::get<SaveError>(r).message, "lights: at most 8 lights, got 9");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message, "lights: at most 8 lights, got 9");
 }
 
 TEST(PresetSave, LightsOutOfRangeAreRefusedWithTheTablesWords) {
@@ -550,13 +550,13 @@ TEST(PresetSave, LightsOutOfRangeAreRefusedWithTheTablesWords) {
     p.scene.lights = one_of_each_type();
     p.scene.lights[2].inner_deg = 30.0f;
     auto r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_EQ(std::get<SaveError>(r).message, "lights[2].inner_deg: must be at most outer_deg (17.5), got 30");
+    ASSERT_FALSE(r.ok());
+    EXPECT_EQ(r.error().message, "lights[2].inner_deg: must be at most outer_deg (17.5), got 30");
     p.scene.lights = one_of_each_type();
     p.scene.lights[1].attenuation.x = 0.0f;
     r = serialize_preset(p);
-    ASSERT_TRUE(std::holds_alternative<SaveError>(r));
-    EXPECT_TRUE(starts_with(std::get<SaveError>(r).message, "lights[1].attenuation: k_c")) << std::get<SaveError>(r).message;
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(starts_with(r.error().message, "lights[1].attenuation: k_c")) << r.error().message;
 }
 
 TEST(PresetSave, AnOldLightFileSavesAsLights) {
@@ -599,7 +599,7 @@ protected:
 };
 
 TEST_F(PresetSaveFiles, WritesTheCanonicalTextAndNothingElse) {
-    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    ASSERT_TRUE(save_preset(target_, preset_).ok());
     EXPECT_EQ(read_text(target_), text_of(preset_));
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
 }
@@ -608,17 +608,17 @@ TEST_F(PresetSaveFiles, SaveLoadSaveIsByteIdentical) {
     Preset p;
     p.name = "distinctive";
     p.scene = distinctive_scene();
-    ASSERT_FALSE(save_preset(target_, p).has_value());
+    ASSERT_TRUE(save_preset(target_, p).ok());
     const std::string first = read_text(target_);
     const Preset loaded = expect_preset(load_preset(target_));
     expect_same_saved_values(loaded.scene, p.scene);
     const fs::path again = dir_ / "again.json";
-    ASSERT_FALSE(save_preset(again, loaded).has_value());
+    ASSERT_TRUE(save_preset(again, loaded).ok());
     EXPECT_EQ(read_text(again), first);
 }
 
 TEST_F(PresetSaveFiles, NameAndSceneOverloadWritesEveryBlock) {
-    ASSERT_FALSE(save_preset(target_, "gold", Scene{}).has_value());
+    ASSERT_TRUE(save_preset(target_, "gold", Scene{}).ok());
     const Preset back = expect_preset(load_preset(target_));
     EXPECT_EQ(back.name, "gold");
     EXPECT_EQ(back.sections, (phonglab::PresetSections{.light = true, .view = true}));
@@ -627,7 +627,7 @@ TEST_F(PresetSaveFiles, NameAndSceneOverloadWritesEveryBlock) {
 TEST_F(PresetSaveFiles, ReplacesAnExistingFileAndKeepsItsPermissions) {
     write_old();
     fs::permissions(target_, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    ASSERT_TRUE(save_preset(target_, preset_).ok());
     EXPECT_EQ(read_text(target_), text_of(preset_));
     EXPECT_EQ(fs::status(target_).permissions() & fs::perms::all,
               fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
@@ -640,7 +640,7 @@ TEST_F(PresetSaveFiles, EveryStepIsTakenInOrder) {
         steps.push_back(step);
         return 0;
     });
-    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    ASSERT_TRUE(save_preset(target_, preset_).ok());
     const std::vector<SaveStep> expected{SaveStep::CreateTemp, SaveStep::Write, SaveStep::Sync, SaveStep::Close,
                                          SaveStep::Rename};
     EXPECT_EQ(steps, expected);
@@ -649,7 +649,7 @@ TEST_F(PresetSaveFiles, EveryStepIsTakenInOrder) {
 TEST_F(PresetSaveFiles, TemporaryNameClashIsRetried) {
     int calls = 0;
     const ScopedFault fault([&](SaveStep step) { return step == SaveStep::CreateTemp && calls++ < 3 ? EEXIST : 0; });
-    ASSERT_FALSE(save_preset(target_, preset_).has_value());
+    ASSERT_TRUE(save_preset(target_, preset_).ok());
     EXPECT_EQ(read_text(target_), text_of(preset_));
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
 }
@@ -767,24 +767,24 @@ TEST_F(PresetSaveFiles, PathWithoutAFolderIsTheWorkingDirectory) {
     fs::current_path(dir_);
     const auto result = save_preset("plain.json", preset_);
     fs::current_path(before);
-    ASSERT_FALSE(result.has_value()) << result->message;
+    ASSERT_TRUE(result.ok()) << result.error().message;
     EXPECT_EQ(read_text(dir_ / "plain.json"), text_of(preset_));
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"plain.json"});
 }
 
 // save_preset(..., Replace::Never): what import uses so that no file is ever replaced.
 TEST_F(PresetSaveFiles, NoReplaceCreatesTheFile) {
-    ASSERT_FALSE(save_preset(target_, preset_, phonglab::Replace::Never).has_value());
+    ASSERT_TRUE(save_preset(target_, preset_, phonglab::Replace::Never).ok());
     EXPECT_EQ(read_text(target_), text_of(preset_));
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
 }
 
 TEST_F(PresetSaveFiles, NoReplaceLeavesAnExistingFileAndSaysItExists) {
     write_old();
-    const auto error = save_preset(target_, preset_, phonglab::Replace::Never);
-    ASSERT_TRUE(error.has_value());
-    EXPECT_TRUE(error->exists);
-    EXPECT_EQ(error->message, target_.string() + ": cannot save: exists; not replaced (the existing file is unchanged)");
+    const auto saved = save_preset(target_, preset_, phonglab::Replace::Never);
+    ASSERT_FALSE(saved.ok());
+    EXPECT_TRUE(saved.error().exists);
+    EXPECT_EQ(saved.error().message, target_.string() + ": cannot save: exists; not replaced (the existing file is unchanged)");
     expect_old_untouched();
 }
 
@@ -798,11 +798,11 @@ TEST_F(PresetSaveFiles, NoReplaceLeavesAFileCreatedBehindItsBack) {
             if (step == SaveStep::Rename) write_old();
             return 0;
         });
-        const auto error = save_preset(target_, preset_, phonglab::Replace::Never);
+        const auto saved = save_preset(target_, preset_, phonglab::Replace::Never);
         phonglab::set_no_replace_link_fallback(false);
-        ASSERT_TRUE(error.has_value());
-        EXPECT_TRUE(error->exists);
-        EXPECT_EQ(error->message,
+        ASSERT_FALSE(saved.ok());
+        EXPECT_TRUE(saved.error().exists);
+        EXPECT_EQ(saved.error().message,
                   target_.string() + ": cannot save: exists; not replaced (the existing file is unchanged)");
         expect_old_untouched();
     }
@@ -811,9 +811,9 @@ TEST_F(PresetSaveFiles, NoReplaceLeavesAFileCreatedBehindItsBack) {
 TEST_F(PresetSaveFiles, AnOrdinaryFailureIsNotExists) {
     write_old();
     const ScopedFault fault([](SaveStep step) { return step == SaveStep::Sync ? EIO : 0; });
-    const auto error = save_preset(target_, preset_);
-    ASSERT_TRUE(error.has_value());
-    EXPECT_FALSE(error->exists);
+    const auto saved = save_preset(target_, preset_);
+    ASSERT_FALSE(saved.ok());
+    EXPECT_FALSE(saved.error().exists);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -19,7 +19,6 @@
 #include <filesystem>
 #include <functional>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <sys/stat.h>
@@ -69,7 +68,7 @@ protected:
 };
 
 std::string error_of(const PresetResult& result) {
-    if (const auto* error = std::get_if<PresetError>(&result)) return error->message;
+    if (!result.ok()) return result.error().message;
     return "loaded";
 }
 
@@ -86,8 +85,8 @@ TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     const fs::path path = write_shot("a.png", shot_text("a", scene, ShotSettings{64, 48, "/models/cube.obj", "r", "v"}));
     ShotSettings settings;
     const PresetResult result = load_scene_file(path, Scene{}, &settings);
-    ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
-    const Scene& back = std::get<Preset>(result).scene;
+    ASSERT_TRUE(result.ok()) << error_of(result);
+    const Scene& back = result.value().scene;
     EXPECT_EQ(back.transform.rotation_deg, scene.transform.rotation_deg);
     EXPECT_EQ(back.transform.translation, scene.transform.translation);
     EXPECT_EQ(back.camera.target, scene.camera.target);
@@ -97,7 +96,7 @@ TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     EXPECT_EQ(settings.obj, "/models/cube.obj");
     EXPECT_EQ(settings.gl_renderer, "r");
     EXPECT_EQ(settings.gl_version, "v");
-    EXPECT_TRUE(std::get<Preset>(result).warnings.empty());
+    EXPECT_TRUE(result.value().warnings.empty());
 }
 
 // The goldens were written by earlier versions (some before the quality fields existed): each
@@ -109,7 +108,7 @@ TEST_F(ShotMetadata, EveryGoldenLoadsAtItsOwnSize) {
         SCOPED_TRACE(entry.path().filename().string());
         ShotSettings settings;
         const PresetResult result = load_scene_file(entry.path(), Scene{}, &settings);
-        ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
+        ASSERT_TRUE(result.ok()) << error_of(result);
         const Image image = read_png(entry.path());
         EXPECT_EQ(settings.width, image.width);
         EXPECT_EQ(settings.height, image.height);
@@ -175,8 +174,8 @@ TEST_F(ShotMetadata, TheKeywordOfADroppedChunkIsQuotedSafely) {
 TEST_F(ShotMetadata, AnITxtChunkReadsBackAndIsReportedWhenDamaged) {
     const fs::path path = write_shot("utf8.png", shot_text("Messing-Ätzung 材质", Scene{}, ShotSettings{8, 8, "", "r", "v"}));
     const PresetResult result = load_scene_file(path);
-    ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
-    EXPECT_EQ(std::get<Preset>(result).name, "Messing-Ätzung 材质");
+    ASSERT_TRUE(result.ok()) << error_of(result);
+    EXPECT_EQ(result.value().name, "Messing-Ätzung 材质");
 
     std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(path));
     chunks::Chunk* preset = chunks::find_text(parts, kShotPresetKey);
@@ -344,8 +343,8 @@ TEST_F(ShotMetadata, LaterFieldsMayBeMissingAndUnknownOnesAreWarnings) {
     });
     ShotSettings settings;
     const PresetResult result = load_scene_file(path, Scene{}, &settings);
-    ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
-    EXPECT_EQ(std::get<Preset>(result).warnings,
+    ASSERT_TRUE(result.ok()) << error_of(result);
+    EXPECT_EQ(result.value().warnings,
               std::vector<std::string>{path.string() + " [phonglab.render]: /future: unknown key, ignored"});
     EXPECT_EQ(settings.width, 40);
     EXPECT_EQ(settings.height, 30);
@@ -371,9 +370,9 @@ TEST_F(ShotMetadata, ThePresetChunksMessagesQuoteItSafely) {
     preset.insert(preset.find('{') + 1, "\"\\u001b]0;title\\u0007\": 1, ");
     const fs::path warned = write_shot("warned.png", text);
     const PresetResult result = load_scene_file(warned);
-    ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
-    ASSERT_EQ(std::get<Preset>(result).warnings.size(), 1u);
-    EXPECT_EQ(std::get<Preset>(result).warnings[0], warned.string() + " [phonglab.preset]:1:2: /\\x1b]0;title\\x07: unknown key, ignored");
+    ASSERT_TRUE(result.ok()) << error_of(result);
+    ASSERT_EQ(result.value().warnings.size(), 1u);
+    EXPECT_EQ(result.value().warnings[0], warned.string() + " [phonglab.preset]:1:2: /\\x1b]0;title\\x07: unknown key, ignored");
 
     text = shot();
     text[kShotPresetKey] = "{\x7f}";

@@ -16,7 +16,6 @@
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <unistd.h>
@@ -27,7 +26,6 @@ namespace fs = std::filesystem;
 using phonglab::load_preset;
 using phonglab::parse_preset;
 using phonglab::Preset;
-using phonglab::PresetError;
 using phonglab::PresetResult;
 using phonglab::Scene;
 
@@ -94,19 +92,20 @@ inline Scene distinctive_scene() {
 }
 
 inline Preset expect_preset(const PresetResult& r) {
-    if (const auto* error = std::get_if<PresetError>(&r)) {
-        ADD_FAILURE() << "expected a preset, got error: " << error->message;
+    if (!r.ok()) {
+        ADD_FAILURE() << "expected a preset, got error: " << r.error().message;
         return {};
     }
-    return std::get<Preset>(r);
+    return r.value();
 }
 
 // The error message of a result that must be an error ("" and a failure otherwise).
 inline std::string expect_error(const PresetResult& r) {
-    if (const auto* error = std::get_if<PresetError>(&r)) {
-        EXPECT_FALSE(error->message.empty());
-        EXPECT_EQ(error->message.find('\n'), std::string::npos) << "one line: " << error->message;
-        return error->message;
+    if (!r.ok()) {
+        const std::string& message = r.error().message;
+        EXPECT_FALSE(message.empty());
+        EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+        return message;
     }
     ADD_FAILURE() << "expected an error, got a preset";
     return "";

@@ -225,7 +225,7 @@ TEST(LightsPanel, AddDuplicateReorderAndDeleteLights) {
     for (int i = 0; i < kMaxLights; ++i) press("delete light");
     EXPECT_TRUE(lights.empty());
     EXPECT_EQ(selected, -1);
-    EXPECT_FALSE(validate_lights(lights));
+    EXPECT_TRUE(validate_lights(lights).ok());
 }
 
 TEST(LightsPanel, TheSpotConeCannotInvert) {
@@ -245,7 +245,7 @@ TEST(LightsPanel, TheSpotConeCannotInvert) {
     imgui.frame(ui);
     EXPECT_LE(light.inner_deg, light.outer_deg);
     std::vector<Light> one{light};
-    EXPECT_FALSE(validate_lights(one));
+    EXPECT_TRUE(validate_lights(one).ok());
 }
 
 TEST(LightMarkers, ProjectWherePixelsAre) {

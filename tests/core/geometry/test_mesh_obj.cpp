@@ -1,5 +1,6 @@
 #include "core/geometry/mesh_obj.hpp"
 #include "tests/support/grid_obj.hpp"
+#include "tests/support/result_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,6 +39,8 @@
 
 namespace phonglab {
 namespace {
+
+using phonglab::testing::error_message;
 
 std::filesystem::path fixture(const std::string& name) {
     return std::filesystem::path{PHONGLAB_SOURCE_DIR} / "tests" / "core" / "geometry" / "fixtures" / name;
@@ -78,22 +81,22 @@ void check_mesh(const Mesh& mesh) {
 
 ObjLoadResult load_ok(const std::string& name, bool normalize = true) {
     ObjLoadResult result = load_obj(fixture(name), normalize);
-    EXPECT_TRUE(result.mesh.has_value()) << result.error;
-    EXPECT_TRUE(result.error.empty()) << result.error;
+    EXPECT_TRUE(result.mesh.ok()) << error_message(result.mesh);
+    EXPECT_TRUE(error_message(result.mesh).empty()) << error_message(result.mesh);
     return result;
 }
 
 void expect_error(const std::string& name, const std::string& what) {
     const std::filesystem::path path = fixture(name);
     const ObjLoadResult result = load_obj(path);
-    EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_TRUE(starts_with(result.error, path.string() + ":")) << result.error;
-    EXPECT_NE(result.error.find(what), std::string::npos) << result.error;
+    EXPECT_FALSE(result.mesh.ok());
+    EXPECT_TRUE(starts_with(error_message(result.mesh), path.string() + ":")) << error_message(result.mesh);
+    EXPECT_NE(error_message(result.mesh).find(what), std::string::npos) << error_message(result.mesh);
 }
 
 TEST(LoadObj, CubeWithNormals) {
     const ObjLoadResult result = load_ok("cube.obj");
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     const Mesh& mesh = *result.mesh;
     EXPECT_TRUE(result.warnings.empty());
     EXPECT_EQ(mesh.indices.size(), 3U * 12U);
@@ -112,7 +115,7 @@ TEST(LoadObj, CubeWithNormals) {
 
 TEST(LoadObj, CubeWithoutNormalisationKeepsFileCoordinates) {
     const ObjLoadResult result = load_ok("cube.obj", /*normalize=*/false);
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     for (const Vertex& v : result.mesh->vertices) {
         for (int k = 0; k < 3; ++k) {
             EXPECT_TRUE(v.position[k] == 1.0f || v.position[k] == 3.0f) << v.position[k];
@@ -122,7 +125,7 @@ TEST(LoadObj, CubeWithoutNormalisationKeepsFileCoordinates) {
 
 TEST(LoadObj, TetrahedronGetsOutwardSmoothNormals) {
     const ObjLoadResult result = load_ok("tetrahedron.obj");
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     const Mesh& mesh = *result.mesh;
     EXPECT_EQ(mesh.indices.size(), 3U * 4U);
     EXPECT_EQ(mesh.vertices.size(), 4U);  // one smooth normal per position
@@ -139,7 +142,7 @@ TEST(LoadObj, TetrahedronGetsOutwardSmoothNormals) {
 
 TEST(LoadObj, QuadIsTriangulated) {
     const ObjLoadResult result = load_ok("quad.obj");
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     const Mesh& mesh = *result.mesh;
     EXPECT_EQ(mesh.indices.size(), 3U * 2U);
     EXPECT_EQ(mesh.vertices.size(), 4U);
@@ -154,7 +157,7 @@ TEST(LoadObj, QuadIsTriangulated) {
 
 TEST(LoadObj, HexagonWithRelativeIndicesIsTriangulated) {
     const ObjLoadResult result = load_ok("hexagon.obj");
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     const Mesh& mesh = *result.mesh;
     EXPECT_EQ(mesh.indices.size(), 3U * 4U);
     EXPECT_EQ(mesh.vertices.size(), 6U);
@@ -174,7 +177,7 @@ TEST(LoadObj, BadIndexInAQuadIsAnErrorToo) {
 
 TEST(LoadObj, TextureCoordinatesAreReadAsWritten) {
     const ObjLoadResult result = load_ok("quad_uv.obj", /*normalize=*/false);
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     const Mesh& mesh = *result.mesh;
     EXPECT_TRUE(result.warnings.empty());
     EXPECT_EQ(mesh.indices.size(), 3U * 2U);
@@ -198,14 +201,14 @@ TEST(LoadObj, FilesWithoutTextureCoordinatesGiveZeros) {
     for (const char* name : {"cube.obj", "tetrahedron.obj", "quad.obj", "hexagon.obj"}) {
         SCOPED_TRACE(name);
         const ObjLoadResult result = load_ok(name);
-        ASSERT_TRUE(result.mesh);
+        ASSERT_TRUE(result.mesh.ok());
         for (const Vertex& v : result.mesh->vertices) ASSERT_EQ(v.uv, glm::vec2(0.0f));
     }
 }
 
 TEST(LoadObj, APositionWithTwoTextureCoordinatesIsTwoVertices) {
     const ObjLoadResult result = load_ok("uv_seam.obj", /*normalize=*/false);
-    ASSERT_TRUE(result.mesh);
+    ASSERT_TRUE(result.mesh.ok());
     const Mesh& mesh = *result.mesh;
     EXPECT_EQ(mesh.indices.size(), 3U * 2U);
     // Positions 1 and 4 once each, 2 once (the same vt in both triangles), 3 twice.
@@ -225,12 +228,12 @@ TEST(LoadObj, APositionWithTwoTextureCoordinatesIsTwoVertices) {
 
 TEST(LoadObj, BadTextureCoordinateIndexNamesPathAndLine) {
     const std::filesystem::path path = fixture("bad_texcoord_index.obj");
-    EXPECT_EQ(load_obj(path).error,
+    EXPECT_EQ(error_message(load_obj(path).mesh),
               path.string() +
                   ":8: texture coordinate index 3 out of range (the file has 2 texture "
                   "coordinates)");
     const std::filesystem::path relative = fixture("bad_texcoord_index_with_normal.obj");
-    EXPECT_EQ(load_obj(relative).error,
+    EXPECT_EQ(error_message(load_obj(relative).mesh),
               relative.string() +
                   ":7: texture coordinate index -3 out of range (the file has 1 texture "
                   "coordinate)");
@@ -238,7 +241,7 @@ TEST(LoadObj, BadTextureCoordinateIndexNamesPathAndLine) {
 
 TEST(LoadObj, InfiniteTextureCoordinateIsAnError) {
     const std::filesystem::path path = fixture("infinite_texcoord.obj");
-    EXPECT_EQ(load_obj(path).error, path.string() + ":5: vt: \"1e999\" is too large for a float (at most 3.4e38)");
+    EXPECT_EQ(error_message(load_obj(path).mesh), path.string() + ":5: vt: \"1e999\" is too large for a float (at most 3.4e38)");
 }
 
 TEST(LoadObj, BadNormalIndexNamesPathAndLine) {
@@ -252,13 +255,13 @@ TEST(LoadObj, ZeroIndexIsAParseError) {
 TEST(LoadObj, EmptyFileHasNoFaces) {
     const std::filesystem::path path = fixture("empty.obj");
     const ObjLoadResult result = load_obj(path);
-    EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_EQ(result.error, path.string() + ": no faces");
+    EXPECT_FALSE(result.mesh.ok());
+    EXPECT_EQ(error_message(result.mesh), path.string() + ": no faces");
 }
 
 TEST(LoadObj, PositionsOnlyHaveNoFaces) {
     const std::filesystem::path path = fixture("no_faces.obj");
-    EXPECT_EQ(load_obj(path).error, path.string() + ": no faces");
+    EXPECT_EQ(error_message(load_obj(path).mesh), path.string() + ": no faces");
 }
 
 TEST(LoadObj, MissingFile) {
@@ -268,16 +271,16 @@ TEST(LoadObj, MissingFile) {
 TEST(LoadObj, DirectoryIsNotARegularFile) {
     const std::filesystem::path path = fixture("");
     const ObjLoadResult result = load_obj(path);
-    EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_EQ(result.error, path.string() + ": is a directory, not a regular file");
+    EXPECT_FALSE(result.mesh.ok());
+    EXPECT_EQ(error_message(result.mesh), path.string() + ": is a directory, not a regular file");
 }
 
 TEST(LoadObj, TooManyTriangles) {
     const std::filesystem::path path = fixture("cube.obj");
-    EXPECT_TRUE(load_obj(path, true, 12).mesh.has_value());
+    EXPECT_TRUE(load_obj(path, true, 12).mesh.ok());
     const ObjLoadResult result = load_obj(path, true, 11);
-    EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_EQ(result.error, path.string() + ": too many triangles: 12 (at most 11)");
+    EXPECT_FALSE(result.mesh.ok());
+    EXPECT_EQ(error_message(result.mesh), path.string() + ": too many triangles: 12 (at most 11)");
     EXPECT_EQ(kMaxObjTriangles, 20'000'000U);
 }
 
@@ -332,7 +335,7 @@ TEST(LoadObj, TorusRoundTripsWithNormals) {
     const std::filesystem::path path = write_obj(torus, "phonglab_torus_normals.obj", true);
     const ObjLoadResult result = load_obj(path, /*normalize=*/false);
     std::filesystem::remove(path);
-    ASSERT_TRUE(result.mesh) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     const Mesh& mesh = *result.mesh;
     EXPECT_EQ(mesh.vertices.size(), torus.vertices.size());
     ASSERT_EQ(mesh.indices.size(), torus.indices.size());
@@ -351,7 +354,7 @@ TEST(LoadObj, SphereRoundTripsWithUvsAndNormals) {
         write_obj(sphere, "phonglab_sphere_uvs.obj", /*with_normals=*/true, /*with_uvs=*/true);
     const ObjLoadResult result = load_obj(path, /*normalize=*/false);
     std::filesystem::remove(path);
-    ASSERT_TRUE(result.mesh) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     const Mesh& mesh = *result.mesh;
     // The seam and pole copies differ from their originals only in uv: they stay apart.
     EXPECT_EQ(mesh.vertices.size(), sphere.vertices.size());
@@ -371,7 +374,7 @@ TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
                   /*weld_positions=*/true);
     const ObjLoadResult result = load_obj(path);
     std::filesystem::remove(path);
-    ASSERT_TRUE(result.mesh) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     const Mesh& mesh = *result.mesh;
     // One vertex per position: the torus's seam copies (which differ only in uv) are one.
     EXPECT_EQ(mesh.vertices.size(), 48U * 24U);
@@ -407,7 +410,7 @@ TEST(LoadObj, ProgressRisesToOneAndTheParseIsSixtyPercent) {
         reports.push_back(f);
         return true;
     });
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     EXPECT_EQ(result.mesh->indices.size(), 3u * 180000u);
     ASSERT_GE(reports.size(), 20u) << "about every 1% of the file";
     EXPECT_TRUE(std::is_sorted(reports.begin(), reports.end()));
@@ -428,8 +431,8 @@ TEST(LoadObj, ALoadCanBeCancelled) {
         ++calls;
         return f < 0.3;
     });
-    EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_EQ(result.error, path.string() + ": cancelled");
+    EXPECT_FALSE(result.mesh.ok());
+    EXPECT_EQ(error_message(result.mesh), path.string() + ": cancelled");
     EXPECT_LT(calls, 40) << "the parse went on after it was told to stop";
 }
 
@@ -439,8 +442,8 @@ TEST(LoadObj, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
     { std::ofstream(path) << "v 0 0 0\n"; }
     std::filesystem::resize_file(path, kMaxObjFileBytes + 1);
     const ObjLoadResult result = load_obj(path);
-    EXPECT_FALSE(result.mesh.has_value());
-    EXPECT_EQ(result.error, path.string() + ": the file is " + std::to_string(kMaxObjFileBytes + 1) +
+    EXPECT_FALSE(result.mesh.ok());
+    EXPECT_EQ(error_message(result.mesh), path.string() + ": the file is " + std::to_string(kMaxObjFileBytes + 1) +
                                 " bytes, over the " + std::to_string(kMaxObjFileBytes) + "-byte limit for OBJ files");
     std::filesystem::remove(path);
 }
@@ -508,15 +511,15 @@ TEST(LoadObj, AFifoIsRefusedAtOnceWithOneLine) {
         if (writer >= 0) ::close(writer);
         FAIL() << "load_obj waited on the FIFO";
     }
-    EXPECT_FALSE(result->mesh.has_value());
-    EXPECT_EQ(result->error, path.string() + ": is a FIFO (named pipe), not a regular file");
+    EXPECT_FALSE(result->mesh.ok());
+    EXPECT_EQ(error_message(result->mesh), path.string() + ": is a FIFO (named pipe), not a regular file");
 }
 
 TEST(LoadObj, ADeviceIsRefusedAtOnce) {
     const std::optional<ObjLoadResult> result = load_within("/dev/zero", std::chrono::seconds{10});
     ASSERT_TRUE(result.has_value()) << "load_obj read /dev/zero";
-    EXPECT_FALSE(result->mesh.has_value());
-    EXPECT_EQ(result->error, "/dev/zero: is a character device, not a regular file");
+    EXPECT_FALSE(result->mesh.ok());
+    EXPECT_EQ(error_message(result->mesh), "/dev/zero: is a character device, not a regular file");
 }
 
 // --- mtllib: held to the same checks, a warning at worst -----------------------------------------
@@ -532,7 +535,7 @@ std::vector<std::string> mtllib_warnings(const TempFolder& folder, const std::st
         ADD_FAILURE() << "mtllib " << name << ": the load did not finish";
         return {};
     }
-    EXPECT_TRUE(result->mesh.has_value()) << result->error;
+    EXPECT_TRUE(result->mesh.ok()) << error_message(result->mesh);
     for (const std::string& w : result->warnings) expect_printable_line(w);
     return result->warnings;
 }
@@ -564,7 +567,7 @@ TEST(LoadObj, MtllibNamingAFifoIsAWarningNotAHang) {
         if (writer >= 0) ::close(writer);
         FAIL() << "load_obj waited on the FIFO that mtllib names";
     }
-    ASSERT_TRUE(result->mesh.has_value()) << result->error;
+    ASSERT_TRUE(result->mesh.ok()) << error_message(result->mesh);
     EXPECT_EQ(result->warnings, std::vector<std::string>{path.string() +
                                                          ":1: mtllib pipe.mtl: is a FIFO (named pipe), not a "
                                                          "regular file; materials ignored"});
@@ -605,7 +608,7 @@ TEST(LoadObj, RelativeMtllibIsReadFromTheObjFolderAndAGoodOneIsSilent) {
         folder.write("sub/model.obj", std::string("mtllib mats/good.mtl\nusemtl red\n") + kTriangle);
     const std::optional<ObjLoadResult> result = load_within(path);
     ASSERT_TRUE(result.has_value());
-    ASSERT_TRUE(result->mesh.has_value()) << result->error;
+    ASSERT_TRUE(result->mesh.ok()) << error_message(result->mesh);
     EXPECT_TRUE(result->warnings.empty()) << result->warnings.front();
 }
 
@@ -631,7 +634,7 @@ TEST(LoadObj, AtMostSixteenMaterialLibrariesAreRead) {
     for (int k = 0; k < 20; ++k) text += "mtllib missing" + std::to_string(k) + ".mtl\n";
     const std::filesystem::path path = folder.write("many.obj", text + kTriangle);
     const ObjLoadResult result = load_obj(path);
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     ASSERT_EQ(result.warnings.size(), 17U);
     EXPECT_EQ(result.warnings[15], path.string() + ":16: mtllib missing15.mtl: no such file; materials ignored");
     EXPECT_EQ(result.warnings[16], path.string() +
@@ -680,8 +683,8 @@ TEST(LoadObj, EveryNumberIsParsedStrictly) {
             "bad.obj", std::string("# line 1\nv 0 0 0\nv 1 0 0\nv 0 1 0\n") + bad.statement +
                            "\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\n");
         const ObjLoadResult result = load_obj(path);
-        EXPECT_FALSE(result.mesh.has_value());
-        EXPECT_EQ(result.error, path.string() + ":5: " + bad.message);
+        EXPECT_FALSE(result.mesh.ok());
+        EXPECT_EQ(error_message(result.mesh), path.string() + ":5: " + bad.message);
     }
 }
 
@@ -702,7 +705,7 @@ TEST(LoadObj, LegalVertexFormsStillLoad) {
         "f 1/1/1 2/2/1 3/1/1\n"
         "f 1 3 4\n");
     const ObjLoadResult result = load_obj(path, /*normalize=*/false);
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
     const Mesh& mesh = *result.mesh;
     ASSERT_EQ(mesh.indices.size(), 6U);
@@ -720,7 +723,7 @@ TEST(LoadObj, OtherStatementsPassThroughAndUnknownOnesAreNamedOnce) {
         "o thing\ng part one\ns 1\nusemtl none\nv 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\np 3\n"
         "s off\nf 1 2 3\ncstype bspline\ndeg 3\n");
     const ObjLoadResult result = load_obj(path);
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     EXPECT_EQ(result.warnings,
               std::vector<std::string>{path.string() +
                                        ":12: ignored 2 lines phonglab does not read, the first \"cstype\""});
@@ -737,15 +740,15 @@ TEST(LoadObj, MessagesQuoteTheFileSafely) {
         SCOPED_TRACE(statement.substr(0, 40));
         const std::filesystem::path path = folder.write("bad.obj", std::string(kTriangle) + statement + "\n");
         const ObjLoadResult result = load_obj(path);
-        EXPECT_FALSE(result.mesh.has_value());
-        EXPECT_TRUE(starts_with(result.error, path.string() + ":5: ")) << result.error.substr(0, 300);
-        expect_printable_line(result.error);
+        EXPECT_FALSE(result.mesh.ok());
+        EXPECT_TRUE(starts_with(error_message(result.mesh), path.string() + ":5: ")) << error_message(result.mesh).substr(0, 300);
+        expect_printable_line(error_message(result.mesh));
     }
     // An unknown keyword of 10 MB, and one with escapes: warnings, short and clean.
     for (const std::string& keyword : {std::string(10 << 20, 'k'), std::string("\x1b]0;pwned\x07")}) {
         const std::filesystem::path path = folder.write("odd.obj", std::string(kTriangle) + keyword + " 1 2\n");
         const ObjLoadResult result = load_obj(path);
-        ASSERT_TRUE(result.mesh.has_value()) << result.error.substr(0, 300);
+        ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh).substr(0, 300);
         ASSERT_EQ(result.warnings.size(), 1U);
         expect_printable_line(result.warnings[0]);
     }
@@ -836,7 +839,7 @@ void check_triangulation(const Polygon2& polygon, bool in_xz = false, bool check
     const TempFolder folder("polygon");
     const std::filesystem::path path = write_polygon(folder, polygon, in_xz);
     const ObjLoadResult result = load_obj(path, /*normalize=*/false);
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
     const Mesh& mesh = *result.mesh;
     ASSERT_EQ(mesh.indices.size(), 3 * (polygon.size() - 2));
@@ -955,7 +958,7 @@ TEST(LoadObj, ASelfIntersectingPolygonTerminatesWithAWarning) {
     const TempFolder folder("tangle");
     const std::filesystem::path path = write_polygon(folder, polygon);
     const ObjLoadResult result = load_obj(path, /*normalize=*/false);
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     EXPECT_LE(result.mesh->indices.size(), 3 * (polygon.size() - 2));
     ASSERT_FALSE(result.warnings.empty());
     EXPECT_NE(std::find_if(result.warnings.begin(), result.warnings.end(),
@@ -972,7 +975,7 @@ TEST(LoadObj, QuadsSplitAlongTheirShorterDiagonalAsBefore) {
     const std::filesystem::path path = folder.write(
         "quads.obj", "v 0 0 0\nv 2 -1 0\nv 4 0 0\nv 2 1 0\nf 1 2 3 4\nv 0 0 1\nv 1 -2 1\nv 2 0 1\nv 1 2 1\nf 5 6 7 8\n");
     const ObjLoadResult result = load_obj(path, /*normalize=*/false);
-    ASSERT_TRUE(result.mesh.has_value()) << result.error;
+    ASSERT_TRUE(result.mesh.ok()) << error_message(result.mesh);
     std::vector<glm::vec3> corners;
     for (const std::uint32_t i : result.mesh->indices) corners.push_back(result.mesh->vertices[i].position);
     const std::vector<glm::vec3> expected{{0, 0, 0}, {2, -1, 0}, {2, 1, 0}, {2, -1, 0}, {4, 0, 0}, {2, 1, 0},
@@ -990,7 +993,7 @@ TEST(ObjLoadJob, LoadsOnItsOwnThreadAndGivesTheResultOnce) {
         if (!result) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     ASSERT_TRUE(result.has_value()) << "not done after 20 s";
-    ASSERT_TRUE(result->mesh.has_value()) << result->error;
+    ASSERT_TRUE(result->mesh.ok()) << error_message(result->mesh);
     EXPECT_EQ(result->mesh->indices.size(), 3u * 80000u);
     EXPECT_DOUBLE_EQ(job.progress(), 1.0);
     EXPECT_FALSE(job.poll().has_value()) << "given twice";

@@ -1,4 +1,5 @@
 #include "core/scene/params.hpp"
+#include "tests/support/result_test_support.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,8 @@
 
 namespace phonglab {
 namespace {
+
+using phonglab::testing::error_message;
 
 TEST(ParamTable, CoversEveryParameterOnceWithSaneRanges) {
     std::set<ParamId> seen;
@@ -29,7 +32,7 @@ TEST(ParamTable, CoversEveryParameterOnceWithSaneRanges) {
 }
 
 TEST(ParamTable, DefaultsAreInsideTheirRanges) {
-    EXPECT_EQ(validate(Scene{}), std::nullopt);
+    EXPECT_TRUE(validate(Scene{}).ok());
     for (const ParamSpec& spec : param_table()) {
         const glm::dvec3 value = default_param(spec.id);
         const int components = is_vector(spec.kind) ? 3 : 1;
@@ -52,28 +55,28 @@ TEST(ParamTable, GetAndSetRoundTripEveryParameter) {
 
 TEST(ParamValidation, RefusesOutOfRangeAndNonFiniteValues) {
     const ParamSpec& sh = param_spec(ParamId::Shininess);
-    EXPECT_EQ(check_scalar(sh, 0.0), std::nullopt);
-    EXPECT_EQ(check_scalar(sh, kMaxShininess), std::nullopt);
-    EXPECT_EQ(*check_scalar(sh, -1.0), "must be a number in [0, 100000], got -1");
-    EXPECT_TRUE(check_scalar(sh, std::nextafter(kMaxShininess, 1e9)).has_value());
-    EXPECT_TRUE(check_scalar(sh, std::numeric_limits<double>::quiet_NaN()).has_value());
-    EXPECT_TRUE(check_scalar(sh, std::numeric_limits<double>::infinity()).has_value());
+    EXPECT_TRUE(check_scalar(sh, 0.0).ok());
+    EXPECT_TRUE(check_scalar(sh, kMaxShininess).ok());
+    EXPECT_EQ(error_message(check_scalar(sh, -1.0)), "must be a number in [0, 100000], got -1");
+    EXPECT_FALSE(check_scalar(sh, std::nextafter(kMaxShininess, 1e9)).ok());
+    EXPECT_FALSE(check_scalar(sh, std::numeric_limits<double>::quiet_NaN()).ok());
+    EXPECT_FALSE(check_scalar(sh, std::numeric_limits<double>::infinity()).ok());
     const ParamSpec& level = param_spec(ParamId::Tessellation);
-    EXPECT_EQ(*check_scalar(level, 2.5), "must be an integer in [0, 7], got 2.5");
+    EXPECT_EQ(error_message(check_scalar(level, 2.5)), "must be an integer in [0, 7], got 2.5");
     const ParamSpec& colour = param_spec(ParamId::MaterialDiffuse);
-    EXPECT_EQ(*check_vec3(colour, {0.5, -0.1, 0.5}), "component [1] must be a number in [0, 64], got -0.1");
-    EXPECT_EQ(check_vec3(colour, {0.0, 64.0, 1.5}), std::nullopt);  // HDR up to the bound
+    EXPECT_EQ(error_message(check_vec3(colour, {0.5, -0.1, 0.5})), "component [1] must be a number in [0, 64], got -0.1");
+    EXPECT_TRUE(check_vec3(colour, {0.0, 64.0, 1.5}).ok());  // HDR up to the bound
     const ParamSpec& direction = param_spec(ParamId::LightDirection);
-    EXPECT_EQ(*check_vec3(direction, {0, 0, 0}), "must be a non-zero direction (a component larger than 1e-30 in size)");
+    EXPECT_EQ(error_message(check_vec3(direction, {0, 0, 0})), "must be a non-zero direction (a component larger than 1e-30 in size)");
 }
 
 TEST(ParamValidation, ValidateNamesTheKey) {
     Scene scene;
     scene.material.shininess = -3.0f;
-    EXPECT_EQ(*validate(scene), "material.shininess: must be a number in [0, 100000], got -3");
+    EXPECT_EQ(error_message(validate(scene)), "material.shininess: must be a number in [0, 100000], got -3");
     scene = Scene{};
     scene.transform.scale = {1.0, 0.0, 1.0};
-    EXPECT_EQ(validate(scene)->rfind("view.model.scale: component [1]", 0), 0u);
+    EXPECT_EQ(error_message(validate(scene)).rfind("view.model.scale: component [1]", 0), 0u);
 }
 
 
@@ -114,32 +117,33 @@ TEST(ParamEdges, EveryEdgeOfBothTables) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     for (const ParamSpec& spec : every_spec()) {
         SCOPED_TRACE(std::string(spec.key));
-        EXPECT_EQ(check_scalar(spec, spec.min), std::nullopt) << "the exact min is in range";
-        EXPECT_EQ(check_scalar(spec, spec.max), std::nullopt) << "the exact max is in range";
+        EXPECT_TRUE(check_scalar(spec, spec.min).ok()) << "the exact min is in range";
+        EXPECT_TRUE(check_scalar(spec, spec.max).ok()) << "the exact max is in range";
         for (const double beyond : {std::nextafter(spec.min, -kInf), std::nextafter(spec.max, kInf)}) {
-            const auto problem = check_scalar(spec, beyond);
-            ASSERT_TRUE(problem.has_value()) << "the next double beyond an edge is refused";
+            const Status problem = check_scalar(spec, beyond);
+            ASSERT_FALSE(problem.ok()) << "the next double beyond an edge is refused";
             // The message prints the range ends and the value exactly: what it says is why.
-            const std::vector<double> n = numbers_in(*problem);
+            const std::string& message = problem.error().message;
+            const std::vector<double> n = numbers_in(message);
             ASSERT_EQ(n.size(), 3u);
-            EXPECT_EQ(n[0], spec.min) << *problem;
-            EXPECT_EQ(n[1], spec.max) << *problem;
-            EXPECT_EQ(n[2], beyond) << *problem;
-            EXPECT_TRUE(n[2] < n[0] || n[2] > n[1]) << "the value printed is outside the range printed: " << *problem;
+            EXPECT_EQ(n[0], spec.min) << message;
+            EXPECT_EQ(n[1], spec.max) << message;
+            EXPECT_EQ(n[2], beyond) << message;
+            EXPECT_TRUE(n[2] < n[0] || n[2] > n[1]) << "the value printed is outside the range printed: " << message;
         }
     }
 }
 
 TEST(ParamEdges, TheDirectionEdgeIsAcceptedAndItsNeighbourNamedExactly) {
     const ParamSpec& direction = param_spec(ParamId::LightDirection);
-    EXPECT_EQ(check_vec3(direction, {1e30, -1e30, 0}), std::nullopt);
-    EXPECT_EQ(check_vec3(direction, {std::nextafter(1e30, 2e30), 0, 0}).value_or(""),
+    EXPECT_TRUE(check_vec3(direction, {1e30, -1e30, 0}).ok());
+    EXPECT_EQ(error_message(check_vec3(direction, {std::nextafter(1e30, 2e30), 0, 0})),
               "component [0] must be a number in [-1e+30, 1e+30], got 1.0000000000000002e+30");
-    EXPECT_EQ(check_scalar(param_spec(ParamId::Shininess), std::nextafter(kMaxShininess, 1e9)).value_or(""),
+    EXPECT_EQ(error_message(check_scalar(param_spec(ParamId::Shininess), std::nextafter(kMaxShininess, 1e9))),
               "must be a number in [0, 100000], got 100000.00000000001");
     // The smallest direction: in double, on the value as given.
-    EXPECT_TRUE(check_vec3(direction, {kMinDirectionComponent, 0, 0}).has_value());
-    EXPECT_EQ(check_vec3(direction, {std::nextafter(kMinDirectionComponent, 1.0), 0, 0}), std::nullopt);
+    EXPECT_FALSE(check_vec3(direction, {kMinDirectionComponent, 0, 0}).ok());
+    EXPECT_TRUE(check_vec3(direction, {std::nextafter(kMinDirectionComponent, 1.0), 0, 0}).ok());
 }
 
 // No value can pass in double and become infinite (or leave the range's float) when a field
@@ -164,24 +168,24 @@ TEST(ParamEdges, AFloatFieldHoldingARoundedEdgeIsValid) {
         for (const double edge : {spec.min, spec.max}) {
             Scene scene;
             const glm::dvec3 value = is_vector(spec.kind) ? glm::dvec3(edge) : glm::dvec3(edge, 0, 0);
-            ASSERT_EQ(is_vector(spec.kind) ? check_vec3(spec, value) : check_scalar(spec, value.x), std::nullopt);
+            ASSERT_TRUE((is_vector(spec.kind) ? check_vec3(spec, value) : check_scalar(spec, value.x)).ok());
             set_param(scene, spec.id, value);
-            EXPECT_EQ(validate(scene), std::nullopt) << "edge " << edge << " stored as " << get_param(scene, spec.id).x;
+            EXPECT_TRUE(validate(scene).ok()) << "edge " << edge << " stored as " << get_param(scene, spec.id).x;
         }
     }
     Scene scene;
     scene.lights[0].direction = {1e30f, -1e30f, 0.0f};  // each rounds above 1e30 in size
-    EXPECT_EQ(validate(scene), std::nullopt);
+    EXPECT_TRUE(validate(scene).ok());
     scene.lights[0].position = {1e4f, -1e4f, 0.0f};
     scene.lights[0].attenuation = {1000.0f, 1000.0f, 1000.0f};
-    EXPECT_EQ(validate(scene), std::nullopt);
+    EXPECT_TRUE(validate(scene).ok());
     // Beyond the float an edge rounds to: refused, the float printed as the shortest that reads
     // back as it.
     scene.lights[0].direction = {2e30f, 0.0f, 0.0f};
-    EXPECT_EQ(validate(scene).value_or(""), "light.direction: component [0] must be a number in [-1e+30, 1e+30], got 2e+30");
+    EXPECT_EQ(error_message(validate(scene)), "light.direction: component [0] must be a number in [-1e+30, 1e+30], got 2e+30");
     scene = Scene{};
     scene.material.diffuse = {0.5f, -0.1f, 0.5f};
-    EXPECT_EQ(validate(scene).value_or(""), "material.diffuse: component [1] must be a number in [0, 64], got -0.1");
+    EXPECT_EQ(error_message(validate(scene)), "material.diffuse: component [1] must be a number in [0, 64], got -0.1");
 }
 
 // The shading tells a direction from none in float, against 1e-30f (1.0000000031710769e-30):
@@ -193,10 +197,10 @@ TEST(ParamEdges, AFloatDirectionIsCheckedAsTheShadingChecksIt) {
     EXPECT_TRUE(has_float_direction({0.0, 0.0, -2e-30f}));
     Scene scene;
     scene.lights[0].direction = {1e-30f, 0.0f, 0.0f};
-    EXPECT_EQ(validate(scene).value_or(""),
+    EXPECT_EQ(error_message(validate(scene)),
               "light.direction: must be a non-zero direction (a component larger than 1e-30 in size)");
     scene.lights[0].direction = {std::nextafter(1e-30f, 1.0f), 0.0f, 0.0f};
-    EXPECT_EQ(validate(scene), std::nullopt);
+    EXPECT_TRUE(validate(scene).ok());
 }
 
 }  // namespace

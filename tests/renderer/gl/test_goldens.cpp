@@ -58,10 +58,10 @@ TEST(Goldens, EveryGoldenRendersTheSame) {
         SCOPED_TRACE(golden.filename().string());
         ShotSettings shot;
         PresetResult loaded = load_scene_file(golden, Scene{}, &shot);
-        ASSERT_TRUE(std::holds_alternative<Preset>(loaded)) << std::get<PresetError>(loaded).message;
+        ASSERT_TRUE(loaded.ok()) << loaded.error().message;
         const Image expected = read_png(golden);
         ASSERT_EQ(shot.width, expected.width);
-        const Image actual = renderer.render_image(std::get<Preset>(loaded).scene, shot.width, shot.height);
+        const Image actual = renderer.render_image(loaded.value().scene, shot.width, shot.height);
         const std::vector<PixelRegion> everywhere(expected.pixels.size() / 4, PixelRegion::Interior);
         const Comparison c = compare_images(actual, expected, everywhere);
         if (c.interior.max_delta != 0) {

@@ -22,8 +22,8 @@ TEST(Library, EveryPresetRendersWithoutNaNAndMatchesTheReference) {
     ASSERT_GE(entries.size(), 25u);
     for (const LibraryEntry& entry : entries) {
         PresetResult loaded = load_preset(entry.path);
-        ASSERT_TRUE(std::holds_alternative<Preset>(loaded)) << entry.path;
-        const Scene& scene = std::get<Preset>(loaded).scene;
+        ASSERT_TRUE(loaded.ok()) << entry.path;
+        const Scene& scene = loaded.value().scene;
         const ReferenceImage reference = render_reference(scene, 64, 64, ReferenceGeometry::SameTriangles);
         for (const glm::dvec3& c : reference.linear) {
             ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z)) << entry.name;

@@ -3,6 +3,7 @@
 // background 0, llvmpipe on Mesa 22.3), in specialised and generic (über) programs; a covering
 // sample of the feature sets the generator can produce; the program cache.
 #include "tests/support/gl_test_support.hpp"
+#include "tests/support/result_test_support.hpp"
 
 #include "renderer/gl/phong_renderer.hpp"
 #include "core/imaging/image_compare.hpp"
@@ -17,6 +18,8 @@
 
 namespace phonglab {
 namespace {
+
+using phonglab::testing::error_message;
 
 constexpr int kSize = 96;
 
@@ -85,7 +88,7 @@ TEST_P(Lights, MatchTheReferenceSpecialisedAndGeneric) {
     testing::gl_context();
     Scene scene;
     GetParam().setup(scene);
-    ASSERT_FALSE(validate(scene)) << *validate(scene);
+    ASSERT_TRUE(validate(scene).ok()) << error_message(validate(scene));
     gl::PhongRenderer specialised, generic;
     generic.set_shader_mode(ShaderMode::Generic);
     Image a, b;
@@ -296,22 +299,22 @@ TEST(ProgramCache, DeferredSpecialisationDrawsTheGenericProgramUntilBuilt) {
 TEST(LightValidation, RefusesWhatTheModelCannotDraw) {
     std::vector<Light> lights(1);
     lights[0].attenuation = {0.0f, 1.0f, 0.0f};
-    EXPECT_EQ(validate_lights(lights).value_or(""),
+    EXPECT_EQ(error_message(validate_lights(lights)),
               "lights[0].attenuation: k_c (component [0]) must be at least 0.001, so 1 / (k_c + k_l d + k_q d^2) "
               "stays finite, got 0");
     lights[0] = Light{};
     lights[0].inner_deg = 30.0f;
     lights[0].outer_deg = 20.0f;
-    EXPECT_EQ(validate_lights(lights).value_or(""), "lights[0].inner_deg: must be at most outer_deg (20), got 30");
+    EXPECT_EQ(error_message(validate_lights(lights)), "lights[0].inner_deg: must be at most outer_deg (20), got 30");
     lights[0] = Light{};
     lights[0].position = {2e4f, 0.0f, 0.0f};
-    EXPECT_EQ(validate_lights(lights).value_or(""),
+    EXPECT_EQ(error_message(validate_lights(lights)),
               "lights[0].position: component [0] must be a number in [-10000, 10000], got 20000");
     lights.assign(9, Light{});
-    EXPECT_EQ(validate_lights(lights).value_or(""), "lights: at most 8 lights, got 9");
+    EXPECT_EQ(error_message(validate_lights(lights)), "lights: at most 8 lights, got 9");
     Scene s;
     s.lights = eight_lights();
-    EXPECT_FALSE(validate(s));
+    EXPECT_TRUE(validate(s).ok());
 }
 
 }  // namespace

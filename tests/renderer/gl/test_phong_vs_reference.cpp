@@ -184,7 +184,7 @@ INSTANTIATE_TEST_SUITE_P(Cases, PhongVsReference, ::testing::ValuesIn(kCases),
 TEST(PhongVsReferenceObj, ATetrahedronFromAFile) {
     testing::gl_context();
     ObjLoadResult obj = load_obj(std::string(PHONGLAB_SOURCE_DIR) + "/tests/core/geometry/fixtures/tetrahedron.obj");
-    ASSERT_TRUE(obj.mesh.has_value()) << obj.error;
+    ASSERT_TRUE(obj.mesh.ok()) << obj.mesh.error().message;
     const CustomMesh custom{"tetrahedron", std::move(*obj.mesh)};
     Scene scene;
     scene.transform.rotation_deg = {15, 30, 0};

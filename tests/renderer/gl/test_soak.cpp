@@ -16,6 +16,7 @@
 // second window's peak by ~4,000 L: one leaked 512-byte GL buffer a frame measured +5.3 MiB in
 // use and +5.4 MiB resident, and fails.
 #include "tests/support/gl_test_support.hpp"
+#include "tests/support/result_test_support.hpp"
 
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/phong_renderer.hpp"
@@ -32,6 +33,8 @@
 
 namespace phonglab {
 namespace {
+
+using phonglab::testing::error_message;
 
 // Growth allowed between the two windows' peaks.
 constexpr long kMaxInUseGrowthKiB = 1024;
@@ -73,7 +76,7 @@ TEST(Soak, TenThousandFramesOfRandomChangesKeepMemoryFlatAndGlClean) {
             scene.material.diffuse_texture = pick == 2 ? "soak" : "";
             renderer.set_diffuse_texture(pick == 2 ? &texture : nullptr, pick == 2 ? "soak" : "");
         }
-        ASSERT_FALSE(validate(scene)) << *validate(scene);
+        ASSERT_TRUE(validate(scene).ok()) << error_message(validate(scene));
         renderer.render(scene, target);
         if (renderer.has_pending()) renderer.build_pending();
         glFinish();

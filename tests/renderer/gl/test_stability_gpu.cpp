@@ -217,7 +217,7 @@ TEST(StabilityGpuPictures, ExtremeScenesMatchTheReferenceWithUniformsAndFoldedCo
     gl::PhongRenderer uniforms, folded;
     folded.set_fold_constants(true);
     for (const PictureCase& c : picture_cases()) {
-        ASSERT_FALSE(validate(c.scene)) << c.name;
+        ASSERT_TRUE(validate(c.scene).ok()) << c.name;
         Image a, b;
         const Comparison cu = compare_with_reference(uniforms, c.scene, &a);
         const Comparison cf = compare_with_reference(folded, c.scene, &b);

@@ -3,6 +3,7 @@
 // continuity in shininess and across the horizon, and what the stable power buys.
 #include "core/scene/camera.hpp"
 #include "core/scene/params.hpp"
+#include "tests/support/result_test_support.hpp"
 #include "renderer/reference/phong_reference.hpp"
 #include "renderer/reference/stability.hpp"
 
@@ -14,6 +15,8 @@
 
 namespace phonglab {
 namespace {
+
+using phonglab::testing::error_message;
 
 using glm::dvec3;
 using stability::Group;
@@ -251,39 +254,39 @@ TEST(StablePower, LogOfOneMinusIsAccurateOnBothSidesOfTheSeriesLimit) {
 TEST(Domain, ADegenerateModelMatrixIsRefusedBeforeAnythingIsInverted) {
     Transform t;
     t.scale = {1e-4, 1e-4, 1e-4};  // the smallest valid volume
-    EXPECT_FALSE(check_model_matrix(model_matrix(t)));
+    EXPECT_TRUE(check_model_matrix(model_matrix(t)).ok());
     t.scale = {1e-4, 1e4, 1e-4};  // strongly non-uniform: fine
     t.rotation_deg = {30, 60, 10};
-    EXPECT_FALSE(check_model_matrix(model_matrix(t)));
+    EXPECT_TRUE(check_model_matrix(model_matrix(t)).ok());
     t.scale = {0, 1, 1};
-    EXPECT_EQ(check_model_matrix(model_matrix(t)).value_or(""),
+    EXPECT_EQ(error_message(check_model_matrix(model_matrix(t))),
               "the model matrix is degenerate: |det| = 0 is below 1e-13, too small to invert");
     t.scale = {1, 1, 1};
     t.translation = {std::nan(""), 0, 0};
-    EXPECT_EQ(check_model_matrix(model_matrix(t)).value_or(""), "the model matrix has a non-finite entry");
+    EXPECT_EQ(error_message(check_model_matrix(model_matrix(t))), "the model matrix has a non-finite entry");
 
     Scene scene;
     scene.transform.scale = {1e-5, 1, 1};
-    EXPECT_EQ(validate(scene).value_or(""),
+    EXPECT_EQ(error_message(validate(scene)),
               "view.model.scale: component [0] must be a number in [0.0001, 10000], got 1e-05");
     scene.transform.scale = {1e-4, 1e-4, 1e-4};
-    EXPECT_FALSE(validate(scene));
+    EXPECT_TRUE(validate(scene).ok());
 }
 
 TEST(Domain, ShininessAndLightBounds) {
     Scene scene;
     scene.material.shininess = static_cast<float>(kMaxShininess);
-    EXPECT_FALSE(validate(scene));
+    EXPECT_TRUE(validate(scene).ok());
     scene.material.shininess = 2e5f;
-    EXPECT_EQ(validate(scene).value_or(""), "material.shininess: must be a number in [0, 100000], got 200000");
+    EXPECT_EQ(error_message(validate(scene)), "material.shininess: must be a number in [0, 100000], got 200000");
     scene = Scene{};
     scene.lights[0].direction = {1e-31f, -9e-31f, 0.0f};
-    EXPECT_EQ(validate(scene).value_or(""),
+    EXPECT_EQ(error_message(validate(scene)),
               "light.direction: must be a non-zero direction (a component larger than 1e-30 in size)");
     scene.lights[0].direction = {2e-30f, 0.0f, 0.0f};
-    EXPECT_FALSE(validate(scene));
+    EXPECT_TRUE(validate(scene).ok());
     scene.lights[0].direction = {9e29f, -9e29f, 0.0f};  // 1e30f rounds above 1e30
-    EXPECT_FALSE(validate(scene));
+    EXPECT_TRUE(validate(scene).ok());
 }
 
 }  // namespace
