@@ -173,8 +173,8 @@ Status load_bench_scene(const BenchOptions& options, BenchSetup& setup) {
     if (!options.preset.empty()) {
         ShotSettings shot;
         PresetResult loaded = load_scene_file(options.preset, Scene{}, &shot);
-        if (auto* error = std::get_if<PresetError>(&loaded)) return Error{error->message};
-        setup.scene = std::get<Preset>(loaded).scene;
+        if (!loaded.ok()) return loaded.error();
+        setup.scene = loaded.value().scene;
         // A screenshot's own size, unless --size was given (a default never overrides the file).
         if (!options.size_given && shot.width > 0 && shot.height > 0) {
             std::tie(setup.width, setup.height) = std::pair{shot.width, shot.height};

@@ -48,8 +48,8 @@ Result<EditorStart> read_start(const EditOptions& options) {
     start.file = options.preset.empty() ? library_dir() / "default.json"
                                         : std::filesystem::path(options.preset);
     PresetResult result = load_scene_file(start.file);
-    if (auto* error = std::get_if<PresetError>(&result)) return Error{error->message};
-    const Preset& preset = std::get<Preset>(result);
+    if (!result.ok()) return result.error();
+    const Preset& preset = result.value();
     start.scene = preset.scene;
     start.open_file = {preset.name, preset.sections};
     // The mode last used, unless the file says which it wants.

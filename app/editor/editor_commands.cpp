@@ -94,14 +94,14 @@ void EditorSession::poll_obj_load() {
 }
 
 void EditorSession::show_obj(const std::filesystem::path& path, ObjLoadResult obj) {
-    if (!obj.mesh) {
-        editor_.failed(obj.error);  // the preview keeps what it showed
+    if (!obj.mesh.ok()) {
+        editor_.failed(obj.mesh.error().message);  // the preview keeps what it showed
         return;
     }
     std::error_code time_ec;
     const auto stamp = std::filesystem::last_write_time(path, time_ec);
     obj_mesh_ = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
-                           std::move(*obj.mesh)};
+                           std::move(obj.mesh).value()};
     editor_.obj_shown(path);
     editor_.info("showing " + path.string() +
                  (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
@@ -145,10 +145,10 @@ void EditorSession::clear_obj() {
 // place already; an opened file is saved in place unless it is a built-in preset or a PNG.
 void EditorSession::open_preset(const std::filesystem::path& path, bool reload) {
     PresetResult result = load_scene_file(path, editor_.scene());
-    if (auto* error = std::get_if<PresetError>(&result)) {
-        editor_.failed(error->message);
+    if (!result.ok()) {
+        editor_.failed(result.error().message);
     } else {
-        const Preset& preset = std::get<Preset>(result);
+        const Preset& preset = result.value();
         open_file_ = {preset.name, preset.sections};
         editor_.loaded(preset.scene, path, reload || can_save_in_place(path));
         if (reload) editor_.info("reloaded " + path.string());
@@ -161,7 +161,7 @@ void EditorSession::answer_recovery(ui::RecoveryChoice choice) {
         std::optional<Scene> on_disk;
         if (pending_recovery_->file) {
             PresetResult result = load_scene_file(*pending_recovery_->file);
-            if (auto* preset = std::get_if<Preset>(&result)) on_disk = preset->scene;
+            if (result.ok()) on_disk = result.value().scene;
         }
         open_file_ = pending_recovery_->open_file;
         editor_.recovered(pending_recovery_->scene, pending_recovery_->file,

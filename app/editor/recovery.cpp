@@ -47,7 +47,7 @@ Result<std::string> recovery_text(const Recovery& recovery) {
     preset.scene = recovery.scene;
     preset.sections = PresetSections{};  // every block: the exact scene
     auto serialized = serialize_preset(preset);
-    if (auto* error = std::get_if<SaveError>(&serialized)) return Error{error->message};
+    if (!serialized.ok()) return Error{serialized.error().message};
     const nlohmann::json json{{"format", kFormat},
                               {"version", kVersion},
                               {"time", recovery.time},
@@ -57,7 +57,7 @@ Result<std::string> recovery_text(const Recovery& recovery) {
                               {"name", recovery.open_file.name},
                               {"sections",
                                {{"light", recovery.open_file.sections.light}, {"view", recovery.open_file.sections.view}}},
-                              {"preset", std::get<std::string>(serialized)}};
+                              {"preset", serialized.value()}};
     return json.dump(1) + "\n";
 }
 
@@ -78,8 +78,8 @@ Result<Recovery> parse_recovery(const std::string& text, const std::string& labe
         recovery.open_file.sections.light = json.at("sections").at("light").get<bool>();
         recovery.open_file.sections.view = json.at("sections").at("view").get<bool>();
         PresetResult preset = parse_preset(json.at("preset").get<std::string>(), label + " (preset)");
-        if (auto* error = std::get_if<PresetError>(&preset)) return Error{error->message};
-        recovery.scene = std::get<Preset>(preset).scene;
+        if (!preset.ok()) return preset.error();
+        recovery.scene = preset.value().scene;
         return recovery;
     } catch (const nlohmann::json::exception& e) {
         return Error{label + ": damaged recovery file: " + e.what()};

@@ -23,7 +23,7 @@ bool Thumbnails::render_missing(std::vector<ui::PresetEntry>& entries, gl::Phong
         }
         Scene scene;
         PresetResult result = load_preset(entry.path);
-        if (auto* preset = std::get_if<Preset>(&result)) scene = preset->scene;
+        if (result.ok()) scene = result.value().scene;
         scene.shape = Shape::Sphere;
         scene.camera = Camera{};
         auto target = std::make_unique<gl::OffscreenTarget>(kSize, kSize);

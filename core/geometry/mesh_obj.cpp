@@ -29,6 +29,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -669,6 +670,39 @@ public:
     explicit EarClipper(std::span<const Point2> points) : p_(points), n_(points.size()) {}
 
     bool run(std::vector<Triple>& out) {
+        link_corners();
+        build_tree();
+        // Bound on the work (ear tests and tree nodes and corners looked at): far above what
+        // simple polygons need (tens per corner), low enough that a tangle of 100,000 corners
+        // ends in about a second.
+        const double log_n = std::log2(double(n_) + 2.0);
+        const std::uint64_t budget = std::uint64_t(64.0 * double(n_) * log_n) + 100'000;
+        removed_.assign(n_, 0);
+        queued_.assign(n_, 0);
+        touched_.assign(n_, 0);
+        remaining_ = n_;
+        while (remaining_ > 3) {
+            if (work_ > budget) return fan_rest(alive_, out);
+            if (left_in_round_ == 0 && !start_round()) return fan_rest(alive_, out);
+            const std::uint32_t v = queue_.front();
+            queue_.pop_front();
+            --left_in_round_;
+            queued_[v] = 0;
+            if (removed_[v]) continue;
+            if (touched_[v] == round_) {
+                enqueue(v);  // a neighbour was cut in this round: next round
+                continue;
+            }
+            ++work_;
+            if (is_ear(v, relaxed_)) cut_ear(v, out);
+        }
+        out.push_back({prev_[alive_], alive_, next_[alive_]});
+        return true;
+    }
+
+private:
+    // The polygon as a ring of corners, and which of them are reflex.
+    void link_corners() {
         next_.resize(n_);
         prev_.resize(n_);
         reflex_.assign(n_, 0);
@@ -682,84 +716,59 @@ public:
                 ++reflex_alive_;
             }
         }
-        build_tree();
-        // Bound on the work (ear tests and tree nodes and corners looked at): far above what
-        // simple polygons need (tens per corner), low enough that a tangle of 100,000 corners
-        // ends in about a second.
-        const double log_n = std::log2(double(n_) + 2.0);
-        const std::uint64_t budget = std::uint64_t(64.0 * double(n_) * log_n) + 100'000;
+    }
 
-        std::vector<std::uint8_t> removed(n_, 0), queued(n_, 0);
-        std::vector<std::uint32_t> touched(n_, 0);  // the round in which a neighbour was cut
-        std::deque<std::uint32_t> queue;
-        const auto enqueue = [&](std::uint32_t v) {
-            if (!queued[v]) {
-                queued[v] = 1;
-                queue.push_back(v);
-            }
-        };
-        std::size_t remaining = n_;
-        std::uint32_t alive = 0;  // a corner still in the polygon
-        std::uint32_t round = 1;
-        std::size_t left_in_round = 0;
-        std::size_t cut_since_refill = 0;
-        bool relaxed = false;
-        while (remaining > 3) {
-            if (work_ > budget) return fan_rest(alive, out);
-            if (left_in_round == 0) {
-                if (queue.empty()) {
-                    // Every corner again; after a round that cut nothing, relaxed; then give up.
-                    if (round > 1 && cut_since_refill == 0) {
-                        if (relaxed) return fan_rest(alive, out);
-                        relaxed = true;
-                    }
-                    cut_since_refill = 0;
-                    std::uint32_t v = alive;
-                    do {
-                        enqueue(v);
-                        v = next_[v];
-                    } while (v != alive);
-                }
-                ++round;
-                left_in_round = queue.size();
-            }
-            const std::uint32_t v = queue.front();
-            queue.pop_front();
-            --left_in_round;
-            queued[v] = 0;
-            if (removed[v]) continue;
-            if (touched[v] == round) {
-                enqueue(v);  // a neighbour was cut in this round: next round
-                continue;
-            }
-            ++work_;
-            if (!is_ear(v, relaxed)) continue;
-            const std::uint32_t a = prev_[v];
-            const std::uint32_t c = next_[v];
-            out.push_back({a, v, c});
-            next_[a] = c;
-            prev_[c] = a;
-            removed[v] = 1;
-            if (reflex_[v]) {
-                reflex_[v] = 0;
-                --reflex_alive_;
-            }
-            update(a);
-            update(c);
-            --remaining;
-            ++cut_since_refill;
-            relaxed = false;
-            alive = c;
-            touched[a] = touched[c] = round;
-            enqueue(a);
-            enqueue(c);
-            if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
+    void enqueue(std::uint32_t v) {
+        if (!queued_[v]) {
+            queued_[v] = 1;
+            queue_.push_back(v);
         }
-        out.push_back({prev_[alive], alive, next_[alive]});
+    }
+
+    // The next round: what is queued, or, when nothing is, every corner again (relaxed after a
+    // round that cut nothing). False when a relaxed round cut nothing either: give up.
+    bool start_round() {
+        if (queue_.empty()) {
+            if (round_ > 1 && cut_since_refill_ == 0) {
+                if (relaxed_) return false;
+                relaxed_ = true;
+            }
+            cut_since_refill_ = 0;
+            std::uint32_t v = alive_;
+            do {
+                enqueue(v);
+                v = next_[v];
+            } while (v != alive_);
+        }
+        ++round_;
+        left_in_round_ = queue_.size();
         return true;
     }
 
-private:
+    // Cuts the ear at `v`: its triangle out, its neighbours joined and queued for the next round.
+    void cut_ear(std::uint32_t v, std::vector<Triple>& out) {
+        const std::uint32_t a = prev_[v];
+        const std::uint32_t c = next_[v];
+        out.push_back({a, v, c});
+        next_[a] = c;
+        prev_[c] = a;
+        removed_[v] = 1;
+        if (reflex_[v]) {
+            reflex_[v] = 0;
+            --reflex_alive_;
+        }
+        update(a);
+        update(c);
+        --remaining_;
+        ++cut_since_refill_;
+        relaxed_ = false;
+        alive_ = c;
+        touched_[a] = touched_[c] = round_;
+        enqueue(a);
+        enqueue(c);
+        if (reflex_alive_ * 2 < reflex_in_tree_ && reflex_in_tree_ > 64) build_tree();
+    }
+
     struct Node {
         Point2 lo, hi;                   // bounding box of its corners
         std::uint32_t begin = 0, end = 0;  // its corners: items_[begin, end)
@@ -884,6 +893,17 @@ private:
     std::uint64_t work_ = 0;
     std::vector<std::uint32_t> items_;  // the reflex corners when the tree was built
     std::vector<Node> nodes_;           // nodes_[0]: the root
+    // The rounds: the corners to try, in order; per corner whether it is cut, whether it is
+    // queued, and the round in which a neighbour of it was last cut.
+    std::vector<std::uint8_t> removed_, queued_;
+    std::vector<std::uint32_t> touched_;
+    std::deque<std::uint32_t> queue_;
+    std::size_t remaining_ = 0;       // corners still in the polygon
+    std::uint32_t alive_ = 0;         // one of them
+    std::uint32_t round_ = 1;
+    std::size_t left_in_round_ = 0;   // queued corners of this round still to try
+    std::size_t cut_since_refill_ = 0;
+    bool relaxed_ = false;            // corners on an edge, and ears of no area, pass
 };
 
 // The triangles of one face of `corners` (positions p), as corner numbers wound as the face is:
@@ -1058,6 +1078,153 @@ std::optional<std::pair<glm::dvec3, double>> unit_sphere_placement(const std::ve
     return std::pair{centre, 1.0 / radius};
 }
 
+// One load of a file: its steps, each failing with a message that names the file (and the line,
+// where there is one); the warnings they give, in order.
+class ObjLoad {
+public:
+    ObjLoad(const fs::path& path, const ObjProgress& progress)
+        : path_(path), name_(path.string()), progress_(progress) {}
+
+    Result<Mesh> mesh(bool normalize_to_unit_sphere, std::size_t max_triangles) {
+        Result<ParsedObj> parsed = parse(max_triangles);
+        if (!parsed.ok()) return parsed.error();
+        ParsedObj& obj = parsed.value();
+        const Result<TriangleSet> set = triangles(obj);
+        if (!set.ok()) return set.error();
+        // Placement: centre of the bounding box of the used positions, radius 1.
+        glm::dvec3 centre{0.0};
+        double scale = 1.0;
+        if (normalize_to_unit_sphere) {
+            const auto placement = unit_sphere_placement(obj.positions, set->used);
+            if (!placement) {
+                return error("cannot scale to the unit sphere: the model has no extent");
+            }
+            std::tie(centre, scale) = *placement;
+        }
+        if (cancelled(kTriangulated)) return error("cancelled");
+        Result<Mesh> mesh = vertices(obj, *set, centre, scale);
+        if (mesh.ok() && cancelled(1.0)) return error("cancelled");
+        return mesh;
+    }
+
+    std::vector<std::string>& warnings() { return warnings_; }
+
+private:
+    Error error(const std::string& what, std::optional<std::size_t> line = {}) const {
+        return Error{located(line, what)};
+    }
+    std::string located(std::optional<std::size_t> line, const std::string& what) const {
+        return line ? name_ + ":" + std::to_string(*line) + ": " + what : name_ + ": " + what;
+    }
+    // Tells `progress` how far the load has got; true when it cancels the load.
+    bool cancelled(double fraction) const { return progress_ && !progress_(fraction); }
+
+    // The file parsed, streamed through the one opening path: the first 60% of the progress.
+    Result<ParsedObj> parse(std::size_t max_triangles) {
+        InputFile file = InputFile::open(path_, kMaxObjFileBytes, "OBJ files");
+        if (!file.is_open()) return error(file.error());
+        ObjParser parser{path_, max_triangles};
+        ObjReader reader{file, progress_};
+        std::string_view text;
+        std::size_t number = 0;
+        while (reader.next(text)) {
+            if (!parser.line(text, ++number)) return error(parser.error(), parser.error_line());
+        }
+        if (reader.cancelled()) return error("cancelled");
+        if (!reader.error().empty()) return error(reader.error());
+        if (!parser.finish()) return error(parser.error(), parser.error_line());
+        warnings_ = std::move(parser.warnings());
+        ParsedObj& obj = parser.parsed();
+        if (obj.triangle_count == 0) return error("no faces");
+        if (cancelled(kParsed)) return error("cancelled");
+        if (obj.over_limit) {
+            return error("too many triangles: " + std::to_string(obj.triangle_count) +
+                         " (at most " + std::to_string(max_triangles) + ")");
+        }
+        return std::move(obj);
+    }
+
+    // Triangles, face normals, and the area-weighted sums of face normals per position index;
+    // the faces' corners are let go once they are triangles.
+    Result<TriangleSet> triangles(ParsedObj& obj) {
+        TriangleSet set = build_triangles(obj);
+        obj.corners = {};
+        obj.faces = {};
+        if (set.tangled > 0) {
+            warnings_.push_back(located(set.first_tangled,
+                                        tangled_warning(set.tangled, set.first_tangled_corners)));
+        }
+        const std::size_t zero_area = set.zero_area;
+        if (set.triangles.empty()) {
+            return error(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
+                                        : "no faces (all " + std::to_string(zero_area) +
+                                              " triangles have zero area)");
+        }
+        if (zero_area > 0) {
+            const std::string plural = zero_area == 1 ? "" : "s";
+            warnings_.push_back(located(std::nullopt, "dropped " + std::to_string(zero_area) +
+                                                          " zero-area triangle" + plural));
+        }
+        return set;
+    }
+
+    // Vertices, one per distinct (position index, texture coordinate index, normal), each
+    // position moved by -centre and scaled by `scale`: the last 25% of the progress.
+    Result<Mesh> vertices(const ParsedObj& obj, const TriangleSet& set, const glm::dvec3& centre,
+                          double scale) {
+        const std::vector<Triangle>& triangles = set.triangles;
+        const std::size_t report_every = std::max<std::size_t>(triangles.size() / 25, 4096);
+        const auto fraction = [&](std::size_t count) {
+            return kTriangulated + (1.0 - kTriangulated) * double(count) / double(triangles.size());
+        };
+        std::size_t done = 0;
+        Mesh mesh;
+        mesh.indices.reserve(triangles.size() * 3);
+        std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
+        vertex_of.reserve(std::min(triangles.size() * 3, obj.positions.size() * 2 + 16));
+        for (const Triangle& t : triangles) {
+            if (++done % report_every == 0 && cancelled(fraction(done))) return error("cancelled");
+            const glm::dvec3 fallback = unit(t.face).value_or(glm::dvec3{0.0, 0.0, 1.0});
+            for (const Corner& c : t.corners) {
+                const glm::vec3 nf = corner_normal(obj, set, c, fallback);
+                const VertexKey key{c.position, c.texcoord, float_bits(nf.x), float_bits(nf.y),
+                                    float_bits(nf.z)};
+                const auto [it, inserted] =
+                    vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
+                if (inserted) {
+                    const glm::dvec3 at{obj.positions[std::size_t(c.position)]};
+                    const glm::dvec3 p = (at - centre) * scale;
+                    const glm::vec2 uv =
+                        c.texcoord >= 0 ? obj.texcoords[std::size_t(c.texcoord)] : glm::vec2{0.0f};
+                    mesh.vertices.push_back(Vertex{
+                        glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
+                                  static_cast<float>(p.z)},
+                        nf, uv});
+                }
+                mesh.indices.push_back(it->second);
+            }
+        }
+        return mesh;
+    }
+
+    // A corner's normal: the file's, or the smooth one of its position; `fallback` (its
+    // triangle's) when that is zero or not finite.
+    static glm::vec3 corner_normal(const ParsedObj& obj, const TriangleSet& set, const Corner& c,
+                                   const glm::dvec3& fallback) {
+        const std::optional<glm::dvec3> n =
+            c.normal >= 0 ? unit(glm::dvec3{obj.normals[static_cast<std::size_t>(c.normal)]})
+                          : unit(set.smooth[static_cast<std::size_t>(c.position)]);
+        const glm::dvec3 normal = n.value_or(fallback);
+        return glm::vec3{static_cast<float>(normal.x), static_cast<float>(normal.y),
+                         static_cast<float>(normal.z)};
+    }
+
+    const fs::path& path_;
+    std::string name_;
+    const ObjProgress& progress_;
+    std::vector<std::string> warnings_;
+};
+
 }  // namespace
 
 
@@ -1067,122 +1234,9 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere) {
 
 ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
                        std::size_t max_triangles, const ObjProgress& progress) {
-    ObjLoadResult result;
-    const std::string name = path.string();
-    const auto located = [&name](std::optional<std::size_t> line, const std::string& what) {
-        return line ? name + ":" + std::to_string(*line) + ": " + what : name + ": " + what;
-    };
-    const auto fail = [&](const std::string& what, std::optional<std::size_t> line = {}) {
-        result.error = located(line, what);
-        result.mesh.reset();
-        return result;
-    };
-
-    // Parse, streaming the file through the one opening path.
-    InputFile file = InputFile::open(path, kMaxObjFileBytes, "OBJ files");
-    if (!file.is_open()) return fail(file.error());
-    ObjParser parser{path, max_triangles};
-    {
-        ObjReader reader{file, progress};
-        std::string_view text;
-        std::size_t number = 0;
-        while (reader.next(text)) {
-            if (!parser.line(text, ++number)) return fail(parser.error(), parser.error_line());
-        }
-        if (reader.cancelled()) return fail("cancelled");
-        if (!reader.error().empty()) return fail(reader.error());
-    }
-    if (!parser.finish()) return fail(parser.error(), parser.error_line());
-    result.warnings = std::move(parser.warnings());
-    ParsedObj& obj = parser.parsed();
-    if (obj.triangle_count == 0) return fail("no faces");
-    if (progress && !progress(kParsed)) return fail("cancelled");
-    if (obj.over_limit) {
-        return fail("too many triangles: " + std::to_string(obj.triangle_count) + " (at most " +
-                    std::to_string(max_triangles) + ")");
-    }
-
-    // Triangles, face normals, and the area-weighted sums of face normals per position index.
-    const std::vector<glm::vec3>& positions = obj.positions;
-    const std::size_t position_count = positions.size();
-    const auto position = [&positions](int index) {
-        return glm::dvec3{positions[std::size_t(index)]};
-    };
-    TriangleSet set = build_triangles(obj);
-    std::vector<Triangle>& triangles = set.triangles;
-    const std::vector<glm::dvec3>& smooth = set.smooth;
-    const std::vector<bool>& used = set.used;
-    const std::size_t zero_area = set.zero_area, tangled = set.tangled;
-    const std::size_t first_tangled = set.first_tangled, first_tangled_corners = set.first_tangled_corners;
-    obj.corners = {};
-    obj.faces = {};
-    if (tangled > 0) result.warnings.push_back(located(first_tangled, tangled_warning(tangled, first_tangled_corners)));
-    if (triangles.empty()) {
-        return fail(zero_area == 1 ? std::string{"no faces (the only triangle has zero area)"}
-                                   : "no faces (all " + std::to_string(zero_area) +
-                                         " triangles have zero area)");
-    }
-    if (zero_area > 0) {
-        result.warnings.push_back(located(
-            std::nullopt, "dropped " + std::to_string(zero_area) + " zero-area triangle" +
-                              (zero_area == 1 ? "" : "s")));
-    }
-
-    // Placement: centre of the bounding box of the used positions, radius 1.
-    glm::dvec3 centre{0.0};
-    double scale = 1.0;
-    if (normalize_to_unit_sphere) {
-        const auto placement = unit_sphere_placement(positions, used);
-        if (!placement) return fail("cannot scale to the unit sphere: the model has no extent");
-        std::tie(centre, scale) = *placement;
-    }
-
-    if (progress && !progress(kTriangulated)) return fail("cancelled");
-
-    // Vertices, one per distinct (position index, texture coordinate index, normal).
-    const std::size_t report_every = std::max<std::size_t>(triangles.size() / 25, 4096);
-    std::size_t done = 0;
-    Mesh mesh;
-    mesh.indices.reserve(triangles.size() * 3);
-    std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
-    vertex_of.reserve(std::min(triangles.size() * 3, position_count * 2 + 16));
-    for (const Triangle& t : triangles) {
-        if (progress && ++done % report_every == 0 &&
-            !progress(kTriangulated + (1.0 - kTriangulated) * double(done) / double(triangles.size()))) {
-            return fail("cancelled");
-        }
-        const std::optional<glm::dvec3> face_normal = unit(t.face);
-        const glm::dvec3 fallback = face_normal.value_or(glm::dvec3{0.0, 0.0, 1.0});
-        for (const Corner& c : t.corners) {
-            std::optional<glm::dvec3> n;
-            if (c.normal >= 0) {
-                n = unit(glm::dvec3{obj.normals[static_cast<std::size_t>(c.normal)]});
-            } else {
-                n = unit(smooth[static_cast<std::size_t>(c.position)]);
-            }
-            const glm::dvec3 normal = n.value_or(fallback);
-            const glm::vec3 nf{static_cast<float>(normal.x), static_cast<float>(normal.y),
-                               static_cast<float>(normal.z)};
-            const VertexKey key{c.position, c.texcoord, float_bits(nf.x), float_bits(nf.y),
-                                float_bits(nf.z)};
-            const auto [it, inserted] =
-                vertex_of.try_emplace(key, static_cast<std::uint32_t>(mesh.vertices.size()));
-            if (inserted) {
-                const glm::dvec3 p = (position(c.position) - centre) * scale;
-                const glm::vec2 uv =
-                    c.texcoord >= 0 ? obj.texcoords[std::size_t(c.texcoord)] : glm::vec2{0.0f};
-                mesh.vertices.push_back(Vertex{
-                    glm::vec3{static_cast<float>(p.x), static_cast<float>(p.y),
-                              static_cast<float>(p.z)},
-                    nf, uv});
-            }
-            mesh.indices.push_back(it->second);
-        }
-    }
-
-    if (progress && !progress(1.0)) return fail("cancelled");
-    result.mesh = std::move(mesh);
-    return result;
+    ObjLoad load{path, progress};
+    Result<Mesh> mesh = load.mesh(normalize_to_unit_sphere, max_triangles);
+    return ObjLoadResult{std::move(mesh), std::move(load.warnings())};
 }
 
 // =============================================================================================

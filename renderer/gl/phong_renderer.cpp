@@ -256,8 +256,8 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
 
     const glm::dmat4 model = model_matrix(scene.transform);
     // Refused before anything is inverted or uploaded (a degenerate matrix has no normal matrix).
-    if (auto problem = check_model_matrix(model))
-        throw std::invalid_argument("PhongRenderer: " + *problem);
+    const Status drawable = check_model_matrix(model);
+    if (!drawable.ok()) throw std::invalid_argument("PhongRenderer: " + drawable.error().message);
 
     // Every piece of state this draw relies on, set here (the UI may have changed any of it).
     // Where this draw goes: the target, or the RGBA16F buffer, or multisampled buffers of
