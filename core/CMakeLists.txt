@@ -2,7 +2,7 @@
 #   scene/     the scene, its parameter table and validation, the camera
 #   geometry/  meshes: the built-in shapes, the teapot, OBJ files
 #   imaging/   images: PNG files, texture files, comparison and difference images
-#   support/   files (atomic writes, bounded reads), UTF-8, process memory
+#   support/   files (atomic writes, bounded reads), UTF-8, number text, Result, process memory
 add_library(phonglab_core STATIC
   scene/scene.cpp
   scene/params.cpp
@@ -17,6 +17,7 @@ add_library(phonglab_core STATIC
   support/atomic_file.cpp
   support/file_read.cpp
   support/utf8.cpp
+  support/number_text.cpp
   support/process_memory.cpp
 )
 target_include_directories(phonglab_core PUBLIC ${PROJECT_SOURCE_DIR})

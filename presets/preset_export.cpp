@@ -3,6 +3,7 @@
 #include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
 #include "core/support/file_read.hpp"
+#include "core/support/number_text.hpp"
 #include "core/scene/params.hpp"
 #include "core/support/utf8.hpp"
 
@@ -20,11 +21,7 @@ namespace phonglab {
 namespace {
 
 // Shortest text that reads back as the same float.
-std::string number(float value) {
-    char buffer[32];
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return ec == std::errc{} ? std::string(buffer, end) : std::string("0");
-}
+std::string number(float value) { return shortest_decimal(value); }
 
 std::string triple(const glm::vec3& c, const char* separator = " ") {
     return number(c.x) + separator + number(c.y) + separator + number(c.z);

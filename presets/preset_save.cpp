@@ -3,6 +3,7 @@
 #include "presets/preset_detail.hpp"
 #include "presets/preset_io.hpp"
 #include "core/support/atomic_file.hpp"
+#include "core/support/number_text.hpp"
 #include "core/support/utf8.hpp"
 #include "core/scene/params.hpp"
 
@@ -73,9 +74,7 @@ namespace {
 // The shortest decimal that reads back as the same value (std::to_chars without a precision).
 template <class T>
 std::string shortest(T value) {
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
+    return shortest_decimal(value);
 }
 
 template <class V>

@@ -59,6 +59,7 @@ phonglab_add_test(test_core
     core/imaging/test_image_diff.cpp
     core/support/test_file_safety.cpp
     core/support/test_result.cpp
+    core/support/test_text.cpp
     renderer/reference/test_phong_reference.cpp
     renderer/reference/test_stability.cpp
     renderer/reference/test_reference_renderer.cpp

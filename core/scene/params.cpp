@@ -2,6 +2,7 @@
 
 #include "core/scene/camera.hpp"
 #include "core/geometry/mesh.hpp"
+#include "core/support/number_text.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -62,19 +63,7 @@ static_assert(fits_in_float(kTable) && fits_in_float(kLightTable), "a range end 
 // message shows exactly why a value fails.
 template <class T>
 std::string format_exact(T value) {
-    if (std::isfinite(value) && value == std::floor(value) && std::abs(value) < T(1e15)) {
-        return std::to_string(static_cast<long long>(value));
-    }
-    char buffer[64];
-    std::string text;
-    for (int digits = 1; digits <= std::numeric_limits<T>::max_digits10; ++digits) {
-        const auto printed = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, digits);
-        text.assign(buffer, printed.ptr);
-        T back{};
-        const auto read = std::from_chars(text.data(), text.data() + text.size(), back);
-        if (read.ec == std::errc{} && back == value) break;
-    }
-    return text;
+    return exact_decimal(value);
 }
 
 // Fields of the model stored as float (colours, the direction, shininess, the background, and

@@ -1,7 +1,10 @@
-// UTF-8 helpers shared by the file-name code (presets) and the atomic writer.
+// UTF-8 helpers: cutting, making printable, encoding a code point, Latin-1 to UTF-8 and the
+// width of a text in code points. Shared by the file-name code (presets), the atomic writer,
+// the JSON reader, the PNG reader and the bench tables.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -20,5 +23,17 @@ inline std::string_view cut_utf8(std::string_view text, std::size_t max) {
 // break the line; more than `max` bytes of input are cut (between characters) and end in
 // "... (N bytes)". Valid UTF-8 text (accents, CJK) is kept as it is.
 std::string printable_field(std::string_view text, std::size_t max = 60);
+
+// Appends the UTF-8 encoding of the code point `code` (1 to 4 bytes). A surrogate or a value
+// over 0x10FFFF is encoded as it is, as the 3- or 4-byte pattern gives it: callers pass valid
+// code points.
+void append_utf8(std::string& out, std::uint32_t code);
+
+// Latin-1 (ISO 8859-1) bytes as UTF-8: ASCII as it is, 0x80-0xFF as two bytes each.
+std::string latin1_to_utf8(std::string_view latin1);
+
+// The number of code points of UTF-8 text: the bytes that are not continuation bytes
+// (10xxxxxx), so an invalid byte counts as one.
+std::size_t utf8_width(std::string_view text);
 
 }  // namespace phonglab
