@@ -1,8 +1,10 @@
 // 8-bit RGBA images in top-down row order (row 0 is the top of the picture).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,5 +38,18 @@ private:
         return std::size_t(w) * std::size_t(h) * 4;
     }
 };
+
+// Reverses the order of the rows of a `width` x `height` RGBA buffer (width * height * 4 bytes)
+// in place: top-row-first (Image's order) becomes bottom-up (GL's: row 0 at the bottom of the
+// picture), and back.
+inline void flip_rows(std::span<std::uint8_t> pixels, int width, int height) {
+    const std::size_t row = static_cast<std::size_t>(width) * 4;
+    for (int top = 0, bottom = height - 1; top < bottom; ++top, --bottom) {
+        const auto first = pixels.begin() + static_cast<std::ptrdiff_t>(std::size_t(top) * row);
+        std::swap_ranges(first, first + static_cast<std::ptrdiff_t>(row),
+                         pixels.begin() + static_cast<std::ptrdiff_t>(std::size_t(bottom) * row));
+    }
+}
+inline void flip_rows(Image& image) { flip_rows(image.pixels, image.width, image.height); }
 
 }  // namespace phonglab

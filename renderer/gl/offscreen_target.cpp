@@ -82,13 +82,7 @@ Image OffscreenTarget::read_pixels() const {
     glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     check_errors("OffscreenTarget::read_pixels");
-    // GL row 0 is the bottom of the picture; Image row 0 is the top.
-    const std::size_t row = static_cast<std::size_t>(width_) * 4;
-    for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
-        std::swap_ranges(image.pixels.begin() + static_cast<std::ptrdiff_t>(top * row),
-                         image.pixels.begin() + static_cast<std::ptrdiff_t>((top + 1) * row),
-                         image.pixels.begin() + static_cast<std::ptrdiff_t>(bottom * row));
-    }
+    flip_rows(image);  // GL row 0 is the bottom of the picture; Image row 0 is the top.
     return image;
 }
 
