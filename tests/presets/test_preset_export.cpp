@@ -1,6 +1,7 @@
 // Export to MTL, GLSL/C++ and three.js, and MTL import.
 #include "presets/preset_export.hpp"
 #include "tests/support/child_with_deadline.hpp"
+#include "tests/support/temp_dir.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
@@ -201,9 +202,9 @@ TEST(MtlEncoding, Utf16AndUtf32AreNamed) {
 class MtlFiles : public ::testing::Test {
 protected:
     void SetUp() override {
-        std::string tmpl = (std::filesystem::temp_directory_path() / "mtl-files-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
-        dir_ = tmpl;
+        const auto made = phonglab::testing::make_temp_dir(std::filesystem::temp_directory_path(), "mtl-files");
+        ASSERT_TRUE(made.ok()) << made.error().message;
+        dir_ = *made;
     }
     void TearDown() override {
         std::error_code ec;

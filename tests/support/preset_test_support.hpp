@@ -5,6 +5,7 @@
 
 #include "core/scene/scene.hpp"
 #include "core/scene/params.hpp"
+#include "tests/support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -131,9 +132,9 @@ inline std::string expect_parse_error(const std::string& text, const std::string
 class TempDir : public ::testing::Test {
 protected:
     void SetUp() override {
-        std::string tmpl = (fs::temp_directory_path() / "preset-io-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
-        dir_ = tmpl;
+        const auto made = phonglab::testing::make_temp_dir(fs::temp_directory_path(), "preset-io");
+        ASSERT_TRUE(made.ok()) << made.error().message;
+        dir_ = *made;
     }
     void TearDown() override {
         std::error_code ec;

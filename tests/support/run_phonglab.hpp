@@ -3,6 +3,8 @@
 // files. Shared by the command-line tests in tests/app/.
 #pragma once
 
+#include "tests/support/temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cerrno>
@@ -144,15 +146,9 @@ class CliTest : public ::testing::Test {
 protected:
     explicit CliTest(const char* prefix) : prefix_(prefix) {}
     void SetUp() override {
-        fs::path root = fs::temp_directory_path();
-        if (const char* dir = std::getenv("PHONGLAB_TEST_OUTPUT_DIR"); dir != nullptr && *dir != '\0') {
-            std::error_code ec;
-            fs::create_directories(dir, ec);
-            if (!ec) root = dir;
-        }
-        std::string tmpl = (root / (std::string(prefix_) + "-XXXXXX")).string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << "mkdtemp " << tmpl << ": " << std::strerror(errno);
-        root_ = tmpl;
+        const Result<fs::path> made = make_temp_dir(test_output_root(), prefix_);
+        ASSERT_TRUE(made.ok()) << made.error().message;
+        root_ = *made;
         work_ = root_ / "work";
         capture_ = root_ / "capture";
         fs::create_directory(work_);

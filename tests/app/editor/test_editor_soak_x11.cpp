@@ -21,6 +21,7 @@
 // Needs Xvfb (and xdotool, which the other X11 tests need too and this one uses to wait for the
 // server). Without them it skips, except under CI (CI=true), where it fails.
 #include "core/imaging/png_io.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/support/x11_child.hpp"
 
 #include <gtest/gtest.h>
@@ -203,10 +204,9 @@ TEST(EditorSoakX11, TwoThousandFramesOfRandomSliderChangesKeepMemoryFlatAndGlCle
                     "holds freed blocks); LeakSanitizer checks for leaks there";
 #endif
     REQUIRE_X11_TOOLS();
-    const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
-    fs::create_directories(base ? base : "/tmp");
-    std::string pattern = (fs::path(base ? base : "/tmp") / "editor-soak-XXXXXX").string();
-    const fs::path dir = mkdtemp(pattern.data());
+    const Result<fs::path> made = testing::make_temp_dir(testing::test_output_root(), "editor-soak");
+    ASSERT_TRUE(made.ok()) << made.error().message;
+    const fs::path dir = *made;
 
     // Xvfb on a display number no server holds, as EditorX11 starts it.
     Child xvfb;

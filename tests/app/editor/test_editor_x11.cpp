@@ -7,6 +7,7 @@
 // Needs Xvfb and xdotool (scripts/install-deps.sh installs them). Without them the tests skip
 // with a message, except under CI (CI=true), where they fail.
 #include "core/imaging/png_io.hpp"
+#include "tests/support/temp_dir.hpp"
 #include "tests/support/x11_child.hpp"
 
 #include <gtest/gtest.h>
@@ -41,10 +42,9 @@ class EditorX11 : public ::testing::Test {
 protected:
     void SetUp() override {
         REQUIRE_X11_TOOLS();
-        const char* base = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
-        fs::create_directories(base ? base : "/tmp");
-        std::string pattern = (fs::path(base ? base : "/tmp") / "editor-x11-XXXXXX").string();
-        dir_ = mkdtemp(pattern.data());
+        const Result<fs::path> made = testing::make_temp_dir(testing::test_output_root(), "editor-x11");
+        ASSERT_TRUE(made.ok()) << made.error().message;
+        dir_ = *made;
         // A display number no server holds (no lock file), different per process; if the
         // server still cannot start (a race with another test), try the next one.
         for (int attempt = 0; attempt < 20 && display_.empty(); ++attempt) {

@@ -5,6 +5,7 @@
 #include "core/support/file_read.hpp"
 #include "core/support/utf8.hpp"
 #include "tests/support/child_with_deadline.hpp"
+#include "tests/support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -50,9 +51,9 @@ std::vector<std::string> names_in(const fs::path& dir) {
 class FileSafety : public ::testing::Test {
 protected:
     void SetUp() override {
-        std::string tmpl = (fs::temp_directory_path() / "phonglab-file-safety-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(tmpl.data()), nullptr) << std::strerror(errno);
-        dir_ = tmpl;
+        const auto made = phonglab::testing::make_temp_dir(fs::temp_directory_path(), "phonglab-file-safety");
+        ASSERT_TRUE(made.ok()) << made.error().message;
+        dir_ = *made;
     }
     void TearDown() override {
         std::error_code ec;
