@@ -109,15 +109,19 @@ int run_diff(const DiffCommandOptions& options) {
         }
     }
 
-    Image a, b;
     PngText a_text, b_text;
-    try {
-        a = read_png(options.a, &a_text);
-        b = read_png(options.b, &b_text);
-    } catch (const PngError& error) {
-        std::cerr << "phonglab diff: " << error.what() << '\n';
+    Result<Image> read_a = read_png(options.a, &a_text);
+    if (!read_a) {
+        std::cerr << "phonglab diff: " << read_a.error().message << '\n';
         return 2;
     }
+    Result<Image> read_b = read_png(options.b, &b_text);
+    if (!read_b) {
+        std::cerr << "phonglab diff: " << read_b.error().message << '\n';
+        return 2;
+    }
+    const Image a = std::move(read_a).value();
+    const Image b = std::move(read_b).value();
     if (a.width != b.width || a.height != b.height) {
         std::cerr << "phonglab diff: " << options.a << " is " << size_text(a) << ", " << options.b
                   << " is " << size_text(b) << '\n';
@@ -141,10 +145,10 @@ int run_diff(const DiffCommandOptions& options) {
     const SettingsComparison settings = compare_settings(a_text, b_text);
 
     if (!options.output.empty()) {
-        try {
+        const Status written =
             write_png(options.output, heat_map(a, b, std::max(1, metrics.max_delta_any)));
-        } catch (const PngError& error) {
-            std::cerr << "phonglab diff: -o: " << error.what() << '\n';
+        if (!written) {
+            std::cerr << "phonglab diff: -o: " << written.error().message << '\n';
             return 2;
         }
     }

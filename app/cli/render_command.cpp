@@ -434,9 +434,9 @@ int run_render(const RenderOptions& options) {
             }
             const std::string key = p.texture.string();
             if (!p.texture.empty() && (!texture || texture_key != key)) {
-                ImageFileResult loaded = load_image_file(p.texture);
-                if (!loaded.image) throw UsageError{p.texture_origin + ": " + loaded.error};
-                texture = std::move(*loaded.image);
+                Result<Image> loaded = load_image_file(p.texture);
+                if (!loaded) throw UsageError{p.texture_origin + ": " + loaded.error().message};
+                texture = std::move(loaded).value();
                 texture_key = key;
             }
             if (!gl) {
@@ -461,14 +461,12 @@ int run_render(const RenderOptions& options) {
             }
             const Image image = renderer->render_image(p.scene, p.width, p.height, custom);
             const ShotSettings shot{p.width, p.height, p.obj, gl->info.renderer, gl->info.version};
-            write_png(job.output, image, shot_text(p.name, p.scene, shot));
+            const Status written = write_png(job.output, image, shot_text(p.name, p.scene, shot));
+            if (!written) throw UsageError{written.error().message};
             if (!batch) std::cout << job.output.string() << '\n';
         } catch (const UsageError& error) {
             failures.push_back(error.message);
             if (!batch) std::cerr << "phonglab render: " << error.message << '\n';
-        } catch (const PngError& error) {
-            failures.push_back(error.what());
-            if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
         } catch (const gl::GlError& error) {
             // A program that does not build, a framebuffer or texture GL refuses: this picture
             // fails (no file written), the context stays usable for the others.

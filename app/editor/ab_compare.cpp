@@ -72,7 +72,9 @@ void AbCompare::pin(const Scene& scene) {
 
 std::optional<std::string> AbCompare::load_picture(const std::filesystem::path& path) {
     try {
-        Image image = read_png(path);
+        Result<Image> read = read_png(path);
+        if (!read) return read.error().message;
+        Image image = std::move(read).value();
         upload(picture_texture_, image, true);
         picture_ = std::move(image);
         pinned_.reset();

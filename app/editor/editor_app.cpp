@@ -552,15 +552,15 @@ int run_editor(const EditOptions& options) {
                     texture_key = resolved;
                     renderer.set_diffuse_texture(nullptr, "");
                     if (!resolved.empty()) {
-                        const ImageFileResult loaded = load_image_file(resolved);
-                        if (loaded.image) {
+                        const Result<Image> loaded = load_image_file(resolved);
+                        if (loaded) {
                             try {
-                                renderer.set_diffuse_texture(&*loaded.image, resolved);
+                                renderer.set_diffuse_texture(&*loaded, resolved);
                             } catch (const gl::GlError& e) {
                                 editor.failed(e.what());
                             }
                         } else {
-                            editor.failed(loaded.error);
+                            editor.failed(loaded.error().message);
                         }
                     }
                     rendered_scene.reset();
@@ -642,7 +642,7 @@ int run_editor(const EditOptions& options) {
             if (window_shot) {
                 try {
                     refuse_inputs(*window_shot, true);
-                    write_png(*window_shot, read_window(fb_width, fb_height));
+                    if (Status s = write_png(*window_shot, read_window(fb_width, fb_height)); !s) throw PngError(s.error().message);
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
                 }
@@ -790,7 +790,7 @@ int run_editor(const EditOptions& options) {
                                                              : std::string(),
                                                 info.renderer, info.version};
                     refuse_inputs(commands.screenshot->path, true);
-                    write_png(commands.screenshot->path, shot, shot_text(name, editor.scene(), settings));
+                    if (Status s = write_png(commands.screenshot->path, shot, shot_text(name, editor.scene(), settings)); !s) throw PngError(s.error().message);
                     editor.info("screenshot " + commands.screenshot->path.string());
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
@@ -800,7 +800,7 @@ int run_editor(const EditOptions& options) {
                 try {
                     if (!ab.diff_image()) throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
                     refuse_inputs(*diff_shot, true);
-                    write_png(*diff_shot, *ab.diff_image());
+                    if (Status s = write_png(*diff_shot, *ab.diff_image()); !s) throw PngError(s.error().message);
                 } catch (const PngError& e) {
                     editor.failed(e.what());
                     std::cerr << "phonglab edit: " << e.what() << '\n';

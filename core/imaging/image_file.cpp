@@ -162,15 +162,12 @@ LeastFile least_file(const Bytes& file, std::uint64_t w, std::uint64_t h) {
 
 }  // namespace
 
-ImageFileResult load_image_file(const std::filesystem::path& path) {
-    ImageFileResult result;
+Result<Image> load_image_file(const std::filesystem::path& path) {
     // The path may come from a file (a preset's, or a screenshot's, material.diffuse_texture):
     // quoted printable, whole.
     const auto fail = [&](const std::string& what) {
         const std::string name = path.string();
-        result.error = printable_field(name, name.size()) + ": " + what;
-        result.image.reset();
-        return result;
+        return Error{printable_field(name, name.size()) + ": " + what};
     };
 
     const FileBytes file = read_texture_file(path);
@@ -219,8 +216,7 @@ ImageFileResult load_image_file(const std::filesystem::path& path) {
     const std::size_t bytes =
         static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
     image.pixels.assign(pixels.get(), pixels.get() + bytes);
-    result.image = std::move(image);
-    return result;
+    return image;
 }
 
 }  // namespace phonglab

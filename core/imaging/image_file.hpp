@@ -4,11 +4,10 @@
 #pragma once
 
 #include "core/imaging/image.hpp"
+#include "core/support/result.hpp"
 
 #include <cstddef>
 #include <filesystem>
-#include <optional>
-#include <string>
 
 namespace phonglab {
 
@@ -18,13 +17,8 @@ inline constexpr int kMaxImageFileSide = 8192;
 // before a byte of it is read.
 inline constexpr std::size_t kMaxImageFileBytes = std::size_t{512} << 20U;
 
-struct ImageFileResult {
-    std::optional<Image> image;  // set exactly when the file loaded
-    std::string error;           // empty on success; else "<path>: <what>", the path printable_field()ed
-};
-
 // Opens the file through InputFile (core/support/file_read.hpp), reads it whole and decodes it.
-// Errors, each "<path>: <what>":
+// Errors, each "<path>: <what>", the path printable_field()ed:
 //   "cannot open: <strerror>", "is a directory",
 //   "is a FIFO (named pipe), not a regular file" (and the like for devices and sockets: refused
 //   at once, without waiting for a writer or reading the device),
@@ -37,6 +31,6 @@ struct ImageFileResult {
 //   header claims more than a file of this size can hold in its format: uncompressed BMP and
 //   TGA pixels in full, RLE TGA at 128 pixels a packet, PNG at deflate's best ratio, a bound
 //   no valid JPEG or GIF goes under; before the picture is allocated).
-ImageFileResult load_image_file(const std::filesystem::path& path);
+Result<Image> load_image_file(const std::filesystem::path& path);
 
 }  // namespace phonglab

@@ -2,6 +2,7 @@
 
 #include "core/support/atomic_file.hpp"
 #include "core/support/file_read.hpp"
+#include "core/support/result.hpp"
 #include "core/support/utf8.hpp"
 
 #include <png.h>
@@ -291,8 +292,8 @@ bool decode_png_body(png_structp png, png_infop info, png_bytepp rows) {
 // C++ side.
 // ---------------------------------------------------------------------------------------------
 
-[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) {
-    throw PngError(path.string() + ": " + what);
+Error fail(const std::filesystem::path& path, const std::string& what) {
+    return Error{path.string() + ": " + what};
 }
 
 std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
@@ -325,21 +326,22 @@ struct ReadStructs {
 
 // Keywords: 1-79 printable ASCII characters, no leading, trailing or doubled spaces (the PNG
 // rules, restricted to ASCII so that the Latin-1 keyword reads back as the same UTF-8 string).
-void check_keyword(const std::filesystem::path& path, const std::string& keyword) {
+Status check_keyword(const std::filesystem::path& path, const std::string& keyword) {
     if (keyword.empty()) {
-        fail(path, "empty text keyword");
+        return fail(path, "empty text keyword");
     }
     if (keyword.size() > 79) {
-        fail(path, "text keyword longer than 79 characters: \"" + printable_field(keyword, 79) + "\"");
+        return fail(path, "text keyword longer than 79 characters: \"" + printable_field(keyword, 79) + "\"");
     }
     for (std::size_t i = 0; i < keyword.size(); ++i) {
         const auto c = static_cast<unsigned char>(keyword[i]);
         const bool bad_space = c == ' ' && (i == 0 || i + 1 == keyword.size() || keyword[i - 1] == ' ');
         if (c < 0x20 || c > 0x7e || bad_space) {
-            fail(path, "invalid text keyword \"" + printable_field(keyword, 79) +
-                           "\" (printable ASCII, no leading, trailing or repeated spaces)");
+            return fail(path, "invalid text keyword \"" + printable_field(keyword, 79) +
+                                  "\" (printable ASCII, no leading, trailing or repeated spaces)");
         }
     }
+    return {};
 }
 
 bool is_ascii(const std::string& s) {
@@ -351,49 +353,32 @@ bool is_ascii(const std::string& s) {
     return true;
 }
 
-std::string latin1_to_utf8(const char* s, std::size_t n) {
-    std::string out;
-    out.reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto c = static_cast<unsigned char>(s[i]);
-        if (c < 0x80) {
-            out.push_back(static_cast<char>(c));
-        } else {
-            out.push_back(static_cast<char>(0xc0 | (c >> 6)));
-            out.push_back(static_cast<char>(0x80 | (c & 0x3f)));
-        }
-    }
-    return out;
-}
-
-
-}  // namespace
-
-void write_png(const std::filesystem::path& path, const Image& image, const PngText& text) {
-    // Validate everything that can be checked before touching the file system.
+// What write_png() checks before it touches the file system: the image's size and pixels, the
+// text's keywords and values.
+Status check_png_input(const std::filesystem::path& path, const Image& image, const PngText& text) {
     if (image.width <= 0 || image.height <= 0) {
-        fail(path, "invalid image size " + std::to_string(image.width) + "x" +
-                       std::to_string(image.height));
+        return fail(path, "invalid image size " + std::to_string(image.width) + "x" +
+                              std::to_string(image.height));
     }
     const std::size_t expected =
         static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4;
     if (image.pixels.size() != expected) {
-        fail(path, "invalid image: " + std::to_string(image.width) + "x" +
-                       std::to_string(image.height) + " needs " + std::to_string(expected) +
-                       " bytes of RGBA pixels, has " + std::to_string(image.pixels.size()));
+        return fail(path, "invalid image: " + std::to_string(image.width) + "x" +
+                              std::to_string(image.height) + " needs " + std::to_string(expected) +
+                              " bytes of RGBA pixels, has " + std::to_string(image.pixels.size()));
     }
     for (const auto& [keyword, value] : text) {
-        check_keyword(path, keyword);
+        if (Status checked = check_keyword(path, keyword); !checked) return checked;
         if (value.find('\0') != std::string::npos) {
-            fail(path, "text for keyword \"" + printable_field(keyword, 79) + "\" contains a NUL character");
+            return fail(path, "text for keyword \"" + printable_field(keyword, 79) +
+                                  "\" contains a NUL character");
         }
     }
+    return {};
+}
 
-    // Prepare the libpng inputs: row pointers and text entries (pointing into `image`/`text`).
-    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
-    for (std::size_t y = 0; y < rows.size(); ++y) {
-        rows[y] = const_cast<png_bytep>(image.pixels.data() + y * image.width * 4);
-    }
+// libpng's text entries for `text` (pointing into it): tEXt for ASCII, iTXt (UTF-8) otherwise.
+std::vector<png_text> text_chunks(const PngText& text) {
     std::vector<png_text> chunks;
     chunks.reserve(text.size());
     for (const auto& [keyword, value] : text) {
@@ -411,19 +396,29 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngT
         }
         chunks.push_back(t);
     }
+    return chunks;
+}
 
-    // Encode.
+// The PNG file's bytes for a checked image and text.
+Result<std::vector<unsigned char>> encode(const std::filesystem::path& path, const Image& image,
+                                          const PngText& text) {
+    std::vector<png_bytep> rows(static_cast<std::size_t>(image.height));
+    for (std::size_t y = 0; y < rows.size(); ++y) {
+        rows[y] = const_cast<png_bytep>(image.pixels.data() + y * image.width * 4);
+    }
+    std::vector<png_text> chunks = text_chunks(text);
+
     std::vector<unsigned char> encoded;
     PngContext ctx;
     ctx.out = &encoded;
     WriteStructs ws;
     ws.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, on_png_error, on_png_warning);
     if (ws.png == nullptr) {
-        fail(path, "cannot create libpng write structure");
+        return fail(path, "cannot create libpng write structure");
     }
     ws.info = png_create_info_struct(ws.png);
     if (ws.info == nullptr) {
-        fail(path, "cannot create libpng info structure");
+        return fail(path, "cannot create libpng info structure");
     }
     png_set_write_fn(ws.png, &ctx, on_png_write, on_png_flush);
 
@@ -431,10 +426,21 @@ void write_png(const std::filesystem::path& path, const Image& image, const PngT
                        rows.data(), chunks.empty() ? nullptr : chunks.data(),
                        static_cast<int>(chunks.size())};
     if (!encode_png(ws.png, ws.info, &job)) {
-        fail(path, std::string("cannot encode PNG: ") + ctx.message);
+        return fail(path, std::string("cannot encode PNG: ") + ctx.message);
     }
-    const std::string_view bytes(reinterpret_cast<const char*>(encoded.data()), encoded.size());
-    if (auto failure = write_file_atomically(path, bytes)) fail(path, failure->describe());
+    return encoded;
+}
+
+}  // namespace
+
+Status write_png(const std::filesystem::path& path, const Image& image, const PngText& text) {
+    // Everything that can be checked is, before the file system is touched.
+    if (Status checked = check_png_input(path, image, text); !checked) return checked;
+    Result<std::vector<unsigned char>> encoded = encode(path, image, text);
+    if (!encoded) return encoded.error();
+    const std::string_view bytes(reinterpret_cast<const char*>(encoded->data()), encoded->size());
+    if (auto failure = write_file_atomically(path, bytes)) return fail(path, failure->describe());
+    return {};
 }
 
 std::uintmax_t min_png_file_bytes(std::uint32_t width, std::uint32_t height, unsigned bits_per_pixel) {
@@ -458,7 +464,7 @@ void collect_text(png_structp png, png_infop info, PngText* text, std::vector<st
         if (t.key == nullptr) {
             continue;
         }
-        const std::string keyword = latin1_to_utf8(t.key, std::strlen(t.key));
+        const std::string keyword = latin1_to_utf8(t.key);
         const bool itxt = t.compression == PNG_ITXT_COMPRESSION_NONE || t.compression == PNG_ITXT_COMPRESSION_zTXt;
         const std::size_t length = t.text == nullptr ? 0 : itxt ? t.itxt_length : t.text_length;
         if (length > kMaxPngTextBytes) {  // inflated to just under libpng's limit, over this one
@@ -471,51 +477,54 @@ void collect_text(png_structp png, png_infop info, PngText* text, std::vector<st
         if (text == nullptr) continue;
         std::string value;
         if (t.text != nullptr) {
-            value = itxt ? std::string(t.text, length) : latin1_to_utf8(t.text, length);
+            value = itxt ? std::string(t.text, length) : latin1_to_utf8(std::string_view(t.text, length));
         }
         text->insert_or_assign(keyword, std::move(value));  // a later chunk wins
     }
 }
 
-}  // namespace
-
-Image read_png(const std::filesystem::path& path, PngText* text, std::vector<std::string>* dropped_text) {
-    // A missing file and a folder keep the words these messages have always had; InputFile
-    // refuses the rest (FIFOs, devices, sizes) at once, without blocking.
+// Opens the file. A missing file and a folder keep the words these messages have always had;
+// InputFile refuses the rest (FIFOs, devices, sizes) at once, without blocking.
+Result<InputFile> open_png(const std::filesystem::path& path) {
     struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) fail(path, "cannot open: " + errno_text(errno));
-    if (S_ISDIR(st.st_mode)) fail(path, "is a directory");
+    if (::stat(path.c_str(), &st) != 0) return fail(path, "cannot open: " + errno_text(errno));
+    if (S_ISDIR(st.st_mode)) return fail(path, "is a directory");
     InputFile file = InputFile::open(path, kMaxPngFileBytes, "PNG files");
-    if (!file.is_open()) fail(path, file.error());
+    if (!file.is_open()) return fail(path, file.error());
+    return file;
+}
 
+// Reads and checks the 8-byte PNG signature.
+Status read_signature(const std::filesystem::path& path, InputFile& file) {
     png_byte signature[8] = {};
     std::size_t got = 0;
     while (got < sizeof signature) {
         const long long n = file.read(reinterpret_cast<char*>(signature) + got, sizeof signature - got);
-        if (n < 0) fail(path, file.error());
+        if (n < 0) return fail(path, file.error());
         if (n == 0) break;
         got += static_cast<std::size_t>(n);
     }
     if (got == 0) {
-        fail(path, "empty file, not a PNG file");
+        return fail(path, "empty file, not a PNG file");
     }
     if (png_sig_cmp(signature, 0, got) != 0) {
-        fail(path, "not a PNG file");
+        return fail(path, "not a PNG file");
     }
     if (got < sizeof signature) {
-        fail(path, "truncated or corrupt PNG: unexpected end of file");
+        return fail(path, "truncated or corrupt PNG: unexpected end of file");
     }
+    return {};
+}
 
-    PngContext ctx;
-    ctx.in = &file;
-    ReadStructs rs;
+// Creates libpng's read structures around `ctx`, with the limits on text chunks.
+Status start_reading(const std::filesystem::path& path, ReadStructs& rs, PngContext& ctx) {
     rs.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &ctx, on_png_error, on_png_warning);
     if (rs.png == nullptr) {
-        fail(path, "cannot create libpng read structure");
+        return fail(path, "cannot create libpng read structure");
     }
     rs.info = png_create_info_struct(rs.png);
     if (rs.info == nullptr) {
-        fail(path, "cannot create libpng info structure");
+        return fail(path, "cannot create libpng info structure");
     }
     ctx.info = rs.info;
     png_set_read_fn(rs.png, &ctx, on_png_read);
@@ -524,54 +533,87 @@ Image read_png(const std::filesystem::path& path, PngText* text, std::vector<std
     // and drops the chunk that brings it to 1, then skips the rest.
     png_set_chunk_malloc_max(rs.png, kMaxPngTextChunkBytes);
     png_set_chunk_cache_max(rs.png, kMaxPngTextChunks + 2);
+    return {};
+}
 
-    const auto corrupt = [&]() -> std::string {
-        if (ctx.io_failed) return file.error();
-        if (ctx.text_too_large) return ctx.message;
-        return "truncated or corrupt PNG: " + printable_field(ctx.message, 200);
-    };
-
-    ReadHeader header{};
-    if (!decode_png_header(rs.png, rs.info, &header)) {
-        fail(path, corrupt());
-    }
-    // Checked before anything is allocated (a 24-byte header can claim 2^31 x 2^31 pixels).
+// Checks the header's size, before anything is allocated (a 24-byte header can claim
+// 2^31 x 2^31 pixels), against the limits and against what the file can hold.
+Status check_header(const std::filesystem::path& path, const ReadHeader& header,
+                    std::uintmax_t file_size) {
     if (header.width == 0 || header.height == 0 || header.width > png_uint_32(kMaxPngSide) ||
         header.height > png_uint_32(kMaxPngSide)) {
-        fail(path, "unsupported image size " + std::to_string(header.width) + "x" +
-                       std::to_string(header.height) + " (phonglab reads PNGs of 1 to " +
-                       std::to_string(kMaxPngSide) + " pixels a side)");
+        return fail(path, "unsupported image size " + std::to_string(header.width) + "x" +
+                              std::to_string(header.height) + " (phonglab reads PNGs of 1 to " +
+                              std::to_string(kMaxPngSide) + " pixels a side)");
     }
     // And a file too small to hold the picture its header claims is not given its buffer
-    // (which resize() below would fill with zeros: 1 GiB for a forged 16384 x 16384 header).
-    const std::uintmax_t needed = min_png_file_bytes(header.width, header.height, header.file_bits_per_pixel);
-    if (file.size() < needed) {
-        fail(path, "truncated or corrupt PNG: the header claims " + std::to_string(header.width) + "x" +
-                       std::to_string(header.height) + " pixels, which take at least " + std::to_string(needed) +
-                       " bytes even at deflate's best ratio (1032:1), but the file is " +
-                       std::to_string(file.size()) + " bytes");
+    // (which read_pixels() would fill with zeros: 1 GiB for a forged 16384 x 16384 header).
+    const std::uintmax_t needed =
+        min_png_file_bytes(header.width, header.height, header.file_bits_per_pixel);
+    if (file_size < needed) {
+        return fail(path, "truncated or corrupt PNG: the header claims " + std::to_string(header.width) +
+                              "x" + std::to_string(header.height) + " pixels, which take at least " +
+                              std::to_string(needed) +
+                              " bytes even at deflate's best ratio (1032:1), but the file is " +
+                              std::to_string(file_size) + " bytes");
     }
     if (header.channels != 4 || header.bit_depth != 8 ||
         header.rowbytes != static_cast<png_size_t>(header.width) * 4) {
-        fail(path, "cannot convert PNG to 8-bit RGBA");
+        return fail(path, "cannot convert PNG to 8-bit RGBA");
     }
+    return {};
+}
 
+// The message for a decode that libpng stopped: a read error, a text chunk too large, or the
+// file's damage.
+std::string corrupt(const PngContext& ctx, const InputFile& file) {
+    if (ctx.io_failed) return file.error();
+    if (ctx.text_too_large) return ctx.message;
+    return "truncated or corrupt PNG: " + printable_field(ctx.message, 200);
+}
+
+// Allocates the picture the checked header describes and decodes the image data into it.
+Result<Image> read_pixels(const std::filesystem::path& path, const ReadStructs& rs,
+                          const ReadHeader& header, const PngContext& ctx, const InputFile& file) {
     Image image;
     image.width = static_cast<int>(header.width);
     image.height = static_cast<int>(header.height);
     try {
         image.pixels.resize(static_cast<std::size_t>(header.width) * header.height * 4);
     } catch (const std::exception&) {
-        fail(path, "image too large (" + std::to_string(header.width) + "x" +
-                       std::to_string(header.height) + ")");
+        return fail(path, "image too large (" + std::to_string(header.width) + "x" +
+                              std::to_string(header.height) + ")");
     }
     std::vector<png_bytep> rows(header.height);
     for (std::size_t y = 0; y < rows.size(); ++y) {
         rows[y] = image.pixels.data() + y * header.rowbytes;
     }
     if (!decode_png_body(rs.png, rs.info, rows.data())) {
-        fail(path, corrupt());
+        return fail(path, corrupt(ctx, file));
     }
+    return image;
+}
+
+}  // namespace
+
+Result<Image> read_png(const std::filesystem::path& path, PngText* text,
+                       std::vector<std::string>* dropped_text) {
+    Result<InputFile> file = open_png(path);
+    if (!file) return file.error();
+    if (Status read = read_signature(path, *file); !read) return read.error();
+
+    PngContext ctx;
+    ctx.in = &*file;
+    ReadStructs rs;
+    if (Status started = start_reading(path, rs, ctx); !started) return started.error();
+
+    ReadHeader header{};
+    if (!decode_png_header(rs.png, rs.info, &header)) {
+        return fail(path, corrupt(ctx, *file));
+    }
+    if (Status checked = check_header(path, header, file->size()); !checked) return checked.error();
+    Result<Image> image = read_pixels(path, rs, header, ctx, *file);
+    if (!image) return image;
 
     if (text != nullptr) text->clear();
     collect_text(rs.png, rs.info, text, ctx.dropped);

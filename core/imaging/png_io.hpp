@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/imaging/image.hpp"
+#include "core/support/result.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -18,14 +19,19 @@
 
 namespace phonglab {
 
+// read_png() and write_png() report a failure as an Error (core/support/result.hpp), never by
+// throwing. PngError is left for the editor's own screenshot failures (app/editor/), which
+// throw it; nothing in core/ throws it.
 struct PngError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
 using PngText = std::map<std::string, std::string>;  // tEXt/zTXt/iTXt chunks, keyword -> text
 
-// Throws PngError with a message naming the path and the cause.
-void write_png(const std::filesystem::path& path, const Image& image, const PngText& text = {});
+// An Error naming the path and the cause: an image without pixels or with the wrong number of
+// bytes, a bad text keyword or a NUL in a text (all before the file system is touched), a
+// failure to encode or to write the file.
+Status write_png(const std::filesystem::path& path, const Image& image, const PngText& text = {});
 // The widest and tallest PNG read_png() takes (16384 x 16384 x 4 bytes = 1 GiB; the GL here
 // draws at most 16384 a side, and `render --size` at most 8192).
 inline constexpr int kMaxPngSide = 16384;
@@ -41,7 +47,7 @@ inline constexpr std::size_t kMaxPngTextChunkBytes = kMaxPngTextBytes + 4096;
 // The most text chunks read_png() reads; libpng skips those after them.
 inline constexpr int kMaxPngTextChunks = 32;
 
-// Reads any PNG libpng understands, converted to 8-bit RGBA. Throws PngError naming the path:
+// Reads any PNG libpng understands, converted to 8-bit RGBA. An Error naming the path:
 // for a file that is not a regular file or is over kMaxPngFileBytes, before reading; for a size
 // over kMaxPngSide, or more pixels than a file of its size can hold (min_png_file_bytes()),
 // before the picture is allocated; for a text chunk whose stored data is over
@@ -53,8 +59,8 @@ inline constexpr int kMaxPngTextChunks = 32;
 // past kMaxPngTextBytes, more than kMaxPngTextChunks chunks: `tEXt "phonglab.preset": CRC
 // error`), or its text is over kMaxPngTextBytes. The picture is still read: a damaged text
 // chunk is only the caller's failure when it needs that text (presets/shot_metadata.cpp).
-Image read_png(const std::filesystem::path& path, PngText* text = nullptr,
-               std::vector<std::string>* dropped_text = nullptr);
+Result<Image> read_png(const std::filesystem::path& path, PngText* text = nullptr,
+                       std::vector<std::string>* dropped_text = nullptr);
 
 // The fewest bytes a PNG file holding a `width` x `height` picture of `bits_per_pixel` bits can
 // have: its image data, a filter byte per row and width * height * bits_per_pixel / 8 bytes of

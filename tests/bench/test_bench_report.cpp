@@ -1,6 +1,7 @@
 // renderer/bench_report: timing summaries, error statistics, the Pareto front, and the table,
 // CSV, JSON and SVG reports of `phonglab bench`.
 #include "bench/bench_report.hpp"
+#include "tests/support/images.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@ using phonglab::error_stats;
 using phonglab::ErrorStats;
 using phonglab::format_table;
 using phonglab::Image;
+using phonglab::testing::solid_image;
 using phonglab::pareto_front;
 using phonglab::summarize;
 using phonglab::TimeSummary;
@@ -189,22 +191,8 @@ TEST(Summarize, SingleSampleAndNaNsIgnored) {
 // error_stats
 // ---------------------------------------------------------------------------------------------
 
-Image filled(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-    Image image(w, h);
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            std::uint8_t* p = image.at(x, y);
-            p[0] = r;
-            p[1] = g;
-            p[2] = b;
-            p[3] = 255;
-        }
-    }
-    return image;
-}
-
 TEST(ErrorStats, IdenticalImagesAreZeroAndInfinitePsnr) {
-    const Image a = filled(4, 4, 10, 20, 30);
+    const Image a = solid_image(4, 4, 10, 20, 30);
     const std::vector<std::uint8_t> mask(16, 1);
     const ErrorStats e = error_stats(a, a, mask);
     EXPECT_EQ(e.pixels, 16u);
@@ -217,7 +205,7 @@ TEST(ErrorStats, IdenticalImagesAreZeroAndInfinitePsnr) {
 TEST(ErrorStats, OneChannelOffByFiveAmongTenMaskedPixels) {
     // 5x4 = 20 pixels; the left half (x < 2, plus two of x == 2) ... simpler: the first 10 in
     // row-major order are masked.
-    const Image a = filled(5, 4, 100, 100, 100);
+    const Image a = solid_image(5, 4, 100, 100, 100);
     Image b = a;
     b.at(3, 1)[1] = 105;  // pixel index 8: masked, green off by 5
     b.at(2, 3)[0] = 0;    // pixel index 17: unmasked, ignored
@@ -243,7 +231,7 @@ TEST(ErrorStats, OneChannelOffByFiveAmongTenMaskedPixels) {
 
 TEST(ErrorStats, P99IsNearestRank) {
     // 100 pixels = 300 values; one value of 9: rank ceil(297) = 297 is still 0.
-    const Image a = filled(10, 10, 50, 50, 50);
+    const Image a = solid_image(10, 10, 50, 50, 50);
     Image b = a;
     b.at(5, 5)[0] = 59;
     const std::vector<std::uint8_t> mask(100, 1);
@@ -257,8 +245,8 @@ TEST(ErrorStats, P99IsNearestRank) {
 }
 
 TEST(ErrorStats, UnmaskedDifferencesIgnoredAndEmptyMask) {
-    const Image a = filled(3, 3, 0, 0, 0);
-    const Image b = filled(3, 3, 255, 255, 255);
+    const Image a = solid_image(3, 3, 0, 0, 0);
+    const Image b = solid_image(3, 3, 255, 255, 255);
     const ErrorStats none = error_stats(a, b, std::vector<std::uint8_t>(9, 0));
     EXPECT_EQ(none.pixels, 0u);
     EXPECT_EQ(none.max_delta, 0);
@@ -272,8 +260,8 @@ TEST(ErrorStats, UnmaskedDifferencesIgnoredAndEmptyMask) {
 }
 
 TEST(ErrorStats, SizeMismatchThrows) {
-    const Image a = filled(3, 3, 0, 0, 0);
-    const Image b = filled(3, 2, 0, 0, 0);
+    const Image a = solid_image(3, 3, 0, 0, 0);
+    const Image b = solid_image(3, 2, 0, 0, 0);
     EXPECT_THROW(error_stats(a, b, std::vector<std::uint8_t>(9, 1)), std::invalid_argument);
     EXPECT_THROW(error_stats(a, a, std::vector<std::uint8_t>(8, 1)), std::invalid_argument);
 }

@@ -7,6 +7,7 @@
 #include "presets/shot_metadata.hpp"
 
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/child_with_deadline.hpp"
 #include "tests/support/png_chunks.hpp"
 
@@ -29,6 +30,8 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::must_read_png;
+using testing::must_write_png;
 namespace chunks = png_chunks;
 using namespace std::chrono_literals;
 using nlohmann::json;
@@ -52,7 +55,7 @@ protected:
 
     fs::path write_shot(const std::string& name, const PngText& text) const {
         const fs::path path = dir_ / name;
-        write_png(path, Image(4, 3), text);
+        must_write_png(path, Image(4, 3), text);
         return path;
     }
 
@@ -110,7 +113,7 @@ TEST_F(ShotMetadata, EveryGoldenLoadsAtItsOwnSize) {
         ShotSettings settings;
         const PresetResult result = load_scene_file(entry.path(), Scene{}, &settings);
         ASSERT_TRUE(std::holds_alternative<Preset>(result)) << error_of(result);
-        const Image image = read_png(entry.path());
+        const Image image = must_read_png(entry.path());
         EXPECT_EQ(settings.width, image.width);
         EXPECT_EQ(settings.height, image.height);
         ++count;

@@ -3,6 +3,7 @@
 #include "renderer/headless/headless_context.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,9 +22,9 @@ std::string write_failure_images(const std::string& name, const Image& actual, c
     const char* dir = std::getenv("PHONGLAB_TEST_OUTPUT_DIR");
     const std::filesystem::path folder = dir ? dir : "test-output";
     std::filesystem::create_directories(folder);
-    write_png(folder / (name + "-actual.png"), actual);
-    write_png(folder / (name + "-expected.png"), expected);
-    write_png(folder / (name + "-diff.png"), difference_image(actual, expected));
+    must_write_png(folder / (name + "-actual.png"), actual);
+    must_write_png(folder / (name + "-expected.png"), expected);
+    must_write_png(folder / (name + "-diff.png"), difference_image(actual, expected));
     return (folder / (name + "-{actual,expected,diff}.png")).string();
 }
 

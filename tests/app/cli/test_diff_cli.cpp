@@ -3,6 +3,7 @@
 // directory that is also the child's working directory; the inputs are written with write_png.
 #include "core/imaging/image.hpp"
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/run_phonglab.hpp"
 
 #include <gtest/gtest.h>
@@ -30,10 +31,13 @@
 extern char** environ;
 
 namespace fs = std::filesystem;
+using phonglab::testing::must_read_png;
+using phonglab::testing::must_write_png;
 using phonglab::Image;
 using phonglab::PngText;
 
 using phonglab::testing::describe;
+using phonglab::testing::solid_image;
 using phonglab::testing::read_text;
 using phonglab::testing::run_phonglab;
 using phonglab::testing::RunResult;
@@ -44,20 +48,6 @@ namespace {
 // One line on stderr, ending in a newline.
 bool one_line(const std::string& text) {
     return !text.empty() && text.back() == '\n' && text.find('\n') == text.size() - 1;
-}
-
-Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-    Image image(w, h);
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            std::uint8_t* p = image.at(x, y);
-            p[0] = r;
-            p[1] = g;
-            p[2] = b;
-            p[3] = 255;
-        }
-    }
-    return image;
 }
 
 std::string preset_json(int shininess) {
@@ -77,12 +67,12 @@ protected:
     }
 
     void write(const std::string& name, const Image& image, const PngText& text = {}) {
-        phonglab::write_png(work_ / name, image, text);
+        must_write_png(work_ / name, image, text);
     }
 
     // a.png and b.png: 8x6 grey, b with one pixel 3 levels brighter in green at (5, 2).
     void write_pair() {
-        const Image a = solid(8, 6, 100, 100, 100);
+        const Image a = solid_image(8, 6, 100, 100, 100);
         Image b = a;
         b.at(5, 2)[1] = 103;
         write("a.png", a);
@@ -92,8 +82,8 @@ protected:
 };
 
 TEST_F(DiffCli, IdenticalImagesExitZero) {
-    write("a.png", solid(8, 6, 10, 20, 30));
-    write("b.png", solid(8, 6, 10, 20, 30));
+    write("a.png", solid_image(8, 6, 10, 20, 30));
+    write("b.png", solid_image(8, 6, 10, 20, 30));
     const RunResult r = diff({"a.png", "b.png"});
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_NE(r.out.find("PSNR            inf dB"), std::string::npos) << describe(r);
@@ -109,7 +99,7 @@ TEST_F(DiffCli, DifferentImagesExitOneAndWriteAHeatMap) {
     EXPECT_NE(r.out.find("worst pixel     (5, 2)"), std::string::npos) << describe(r);
     EXPECT_NE(r.out.find("result          FAIL"), std::string::npos) << describe(r);
     ASSERT_TRUE(fs::is_regular_file(work_ / "diff.png")) << describe(r);
-    const Image heat = phonglab::read_png(work_ / "diff.png");
+    const Image heat = must_read_png(work_ / "diff.png");
     EXPECT_GT(heat.height, 6);
     const std::uint8_t* hot = heat.at(5, 2);
     EXPECT_GT(hot[0] + hot[1] + hot[2], 60);
@@ -130,7 +120,7 @@ TEST_F(DiffCli, ThresholdsDecideTheExitCode) {
 }
 
 TEST_F(DiffCli, AaTolerantPassesAShiftedEdge) {
-    Image a = solid(10, 4, 0, 0, 0), b = solid(10, 4, 0, 0, 0);
+    Image a = solid_image(10, 4, 0, 0, 0), b = solid_image(10, 4, 0, 0, 0);
     for (int y = 0; y < 4; ++y) {
         for (int x = 5; x < 10; ++x) a.at(x, y)[0] = a.at(x, y)[1] = a.at(x, y)[2] = 255;
         for (int x = 6; x < 10; ++x) b.at(x, y)[0] = b.at(x, y)[1] = b.at(x, y)[2] = 255;
@@ -143,8 +133,8 @@ TEST_F(DiffCli, AaTolerantPassesAShiftedEdge) {
 }
 
 TEST_F(DiffCli, SizesThatDifferAreAnError) {
-    write("a.png", solid(64, 64, 0, 0, 0));
-    write("b.png", solid(32, 32, 0, 0, 0));
+    write("a.png", solid_image(64, 64, 0, 0, 0));
+    write("b.png", solid_image(32, 32, 0, 0, 0));
     const RunResult r = diff({"a.png", "b.png"});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
     EXPECT_EQ(r.err, "phonglab diff: a.png is 64x64, b.png is 32x32\n");
@@ -152,7 +142,7 @@ TEST_F(DiffCli, SizesThatDifferAreAnError) {
 }
 
 TEST_F(DiffCli, MissingFileIsAnError) {
-    write("a.png", solid(4, 4, 0, 0, 0));
+    write("a.png", solid_image(4, 4, 0, 0, 0));
     const RunResult r = diff({"a.png", "missing.png"});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
     EXPECT_TRUE(one_line(r.err)) << describe(r);
@@ -161,8 +151,8 @@ TEST_F(DiffCli, MissingFileIsAnError) {
 }
 
 TEST_F(DiffCli, TruncatedPngIsAnErrorNamingThePath) {
-    write("a.png", solid(16, 16, 0, 0, 0));
-    write("full.png", solid(16, 16, 1, 2, 3));
+    write("a.png", solid_image(16, 16, 0, 0, 0));
+    write("full.png", solid_image(16, 16, 1, 2, 3));
     std::string bytes = read_text(work_ / "full.png");
     ASSERT_GT(bytes.size(), 40u);
     bytes.resize(bytes.size() / 2);
@@ -229,7 +219,7 @@ TEST_F(DiffCli, JsonReportParses) {
     EXPECT_EQ(j["options"]["max_delta"], 1);
     EXPECT_TRUE(j["settings_differ"].empty());
 
-    write("c.png", solid(8, 6, 100, 100, 100));
+    write("c.png", solid_image(8, 6, 100, 100, 100));
     const RunResult same = diff({"a.png", "c.png", "--json"});
     EXPECT_EQ(same.exit_code, 0) << describe(same);
     const auto js = nlohmann::json::parse(same.out);
@@ -238,7 +228,7 @@ TEST_F(DiffCli, JsonReportParses) {
 }
 
 TEST_F(DiffCli, ListsTheSettingsThatDiffer) {
-    const Image image = solid(8, 8, 50, 60, 70);
+    const Image image = solid_image(8, 8, 50, 60, 70);
     write("a.png", image, {{"phonglab.preset", preset_json(32)}});
     write("b.png", image, {{"phonglab.preset", preset_json(64)}});
     const RunResult r = diff({"a.png", "b.png"});

@@ -3,6 +3,7 @@
 // from every command and flag, with inputs from a corpus of valid, damaged and special files.
 #include "core/imaging/image.hpp"
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/run_phonglab.hpp"
 
 #include <gtest/gtest.h>
@@ -22,6 +23,8 @@
 #include <sys/stat.h>
 
 namespace fs = std::filesystem;
+using phonglab::testing::must_read_png;
+using phonglab::testing::must_write_png;
 using phonglab::Image;
 using phonglab::testing::describe;
 using phonglab::testing::read_text;
@@ -39,11 +42,8 @@ void write_text(const fs::path& p, const std::string& text) {
     out << text;
 }
 
-Image solid(int w, int h, std::uint8_t v) {
-    Image image(w, h);
-    for (std::uint8_t& c : image.pixels) c = v;
-    return image;
-}
+// Every channel of every pixel, alpha included, is v.
+Image solid(int w, int h, std::uint8_t v) { return phonglab::testing::solid_image(w, h, v, v, v, v); }
 
 // One line on stderr.
 bool one_line(const std::string& text) {
@@ -62,8 +62,8 @@ protected:
 }  // namespace
 
 TEST_F(FileSafetyCli, DiffNeverWritesItsHeatMapOverAnInput) {
-    phonglab::write_png(work_ / "a.png", solid(4, 4, 10));
-    phonglab::write_png(work_ / "b.png", solid(4, 4, 200));
+    must_write_png(work_ / "a.png", solid(4, 4, 10));
+    must_write_png(work_ / "b.png", solid(4, 4, 200));
     fs::create_symlink("a.png", work_ / "link.png");
     fs::create_hard_link(work_ / "b.png", work_ / "hard.png");
     const std::string a = read_text(work_ / "a.png"), b = read_text(work_ / "b.png");
@@ -83,8 +83,8 @@ TEST_F(FileSafetyCli, DiffNeverWritesItsHeatMapOverAnInput) {
 
 TEST_F(FileSafetyCli, DiffRefusesAHeatMapTallerThanItsOwnReaderTakes) {
     // 1 x 16384: the map and its legend strip would be over 16384 rows, which read_png refuses.
-    phonglab::write_png(work_ / "a.png", solid(1, phonglab::kMaxPngSide, 10));
-    phonglab::write_png(work_ / "b.png", solid(1, phonglab::kMaxPngSide, 12));
+    must_write_png(work_ / "a.png", solid(1, phonglab::kMaxPngSide, 10));
+    must_write_png(work_ / "b.png", solid(1, phonglab::kMaxPngSide, 12));
     RunResult r = run({"diff", "a.png", "b.png", "-o", "heat.png"});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
     EXPECT_TRUE(one_line(r.err)) << r.err;
@@ -110,7 +110,7 @@ TEST_F(FileSafetyCli, BenchNeverWritesOverItsPreset) {
 }
 
 TEST_F(FileSafetyCli, RenderNeverWritesOverItsTextureOrItsObj) {
-    phonglab::write_png(work_ / "tex.png", solid(2, 2, 128));
+    must_write_png(work_ / "tex.png", solid(2, 2, 128));
     std::string preset = read_text(default_preset());
     const std::string material = "\"material\": {";
     ASSERT_NE(preset.find(material), std::string::npos);
@@ -147,13 +147,13 @@ TEST_F(FileSafetyCli, AFlagThatWasNotGivenNeverOverridesTheScreenshotsMsaa) {
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     r = run({"render", "--size", "32x32", "--msaa", "4", "-o", "from-flag.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
-    const Image a = phonglab::read_png(work_ / "from-preset.png");
-    const Image b = phonglab::read_png(work_ / "from-flag.png");
+    const Image a = must_read_png(work_ / "from-preset.png");
+    const Image b = must_read_png(work_ / "from-flag.png");
     EXPECT_TRUE(a.pixels == b.pixels) << "the preset's msaa 4 was not used";
     // And an explicit flag still wins.
     r = run({"render", "shot.png", "--msaa", "1", "-o", "aliased.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
-    EXPECT_FALSE(phonglab::read_png(work_ / "aliased.png").pixels == phonglab::read_png(work_ / "shot.png").pixels);
+    EXPECT_FALSE(must_read_png(work_ / "aliased.png").pixels == must_read_png(work_ / "shot.png").pixels);
 }
 
 TEST_F(FileSafetyCli, ABatchSkipsHiddenAndTemporaryFilesAndEscapesTheNamesItShows) {
@@ -191,7 +191,7 @@ TEST_F(FileSafetyCli, AScreenshotOfAnObjRendersAgainFromAnotherFolder) {
     RunResult r = run({"render", "--obj", "models/cube.obj", "--size", "16x16", "-o", "shot.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     phonglab::PngText text;
-    (void)phonglab::read_png(work_ / "shot.png", &text);
+    (void)must_read_png(work_ / "shot.png", &text);
     EXPECT_NE(text["phonglab.render"].find((work_ / "models" / "cube.obj").string()), std::string::npos)
         << "the OBJ is not recorded as an absolute path: " << text["phonglab.render"];
     RunSettings elsewhere;
@@ -271,9 +271,9 @@ Corpus make_corpus(const fs::path& work) {
     fs::create_directory(work / "out");
     fs::create_symlink("gold.json", work / "link.json");
     fs::create_symlink("missing.json", work / "dangling.json");
-    phonglab::write_png(work / "plain.png", solid(8, 8, 90));
-    phonglab::write_png(work / "other.png", solid(8, 8, 99));
-    phonglab::write_png(work / "wide.png", solid(16, 8, 90));
+    must_write_png(work / "plain.png", solid(8, 8, 90));
+    must_write_png(work / "other.png", solid(8, 8, 99));
+    must_write_png(work / "wide.png", solid(16, 8, 90));
     const std::string png = read_text(work / "plain.png");
     write_text(work / "cut.png", png.substr(0, png.size() / 2));
     // A 16384 x 16384 IHDR in a file of a few bytes (its CRC is wrong too).

@@ -3,6 +3,7 @@
 // directory that is also the child's working directory.
 #include "core/imaging/image.hpp"
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/run_phonglab.hpp"
 #include "tests/support/grid_obj.hpp"
 
@@ -35,8 +36,9 @@
 extern char** environ;
 
 namespace fs = std::filesystem;
+using phonglab::testing::must_read_png;
+using phonglab::testing::must_write_png;
 using phonglab::Image;
-using phonglab::read_png;
 
 using phonglab::testing::describe;
 using phonglab::testing::read_text;
@@ -129,7 +131,7 @@ std::string preset_text_with_texture(const std::string& members) {
 nlohmann::json embedded_preset(const fs::path& png) {
     phonglab::PngText text;
     try {
-        (void)read_png(png, &text);
+        (void)must_read_png(png, &text);
     } catch (const std::exception& e) {
         ADD_FAILURE() << png << ": " << e.what();
         return {};
@@ -164,7 +166,7 @@ protected:
         const fs::path path = fs::path(output).is_absolute() ? fs::path(output) : work_ / output;
         EXPECT_TRUE(fs::is_regular_file(path)) << path;
         try {
-            return read_png(path);
+            return must_read_png(path);
         } catch (const std::exception& e) {
             ADD_FAILURE() << e.what();
             return {};
@@ -324,7 +326,7 @@ void make_inputs(const fs::path& work) {
     // Textures: a file that is no image, a PNG cut short, presets naming a missing texture and
     // one of the wrong type.
     write_text(work / "corrupt.png", "not an image at all\n");
-    write_png(work / "truncated.png", checker_texture(64, 64));
+    must_write_png(work / "truncated.png", checker_texture(64, 64));
     fs::resize_file(work / "truncated.png", 60);
     write_text(work / "texture-missing.json", preset_text_with_texture("\"diffuse_texture\": \"maps/missing.png\""));
     write_text(work / "texture-number.json", preset_text_with_texture("\"diffuse_texture\": 5"));
@@ -485,7 +487,7 @@ TEST_F(RenderCli, TextureErrorsAreOneExactLineAndWriteNothing) {
 
 TEST_F(RenderCli, APresetsTextureIsFoundBesideThePresetAndRecordedInTheMetadata) {
     fs::create_directories(work_ / "presets" / "maps");
-    write_png(work_ / "presets" / "maps" / "wood.png", checker_texture(32, 32));
+    must_write_png(work_ / "presets" / "maps" / "wood.png", checker_texture(32, 32));
     write_text(work_ / "presets" / "wood.json",
                preset_text_with_texture("\"diffuse_texture\": \"maps/wood.png\",\n    \"texture_ambient\": true"));
     const Image image = render_ok({"presets/wood.json", "--size", "24x24", "--tessellation", "2"}, "wood.png");
@@ -500,7 +502,7 @@ TEST_F(RenderCli, APresetsTextureIsFoundBesideThePresetAndRecordedInTheMetadata)
     EXPECT_EQ(material["texture_ambient"], true) << preset.dump(2);
     // In the canonical text, right after the shininess.
     phonglab::PngText text;
-    (void)read_png(work_ / "wood.png", &text);
+    (void)must_read_png(work_ / "wood.png", &text);
     EXPECT_NE(text["phonglab.preset"].find("\"shininess\": 32,\n    \"diffuse_texture\": \"" + recorded.string() +
                                           "\",\n    \"texture_ambient\": true\n  },\n"),
               std::string::npos)
@@ -508,7 +510,7 @@ TEST_F(RenderCli, APresetsTextureIsFoundBesideThePresetAndRecordedInTheMetadata)
 }
 
 TEST_F(RenderCli, TextureOptionOverridesThePresetsAndIsRecorded) {
-    write_png(work_ / "checker.png", checker_texture(16, 16));
+    must_write_png(work_ / "checker.png", checker_texture(16, 16));
     // The preset's own texture does not exist: --texture replaces it, so it is never looked for.
     write_text(work_ / "missing.json", preset_text_with_texture("\"diffuse_texture\": \"nowhere.png\""));
     render_ok({"missing.json", "--texture", "checker.png", "--texture-ambient", "--size", "16x16"}, "a.png");
@@ -532,7 +534,7 @@ TEST_F(RenderCli, TextureOptionOverridesThePresetsAndIsRecorded) {
 TEST_F(RenderCli, ATexturedScreenshotRendersAgainFromAnotherFolderToTheSameBytes) {
     fs::create_directories(work_ / "presets" / "maps");
     fs::create_directory(work_ / "shots");
-    write_png(work_ / "presets" / "maps" / "wood.png", checker_texture(32, 16));
+    must_write_png(work_ / "presets" / "maps" / "wood.png", checker_texture(32, 16));
     write_text(work_ / "presets" / "wood.json", preset_text_with_texture("\"diffuse_texture\": \"maps/wood.png\""));
     RunResult r = run({"render", "presets/wood.json", "--size", "20x20", "--tessellation", "2", "-o", "shots/shot.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
@@ -551,8 +553,8 @@ TEST_F(RenderCli, ATexturedScreenshotRendersAgainFromAnotherFolderToTheSameBytes
 TEST_F(RenderCli, ABatchLoadsEachPresetsTextureAndReportsABadOne) {
     fs::create_directories(work_ / "in" / "maps");
     fs::create_directory(work_ / "out");
-    write_png(work_ / "in" / "maps" / "one.png", checker_texture(16, 16));
-    write_png(work_ / "in" / "maps" / "two.png", checker_texture(8, 8));
+    must_write_png(work_ / "in" / "maps" / "one.png", checker_texture(16, 16));
+    must_write_png(work_ / "in" / "maps" / "two.png", checker_texture(8, 8));
     write_text(work_ / "in" / "a-one.json", preset_text_with_texture("\"diffuse_texture\": \"maps/one.png\""));
     write_text(work_ / "in" / "b-plain.json", read_text(default_preset()));
     write_text(work_ / "in" / "c-missing.json", preset_text_with_texture("\"diffuse_texture\": \"maps/none.png\""));
@@ -697,7 +699,7 @@ TEST_F(RenderCli, AScreenshotCarriesItsSettingsAndRendersAgainToTheSameBytes) {
     RunResult r = run({"render", gold.string(), "--size", "40x30", "--shape", "torus", "-o", "shot.png"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     phonglab::PngText text;
-    (void)read_png(work_ / "shot.png", &text);
+    (void)must_read_png(work_ / "shot.png", &text);
     ASSERT_TRUE(text.count("phonglab.preset")) << "no preset chunk";
     ASSERT_TRUE(text.count("phonglab.render")) << "no render chunk";
     EXPECT_NE(text["phonglab.preset"].find("\"shape\": \"torus\""), std::string::npos) << text["phonglab.preset"];
@@ -713,7 +715,7 @@ TEST_F(RenderCli, AScreenshotCarriesItsSettingsAndRendersAgainToTheSameBytes) {
 
 TEST_F(RenderCli, APngWithoutPhonglabSettingsIsRefused) {
     phonglab::Image plain(4, 4);
-    write_png(work_ / "plain.png", plain);
+    must_write_png(work_ / "plain.png", plain);
     const RunResult r = run({"render", "plain.png", "-o", "out.png"});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
     EXPECT_NE(r.err.find("plain.png: not a phonglab screenshot"), std::string::npos) << r.err;
@@ -826,7 +828,7 @@ TEST_F(RenderCli, ADamagedScreenshotChunkIsAnErrorNotACrash) {
     }
     for (const char* chunk : {R"({"terms": {"diffuse": 1}})", R"({"obj": 5})", R"({"model": {"translation": [1e300, 0, 0]}})"}) {
         text["phonglab.render"] = chunk;
-        write_png(work_ / "bad.png", image, text);
+        must_write_png(work_ / "bad.png", image, text);
         const RunResult r = run({"render", "bad.png", "-o", "out.png"});
         EXPECT_EQ(r.exit_code, 2) << chunk << ": " << describe(r);
         EXPECT_NE(r.err.find("bad.png [phonglab.render]: /"), std::string::npos) << r.err;

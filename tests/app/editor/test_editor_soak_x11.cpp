@@ -21,6 +21,7 @@
 // Needs Xvfb (and xdotool, which the other X11 tests need too and this one uses to wait for the
 // server). Without them it skips, except under CI (CI=true), where it fails.
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/x11_child.hpp"
 
@@ -51,6 +52,7 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::must_write_png;
 using namespace std::chrono_literals;
 using testing::Child;
 using testing::read_text;
@@ -102,7 +104,7 @@ void write_presets(const fs::path& dir) {
     preset("v5", "", point, view("sphere", 3, quality("fragment", "phong", true, 1, false), plain_output.c_str()));
     Image texture(8, 8);
     for (std::size_t i = 0; i < texture.pixels.size(); ++i) texture.pixels[i] = std::uint8_t(i * 37 | 3);
-    write_png(dir / "soak-texture.png", texture);
+    must_write_png(dir / "soak-texture.png", texture);
 }
 
 // A feature state: a preset, the terms and the A/B compare mode.

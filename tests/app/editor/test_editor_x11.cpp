@@ -7,6 +7,7 @@
 // Needs Xvfb and xdotool (scripts/install-deps.sh installs them). Without them the tests skip
 // with a message, except under CI (CI=true), where they fail.
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/temp_dir.hpp"
 #include "tests/support/x11_child.hpp"
 
@@ -32,6 +33,7 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::must_read_png;
 using namespace std::chrono_literals;
 using testing::Child;
 using testing::on_path;
@@ -128,14 +130,14 @@ TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
     ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py)}), 0);
     ASSERT_EQ(xdotool({"key", "F12"}), 0);
     ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << read_text(dir_ / "editor.log");
-    const Image before = read_png(shot);
+    const Image before = must_read_png(shot);
     fs::remove(shot);
 
     // The same picture `phonglab render` writes for the same preset, size and camera.
     Child render = Child::spawn({PHONGLAB_EXE, "render", preset.string(), "-o", (dir_ / "render.png").string()},
                                 env_, dir_ / "render.log", dir_);
     ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
-    EXPECT_EQ(read_png(dir_ / "render.png"), before) << "editor screenshot differs from render";
+    EXPECT_EQ(must_read_png(dir_ / "render.png"), before) << "editor screenshot differs from render";
 
     // Lower s_d first is impossible from 1.0 to the left edge?  No: drag the intensity slider of
     // s_d to the right, from x1.0 towards x4: the diffuse term grows.
@@ -149,7 +151,7 @@ TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
     ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py)}), 0);
     ASSERT_EQ(xdotool({"key", "F12"}), 0);
     ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << read_text(dir_ / "editor.log");
-    const Image after = read_png(shot);
+    const Image after = must_read_png(shot);
     EXPECT_GT(shape_mean(after), shape_mean(before) + 5.0)
         << "raising s_d must brighten the lit shape: before " << shape_mean(before) << ", after "
         << shape_mean(after);
@@ -195,7 +197,7 @@ TEST_F(EditorX11, AnObjFileShowsInThePreviewAsRenderDrawsIt) {
                                  "--obj", obj.string(), "--size", "64x64", "-o", "render.png"},
                                 env_, dir_ / "render.log", dir_);
     ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
-    EXPECT_EQ(read_png(dir_ / "shot.png"), read_png(dir_ / "render.png"));
+    EXPECT_EQ(must_read_png(dir_ / "shot.png"), must_read_png(dir_ / "render.png"));
 }
 
 TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
@@ -206,7 +208,7 @@ TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string(), "--window", "1280x800"},
                                 env_, dir_ / "editor.log", dir_);
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
-    const Image diff = read_png(dir_ / "diff.png");
+    const Image diff = must_read_png(dir_ / "diff.png");
     ASSERT_GT(diff.width, 100);
     // The picture is a square-ish preview above the legend; the sphere sits in its middle.
     const int w = diff.width;
@@ -278,9 +280,9 @@ TEST_F(EditorX11, AShaderThatDoesNotCompileKeepsThePreviewAndTheEditorRunning) {
     EXPECT_NE(log.find(" | float phonglab_injected_fault = not_declared_on_purpose;"), std::string::npos) << log;
     // The diff of B against A pinned before the edit: the same while the variant was broken (B
     // kept its picture), another once the emissive term was gone and shininess moved.
-    const Image same = read_png(dir_ / "same.png");
-    EXPECT_TRUE(read_png(dir_ / "broken.png") == same) << "the preview changed while its program did not build";
-    EXPECT_FALSE(read_png(dir_ / "mended.png") == same) << "the preview stopped following edits";
+    const Image same = must_read_png(dir_ / "same.png");
+    EXPECT_TRUE(must_read_png(dir_ / "broken.png") == same) << "the preview changed while its program did not build";
+    EXPECT_FALSE(must_read_png(dir_ / "mended.png") == same) << "the preview stopped following edits";
     EXPECT_NE(read_text(dir_ / "kept.json").find("\"shininess\": 128"), std::string::npos);
 }
 
@@ -303,7 +305,7 @@ TEST_F(EditorX11, ACorruptTextureLeavesThePlainColourAndTheSceneAsItWas) {
                                  "--size", "96x96", "-o", (dir_ / "plain.png").string()},
                                 env_, dir_ / "render.log", dir_);
     ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
-    EXPECT_TRUE(read_png(dir_ / "shot.png") == read_png(dir_ / "plain.png"));
+    EXPECT_TRUE(must_read_png(dir_ / "shot.png") == must_read_png(dir_ / "plain.png"));
     EXPECT_NE(read_text(dir_ / "kept.json").find("\"diffuse_texture\": \"corrupt.png\""), std::string::npos)
         << read_text(dir_ / "kept.json");
     // The command line refuses it outright.
@@ -323,7 +325,7 @@ TEST_F(EditorX11, ThePictureDiffFollowsEditsMadeInAnotherMode) {
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()},
                                 env_, dir_ / "editor.log", dir_);
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
-    EXPECT_FALSE(read_png(dir_ / "d1.png") == read_png(dir_ / "d2.png")) << "the diff went stale";
+    EXPECT_FALSE(must_read_png(dir_ / "d1.png") == must_read_png(dir_ / "d2.png")) << "the diff went stale";
 }
 
 TEST_F(EditorX11, ScriptNumbersAreCheckedBeforeTheWindowOpens) {
@@ -364,7 +366,7 @@ TEST_F(EditorX11, TheQualityModeIsRememberedBetweenRuns) {
                                 env_, dir_ / "editor.log", dir_);
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
     phonglab::PngText text;
-    (void)read_png(dir_ / "shot.png", &text);
+    (void)must_read_png(dir_ / "shot.png", &text);
     EXPECT_NE(text["phonglab.preset"].find("\"shading\": \"flat\""), std::string::npos) << text["phonglab.preset"];
     EXPECT_NE(text["phonglab.preset"].find("\"msaa\": 4"), std::string::npos) << text["phonglab.preset"];
     const std::string saved = read_text(dir_ / "config" / "phonglab" / "window.json");

@@ -1,6 +1,7 @@
 // renderer/image_diff: metrics, tolerance edges, the anti-aliasing tolerant match, the heat map
 // and its legend, the JSON and text reports, and the recorded-settings difference.
 #include "core/imaging/image_diff.hpp"
+#include "tests/support/images.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 using phonglab::compare;
 using phonglab::compare_settings;
 using phonglab::DiffMetrics;
+using phonglab::testing::solid_image;
 using phonglab::DiffOptions;
 using phonglab::heat_colour;
 using phonglab::heat_map;
@@ -28,20 +30,6 @@ using phonglab::within_tolerance;
 
 namespace {
 
-Image solid(int w, int h, std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {
-    Image image(w, h);
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            std::uint8_t* p = image.at(x, y);
-            p[0] = r;
-            p[1] = g;
-            p[2] = b;
-            p[3] = a;
-        }
-    }
-    return image;
-}
-
 void set(Image& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     std::uint8_t* p = image.at(x, y);
     p[0] = r;
@@ -52,7 +40,7 @@ void set(Image& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_
 
 // Black left of column `edge`, white from it on, with a grey anti-aliased column at `edge`.
 Image edge_image(int w, int h, int edge) {
-    Image image = solid(w, h, 0, 0, 0);
+    Image image = solid_image(w, h, 0, 0, 0);
     for (int y = 0; y < h; ++y) {
         for (int x = edge; x < w; ++x) set(image, x, y, 255, 255, 255);
         set(image, edge, y, 128, 128, 128);
@@ -74,7 +62,7 @@ double luma(const std::array<std::uint8_t, 3>& c) { return 0.2126 * c[0] + 0.715
 // ---------------------------------------------------------------------------------------------
 
 TEST(ImageDiff, IdenticalImagesHaveZeroDifferenceAndInfinitePsnr) {
-    const Image a = solid(7, 5, 10, 200, 30);
+    const Image a = solid_image(7, 5, 10, 200, 30);
     const DiffOptions options;
     const DiffMetrics m = compare(a, a, options);
     EXPECT_EQ(m.width, 7);
@@ -96,7 +84,7 @@ TEST(ImageDiff, IdenticalImagesHaveZeroDifferenceAndInfinitePsnr) {
 }
 
 TEST(ImageDiff, OnePixelOffByOneLevelIsFoundWithItsPosition) {
-    const Image a = solid(8, 4, 10, 20, 30);
+    const Image a = solid_image(8, 4, 10, 20, 30);
     Image b = a;
     b.at(5, 2)[1] = 21;
     const DiffOptions options;
@@ -120,15 +108,15 @@ TEST(ImageDiff, OnePixelOffByOneLevelIsFoundWithItsPosition) {
 }
 
 TEST(ImageDiff, AlphaIsIgnored) {
-    const Image a = solid(3, 3, 1, 2, 3, 255);
-    const Image b = solid(3, 3, 1, 2, 3, 0);
+    const Image a = solid_image(3, 3, 1, 2, 3, 255);
+    const Image b = solid_image(3, 3, 1, 2, 3, 0);
     const DiffMetrics m = compare(a, b, DiffOptions{});
     EXPECT_TRUE(m.identical());
     EXPECT_TRUE(within_tolerance(m, DiffOptions{}));
 }
 
 TEST(ImageDiff, WorstPixelIsTheFirstOfTheLargest) {
-    Image a = solid(4, 4, 100, 100, 100);
+    Image a = solid_image(4, 4, 100, 100, 100);
     Image b = a;
     b.at(1, 0)[0] = 103;
     b.at(3, 1)[2] = 110;  // the largest, first in row order
@@ -148,7 +136,7 @@ TEST(ImageDiff, WorstPixelIsTheFirstOfTheLargest) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(ImageDiff, MaxDeltaExactlyEqualPassesAndOneLessFails) {
-    const Image a = solid(4, 4, 50, 50, 50);
+    const Image a = solid_image(4, 4, 50, 50, 50);
     Image b = a;
     b.at(2, 2)[0] = 55;
     DiffOptions options;
@@ -161,7 +149,7 @@ TEST(ImageDiff, MaxDeltaExactlyEqualPassesAndOneLessFails) {
 }
 
 TEST(ImageDiff, FailFractionExactlyAtTheLimitPasses) {
-    const Image a = solid(4, 4, 0, 0, 0);
+    const Image a = solid_image(4, 4, 0, 0, 0);
     Image b = a;
     for (int x = 0; x < 4; ++x) b.at(x, 1)[2] = 9;  // 4 of 16 pixels
     DiffOptions options;
@@ -173,7 +161,7 @@ TEST(ImageDiff, FailFractionExactlyAtTheLimitPasses) {
     EXPECT_FALSE(within_tolerance(m, options));
 
     // A fraction that is not exact in binary: 3 of 10 pixels against 0.3.
-    const Image c = solid(10, 1, 0, 0, 0);
+    const Image c = solid_image(10, 1, 0, 0, 0);
     Image d = c;
     for (int x = 0; x < 3; ++x) d.at(x, 0)[0] = 1;
     options.max_fail_fraction = 0.3;
@@ -183,7 +171,7 @@ TEST(ImageDiff, FailFractionExactlyAtTheLimitPasses) {
 }
 
 TEST(ImageDiff, MeanDeltaExactlyAtTheLimitPasses) {
-    const Image a = solid(2, 2, 0, 0, 0);
+    const Image a = solid_image(2, 2, 0, 0, 0);
     Image b = a;
     b.at(0, 0)[0] = 12;  // mean over 4 pixels x 3 channels = 1
     DiffOptions options;
@@ -246,7 +234,7 @@ TEST(ImageDiff, AaTolerantStillFailsANewColour) {
 TEST(ImageDiff, AaTolerantIsOneSidedProof) {
     // A single white pixel in b on black: its neighbourhood in a has no white (condition 2
     // fails) although a's black exists right next to it in b (condition 1 holds).
-    const Image a = solid(5, 5, 0, 0, 0);
+    const Image a = solid_image(5, 5, 0, 0, 0);
     Image b = a;
     set(b, 2, 2, 255, 255, 255);
     DiffOptions aa;
@@ -276,7 +264,7 @@ TEST(ImageDiff, AaTolerantUsesMaxDeltaForTheNeighbourMatch) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(ImageDiff, HeatMapShowsAOneLevelDifferenceAndKeepsEqualPixelsBlack) {
-    const Image a = solid(16, 10, 100, 100, 100);
+    const Image a = solid_image(16, 10, 100, 100, 100);
     Image b = a;
     b.at(3, 4)[2] = 101;
     b.at(9, 7)[0] = 0;  // a large difference, so the scale is wide
@@ -308,7 +296,7 @@ TEST(ImageDiff, HeatRampIsOrderedByLightness) {
 
 TEST(ImageDiff, HeatMapHasALegendBelow) {
     for (const int w : {4, 64, 300, 512}) {
-        const Image a = solid(w, 8, 0, 0, 0);
+        const Image a = solid_image(w, 8, 0, 0, 0);
         Image b = a;
         b.at(0, 0)[0] = 40;
         const Image h = heat_map(a, b, 40);
@@ -345,7 +333,7 @@ TEST(ImageDiff, HeatMapHasALegendBelow) {
 // ---------------------------------------------------------------------------------------------
 
 TEST(ImageDiff, JsonReportHasStableKeys) {
-    const Image a = solid(8, 4, 10, 20, 30);
+    const Image a = solid_image(8, 4, 10, 20, 30);
     Image b = a;
     b.at(5, 2)[1] = 21;
     DiffOptions options;
@@ -375,7 +363,7 @@ TEST(ImageDiff, JsonReportHasStableKeys) {
 }
 
 TEST(ImageDiff, TextReportIsAlignedAndSaysTheResult) {
-    const Image a = solid(8, 4, 10, 20, 30);
+    const Image a = solid_image(8, 4, 10, 20, 30);
     const std::string same = metrics_text(compare(a, a, DiffOptions{}), DiffOptions{}, true);
     EXPECT_NE(same.find("PSNR            inf dB\n"), std::string::npos) << same;
     EXPECT_NE(same.find("result          PASS\n"), std::string::npos) << same;
@@ -442,7 +430,7 @@ TEST(ImageDiff, CompareSettingsOnlyComparesChunksBothCarry) {
     EXPECT_EQ(phonglab::settings_text(compare_settings(b, b), "a", "b"),
               "settings: identical (phonglab.preset)\n");
 
-    const Image img = solid(2, 2, 0, 0, 0);
+    const Image img = solid_image(2, 2, 0, 0, 0);
     const auto j = nlohmann::json::parse(
         metrics_json(compare(img, img, DiffOptions{}), DiffOptions{}, true, &s));
     ASSERT_EQ(j["settings_differ"].size(), 1u);

@@ -1,6 +1,7 @@
 #include "core/imaging/image_file.hpp"
 
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 
 #include "tests/support/child_with_deadline.hpp"
 
@@ -23,6 +24,8 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::must_write_png;
+using testing::solid_image;
 using namespace std::chrono_literals;
 
 // A file in the test's temporary folder, removed when the test ends.
@@ -81,19 +84,19 @@ void put_le32(std::vector<std::uint8_t>& bytes, std::size_t at, std::uint32_t va
 }
 
 void expect_error(const fs::path& path, const std::string& what) {
-    const ImageFileResult result = load_image_file(path);
-    EXPECT_FALSE(result.image.has_value());
-    EXPECT_EQ(result.error, path.string() + ": " + what);
+    const Result<Image> result = load_image_file(path);
+    EXPECT_FALSE(result.ok());
+    EXPECT_EQ(result.error().message, path.string() + ": " + what);
 }
 
 TEST(ImageFile, ReadsAPngAsRgbaTopRowFirst) {
     const TempFile file{"good.png"};
     const Image written = asymmetric_image(5, 3);
-    write_png(file.path(), written);
-    const ImageFileResult result = load_image_file(file.path());
-    ASSERT_TRUE(result.image.has_value()) << result.error;
-    EXPECT_TRUE(result.error.empty());
-    EXPECT_EQ(*result.image, written);
+    must_write_png(file.path(), written);
+    const Result<Image> result = load_image_file(file.path());
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_TRUE(result.ok());
+    EXPECT_EQ(*result, written);
 }
 
 // A 2 x 2, 24-bit BMP: rows stored bottom-up, pixels BGR, each row padded to 4 bytes.
@@ -109,9 +112,9 @@ TEST(ImageFile, ReadsABmpTopRowFirst) {
         0, 0, 255, 0, 255, 0, 0, 0,
     };
     write_bytes(file.path(), bytes);
-    const ImageFileResult result = load_image_file(file.path());
-    ASSERT_TRUE(result.image.has_value()) << result.error;
-    const Image& image = *result.image;
+    const Result<Image> result = load_image_file(file.path());
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    const Image& image = *result;
     ASSERT_EQ(image.width, 2);
     ASSERT_EQ(image.height, 2);
     EXPECT_EQ(image.pixels, (std::vector<std::uint8_t>{
@@ -132,9 +135,9 @@ TEST(ImageFile, ReadsATopDownBmp) {
         255, 0, 0, 255, 255, 255, 0, 0,  // bottom row: blue, white
     };
     write_bytes(file.path(), bytes);
-    const ImageFileResult result = load_image_file(file.path());
-    ASSERT_TRUE(result.image.has_value()) << result.error;
-    EXPECT_EQ(result.image->pixels, (std::vector<std::uint8_t>{
+    const Result<Image> result = load_image_file(file.path());
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->pixels, (std::vector<std::uint8_t>{
                                         255, 0, 0, 255, 0, 255, 0, 255,     // top: red, green
                                         0, 0, 255, 255, 255, 255, 255, 255  // bottom: blue, white
                                     }));
@@ -146,19 +149,19 @@ TEST(ImageFile, ReadsATopDownBmp) {
 
 TEST(ImageFile, LargestSideIsAccepted) {
     const TempFile file{"wide.png"};
-    write_png(file.path(), Image(kMaxImageFileSide, 1));
-    const ImageFileResult result = load_image_file(file.path());
-    ASSERT_TRUE(result.image.has_value()) << result.error;
-    EXPECT_EQ(result.image->width, 8192);
-    EXPECT_EQ(result.image->height, 1);
+    must_write_png(file.path(), Image(kMaxImageFileSide, 1));
+    const Result<Image> result = load_image_file(file.path());
+    ASSERT_TRUE(result.ok()) << result.error().message;
+    EXPECT_EQ(result->width, 8192);
+    EXPECT_EQ(result->height, 1);
 }
 
 TEST(ImageFile, TooLargeIsAnError) {
     const TempFile wide{"too_wide.png"};
-    write_png(wide.path(), Image(kMaxImageFileSide + 1, 2));
+    must_write_png(wide.path(), Image(kMaxImageFileSide + 1, 2));
     expect_error(wide.path(), "is too large: 8193x2 (at most 8192 a side)");
     const TempFile tall{"too_tall.png"};
-    write_png(tall.path(), Image(1, kMaxImageFileSide + 1));
+    must_write_png(tall.path(), Image(1, kMaxImageFileSide + 1));
     expect_error(tall.path(), "is too large: 1x8193 (at most 8192 a side)");
 }
 
@@ -171,8 +174,8 @@ TEST(ImageFile, MissingFile) {
 // escaped, so a message cannot set the terminal's title.
 TEST(ImageFile, ThePathIsQuotedPrintable) {
     const fs::path path = fs::path{::testing::TempDir()} / "tex\x1b]0;title\x07.png";
-    const ImageFileResult result = load_image_file(path);
-    EXPECT_EQ(result.error, (fs::path{::testing::TempDir()} / "tex\\x1b]0;title\\x07.png").string() +
+    const Result<Image> result = load_image_file(path);
+    EXPECT_EQ(result.error().message, (fs::path{::testing::TempDir()} / "tex\\x1b]0;title\\x07.png").string() +
                                 ": cannot open: No such file or directory");
 }
 
@@ -185,8 +188,8 @@ TEST(ImageFile, Directory) {
 // writer comes, and reading /dev/zero or a file over the limit takes seconds and a buffer of the
 // limit's size; a regression fails the test instead of hanging it or swelling its memory.
 std::string load_error(const fs::path& path) {
-    const ImageFileResult result = load_image_file(path);
-    return result.image ? "loaded" : result.error;
+    const Result<Image> result = load_image_file(path);
+    return result ? "loaded" : result.error().message;
 }
 
 TEST(ImageFile, AFifoIsRefusedWithoutBlocking) {
@@ -348,18 +351,7 @@ Image opaque(Image image) {
     return image;
 }
 
-Image solid_image(int width, int height) {
-    Image image(width, height);
-    for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
-        image.pixels[i] = 200;
-        image.pixels[i + 1] = 100;
-        image.pixels[i + 2] = 50;
-        image.pixels[i + 3] = 255;
-    }
-    return image;
-}
-
-ImageFileResult load_bytes(const std::string& name, const std::vector<std::uint8_t>& bytes) {
+Result<Image> load_bytes(const std::string& name, const std::vector<std::uint8_t>& bytes) {
     const TempFile file{name};
     write_bytes(file.path(), bytes);
     return load_image_file(file.path());
@@ -378,35 +370,35 @@ TEST(ImageFile, WrittenBmpTgaAndJpegFilesLoad) {
                           Case{"rgb.tga", Writer::Tga, 3}, Case{"rgba.tga", Writer::Tga, 4},
                           Case{"rgb_rle.tga", Writer::RleTga, 3}, Case{"rgba_rle.tga", Writer::RleTga, 4}}) {
         SCOPED_TRACE(c.name);
-        const ImageFileResult result = load_bytes(c.name, encoded(c.writer, image, c.channels));
-        ASSERT_TRUE(result.image.has_value()) << result.error;
-        EXPECT_EQ(*result.image, c.channels == 4 ? image : opaque(image));
+        const Result<Image> result = load_bytes(c.name, encoded(c.writer, image, c.channels));
+        ASSERT_TRUE(result.ok()) << result.error().message;
+        EXPECT_EQ(*result, c.channels == 4 ? image : opaque(image));
     }
-    const ImageFileResult jpeg = load_bytes("rgb.jpg", encoded(Writer::Jpeg, image, 3));
-    ASSERT_TRUE(jpeg.image.has_value()) << jpeg.error;
-    EXPECT_EQ(jpeg.image->width, 6);
-    EXPECT_EQ(jpeg.image->height, 5);
+    const Result<Image> jpeg = load_bytes("rgb.jpg", encoded(Writer::Jpeg, image, 3));
+    ASSERT_TRUE(jpeg.ok()) << jpeg.error().message;
+    EXPECT_EQ(jpeg->width, 6);
+    EXPECT_EQ(jpeg->height, 5);
 }
 
 // Pictures that compress as well as their format allows: a 4096 x 4096 solid colour as an RLE
 // TGA (exactly its bound: 128 pixels a packet), and 2048 x 2048 ones as a PNG (near deflate's
 // best ratio) and a JPEG.
 TEST(ImageFile, HighlyCompressedBigFilesLoad) {
-    const Image image = solid_image(4096, 4096);
-    const ImageFileResult tga = load_bytes("solid.tga", encoded(Writer::RleTga, image, 4));
-    ASSERT_TRUE(tga.image.has_value()) << tga.error;
-    EXPECT_EQ(*tga.image, image);
+    const Image image = solid_image(4096, 4096, 200, 100, 50);
+    const Result<Image> tga = load_bytes("solid.tga", encoded(Writer::RleTga, image, 4));
+    ASSERT_TRUE(tga.ok()) << tga.error().message;
+    EXPECT_EQ(*tga, image);
 
     const TempFile png{"solid.png"};
-    const Image smaller = solid_image(2048, 2048);
-    write_png(png.path(), smaller);
-    const ImageFileResult from_png = load_image_file(png.path());
-    ASSERT_TRUE(from_png.image.has_value()) << from_png.error;
-    EXPECT_EQ(*from_png.image, smaller);
+    const Image smaller = solid_image(2048, 2048, 200, 100, 50);
+    must_write_png(png.path(), smaller);
+    const Result<Image> from_png = load_image_file(png.path());
+    ASSERT_TRUE(from_png.ok()) << from_png.error().message;
+    EXPECT_EQ(*from_png, smaller);
 
-    const ImageFileResult jpeg = load_bytes("solid.jpg", encoded(Writer::Jpeg, smaller, 3));
-    ASSERT_TRUE(jpeg.image.has_value()) << jpeg.error;
-    EXPECT_EQ(jpeg.image->width, 2048);
+    const Result<Image> jpeg = load_bytes("solid.jpg", encoded(Writer::Jpeg, smaller, 3));
+    ASSERT_TRUE(jpeg.ok()) << jpeg.error().message;
+    EXPECT_EQ(jpeg->width, 2048);
 }
 
 // Uncompressed pixels must all be there: stb_image pads a short file with zeros (BMP) or leaves
@@ -450,7 +442,7 @@ TEST(ImageFile, NotAnImage) {
 
 TEST(ImageFile, TruncatedPng) {
     const TempFile file{"truncated.png"};
-    write_png(file.path(), asymmetric_image(16, 16));
+    must_write_png(file.path(), asymmetric_image(16, 16));
     std::vector<std::uint8_t> bytes = read_bytes(file.path());
     ASSERT_GT(bytes.size(), 60U);
     bytes.resize(60);  // the signature, IHDR and a little of the image data
@@ -461,7 +453,7 @@ TEST(ImageFile, TruncatedPng) {
 
 TEST(ImageFile, CorruptPngData) {
     const TempFile file{"corrupt.png"};
-    write_png(file.path(), asymmetric_image(16, 16));
+    must_write_png(file.path(), asymmetric_image(16, 16));
     std::vector<std::uint8_t> bytes = read_bytes(file.path());
     // Overwrite the compressed image data (after the signature and IHDR: 8 + 25 bytes, then
     // IDAT's length and type) with garbage; stb_image does not check CRCs.

@@ -1,6 +1,7 @@
 #include "core/imaging/png_io.hpp"
 
 #include "tests/support/child_with_deadline.hpp"
+#include "tests/support/images.hpp"
 #include "tests/support/png_chunks.hpp"
 
 #include <gtest/gtest.h>
@@ -27,10 +28,12 @@ using phonglab::kMaxPngSide;
 using phonglab::kMaxPngTextBytes;
 using phonglab::kMaxPngTextChunkBytes;
 using phonglab::min_png_file_bytes;
-using phonglab::PngError;
 using phonglab::PngText;
 using phonglab::read_png;
 using phonglab::write_png;
+using phonglab::testing::must_read_png;
+using phonglab::testing::must_write_png;
+using phonglab::testing::solid_image;
 
 namespace {
 
@@ -178,14 +181,15 @@ void expect_pixel(const Image& img, int x, int y, std::uint8_t r, std::uint8_t g
     EXPECT_EQ(p[3], a) << "A at " << x << "," << y;
 }
 
-// Runs f, expects a PngError whose message contains `path` (and `fragment`, if given).
+// Runs f, expects an Error (from the Result or Status f returns) whose message contains `path`
+// (and `fragment`, if given).
 template <typename F>
 void expect_png_error(F&& f, const fs::path& path, const std::string& fragment = {}) {
-    try {
-        f();
-        ADD_FAILURE() << "expected PngError for " << path;
-    } catch (const PngError& e) {
-        const std::string msg = e.what();
+    const auto result = f();
+    if (result.ok()) {
+        ADD_FAILURE() << "expected an Error for " << path;
+    } else {
+        const std::string msg = result.error().message;
         EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
         EXPECT_EQ(msg.rfind(path.string(), 0), 0u) << "message should start with the path: " << msg;
         if (!fragment.empty()) {
@@ -219,8 +223,8 @@ protected:
 TEST_F(PngIoTest, RoundTripKeepsPixelsAndRowOrder) {
     const Image img = asymmetric_image(5, 3);
     const fs::path p = dir_ / "a.png";
-    write_png(p, img);
-    const Image back = read_png(p);
+    must_write_png(p, img);
+    const Image back = must_read_png(p);
     EXPECT_EQ(back.width, 5);
     EXPECT_EQ(back.height, 3);
     EXPECT_EQ(back, img);
@@ -234,8 +238,8 @@ TEST_F(PngIoTest, OnePixelRoundTrip) {
     Image img(1, 1);
     img.pixels = {1, 2, 3, 4};
     const fs::path p = dir_ / "one.png";
-    write_png(p, img);
-    EXPECT_EQ(read_png(p), img);
+    must_write_png(p, img);
+    EXPECT_EQ(must_read_png(p), img);
 }
 
 TEST_F(PngIoTest, TextChunksRoundTrip) {
@@ -247,15 +251,15 @@ TEST_F(PngIoTest, TextChunksRoundTrip) {
         {std::string(79, 'k'), "longest keyword"},
     };
     const fs::path p = dir_ / "t.png";
-    write_png(p, asymmetric_image(5, 3), text);
+    must_write_png(p, asymmetric_image(5, 3), text);
     PngText back{{"stale", "entry"}};
-    const Image img = read_png(p, &back);
+    const Image img = must_read_png(p, &back);
     EXPECT_EQ(back, text);
     EXPECT_EQ(img, asymmetric_image(5, 3));
 
     // Without text, no text comes back.
-    write_png(p, asymmetric_image(5, 3));
-    read_png(p, &back);
+    must_write_png(p, asymmetric_image(5, 3));
+    must_read_png(p, &back);
     EXPECT_TRUE(back.empty());
 }
 
@@ -264,21 +268,21 @@ TEST_F(PngIoTest, WritingIsByteDeterministic) {
     const PngText text{{"k", "v"}, {"Title", "é"}};
     const fs::path a = dir_ / "a.png";
     const fs::path b = dir_ / "b.png";
-    write_png(a, img, text);
-    write_png(b, img, text);
+    must_write_png(a, img, text);
+    must_write_png(b, img, text);
     const auto bytes_a = read_bytes(a);
     EXPECT_FALSE(bytes_a.empty());
     EXPECT_EQ(bytes_a, read_bytes(b));
-    write_png(a, img, text);  // overwrite in place
+    must_write_png(a, img, text);  // overwrite in place
     EXPECT_EQ(read_bytes(a), bytes_a);
 }
 
 TEST_F(PngIoTest, OverwritesExistingFile) {
     const fs::path p = dir_ / "x.png";
-    write_png(p, asymmetric_image(5, 3));
+    must_write_png(p, asymmetric_image(5, 3));
     const Image other = noisy_image(4, 4);
-    write_png(p, other);
-    EXPECT_EQ(read_png(p), other);
+    must_write_png(p, other);
+    EXPECT_EQ(must_read_png(p), other);
     EXPECT_EQ(dir_entries(dir_), std::vector<std::string>{"x.png"});
 }
 
@@ -286,8 +290,8 @@ TEST_F(PngIoTest, RelativePathInCurrentDirectory) {
     const fs::path old_cwd = fs::current_path();
     fs::current_path(dir_);
     const Image img = asymmetric_image(2, 2);
-    EXPECT_NO_THROW(write_png("rel.png", img));
-    EXPECT_EQ(read_png("rel.png"), img);
+    EXPECT_TRUE(write_png("rel.png", img).ok());
+    EXPECT_EQ(must_read_png("rel.png"), img);
     fs::current_path(old_cwd);
     EXPECT_EQ(dir_entries(dir_), std::vector<std::string>{"rel.png"});
 }
@@ -298,7 +302,7 @@ TEST_F(PngIoTest, RelativePathInCurrentDirectory) {
 
 TEST_F(PngIoTest, WriteIntoMissingDirectoryThrowsAndCreatesNothing) {
     const fs::path p = dir_ / "missing" / "x.png";
-    expect_png_error([&] { write_png(p, asymmetric_image(5, 3)); }, p, "No such file");
+    expect_png_error([&] { return write_png(p, asymmetric_image(5, 3)); }, p, "No such file");
     EXPECT_FALSE(fs::exists(dir_ / "missing"));
     EXPECT_TRUE(dir_entries(dir_).empty());
 }
@@ -306,7 +310,7 @@ TEST_F(PngIoTest, WriteIntoMissingDirectoryThrowsAndCreatesNothing) {
 TEST_F(PngIoTest, WriteOverDirectoryThrows) {
     const fs::path p = dir_ / "sub.png";
     fs::create_directory(p);
-    expect_png_error([&] { write_png(p, asymmetric_image(5, 3)); }, p, "directory");
+    expect_png_error([&] { return write_png(p, asymmetric_image(5, 3)); }, p, "directory");
     EXPECT_TRUE(fs::is_directory(p));
     EXPECT_TRUE(fs::is_empty(p));
     EXPECT_EQ(dir_entries(dir_), std::vector<std::string>{"sub.png"});
@@ -315,7 +319,7 @@ TEST_F(PngIoTest, WriteOverDirectoryThrows) {
 TEST_F(PngIoTest, WriteOverNonRegularFileThrows) {
     const fs::path p = dir_ / "fifo.png";
     ASSERT_EQ(::mkfifo(p.c_str(), 0600), 0);
-    expect_png_error([&] { write_png(p, asymmetric_image(5, 3)); }, p, "not a regular file");
+    expect_png_error([&] { return write_png(p, asymmetric_image(5, 3)); }, p, "not a regular file");
     EXPECT_TRUE(fs::is_fifo(p));
     EXPECT_EQ(dir_entries(dir_), std::vector<std::string>{"fifo.png"});
 }
@@ -323,50 +327,50 @@ TEST_F(PngIoTest, WriteOverNonRegularFileThrows) {
 TEST_F(PngIoTest, InvalidImagesThrow) {
     const fs::path p = dir_ / "bad.png";
     Image empty;
-    expect_png_error([&] { write_png(p, empty); }, p);
+    expect_png_error([&] { return write_png(p, empty); }, p);
     Image zero_height(3, 0);
-    expect_png_error([&] { write_png(p, zero_height); }, p);
+    expect_png_error([&] { return write_png(p, zero_height); }, p);
     Image negative;
     negative.width = -2;
     negative.height = 2;
-    expect_png_error([&] { write_png(p, negative); }, p);
+    expect_png_error([&] { return write_png(p, negative); }, p);
     Image short_pixels(5, 3);
     short_pixels.pixels.pop_back();
-    expect_png_error([&] { write_png(p, short_pixels); }, p, "invalid image");
+    expect_png_error([&] { return write_png(p, short_pixels); }, p, "invalid image");
     EXPECT_TRUE(dir_entries(dir_).empty());
 }
 
 TEST_F(PngIoTest, InvalidTextThrows) {
     const fs::path p = dir_ / "bad.png";
     const Image img = asymmetric_image(5, 3);
-    expect_png_error([&] { write_png(p, img, {{std::string(80, 'k'), "v"}}); }, p, "79");
-    expect_png_error([&] { write_png(p, img, {{"", "v"}}); }, p);
-    expect_png_error([&] { write_png(p, img, {{" lead", "v"}}); }, p);
-    expect_png_error([&] { write_png(p, img, {{"trail ", "v"}}); }, p);
-    expect_png_error([&] { write_png(p, img, {{"two  spaces", "v"}}); }, p);
-    expect_png_error([&] { write_png(p, img, {{"tab\tkey", "v"}}); }, p);
-    expect_png_error([&] { write_png(p, img, {{"k", std::string("a\0b", 3)}}); }, p, "NUL");
+    expect_png_error([&] { return write_png(p, img, {{std::string(80, 'k'), "v"}}); }, p, "79");
+    expect_png_error([&] { return write_png(p, img, {{"", "v"}}); }, p);
+    expect_png_error([&] { return write_png(p, img, {{" lead", "v"}}); }, p);
+    expect_png_error([&] { return write_png(p, img, {{"trail ", "v"}}); }, p);
+    expect_png_error([&] { return write_png(p, img, {{"two  spaces", "v"}}); }, p);
+    expect_png_error([&] { return write_png(p, img, {{"tab\tkey", "v"}}); }, p);
+    expect_png_error([&] { return write_png(p, img, {{"k", std::string("a\0b", 3)}}); }, p, "NUL");
     EXPECT_TRUE(dir_entries(dir_).empty());
 }
 
 TEST_F(PngIoTest, FailedWriteLeavesExistingFileUntouched) {
     const fs::path p = dir_ / "keep.png";
-    write_png(p, asymmetric_image(5, 3), {{"k", "v"}});
+    must_write_png(p, asymmetric_image(5, 3), {{"k", "v"}});
     const auto before = read_bytes(p);
 
     Image mismatch(5, 3);
     mismatch.pixels.resize(10);
-    expect_png_error([&] { write_png(p, mismatch); }, p);
+    expect_png_error([&] { return write_png(p, mismatch); }, p);
     EXPECT_EQ(read_bytes(p), before);
 
-    expect_png_error([&] { write_png(p, asymmetric_image(2, 2), {{std::string(100, 'x'), "v"}}); },
+    expect_png_error([&] { return write_png(p, asymmetric_image(2, 2), {{std::string(100, 'x'), "v"}}); },
                      p);
     EXPECT_EQ(read_bytes(p), before);
 
     // A failure inside libpng, after the temporary file exists: wider than libpng's default
     // user limit of 1,000,000 pixels, so png_set_IHDR rejects it.
     Image too_wide(1'000'001, 1);
-    expect_png_error([&] { write_png(p, too_wide); }, p, "cannot encode PNG");
+    expect_png_error([&] { return write_png(p, too_wide); }, p, "cannot encode PNG");
     EXPECT_EQ(read_bytes(p), before);
 
     EXPECT_EQ(dir_entries(dir_), std::vector<std::string>{"keep.png"});
@@ -378,59 +382,59 @@ TEST_F(PngIoTest, FailedWriteLeavesExistingFileUntouched) {
 
 TEST_F(PngIoTest, ReadMissingFileThrows) {
     const fs::path p = dir_ / "nope.png";
-    expect_png_error([&] { read_png(p); }, p, "No such file");
+    expect_png_error([&] { return read_png(p); }, p, "No such file");
 }
 
 TEST_F(PngIoTest, ReadDirectoryThrows) {
-    expect_png_error([&] { read_png(dir_); }, dir_, "directory");
+    expect_png_error([&] { return read_png(dir_); }, dir_, "directory");
 }
 
 TEST_F(PngIoTest, ReadEmptyFileThrows) {
     const fs::path p = dir_ / "empty.png";
     write_bytes(p, {});
-    expect_png_error([&] { read_png(p); }, p, "empty");
+    expect_png_error([&] { return read_png(p); }, p, "empty");
 }
 
 TEST_F(PngIoTest, ReadTextFileThrows) {
     const fs::path p = dir_ / "notes.png";
     std::ofstream(p) << "this is not a picture\n";
-    expect_png_error([&] { read_png(p); }, p, "not a PNG file");
+    expect_png_error([&] { return read_png(p); }, p, "not a PNG file");
     const fs::path tiny = dir_ / "tiny.png";
     write_bytes(tiny, {'h', 'i'});
-    expect_png_error([&] { read_png(tiny); }, tiny, "not a PNG file");
+    expect_png_error([&] { return read_png(tiny); }, tiny, "not a PNG file");
 }
 
 TEST_F(PngIoTest, ReadTruncatedPngThrows) {
     const fs::path good = dir_ / "good.png";
-    write_png(good, noisy_image(64, 64));
+    must_write_png(good, noisy_image(64, 64));
     auto bytes = read_bytes(good);
     ASSERT_GT(bytes.size(), 1000u);
 
     const fs::path half = dir_ / "half.png";
     bytes.resize(bytes.size() / 2);
     write_bytes(half, bytes);
-    expect_png_error([&] { read_png(half); }, half, "truncated or corrupt PNG");
+    expect_png_error([&] { return read_png(half); }, half, "truncated or corrupt PNG");
 
     const fs::path sig_only = dir_ / "sig.png";
     bytes.resize(5);
     write_bytes(sig_only, bytes);
-    expect_png_error([&] { read_png(sig_only); }, sig_only, "truncated or corrupt PNG");
+    expect_png_error([&] { return read_png(sig_only); }, sig_only, "truncated or corrupt PNG");
 
     bytes = read_bytes(good);
     bytes.resize(bytes.size() - 6);  // cut inside the IEND chunk
     const fs::path no_end = dir_ / "noend.png";
     write_bytes(no_end, bytes);
-    expect_png_error([&] { read_png(no_end); }, no_end, "truncated or corrupt PNG");
+    expect_png_error([&] { return read_png(no_end); }, no_end, "truncated or corrupt PNG");
 }
 
 TEST_F(PngIoTest, ReadCorruptPngThrows) {
     const fs::path good = dir_ / "good.png";
-    write_png(good, noisy_image(16, 16));
+    must_write_png(good, noisy_image(16, 16));
     auto bytes = read_bytes(good);
     bytes[bytes.size() / 2] ^= 0x5a;  // inside IDAT: CRC error
     const fs::path bad = dir_ / "bad.png";
     write_bytes(bad, bytes);
-    expect_png_error([&] { read_png(bad); }, bad, "truncated or corrupt PNG");
+    expect_png_error([&] { return read_png(bad); }, bad, "truncated or corrupt PNG");
 
     bytes = read_bytes(good);
     bytes[16] = 0;  // IHDR width = 0 (and CRC mismatch)
@@ -438,7 +442,7 @@ TEST_F(PngIoTest, ReadCorruptPngThrows) {
     bytes[18] = 0;
     bytes[19] = 0;
     write_bytes(bad, bytes);
-    expect_png_error([&] { read_png(bad); }, bad, "truncated or corrupt PNG");
+    expect_png_error([&] { return read_png(bad); }, bad, "truncated or corrupt PNG");
 }
 
 // The CRC-32 of PNG chunks (ISO 3309, as zlib's crc32).
@@ -453,7 +457,7 @@ std::uint32_t png_crc(const std::uint8_t* data, std::size_t size) {
 
 TEST_F(PngIoTest, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
     const fs::path good = dir_ / "good.png";
-    write_png(good, noisy_image(4, 4));
+    must_write_png(good, noisy_image(4, 4));
     for (const auto& [w, h] : {std::pair{std::uint32_t(kMaxPngSide) + 1, 1u}, std::pair{1u, std::uint32_t(kMaxPngSide) + 1},
                                std::pair{100000u, 100000u}, std::pair{0x7fffffffu, 0x7fffffffu}}) {
         auto bytes = read_bytes(good);
@@ -472,7 +476,7 @@ TEST_F(PngIoTest, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
                                     : "unsupported image size " + std::to_string(w) + "x" + std::to_string(h) +
                                           " (phonglab reads PNGs of 1 to " + std::to_string(kMaxPngSide) +
                                           " pixels a side)";
-        expect_png_error([&] { read_png(huge); }, huge, why);
+        expect_png_error([&] { return read_png(huge); }, huge, why);
     }
 }
 
@@ -483,12 +487,9 @@ TEST_F(PngIoTest, AHeaderClaimingAHugeImageIsRefusedBeforeAllocating) {
 // ---------------------------------------------------------------------------------------------
 
 std::string read_png_error(const fs::path& p) {
-    try {
-        const Image image = read_png(p);
-        return "read " + std::to_string(image.width) + "x" + std::to_string(image.height);
-    } catch (const PngError& e) {
-        return e.what();
-    }
+    const phonglab::Result<Image> image = read_png(p);
+    if (!image) return image.error().message;
+    return "read " + std::to_string(image->width) + "x" + std::to_string(image->height);
 }
 
 TEST_F(PngIoTest, AFifoIsRefusedWithoutBlocking) {
@@ -509,7 +510,7 @@ TEST_F(PngIoTest, ACharacterDeviceIsRefusedWithoutReadingIt) {
 // that picture must not be allocated (zero-filled) for a file of a few hundred bytes.
 TEST_F(PngIoTest, AHeaderClaimingMoreThanTheFileCanHoldIsRefusedBeforeAllocating) {
     const fs::path good = dir_ / "good.png";
-    write_png(good, noisy_image(4, 4), {{"Comment", std::string(1600, 'y')}});
+    must_write_png(good, noisy_image(4, 4), {{"Comment", std::string(1600, 'y')}});
     std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(good));
     ASSERT_EQ(parts.front().type, "IHDR");
     for (int i = 0; i < 4; ++i) {
@@ -546,17 +547,11 @@ TEST(PngBound, IsTheImageDataAtDeflatesBestRatio) {
 
 // A real, highly compressible picture as libpng writes it passes the bound and reads back.
 TEST_F(PngIoTest, ASolidPictureAsLibpngWritesItIsWithinTheBound) {
-    Image solid(4096, 4096);
-    for (std::size_t i = 0; i < solid.pixels.size(); i += 4) {
-        solid.pixels[i] = 200;
-        solid.pixels[i + 1] = 120;
-        solid.pixels[i + 2] = 40;
-        solid.pixels[i + 3] = 255;
-    }
+    const Image solid = solid_image(4096, 4096, 200, 120, 40);
     const fs::path p = dir_ / "solid.png";
-    write_png(p, solid);
+    must_write_png(p, solid);
     EXPECT_GT(fs::file_size(p), min_png_file_bytes(4096, 4096, 32));  // 75,737 > 65,031 bytes
-    EXPECT_TRUE(read_png(p) == solid);
+    EXPECT_TRUE(must_read_png(p) == solid);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -565,7 +560,7 @@ TEST_F(PngIoTest, ASolidPictureAsLibpngWritesItIsWithinTheBound) {
 
 TEST_F(PngIoTest, ATextChunkLibpngDroppedIsReportedAndLeftOut) {
     const fs::path good = dir_ / "good.png";
-    write_png(good, asymmetric_image(5, 3), {{"Comment", "kept"}, {"Title", "a title"}});
+    must_write_png(good, asymmetric_image(5, 3), {{"Comment", "kept"}, {"Title", "a title"}});
     std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(good));
     chunks::Chunk* title = chunks::find_text(parts, "Title");
     ASSERT_NE(title, nullptr);
@@ -575,14 +570,14 @@ TEST_F(PngIoTest, ATextChunkLibpngDroppedIsReportedAndLeftOut) {
     chunks::write_file(bad, chunks::join(parts));
     PngText text;
     std::vector<std::string> dropped{"stale"};
-    EXPECT_EQ(read_png(bad, &text, &dropped), asymmetric_image(5, 3));
+    EXPECT_EQ(must_read_png(bad, &text, &dropped), asymmetric_image(5, 3));
     EXPECT_EQ(text, (PngText{{"Comment", "kept"}}));
     EXPECT_EQ(dropped, std::vector<std::string>{"tEXt \"Title\": CRC error"});
 }
 
 TEST_F(PngIoTest, WarningsAboutOtherChunksAreNotDroppedText) {
     const fs::path good = dir_ / "good.png";
-    write_png(good, asymmetric_image(5, 3), {{"Comment", "kept"}});
+    must_write_png(good, asymmetric_image(5, 3), {{"Comment", "kept"}});
     std::vector<chunks::Chunk> parts = chunks::split(chunks::read_file(good));
     chunks::Chunk unknown{"prVt", {1, 2, 3}};  // an unknown ancillary chunk with a bad CRC
     unknown.keep_crc = true;
@@ -592,7 +587,7 @@ TEST_F(PngIoTest, WarningsAboutOtherChunksAreNotDroppedText) {
     chunks::write_file(p, chunks::join(parts));
     PngText text;
     std::vector<std::string> dropped;
-    EXPECT_EQ(read_png(p, &text, &dropped), asymmetric_image(5, 3));
+    EXPECT_EQ(must_read_png(p, &text, &dropped), asymmetric_image(5, 3));
     EXPECT_EQ(text, (PngText{{"Comment", "kept"}}));
     EXPECT_TRUE(dropped.empty()) << dropped.front();
 }
@@ -601,10 +596,10 @@ TEST_F(PngIoTest, TextIsHeldToTheLimit) {
     const std::string at_limit(kMaxPngTextBytes, 'a');
     const std::string over_limit(kMaxPngTextBytes + 100, 'b');  // a chunk within kMaxPngTextChunkBytes
     const fs::path p = dir_ / "limit.png";
-    write_png(p, asymmetric_image(2, 2), {{"at", at_limit}, {"over", over_limit}});
+    must_write_png(p, asymmetric_image(2, 2), {{"at", at_limit}, {"over", over_limit}});
     PngText text;
     std::vector<std::string> dropped;
-    read_png(p, &text, &dropped);
+    must_read_png(p, &text, &dropped);
     EXPECT_EQ(text.size(), 1u);
     EXPECT_TRUE(text["at"] == at_limit);
     EXPECT_EQ(dropped, std::vector<std::string>{"tEXt \"over\": 1048676 bytes of text, over the 1048576-byte limit"});
@@ -616,7 +611,7 @@ TEST_F(PngIoTest, ATextChunkTooLargeToReadIsRefusedUnread) {
     const fs::path p = dir_ / "huge-text.png";
     // 32 MiB of text against a bound of 8 MiB of growth: room for the sanitizers' own overhead
     // (3 MiB seen under ASan), none for reading the chunk.
-    write_png(p, asymmetric_image(2, 2), {{"Comment", std::string(std::size_t{32} << 20, 'c')}});
+    must_write_png(p, asymmetric_image(2, 2), {{"Comment", std::string(std::size_t{32} << 20, 'c')}});
     const std::string chunk = std::to_string(std::string("Comment").size() + 1 + (std::size_t{32} << 20));
     const child::Outcome outcome = child::run([&] { return read_png_error(p); }, 5s);
     ASSERT_TRUE(outcome.finished) << outcome.text;
@@ -654,7 +649,7 @@ TEST_F(PngIoTest, ReadsRgbWithoutAlphaAsOpaqueRgba) {
     png.rows = {{255, 0, 0, 0, 255, 0, 0, 0, 255}, {1, 2, 3, 4, 5, 6, 7, 8, 9}};
     const fs::path p = dir_ / "rgb.png";
     write_bytes(p, png.encode());
-    const Image img = read_png(p);
+    const Image img = must_read_png(p);
     ASSERT_EQ(img.width, 3);
     ASSERT_EQ(img.height, 2);
     expect_pixel(img, 0, 0, 255, 0, 0, 255);
@@ -672,7 +667,7 @@ TEST_F(PngIoTest, ReadsGreyAsOpaqueRgba) {
     png.rows = {{0, 100}, {200, 255}};
     const fs::path p = dir_ / "grey.png";
     write_bytes(p, png.encode());
-    const Image img = read_png(p);
+    const Image img = must_read_png(p);
     ASSERT_EQ(img.width, 2);
     ASSERT_EQ(img.height, 2);
     expect_pixel(img, 0, 0, 0, 0, 0, 255);
@@ -690,7 +685,7 @@ TEST_F(PngIoTest, ReadsLowBitDepthGrey) {
     png.rows = {{0b00011011}};  // 0, 1, 2, 3 -> 0, 85, 170, 255
     const fs::path p = dir_ / "grey2.png";
     write_bytes(p, png.encode());
-    const Image img = read_png(p);
+    const Image img = must_read_png(p);
     ASSERT_EQ(img.width, 4);
     expect_pixel(img, 0, 0, 0, 0, 0, 255);
     expect_pixel(img, 1, 0, 85, 85, 85, 255);
@@ -706,7 +701,7 @@ TEST_F(PngIoTest, ReadsGreyAlpha) {
     png.rows = {{50, 0, 150, 128}};
     const fs::path p = dir_ / "ga.png";
     write_bytes(p, png.encode());
-    const Image img = read_png(p);
+    const Image img = must_read_png(p);
     expect_pixel(img, 0, 0, 50, 50, 50, 0);
     expect_pixel(img, 1, 0, 150, 150, 150, 128);
 }
@@ -720,14 +715,14 @@ TEST_F(PngIoTest, ReadsPaletteWithAndWithoutTransparency) {
     png.rows = {{2, 0, 1}};
     const fs::path p = dir_ / "pal.png";
     write_bytes(p, png.encode());
-    Image img = read_png(p);
+    Image img = must_read_png(p);
     expect_pixel(img, 0, 0, 70, 80, 90, 255);
     expect_pixel(img, 1, 0, 10, 20, 30, 255);
     expect_pixel(img, 2, 0, 40, 50, 60, 255);
 
     png.trns = {0, 128};  // entry 2 stays opaque
     write_bytes(p, png.encode());
-    img = read_png(p);
+    img = must_read_png(p);
     expect_pixel(img, 0, 0, 70, 80, 90, 255);
     expect_pixel(img, 1, 0, 10, 20, 30, 0);
     expect_pixel(img, 2, 0, 40, 50, 60, 128);
@@ -742,7 +737,7 @@ TEST_F(PngIoTest, Reads16BitRgbAsEightBit) {
     png.rows = {{0xff, 0xff, 0x00, 0x00, 0x80, 0x00, 0x12, 0x34, 0xab, 0xcd, 0x00, 0xff}};
     const fs::path p = dir_ / "rgb16.png";
     write_bytes(p, png.encode());
-    const Image img = read_png(p);
+    const Image img = must_read_png(p);
     ASSERT_EQ(img.width, 2);
     const std::uint8_t* a = img.at(0, 0);
     EXPECT_EQ(a[0], 255);
@@ -766,7 +761,7 @@ TEST_F(PngIoTest, ReadsTextAfterImageDataAndLatin1) {
     const fs::path p = dir_ / "late.png";
     write_bytes(p, png.encode());
     PngText text;
-    const Image img = read_png(p, &text);
+    const Image img = must_read_png(p, &text);
     expect_pixel(img, 0, 0, 1, 2, 3, 255);
     const PngText expected{{"Comment", "after IDAT"}, {"Author", "Jos\xc3\xa9"}};
     EXPECT_EQ(text, expected);

@@ -12,6 +12,7 @@
 #include "renderer/gl/phong_renderer.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/imaging/png_io.hpp"
+#include "tests/support/images.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@ namespace phonglab {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::must_read_png;
 
 fs::path golden_dir() { return fs::path(PHONGLAB_SOURCE_DIR) / "tests" / "golden"; }
 
@@ -59,7 +61,7 @@ TEST(Goldens, EveryGoldenRendersTheSame) {
         ShotSettings shot;
         PresetResult loaded = load_scene_file(golden, Scene{}, &shot);
         ASSERT_TRUE(std::holds_alternative<Preset>(loaded)) << std::get<PresetError>(loaded).message;
-        const Image expected = read_png(golden);
+        const Image expected = must_read_png(golden);
         ASSERT_EQ(shot.width, expected.width);
         const Image actual = renderer.render_image(std::get<Preset>(loaded).scene, shot.width, shot.height);
         const std::vector<PixelRegion> everywhere(expected.pixels.size() / 4, PixelRegion::Interior);
