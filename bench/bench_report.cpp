@@ -1,5 +1,8 @@
 #include "bench/bench_report.hpp"
 
+#include "core/support/number_text.hpp"
+#include "core/support/utf8.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -40,15 +43,8 @@ std::string fixed(double value, int decimals) {
     return text;
 }
 
-// The shortest text that reads back as the same double.
-std::string shortest(double value) {
-    if (!std::isfinite(value)) return non_finite(value);
-    if (value == 0.0) value = 0.0;
-    std::array<char, 64> buffer{};
-    const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-    if (error != std::errc{}) return non_finite(std::numeric_limits<double>::quiet_NaN());
-    return std::string(buffer.data(), end);
-}
+// The shortest text that reads back as the same double; -0 is printed "0".
+std::string shortest(double value) { return shortest_decimal(value == 0.0 ? 0.0 : value); }
 
 // An integer as an integer, anything else with 2 decimals.
 std::string integer_or_fixed2(double value) {
@@ -115,15 +111,8 @@ std::vector<std::size_t> time_order(const std::vector<BenchResult>& results) {
 // Text helpers
 // ---------------------------------------------------------------------------------------------
 
-// Display width: UTF-8 code points (continuation bytes 10xxxxxx do not count).
-std::size_t display_width(std::string_view text) {
-    return static_cast<std::size_t>(std::count_if(text.begin(), text.end(), [](char c) {
-        return (static_cast<unsigned char>(c) & 0xC0u) != 0x80u;
-    }));
-}
-
 std::string pad(const std::string& text, std::size_t width, bool left_align) {
-    const std::size_t w = display_width(text);
+    const std::size_t w = utf8_width(text);
     if (w >= width) return text;
     const std::string fill(width - w, ' ');
     return left_align ? text + fill : fill + text;
@@ -284,64 +273,7 @@ TimeSummary summarize(const std::vector<double>& samples) {
 }
 
 ErrorStats error_stats(const Image& a, const Image& b, const std::vector<std::uint8_t>& mask) {
-    if (a.width != b.width || a.height != b.height) {
-        throw std::invalid_argument("error_stats: the images differ in size");
-    }
-    const std::size_t count = static_cast<std::size_t>(std::max(a.width, 0)) *
-                              static_cast<std::size_t>(std::max(a.height, 0));
-    if (mask.size() != count) {
-        throw std::invalid_argument("error_stats: the mask length is not width * height");
-    }
-    if (a.pixels.size() < count * 4 || b.pixels.size() < count * 4) {
-        throw std::invalid_argument("error_stats: an image has fewer pixels than its size");
-    }
-
-    // A histogram of the 256 possible values makes every statistic exact and O(pixels).
-    std::array<std::uint64_t, 256> histogram{};
-    std::size_t pixels = 0;
-    for (std::size_t i = 0; i < count; ++i) {
-        if (mask[i] == 0) continue;
-        ++pixels;
-        const std::uint8_t* p = &a.pixels[i * 4];
-        const std::uint8_t* q = &b.pixels[i * 4];
-        for (int c = 0; c < 3; ++c) {
-            const int d = p[c] > q[c] ? p[c] - q[c] : q[c] - p[c];
-            ++histogram[static_cast<std::size_t>(d)];
-        }
-    }
-
-    ErrorStats stats;
-    stats.pixels = pixels;
-    if (pixels == 0) return stats;
-
-    const std::uint64_t values = static_cast<std::uint64_t>(pixels) * 3u;
-    std::uint64_t sum = 0, sum_sq = 0;
-    for (std::size_t d = 0; d < histogram.size(); ++d) {
-        if (histogram[d] == 0) continue;
-        stats.max_delta = static_cast<int>(d);
-        sum += histogram[d] * d;
-        sum_sq += histogram[d] * d * d;
-    }
-    stats.mean_delta = static_cast<double>(sum) / static_cast<double>(values);
-
-    // Nearest rank: the value at 1-based rank ceil(99 * values / 100), in integers.
-    const std::uint64_t rank = (99u * values + 99u) / 100u;
-    std::uint64_t seen = 0;
-    for (std::size_t d = 0; d < histogram.size(); ++d) {
-        seen += histogram[d];
-        if (seen >= rank) {
-            stats.p99_delta = static_cast<double>(d);
-            break;
-        }
-    }
-
-    if (sum_sq == 0) {
-        stats.psnr_db = std::numeric_limits<double>::infinity();
-    } else {
-        const double mse = static_cast<double>(sum_sq) / static_cast<double>(values);
-        stats.psnr_db = 10.0 * std::log10(255.0 * 255.0 / mse);
-    }
-    return stats;
+    return delta_stats(a, b, mask);
 }
 
 std::vector<bool> pareto_front(const std::vector<BenchResult>& results) {
@@ -371,89 +303,87 @@ std::vector<bool> pareto_front(const std::vector<BenchResult>& results) {
 // Table
 // ---------------------------------------------------------------------------------------------
 
-std::string format_table(const BenchReport& report) {
-    const std::vector<bool> front = pareto_front(report.results);
-    const std::optional<double> base = baseline_median(report);
+namespace {
 
-    const std::vector<std::string> header{"", "mode", "median ms", "p10-p90 ms", "ratio",
-                                          "gpu ms", "submit ms", "int max", "int mean",
-                                          "int p99", "int PSNR", "sil max", "sil mean",
-                                          "sil p99", "tris"};
-    const std::size_t columns = header.size();
-    std::vector<std::vector<std::string>> rows;
+using TableRow = std::vector<std::string>;
 
-    const auto median_or_dash = [](const std::vector<double>& samples) {
-        return has_samples(samples) ? fixed(summarize(samples).median, 3) : std::string("-");
+const TableRow& table_header() {
+    static const TableRow header{"", "mode", "median ms", "p10-p90 ms", "ratio",
+                                 "gpu ms", "submit ms", "int max", "int mean",
+                                 "int p99", "int PSNR", "sil max", "sil mean",
+                                 "sil p99", "tris"};
+    return header;
+}
+
+std::string median_or_dash(const std::vector<double>& samples) {
+    return has_samples(samples) ? fixed(summarize(samples).median, 3) : std::string("-");
+}
+
+TableRow table_row(const BenchResult& r, const std::string& mark, const std::optional<double>& base) {
+    const TimeSummary t = summarize(r.frame_ms);
+    const bool timed = has_time(r);
+    const std::optional<double> ratio = ratio_of(r, base);
+    return TableRow{
+        mark,
+        r.mode,
+        timed ? fixed(t.median, 3) : "-",
+        timed ? fixed(t.p10, 3) + "-" + fixed(t.p90, 3) : "-",
+        ratio ? fixed(*ratio, 2) : "-",
+        median_or_dash(r.gpu_ms),
+        median_or_dash(r.submit_ms),
+        std::to_string(r.interior.max_delta),
+        fixed(r.interior.mean_delta, 3),
+        integer_or_fixed2(r.interior.p99_delta),
+        fixed(r.interior.psnr_db, 2),
+        std::to_string(r.silhouette.max_delta),
+        fixed(r.silhouette.mean_delta, 3),
+        integer_or_fixed2(r.silhouette.p99_delta),
+        std::to_string(r.triangles),
     };
-    const auto row_of = [&](const BenchResult& r, const std::string& mark) {
-        const TimeSummary t = summarize(r.frame_ms);
-        const bool timed = has_time(r);
-        const std::optional<double> ratio = ratio_of(r, base);
-        return std::vector<std::string>{
-            mark,
-            r.mode,
-            timed ? fixed(t.median, 3) : "-",
-            timed ? fixed(t.p10, 3) + "-" + fixed(t.p90, 3) : "-",
-            ratio ? fixed(*ratio, 2) : "-",
-            median_or_dash(r.gpu_ms),
-            median_or_dash(r.submit_ms),
-            std::to_string(r.interior.max_delta),
-            fixed(r.interior.mean_delta, 3),
-            integer_or_fixed2(r.interior.p99_delta),
-            fixed(r.interior.psnr_db, 2),
-            std::to_string(r.silhouette.max_delta),
-            fixed(r.silhouette.mean_delta, 3),
-            integer_or_fixed2(r.silhouette.p99_delta),
-            std::to_string(r.triangles),
-        };
-    };
+}
 
-    if (report.baseline) rows.push_back(row_of(*report.baseline, "b"));
-    for (std::size_t i : time_order(report.results)) {
-        rows.push_back(row_of(report.results[i], front[i] ? "*" : ""));
-    }
-
-    std::vector<std::size_t> widths(columns, 0);
-    for (std::size_t c = 0; c < columns; ++c) widths[c] = display_width(header[c]);
+// Each column as wide as its widest cell, the header included, in code points.
+std::vector<std::size_t> column_widths(const std::vector<TableRow>& rows) {
+    const TableRow& header = table_header();
+    std::vector<std::size_t> widths(header.size(), 0);
+    for (std::size_t c = 0; c < header.size(); ++c) widths[c] = utf8_width(header[c]);
     for (const auto& row : rows) {
-        for (std::size_t c = 0; c < columns; ++c) {
-            widths[c] = std::max(widths[c], display_width(row[c]));
+        for (std::size_t c = 0; c < header.size(); ++c) {
+            widths[c] = std::max(widths[c], utf8_width(row[c]));
         }
     }
+    return widths;
+}
 
-    // Columns 0 (mark) and 1 (mode) are text; the rest are numbers.
-    const auto line = [&](const std::vector<std::string>& cells) {
-        std::string text;
-        for (std::size_t c = 0; c < columns; ++c) {
-            if (c > 0) text += "  ";
-            text += pad(cells[c], widths[c], c <= 1);
-        }
-        while (!text.empty() && text.back() == ' ') text.pop_back();
-        return text + "\n";
-    };
-
-    std::string out;
-    if (!report.title.empty() || !report.machine.empty()) {
-        std::vector<std::string> parts;
-        if (!report.title.empty()) parts.push_back(report.title);
-        if (!report.machine.empty()) parts.push_back(report.machine);
-        if (report.width > 0 && report.height > 0) {
-            parts.push_back(std::to_string(report.width) + "x" + std::to_string(report.height));
-        }
-        if (report.frames > 0) parts.push_back(std::to_string(report.frames) + " frames");
-        std::string context;
-        for (std::size_t i = 0; i < parts.size(); ++i) {
-            if (i > 0) context += " | ";
-            context += parts[i];
-        }
-        out += context + "\n";
+// Columns 0 (mark) and 1 (mode) are text, left-aligned; the rest are numbers.
+std::string table_line(const TableRow& cells, const std::vector<std::size_t>& widths) {
+    std::string text;
+    for (std::size_t c = 0; c < widths.size(); ++c) {
+        if (c > 0) text += "  ";
+        text += pad(cells[c], widths[c], c <= 1);
     }
-    out += line(header);
-    std::size_t total = 0;
-    for (std::size_t c = 0; c < columns; ++c) total += widths[c] + (c > 0 ? 2 : 0);
-    out += std::string(total, '-') + "\n";
-    for (const auto& row : rows) out += line(row);
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text + "\n";
+}
 
+// "title | machine | WxH | N frames", the empty parts left out.
+std::string context_line(const BenchReport& report) {
+    std::vector<std::string> parts;
+    if (!report.title.empty()) parts.push_back(report.title);
+    if (!report.machine.empty()) parts.push_back(report.machine);
+    if (report.width > 0 && report.height > 0) {
+        parts.push_back(std::to_string(report.width) + "x" + std::to_string(report.height));
+    }
+    if (report.frames > 0) parts.push_back(std::to_string(report.frames) + " frames");
+    std::string context;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (i > 0) context += " | ";
+        context += parts[i];
+    }
+    return context + "\n";
+}
+
+std::string table_legend(const BenchReport& report, const std::optional<double>& base) {
     std::string legend =
         "* = Pareto-optimal (no other mode is as fast and as accurate: median frame time vs "
         "interior mean |d|); ratio = median / baseline median";
@@ -464,7 +394,30 @@ std::string format_table(const BenchReport& report) {
         legend += " (no baseline: '-')";
     }
     legend += "; errors in 8-bit levels, int = interior, sil = silhouette";
-    out += legend + "\n";
+    return legend + "\n";
+}
+
+}  // namespace
+
+std::string format_table(const BenchReport& report) {
+    const std::vector<bool> front = pareto_front(report.results);
+    const std::optional<double> base = baseline_median(report);
+
+    std::vector<TableRow> rows;
+    if (report.baseline) rows.push_back(table_row(*report.baseline, "b", base));
+    for (std::size_t i : time_order(report.results)) {
+        rows.push_back(table_row(report.results[i], front[i] ? "*" : "", base));
+    }
+    const std::vector<std::size_t> widths = column_widths(rows);
+
+    std::string out;
+    if (!report.title.empty() || !report.machine.empty()) out += context_line(report);
+    out += table_line(table_header(), widths);
+    std::size_t total = 0;
+    for (std::size_t c = 0; c < widths.size(); ++c) total += widths[c] + (c > 0 ? 2 : 0);
+    out += std::string(total, '-') + "\n";
+    for (const auto& row : rows) out += table_line(row, widths);
+    out += table_legend(report, base);
     return out;
 }
 
@@ -556,19 +509,36 @@ std::string to_json(const BenchReport& report) {
 // SVG
 // ---------------------------------------------------------------------------------------------
 
-std::string to_svg(const BenchReport& report) {
-    constexpr double kWidth = 860, kHeight = 560;
-    constexpr double kLeft = 90, kRight = 40, kTop = 80, kBottom = 70;
-    constexpr double kPlotW = kWidth - kLeft - kRight, kPlotH = kHeight - kTop - kBottom;
+namespace {
 
-    const std::vector<bool> front = pareto_front(report.results);
+constexpr double kSvgWidth = 860, kSvgHeight = 560;
+constexpr double kLeft = 90, kRight = 40, kTop = 80, kBottom = 70;
+constexpr double kPlotW = kSvgWidth - kLeft - kRight, kPlotH = kSvgHeight - kTop - kBottom;
 
-    // The points that can be drawn.
-    struct Point {
-        double time, error;
-        std::size_t index;
-    };
-    std::vector<Point> points;
+// A result drawn on the plot: its median time, its interior mean |delta|, its index.
+struct SvgPoint {
+    double time, error;
+    std::size_t index;
+};
+
+// The axes: x linear from 0 or log10 over whole decades, y linear from 0.
+struct SvgAxes {
+    bool log_x = false;
+    double x_lo = 0, x_hi = 1;
+    LinearAxis x_linear;
+    int decade_lo = 0, decade_hi = 0;
+    LinearAxis y_axis;
+
+    double sx(double t) const {
+        const double v = log_x ? std::log10(t) : t;
+        return kLeft + (v - x_lo) / (x_hi - x_lo) * kPlotW;
+    }
+    double sy(double e) const { return kTop + kPlotH - e / y_axis.max * kPlotH; }
+};
+
+// The results that can be drawn: placeable, with a finite time and error.
+std::vector<SvgPoint> svg_points_of(const BenchReport& report) {
+    std::vector<SvgPoint> points;
     for (std::size_t i = 0; i < report.results.size(); ++i) {
         const BenchResult& r = report.results[i];
         if (!placeable(r)) continue;
@@ -576,58 +546,58 @@ std::string to_svg(const BenchReport& report) {
         if (!std::isfinite(t) || !std::isfinite(r.interior.mean_delta)) continue;
         points.push_back({t, r.interior.mean_delta, i});
     }
-    std::optional<double> baseline_time;
-    if (report.baseline && has_time(*report.baseline)) {
-        const double t = median_time(*report.baseline);
-        if (std::isfinite(t)) baseline_time = t;
-    }
+    return points;
+}
 
-    // X range over the plotted times (results and baseline).
+std::optional<double> svg_baseline_time(const BenchReport& report) {
+    if (!report.baseline || !has_time(*report.baseline)) return std::nullopt;
+    const double t = median_time(*report.baseline);
+    if (!std::isfinite(t)) return std::nullopt;
+    return t;
+}
+
+// The axes over the plotted times (results and baseline) and errors.
+SvgAxes svg_axes(const std::vector<SvgPoint>& points, const std::optional<double>& baseline_time) {
     std::vector<double> times;
-    for (const Point& p : points) times.push_back(p.time);
+    for (const SvgPoint& p : points) times.push_back(p.time);
     if (baseline_time) times.push_back(*baseline_time);
     double t_min = 0, t_max = 0;
     if (!times.empty()) {
         t_min = *std::min_element(times.begin(), times.end());
         t_max = *std::max_element(times.begin(), times.end());
     }
-    const bool log_x = !times.empty() && t_min > 0.0 && t_max / t_min > 20.0;
-
-    double x_lo = 0, x_hi = 1;
-    LinearAxis x_linear;
-    int decade_lo = 0, decade_hi = 0;
-    if (log_x) {
-        decade_lo = static_cast<int>(std::floor(std::log10(t_min) + 1e-12));
-        decade_hi = static_cast<int>(std::ceil(std::log10(t_max) - 1e-12));
-        if (decade_hi <= decade_lo) decade_hi = decade_lo + 1;
-        x_lo = decade_lo;
-        x_hi = decade_hi;
+    SvgAxes axes;
+    axes.log_x = !times.empty() && t_min > 0.0 && t_max / t_min > 20.0;
+    if (axes.log_x) {
+        axes.decade_lo = static_cast<int>(std::floor(std::log10(t_min) + 1e-12));
+        axes.decade_hi = static_cast<int>(std::ceil(std::log10(t_max) - 1e-12));
+        if (axes.decade_hi <= axes.decade_lo) axes.decade_hi = axes.decade_lo + 1;
+        axes.x_lo = axes.decade_lo;
+        axes.x_hi = axes.decade_hi;
     } else {
-        x_linear = linear_axis(t_max);
-        x_lo = 0;
-        x_hi = x_linear.max;
+        axes.x_linear = linear_axis(t_max);
+        axes.x_lo = 0;
+        axes.x_hi = axes.x_linear.max;
     }
     double e_max = 0;
-    for (const Point& p : points) e_max = std::max(e_max, p.error);
-    const LinearAxis y_axis = linear_axis(e_max);
+    for (const SvgPoint& p : points) e_max = std::max(e_max, p.error);
+    axes.y_axis = linear_axis(e_max);
+    return axes;
+}
 
-    const auto sx = [&](double t) {
-        const double v = log_x ? std::log10(t) : t;
-        return kLeft + (v - x_lo) / (x_hi - x_lo) * kPlotW;
-    };
-    const auto sy = [&](double e) { return kTop + kPlotH - e / y_axis.max * kPlotH; };
-
+// The <svg> element, its title and background, the title line and the machine line.
+std::string svg_heading(const BenchReport& report) {
     std::string s;
-    s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" + fixed(kWidth, 0) +
-         "\" height=\"" + fixed(kHeight, 0) + "\" viewBox=\"0 0 " + fixed(kWidth, 0) + " " +
-         fixed(kHeight, 0) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
+         fixed(kSvgWidth, 0) + "\" height=\"" + fixed(kSvgHeight, 0) + "\" viewBox=\"0 0 " +
+         fixed(kSvgWidth, 0) + " " + fixed(kSvgHeight, 0) +
+         "\" font-family=\"sans-serif\" font-size=\"12\">\n";
     s += "<title>" + xml_escape(report.title.empty() ? "phonglab bench" : report.title) +
          "</title>\n";
-    s += "<rect x=\"0\" y=\"0\" width=\"" + fixed(kWidth, 0) + "\" height=\"" +
-         fixed(kHeight, 0) + "\" fill=\"#ffffff\"/>\n";
+    s += "<rect x=\"0\" y=\"0\" width=\"" + fixed(kSvgWidth, 0) + "\" height=\"" +
+         fixed(kSvgHeight, 0) + "\" fill=\"#ffffff\"/>\n";
 
-    // Title and machine line.
-    s += "<text x=\"" + svg_num(kWidth / 2) +
+    s += "<text x=\"" + svg_num(kSvgWidth / 2) +
          "\" y=\"28\" text-anchor=\"middle\" font-size=\"18\" font-weight=\"bold\">" +
          xml_escape(report.title.empty() ? "phonglab bench" : report.title) + "</text>\n";
     std::string sub = report.machine;
@@ -638,10 +608,14 @@ std::string to_svg(const BenchReport& report) {
     if (report.frames > 0) {
         sub += std::string(sub.empty() ? "" : " | ") + std::to_string(report.frames) + " frames";
     }
-    s += "<text class=\"machine\" x=\"" + svg_num(kWidth / 2) +
+    s += "<text class=\"machine\" x=\"" + svg_num(kSvgWidth / 2) +
          "\" y=\"50\" text-anchor=\"middle\" fill=\"#555555\">" + xml_escape(sub) + "</text>\n";
+    return s;
+}
 
-    // Grid, ticks and tick labels.
+// The two axis lines, then the grid, the ticks and the tick labels of both axes.
+std::string svg_grid(const SvgAxes& axes) {
+    std::string s;
     s += "<g class=\"axes\" stroke=\"#000000\" stroke-width=\"1\">\n";
     s += "<line x1=\"" + svg_num(kLeft) + "\" y1=\"" + svg_num(kTop + kPlotH) + "\" x2=\"" +
          svg_num(kLeft + kPlotW) + "\" y2=\"" + svg_num(kTop + kPlotH) + "\"/>\n";
@@ -658,79 +632,90 @@ std::string to_svg(const BenchReport& report) {
         labels += "<text x=\"" + svg_num(px) + "\" y=\"" + svg_num(kTop + kPlotH + 19) +
                   "\" text-anchor=\"middle\">" + xml_escape(label) + "</text>\n";
     };
-    if (log_x) {
-        for (int k = decade_lo; k <= decade_hi; ++k) {
-            x_tick(sx(std::pow(10.0, k)), fixed(std::pow(10.0, k), k < 0 ? -k : 0));
+    if (axes.log_x) {
+        for (int k = axes.decade_lo; k <= axes.decade_hi; ++k) {
+            x_tick(axes.sx(std::pow(10.0, k)), fixed(std::pow(10.0, k), k < 0 ? -k : 0));
         }
     } else {
-        const int n = static_cast<int>(std::lround(x_linear.max / x_linear.step));
+        const int n = static_cast<int>(std::lround(axes.x_linear.max / axes.x_linear.step));
         for (int i = 0; i <= n; ++i) {
-            const double v = i * x_linear.step;
-            x_tick(sx(v), fixed(v, x_linear.decimals));
+            const double v = i * axes.x_linear.step;
+            x_tick(axes.sx(v), fixed(v, axes.x_linear.decimals));
         }
     }
-    {
-        const int n = static_cast<int>(std::lround(y_axis.max / y_axis.step));
-        for (int i = 0; i <= n; ++i) {
-            const double v = i * y_axis.step;
-            const double py = sy(v);
-            grid += "<line x1=\"" + svg_num(kLeft) + "\" y1=\"" + svg_num(py) + "\" x2=\"" +
-                    svg_num(kLeft + kPlotW) + "\" y2=\"" + svg_num(py) + "\"/>\n";
-            ticks += "<line x1=\"" + svg_num(kLeft - 5) + "\" y1=\"" + svg_num(py) + "\" x2=\"" +
-                     svg_num(kLeft) + "\" y2=\"" + svg_num(py) + "\"/>\n";
-            labels += "<text x=\"" + svg_num(kLeft - 8) + "\" y=\"" + svg_num(py + 4) +
-                      "\" text-anchor=\"end\">" + fixed(v, y_axis.decimals) + "</text>\n";
-        }
+    const int n = static_cast<int>(std::lround(axes.y_axis.max / axes.y_axis.step));
+    for (int i = 0; i <= n; ++i) {
+        const double v = i * axes.y_axis.step;
+        const double py = axes.sy(v);
+        grid += "<line x1=\"" + svg_num(kLeft) + "\" y1=\"" + svg_num(py) + "\" x2=\"" +
+                svg_num(kLeft + kPlotW) + "\" y2=\"" + svg_num(py) + "\"/>\n";
+        ticks += "<line x1=\"" + svg_num(kLeft - 5) + "\" y1=\"" + svg_num(py) + "\" x2=\"" +
+                 svg_num(kLeft) + "\" y2=\"" + svg_num(py) + "\"/>\n";
+        labels += "<text x=\"" + svg_num(kLeft - 8) + "\" y=\"" + svg_num(py + 4) +
+                  "\" text-anchor=\"end\">" + fixed(v, axes.y_axis.decimals) + "</text>\n";
     }
     s += "<g class=\"grid\" stroke=\"#e0e0e0\" stroke-width=\"1\">\n" + grid + "</g>\n";
     s += "<g class=\"ticks\" stroke=\"#000000\" stroke-width=\"1\">\n" + ticks + "</g>\n";
     s += "<g class=\"tick-labels\">\n" + labels + "</g>\n";
+    return s;
+}
 
-    // Axis labels.
+std::string svg_axis_labels(const SvgAxes& axes) {
+    std::string s;
     s += "<text class=\"x-label\" x=\"" + svg_num(kLeft + kPlotW / 2) + "\" y=\"" +
-         svg_num(kHeight - 22) + "\" text-anchor=\"middle\">median frame time (ms, " +
-         std::string(log_x ? "log10" : "linear") + " scale)</text>\n";
+         svg_num(kSvgHeight - 22) + "\" text-anchor=\"middle\">median frame time (ms, " +
+         std::string(axes.log_x ? "log10" : "linear") + " scale)</text>\n";
     s += "<text class=\"y-label\" x=\"" + svg_num(22) + "\" y=\"" + svg_num(kTop + kPlotH / 2) +
          "\" text-anchor=\"middle\" transform=\"rotate(-90 " + svg_num(22) + " " +
          svg_num(kTop + kPlotH / 2) +
          ")\">interior mean |\xCE\x94| (8-bit levels, linear scale)</text>\n";
+    return s;
+}
 
-    // Baseline.
-    if (baseline_time) {
-        const double px = sx(*baseline_time);
-        s += "<g class=\"baseline\">\n<line x1=\"" + svg_num(px) + "\" y1=\"" + svg_num(kTop) +
-             "\" x2=\"" + svg_num(px) + "\" y2=\"" + svg_num(kTop + kPlotH) +
-             "\" stroke=\"#888888\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
-        s += "<text x=\"" + svg_num(px + 4) + "\" y=\"" + svg_num(kTop + 12) +
-             "\" fill=\"#666666\">baseline " + xml_escape(report.baseline->mode) + " (" +
-             fixed(*baseline_time, 3) + " ms)</text>\n</g>\n";
-    }
+// The baseline's dashed vertical line and its label.
+std::string svg_baseline(const SvgAxes& axes, const BenchResult& baseline, double time) {
+    const double px = axes.sx(time);
+    std::string s;
+    s += "<g class=\"baseline\">\n<line x1=\"" + svg_num(px) + "\" y1=\"" + svg_num(kTop) +
+         "\" x2=\"" + svg_num(px) + "\" y2=\"" + svg_num(kTop + kPlotH) +
+         "\" stroke=\"#888888\" stroke-width=\"1\" stroke-dasharray=\"4 3\"/>\n";
+    s += "<text x=\"" + svg_num(px + 4) + "\" y=\"" + svg_num(kTop + 12) +
+         "\" fill=\"#666666\">baseline " + xml_escape(baseline.mode) + " (" + fixed(time, 3) +
+         " ms)</text>\n</g>\n";
+    return s;
+}
 
-    // Pareto front: a step line through the front points in time order.
-    std::vector<Point> front_points;
-    for (const Point& p : points) {
+// The Pareto front: a step line through the front points in time order.
+std::string svg_front(const SvgAxes& axes, const std::vector<SvgPoint>& points,
+                      const std::vector<bool>& front) {
+    std::vector<SvgPoint> front_points;
+    for (const SvgPoint& p : points) {
         if (front[p.index]) front_points.push_back(p);
     }
-    std::stable_sort(front_points.begin(), front_points.end(), [](const Point& a, const Point& b) {
-        if (a.time != b.time) return a.time < b.time;
-        return a.error > b.error;
-    });
+    std::stable_sort(front_points.begin(), front_points.end(),
+                     [](const SvgPoint& a, const SvgPoint& b) {
+                         if (a.time != b.time) return a.time < b.time;
+                         return a.error > b.error;
+                     });
     std::string steps;
     for (std::size_t i = 0; i < front_points.size(); ++i) {
         if (i > 0) {
-            steps += " " + svg_num(sx(front_points[i].time)) + "," +
-                     svg_num(sy(front_points[i - 1].error));
+            steps += " " + svg_num(axes.sx(front_points[i].time)) + "," +
+                     svg_num(axes.sy(front_points[i - 1].error));
         }
-        steps += (i > 0 ? " " : "") + svg_num(sx(front_points[i].time)) + "," +
-                 svg_num(sy(front_points[i].error));
+        steps += (i > 0 ? " " : "") + svg_num(axes.sx(front_points[i].time)) + "," +
+                 svg_num(axes.sy(front_points[i].error));
     }
-    s += "<polyline class=\"pareto-front\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" "
-         "points=\"" + steps + "\"/>\n";
+    return "<polyline class=\"pareto-front\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"1.5\" "
+           "points=\"" + steps + "\"/>\n";
+}
 
-    // Points and labels.
-    s += "<g class=\"points\">\n";
-    for (const Point& p : points) {
-        const double px = sx(p.time), py = sy(p.error);
+// One circle and one label per point.
+std::string svg_markers(const SvgAxes& axes, const std::vector<SvgPoint>& points,
+                        const std::vector<bool>& front, const BenchReport& report) {
+    std::string s = "<g class=\"points\">\n";
+    for (const SvgPoint& p : points) {
+        const double px = axes.sx(p.time), py = axes.sy(p.error);
         const bool on_front = front[p.index];
         s += "<circle cx=\"" + svg_num(px) + "\" cy=\"" + svg_num(py) + "\" r=\"4\" fill=\"" +
              (on_front ? "#d62728" : "#1f77b4") + "\" stroke=\"#000000\" stroke-width=\"0.5\"/>\n";
@@ -740,9 +725,11 @@ std::string to_svg(const BenchReport& report) {
              xml_escape(report.results[p.index].mode) + "</text>\n";
     }
     s += "</g>\n";
+    return s;
+}
 
-    // Legend.
-    s += "<g class=\"legend\">\n";
+std::string svg_legend() {
+    std::string s = "<g class=\"legend\">\n";
     // Swatches are squares, so that the only <circle> elements are the results' points.
     s += "<rect x=\"" + svg_num(kLeft + 6) + "\" y=\"" + svg_num(kTop - 18) +
          "\" width=\"8\" height=\"8\" fill=\"#d62728\"/>\n";
@@ -753,6 +740,24 @@ std::string to_svg(const BenchReport& report) {
     s += "<text x=\"" + svg_num(kLeft + 298) + "\" y=\"" + svg_num(kTop - 10) +
          "\">dominated</text>\n";
     s += "</g>\n";
+    return s;
+}
+
+}  // namespace
+
+std::string to_svg(const BenchReport& report) {
+    const std::vector<bool> front = pareto_front(report.results);
+    const std::vector<SvgPoint> points = svg_points_of(report);
+    const std::optional<double> baseline_time = svg_baseline_time(report);
+    const SvgAxes axes = svg_axes(points, baseline_time);
+
+    std::string s = svg_heading(report);
+    s += svg_grid(axes);
+    s += svg_axis_labels(axes);
+    if (baseline_time) s += svg_baseline(axes, *report.baseline, *baseline_time);
+    s += svg_front(axes, points, front);
+    s += svg_markers(axes, points, front, report);
+    s += svg_legend();
     if (points.empty()) {
         s += "<text x=\"" + svg_num(kLeft + kPlotW / 2) + "\" y=\"" + svg_num(kTop + kPlotH / 2) +
              "\" text-anchor=\"middle\" fill=\"#888888\">no results</text>\n";

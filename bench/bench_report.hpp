@@ -12,6 +12,7 @@
 #pragma once
 
 #include "core/imaging/image.hpp"
+#include "core/imaging/image_metrics.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -22,13 +23,9 @@
 
 namespace phonglab {
 
-struct ErrorStats {
-    int max_delta = 0;         // largest |delta| over the masked pixels' R, G, B
-    double mean_delta = 0;     // mean |delta| over masked pixels x 3 channels
-    double p99_delta = 0;      // 99th percentile of those values (nearest rank, see below)
-    double psnr_db = std::numeric_limits<double>::infinity();  // 10 log10(255^2 / MSE)
-    std::size_t pixels = 0;    // masked pixels
-};
+// The error of one region of a render (core/imaging/image_metrics.hpp): max_delta, mean_delta,
+// p99_delta and psnr_db over the masked pixels' R, G, B, and pixels, the masked pixels.
+using ErrorStats = DeltaStats;
 
 struct BenchResult {
     std::string mode;              // e.g. "fragment/phong/L4"

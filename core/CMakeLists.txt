@@ -1,7 +1,8 @@
 # phonglab_core: the GL-free core. Never includes GL, ImGui or GLFW.
 #   scene/     the scene, its parameter table and validation, the camera
 #   geometry/  meshes: the built-in shapes, the teapot, OBJ files
-#   imaging/   images: PNG files, texture files, comparison and difference images
+#   imaging/   images: PNG files, texture files, difference statistics (image_metrics), comparison
+#              and difference images
 #   support/   files (atomic writes, bounded reads), UTF-8, number text, Result, process memory
 add_library(phonglab_core STATIC
   scene/scene.cpp
@@ -14,6 +15,7 @@ add_library(phonglab_core STATIC
   imaging/image_file.cpp
   imaging/image_compare.cpp
   imaging/image_diff.cpp
+  imaging/image_metrics.cpp
   support/atomic_file.cpp
   support/file_read.cpp
   support/utf8.cpp

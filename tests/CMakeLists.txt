@@ -57,6 +57,7 @@ phonglab_add_test(test_core
     core/imaging/test_png_io.cpp
     core/imaging/test_image_file.cpp
     core/imaging/test_image_diff.cpp
+    core/imaging/test_image_metrics.cpp
     core/support/test_file_safety.cpp
     core/support/test_result.cpp
     core/support/test_text.cpp

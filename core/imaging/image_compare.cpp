@@ -1,6 +1,7 @@
 #include "core/imaging/image_compare.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cstdlib>
 #include <sstream>
@@ -37,31 +38,19 @@ Comparison compare_images(const Image& actual, const Image& expected,
     assert(actual.width == expected.width && actual.height == expected.height &&
            regions.size() == static_cast<std::size_t>(actual.width) * actual.height &&
            "compare_images: sizes differ");
-    Comparison result;
-    RegionStats* stats_of[3] = {&result.background, &result.interior, &result.silhouette};
-    double sums[3] = {0.0, 0.0, 0.0};
+    // Indexed by PixelRegion: Background, Interior, Silhouette.
+    std::array<DeltaAccumulator, 3> accumulators;
     for (int y = 0; y < actual.height; ++y) {
         for (int x = 0; x < actual.width; ++x) {
             const auto region = static_cast<std::size_t>(
                 regions[static_cast<std::size_t>(y) * actual.width + x]);
-            RegionStats& stats = *stats_of[region];
-            int pixel_max = 0;
-            for (int c = 0; c < 3; ++c) {
-                const int delta = std::abs(int(actual.at(x, y)[c]) - int(expected.at(x, y)[c]));
-                pixel_max = std::max(pixel_max, delta);
-                sums[region] += delta;
-            }
-            ++stats.pixels;
-            if (stats.worst_x < 0 || pixel_max > stats.max_delta) {
-                stats.max_delta = pixel_max;
-                stats.worst_x = x;
-                stats.worst_y = y;
-            }
+            accumulators[region].add(x, y, actual.at(x, y), expected.at(x, y));
         }
     }
-    for (std::size_t r = 0; r < 3; ++r) {
-        if (stats_of[r]->pixels) stats_of[r]->mean_delta = sums[r] / (3.0 * double(stats_of[r]->pixels));
-    }
+    Comparison result;
+    result.background = accumulators[0].stats();
+    result.interior = accumulators[1].stats();
+    result.silhouette = accumulators[2].stats();
     return result;
 }
 

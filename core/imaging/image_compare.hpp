@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/imaging/image.hpp"
+#include "core/imaging/image_metrics.hpp"
 
 #include <cstdint>
 #include <string>
@@ -18,12 +19,10 @@ enum class PixelRegion : std::uint8_t { Background, Interior, Silhouette };
 std::vector<PixelRegion> classify_regions(int width, int height,
                                           const std::vector<std::uint8_t>& covered);
 
-struct RegionStats {
-    std::size_t pixels = 0;
-    int max_delta = 0;        // largest |a - b| over the pixels and the RGB channels
-    double mean_delta = 0.0;  // mean |a - b| over pixels * 3 channels
-    int worst_x = -1, worst_y = -1;
-};
+// One region's statistics (core/imaging/image_metrics.hpp): pixels, max_delta (the largest
+// |a - b| over the pixels and the RGB channels), mean_delta (over pixels * 3 channels), the
+// worst pixel, and p99 and PSNR.
+using RegionStats = DeltaStats;
 
 struct Comparison {
     RegionStats interior, silhouette, background;

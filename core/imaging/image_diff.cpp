@@ -1,5 +1,7 @@
 #include "core/imaging/image_diff.hpp"
 
+#include "core/support/number_text.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -15,15 +17,6 @@ namespace {
 
 using Json = nlohmann::json;
 using OrderedJson = nlohmann::ordered_json;
-
-int channel_delta(const std::uint8_t* p, const std::uint8_t* q, int c) {
-    return std::abs(int(p[c]) - int(q[c]));
-}
-
-// Max-channel |delta| over R, G, B (alpha ignored).
-int pixel_delta(const std::uint8_t* p, const std::uint8_t* q) {
-    return std::max({channel_delta(p, q, 0), channel_delta(p, q, 1), channel_delta(p, q, 2)});
-}
 
 // Whether some pixel of the 3x3 neighbourhood of (x, y) in `image` (clipped at the border)
 // is within `threshold` of `colour`.
@@ -41,12 +34,8 @@ bool at_most(double value, double limit) {
     return value <= limit || value <= limit + std::abs(limit) * 1e-12;
 }
 
-std::string format_number(double value) {
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.6g", value);
-    return buffer;
-}
+// Six significant digits, as printf's %.6g ("0.333333", "inf").
+std::string format_number(double value) { return general_decimal(value, 6); }
 
 // ---------------------------------------------------------------------------------------------
 // Heat map
@@ -189,54 +178,50 @@ OrderedJson value_of(const std::string& text) {
     return OrderedJson::parse(text, nullptr, /*allow_exceptions=*/false);
 }
 
+// diff's report of the statistics, with the pixels over threshold and the worst pixel's values.
+DiffMetrics diff_metrics(const Image& a, const Image& b, const DeltaStats& stats,
+                         std::size_t over_threshold) {
+    DiffMetrics m;
+    m.width = a.width;
+    m.height = a.height;
+    m.pixels = stats.pixels;
+    m.max_delta = stats.channel_max;
+    m.max_delta_any = stats.max_delta;
+    m.mean_delta = stats.channel_mean;
+    m.mean_delta_all = stats.mean_delta;
+    m.psnr_db = stats.psnr_db;
+    m.over_threshold = over_threshold;
+    if (m.pixels > 0) m.over_fraction = double(over_threshold) / double(m.pixels);
+    m.worst_x = stats.worst_x;
+    m.worst_y = stats.worst_y;
+    if (m.worst_x >= 0) {
+        const std::uint8_t* pa = a.at(m.worst_x, m.worst_y);
+        const std::uint8_t* pb = b.at(m.worst_x, m.worst_y);
+        std::copy(pa, pa + 4, m.worst_a.begin());
+        std::copy(pb, pb + 4, m.worst_b.begin());
+    }
+    return m;
+}
+
 }  // namespace
 
 DiffMetrics compare(const Image& a, const Image& b, const DiffOptions& options) {
     assert(a.width == b.width && a.height == b.height && "compare: sizes differ");
-    DiffMetrics m;
-    m.width = a.width;
-    m.height = a.height;
-    m.pixels = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
-    std::array<std::uint64_t, 3> sums{};
-    std::uint64_t squares = 0;
+    DeltaAccumulator accumulator;
+    std::size_t over_threshold = 0;
     const int threshold = options.max_delta;
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             const std::uint8_t* pa = a.at(x, y);
             const std::uint8_t* pb = b.at(x, y);
-            int pixel_max = 0;
-            for (std::size_t c = 0; c < 3; ++c) {
-                const int d = channel_delta(pa, pb, int(c));
-                sums[c] += static_cast<std::uint64_t>(d);
-                squares += static_cast<std::uint64_t>(d * d);
-                m.max_delta[c] = std::max(m.max_delta[c], d);
-                pixel_max = std::max(pixel_max, d);
-            }
-            if (pixel_max > m.max_delta_any) {
-                m.max_delta_any = pixel_max;
-                m.worst_x = x;
-                m.worst_y = y;
-                std::copy(pa, pa + 4, m.worst_a.begin());
-                std::copy(pb, pb + 4, m.worst_b.begin());
-            }
-            if (pixel_max > threshold) {
+            if (accumulator.add(x, y, pa, pb) > threshold) {
                 const bool matched = options.aa_tolerant && near_match(pa, b, x, y, threshold) &&
                                      near_match(pb, a, x, y, threshold);
-                if (!matched) ++m.over_threshold;
+                if (!matched) ++over_threshold;
             }
         }
     }
-    if (m.pixels > 0) {
-        const double n = double(m.pixels);
-        for (std::size_t c = 0; c < 3; ++c) m.mean_delta[c] = double(sums[c]) / n;
-        m.mean_delta_all = double(sums[0] + sums[1] + sums[2]) / (3.0 * n);
-        m.over_fraction = double(m.over_threshold) / n;
-        if (squares > 0) {
-            const double mse = double(squares) / (3.0 * n);
-            m.psnr_db = 10.0 * std::log10(255.0 * 255.0 / mse);
-        }
-    }
-    return m;
+    return diff_metrics(a, b, accumulator.stats(), over_threshold);
 }
 
 bool within_tolerance(const DiffMetrics& metrics, const DiffOptions& options) {

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "core/imaging/image.hpp"
+#include "core/imaging/image_metrics.hpp"
 #include "core/imaging/png_io.hpp"
 
 #include <array>
@@ -40,6 +41,8 @@ struct DiffOptions {
     bool aa_tolerant = false;
 };
 
+// diff's report: the statistics of core/imaging/image_metrics.hpp (DeltaStats) under the names
+// its text and JSON reports use, with the tolerance's count and the worst pixel's colours.
 struct DiffMetrics {
     int width = 0, height = 0;
     // Plain per-pixel statistics: the same whatever the options (aa_tolerant included).
