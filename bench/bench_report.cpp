@@ -319,7 +319,8 @@ std::string median_or_dash(const std::vector<double>& samples) {
     return has_samples(samples) ? fixed(summarize(samples).median, 3) : std::string("-");
 }
 
-TableRow table_row(const BenchResult& r, const std::string& mark, const std::optional<double>& base) {
+TableRow table_row(const BenchResult& r, const std::string& mark,
+                   const std::optional<double>& base) {
     const TimeSummary t = summarize(r.frame_ms);
     const bool timed = has_time(r);
     const std::optional<double> ratio = ratio_of(r, base);

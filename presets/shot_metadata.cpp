@@ -245,7 +245,8 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
     const std::string label = path.string();
     PngText text;
     std::vector<std::string> dropped;
-    if (const Result<Image> read = read_png(path, &text, &dropped); !read) return PresetError{read.error().message};
+    const Result<Image> picture = read_png(path, &text, &dropped);
+    if (!picture) return PresetError{picture.error().message};
     // A text chunk libpng dropped may have been one of phonglab's: never "not a screenshot",
     // never a screenshot read without it.
     const std::string damaged = label + ": damaged screenshot metadata: ";

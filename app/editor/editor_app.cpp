@@ -642,7 +642,8 @@ int run_editor(const EditOptions& options) {
             if (window_shot) {
                 try {
                     refuse_inputs(*window_shot, true);
-                    if (Status s = write_png(*window_shot, read_window(fb_width, fb_height)); !s) throw PngError(s.error().message);
+                    const Status written = write_png(*window_shot, read_window(fb_width, fb_height));
+                    if (!written) throw PngError(written.error().message);
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
                 }
@@ -790,7 +791,9 @@ int run_editor(const EditOptions& options) {
                                                              : std::string(),
                                                 info.renderer, info.version};
                     refuse_inputs(commands.screenshot->path, true);
-                    if (Status s = write_png(commands.screenshot->path, shot, shot_text(name, editor.scene(), settings)); !s) throw PngError(s.error().message);
+                    const Status written = write_png(commands.screenshot->path, shot,
+                                                     shot_text(name, editor.scene(), settings));
+                    if (!written) throw PngError(written.error().message);
                     editor.info("screenshot " + commands.screenshot->path.string());
                 } catch (const std::exception& e) {
                     editor.failed(e.what());
@@ -800,7 +803,8 @@ int run_editor(const EditOptions& options) {
                 try {
                     if (!ab.diff_image()) throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
                     refuse_inputs(*diff_shot, true);
-                    if (Status s = write_png(*diff_shot, *ab.diff_image()); !s) throw PngError(s.error().message);
+                    const Status written = write_png(*diff_shot, *ab.diff_image());
+                    if (!written) throw PngError(written.error().message);
                 } catch (const PngError& e) {
                     editor.failed(e.what());
                     std::cerr << "phonglab edit: " << e.what() << '\n';

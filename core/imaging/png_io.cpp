@@ -331,7 +331,8 @@ Status check_keyword(const std::filesystem::path& path, const std::string& keywo
         return fail(path, "empty text keyword");
     }
     if (keyword.size() > 79) {
-        return fail(path, "text keyword longer than 79 characters: \"" + printable_field(keyword, 79) + "\"");
+        return fail(path, "text keyword longer than 79 characters: \"" +
+                              printable_field(keyword, 79) + "\"");
     }
     for (std::size_t i = 0; i < keyword.size(); ++i) {
         const auto c = static_cast<unsigned char>(keyword[i]);
@@ -477,7 +478,8 @@ void collect_text(png_structp png, png_infop info, PngText* text, std::vector<st
         if (text == nullptr) continue;
         std::string value;
         if (t.text != nullptr) {
-            value = itxt ? std::string(t.text, length) : latin1_to_utf8(std::string_view(t.text, length));
+            const std::string_view stored(t.text, length);
+            value = itxt ? std::string(stored) : latin1_to_utf8(stored);
         }
         text->insert_or_assign(keyword, std::move(value));  // a later chunk wins
     }
@@ -551,9 +553,9 @@ Status check_header(const std::filesystem::path& path, const ReadHeader& header,
     const std::uintmax_t needed =
         min_png_file_bytes(header.width, header.height, header.file_bits_per_pixel);
     if (file_size < needed) {
-        return fail(path, "truncated or corrupt PNG: the header claims " + std::to_string(header.width) +
-                              "x" + std::to_string(header.height) + " pixels, which take at least " +
-                              std::to_string(needed) +
+        return fail(path, "truncated or corrupt PNG: the header claims " +
+                              std::to_string(header.width) + "x" + std::to_string(header.height) +
+                              " pixels, which take at least " + std::to_string(needed) +
                               " bytes even at deflate's best ratio (1032:1), but the file is " +
                               std::to_string(file_size) + " bytes");
     }

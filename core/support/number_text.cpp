@@ -30,8 +30,8 @@ std::string exact(T value) {
     char buffer[64];
     std::string text;
     for (int digits = 1; digits <= std::numeric_limits<T>::max_digits10; ++digits) {
-        const auto printed =
-            std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, digits);
+        const auto printed = std::to_chars(buffer, buffer + sizeof buffer, value,
+                                           std::chars_format::general, digits);
         text.assign(buffer, printed.ptr);
         T back{};
         const auto read = std::from_chars(text.data(), text.data() + text.size(), back);

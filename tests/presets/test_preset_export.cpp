@@ -202,7 +202,8 @@ TEST(MtlEncoding, Utf16AndUtf32AreNamed) {
 class MtlFiles : public ::testing::Test {
 protected:
     void SetUp() override {
-        const auto made = phonglab::testing::make_temp_dir(std::filesystem::temp_directory_path(), "mtl-files");
+        const auto made =
+            phonglab::testing::make_temp_dir(std::filesystem::temp_directory_path(), "mtl-files");
         ASSERT_TRUE(made.ok()) << made.error().message;
         dir_ = *made;
     }

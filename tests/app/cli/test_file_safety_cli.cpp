@@ -43,7 +43,9 @@ void write_text(const fs::path& p, const std::string& text) {
 }
 
 // Every channel of every pixel, alpha included, is v.
-Image solid(int w, int h, std::uint8_t v) { return phonglab::testing::solid_image(w, h, v, v, v, v); }
+Image solid(int w, int h, std::uint8_t v) {
+    return phonglab::testing::solid_image(w, h, v, v, v, v);
+}
 
 // One line on stderr.
 bool one_line(const std::string& text) {

@@ -206,7 +206,8 @@ TEST(EditorSoakX11, TwoThousandFramesOfRandomSliderChangesKeepMemoryFlatAndGlCle
                     "holds freed blocks); LeakSanitizer checks for leaks there";
 #endif
     REQUIRE_X11_TOOLS();
-    const Result<fs::path> made = testing::make_temp_dir(testing::test_output_root(), "editor-soak");
+    const Result<fs::path> made =
+        testing::make_temp_dir(testing::test_output_root(), "editor-soak");
     ASSERT_TRUE(made.ok()) << made.error().message;
     const fs::path dir = *made;
 

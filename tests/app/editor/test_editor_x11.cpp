@@ -44,7 +44,8 @@ class EditorX11 : public ::testing::Test {
 protected:
     void SetUp() override {
         REQUIRE_X11_TOOLS();
-        const Result<fs::path> made = testing::make_temp_dir(testing::test_output_root(), "editor-x11");
+        const Result<fs::path> made =
+            testing::make_temp_dir(testing::test_output_root(), "editor-x11");
         ASSERT_TRUE(made.ok()) << made.error().message;
         dir_ = *made;
         // A display number no server holds (no lock file), different per process; if the

@@ -73,7 +73,8 @@ TEST(DeltaStats, MaskCountsOnlyMaskedPixels) {
     EXPECT_EQ(one.max_delta, 9);
     EXPECT_EQ(one.worst_x, 1);
     EXPECT_THROW((void)delta_stats(a, b, {1, 1}), std::invalid_argument);
-    EXPECT_THROW((void)delta_stats(a, solid_image(1, 3, 0, 0, 0), {1, 1, 1}), std::invalid_argument);
+    const Image tall = solid_image(1, 3, 0, 0, 0);
+    EXPECT_THROW((void)delta_stats(a, tall, {1, 1, 1}), std::invalid_argument);
 }
 
 TEST(DeltaAccumulator, AddReturnsTheMaxChannelDelta) {

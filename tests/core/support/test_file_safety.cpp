@@ -51,7 +51,8 @@ std::vector<std::string> names_in(const fs::path& dir) {
 class FileSafety : public ::testing::Test {
 protected:
     void SetUp() override {
-        const auto made = phonglab::testing::make_temp_dir(fs::temp_directory_path(), "phonglab-file-safety");
+        const auto made =
+            phonglab::testing::make_temp_dir(fs::temp_directory_path(), "phonglab-file-safety");
         ASSERT_TRUE(made.ok()) << made.error().message;
         dir_ = *made;
     }
