@@ -247,11 +247,8 @@ PresetResult load_scene_file(const std::filesystem::path& path, const Scene& bas
     const std::string label = path.string();
     PngText text;
     std::vector<std::string> dropped;
-    try {
-        (void)read_png(path, &text, &dropped);
-    } catch (const PngError& e) {
-        return Error{e.what()};
-    }
+    const Result<Image> picture = read_png(path, &text, &dropped);
+    if (!picture) return Error{picture.error().message};
     // A text chunk libpng dropped may have been one of phonglab's: never "not a screenshot",
     // never a screenshot read without it.
     const std::string damaged = label + ": damaged screenshot metadata: ";

@@ -386,9 +386,9 @@ const CustomMesh* mesh_for(RenderSession& session, const Prepared& p) {
 void load_texture(RenderSession& session, const Prepared& p) {
     const std::string key = p.texture.string();
     if (!p.texture.empty() && (!session.texture || session.texture_key != key)) {
-        ImageFileResult loaded = load_image_file(p.texture);
-        if (!loaded.image) throw UsageError{p.texture_origin + ": " + loaded.error};
-        session.texture = std::move(*loaded.image);
+        Result<Image> loaded = load_image_file(p.texture);
+        if (!loaded) throw UsageError{p.texture_origin + ": " + loaded.error().message};
+        session.texture = std::move(loaded).value();
         session.texture_key = key;
     }
 }
@@ -427,7 +427,8 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
     const Image image = session.renderer->render_image(p.scene, p.width, p.height, custom);
     const ShotSettings shot{p.width, p.height, p.obj, session.gl->info.renderer,
                             session.gl->info.version};
-    write_png(job.output, image, shot_text(p.name, p.scene, shot));
+    const Status written = write_png(job.output, image, shot_text(p.name, p.scene, shot));
+    if (!written) throw UsageError{written.error().message};
     if (!batch) std::cout << job.output.string() << '\n';
 }
 
@@ -507,9 +508,6 @@ int run_render(const RenderOptions& options) {
         } catch (const UsageError& error) {
             failures.push_back(error.message);
             if (!batch) std::cerr << "phonglab render: " << error.message << '\n';
-        } catch (const PngError& error) {
-            failures.push_back(error.what());
-            if (!batch) std::cerr << "phonglab render: " << error.what() << '\n';
         } catch (const gl::GlError& error) {
             // A program that does not build, a framebuffer or texture GL refuses: this picture
             // fails (no file written), the context stays usable for the others.

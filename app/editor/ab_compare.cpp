@@ -57,17 +57,15 @@ void AbCompare::pin(const Scene& scene) {
 }
 
 Status AbCompare::load_picture(const std::filesystem::path& path) {
-    try {
-        Image image = read_png(path);
-        upload(picture_texture_, image, true);
-        picture_ = std::move(image);
-        pinned_.reset();
-        a_changed_ = true;
-        diff_image_.reset();
-        return {};
-    } catch (const PngError& e) {
-        return Error{e.what()};
-    }
+    Result<Image> read = read_png(path);
+    if (!read) return read.error();
+    Image image = std::move(read).value();
+    upload(picture_texture_, image, true);
+    picture_ = std::move(image);
+    pinned_.reset();
+    a_changed_ = true;
+    diff_image_.reset();
+    return {};
 }
 
 void AbCompare::clear() {

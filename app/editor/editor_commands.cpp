@@ -210,8 +210,12 @@ void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
         const ShotSettings settings{request.width, request.height, obj, info_.renderer,
                                     info_.version};
         refuse_inputs(request.path, true);
-        write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
-        editor_.info("screenshot " + request.path.string());
+        const Status written = write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
+        if (written) {
+            editor_.info("screenshot " + request.path.string());
+        } else {
+            editor_.failed(written.error().message);
+        }
     } catch (const std::exception& e) {
         editor_.failed(e.what());
     }
@@ -223,7 +227,8 @@ void EditorSession::save_diff_shot(const std::filesystem::path& path) {
             throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
         }
         refuse_inputs(path, true);
-        write_png(path, *ab_.diff_image());
+        const Status written = write_png(path, *ab_.diff_image());
+        if (!written) throw PngError(written.error().message);
     } catch (const PngError& e) {
         editor_.failed(e.what());
         std::cerr << "phonglab edit: " << e.what() << '\n';

@@ -49,15 +49,15 @@ void EditorSession::update_texture() {
     texture_key_ = resolved;
     renderer_.set_diffuse_texture(nullptr, "");
     if (!resolved.empty()) {
-        const ImageFileResult loaded = load_image_file(resolved);
-        if (loaded.image) {
+        const Result<Image> loaded = load_image_file(resolved);
+        if (loaded) {
             try {
-                renderer_.set_diffuse_texture(&*loaded.image, resolved);
+                renderer_.set_diffuse_texture(&*loaded, resolved);
             } catch (const gl::GlError& e) {
                 editor_.failed(e.what());
             }
         } else {
-            editor_.failed(loaded.error);
+            editor_.failed(loaded.error().message);
         }
     }
     rendered_scene_.reset();
@@ -138,7 +138,8 @@ void EditorSession::take_window_shot(int width, int height) {
     if (!asked_.window_shot) return;
     try {
         refuse_inputs(*asked_.window_shot, true);
-        write_png(*asked_.window_shot, gl::read_window(width, height));
+        const Status written = write_png(*asked_.window_shot, gl::read_window(width, height));
+        if (!written) editor_.failed(written.error().message);
     } catch (const std::exception& e) {
         editor_.failed(e.what());
     }

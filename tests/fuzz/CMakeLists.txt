@@ -22,6 +22,7 @@ set(_fuzz_sources
   ${PROJECT_SOURCE_DIR}/core/support/atomic_file.cpp
   ${PROJECT_SOURCE_DIR}/core/support/file_read.cpp
   ${PROJECT_SOURCE_DIR}/core/support/utf8.cpp
+  ${PROJECT_SOURCE_DIR}/core/support/number_text.cpp
 )
 # Each source is compiled once, to an object of its own (in parallel, with a depfile so that a
 # header change rebuilds what includes it), and both fuzzers link the shared objects. Line
