@@ -8,7 +8,7 @@ add_library(phonglab_bench STATIC
   bench_specialisation.cpp
 )
 target_compile_options(phonglab_bench PRIVATE ${PHONGLAB_WARNINGS})
-target_link_libraries(phonglab_bench PUBLIC phonglab_app CLI11::CLI11)
+target_link_libraries(phonglab_bench PUBLIC phonglab_gl phonglab_presets CLI11::CLI11)
 
 # Probes (not tests: run by hand, numbers quoted in README and notes).
 add_executable(phonglab_minimal_osmesa probes/minimal_osmesa.cpp)

@@ -315,8 +315,8 @@ Status write_report(const BenchOptions& options, const BenchReport& report) {
     for (const auto& [path, text] :
          {std::pair{options.csv, to_csv(report)}, std::pair{options.plot, to_svg(report)}}) {
         if (path.empty()) continue;
-        if (auto failure = write_file_atomically(path, text)) {
-            return Error{path + ": cannot write: " + failure->describe()};
+        if (const auto written = write_file_atomically(path, text); !written) {
+            return Error{path + ": cannot write: " + written.error().describe()};
         }
     }
     return {};

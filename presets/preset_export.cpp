@@ -376,9 +376,9 @@ Result<MtlImport> parse_mtl(std::string_view text, const std::string& name_of_fi
 }
 
 Result<MtlImport> load_mtl(const std::filesystem::path& path) {
-    FileBytes file = read_regular_file(path, kMaxMtlBytes, "MTL files");
-    if (!file.bytes) return Error{detail::message_label(path.string()) + ": " + file.error};
-    return parse_mtl(*file.bytes, path.string());
+    Result<std::string> file = read_regular_file(path, kMaxMtlBytes, "MTL files");
+    if (!file) return Error{detail::message_label(path.string()) + ": " + file.error().message};
+    return parse_mtl(*file, path.string());
 }
 
 Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,

@@ -660,9 +660,9 @@ PresetResult parse_preset(const std::string& text, const std::string& name, cons
 }
 
 PresetResult load_preset(const std::filesystem::path& path, const Scene& base) {
-    FileBytes file = read_regular_file(path, kMaxPresetBytes, "presets");
-    if (!file.bytes) return Error{detail::message_label(path.string()) + ": " + file.error};
-    return parse_preset(*file.bytes, path.string(), base);
+    Result<std::string> file = read_regular_file(path, kMaxPresetBytes, "presets");
+    if (!file) return Error{detail::message_label(path.string()) + ": " + file.error().message};
+    return parse_preset(*file, path.string(), base);
 }
 
 }  // namespace phonglab

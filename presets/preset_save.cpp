@@ -283,8 +283,8 @@ Result<void, SaveError> save_preset(const std::filesystem::path& path, const Pre
         return SaveError{label + ": cannot save: " + serialized.error().message +
                          " (nothing was written)"};
     }
-    if (auto failure = write_file_atomically(path, serialized.value(), replace)) {
-        return SaveError{label + ": cannot save: " + failure->describe(), failure->exists};
+    if (const auto written = write_file_atomically(path, serialized.value(), replace); !written) {
+        return SaveError{label + ": cannot save: " + written.error().describe(), written.error().exists};
     }
     return {};
 }

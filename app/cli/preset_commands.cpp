@@ -65,8 +65,9 @@ int run_export(const PresetCommandOptions& options) {
         std::cout << result.text;
         return 0;
     }
-    if (auto failure = write_file_atomically(options.output, result.text)) {
-        std::cerr << "phonglab export: " << shown(options.output) << ": cannot write: " << failure->describe() << '\n';
+    if (const auto written = write_file_atomically(options.output, result.text); !written) {
+        std::cerr << "phonglab export: " << shown(options.output) << ": cannot write: "
+                  << written.error().describe() << '\n';
         return 2;
     }
     std::cout << shown(options.output) << '\n';

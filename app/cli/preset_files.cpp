@@ -40,14 +40,13 @@ bool same_when_saved(const OpenFile& file, const Scene& a, const Scene& b) {
     return text(a) == text(b);
 }
 
-std::optional<std::string> save_scene(const std::filesystem::path& path, const Scene& scene,
-                                      const OpenFile& file) {
+Status save_scene(const std::filesystem::path& path, const Scene& scene, const OpenFile& file) {
     Preset preset;
     preset.name = file.name.empty() ? path.stem().string() : file.name;
     preset.scene = scene;
     preset.sections = file.sections;
-    if (const auto saved = save_preset(path, preset); !saved.ok()) return saved.error().message;
-    return std::nullopt;
+    if (const auto saved = save_preset(path, preset); !saved.ok()) return Error{saved.error().message};
+    return {};
 }
 
 }  // namespace phonglab

@@ -2,6 +2,8 @@
 // saving the edited scene as that file would store it.
 #pragma once
 
+#include "core/support/result.hpp"
+
 #include "presets/preset_io.hpp"
 #include "core/scene/scene.hpp"
 #include "ui/editor.hpp"
@@ -30,8 +32,7 @@ bool can_save_in_place(const std::filesystem::path& path);
 // file cannot keep, a model rotation say, does not mark the editor dirty).
 bool same_when_saved(const OpenFile& file, const Scene& a, const Scene& b);
 
-// Saves the scene with the open file's name and blocks; returns an error message, or nothing.
-std::optional<std::string> save_scene(const std::filesystem::path& path, const Scene& scene,
-                                      const OpenFile& file);
+// Saves the scene with the open file's name and blocks.
+Status save_scene(const std::filesystem::path& path, const Scene& scene, const OpenFile& file);
 
 }  // namespace phonglab

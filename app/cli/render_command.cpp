@@ -407,7 +407,7 @@ void start_gl(RenderSession& session, const RenderOptions& options) {
                                                              : ShaderMode::Specialised);
 }
 
-// Draws one picture and writes it. Throws UsageError, PngError or gl::GlError when this picture
+// Draws one picture and writes it. Throws UsageError or gl::GlError when this picture
 // fails, NoContext when none can be drawn.
 void render_job(RenderSession& session, const Job& job, const Overrides& overrides,
                 const RenderOptions& options, bool batch) {

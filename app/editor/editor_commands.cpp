@@ -178,19 +178,14 @@ void EditorSession::answer_recovery(ui::RecoveryChoice choice) {
 }
 
 void EditorSession::save(const std::filesystem::path& path) {
-    std::string reads;
-    try {
-        refuse_inputs(path, false);
-    } catch (const PngError& e) {
-        reads = e.what();
-    }
+    const Status writable = refuse_inputs(path, false);
     if (!can_save_in_place(path)) {
         editor_.failed(path.string() + ": cannot save: a built-in preset or a PNG; "
                        "choose a file in your preset folder");
-    } else if (!reads.empty()) {
-        editor_.failed(reads);
-    } else if (auto problem = save_scene(path, editor_.scene(), open_file_)) {
-        editor_.failed(*problem);
+    } else if (!writable) {
+        editor_.failed(writable.error().message);
+    } else if (const Status saved = save_scene(path, editor_.scene(), open_file_); !saved) {
+        editor_.failed(saved.error().message);
     } else {
         editor_.saved(path);
         disk_watch_.restamp(editor_.file());
@@ -209,8 +204,8 @@ void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
                           : std::string();
         const ShotSettings settings{request.width, request.height, obj, info_.renderer,
                                     info_.version};
-        refuse_inputs(request.path, true);
-        const Status written = write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
+        Status written = refuse_inputs(request.path, true);
+        if (written) written = write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
         if (written) {
             editor_.info("screenshot " + request.path.string());
         } else {
@@ -222,16 +217,14 @@ void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
 }
 
 void EditorSession::save_diff_shot(const std::filesystem::path& path) {
-    try {
-        if (!ab_.diff_image()) {
-            throw PngError("diff-shot: no diff to save (pin A and compare diff first)");
-        }
-        refuse_inputs(path, true);
-        const Status written = write_png(path, *ab_.diff_image());
-        if (!written) throw PngError(written.error().message);
-    } catch (const PngError& e) {
-        editor_.failed(e.what());
-        std::cerr << "phonglab edit: " << e.what() << '\n';
+    Status written = Error{"diff-shot: no diff to save (pin A and compare diff first)"};
+    if (ab_.diff_image()) {
+        written = refuse_inputs(path, true);
+        if (written) written = write_png(path, *ab_.diff_image());
+    }
+    if (!written) {
+        editor_.failed(written.error().message);
+        std::cerr << "phonglab edit: " << written.error().message << '\n';
     }
 }
 
@@ -261,16 +254,17 @@ void EditorSession::sample_memory(const EditorScript::Step::Memory& memory) {
 }
 
 // No file the editor writes may replace one it reads: the open preset (but for Save), the
-// texture, the OBJ shown. Throws PngError naming both; nothing is written then.
-void EditorSession::refuse_inputs(const std::filesystem::path& out, bool preset_too) const {
+// texture, the OBJ shown. The error names both; nothing is written then.
+Status EditorSession::refuse_inputs(const std::filesystem::path& out, bool preset_too) const {
     const std::filesystem::path none;
     const std::filesystem::path inputs[] = {
         std::filesystem::path(texture_key_), editor_.obj().value_or(none),
         preset_too ? editor_.file().value_or(none) : none};
     if (const auto input = replaced_input(out, inputs)) {
-        throw PngError(out.string() + ": is " + input->string() +
-                       ", which the editor reads; write elsewhere (nothing was written)");
+        return Error{out.string() + ": is " + input->string() +
+                     ", which the editor reads; write elsewhere (nothing was written)"};
     }
+    return {};
 }
 
 }  // namespace phonglab

@@ -137,8 +137,8 @@ void EditorSession::draw_thumbnails() {
 void EditorSession::take_window_shot(int width, int height) {
     if (!asked_.window_shot) return;
     try {
-        refuse_inputs(*asked_.window_shot, true);
-        const Status written = write_png(*asked_.window_shot, gl::read_window(width, height));
+        Status written = refuse_inputs(*asked_.window_shot, true);
+        if (written) written = write_png(*asked_.window_shot, gl::read_window(width, height));
         if (!written) editor_.failed(written.error().message);
     } catch (const std::exception& e) {
         editor_.failed(e.what());

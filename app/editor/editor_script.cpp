@@ -109,9 +109,9 @@ Status EditorScript::check(const Line& line) const {
 
 Status EditorScript::load(const std::filesystem::path& path) {
     path_ = path;
-    FileBytes file = read_regular_file(path, kMaxScriptBytes, "editor scripts");
-    if (!file.bytes) return Error{path.string() + ": " + file.error};
-    std::istringstream in(*file.bytes);
+    Result<std::string> file = read_regular_file(path, kMaxScriptBytes, "editor scripts");
+    if (!file) return Error{path.string() + ": " + file.error().message};
+    std::istringstream in(*file);
     std::string text;
     int number = 0;
     while (std::getline(in, text)) {

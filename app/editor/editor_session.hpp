@@ -137,7 +137,7 @@ private:
     void save_diff_shot(const std::filesystem::path& path);
     void time_preview(const EditorScript::Step::Timing& timing);
     void sample_memory(const EditorScript::Step::Memory& memory);
-    void refuse_inputs(const std::filesystem::path& out, bool preset_too) const;
+    Status refuse_inputs(const std::filesystem::path& out, bool preset_too) const;
     const CustomMesh* custom_mesh() const { return obj_mesh_ ? &*obj_mesh_ : nullptr; }
 
     const EditOptions& options_;

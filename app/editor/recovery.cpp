@@ -91,8 +91,8 @@ Status write_recovery(const std::filesystem::path& path, const Recovery& recover
     if (!text) return text.error();
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);
-    if (auto failure = write_file_atomically(path, *text)) {
-        return Error{path.string() + ": cannot keep the unsaved changes: " + failure->describe()};
+    if (const auto written = write_file_atomically(path, *text); !written) {
+        return Error{path.string() + ": cannot keep the unsaved changes: " + written.error().describe()};
     }
     return {};
 }
@@ -103,9 +103,9 @@ Result<std::optional<Recovery>> read_recovery(const std::filesystem::path& path)
         return std::optional<Recovery>();
     }
     // Through the one opening path: a FIFO or device put there is refused, never waited on.
-    FileBytes file = read_regular_file(path, kMaxRecoveryBytes, "recovery files");
-    if (!file.bytes) return Error{path.string() + ": cannot read the recovery file: " + file.error};
-    Result<Recovery> recovery = parse_recovery(*file.bytes, path.string());
+    Result<std::string> file = read_regular_file(path, kMaxRecoveryBytes, "recovery files");
+    if (!file) return Error{path.string() + ": cannot read the recovery file: " + file.error().message};
+    Result<Recovery> recovery = parse_recovery(*file, path.string());
     if (!recovery) return recovery.error();
     return std::optional<Recovery>(std::move(*recovery));
 }
@@ -127,9 +127,9 @@ FileStamp stamp_file(const std::filesystem::path& path) {
     if (ec) return stamp;
     stamp.mtime = std::filesystem::last_write_time(path, ec);
     if (ec) return stamp;
-    FileBytes file = read_regular_file(path, kMaxStampedBytes, "change detection");
-    if (!file.bytes) return stamp;
-    const std::string& text = *file.bytes;
+    Result<std::string> file = read_regular_file(path, kMaxStampedBytes, "change detection");
+    if (!file) return stamp;
+    const std::string& text = *file;
     stamp.exists = true;
     stamp.size = text.size();
     stamp.hash = fnv1a(text);

@@ -15,10 +15,10 @@ namespace phonglab {
 
 WindowGeometry load_geometry(const std::filesystem::path& file) {
     WindowGeometry g;
-    const FileBytes text = read_regular_file(file, std::uintmax_t{1} << 20, "window settings");
-    if (!text.bytes) return g;
+    const Result<std::string> text = read_regular_file(file, std::uintmax_t{1} << 20, "window settings");
+    if (!text) return g;
     try {
-        const auto json = nlohmann::json::parse(*text.bytes);
+        const auto json = nlohmann::json::parse(*text);
         g.width = std::clamp(json.value("width", g.width), 320, 8192);
         g.height = std::clamp(json.value("height", g.height), 240, 8192);
         if (const auto q = json.find("quality"); q != json.end() && q->is_object()) {

@@ -243,13 +243,13 @@ public:
                     std::map<std::string, int>* material_ids, std::string* warn,
                     std::string* err) override {
         const fs::path named{name};
-        FileBytes file = read_regular_file(named.is_absolute() ? named : folder_ / named,
-                                           kMaxMtlFileBytes, "MTL files");
-        if (!file.bytes) {
-            if (err) *err = file.error;
+        Result<std::string> file = read_regular_file(named.is_absolute() ? named : folder_ / named,
+                                                     kMaxMtlFileBytes, "MTL files");
+        if (!file) {
+            if (err) *err = file.error().message;
             return false;
         }
-        std::istringstream in{std::move(*file.bytes)};
+        std::istringstream in{std::move(file).value()};
         std::string mtl_err;
         tinyobj::LoadMtl(material_ids, materials, &in, warn, &mtl_err);
         if (warn && !mtl_err.empty()) *warn += mtl_err;

@@ -23,7 +23,6 @@
 namespace phonglab {
 namespace {
 
-std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
 
 struct StbiFree {
     void operator()(stbi_uc* pixels) const { stbi_image_free(pixels); }
@@ -32,10 +31,10 @@ struct StbiFree {
 // The whole file, or why not: through InputFile, which refuses a FIFO or a device at once and a
 // file over kMaxImageFileBytes by its size, before reading. A missing file and a folder keep the
 // words texture messages have always had ("cannot open: No such file or directory").
-FileBytes read_texture_file(const std::filesystem::path& path) {
+Result<std::string> read_texture_file(const std::filesystem::path& path) {
     struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) return FileBytes{std::nullopt, "cannot open: " + errno_text(errno)};
-    if (S_ISDIR(st.st_mode)) return FileBytes{std::nullopt, "is a directory"};
+    if (::stat(path.c_str(), &st) != 0) return Error{"cannot open: " + errno_text(errno)};
+    if (S_ISDIR(st.st_mode)) return Error{"is a directory"};
     return read_regular_file(path, kMaxImageFileBytes, "textures");
 }
 
@@ -170,13 +169,13 @@ Result<Image> load_image_file(const std::filesystem::path& path) {
         return Error{printable_field(name, name.size()) + ": " + what};
     };
 
-    const FileBytes file = read_texture_file(path);
-    if (!file.bytes) return fail(file.error);
-    if (file.bytes->empty()) return fail("is empty");
+    const Result<std::string> file = read_texture_file(path);
+    if (!file) return fail(file.error().message);
+    if (file->empty()) return fail("is empty");
     // InputFile reads at most kMaxImageFileBytes (512 MiB < INT_MAX).
     static_assert(kMaxImageFileBytes < static_cast<std::size_t>(INT_MAX));
-    const int length = static_cast<int>(file.bytes->size());
-    const auto* data = reinterpret_cast<const stbi_uc*>(file.bytes->data());
+    const int length = static_cast<int>(file->size());
+    const auto* data = reinterpret_cast<const stbi_uc*>(file->data());
 
     // The header first, so a huge picture, or one bigger than the file can hold, is refused
     // before anything is allocated for it.
@@ -199,11 +198,11 @@ Result<Image> load_image_file(const std::filesystem::path& path) {
                     " (at most " + std::to_string(kMaxImageFileSide) + " a side)");
     }
 
-    const LeastFile least = least_file(Bytes{{data, file.bytes->size()}}, wide, tall);
-    if (file.bytes->size() < least.bytes) {
+    const LeastFile least = least_file(Bytes{{data, file->size()}}, wide, tall);
+    if (file->size() < least.bytes) {
         return fail("truncated or corrupt: a " + std::to_string(wide) + "x" + std::to_string(tall) + " " +
                     least.format + " needs at least " + std::to_string(least.bytes) + " bytes, the file has " +
-                    std::to_string(file.bytes->size()));
+                    std::to_string(file->size()));
     }
 
     const std::unique_ptr<stbi_uc, StbiFree> pixels{stbi_load_from_memory(

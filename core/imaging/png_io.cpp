@@ -296,7 +296,6 @@ Error fail(const std::filesystem::path& path, const std::string& what) {
     return Error{path.string() + ": " + what};
 }
 
-std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
 
 struct WriteStructs {
     png_structp png = nullptr;
@@ -440,7 +439,9 @@ Status write_png(const std::filesystem::path& path, const Image& image, const Pn
     Result<std::vector<unsigned char>> encoded = encode(path, image, text);
     if (!encoded) return encoded.error();
     const std::string_view bytes(reinterpret_cast<const char*>(encoded->data()), encoded->size());
-    if (auto failure = write_file_atomically(path, bytes)) return fail(path, failure->describe());
+    if (const auto written = write_file_atomically(path, bytes); !written) {
+        return fail(path, written.error().describe());
+    }
     return {};
 }
 

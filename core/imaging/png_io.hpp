@@ -20,12 +20,7 @@
 namespace phonglab {
 
 // read_png() and write_png() report a failure as an Error (core/support/result.hpp), never by
-// throwing. PngError is left for the editor's own screenshot failures (app/editor/), which
-// throw it; nothing in core/ throws it.
-struct PngError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
+// throwing.
 using PngText = std::map<std::string, std::string>;  // tEXt/zTXt/iTXt chunks, keyword -> text
 
 // An Error naming the path and the cause: an image without pixels or with the wrong number of

@@ -207,8 +207,8 @@ bool write_all(int fd, std::string_view data) {
 void set_write_fault_hook(WriteFaultHook hook) { fault_hook() = std::move(hook); }
 void set_no_replace_link_fallback(bool forced) { link_fallback_forced() = forced; }
 
-std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text,
-                                                  Replace replace) {
+Result<void, WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view text,
+                                                 Replace replace) {
     bool replacing = false;
     const auto fail = [&](const std::string& why) { return WriteFailure{why, replacing}; };
     const auto exists = [&] { return WriteFailure{"exists; not replaced", false, true}; };
@@ -282,7 +282,7 @@ std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& p
         (void)::fsync(dir);
         ::close(dir);
     }
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace phonglab

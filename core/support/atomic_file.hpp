@@ -12,6 +12,8 @@
 // moment, up to the last instant, is left as it is and the failure says `exists`.
 #pragma once
 
+#include "core/support/result.hpp"
+
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -34,9 +36,8 @@ struct WriteFailure {
     std::string describe() const;
 };
 
-[[nodiscard]] std::optional<WriteFailure> write_file_atomically(const std::filesystem::path& path,
-                                                                std::string_view data,
-                                                                Replace replace = Replace::Allowed);
+Result<void, WriteFailure> write_file_atomically(const std::filesystem::path& path, std::string_view data,
+                                                 Replace replace = Replace::Allowed);
 
 // True for the name of one of write_file_atomically's temporary files (".NAME.tmp-PID-N"). An
 // interrupt (SIGINT, SIGTERM, SIGHUP) removes the temporary files of the writes under way;

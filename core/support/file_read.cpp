@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <system_error>
 #include <utility>
 
 #include <fcntl.h>
@@ -102,17 +103,16 @@ std::optional<std::string> InputFile::read_all() {
     }
 }
 
-FileBytes read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes, std::string_view what) {
-    FileBytes result;
+Result<std::string> read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                                      std::string_view what) {
     InputFile file = InputFile::open(path, max_bytes, what);
-    if (!file.is_open()) {
-        result.error = file.error();
-        return result;
-    }
-    result.bytes = file.read_all();
-    if (!result.bytes) result.error = file.error();
-    return result;
+    if (!file.is_open()) return Error{file.error()};
+    std::optional<std::string> bytes = file.read_all();
+    if (!bytes) return Error{file.error()};
+    return std::move(*bytes);
 }
+
+std::string errno_text(int err) { return std::error_code(err, std::generic_category()).message(); }
 
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
     struct stat sa {};

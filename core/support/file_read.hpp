@@ -9,6 +9,8 @@
 // put their own label in front ("<path>: ...", "<path>:<line>: ...").
 #pragma once
 
+#include "core/support/result.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -54,13 +56,13 @@ private:
     std::string error_;
 };
 
-// The whole of a regular file of at most `max_bytes`, or why not (no path in `error`).
-struct FileBytes {
-    std::optional<std::string> bytes;  // set exactly when the file was read
-    std::string error;
-};
-FileBytes read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
+// The whole of a regular file of at most `max_bytes`, or why not (the message names no path:
+// the caller puts the file's name in front).
+Result<std::string> read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
                             std::string_view what);
+
+// What errno `err` means, as std::error_code words it ("No such file or directory").
+std::string errno_text(int err);
 
 // "the file is 2000000 bytes, over the 1048576-byte limit for presets"
 std::string over_size_limit(std::uintmax_t size, std::uintmax_t max_bytes, std::string_view what);

@@ -10,13 +10,8 @@
 namespace phonglab::gl {
 
 void upload_image(const Texture& texture, const Image& image, bool bottom_up, const char* where) {
-    std::vector<std::uint8_t> rows(image.pixels.size());
-    const std::size_t row = std::size_t(image.width) * 4;
-    for (int y = 0; y < image.height; ++y) {
-        const int source = bottom_up ? image.height - 1 - y : y;
-        std::copy_n(image.pixels.begin() + std::ptrdiff_t(std::size_t(source) * row), row,
-                    rows.begin() + std::ptrdiff_t(std::size_t(y) * row));
-    }
+    std::vector<std::uint8_t> rows(image.pixels);
+    if (bottom_up) flip_rows(rows, image.width, image.height);
     glBindTexture(GL_TEXTURE_2D, texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA,

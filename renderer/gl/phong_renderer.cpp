@@ -359,12 +359,8 @@ void PhongRenderer::set_diffuse_texture(const Image* image, const std::string& k
                       std::to_string(h) + ": this GL takes textures of 1 to " +
                       std::to_string(max_size) + " pixels a side");
     }
-    std::vector<std::uint8_t> rows(std::size_t(w) * std::size_t(h) * 4);
-    for (int y = 0; y < h; ++y) {
-        std::copy_n(
-            image->pixels.begin() + std::ptrdiff_t(std::size_t(h - 1 - y) * std::size_t(w) * 4),
-            std::size_t(w) * 4, rows.begin() + std::ptrdiff_t(std::size_t(y) * std::size_t(w) * 4));
-    }
+    std::vector<std::uint8_t> rows(image->pixels);
+    flip_rows(rows, w, h);  // GL's first row is the bottom one
     Texture texture = make_texture();
     glBindTexture(GL_TEXTURE_2D, texture.id());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

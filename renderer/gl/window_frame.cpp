@@ -30,14 +30,9 @@ Image read_window(int width, int height) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<std::uint8_t> rows(image.pixels.size());
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.pixels.data());
     // GL's rows are bottom-up: the last row read is the picture's top.
-    const std::size_t row = std::size_t(width) * 4;
-    for (int y = 0; y < height; ++y) {
-        std::copy_n(rows.begin() + std::ptrdiff_t(std::size_t(height - 1 - y) * row), row,
-                    image.pixels.begin() + std::ptrdiff_t(std::size_t(y) * row));
-    }
+    flip_rows(image);
     for (std::size_t i = 3; i < image.pixels.size(); i += 4) image.pixels[i] = 255;
     return image;
 }

@@ -5,6 +5,7 @@
 #include "core/support/file_read.hpp"
 #include "core/support/utf8.hpp"
 #include "tests/support/child_with_deadline.hpp"
+#include "tests/support/result_test_support.hpp"
 #include "tests/support/temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -28,6 +29,7 @@
 
 namespace fs = std::filesystem;
 using namespace phonglab;
+using phonglab::testing::error_message;
 
 namespace {
 
@@ -68,27 +70,27 @@ protected:
 TEST_F(FileSafety, AFifoIsRefusedAtOnceWithoutWaitingForAWriter) {
     const fs::path fifo = dir_ / "preset.json";
     ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0) << std::strerror(errno);
-    const auto outcome = testing_child::run([&] { return read_regular_file(fifo, 1 << 20, "presets").error; },
+    const auto outcome = testing_child::run([&] { return error_message(read_regular_file(fifo, 1 << 20, "presets")); },
                                             std::chrono::seconds(5));
     ASSERT_TRUE(outcome.finished) << outcome.text;
     EXPECT_EQ(outcome.text, "is a FIFO (named pipe), not a regular file");
 }
 
 TEST_F(FileSafety, DevicesAndFoldersAreRefusedBeforeAnythingIsRead) {
-    const auto zero = testing_child::run([] { return read_regular_file("/dev/zero", 1 << 20, "presets").error; },
+    const auto zero = testing_child::run([] { return error_message(read_regular_file("/dev/zero", 1 << 20, "presets")); },
                                          std::chrono::seconds(5));
     ASSERT_TRUE(zero.finished) << zero.text;
     EXPECT_EQ(zero.text, "is a character device, not a regular file");
-    FileBytes folder = read_regular_file(dir_, 1 << 20, "presets");
-    EXPECT_EQ(folder.error, "is a directory, not a regular file");
-    FileBytes missing = read_regular_file(dir_ / "nope.json", 1 << 20, "presets");
-    EXPECT_EQ(missing.error, "no such file");
-    FileBytes under_a_file = read_regular_file(dir_ / "nope.json" / "x", 1 << 20, "presets");
-    EXPECT_EQ(under_a_file.error, "no such file");
+    Result<std::string> folder = read_regular_file(dir_, 1 << 20, "presets");
+    EXPECT_EQ(error_message(folder), "is a directory, not a regular file");
+    Result<std::string> missing = read_regular_file(dir_ / "nope.json", 1 << 20, "presets");
+    EXPECT_EQ(error_message(missing), "no such file");
+    Result<std::string> under_a_file = read_regular_file(dir_ / "nope.json" / "x", 1 << 20, "presets");
+    EXPECT_EQ(error_message(under_a_file), "no such file");
     write_text(dir_ / "plain", "x");
-    FileBytes through_a_file = read_regular_file(dir_ / "plain" / "x", 1 << 20, "presets");
-    EXPECT_EQ(through_a_file.error, "no such file (a part of the path is not a folder)");
-    EXPECT_EQ(read_regular_file("", 10, "presets").error, "no file name given");
+    Result<std::string> through_a_file = read_regular_file(dir_ / "plain" / "x", 1 << 20, "presets");
+    EXPECT_EQ(error_message(through_a_file), "no such file (a part of the path is not a folder)");
+    EXPECT_EQ(error_message(read_regular_file("", 10, "presets")), "no file name given");
 }
 
 TEST_F(FileSafety, TheSizeLimitIsCheckedByStatBeforeReading) {
@@ -105,8 +107,10 @@ TEST_F(FileSafety, TheSizeLimitIsCheckedByStatBeforeReading) {
     EXPECT_EQ(file.error(), "the file is 629145600 bytes, over the 536870912-byte limit for textures");
 
     write_text(dir_ / "ten", "0123456789");
-    EXPECT_EQ(read_regular_file(dir_ / "ten", 10, "tests").bytes.value_or("?"), "0123456789");
-    EXPECT_EQ(read_regular_file(dir_ / "ten", 9, "tests").error,
+    const Result<std::string> ten = read_regular_file(dir_ / "ten", 10, "tests");
+    ASSERT_TRUE(ten.ok()) << ten.error().message;
+    EXPECT_EQ(*ten, "0123456789");
+    EXPECT_EQ(error_message(read_regular_file(dir_ / "ten", 9, "tests")),
               "the file is 10 bytes, over the 9-byte limit for tests");
 }
 
@@ -158,8 +162,8 @@ Interrupted write_and_raise(const fs::path& target, int signal_number, bool igno
             if (step == WriteStep::Rename) std::raise(signal_number);
             return 0;
         });
-        const auto failure = write_file_atomically(target, "the new text\n");
-        ::_exit(failure ? 3 : 0);
+        const auto written = write_file_atomically(target, "the new text\n");
+        ::_exit(written.ok() ? 0 : 3);
     }
     int status = 0;
     ::waitpid(pid, &status, 0);
@@ -210,7 +214,7 @@ protected:
 };
 
 TEST_P(NoReplaceWrite, CreatesAFileThatIsNotThere) {
-    EXPECT_FALSE(write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never).has_value());
+    EXPECT_TRUE(write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never).ok());
     EXPECT_EQ(read_text(dir_ / "gold.json"), "new\n");
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"}) << "a temporary file was left";
     EXPECT_EQ(fs::hard_link_count(dir_ / "gold.json"), 1u);
@@ -218,10 +222,10 @@ TEST_P(NoReplaceWrite, CreatesAFileThatIsNotThere) {
 
 TEST_P(NoReplaceWrite, LeavesAnExistingFileAndSaysItExists) {
     write_text(dir_ / "gold.json", "old\n");
-    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
-    ASSERT_TRUE(failure.has_value());
-    EXPECT_TRUE(failure->exists);
-    EXPECT_EQ(failure->describe(), "exists; not replaced (the existing file is unchanged)");
+    const auto written = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
+    ASSERT_FALSE(written.ok());
+    EXPECT_TRUE(written.error().exists);
+    EXPECT_EQ(written.error().describe(), "exists; not replaced (the existing file is unchanged)");
     EXPECT_EQ(read_text(dir_ / "gold.json"), "old\n");
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"});
 }
@@ -230,9 +234,9 @@ TEST_P(NoReplaceWrite, LeavesADanglingLinkOrAFolder) {
     fs::create_symlink("nowhere", dir_ / "a.json");
     fs::create_directory(dir_ / "b.json");
     for (const char* name : {"a.json", "b.json"}) {
-        const auto failure = write_file_atomically(dir_ / name, "new\n", Replace::Never);
-        ASSERT_TRUE(failure.has_value()) << name;
-        EXPECT_TRUE(failure->exists) << name;
+        const auto written = write_file_atomically(dir_ / name, "new\n", Replace::Never);
+        ASSERT_FALSE(written.ok()) << name;
+        EXPECT_TRUE(written.error().exists) << name;
     }
     EXPECT_TRUE(fs::is_symlink(dir_ / "a.json"));
     EXPECT_FALSE(fs::exists(dir_ / "nowhere"));
@@ -247,20 +251,20 @@ TEST_P(NoReplaceWrite, LeavesAFileCreatedJustBeforeTheLastStep) {
         if (step == WriteStep::Rename) write_text(dir_ / "gold.json", "the racer's\n");
         return 0;
     });
-    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
-    ASSERT_TRUE(failure.has_value());
-    EXPECT_TRUE(failure->exists);
-    EXPECT_EQ(failure->describe(), "exists; not replaced (the existing file is unchanged)");
+    const auto written = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
+    ASSERT_FALSE(written.ok());
+    EXPECT_TRUE(written.error().exists);
+    EXPECT_EQ(written.error().describe(), "exists; not replaced (the existing file is unchanged)");
     EXPECT_EQ(read_text(dir_ / "gold.json"), "the racer's\n");
     EXPECT_EQ(names_in(dir_), std::vector<std::string>{"gold.json"}) << "a temporary file was left";
 }
 
 TEST_P(NoReplaceWrite, AFailedLastStepIsNotExists) {
     set_write_fault_hook([](WriteStep step) { return step == WriteStep::Rename ? EXDEV : 0; });
-    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
-    ASSERT_TRUE(failure.has_value());
-    EXPECT_FALSE(failure->exists);
-    EXPECT_EQ(failure->describe(),
+    const auto written = write_file_atomically(dir_ / "gold.json", "new\n", Replace::Never);
+    ASSERT_FALSE(written.ok());
+    EXPECT_FALSE(written.error().exists);
+    EXPECT_EQ(written.error().describe(),
               "cannot move the temporary file into place: Invalid cross-device link (nothing was written)");
     EXPECT_TRUE(names_in(dir_).empty());
 }
@@ -276,9 +280,9 @@ TEST_F(FileSafety, TheDefaultModeReplacesAFileCreatedJustBeforeTheLastStep) {
         if (step == WriteStep::Rename) write_text(dir_ / "gold.json", "the racer's\n");
         return 0;
     });
-    const auto failure = write_file_atomically(dir_ / "gold.json", "new\n");
+    const auto written = write_file_atomically(dir_ / "gold.json", "new\n");
     set_write_fault_hook({});
-    EXPECT_FALSE(failure.has_value());
+    EXPECT_TRUE(written.ok());
     EXPECT_EQ(read_text(dir_ / "gold.json"), "new\n");
 }
 
