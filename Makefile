@@ -39,9 +39,9 @@ run: build
 # LeakSanitizer and UBSan (cmake/Sanitize.cmake). `make test-normal` and `make test-sanitize`
 # run one half each.
 #
-# The normal suite leaves about half of the CPU idle (its editor tests wait on X events and
-# child processes), so `make test` builds the sanitizer tree beside it at the lowest priority
-# (nice 19: it takes only the time the tests leave), its output in $(SANITIZE_BUILD)/build.log.
+# `make test` builds the sanitizer tree beside the normal suite at the lowest priority (nice 19:
+# it takes only the CPU time the tests leave; measured, that is little, about 14% of the build),
+# its output in $(SANITIZE_BUILD)/build.log.
 test: build configure-sanitize
 	@echo "make test: building $(SANITIZE_BUILD)/ at low priority while the normal suite runs (log: $(SANITIZE_BUILD)/build.log)"
 	@env $(SANITIZE_ENV) nice -n 19 cmake --build $(SANITIZE_BUILD) -j $(JOBS) > $(SANITIZE_BUILD)/build.log 2>&1 & \

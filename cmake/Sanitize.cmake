@@ -12,7 +12,7 @@
 option(PHONGLAB_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
 if(PHONGLAB_SANITIZE)
   # -O1, as ASan's documentation advises: UBSan's checks make optimisation slow (a test file
-  # took 54 s at -O1, over 70 s at -O2), and -O1 keeps the stack traces exact.
+  # took 54 s at -O1 and 17 s at -O0, the level tests/CMakeLists.txt gives test code).
   set(PHONGLAB_SANITIZE_FLAGS -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
   add_compile_options(${PHONGLAB_SANITIZE_FLAGS})
