@@ -23,8 +23,23 @@ set(PHONGLAB_DEBUG_INFO -g1 CACHE STRING "Debug information flag of RelWithDebIn
 set(CMAKE_C_FLAGS_RELWITHDEBINFO "-O2 ${PHONGLAB_DEBUG_INFO} -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 ${PHONGLAB_DEBUG_INFO} -DNDEBUG")
 
+# Unity builds: each target's sources compiled a few at a time as one file, so the heavy headers
+# (the standard library, gtest, nlohmann/json, glm) are parsed once per batch instead of once per
+# file. File-local names must therefore be unique within a target. OFF for one file per
+# compile (clearer errors, or to check that every file includes what it uses).
+option(PHONGLAB_UNITY_BUILD "Compile each target's sources in batches (unity build)" ON)
+set(PHONGLAB_UNITY_BATCH_SIZE 8 CACHE STRING "Sources per unity batch")
+set(CMAKE_UNITY_BUILD ${PHONGLAB_UNITY_BUILD})
+set(CMAKE_UNITY_BUILD_BATCH_SIZE ${PHONGLAB_UNITY_BATCH_SIZE})
+
 option(PHONGLAB_WERROR "Treat warnings as errors" OFF)
 set(PHONGLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(PHONGLAB_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # In a unity batch every source is #included, so g++ takes a gtest fixture in a file's
+  # anonymous namespace for one in a header and warns that the TEST_F classes derived from it
+  # have external linkage; compiled alone, the same file draws no warning.
+  list(APPEND PHONGLAB_WARNINGS -Wno-subobject-linkage)
+endif()
 if(PHONGLAB_WERROR)
   list(APPEND PHONGLAB_WARNINGS -Werror)
 endif()

@@ -1,5 +1,6 @@
 #include "bench/bench_specialisation.hpp"
 
+#include "bench/bench_report.hpp"
 #include "bench/bench_scenes.hpp"
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/offscreen_target.hpp"
@@ -29,14 +30,10 @@ std::string format_ms(double ms) {
     return text;
 }
 
-double median(std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
 
 // One scene's result: median frame times, how far the two pictures differ, and the speed
 // check of its specialised program.
-struct Row {
+struct SpecialisationRow {
     double specialised_ms, generic_ms;
     int max_delta;
     std::string features;
@@ -84,11 +81,11 @@ std::vector<std::array<std::vector<double>, 2>> time_scenes(Renderers& renderers
 }
 
 // One row per scene: the times, both pictures drawn once more and compared, the speed check.
-std::vector<Row> measure_rows(Renderers& renderers, const std::vector<BenchScene>& scenes,
+std::vector<SpecialisationRow> measure_rows(Renderers& renderers, const std::vector<BenchScene>& scenes,
                               int width, int height, int frames, bool quiet) {
     const gl::OffscreenTarget target(width, height);
     const auto times = time_scenes(renderers, target, scenes, frames, quiet);
-    std::vector<Row> rows;
+    std::vector<SpecialisationRow> rows;
     for (std::size_t s = 0; s < scenes.size(); ++s) {
         renderers.specialised.render(scenes[s].scene, target);
         const Image a = target.read_pixels();
@@ -98,7 +95,7 @@ std::vector<Row> measure_rows(Renderers& renderers, const std::vector<BenchScene
             compare_images(a, b,
                            std::vector<PixelRegion>(std::size_t(width) * std::size_t(height),
                                                     PixelRegion::Interior));
-        rows.push_back({median(times[s][0]), median(times[s][1]), c.interior.max_delta,
+        rows.push_back({summarize(times[s][0]).median, summarize(times[s][1]).median, c.interior.max_delta,
                         describe(shader_features(scenes[s].scene, ShaderMode::Specialised)),
                         std::nullopt});
         for (const auto& check : renderers.specialised.speed_checks()) {
@@ -109,7 +106,7 @@ std::vector<Row> measure_rows(Renderers& renderers, const std::vector<BenchScene
 }
 
 void print_json(const std::string& size_text, int frames, const std::string& renderer_name,
-                const std::vector<BenchScene>& scenes, const std::vector<Row>& rows) {
+                const std::vector<BenchScene>& scenes, const std::vector<SpecialisationRow>& rows) {
     nlohmann::json out;
     out["size"] = size_text;
     out["frames"] = frames;
@@ -134,7 +131,7 @@ void print_json(const std::string& size_text, int frames, const std::string& ren
     std::cout << out.dump(2) << '\n';
 }
 
-void print_speed_checks(const std::vector<BenchScene>& scenes, const std::vector<Row>& rows) {
+void print_speed_checks(const std::vector<BenchScene>& scenes, const std::vector<SpecialisationRow>& rows) {
     std::printf("\nSpeed check at each specialised program's first draw (best of %d draws, ms):\n",
                 gl::PhongRenderer::kSpeedCheckDraws);
     for (std::size_t s = 0; s < rows.size(); ++s) {
@@ -156,7 +153,7 @@ void print_speed_checks(const std::vector<BenchScene>& scenes, const std::vector
 }
 
 void print_table(int width, int height, int frames, const std::string& renderer_name,
-                 const std::vector<BenchScene>& scenes, const std::vector<Row>& rows) {
+                 const std::vector<BenchScene>& scenes, const std::vector<SpecialisationRow>& rows) {
     std::printf(
         "phonglab bench --specialisation: %dx%d, the default sphere (L4), median of %d frames "
         "each, timed\n"
@@ -188,7 +185,7 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
     }
     const auto [width, height] = *size;
     const std::vector<BenchScene> scenes = specialisation_bench_scenes();
-    std::vector<Row> rows;
+    std::vector<SpecialisationRow> rows;
     std::string renderer_name;
     try {
         HeadlessGl gl = create_headless_context();

@@ -35,12 +35,8 @@ struct PictureRow {
     double naive_ms = 0.0, stable_ms = 0.0;
 };
 
-double median(std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
 
-struct Row {
+struct StabilityRow {
     double shininess;
     PowerForm form;
     PowerError cpu, gpu;
@@ -71,9 +67,9 @@ std::string levels(double factor_error) {
 
 // One row per shininess and form: the float specular factor's error on the CPU and on the GPU
 // (through the shading probe), and the CPU's time per evaluation.
-std::vector<Row> measure_power_rows(gl::ShadingProbe& probe, const std::vector<double>& shininesses,
+std::vector<StabilityRow> measure_power_rows(gl::ShadingProbe& probe, const std::vector<double>& shininesses,
                                     int points) {
-    std::vector<Row> rows;
+    std::vector<StabilityRow> rows;
     for (double sh : shininesses) {
         const std::vector<ShadingInput> inputs = stability::highlight_inputs(sh, points, 20261213);
         Material m;
@@ -81,7 +77,7 @@ std::vector<Row> measure_power_rows(gl::ShadingProbe& probe, const std::vector<d
         Light light;
         light.direction = stability::kHighlightLight;
         for (PowerForm form : {PowerForm::Naive, PowerForm::Stable}) {
-            Row row{sh, form, {}, {}};
+            StabilityRow row{sh, form, {}, {}};
             row.cpu =
                 stability::power_error(inputs, stability::cpu_float_specular(inputs, sh, form), sh);
             gl::ProbeSettings settings;
@@ -130,8 +126,8 @@ PictureRow measure_picture(gl::PhongRenderer& naive, gl::PhongRenderer& stable,
     row.naive = error_stats(target.read_pixels(), expected, interior);
     stable.render(scene, target);
     row.stable = error_stats(target.read_pixels(), expected, interior);
-    row.naive_ms = median(times[0]);
-    row.stable_ms = median(times[1]);
+    row.naive_ms = summarize(times[0]).median;
+    row.stable_ms = summarize(times[1]).median;
     return row;
 }
 
@@ -147,13 +143,13 @@ std::vector<PictureRow> measure_pictures() {
 
 const char* form_name(PowerForm f) { return f == PowerForm::Naive ? "naive" : "stable"; }
 
-void print_json(int points, const std::string& renderer, const std::vector<Row>& rows,
+void print_json(int points, const std::string& renderer, const std::vector<StabilityRow>& rows,
                 const std::vector<PictureRow>& pictures) {
     nlohmann::json out;
     out["points_per_shininess"] = points;
     out["gl_renderer"] = renderer;
     out["max_shininess"] = kMaxShininess;
-    for (const Row& r : rows) {
+    for (const StabilityRow& r : rows) {
         out["rows"].push_back({{"shininess", r.shininess},
                                {"form", form_name(r.form)},
                                {"cpu_float", {{"max", r.cpu.max}, {"mean", r.cpu.mean}}},
@@ -174,7 +170,7 @@ void print_json(int points, const std::string& renderer, const std::vector<Row>&
     std::cout << out.dump(2) << '\n';
 }
 
-void print_power_table(int points, const std::string& renderer, const std::vector<Row>& rows) {
+void print_power_table(int points, const std::string& renderer, const std::vector<StabilityRow>& rows) {
     std::printf(
         "phonglab bench --stability: the specular factor max(r.v, 0)^sh computed in float, "
         "against\n"
@@ -185,7 +181,7 @@ void print_power_table(int points, const std::string& renderer, const std::vecto
         points, renderer.c_str());
     std::printf("%-10s %-7s %13s %13s %8s %13s %13s %8s %9s\n", "shininess", "form", "CPU max|d|",
                 "CPU mean|d|", "levels", "GPU max|d|", "GPU mean|d|", "levels", "CPU ns");
-    for (const Row& r : rows) {
+    for (const StabilityRow& r : rows) {
         char sh[32];
         std::snprintf(sh, sizeof sh, "%g%s", r.shininess, r.shininess > kMaxShininess ? "*" : "");
         std::printf("%-10s %-7s %13.3e %13.3e %8s %13.3e %13.3e %8s %9.1f\n", sh, form_name(r.form),
@@ -223,7 +219,7 @@ void print_picture_table(const std::vector<PictureRow>& pictures) {
 
 int run_stability_bench(bool json, int points) {
     const std::vector<double> shininesses{1e3, 1e4, 1e5, 1e6};
-    std::vector<Row> rows;
+    std::vector<StabilityRow> rows;
     std::vector<PictureRow> pictures;
     std::string renderer;
     try {

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(GTestSuites)
 
 # Deterministic, single-threaded llvmpipe with no on-disk shader cache, for every test.
 set(PHONGLAB_TEST_ENV
@@ -31,10 +32,12 @@ endif()
 
 find_program(PHONGLAB_ENV_PROGRAM env REQUIRED)
 
-# phonglab_add_test(NAME SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE...])
+# phonglab_add_test(NAME [PER_SUITE] SOURCES... [LIBS ...] [LABELS ...] [ENV VAR=VALUE...])
 # ENV adds to (or, for the same variable, overrides) PHONGLAB_TEST_ENV for this binary's tests.
+# Each test case is a ctest test of its own (gtest_discover_tests), or with PER_SUITE each suite
+# (cmake/GTestSuites.cmake): for binaries of many small cases that need no process of their own.
 function(phonglab_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
+  cmake_parse_arguments(ARG "PER_SUITE" "" "SOURCES;LIBS;LABELS;ENV" ${ARGN})
   set(_env ${PHONGLAB_TEST_ENV} ${ARG_ENV})
   add_executable(${name} ${ARG_SOURCES})
   # Test code itself is compiled without optimisation: what it tests (the libraries) is built as
@@ -50,13 +53,17 @@ function(phonglab_add_test name)
   # flattens PROPERTIES into one list, so a multi-valued ENVIRONMENT kept only its first
   # variable and swallowed the LABELS after it.
   set_target_properties(${name} PROPERTIES CROSSCOMPILING_EMULATOR "${PHONGLAB_ENV_PROGRAM};${_env}")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
+  if(ARG_PER_SUITE)
+    phonglab_discover_suites(${name} LABELS ${ARG_LABELS} EMULATOR ${PHONGLAB_ENV_PROGRAM} ${_env})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 30)
+  endif()
 endfunction()
 
 # ctest starts tests in the order they are declared (a fresh clone has no timings to go by), so
 # the slow ones come first: the editor soak, the fuzzers, valgrind, the command-line property
 # test. Started last, one of them would run alone at the end on an otherwise idle machine.
-phonglab_add_test(test_cli
+phonglab_add_test(test_cli PER_SUITE
   SOURCES
     app/cli/test_render_cli.cpp
     app/cli/test_diff_cli.cpp
@@ -84,7 +91,7 @@ add_subdirectory(valgrind)
 
 # One test executable per layer (fewer, larger executables link faster); tests/ mirrors the tree,
 # and tests/support/ holds what several test files share.
-phonglab_add_test(test_core
+phonglab_add_test(test_core PER_SUITE
   SOURCES
     core/scene/test_params.cpp
     core/scene/test_camera.cpp
@@ -105,7 +112,7 @@ phonglab_add_test(test_core
   LIBS phonglab_reference phonglab_bench nlohmann_json::nlohmann_json PkgConfig::STB
   LABELS pure)
 
-phonglab_add_test(test_gl
+phonglab_add_test(test_gl PER_SUITE
   SOURCES
     support/gl_test_support.cpp
     renderer/gl/test_gl_objects.cpp
@@ -121,7 +128,7 @@ phonglab_add_test(test_gl
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 
-phonglab_add_test(test_presets
+phonglab_add_test(test_presets PER_SUITE
   SOURCES
     presets/test_preset_io.cpp
     presets/test_preset_errors.cpp
@@ -133,7 +140,7 @@ phonglab_add_test(test_presets
   LIBS phonglab_presets
   LABELS pure)
 
-phonglab_add_test(test_ui
+phonglab_add_test(test_ui PER_SUITE
   SOURCES
     ui/test_history.cpp
     ui/test_panels.cpp
@@ -142,7 +149,7 @@ phonglab_add_test(test_ui
   LABELS pure)
 
 # The editor's logic that needs no window: the script parser and the recovery file.
-phonglab_add_test(test_app
+phonglab_add_test(test_app PER_SUITE
   SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp
   LIBS phonglab_app
   LABELS pure)

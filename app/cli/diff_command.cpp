@@ -1,4 +1,5 @@
 #include "app/cli/diff_command.hpp"
+#include "app/cli/usage_error.hpp"
 
 #include "core/support/file_read.hpp"
 #include "core/imaging/image_diff.hpp"
@@ -16,10 +17,6 @@
 
 namespace phonglab {
 namespace {
-
-struct UsageError {
-    std::string message;
-};
 
 bool parse_whole(std::string_view text, auto& out) {
     if (text.empty()) return false;

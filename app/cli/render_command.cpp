@@ -1,4 +1,5 @@
 #include "app/cli/render_command.hpp"
+#include "app/cli/usage_error.hpp"
 
 #include "app/fault_injection.hpp"
 #include "presets/preset_io.hpp"
@@ -37,10 +38,6 @@ constexpr const char* kDefaultSize = "512x512";
 
 // A path as a message shows it: control bytes and invalid UTF-8 escaped, very long ones cut.
 std::string shown(const fs::path& path) { return printable_field(path.string(), 1024); }
-
-struct UsageError {
-    std::string message;
-};
 
 void parse_size(const std::string& text, int& width, int& height) {
     const auto size = parse_image_size(text);

@@ -9,6 +9,7 @@
 //
 //   build/bench/phonglab_jit_placement_probe [INSTANCES] [LIGHTS] [WxH] [FRAMES] [--remap]
 //   (defaults 24, 8, 512x512, 3)
+#include "bench/bench_report.hpp"
 #include "bench/bench_scenes.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
@@ -90,11 +91,6 @@ bool give_new_physical_pages(const Range& r) {
     return mprotect(mapped, size, PROT_READ | PROT_EXEC) == 0;
 }
 
-double median(std::vector<double> v) {
-    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -141,7 +137,7 @@ int main(int argc, char** argv) {
         for (int i = 0; i < instances; ++i) times[std::size_t(i)].push_back(frame(i));
     }
     std::vector<double> medians;
-    for (const auto& t : times) medians.push_back(median(t));
+    for (const auto& t : times) medians.push_back(summarize(t).median);
     const double fastest = *std::min_element(medians.begin(), medians.end());
 
     std::printf("%d instances of the program for %d of the eight lights, %dx%d, median of %d frames each\n", instances,
@@ -167,8 +163,8 @@ int main(int argc, char** argv) {
             return 1;
         }
         for (int f = 0; f < frames; ++f) after.push_back(frame(i));
-        std::printf("instance %d: %.2f ms, with new physical pages at the same addresses %.2f ms\n", i, median(before),
-                    median(after));
+        std::printf("instance %d: %.2f ms, with new physical pages at the same addresses %.2f ms\n", i, summarize(before).median,
+                    summarize(after).median);
     }
     return 0;
 }

@@ -15,6 +15,7 @@
 #include <tuple>
 #include <limits>
 #include <optional>
+#include <vector>
 
 namespace phonglab {
 namespace {
@@ -63,9 +64,17 @@ public:
           height_(height), eye_(eye_position(scene.camera)),
           view_projection_(projection_matrix(scene.camera, double(width) / double(height)) *
                            view_matrix(scene.camera)),
-          inverse_view_projection_(glm::inverse(view_projection_)) {}
+          inverse_view_projection_(glm::inverse(view_projection_)),
+          forward_(glm::normalize(scene.camera.target - eye_)) {
+        // Every pixel centre's ray, computed once: the triangle loop asks for the same pixel once
+        // per triangle whose bounding box covers it.
+        rays_.reserve(std::size_t(width) * std::size_t(height));
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) rays_.push_back(ray_at(x + 0.5, y + 0.5));
+        }
+    }
 
-    Ray ray(int x, int y) const { return ray_at(x + 0.5, y + 0.5); }
+    const Ray& ray(int x, int y) const { return rays_[std::size_t(y) * std::size_t(width_) + std::size_t(x)]; }
     // Through any point of the picture (pixel units, y down).
     Ray ray_at(double px, double py) const {
         const double ndc_x = px / width_ * 2.0 - 1.0;
@@ -84,8 +93,7 @@ public:
 
     bool in_depth_range(const Ray& ray, double t) const {
         // Depth along the view axis, as the GL clip planes test it.
-        const glm::dvec3 forward = glm::normalize(scene_.camera.target - eye_);
-        const double depth = t * glm::dot(ray.direction, forward);
+        const double depth = t * glm::dot(ray.direction, forward_);
         return depth >= scene_.camera.near_plane && depth <= scene_.camera.far_plane;
     }
 
@@ -131,6 +139,8 @@ private:
     glm::dvec3 eye_;
     glm::dmat4 view_projection_;
     glm::dmat4 inverse_view_projection_;
+    glm::dvec3 forward_;     // the unit view axis
+    std::vector<Ray> rays_;  // ray(x, y), row by row
 };
 
 // Möller–Trumbore; returns t and the barycentric weights of b and c.
@@ -212,7 +222,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
         }
         for (int y = y0; y <= y1; ++y) {
             for (int x = x0; x <= x1; ++x) {
-                const Ray ray = setup.ray(x, y);
+                const Ray& ray = setup.ray(x, y);
                 const auto hit = intersect_triangle(ray, world[ia], world[ib], world[ic]);
                 const std::size_t i = out.index(x, y);
                 if (!hit || hit->x >= nearest[i] || !setup.in_depth_range(ray, hit->x)) continue;

@@ -6,6 +6,7 @@
 #include "core/scene/scene.hpp"
 #include "core/scene/params.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -29,25 +30,16 @@ using phonglab::parse_preset;
 using phonglab::Preset;
 using phonglab::PresetResult;
 using phonglab::Scene;
+using phonglab::testing::read_text;
+using phonglab::testing::write_text;
 
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
 // ---------------------------------------------------------------------------------------------
 
-inline std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-inline void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << "cannot write " << p;
-}
-
 inline fs::path default_path() {
-    return fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "library" / "default.json";
+    return phonglab::testing::default_preset();
 }
 
 // A minimal valid preset: format, version and a complete material; `extra` is spliced in

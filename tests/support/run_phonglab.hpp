@@ -4,6 +4,7 @@
 #pragma once
 
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,11 +33,6 @@ extern char** environ;
 namespace phonglab::testing {
 
 namespace fs = std::filesystem;
-
-inline std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 struct RunResult {
     int exit_code = -1;   // the exit status, or 128 + signal number when killed by a signal

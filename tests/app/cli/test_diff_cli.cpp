@@ -5,6 +5,7 @@
 #include "core/imaging/png_io.hpp"
 #include "tests/support/images.hpp"
 #include "tests/support/run_phonglab.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -31,6 +32,7 @@
 extern char** environ;
 
 namespace fs = std::filesystem;
+using phonglab::testing::one_line;
 using phonglab::testing::must_read_png;
 using phonglab::testing::must_write_png;
 using phonglab::Image;
@@ -46,10 +48,6 @@ namespace {
 
 
 // One line on stderr, ending in a newline.
-bool one_line(const std::string& text) {
-    return !text.empty() && text.back() == '\n' && text.find('\n') == text.size() - 1;
-}
-
 std::string preset_json(int shininess) {
     return R"({"format": "phonglab.preset", "version": 1, "name": "t", "material": {)"
            R"("ambient": [0.8, 0.3, 0.2], "diffuse": [0.8, 0.3, 0.2], "specular": [0.5, 0.5, 0.5], )"

@@ -5,6 +5,7 @@
 #include "core/imaging/png_io.hpp"
 #include "tests/support/images.hpp"
 #include "tests/support/run_phonglab.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,10 @@
 #include <sys/stat.h>
 
 namespace fs = std::filesystem;
+using phonglab::testing::default_preset;
+using phonglab::testing::source_dir;
+using phonglab::testing::write_text;
+using phonglab::testing::one_line;
 using phonglab::testing::must_read_png;
 using phonglab::testing::must_write_png;
 using phonglab::Image;
@@ -34,24 +39,12 @@ using phonglab::testing::RunSettings;
 
 namespace {
 
-fs::path source_dir() { return PHONGLAB_SOURCE_DIR; }
-fs::path default_preset() { return source_dir() / "presets" / "library" / "default.json"; }
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
-
 // Every channel of every pixel, alpha included, is v.
 Image solid(int w, int h, std::uint8_t v) {
     return phonglab::testing::solid_image(w, h, v, v, v, v);
 }
 
 // One line on stderr.
-bool one_line(const std::string& text) {
-    return !text.empty() && text.back() == '\n' && text.find('\n') == text.size() - 1;
-}
-
 class FileSafetyCli : public phonglab::testing::CliTest {
 protected:
     FileSafetyCli() : CliTest("phonglab-file-safety-cli") {}

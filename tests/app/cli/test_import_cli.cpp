@@ -1,6 +1,7 @@
 // `phonglab import` and `phonglab export` from the command line: nothing that exists is replaced
 // without --force, and no output is ever the input itself.
 #include "tests/support/run_phonglab.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using phonglab::testing::write_text;
 using phonglab::testing::describe;
 using phonglab::testing::read_text;
 using phonglab::testing::run_phonglab;
@@ -20,12 +22,6 @@ using phonglab::testing::RunResult;
 
 fs::path library_preset(const std::string& name) {
     return fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "library" / name;
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << path;
 }
 
 // The lines of `text`, without their '\n'.

@@ -6,6 +6,7 @@
 #include "tests/support/images.hpp"
 #include "tests/support/run_phonglab.hpp"
 #include "tests/support/grid_obj.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,9 @@
 extern char** environ;
 
 namespace fs = std::filesystem;
+using phonglab::testing::write_text;
+using phonglab::testing::default_preset;
+using phonglab::testing::source_dir;
 using phonglab::testing::must_read_png;
 using phonglab::testing::must_write_png;
 using phonglab::Image;
@@ -50,12 +54,6 @@ namespace {
 // ---------------------------------------------------------------------------------------------
 // Helpers
 // ---------------------------------------------------------------------------------------------
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-    ASSERT_TRUE(out.good()) << "cannot write " << p;
-}
 
 std::vector<std::string> dir_entries(const fs::path& dir) {
     std::vector<std::string> names;
@@ -97,9 +95,6 @@ Pixel brightest(const Image& img) {
     }
     return best;
 }
-
-fs::path source_dir() { return fs::path(PHONGLAB_SOURCE_DIR); }
-fs::path default_preset() { return source_dir() / "presets" / "library" / "default.json"; }
 
 // A small texture: a 2-colour checkerboard of 8-pixel squares, opaque.
 Image checker_texture(int width, int height) {

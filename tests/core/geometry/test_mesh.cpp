@@ -23,8 +23,6 @@ namespace {
 
 constexpr double kEps = 1e-6;
 
-glm::dvec3 to_d(const glm::vec3& v) { return glm::dvec3{v}; }
-
 std::size_t pow4(int level) { return std::size_t{1} << (2 * level); }
 std::size_t pow2(int level) { return std::size_t{1} << level; }
 
@@ -37,16 +35,16 @@ void check_common(const Mesh& mesh) {
     for (const std::uint32_t i : mesh.indices) ASSERT_LT(i, mesh.vertices.size());
 
     for (const Vertex& v : mesh.vertices) {
-        ASSERT_NEAR(glm::length(to_d(v.normal)), 1.0, kEps);
+        ASSERT_NEAR(glm::length(glm::dvec3(v.normal)), 1.0, kEps);
     }
 
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
         const Vertex& a = mesh.vertices[mesh.indices[t]];
         const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
         const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
-        const glm::dvec3 face = glm::cross(to_d(b.position) - to_d(a.position),
-                                           to_d(c.position) - to_d(a.position));
-        const glm::dvec3 normal = to_d(a.normal) + to_d(b.normal) + to_d(c.normal);
+        const glm::dvec3 face = glm::cross(glm::dvec3(b.position) - glm::dvec3(a.position),
+                                           glm::dvec3(c.position) - glm::dvec3(a.position));
+        const glm::dvec3 normal = glm::dvec3(a.normal) + glm::dvec3(b.normal) + glm::dvec3(c.normal);
         ASSERT_GT(glm::dot(face, normal), 0.0) << "triangle " << t / 3 << " winds inwards";
     }
 }
@@ -114,9 +112,9 @@ TEST(Mesh, SphereCountsAndGeometry) {
                   10 * pow4(level) + 2);
         check_common(mesh);
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             ASSERT_NEAR(glm::length(p), kSphereRadius, kEps);
-            ASSERT_NEAR(glm::length(glm::normalize(p) - to_d(v.normal)), 0.0, kEps);
+            ASSERT_NEAR(glm::length(glm::normalize(p) - glm::dvec3(v.normal)), 0.0, kEps);
         }
     }
 }
@@ -138,8 +136,8 @@ TEST(Mesh, CubeCountsAndGeometry) {
         EXPECT_EQ(mesh.vertices.size(), 6 * (n + 1) * (n + 1));
         check_common(mesh);
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
-            const glm::dvec3 nrm = to_d(v.normal);
+            const glm::dvec3 p = glm::dvec3(v.position);
+            const glm::dvec3 nrm = glm::dvec3(v.normal);
             const double m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
             ASSERT_NEAR(m, h, kEps);
             // Flat normal: an axis, and the vertex lies on that face.
@@ -167,7 +165,7 @@ TEST(Mesh, PlaneCountsAndGeometry) {
         double max_x = 0.0;
         double max_y = 0.0;
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             ASSERT_EQ(p.z, 0.0);
             ASSERT_LE(std::abs(p.x), h + kEps);
             ASSERT_LE(std::abs(p.y), h + kEps);
@@ -193,13 +191,13 @@ TEST(Mesh, TorusCountsAndGeometry) {
         EXPECT_EQ(distinct_positions(mesh), ring * tube);
         check_common(mesh);
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             const double rho = std::sqrt(p.x * p.x + p.y * p.y);
             const double d = rho - big_r;
             ASSERT_NEAR(d * d + p.z * p.z - small_r * small_r, 0.0, kEps);
             const glm::dvec3 centre = big_r * glm::normalize(glm::dvec3{p.x, p.y, 0.0});
             const glm::dvec3 expected = glm::normalize(p - centre);
-            ASSERT_NEAR(glm::length(expected - to_d(v.normal)), 0.0, 1e-5);
+            ASSERT_NEAR(glm::length(expected - glm::dvec3(v.normal)), 0.0, 1e-5);
         }
     }
 }
@@ -293,7 +291,7 @@ TEST(MeshUv, SphereIsEquirectangular) {
         SCOPED_TRACE(level);
         const Mesh mesh = make_sphere(level);
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             ASSERT_NEAR(v.uv.y, 0.5 + std::asin(std::clamp(p.y, -1.0, 1.0)) / std::numbers::pi,
                         1e-6);
             ASSERT_GE(v.uv.y, 0.0f);
@@ -351,7 +349,7 @@ TEST(MeshUv, SphereSeamDoesNotSmear) {
             double mean_u = 0.0;
             for (std::size_t k = 0; k < 3; ++k) {
                 const Vertex& v = mesh.vertices[mesh.indices[t + k]];
-                centre += to_d(v.position);
+                centre += glm::dvec3(v.position);
                 mean_u += v.uv.x / 3.0;
             }
             ASSERT_LT(wrapped_distance(mean_u, sphere_u(centre)), 0.02) << "triangle " << t / 3;
@@ -396,7 +394,7 @@ TEST(MeshUv, CubeFacesSpanTheUnitSquare) {
             ASSERT_EQ(v.uv.y * n, std::round(v.uv.y * n));
             const bool corner_uv =
                 (v.uv.x == 0.0f || v.uv.x == 1.0f) && (v.uv.y == 0.0f || v.uv.y == 1.0f);
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             const bool corner_position = std::abs(std::abs(p.x) - h) < kEps &&
                                          std::abs(std::abs(p.y) - h) < kEps &&
                                          std::abs(std::abs(p.z) - h) < kEps;
@@ -419,7 +417,7 @@ TEST(MeshUv, PlaneSpansTheUnitSquare) {
         check_uv_winding(mesh);
         std::set<std::pair<float, float>> corners;
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             ASSERT_NEAR(v.uv.x, 0.5 + 0.5 * p.x / h, 1e-6);
             ASSERT_NEAR(v.uv.y, 0.5 + 0.5 * p.y / h, 1e-6);
             if (std::abs(std::abs(p.x) - h) < kEps && std::abs(std::abs(p.y) - h) < kEps) {
@@ -443,7 +441,7 @@ TEST(MeshUv, TorusWrapsOnceEachWayWithDoubledSeams) {
         EXPECT_LT(span.x, 0.5);
         EXPECT_LT(span.y, 0.5);
         for (const Vertex& v : mesh.vertices) {
-            const glm::dvec3 p = to_d(v.position);
+            const glm::dvec3 p = glm::dvec3(v.position);
             const double rho = std::sqrt(p.x * p.x + p.y * p.y);
             ASSERT_LT(wrapped_distance(v.uv.x, std::atan2(p.y, p.x) / two_pi), 1e-6);
             ASSERT_LT(wrapped_distance(v.uv.y, std::atan2(p.z, rho - kTorusRingRadius) / two_pi),

@@ -46,15 +46,13 @@ std::filesystem::path fixture(const std::string& name) {
     return std::filesystem::path{PHONGLAB_SOURCE_DIR} / "tests" / "core" / "geometry" / "fixtures" / name;
 }
 
-glm::dvec3 to_d(const glm::vec3& v) { return glm::dvec3{v}; }
-
 bool starts_with(const std::string& text, const std::string& prefix) {
     return text.rfind(prefix, 0) == 0;
 }
 
 double max_radius(const Mesh& mesh) {
     double radius = 0.0;
-    for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(to_d(v.position)));
+    for (const Vertex& v : mesh.vertices) radius = std::max(radius, glm::length(glm::dvec3(v.position)));
     return radius;
 }
 
@@ -66,15 +64,15 @@ void check_mesh(const Mesh& mesh) {
     for (const Vertex& v : mesh.vertices) {
         ASSERT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) &&
                     std::isfinite(v.normal.z));
-        ASSERT_NEAR(glm::length(to_d(v.normal)), 1.0, 1e-6);
+        ASSERT_NEAR(glm::length(glm::dvec3(v.normal)), 1.0, 1e-6);
     }
     for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
         const Vertex& a = mesh.vertices[mesh.indices[t]];
         const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
         const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
-        const glm::dvec3 face = glm::cross(to_d(b.position) - to_d(a.position),
-                                           to_d(c.position) - to_d(a.position));
-        const glm::dvec3 normal = to_d(a.normal) + to_d(b.normal) + to_d(c.normal);
+        const glm::dvec3 face = glm::cross(glm::dvec3(b.position) - glm::dvec3(a.position),
+                                           glm::dvec3(c.position) - glm::dvec3(a.position));
+        const glm::dvec3 normal = glm::dvec3(a.normal) + glm::dvec3(b.normal) + glm::dvec3(c.normal);
         ASSERT_GT(glm::dot(face, normal), 0.0) << "triangle " << t / 3 << " winds inwards";
     }
 }
@@ -107,9 +105,9 @@ TEST(LoadObj, CubeWithNormals) {
     const double h = 1.0 / std::sqrt(3.0);
     for (const Vertex& v : mesh.vertices) {
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::abs(v.position[k]), h, 1e-6);
-        const glm::dvec3 n = to_d(v.normal);
+        const glm::dvec3 n = glm::dvec3(v.normal);
         EXPECT_NEAR(std::abs(n.x) + std::abs(n.y) + std::abs(n.z), 1.0, 1e-6);
-        EXPECT_NEAR(glm::dot(n, to_d(v.position)), h, 1e-6);  // on its face, pointing out
+        EXPECT_NEAR(glm::dot(n, glm::dvec3(v.position)), h, 1e-6);  // on its face, pointing out
     }
 }
 
@@ -135,8 +133,8 @@ TEST(LoadObj, TetrahedronGetsOutwardSmoothNormals) {
     // every vertex is on the unit sphere and its smooth normal (the average of the three
     // equal-area faces around it) points straight away from the centre.
     for (const Vertex& v : mesh.vertices) {
-        EXPECT_NEAR(glm::length(to_d(v.position)), 1.0, 1e-6);
-        EXPECT_NEAR(glm::dot(to_d(v.normal), to_d(v.position)), 1.0, 1e-5);
+        EXPECT_NEAR(glm::length(glm::dvec3(v.position)), 1.0, 1e-6);
+        EXPECT_NEAR(glm::dot(glm::dvec3(v.normal), glm::dvec3(v.position)), 1.0, 1e-5);
     }
 }
 
@@ -343,7 +341,7 @@ TEST(LoadObj, TorusRoundTripsWithNormals) {
         const Vertex& got = mesh.vertices[mesh.indices[k]];
         const Vertex& want = torus.vertices[torus.indices[k]];
         ASSERT_EQ(got.position, want.position) << "corner " << k;
-        ASSERT_NEAR(glm::length(to_d(got.normal) - to_d(want.normal)), 0.0, 1e-6) << "corner " << k;
+        ASSERT_NEAR(glm::length(glm::dvec3(got.normal) - glm::dvec3(want.normal)), 0.0, 1e-6) << "corner " << k;
         ASSERT_EQ(got.uv, glm::vec2(0.0f)) << "corner " << k;  // no vt in the file
     }
 }
@@ -385,8 +383,8 @@ TEST(LoadObj, TorusWithoutNormalsGetsSmoothNormals) {
     for (std::size_t k = 0; k < mesh.indices.size(); ++k) {
         const Vertex& got = mesh.vertices[mesh.indices[k]];
         const Vertex& want = torus.vertices[torus.indices[k]];
-        ASSERT_NEAR(glm::length(to_d(got.position) - to_d(want.position)), 0.0, 1e-6);
-        ASSERT_GT(glm::dot(to_d(got.normal), to_d(want.normal)), 0.99) << "corner " << k;
+        ASSERT_NEAR(glm::length(glm::dvec3(got.position) - glm::dvec3(want.position)), 0.0, 1e-6);
+        ASSERT_GT(glm::dot(glm::dvec3(got.normal), glm::dvec3(want.normal)), 0.99) << "corner " << k;
     }
 }
 

@@ -15,8 +15,6 @@
 namespace phonglab {
 namespace {
 
-glm::dvec3 to_d(const glm::vec3& v) { return glm::dvec3{v}; }
-
 struct Counts {
     int level;
     int segments;
@@ -68,7 +66,7 @@ TEST(Teapot, NormalsAreFiniteAndUnit) {
                         std::isfinite(v.normal.z));
             ASSERT_TRUE(std::isfinite(v.position.x) && std::isfinite(v.position.y) &&
                         std::isfinite(v.position.z));
-            ASSERT_NEAR(glm::length(to_d(v.normal)), 1.0, 1e-6);
+            ASSERT_NEAR(glm::length(glm::dvec3(v.normal)), 1.0, 1e-6);
         }
     }
 }
@@ -85,14 +83,14 @@ TEST(Teapot, WindingAgreesWithNormals) {
             const Vertex& a = mesh.vertices[mesh.indices[t]];
             const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
             const Vertex& d = mesh.vertices[mesh.indices[t + 2]];
-            const glm::dvec3 face = glm::cross(to_d(b.position) - to_d(a.position),
-                                               to_d(d.position) - to_d(a.position));
+            const glm::dvec3 face = glm::cross(glm::dvec3(b.position) - glm::dvec3(a.position),
+                                               glm::dvec3(d.position) - glm::dvec3(a.position));
             ASSERT_GT(glm::length(face), 0.0) << "zero-area triangle " << t / 3;
-            const glm::dvec3 normal = to_d(a.normal) + to_d(b.normal) + to_d(d.normal);
+            const glm::dvec3 normal = glm::dvec3(a.normal) + glm::dvec3(b.normal) + glm::dvec3(d.normal);
             ASSERT_GT(glm::dot(face, normal), 0.0) << "triangle " << t / 3 << " winds inwards";
             const glm::dvec3 f = glm::normalize(face);
             for (const Vertex* v : {&a, &b, &d}) {
-                if (glm::dot(f, to_d(v->normal)) < 0.0) {
+                if (glm::dot(f, glm::dvec3(v->normal)) < 0.0) {
                     ++rough;
                     break;
                 }
@@ -113,9 +111,9 @@ TEST(Teapot, FitsTheUnitSphere) {
         glm::dvec3 lo{1e9};
         glm::dvec3 hi{-1e9};
         for (const Vertex& v : mesh.vertices) {
-            radius = std::max(radius, glm::length(to_d(v.position)));
-            lo = glm::min(lo, to_d(v.position));
-            hi = glm::max(hi, to_d(v.position));
+            radius = std::max(radius, glm::length(glm::dvec3(v.position)));
+            lo = glm::min(lo, glm::dvec3(v.position));
+            hi = glm::max(hi, glm::dvec3(v.position));
         }
         EXPECT_LE(radius, 1.0 + 1e-6);
         EXPECT_GT(radius, 0.95);
@@ -245,9 +243,9 @@ TEST(Teapot, NormalsPointOutwards) {
     const Mesh mesh = make_teapot(1);
     const auto escapes = [&mesh](const glm::dvec3& origin, const glm::dvec3& dir) {
         for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-            if (ray_hits(origin, dir, to_d(mesh.vertices[mesh.indices[t]].position),
-                         to_d(mesh.vertices[mesh.indices[t + 1]].position),
-                         to_d(mesh.vertices[mesh.indices[t + 2]].position))) {
+            if (ray_hits(origin, dir, glm::dvec3(mesh.vertices[mesh.indices[t]].position),
+                         glm::dvec3(mesh.vertices[mesh.indices[t + 1]].position),
+                         glm::dvec3(mesh.vertices[mesh.indices[t + 2]].position))) {
                 return false;
             }
         }
@@ -256,8 +254,8 @@ TEST(Teapot, NormalsPointOutwards) {
     std::size_t outward = 0;
     std::size_t inward = 0;
     for (const Vertex& v : mesh.vertices) {
-        const glm::dvec3 p = to_d(v.position);
-        const glm::dvec3 n = to_d(v.normal);
+        const glm::dvec3 p = glm::dvec3(v.position);
+        const glm::dvec3 n = glm::dvec3(v.normal);
         const bool out = escapes(p + 1e-3 * n, n);
         const bool in = escapes(p - 1e-3 * n, -n);
         if (out && !in) ++outward;

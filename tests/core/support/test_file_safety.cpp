@@ -7,6 +7,7 @@
 #include "tests/support/child_with_deadline.hpp"
 #include "tests/support/result_test_support.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -28,6 +29,7 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
+using phonglab::testing::write_text;
 using namespace phonglab;
 using phonglab::testing::error_message;
 
@@ -36,11 +38,6 @@ namespace {
 std::string read_text(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_text(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
 }
 
 std::vector<std::string> names_in(const fs::path& dir) {

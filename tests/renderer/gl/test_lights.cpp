@@ -21,7 +21,7 @@ namespace {
 
 using phonglab::testing::error_message;
 
-constexpr int kSize = 96;
+constexpr int kLightsSize = 96;
 
 Light directional(glm::vec3 direction, glm::vec3 colour = glm::vec3(1.0f)) {
     Light l;
@@ -70,9 +70,9 @@ void PrintTo(const LightCase& c, std::ostream* out) { *out << c.name; }
 
 Comparison render_and_compare(gl::PhongRenderer& renderer, const Scene& scene, Image* actual_out = nullptr,
                               const Image* texture = nullptr) {
-    const Image actual = renderer.render_image(scene, kSize, kSize);
+    const Image actual = renderer.render_image(scene, kLightsSize, kLightsSize);
     const ReferenceImage reference =
-        render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles, nullptr, texture);
+        render_reference(scene, kLightsSize, kLightsSize, ReferenceGeometry::SameTriangles, nullptr, texture);
     const Image expected = encode_reference(reference, scene.output);
     if (actual_out) *actual_out = actual;
     const Comparison c = compare_images(actual, expected, reference_regions(reference));
@@ -101,7 +101,7 @@ TEST_P(Lights, MatchTheReferenceSpecialisedAndGeneric) {
         EXPECT_EQ(c->background.max_delta, 0) << c->summary();
     }
     const Comparison same =
-        compare_images(a, b, std::vector<PixelRegion>(std::size_t(kSize) * kSize, PixelRegion::Interior));
+        compare_images(a, b, std::vector<PixelRegion>(std::size_t(kLightsSize) * kLightsSize, PixelRegion::Interior));
     EXPECT_LE(same.interior.max_delta, 1) << "specialised against generic: " << same.summary();
 }
 
@@ -276,10 +276,10 @@ TEST(ProgramCache, DeferredSpecialisationDrawsTheGenericProgramUntilBuilt) {
     gl::PhongRenderer renderer;
     renderer.set_defer_specialisation(true);
     Scene s;
-    (void)renderer.render_image(s, kSize, kSize);  // render_image never defers
+    (void)renderer.render_image(s, kLightsSize, kLightsSize);  // render_image never defers
     EXPECT_FALSE(renderer.has_pending());
     s.lights = eight_lights();
-    gl::OffscreenTarget target(kSize, kSize);
+    gl::OffscreenTarget target(kLightsSize, kLightsSize);
     const int compiled = renderer.programs_compiled();
     renderer.render(s, target);
     EXPECT_TRUE(renderer.last_draw_was_fallback());
@@ -292,7 +292,7 @@ TEST(ProgramCache, DeferredSpecialisationDrawsTheGenericProgramUntilBuilt) {
     renderer.render(s, target);
     EXPECT_FALSE(renderer.last_draw_was_fallback());
     const Comparison c = compare_images(target.read_pixels(), fallback,
-                                        std::vector<PixelRegion>(std::size_t(kSize) * kSize, PixelRegion::Interior));
+                                        std::vector<PixelRegion>(std::size_t(kLightsSize) * kLightsSize, PixelRegion::Interior));
     EXPECT_LE(c.interior.max_delta, 1) << "the fallback is the same picture: " << c.summary();
 }
 

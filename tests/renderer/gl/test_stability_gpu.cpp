@@ -166,14 +166,14 @@ TEST(StabilityGpu, TheOutputMappingOfTheBoundIsFiniteAndMatchesTheCpu) {
 
 // --- whole pictures -------------------------------------------------------------------------
 
-constexpr int kSize = 96;
+constexpr int kProbeSize = 96;
 
 Comparison compare_with_reference(gl::PhongRenderer& renderer, const Scene& scene, Image* picture = nullptr) {
-    const Image actual = renderer.render_image(scene, kSize, kSize);
-    const ReferenceImage reference = render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles);
+    const Image actual = renderer.render_image(scene, kProbeSize, kProbeSize);
+    const ReferenceImage reference = render_reference(scene, kProbeSize, kProbeSize, ReferenceGeometry::SameTriangles);
     const Image expected = encode_reference(reference, scene.output);
     if (picture) *picture = actual;
-    return compare_images(actual, expected, classify_regions(kSize, kSize, reference.covered));
+    return compare_images(actual, expected, classify_regions(kProbeSize, kProbeSize, reference.covered));
 }
 
 struct PictureCase {
@@ -226,7 +226,7 @@ TEST(StabilityGpuPictures, ExtremeScenesMatchTheReferenceWithUniformsAndFoldedCo
             EXPECT_LE(cmp->interior.max_delta, 2) << c.name << (cmp == &cf ? " (folded)" : "") << ": " << cmp->summary();
             EXPECT_EQ(cmp->background.max_delta, 0) << c.name << ": " << cmp->summary();
         }
-        const Comparison same = compare_images(a, b, std::vector<PixelRegion>(std::size_t(kSize) * kSize, PixelRegion::Interior));
+        const Comparison same = compare_images(a, b, std::vector<PixelRegion>(std::size_t(kProbeSize) * kProbeSize, PixelRegion::Interior));
         EXPECT_LE(same.interior.max_delta, 1) << c.name << ": uniform against folded: " << same.summary();
         if (cu.interior.max_delta > 2) testing::write_failure_images("stability-" + c.name, a, a);
     }
@@ -237,11 +237,11 @@ TEST(StabilityGpuPictures, ShininessGoingToZeroReachesTheShininessZeroPicture) {
     gl::PhongRenderer renderer;
     Scene s;
     s.material.shininess = 0.0f;
-    const Image at_zero = renderer.render_image(s, kSize, kSize);
-    const std::vector<PixelRegion> all(std::size_t(kSize) * kSize, PixelRegion::Interior);
+    const Image at_zero = renderer.render_image(s, kProbeSize, kProbeSize);
+    const std::vector<PixelRegion> all(std::size_t(kProbeSize) * kProbeSize, PixelRegion::Interior);
     for (float sh : {1e-3f, 1e-4f, 1e-5f, 1e-6f}) {
         s.material.shininess = sh;
-        const Comparison c = compare_images(renderer.render_image(s, kSize, kSize), at_zero, all);
+        const Comparison c = compare_images(renderer.render_image(s, kProbeSize, kProbeSize), at_zero, all);
         EXPECT_LE(c.interior.max_delta, 1) << sh << ": " << c.summary();
     }
 }

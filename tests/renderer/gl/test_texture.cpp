@@ -20,7 +20,7 @@
 namespace phonglab {
 namespace {
 
-constexpr int kSize = 96;
+constexpr int kTextureSize = 96;
 
 // A checkerboard of four colours, `cells` a side, each cell `texels` texels.
 Image checker(int cells, int texels) {
@@ -74,13 +74,13 @@ TEST_P(Textured, MatchesTheReferenceSpecialisedAndGeneric) {
                           : GetParam().kind == Kind::Checker8 ? checker(2, 4)
                                                               : checker(4, 4);
     const ReferenceImage reference =
-        render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles, nullptr, &texture);
+        render_reference(scene, kTextureSize, kTextureSize, ReferenceGeometry::SameTriangles, nullptr, &texture);
     const Image expected = encode_reference(reference, scene.output);
     for (ShaderMode mode : {ShaderMode::Specialised, ShaderMode::Generic}) {
         gl::PhongRenderer renderer;
         renderer.set_shader_mode(mode);
         renderer.set_diffuse_texture(&texture, "test.png");
-        const Image actual = renderer.render_image(scene, kSize, kSize);
+        const Image actual = renderer.render_image(scene, kTextureSize, kTextureSize);
         const Comparison c = compare_images(actual, expected, reference_regions(reference));
         std::cout << "[texture] " << GetParam().name << (mode == ShaderMode::Generic ? " (generic)" : "") << ": "
                   << c.summary() << std::endl;
@@ -140,9 +140,9 @@ TEST(Texture, WithoutItsPixelsTheSceneIsDrawnInThePlainColour) {
     Scene plain;
     Scene named = plain;
     named.material.diffuse_texture = "missing.png";
-    const std::vector<PixelRegion> all(std::size_t(kSize) * kSize, PixelRegion::Interior);
+    const std::vector<PixelRegion> all(std::size_t(kTextureSize) * kTextureSize, PixelRegion::Interior);
     const Comparison c =
-        compare_images(renderer.render_image(named, kSize, kSize), renderer.render_image(plain, kSize, kSize), all);
+        compare_images(renderer.render_image(named, kTextureSize, kTextureSize), renderer.render_image(plain, kTextureSize, kTextureSize), all);
     EXPECT_EQ(c.interior.max_delta, 0);
     EXPECT_FALSE(renderer.has_diffuse_texture());
     // Set, then cleared.
