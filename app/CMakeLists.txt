@@ -7,6 +7,7 @@ add_library(phonglab_app STATIC
   cli/diff_command.cpp
   cli/preset_commands.cpp
   cli/preset_files.cpp
+  cli/preset_names.cpp
   editor/editor_app.cpp
   editor/editor_session.cpp
   editor/editor_preview.cpp

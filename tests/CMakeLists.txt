@@ -150,7 +150,7 @@ phonglab_add_test(test_ui PER_SUITE
 
 # The editor's logic that needs no window: the script parser and the recovery file.
 phonglab_add_test(test_app PER_SUITE
-  SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp
+  SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp app/cli/test_preset_names.cpp
   LIBS phonglab_app
   LABELS pure)
 

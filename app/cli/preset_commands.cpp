@@ -1,6 +1,7 @@
 #include "app/cli/preset_commands.hpp"
 
 #include "app/user_dirs.hpp"
+#include "app/cli/preset_names.hpp"
 #include "presets/preset_export.hpp"
 #include "presets/preset_io.hpp"
 #include "core/support/atomic_file.hpp"
@@ -24,7 +25,7 @@ PresetCommands add_preset_commands(CLI::App& app, PresetCommandOptions& options)
     commands.export_command = app.add_subcommand(
         "export", "Write a preset's material for another tool: Wavefront MTL, a GLSL/C++ snippet, "
                   "or three.js MeshPhongMaterial JSON");
-    commands.export_command->add_option("preset", options.input, "Preset file (.json)")->required();
+    commands.export_command->add_option("preset", options.input, "Preset file (.json), or a preset's name as `phonglab presets` lists it")->required();
     commands.export_command->add_option("--format", options.format, "mtl, glsl or threejs")->required();
     commands.export_command->add_option("-o,--output", options.output, "File to write (default: stdout)");
 
@@ -45,21 +46,26 @@ int run_export(const PresetCommandOptions& options) {
         std::cerr << "phonglab export: --format: must be mtl, glsl or threejs, got \"" << printable_field(options.format) << "\"\n";
         return 2;
     }
-    if (!options.output.empty() && same_file(options.output, options.input)) {
+    const Result<std::filesystem::path> input = resolve_preset(options.input);
+    if (!input.ok()) {
+        std::cerr << "phonglab export: " << input.error().message << '\n';
+        return 2;
+    }
+    if (!options.output.empty() && same_file(options.output, input.value().string())) {
         std::cerr << "phonglab export: -o " << shown(options.output)
                   << ": is the preset being exported; not replaced (nothing written)\n";
         return 2;
     }
-    const PresetResult loaded = load_preset(options.input);
+    const PresetResult loaded = load_preset(input.value());
     if (!loaded.ok()) {
         std::cerr << "phonglab export: " << loaded.error().message << '\n';
         return 2;
     }
     const Preset& preset = loaded.value();
-    const std::string name = preset.name.empty() ? std::filesystem::path(options.input).stem().string() : preset.name;
+    const std::string name = preset.name.empty() ? input.value().stem().string() : preset.name;
     const ExportResult result = export_material(format, name, preset.scene.material);
     for (const std::string& warning : result.warnings) {
-        std::cerr << "phonglab export: warning: " << shown(options.input) << ": " << warning << '\n';
+        std::cerr << "phonglab export: warning: " << shown(input.value().string()) << ": " << warning << '\n';
     }
     if (options.output.empty()) {
         std::cout << result.text;

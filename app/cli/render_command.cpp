@@ -1,4 +1,5 @@
 #include "app/cli/render_command.hpp"
+#include "app/cli/preset_names.hpp"
 #include "app/cli/usage_error.hpp"
 
 #include "app/fault_injection.hpp"
@@ -249,10 +250,22 @@ std::vector<fs::path> expand_inputs(const std::vector<std::string>& inputs) {
     return files;
 }
 
+// Each input as a path: a preset's name (`phonglab presets`) becomes its file.
+std::vector<std::string> resolve_inputs(const std::vector<std::string>& inputs) {
+    std::vector<std::string> paths;
+    for (const std::string& input : inputs) {
+        const Result<fs::path> path = resolve_preset(input);
+        if (!path.ok()) throw UsageError{path.error().message};
+        paths.push_back(path.value().string());
+    }
+    return paths;
+}
+
 std::vector<Job> plan(const RenderOptions& options) {
-    const std::vector<fs::path> inputs = expand_inputs(options.inputs);
+    const std::vector<std::string> given = resolve_inputs(options.inputs);
+    const std::vector<fs::path> inputs = expand_inputs(given);
     std::error_code ec;
-    const bool folder_input = std::any_of(options.inputs.begin(), options.inputs.end(),
+    const bool folder_input = std::any_of(given.begin(), given.end(),
                                           [&](const std::string& i) { return fs::is_directory(i, ec); });
     if (inputs.size() <= 1 && !folder_input) {
         check_output_file(options.output);
@@ -262,8 +275,8 @@ std::vector<Job> plan(const RenderOptions& options) {
         return {Job{inputs.empty() ? fs::path() : inputs.front(), options.output}};
     }
     if (!fs::is_directory(options.output, ec)) {
-        std::string why = std::to_string(options.inputs.size()) + " inputs";
-        for (const std::string& i : options.inputs) {
+        std::string why = std::to_string(given.size()) + " inputs";
+        for (const std::string& i : given) {
             if (fs::is_directory(i, ec)) why = shown(i) + " is a folder";
         }
         throw UsageError{"-o " + shown(options.output) + ": " + why + ", so -o must be an existing folder"};
@@ -435,8 +448,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
     CLI::App* render = app.add_subcommand(
         "render", "Render presets (or the defaults, or phonglab screenshots) headless to PNG files");
     render->add_option("inputs", options.inputs,
-                       "Preset files (.json), phonglab PNGs (re-rendered from their metadata) or "
-                       "folders of them; none: the built-in defaults");
+                       "Preset files (.json) or presets' names as `phonglab presets` lists them, "
+                       "phonglab PNGs (re-rendered from their metadata) or folders of them; none: "
+                       "the built-in defaults");
     render->add_option("-o,--output", options.output,
                        "PNG file to write; a folder when there are several inputs or a folder")->required();
     render->add_option("--size", options.size, "Image size as WIDTHxHEIGHT (default: a screenshot's own, else 512x512)");

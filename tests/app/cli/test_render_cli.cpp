@@ -635,6 +635,44 @@ TEST_F(RenderCli, ExportImportRoundTripThroughTheCommandLine) {
     EXPECT_NE(r.out.find("emerald"), std::string::npos) << r.out;
 }
 
+// A preset's name, as `phonglab presets` lists it, stands for its file in export and render
+// (app/cli/preset_names.hpp); the user's preset folder is one of the test's own.
+TEST_F(RenderCli, ExportAndRenderTakeABuiltInPresetsName) {
+    phonglab::testing::RunSettings settings;
+    settings.extra_env = {"XDG_DATA_HOME=" + (work_ / "data").string()};
+    const auto run_with = [&](const std::vector<std::string>& args) { return run_phonglab(args, work_, capture_, settings); };
+    const fs::path gold = source_dir() / "presets" / "library" / "gold.json";
+    const RunResult by_path = run_with({"export", gold.string(), "--format", "mtl"});
+    const RunResult by_name = run_with({"export", "gold", "--format", "mtl"});
+    ASSERT_EQ(by_name.exit_code, 0) << describe(by_name);
+    EXPECT_EQ(by_name.out, by_path.out);
+
+    RunResult r = run_with({"render", "black plastic", "-o", "by-name.png", "--size", "32x32"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    r = run_with({"render", (source_dir() / "presets" / "library" / "black-plastic.json").string(), "-o", "by-path.png",
+                  "--size", "32x32"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(must_read_png(work_ / "by-name.png").pixels, must_read_png(work_ / "by-path.png").pixels);
+
+    // Two names, into a folder: each picture named for its file.
+    fs::create_directory(work_ / "shots");
+    r = run_with({"render", "gold", "emerald", "-o", "shots", "--size", "16x16"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_TRUE(fs::is_regular_file(work_ / "shots" / "gold.png"));
+    EXPECT_TRUE(fs::is_regular_file(work_ / "shots" / "emerald.png"));
+
+    // A name nothing holds: one line saying so, exit 2, nothing written.
+    r = run_with({"render", "goldd", "-o", "none.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err, "phonglab render: goldd: no such file, and no preset by that name (`phonglab presets` lists "
+                     "them)\n");
+    EXPECT_FALSE(fs::exists(work_ / "none.png"));
+    r = run_with({"export", "goldd", "--format", "mtl", "-o", "none.mtl"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("no preset by that name"), std::string::npos) << describe(r);
+    EXPECT_FALSE(fs::exists(work_ / "none.mtl"));
+}
+
 TEST_F(RenderCli, ExportAndImportRefuseBadInput) {
     RunResult r = run({"export", default_preset().string(), "--format", "fbx"});
     EXPECT_EQ(r.exit_code, 2);
