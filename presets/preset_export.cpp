@@ -8,6 +8,7 @@
 #include "core/support/utf8.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -215,36 +216,52 @@ Status check_mtl_text(std::string_view text, const std::string& file_label) {
     return {};
 }
 
-// One statement of an MTL file: its keyword and the words after it.
+// One statement of an MTL file: its keyword, the words after it up to a trailing comment, and
+// the whole rest of the line (a newmtl's name, which may hold '#': "newmtl Material #25").
 struct MtlStatement {
     int line = 0;
     std::string keyword;
     std::vector<std::string> args;
+    std::string rest;
 };
 
-// The statement on `line` (without its end), up to a '#'; false when the line has none.
+// The statement on `line` (without its end); false for a blank line or a comment (a line whose
+// first non-blank character is '#'). A word that starts with '#' ends the statement's words.
 bool split_mtl_line(std::string line, int number, MtlStatement& out) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (const auto hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') return false;
     std::istringstream words(line);
     out.line = number;
     out.args.clear();
-    if (!(words >> out.keyword)) return false;
-    for (std::string w; words >> w;) out.args.push_back(w);
+    words >> out.keyword;
+    const auto after = line.find_first_not_of(" \t", line.find(out.keyword, first) + out.keyword.size());
+    out.rest = after == std::string::npos ? std::string() : line.substr(after);
+    out.rest.erase(out.rest.find_last_not_of(" \t") + 1);
+    for (std::string w; words >> w && w[0] != '#';) out.args.push_back(w);
     return true;
 }
 
-// Reads an MTL file's statements, in order, into the materials they describe.
+// Reads an MTL file's statements, in order, into the materials they describe. Lenient, as the
+// readers real files are written for (tinyobjloader, assimp): a statement phonglab cannot use or
+// read is a warning and is skipped, a value outside phonglab's range is clamped into it with a
+// warning; only the file as a whole (no material at all) is an error.
 class MtlReader {
 public:
     explicit MtlReader(std::string file_label) : file_label_(std::move(file_label)) {}
 
-    Status read(const MtlStatement& statement) {
+    void read(const MtlStatement& statement) {
         statement_ = &statement;
         if (statement.keyword == "newmtl") return new_material();
-        if (result_.materials.empty()) {
-            return Error{where() + "\"" + printable_field(statement.keyword) +
-                         "\" before any newmtl"};
+        if (!in_material_) {
+            if (!warned_outside_) {
+                warn(result_.materials.empty() ? "\"" + printable_field(statement.keyword) +
+                                                     "\" before any newmtl, ignored (and any more up to the first newmtl)"
+                                               : "\"" + printable_field(statement.keyword) +
+                                                     "\" in a material without a name, ignored (and the rest of it)");
+                warned_outside_ = true;
+            }
+            return;
         }
         Material& m = result_.materials.back().material;
         const std::string& keyword = statement.keyword;
@@ -252,17 +269,22 @@ public:
         if (keyword == "Kd") return colour(ParamId::MaterialDiffuse, m.diffuse);
         if (keyword == "Ks") return colour(ParamId::MaterialSpecular, m.specular);
         if (keyword == "Ke") return colour(ParamId::MaterialEmissive, m.emissive);
-        if (keyword == "Ns") return shininess(m.shininess);
+        if (keyword == "Ns") return shininess(m.shininess, result_.materials.back().has_shininess);
         if (keyword == "d" || keyword == "Tr") return opacity();
         if (keyword == "illum") return illumination();
-        result_.warnings.push_back(where() + "\"" + printable_field(keyword) +
-                                   "\" is not used by phonglab, ignored");
-        return {};
+        warn("\"" + printable_field(keyword) + "\" is not used by phonglab, ignored");
     }
 
     // What was read; an error when it holds no material.
     Result<MtlImport> finish() && {
         if (result_.materials.empty()) return Error{file_label_ + ": no newmtl in the file"};
+        for (const MtlMaterial& m : result_.materials) {
+            if (m.material.shininess == 0.0f && m.material.specular != glm::vec3(0.0f)) {
+                result_.warnings.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": Ks without " +
+                                           (m.has_shininess ? "a shininess (Ns 0)" : "Ns") +
+                                           ": shininess 0, the highlight covers the whole lit side");
+            }
+        }
         return std::move(result_);
     }
 
@@ -270,39 +292,44 @@ private:
     std::string where() const {
         return file_label_ + ":" + std::to_string(statement_->line) + ": ";
     }
+    void warn(const std::string& what) { result_.warnings.push_back(where() + what); }
 
-    // newmtl NAME: a new material, black and matte until its statements say otherwise.
-    Status new_material() {
-        const std::vector<std::string>& args = statement_->args;
-        if (args.empty()) return Error{where() + "newmtl needs a name"};
-        std::string name = args[0];
-        for (std::size_t i = 1; i < args.size(); ++i) name += " " + args[i];
-        MtlMaterial m{name, Material{}, file_label_ + ":" + std::to_string(statement_->line)};
+    // newmtl NAME (the rest of the line): a new material, black and matte until its statements
+    // say otherwise.
+    void new_material() {
+        warned_outside_ = false;
+        in_material_ = !statement_->rest.empty();
+        if (!in_material_) return warn("newmtl without a name, ignored with its statements");
+        MtlMaterial m{statement_->rest, Material{}, file_label_ + ":" + std::to_string(statement_->line)};
         Material& black = m.material;
         black.ambient = black.diffuse = black.specular = black.emissive = glm::vec3(0.0f);
         black.shininess = 0.0f;
         result_.materials.push_back(std::move(m));
-        return {};
     }
 
-    // The statement's `count` numbers (one given for three means a grey: "Kd 0.5").
+    // The statement's numbers: `count` of them, or for a colour (count 3) one (a grey: "Kd 0.5")
+    // or four (RGBA: the fourth ignored). A leading '+' is allowed; options before the numbers
+    // ("d -halo 0.5") are skipped. An error says why the statement is skipped.
     Result<std::vector<double>> numbers(std::size_t count) const {
         const std::string& keyword = statement_->keyword;
-        const std::vector<std::string>& args = statement_->args;
-        if (!args.empty() && (args[0] == "spectral" || args[0] == "xyz")) {
-            return Error{where() + keyword + ": only RGB values are supported, got \"" + args[0] +
-                         "\""};
+        std::vector<std::string> args = statement_->args;
+        while (!args.empty() && args[0].size() > 1 && args[0][0] == '-' && std::isalpha(static_cast<unsigned char>(args[0][1]))) {
+            args.erase(args.begin());
         }
+        if (!args.empty() && (args[0] == "spectral" || args[0] == "xyz")) {
+            return Error{keyword + ": only RGB values are read, got \"" + args[0] + "\""};
+        }
+        if (count == 3 && args.size() == 4) args.pop_back();
         if (args.size() != count && !(count == 3 && args.size() == 1)) {
-            return Error{where() + keyword + ": expected " + std::to_string(count) +
-                         " number(s), got " + std::to_string(args.size())};
+            return Error{keyword + ": expected " + std::to_string(count) + " number(s), got " + std::to_string(args.size())};
         }
         std::vector<double> out;
         for (const std::string& a : args) {
+            const std::string_view digits = a.starts_with('+') ? std::string_view(a).substr(1) : std::string_view(a);
             double v = 0;
-            const auto [end, ec] = std::from_chars(a.data(), a.data() + a.size(), v);
-            if (ec != std::errc{} || end != a.data() + a.size() || !std::isfinite(v)) {
-                return Error{where() + keyword + ": not a number: \"" + printable_field(a) + "\""};
+            const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+            if (digits.empty() || ec != std::errc{} || end != digits.data() + digits.size() || !std::isfinite(v)) {
+                return Error{keyword + ": not a number: \"" + printable_field(a) + "\""};
             }
             out.push_back(v);
         }
@@ -310,52 +337,56 @@ private:
         return out;
     }
 
-    Status colour(ParamId id, glm::vec3& target) const {
-        const Result<std::vector<double>> v = numbers(3);
-        if (!v.ok()) return v.error();
-        const Status checked = check_vec3(param_spec(id), {(*v)[0], (*v)[1], (*v)[2]});
-        if (!checked.ok()) {
-            return Error{where() + statement_->keyword + ": " + checked.error().message};
+    // A value in the parameter's range, or clamped into it with a warning.
+    double clamped(const ParamSpec& spec, double value, const std::string& what) {
+        const double in_range = std::clamp(value, spec.min, spec.max);
+        if (in_range != value) {
+            warn(what + ": " + exact_decimal(value) + " is outside [" + exact_decimal(spec.min) + ", " +
+                 exact_decimal(spec.max) + "], read as " + exact_decimal(in_range));
         }
-        target = glm::vec3(float((*v)[0]), float((*v)[1]), float((*v)[2]));
-        return {};
+        return in_range;
     }
 
-    Status shininess(float& target) const {
+    void colour(ParamId id, glm::vec3& target) {
+        const Result<std::vector<double>> v = numbers(3);
+        if (!v.ok()) return warn(v.error().message + "; the statement is ignored");
+        const ParamSpec& spec = param_spec(id);
+        glm::dvec3 c;
+        for (int i = 0; i < 3; ++i) {
+            c[i] = clamped(spec, (*v)[std::size_t(i)], statement_->keyword + " component [" + std::to_string(i) + "]");
+        }
+        target = glm::vec3(c);
+    }
+
+    void shininess(float& target, bool& given) {
         const Result<std::vector<double>> v = numbers(1);
-        if (!v.ok()) return v.error();
-        const Status checked = check_scalar(param_spec(ParamId::Shininess), (*v)[0]);
-        if (!checked.ok()) return Error{where() + "Ns: " + checked.error().message};
-        target = float((*v)[0]);
-        return {};
+        if (!v.ok()) return warn(v.error().message + "; the statement is ignored");
+        target = float(clamped(param_spec(ParamId::Shininess), (*v)[0], "Ns"));
+        given = true;
     }
 
     // d (opacity) or Tr (transparency): read, and a warning when not opaque.
-    Status opacity() {
+    void opacity() {
         const Result<std::vector<double>> v = numbers(1);
-        if (!v.ok()) return v.error();
+        if (!v.ok()) return warn(v.error().message + "; the statement is ignored");
         const double opacity = statement_->keyword == "d" ? (*v)[0] : 1.0 - (*v)[0];
-        if (opacity < 1.0) {
-            result_.warnings.push_back(where() +
-                                       "transparency is not modelled; the material is opaque");
-        }
-        return {};
+        if (opacity < 1.0) warn("transparency is not modelled; the material is opaque");
     }
 
     // illum: every model is read as 2, with a warning for the others.
-    Status illumination() {
+    void illumination() {
         const Result<std::vector<double>> v = numbers(1);
-        if (!v.ok()) return v.error();
+        if (!v.ok()) return warn(v.error().message + "; the statement is ignored");
         if ((*v)[0] != 2.0) {
-            result_.warnings.push_back(where() + "illum " + printable_field(statement_->args[0]) +
-                                       " read as illum 2 (Phong with highlights)");
+            warn("illum " + printable_field(statement_->args[0]) + " read as illum 2 (Phong with highlights)");
         }
-        return {};
     }
 
     std::string file_label_;
     MtlImport result_;
     const MtlStatement* statement_ = nullptr;  // the one being read
+    bool in_material_ = false;     // a named newmtl is open
+    bool warned_outside_ = false;  // statements outside a material have been warned about
 };
 
 }  // namespace
@@ -369,8 +400,7 @@ Result<MtlImport> parse_mtl(std::string_view text, const std::string& name_of_fi
     std::string line;
     MtlStatement statement;
     for (int number = 1; std::getline(in, line); ++number) {
-        if (!split_mtl_line(line, number, statement)) continue;
-        if (const Status read = reader.read(statement); !read.ok()) return read.error();
+        if (split_mtl_line(line, number, statement)) reader.read(statement);
     }
     return std::move(reader).finish();
 }

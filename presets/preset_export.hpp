@@ -35,22 +35,33 @@ inline constexpr std::uintmax_t kMaxMtlBytes = std::uintmax_t(64) << 20;  // 64 
 struct MtlMaterial {
     std::string name;
     Material material;
-    std::string origin;  // "<file>:<line>" of its newmtl statement, for messages
+    std::string origin;          // "<file>:<line>" of its newmtl statement, for messages
+    bool has_shininess = false;  // an Ns statement was read
 };
 struct MtlImport {
     std::vector<MtlMaterial> materials;
-    std::vector<std::string> warnings;  // "<file>:<line>: ..." for statements phonglab ignores
+    std::vector<std::string> warnings;  // "<file>:<line>: ..." for statements skipped or values clamped
 };
 
-// Reads newmtl blocks: Ka, Kd, Ks, Ke (RGB; "spectral" and "xyz" forms are refused), Ns, d,
-// illum. Other statements (maps, Ni, Tf, ...) warn and are ignored. Values are checked against
-// the parameter table, in double as written, before they are rounded to float. A UTF-8 byte
-// order mark at the start is skipped. `file_label`
-// names the file in messages. Text in UTF-16 or UTF-32 is refused naming the encoding ("a.mtl:
-// the file is UTF-16LE; MTL files must be UTF-8"), a NUL byte anywhere at its line:column.
-// Whatever a message quotes of the file (keywords, values, the file's name) has its control
-// bytes and invalid UTF-8 escaped and is cut after 60 bytes (core/support/utf8.hpp printable_field).
-// Errors read "<file>:<line>: <why>".
+// Reads newmtl blocks: Ka, Kd, Ks, Ke (RGB: one number is a grey, a fourth (RGBA) is ignored),
+// Ns, d, illum; numbers may have a leading '+', and options before them ("d -halo 0.5") are
+// skipped. Lenient, as tinyobjloader and assimp are, so that one line never loses a file:
+// other statements (maps, Ni, Tf, ...), statements before the first newmtl, the statements of a
+// newmtl without a name, a value that is not a number (`1.#QNAN`) or a count of numbers that
+// does not fit, and "spectral" and "xyz" colours are each a warning, and the statement is
+// skipped (the material keeps what it had: black, shininess 0). A value outside the parameter
+// table's range is clamped into it with a warning naming the line, the value and what it became
+// ("a.mtl:3: Ns: 200000 is outside [0, 100000], read as 100000"); values are checked in double,
+// as written, before they are rounded to float. A material with Ks but shininess 0 (Ns 0 or no
+// Ns) is a warning: it keeps shininess 0, whose highlight covers the whole lit side. Comments
+// are lines whose first non-blank character is '#', and words from a '#' on; a newmtl's name is
+// the rest of its line, '#' and all ("newmtl Material #25"). A UTF-8 byte order mark at the
+// start and CR line ends are skipped. `file_label` names the file in messages. Errors, for the
+// file as a whole: text in UTF-16 or UTF-32, named ("a.mtl: the file is UTF-16LE; MTL files must
+// be UTF-8"), a NUL byte at its line:column, and no material at all. Whatever a message quotes of
+// the file (keywords, values, the file's name) has its control bytes and invalid UTF-8 escaped
+// and is cut after 60 bytes (core/support/utf8.hpp printable_field). Warnings read
+// "<file>:<line>: <why>".
 Result<MtlImport> parse_mtl(std::string_view text, const std::string& file_label);
 // A regular file of at most kMaxMtlBytes, opened as every input is (core/support/file_read.hpp): a
 // FIFO, device or folder is refused at once.

@@ -98,21 +98,107 @@ TEST(MtlImport, SeveralMaterialsWarningsAndDefaults) {
     EXPECT_EQ(r.warnings[1], "two.mtl:10: illum 1 read as illum 2 (Phong with highlights)");
 }
 
-TEST(MtlImport, BadInputIsAnErrorNamingFileAndLine) {
-    EXPECT_EQ(error_of(parse_mtl("Kd 1 1 1\n", "a.mtl")), "a.mtl:1: \"Kd\" before any newmtl");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nKd 1 1\n", "a.mtl")), "a.mtl:2: Kd: expected 3 number(s), got 2");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nKs 1 -1 1\n", "a.mtl")),
-              "a.mtl:2: Ks: component [1] must be a number in [0, 64], got -1");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nNs lots\n", "a.mtl")), "a.mtl:2: Ns: not a number: \"lots\"");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nNs 1e9\n", "a.mtl")),
-              "a.mtl:2: Ns: must be a number in [0, 100000], got 1000000000");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nKd spectral a.rfl\n", "a.mtl")),
-              "a.mtl:2: Kd: only RGB values are supported, got \"spectral\"");
+// Only the file as a whole is an error: no material, or a file that cannot be read.
+TEST(MtlImport, BadFilesAreAnErrorNamingTheFile) {
     EXPECT_EQ(error_of(parse_mtl("# nothing\n", "a.mtl")), "a.mtl: no newmtl in the file");
-    EXPECT_EQ(error_of(parse_mtl("newmtl\n", "a.mtl")), "a.mtl:1: newmtl needs a name");
+    EXPECT_EQ(error_of(parse_mtl("Kd 1 1 1\n", "a.mtl")), "a.mtl: no newmtl in the file");
+    EXPECT_EQ(error_of(parse_mtl("newmtl\n", "a.mtl")), "a.mtl: no newmtl in the file");
     EXPECT_EQ(error_of(load_mtl("/nonexistent/x.mtl")), "/nonexistent/x.mtl: no such file");
     EXPECT_EQ(error_of(load_mtl(std::filesystem::temp_directory_path())),
               std::filesystem::temp_directory_path().string() + ": is a directory, not a regular file");
+}
+
+// One line never loses a file: each bad statement is a warning naming file and line, and is
+// skipped; the material keeps what it had and the others are read.
+TEST(MtlImport, ABadStatementIsAWarningAndIsSkipped) {
+    const std::string text =
+        "newmtl x\n"
+        "Kd 1 1\n"                // 1
+        "Ns lots\n"               // 2
+        "Kd spectral a.rfl\n"     // 3
+        "Ka xyz 1 1 1\n"          // 4
+        "Kd 1.#QNAN 0 0\n"        // 5: NaN as MSVC's printf writes it (3ds Max exports)
+        "Ks 0.5 0.5 0.5\n"
+        "Ns 10\n"
+        "newmtl y\n"
+        "Kd 0.25 0.5 0.75\n";
+    const MtlImport r = imported(parse_mtl(text, "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 2u);
+    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(0.0f)) << "no Kd could be read: black";
+    EXPECT_EQ(r.materials[0].material.specular, glm::vec3(0.5f));
+    EXPECT_EQ(r.materials[0].material.shininess, 10.0f);
+    EXPECT_EQ(r.materials[1].material.diffuse, glm::vec3(0.25f, 0.5f, 0.75f));
+    const std::vector<std::string> expected = {
+        "a.mtl:2: Kd: expected 3 number(s), got 2; the statement is ignored",
+        "a.mtl:3: Ns: not a number: \"lots\"; the statement is ignored",
+        "a.mtl:4: Kd: only RGB values are read, got \"spectral\"; the statement is ignored",
+        "a.mtl:5: Ka: only RGB values are read, got \"xyz\"; the statement is ignored",
+        "a.mtl:6: Kd: not a number: \"1.#QNAN\"; the statement is ignored",
+    };
+    EXPECT_EQ(r.warnings, expected);
+}
+
+TEST(MtlImport, ValuesOutsideTheRangeAreClampedWithAWarning) {
+    const MtlImport r = imported(parse_mtl("newmtl x\nKs 1 -0.0001 1\nKe 100 0 0\nNs 200000\nKd 0.5\n", "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 1u);
+    EXPECT_EQ(r.materials[0].material.specular, glm::vec3(1.0f, 0.0f, 1.0f));
+    EXPECT_EQ(r.materials[0].material.emissive, glm::vec3(64.0f, 0.0f, 0.0f));
+    EXPECT_EQ(r.materials[0].material.shininess, 100000.0f);
+    const std::vector<std::string> expected = {
+        "a.mtl:2: Ks component [1]: -0.0001 is outside [0, 64], read as 0",
+        "a.mtl:3: Ke component [0]: 100 is outside [0, 64], read as 64",
+        "a.mtl:4: Ns: 200000 is outside [0, 100000], read as 100000",
+    };
+    EXPECT_EQ(r.warnings, expected);
+}
+
+// What real exporters write: a title line without '#' (Mineways), mtllib before the first
+// newmtl, RGBA colours, '+' signs, `d -halo`, tabs and CR line ends, a '#' inside a name.
+TEST(MtlImport, WhatRealExportersWriteIsRead) {
+    const std::string text =
+        "\xEF\xBB\xBFWavefront OBJ material file\r\n"
+        "mtllib other.mtl\r\n"
+        "newmtl Material #25\r\n"
+        "\tKa 0.2 0.2 0.2 1.0\r\n"
+        "\tKd +0.5 0.25 0.125   # a trailing comment\r\n"
+        "\td -halo 1\r\n"
+        "\tNs 20\r\n"
+        "\tKs 0.1 0.1 0.1\r\n"
+        "newmtl  two words  \n"
+        "Kd 1 1 1\n";
+    const MtlImport r = imported(parse_mtl(text, "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 2u);
+    EXPECT_EQ(r.materials[0].name, "Material #25");
+    EXPECT_EQ(r.materials[0].material.ambient, glm::vec3(0.2f));
+    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(0.5f, 0.25f, 0.125f));
+    EXPECT_EQ(r.materials[0].material.shininess, 20.0f);
+    EXPECT_EQ(r.materials[1].name, "two words");
+    const std::vector<std::string> expected = {
+        "a.mtl:1: \"Wavefront\" before any newmtl, ignored (and any more up to the first newmtl)",
+    };
+    EXPECT_EQ(r.warnings, expected);
+}
+
+TEST(MtlImport, KsWithoutAShininessIsAWarning) {
+    const MtlImport r = imported(parse_mtl("newmtl a\nKs 1 1 1\nnewmtl b\nKs 1 1 1\nNs 0\nnewmtl c\nNs 0\n", "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 3u);
+    const std::vector<std::string> expected = {
+        "a.mtl:1: newmtl \"a\": Ks without Ns: shininess 0, the highlight covers the whole lit side",
+        "a.mtl:3: newmtl \"b\": Ks without a shininess (Ns 0): shininess 0, the highlight covers the whole lit side",
+    };
+    EXPECT_EQ(r.warnings, expected);
+}
+
+TEST(MtlImport, ANewmtlWithoutANameSkipsItsStatementsOnly) {
+    const MtlImport r = imported(parse_mtl("newmtl a\nKd 1 0 0\nnewmtl\nKd 0 1 0\nNs 5\nnewmtl b\nKd 0 0 1\n", "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 2u);
+    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(1, 0, 0));
+    EXPECT_EQ(r.materials[1].material.diffuse, glm::vec3(0, 0, 1));
+    const std::vector<std::string> expected = {
+        "a.mtl:3: newmtl without a name, ignored with its statements",
+        "a.mtl:4: \"Kd\" in a material without a name, ignored (and the rest of it)",
+    };
+    EXPECT_EQ(r.warnings, expected);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -128,12 +214,16 @@ bool printable_line(const std::string& text) {
 
 TEST(MtlMessages, ControlBytesInKeywordsAndValuesAreEscaped) {
     const std::string title = "\x1b]0;pwned\x07";  // sets a terminal's title when printed
-    EXPECT_EQ(error_of(parse_mtl(title + " 1\n", "a.mtl")), "a.mtl:1: \"\\x1b]0;pwned\\x07\" before any newmtl");
-    const MtlImport r = imported(parse_mtl("newmtl x\n" + title + " 1\nillum 2\n", "a.mtl"));
-    ASSERT_EQ(r.warnings.size(), 1u);
-    EXPECT_EQ(r.warnings[0], "a.mtl:2: \"\\x1b]0;pwned\\x07\" is not used by phonglab, ignored");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nNs \x1b[31mred\n", "a.mtl")), "a.mtl:2: Ns: not a number: \"\\x1b[31mred\"");
-    EXPECT_EQ(error_of(parse_mtl("newmtl x\nKd \xff 1 1\n", "a.mtl")), "a.mtl:2: Kd: not a number: \"\\xff\"");
+    const auto warnings = [](const std::string& text) { return imported(parse_mtl(text, "a.mtl")).warnings; };
+    EXPECT_EQ(warnings(title + " 1\nnewmtl x\n"),
+              std::vector<std::string>{"a.mtl:1: \"\\x1b]0;pwned\\x07\" before any newmtl, ignored (and any more up to "
+                                       "the first newmtl)"});
+    EXPECT_EQ(warnings("newmtl x\n" + title + " 1\nillum 2\n"),
+              std::vector<std::string>{"a.mtl:2: \"\\x1b]0;pwned\\x07\" is not used by phonglab, ignored"});
+    EXPECT_EQ(warnings("newmtl x\nNs \x1b[31mred\n"),
+              std::vector<std::string>{"a.mtl:2: Ns: not a number: \"\\x1b[31mred\"; the statement is ignored"});
+    EXPECT_EQ(warnings("newmtl x\nKd \xff 1 1\n"),
+              std::vector<std::string>{"a.mtl:2: Kd: not a number: \"\\xff\"; the statement is ignored"});
     // The file's own name too.
     EXPECT_EQ(error_of(parse_mtl("# nothing\n", "a\x1b[2J.mtl")), "a\\x1b[2J.mtl: no newmtl in the file");
 }
@@ -145,11 +235,12 @@ TEST(MtlMessages, AHugeKeywordOrValueIsCutToOneShortLine) {
     EXPECT_LT(r.warnings[0].size(), 300u) << r.warnings[0].substr(0, 300);
     EXPECT_TRUE(printable_line(r.warnings[0])) << r.warnings[0].substr(0, 300);
     EXPECT_NE(r.warnings[0].find("(1048577 bytes)"), std::string::npos) << r.warnings[0].substr(0, 300);
-    for (const std::string& text : {huge + " 1\n", "newmtl x\nNs " + huge + "\n", "newmtl x\nKd spectral " + huge + "\n",
-                                    "newmtl x\nillum 2\nKa xyz\n" + huge + "\n"}) {
-        const std::string message = error_of(parse_mtl(text, "a.mtl"));
-        EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
-        EXPECT_TRUE(printable_line(message)) << message.substr(0, 300);
+    for (const std::string& text : {huge + " 1\nnewmtl x\n", "newmtl x\nNs " + huge + "\n",
+                                    "newmtl x\nKd spectral " + huge + "\n", "newmtl x\nillum 2\nKa xyz\n" + huge + "\n"}) {
+        for (const std::string& message : imported(parse_mtl(text, "a.mtl")).warnings) {
+            EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
+            EXPECT_TRUE(printable_line(message)) << message.substr(0, 300);
+        }
     }
 }
 

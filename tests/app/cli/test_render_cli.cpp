@@ -680,10 +680,18 @@ TEST_F(RenderCli, ExportAndImportRefuseBadInput) {
     r = run({"export", "missing.json", "--format", "mtl"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
+    // A bad statement is a warning: the material is still written, and the exit status is 0.
     { std::ofstream(work_ / "bad.mtl") << "newmtl x\nKd 1 1\n"; }
     r = run({"import", "bad.mtl", "-o", "."});
+    EXPECT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.err.find("bad.mtl:2: Kd: expected 3 number(s), got 2; the statement is ignored"), std::string::npos)
+        << r.err;
+    EXPECT_TRUE(fs::is_regular_file(work_ / "x.json"));
+    // A file with no material at all is an error.
+    { std::ofstream(work_ / "empty.mtl") << "# nothing\nKd 1 1 1\n"; }
+    r = run({"import", "empty.mtl", "-o", "."});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("bad.mtl:2: Kd: expected 3 number(s), got 2"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("empty.mtl: no newmtl in the file"), std::string::npos) << r.err;
     r = run({"import", "bad.mtl", "-o", "no-such-folder"});
     EXPECT_EQ(r.exit_code, 2);
 }
