@@ -279,11 +279,17 @@ public:
     Result<MtlImport> finish() && {
         if (result_.materials.empty()) return Error{file_label_ + ": no newmtl in the file"};
         for (const MtlMaterial& m : result_.materials) {
-            if (m.material.shininess == 0.0f && m.material.specular != glm::vec3(0.0f)) {
-                result_.warnings.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": Ks without " +
-                                           (m.has_shininess ? "a shininess (Ns 0)" : "Ns") +
-                                           ": shininess 0, the highlight covers the whole lit side");
+            if (m.material.shininess != 0.0f || m.material.specular == glm::vec3(0.0f)) continue;
+            if (result_.warnings.size() >= kMaxMtlWarnings) {
+                ++unshown_warnings_;
+                continue;
             }
+            result_.warnings.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": Ks without " +
+                                       (m.has_shininess ? "a shininess (Ns 0)" : "Ns") +
+                                       ": shininess 0, the highlight covers the whole lit side");
+        }
+        if (unshown_warnings_ > 0) {
+            result_.warnings.push_back(file_label_ + ": " + std::to_string(unshown_warnings_) + " more warnings not shown");
         }
         return std::move(result_);
     }
@@ -292,7 +298,15 @@ private:
     std::string where() const {
         return file_label_ + ":" + std::to_string(statement_->line) + ": ";
     }
-    void warn(const std::string& what) { result_.warnings.push_back(where() + what); }
+    // Warnings are kept up to kMaxMtlWarnings (a hostile file of 64 MiB of bad lines would
+    // otherwise hold a warning a line); the rest are counted, and said in one last line.
+    void warn(const std::string& what) {
+        if (result_.warnings.size() < kMaxMtlWarnings) {
+            result_.warnings.push_back(where() + what);
+        } else {
+            ++unshown_warnings_;
+        }
+    }
 
     // newmtl NAME (the rest of the line): a new material, black and matte until its statements
     // say otherwise.
@@ -387,6 +401,7 @@ private:
     const MtlStatement* statement_ = nullptr;  // the one being read
     bool in_material_ = false;     // a named newmtl is open
     bool warned_outside_ = false;  // statements outside a material have been warned about
+    std::size_t unshown_warnings_ = 0;
 };
 
 }  // namespace

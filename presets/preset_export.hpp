@@ -31,6 +31,9 @@ ExportResult export_material(ExportFormat format, const std::string& name, const
 
 // MTL files are read whole: at most this many bytes (more is refused before a byte is read).
 inline constexpr std::uintmax_t kMaxMtlBytes = std::uintmax_t(64) << 20;  // 64 MiB
+// At most this many warnings are kept for one file; past it one last line counts the rest
+// ("a.mtl: 12345 more warnings not shown").
+inline constexpr std::size_t kMaxMtlWarnings = 1000;
 
 struct MtlMaterial {
     std::string name;

@@ -189,6 +189,16 @@ TEST(MtlImport, KsWithoutAShininessIsAWarning) {
     EXPECT_EQ(r.warnings, expected);
 }
 
+// A file of bad lines holds no more than kMaxMtlWarnings warnings, and says how many it left out.
+TEST(MtlImport, WarningsAreCappedAndTheRestCounted) {
+    std::string text = "newmtl x\n";
+    for (std::size_t i = 0; i < kMaxMtlWarnings + 500; ++i) text += "Ni 1.5\n";
+    const MtlImport r = imported(parse_mtl(text, "a.mtl"));
+    ASSERT_EQ(r.warnings.size(), kMaxMtlWarnings + 1);
+    EXPECT_EQ(r.warnings.front(), "a.mtl:2: \"Ni\" is not used by phonglab, ignored");
+    EXPECT_EQ(r.warnings.back(), "a.mtl: 500 more warnings not shown");
+}
+
 TEST(MtlImport, ANewmtlWithoutANameSkipsItsStatementsOnly) {
     const MtlImport r = imported(parse_mtl("newmtl a\nKd 1 0 0\nnewmtl\nKd 0 1 0\nNs 5\nnewmtl b\nKd 0 0 1\n", "a.mtl"));
     ASSERT_EQ(r.materials.size(), 2u);
