@@ -30,7 +30,6 @@ std::string format_ms(double ms) {
     return text;
 }
 
-
 // One scene's result: median frame times, how far the two pictures differ, and the speed
 // check of its specialised program.
 struct SpecialisationRow {
@@ -82,7 +81,7 @@ std::vector<std::array<std::vector<double>, 2>> time_scenes(Renderers& renderers
 
 // One row per scene: the times, both pictures drawn once more and compared, the speed check.
 std::vector<SpecialisationRow> measure_rows(Renderers& renderers, const std::vector<BenchScene>& scenes,
-                              int width, int height, int frames, bool quiet) {
+                                            int width, int height, int frames, bool quiet) {
     const gl::OffscreenTarget target(width, height);
     const auto times = time_scenes(renderers, target, scenes, frames, quiet);
     std::vector<SpecialisationRow> rows;

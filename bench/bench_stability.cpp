@@ -35,7 +35,6 @@ struct PictureRow {
     double naive_ms = 0.0, stable_ms = 0.0;
 };
 
-
 struct StabilityRow {
     double shininess;
     PowerForm form;
@@ -68,7 +67,7 @@ std::string levels(double factor_error) {
 // One row per shininess and form: the float specular factor's error on the CPU and on the GPU
 // (through the shading probe), and the CPU's time per evaluation.
 std::vector<StabilityRow> measure_power_rows(gl::ShadingProbe& probe, const std::vector<double>& shininesses,
-                                    int points) {
+                                            int points) {
     std::vector<StabilityRow> rows;
     for (double sh : shininesses) {
         const std::vector<ShadingInput> inputs = stability::highlight_inputs(sh, points, 20261213);

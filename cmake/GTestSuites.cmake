@@ -1,7 +1,7 @@
 # phonglab_discover_suites(TARGET LABELS label... EMULATOR command...): one ctest test per
 # GoogleTest suite of TARGET (`TARGET --gtest_filter=Suite.*`), instead of gtest_discover_tests'
-# one per test case. For binaries of many small, pure cases: each case in a process of its own
-# spent most of its time starting and leaving that process (under the sanitizers, ~0.15 s each:
+# one per test case. For binaries whose cases need no process of their own (the pure, GL and CLI
+# tests): a case in a process of its own spent much of its time starting and leaving it (under the sanitizers, ~0.15 s each:
 # the pure suite took 127 s as 609 processes and 36 s as four), while a suite in one process
 # still runs every case and names the failing ones in its output.
 #

@@ -30,14 +30,14 @@ Result<fs::path> resolve_preset(const std::string& argument, const fs::path& lib
             if (entry.name == argument || entry.path.stem().string() == argument) found.push_back(entry.path);
         }
     }
-    const std::string quoted = printable_field(argument, 200);
+    const std::string shown_name = printable_field(argument, 200);
     if (found.empty()) {
-        return Error{quoted + ": no such file, and no preset by that name (`phonglab presets` lists them)"};
+        return Error{shown_name + ": no such file, and no preset by that name (`phonglab presets` lists them)"};
     }
     if (found.size() > 1) {
         std::string paths;
         for (const fs::path& path : found) paths += (paths.empty() ? "" : ", ") + printable_field(path.string(), 1024);
-        return Error{quoted + ": " + std::to_string(found.size()) + " presets by that name (" + paths +
+        return Error{shown_name + ": " + std::to_string(found.size()) + " presets by that name (" + paths +
                      "): give the file's path"};
     }
     return found.front();
