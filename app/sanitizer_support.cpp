@@ -1,6 +1,6 @@
 #include "app/sanitizer_support.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_SANITIZE)
 #include <dlfcn.h>
 #include <link.h>
 
@@ -10,7 +10,7 @@
 namespace phonglab {
 
 void keep_gl_drivers_loaded_for_leak_reports() {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_SANITIZE)
     dl_iterate_phdr(
         [](dl_phdr_info* info, std::size_t, void*) {
             const char* name = info->dlpi_name;

@@ -16,6 +16,8 @@ if(PHONGLAB_SANITIZE)
   set(PHONGLAB_SANITIZE_FLAGS -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
   add_compile_options(${PHONGLAB_SANITIZE_FLAGS})
+  # What code tells the sanitizer build by (g++ defines __SANITIZE_ADDRESS__, clang does not).
+  add_compile_definitions(PHONGLAB_SANITIZE=1)
   add_link_options(-fsanitize=address,undefined)
   # The run-time options every test gets (tests/CMakeLists.txt adds them to PHONGLAB_TEST_ENV),
   # so that `ctest` in the sanitizer build directory behaves like `make test-sanitize`:

@@ -4,6 +4,7 @@ add_library(phonglab_presets STATIC
   preset_library.cpp
   preset_migration.cpp
   json_position_index.cpp
+  mtl_reader.cpp
   preset_export.cpp
   shot_metadata.cpp
 )

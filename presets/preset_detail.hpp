@@ -56,7 +56,4 @@ inline std::optional<std::string_view> wide_encoding(std::string_view text) {
     return std::nullopt;
 }
 
-// Whether `text` is valid UTF-8 (no overlong forms, no surrogates, nothing above U+10FFFF).
-bool is_valid_utf8(std::string_view text);
-
 }  // namespace phonglab::detail

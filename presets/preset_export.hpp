@@ -4,6 +4,7 @@
 // the MTL file itself (import_mtl).
 #pragma once
 
+#include "presets/mtl_reader.hpp"
 #include "presets/preset_io.hpp"
 
 #include <cstdint>
@@ -24,51 +25,15 @@ struct ExportResult {
 
 // A material's name is quoted in a comment of the MTL and GLSL texts, escaped and cut as messages
 // quote a file's bytes (core/support/utf8.hpp), so that no name can end the comment's line.
-ExportResult export_mtl(const std::string& name, const Material& material);
+// MTL: Ka, Kd, Ks and Ke in `colours` (Linear, phonglab's own convention and assimp's and
+// tinyobjloader's; Srgb encodes them as three.js's MTLLoader reads MTL colours), map_Kd (and
+// map_Ka with texture_ambient) with the texture's path as the material holds it.
+ExportResult export_mtl(const std::string& name, const Material& material, Encoding colours = Encoding::Linear);
 ExportResult export_glsl(const std::string& name, const Material& material);
 ExportResult export_threejs(const std::string& name, const Material& material);
-ExportResult export_material(ExportFormat format, const std::string& name, const Material& material);
-
-// MTL files are read whole: at most this many bytes (more is refused before a byte is read).
-inline constexpr std::uintmax_t kMaxMtlBytes = std::uintmax_t(64) << 20;  // 64 MiB
-// At most this many warnings are kept for one file; past it one last line counts the rest
-// ("a.mtl: 12345 more warnings not shown").
-inline constexpr std::size_t kMaxMtlWarnings = 1000;
-
-struct MtlMaterial {
-    std::string name;
-    Material material;
-    std::string origin;          // "<file>:<line>" of its newmtl statement, for messages
-    bool has_shininess = false;  // an Ns statement was read
-};
-struct MtlImport {
-    std::vector<MtlMaterial> materials;
-    std::vector<std::string> warnings;  // "<file>:<line>: ..." for statements skipped or values clamped
-};
-
-// Reads newmtl blocks: Ka, Kd, Ks, Ke (RGB: one number is a grey, a fourth (RGBA) is ignored),
-// Ns, d, illum; numbers may have a leading '+', and options before them ("d -halo 0.5") are
-// skipped. Lenient, as tinyobjloader and assimp are, so that one line never loses a file:
-// other statements (maps, Ni, Tf, ...), statements before the first newmtl, the statements of a
-// newmtl without a name, a value that is not a number (`1.#QNAN`) or a count of numbers that
-// does not fit, and "spectral" and "xyz" colours are each a warning, and the statement is
-// skipped (the material keeps what it had: black, shininess 0). A value outside the parameter
-// table's range is clamped into it with a warning naming the line, the value and what it became
-// ("a.mtl:3: Ns: 200000 is outside [0, 100000], read as 100000"); values are checked in double,
-// as written, before they are rounded to float. A material with Ks but shininess 0 (Ns 0 or no
-// Ns) is a warning: it keeps shininess 0, whose highlight covers the whole lit side. Comments
-// are lines whose first non-blank character is '#', and words from a '#' on; a newmtl's name is
-// the rest of its line, '#' and all ("newmtl Material #25"). A UTF-8 byte order mark at the
-// start and CR line ends are skipped. `file_label` names the file in messages. Errors, for the
-// file as a whole: text in UTF-16 or UTF-32, named ("a.mtl: the file is UTF-16LE; MTL files must
-// be UTF-8"), a NUL byte at its line:column, and no material at all. Whatever a message quotes of
-// the file (keywords, values, the file's name) has its control bytes and invalid UTF-8 escaped
-// and is cut after 60 bytes (core/support/utf8.hpp printable_field). Warnings read
-// "<file>:<line>: <why>".
-Result<MtlImport> parse_mtl(std::string_view text, const std::string& file_label);
-// A regular file of at most kMaxMtlBytes, opened as every input is (core/support/file_read.hpp): a
-// FIFO, device or folder is refused at once.
-Result<MtlImport> load_mtl(const std::filesystem::path& path);
+// `mtl_colours` is the MTL's colour encoding (export_mtl); the other formats have their own.
+ExportResult export_material(ExportFormat format, const std::string& name, const Material& material,
+                             Encoding mtl_colours = Encoding::Linear);
 
 // ---------------------------------------------------------------------------------------------
 // Import: one preset per material in a folder
@@ -77,15 +42,20 @@ Result<MtlImport> load_mtl(const std::filesystem::path& path);
 struct ImportedFile {
     std::filesystem::path path;  // the preset written
     std::filesystem::path kept;  // when set: the first existing file whose name was passed over
+    bool replaced = false;       // a file was there and was replaced (replace_existing only)
 };
 struct ImportReport {
     std::vector<ImportedFile> written;  // in the MTL's order
     // One line per material not written: "<file>:<line>: newmtl \"<name>\": <path>: cannot save: ..."
     std::vector<std::string> errors;
+    // "<file>:<line>: newmtl \"<name>\": map_Kd: <path>: no such file; ..." for each texture
+    // that is not there (the preset names it all the same: it may be copied there later).
+    std::vector<std::string> warnings;
 };
 
 // Writes each material of `mtl` (read from `mtl_path`) as a preset of that material alone (no
-// light, no view) to `folder`, named sanitize_file_name(name) + ".json"; materials whose names
+// light, no view) to `folder` (which must exist), its diffuse texture's path made relative to
+// `folder` (absolute where it cannot be), named sanitize_file_name(name) + ".json"; materials whose names
 // give the same file name get -2, -3, ... in the MTL's order. Every name is decided before
 // anything is written. Unless `replace_existing`, nothing that exists in `folder` (a file, a
 // folder, a link, dangling or not) is replaced: the material takes the next free -N and `kept`

@@ -22,47 +22,6 @@ namespace detail {
 
 const char* not_regular_kind(unsigned mode) { return describe_not_regular(mode); }
 
-namespace {
-
-// Length of the valid UTF-8 sequence at text[i] (1-4), or 0 when there is none.
-std::size_t utf8_sequence(std::string_view text, std::size_t i, std::uint32_t& cp) {
-    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
-    const unsigned char c = byte(0);
-    std::size_t n = 0;
-    std::uint32_t min = 0;
-    if (c < 0x80) {
-        cp = c;
-        return 1;
-    } else if ((c & 0xE0) == 0xC0) {
-        n = 2, cp = c & 0x1Fu, min = 0x80;
-    } else if ((c & 0xF0) == 0xE0) {
-        n = 3, cp = c & 0x0Fu, min = 0x800;
-    } else if ((c & 0xF8) == 0xF0) {
-        n = 4, cp = c & 0x07u, min = 0x10000;
-    } else {
-        return 0;
-    }
-    if (i + n > text.size()) return 0;
-    for (std::size_t k = 1; k < n; ++k) {
-        if ((byte(k) & 0xC0) != 0x80) return 0;
-        cp = (cp << 6) | (byte(k) & 0x3Fu);
-    }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-    return n;
-}
-
-}  // namespace
-
-bool is_valid_utf8(std::string_view text) {
-    std::uint32_t cp = 0;
-    for (std::size_t i = 0; i < text.size();) {
-        const std::size_t n = utf8_sequence(text, i, cp);
-        if (n == 0) return false;
-        i += n;
-    }
-    return true;
-}
-
 }  // namespace detail
 
 namespace {
@@ -208,9 +167,9 @@ Result<std::string, SaveError> serialize_preset(const Preset& preset) {
     if (const Status valid = validate(preset.scene); !valid.ok()) {
         return SaveError{valid.error().message};
     }
-    if (!detail::is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
+    if (!is_valid_utf8(preset.name)) return SaveError{"the name is not valid UTF-8"};
     const std::string& texture = preset.scene.material.diffuse_texture;
-    if (!detail::is_valid_utf8(texture)) return SaveError{"material.diffuse_texture: the path is not valid UTF-8"};
+    if (!is_valid_utf8(texture)) return SaveError{"material.diffuse_texture: the path is not valid UTF-8"};
     if (texture.find('\0') != std::string::npos) {
         return SaveError{"material.diffuse_texture: the path holds a NUL character"};
     }
@@ -298,7 +257,7 @@ std::string sanitize_file_name(std::string_view name) {
     std::string kept;
     std::uint32_t cp = 0;
     for (std::size_t i = 0; i < name.size();) {
-        const std::size_t n = detail::utf8_sequence(name, i, cp);
+        const std::size_t n = utf8_decode(name, i, cp);
         if (n == 0) {  // not UTF-8: drop the byte
             ++i;
             continue;

@@ -832,8 +832,8 @@ private:
         }
         const std::array<Point2, 4> box{node.lo, Point2{node.hi.x, node.lo.y}, node.hi,
                                         Point2{node.lo.x, node.hi.y}};
-        for (const auto& [s, t] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
-            const auto outside = [&s, &t](const Point2& q) { return orient(s, t, q) < 0.0; };
+        for (const auto& edge : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}}) {
+            const auto outside = [&edge](const Point2& q) { return orient(edge.first, edge.second, q) < 0.0; };
             if (std::all_of(box.begin(), box.end(), outside)) return false;
         }
         return true;

@@ -1,5 +1,5 @@
-// UTF-8 helpers: cutting, making printable, encoding a code point, Latin-1 to UTF-8 and the
-// width of a text in code points. Shared by the file-name code (presets), the atomic writer,
+// UTF-8 helpers: decoding and validating, cutting, making printable, encoding a code point,
+// Latin-1 and Windows-1252 to UTF-8 and the width of a text in code points. Shared by the file-name code (presets), the atomic writer,
 // the JSON reader, the PNG reader and the bench tables.
 #pragma once
 
@@ -9,6 +9,14 @@
 #include <string_view>
 
 namespace phonglab {
+
+// The length (1-4) of the valid UTF-8 sequence at text[at], its code point in `code`; 0 when
+// there is none there (a stray continuation byte, an overlong form, a surrogate, a code point
+// over U+10FFFF, a sequence cut by the end). `at` < text.size().
+std::size_t utf8_decode(std::string_view text, std::size_t at, std::uint32_t& code);
+
+// Whether all of `text` is valid UTF-8 (utf8_decode's rules).
+bool is_valid_utf8(std::string_view text);
 
 // The first `max` bytes of `text`, cut between UTF-8 characters.
 inline std::string_view cut_utf8(std::string_view text, std::size_t max) {
@@ -31,6 +39,12 @@ void append_utf8(std::string& out, std::uint32_t code);
 
 // Latin-1 (ISO 8859-1) bytes as UTF-8: ASCII as it is, 0x80-0xFF as two bytes each.
 std::string latin1_to_utf8(std::string_view latin1);
+
+// Windows-1252 bytes as UTF-8: Latin-1, but for 0x80-0x9F, which hold the euro sign, curly
+// quotes, dashes, Š, Œ, Ž, ™ and more (the five bytes the code page leaves undefined become the
+// C1 controls of the same value, as WHATWG's decoder does). What 3ds Max and many Windows tools
+// write names in.
+std::string windows1252_to_utf8(std::string_view text);
 
 // The number of code points of UTF-8 text: the bytes that are not continuation bytes
 // (10xxxxxx), so an invalid byte counts as one.

@@ -2,6 +2,7 @@
 
 #include "core/scene/camera.hpp"
 #include "core/imaging/image_compare.hpp"
+#include "core/imaging/srgb.hpp"
 #include "renderer/reference/phong_reference.hpp"
 
 #include <glm/geometric.hpp>
@@ -34,8 +35,6 @@ struct Hit {
     glm::dvec2 uv{0.0};        // texture coordinates
 };
 
-double srgb_decode(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
-
 }  // namespace
 
 glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv) {
@@ -48,7 +47,7 @@ glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv) {
     const auto texel = [&](int i, int j) {
         const std::uint8_t* p = &image.pixels[(std::size_t(image.height - 1 - wrap(j, image.height)) * std::size_t(image.width) +
                                                 std::size_t(wrap(i, image.width))) * 4];
-        return glm::dvec3(srgb_decode(p[0] / 255.0), srgb_decode(p[1] / 255.0), srgb_decode(p[2] / 255.0));
+        return glm::dvec3(srgb_to_linear(p[0] / 255.0), srgb_to_linear(p[1] / 255.0), srgb_to_linear(p[2] / 255.0));
     };
     return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
            fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));

@@ -15,6 +15,7 @@ set(_fuzz_sources
   ${PROJECT_SOURCE_DIR}/presets/preset_library.cpp
   ${PROJECT_SOURCE_DIR}/presets/preset_migration.cpp
   ${PROJECT_SOURCE_DIR}/presets/json_position_index.cpp
+  ${PROJECT_SOURCE_DIR}/presets/mtl_reader.cpp
   ${PROJECT_SOURCE_DIR}/presets/preset_export.cpp
   ${PROJECT_SOURCE_DIR}/core/scene/params.cpp
   ${PROJECT_SOURCE_DIR}/core/scene/camera.cpp

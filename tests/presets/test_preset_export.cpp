@@ -2,6 +2,8 @@
 #include "presets/preset_export.hpp"
 #include "tests/support/child_with_deadline.hpp"
 #include "tests/support/temp_dir.hpp"
+#include "tests/support/mtl_test_support.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
@@ -23,6 +25,10 @@
 namespace phonglab {
 namespace {
 
+using testing::error_of;
+using testing::imported;
+using testing::printable_line;
+
 Material gold() {
     Material m;
     m.ambient = {0.24725f, 0.1995f, 0.0745f};
@@ -31,15 +37,6 @@ Material gold() {
     m.emissive = {0.0f, 0.0f, 0.0f};
     m.shininess = 51.2f;
     return m;
-}
-
-MtlImport imported(const Result<MtlImport>& result) {
-    if (!result.ok()) ADD_FAILURE() << result.error().message;
-    return result.ok() ? result.value() : MtlImport{};
-}
-
-std::string error_of(const Result<MtlImport>& result) {
-    return result.ok() ? std::string("(no error)") : result.error().message;
 }
 
 std::string error_of_import(const Result<ImportReport>& result) {
@@ -73,187 +70,6 @@ TEST(MtlRoundTrip, EveryLibraryMaterialComesBackExactly) {
     EXPECT_GE(count, 25);
 }
 
-TEST(MtlImport, SeveralMaterialsWarningsAndDefaults) {
-    const std::string text =
-        "# two materials\n"
-        "newmtl first\n"
-        "Kd 0.5\n"  // one value: grey
-        "Ks 1 1 1\n"
-        "Ns 10\n"
-        "map_Kd wood.png\n"
-        "\n"
-        "newmtl second one\n"
-        "Ka 0.1 0.2 0.3\n"
-        "illum 1\n";
-    const MtlImport r = imported(parse_mtl(text, "two.mtl"));
-    ASSERT_EQ(r.materials.size(), 2u);
-    EXPECT_EQ(r.materials[0].name, "first");
-    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(0.5f));
-    EXPECT_EQ(r.materials[0].material.shininess, 10.0f);
-    EXPECT_EQ(r.materials[1].name, "second one");
-    EXPECT_EQ(r.materials[1].material.ambient, glm::vec3(0.1f, 0.2f, 0.3f));
-    EXPECT_EQ(r.materials[1].material.diffuse, glm::vec3(0.0f)) << "unset colours are black";
-    ASSERT_EQ(r.warnings.size(), 2u);
-    EXPECT_EQ(r.warnings[0], "two.mtl:6: \"map_Kd\" is not used by phonglab, ignored");
-    EXPECT_EQ(r.warnings[1], "two.mtl:10: illum 1 read as illum 2 (Phong with highlights)");
-}
-
-// Only the file as a whole is an error: no material, or a file that cannot be read.
-TEST(MtlImport, BadFilesAreAnErrorNamingTheFile) {
-    EXPECT_EQ(error_of(parse_mtl("# nothing\n", "a.mtl")), "a.mtl: no newmtl in the file");
-    EXPECT_EQ(error_of(parse_mtl("Kd 1 1 1\n", "a.mtl")), "a.mtl: no newmtl in the file");
-    EXPECT_EQ(error_of(parse_mtl("newmtl\n", "a.mtl")), "a.mtl: no newmtl in the file");
-    EXPECT_EQ(error_of(load_mtl("/nonexistent/x.mtl")), "/nonexistent/x.mtl: no such file");
-    EXPECT_EQ(error_of(load_mtl(std::filesystem::temp_directory_path())),
-              std::filesystem::temp_directory_path().string() + ": is a directory, not a regular file");
-}
-
-// One line never loses a file: each bad statement is a warning naming file and line, and is
-// skipped; the material keeps what it had and the others are read.
-TEST(MtlImport, ABadStatementIsAWarningAndIsSkipped) {
-    const std::string text =
-        "newmtl x\n"
-        "Kd 1 1\n"                // 1
-        "Ns lots\n"               // 2
-        "Kd spectral a.rfl\n"     // 3
-        "Ka xyz 1 1 1\n"          // 4
-        "Kd 1.#QNAN 0 0\n"        // 5: NaN as MSVC's printf writes it (3ds Max exports)
-        "Ks 0.5 0.5 0.5\n"
-        "Ns 10\n"
-        "newmtl y\n"
-        "Kd 0.25 0.5 0.75\n";
-    const MtlImport r = imported(parse_mtl(text, "a.mtl"));
-    ASSERT_EQ(r.materials.size(), 2u);
-    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(0.0f)) << "no Kd could be read: black";
-    EXPECT_EQ(r.materials[0].material.specular, glm::vec3(0.5f));
-    EXPECT_EQ(r.materials[0].material.shininess, 10.0f);
-    EXPECT_EQ(r.materials[1].material.diffuse, glm::vec3(0.25f, 0.5f, 0.75f));
-    const std::vector<std::string> expected = {
-        "a.mtl:2: Kd: expected 3 number(s), got 2; the statement is ignored",
-        "a.mtl:3: Ns: not a number: \"lots\"; the statement is ignored",
-        "a.mtl:4: Kd: only RGB values are read, got \"spectral\"; the statement is ignored",
-        "a.mtl:5: Ka: only RGB values are read, got \"xyz\"; the statement is ignored",
-        "a.mtl:6: Kd: not a number: \"1.#QNAN\"; the statement is ignored",
-    };
-    EXPECT_EQ(r.warnings, expected);
-}
-
-TEST(MtlImport, ValuesOutsideTheRangeAreClampedWithAWarning) {
-    const MtlImport r = imported(parse_mtl("newmtl x\nKs 1 -0.0001 1\nKe 100 0 0\nNs 200000\nKd 0.5\n", "a.mtl"));
-    ASSERT_EQ(r.materials.size(), 1u);
-    EXPECT_EQ(r.materials[0].material.specular, glm::vec3(1.0f, 0.0f, 1.0f));
-    EXPECT_EQ(r.materials[0].material.emissive, glm::vec3(64.0f, 0.0f, 0.0f));
-    EXPECT_EQ(r.materials[0].material.shininess, 100000.0f);
-    const std::vector<std::string> expected = {
-        "a.mtl:2: Ks component [1]: -0.0001 is outside [0, 64], read as 0",
-        "a.mtl:3: Ke component [0]: 100 is outside [0, 64], read as 64",
-        "a.mtl:4: Ns: 200000 is outside [0, 100000], read as 100000",
-    };
-    EXPECT_EQ(r.warnings, expected);
-}
-
-// What real exporters write: a title line without '#' (Mineways), mtllib before the first
-// newmtl, RGBA colours, '+' signs, `d -halo`, tabs and CR line ends, a '#' inside a name.
-TEST(MtlImport, WhatRealExportersWriteIsRead) {
-    const std::string text =
-        "\xEF\xBB\xBFWavefront OBJ material file\r\n"
-        "mtllib other.mtl\r\n"
-        "newmtl Material #25\r\n"
-        "\tKa 0.2 0.2 0.2 1.0\r\n"
-        "\tKd +0.5 0.25 0.125   # a trailing comment\r\n"
-        "\td -halo 1\r\n"
-        "\tNs 20\r\n"
-        "\tKs 0.1 0.1 0.1\r\n"
-        "newmtl  two words  \n"
-        "Kd 1 1 1\n";
-    const MtlImport r = imported(parse_mtl(text, "a.mtl"));
-    ASSERT_EQ(r.materials.size(), 2u);
-    EXPECT_EQ(r.materials[0].name, "Material #25");
-    EXPECT_EQ(r.materials[0].material.ambient, glm::vec3(0.2f));
-    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(0.5f, 0.25f, 0.125f));
-    EXPECT_EQ(r.materials[0].material.shininess, 20.0f);
-    EXPECT_EQ(r.materials[1].name, "two words");
-    const std::vector<std::string> expected = {
-        "a.mtl:1: \"Wavefront\" before any newmtl, ignored (and any more up to the first newmtl)",
-    };
-    EXPECT_EQ(r.warnings, expected);
-}
-
-TEST(MtlImport, KsWithoutAShininessIsAWarning) {
-    const MtlImport r = imported(parse_mtl("newmtl a\nKs 1 1 1\nnewmtl b\nKs 1 1 1\nNs 0\nnewmtl c\nNs 0\n", "a.mtl"));
-    ASSERT_EQ(r.materials.size(), 3u);
-    const std::vector<std::string> expected = {
-        "a.mtl:1: newmtl \"a\": Ks without Ns: shininess 0, the highlight covers the whole lit side",
-        "a.mtl:3: newmtl \"b\": Ks without a shininess (Ns 0): shininess 0, the highlight covers the whole lit side",
-    };
-    EXPECT_EQ(r.warnings, expected);
-}
-
-// A file of bad lines holds no more than kMaxMtlWarnings warnings, and says how many it left out.
-TEST(MtlImport, WarningsAreCappedAndTheRestCounted) {
-    std::string text = "newmtl x\n";
-    for (std::size_t i = 0; i < kMaxMtlWarnings + 500; ++i) text += "Ni 1.5\n";
-    const MtlImport r = imported(parse_mtl(text, "a.mtl"));
-    ASSERT_EQ(r.warnings.size(), kMaxMtlWarnings + 1);
-    EXPECT_EQ(r.warnings.front(), "a.mtl:2: \"Ni\" is not used by phonglab, ignored");
-    EXPECT_EQ(r.warnings.back(), "a.mtl: 500 more warnings not shown");
-}
-
-TEST(MtlImport, ANewmtlWithoutANameSkipsItsStatementsOnly) {
-    const MtlImport r = imported(parse_mtl("newmtl a\nKd 1 0 0\nnewmtl\nKd 0 1 0\nNs 5\nnewmtl b\nKd 0 0 1\n", "a.mtl"));
-    ASSERT_EQ(r.materials.size(), 2u);
-    EXPECT_EQ(r.materials[0].material.diffuse, glm::vec3(1, 0, 0));
-    EXPECT_EQ(r.materials[1].material.diffuse, glm::vec3(0, 0, 1));
-    const std::vector<std::string> expected = {
-        "a.mtl:3: newmtl without a name, ignored with its statements",
-        "a.mtl:4: \"Kd\" in a material without a name, ignored (and the rest of it)",
-    };
-    EXPECT_EQ(r.warnings, expected);
-}
-
-// ---------------------------------------------------------------------------------------------
-// What a message shows of an MTL file is escaped and cut; NUL bytes and UTF-16/32 are refused
-// ---------------------------------------------------------------------------------------------
-
-// Whether `text` is one line that a terminal shows as it is: no byte below 0x20, no DEL.
-bool printable_line(const std::string& text) {
-    return std::none_of(text.begin(), text.end(), [](char c) {
-        return static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7F;
-    });
-}
-
-TEST(MtlMessages, ControlBytesInKeywordsAndValuesAreEscaped) {
-    const std::string title = "\x1b]0;pwned\x07";  // sets a terminal's title when printed
-    const auto warnings = [](const std::string& text) { return imported(parse_mtl(text, "a.mtl")).warnings; };
-    EXPECT_EQ(warnings(title + " 1\nnewmtl x\n"),
-              std::vector<std::string>{"a.mtl:1: \"\\x1b]0;pwned\\x07\" before any newmtl, ignored (and any more up to "
-                                       "the first newmtl)"});
-    EXPECT_EQ(warnings("newmtl x\n" + title + " 1\nillum 2\n"),
-              std::vector<std::string>{"a.mtl:2: \"\\x1b]0;pwned\\x07\" is not used by phonglab, ignored"});
-    EXPECT_EQ(warnings("newmtl x\nNs \x1b[31mred\n"),
-              std::vector<std::string>{"a.mtl:2: Ns: not a number: \"\\x1b[31mred\"; the statement is ignored"});
-    EXPECT_EQ(warnings("newmtl x\nKd \xff 1 1\n"),
-              std::vector<std::string>{"a.mtl:2: Kd: not a number: \"\\xff\"; the statement is ignored"});
-    // The file's own name too.
-    EXPECT_EQ(error_of(parse_mtl("# nothing\n", "a\x1b[2J.mtl")), "a\\x1b[2J.mtl: no newmtl in the file");
-}
-
-TEST(MtlMessages, AHugeKeywordOrValueIsCutToOneShortLine) {
-    const std::string huge(1 << 20, 'k');
-    const MtlImport r = imported(parse_mtl("newmtl x\n" + huge + "\x1b 1\n", "a.mtl"));
-    ASSERT_EQ(r.warnings.size(), 1u);
-    EXPECT_LT(r.warnings[0].size(), 300u) << r.warnings[0].substr(0, 300);
-    EXPECT_TRUE(printable_line(r.warnings[0])) << r.warnings[0].substr(0, 300);
-    EXPECT_NE(r.warnings[0].find("(1048577 bytes)"), std::string::npos) << r.warnings[0].substr(0, 300);
-    for (const std::string& text : {huge + " 1\nnewmtl x\n", "newmtl x\nNs " + huge + "\n",
-                                    "newmtl x\nKd spectral " + huge + "\n", "newmtl x\nillum 2\nKa xyz\n" + huge + "\n"}) {
-        for (const std::string& message : imported(parse_mtl(text, "a.mtl")).warnings) {
-            EXPECT_LT(message.size(), 300u) << message.substr(0, 300);
-            EXPECT_TRUE(printable_line(message)) << message.substr(0, 300);
-        }
-    }
-}
-
 // What a material's name can do to the text exported for it: nothing but be its name.
 TEST(MtlMessages, ANameCannotBreakTheCommentItIsQuotedIn) {
     const std::string name = "evil\nnewmtl injected\n\x1b]0;t\x07";
@@ -267,34 +83,6 @@ TEST(MtlMessages, ANameCannotBreakTheCommentItIsQuotedIn) {
     EXPECT_EQ(back.materials[0].material, gold());
     const ExportResult glsl = export_glsl("x\n#error injected", gold());
     EXPECT_EQ(glsl.text.find("\n#error"), std::string::npos) << glsl.text;
-}
-
-TEST(MtlEncoding, ANulByteIsRefusedAtItsLineAndColumn) {
-    EXPECT_EQ(error_of(parse_mtl(std::string("newmtl x\nKd 1 \0 1\n", 18), "a.mtl")),
-              "a.mtl:2:6: a NUL byte; MTL files must be UTF-8 text without NUL bytes");
-    EXPECT_EQ(error_of(parse_mtl(std::string("newmtl x\n\0garbage", 17), "a.mtl")),
-              "a.mtl:2:1: a NUL byte; MTL files must be UTF-8 text without NUL bytes");
-}
-
-TEST(MtlEncoding, Utf16AndUtf32AreNamed) {
-    const std::string text = "newmtl x\nKd 1 1 1\n";
-    for (const auto& [width, big_endian, name] : {std::tuple{2, false, "UTF-16LE"}, std::tuple{2, true, "UTF-16BE"},
-                                                  std::tuple{4, false, "UTF-32LE"}, std::tuple{4, true, "UTF-32BE"}}) {
-        for (const bool bom : {true, false}) {
-            std::string wide;
-            const auto unit = [&](unsigned value) {
-                for (int i = 0; i < width; ++i) {
-                    wide.push_back(static_cast<char>((value >> (8 * (big_endian ? width - 1 - i : i))) & 0xFFu));
-                }
-            };
-            if (bom) unit(0xFEFFu);
-            for (const char c : text) unit(static_cast<unsigned char>(c));
-            EXPECT_EQ(error_of(parse_mtl(wide, "a.mtl")), std::string("a.mtl: the file is ") + name + "; MTL files must be UTF-8")
-                << (bom ? "with" : "without") << " a byte order mark";
-        }
-    }
-    // UTF-8's own byte order mark is fine.
-    EXPECT_EQ(imported(parse_mtl("\xEF\xBB\xBF" + text, "a.mtl")).materials.size(), 1u);
 }
 
 class MtlFiles : public ::testing::Test {
@@ -492,7 +280,10 @@ TEST_F(MtlFiles, ImportTakesTheNextNumberWhenAFileAppearsBeforeItIsPublished) {
 TEST_F(MtlFiles, ImportNamesAMaterialThatCannotBeSaved) {
     const std::filesystem::path out = dir_ / "out";
     std::filesystem::create_directory(out);
-    const MtlImport mtl = imported(parse_mtl("newmtl ok\nKd 1 1 1\nnewmtl caf\xe9\x1b[2J\nKd 1 1 1\n", "lib.mtl"));
+    // parse_mtl transcodes names that are not UTF-8; a reader of its own may not.
+    MtlImport mtl = imported(parse_mtl("newmtl ok\nKd 1 1 1\nnewmtl other\nKd 1 1 1\n", "lib.mtl"));
+    mtl.materials[1].name = "caf\xe9\x1b[2J";
+    mtl.materials[1].origin = "lib.mtl:3";
     const ImportReport r = imported_files(import_mtl(mtl, dir_ / "lib.mtl", out, false));
     ASSERT_EQ(r.written.size(), 1u);
     EXPECT_EQ(r.written[0].path, out / "ok.json");

@@ -876,7 +876,7 @@ TEST(SanitizeFileName, AlwaysASafeSingleComponent) {
         SCOPED_TRACE(input);
         ASSERT_FALSE(out.empty());
         EXPECT_LE(out.size(), phonglab::kMaxFileStemBytes);
-        EXPECT_TRUE(phonglab::detail::is_valid_utf8(out)) << out;
+        EXPECT_TRUE(phonglab::is_valid_utf8(out)) << out;
         EXPECT_EQ(out.find('/'), std::string::npos) << out;
         EXPECT_EQ(out.find('\\'), std::string::npos) << out;
         EXPECT_EQ(out.find(".."), std::string::npos) << out;

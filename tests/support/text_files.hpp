@@ -33,4 +33,12 @@ inline bool one_line(const std::string& text) {
     return !text.empty() && text.back() == '\n' && text.find('\n') == text.size() - 1;
 }
 
+// Whether `text` is one line that a terminal shows as it is: no byte below 0x20, no DEL.
+inline bool printable_line(const std::string& text) {
+    for (const char c : text) {
+        if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7F) return false;
+    }
+    return true;
+}
+
 }  // namespace phonglab::testing

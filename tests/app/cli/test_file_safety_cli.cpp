@@ -426,7 +426,9 @@ TEST_F(FileSafetyCli, RandomCommandLinesOverHostileFilesNeverHangLoseDataOrCrash
         EXPECT_FALSE(has_temp_file(work_)) << describe(r);
 
         const std::map<std::string, std::string> after = snapshot(work_);
-        for (const auto& [name, bytes] : before) {
+        for (const auto& entry : before) {
+            const std::string& name = entry.first;  // named: the lambda captures it
+            const std::string& bytes = entry.second;
             const bool named_output = std::any_of(line.outputs.begin(), line.outputs.end(), [&](const std::string& o) {
                 return !o.empty() && (name == o || name.rfind(o + "/", 0) == 0 ||
                                       (fs::exists(work_ / o) && fs::exists(work_ / name) &&

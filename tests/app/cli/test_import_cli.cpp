@@ -14,6 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using phonglab::testing::one_line;
 using phonglab::testing::write_text;
 using phonglab::testing::describe;
 using phonglab::testing::read_text;
@@ -52,11 +53,14 @@ TEST_F(ImportCli, AnExistingFileIsKeptByteIdenticalAndTheNewOneNumbered) {
     const std::string mine = read_text(library_preset("jade.json"));
     write_text(work_ / "out" / "gold.json", mine);
     write_text(work_ / "out" / "ruby.json", "not even JSON");
-    const RunResult r = run({"import", "lib.mtl", "-o", "out"});
+    const RunResult r = run({"import", "lib.mtl", "-o", "out", "--verbose"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_EQ(r.out, "out/gold-2.json\nout/ruby-2.json\n") << describe(r);
-    EXPECT_EQ(lines(r.err), (std::vector<std::string>{"phonglab import: out/gold.json exists; wrote out/gold-2.json",
-                                                      "phonglab import: out/ruby.json exists; wrote out/ruby-2.json"}))
+    EXPECT_EQ(lines(r.err), (std::vector<std::string>{
+                                "phonglab import: out/gold.json exists; wrote out/gold-2.json",
+                                "phonglab import: out/ruby.json exists; wrote out/ruby-2.json",
+                                "phonglab import: lib.mtl: 2 materials, 2 presets written to out (2 numbered beside an "
+                                "existing file); no warnings"}))
         << describe(r);
     EXPECT_EQ(read_text(work_ / "out" / "gold.json"), mine);
     EXPECT_EQ(read_text(work_ / "out" / "ruby.json"), "not even JSON");
@@ -67,6 +71,8 @@ TEST_F(ImportCli, AnExistingFileIsKeptByteIdenticalAndTheNewOneNumbered) {
     const RunResult again = run({"import", "lib.mtl", "-o", "out"});
     ASSERT_EQ(again.exit_code, 0) << describe(again);
     EXPECT_EQ(again.out, "out/gold-3.json\nout/ruby-3.json\n") << describe(again);
+    EXPECT_EQ(again.err, "phonglab import: lib.mtl: 2 materials, 2 presets written to out (2 numbered beside an "
+                         "existing file); no warnings\n") << "without --verbose: the summary alone";
     EXPECT_EQ(read_text(work_ / "out" / "gold-2.json"), first);
 }
 
@@ -75,7 +81,8 @@ TEST_F(ImportCli, ForceReplacesExistingPresets) {
     const RunResult r = run({"import", "lib.mtl", "-o", "out", "--force"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_EQ(r.out, "out/gold.json\nout/ruby.json\n") << describe(r);
-    EXPECT_EQ(r.err, "") << describe(r);
+    EXPECT_EQ(r.err, "phonglab import: lib.mtl: 2 materials, 2 presets written to out (1 replaced, as --force asks); "
+                     "no warnings\n") << describe(r);
     EXPECT_NE(read_text(work_ / "out" / "gold.json").find("\"name\": \"gold\""), std::string::npos);
     std::vector<std::string> names;
     for (const auto& entry : fs::directory_iterator(work_ / "out")) names.push_back(entry.path().filename().string());
@@ -99,6 +106,69 @@ TEST_F(ImportCli, TheMtlFileIsNeverAnOutput) {
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_EQ(r.out, "out/gold-2.json\nout/ruby.json\n") << describe(r);
     EXPECT_EQ(read_text(work_ / "out" / "gold.json"), text);
+}
+
+// A real scene's file: one summary line counting the warnings by kind; --verbose lists each.
+TEST_F(ImportCli, OneSummaryLineAndEveryWarningWithVerbose) {
+    std::string text = "# Blender MTL File\n";
+    for (int i = 0; i < 40; ++i) {
+        text += "newmtl m" + std::to_string(i) + "\nNs 225\nKa 1 1 1\nKd 0.8 0.8 0.8\nKs 0.5 0.5 0.5\nKe 0 0 0\n"
+                "Ni 1.45\nd 1\nillum 3\nmap_Bump n.png\n";
+    }
+    write_text(work_ / "scene.mtl", text);
+    const RunResult r = run({"import", "scene.mtl", "-o", "new/folder"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(lines(r.out).size(), 40u) << describe(r);
+    EXPECT_TRUE(fs::is_regular_file(work_ / "new" / "folder" / "m39.json")) << "the folder is made";
+    EXPECT_EQ(r.err, "phonglab import: scene.mtl: 40 materials, 40 presets written to new/folder; 42 warnings: "
+                     "40 illum, 1 unused map, 1 unused statement (--verbose lists them)\n") << describe(r);
+    const RunResult verbose = run({"import", "scene.mtl", "-o", "again", "-v"});
+    ASSERT_EQ(verbose.exit_code, 0) << describe(verbose);
+    const std::vector<std::string> err = lines(verbose.err);
+    ASSERT_EQ(err.size(), 43u) << describe(verbose);
+    EXPECT_EQ(err[0], "phonglab import: warning: scene.mtl:8: \"Ni\" is not used by phonglab, ignored (40 statements in the file)");
+    EXPECT_EQ(err[42], "phonglab import: scene.mtl: 40 materials, 40 presets written to again; 42 warnings: "
+                       "40 illum, 1 unused map, 1 unused statement");
+}
+
+// The folder: made when missing, refused when it is a file; a bad --colour-space is one line.
+TEST_F(ImportCli, TheOutputFolderAndTheColourSpace) {
+    write_text(work_ / "file", "x");
+    RunResult r = run({"import", "lib.mtl", "-o", "file"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err, "phonglab import: -o file: not a folder\n") << describe(r);
+    EXPECT_EQ(read_text(work_ / "file"), "x");
+    r = run({"import", "lib.mtl", "-o", "out", "--colour-space", "rgb"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_EQ(r.err, "phonglab import: --colour-space: must be linear or srgb, got \"rgb\"\n") << describe(r);
+    EXPECT_TRUE(fs::is_empty(work_ / "out"));
+    r = run({"export", "gold", "--format", "threejs", "--colour-space", "srgb"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_TRUE(one_line(r.err)) << describe(r);
+    r = run({"import", "lib.mtl", "-o", "out", "--colour-space", "srgb"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(read_text(work_ / "out" / "gold.json").find("0.5225"), std::string::npos)
+        << "Kd 0.75 (sRGB) is 0.5225 linear: " << read_text(work_ / "out" / "gold.json");
+}
+
+// map_Kd's path is relative to the MTL's folder; the preset names it from its own folder.
+TEST_F(ImportCli, ATexturePathIsMadeRelativeToThePreset) {
+    fs::create_directories(work_ / "models" / "tex");
+    write_text(work_ / "models" / "tex" / "wood.png", "not read by import");
+    write_text(work_ / "models" / "wood.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd tex\\wood.png\nnewmtl gone\nKd 1 1 1\nmap_Kd nope.png\n");
+    const RunResult r = run({"import", "models/wood.mtl", "-o", "presets", "--verbose"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(read_text(work_ / "presets" / "wood.json").find("\"diffuse_texture\": \"../models/tex/wood.png\""),
+              std::string::npos) << read_text(work_ / "presets" / "wood.json");
+    EXPECT_NE(r.err.find("phonglab import: warning: models/wood.mtl:4: newmtl \"gone\": map_Kd: " +
+                         (work_ / "models" / "nope.png").string() + ": no such file; the preset names it all the same\n"),
+              std::string::npos) << describe(r);
+    EXPECT_NE(r.err.find("; 1 warning: 1 texture\n"), std::string::npos) << describe(r);
+    // And back out: export names the texture from where the MTL is written.
+    const RunResult out = run({"export", "presets/wood.json", "--format", "mtl", "-o", "models/back.mtl"});
+    ASSERT_EQ(out.exit_code, 0) << describe(out);
+    EXPECT_NE(read_text(work_ / "models" / "back.mtl").find("\nmap_Kd tex/wood.png\n"), std::string::npos)
+        << read_text(work_ / "models" / "back.mtl");
 }
 
 // `export -o` the very preset it reads, by any name: refused, the preset byte-identical.

@@ -682,7 +682,7 @@ TEST_F(RenderCli, ExportAndImportRefuseBadInput) {
     EXPECT_NE(r.err.find("missing.json"), std::string::npos) << r.err;
     // A bad statement is a warning: the material is still written, and the exit status is 0.
     { std::ofstream(work_ / "bad.mtl") << "newmtl x\nKd 1 1\n"; }
-    r = run({"import", "bad.mtl", "-o", "."});
+    r = run({"import", "bad.mtl", "-o", ".", "--verbose"});
     EXPECT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_NE(r.err.find("bad.mtl:2: Kd: expected 3 number(s), got 2; the statement is ignored"), std::string::npos)
         << r.err;
@@ -692,8 +692,8 @@ TEST_F(RenderCli, ExportAndImportRefuseBadInput) {
     r = run({"import", "empty.mtl", "-o", "."});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("empty.mtl: no newmtl in the file"), std::string::npos) << r.err;
-    r = run({"import", "bad.mtl", "-o", "no-such-folder"});
-    EXPECT_EQ(r.exit_code, 2);
+    r = run({"import", "bad.mtl", "-o", "bad.mtl/presets"});
+    EXPECT_EQ(r.exit_code, 2) << "a folder that cannot be made: " << describe(r);
 }
 
 TEST_F(RenderCli, RendersAnObjFileAndRefusesABadOne) {

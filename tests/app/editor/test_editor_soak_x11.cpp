@@ -201,7 +201,7 @@ struct Sample {
 };
 
 TEST(EditorSoakX11, TwoThousandFramesOfRandomSliderChangesKeepMemoryFlatAndGlClean) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_SANITIZE)
     GTEST_SKIP() << "under AddressSanitizer malloc's counts and resident memory mean nothing (its quarantine "
                     "holds freed blocks); LeakSanitizer checks for leaks there";
 #endif

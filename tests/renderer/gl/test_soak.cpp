@@ -41,7 +41,7 @@ constexpr long kMaxInUseGrowthKiB = 1024;
 constexpr long kMaxResidentGrowthKiB = 8 * 1024;
 
 TEST(Soak, TenThousandFramesOfRandomChangesKeepMemoryFlatAndGlClean) {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PHONGLAB_SANITIZE)
     GTEST_SKIP() << "under AddressSanitizer malloc's counts and resident memory mean nothing (its quarantine "
                     "holds freed blocks); LeakSanitizer checks for leaks there";
 #endif
