@@ -34,9 +34,9 @@ run: build
 	  $(PHONGLAB) render $(DEFAULT_PRESET) -o $(DEFAULT_PNG); \
 	fi
 
-# `make test` runs the normal build's tests, then every test again (but the fuzz targets, which
-# run under ASan and UBSan in the normal build already) in a second build with AddressSanitizer,
-# LeakSanitizer and UBSan (cmake/Sanitize.cmake). `make test-normal` and `make test-sanitize`
+# `make test` runs the normal build's tests, then every test again in a second build, compiled
+# by clang with AddressSanitizer, LeakSanitizer and UBSan (cmake/Sanitize.cmake), which also
+# builds and runs the libFuzzer targets (tests/fuzz/). `make test-normal` and `make test-sanitize`
 # run one half each.
 #
 # `make test` builds the sanitizer tree beside the normal suite at the lowest priority (nice 19:
@@ -64,8 +64,14 @@ SANITIZE_ENV := \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$(CURDIR)/tests/sanitizer/lsan.supp:print_suppressions=0
 
+# The sanitizer tree is compiled by clang (scripts/install-deps.sh installs it, with libFuzzer):
+# with ASan and UBSan it builds in 274 s where g++ took 450 s (531 and 841 CPU-seconds, README
+# "Tests"), and the normal tree stays g++'s, so both compilers' diagnostics are seen.
+SANITIZE_CC ?= clang-14
+SANITIZE_CXX ?= clang++-14
 $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPHONGLAB_SANITIZE=ON \
+	  -DCMAKE_C_COMPILER=$(SANITIZE_CC) -DCMAKE_CXX_COMPILER=$(SANITIZE_CXX) \
 	  -DPHONGLAB_WERROR=OFF $(CMAKE_ARGS)
 
 configure-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
@@ -74,7 +80,7 @@ build-sanitize: configure-sanitize
 	env $(SANITIZE_ENV) cmake --build $(SANITIZE_BUILD) -j $(JOBS)
 
 test-sanitize: build-sanitize
-	cd $(SANITIZE_BUILD) && env $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) --timeout 600 -LE fuzz
+	cd $(SANITIZE_BUILD) && env $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) --timeout 600
 
 # Rewrites the golden images of tests/golden/ from the built-in library with this machine's
 # Mesa. Never run by the tests: a deliberate step, to be reviewed (git diff --stat, and look at

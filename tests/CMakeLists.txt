@@ -20,7 +20,8 @@ if(PHONGLAB_SANITIZE)
   # the display closes, before LeakSanitizer runs at exit: whatever the driver's globals still
   # point to then looks leaked, from an "<unknown module>" that no suppression can name. Loading
   # the driver up front keeps it mapped (its memory stays reachable, nothing to suppress);
-  # verify_asan_link_order=0 lets ASan start with the driver before libasan in the list.
+  # verify_asan_link_order=0 lets g++'s shared libasan start with the driver before it in the
+  # list (clang, which make test uses, links its runtime into the executable: nothing to verify).
   find_file(PHONGLAB_DRI_SWRAST swrast_dri.so
     PATHS /usr/lib/x86_64-linux-gnu/dri /usr/lib/dri /usr/lib64/dri NO_DEFAULT_PATH)
   if(PHONGLAB_DRI_SWRAST)
@@ -82,11 +83,8 @@ phonglab_add_test(test_editor_x11
 target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_editor_x11 phonglab)
 
-# The libFuzzer targets are built with clang under ASan and UBSan already, in the normal build;
-# the sanitizer build does not build them again (`make test-sanitize` also runs ctest -LE fuzz).
-if(NOT PHONGLAB_SANITIZE)
-  add_subdirectory(fuzz)
-endif()
+# The libFuzzer targets: in the sanitizer tree, when clang compiles it (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
 add_subdirectory(valgrind)
 
 # One test executable per layer (fewer, larger executables link faster); tests/ mirrors the tree,
