@@ -20,9 +20,22 @@ struct Vertex {
                        // right (OBJ's and GL's convention; an Image's row 0 is the top)
 };
 
+// A run of a mesh's triangles drawn in one material: an OBJ's `usemtl` groups, each material's
+// triangles together (one draw range each).
+struct MeshGroup {
+    std::string material;     // the usemtl name, UTF-8; "" for faces before any usemtl
+    std::uint32_t first = 0;  // into Mesh::indices: a multiple of 3
+    std::uint32_t count = 0;  // indices, a multiple of 3, never 0
+
+    friend bool operator==(const MeshGroup&, const MeshGroup&) = default;
+};
+
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // triangles, counter-clockwise seen from outside
+    // Empty: the whole mesh in one material. Otherwise the groups cover `indices` in order,
+    // each material once.
+    std::vector<MeshGroup> groups;
 };
 
 // A mesh from a file (an OBJ, mesh_obj.hpp) drawn in place of the scene's shape. `key` names

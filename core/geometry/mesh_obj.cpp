@@ -297,6 +297,7 @@ struct Corner {
 struct Face {
     std::uint32_t first = 0;  // its corners: corners[first, next face's first)
     std::uint32_t line = 0;
+    std::uint32_t material = 0;  // into ParsedObj::materials
 };
 
 // What the parse keeps: elements, and the faces' corners as 0-based indices (negative ones
@@ -307,6 +308,9 @@ struct ParsedObj {
     std::vector<glm::vec3> normals;
     std::vector<Corner> corners;
     std::vector<Face> faces;
+    // The usemtl names in the order they first appear; [0] is "", the faces before any usemtl.
+    std::vector<std::string> materials{std::string()};
+    bool any_usemtl = false;
     std::size_t triangle_count = 0;  // of all faces, also those not kept (over the limit)
     bool over_limit = false;         // more than max_triangles: corners no longer kept
 };
@@ -353,9 +357,12 @@ public:
             mtllib(words.rest());
             return true;
         }
-        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "usemtl" ||
-            keyword == "l" || keyword == "p") {
-            return true;  // names, groups, smoothing, materials, lines and points: not drawn
+        if (keyword == "usemtl") {
+            use_material(words.rest());
+            return true;
+        }
+        if (keyword == "o" || keyword == "g" || keyword == "s" || keyword == "l" || keyword == "p") {
+            return true;  // names, groups, smoothing, lines and points: not drawn
         }
         if (ignored_++ == 0) {
             first_ignored_line_ = number;
@@ -521,8 +528,20 @@ private:
             parsed_.faces = {};
             return true;
         }
-        parsed_.faces.push_back({std::uint32_t(first), std::uint32_t(line_)});
+        parsed_.faces.push_back({std::uint32_t(first), std::uint32_t(line_), material_});
         return true;
+    }
+
+    // usemtl NAME (the rest of the line, trimmed; a name that is not UTF-8 is read as
+    // Windows-1252, as the MTL reader reads newmtl names, so that the two still match).
+    void use_material(std::string_view rest) {
+        while (!rest.empty() && is_space(rest.front())) rest.remove_prefix(1);
+        while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+        const std::string name = is_valid_utf8(rest) ? std::string(rest) : windows1252_to_utf8(rest);
+        parsed_.any_usemtl = true;
+        const auto [it, inserted] = material_index_.try_emplace(name, std::uint32_t(parsed_.materials.size()));
+        if (inserted) parsed_.materials.push_back(name);
+        material_ = it->second;
     }
 
     // Each library is parsed (and its materials ignored); one that cannot be read is a warning.
@@ -574,6 +593,8 @@ private:
     bool mtl_files_capped_ = false;
     std::vector<tinyobj::material_t> materials_;
     std::map<std::string, int> material_ids_;
+    std::map<std::string, std::uint32_t> material_index_{{std::string(), 0u}};  // usemtl name -> ParsedObj::materials
+    std::uint32_t material_ = 0;  // the current usemtl's
 };
 
 // =============================================================================================
@@ -960,6 +981,7 @@ bool triangulate(std::span<const glm::vec3> p, std::vector<Triple>& out) {
 struct Triangle {
     std::array<Corner, 3> corners;
     glm::dvec3 face{0.0};  // cross(p1 - p0, p2 - p0): twice the area times the unit normal
+    std::uint32_t material = 0;  // its face's
 };
 
 // A deduplicated vertex: position index, texture coordinate index and the bits of the (unit,
@@ -1032,7 +1054,7 @@ TriangleSet build_triangles(const ParsedObj& obj) {
             set.first_tangled_corners = corners.size();
         }
         for (const Triple& k : split) {
-            Triangle t{{corners[k[0]], corners[k[1]], corners[k[2]]}, glm::dvec3{0.0}};
+            Triangle t{{corners[k[0]], corners[k[1]], corners[k[2]]}, glm::dvec3{0.0}, obj.faces[f].material};
             const glm::dvec3 p0 = position(t.corners[0].position);
             const glm::dvec3 p1 = position(t.corners[1].position);
             const glm::dvec3 p2 = position(t.corners[2].position);
@@ -1182,7 +1204,9 @@ private:
         mesh.indices.reserve(triangles.size() * 3);
         std::unordered_map<VertexKey, std::uint32_t, VertexKeyHash> vertex_of;
         vertex_of.reserve(std::min(triangles.size() * 3, obj.positions.size() * 2 + 16));
-        for (const Triangle& t : triangles) {
+        const std::vector<std::uint32_t> order = material_order(obj, triangles, mesh.groups);
+        for (const std::uint32_t index : order) {
+            const Triangle& t = triangles[index];
             if (++done % report_every == 0 && cancelled(fraction(done))) return error("cancelled");
             const glm::dvec3 fallback = unit(t.face).value_or(glm::dvec3{0.0, 0.0, 1.0});
             for (const Corner& c : t.corners) {
@@ -1205,6 +1229,28 @@ private:
             }
         }
         return mesh;
+    }
+
+    // The order triangles are written in: the file's, or with usemtl each material's triangles
+    // together (in the order the materials first appear, the file's order within each: a
+    // counting sort), and the groups that order gives (none without usemtl).
+    static std::vector<std::uint32_t> material_order(const ParsedObj& obj, const std::vector<Triangle>& triangles,
+                                                     std::vector<MeshGroup>& groups) {
+        std::vector<std::uint32_t> order(triangles.size());
+        if (!obj.any_usemtl) {
+            for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+            return order;
+        }
+        std::vector<std::size_t> start(obj.materials.size() + 1, 0);
+        for (const Triangle& t : triangles) ++start[t.material + 1];
+        for (std::size_t m = 0; m < obj.materials.size(); ++m) {
+            if (start[m + 1] > 0) {
+                groups.push_back(MeshGroup{obj.materials[m], std::uint32_t(start[m] * 3), std::uint32_t(start[m + 1] * 3)});
+            }
+            start[m + 1] += start[m];
+        }
+        for (std::size_t i = 0; i < triangles.size(); ++i) order[start[triangles[i].material]++] = std::uint32_t(i);
+        return order;
     }
 
     // A corner's normal: the file's, or the smooth one of its position; `fallback` (its

@@ -3,7 +3,7 @@
 // into the unit sphere.
 //
 // The parser is phonglab's own (mesh_obj.cpp), strict, and reads the statements phonglab uses:
-// v, vt, vn and f; o, g, s, usemtl, l and p are passed over, mtllib is read (below), anything
+// v, vt, vn, f and usemtl; o, g, s, l and p are passed over, mtllib is read (below), anything
 // else is ignored with one warning. The file is opened through InputFile (file_read.hpp), so a
 // FIFO, device or folder is refused at once and the size limit is checked before a byte is read,
 // and streamed (read once, in chunks). Every message that quotes the file's bytes quotes them
@@ -66,7 +66,11 @@ struct ObjLoadResult {
 //     vertex, so a position whose faces name different vt stays several vertices;
 //   - normalize_to_unit_sphere: the bounding box of the used positions is centred at the
 //     origin and the mesh scaled so its farthest vertex is at distance 1.
-// Materials and colours are ignored, but each mtllib file is opened as the OBJ file is (through
+//   - usemtl: each material's triangles are written together, in the order the materials first
+//     appear (the file's order within each), as Mesh::groups (named as written, trimmed; a name
+//     that is not UTF-8 read as Windows-1252, as presets/mtl_reader.hpp reads newmtl names);
+//     faces before the first usemtl are the group "". Without usemtl: no groups, the file's order.
+// Colours are ignored, and each mtllib file is opened as the OBJ file is (through
 // InputFile: a regular file of at most kMaxMtlFileBytes; a relative name from the OBJ file's
 // folder; at most 16 of them) and parsed by tinyobjloader; one that cannot be read is a warning
 // ("model.obj:3: mtllib x.mtl: no such file; materials ignored"), never an error.

@@ -31,5 +31,5 @@ add_test(NAME fuzz.mtl_importer
   COMMAND ${_run} $<TARGET_FILE:fuzz_mtl> ${PHONGLAB_FUZZ_SECONDS}
           ${CMAKE_CURRENT_BINARY_DIR}/corpus-mtl
           ${CMAKE_CURRENT_SOURCE_DIR}/regressions/mtl
-          ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mtl)
+          ${CMAKE_CURRENT_SOURCE_DIR}/seeds/mtl ${PROJECT_SOURCE_DIR}/tests/presets/mtl_corpus)
 set_tests_properties(fuzz.preset_loader fuzz.mtl_importer PROPERTIES LABELS fuzz TIMEOUT 120)

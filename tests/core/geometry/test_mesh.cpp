@@ -108,7 +108,7 @@ TEST(Mesh, SphereCountsAndGeometry) {
         EXPECT_EQ(mesh.vertices.size(), 10 * pow4(level) + 2 + kSphereCopies[level]);
         EXPECT_EQ(distinct_positions(Mesh{{mesh.vertices.begin(),
                                            mesh.vertices.begin() + 10 * pow4(level) + 2},
-                                          {}}),
+                                          {}, {}}),
                   10 * pow4(level) + 2);
         check_common(mesh);
         for (const Vertex& v : mesh.vertices) {

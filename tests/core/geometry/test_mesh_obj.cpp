@@ -1,6 +1,8 @@
 #include "core/geometry/mesh_obj.hpp"
 #include "tests/support/grid_obj.hpp"
 #include "tests/support/result_test_support.hpp"
+#include "tests/support/temp_dir.hpp"
+#include "tests/support/text_files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -1007,6 +1009,81 @@ TEST(ObjLoadJob, DestroyingARunningJobCancelsItAndWaits) {
     for (int i = 0; i < 3; ++i) {
         const ObjLoadJob job(path);
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// usemtl: each material's triangles together, as the mesh's groups
+// ---------------------------------------------------------------------------------------------
+
+class ObjMaterials : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto made = phonglab::testing::make_temp_dir(std::filesystem::temp_directory_path(), "obj-materials");
+        ASSERT_TRUE(made.ok()) << made.error().message;
+        dir_ = *made;
+    }
+    void TearDown() override {
+        std::error_code ec;
+        if (!dir_.empty()) std::filesystem::remove_all(dir_, ec);
+    }
+    Mesh load(const std::string& text) {
+        const std::filesystem::path path = dir_ / "m.obj";
+        phonglab::testing::write_text(path, text);
+        ObjLoadResult result = load_obj(path, false);
+        EXPECT_TRUE(result.mesh.ok()) << error_message(result.mesh);
+        return result.mesh.ok() ? std::move(result.mesh).value() : Mesh{};
+    }
+    std::filesystem::path dir_;
+};
+
+// Four unit squares side by side (x from 0 to 4), one quad each, in the order the text gives.
+std::string squares(const std::vector<std::string>& before_each) {
+    std::string text;
+    for (int x = 0; x <= 4; ++x) text += "v " + std::to_string(x) + " 0 0\nv " + std::to_string(x) + " 1 0\n";
+    for (std::size_t i = 0; i < before_each.size(); ++i) {
+        const int a = int(i) * 2 + 1;  // (i, 0), (i, 1), (i+1, 0), (i+1, 1) are a, a+1, a+2, a+3
+        text += before_each[i] + "f " + std::to_string(a) + " " + std::to_string(a + 2) + " " + std::to_string(a + 3) +
+                " " + std::to_string(a + 1) + "\n";
+    }
+    return text;
+}
+
+// The x of the centre of each triangle, in the order the mesh draws them.
+std::vector<int> square_of_each_triangle(const Mesh& mesh) {
+    std::vector<int> out;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const float x = (mesh.vertices[mesh.indices[t]].position.x + mesh.vertices[mesh.indices[t + 1]].position.x +
+                         mesh.vertices[mesh.indices[t + 2]].position.x) / 3.0f;
+        out.push_back(int(std::floor(x)));
+    }
+    return out;
+}
+
+TEST_F(ObjMaterials, EachMaterialsTrianglesAreOneGroupInTheOrderTheyFirstAppear) {
+    const Mesh mesh = load(squares({"usemtl red\n", "usemtl blue\n", "usemtl red\n", "usemtl  blue  \n"}));
+    ASSERT_EQ(mesh.indices.size(), 4u * 6u);
+    EXPECT_EQ(mesh.groups, (std::vector<MeshGroup>{{"red", 0, 12}, {"blue", 12, 12}}));
+    EXPECT_EQ(square_of_each_triangle(mesh), (std::vector<int>{0, 0, 2, 2, 1, 1, 3, 3}))
+        << "red's squares (0 and 2), then blue's (1 and 3), each in the file's order";
+    check_mesh(mesh);
+}
+
+TEST_F(ObjMaterials, FacesBeforeAnyUsemtlAreTheUnnamedGroup) {
+    const Mesh mesh = load(squares({"", "usemtl a\n", "usemtl\n", "usemtl a\nusemtl b\n"}));
+    EXPECT_EQ(mesh.groups, (std::vector<MeshGroup>{{"", 0, 12}, {"a", 12, 6}, {"b", 18, 6}}))
+        << "a usemtl without a name is the unnamed group again; a usemtl without faces is no group";
+    EXPECT_EQ(square_of_each_triangle(mesh), (std::vector<int>{0, 0, 2, 2, 1, 1, 3, 3}));
+}
+
+TEST_F(ObjMaterials, WithoutUsemtlThereAreNoGroupsAndTheFilesOrder) {
+    const Mesh mesh = load(squares({"", "", "g part\n", "o thing\ns 1\n"}));
+    EXPECT_TRUE(mesh.groups.empty());
+    EXPECT_EQ(square_of_each_triangle(mesh), (std::vector<int>{0, 0, 1, 1, 2, 2, 3, 3}));
+}
+
+TEST_F(ObjMaterials, ANameThatIsNotUtf8IsReadAsWindows1252AsTheMtlReaderReadsIt) {
+    const Mesh mesh = load(squares({"usemtl Caf\xe9\n", "usemtl Caf\xc3\xa9\n"}));
+    EXPECT_EQ(mesh.groups, (std::vector<MeshGroup>{{"Caf\u00e9", 0, 12}})) << "both name the same material";
 }
 
 }  // namespace
