@@ -18,19 +18,6 @@
 namespace phonglab {
 namespace {
 
-// Text an MTL reader can take: not UTF-16 or UTF-32, no NUL byte.
-Status check_mtl_text(std::string_view text, const std::string& file_label) {
-    if (const auto encoding = detail::wide_encoding(text)) {
-        return Error{file_label + ": the file is " + std::string(*encoding) +
-                     "; MTL files must be UTF-8"};
-    }
-    if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
-        return Error{file_label + ":" + detail::line_column(text, nul) +
-                     ": a NUL byte; MTL files must be UTF-8 text without NUL bytes"};
-    }
-    return {};
-}
-
 // One statement of an MTL file: its keyword, the words after it up to a trailing comment, and
 // the whole rest of the line (a newmtl's name or a map's path, which may hold '#':
 // "newmtl Material #25").
@@ -386,7 +373,7 @@ private:
 
 Result<MtlImport> parse_mtl(std::string_view text, const std::string& name_of_file, Encoding colours) {
     const std::string file_label = detail::message_label(name_of_file);
-    if (const Status usable = check_mtl_text(text, file_label); !usable.ok()) return usable.error();
+    if (const Status usable = detail::check_text_encoding(text, file_label, "MTL files"); !usable.ok()) return usable.error();
     if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8's byte order mark
     MtlReader reader{file_label, colours};
     std::istringstream in{std::string(text)};

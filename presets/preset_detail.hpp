@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/scene/params.hpp"
+#include "core/support/result.hpp"
 #include "core/support/utf8.hpp"
 
 #include <cstddef>
@@ -55,5 +56,10 @@ inline std::optional<std::string_view> wide_encoding(std::string_view text) {
     if (text.size() >= 2 && !zero(0) && zero(1)) return "UTF-16LE"sv;
     return std::nullopt;
 }
+
+// A file's text as the readers take it: not UTF-16 or UTF-32 ("<file>: the file is UTF-16LE;
+// <kind> must be UTF-8"), no NUL byte ("<file>:<line>:<column>: a NUL byte; <kind> must be UTF-8
+// text without NUL bytes"). `kind` names the files: "presets", "MTL files".
+Status check_text_encoding(std::string_view text, const std::string& file_label, std::string_view kind);
 
 }  // namespace phonglab::detail

@@ -568,15 +568,7 @@ std::string where(const std::string& label, const std::string& text, const JsonP
 // UTF-16 for garbage: not empty, not UTF-16 or UTF-32, no NUL byte.
 Status check_preset_text(const std::string& text, const std::string& file_label) {
     if (text.empty()) return Error{file_label + ": the file is empty"};
-    if (const auto encoding = detail::wide_encoding(text)) {
-        return Error{file_label + ": the file is " + std::string(*encoding) +
-                     "; presets must be UTF-8"};
-    }
-    if (const auto nul = text.find('\0'); nul != std::string::npos) {
-        return Error{file_label + ":" + detail::line_column(text, nul) +
-                     ": a NUL byte; presets must be UTF-8 text without NUL bytes"};
-    }
-    return {};
+    return detail::check_text_encoding(text, file_label, "presets");
 }
 
 // The JSON document of `text`, or where and why it is not valid JSON.
@@ -665,4 +657,18 @@ PresetResult load_preset(const std::filesystem::path& path, const Scene& base) {
     return parse_preset(*file, path.string(), base);
 }
 
+namespace detail {
+
+Status check_text_encoding(std::string_view text, const std::string& file_label, std::string_view kind) {
+    if (const auto encoding = wide_encoding(text)) {
+        return Error{file_label + ": the file is " + std::string(*encoding) + "; " + std::string(kind) + " must be UTF-8"};
+    }
+    if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+        return Error{file_label + ":" + line_column(text, nul) + ": a NUL byte; " + std::string(kind) +
+                     " must be UTF-8 text without NUL bytes"};
+    }
+    return {};
+}
+
+}  // namespace detail
 }  // namespace phonglab
