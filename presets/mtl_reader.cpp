@@ -223,17 +223,15 @@ private:
         black.ambient = black.diffuse = black.specular = black.emissive = glm::vec3(0.0f);
         black.shininess = 0.0f;
         result_.materials.push_back(std::move(m));
-        diffuse_given_.push_back(false);
     }
 
     // What finish() checks of each material once all of it is read.
     void check_material(MtlMaterial& mtl) {
         Material& m = mtl.material;
-        const std::size_t index = std::size_t(&mtl - result_.materials.data());
         const std::string named = ": newmtl \"" + printable_field(mtl.name) + "\": ";
         if (!m.diffuse_texture.empty() && m.diffuse == glm::vec3(0.0f)) {
             warn_at(mtl.origin, "texture",
-                    named + (diffuse_given_[index] ? "Kd is black" : "no Kd") +
+                    named + (mtl.has_diffuse ? "Kd is black" : "no Kd") +
                         " with a map_Kd: read as Kd 1 1 1, so that the texture's colour shows");
             m.diffuse = glm::vec3(1.0f);
         }
@@ -300,7 +298,7 @@ private:
             c[i] = clamped(spec, value, what);
         }
         target = glm::vec3(c);
-        if (statement_->keyword == "Kd") diffuse_given_.back() = true;
+        if (statement_->keyword == "Kd") result_.materials.back().has_diffuse = true;
     }
 
     void shininess(float& target, bool& given) {
@@ -365,7 +363,6 @@ private:
     bool warned_outside_ = false;  // statements outside a material have been warned about
     std::size_t unshown_warnings_ = 0;
     std::map<std::string, Unused> unused_;                         // by keyword
-    std::vector<bool> diffuse_given_;                              // per material: a Kd was read
     std::vector<AmbientMap> ambient_maps_;
 };
 

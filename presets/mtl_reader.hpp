@@ -29,6 +29,7 @@ struct MtlMaterial {
     Material material;
     std::string origin;          // "<file>:<line>" of its newmtl statement, for messages
     bool has_shininess = false;  // an Ns statement was read
+    bool has_diffuse = false;    // a Kd statement was read
 };
 struct MtlImport {
     std::vector<MtlMaterial> materials;

@@ -107,13 +107,6 @@ std::filesystem::path texture_beside(const std::filesystem::path& mtl_path, cons
     return (std::filesystem::absolute(mtl_path).parent_path() / path).lexically_normal();
 }
 
-// `file` as a preset in `folder` names it: relative to the folder where it can be (the preset
-// and its texture move together), else absolute.
-std::string path_from(const std::filesystem::path& folder, const std::filesystem::path& file) {
-    const std::filesystem::path relative = file.lexically_relative(std::filesystem::absolute(folder).lexically_normal());
-    return relative.empty() ? file.string() : relative.string();
-}
-
 // How many names one material tries when other processes keep creating them first.
 constexpr int kImportNameTries = 1000;
 
@@ -262,7 +255,7 @@ Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::pat
         if (!m.material.diffuse_texture.empty()) {
             std::string& texture = preset.scene.material.diffuse_texture;
             const std::filesystem::path file = texture_beside(mtl_path, texture);
-            texture = path_from(folder, file);
+            texture = path_from_folder(folder, file);
             std::error_code ec;
             if (!std::filesystem::is_regular_file(file, ec)) {
                 report.warnings.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": map_Kd: " +
@@ -288,6 +281,12 @@ Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::pat
         report.written.push_back(planned.file);
     }
     return report;
+}
+
+std::string path_from_folder(const std::filesystem::path& folder, const std::filesystem::path& file) {
+    const std::filesystem::path absolute = std::filesystem::absolute(file).lexically_normal();
+    const std::filesystem::path relative = absolute.lexically_relative(std::filesystem::absolute(folder).lexically_normal());
+    return relative.empty() ? absolute.string() : relative.string();
 }
 
 std::string describe_kept(const ImportedFile& file) {

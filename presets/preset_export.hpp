@@ -67,6 +67,9 @@ struct ImportReport {
 // is an entry in `errors`; the others are still written.
 Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::path& mtl_path,
                                 const std::filesystem::path& folder, bool replace_existing);
+// `file` as a file in `folder` names it: relative to the folder where it can be (so that the two
+// move together: "../models/tex/wood.png"), else absolute. For a preset's or an MTL's texture.
+std::string path_from_folder(const std::filesystem::path& folder, const std::filesystem::path& file);
 // "out/gold.json exists; wrote out/gold-2.json"
 std::string describe_kept(const ImportedFile& file);
 

@@ -119,11 +119,9 @@ int run_export(const PresetCommandOptions& options) {
     Material material = preset.scene.material;
     if (!material.diffuse_texture.empty()) {
         // The texture's path as the written file's folder (or, to stdout, this folder) reaches it.
-        const std::filesystem::path texture = std::filesystem::absolute(resolve_texture_path(input.value(), material.diffuse_texture));
-        const std::filesystem::path to = std::filesystem::absolute(options.output.empty() ? "." : options.output);
-        const std::filesystem::path relative = texture.lexically_normal().lexically_relative(
-            (options.output.empty() ? to : to.parent_path()).lexically_normal());
-        material.diffuse_texture = relative.empty() ? texture.lexically_normal().string() : relative.string();
+        const std::filesystem::path folder =
+            options.output.empty() ? std::filesystem::path(".") : std::filesystem::absolute(options.output).parent_path();
+        material.diffuse_texture = path_from_folder(folder, resolve_texture_path(input.value(), material.diffuse_texture));
     }
     const ExportResult result = export_material(format, name, material, colours);
     for (const std::string& warning : result.warnings) {
