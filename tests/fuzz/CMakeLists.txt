@@ -4,7 +4,15 @@
 # and UBSan, and each fuzzer is its one source linked with them, so nothing is compiled twice for
 # the fuzzers. Each runs for a bounded time as part of ctest. Inputs that once crashed live in
 # tests/fuzz/regressions/ and are replayed by every run.
-if(NOT PHONGLAB_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+if(NOT PHONGLAB_SANITIZE)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  # A sanitizer tree configured with g++ (by hand, or before make test used clang) has no fuzzers:
+  # say so rather than drop two tests without a word.
+  message(WARNING "the fuzz tests need clang (libFuzzer): this sanitizer tree is built by "
+                  "${CMAKE_CXX_COMPILER_ID}; configure it with -DCMAKE_CXX_COMPILER=clang++-14 "
+                  "(make test does) to build and run them")
   return()
 endif()
 
