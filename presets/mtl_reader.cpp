@@ -12,6 +12,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -45,6 +46,15 @@ bool split_mtl_line(std::string line, int number, MtlStatement& out) {
     return true;
 }
 
+// A number as MTL files write it: a whole word, an optional leading '+', finite.
+std::optional<double> mtl_number(std::string_view word) {
+    if (word.starts_with('+')) word.remove_prefix(1);
+    double v = 0;
+    const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
+    if (word.empty() || ec != std::errc{} || end != word.data() + word.size() || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
 // The keywords of texture maps (the MTL spec's and the PBR extension's), map_Kd aside.
 bool is_map_keyword(const std::string& keyword) {
     return keyword.starts_with("map_") || keyword == "bump" || keyword == "disp" || keyword == "decal" ||
@@ -72,12 +82,6 @@ MapStatement split_map_statement(const std::string& rest) {
         if (end == std::string::npos) end = rest.size();
         return begin;
     };
-    const auto is_number = [](std::string_view word) {
-        if (word.starts_with('+')) word.remove_prefix(1);
-        double v = 0;
-        const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v);
-        return !word.empty() && ec == std::errc{} && end == word.data() + word.size();
-    };
     for (;;) {
         std::size_t end = 0;
         const std::size_t begin = next_word(at, end);
@@ -95,7 +99,7 @@ MapStatement split_map_statement(const std::string& rest) {
             const std::size_t arg = next_word(at, arg_end);
             if (arg == std::string::npos) break;
             const std::string word = rest.substr(arg, arg_end - arg);
-            if (count < 0 && i > 0 && !is_number(word)) break;  // -s 2 wood.png: one number
+            if (count < 0 && i > 0 && !mtl_number(word)) break;  // -s 2 wood.png: one number
             written += " " + word;
             at = arg_end;
         }
@@ -260,13 +264,9 @@ private:
         }
         std::vector<double> out;
         for (const std::string& a : args) {
-            const std::string_view digits = a.starts_with('+') ? std::string_view(a).substr(1) : std::string_view(a);
-            double v = 0;
-            const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-            if (digits.empty() || ec != std::errc{} || end != digits.data() + digits.size() || !std::isfinite(v)) {
-                return Error{keyword + ": not a number: \"" + printable_field(a) + "\""};
-            }
-            out.push_back(v);
+            const std::optional<double> v = mtl_number(a);
+            if (!v) return Error{keyword + ": not a number: \"" + printable_field(a) + "\""};
+            out.push_back(*v);
         }
         if (out.size() == 1 && count == 3) out.assign(3, out[0]);
         return out;

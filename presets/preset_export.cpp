@@ -1,17 +1,14 @@
 #include "presets/preset_export.hpp"
 
-#include "presets/json_position_index.hpp"
 #include "presets/preset_detail.hpp"
 #include "core/imaging/srgb.hpp"
 #include "core/support/file_read.hpp"
 #include "core/support/number_text.hpp"
-#include "core/scene/params.hpp"
 #include "core/support/utf8.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <set>
