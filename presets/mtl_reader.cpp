@@ -32,16 +32,17 @@ struct MtlStatement {
 // The statement on `line` (without its end); false for a blank line or a comment (a line whose
 // first non-blank character is '#'). A word that starts with '#' ends the statement's words.
 bool split_mtl_line(std::string line, int number, MtlStatement& out) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const auto first = line.find_first_not_of(" \t");
+    // The blanks the words are split at (an istream's): a "\r\t" line end is no part of a path.
+    constexpr const char* kBlanks = " \t\r\v\f";
+    const auto first = line.find_first_not_of(kBlanks);
     if (first == std::string::npos || line[first] == '#') return false;
     std::istringstream words(line);
     out.line = number;
     out.args.clear();
     words >> out.keyword;
-    const auto after = line.find_first_not_of(" \t", line.find(out.keyword, first) + out.keyword.size());
+    const auto after = line.find_first_not_of(kBlanks, line.find(out.keyword, first) + out.keyword.size());
     out.rest = after == std::string::npos ? std::string() : line.substr(after);
-    out.rest.erase(out.rest.find_last_not_of(" \t") + 1);
+    out.rest.erase(out.rest.find_last_not_of(kBlanks) + 1);
     for (std::string w; words >> w && w[0] != '#';) out.args.push_back(w);
     return true;
 }

@@ -283,6 +283,21 @@ TEST(MtlDiffuseMap, ThePathIsTheRestOfTheLineAfterItsOptions) {
     EXPECT_EQ(r.warnings, expected);
 }
 
+// Whatever blanks end a line ("\r\t" before the "\n", a form feed) end the path or name as they
+// end a number: they are no part of it, so an export of it reads back as the same material.
+TEST(MtlDiffuseMap, BlanksAtTheEndOfTheLineAreNoPartOfThePathOrName) {
+    const MtlImport r = imported(parse_mtl(
+        "newmtl tab \r\t\nKd 1 1 1\nmap_Kd maps\\brick.png\r\t\nnewmtl\tff\f\r\nmap_Kd\v b.png \f\n", "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 2u);
+    EXPECT_EQ(r.materials[0].name, "tab");
+    EXPECT_EQ(r.materials[0].material.diffuse_texture, "maps/brick.png");
+    EXPECT_EQ(r.materials[1].name, "ff");
+    EXPECT_EQ(r.materials[1].material.diffuse_texture, "b.png");
+    const MtlImport back = imported(parse_mtl(export_mtl("tab", r.materials[0].material).text, "back.mtl"));
+    ASSERT_EQ(back.materials.size(), 1u);
+    EXPECT_EQ(back.materials[0].material, r.materials[0].material);
+}
+
 // A texture-only material (Kd black or missing, as some exporters write them) shows its texture.
 TEST(MtlDiffuseMap, ABlackOrMissingKdBecomesWhiteWithAWarning) {
     const MtlImport r = imported(parse_mtl(
