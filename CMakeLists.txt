@@ -65,6 +65,7 @@ add_subdirectory(presets)
 add_subdirectory(ui)
 add_subdirectory(app)
 add_subdirectory(bench)
+phonglab_sanitize_at_o0(phonglab_presets phonglab_ui phonglab_app phonglab_bench)
 
 include(CTest)
 if(BUILD_TESTING)

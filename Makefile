@@ -39,14 +39,14 @@ run: build
 # builds and runs the libFuzzer targets (tests/fuzz/). `make test-normal` and `make test-sanitize`
 # run one half each.
 #
-# `make test` builds the sanitizer tree beside the normal suite at the lowest priority (nice 19:
-# it takes only the CPU time the tests leave; measured, that is little, about 14% of the build),
-# its output in $(SANITIZE_BUILD)/build.log.
-test: build configure-sanitize
-	@echo "make test: building $(SANITIZE_BUILD)/ at low priority while the normal suite runs (log: $(SANITIZE_BUILD)/build.log)"
+# `make test` builds the sanitizer tree beside the normal build and suite, at the lowest
+# priority (nice 19: it takes only the CPU time they leave: a link, a target waiting for the one
+# it needs, a test waiting on Xvfb), its output in $(SANITIZE_BUILD)/build.log.
+test: configure configure-sanitize
+	@echo "make test: building $(SANITIZE_BUILD)/ at low priority beside the normal build and suite (log: $(SANITIZE_BUILD)/build.log)"
 	@env $(SANITIZE_ENV) nice -n 19 cmake --build $(SANITIZE_BUILD) -j $(JOBS) > $(SANITIZE_BUILD)/build.log 2>&1 & \
 	  build_pid=$$!; \
-	  (cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300); tests=$$?; \
+	  cmake --build $(BUILD) -j $(JOBS) && (cd $(BUILD) && ctest --output-on-failure -j $(JOBS) --timeout 300); tests=$$?; \
 	  wait $$build_pid; built=$$?; \
 	  if [ $$built -ne 0 ]; then tail -n 60 $(SANITIZE_BUILD)/build.log; echo "make test: the sanitizer build failed (log: $(SANITIZE_BUILD)/build.log)"; fi; \
 	  [ $$tests -eq 0 ] && [ $$built -eq 0 ]

@@ -30,3 +30,13 @@ if(PHONGLAB_SANITIZE)
   set(PHONGLAB_LSAN_OPTIONS
     "suppressions=${PROJECT_SOURCE_DIR}/tests/sanitizer/lsan.supp:print_suppressions=0")
 endif()
+
+# Targets whose code the sanitizer build compiles at -O0 instead: what is slow to compile and
+# does little work at run time (JSON and command lines, ImGui panels). Measured (README, "Tests").
+function(phonglab_sanitize_at_o0)
+  if(PHONGLAB_SANITIZE)
+    foreach(target ${ARGN})
+      target_compile_options(${target} PRIVATE -O0)
+    endforeach()
+  endif()
+endfunction()

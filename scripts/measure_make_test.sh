@@ -27,15 +27,16 @@ log="$work/make-test.log"
 sanitize_log="$work/clone/build-sanitize/build.log"
 # Phase marks: the first line of each step as the Makefile prints it.
 mark() { grep -m1 -E "$1" "$log" | cut -d' ' -f1; }
-t_configure=$(mark ' -- Configuring done' || true)
-t_overlap=$(mark 'make test: building build-sanitize' || true)
+t_configure=$(mark 'make test: building build-sanitize' || true)
+t_normal_tests=$(grep -E ' Test project ' "$log" | sed -n 1p | cut -d' ' -f1 || true)
 t_normal_done=$(grep -E 'Total Test time' "$log" | head -1 | cut -d' ' -f1 || true)
 t_sanitize_tests=$(grep -E ' Test project ' "$log" | sed -n 2p | cut -d' ' -f1 || true)
 sanitize_end=$(stat -c %Y "$sanitize_log" 2>/dev/null || echo 0)
 {
   echo "make test on a fresh clone: $(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.0f", b - a }') s (exit $status)"
-  echo "  configure and build ($t_configure s to configure): until ${t_overlap:-?} s"
-  echo "  normal suite, sanitizer tree building beside it (nice 19): ${t_overlap:-?} s to ${t_normal_done:-?} s;" \
+  echo "  install check and configure of both trees: until ${t_configure:-?} s"
+  echo "  normal build (sanitizer tree building beside it at nice 19): until ${t_normal_tests:-?} s"
+  echo "  normal suite (the same): ${t_normal_tests:-?} s to ${t_normal_done:-?} s;" \
        "the sanitizer build ended at $(awk -v a="$start" -v b="$sanitize_end" 'BEGIN { printf "%.0f", b - a }') s"
   echo "  sanitizer suite: from ${t_sanitize_tests:-?} s to the end"
   grep -E 'tests passed|Total Test time' "$log" | sed 's/^/  /'

@@ -10,7 +10,7 @@ end=$(date +%s.%N)
 src=""
 prev=""
 for a in "$@"; do
-  case "$a" in *.cpp|*.cc|*.c) src=$a ;; esac
+  case "$a" in *.cpp|*.cc|*.cxx|*.c) src=$a ;; esac
   [ "$prev" = "-o" ] && out=$a
   prev=$a
 done
