@@ -27,7 +27,7 @@ target_compile_options(phonglab_core PRIVATE ${PHONGLAB_WARNINGS})
 target_compile_definitions(phonglab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 # Threads: ObjLoadJob (geometry/mesh_obj.hpp) loads an OBJ file on a thread of its own.
 find_package(Threads REQUIRED)
-target_link_libraries(phonglab_core PUBLIC glm::glm Threads::Threads PRIVATE PNG::PNG tinyobjloader::tinyobjloader
+target_link_libraries(phonglab_core PUBLIC glm::glm Threads::Threads PRIVATE PNG::PNG
   nlohmann_json::nlohmann_json)
 # stb_image (Debian's libstb-dev: headers in /usr/include/stb, the implementations in -lstb).
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)

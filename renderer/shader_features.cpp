@@ -31,12 +31,16 @@ ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
     f.texture_ambient = f.texture && scene.material.texture_ambient;
     if (mode == ShaderMode::Generic) return f;
     for (const Light& light : scene.lights) f.lights.push_back(light.type);
-    const Material& m = scene.material;
+    // A term is compiled in when any material the draw may use (a custom mesh's groups may each
+    // have their own) can give it.
     const TermSwitches& on = scene.terms;
-    f.diffuse = on.diffuse && lit(m.diffuse, scene.lights, [](const Light& l) { return l.diffuse; });
-    f.specular = on.specular && lit(m.specular, scene.lights, [](const Light& l) { return l.specular; });
-    f.ambient = on.ambient && lit(m.ambient, scene.lights, [](const Light& l) { return l.ambient; });
-    f.emissive = on.emissive && !black(m.emissive);
+    f.diffuse = f.specular = f.ambient = f.emissive = false;
+    for_each_material(scene, [&](const Material& m) {
+        f.diffuse |= on.diffuse && lit(m.diffuse, scene.lights, [](const Light& l) { return l.diffuse; });
+        f.specular |= on.specular && lit(m.specular, scene.lights, [](const Light& l) { return l.specular; });
+        f.ambient |= on.ambient && lit(m.ambient, scene.lights, [](const Light& l) { return l.ambient; });
+        f.emissive |= on.emissive && !black(m.emissive);
+    });
     f.output = scene.output;
     return f;
 }

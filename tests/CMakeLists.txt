@@ -136,6 +136,7 @@ phonglab_add_test(test_presets PER_SUITE
     presets/test_preset_export.cpp
     presets/test_mtl_reader.cpp
     presets/test_mtl_corpus.cpp
+    presets/test_obj_materials.cpp
     presets/test_shot_metadata.cpp
   LIBS phonglab_presets
   LABELS pure)

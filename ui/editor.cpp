@@ -33,6 +33,13 @@ bool Editor::dirty() const {
     return same_as_saved_ ? !same_as_saved_(scene_, saved_scene_) : !History::same_edit(scene_, saved_scene_);
 }
 
+void Editor::obj_shown(std::optional<std::filesystem::path> path, std::vector<NamedMaterial> materials) {
+    obj_shown_ = std::move(path);
+    saved_scene_.mesh_materials = materials;
+    history_.set_mesh_materials(materials);
+    scene_.mesh_materials = std::move(materials);
+}
+
 std::string Editor::title() const {
     std::string name = "untitled";
     if (file_) name = file_->filename().string();

@@ -163,8 +163,10 @@ public:
     CompareMode compare_mode() const { return compare_mode_; }
     void set_compare_mode(CompareMode mode) { if (a_source_ != ASource::None) compare_mode_ = mode; }
     void pin_a() { commands_.pin_a = scene_; }
-    // The OBJ mesh the preview shows instead of the shape (a view choice, not part of presets).
-    void obj_shown(std::optional<std::filesystem::path> path) { obj_shown_ = std::move(path); }
+    // The OBJ mesh the preview shows instead of the shape (a view choice, not part of presets),
+    // and the materials its groups name (Scene::mesh_materials; none without an OBJ). They come
+    // in as the files hold them: not a change to save, nor an edit to undo (History::set_mesh_materials).
+    void obj_shown(std::optional<std::filesystem::path> path, std::vector<NamedMaterial> materials = {});
     const std::optional<std::filesystem::path>& obj() const { return obj_shown_; }
 
 private:

@@ -20,6 +20,10 @@ bool History::commit(const Scene& current) {
     return true;
 }
 
+void History::set_mesh_materials(const std::vector<NamedMaterial>& materials) {
+    for (Scene& step : steps_) step.mesh_materials = materials;
+}
+
 void History::restore(Scene& scene) const {
     const Camera camera = scene.camera;
     scene = steps_[cursor_];

@@ -25,6 +25,9 @@ public:
     bool undo(Scene& scene);
     bool redo(Scene& scene);
 
+    // A model's own materials (Scene::mesh_materials) as they come with it, in every step: loading
+    // a model is no edit to undo, but editing its materials afterwards is.
+    void set_mesh_materials(const std::vector<NamedMaterial>& materials);
     // Forget every step and start again from `scene` (after New or Open, if wanted).
     void reset(const Scene& scene);
 

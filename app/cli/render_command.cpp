@@ -3,6 +3,7 @@
 #include "app/cli/usage_error.hpp"
 
 #include "app/fault_injection.hpp"
+#include "presets/obj_materials.hpp"
 #include "presets/preset_io.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/gl/phong_renderer.hpp"
@@ -361,13 +362,19 @@ ObjLoadResult load_obj_showing_progress(const std::string& path) {
     return obj;
 }
 
+// An OBJ as a picture draws it: the mesh and the materials its groups name.
+struct ObjScene {
+    CustomMesh mesh;
+    std::vector<NamedMaterial> materials;
+};
+
 // What the pictures of one run share: the OBJ meshes loaded, the last texture loaded (a batch of
 // presets sharing one loads it once), and the GL context and renderer, made for the first
 // picture that gets as far as drawing.
 struct RenderSession {
     std::optional<HeadlessGl> gl;
     std::optional<gl::PhongRenderer> renderer;
-    std::map<std::string, CustomMesh> meshes;
+    std::map<std::string, ObjScene> meshes;
     std::string texture_key;
     std::optional<Image> texture;
 };
@@ -377,17 +384,23 @@ struct NoContext {
     std::string message;
 };
 
-// The mesh of the OBJ a picture draws instead of the shape (loaded once a run), or nullptr.
-const CustomMesh* mesh_for(RenderSession& session, const Prepared& p) {
+// The OBJ a picture draws instead of the shape, with its own materials (loaded once a run), or
+// nullptr.
+const ObjScene* mesh_for(RenderSession& session, const Prepared& p) {
     if (p.obj.empty()) return nullptr;
     auto it = session.meshes.find(p.obj);
     if (it == session.meshes.end()) {
         ObjLoadResult obj = load_obj_showing_progress(p.obj);
-        for (const std::string& w : obj.warnings) {
-            std::cerr << "phonglab render: warning: " << w << '\n';
-        }
+        const auto warn = [](const std::vector<std::string>& warnings) {
+            for (const std::string& w : warnings) std::cerr << "phonglab render: warning: " << w << '\n';
+        };
+        warn(obj.warnings);
         if (!obj.mesh.ok()) throw UsageError{p.obj_origin + ": " + obj.mesh.error().message};
-        it = session.meshes.emplace(p.obj, CustomMesh{p.obj, std::move(obj.mesh).value()}).first;
+        ObjMaterials materials = read_obj_materials(p.obj, *obj.mesh, obj.libraries);
+        warn(materials.warnings);
+        it = session.meshes
+                 .emplace(p.obj, ObjScene{CustomMesh{p.obj, std::move(obj.mesh).value()}, std::move(materials.materials)})
+                 .first;
     }
     return &it->second;
 }
@@ -422,7 +435,10 @@ void start_gl(RenderSession& session, const RenderOptions& options) {
 void render_job(RenderSession& session, const Job& job, const Overrides& overrides,
                 const RenderOptions& options, bool batch) {
     const Prepared p = prepare(job, overrides, options);
-    const CustomMesh* custom = mesh_for(session, p);
+    const ObjScene* obj = mesh_for(session, p);
+    const CustomMesh* custom = obj ? &obj->mesh : nullptr;
+    Scene scene = p.scene;
+    if (obj) scene.mesh_materials = obj->materials;
     load_texture(session, p);
     start_gl(session, options);
     const std::string key = p.texture.string();
@@ -434,7 +450,7 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
         throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
                          ", which this picture reads; write the picture elsewhere"};
     }
-    const Image image = session.renderer->render_image(p.scene, p.width, p.height, custom);
+    const Image image = session.renderer->render_image(scene, p.width, p.height, custom);
     const ShotSettings shot{p.width, p.height, p.obj, session.gl->info.renderer,
                             session.gl->info.version};
     const Status written = write_png(job.output, image, shot_text(p.name, p.scene, shot));

@@ -5,6 +5,7 @@
 #include "app/user_dirs.hpp"
 #include "core/imaging/png_io.hpp"
 #include "core/support/file_read.hpp"
+#include "presets/obj_materials.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/window_frame.hpp"
@@ -100,9 +101,11 @@ void EditorSession::show_obj(const std::filesystem::path& path, ObjLoadResult ob
     }
     std::error_code time_ec;
     const auto stamp = std::filesystem::last_write_time(path, time_ec);
+    ObjMaterials materials = read_obj_materials(path.string(), *obj.mesh, obj.libraries);
+    obj.warnings.insert(obj.warnings.end(), materials.warnings.begin(), materials.warnings.end());
     obj_mesh_ = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
                            std::move(obj.mesh).value()};
-    editor_.obj_shown(path);
+    editor_.obj_shown(path, std::move(materials.materials));
     editor_.info("showing " + path.string() +
                  (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
     frames_to_draw_ = std::max(frames_to_draw_, 3);

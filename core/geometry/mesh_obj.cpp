@@ -3,8 +3,6 @@
 #include "core/support/file_read.hpp"
 #include "core/support/utf8.hpp"
 
-#include <tiny_obj_loader.h>
-
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -37,7 +35,7 @@
 // [SECTION] index
 //   Reading       ObjReader: the file through InputFile, line by line, reporting progress
 //   Numbers       strict floats and indices, with the messages that quote them
-//   Materials     MtlReader: the files mtllib names, through InputFile, for tinyobjloader
+//   Materials     the files mtllib names, read through InputFile
 //   Parsing       ParsedObj: v, vt, vn, f (and o g s usemtl mtllib l p passed over)
 //   Triangulation quads as before, convex polygons as fans, others by ear clipping
 //   load_obj      triangles, normals, vertices
@@ -230,35 +228,17 @@ bool parse_index(std::string_view text, int& value) {
 // [SECTION] Materials
 // =============================================================================================
 
-// The material libraries an OBJ names, for tinyobjloader (instead of its MaterialFileReader,
-// which opens any path it is given and reads it to the end): each file is opened through
-// InputFile, so a FIFO, device or folder is refused at once and a file over kMaxMtlFileBytes is
-// refused before it is read; the bytes are then parsed from memory. A relative name is looked up
-// in the OBJ file's folder. On failure `err` says why (without the name).
-class MtlReader final : public tinyobj::MaterialReader {
-public:
-    explicit MtlReader(fs::path folder) : folder_(std::move(folder)) {}
-
-    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* material_ids, std::string* warn,
-                    std::string* err) override {
-        const fs::path named{name};
-        Result<std::string> file = read_regular_file(named.is_absolute() ? named : folder_ / named,
-                                                     kMaxMtlFileBytes, "MTL files");
-        if (!file) {
-            if (err) *err = file.error().message;
-            return false;
-        }
-        std::istringstream in{std::move(file).value()};
-        std::string mtl_err;
-        tinyobj::LoadMtl(material_ids, materials, &in, warn, &mtl_err);
-        if (warn && !mtl_err.empty()) *warn += mtl_err;
-        return true;
-    }
-
-private:
-    fs::path folder_;
-};
+// A material library an OBJ names, read as load_obj() reads the OBJ: through InputFile, so a
+// FIFO, device or folder is refused at once and a file over kMaxMtlFileBytes is refused before
+// it is read. A relative name is looked up in the OBJ file's folder. Its text is parsed by
+// whoever uses the materials (presets/obj_materials.hpp).
+Result<MaterialLibrary> read_material_library(const fs::path& folder, const std::string& name, std::size_t line) {
+    const fs::path named{name};
+    const fs::path path = named.is_absolute() ? named : folder / named;
+    Result<std::string> file = read_regular_file(path, kMaxMtlFileBytes, "MTL files");
+    if (!file) return file.error();
+    return MaterialLibrary{name, path, line, std::move(file).value()};
+}
 
 // More material libraries than this in one OBJ are not read (each may be kMaxMtlFileBytes).
 constexpr std::size_t kMaxMtlFiles = 16;
@@ -406,6 +386,7 @@ public:
     ParsedObj& parsed() { return parsed_; }
     const std::string& error() const { return error_; }
     std::size_t error_line() const { return error_line_; }
+    std::vector<MaterialLibrary>& libraries() { return libraries_; }
     std::vector<std::string>& warnings() { return warnings_; }
 
 private:
@@ -544,7 +525,7 @@ private:
         material_ = it->second;
     }
 
-    // Each library is parsed (and its materials ignored); one that cannot be read is a warning.
+    // Each library is read (its text kept for the caller); one that cannot be read is a warning.
     void mtllib(std::string_view rest) {
         for (const std::string& name : mtllib_names(rest)) {
             if (mtl_names_.count(name) > 0) continue;
@@ -558,21 +539,12 @@ private:
                 return;
             }
             mtl_names_.insert(name);
-            std::string warn_text;
-            std::string err_text;
-            if (!mtl_reader_(name, &materials_, &material_ids_, &warn_text, &err_text)) {
-                warn(line_, label + err_text + "; materials ignored");
+            Result<MaterialLibrary> library = read_material_library(path_.parent_path(), name, line_);
+            if (!library) {
+                warn(line_, label + library.error().message + "; materials ignored");
                 continue;
             }
-            // tinyobjloader's own warnings about the library quote it: one line each, escaped.
-            std::size_t start = 0;
-            while (start < warn_text.size()) {
-                std::size_t end = warn_text.find('\n', start);
-                if (end == std::string::npos) end = warn_text.size();
-                const std::string_view one = std::string_view{warn_text}.substr(start, end - start);
-                if (!one.empty()) warn(line_, label + printable_field(one, 160));
-                start = end + 1;
-            }
+            libraries_.push_back(std::move(library).value());
         }
     }
 
@@ -588,11 +560,9 @@ private:
     std::size_t ignored_ = 0, first_ignored_line_ = 0;
     std::string first_ignored_;
     std::size_t short_faces_ = 0, first_short_face_ = 0;
-    MtlReader mtl_reader_{path_.parent_path()};
     std::set<std::string> mtl_names_;  // the libraries read (or tried), at most kMaxMtlFiles
     bool mtl_files_capped_ = false;
-    std::vector<tinyobj::material_t> materials_;
-    std::map<std::string, int> material_ids_;
+    std::vector<MaterialLibrary> libraries_;
     std::map<std::string, std::uint32_t> material_index_{{std::string(), 0u}};  // usemtl name -> ParsedObj::materials
     std::uint32_t material_ = 0;  // the current usemtl's
 };
@@ -1130,6 +1100,7 @@ public:
     }
 
     std::vector<std::string>& warnings() { return warnings_; }
+    std::vector<MaterialLibrary>& libraries() { return libraries_; }
 
 private:
     Error error(const std::string& what, std::optional<std::size_t> line = {}) const {
@@ -1156,6 +1127,7 @@ private:
         if (!reader.error().empty()) return error(reader.error());
         if (!parser.finish()) return error(parser.error(), parser.error_line());
         warnings_ = std::move(parser.warnings());
+        libraries_ = std::move(parser.libraries());
         ParsedObj& obj = parser.parsed();
         if (obj.triangle_count == 0) return error("no faces");
         if (cancelled(kParsed)) return error("cancelled");
@@ -1269,6 +1241,7 @@ private:
     std::string name_;
     const ObjProgress& progress_;
     std::vector<std::string> warnings_;
+    std::vector<MaterialLibrary> libraries_;
 };
 
 }  // namespace
@@ -1282,7 +1255,7 @@ ObjLoadResult load_obj(const fs::path& path, bool normalize_to_unit_sphere,
                        std::size_t max_triangles, const ObjProgress& progress) {
     ObjLoad load{path, progress};
     Result<Mesh> mesh = load.mesh(normalize_to_unit_sphere, max_triangles);
-    return ObjLoadResult{std::move(mesh), std::move(load.warnings())};
+    return ObjLoadResult{std::move(mesh), std::move(load.warnings()), std::move(load.libraries())};
 }
 
 // =============================================================================================

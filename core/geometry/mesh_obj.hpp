@@ -3,7 +3,7 @@
 // into the unit sphere.
 //
 // The parser is phonglab's own (mesh_obj.cpp), strict, and reads the statements phonglab uses:
-// v, vt, vn, f and usemtl; o, g, s, l and p are passed over, mtllib is read (below), anything
+// v, vt, vn, f and usemtl; o, g, s, l and p are passed over, mtllib's files are read (below), anything
 // else is ignored with one warning. The file is opened through InputFile (file_read.hpp), so a
 // FIFO, device or folder is refused at once and the size limit is checked before a byte is read,
 // and streamed (read once, in chunks). Every message that quotes the file's bytes quotes them
@@ -37,11 +37,21 @@ inline constexpr std::uintmax_t kMaxMtlFileBytes = std::uintmax_t{64} << 20U;
 // returning false cancels the load (its result: the error "<path>: cancelled").
 using ObjProgress = std::function<bool(double fraction)>;
 
+// A material library an OBJ's mtllib names, as read: its text, which the core does not parse
+// (presets/obj_materials.hpp reads its materials).
+struct MaterialLibrary {
+    std::string name;             // as the mtllib statement gives it
+    std::filesystem::path path;   // where it was read: from the OBJ file's folder when relative
+    std::size_t line = 0;         // the OBJ's line that names it
+    std::string text;
+};
+
 // The mesh, or why the file did not load, and beside it the warnings, which a file that fails
 // may have given too (an mtllib that cannot be read, before a face index out of range).
 struct ObjLoadResult {
     Result<Mesh> mesh;                  // the error: "<path>: <what>" or "<path>:<line>: <what>"
     std::vector<std::string> warnings;  // each "<path>: <what>" (or "<path>:<line>: <what>")
+    std::vector<MaterialLibrary> libraries;  // those read, in the order the file names them
 };
 
 // Loads every face of every object/group in the file into one mesh:
@@ -70,9 +80,9 @@ struct ObjLoadResult {
 //     appear (the file's order within each), as Mesh::groups (named as written, trimmed; a name
 //     that is not UTF-8 read as Windows-1252, as presets/mtl_reader.hpp reads newmtl names);
 //     faces before the first usemtl are the group "". Without usemtl: no groups, the file's order.
-// Colours are ignored, and each mtllib file is opened as the OBJ file is (through
-// InputFile: a regular file of at most kMaxMtlFileBytes; a relative name from the OBJ file's
-// folder; at most 16 of them) and parsed by tinyobjloader; one that cannot be read is a warning
+// Each mtllib file is opened as the OBJ file is (through InputFile: a regular file of at most
+// kMaxMtlFileBytes; a relative name from the OBJ file's folder; at most 16 of them) and its text
+// returned in `libraries`, unparsed; one that cannot be read is a warning
 // ("model.obj:3: mtllib x.mtl: no such file; materials ignored"), never an error.
 // Errors: a missing or unreadable file, not a regular file, a file over kMaxObjFileBytes, a
 // malformed statement or number, a position, texture coordinate or normal index out of range,

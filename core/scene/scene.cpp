@@ -43,6 +43,13 @@ bool value_of(const std::array<std::pair<E, std::string_view>, N>& names, std::s
 
 }  // namespace
 
+const Material& material_of_group(const Scene& scene, std::string_view group) {
+    for (const NamedMaterial& m : scene.mesh_materials) {
+        if (m.name == group) return m.material;
+    }
+    return scene.material;
+}
+
 const Light& key_light(const Scene& scene) {
     static const Light kDefault;
     return scene.lights.empty() ? kDefault : scene.lights.front();

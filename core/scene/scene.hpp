@@ -155,8 +155,21 @@ struct Quality {
     friend bool operator==(const Quality&, const Quality&) = default;
 };
 
+// A material of a model that brings its own (an OBJ's MTL material), by the name its faces'
+// usemtl gives (MeshGroup::material in mesh.hpp).
+struct NamedMaterial {
+    std::string name;  // UTF-8, as the MTL's newmtl gives it
+    Material material;
+
+    friend bool operator==(const NamedMaterial&, const NamedMaterial&) = default;
+};
+
 struct Scene {
     Material material;
+    // The materials of the custom mesh drawn in place of the shape (an OBJ's): each of its groups
+    // is drawn with the one of its name (the first, if two share it); a group without one, and a
+    // mesh without groups, with `material`. Empty for the built-in shapes.
+    std::vector<NamedMaterial> mesh_materials;
     std::vector<Light> lights = std::vector<Light>(1);  // the lights that exist, 0 to kMaxLights of them
     Transform transform;  // where the object stands: "view.model" in a preset
     Camera camera;
@@ -169,6 +182,15 @@ struct Scene {
 
     friend bool operator==(const Scene&, const Scene&) = default;
 };
+
+// The material a custom mesh's group named `group` is drawn with (Scene::mesh_materials).
+const Material& material_of_group(const Scene& scene, std::string_view group);
+// Every material a draw of the scene may use: `material` and each of mesh_materials.
+template <class F>
+void for_each_material(const Scene& scene, F&& f) {
+    f(scene.material);
+    for (const NamedMaterial& m : scene.mesh_materials) f(m.material);
+}
 
 // The scene's first light: what a preset's "light" block and the editor's Light panel edit.
 // The const one is a default light when the scene has none; the other adds it then.

@@ -98,16 +98,20 @@ std::string folded_scene_defines(const Material& m, const std::vector<Light>& li
     return out + ")\n";
 }
 
+void set_material_uniforms(GLuint program, const Material& m) {
+    glUniform3fv(glGetUniformLocation(program, "u_material.ambient"), 1, glm::value_ptr(m.ambient));
+    glUniform3fv(glGetUniformLocation(program, "u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
+    glUniform3fv(glGetUniformLocation(program, "u_material.specular"), 1, glm::value_ptr(m.specular));
+    glUniform3fv(glGetUniformLocation(program, "u_material.emissive"), 1, glm::value_ptr(m.emissive));
+    glUniform1f(glGetUniformLocation(program, "u_material.shininess"), m.shininess);
+}
+
 void set_shading_uniforms(GLuint program, const Material& m, const std::vector<Light>& lights,
                           const OutputSettings& output, const TermSwitches& terms) {
     const auto at = [program](const std::string& name) {
         return glGetUniformLocation(program, name.c_str());
     };
-    glUniform3fv(at("u_material.ambient"), 1, glm::value_ptr(m.ambient));
-    glUniform3fv(at("u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
-    glUniform3fv(at("u_material.specular"), 1, glm::value_ptr(m.specular));
-    glUniform3fv(at("u_material.emissive"), 1, glm::value_ptr(m.emissive));
-    glUniform1f(at("u_material.shininess"), m.shininess);
+    set_material_uniforms(program, m);
     for (std::size_t i = 0; i < lights.size() && i < std::size_t(kMaxLights); ++i) {
         const GpuLight g = gpu_light(lights[i]);
         const std::string base = "u_lights[" + std::to_string(i) + "].";
@@ -199,9 +203,9 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
     // The program first: a variant that does not build throws here, before the target (and the
     // picture it holds) is touched.
     current_program_ =
-        program_for(features, fold_constants_ ? folded_scene_defines(scene.material, scene.lights,
-                                                                     features.mode)
-                                              : std::string())
+        program_for(features, fold_constants_ && !draws_groups(scene, custom)
+                                  ? folded_scene_defines(scene.material, scene.lights, features.mode)
+                                  : std::string())
             .id();
     paint(features, scene, target, custom);
     if (speed_check_.on() && specialised && !fallback_ && !baseline &&
@@ -291,7 +295,11 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
 
     set_draw_uniforms(features, scene, model, double(target.width()) / double(target.height()));
     glBindVertexArray(mesh.vertex_array.id());
-    glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    if (draws_groups(scene, custom) && !features.exact_sphere) {
+        draw_groups(features, scene, custom->mesh);
+    } else {
+        glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    }
     glBindVertexArray(0);
     glUseProgram(0);
     glDisable(GL_CULL_FACE);
@@ -325,6 +333,34 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, diffuse_texture_.id());
         glUniform1i(uniform("u_diffuse_texture"), 0);
+    }
+}
+
+bool PhongRenderer::draws_groups(const Scene& scene, const CustomMesh* custom) {
+    return custom && !custom->mesh.groups.empty() && !scene.mesh_materials.empty();
+}
+
+void PhongRenderer::draw_groups(const ShaderFeatures& features, const Scene& scene, const Mesh& mesh) {
+    // The program, its matrices, lights and output are set (set_draw_uniforms); per group only
+    // the material changes, and the texture: the scene material's own where a group is drawn
+    // with it, a white texel (exactly 1 when sampled) for a group of a material of the mesh's.
+    if (features.texture && white_texture_.id() == 0) {
+        white_texture_ = make_texture();
+        glBindTexture(GL_TEXTURE_2D, white_texture_.id());
+        const std::uint8_t white[4] = {255, 255, 255, 255};
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, white);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    for (const MeshGroup& group : mesh.groups) {
+        const Material& material = material_of_group(scene, group.material);
+        set_material_uniforms(current_program_, material);
+        if (features.texture) {
+            glActiveTexture(GL_TEXTURE0);
+            glBindTexture(GL_TEXTURE_2D, &material == &scene.material ? diffuse_texture_.id() : white_texture_.id());
+        }
+        glDrawElements(GL_TRIANGLES, GLsizei(group.count), GL_UNSIGNED_INT,
+                       reinterpret_cast<const void*>(std::uintptr_t(group.first) * sizeof(std::uint32_t)));
     }
 }
 

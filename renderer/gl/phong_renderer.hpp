@@ -28,6 +28,9 @@ std::string shader_library();
 std::string folded_scene_defines(const Material& material, const std::vector<Light>& lights,
                                  ShaderMode mode);
 
+// The material's uniforms (u_material) on `program`, which must be in use.
+void set_material_uniforms(GLuint program, const Material& material);
+
 // Sets the uniforms of phong_common.glsl on `program`, which must be in use (a folded
 // program simply has no u_material or u_light to set).
 void set_shading_uniforms(GLuint program, const Material& material,
@@ -153,6 +156,10 @@ private:
     void check_speed(ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
                      const CustomMesh* custom);
     GLint uniform(const char* name) const;
+    // Whether a draw of `custom` draws its groups each with its own material (Scene::mesh_materials).
+    static bool draws_groups(const Scene& scene, const CustomMesh* custom);
+    // The groups' draws, with current_program_ in use and its other uniforms set.
+    void draw_groups(const ShaderFeatures& features, const Scene& scene, const Mesh& mesh);
 
     SpeedChecker speed_check_;
     ProgramCache programs_;  // tells speed_check_ of each program it drops
@@ -162,6 +169,7 @@ private:
     bool fallback_ = false;
     bool slower_fallback_ = false;
     Texture diffuse_texture_;
+    Texture white_texture_;  // 1x1, for groups drawn without the diffuse texture (draw_groups)
     std::string diffuse_texture_key_;
     bool fold_constants_ = false;        // RendererSeams::set_fold_constants
     PowerForm power_form_ = PowerForm::Stable;  // RendererSeams::set_power_form

@@ -98,10 +98,13 @@ public:
 
     // The model at a point, with the scene's specular model, or always Phong's for the truth;
     // the texture (when there is one) at uv multiplies m_d (and m_a with texture_ambient).
-    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth, const glm::dvec2& uv) const {
+    // `material`: the scene's (the default), or one of its mesh_materials, drawn untextured.
+    glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth, const glm::dvec2& uv,
+                        const Material* material = nullptr) const {
         const SpecularModel model = truth ? SpecularModel::Phong : scene_.quality.specular;
-        Material m = scene_.material;
-        if (texture_) {
+        const bool own = material == nullptr || material == &scene_.material;
+        Material m = own ? scene_.material : *material;
+        if (texture_ && own) {
             const glm::dvec3 texel = sample_texture(*texture_, uv);
             m.diffuse = glm::vec3(glm::dvec3(m.diffuse) * texel);
             if (m.texture_ambient) m.ambient = glm::vec3(glm::dvec3(m.ambient) * texel);
@@ -127,6 +130,8 @@ public:
         return {raw(textured), raw(plain)};
     }
     const Image* texture() const { return texture_; }
+    bool is_scene_material(const Material& m) const { return &m == &scene_.material; }
+    ShadingFrequency frequency() const { return scene_.quality.frequency; }
 
     const glm::dvec3& eye() const { return eye_; }
 
@@ -174,36 +179,14 @@ double distance_to_edges(const glm::dvec2& p, const glm::dvec2& a, const glm::dv
     return nearest;
 }
 
-void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
-                           std::vector<double>& nearest, const CustomMesh* custom) {
-    Mesh built;
-    if (!custom) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
-    const Mesh& mesh = custom ? custom->mesh : built;
-    const glm::dmat4 model = model_matrix(scene.transform);
-    const glm::dmat3 normals = normal_matrix(model);
-
-    std::vector<glm::dvec3> world(mesh.vertices.size());
-    std::vector<glm::dvec3> world_normal(mesh.vertices.size());
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-        world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
-        world_normal[i] = normals * glm::dvec3(mesh.vertices[i].normal);
-    }
-    // Gouraud: the model at the vertices, its colour interpolated as the GPU interpolates.
-    const ShadingFrequency frequency = scene.quality.frequency;
-    std::vector<glm::dvec3> vertex_colour, vertex_textured;
-    if (frequency == ShadingFrequency::Vertex) {
-        vertex_colour.resize(world.size());
-        if (setup.texture()) vertex_textured.resize(world.size());
-        for (std::size_t i = 0; i < world.size(); ++i) {
-            if (setup.texture()) {
-                std::tie(vertex_textured[i], vertex_colour[i]) = setup.vertex_parts(world[i], world_normal[i]);
-            } else {
-                vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false, glm::dvec2(0.0));
-            }
-        }
-    }
-
-    for (std::size_t tri = 0; tri + 2 < mesh.indices.size(); tri += 3) {
+// One run's triangles, indices [first, end), in `material`; vertex colours (Gouraud) computed.
+void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>& nearest, const Mesh& mesh,
+              const std::vector<glm::dvec3>& world, const std::vector<glm::dvec3>& world_normal,
+              const std::vector<glm::dvec3>& vertex_colour, const std::vector<glm::dvec3>& vertex_textured,
+              std::size_t first, std::size_t end, const Material& material) {
+    const ShadingFrequency frequency = setup.frequency();
+    const bool textured = setup.texture() && setup.is_scene_material(material);
+    for (std::size_t tri = first; tri + 2 < end; tri += 3) {
         const std::uint32_t ia = mesh.indices[tri], ib = mesh.indices[tri + 1],
                             ic = mesh.indices[tri + 2];
         // Screen bounding box of the triangle, one pixel of margin; whole image if it crosses
@@ -237,21 +220,73 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
                        wc * glm::dvec2(mesh.vertices[ic].uv);
                 if (frequency == ShadingFrequency::Vertex) {
                     out.linear[i] = wa * vertex_colour[ia] + wb * vertex_colour[ib] + wc * vertex_colour[ic];
-                    if (setup.texture()) {
-                        const glm::dvec3 textured = wa * vertex_textured[ia] + wb * vertex_textured[ib] + wc * vertex_textured[ic];
-                        out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*setup.texture(), h.uv) * textured, 0.0, 65504.0);
+                    if (textured) {
+                        const glm::dvec3 part = wa * vertex_textured[ia] + wb * vertex_textured[ib] + wc * vertex_textured[ic];
+                        out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*setup.texture(), h.uv) * part, 0.0, 65504.0);
                     }
                 } else {
                     h.normal = frequency == ShadingFrequency::Flat
                                    ? glm::cross(world[ib] - world[ia], world[ic] - world[ia])
                                    : wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
-                    out.linear[i] = setup.shade_hit(h, false);
+                    out.linear[i] = setup.shade_at(h.position, h.normal, false, h.uv, &material);
                 }
                 out.covered[i] = 1;
             }
         }
     }
 }
+
+void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
+                           std::vector<double>& nearest, const CustomMesh* custom) {
+    Mesh built;
+    if (!custom) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
+    const Mesh& mesh = custom ? custom->mesh : built;
+    const glm::dmat4 model = model_matrix(scene.transform);
+    const glm::dmat3 normals = normal_matrix(model);
+
+    std::vector<glm::dvec3> world(mesh.vertices.size());
+    std::vector<glm::dvec3> world_normal(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        world[i] = glm::dvec3(model * glm::dvec4(glm::dvec3(mesh.vertices[i].position), 1.0));
+        world_normal[i] = normals * glm::dvec3(mesh.vertices[i].normal);
+    }
+    // The runs of triangles drawn in one material: each group with its own (Scene::mesh_materials,
+    // as PhongRenderer draws them), or all of them in the scene's.
+    std::vector<MeshGroup> runs = mesh.groups;
+    const bool grouped = custom && !mesh.groups.empty() && !scene.mesh_materials.empty();
+    if (!grouped) runs = {MeshGroup{"", 0, std::uint32_t(mesh.indices.size())}};
+    // Gouraud: the model at the vertices, its colour interpolated as the GPU interpolates; for
+    // each run, at the vertices it uses, with its material.
+    const ShadingFrequency frequency = scene.quality.frequency;
+    std::vector<glm::dvec3> vertex_colour, vertex_textured;
+    std::vector<std::size_t> coloured_for;  // the run (+1) each vertex's colour is for
+    if (frequency == ShadingFrequency::Vertex) {
+        vertex_colour.resize(world.size());
+        vertex_textured.resize(world.size());
+        coloured_for.assign(world.size(), 0);
+    }
+    for (std::size_t run = 0; run < runs.size(); ++run) {
+        const Material& material = grouped ? material_of_group(scene, runs[run].material) : scene.material;
+        const bool textured = setup.texture() && &material == &scene.material;
+        const std::size_t end = std::min(mesh.indices.size(), std::size_t(runs[run].first) + runs[run].count);
+        if (frequency == ShadingFrequency::Vertex) {
+            for (std::size_t k = runs[run].first; k < end; ++k) {
+                const std::uint32_t i = mesh.indices[k];
+                if (coloured_for[i] == run + 1) continue;
+                coloured_for[i] = run + 1;
+                if (textured) {
+                    std::tie(vertex_textured[i], vertex_colour[i]) = setup.vertex_parts(world[i], world_normal[i]);
+                } else {
+                    vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false, glm::dvec2(0.0), &material);
+                    vertex_textured[i] = glm::dvec3(0.0);
+                }
+            }
+        }
+        draw_run(setup, out, nearest, mesh, world, world_normal, vertex_colour, vertex_textured, runs[run].first, end,
+                 material);
+    }
+}
+
 
 // Exact shapes, intersected in object space. `direction` need not be unit length; t is in
 // units of it, so the world hit is model * (origin + t direction) for the same t.

@@ -133,6 +133,22 @@ TEST_F(EditorFixture, ALoadIsOneUndoStep) {
     EXPECT_EQ(editor.scene().material, Material{});
 }
 
+// An OBJ's materials come in as its files hold them: the editor stays clean, and neither undo
+// nor showing the shape again keeps a stale one.
+TEST_F(EditorFixture, AnObjsMaterialsAreNoEditAndGoWithTheObj) {
+    imgui.frame(ui);
+    const std::vector<NamedMaterial> materials = {{"red", Material{}}};
+    editor.obj_shown(std::filesystem::path("/models/cube.obj"), materials);
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene().mesh_materials, materials);
+    EXPECT_FALSE(editor.dirty());
+    EXPECT_FALSE(editor.history().can_undo());
+    editor.obj_shown(std::nullopt);
+    imgui.frame(ui);
+    EXPECT_TRUE(editor.scene().mesh_materials.empty());
+    EXPECT_FALSE(editor.dirty());
+}
+
 TEST_F(EditorFixture, F12AsksForAScreenshotAtTheChosenSize) {
     editor.screenshot_settings() = {"shot.png", 320, 200};
     imgui.frame(ui);

@@ -34,6 +34,25 @@ TEST(History, OneStepPerCommitUndoRedoAndTheCameraStaysPut) {
     EXPECT_FALSE(history.can_redo());
 }
 
+// A model's materials arrive in every step: undo goes back through the edits, not past the load.
+TEST(History, AModelsMaterialsAreInEveryStep) {
+    Scene scene;
+    ui::History history(scene);
+    scene.material.shininess = 64;
+    ASSERT_TRUE(history.commit(scene));
+    const std::vector<NamedMaterial> materials = {{"red", Material{}}, {"blue", Material{}}};
+    history.set_mesh_materials(materials);
+    scene.mesh_materials = materials;
+    EXPECT_FALSE(history.commit(scene)) << "their arrival is no step";
+    scene.mesh_materials[1].material.diffuse = {0, 0, 1};
+    EXPECT_TRUE(history.commit(scene)) << "an edit of one of them is";
+    EXPECT_TRUE(history.undo(scene));
+    EXPECT_EQ(scene.mesh_materials, materials);
+    EXPECT_TRUE(history.undo(scene));
+    EXPECT_EQ(scene.material.shininess, 32);
+    EXPECT_EQ(scene.mesh_materials, materials);
+}
+
 TEST(History, KeepsAtMostItsLimit) {
     Scene scene;
     ui::History history(scene, 4);

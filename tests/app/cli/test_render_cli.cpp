@@ -706,6 +706,43 @@ TEST_F(RenderCli, RendersAnObjFileAndRefusesABadOne) {
     EXPECT_FALSE(fs::exists(work_ / "bad.png"));
 }
 
+// An OBJ's mtllib is read and each usemtl group drawn in its material: the picture shows the
+// MTL's red and blue; without the MTL (a copy of the OBJ alone) the same faces are all the
+// preset's colour, and the names the MTL lacks are one warning.
+TEST_F(RenderCli, AnObjIsDrawnInItsOwnMaterials) {
+    const fs::path fixtures = source_dir() / "tests" / "renderer" / "gl" / "fixtures";
+    // The default view looks at the +z face: one triangle of it red, the other blue.
+    std::vector<std::string> args = {"render", "--obj", (fixtures / "three_materials.obj").string(), "-o", "own.png",
+                                     "--size", "48x48"};
+    RunResult r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.err.find("phonglab render: warning: " + (fixtures / "three_materials.obj").string() +
+                         ": usemtl \"missing\" (2 triangles): no such material in \"three_materials.mtl\"; drawn "
+                         "with the current material"),
+              std::string::npos)
+        << r.err;
+    fs::copy_file(fixtures / "three_materials.obj", work_ / "alone.obj");
+    args[2] = "alone.obj";
+    args[4] = "alone.png";
+    r = run(args);
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.err.find("alone.obj:3: mtllib three_materials.mtl: no such file; materials ignored"), std::string::npos)
+        << r.err;
+    const Image own = must_read_png(work_ / "own.png"), alone = must_read_png(work_ / "alone.png");
+    // Count the pixels that are clearly red (r > 2b) and clearly blue (b > 2r) in each.
+    const auto count = [](const Image& image, bool red) {
+        int n = 0;
+        for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) {
+            const int red_level = image.pixels[i], blue_level = image.pixels[i + 2];
+            n += red ? (red_level > 2 * blue_level + 20) : (blue_level > 2 * red_level + 20);
+        }
+        return n;
+    };
+    EXPECT_GT(count(own, true), 100) << "the MTL's red faces";
+    EXPECT_GT(count(own, false), 100) << "the MTL's blue faces";
+    EXPECT_EQ(count(alone, false), 0) << "without the MTL no face is blue";
+}
+
 // Off a terminal (stderr is a file here) a big OBJ's load reports as batch progress does: plain
 // lines, one at each tenth; a small file's says nothing.
 TEST_F(RenderCli, ObjProgressOffATerminalIsAFewPlainLines) {

@@ -603,13 +603,26 @@ TEST(LoadObj, MtllibOverTheSizeLimitIsRefusedBeforeItIsRead) {
 
 TEST(LoadObj, RelativeMtllibIsReadFromTheObjFolderAndAGoodOneIsSilent) {
     const TempFolder folder("mtl_relative");
-    folder.write("sub/mats/good.mtl", "newmtl red\nKd 1 0 0\n");
-    const std::filesystem::path path =
-        folder.write("sub/model.obj", std::string("mtllib mats/good.mtl\nusemtl red\n") + kTriangle);
+    const std::filesystem::path mtl = folder.write("sub/mats/good.mtl", "newmtl red\nKd 1 0 0\n");
+    folder.write("sub/other.mtl", "newmtl blue\r\nKd 0 0 1\r\n");
+    const std::filesystem::path path = folder.write(
+        "sub/model.obj", std::string("mtllib mats/good.mtl\nusemtl red\n# again\nmtllib other.mtl mats/good.mtl\n") +
+                             kTriangle);
     const std::optional<ObjLoadResult> result = load_within(path);
     ASSERT_TRUE(result.has_value());
     ASSERT_TRUE(result->mesh.ok()) << error_message(result->mesh);
     EXPECT_TRUE(result->warnings.empty()) << result->warnings.front();
+    // Each library once, in the order named, with its text as the file holds it (parsed later,
+    // by presets/obj_materials.hpp).
+    ASSERT_EQ(result->libraries.size(), 2U);
+    EXPECT_EQ(result->libraries[0].name, "mats/good.mtl");
+    EXPECT_EQ(result->libraries[0].path, path.parent_path() / "mats/good.mtl");
+    EXPECT_TRUE(std::filesystem::equivalent(result->libraries[0].path, mtl));
+    EXPECT_EQ(result->libraries[0].line, 1U);
+    EXPECT_EQ(result->libraries[0].text, "newmtl red\nKd 1 0 0\n");
+    EXPECT_EQ(result->libraries[1].name, "other.mtl");
+    EXPECT_EQ(result->libraries[1].line, 4U);
+    EXPECT_EQ(result->libraries[1].text, "newmtl blue\r\nKd 0 0 1\r\n");
 }
 
 TEST(LoadObj, MtllibWarningsQuoteTheNameSafely) {
@@ -620,12 +633,6 @@ TEST(LoadObj, MtllibWarningsQuoteTheNameSafely) {
     EXPECT_EQ(warnings[0], obj.string() + ":3: mtllib \\x1b]0;pwned\\x07.mtl: no such file; materials ignored");
     const std::vector<std::string> long_name = mtllib_warnings(folder, std::string(1 << 20, 'm'));
     ASSERT_EQ(long_name.size(), 1U);
-    // tinyobjloader's warnings about a library quote it too.
-    folder.write("both.mtl", "newmtl \x1b]0;pwned\x07\nd 0.5\nTr 0.5\n");
-    const std::vector<std::string> from_mtl = mtllib_warnings(folder, "both.mtl", &obj);
-    ASSERT_EQ(from_mtl.size(), 1U);
-    EXPECT_TRUE(starts_with(from_mtl[0], obj.string() + ":3: mtllib both.mtl: Both `d` and `Tr`")) << from_mtl[0];
-    EXPECT_NE(from_mtl[0].find("\\x1b]0;pwned\\x07"), std::string::npos) << from_mtl[0];
 }
 
 TEST(LoadObj, AtMostSixteenMaterialLibrariesAreRead) {

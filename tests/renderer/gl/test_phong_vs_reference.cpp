@@ -12,6 +12,7 @@
 #include "renderer/gl/phong_renderer.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/geometry/mesh_obj.hpp"
+#include "presets/obj_materials.hpp"
 #include "renderer/reference/reference_renderer.hpp"
 
 #include <gtest/gtest.h>
@@ -198,6 +199,61 @@ TEST(PhongVsReferenceObj, ATetrahedronFromAFile) {
     EXPECT_LE(c.interior.max_delta, kMaxInteriorDelta) << c.summary();
     EXPECT_EQ(c.background.max_delta, 0) << c.summary();
     EXPECT_EQ(renderer.triangle_count(), custom.mesh.indices.size() / 3);
+}
+
+// An OBJ's own materials: each usemtl group drawn with its material (one draw range each), the
+// faces before any usemtl and those of a name the MTL lacks with the scene's; per pixel as above,
+// in each shading frequency (Gouraud colours a corner shared by groups once per material), with
+// and without a texture on the scene's material (which only its own groups show).
+TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnMaterial) {
+    testing::gl_context();
+    const std::string obj_path = std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/gl/fixtures/three_materials.obj";
+    ObjLoadResult obj = load_obj(obj_path);
+    ASSERT_TRUE(obj.mesh.ok()) << obj.mesh.error().message;
+    ASSERT_EQ(obj.mesh->groups.size(), 4U);
+    const ObjMaterials materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries);
+    ASSERT_EQ(materials.materials.size(), 2U);
+    ASSERT_EQ(materials.warnings.size(), 1U);
+    EXPECT_NE(materials.warnings[0].find("usemtl \"missing\" (2 triangles)"), std::string::npos) << materials.warnings[0];
+    const CustomMesh custom{"three-materials", std::move(*obj.mesh)};
+    Image texture(4, 4);
+    for (std::size_t i = 0; i < texture.pixels.size(); ++i) texture.pixels[i] = std::uint8_t(90 + (i * 53) % 160);
+
+    gl::PhongRenderer renderer;
+    for (const ShaderMode mode : {ShaderMode::Specialised, ShaderMode::Generic})
+    for (const ShadingFrequency frequency : {ShadingFrequency::Fragment, ShadingFrequency::Vertex, ShadingFrequency::Flat}) {
+        // The generic program: one frequency is enough (its material uniforms are the same).
+        if (mode == ShaderMode::Generic && frequency != ShadingFrequency::Fragment) continue;
+        for (const bool textured : {false, true}) {
+            SCOPED_TRACE(std::string(to_string(frequency)) + (textured ? ", textured" : "") +
+                         (mode == ShaderMode::Generic ? ", generic" : ""));
+            renderer.set_shader_mode(mode);
+            Scene scene;
+            scene.mesh_materials = materials.materials;
+            scene.quality.frequency = frequency;
+            scene.camera.azimuth_deg = 35;
+            scene.camera.elevation_deg = 30;
+            scene.lights[0].direction = {-0.6, 0.8, 0.9};
+            if (textured) scene.material.diffuse_texture = "texture.png";
+            renderer.set_diffuse_texture(textured ? &texture : nullptr, textured ? "texture" : "");
+            const Image actual = renderer.render_image(scene, kSize, kSize, &custom);
+            const ReferenceImage reference = render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles,
+                                                              &custom, textured ? &texture : nullptr);
+            const Image expected = encode_reference(reference, scene.output);
+            const Comparison c = compare_images(actual, expected, reference_regions(reference));
+            std::cout << "[phong-vs-reference] three materials, " << to_string(frequency) << (textured ? ", textured" : "")
+                      << (mode == ShaderMode::Generic ? ", generic" : "") << ": " << c.summary() << std::endl;
+            EXPECT_GT(c.interior.pixels, 3000u);
+            EXPECT_LE(c.interior.max_delta, kMaxInteriorDelta) << c.summary();
+            EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+            // The materials show: the same scene drawn in the scene's material alone differs.
+            Scene one = scene;
+            one.mesh_materials.clear();
+            const Comparison apart = compare_images(actual, renderer.render_image(one, kSize, kSize, &custom),
+                                                    reference_regions(reference));
+            EXPECT_GT(apart.interior.max_delta, 60) << apart.summary();
+        }
+    }
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+// The materials an OBJ's faces are drawn with: the files its mtllib statements name (read by
+// load_obj, core/geometry/mesh_obj.hpp), parsed by the MTL reader (mtl_reader.hpp), and each
+// usemtl group matched to the material of its name. `render --obj` and the editor use it.
+#pragma once
+
+#include "core/geometry/mesh_obj.hpp"
+#include "core/scene/scene.hpp"
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace phonglab {
+
+struct ObjMaterials {
+    // The materials the mesh's groups name and the libraries hold, in the order the groups come
+    // (each once): what Scene::mesh_materials holds for the mesh.
+    std::vector<NamedMaterial> materials;
+    std::vector<std::string> warnings;
+};
+
+// - Each library is parsed by parse_mtl (`colours` as it says; MTL colours are linear unless the
+//   file was written for three.js's MTLLoader), its warnings kept as it gives them
+//   ("<mtl>:<line>: ..."); one that does not parse (UTF-16, a NUL byte, no material) is a
+//   warning naming the OBJ's line ("model.obj:2: mtllib \"a.mtl\": a.mtl: ...; its materials
+//   ignored"), and the others are still read.
+// - A name the libraries define twice is the first one's (a warning names the second).
+// - The groups whose name no library defines are one warning, naming them with their triangle
+//   count ("model.obj: usemtl \"red\" (12 triangles), \"blue\" (2 triangles): no such material in
+//   a.mtl; drawn with the current material"); faces before the first usemtl (the group "") are
+//   drawn with the current material without a word.
+// - A material's map_Kd path, relative to its MTL file's folder in the file, is made absolute
+//   (from that folder). Such textures are not drawn yet: one warning names the materials that
+//   have one; they are drawn in their colours (a texture-only material, Kd 1, in white).
+// `obj_label` names the OBJ in messages.
+ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
+                                const std::vector<MaterialLibrary>& libraries,
+                                Encoding colours = Encoding::Linear);
+
+}  // namespace phonglab
