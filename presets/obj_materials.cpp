@@ -1,9 +1,11 @@
 #include "presets/obj_materials.hpp"
 
+#include "core/imaging/image_file.hpp"
 #include "core/support/utf8.hpp"
 #include "presets/mtl_reader.hpp"
 
 #include <map>
+#include <set>
 
 namespace phonglab {
 namespace {
@@ -64,7 +66,7 @@ ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
     ObjMaterials out;
     if (mesh.groups.empty()) return out;
     const Defined defined = read_libraries(obj_label, libraries, colours, out.warnings);
-    std::vector<std::string> missing, textured;
+    std::vector<std::string> missing;
     for (const MeshGroup& group : mesh.groups) {
         if (group.material.empty()) continue;
         const auto it = defined.by_name.find(group.material);
@@ -73,7 +75,6 @@ ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
             continue;
         }
         out.materials.push_back(it->second);
-        if (!it->second.material.diffuse_texture.empty()) textured.push_back(quoted_name(group.material));
     }
     if (!missing.empty()) {
         const std::string where = defined.library_names.empty() ? "no mtllib is read"
@@ -81,11 +82,26 @@ ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
         out.warnings.push_back(obj_label + ": usemtl " + listed(missing) + ": " + where +
                                "; drawn with the current material");
     }
-    if (!textured.empty()) {
-        out.warnings.push_back(obj_label + ": the map_Kd textures of " + listed(textured) +
-                               " are not drawn yet; drawn in their colours");
-    }
     return out;
+}
+
+std::map<std::string, Image> load_material_textures(const std::string& obj, const std::vector<NamedMaterial>& materials,
+                                                    std::vector<std::string>& warnings) {
+    std::map<std::string, Image> textures;
+    std::set<std::string> failed;
+    for (const NamedMaterial& m : materials) {
+        const std::string& path = m.material.diffuse_texture;
+        if (path.empty() || textures.count(path) || failed.count(path)) continue;
+        Result<Image> image = load_image_file(path);
+        if (image) {
+            textures.emplace(path, std::move(image).value());
+        } else {
+            failed.insert(path);
+            warnings.push_back(obj + ": material \"" + printable_field(m.name) + "\": map_Kd " +
+                               image.error().message + "; drawn without its texture");
+        }
+    }
+    return textures;
 }
 
 }  // namespace phonglab

@@ -4,9 +4,11 @@
 #pragma once
 
 #include "core/geometry/mesh_obj.hpp"
+#include "core/imaging/image.hpp"
 #include "core/scene/scene.hpp"
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,11 +32,18 @@ struct ObjMaterials {
 //   a.mtl; drawn with the current material"); faces before the first usemtl (the group "") are
 //   drawn with the current material without a word.
 // - A material's map_Kd path, relative to its MTL file's folder in the file, is made absolute
-//   (from that folder). Such textures are not drawn yet: one warning names the materials that
-//   have one; they are drawn in their colours (a texture-only material, Kd 1, in white).
+//   (from that folder); whoever draws reads the image (PhongRenderer::set_mesh_textures).
 // `obj_label` names the OBJ in messages.
 ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
                                 const std::vector<MaterialLibrary>& libraries,
                                 Encoding colours = Encoding::Linear);
+
+// The images of the materials' textures (map_Kd), each file read once, by path (as
+// PhongRenderer::set_mesh_textures and render_reference take them); one that cannot be read is a
+// warning ("model.obj: material \"wood\": map_Kd <why>; drawn without its texture"), and its
+// material is drawn in its colour alone.
+std::map<std::string, Image> load_material_textures(const std::string& obj_label,
+                                                    const std::vector<NamedMaterial>& materials,
+                                                    std::vector<std::string>& warnings);
 
 }  // namespace phonglab

@@ -27,8 +27,10 @@ ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
     f.exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere;
     if (f.exact_sphere) f.frequency = ShadingFrequency::Fragment;
     f.linear_output = scene.quality.float_target;
-    f.texture = !scene.material.diffuse_texture.empty();
-    f.texture_ambient = f.texture && scene.material.texture_ambient;
+    for_each_material(scene, [&](const Material& m) {
+        f.texture |= !m.diffuse_texture.empty();
+        f.texture_ambient |= !m.diffuse_texture.empty() && m.texture_ambient;
+    });
     if (mode == ShaderMode::Generic) return f;
     for (const Light& light : scene.lights) f.lights.push_back(light.type);
     // A term is compiled in when any material the draw may use (a custom mesh's groups may each

@@ -366,7 +366,22 @@ ObjLoadResult load_obj_showing_progress(const std::string& path) {
 struct ObjScene {
     CustomMesh mesh;
     std::vector<NamedMaterial> materials;
+    std::map<std::string, Image> textures;  // the materials' map_Kd images that could be read, by path
+    std::vector<fs::path> libraries;        // the MTL files read
+
+    std::map<std::string, const Image*> texture_images() const {
+        std::map<std::string, const Image*> images;
+        for (const auto& [path, image] : textures) images.emplace(path, &image);
+        return images;
+    }
 };
+
+std::vector<fs::path> library_paths(const std::vector<MaterialLibrary>& libraries) {
+    std::vector<fs::path> paths;
+    for (const MaterialLibrary& library : libraries) paths.push_back(library.path);
+    return paths;
+}
+
 
 // What the pictures of one run share: the OBJ meshes loaded, the last texture loaded (a batch of
 // presets sharing one loads it once), and the GL context and renderer, made for the first
@@ -397,9 +412,11 @@ const ObjScene* mesh_for(RenderSession& session, const Prepared& p) {
         warn(obj.warnings);
         if (!obj.mesh.ok()) throw UsageError{p.obj_origin + ": " + obj.mesh.error().message};
         ObjMaterials materials = read_obj_materials(p.obj, *obj.mesh, obj.libraries);
+        std::map<std::string, Image> textures = load_material_textures(p.obj, materials.materials, materials.warnings);
         warn(materials.warnings);
         it = session.meshes
-                 .emplace(p.obj, ObjScene{CustomMesh{p.obj, std::move(obj.mesh).value()}, std::move(materials.materials)})
+                 .emplace(p.obj, ObjScene{CustomMesh{p.obj, std::move(obj.mesh).value()}, std::move(materials.materials),
+                                          std::move(textures), library_paths(obj.libraries)})
                  .first;
     }
     return &it->second;
@@ -444,8 +461,14 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
     const std::string key = p.texture.string();
     session.renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*session.texture,
                                           p.texture.empty() ? std::string() : key);
-    // Nor may the picture replace a file this job reads: its texture or its OBJ.
-    const fs::path read_too[] = {p.texture, fs::path(p.obj)};
+    session.renderer->set_mesh_textures(obj ? obj->texture_images() : std::map<std::string, const Image*>{});
+    // Nor may the picture replace a file this job reads: its texture, its OBJ, the OBJ's material
+    // libraries or their textures.
+    std::vector<fs::path> read_too = {p.texture, fs::path(p.obj)};
+    if (obj) {
+        for (const fs::path& library : obj->libraries) read_too.push_back(library);
+        for (const auto& [path, image] : obj->textures) read_too.push_back(path);
+    }
     if (const auto input = replaced_input(job.output, read_too)) {
         throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
                          ", which this picture reads; write the picture elsewhere"};

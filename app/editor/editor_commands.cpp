@@ -102,6 +102,14 @@ void EditorSession::show_obj(const std::filesystem::path& path, ObjLoadResult ob
     std::error_code time_ec;
     const auto stamp = std::filesystem::last_write_time(path, time_ec);
     ObjMaterials materials = read_obj_materials(path.string(), *obj.mesh, obj.libraries);
+    mesh_textures_ = load_material_textures(path.string(), materials.materials, materials.warnings);
+    std::map<std::string, const Image*> images;
+    for (const auto& [key, image] : mesh_textures_) images.emplace(key, &image);
+    try {
+        renderer_.set_mesh_textures(images);
+    } catch (const gl::GlError& e) {
+        materials.warnings.push_back(e.what());
+    }
     obj.warnings.insert(obj.warnings.end(), materials.warnings.begin(), materials.warnings.end());
     obj_mesh_ = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
                            std::move(obj.mesh).value()};
@@ -141,6 +149,8 @@ void EditorSession::clear_a() {
 
 void EditorSession::clear_obj() {
     obj_mesh_.reset();
+    mesh_textures_.clear();
+    renderer_.set_mesh_textures({});
     editor_.obj_shown(std::nullopt);
 }
 

@@ -29,6 +29,7 @@
 #include "ui/recovery.hpp"
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -168,6 +169,7 @@ private:
     std::optional<PreviewRequest> failed_request_;  // the last draw of the preview that threw
     RenderProblem render_problem_;
     std::optional<CustomMesh> obj_mesh_;    // drawn instead of the shape when set
+    std::map<std::string, Image> mesh_textures_;  // its materials' textures, by path
     std::unique_ptr<ObjLoadJob> obj_job_;  // the OBJ file loading, if one is
     AbCompare ab_;
     std::string rendered_mesh_key_;

@@ -33,6 +33,35 @@ std::string glsl_vec3(const glm::vec3& v) {
 
 std::string glsl_int(int value) { return std::to_string(value); }
 
+// An image as a texture: GL's t = 0 is the bottom row, so the rows go up bottom first; sRGB
+// texels are linearised when sampled (before filtering); mipmaps for minification; repeat (the
+// sphere's u runs past 1 at its seam). Its size is checked before anything is allocated: a
+// refused one throws GlError naming `what`.
+Texture upload_texture(const Image& image, const std::string& what) {
+    const int w = image.width, h = image.height;
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    if (w <= 0 || h <= 0 || w > max_size || h > max_size) {
+        throw GlError(what + " is " + std::to_string(w) + "x" + std::to_string(h) +
+                      ": this GL takes textures of 1 to " + std::to_string(max_size) + " pixels a side");
+    }
+    std::vector<std::uint8_t> rows(image.pixels);
+    flip_rows(rows, w, h);  // GL's first row is the bottom one
+    Texture texture = make_texture();
+    glBindTexture(GL_TEXTURE_2D, texture.id());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rows.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    check_errors(("PhongRenderer: uploading " + what).c_str());
+    return texture;
+}
+
 // Puts deferral and the speed check back as they were when it goes out of scope.
 struct Restore {
     ProgramCache& programs;
@@ -170,7 +199,17 @@ ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh
     if (custom) features.exact_sphere = false;
     features.baseline = baseline;
     features.naive_power = power_form_ == PowerForm::Naive;
-    if (!has_diffuse_texture()) features.texture = features.texture_ambient = false;
+    // A texture is sampled where one is held: the scene material's, or a mesh group material's.
+    const bool own = !scene.material.diffuse_texture.empty() && has_diffuse_texture();
+    features.texture = own;
+    features.texture_ambient = own && scene.material.texture_ambient;
+    if (draws_groups(scene, custom)) {
+        for (const NamedMaterial& m : scene.mesh_materials) {
+            if (mesh_texture(m.material) == 0) continue;
+            features.texture = true;
+            features.texture_ambient |= m.material.texture_ambient;
+        }
+    }
     return features;
 }
 
@@ -333,6 +372,7 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, diffuse_texture_.id());
         glUniform1i(uniform("u_diffuse_texture"), 0);
+        if (features.texture_ambient) glUniform1f(uniform("u_texture_ambient"), 1.0f);
     }
 }
 
@@ -356,8 +396,15 @@ void PhongRenderer::draw_groups(const ShaderFeatures& features, const Scene& sce
         const Material& material = material_of_group(scene, group.material);
         set_material_uniforms(current_program_, material);
         if (features.texture) {
+            const bool own = &material == &scene.material;
+            GLuint texture = own ? (material.diffuse_texture.empty() ? 0 : diffuse_texture_.id()) : mesh_texture(material);
+            const bool textured = texture != 0;
+            if (!textured) texture = white_texture_.id();
             glActiveTexture(GL_TEXTURE0);
-            glBindTexture(GL_TEXTURE_2D, &material == &scene.material ? diffuse_texture_.id() : white_texture_.id());
+            glBindTexture(GL_TEXTURE_2D, texture);
+            if (features.texture_ambient) {
+                glUniform1f(uniform("u_texture_ambient"), textured && material.texture_ambient ? 1.0f : 0.0f);
+            }
         }
         glDrawElements(GL_TRIANGLES, GLsizei(group.count), GL_UNSIGNED_INT,
                        reinterpret_cast<const void*>(std::uintptr_t(group.first) * sizeof(std::uint32_t)));
@@ -383,35 +430,24 @@ void PhongRenderer::set_diffuse_texture(const Image* image, const std::string& k
         return;
     }
     if (diffuse_texture_.id() != 0 && key == diffuse_texture_key_) return;
-    // GL's t = 0 is the bottom row: the rows go up bottom first. sRGB texels are linearised
-    // when sampled (before filtering); mipmaps for minification; repeat (the sphere's u runs
-    // past 1 at its seam).
-    const int w = image->width, h = image->height;
-    // Checked before anything is allocated; a refused texture leaves the one held before.
-    GLint max_size = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
-    if (w <= 0 || h <= 0 || w > max_size || h > max_size) {
-        throw GlError("the diffuse texture " + key + " is " + std::to_string(w) + "x" +
-                      std::to_string(h) + ": this GL takes textures of 1 to " +
-                      std::to_string(max_size) + " pixels a side");
-    }
-    std::vector<std::uint8_t> rows(image->pixels);
-    flip_rows(rows, w, h);  // GL's first row is the bottom one
-    Texture texture = make_texture();
-    glBindTexture(GL_TEXTURE_2D, texture.id());
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 rows.data());
-    glGenerateMipmap(GL_TEXTURE_2D);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    check_errors("PhongRenderer: uploading the diffuse texture");
-    diffuse_texture_ = std::move(texture);
+    diffuse_texture_ = upload_texture(*image, "the diffuse texture " + key);
     diffuse_texture_key_ = key;
+}
+
+void PhongRenderer::set_mesh_textures(const std::map<std::string, const Image*>& images) {
+    std::map<std::string, Texture> held;
+    for (const auto& [key, image] : images) {
+        if (!image) continue;
+        auto it = mesh_textures_.find(key);
+        held.emplace(key, it != mesh_textures_.end() ? std::move(it->second) : upload_texture(*image, "the texture " + key));
+    }
+    mesh_textures_ = std::move(held);
+}
+
+GLuint PhongRenderer::mesh_texture(const Material& material) const {
+    if (material.diffuse_texture.empty()) return 0;
+    const auto it = mesh_textures_.find(material.diffuse_texture);
+    return it == mesh_textures_.end() ? 0 : it->second.id();
 }
 
 void PhongRenderer::set_defer_specialisation(bool defer) {

@@ -14,6 +14,7 @@
 #include "renderer/shader_features.hpp"
 
 #include <cstddef>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,12 @@ public:
     // GL_MAX_TEXTURE_SIZE a side (checked before anything is allocated) or an upload GL refuses.
     void set_diffuse_texture(const Image* image, const std::string& key);
     const std::string& diffuse_texture_key() const { return diffuse_texture_key_; }
+    // The textures of a custom mesh's own materials (Scene::mesh_materials), each image by the
+    // material's diffuse_texture as the scene names it (a path): uploaded, with mipmaps, when not
+    // held yet; those not listed are dropped. A group whose material's texture is not held is
+    // drawn in its colour alone. Throws GlError as set_diffuse_texture() does (those uploaded
+    // before it are dropped too).
+    void set_mesh_textures(const std::map<std::string, const Image*>& images);
     bool has_diffuse_texture() const { return diffuse_texture_.id() != 0; }
 
     // Deferred specialisation, for the editor: building a program costs a visible stall on
@@ -158,6 +165,8 @@ private:
     GLint uniform(const char* name) const;
     // Whether a draw of `custom` draws its groups each with its own material (Scene::mesh_materials).
     static bool draws_groups(const Scene& scene, const CustomMesh* custom);
+    // The texture held for a mesh group's material (set_mesh_textures()), or 0.
+    GLuint mesh_texture(const Material& material) const;
     // The groups' draws, with current_program_ in use and its other uniforms set.
     void draw_groups(const ShaderFeatures& features, const Scene& scene, const Mesh& mesh);
 
@@ -169,6 +178,7 @@ private:
     bool fallback_ = false;
     bool slower_fallback_ = false;
     Texture diffuse_texture_;
+    std::map<std::string, Texture> mesh_textures_;  // set_mesh_textures()
     Texture white_texture_;  // 1x1, for groups drawn without the diffuse texture (draw_groups)
     std::string diffuse_texture_key_;
     bool fold_constants_ = false;        // RendererSeams::set_fold_constants

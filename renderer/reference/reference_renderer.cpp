@@ -58,8 +58,10 @@ namespace {
 // Shared by both geometries: camera rays through pixel centres, shading of a hit.
 class PixelSetup {
 public:
-    PixelSetup(const Scene& scene, int width, int height, const Image* texture)
-        : scene_(scene), texture_(scene.material.diffuse_texture.empty() ? nullptr : texture), width_(width),
+    PixelSetup(const Scene& scene, int width, int height, const Image* texture,
+               const std::map<std::string, const Image*>* mesh_textures = nullptr)
+        : scene_(scene), texture_(scene.material.diffuse_texture.empty() ? nullptr : texture),
+          mesh_textures_(mesh_textures), width_(width),
           height_(height), eye_(eye_position(scene.camera)),
           view_projection_(projection_matrix(scene.camera, double(width) / double(height)) *
                            view_matrix(scene.camera)),
@@ -98,14 +100,13 @@ public:
 
     // The model at a point, with the scene's specular model, or always Phong's for the truth;
     // the texture (when there is one) at uv multiplies m_d (and m_a with texture_ambient).
-    // `material`: the scene's (the default), or one of its mesh_materials, drawn untextured.
+    // `material`: the scene's (the default), or one of its mesh_materials, with its own texture.
     glm::dvec3 shade_at(const glm::dvec3& position, const glm::dvec3& normal, bool truth, const glm::dvec2& uv,
                         const Material* material = nullptr) const {
         const SpecularModel model = truth ? SpecularModel::Phong : scene_.quality.specular;
-        const bool own = material == nullptr || material == &scene_.material;
-        Material m = own ? scene_.material : *material;
-        if (texture_ && own) {
-            const glm::dvec3 texel = sample_texture(*texture_, uv);
+        Material m = material ? *material : scene_.material;
+        if (const Image* texture = texture_of(material ? *material : scene_.material)) {
+            const glm::dvec3 texel = sample_texture(*texture, uv);
             m.diffuse = glm::vec3(glm::dvec3(m.diffuse) * texel);
             if (m.texture_ambient) m.ambient = glm::vec3(glm::dvec3(m.ambient) * texel);
         }
@@ -114,7 +115,8 @@ public:
     glm::dvec3 shade_hit(const Hit& hit, bool truth) const { return shade_at(hit.position, hit.normal, truth, hit.uv); }
 
     // Gouraud with a texture: the part of a vertex's colour the texture multiplies, and the rest.
-    std::pair<glm::dvec3, glm::dvec3> vertex_parts(const glm::dvec3& position, const glm::dvec3& normal) const {
+    std::pair<glm::dvec3, glm::dvec3> vertex_parts(const glm::dvec3& position, const glm::dvec3& normal,
+                                                   const Material& material) const {
         const auto raw = [&](const Material& m) {
             const PhongTerms<double> t =
                 shade_lights<double>(m, scene_.lights, position, normal, eye_ - position, scene_.quality.specular);
@@ -122,7 +124,7 @@ public:
             return (on.diffuse ? t.diffuse : glm::dvec3(0.0)) + (on.specular ? t.specular : glm::dvec3(0.0)) +
                    (on.ambient ? t.ambient : glm::dvec3(0.0)) + (on.emissive ? t.emissive : glm::dvec3(0.0));
         };
-        Material textured = scene_.material, plain = scene_.material;
+        Material textured = material, plain = material;
         textured.specular = textured.emissive = glm::vec3(0.0f);
         if (!textured.texture_ambient) textured.ambient = glm::vec3(0.0f);
         plain.diffuse = glm::vec3(0.0f);
@@ -130,7 +132,14 @@ public:
         return {raw(textured), raw(plain)};
     }
     const Image* texture() const { return texture_; }
-    bool is_scene_material(const Material& m) const { return &m == &scene_.material; }
+    // The texture a material is drawn with: the scene's own for its material, a mesh material's
+    // by its path (mesh_textures), or none.
+    const Image* texture_of(const Material& m) const {
+        if (&m == &scene_.material) return texture_;
+        if (!mesh_textures_ || m.diffuse_texture.empty()) return nullptr;
+        const auto it = mesh_textures_->find(m.diffuse_texture);
+        return it == mesh_textures_->end() ? nullptr : it->second;
+    }
     ShadingFrequency frequency() const { return scene_.quality.frequency; }
 
     const glm::dvec3& eye() const { return eye_; }
@@ -138,6 +147,7 @@ public:
 private:
     const Scene& scene_;
     const Image* texture_;
+    const std::map<std::string, const Image*>* mesh_textures_;
     int width_;
     int height_;
     glm::dvec3 eye_;
@@ -185,7 +195,7 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
               const std::vector<glm::dvec3>& vertex_colour, const std::vector<glm::dvec3>& vertex_textured,
               std::size_t first, std::size_t end, const Material& material) {
     const ShadingFrequency frequency = setup.frequency();
-    const bool textured = setup.texture() && setup.is_scene_material(material);
+    const Image* texture = setup.texture_of(material);
     for (std::size_t tri = first; tri + 2 < end; tri += 3) {
         const std::uint32_t ia = mesh.indices[tri], ib = mesh.indices[tri + 1],
                             ic = mesh.indices[tri + 2];
@@ -220,9 +230,9 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
                        wc * glm::dvec2(mesh.vertices[ic].uv);
                 if (frequency == ShadingFrequency::Vertex) {
                     out.linear[i] = wa * vertex_colour[ia] + wb * vertex_colour[ib] + wc * vertex_colour[ic];
-                    if (textured) {
+                    if (texture) {
                         const glm::dvec3 part = wa * vertex_textured[ia] + wb * vertex_textured[ib] + wc * vertex_textured[ic];
-                        out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*setup.texture(), h.uv) * part, 0.0, 65504.0);
+                        out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*texture, h.uv) * part, 0.0, 65504.0);
                     }
                 } else {
                     h.normal = frequency == ShadingFrequency::Flat
@@ -267,7 +277,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     }
     for (std::size_t run = 0; run < runs.size(); ++run) {
         const Material& material = grouped ? material_of_group(scene, runs[run].material) : scene.material;
-        const bool textured = setup.texture() && &material == &scene.material;
+        const bool textured = setup.texture_of(material) != nullptr;
         const std::size_t end = std::min(mesh.indices.size(), std::size_t(runs[run].first) + runs[run].count);
         if (frequency == ShadingFrequency::Vertex) {
             for (std::size_t k = runs[run].first; k < end; ++k) {
@@ -275,7 +285,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
                 if (coloured_for[i] == run + 1) continue;
                 coloured_for[i] = run + 1;
                 if (textured) {
-                    std::tie(vertex_textured[i], vertex_colour[i]) = setup.vertex_parts(world[i], world_normal[i]);
+                    std::tie(vertex_textured[i], vertex_colour[i]) = setup.vertex_parts(world[i], world_normal[i], material);
                 } else {
                     vertex_colour[i] = setup.shade_at(world[i], world_normal[i], false, glm::dvec2(0.0), &material);
                     vertex_textured[i] = glm::dvec3(0.0);
@@ -428,7 +438,8 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
 }  // namespace
 
 ReferenceImage render_reference(const Scene& scene, int width, int height,
-                                ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture) {
+                                ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture,
+                                const std::map<std::string, const Image*>* mesh_textures) {
     if (const Status drawable = check_model_matrix(model_matrix(scene.transform)); !drawable.ok()) {
         throw std::invalid_argument("render_reference: " + drawable.error().message);
     }
@@ -439,7 +450,7 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
     out.linear.assign(count, glm::dvec3(scene.background));
     out.covered.assign(count, 0);
     out.on_edge.assign(count, 0);
-    const PixelSetup setup(scene, width, height, texture);
+    const PixelSetup setup(scene, width, height, texture, mesh_textures);
     // A shape with no exact form (the teapot) is its own ground truth: its triangles.
     // The exact sphere mode draws the analytic sphere: its "same triangles" are the exact shape,
     // shaded with the scene's specular model.

@@ -20,6 +20,8 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace phonglab {
@@ -45,9 +47,13 @@ struct ReferenceImage {
 // `texture`: the pixels of the material's diffuse texture (used only when the material names
 // one), sampled as the GPU samples a magnified texture: bilinear on the base level, repeating,
 // sRGB texels linearised before filtering (minified, the GPU's mipmaps differ: see README).
+// `mesh_textures`: the textures of the custom mesh's own materials (Scene::mesh_materials), by
+// each material's diffuse_texture (as PhongRenderer::set_mesh_textures takes them); a material
+// whose texture is not there is drawn in its colour alone.
 ReferenceImage render_reference(const Scene& scene, int width, int height,
                                 ReferenceGeometry geometry, const CustomMesh* custom = nullptr,
-                                const Image* texture = nullptr);
+                                const Image* texture = nullptr,
+                                const std::map<std::string, const Image*>* mesh_textures = nullptr);
 
 // One texel lookup as above, at GL texture coordinates uv (t = 0 the image's last row).
 glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv);

@@ -54,6 +54,11 @@ uniform int u_light_count;  // GENERIC_SHADER: how many of u_lights exist
 uniform vec4 u_terms;       // GENERIC_SHADER: 1 or 0: diffuse, specular, ambient, emissive on
 uniform int u_tone_map;     // 0 clamp, 1 Reinhard
 uniform int u_encoding;     // 0 linear, 1 sRGB
+#ifdef TEXTURE_AMBIENT
+// 1: the texture multiplies m_a too; 0: not (a mesh group whose own material does not ask it,
+// drawn by the same program as one that does).
+uniform float u_texture_ambient;
+#endif
 
 #ifdef SPECULAR_BLINN
 const bool kBlinn = true;
@@ -145,7 +150,7 @@ vec3 clamp_linear(vec3 c) { return min(max(c, vec3(0.0)), vec3(kMaxLinear)); }
 // texture's linear colour there (1 without a texture).
 vec3 phong(vec3 p, vec3 n, vec3 v, vec3 texel) {
 #ifdef TEXTURE_AMBIENT
-    vec3 ma = u_material.ambient * texel;
+    vec3 ma = u_texture_ambient > 0.5 ? u_material.ambient * texel : u_material.ambient;
 #else
     vec3 ma = u_material.ambient;
 #endif
@@ -156,14 +161,14 @@ vec3 phong(vec3 p, vec3 n, vec3 v, vec3 texel) {
 // the m_a terms with TEXTURE_AMBIENT) and the rest, each interpolated from the vertices.
 vec3 phong_textured_part(vec3 p, vec3 n, vec3 v) {
 #ifdef TEXTURE_AMBIENT
-    return light_sum(p, n, v, u_material.diffuse, vec3(0.0), u_material.ambient, false);
+    return light_sum(p, n, v, u_material.diffuse, vec3(0.0), u_material.ambient * u_texture_ambient, false);
 #else
     return light_sum(p, n, v, u_material.diffuse, vec3(0.0), vec3(0.0), false);
 #endif
 }
 vec3 phong_plain_part(vec3 p, vec3 n, vec3 v) {
 #ifdef TEXTURE_AMBIENT
-    return light_sum(p, n, v, vec3(0.0), u_material.specular, vec3(0.0), true);
+    return light_sum(p, n, v, vec3(0.0), u_material.specular, u_material.ambient * (1.0 - u_texture_ambient), true);
 #else
     return light_sum(p, n, v, vec3(0.0), u_material.specular, u_material.ambient, true);
 #endif

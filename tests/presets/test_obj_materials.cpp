@@ -70,7 +70,7 @@ TEST(ObjMaterials, ALibraryThatDoesNotParseIsAWarningAndTheOthersAreRead) {
                              "the first is used");
 }
 
-TEST(ObjMaterials, AMapPathIsMadeAbsoluteFromItsMtlFolderAndNamedAsNotDrawnYet) {
+TEST(ObjMaterials, AMapPathIsMadeAbsoluteFromItsMtlFolder) {
     const ObjMaterials m = read_obj_materials(
         "model.obj", grouped({"wood", "steel"}),
         {MaterialLibrary{"mats/a.mtl", "/models/scene/mats/a.mtl", 1,
@@ -79,8 +79,7 @@ TEST(ObjMaterials, AMapPathIsMadeAbsoluteFromItsMtlFolderAndNamedAsNotDrawnYet) 
     ASSERT_EQ(m.materials.size(), 2U);
     EXPECT_EQ(m.materials[0].material.diffuse_texture, "/models/scene/textures/oak.png");
     EXPECT_EQ(m.materials[1].material.diffuse_texture, "/abs/steel.png");
-    EXPECT_EQ(m.warnings, std::vector<std::string>{"model.obj: the map_Kd textures of \"wood\" and \"steel\" are not "
-                                                   "drawn yet; drawn in their colours"});
+    EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
 }
 
 TEST(ObjMaterials, AMeshWithoutGroupsHasNoMaterialsAndNoWarnings) {

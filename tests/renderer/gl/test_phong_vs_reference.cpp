@@ -11,6 +11,7 @@
 
 #include "renderer/gl/phong_renderer.hpp"
 #include "core/imaging/image_compare.hpp"
+#include "core/geometry/mesh.hpp"
 #include "core/geometry/mesh_obj.hpp"
 #include "presets/obj_materials.hpp"
 #include "renderer/reference/reference_renderer.hpp"
@@ -18,6 +19,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -253,6 +255,77 @@ TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnMaterial) {
                                                     reference_regions(reference));
             EXPECT_GT(apart.interior.max_delta, 60) << apart.summary();
         }
+    }
+}
+
+// The groups' own textures: a cube's faces in four groups, one with a texture that multiplies
+// m_a too, one with a texture that does not (drawn by the same program), one untextured and the
+// scene material's own, with its texture; per pixel against the reference.
+TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnTexture) {
+    testing::gl_context();
+    CustomMesh custom{"cube-groups", make_cube(1)};
+    const std::uint32_t quarter = std::uint32_t(custom.mesh.indices.size() / 4);
+    ASSERT_EQ(quarter % 3, 0U);
+    custom.mesh.groups = {{"a", 0, quarter}, {"b", quarter, quarter}, {"c", 2 * quarter, quarter}, {"", 3 * quarter, quarter}};
+    const auto checker = [](int side, std::uint8_t lo, std::uint8_t hi, int channel) {
+        Image image(side, side);
+        for (int y = 0; y < side; ++y) {
+            for (int x = 0; x < side; ++x) {
+                std::uint8_t* p = image.at(x, y);
+                p[0] = p[1] = p[2] = ((x + y) % 2) ? hi : lo;
+                p[channel] = 255;
+                p[3] = 255;
+            }
+        }
+        return image;
+    };
+    const Image a = checker(8, 40, 220, 0), b = checker(4, 90, 200, 2), own = checker(2, 60, 250, 1);
+    const std::map<std::string, const Image*> textures = {{"a.png", &a}, {"b.png", &b}};
+    Material ma, mb, mc;
+    ma.diffuse = {1, 1, 1};
+    ma.ambient = {0.6f, 0.6f, 0.6f};
+    ma.diffuse_texture = "a.png";
+    ma.texture_ambient = true;
+    mb = ma;
+    mb.diffuse_texture = "b.png";
+    mb.texture_ambient = false;
+    mc.diffuse = {0.2f, 0.7f, 0.3f};
+    mc.ambient = {0.3f, 0.1f, 0.1f};
+
+    gl::PhongRenderer renderer;
+    renderer.set_mesh_textures(textures);
+    renderer.set_diffuse_texture(&own, "own");
+    for (const ShaderMode mode : {ShaderMode::Specialised, ShaderMode::Generic})
+    for (const ShadingFrequency frequency : {ShadingFrequency::Fragment, ShadingFrequency::Vertex, ShadingFrequency::Flat}) {
+        if (mode == ShaderMode::Generic && frequency != ShadingFrequency::Fragment) continue;
+        SCOPED_TRACE(std::string(to_string(frequency)) + (mode == ShaderMode::Generic ? ", generic" : ""));
+        renderer.set_shader_mode(mode);
+        Scene scene;
+        scene.mesh_materials = {{"a", ma}, {"b", mb}, {"c", mc}};
+        scene.material.diffuse_texture = "own.png";
+        scene.quality.frequency = frequency;
+        scene.camera.azimuth_deg = 35;
+        scene.camera.elevation_deg = 30;
+        scene.lights[0].ambient = {0.8f, 0.8f, 0.8f};
+        const Image actual = renderer.render_image(scene, kSize, kSize, &custom);
+        const ReferenceImage reference =
+            render_reference(scene, kSize, kSize, ReferenceGeometry::SameTriangles, &custom, &own, &textures);
+        const Comparison c = compare_images(actual, encode_reference(reference, scene.output), reference_regions(reference));
+        std::cout << "[phong-vs-reference] group textures, " << to_string(frequency)
+                  << (mode == ShaderMode::Generic ? ", generic" : "") << ": " << c.summary() << std::endl;
+        EXPECT_GT(c.interior.pixels, 3000u);
+        EXPECT_LE(c.interior.max_delta, kMaxInteriorDelta) << c.summary();
+        EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+        if (c.interior.max_delta > kMaxInteriorDelta) {
+            ADD_FAILURE() << "images in " << testing::write_failure_images("group-textures", actual,
+                                                                           encode_reference(reference, scene.output));
+        }
+        // The textures show: without them the groups draw in their colours alone.
+        gl::PhongRenderer plain;
+        plain.set_shader_mode(mode);
+        const Comparison apart = compare_images(actual, plain.render_image(scene, kSize, kSize, &custom),
+                                                reference_regions(reference));
+        EXPECT_GT(apart.interior.max_delta, 60) << apart.summary();
     }
 }
 
