@@ -743,6 +743,44 @@ TEST_F(RenderCli, AnObjIsDrawnInItsOwnMaterials) {
     EXPECT_EQ(count(alone, false), 0) << "without the MTL no face is blue";
 }
 
+// A material's map_Kd, relative to its MTL's folder (not the OBJ's, nor the working folder), is
+// drawn; one that cannot be read is a warning, and the face shows the material's colour.
+TEST_F(RenderCli, AnObjsMaterialTexturesAreDrawnFromTheMtlsFolder) {
+    fs::create_directories(work_ / "model" / "mats" / "tex");
+    std::ofstream(work_ / "model" / "quad.obj")
+        << "mtllib mats/quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+           "usemtl green\nf 1/1 2/2 3/3 4/4\n";
+    const auto mtl = [&](const std::string& map) {
+        std::ofstream(work_ / "model" / "mats" / "quad.mtl") << "newmtl green\nKa 0 0 0\nKd 1 1 1\nKs 0 0 0\n" << map;
+    };
+    must_write_png(work_ / "model" / "mats" / "tex" / "green.png", phonglab::testing::solid_image(2, 2, 0, 255, 0));
+    mtl("map_Kd tex\\green.png\n");
+    RunResult r = run({"render", "--obj", "model/quad.obj", "--size", "32x32", "-o", "textured.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_EQ(r.err, "") << "nothing to warn of";
+    const Image textured = must_read_png(work_ / "textured.png");
+    const std::uint8_t* centre = textured.at(16, 16);
+    EXPECT_EQ(centre[0], 0);
+    EXPECT_GT(centre[1], 100);
+    EXPECT_EQ(centre[2], 0);
+
+    mtl("map_Kd tex/missing.png\n");
+    r = run({"render", "--obj", "model/quad.obj", "--size", "32x32", "-o", "plain.png"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    EXPECT_NE(r.err.find("model/quad.obj: material \"green\": map_Kd "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("missing.png"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("; drawn without its texture"), std::string::npos) << r.err;
+    const std::uint8_t* white = must_read_png(work_ / "plain.png").at(16, 16);
+    EXPECT_GT(white[0], 100) << "Kd 1 1 1 without its texture";
+    EXPECT_EQ(white[0], white[1]);
+    EXPECT_EQ(white[1], white[2]);
+    // Nor may the picture replace the MTL or the texture it reads.
+    mtl("map_Kd tex/green.png\n");
+    r = run({"render", "--obj", "model/quad.obj", "--size", "32x32", "-o", "model/mats/tex/green.png"});
+    EXPECT_EQ(r.exit_code, 2) << describe(r);
+    EXPECT_NE(r.err.find("which this picture reads"), std::string::npos) << r.err;
+}
+
 // Off a terminal (stderr is a file here) a big OBJ's load reports as batch progress does: plain
 // lines, one at each tenth; a small file's says nothing.
 TEST_F(RenderCli, ObjProgressOffATerminalIsAFewPlainLines) {
