@@ -11,6 +11,7 @@ add_library(phonglab_core STATIC
   geometry/mesh.cpp
   geometry/mesh_teapot.cpp
   geometry/mesh_obj.cpp
+  geometry/mesh_pick.cpp
   imaging/png_io.cpp
   imaging/image_file.cpp
   imaging/image_compare.cpp

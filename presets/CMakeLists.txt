@@ -5,6 +5,7 @@ add_library(phonglab_presets STATIC
   preset_migration.cpp
   json_position_index.cpp
   mtl_reader.cpp
+  mtl_rewrite.cpp
   obj_materials.cpp
   preset_export.cpp
   shot_metadata.cpp

@@ -144,6 +144,10 @@ public:
         MtlMaterial& current = result_.materials.back();
         Material& m = current.material;
         const std::string& keyword = statement.keyword;
+        current.last_line = statement.line;
+        if (keyword == "Ka" || keyword == "Kd" || keyword == "Ks" || keyword == "Ke" || keyword == "Ns") {
+            current.statement_lines[keyword] = statement.line;
+        }
         if (keyword == "Ka") return colour(ParamId::MaterialAmbient, m.ambient);
         if (keyword == "Kd") return colour(ParamId::MaterialDiffuse, m.diffuse);
         if (keyword == "Ks") return colour(ParamId::MaterialSpecular, m.specular);
@@ -223,7 +227,10 @@ private:
         warned_outside_ = false;
         in_material_ = !statement_->rest.empty();
         if (!in_material_) return warn("outside a material", "newmtl without a name, ignored with its statements");
-        MtlMaterial m{utf8_name(statement_->rest, "newmtl"), Material{}, file_label_ + ":" + std::to_string(statement_->line)};
+        MtlMaterial m;
+        m.name = utf8_name(statement_->rest, "newmtl");
+        m.origin = file_label_ + ":" + std::to_string(statement_->line);
+        m.newmtl_line = m.last_line = statement_->line;
         Material& black = m.material;
         black.ambient = black.diffuse = black.specular = black.emissive = glm::vec3(0.0f);
         black.shininess = 0.0f;

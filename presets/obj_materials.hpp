@@ -6,8 +6,10 @@
 #include "core/geometry/mesh_obj.hpp"
 #include "core/imaging/image.hpp"
 #include "core/scene/scene.hpp"
+#include "core/support/result.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +20,10 @@ struct ObjMaterials {
     // The materials the mesh's groups name and the libraries hold, in the order the groups come
     // (each once): what Scene::mesh_materials holds for the mesh.
     std::vector<NamedMaterial> materials;
+    // For each of `materials`: the library that defines it (an index into the libraries given)
+    // and how many triangles its group holds.
+    std::vector<std::size_t> library;
+    std::vector<std::uint32_t> triangles;
     std::vector<std::string> warnings;
 };
 
@@ -41,9 +47,23 @@ ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
 // The images of the materials' textures (map_Kd), each file read once, by path (as
 // PhongRenderer::set_mesh_textures and render_reference take them); one that cannot be read is a
 // warning ("model.obj: material \"wood\": map_Kd <why>; drawn without its texture"), and its
-// material is drawn in its colour alone.
+// material is drawn in its colour alone. A path that names no file but for the case of its
+// letters (an MTL written on Windows: "SP_LUK.JPG" for sp_luk.JPG) reads the one file that
+// matches it, with a warning; never a guess between two.
 std::map<std::string, Image> load_material_textures(const std::string& obj_label,
                                                     const std::vector<NamedMaterial>& materials,
                                                     std::vector<std::string>& warnings);
+
+// Writes the materials back into the libraries they came from (`library[i]` holds
+// `materials[i]`, as ObjMaterials gives them, edited since): each library whose text the edits
+// change (rewrite_mtl: only Ka, Kd, Ks, Ke and Ns statements) is replaced atomically, and its
+// `text` becomes what was written. Each library is first read again: one whose file no longer
+// holds the text it was read with (changed on disk since) is an error, and then nothing is
+// written. Returns what changed, one entry a statement ("scene.mtl: Kd of \"red\""); empty
+// when nothing did. A write that fails is an error naming the file, which is unchanged (those
+// written before it stay written).
+Result<std::vector<std::string>> save_obj_materials(std::vector<MaterialLibrary>& libraries,
+                                                    const std::vector<std::size_t>& library,
+                                                    const std::vector<NamedMaterial>& materials);
 
 }  // namespace phonglab

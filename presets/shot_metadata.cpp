@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -114,13 +115,15 @@ public:
                 scene.quality.msaa = it->get<int>();
             }
             if (const json* obj = required(render, "", "obj")) settings.obj = obj_path(*obj);
+            if (const auto it = render.find("materials"); it != render.end()) scene.mesh_materials = materials(*it, warnings);
             for (auto [key, target] : {std::pair{"gl_renderer", &settings.gl_renderer},
                                        std::pair{"gl_version", &settings.gl_version}}) {
                 if (const auto it = render.find(key); it != render.end()) *target = string(*it, std::string("/") + key);
             }
             if (const auto it = render.find("phonglab_version"); it != render.end()) (void)string(*it, "/phonglab_version");
             unknown_keys(render, "", {"size", "model", "camera", "terms", "auto_tessellation", "exact_sphere", "msaa",
-                                      "float_target", "obj", "gl_renderer", "gl_version", "phonglab_version"},
+                                      "float_target", "obj", "materials", "gl_renderer", "gl_version",
+                                      "phonglab_version"},
                          warnings);
             // A bad value is named first; then the first key missing.
             if (!missing_.empty()) throw Error{where_ + missing_.front()};
@@ -172,6 +175,54 @@ private:
         return v;
     }
 
+    // The OBJ's own materials, as the editor had them (Scene::mesh_materials).
+    std::vector<NamedMaterial> materials(const json& value, std::vector<std::string>& warnings) {
+        if (!value.is_array() || value.size() > kMaxShotMaterials) {
+            fail("/materials", "must be an array of at most " + std::to_string(kMaxShotMaterials) +
+                                   " materials, got " + describe(value));
+        }
+        std::vector<NamedMaterial> out;
+        for (std::size_t i = 0; i < value.size(); ++i) {
+            const std::string at = "/materials/" + std::to_string(i);
+            const json& entry = value[i];
+            if (!entry.is_object()) fail(at, "must be an object, got " + describe(entry));
+            NamedMaterial m;
+            if (const json* name = required(entry, at, "name")) {
+                m.name = string(*name, at + "/name");
+                if (m.name.empty() || m.name.size() > kMaxShotMaterialName || !is_valid_utf8(m.name)) {
+                    fail(at + "/name", "must be a UTF-8 name of 1 to " + std::to_string(kMaxShotMaterialName) +
+                                           " bytes, got " + describe(*name));
+                }
+            }
+            for (auto [key, id, target] : {std::tuple{"ambient", ParamId::MaterialAmbient, &m.material.ambient},
+                                           std::tuple{"diffuse", ParamId::MaterialDiffuse, &m.material.diffuse},
+                                           std::tuple{"specular", ParamId::MaterialSpecular, &m.material.specular},
+                                           std::tuple{"emissive", ParamId::MaterialEmissive, &m.material.emissive}}) {
+                if (const json* v = required(entry, at, key)) {
+                    const glm::dvec3 colour = vec3(*v, at + "/" + key, kMaxColourComponent);
+                    if (const Status ok = check_vec3(param_spec(id), colour); !ok) fail(at + "/" + key, ok.error().message);
+                    *target = glm::vec3(colour);
+                }
+            }
+            if (const json* v = required(entry, at, "shininess")) {
+                const double shininess = v->is_number() ? v->get<double>() : -1.0;
+                const Status ok = check_scalar(param_spec(ParamId::Shininess), shininess);
+                if (!v->is_number() || !ok) fail(at + "/shininess", "must be a number in the shininess range, got " + describe(*v));
+                m.material.shininess = float(shininess);
+            }
+            if (const auto t = entry.find("diffuse_texture"); t != entry.end()) {
+                m.material.diffuse_texture = file_path(*t, at + "/diffuse_texture");
+            }
+            if (const auto t = entry.find("texture_ambient"); t != entry.end()) {
+                m.material.texture_ambient = boolean(*t, at + "/texture_ambient");
+            }
+            unknown_keys(entry, at, {"name", "ambient", "diffuse", "specular", "emissive", "shininess", "diffuse_texture",
+                                     "texture_ambient"}, warnings);
+            out.push_back(std::move(m));
+        }
+        return out;
+    }
+
     bool boolean(const json& value, const std::string& pointer) {
         if (!value.is_boolean()) fail(pointer, "must be true or false, got " + describe(value));
         return value.get<bool>();
@@ -188,14 +239,18 @@ private:
         if (!value.is_string()) {
             fail("/obj", "must be a string (an OBJ file path, or \"\" for the scene's shape), got " + describe(value));
         }
+        return file_path(value, "/obj");
+    }
+    std::string file_path(const json& value, const std::string& pointer) {
+        if (!value.is_string()) fail(pointer, "must be a string (a file path), got " + describe(value));
         const std::string& path = value.get_ref<const std::string&>();
         if (path.size() > kMaxObjPathBytes) {
-            fail("/obj", "must be a file path of at most " + std::to_string(kMaxObjPathBytes) + " bytes, got " +
-                             std::to_string(path.size()) + " bytes");
+            fail(pointer, "must be a file path of at most " + std::to_string(kMaxObjPathBytes) + " bytes, got " +
+                              std::to_string(path.size()) + " bytes");
         }
         for (const char c : path) {
             if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-                fail("/obj", "a file path cannot hold control characters, got " + describe(value));
+                fail(pointer, "a file path cannot hold control characters, got " + describe(value));
             }
         }
         return path;
@@ -223,7 +278,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
     if (const auto serialized = serialize_preset(preset); serialized.ok()) {
         text[kShotPresetKey] = serialized.value();
     }
-    const json render = {
+    json render = {
         {"size", {settings.width, settings.height}},
         {"model", {{"rotation_deg", vec(scene.transform.rotation_deg)}, {"translation", vec(scene.transform.translation)}}},
         {"camera", {{"target", vec(scene.camera.target)}}},
@@ -238,6 +293,21 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
         {"gl_version", settings.gl_version},
         {"phonglab_version", PHONGLAB_VERSION},
     };
+    if (!scene.mesh_materials.empty()) {
+        json materials = json::array();
+        for (const NamedMaterial& m : scene.mesh_materials) {
+            const Material& v = m.material;
+            materials.push_back({{"name", m.name},
+                                 {"ambient", vec(v.ambient)},
+                                 {"diffuse", vec(v.diffuse)},
+                                 {"specular", vec(v.specular)},
+                                 {"emissive", vec(v.emissive)},
+                                 {"shininess", v.shininess},
+                                 {"diffuse_texture", v.diffuse_texture},
+                                 {"texture_ambient", v.texture_ambient}});
+        }
+        render["materials"] = std::move(materials);
+    }
     text[kShotRenderKey] = render.dump(2) + "\n";
     return text;
 }

@@ -4,7 +4,8 @@
 //   "phonglab.render": what a preset does not hold, as JSON: the image size, the model's
 //                      rotation and translation, the camera target, the term switches, whether
 //                      the tessellation level is automatic, the OBJ
-//                      file drawn instead of the shape (if any), and the GL renderer and
+//                      file drawn instead of the shape (if any) and its materials as they were
+//                      drawn (Scene::mesh_materials, when it has its own), and the GL renderer and
 //                      version and phonglab version it was made with (informative only).
 // `phonglab render SHOT.png` and `phonglab edit SHOT.png` read them back.
 #pragma once
@@ -12,6 +13,7 @@
 #include "presets/preset_io.hpp"
 #include "core/imaging/png_io.hpp"
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 
@@ -19,6 +21,10 @@ namespace phonglab {
 
 inline constexpr const char* kShotPresetKey = "phonglab.preset";
 inline constexpr const char* kShotRenderKey = "phonglab.render";
+// A screenshot of an OBJ drawn in its own materials holds them in phonglab.render "materials"
+// (what the editor had, edits included): at most this many, names of at most this many bytes.
+inline constexpr std::size_t kMaxShotMaterials = 65536;
+inline constexpr std::size_t kMaxShotMaterialName = 4096;
 
 struct ShotSettings {
     int width = 0, height = 0;

@@ -96,6 +96,7 @@ phonglab_add_test(test_core PER_SUITE
     core/geometry/test_mesh.cpp
     core/geometry/test_mesh_teapot.cpp
     core/geometry/test_mesh_obj.cpp
+    core/geometry/test_mesh_pick.cpp
     core/imaging/test_png_io.cpp
     core/imaging/test_image_file.cpp
     core/imaging/test_image_diff.cpp
@@ -137,6 +138,7 @@ phonglab_add_test(test_presets PER_SUITE
     presets/test_mtl_reader.cpp
     presets/test_mtl_corpus.cpp
     presets/test_obj_materials.cpp
+    presets/test_mtl_rewrite.cpp
     presets/test_shot_metadata.cpp
   LIBS phonglab_presets
   LABELS pure)

@@ -14,6 +14,14 @@ namespace {
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoCollapse;
 constexpr ImGuiWindowFlags kDialogFlags = ImGuiWindowFlags_AlwaysAutoResize;
 
+// `scene` in place of `target`, but for the OBJ's materials: they come with the model shown, not
+// with a preset.
+void assign_keeping_mesh_materials(Scene& target, const Scene& scene) {
+    std::vector<NamedMaterial> mesh = std::move(target.mesh_materials);
+    target = scene;
+    target.mesh_materials = std::move(mesh);
+}
+
 void place(const ImVec2& pos, const ImVec2& size) {
     ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
@@ -28,16 +36,55 @@ Editor::Editor(const Scene& scene, std::optional<std::filesystem::path> file,
     screenshot_.path = "phonglab-screenshot.png";
 }
 
-bool Editor::dirty() const {
+bool Editor::dirty() const { return preset_dirty() || materials_dirty(); }
+
+bool Editor::preset_dirty() const {
     if (!saved_scene_known_) return true;
-    return same_as_saved_ ? !same_as_saved_(scene_, saved_scene_) : !History::same_edit(scene_, saved_scene_);
+    Scene current = scene_;
+    current.mesh_materials = saved_scene_.mesh_materials;
+    return same_as_saved_ ? !same_as_saved_(current, saved_scene_) : !History::same_edit(current, saved_scene_);
 }
 
-void Editor::obj_shown(std::optional<std::filesystem::path> path, std::vector<NamedMaterial> materials) {
+bool Editor::materials_dirty() const { return scene_.mesh_materials != saved_scene_.mesh_materials; }
+
+void Editor::obj_shown(std::optional<std::filesystem::path> path, std::vector<NamedMaterial> materials,
+                       std::vector<std::uint32_t> triangles, std::uint32_t current_triangles) {
     obj_shown_ = std::move(path);
     saved_scene_.mesh_materials = materials;
     history_.set_mesh_materials(materials);
     scene_.mesh_materials = std::move(materials);
+    mesh_material_triangles_ = std::move(triangles);
+    mesh_material_triangles_.resize(scene_.mesh_materials.size());
+    current_triangles_ = current_triangles;
+    selected_material_ = -1;
+}
+
+Material& Editor::edited_material() {
+    if (selected_material_ >= int(scene_.mesh_materials.size())) selected_material_ = -1;
+    return selected_material_ < 0 ? scene_.material : scene_.mesh_materials[std::size_t(selected_material_)].material;
+}
+
+bool Editor::select_material(const std::string& name) {
+    if (name.empty()) {
+        selected_material_ = -1;
+        return true;
+    }
+    for (std::size_t i = 0; i < scene_.mesh_materials.size(); ++i) {
+        if (scene_.mesh_materials[i].name == name) {
+            selected_material_ = int(i);
+            scroll_to_selected_ = true;
+            return true;
+        }
+    }
+    return false;
+}
+
+void Editor::picked(const std::optional<std::string>& group) {
+    if (!group) return info("nothing under the cursor: the material edited is as it was");
+    if (select_material(*group)) return info("editing material \"" + *group + "\"");
+    selected_material_ = -1;
+    info(group->empty() ? "editing the current material (faces before any usemtl)"
+                        : "\"" + *group + "\" has no material in the MTL: editing the current material");
 }
 
 std::string Editor::title() const {
@@ -53,8 +100,8 @@ std::string Editor::save_path_suggestion() const {
 }
 
 void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place) {
-    scene_ = scene;
-    saved_scene_ = scene;
+    assign_keeping_mesh_materials(scene_, scene);
+    assign_keeping_mesh_materials(saved_scene_, scene);
     if (save_in_place) {
         file_ = path;
         origin_.reset();
@@ -84,9 +131,9 @@ bool Editor::answer_recovery(RecoveryChoice choice) {
 void Editor::recovered(const Scene& scene, std::optional<std::filesystem::path> file,
                        std::optional<std::filesystem::path> origin, const std::optional<Scene>& on_disk) {
     if (history_.commit(scene_)) ++edits_;  // an edit in progress stays its own step
-    scene_ = scene;  // camera included: the exact scene that was being edited
+    assign_keeping_mesh_materials(scene_, scene);  // camera included: the exact scene that was being edited
     saved_scene_known_ = on_disk.has_value();
-    if (on_disk) saved_scene_ = *on_disk;
+    if (on_disk) assign_keeping_mesh_materials(saved_scene_, *on_disk);
     file_ = std::move(file);
     origin_ = file_ ? std::nullopt : std::move(origin);
     changed_on_disk_ = false;
@@ -101,6 +148,12 @@ void Editor::file_changed_on_disk() {
 
 void Editor::save_clicked(bool then_continue) {
     save_then_continue_ = then_continue;
+    // The OBJ's materials go back into their MTL files; the preset is saved too when it changed
+    // (or when there is nothing else to save).
+    if (materials_dirty()) {
+        commands_.save_materials = true;
+        if (!preset_dirty()) return;
+    }
     if (file_ && !changed_on_disk_) {
         commands_.save = *file_;
     } else {
@@ -110,13 +163,23 @@ void Editor::save_clicked(bool then_continue) {
 }
 
 void Editor::saved(const std::filesystem::path& path) {
-    saved_scene_ = scene_;
+    assign_keeping_mesh_materials(saved_scene_, scene_);
     saved_scene_known_ = true;
     changed_on_disk_ = false;
     file_ = path;
     origin_.reset();
     info("saved " + path.string());
-    if (save_then_continue_) {
+    // Save, then go on (Quit, Open, New): once everything is saved.
+    if (save_then_continue_ && !dirty()) {
+        save_then_continue_ = false;
+        run_pending();
+    }
+}
+
+void Editor::materials_saved(const std::string& message) {
+    saved_scene_.mesh_materials = scene_.mesh_materials;
+    info(message);
+    if (save_then_continue_ && !dirty()) {
         save_then_continue_ = false;
         run_pending();
     }
@@ -149,9 +212,9 @@ void Editor::run_pending() {
         case Pending::None: break;
         case Pending::New: {
             const Camera camera = scene_.camera;
-            scene_ = Scene{};
+            assign_keeping_mesh_materials(scene_, Scene{});
             scene_.camera = camera;
-            saved_scene_ = scene_;
+            assign_keeping_mesh_materials(saved_scene_, scene_);
             saved_scene_known_ = true;
             changed_on_disk_ = false;
             file_.reset();
@@ -185,7 +248,7 @@ void Editor::redo() {
 
 bool Editor::wants_frame() const {
     const Commands& c = commands_;
-    return c.quit || c.open || c.save || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
+    return c.quit || c.open || c.save || c.save_materials || c.materials_to_folder || c.pick || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
            c.clear_a || c.started_new || c.measure_accuracy || c.recovery || c.reload || !key_presses_.empty();
 }
 
@@ -236,6 +299,49 @@ void Editor::draw_obj_controls() {
         ImGui::SameLine();
         if (ImGui::SmallButton("back to the shape")) commands_.clear_obj = true;
     }
+}
+
+// The OBJ's materials, to choose the one the Material panel edits: a row each (swatch, name,
+// triangles), the current material first; and a button to write them all as presets.
+void Editor::draw_materials_list() {
+    if (scene_.mesh_materials.empty()) return;
+    ImGui::TextUnformatted("The model's materials");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("click a row, or the model in the preview, to edit that material");
+    const float row = ImGui::GetFrameHeightWithSpacing();
+    const float rows = float(std::min<std::size_t>(scene_.mesh_materials.size() + 1, 6));
+    const float padding = 2.0f * ImGui::GetStyle().WindowPadding.y;
+    if (ImGui::BeginChild("##materials", ImVec2(0, rows * row + padding), true)) {
+        const auto entry = [&](int index, const std::string& name, const Material& m, std::uint32_t triangles) {
+            ImGui::PushID(index);
+            ImGui::ColorButton("##swatch", ImVec4(m.diffuse.x, m.diffuse.y, m.diffuse.z, 1.0f),
+                               ImGuiColorEditFlags_NoTooltip | ImGuiColorEditFlags_HDR);
+            ImGui::SameLine();
+            const std::string label = name + "  (" + std::to_string(triangles) + " triangles)";
+            if (ImGui::Selectable(label.c_str(), selected_material_ == index)) selected_material_ = index;
+            ItemLog::instance().note_last_item("material " + name);
+            if (scroll_to_selected_ && selected_material_ == index) {  // chosen by a click on the model
+                ImGui::SetScrollHereY(0.5f);
+                scroll_to_selected_ = false;
+            }
+            ImGui::PopID();
+        };
+        entry(-1, "current material", scene_.material, current_triangles_);
+        for (std::size_t i = 0; i < scene_.mesh_materials.size(); ++i) {
+            entry(int(i), scene_.mesh_materials[i].name, scene_.mesh_materials[i].material, mesh_material_triangles_[i]);
+        }
+    }
+    ImGui::EndChild();
+    ImGui::SetNextItemWidth(-150);
+    ImGui::InputTextWithHint("##materials_folder", "folder for presets", &materials_folder_input_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save as presets") && !materials_folder_input_.empty()) {
+        commands_.materials_to_folder = std::filesystem::path(materials_folder_input_);
+    }
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("each of the model's materials as a preset NAME.json in that folder (made if "
+                          "missing; an existing file is never replaced)");
+    }
+    ImGui::Separator();
 }
 
 void Editor::draw_compare_bar() {
@@ -513,7 +619,10 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     ImGui::End();
 
     place(ImVec2(8, 396), ImVec2(340, 396));
-    if (ImGui::Begin("Material", nullptr, kPanelFlags)) draw_material_panel(scene_.material, scene_.terms);
+    if (ImGui::Begin("Material", nullptr, kPanelFlags)) {
+        draw_materials_list();
+        draw_material_panel(edited_material(), scene_.terms, selected_material_ < 0);
+    }
     ImGui::End();
 
     place(ImVec2(356, 28), ImVec2(560, 560));
@@ -527,6 +636,9 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
         preview_ = draw_preview(preview, scene_.camera, compare,
                                 LightMarkers{show_light_markers_ ? &scene_.lights : nullptr, selected_light_});
         split_ = preview_.split;
+        if (preview_.clicked && !scene_.mesh_materials.empty()) {
+            commands_.pick = PickRequest{preview_.clicked->x, preview_.clicked->y, preview.width, preview.height};
+        }
     }
     ImGui::End();
     ImGui::PopStyleVar();

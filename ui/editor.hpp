@@ -51,6 +51,12 @@ struct RecoveryOffer {
 };
 enum class RecoveryChoice : unsigned char { Restore, Discard };
 
+// A click on the preview's picture: which material is under it (the app picks, Editor::picked).
+struct PickRequest {
+    float x = 0, y = 0;         // in the picture's pixels, y down
+    int width = 0, height = 0;  // the picture's size
+};
+
 struct Commands {
     std::optional<Scene> pin_a;                  // A := this state (as it was when asked)
     std::optional<std::filesystem::path> load_a; // A := a saved screenshot
@@ -61,6 +67,11 @@ struct Commands {
     bool clear_obj = false;                         // back to the scene's shape
     std::optional<std::filesystem::path> open;  // load this preset
     std::optional<std::filesystem::path> save;  // save the current state here
+    // Write the OBJ's edited materials back into their MTL files (Editor::materials_saved).
+    bool save_materials = false;
+    // Write each of the OBJ's materials as a preset into this folder.
+    std::optional<std::filesystem::path> materials_to_folder;
+    std::optional<PickRequest> pick;
     std::optional<ScreenshotRequest> screenshot;
     std::optional<RecoveryChoice> recovery;      // the answer to offer_recovery()
     std::optional<std::filesystem::path> reload; // the open file changed on disk: load it again
@@ -82,7 +93,11 @@ public:
     const Scene& scene() const { return scene_; }
     PreviewResult preview_result() const { return preview_; }
     const std::optional<std::filesystem::path>& file() const { return file_; }
-    bool dirty() const;
+    bool dirty() const;  // preset_dirty() or materials_dirty()
+    // The part a preset file stores differs from the file; the OBJ's materials differ from their
+    // MTL files (what the app last read or wrote).
+    bool preset_dirty() const;
+    bool materials_dirty() const;
     // What counts as unsaved: by default any edit but the camera; the app narrows it to what
     // the file it will save actually stores.
     void set_same_as_saved(std::function<bool(const Scene& current, const Scene& saved)> same) {
@@ -120,6 +135,8 @@ public:
     // screenshot) is loaded with save_in_place false: Save then asks where, as Save As.
     void loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place = true);  // one undo step
     void saved(const std::filesystem::path& path);
+    // The OBJ's materials, as they are now, are what their MTL files hold.
+    void materials_saved(const std::string& message);
     void failed(const std::string& message);  // shown in the status bar; nothing changes
     void info(const std::string& message);
     const std::string& status() const { return status_; }
@@ -166,8 +183,23 @@ public:
     // The OBJ mesh the preview shows instead of the shape (a view choice, not part of presets),
     // and the materials its groups name (Scene::mesh_materials; none without an OBJ). They come
     // in as the files hold them: not a change to save, nor an edit to undo (History::set_mesh_materials).
-    void obj_shown(std::optional<std::filesystem::path> path, std::vector<NamedMaterial> materials = {});
+    // `triangles`: each material's triangle count; `current_triangles`: how many are drawn with
+    // the current material (faces before any usemtl, names no MTL defines).
+    void obj_shown(std::optional<std::filesystem::path> path, std::vector<NamedMaterial> materials = {},
+                   std::vector<std::uint32_t> triangles = {}, std::uint32_t current_triangles = 0);
     const std::optional<std::filesystem::path>& obj() const { return obj_shown_; }
+
+    // Which material the Material panel edits: -1 the current material (Scene::material, the
+    // preset's), else an index into Scene::mesh_materials. The Materials list and a click on the
+    // model choose it.
+    int selected_material() const { return selected_material_; }
+    Material& edited_material();
+    // Selects the mesh material of that name, "" the current material (false, and nothing
+    // changes, when there is none).
+    bool select_material(const std::string& name);
+    // The app's answer to a PickRequest: the usemtl name of the group under the cursor ("" for
+    // faces drawn with the current material), or nothing (the background).
+    void picked(const std::optional<std::string>& group);
 
 private:
     enum class Pending { None, New, Open, Quit };
@@ -227,6 +259,12 @@ private:
     std::string save_path_suggestion() const;  // the file, else the user folder
     std::optional<std::filesystem::path> obj_shown_;
     void draw_obj_controls();
+    void draw_materials_list();
+    int selected_material_ = -1;
+    bool scroll_to_selected_ = false;  // the list shows the selected row once, after a pick
+    std::vector<std::uint32_t> mesh_material_triangles_;
+    std::uint32_t current_triangles_ = 0;
+    std::string materials_folder_input_;
     std::string status_;
     bool status_is_error_ = false;
     std::uint64_t edits_ = 0;

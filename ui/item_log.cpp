@@ -15,7 +15,9 @@ ItemLog& ItemLog::instance() {
 void ItemLog::note_last_item(const std::string& name) {
     if (!enabled_) return;
     const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    // Named by the panel, not by a child region within it (whose name ImGui makes up).
     const ImGuiWindow* window = ImGui::GetCurrentWindowRead();
+    if (window && window->RootWindow) window = window->RootWindow;
     items_[std::string(window ? window->Name : "?") + "/" + name] = Rect{lo.x, lo.y, hi.x, hi.y};
 }
 

@@ -279,7 +279,7 @@ bool draw_lights_panel(std::vector<Light>& lights, int& selected) {
     return changed;
 }
 
-bool draw_material_panel(Material& material, TermSwitches& terms) {
+bool draw_material_panel(Material& material, TermSwitches& terms, bool texture_editable) {
     bool changed = false;
     changed |= colour_param("m_d diffuse", ParamId::MaterialDiffuse, material.diffuse, false);
     changed |= colour_param("m_s specular", ParamId::MaterialSpecular, material.specular, false);
@@ -319,7 +319,11 @@ bool draw_material_panel(Material& material, TermSwitches& terms) {
     tooltip("m_e");
 
     ImGui::Separator();
-    changed |= texture_controls(material);
+    if (texture_editable) {
+        changed |= texture_controls(material);
+    } else if (!material.diffuse_texture.empty()) {
+        ImGui::TextWrapped("texture (the MTL's map_Kd): %s", material.diffuse_texture.c_str());
+    }
     return changed;
 }
 

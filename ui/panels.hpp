@@ -17,7 +17,8 @@ bool draw_light_panel(Light& light);
 // The scene's lights: a row per light to select one, add, duplicate, delete, move up and down
 // (at most kMaxLights), and the selected light's panel. `selected` is clamped to the list.
 bool draw_lights_panel(std::vector<Light>& lights, int& selected);
-bool draw_material_panel(Material& material, TermSwitches& terms);
+// `texture_editable` false: the texture is shown, not edited (an OBJ's material's map_Kd).
+bool draw_material_panel(Material& material, TermSwitches& terms, bool texture_editable = true);
 // Shape, tessellation, background, output mapping, model transform, camera.
 bool draw_view_panel(Scene& scene);
 

@@ -133,6 +133,14 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
         result.split = std::clamp((io.MousePos.x - corner.x) / std::max(1.0f, full), 0.0f, 1.0f);
         return result;
     }
+    // A click that did not drag, on B: where (B starts right of A side by side).
+    if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f &&
+        (compare.mode == CompareMode::Off || compare.mode == CompareMode::Split ||
+         compare.mode == CompareMode::SideBySide)) {
+        const float left = compare.mode == CompareMode::SideBySide ? float(compare.a.width) : 0.0f;
+        const ImVec2 at(io.MousePos.x - corner.x - left, io.MousePos.y - corner.y);
+        if (at.x >= 0 && at.y >= 0 && at.x < float(frame.width) && at.y < float(frame.height)) result.clicked = at;
+    }
     if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
         const Camera reset;
         camera = reset;

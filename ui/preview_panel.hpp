@@ -43,6 +43,8 @@ struct PreviewResult {
     int wanted_width = 0, wanted_height = 0;  // size B (and A) should be drawn at, in pixels
     bool camera_changed = false;
     float split = 0.5f;  // the split line after this frame's drag
+    // A click (pressed and released without a drag) on B's picture: where, in its pixels, y down.
+    std::optional<ImVec2> clicked;
 };
 
 // Small markers over the live picture for the point and spot lights (a directional light has no

@@ -455,7 +455,10 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
     const ObjScene* obj = mesh_for(session, p);
     const CustomMesh* custom = obj ? &obj->mesh : nullptr;
     Scene scene = p.scene;
-    if (obj) scene.mesh_materials = obj->materials;
+    // A screenshot of an OBJ in its own materials holds them as they were drawn (edits the MTL
+    // may not have): those, unless --obj names the model; else the MTL's.
+    if (obj && (!options.obj.empty() || scene.mesh_materials.empty())) scene.mesh_materials = obj->materials;
+    if (!obj) scene.mesh_materials.clear();
     load_texture(session, p);
     start_gl(session, options);
     const std::string key = p.texture.string();

@@ -5,7 +5,10 @@
 #include "app/user_dirs.hpp"
 #include "core/imaging/png_io.hpp"
 #include "core/support/file_read.hpp"
+#include "core/geometry/mesh_pick.hpp"
+#include "presets/mtl_reader.hpp"
 #include "presets/obj_materials.hpp"
+#include "presets/preset_export.hpp"
 #include "presets/shot_metadata.hpp"
 #include "renderer/gl/debug.hpp"
 #include "renderer/gl/window_frame.hpp"
@@ -56,11 +59,14 @@ void EditorSession::carry_out_commands() {
     if (c.reload) open_preset(*c.reload, true);
     if (c.recovery && pending_recovery_) answer_recovery(*c.recovery);
     if (c.save) save(*c.save);
+    if (c.save_materials) save_materials();
+    if (c.materials_to_folder) save_materials_as_presets(*c.materials_to_folder);
+    if (c.pick) pick(*c.pick);
     if (c.screenshot) take_screenshot(*c.screenshot);
     if (asked_.diff_shot) save_diff_shot(*asked_.diff_shot);
     if (asked_.time_preview) time_preview(*asked_.time_preview);
     if (asked_.memory) sample_memory(*asked_.memory);
-    if (c.open || c.save || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
+    if (c.open || c.save || c.save_materials || c.materials_to_folder || c.pick || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
         c.clear_a || c.measure_accuracy) {
         frames_to_draw_ = 3;
     }
@@ -113,7 +119,11 @@ void EditorSession::show_obj(const std::filesystem::path& path, ObjLoadResult ob
     obj.warnings.insert(obj.warnings.end(), materials.warnings.begin(), materials.warnings.end());
     obj_mesh_ = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
                            std::move(obj.mesh).value()};
-    editor_.obj_shown(path, std::move(materials.materials));
+    obj_libraries_ = std::move(obj.libraries);
+    obj_library_of_ = std::move(materials.library);
+    std::uint32_t current = std::uint32_t(obj_mesh_->mesh.indices.size() / 3);
+    for (const std::uint32_t t : materials.triangles) current -= t;
+    editor_.obj_shown(path, std::move(materials.materials), std::move(materials.triangles), current);
     editor_.info("showing " + path.string() +
                  (obj.warnings.empty() ? "" : " (" + obj.warnings.front() + ")"));
     frames_to_draw_ = std::max(frames_to_draw_, 3);
@@ -149,6 +159,8 @@ void EditorSession::clear_a() {
 
 void EditorSession::clear_obj() {
     obj_mesh_.reset();
+    obj_libraries_.clear();
+    obj_library_of_.clear();
     mesh_textures_.clear();
     renderer_.set_mesh_textures({});
     editor_.obj_shown(std::nullopt);
@@ -205,6 +217,56 @@ void EditorSession::save(const std::filesystem::path& path) {
         thumbnails_.forget(path);
         presets_ = list_presets(library_dir(), user_preset_dir());
     }
+}
+
+// Save for the OBJ's materials: back into their MTL files, only the values phonglab edits.
+void EditorSession::save_materials() {
+    Result<std::vector<std::string>> saved =
+        save_obj_materials(obj_libraries_, obj_library_of_, editor_.scene().mesh_materials);
+    if (!saved) return editor_.failed(saved.error().message);
+    const std::vector<std::string>& changed = *saved;
+    std::string message = changed.empty() ? "the MTL files already hold these materials" : "saved " + changed.front();
+    if (changed.size() > 1) message += " and " + std::to_string(changed.size() - 1) + " more statements";
+    editor_.materials_saved(message);
+}
+
+// Save As for the OBJ's materials: a preset each, in a folder (made if missing), never
+// replacing a file there (a name taken gets -2, -3, ...).
+void EditorSession::save_materials_as_presets(const std::filesystem::path& folder) {
+    MtlImport materials;
+    const std::string obj = editor_.obj() ? editor_.obj()->filename().string() : "the model";
+    for (const NamedMaterial& m : editor_.scene().mesh_materials) {
+        MtlMaterial as_read;
+        as_read.name = m.name;
+        as_read.material = m.material;
+        as_read.origin = obj;
+        materials.materials.push_back(std::move(as_read));
+    }
+    std::error_code ec;
+    std::filesystem::create_directories(folder, ec);
+    if (ec) return editor_.failed(folder.string() + ": cannot make the folder: " + ec.message());
+    const std::filesystem::path mtl = obj_libraries_.empty() ? std::filesystem::path() : obj_libraries_.front().path;
+    Result<ImportReport> report = import_mtl(materials, mtl, folder, false);
+    if (!report) return editor_.failed(report.error().message);
+    if (!report->errors.empty()) return editor_.failed(report->errors.front());
+    std::size_t kept = 0;
+    for (const ImportedFile& f : report->written) kept += f.kept.empty() ? 0 : 1;
+    editor_.info("wrote " + std::to_string(report->written.size()) + " presets to " + folder.string() +
+                 (kept ? " (" + std::to_string(kept) + " under a new name: a file had the name)" : ""));
+    presets_ = list_presets(library_dir(), user_preset_dir());
+}
+
+// A click on the model: the material under the cursor goes under the Material panel.
+void EditorSession::pick(ui::PickRequest request) {
+    if (!obj_mesh_) return;
+    if (request.width <= 0 || request.height <= 0) {
+        request.width = preview_.width();
+        request.height = preview_.height();
+    }
+    const Scene& scene = editor_.scene();
+    const std::optional<std::size_t> triangle = pick_triangle(obj_mesh_->mesh, scene.transform, scene.camera,
+                                                              request.width, request.height, request.x, request.y);
+    editor_.picked(triangle ? std::optional(group_of_triangle(obj_mesh_->mesh, *triangle)) : std::nullopt);
 }
 
 void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 
 namespace phonglab {
 namespace {
@@ -92,9 +93,17 @@ Status EditorScript::check(const Line& line) const {
         return need(args == 1 && std::find(modes.begin(), modes.end(), line.words[1]) != modes.end(),
                     "compare side-by-side|split|flip|b|diff");
     }
-    if (verb == "pin-a" || verb == "clear-a" || verb == "measure-accuracy") return need(args == 0, verb);
+    if (verb == "pin-a" || verb == "clear-a" || verb == "measure-accuracy" || verb == "save-materials") {
+        return need(args == 0, verb);
+    }
+    if (verb == "material") return {};  // the rest of the line is the name; none: the current material
+    if (verb == "pick") {
+        double v = 0;
+        return need(args == 2 && to_number(line.words[1], v) && to_number(line.words[2], v),
+                    "pick X Y (pixels of the preview's picture, y down)");
+    }
     if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
-        verb == "diff-shot" || verb == "memory") {
+        verb == "diff-shot" || verb == "memory" || verb == "materials-to") {
         return need(args == 1, verb + " PATH");
     }
     if (verb == "recovery") {
@@ -149,6 +158,12 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         const Status checked = is_vector(spec.kind) ? check_vec3(spec, v) : check_scalar(spec, v.x);
         if (!checked.ok()) {
             step.error = Error{where + std::string(spec.key) + ": " + checked.error().message};
+        } else if (std::string_view(spec.key).starts_with("material.")) {
+            // The material the Material panel edits: the current one, or the OBJ's selected one.
+            Scene edited;
+            edited.material = editor.edited_material();
+            set_param(edited, spec.id, v);
+            editor.edited_material() = edited.material;
         } else {
             set_param(editor.scene(), spec.id, v);
         }
@@ -168,6 +183,23 @@ EditorScript::Step EditorScript::step(ui::Editor& editor) {
         step.window_shot = std::filesystem::path(line.words[1]);
     } else if (verb == "measure-accuracy") {
         step.commands.measure_accuracy = true;
+    } else if (verb == "material") {
+        std::string name;
+        for (std::size_t i = 1; i < line.words.size(); ++i) name += (i > 1 ? " " : "") + line.words[i];
+        if (name.empty()) {
+            editor.select_material("");
+        } else if (!editor.select_material(name)) {
+            step.error = Error{where + "material: the model shown has no material \"" + name + "\""};
+        }
+    } else if (verb == "pick") {
+        double x = 0, y = 0;
+        to_number(line.words[1], x);
+        to_number(line.words[2], y);
+        step.commands.pick = ui::PickRequest{float(x), float(y), 0, 0};  // 0 x 0: the preview's size
+    } else if (verb == "save-materials") {
+        step.commands.save_materials = true;
+    } else if (verb == "materials-to") {
+        step.commands.materials_to_folder = std::filesystem::path(line.words[1]);
     } else if (verb == "pin-a") {
         editor.pin_a();
     } else if (verb == "clear-a") {

@@ -153,6 +153,9 @@ void EditorSession::take_script_step() {
         asked_.force_quit = true;
     }
     if (step.commands.save) commands.save = step.commands.save;
+    commands.save_materials |= step.commands.save_materials;
+    if (step.commands.materials_to_folder) commands.materials_to_folder = step.commands.materials_to_folder;
+    if (step.commands.pick) commands.pick = step.commands.pick;
     if (step.commands.load_obj) commands.load_obj = step.commands.load_obj;
     if (step.commands.load_a) commands.load_a = step.commands.load_a;
     commands.clear_a |= step.commands.clear_a;

@@ -134,6 +134,9 @@ private:
     void open_preset(const std::filesystem::path& path, bool reload);
     void answer_recovery(ui::RecoveryChoice choice);
     void save(const std::filesystem::path& path);
+    void save_materials();
+    void save_materials_as_presets(const std::filesystem::path& folder);
+    void pick(ui::PickRequest request);
     void take_screenshot(const ui::ScreenshotRequest& request);
     void save_diff_shot(const std::filesystem::path& path);
     void time_preview(const EditorScript::Step::Timing& timing);
@@ -170,6 +173,8 @@ private:
     RenderProblem render_problem_;
     std::optional<CustomMesh> obj_mesh_;    // drawn instead of the shape when set
     std::map<std::string, Image> mesh_textures_;  // its materials' textures, by path
+    std::vector<MaterialLibrary> obj_libraries_;  // its MTL files, as last read or written
+    std::vector<std::size_t> obj_library_of_;     // for each of its materials, its library
     std::unique_ptr<ObjLoadJob> obj_job_;  // the OBJ file loading, if one is
     AbCompare ab_;
     std::string rendered_mesh_key_;

@@ -102,6 +102,46 @@ TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     EXPECT_TRUE(result.value().warnings.empty());
 }
 
+TEST_F(ShotMetadata, AnObjsOwnMaterialsComeBackExactlyAsTheyWereDrawn) {
+    Scene scene;
+    Material red;
+    red.diffuse = {0.8f, 0.1f, 0.123456789f};
+    red.specular = {0.3f, 0.3f, 0.3f};
+    red.shininess = 37.25f;
+    red.diffuse_texture = "/models/tex/wood.png";
+    red.texture_ambient = true;
+    scene.mesh_materials = {{"red", red}, {"Material #25", Material{}}};
+    const fs::path path = write_shot("m.png", shot_text("m", scene, ShotSettings{64, 48, "/models/m.obj", "r", "v"}));
+    const PresetResult result = load_scene_file(path);
+    ASSERT_TRUE(result.ok()) << error_of(result);
+    EXPECT_EQ(result.value().scene.mesh_materials, scene.mesh_materials);
+    // A shot of the shape holds none.
+    EXPECT_EQ(json::parse(shot()[kShotRenderKey]).count("materials"), 0U);
+}
+
+TEST_F(ShotMetadata, ABadMaterialInAScreenshotIsNamedByItsPointer) {
+    PngText text = shot_text("m", [] {
+        Scene s;
+        s.mesh_materials = {{"a", Material{}}, {"b", Material{}}};
+        return s;
+    }(), ShotSettings{40, 30, "/m.obj", "r", "v"});
+    const auto with = [&](const std::function<void(json&)>& edit) {
+        PngText edited = text;
+        json render = json::parse(edited[kShotRenderKey]);
+        edit(render);
+        edited[kShotRenderKey] = render.dump();
+        return error_of(load_scene_file(write_shot("bad.png", edited)));
+    };
+    EXPECT_NE(with([](json& r) { r["materials"][1]["diffuse"] = {0.5, -1, 0}; }).find("[phonglab.render]: /materials/1/diffuse: "),
+              std::string::npos);
+    EXPECT_NE(with([](json& r) { r["materials"][0].erase("shininess"); }).find("/materials/0: missing required key \"shininess\""),
+              std::string::npos);
+    EXPECT_NE(with([](json& r) { r["materials"][0]["name"] = ""; }).find("/materials/0/name: must be a UTF-8 name"),
+              std::string::npos);
+    EXPECT_NE(with([](json& r) { r["materials"] = "red"; }).find("/materials: must be an array"), std::string::npos);
+    EXPECT_EQ(with([](json&) {}), "loaded");
+}
+
 // The goldens were written by earlier versions (some before the quality fields existed): each
 // still loads, at its own size.
 TEST_F(ShotMetadata, EveryGoldenLoadsAtItsOwnSize) {

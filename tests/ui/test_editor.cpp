@@ -18,6 +18,7 @@ struct EditorFixture : ::testing::Test {
     ui::FrameStats stats;
     std::vector<ui::PresetEntry> presets;
     ui::Commands last;
+    ui::PreviewFrame preview;  // what the preview shows (nothing: no picture to click on)
     // A key tapped between two frames, as the window system reports it.
     void press_key(int key, bool ctrl = false, bool shift = false) {
         editor.key_pressed(key, ctrl, shift);
@@ -25,12 +26,15 @@ struct EditorFixture : ::testing::Test {
         imgui.frame(ui);
     }
     std::function<void()> ui = [this] {
-        const ui::Commands c = editor.frame({}, stats, presets);
+        const ui::Commands c = editor.frame(preview, stats, presets);
         if (c.open) last.open = c.open;
         if (c.save) last.save = c.save;
         if (c.screenshot) last.screenshot = c.screenshot;
         if (c.recovery) last.recovery = c.recovery;
         if (c.reload) last.reload = c.reload;
+        if (c.pick) last.pick = c.pick;
+        if (c.materials_to_folder) last.materials_to_folder = c.materials_to_folder;
+        last.save_materials |= c.save_materials;
         last.quit |= c.quit;
     };
 };
@@ -147,6 +151,96 @@ TEST_F(EditorFixture, AnObjsMaterialsAreNoEditAndGoWithTheObj) {
     imgui.frame(ui);
     EXPECT_TRUE(editor.scene().mesh_materials.empty());
     EXPECT_FALSE(editor.dirty());
+}
+
+// Two materials of a model, as the app shows them.
+std::vector<NamedMaterial> two_materials() {
+    Material red, blue;
+    red.diffuse = {1, 0, 0};
+    blue.diffuse = {0, 0, 1};
+    return {{"red", red}, {"blue", blue}};
+}
+
+TEST_F(EditorFixture, TheMaterialsListChoosesWhatTheMaterialPanelEdits) {
+    imgui.frame(ui);
+    editor.obj_shown(std::filesystem::path("/models/two.obj"), two_materials(), {12, 30}, 2);
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const ui::Rect blue = imgui.rect("Material/material blue");
+    ASSERT_GT(blue.x1, blue.x0) << "no row for the material";
+    imgui.click(ui, ImGuiHarness::centre(blue));
+    EXPECT_EQ(editor.selected_material(), 1);
+    EXPECT_EQ(&editor.edited_material(), &editor.scene().mesh_materials[1].material);
+
+    // A drag on the panel's slider edits blue alone, as one undo step; the preset is untouched.
+    const Scene before = editor.scene();
+    const ui::Rect r = imgui.rect("Material/sh shininess");
+    imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(r.x1 - 5, ImGuiHarness::centre(r).y), 12);
+    EXPECT_NE(editor.scene().mesh_materials[1].material.shininess, before.mesh_materials[1].material.shininess);
+    EXPECT_EQ(editor.scene().mesh_materials[0], before.mesh_materials[0]);
+    EXPECT_EQ(editor.scene().material, before.material);
+    EXPECT_TRUE(editor.materials_dirty());
+    EXPECT_FALSE(editor.preset_dirty());
+    EXPECT_TRUE(editor.dirty());
+    press_key('Z', true);
+    EXPECT_EQ(editor.scene().mesh_materials, before.mesh_materials);
+    EXPECT_FALSE(editor.dirty());
+    press_key('Z', true, true);
+    EXPECT_TRUE(editor.materials_dirty());
+
+    // Save writes the MTL alone when only the model's materials changed.
+    press_key('S', true);
+    EXPECT_TRUE(last.save_materials);
+    EXPECT_FALSE(last.save.has_value());
+    editor.materials_saved("saved");
+    imgui.frame(ui);
+    EXPECT_FALSE(editor.dirty());
+
+    // The current material's row goes back to the preset's material.
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("Material/material current material")));
+    EXPECT_EQ(editor.selected_material(), -1);
+}
+
+TEST_F(EditorFixture, AClickOnTheModelPicksItsMaterialAndADragDoesNot) {
+    imgui.frame(ui);
+    editor.obj_shown(std::filesystem::path("/models/two.obj"), two_materials(), {12, 30});
+    preview = {nullptr, 400, 300};
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const ui::Rect area = imgui.rect("Preview/preview");
+    ASSERT_GT(area.x1, area.x0);
+    const ImVec2 at(area.x0 + 100, area.y0 + 80);
+    imgui.click(ui, at);
+    ASSERT_TRUE(last.pick.has_value()) << "a click on the model asks what is under it";
+    EXPECT_NEAR(last.pick->x, 100, 1.0);
+    EXPECT_NEAR(last.pick->y, 80, 1.0);
+    EXPECT_EQ(last.pick->width, 400);
+    EXPECT_EQ(last.pick->height, 300);
+    editor.picked(std::string("blue"));
+    EXPECT_EQ(editor.selected_material(), 1);
+    editor.picked(std::nullopt);  // the background: nothing changes
+    EXPECT_EQ(editor.selected_material(), 1);
+    editor.picked(std::string(""));  // faces drawn with the current material
+    EXPECT_EQ(editor.selected_material(), -1);
+
+    last = {};
+    imgui.drag(ui, at, ImVec2(at.x + 40, at.y + 10), 8);  // an orbit, not a pick
+    EXPECT_FALSE(last.pick.has_value());
+}
+
+TEST_F(EditorFixture, AModelsMaterialsStayWhenAPresetIsOpenedOrANewOneStarted) {
+    imgui.frame(ui);
+    editor.obj_shown(std::filesystem::path("/models/two.obj"), two_materials(), {12, 30});
+    editor.scene().mesh_materials[0].material.shininess = 5;  // an edit not saved yet
+    imgui.frame(ui);
+    Scene preset;
+    preset.material.diffuse = {0, 1, 0};
+    editor.loaded(preset, "/presets/green.json");
+    EXPECT_EQ(editor.scene().material.diffuse, glm::vec3(0, 1, 0));
+    ASSERT_EQ(editor.scene().mesh_materials.size(), 2U);
+    EXPECT_EQ(editor.scene().mesh_materials[0].material.shininess, 5.0f);
+    EXPECT_TRUE(editor.materials_dirty()) << "opening a preset does not save the model's materials";
+    EXPECT_FALSE(editor.preset_dirty());
 }
 
 TEST_F(EditorFixture, F12AsksForAScreenshotAtTheChosenSize) {

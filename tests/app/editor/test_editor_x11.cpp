@@ -188,6 +188,88 @@ TEST_F(EditorX11, AnObjFileShowsInThePreviewAsRenderDrawsIt) {
     EXPECT_EQ(must_read_png(dir_ / "shot.png"), must_read_png(dir_ / "render.png"));
 }
 
+// The lines of a file, each with its end.
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+// An OBJ's own materials edited in place, as an artist does it: load a two-material OBJ, click
+// the second material on the model in the preview, drag the shininess slider, Ctrl+S. The MTL
+// changes in that material's Ns line alone; every other byte (CRLF, comments, tabs) stays.
+TEST_F(EditorX11, AClickOnAMaterialOfTheModelADragAndSaveChangeThatMaterialInItsMtlOnly) {
+    const fs::path fixtures = fs::path(PHONGLAB_SOURCE_DIR) / "tests/app/editor/fixtures";
+    fs::copy_file(fixtures / "two_materials.obj", dir_ / "two_materials.obj");
+    fs::copy_file(fixtures / "two_materials.mtl", dir_ / "two_materials.mtl");
+    const std::string before = read_text(dir_ / "two_materials.mtl");
+    std::ofstream(dir_ / "script.txt") << "obj " << (dir_ / "two_materials.obj").string() << "\nwait 3\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return widget("Material/material right").has_value(); }, 20s))
+        << "the model's materials were never listed:\n" << read_text(dir_ / "editor.log");
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
+
+    // The right half of the quad: the picture's centre, a fifth of its smaller side to the right.
+    const std::string rects = read_text(dir_ / "rects.txt");
+    ASSERT_NE(rects.find("Preview/preview "), std::string::npos);
+    std::istringstream rect(rects.substr(rects.find("Preview/preview ") + 16));
+    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    ASSERT_TRUE(rect >> x0 >> y0 >> x1 >> y1);
+    const int cx = int((x0 + x1) / 2 + std::min(x1 - x0, y1 - y0) / 5), cy = int((y0 + y1) / 2);
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(cx), std::to_string(cy), "click", "1"}), 0);
+    // The editor takes the events in order: the pick comes before the drag. Had it picked
+    // nothing, the drag would edit the current material and the MTL would not change.
+    const auto [sx, sy] = *widget("Material/sh shininess");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(sx), std::to_string(sy)}), 0);
+    ASSERT_EQ(xdotool({"mousedown", "1"}), 0);
+    for (int step = 1; step <= 5; ++step) {
+        ASSERT_EQ(xdotool({"mousemove", std::to_string(sx + 10 * step), std::to_string(sy)}), 0);
+    }
+    ASSERT_EQ(xdotool({"mouseup", "1"}), 0);
+    ASSERT_EQ(xdotool({"key", "ctrl+s"}), 0);
+    ASSERT_TRUE(wait_until([&] { return read_text(dir_ / "two_materials.mtl") != before; }, 10s))
+        << "Ctrl+S did not write the MTL:\n" << read_text(dir_ / "editor.log");
+
+    const std::vector<std::string> old_lines = lines_of(before), new_lines = lines_of(read_text(dir_ / "two_materials.mtl"));
+    ASSERT_EQ(new_lines.size(), old_lines.size());
+    for (std::size_t i = 0; i < old_lines.size(); ++i) {
+        if (old_lines[i] == "\tNs 20\r" && i > 8) {  // right's Ns (left's is line 6)
+            EXPECT_NE(new_lines[i], old_lines[i]);
+            EXPECT_TRUE(new_lines[i].starts_with("\tNs ") && new_lines[i].ends_with("\r")) << new_lines[i];
+        } else {
+            EXPECT_EQ(new_lines[i], old_lines[i]) << "line " << i + 1;
+        }
+    }
+    // Saved: Ctrl+Q quits without asking.
+    ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
+    EXPECT_EQ(editor.wait_for(15s), 0) << read_text(dir_ / "editor.log");
+}
+
+// A screenshot of an OBJ in materials edited but not saved holds them: `phonglab render SHOT.png`
+// draws the same picture, though the MTL on disk still says otherwise.
+TEST_F(EditorX11, AScreenshotOfAModelInEditedMaterialsRendersAgainAsItWas) {
+    const fs::path fixtures = fs::path(PHONGLAB_SOURCE_DIR) / "tests/app/editor/fixtures";
+    fs::copy_file(fixtures / "two_materials.obj", dir_ / "two_materials.obj");
+    fs::copy_file(fixtures / "two_materials.mtl", dir_ / "two_materials.mtl");
+    std::ofstream(dir_ / "script.txt") << "obj " << (dir_ / "two_materials.obj").string()
+                                       << "\nwait 2\nmaterial right\nset material.diffuse 0.1 0.9 0.2\n"
+                                          "set material.emissive 0.2 0 0\nwait 2\nscreenshot shot.png 96x64\nwait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env_,
+                                dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    Child render = Child::spawn({PHONGLAB_EXE, "render", "shot.png", "-o", "again.png"}, env_, dir_ / "render.log", dir_);
+    ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
+    const Image shot = must_read_png(dir_ / "shot.png");
+    EXPECT_EQ(must_read_png(dir_ / "again.png"), shot);
+    // And the edit shows: the right half is green, as the MTL's blue is not.
+    const std::uint8_t* right = shot.at(3 * shot.width / 4 - 4, shot.height / 2);
+    EXPECT_GT(int(right[1]), int(right[2]) + 40) << int(right[0]) << " " << int(right[1]) << " " << int(right[2]);
+    EXPECT_EQ(read_text(dir_ / "two_materials.mtl"), read_text(fixtures / "two_materials.mtl"));
+}
+
 TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
     // Shininess only changes the highlight (upper left, towards the light): the heat map must
     // light up there and stay black on the background and on the far, dark side.
