@@ -6,9 +6,11 @@ add_library(phonglab_bench STATIC
   bench_command.cpp
   bench_stability.cpp
   bench_specialisation.cpp
+  bench_obj.cpp
 )
 target_compile_options(phonglab_bench PRIVATE ${PHONGLAB_WARNINGS})
-target_link_libraries(phonglab_bench PUBLIC phonglab_gl phonglab_presets CLI11::CLI11)
+# tinyobjloader: the reader --obj-materials times phonglab's OBJ loading against.
+target_link_libraries(phonglab_bench PUBLIC phonglab_gl phonglab_presets CLI11::CLI11 PRIVATE tinyobjloader::tinyobjloader)
 
 # Probes (not tests: run by hand, numbers quoted in README and notes).
 add_executable(phonglab_minimal_osmesa probes/minimal_osmesa.cpp)

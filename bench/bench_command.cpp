@@ -1,5 +1,6 @@
 #include "bench/bench_command.hpp"
 
+#include "bench/bench_obj.hpp"
 #include "bench/bench_specialisation.hpp"
 #include "bench/bench_stability.hpp"
 #include "presets/shot_metadata.hpp"
@@ -113,6 +114,15 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
                     "Instead: specialised shaders against the generic über-shader (1 light, 8 "
                     "lights, specular off); "
                     "--size defaults to 1024x1024 here");
+    bench->add_flag("--obj-materials", options.obj_materials,
+                    "Instead: a generated OBJ of --triangles in --materials, loaded against tinyobjloader "
+                    "and drawn against one material; --size defaults to 1024x768 here");
+    bench->add_option("--triangles", options.triangles, "Triangles of the --obj-materials model")
+        ->capture_default_str()
+        ->check(CLI::Range(2, 20'000'000));
+    bench->add_option("--materials", options.materials, "Materials of the --obj-materials model")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 10'000));
     bench->add_option("--points", options.points, "Inputs per shininess for --stability")
         ->capture_default_str()
         ->check(CLI::Range(16, 1 << 22));
@@ -123,7 +133,15 @@ namespace {
 
 // Each flag that --specialisation and --stability refuse; empty when none is given.
 Status check_variant_flags(const BenchOptions& options) {
-    if (options.specialisation) {
+    if (options.obj_materials) {
+        if (options.specialisation || options.stability || !options.preset.empty() || !options.modes.empty() ||
+            !options.csv.empty() || !options.plot.empty()) {
+            return Error{"--obj-materials takes no preset, --stability, --specialisation, --modes, --csv or --plot "
+                         "(only --size, --frames, --triangles, --materials, --json)"};
+        }
+    } else if (options.triangles != 1'000'000 || options.materials != 100) {
+        return Error{"--triangles and --materials are for --obj-materials"};
+    } else if (options.specialisation) {
         if (options.stability || !options.preset.empty() || !options.modes.empty() ||
             !options.csv.empty() || !options.plot.empty()) {
             return Error{
@@ -328,6 +346,10 @@ int run_bench(const BenchOptions& options) {
     if (Status flags = check_variant_flags(options); !flags) {
         std::cerr << "phonglab bench: " << flags.error().message << "\n";
         return 2;
+    }
+    if (options.obj_materials) {
+        return run_obj_materials_bench(options.size_given ? options.size : "1024x768", options.frames,
+                                       options.triangles, options.materials, options.json);
     }
     if (options.specialisation) {
         return run_specialisation_bench(options.size_given ? options.size : "1024x1024",

@@ -55,6 +55,7 @@ const GpuMesh& MeshCache::get(Shape shape, int level, const CustomMesh* custom) 
     Mesh built;
     if (!custom) built = make_mesh(shape, level);
     GpuMesh gpu = upload(shape, level, key, custom ? custom->mesh : built);
+    ++uploads_;
     if (meshes_.size() >= kMaxMeshes) meshes_.erase(meshes_.begin());
     meshes_.push_back(std::move(gpu));
     return meshes_.back();

@@ -28,9 +28,12 @@ public:
     // `custom` when given (its key names it), else the built-in `shape` at `level` (clamped to
     // the tessellation range); uploaded on first use, the oldest dropped past kMaxMeshes.
     const GpuMesh& get(Shape shape, int level, const CustomMesh* custom);
+    // How many meshes have been uploaded, ever (a material edit must upload none).
+    std::size_t uploads() const { return uploads_; }
 
 private:
     std::vector<GpuMesh> meshes_;  // the shapes drawn lately, most recent last
+    std::size_t uploads_ = 0;
 };
 
 }  // namespace phonglab::gl

@@ -1,6 +1,6 @@
 // What only benches and tests do with a PhongRenderer, kept out of its everyday API: fault
 // injection (the source hook), a fake timer for the speed check, folded constants, the naive
-// specular power and the baseline program. A view of one renderer, made where it is used:
+// specular power, the baseline program and the count of mesh uploads. A view of one renderer, made where it is used:
 //
 //     gl::RendererSeams(renderer).set_source_hook(hook);
 #pragma once
@@ -38,6 +38,9 @@ public:
     // (`phonglab bench`).
     void render_baseline(const Scene& scene, const OffscreenTarget& target,
                          const CustomMesh* custom = nullptr);
+
+    // How many meshes the renderer has uploaded (its mesh cache's count).
+    std::size_t mesh_uploads() const { return renderer_.meshes_.uploads(); }
 
 private:
     PhongRenderer& renderer_;

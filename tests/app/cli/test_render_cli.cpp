@@ -770,7 +770,8 @@ TEST_F(RenderCli, AnObjsMaterialTexturesAreDrawnFromTheMtlsFolder) {
     EXPECT_NE(r.err.find("model/quad.obj: material \"green\": map_Kd "), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("missing.png"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("; drawn without its texture"), std::string::npos) << r.err;
-    const std::uint8_t* white = must_read_png(work_ / "plain.png").at(16, 16);
+    const Image plain = must_read_png(work_ / "plain.png");
+    const std::uint8_t* white = plain.at(16, 16);
     EXPECT_GT(white[0], 100) << "Kd 1 1 1 without its texture";
     EXPECT_EQ(white[0], white[1]);
     EXPECT_EQ(white[1], white[2]);
@@ -1001,6 +1002,26 @@ TEST_F(RenderCli, BenchStabilityMeasuresNaiveAgainstStable) {
     r = run({"bench", "--stability", "--modes", "fragment/phong/L3"});
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find("--stability takes no preset"), std::string::npos) << r.err;
+}
+
+TEST_F(RenderCli, BenchObjMaterialsLoadsDrawsAndEditsAModelInManyMaterials) {
+    RunResult r = run({"bench", "--obj-materials", "--triangles", "2000", "--materials", "4", "--size", "64x48",
+                       "--frames", "1", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_EQ(json["triangles"], 2048) << r.out;  // a 32 x 32 grid
+    EXPECT_EQ(json["materials"], 4);
+    EXPECT_EQ(json["usemtl"], 8);  // each material in two runs of rows
+    EXPECT_GT(json["load_ms"]["phonglab"].get<double>(), 0.0);
+    EXPECT_GT(json["load_ms"]["tinyobjloader"].get<double>(), 0.0);
+    EXPECT_GT(json["frame_ms"]["materials"].get<double>(), 0.0);
+    EXPECT_EQ(json["edits"]["mesh_uploads"], 0) << "a material edit uploads no geometry";
+    r = run({"bench", "--obj-materials", "--modes", "fragment/phong/L3"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--obj-materials takes no preset"), std::string::npos) << r.err;
+    r = run({"bench", "--triangles", "5"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--triangles and --materials are for --obj-materials"), std::string::npos) << r.err;
 }
 
 }  // namespace

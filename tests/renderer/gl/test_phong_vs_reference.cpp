@@ -13,6 +13,8 @@
 #include "core/imaging/image_compare.hpp"
 #include "core/geometry/mesh.hpp"
 #include "core/geometry/mesh_obj.hpp"
+#include "core/geometry/mesh_pick.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "presets/obj_materials.hpp"
 #include "renderer/reference/reference_renderer.hpp"
 
@@ -20,6 +22,7 @@
 
 #include <functional>
 #include <map>
+#include <set>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -327,6 +330,77 @@ TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnTexture) {
                                                 reference_regions(reference));
         EXPECT_GT(apart.interior.max_delta, 60) << apart.summary();
     }
+}
+
+// A click on the model picks the material the GPU drew there: each material emissive alone, in a
+// colour of its own, and every pixel away from an edge (its eight neighbours the same colour) is
+// the colour of the material pick_triangle finds under its centre, the background none.
+TEST(PhongVsReferenceObj, PickingFindsTheMaterialTheGpuDrewUnderEveryPixel) {
+    testing::gl_context();
+    const std::string obj_path = std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/gl/fixtures/three_materials.obj";
+    ObjLoadResult obj = load_obj(obj_path);
+    ASSERT_TRUE(obj.mesh.ok());
+    Scene scene;
+    scene.mesh_materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries).materials;
+    ASSERT_EQ(scene.mesh_materials.size(), 2U);
+    const CustomMesh custom{"three-materials-pick", std::move(*obj.mesh)};
+    scene.terms = {false, false, false, true};
+    scene.material.emissive = {1, 1, 0};
+    scene.mesh_materials[0].material.emissive = {1, 0, 0};
+    scene.mesh_materials[1].material.emissive = {0, 0, 1};
+    scene.background = {0, 0, 0};
+    scene.camera.azimuth_deg = 35;
+    scene.camera.elevation_deg = 30;
+    scene.transform.rotation_deg = {10, 20, 0};
+    gl::PhongRenderer renderer;
+    const int w = 160, h = 120;
+    const Image image = renderer.render_image(scene, w, h, &custom);
+    const auto colour_of = [&](const std::optional<std::size_t>& triangle) {
+        if (!triangle) return glm::vec3(0);
+        return material_of_group(scene, group_of_triangle(custom.mesh, *triangle)).emissive;
+    };
+    int checked = 0, wrong = 0;
+    std::set<std::string> seen;
+    for (int y = 1; y + 1 < h; ++y) {
+        for (int x = 1; x + 1 < w; ++x) {
+            const std::uint8_t* p = image.at(x, y);
+            bool inside = true;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) inside &= std::equal(p, p + 3, image.at(x + dx, y + dy));
+            }
+            if (!inside) continue;
+            const glm::vec3 drawn(p[0] / 255.0f, p[1] / 255.0f, p[2] / 255.0f);
+            const glm::vec3 picked = colour_of(pick_triangle(custom.mesh, scene.transform, scene.camera, w, h, x + 0.5, y + 0.5));
+            ++checked;
+            if (picked != drawn) ++wrong;
+            seen.insert(std::to_string(int(p[0])) + "," + std::to_string(int(p[1])) + "," + std::to_string(int(p[2])));
+        }
+    }
+    EXPECT_GT(checked, w * h / 2);
+    EXPECT_EQ(wrong, 0) << "of " << checked;
+    EXPECT_EQ(seen.size(), 4U) << "the three materials and the background show";
+}
+
+// Editing a material of the model changes uniforms only: the mesh is uploaded once.
+TEST(PhongVsReferenceObj, EditingAMaterialOfTheModelUploadsNoGeometry) {
+    testing::gl_context();
+    const std::string obj_path = std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/gl/fixtures/three_materials.obj";
+    ObjLoadResult obj = load_obj(obj_path);
+    ASSERT_TRUE(obj.mesh.ok());
+    Scene scene;
+    scene.mesh_materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries).materials;
+    const CustomMesh custom{"three-materials-edit", std::move(*obj.mesh)};
+    gl::PhongRenderer renderer;
+    const Image before = renderer.render_image(scene, 64, 64, &custom);
+    const std::size_t uploads = gl::RendererSeams(renderer).mesh_uploads();
+    EXPECT_EQ(uploads, 1U);
+    for (int edit = 0; edit < 5; ++edit) {
+        scene.mesh_materials[1].material.diffuse = {0.2f * float(edit), 0.5f, 0.1f};
+        scene.mesh_materials[0].material.shininess = 10.0f + float(edit);
+        (void)renderer.render_image(scene, 64, 64, &custom);
+    }
+    EXPECT_NE(renderer.render_image(scene, 64, 64, &custom), before);
+    EXPECT_EQ(gl::RendererSeams(renderer).mesh_uploads(), uploads);
 }
 
 }  // namespace
