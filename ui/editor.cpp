@@ -590,6 +590,18 @@ void Editor::draw_save_as_dialog() {
         pending_ = Pending::None;
         ImGui::CloseCurrentPopup();
     }
+    if (!scene_.mesh_materials.empty()) {
+        // The model's materials: a preset each, into a folder (its MTL files are Save's).
+        ImGui::Separator();
+        ImGui::Text("or the model's %zu materials, a preset each, into a folder:", scene_.mesh_materials.size());
+        ImGui::SetNextItemWidth(420);
+        ImGui::InputTextWithHint("folder", "a folder (made if missing)", &materials_folder_input_);
+        if (ImGui::Button("Save as presets") && !materials_folder_input_.empty()) {
+            commands_.materials_to_folder = std::filesystem::path(materials_folder_input_);
+            ImGui::CloseCurrentPopup();
+        }
+        ItemLog::instance().note_last_item("materials as presets");
+    }
     ImGui::EndPopup();
 }
 

@@ -228,6 +228,24 @@ TEST_F(EditorFixture, AClickOnTheModelPicksItsMaterialAndADragDoesNot) {
     EXPECT_FALSE(last.pick.has_value());
 }
 
+TEST_F(EditorFixture, QuitWithUnsavedMaterialsOfTheModelSavesThemFirstWhenAsked) {
+    imgui.frame(ui);
+    editor.obj_shown(std::filesystem::path("/models/two.obj"), two_materials(), {12, 30});
+    editor.scene().mesh_materials[1].material.diffuse = {0, 1, 0};
+    imgui.frame(ui);
+    editor.request_quit();
+    imgui.frame(ui);
+    imgui.frame(ui);
+    EXPECT_FALSE(last.quit) << "unsaved materials must not be dropped without asking";
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("Unsaved changes/save")));
+    EXPECT_TRUE(last.save_materials);
+    EXPECT_FALSE(last.save.has_value()) << "the preset did not change: only the MTL is written";
+    EXPECT_FALSE(last.quit) << "quit waits for the MTL to be written";
+    editor.materials_saved("saved");
+    imgui.frame(ui);
+    EXPECT_TRUE(last.quit);
+}
+
 TEST_F(EditorFixture, AModelsMaterialsStayWhenAPresetIsOpenedOrANewOneStarted) {
     imgui.frame(ui);
     editor.obj_shown(std::filesystem::path("/models/two.obj"), two_materials(), {12, 30});

@@ -256,7 +256,10 @@ TEST_F(EditorX11, AScreenshotOfAModelInEditedMaterialsRendersAgainAsItWas) {
     fs::copy_file(fixtures / "two_materials.mtl", dir_ / "two_materials.mtl");
     std::ofstream(dir_ / "script.txt") << "obj " << (dir_ / "two_materials.obj").string()
                                        << "\nwait 2\nmaterial right\nset material.diffuse 0.1 0.9 0.2\n"
-                                          "set material.emissive 0.2 0 0\nwait 2\nscreenshot shot.png 96x64\nwait 2\nquit!\n";
+                                          "set material.emissive 0.2 0 0\nwait 2\nscreenshot shot.png 96x64\nwait 2\n"
+                                          "materials-to presets\nwait 2\nquit!\n";
+    fs::create_directories(dir_ / "presets");
+    std::ofstream(dir_ / "presets" / "left.json") << "mine\n";
     Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env_,
                                 dir_ / "editor.log", dir_);
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
@@ -268,6 +271,11 @@ TEST_F(EditorX11, AScreenshotOfAModelInEditedMaterialsRendersAgainAsItWas) {
     const std::uint8_t* right = shot.at(3 * shot.width / 4 - 4, shot.height / 2);
     EXPECT_GT(int(right[1]), int(right[2]) + 40) << int(right[0]) << " " << int(right[1]) << " " << int(right[2]);
     EXPECT_EQ(read_text(dir_ / "two_materials.mtl"), read_text(fixtures / "two_materials.mtl"));
+    // Save As's folder of presets: one a material, as edited; a file there is never replaced.
+    EXPECT_EQ(read_text(dir_ / "presets" / "left.json"), "mine\n");
+    EXPECT_NE(read_text(dir_ / "presets" / "left-2.json").find("\"name\": \"left\""), std::string::npos);
+    const std::string right_preset = read_text(dir_ / "presets" / "right.json");
+    EXPECT_NE(right_preset.find("\"emissive\": [0.2, 0, 0]"), std::string::npos) << right_preset;
 }
 
 TEST_F(EditorX11, PinnedAAgainstAChangedBDiffersOnlyWhereTheChangeShows) {
