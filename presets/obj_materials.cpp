@@ -7,8 +7,6 @@
 #include "presets/mtl_reader.hpp"
 #include "presets/mtl_rewrite.hpp"
 
-#include <algorithm>
-#include <cctype>
 #include <map>
 #include <optional>
 #include <set>
@@ -68,34 +66,6 @@ Defined read_libraries(const std::string& obj_label, const std::vector<MaterialL
     return defined;
 }
 
-bool same_but_for_case(const std::string& a, const std::string& b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
-           });
-}
-
-// `path` (absolute) with each part that does not exist replaced by the one entry of its folder
-// that matches it but for ASCII case; nothing when a part has no such entry, or several.
-std::optional<fs::path> case_blind_match(const fs::path& path) {
-    fs::path at = path.root_path();
-    for (const fs::path& part : path.relative_path()) {
-        std::error_code ec;
-        if (fs::exists(at / part, ec)) {
-            at /= part;
-            continue;
-        }
-        std::optional<fs::path> match;
-        for (fs::directory_iterator it(at, ec), end; !ec && it != end; it.increment(ec)) {
-            if (!same_but_for_case(it->path().filename().string(), part.string())) continue;
-            if (match) return std::nullopt;  // two candidates: not a guess to make
-            match = it->path();
-        }
-        if (!match) return std::nullopt;
-        at = *match;
-    }
-    return at;
-}
-
 }  // namespace
 
 ObjMaterials read_obj_materials(const std::string& obj_label, const Mesh& mesh,
@@ -137,7 +107,7 @@ std::map<std::string, Image> load_material_textures(const std::string& obj, cons
         fs::path file = path;
         std::error_code ec;
         if (!fs::exists(file, ec)) {
-            if (const std::optional<fs::path> found = case_blind_match(file)) {
+            if (const std::optional<fs::path> found = find_in_another_case(file)) {
                 // Named as far as they differ: the file names, or the whole paths.
                 const bool same_folder = fs::path(path).parent_path() == found->parent_path();
                 const std::string wanted = same_folder ? fs::path(path).filename().string() : path;

@@ -251,9 +251,19 @@ Result<ImportReport> import_mtl(const MtlImport& mtl, const std::filesystem::pat
         preset.scene.material = m.material;
         if (!m.material.diffuse_texture.empty()) {
             std::string& texture = preset.scene.material.diffuse_texture;
-            const std::filesystem::path file = texture_beside(mtl_path, texture);
-            texture = path_from_folder(folder, file);
+            std::filesystem::path file = texture_beside(mtl_path, texture);
             std::error_code ec;
+            // An MTL written on Windows may spell its file in another case: the preset names the file.
+            if (!std::filesystem::exists(file, ec)) {
+                if (const std::optional<std::filesystem::path> found = find_in_another_case(file)) {
+                    report.warnings.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": map_Kd: " +
+                                              printable_field(file.filename().string()) + " is " +
+                                              detail::message_label(found->string()) +
+                                              " (the MTL spells it in another case); the preset names that file");
+                    file = *found;
+                }
+            }
+            texture = path_from_folder(folder, file);
             if (!std::filesystem::is_regular_file(file, ec)) {
                 report.warnings.push_back(m.origin + ": newmtl \"" + printable_field(m.name) + "\": map_Kd: " +
                                           detail::message_label(file.string()) +

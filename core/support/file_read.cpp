@@ -2,6 +2,8 @@
 
 #include "core/support/atomic_file.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -127,6 +129,37 @@ std::optional<std::filesystem::path> replaced_input(const std::filesystem::path&
         if (!input.empty() && same_file(output, input)) return input;
     }
     return std::nullopt;
+}
+
+namespace {
+
+bool same_but_for_case(const std::string& a, const std::string& b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+           });
+}
+
+}  // namespace
+
+std::optional<std::filesystem::path> find_in_another_case(const std::filesystem::path& path) {
+    std::filesystem::path at = path.root_path();
+    for (const std::filesystem::path& part : path.relative_path()) {
+        std::error_code ec;
+        if (std::filesystem::exists(at / part, ec)) {
+            at /= part;
+            continue;
+        }
+        std::optional<std::filesystem::path> match;
+        const std::filesystem::path folder = at.empty() ? std::filesystem::path(".") : at;  // a relative path
+        for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+            if (!same_but_for_case(it->path().filename().string(), part.string())) continue;
+            if (match) return std::nullopt;  // two candidates: not a guess to make
+            match = at / it->path().filename();
+        }
+        if (!match) return std::nullopt;
+        at = *match;
+    }
+    return at;
 }
 
 }  // namespace phonglab

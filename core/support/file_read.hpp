@@ -61,6 +61,11 @@ private:
 Result<std::string> read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
                             std::string_view what);
 
+// The one existing file that `path` (absolute) names but for the ASCII case of its letters,
+// part by part (a path an MTL written on Windows gives: "SP_LUK.JPG" for sp_luk.JPG); nothing
+// when a part matches no entry of its folder, or several (never a guess between two).
+std::optional<std::filesystem::path> find_in_another_case(const std::filesystem::path& path);
+
 // What errno `err` means, as std::error_code words it ("No such file or directory").
 std::string errno_text(int err);
 

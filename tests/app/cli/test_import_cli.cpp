@@ -155,7 +155,8 @@ TEST_F(ImportCli, TheOutputFolderAndTheColourSpace) {
 TEST_F(ImportCli, ATexturePathIsMadeRelativeToThePreset) {
     fs::create_directories(work_ / "models" / "tex");
     write_text(work_ / "models" / "tex" / "wood.png", "not read by import");
-    write_text(work_ / "models" / "wood.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd tex\\wood.png\nnewmtl gone\nKd 1 1 1\nmap_Kd nope.png\n");
+    write_text(work_ / "models" / "wood.mtl", "newmtl wood\nKd 1 1 1\nmap_Kd tex\\wood.png\nnewmtl gone\nKd 1 1 1\nmap_Kd nope.png\n"
+                                              "newmtl shouted\nKd 1 1 1\nmap_Kd TEX\\WOOD.PNG\n");
     const RunResult r = run({"import", "models/wood.mtl", "-o", "presets", "--verbose"});
     ASSERT_EQ(r.exit_code, 0) << describe(r);
     EXPECT_NE(read_text(work_ / "presets" / "wood.json").find("\"diffuse_texture\": \"../models/tex/wood.png\""),
@@ -163,7 +164,14 @@ TEST_F(ImportCli, ATexturePathIsMadeRelativeToThePreset) {
     EXPECT_NE(r.err.find("phonglab import: warning: models/wood.mtl:4: newmtl \"gone\": map_Kd: " +
                          (work_ / "models" / "nope.png").string() + ": no such file; the preset names it all the same\n"),
               std::string::npos) << describe(r);
-    EXPECT_NE(r.err.find("; 1 warning: 1 texture\n"), std::string::npos) << describe(r);
+    // A path in another case (an MTL from Windows): the preset names the file there is.
+    EXPECT_NE(read_text(work_ / "presets" / "shouted.json").find("\"diffuse_texture\": \"../models/tex/wood.png\""),
+              std::string::npos) << read_text(work_ / "presets" / "shouted.json");
+    EXPECT_NE(r.err.find("phonglab import: warning: models/wood.mtl:7: newmtl \"shouted\": map_Kd: WOOD.PNG is " +
+                         (work_ / "models" / "tex" / "wood.png").string() +
+                         " (the MTL spells it in another case); the preset names that file\n"),
+              std::string::npos) << describe(r);
+    EXPECT_NE(r.err.find("; 2 warnings: 2 texture\n"), std::string::npos) << describe(r);
     // And back out: export names the texture from where the MTL is written.
     const RunResult out = run({"export", "presets/wood.json", "--format", "mtl", "-o", "models/back.mtl"});
     ASSERT_EQ(out.exit_code, 0) << describe(out);
