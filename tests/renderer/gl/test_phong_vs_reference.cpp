@@ -332,18 +332,26 @@ TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnTexture) {
     }
 }
 
+// The fixture three_materials.obj as `key`, its materials put in `scene`.
+CustomMesh three_materials(const std::string& key, Scene& scene) {
+    const std::string obj_path = std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/gl/fixtures/three_materials.obj";
+    ObjLoadResult obj = load_obj(obj_path);
+    if (!obj.mesh.ok()) {
+        ADD_FAILURE() << obj.mesh.error().message;
+        return {};
+    }
+    scene.mesh_materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries).materials;
+    return CustomMesh{key, std::move(*obj.mesh)};
+}
+
 // A click on the model picks the material the GPU drew there: each material emissive alone, in a
 // colour of its own, and every pixel away from an edge (its eight neighbours the same colour) is
 // the colour of the material pick_triangle finds under its centre, the background none.
 TEST(PhongVsReferenceObj, PickingFindsTheMaterialTheGpuDrewUnderEveryPixel) {
     testing::gl_context();
-    const std::string obj_path = std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/gl/fixtures/three_materials.obj";
-    ObjLoadResult obj = load_obj(obj_path);
-    ASSERT_TRUE(obj.mesh.ok());
     Scene scene;
-    scene.mesh_materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries).materials;
+    const CustomMesh custom = three_materials("three-materials-pick", scene);
     ASSERT_EQ(scene.mesh_materials.size(), 2U);
-    const CustomMesh custom{"three-materials-pick", std::move(*obj.mesh)};
     scene.terms = {false, false, false, true};
     scene.material.emissive = {1, 1, 0};
     scene.mesh_materials[0].material.emissive = {1, 0, 0};
@@ -384,12 +392,9 @@ TEST(PhongVsReferenceObj, PickingFindsTheMaterialTheGpuDrewUnderEveryPixel) {
 // Editing a material of the model changes uniforms only: the mesh is uploaded once.
 TEST(PhongVsReferenceObj, EditingAMaterialOfTheModelUploadsNoGeometry) {
     testing::gl_context();
-    const std::string obj_path = std::string(PHONGLAB_SOURCE_DIR) + "/tests/renderer/gl/fixtures/three_materials.obj";
-    ObjLoadResult obj = load_obj(obj_path);
-    ASSERT_TRUE(obj.mesh.ok());
     Scene scene;
-    scene.mesh_materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries).materials;
-    const CustomMesh custom{"three-materials-edit", std::move(*obj.mesh)};
+    const CustomMesh custom = three_materials("three-materials-edit", scene);
+    ASSERT_EQ(scene.mesh_materials.size(), 2U);
     gl::PhongRenderer renderer;
     const Image before = renderer.render_image(scene, 64, 64, &custom);
     const std::size_t uploads = gl::RendererSeams(renderer).mesh_uploads();
