@@ -58,6 +58,12 @@ std::vector<Mode> all_modes() {
             }
         }
     }
+    // The accuracy budget: whatever quality_budget.hpp chooses for the budget at this size.
+    for (const char* budget : {"1", "2", "4", "8"}) {
+        Quality q;
+        q.max_error = std::stod(budget);
+        modes.push_back({std::string("budget/") + budget, q, 4});
+    }
     return modes;
 }
 
@@ -104,7 +110,8 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     bench->add_option("--plot", options.plot, "Write an SVG scatter plot of error against time");
     bench->add_option("--modes", options.modes,
                       "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5, auto or "
-                      "exact (the ray-cast sphere), "
+                      "exact (the ray-cast sphere), or budget/B (B 1, 2, 4, 8: the quality chosen for that "
+                      "accuracy budget), "
                       "e.g. fragment/phong/L4 (default: all)");
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
     bench->add_flag("--stability", options.stability,

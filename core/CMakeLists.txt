@@ -8,6 +8,7 @@ add_library(phonglab_core STATIC
   scene/scene.cpp
   scene/params.cpp
   scene/camera.cpp
+  scene/quality_budget.cpp
   geometry/mesh.cpp
   geometry/mesh_teapot.cpp
   geometry/mesh_obj.cpp

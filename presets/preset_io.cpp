@@ -85,6 +85,7 @@ constexpr std::array kKeys{
     PresetKey{"/view/quality/exact_sphere", false},
     PresetKey{"/view/quality/msaa", false},
     PresetKey{"/view/quality/float_target", false},
+    PresetKey{"/view/quality/max_error", false},
 };
 
 bool is_known(const std::string& pointer) {
@@ -485,6 +486,7 @@ void read_output_and_quality(const json& view, const Reader& read, Scene& scene,
         read.flag(*quality, "/view/quality/exact_sphere", scene.quality.exact_sphere);
         read.samples(*quality, "/view/quality/msaa", scene.quality.msaa);
         read.flag(*quality, "/view/quality/float_target", scene.quality.float_target);
+        read.param(*quality, ParamId::MaxError, scene, false);
         read.check_unknown(*quality, "/view/quality", unknown);
     }
 }

@@ -86,6 +86,7 @@ std::string param_text(const Scene& scene, ParamId id) {
         case ParamId::CameraElevation: return shortest(scene.camera.elevation_deg);
         case ParamId::ModelScale: return triple(scene.transform.scale);
         case ParamId::Background: return triple(scene.background);
+        case ParamId::MaxError: return shortest(scene.quality.max_error);
     }
     return "null";
 }

@@ -93,6 +93,7 @@ phonglab_add_test(test_core PER_SUITE
   SOURCES
     core/scene/test_params.cpp
     core/scene/test_camera.cpp
+    core/scene/test_quality_budget.cpp
     core/geometry/test_mesh.cpp
     core/geometry/test_mesh_teapot.cpp
     core/geometry/test_mesh_obj.cpp
@@ -124,6 +125,7 @@ phonglab_add_test(test_gl PER_SUITE
     renderer/gl/test_soak.cpp
     renderer/gl/test_faults.cpp
     renderer/gl/test_speed_check.cpp
+    renderer/gl/test_quality_budget_gpu.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
 

@@ -365,6 +365,25 @@ bool draw_view_panel(Scene& scene) {
     changed |= combo("shape", scene.shape,
                      std::array{Shape::Sphere, Shape::Cube, Shape::Plane, Shape::Torus, Shape::Teapot},
                      "preview shape");
+    // An accuracy budget chooses the frequency, the tessellation and the exact sphere per picture
+    // (core/scene/quality_budget.hpp); without one they are set here by hand.
+    bool budget = scene.quality.max_error > 0.0;
+    if (ImGui::Checkbox("accuracy budget", &budget)) {
+        scene.quality.max_error = budget ? 1.0 : 0.0;
+        changed = true;
+    }
+    ItemLog::instance().note_last_item("accuracy budget");
+    tooltip("the most an interior pixel may differ from the ground truth, in 8-bit levels: the cheapest "
+            "shading frequency, tessellation and exact sphere that the error model says meet it are chosen "
+            "for each picture (Stats says which and why)");
+    if (budget) {
+        double levels = scene.quality.max_error;
+        if (slider_param("max error", ParamId::MaxError, levels, "within %.2f levels")) {
+            scene.quality.max_error = levels;  // 0: manual again
+            changed = true;
+        }
+    }
+    ImGui::BeginDisabled(budget);
     int level = scene.tessellation;
     ImGui::BeginDisabled(scene.quality.auto_tessellation);
     if (ImGui::SliderInt("tessellation", &level, kMinTessellation, kMaxTessellation, "%d",
@@ -375,9 +394,15 @@ bool draw_view_panel(Scene& scene) {
     ImGui::EndDisabled();
     tooltip("subdivision level of the shape (sphere: 20*4^level triangles)");
     changed |= ImGui::Checkbox("auto tessellation", &scene.quality.auto_tessellation);
+    tooltip("choose the level from the preview's size: the coarsest with at most 64 pixels per visible triangle");
     ImGui::SameLine();
     changed |= ImGui::Checkbox("exact sphere", &scene.quality.exact_sphere);
     tooltip("ray-cast the analytic sphere per pixel: no tessellation error (spheres only)");
+    changed |= combo("shading", scene.quality.frequency,
+                     std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},
+                     "shading frequency: flat (one normal per triangle), vertex (Gouraud: colour "
+                     "interpolated) or fragment (Phong shading: normal interpolated)");
+    ImGui::EndDisabled();
     static constexpr int kSamples[] = {1, 4, 8};
     int msaa_index = scene.quality.msaa >= 8 ? 2 : scene.quality.msaa >= 4 ? 1 : 0;
     if (ImGui::Combo("MSAA", &msaa_index, "off\0" "4x\0" "8x\0")) {
@@ -387,11 +412,6 @@ bool draw_view_panel(Scene& scene) {
     tooltip("multisampling for silhouettes: samples per pixel, shading still once per pixel");
     changed |= ImGui::Checkbox("RGBA16F target", &scene.quality.float_target);
     tooltip("draw linear HDR values into RGBA16F and tone map them in a second pass");
-    tooltip("choose the level from the preview's size: the coarsest with at most 64 pixels per visible triangle");
-    changed |= combo("shading", scene.quality.frequency,
-                     std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},
-                     "shading frequency: flat (one normal per triangle), vertex (Gouraud: colour "
-                     "interpolated) or fragment (Phong shading: normal interpolated)");
     changed |= combo("specular model", scene.quality.specular, std::array{SpecularModel::Phong, SpecularModel::Blinn},
                      "phong: max(r.v,0)^sh; blinn: max(n.h,0)^(4 sh), h = normalize(l+v)");
     changed |= colour_edit("background", scene.background, "background colour (linear)", false);

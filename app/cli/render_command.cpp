@@ -60,10 +60,16 @@ struct Overrides {
     std::optional<ShadingFrequency> shading;
     std::optional<SpecularModel> specular;
     std::optional<fs::path> texture;
+    std::optional<double> max_error;
 };
 
 Overrides check_overrides(const RenderOptions& options) {
     Overrides o;
+    if (options.max_error) {
+        const Status budget = check_scalar(param_spec(ParamId::MaxError), *options.max_error);
+        if (!budget.ok()) throw UsageError{"--max-error: " + budget.error().message};
+        o.max_error = *options.max_error;
+    }
     if (options.size) {
         int w = 0, h = 0;
         parse_size(*options.size, w, h);
@@ -160,6 +166,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (options.exact_sphere) p.scene.quality.exact_sphere = true;
     if (options.msaa) p.scene.quality.msaa = *options.msaa;
     if (options.float_target) p.scene.quality.float_target = true;
+    if (o.max_error) p.scene.quality.max_error = *o.max_error;
     // The texture: --texture (relative to the working folder), else the preset's (relative to
     // the preset's folder). The picture's metadata records it as an absolute path, so that the
     // PNG renders again from anywhere.
@@ -514,6 +521,10 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
         ->check(CLI::IsMember({1, 4, 8}));
     render->add_flag("--float-target", options.float_target,
                      "Draw into RGBA16F and tone map in a second pass (HDR survives until tone mapping)");
+    render->add_option("--max-error", options.max_error,
+                       "Accuracy budget: the most an interior pixel may differ from the ground truth, in 8-bit levels "
+                       "(0 to 16); the shading frequency, tessellation and exact sphere are chosen to meet it at the "
+                       "picture's size (0: manual, as the other flags and the preset say)");
     render->add_flag("--exact-sphere", options.exact_sphere,
                      "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
     render->add_option("--specular", options.specular,

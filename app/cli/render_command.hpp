@@ -27,6 +27,8 @@ struct RenderOptions {
     bool exact_sphere = false;
     std::optional<int> msaa;  // --msaa 1|4|8; absent: the file's (a preset's view.quality.msaa, a screenshot's)
     bool float_target = false;
+    // --max-error N: an accuracy budget in 8-bit levels (Quality::max_error); 0: manual.
+    std::optional<double> max_error;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
     // --texture FILE: the diffuse texture instead of the preset's (relative to the working
     // folder, where the preset's is relative to the preset's folder).

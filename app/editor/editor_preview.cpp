@@ -2,6 +2,8 @@
 // thumbnails, the window shot.
 #include "app/editor/editor_session.hpp"
 
+#include "core/scene/quality_budget.hpp"
+
 #include "core/imaging/image_file.hpp"
 #include "core/imaging/png_io.hpp"
 #include "presets/preset_io.hpp"
@@ -104,8 +106,16 @@ bool EditorSession::draw_b(int width, int height) {
 void EditorSession::record_draw(float cpu_ms) {
     stats_.push(stats_.cpu_ms, cpu_ms);
     stats_.triangles = renderer_.triangle_count();
-    // The program drawn: the scene's feature set (what the specialised shader holds).
-    stats_.shading_mode = describe(shader_features(editor_.scene(), renderer_.shader_mode()));
+    // The program drawn: the scene's feature set (what the specialised shader holds), and with an
+    // accuracy budget what was chosen for it, and why.
+    const Scene& scene = editor_.scene();
+    const bool budget = scene.quality.max_error > 0.0;
+    const Scene drawn = drawn_scene(scene, preview_.width(), preview_.height(), custom_mesh() != nullptr);
+    stats_.shading_mode = describe(shader_features(drawn, renderer_.shader_mode()));
+    if (budget) {
+        stats_.shading_mode = choose_quality(scene, preview_.width(), preview_.height(), custom_mesh() != nullptr).reason +
+                              "; " + stats_.shading_mode;
+    }
     // First, where a narrow panel does not cut it off.
     if (renderer_.last_draw_was_slower_fallback()) {
         stats_.shading_mode.insert(0, "generic, measured faster: ");

@@ -64,9 +64,6 @@ Status check_model_matrix(const glm::dmat4& model) {
     return {};
 }
 
-namespace {
-
-// Triangles of each shape at a level (mesh.hpp); the teapot's grows as 4^level too.
 double triangles_at(Shape shape, int level) {
     const double four_to_the = std::pow(4.0, level);
     switch (shape) {
@@ -79,17 +76,19 @@ double triangles_at(Shape shape, int level) {
     return 20.0 * four_to_the;
 }
 
-}  // namespace
-
-int effective_tessellation(const Scene& scene, int width, int height) {
-    if (!scene.quality.auto_tessellation) return std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
+double projected_radius_px(const Scene& scene, int width, int height) {
     const double scale = std::max({scene.transform.scale.x, scene.transform.scale.y, scene.transform.scale.z});
     const double distance = std::max(glm::length(eye_position(scene.camera) - scene.transform.translation), 1e-6);
     const double radius = std::min(scale / distance, 0.999);  // sine of the bounding sphere's half-angle
     const double aspect = double(width) / double(height);
     double fov = glm::radians(scene.camera.fov_y_deg);
     if (aspect < 1.0) fov = 2.0 * std::atan(std::tan(fov / 2.0) / aspect);
-    const double radius_px = std::tan(std::asin(radius)) / std::tan(fov / 2.0) * double(height) / 2.0;
+    return std::tan(std::asin(radius)) / std::tan(fov / 2.0) * double(height) / 2.0;
+}
+
+int effective_tessellation(const Scene& scene, int width, int height) {
+    if (!scene.quality.auto_tessellation) return std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
+    const double radius_px = projected_radius_px(scene, width, height);
     const double area = std::acos(-1.0) * radius_px * radius_px;
     for (int level = kMinTessellation; level < kMaxTessellation; ++level) {
         if (area / (triangles_at(scene.shape, level) / 2.0) <= kAutoPixelsPerTriangle) return level;

@@ -36,5 +36,10 @@ inline constexpr double kAutoPixelsPerTriangle = 64.0;
 // (its bounding sphere, scaled by the largest model scale, seen from the camera), has at most
 // kAutoPixelsPerTriangle pixels per triangle. The GPU and the CPU reference both use this.
 int effective_tessellation(const Scene& scene, int width, int height);
+// How many triangles the shape has at a level (mesh.hpp); the teapot's grows as 4^level too.
+double triangles_at(Shape shape, int level);
+// The radius, in pixels, of the shape's bounding sphere (scaled by the largest model scale) as
+// the camera sees it in a width x height picture.
+double projected_radius_px(const Scene& scene, int width, int height);
 
 }  // namespace phonglab

@@ -1,5 +1,7 @@
 #include "core/scene/params.hpp"
 
+#include "core/scene/quality_budget.hpp"
+
 #include "core/scene/camera.hpp"
 #include "core/geometry/mesh.hpp"
 #include "core/support/number_text.hpp"
@@ -36,6 +38,8 @@ constexpr std::array kTable{
     ParamSpec{ParamId::CameraElevation, "view.camera.elevation_deg", "", "camera elevation (degrees)", ParamKind::Scalar, -89, 89, false},
     ParamSpec{ParamId::ModelScale, "view.model.scale", "", "model scale (per axis)", ParamKind::Scale, 1e-4, 1e4, true},
     ParamSpec{ParamId::Background, "view.background", "", "background colour", ParamKind::Colour, 0, kC, false},
+    ParamSpec{ParamId::MaxError, "view.quality.max_error", "", "accuracy budget (8-bit levels of interior error; 0: manual quality)",
+              ParamKind::Scalar, 0, kMaxErrorBudget, false},
 };
 
 // The fields of point and spot lights, checked for every light (shared table rules: a
@@ -76,6 +80,7 @@ bool stored_as_float(ParamId id) {
         case ParamId::CameraFovY:
         case ParamId::CameraAzimuth:
         case ParamId::CameraElevation:
+        case ParamId::MaxError:
         case ParamId::ModelScale: return false;
         default: return is_vector(param_spec(id).kind);
     }
@@ -189,6 +194,7 @@ glm::dvec3 get_param(const Scene& scene, ParamId id) {
         case ParamId::CameraElevation: return scalar(scene.camera.elevation_deg);
         case ParamId::ModelScale: return scene.transform.scale;
         case ParamId::Background: return glm::dvec3(scene.background);
+        case ParamId::MaxError: return scalar(scene.quality.max_error);
     }
     return glm::dvec3(0.0);
 }
@@ -213,6 +219,7 @@ void set_param(Scene& scene, ParamId id, const glm::dvec3& value) {
         case ParamId::CameraElevation: scene.camera.elevation_deg = value.x; return;
         case ParamId::ModelScale: scene.transform.scale = value; return;
         case ParamId::Background: scene.background = colour; return;
+        case ParamId::MaxError: scene.quality.max_error = value.x; return;
     }
 }
 

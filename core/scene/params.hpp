@@ -35,6 +35,7 @@ enum class ParamId : unsigned char {
     CameraElevation,
     ModelScale,
     Background,
+    MaxError,  // the accuracy budget (Quality::max_error, quality_budget.hpp)
 };
 
 struct ParamSpec {

@@ -151,6 +151,12 @@ struct Quality {
     // Draw into an RGBA16F buffer and apply the output mapping in a second pass, so values
     // above 1 (and the multisample resolve) stay linear until tone mapping.
     bool float_target = false;
+    // An accuracy budget: above 0, the most an interior pixel may differ from the ground truth, in
+    // 8-bit levels; the frequency, tessellation and exact sphere are then chosen for the picture
+    // (the cheapest that quality_budget.hpp's error model says meets it), and the fields above
+    // stand only for what it does not choose (specular model, MSAA, float target). 0: manual,
+    // the fields as they are.
+    double max_error = 0.0;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };

@@ -111,7 +111,8 @@ const char* const kCanonicalDefaults = R"({
       "auto_tessellation": false,
       "exact_sphere": false,
       "msaa": 1,
-      "float_target": false
+      "float_target": false,
+      "max_error": 0
     }
   }
 }
@@ -252,7 +253,7 @@ TEST(PresetSave, QualityIsWrittenWithTheViewInCanonicalForm) {
     EXPECT_TRUE(contains(text, "      \"encoding\": \"linear\"\n    },\n    \"quality\": {\n"
                                "      \"shading\": \"vertex\",\n      \"specular\": \"blinn\",\n"
                                "      \"auto_tessellation\": false,\n      \"exact_sphere\": false,\n"
-                               "      \"msaa\": 1,\n      \"float_target\": false\n    }\n  }\n}\n"))
+                               "      \"msaa\": 1,\n      \"float_target\": false,\n      \"max_error\": 0\n    }\n  }\n}\n"))
         << text;
     // The quality is part of the view: no view block, no quality.
     p.sections.view = false;

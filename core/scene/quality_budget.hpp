@@ -1,0 +1,61 @@
+// An accuracy budget (Quality::max_error, 8-bit levels of interior error against the ground
+// truth) turned into the cheapest way of drawing that meets it: the shading frequency, the
+// tessellation level and, for the sphere, the exact (ray-cast) sphere. GL-free, a few
+// microseconds a call: the renderers run it on every draw (drawn_scene).
+//
+// The error model (README "Quality modes and the accuracy budget" gives its derivation and the
+// measurements behind its constants). A triangle whose corner normals span the angle t (the
+// shape's widest at that level, `normal_spread`, times the model scale's anisotropy) gets,
+// interpolated, a normal off the true one by up to about k t^2; the picture then moves by the
+// intensity's slope with respect to the normal, per light
+//     g = d |s_d m_d| + s 2 S(sh) |s_s m_s|,   S(sh) = max over phi of d/dphi cos^sh phi
+//                                                     = sqrt(sh) (1 - 1/sh)^((sh - 1) / 2)
+// (d, s: whether the term is drawn; 2: a reflection turns twice as far as its normal), so, in
+// 8-bit levels with the encoding's slope e (1 linear, 2.5 sRGB):
+//     per fragment  E = 255 e k_f g t^2                       k_f = 0.14
+//     per vertex    E = 255 e k_v (d |s_d m_d| + s sh |s_s m_s|) t^2   k_v = 0.7 (the colour's curvature)
+//     flat          E = 255 e k_l g t                         k_l = 0.45
+//     exact sphere  E = 0 (float rounding only)
+// for levels of 3 and up (coarser, the silhouette moves too far: not modelled, never chosen).
+// A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
+// values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
+// exact per fragment at level 0; the teapot and an OBJ are their own triangles (their truth is
+// drawn from the same ones), so per fragment is exact whatever the level.
+// Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
+// per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
+// the exact sphere.
+#pragma once
+
+#include "core/scene/scene.hpp"
+
+#include <string>
+
+namespace phonglab {
+
+// The budgets the editor and the command line take (8-bit levels); 0 is manual.
+inline constexpr double kMinErrorBudget = 0.5;
+inline constexpr double kMaxErrorBudget = 16.0;
+
+struct QualityChoice {
+    ShadingFrequency frequency = ShadingFrequency::Fragment;
+    int tessellation = 4;
+    bool exact_sphere = false;
+    double predicted_error = 0;  // the model's E, 8-bit levels
+    double predicted_cost = 0;   // relative
+    bool meets_budget = true;    // false: nothing does; this is the most accurate there is
+    std::string reason;          // "L5 per fragment: 0.41 levels predicted (budget 1) ..."
+};
+
+// The widest angle (radians) between two corner normals of one triangle of the shape at a level
+// (measured from mesh.hpp's meshes; the cube and the plane are flat: 0).
+double normal_spread(Shape shape, int level);
+
+// The cheapest choice for `scene`'s budget (Quality::max_error, > 0) in a width x height picture;
+// `custom_mesh`: an OBJ is drawn instead of the shape.
+QualityChoice choose_quality(const Scene& scene, int width, int height, bool custom_mesh);
+
+// The scene as it is drawn: with a budget, its frequency, tessellation (auto_tessellation off)
+// and exact sphere as choose_quality says, and max_error 0; otherwise the scene itself.
+Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh);
+
+}  // namespace phonglab

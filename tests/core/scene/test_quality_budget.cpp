@@ -1,0 +1,126 @@
+// The accuracy budget's selector: its table of normal spreads is the meshes', and its choices
+// follow the budget (the GPU against the truth is tests/renderer/gl/test_quality_budget_gpu.cpp).
+#include "core/scene/quality_budget.hpp"
+
+#include "core/geometry/mesh.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace phonglab {
+namespace {
+
+// The widest angle between two corner normals of a triangle, over the mesh.
+double measured_spread(const Mesh& mesh) {
+    double widest = 0;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        for (int a = 0; a < 3; ++a) {
+            for (int b = a + 1; b < 3; ++b) {
+                const glm::dvec3 na(mesh.vertices[mesh.indices[t + a]].normal);
+                const glm::dvec3 nb(mesh.vertices[mesh.indices[t + b]].normal);
+                widest = std::max(widest, std::acos(std::clamp(glm::dot(glm::normalize(na), glm::normalize(nb)), -1.0, 1.0)));
+            }
+        }
+    }
+    return widest;
+}
+
+TEST(QualityBudget, TheNormalSpreadTableIsTheMeshes) {
+    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Teapot, Shape::Cube, Shape::Plane}) {
+        for (int level = 0; level <= 5; ++level) {
+            SCOPED_TRACE(std::string(to_string(shape)) + " L" + std::to_string(level));
+            EXPECT_NEAR(normal_spread(shape, level), measured_spread(make_mesh(shape, level)), 1e-5);
+        }
+    }
+}
+
+Scene budget(double levels, Shape shape = Shape::Sphere, float shininess = 32.0f) {
+    Scene scene;
+    scene.shape = shape;
+    scene.material.shininess = shininess;
+    scene.quality.max_error = levels;
+    return scene;
+}
+
+TEST(QualityBudget, ATighterBudgetNeverCostsLessAndEveryChoiceMeetsItsModel) {
+    for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
+        for (const float sh : {1.0f, 8.0f, 32.0f, 256.0f, 2000.0f}) {
+            double previous_cost = 0;
+            for (const double levels : {8.0, 4.0, 2.0, 1.0}) {
+                SCOPED_TRACE(std::string(to_string(shape)) + " sh " + std::to_string(sh) + " budget " + std::to_string(levels));
+                const QualityChoice c = choose_quality(budget(levels, shape, sh), 256, 256, false);
+                if (c.meets_budget) {
+                    EXPECT_LE(c.predicted_error, levels - 0.5);
+                }
+                if (c.meets_budget && previous_cost > 0) {
+                    EXPECT_GE(c.predicted_cost, previous_cost);
+                }
+                previous_cost = c.predicted_cost;
+                EXPECT_FALSE(c.reason.empty());
+            }
+        }
+    }
+}
+
+TEST(QualityBudget, TheSphereIsExactTheTorusFineAndFlatShapesAtLevelZero) {
+    const QualityChoice sphere = choose_quality(budget(1), 512, 512, false);
+    EXPECT_TRUE(sphere.exact_sphere) << sphere.reason;
+    EXPECT_NE(sphere.reason.find("exact sphere"), std::string::npos) << sphere.reason;
+
+    const QualityChoice torus = choose_quality(budget(1, Shape::Torus), 512, 512, false);
+    EXPECT_FALSE(torus.exact_sphere);
+    EXPECT_EQ(torus.frequency, ShadingFrequency::Fragment);
+    EXPECT_GE(torus.tessellation, 5) << torus.reason;
+    // A loose budget and a dull material: coarser.
+    const QualityChoice loose = choose_quality(budget(8, Shape::Torus, 4.0f), 512, 512, false);
+    EXPECT_LT(loose.predicted_cost, torus.predicted_cost) << loose.reason;
+
+    for (const Shape flat : {Shape::Cube, Shape::Plane}) {
+        const QualityChoice c = choose_quality(budget(1, flat), 256, 256, false);
+        EXPECT_EQ(c.tessellation, 0);
+        EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
+    }
+    const QualityChoice obj = choose_quality(budget(1), 256, 256, true);
+    EXPECT_EQ(obj.frequency, ShadingFrequency::Fragment);
+    EXPECT_FALSE(obj.exact_sphere) << "an OBJ is not the sphere";
+}
+
+TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {
+    // A mirror-like torus: even level 7 per fragment is predicted over a 1-level budget.
+    const QualityChoice c = choose_quality(budget(1, Shape::Torus, 20000.0f), 256, 256, false);
+    EXPECT_FALSE(c.meets_budget);
+    EXPECT_EQ(c.tessellation, kMaxTessellation);
+    EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
+    EXPECT_NE(c.reason.find("the most accurate there is"), std::string::npos) << c.reason;
+}
+
+TEST(QualityBudget, NonUniformScaleAndSrgbAskForMore) {
+    Scene scene = budget(4, Shape::Torus, 64.0f);
+    const QualityChoice plain = choose_quality(scene, 256, 256, false);
+    scene.transform.scale = {1.0, 0.25, 1.0};
+    const QualityChoice squashed = choose_quality(scene, 256, 256, false);
+    EXPECT_GT(squashed.predicted_cost, plain.predicted_cost);
+    scene.transform.scale = {1.0, 1.0, 1.0};
+    scene.output.encoding = Encoding::Srgb;
+    EXPECT_GE(choose_quality(scene, 256, 256, false).predicted_cost, plain.predicted_cost);
+}
+
+TEST(QualityBudget, TheDrawnSceneHoldsTheChoiceAndNoBudget) {
+    const Scene scene = budget(1, Shape::Torus);
+    const Scene drawn = drawn_scene(scene, 128, 128, false);
+    const QualityChoice c = choose_quality(scene, 128, 128, false);
+    EXPECT_EQ(drawn.quality.max_error, 0.0);
+    EXPECT_FALSE(drawn.quality.auto_tessellation);
+    EXPECT_EQ(drawn.tessellation, c.tessellation);
+    EXPECT_EQ(drawn.quality.frequency, c.frequency);
+    Scene manual;
+    manual.tessellation = 2;
+    EXPECT_EQ(drawn_scene(manual, 128, 128, false), manual) << "no budget: as it is";
+}
+
+}  // namespace
+}  // namespace phonglab

@@ -1,0 +1,52 @@
+// The accuracy budget against the truth: on a fixed grid of scenes (the sphere and the torus,
+// dull to mirror-like, small and large pictures, a directional and a point light), the GPU draws
+// each in the quality chosen for a budget and the analytic reference says how far it is.
+#include "tests/support/gl_test_support.hpp"
+
+#include "core/imaging/image_compare.hpp"
+#include "core/scene/quality_budget.hpp"
+#include "renderer/gl/phong_renderer.hpp"
+#include "renderer/reference/reference_renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+namespace phonglab {
+namespace {
+
+TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    int checked = 0;
+    for (const Shape shape : {Shape::Sphere, Shape::Torus})
+    for (const float sh : {8.0f, 256.0f, 20000.0f})
+    for (const int size : {64, 160})
+    for (const double levels : {1.0, 4.0})
+    for (const bool point : {false, true}) {
+        Scene scene;
+        scene.shape = shape;
+        scene.material.shininess = sh;
+        scene.quality.max_error = levels;
+        scene.camera.elevation_deg = 20;
+        if (point) {
+            scene.lights[0].type = LightType::Point;
+            scene.lights[0].position = {1.5f, 1.2f, 2.0f};
+        }
+        const QualityChoice choice = choose_quality(scene, size, size, false);
+        if (!choice.meets_budget) continue;
+        const Image actual = renderer.render_image(scene, size, size);
+        const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic);
+        const Comparison c = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
+        std::cout << "[budget] " << to_string(shape) << " sh " << sh << " " << size << "px budget " << levels
+                  << (point ? " point" : " directional") << ": " << choice.reason << "; interior max "
+                  << c.interior.max_delta << std::endl;
+        EXPECT_LE(c.interior.max_delta, levels) << choice.reason << " (" << to_string(shape) << " sh " << sh << ", "
+                                                << size << "px, " << (point ? "point" : "directional") << ")";
+        ++checked;
+    }
+    EXPECT_GT(checked, 30);
+}
+
+}  // namespace
+}  // namespace phonglab
