@@ -1,5 +1,6 @@
 #include "bench/bench_command.hpp"
 
+#include "bench/bench_budget.hpp"
 #include "bench/bench_obj.hpp"
 #include "bench/bench_specialisation.hpp"
 #include "bench/bench_stability.hpp"
@@ -124,6 +125,10 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     bench->add_flag("--obj-materials", options.obj_materials,
                     "Instead: a generated OBJ of --triangles in --materials, loaded against tinyobjloader "
                     "and drawn against one material; --size defaults to 1024x768 here");
+    bench->add_flag("--budget", options.budget,
+                    "Instead: the accuracy budget's sweep, every quality of a grid of scenes against the truth "
+                    "and the selector's choice for budgets 1-8 against the fastest that met each");
+    bench->add_flag("--quick", options.quick, "--budget on two small scenes");
     bench->add_option("--triangles", options.triangles, "Triangles of the --obj-materials model")
         ->capture_default_str()
         ->check(CLI::Range(2, 20'000'000));
@@ -140,6 +145,15 @@ namespace {
 
 // Each flag that --specialisation and --stability refuse; empty when none is given.
 Status check_variant_flags(const BenchOptions& options) {
+    if (options.budget) {
+        if (options.obj_materials || options.specialisation || options.stability || !options.preset.empty() ||
+            !options.modes.empty() || !options.csv.empty() || !options.plot.empty() || options.size_given) {
+            return Error{"--budget takes no preset, --size, --modes, --csv, --plot or other variant "
+                         "(only --quick, --frames, --json)"};
+        }
+    } else if (options.quick) {
+        return Error{"--quick is for --budget"};
+    }
     if (options.obj_materials) {
         if (options.specialisation || options.stability || !options.preset.empty() || !options.modes.empty() ||
             !options.csv.empty() || !options.plot.empty()) {
@@ -354,6 +368,7 @@ int run_bench(const BenchOptions& options) {
         std::cerr << "phonglab bench: " << flags.error().message << "\n";
         return 2;
     }
+    if (options.budget) return run_budget_bench(options.quick, options.frames, options.json);
     if (options.obj_materials) {
         return run_obj_materials_bench(options.size_given ? options.size : "1024x768", options.frames,
                                        options.triangles, options.materials, options.json);

@@ -20,6 +20,8 @@ struct BenchOptions {
     int points = 65536;            // inputs per shininess for --stability
     bool specialisation = false;   // specialised against generic shaders (bench_specialisation.hpp)
     bool obj_materials = false;    // an OBJ of real size in many materials (bench_obj.hpp)
+    bool budget = false;           // the accuracy budget's sweep (bench_budget.hpp)
+    bool quick = false;            // --budget on two small scenes
     int triangles = 1'000'000;     // its triangles, for --obj-materials
     int materials = 100;           // its materials, for --obj-materials
     bool size_given = false;       // --size was on the command line

@@ -476,7 +476,7 @@ void draw_stats_panel(const FrameStats& stats) {
     tooltip("GPU time of the preview draw (GL_TIME_ELAPSED query)");
     ImGui::Text("triangles: %zu", stats.triangles);
     ImGui::Text("preview: %d x %d", stats.preview_width, stats.preview_height);
-    ImGui::Text("shading: %s", stats.shading_mode.c_str());
+    ImGui::TextWrapped("shading: %s", stats.shading_mode.c_str());
     ImGui::TextWrapped("GL: %s | %s", stats.gl_renderer.c_str(), stats.gl_version.c_str());
 }
 

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <array>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 namespace phonglab {
 namespace {
@@ -22,12 +25,21 @@ double steepest_slope(double sh) {
 
 double largest(const glm::vec3& v) { return std::max({v.x, v.y, v.z}); }
 
-// What the model needs of the scene: the slope, the curvature, the encoding, the anisotropy.
+// What the model needs of the scene: the slope, the curvature, the encoding, the anisotropy,
+// and how fast the picture moves with the surface point (point and spot lights).
 struct Sensitivity {
     double slope = 0;      // g
     double curvature = 0;  // d |s_d m_d| + s sh |s_s m_s|, summed over the lights
     double encoding = 1;
     double anisotropy = 1;
+    // Per unit of the surface point's displacement: sum over point and spot lights of the
+    // light's slope (and a spot's cone edge, 1.5 / its width) over the light's distance.
+    double position = 0;
+    // The spot cone edge's curvature as Gouraud shading sees it: 6 / width^2 / distance^2.
+    double cone_curvature = 0;
+    // Per vertex with a point or spot light, l turns across the triangle too: the colour's
+    // curvature was measured up to 4 times the directional light's (the torus at sh 2, L6).
+    double local_lights = 1;
 };
 
 Sensitivity sensitivity(const Scene& scene) {
@@ -36,8 +48,20 @@ Sensitivity sensitivity(const Scene& scene) {
     for (const Light& light : scene.lights) {
         const double diffuse = scene.terms.diffuse ? largest(light.diffuse * m.diffuse) : 0.0;
         const double specular = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
-        out.slope += diffuse + 2.0 * steepest_slope(m.shininess) * specular;
+        const double slope = diffuse + 2.0 * steepest_slope(m.shininess) * specular;
+        out.slope += slope;
         out.curvature += diffuse + double(m.shininess) * specular;
+        if (light.type == LightType::Directional) continue;
+        out.local_lights = 4;
+        // The surface lies within the unit sphere around the model's centre.
+        const double distance = std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - 1.0);
+        double edge = 0;
+        if (light.type == LightType::Spot) {
+            const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
+            edge = 1.5 / width;
+            out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
+        }
+        out.position += (slope + (diffuse + specular) * edge) / distance;
     }
     out.encoding = scene.output.encoding == Encoding::Srgb ? 2.5 : 1.0;
     const glm::dvec3 s = glm::abs(scene.transform.scale);
@@ -47,12 +71,24 @@ Sensitivity sensitivity(const Scene& scene) {
 
 double predicted_error(ShadingFrequency frequency, double spread, const Sensitivity& s) {
     const double t = spread * s.anisotropy;
+    // The flat triangle lies inside the surface by up to its sagitta: lights at a distance see
+    // the point moved (every frequency).
+    const double sagitta = 1.0 - std::cos(t / 2.0);
+    const double moved = 255.0 * s.encoding * s.position * sagitta;
     switch (frequency) {
-        case ShadingFrequency::Fragment: return 255.0 * s.encoding * kFragment * s.slope * t * t;
-        case ShadingFrequency::Vertex: return 255.0 * s.encoding * kVertex * s.curvature * t * t;
-        case ShadingFrequency::Flat: return 255.0 * s.encoding * kFlat * s.slope * t;
+        case ShadingFrequency::Fragment: return moved + 255.0 * s.encoding * kFragment * s.slope * t * t;
+        case ShadingFrequency::Vertex:
+            return moved + 255.0 * s.encoding * (kVertex * s.local_lights * s.curvature + s.cone_curvature / 8.0) * t * t;
+        case ShadingFrequency::Flat: return moved + 255.0 * s.encoding * kFlat * s.slope * t;
     }
     return std::numeric_limits<double>::infinity();
+}
+
+// Whether the level's polygon keeps the silhouette within 0.4 px of the true one: farther, the
+// pixels just inside the true outline, which count as interior, are not covered at all.
+bool silhouette_holds(double spread, double anisotropy, double radius_px) {
+    const double t = spread * anisotropy;
+    return radius_px * (1.0 - std::cos(t / 2.0)) <= 0.4;
 }
 
 double predicted_cost(ShadingFrequency frequency, double triangles, double pixels) {
@@ -121,8 +157,9 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
     bool found = false;
     QualityChoice most_accurate;
     most_accurate.predicted_error = std::numeric_limits<double>::infinity();
+    bool any = false;
     const auto consider = [&](const QualityChoice& c) {
-        if (c.predicted_error < most_accurate.predicted_error ||
+        if (!std::exchange(any, true) || c.predicted_error < most_accurate.predicted_error ||
             (c.predicted_error == most_accurate.predicted_error && c.predicted_cost < most_accurate.predicted_cost)) {
             most_accurate = c;
         }
@@ -143,7 +180,9 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
             QualityChoice c;
             c.frequency = f;
             c.tessellation = level;
-            c.predicted_error = predicted_error(f, normal_spread(scene.shape, level), s);
+            const double spread = normal_spread(scene.shape, level);
+            c.predicted_error = silhouette_holds(spread, s.anisotropy, radius) ? predicted_error(f, spread, s)
+                                                                                : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered);
             consider(c);
         }

@@ -16,7 +16,16 @@
 //     per vertex    E = 255 e k_v (d |s_d m_d| + s sh |s_s m_s|) t^2   k_v = 0.7 (the colour's curvature)
 //     flat          E = 255 e k_l g t                         k_l = 0.45
 //     exact sphere  E = 0 (float rounding only)
-// for levels of 3 and up (coarser, the silhouette moves too far: not modelled, never chosen).
+// Point and spot lights see the surface point moved too: the flat triangle lies inside the surface
+// by its sagitta 1 - cos(t/2), which turns l by sagitta / d (d: the light's distance from the
+// model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w): every mode adds
+//     255 e sum over point and spot lights of (g_light + (|s_d m_d| + |s_s m_s|) 1.5 / w) sagitta / d,
+// and per vertex a spot's edge, interpolated, adds 255 e (|s_d m_d| + |s_s m_s|) 6 / (w d)^2 t^2 / 8,
+// and with any point or spot light k_v is 4 times larger (l turns across the triangle too:
+// measured up to that on the torus at sh 2).
+// A level counts only from 3 up, and only where its polygon keeps the silhouette within 0.4 px
+// of the true one (radius_px (1 - cos(t/2)) <= 0.4): farther, pixels inside the true outline,
+// which count as interior, are left uncovered.
 // A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
 // values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
 // exact per fragment at level 0; the teapot and an OBJ are their own triangles (their truth is

@@ -1024,4 +1024,20 @@ TEST_F(RenderCli, BenchObjMaterialsLoadsDrawsAndEditsAModelInManyMaterials) {
     EXPECT_NE(r.err.find("--triangles and --materials are for --obj-materials"), std::string::npos) << r.err;
 }
 
+TEST_F(RenderCli, BenchBudgetJudgesTheSelectorAgainstTheTruthAndTheOracle) {
+    RunResult r = run({"bench", "--budget", "--quick", "--frames", "1", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << describe(r);
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_EQ(json["scenes"], 2);
+    ASSERT_EQ(json["rows"].size(), 8U) << r.out;  // two scenes, budgets 1, 2, 4, 8
+    for (const auto& row : json["rows"]) {
+        EXPECT_LE(row["chosen_error"].get<double>(), row["budget"].get<double>()) << row.dump();
+        EXPECT_FALSE(row["oracle"].is_null()) << row.dump();
+    }
+    EXPECT_EQ(json["rows"][4]["chosen"], "exact") << "the sphere is drawn exact";
+    r = run({"bench", "--budget", "--size", "64x64"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_NE(r.err.find("--budget takes no preset, --size"), std::string::npos) << r.err;
+}
+
 }  // namespace

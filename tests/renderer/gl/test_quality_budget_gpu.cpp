@@ -1,4 +1,4 @@
-// The accuracy budget against the truth: on a fixed grid of scenes (the sphere and the torus,
+// The accuracy budget against the truth: on a fixed grid of scenes (the sphere, the torus and the cube,
 // dull to mirror-like, small and large pictures, a directional and a point light), the GPU draws
 // each in the quality chosen for a budget and the analytic reference says how far it is.
 #include "tests/support/gl_test_support.hpp"
@@ -19,8 +19,8 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
     testing::gl_context();
     gl::PhongRenderer renderer;
     int checked = 0;
-    for (const Shape shape : {Shape::Sphere, Shape::Torus})
-    for (const float sh : {8.0f, 256.0f, 20000.0f})
+    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Cube})
+    for (const float sh : {2.0f, 8.0f, 256.0f, 20000.0f})
     for (const int size : {64, 160})
     for (const double levels : {1.0, 4.0})
     for (const bool point : {false, true}) {
@@ -45,7 +45,7 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
                                                 << size << "px, " << (point ? "point" : "directional") << ")";
         ++checked;
     }
-    EXPECT_GT(checked, 30);
+    EXPECT_GT(checked, 50);
 }
 
 }  // namespace
