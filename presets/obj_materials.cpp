@@ -5,6 +5,7 @@
 #include "core/support/atomic_file.hpp"
 #include "core/support/file_read.hpp"
 #include "presets/mtl_reader.hpp"
+#include "presets/preset_detail.hpp"
 #include "presets/mtl_rewrite.hpp"
 
 #include <map>
@@ -145,7 +146,7 @@ Result<std::vector<std::string>> save_obj_materials(std::vector<MaterialLibrary>
         }
         if (its.empty()) continue;
         const MaterialLibrary& lib = libraries[l];
-        const std::string label = printable_field(lib.path.string());
+        const std::string label = detail::message_label(lib.path.string());
         Result<MtlRewrite> rewritten = rewrite_mtl(lib.text, lib.path.string(), its);
         if (!rewritten) return rewritten.error();
         if (rewritten->changed.empty()) continue;
@@ -161,7 +162,7 @@ Result<std::vector<std::string>> save_obj_materials(std::vector<MaterialLibrary>
     for (std::size_t l = 0; l < libraries.size(); ++l) {
         if (!texts[l]) continue;
         const auto written = write_file_atomically(libraries[l].path, *texts[l]);
-        if (!written) return Error{printable_field(libraries[l].path.string()) + ": cannot save: " + written.error().describe()};
+        if (!written) return Error{detail::message_label(libraries[l].path.string()) + ": cannot save: " + written.error().describe()};
         libraries[l].text = std::move(*texts[l]);
     }
     return changed;
