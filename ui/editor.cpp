@@ -262,7 +262,10 @@ bool Editor::pressed(int key, bool ctrl, bool shift) const {
 
 void Editor::handle_shortcuts() {
     // Shortcuts are for the editor, not for a text field being typed into or an open dialog.
-    if (ImGui::GetIO().WantTextInput || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
+    // WantTextInput is a frame late (still set in the frame after Enter closed the field), so the
+    // field must also still be active.
+    const bool typing = ImGui::GetIO().WantTextInput && ImGui::IsAnyItemActive();
+    if (typing || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
     if (pressed(keys::kF12)) commands_.screenshot = screenshot_;
     if (pressed('P')) commands_.pin_a = scene_;
     if (pressed('F') && a_source_ != ASource::None) {

@@ -141,9 +141,9 @@ public:
     void info(const std::string& message);
     const std::string& status() const { return status_; }
 
-    // A key press, as the window system reports it (GLFW key codes, see keys::). Shortcuts run
-    // from these, not from ImGui's key state, because ImGui 1.86 misses a press and release
-    // that arrive between two frames; each press here acts exactly once.
+    // A key press, as the window system reports it (GLFW key codes, see keys::), in the frame
+    // Dear ImGui sees it (app/editor/window_input.hpp feeds both). Shortcuts run from these, so
+    // each press acts exactly once.
     void key_pressed(int key, bool ctrl, bool shift);
 
     // Whether an action asked for between frames (a script's quit, the close button) waits for

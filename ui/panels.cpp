@@ -298,6 +298,7 @@ bool draw_material_panel(Material& material, TermSwitches& terms, bool texture_e
         material.shininess = std::clamp(exact, float(spec.min), float(spec.max));
         changed = true;
     }
+    ItemLog::instance().note_last_item("sh exact");
     tooltip("sh - shininess, typed exactly (Enter applies)");
 
     ImGui::Separator();

@@ -91,7 +91,7 @@ GLFWwindow* open_window(const WindowGeometry& geometry, KeyQueue& keys) {
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
-    listen_for_keys(window, keys);  // before ImGui's backend, which chains to it
+    listen_for_keys(window, keys);
     return window;
 }
 
@@ -115,7 +115,9 @@ void start_imgui(GLFWwindow* window, const std::string& ini_path, bool log_widge
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = ini_path.c_str();
     ImGui::StyleColorsDark();
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    // No backend callbacks: the window's input goes through KeyQueue (window_input.hpp), which
+    // feeds it a frame at a time.
+    ImGui_ImplGlfw_InitForOpenGL(window, false);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     ui::ItemLog::instance().enable(log_widgets);
 }
@@ -133,12 +135,13 @@ void close_window(GLFWwindow* window) {
 }
 
 // The frames until the editor quits.
-void run_frames(GLFWwindow* window, EditorSession& session) {
+void run_frames(GLFWwindow* window, EditorSession& session, KeyQueue& input) {
     while (!glfwWindowShouldClose(window)) {
         session.wait_for_events();
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        input.feed(ImGui::GetIO());  // after the backend, whose polled pointer and buttons it replaces
         ImGui::NewFrame();
         session.build_ui();
         ImGui::Render();
@@ -191,7 +194,7 @@ int run_editor(const EditOptions& options) {
     int exit_code = 0;
     {
         EditorSession session(options, std::move(*start), window, keys, *info);
-        run_frames(window, session);
+        run_frames(window, session, keys);
         session.shut_down();
         exit_code = session.exit_code();
         stop_imgui();  // while the session's GL objects and the context still exist

@@ -79,7 +79,7 @@ void EditorSession::offer_recovery() {
 }
 
 void EditorSession::wait_for_events() {
-    const bool busy = !script_.finished() || frames_to_draw_ > 0 || editor_.wants_frame();
+    const bool busy = !script_.finished() || frames_to_draw_ > 0 || editor_.wants_frame() || keys_.pending();
     if (busy) {
         glfwPollEvents();
     } else {

@@ -155,6 +155,32 @@ TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
     EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/imgui.ini"));
 }
 
+// Typing fast loses nothing: a value typed into a field with every key pressed and released
+// within a millisecond, then Enter, and F12, all land (Dear ImGui 1.86 alone samples keys once a
+// frame and drops such taps; window_input.hpp feeds them a frame at a time).
+TEST_F(EditorX11, KeysTappedFasterThanFramesAllLand) {
+    const fs::path preset = fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", preset.string(), "--widget-rects", (dir_ / "rects.txt").string(),
+                                 "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return widget("Material/sh exact").has_value(); }, 20s)) << read_text(dir_ / "editor.log");
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
+    const auto [fx, fy] = *widget("Material/sh exact");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(fx), std::to_string(fy), "click", "1"}), 0);
+    ASSERT_EQ(xdotool({"key", "--delay", "1", "ctrl+a", "BackSpace", "7", "7", "period", "5", "Return"}), 0);
+    const auto [px, py] = *widget("Preview/preview");
+    ASSERT_EQ(xdotool({"mousemove", std::to_string(px), std::to_string(py), "key", "--delay", "1", "F12"}), 0);
+    const fs::path shot = dir_ / "phonglab-screenshot.png";
+    ASSERT_TRUE(wait_until([&] { return fs::exists(shot); }, 10s)) << "F12 was lost:\n" << read_text(dir_ / "editor.log");
+    PngText text;
+    ASSERT_TRUE(read_png(shot, &text).ok());
+    EXPECT_NE(text["phonglab.preset"].find("\"shininess\": 77.5"), std::string::npos) << text["phonglab.preset"];
+    ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
+    ASSERT_TRUE(wait_until([&] { return widget("Unsaved changes/discard").has_value(); }, 10s));
+    ASSERT_EQ(xdotool({"key", "d"}), 0);
+    EXPECT_EQ(editor.wait_for(15s), 0) << read_text(dir_ / "editor.log");
+}
+
 TEST_F(EditorX11, ScriptEditsSavesAndUndoes) {
     std::ofstream(dir_ / "script.txt") << "# a demo script\n"
                                           "set material.shininess 64\n"
