@@ -76,10 +76,13 @@ MapStatement split_map_statement(const std::string& rest) {
         {"-t", -3}};
     MapStatement out;
     std::size_t at = 0;
+    // Words end at the blanks split_mtl_line splits at (a CR or form feed between words too), so
+    // that a path reads back the same from the line export_mtl writes.
+    constexpr const char* kBlanks = " \t\r\v\f";
     const auto next_word = [&](std::size_t from, std::size_t& end) {
-        const std::size_t begin = rest.find_first_not_of(" \t", from);
+        const std::size_t begin = rest.find_first_not_of(kBlanks, from);
         if (begin == std::string::npos) return std::string::npos;
-        end = rest.find_first_of(" \t", begin);
+        end = rest.find_first_of(kBlanks, begin);
         if (end == std::string::npos) end = rest.size();
         return begin;
     };

@@ -298,6 +298,17 @@ TEST(MtlDiffuseMap, BlanksAtTheEndOfTheLineAreNoPartOfThePathOrName) {
     EXPECT_EQ(back.materials[0].material, r.materials[0].material);
 }
 
+// A CR or form feed between a map's words separates them as a space does (found by the MTL
+// fuzzer: the options ended at the CR, the path began with it, and its export read back without).
+TEST(MtlDiffuseMap, ACarriageReturnBetweenAMapsWordsIsABlank) {
+    const MtlImport r = imported(parse_mtl("newmtl a\nKd 1 1 1\nmap_Kd -s 1 1 1 \ro 0 0 0 tex/file.tga\n", "a.mtl"));
+    ASSERT_EQ(r.materials.size(), 1u);
+    EXPECT_EQ(r.materials[0].material.diffuse_texture, "o 0 0 0 tex/file.tga");
+    const MtlImport back = imported(parse_mtl(export_mtl("a", r.materials[0].material).text, "back.mtl"));
+    ASSERT_EQ(back.materials.size(), 1u);
+    EXPECT_EQ(back.materials[0].material, r.materials[0].material);
+}
+
 // A texture-only material (Kd black or missing, as some exporters write them) shows its texture.
 TEST(MtlDiffuseMap, ABlackOrMissingKdBecomesWhiteWithAWarning) {
     const MtlImport r = imported(parse_mtl(
