@@ -233,7 +233,7 @@ private:
         MtlMaterial m;
         m.name = utf8_name(statement_->rest, "newmtl");
         m.origin = file_label_ + ":" + std::to_string(statement_->line);
-        m.newmtl_line = m.last_line = statement_->line;
+        m.last_line = statement_->line;
         Material& black = m.material;
         black.ambient = black.diffuse = black.specular = black.emissive = glm::vec3(0.0f);
         black.shininess = 0.0f;

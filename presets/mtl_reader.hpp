@@ -30,10 +30,9 @@ struct MtlMaterial {
     std::string origin;          // "<file>:<line>" of its newmtl statement, for messages
     bool has_shininess = false;  // an Ns statement was read
     bool has_diffuse = false;    // a Kd statement was read
-    // Where it stands in the file, for writing it back (mtl_rewrite.hpp): the lines (from 1) of
-    // its newmtl and its last statement, and of the last Ka, Kd, Ks, Ke and Ns statement it holds
-    // (0: none), read or not.
-    int newmtl_line = 0;
+    // Where it stands in the file, for writing it back (mtl_rewrite.hpp): the line (from 1) of its
+    // last statement (its newmtl's when it has none), and of the last Ka, Kd, Ks, Ke and Ns
+    // statement it holds, read or not.
     int last_line = 0;
     std::map<std::string, int> statement_lines;
 };
