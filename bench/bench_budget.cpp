@@ -1,5 +1,6 @@
 #include "bench/bench_budget.hpp"
 
+#include "bench/bench_report.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/quality_budget.hpp"
 #include "renderer/gl/debug.hpp"
@@ -120,8 +121,7 @@ double median_ms(gl::PhongRenderer& renderer, const Scene& scene, const gl::Offs
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (f > 0) times.push_back(ms);  // the first: compilation, upload
     }
-    std::sort(times.begin(), times.end());
-    return times[times.size() / 2];
+    return summarize(times).median;
 }
 
 std::vector<Measured> measure_scene(gl::PhongRenderer& renderer, const BudgetScene& s, int frames) {

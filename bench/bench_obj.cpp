@@ -1,5 +1,6 @@
 #include "bench/bench_obj.hpp"
 
+#include "bench/bench_report.hpp"
 #include "core/geometry/mesh_obj.hpp"
 #include "core/scene/params.hpp"
 #include "presets/obj_materials.hpp"
@@ -122,11 +123,6 @@ double elapsed_ms(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 struct Results {
     double phonglab_load_ms = 0, tinyobj_load_ms = 0;
     double many_ms = 0, one_ms = 0;
@@ -169,8 +165,8 @@ std::pair<CustomMesh, std::vector<NamedMaterial>> time_loads(const ObjModel& mod
         }
         std::cerr << "." << std::flush;
     }
-    r.phonglab_load_ms = median(ours);
-    r.tinyobj_load_ms = median(theirs);
+    r.phonglab_load_ms = summarize(ours).median;
+    r.tinyobj_load_ms = summarize(theirs).median;
     return {std::move(*mesh), std::move(materials)};
 }
 
@@ -199,8 +195,8 @@ void time_frames(const CustomMesh& many, const std::vector<NamedMaterial>& mater
             one_ms.push_back(b);
         }
     }
-    r.many_ms = median(many_ms);
-    r.one_ms = median(one_ms);
+    r.many_ms = summarize(many_ms).median;
+    r.one_ms = summarize(one_ms).median;
     // Edits: a material's values change every frame, as a slider drag does.
     const std::size_t before = gl::RendererSeams(renderer).mesh_uploads();
     r.edits = 20;
