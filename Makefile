@@ -67,12 +67,16 @@ SANITIZE_ENV := \
 # The sanitizer tree is compiled by clang (scripts/install-deps.sh installs it, with libFuzzer):
 # with ASan and UBSan it builds in 274 s where g++ took 450 s (531 and 841 CPU-seconds, README
 # "Tests"), and the normal tree stays g++'s, so both compilers' diagnostics are seen.
+#
+# It is also the build without OSMesa (PHONGLAB_OSMESA=OFF), as on Mesa 25.1 and later: every
+# headless test there runs on EGL's surfaceless platform, while the normal tree runs the GL suite
+# on OSMesa (label gl) and again on EGL (label gl-egl).
 SANITIZE_CC ?= clang-14
 SANITIZE_CXX ?= clang++-14
 $(SANITIZE_BUILD)/CMakeCache.txt: | deps
 	cmake -S . -B $(SANITIZE_BUILD) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) -DPHONGLAB_SANITIZE=ON \
 	  -DCMAKE_C_COMPILER=$(SANITIZE_CC) -DCMAKE_CXX_COMPILER=$(SANITIZE_CXX) \
-	  -DPHONGLAB_WERROR=OFF $(CMAKE_ARGS)
+	  -DPHONGLAB_OSMESA=OFF -DPHONGLAB_WERROR=OFF $(CMAKE_ARGS)
 
 configure-sanitize: deps $(SANITIZE_BUILD)/CMakeCache.txt
 

@@ -8,6 +8,7 @@ add_library(phonglab_app STATIC
   cli/preset_commands.cpp
   cli/preset_files.cpp
   cli/preset_names.cpp
+  cli/info_command.cpp
   editor/editor_app.cpp
   editor/editor_session.cpp
   editor/editor_preview.cpp
@@ -25,6 +26,7 @@ add_library(phonglab_app STATIC
   fault_injection.cpp
 )
 target_compile_options(phonglab_app PRIVATE ${PHONGLAB_WARNINGS})
+target_compile_definitions(phonglab_app PRIVATE PHONGLAB_VERSION="${PROJECT_VERSION}")
 target_link_libraries(phonglab_app PUBLIC phonglab_gl phonglab_presets phonglab_ui CLI11::CLI11
   nlohmann_json::nlohmann_json PkgConfig::GLFW ${CMAKE_DL_LIBS})
 

@@ -1,6 +1,7 @@
 // phonglab's command line: wires the renderer, the presets and the editor together.
 #include "bench/bench_command.hpp"
 #include "app/cli/diff_command.hpp"
+#include "app/cli/info_command.hpp"
 #include "app/editor/editor_app.hpp"
 #include "app/cli/preset_commands.hpp"
 #include "app/cli/render_command.hpp"
@@ -24,6 +25,8 @@ int main(int argc, char** argv) {
     CLI::App* diff = phonglab::add_diff_command(app, diff_options);
     phonglab::BenchOptions bench_options;
     CLI::App* bench = phonglab::add_bench_command(app, bench_options);
+    phonglab::InfoOptions info_options;
+    CLI::App* info = phonglab::add_info_command(app, info_options);
     app.require_subcommand(0, 1);
 
     try {
@@ -52,6 +55,10 @@ int main(int argc, char** argv) {
         if (bench->parsed()) {
             command = "phonglab bench";
             return phonglab::run_bench(bench_options);
+        }
+        if (info->parsed()) {
+            command = "phonglab info";
+            return phonglab::run_info(info_options);
         }
         if (preset_commands.export_command->parsed()) {
             command = "phonglab export";

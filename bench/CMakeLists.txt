@@ -16,9 +16,11 @@ target_compile_options(phonglab_bench PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_bench PUBLIC phonglab_gl phonglab_presets CLI11::CLI11 PRIVATE tinyobjloader::tinyobjloader)
 
 # Probes (not tests: run by hand, numbers quoted in README and notes).
-add_executable(phonglab_minimal_osmesa probes/minimal_osmesa.cpp)
-target_compile_options(phonglab_minimal_osmesa PRIVATE ${PHONGLAB_WARNINGS})
-target_link_libraries(phonglab_minimal_osmesa PRIVATE phonglab_gl PkgConfig::OSMESA)
+if(PHONGLAB_HAVE_OSMESA)
+  add_executable(phonglab_minimal_osmesa probes/minimal_osmesa.cpp)
+  target_compile_options(phonglab_minimal_osmesa PRIVATE ${PHONGLAB_WARNINGS})
+  target_link_libraries(phonglab_minimal_osmesa PRIVATE phonglab_gl PkgConfig::OSMESA)
+endif()
 
 add_executable(phonglab_jit_placement_probe probes/jit_placement_probe.cpp)
 target_compile_options(phonglab_jit_placement_probe PRIVATE ${PHONGLAB_WARNINGS})

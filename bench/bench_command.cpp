@@ -1,5 +1,7 @@
 #include "bench/bench_command.hpp"
 
+#include "app/cli/backend_flags.hpp"
+
 #include "core/imaging/flip.hpp"
 
 #include "bench/bench_budget.hpp"
@@ -153,6 +155,7 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     bench->add_option("--points", options.points, "Inputs per shininess for --stability")
         ->capture_default_str()
         ->check(CLI::Range(16, 1 << 22));
+    add_backend_flags(*bench, options.backend, options.gpu);
     return bench;
 }
 
@@ -304,7 +307,7 @@ BenchReport report_heading(const BenchOptions& options, const BenchSetup& setup,
     report.title = "phonglab bench: " + std::string(to_string(setup.scene.shape)) +
                    (options.preset.empty() ? std::string(", defaults") : ", " + options.preset);
     report.machine =
-        gl.info.renderer + "; " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
+        gl.info.renderer + " (" + gl.backend + "); " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
     report.width = setup.width;
     report.height = setup.height;
     report.frames = options.frames;
@@ -402,6 +405,13 @@ Status write_report(const BenchOptions& options, const BenchReport& report) {
 int run_bench(const BenchOptions& options) {
     if (Status flags = check_variant_flags(options); !flags) {
         std::cerr << "phonglab bench: " << flags.error().message << "\n";
+        return 2;
+    }
+    try {
+        // Every mode below makes its context through create_headless_context().
+        set_command_headless_options(headless_options_from_flags(options.backend, options.gpu));
+    } catch (const gl::GlError& error) {
+        std::cerr << "phonglab bench: " << error.what() << '\n';
         return 2;
     }
     if (options.rect) return run_rect_bench(options.size_given ? options.size : "256x256", options.frames, options.json);

@@ -1,6 +1,7 @@
 // `phonglab bench`: every quality mode timed and measured against the ground truth.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace CLI {
@@ -28,6 +29,8 @@ struct BenchOptions {
     int materials = 100;           // its materials, for --obj-materials
     bool size_given = false;       // --size was on the command line
     std::string pareto = "abs";    // --pareto abs|flip: the error of the front and the plot
+    std::optional<std::string> backend;  // --backend (renderer/headless/headless_context.hpp)
+    std::optional<int> gpu;              // --gpu: an EGL device's index
 };
 
 CLI::App* add_bench_command(CLI::App& app, BenchOptions& options);

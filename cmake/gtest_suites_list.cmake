@@ -25,9 +25,9 @@ endforeach()
 set(_content "")
 foreach(_suite IN LISTS _suites)
   string(APPEND _content
-    "add_test([==[${_suite}]==]${_emulator} [==[${EXECUTABLE}]==] [==[--gtest_filter=${_suite}.*]==]"
+    "add_test([==[${PREFIX}${_suite}]==]${_emulator} [==[${EXECUTABLE}]==] [==[--gtest_filter=${_suite}.*]==]"
     " --gtest_also_run_disabled_tests)\n"
-    "set_tests_properties([==[${_suite}]==] PROPERTIES WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==]"
+    "set_tests_properties([==[${PREFIX}${_suite}]==] PROPERTIES WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==]"
     " LABELS [==[${LABELS}]==])\n")
 endforeach()
 file(WRITE ${OUTPUT} "${_content}")

@@ -117,13 +117,14 @@ public:
             if (const json* obj = required(render, "", "obj")) settings.obj = obj_path(*obj);
             if (const auto it = render.find("materials"); it != render.end()) scene.mesh_materials = materials(*it, warnings);
             for (auto [key, target] : {std::pair{"gl_renderer", &settings.gl_renderer},
-                                       std::pair{"gl_version", &settings.gl_version}}) {
+                                       std::pair{"gl_version", &settings.gl_version},
+                                       std::pair{"gl_backend", &settings.gl_backend}}) {
                 if (const auto it = render.find(key); it != render.end()) *target = string(*it, std::string("/") + key);
             }
             if (const auto it = render.find("phonglab_version"); it != render.end()) (void)string(*it, "/phonglab_version");
             unknown_keys(render, "", {"size", "model", "camera", "terms", "auto_tessellation", "exact_sphere", "msaa",
                                       "float_target", "obj", "materials", "gl_renderer", "gl_version",
-                                      "phonglab_version"},
+                                      "gl_backend", "phonglab_version"},
                          warnings);
             // A bad value is named first; then the first key missing.
             if (!missing_.empty()) throw Error{where_ + missing_.front()};
@@ -291,6 +292,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
         {"obj", settings.obj},
         {"gl_renderer", settings.gl_renderer},
         {"gl_version", settings.gl_version},
+        {"gl_backend", settings.gl_backend},
         {"phonglab_version", PHONGLAB_VERSION},
     };
     if (!scene.mesh_materials.empty()) {

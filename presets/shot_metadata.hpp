@@ -5,8 +5,9 @@
 //                      rotation and translation, the camera target, the term switches, whether
 //                      the tessellation level is automatic, the OBJ
 //                      file drawn instead of the shape (if any) and its materials as they were
-//                      drawn (Scene::mesh_materials, when it has its own), and the GL renderer and
-//                      version and phonglab version it was made with (informative only).
+//                      drawn (Scene::mesh_materials, when it has its own), and the GL renderer,
+//                      version and backend and phonglab version it was made with (informative
+//                      only).
 // `phonglab render SHOT.png` and `phonglab edit SHOT.png` read them back.
 #pragma once
 
@@ -30,6 +31,9 @@ struct ShotSettings {
     int width = 0, height = 0;
     std::string obj;  // empty: the scene's shape
     std::string gl_renderer, gl_version;
+    // How the context was made: "osmesa", "egl-surfaceless", "egl-device N" headless, "window"
+    // in the editor (renderer/headless/headless_context.hpp).
+    std::string gl_backend;
 };
 
 PngText shot_text(const std::string& name, const Scene& scene, const ShotSettings& settings);

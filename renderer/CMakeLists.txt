@@ -28,7 +28,6 @@ add_library(phonglab_gl STATIC
   gl/window_frame.cpp
   gl/image_texture.cpp
   headless/headless_context.cpp
-  headless/osmesa_context.cpp
 )
 phonglab_embed_files(phonglab_gl phonglab_shaders
   shaders/phong_model.glsl
@@ -40,4 +39,15 @@ phonglab_embed_files(phonglab_gl phonglab_shaders
   shaders/probe.frag
 )
 target_compile_options(phonglab_gl PRIVATE ${PHONGLAB_WARNINGS})
-target_link_libraries(phonglab_gl PUBLIC phonglab_reference phonglab_glad PRIVATE PkgConfig::OSMESA)
+target_link_libraries(phonglab_gl PUBLIC phonglab_reference phonglab_glad)
+# Each headless backend the configuration found (CMakeLists.txt), and the macros the seam reads.
+target_compile_definitions(phonglab_gl PRIVATE
+  PHONGLAB_HAVE_OSMESA=$<BOOL:${PHONGLAB_HAVE_OSMESA}> PHONGLAB_HAVE_EGL=$<BOOL:${PHONGLAB_HAVE_EGL}>)
+if(PHONGLAB_HAVE_OSMESA)
+  target_sources(phonglab_gl PRIVATE headless/osmesa_context.cpp)
+  target_link_libraries(phonglab_gl PRIVATE PkgConfig::OSMESA)
+endif()
+if(PHONGLAB_HAVE_EGL)
+  target_sources(phonglab_gl PRIVATE headless/egl_context.cpp)
+  target_link_libraries(phonglab_gl PRIVATE PkgConfig::EGL)
+endif()

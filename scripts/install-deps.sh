@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config python3
-  libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev
+  libglfw3-dev libglm-dev libimgui-dev libosmesa6-dev libgl-dev libegl-dev libegl-mesa0
   nlohmann-json3-dev libstb-dev python3-glad libcli11-dev libpng-dev libtinyobjloader-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   clang libclang-rt-14-dev

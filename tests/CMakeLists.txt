@@ -2,11 +2,21 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 include(GTestSuites)
 
-# Deterministic, single-threaded llvmpipe with no on-disk shader cache, for every test.
+# Deterministic, single-threaded llvmpipe with no on-disk shader cache, for every test, on a
+# pinned headless backend: OSMesa where the build has it, else EGL's surfaceless platform (auto
+# would take a GPU where there is one). LIBGL_ALWAYS_SOFTWARE keeps Mesa's EGL off a GPU's
+# render node too. The GL suite runs again on EGL below (label gl-egl) when both are built.
+if(PHONGLAB_HAVE_OSMESA)
+  set(PHONGLAB_TEST_BACKEND osmesa)
+else()
+  set(PHONGLAB_TEST_BACKEND surfaceless)
+endif()
 set(PHONGLAB_TEST_ENV
   LP_NUM_THREADS=1
   MESA_SHADER_CACHE_DISABLE=true
   GALLIUM_DRIVER=llvmpipe
+  LIBGL_ALWAYS_SOFTWARE=1
+  PHONGLAB_BACKEND=${PHONGLAB_TEST_BACKEND}
   PHONGLAB_TEST_OUTPUT_DIR=${CMAKE_BINARY_DIR}/test-output
 )
 # The sanitizer build (PHONGLAB_SANITIZE, cmake/Sanitize.cmake): every test, and every phonglab
@@ -70,9 +80,11 @@ phonglab_add_test(test_cli PER_SUITE
     app/cli/test_diff_cli.cpp
     app/cli/test_file_safety_cli.cpp
     app/cli/test_import_cli.cpp
+    app/cli/test_backend_cli.cpp
   LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS cli)
-target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
+target_compile_definitions(test_cli PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>"
+  PHONGLAB_HAVE_OSMESA=$<BOOL:${PHONGLAB_HAVE_OSMESA}> PHONGLAB_HAVE_EGL=$<BOOL:${PHONGLAB_HAVE_EGL}>)
 add_dependencies(test_cli phonglab)
 
 phonglab_add_test(test_editor_x11
@@ -130,6 +142,12 @@ phonglab_add_test(test_gl PER_SUITE
     renderer/gl/test_quality_budget_gpu.cpp
   LIBS phonglab_gl phonglab_presets
   LABELS gl)
+# The same GL suite on EGL's surfaceless platform, each suite named egl.SUITE: every picture,
+# golden and reference comparison holds on both backends (on llvmpipe, the same bytes).
+if(PHONGLAB_HAVE_OSMESA AND PHONGLAB_HAVE_EGL)
+  set(_egl_env ${PHONGLAB_TEST_ENV} PHONGLAB_BACKEND=surfaceless)
+  phonglab_discover_suites(test_gl PREFIX egl. LABELS gl-egl EMULATOR ${PHONGLAB_ENV_PROGRAM} ${_egl_env})
+endif()
 
 phonglab_add_test(test_presets PER_SUITE
   SOURCES
@@ -164,5 +182,7 @@ phonglab_add_test(test_app PER_SUITE
 
 # A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
 # breaks it fails here instead of when someone next runs it by hand.
-add_test(NAME bench.minimal_osmesa_runs COMMAND phonglab_minimal_osmesa 64x64 2)
-set_tests_properties(bench.minimal_osmesa_runs PROPERTIES ENVIRONMENT "${PHONGLAB_TEST_ENV}" LABELS gl)
+if(PHONGLAB_HAVE_OSMESA)
+  add_test(NAME bench.minimal_osmesa_runs COMMAND phonglab_minimal_osmesa 64x64 2)
+  set_tests_properties(bench.minimal_osmesa_runs PROPERTIES ENVIRONMENT "${PHONGLAB_TEST_ENV}" LABELS gl)
+endif()

@@ -15,6 +15,7 @@
 #include "core/scene/params.hpp"
 #include "core/imaging/png_io.hpp"
 #include "core/support/utf8.hpp"
+#include "app/cli/backend_flags.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -448,6 +449,10 @@ void start_gl(RenderSession& session, const RenderOptions& options) {
     } catch (const gl::GlError& error) {
         throw NoContext{error.what()};
     }
+    if (options.verbose) {
+        std::cerr << "phonglab render: backend " << session.gl->backend << ": " << session.gl->info.renderer << ", "
+                  << session.gl->info.version << '\n';
+    }
     session.renderer.emplace();
     inject_faults_from_environment(*session.renderer);
     session.renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic
@@ -484,8 +489,8 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
                          ", which this picture reads; write the picture elsewhere"};
     }
     const Image image = session.renderer->render_image(scene, p.width, p.height, custom);
-    const ShotSettings shot{p.width, p.height, p.obj, session.gl->info.renderer,
-                            session.gl->info.version};
+    const ShotSettings shot{p.width, p.height, p.obj, session.gl->info.renderer, session.gl->info.version,
+                            session.gl->backend};
     const Status written = write_png(job.output, image, shot_text(p.name, p.scene, shot));
     if (!written) throw UsageError{written.error().message};
     if (!batch) std::cout << job.output.string() << '\n';
@@ -537,12 +542,20 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                      "the program specialised to the scene; the same picture within 1 level");
     render->add_flag("--texture-ambient", options.texture_ambient,
                      "The diffuse texture multiplies m_a too (no effect without a texture)");
+    add_backend_flags(*render, options.backend, options.gpu);
+    render->add_flag("--verbose", options.verbose, "Print the headless backend and GL renderer chosen (stderr)");
     return render;
 }
 
 int run_render(const RenderOptions& options) {
     Overrides overrides;
     std::vector<Job> jobs;
+    try {
+        set_command_headless_options(headless_options_from_flags(options.backend, options.gpu));
+    } catch (const gl::GlError& error) {
+        std::cerr << "phonglab render: " << error.what() << '\n';
+        return 2;
+    }
     try {
         overrides = check_overrides(options);
         jobs = plan(options);

@@ -35,6 +35,11 @@ struct RenderOptions {
     std::optional<std::string> texture;
     bool texture_ambient = false;  // --texture-ambient: the texture multiplies m_a too
     bool generic_shader = false;   // --generic-shader: the über-shader instead of the specialised one
+    // --backend auto|egl|osmesa|surfaceless and --gpu N (renderer/headless/headless_context.hpp);
+    // absent: PHONGLAB_BACKEND and PHONGLAB_EGL_DEVICE, else auto.
+    std::optional<std::string> backend;
+    std::optional<int> gpu;
+    bool verbose = false;  // --verbose: the backend and GL renderer chosen, on stderr
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);

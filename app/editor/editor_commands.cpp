@@ -277,8 +277,7 @@ void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
         const std::string obj =
             editor_.obj() ? std::filesystem::absolute(*editor_.obj()).lexically_normal().string()
                           : std::string();
-        const ShotSettings settings{request.width, request.height, obj, info_.renderer,
-                                    info_.version};
+        const ShotSettings settings{request.width, request.height, obj, info_.renderer, info_.version, "window"};
         Status written = refuse_inputs(request.path, true);
         if (written) written = write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
         if (written) {

@@ -36,7 +36,7 @@ public:
     gl::GetProcAddress proc_loader() const override {
         return &OSMesaGetProcAddress;
     }
-    std::string backend_name() const override { return "OSMesa"; }
+    std::string backend_name() const override { return "osmesa"; }
 
 private:
     static constexpr int kSize = 4;

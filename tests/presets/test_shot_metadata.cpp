@@ -50,7 +50,7 @@ protected:
     }
 
     // The text chunks a 40x30 screenshot of the default scene carries.
-    static PngText shot() { return shot_text("shot", Scene{}, ShotSettings{40, 30, "", "llvmpipe", "4.5 (Core Profile)"}); }
+    static PngText shot() { return shot_text("shot", Scene{}, ShotSettings{40, 30, "", "llvmpipe", "4.5 (Core Profile)", "osmesa"}); }
 
     fs::path write_shot(const std::string& name, const PngText& text) const {
         const fs::path path = dir_ / name;
@@ -85,7 +85,7 @@ TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     scene.transform.translation = {0.5, 0, -1};
     scene.camera.target = {0, 0.25, 0};
     scene.terms.specular = false;
-    const fs::path path = write_shot("a.png", shot_text("a", scene, ShotSettings{64, 48, "/models/cube.obj", "r", "v"}));
+    const fs::path path = write_shot("a.png", shot_text("a", scene, ShotSettings{64, 48, "/models/cube.obj", "r", "v", "b"}));
     ShotSettings settings;
     const PresetResult result = load_scene_file(path, Scene{}, &settings);
     ASSERT_TRUE(result.ok()) << error_of(result);
@@ -99,6 +99,7 @@ TEST_F(ShotMetadata, AScreenshotGivesBackItsSceneAndSettings) {
     EXPECT_EQ(settings.obj, "/models/cube.obj");
     EXPECT_EQ(settings.gl_renderer, "r");
     EXPECT_EQ(settings.gl_version, "v");
+    EXPECT_EQ(settings.gl_backend, "b");
     EXPECT_TRUE(result.value().warnings.empty());
 }
 
@@ -111,7 +112,7 @@ TEST_F(ShotMetadata, AnObjsOwnMaterialsComeBackExactlyAsTheyWereDrawn) {
     red.diffuse_texture = "/models/tex/wood.png";
     red.texture_ambient = true;
     scene.mesh_materials = {{"red", red}, {"Material #25", Material{}}};
-    const fs::path path = write_shot("m.png", shot_text("m", scene, ShotSettings{64, 48, "/models/m.obj", "r", "v"}));
+    const fs::path path = write_shot("m.png", shot_text("m", scene, ShotSettings{64, 48, "/models/m.obj", "r", "v", "b"}));
     const PresetResult result = load_scene_file(path);
     ASSERT_TRUE(result.ok()) << error_of(result);
     EXPECT_EQ(result.value().scene.mesh_materials, scene.mesh_materials);
@@ -124,7 +125,7 @@ TEST_F(ShotMetadata, ABadMaterialInAScreenshotIsNamedByItsPointer) {
         Scene s;
         s.mesh_materials = {{"a", Material{}}, {"b", Material{}}};
         return s;
-    }(), ShotSettings{40, 30, "/m.obj", "r", "v"});
+    }(), ShotSettings{40, 30, "/m.obj", "r", "v", "b"});
     const auto with = [&](const std::function<void(json&)>& edit) {
         PngText edited = text;
         json render = json::parse(edited[kShotRenderKey]);
@@ -215,7 +216,7 @@ TEST_F(ShotMetadata, TheKeywordOfADroppedChunkIsQuotedSafely) {
 // A preset named with non-ASCII text is written as iTXt (UTF-8): it reads back, and damaged, it
 // is reported as the iTXt chunk it is.
 TEST_F(ShotMetadata, AnITxtChunkReadsBackAndIsReportedWhenDamaged) {
-    const fs::path path = write_shot("utf8.png", shot_text("Messing-Ätzung 材质", Scene{}, ShotSettings{8, 8, "", "r", "v"}));
+    const fs::path path = write_shot("utf8.png", shot_text("Messing-Ätzung 材质", Scene{}, ShotSettings{8, 8, "", "r", "v", "b"}));
     const PresetResult result = load_scene_file(path);
     ASSERT_TRUE(result.ok()) << error_of(result);
     EXPECT_EQ(result.value().name, "Messing-Ätzung 材质");
@@ -357,6 +358,7 @@ const RenderCase kRenderCases[] = {
      "/obj: must be a file path of at most 4096 bytes, got 5000 bytes"},
     {"GlVersionNumber", [](json& r) { r["gl_version"] = 7; }, "/gl_version: must be a string, got 7"},
     {"GlRendererArray", [](json& r) { r["gl_renderer"] = json::array(); }, "/gl_renderer: must be a string, got []"},
+    {"GlBackendNumber", [](json& r) { r["gl_backend"] = 2; }, "/gl_backend: must be a string, got 2"},
     {"VersionNumber", [](json& r) { r["phonglab_version"] = 1; }, "/phonglab_version: must be a string, got 1"},
     {"NotAnObject", [](json& r) { r = json::array({1, 2}); }, "must be a JSON object, got [1,2]"},
 };
@@ -365,7 +367,7 @@ class ShotRenderField : public ShotMetadata, public ::testing::WithParamInterfac
 
 TEST_P(ShotRenderField, IsAnErrorNamingTheField) {
     const fs::path path = shot_with_render(GetParam().edit);
-    ShotSettings settings{1, 2, "unchanged", "", ""};
+    ShotSettings settings{1, 2, "unchanged", "", "", ""};
     EXPECT_EQ(error_of(load_scene_file(path, Scene{}, &settings)), path.string() + " [phonglab.render]: " + GetParam().error);
     EXPECT_EQ(settings.width, 1) << "settings changed by a failed load";
     EXPECT_EQ(settings.obj, "unchanged");
@@ -379,7 +381,7 @@ INSTANTIATE_TEST_SUITE_P(All, ShotRenderField, ::testing::ValuesIn(kRenderCases)
 TEST_F(ShotMetadata, LaterFieldsMayBeMissingAndUnknownOnesAreWarnings) {
     const fs::path path = shot_with_render([](json& r) {
         for (const char* key : {"auto_tessellation", "exact_sphere", "msaa", "float_target", "gl_renderer", "gl_version",
-                                "phonglab_version"}) {
+                                "gl_backend", "phonglab_version"}) {
             r.erase(key);
         }
         r["future"] = 1;

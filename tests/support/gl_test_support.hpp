@@ -8,7 +8,9 @@
 
 namespace phonglab::testing {
 
-// Creates the context on first use (OSMesa, 3.3+ core). Fails the test when none can be had.
+// Creates the context on first use (3.3+ core, on the backend PHONGLAB_BACKEND pins: OSMesa, or
+// EGL surfaceless in the gl-egl run and in a build without OSMesa). Fails the test when none can
+// be had.
 const gl::ContextInfo& gl_context();
 
 // Writes actual, expected and diff PNGs of a failed comparison into the test output folder

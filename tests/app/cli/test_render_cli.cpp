@@ -874,12 +874,15 @@ TEST_F(RenderCli, AHeadlessContextThatCannotBeMadeExitsTwoAndReplacesNothing) {
     render_ok({"--size", "8x8"}, "keep.png");
     const std::string original = read_text(work_ / "keep.png");
     const std::vector<std::string> before = dir_entries(work_);
-    // Mesa told to offer OpenGL 3.0 at most: OSMesa cannot make the 3.3 core context.
+    // Mesa told to offer OpenGL 3.0 at most: the backend the tests pin (tests/CMakeLists.txt)
+    // cannot make the 3.3 core context.
     const ScopedEnv old_gl("MESA_GL_VERSION_OVERRIDE", "3.0");
     const RunResult r = run({"render", "--size", "8x8", "-o", "keep.png"});
     EXPECT_EQ(r.exit_code, 2) << describe(r);
-    EXPECT_EQ(r.err, "phonglab render: OSMesa: could not create an OpenGL 3.3 core context "
-                     "(OSMesaCreateContextAttribs failed)\n");
+    EXPECT_EQ(r.err, PHONGLAB_HAVE_OSMESA ? "phonglab render: OSMesa: could not create an OpenGL 3.3 core context "
+                                            "(OSMesaCreateContextAttribs failed)\n"
+                                          : "phonglab render: egl-surfaceless: could not create an OpenGL 3.3 core "
+                                            "context (EGL_BAD_MATCH)\n");
     EXPECT_TRUE(r.out.empty()) << describe(r);
     EXPECT_TRUE(read_text(work_ / "keep.png") == original);
     EXPECT_EQ(dir_entries(work_), before);
