@@ -26,16 +26,18 @@ if(PHONGLAB_SANITIZE)
     ASAN_OPTIONS=${PHONGLAB_ASAN_OPTIONS}
     UBSAN_OPTIONS=${PHONGLAB_UBSAN_OPTIONS}
     LSAN_OPTIONS=${PHONGLAB_LSAN_OPTIONS})
-  # The editor (GLFW + GLX) gets Mesa's DRI driver from libGLX_mesa, which dlclose()s it when
-  # the display closes, before LeakSanitizer runs at exit: whatever the driver's globals still
-  # point to then looks leaked, from an "<unknown module>" that no suppression can name. Loading
-  # the driver up front keeps it mapped (its memory stays reachable, nothing to suppress);
-  # verify_asan_link_order=0 lets g++'s shared libasan start with the driver before it in the
-  # list (clang, which make test uses, links its runtime into the executable: nothing to verify).
+  # Mesa's DRI driver, for the editor (GLFW + GLX, through libGLX_mesa) and for EGL (through
+  # libEGL_mesa: swrast_dri.so for the surfaceless platform and the software device alike), is
+  # dlclose()d when the display closes or eglTerminate ends it, before LeakSanitizer runs at
+  # exit: whatever the driver's globals still point to then looks leaked, from an "<unknown
+  # module>" that no suppression can name. Loading the driver up front, for every test, keeps
+  # it mapped (its memory stays reachable, nothing to suppress); verify_asan_link_order=0 lets
+  # g++'s shared libasan start with the driver before it in the list (clang, which make test
+  # uses, links its runtime into the executable: nothing to verify).
   find_file(PHONGLAB_DRI_SWRAST swrast_dri.so
     PATHS /usr/lib/x86_64-linux-gnu/dri /usr/lib/dri /usr/lib64/dri NO_DEFAULT_PATH)
   if(PHONGLAB_DRI_SWRAST)
-    set(PHONGLAB_GUI_TEST_ENV
+    list(APPEND PHONGLAB_TEST_ENV
       LD_PRELOAD=${PHONGLAB_DRI_SWRAST}
       ASAN_OPTIONS=${PHONGLAB_ASAN_OPTIONS}:verify_asan_link_order=0)
   endif()
@@ -90,8 +92,7 @@ add_dependencies(test_cli phonglab)
 phonglab_add_test(test_editor_x11
   SOURCES app/editor/test_editor_soak_x11.cpp app/editor/test_editor_x11.cpp
   LIBS phonglab_core
-  LABELS gui
-  ENV ${PHONGLAB_GUI_TEST_ENV})
+  LABELS gui)
 target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_editor_x11 phonglab)
 

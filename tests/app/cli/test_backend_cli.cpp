@@ -79,7 +79,8 @@ TEST_F(BackendCli, EveryBuiltBackendRendersTheSamePixelsAndRecordsItself) {
     // Mesa's software EGL device too, through the device platform, where EGL lists one.
     const RunResult info = run({"info", "--json"});
     ASSERT_EQ(info.exit_code, 0) << describe(info);
-    for (const nlohmann::json& b : nlohmann::json::parse(info.out).at("backends")) {
+    const nlohmann::json listed = nlohmann::json::parse(info.out);
+    for (const nlohmann::json& b : listed.at("backends")) {
         const std::string name = b.at("name").get<std::string>();
         if (name.rfind("egl-device ", 0) != 0 || b.at("detail").get<std::string>() != "software") continue;
         SCOPED_TRACE(name);
