@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <charconv>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -394,7 +396,18 @@ std::vector<fs::path> library_paths(const std::vector<MaterialLibrary>& librarie
 // What the pictures of one run share: the OBJ meshes loaded, the last texture loaded (a batch of
 // presets sharing one loads it once), and the GL context and renderer, made for the first
 // picture that gets as far as drawing.
+// `--timings`: milliseconds of each step of one picture (context and renderer: the first only).
+struct StepTimes {
+    double scene = 0, context = 0, renderer = 0, png = 0;
+    gl::PhongRenderer::ImageTimings image;
+};
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
+
 struct RenderSession {
+    Clock::time_point start = Clock::now();
+    StepTimes times;  // of the picture being made
     std::optional<HeadlessGl> gl;
     std::optional<gl::PhongRenderer> renderer;
     std::map<std::string, ObjScene> meshes;
@@ -444,25 +457,44 @@ void load_texture(RenderSession& session, const Prepared& p) {
 // The context and the renderer, made once, for the first picture drawn.
 void start_gl(RenderSession& session, const RenderOptions& options) {
     if (session.gl) return;
+    Clock::time_point start = Clock::now();
     try {
         session.gl = create_headless_context();
     } catch (const gl::GlError& error) {
         throw NoContext{error.what()};
     }
+    session.times.context = ms_since(start);
     if (options.verbose) {
         std::cerr << "phonglab render: backend " << session.gl->backend << ": " << session.gl->info.renderer << ", "
                   << session.gl->info.version << '\n';
     }
-    session.renderer.emplace();
+    start = Clock::now();
+    // Only the programs the pictures need (the first picture's, at its first draw).
+    session.renderer.emplace(gl::PhongRenderer::Prebuild::Nothing);
     inject_faults_from_environment(*session.renderer);
     session.renderer->set_shader_mode(options.generic_shader ? ShaderMode::Generic
                                                              : ShaderMode::Specialised);
+    session.times.renderer = ms_since(start);
+}
+
+// --timings' line for one picture.
+void print_timings(const RenderSession& session, const fs::path& output) {
+    const StepTimes& t = session.times;
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "scene %.1f, context %.1f, renderer %.1f, select %.1f, program %.1f, first draw %.1f, "
+                  "draw %.1f, read-back %.1f, png %.1f; in process since the command began %.1f",
+                  t.scene, t.context, t.renderer, t.image.select_ms, t.image.program_ms, t.image.first_draw_ms,
+                  t.image.draw_ms, t.image.read_back_ms, t.png, ms_since(session.start));
+    std::cerr << "phonglab render: timings (ms) of " << shown(output) << ": " << line << '\n';
 }
 
 // Draws one picture and writes it. Throws UsageError or gl::GlError when this picture
 // fails, NoContext when none can be drawn.
 void render_job(RenderSession& session, const Job& job, const Overrides& overrides,
                 const RenderOptions& options, bool batch) {
+    session.times = StepTimes{};
+    Clock::time_point start = Clock::now();
     const Prepared p = prepare(job, overrides, options);
     const ObjScene* obj = mesh_for(session, p);
     const CustomMesh* custom = obj ? &obj->mesh : nullptr;
@@ -472,6 +504,7 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
     if (obj && (!options.obj.empty() || scene.mesh_materials.empty())) scene.mesh_materials = obj->materials;
     if (!obj) scene.mesh_materials.clear();
     load_texture(session, p);
+    session.times.scene = ms_since(start);
     start_gl(session, options);
     const std::string key = p.texture.string();
     session.renderer->set_diffuse_texture(p.texture.empty() ? nullptr : &*session.texture,
@@ -488,11 +521,16 @@ void render_job(RenderSession& session, const Job& job, const Overrides& overrid
         throw UsageError{"-o " + shown(job.output) + ": is " + shown(*input) +
                          ", which this picture reads; write the picture elsewhere"};
     }
-    const Image image = session.renderer->render_image(scene, p.width, p.height, custom);
+    const Image image = options.timings
+                            ? session.renderer->render_image_timed(scene, p.width, p.height, custom, session.times.image)
+                            : session.renderer->render_image(scene, p.width, p.height, custom);
     const ShotSettings shot{p.width, p.height, p.obj, session.gl->info.renderer, session.gl->info.version,
                             session.gl->backend};
+    start = Clock::now();
     const Status written = write_png(job.output, image, shot_text(p.name, p.scene, shot));
     if (!written) throw UsageError{written.error().message};
+    session.times.png = ms_since(start);
+    if (options.timings) print_timings(session, job.output);
     if (!batch) std::cout << job.output.string() << '\n';
 }
 
@@ -544,6 +582,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                      "The diffuse texture multiplies m_a too (no effect without a texture)");
     add_backend_flags(*render, options.backend, options.gpu);
     render->add_flag("--verbose", options.verbose, "Print the headless backend and GL renderer chosen (stderr)");
+    render->add_flag("--timings", options.timings,
+                     "Print where each picture's time went (stderr): scene loading, context, renderer, quality "
+                     "selection, program build, first draw (JIT), a second draw, read-back, PNG");
     return render;
 }
 

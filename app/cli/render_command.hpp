@@ -40,6 +40,7 @@ struct RenderOptions {
     std::optional<std::string> backend;
     std::optional<int> gpu;
     bool verbose = false;  // --verbose: the backend and GL renderer chosen, on stderr
+    bool timings = false;  // --timings: where each picture's time went, on stderr
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);

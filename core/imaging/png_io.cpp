@@ -219,7 +219,13 @@ bool encode_png(png_structp png, png_infop info, const WriteJob* job) {
     if (setjmp(png_jmpbuf(png))) {
         return false;
     }
+    // zlib level 6 on unfiltered rows. libpng's adaptive filtering (its default) cost most of
+    // the encoding and did not pay for itself on phonglab's pictures (smooth shading on a flat
+    // background): `phonglab render --timings`, 512x512 default preset, 26.8 ms and 59.4 KB
+    // adaptive, 9.5 ms and 53.7 KB unfiltered; the gold teapot at 1024x1024, 53.2 ms and 106 KB
+    // against 19.8 ms and 116 KB. (Level 1 unfiltered: 6.0 ms, 89.5 KB.)
     png_set_compression_level(png, 6);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     png_set_IHDR(png, info, job->width, job->height, 8, PNG_COLOR_TYPE_RGB_ALPHA,
                  PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     if (job->num_text > 0) {

@@ -11,7 +11,10 @@
 
 namespace phonglab::gl {
 
-DrawBuffers::DrawBuffers() : empty_vertex_array_(make_vertex_array()) {
+DrawBuffers::DrawBuffers() : empty_vertex_array_(make_vertex_array()) {}
+
+void DrawBuffers::build_tone_map() {
+    if (tonemap_.id() != 0) return;
     // The tone-mapping pass maps any picture: its output mapping comes from uniforms.
     const std::string prefix = "#version 330 core\n#define GENERIC_SHADER\n" + shader_library();
     const Shader vertex = compile_shader(
@@ -23,6 +26,9 @@ DrawBuffers::DrawBuffers() : empty_vertex_array_(make_vertex_array()) {
 }
 
 DrawBuffers::Pass DrawBuffers::bind(const OffscreenTarget& target, int samples, bool linear) {
+    // The tone-mapping program before anything is drawn: one that does not build throws with
+    // the target untouched.
+    if (linear) build_tone_map();
     Pass pass;
     pass.multisampled = samples > 1;
     pass.linear = linear;

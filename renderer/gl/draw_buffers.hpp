@@ -14,8 +14,9 @@ namespace phonglab::gl {
 
 class DrawBuffers {
 public:
-    // Builds the tone-mapping program. Needs a current GL 3.3 context; throws ShaderError if
-    // it does not compile.
+    // Needs a current GL 3.3 context. The tone-mapping program is built at the first linear
+    // (RGBA16F) pass: compiling it (the whole shader library) took 18-20 ms of every one-shot
+    // render on llvmpipe, for pictures that mostly never tone map in a second pass.
     DrawBuffers();
 
     // One draw's way to its target.
@@ -36,6 +37,8 @@ private:
     GLuint multisample_target(int width, int height, int samples, GLenum format);
     GLuint float_target(int width, int height);
     void tone_map(const OffscreenTarget& target, const OutputSettings& output);
+    // Builds tonemap_ unless it is built; throws ShaderError if it does not compile.
+    void build_tone_map();
 
     struct Multisample {
         int width = 0, height = 0, samples = 0;

@@ -13,6 +13,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -171,9 +172,9 @@ void set_shading_uniforms(GLuint program, const Material& m, const std::vector<L
                 terms.ambient ? 1.0f : 0.0f, terms.emissive ? 1.0f : 0.0f);
 }
 
-PhongRenderer::PhongRenderer()
+PhongRenderer::PhongRenderer(Prebuild prebuild)
     : programs_([this](const std::string& defines) { speed_check_.forget(defines); }) {
-    program_for(shader_features(Scene{}, ShaderMode::Specialised));
+    if (prebuild == Prebuild::DefaultProgram) program_for(shader_features(Scene{}, ShaderMode::Specialised));
 }
 
 const Program& PhongRenderer::program_for(const ShaderFeatures& features,
@@ -436,6 +437,39 @@ Image PhongRenderer::render_image(const Scene& scene, int width, int height,
     const OffscreenTarget target(width, height);
     render(scene, target, custom);
     return target.read_pixels();
+}
+
+Image PhongRenderer::render_image_timed(const Scene& scene, int width, int height, const CustomMesh* custom,
+                                        ImageTimings& timings) {
+    const Restore restore{programs_, speed_check_};
+    programs_.set_deferring(false);
+    speed_check_.set_on(false);
+    using Clock = std::chrono::steady_clock;
+    const auto since = [](Clock::time_point start) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    };
+    Clock::time_point start = Clock::now();
+    // What render() draws for an accuracy budget, chosen once here.
+    const Scene drawn =
+        scene.quality.max_error > 0.0 ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
+    timings.select_ms = since(start);
+    start = Clock::now();
+    program_for(draw_features(drawn, custom, false));
+    glFinish();
+    timings.program_ms = since(start);
+    start = Clock::now();
+    const OffscreenTarget target(width, height);
+    draw(drawn, target, custom, false);
+    glFinish();
+    timings.first_draw_ms = since(start);
+    start = Clock::now();
+    draw(drawn, target, custom, false);
+    glFinish();
+    timings.draw_ms = since(start);
+    start = Clock::now();
+    Image image = target.read_pixels();
+    timings.read_back_ms = since(start);
+    return image;
 }
 
 void PhongRenderer::set_diffuse_texture(const Image* image, const std::string& key) {

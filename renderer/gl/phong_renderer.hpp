@@ -46,9 +46,13 @@ class RendererSeams;
 // holds the diffuse texture. What only benches and tests use is in renderer_seams.hpp.
 class PhongRenderer {
 public:
-    // Compiles the shaders embedded from renderer/shaders/. Needs a current GL 3.3 context.
-    // Throws ShaderError (with the driver's log) if they do not compile.
-    PhongRenderer();
+    // What the constructor builds: the default scene's program (the editor's first frame, and
+    // a check up front that the shaders embedded from renderer/shaders/ compile), or nothing (a
+    // one-shot render builds only the program its scene needs, at its first draw).
+    enum class Prebuild { DefaultProgram, Nothing };
+    // Needs a current GL 3.3 context. Throws ShaderError (with the driver's log) if the default
+    // program does not compile.
+    explicit PhongRenderer(Prebuild prebuild = Prebuild::DefaultProgram);
 
     // Draws the scene into `target`, setting every piece of GL state it relies on first.
     // Throws std::invalid_argument, drawing nothing, for a model matrix check_model_matrix()
@@ -59,6 +63,17 @@ public:
     // Convenience: a fresh target of the given size, rendered and read back top-down.
     Image render_image(const Scene& scene, int width, int height,
                        const CustomMesh* custom = nullptr);
+    // Where one picture's time goes (`phonglab render --timings`), in milliseconds, each step
+    // ended by glFinish: choosing the quality (an accuracy budget's selector, 0 without one),
+    // building the program (compile and link; found in the cache: ~0), the first draw (the
+    // target, the mesh's upload and, on llvmpipe, the JIT of the program's code), a second
+    // draw of the same (what a draw costs once warm), and the read-back.
+    struct ImageTimings {
+        double select_ms = 0, program_ms = 0, first_draw_ms = 0, draw_ms = 0, read_back_ms = 0;
+    };
+    // render_image(), timed: the same picture, drawn twice.
+    Image render_image_timed(const Scene& scene, int width, int height, const CustomMesh* custom,
+                             ImageTimings& timings);
 
     // The program of a feature set (shader_features.hpp), built on first use and kept: at most
     // kMaxPrograms of them, the least recently used dropped first. `folded`: the

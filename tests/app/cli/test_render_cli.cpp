@@ -294,6 +294,33 @@ TEST_F(RenderCli, SameInputGivesByteIdenticalFiles) {
     EXPECT_TRUE(one == two) << "two renders of the same scene differ";
 }
 
+// --timings: one line per picture naming every step with its milliseconds, the same bytes as
+// without it, and a float target (the tone-mapping program, built only when wanted) too.
+TEST_F(RenderCli, TimingsNameEveryStepAndChangeNothing) {
+    for (const std::vector<std::string>& extra : {std::vector<std::string>{}, std::vector<std::string>{"--float-target"}}) {
+        std::vector<std::string> args{"render", default_preset().string(), "--size", "64x48"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        std::vector<std::string> timed = args;
+        timed.insert(timed.end(), {"--timings", "-o", "timed.png"});
+        args.insert(args.end(), {"-o", "plain.png"});
+        const RunResult plain = run(args);
+        ASSERT_EQ(plain.exit_code, 0) << describe(plain);
+        EXPECT_TRUE(plain.err.empty()) << describe(plain);
+        const RunResult r = run(timed);
+        ASSERT_EQ(r.exit_code, 0) << describe(r);
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << describe(r);
+        EXPECT_EQ(r.err.rfind("phonglab render: timings (ms) of timed.png: ", 0), 0u) << describe(r);
+        for (const char* step : {"scene ", "context ", "renderer ", "select ", "program ", "first draw ", "draw ",
+                                 "read-back ", "png ", "in process since the command began "}) {
+            const std::size_t at = r.err.find(step);
+            ASSERT_NE(at, std::string::npos) << step << '\n' << describe(r);
+            const std::string number = r.err.substr(at + std::strlen(step), r.err.find_first_of(",;\n", at) - at - std::strlen(step));
+            EXPECT_GE(std::stod(number), 0.0) << step;
+        }
+        EXPECT_EQ(must_read_png(work_ / "timed.png").pixels, must_read_png(work_ / "plain.png").pixels);
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Bad usage and bad input: exit 2, one line on stderr, nothing written.
 // ---------------------------------------------------------------------------------------------
