@@ -91,20 +91,23 @@ std::string shader_library() {
 
 namespace {
 
-// A light as the shader's struct Light holds it: direction unit, cone angles as cosines.
+// A light as the shader's struct Light holds it: direction unit, cone angles as cosines, its
+// colours times the material's (in double, rounded once).
 struct GpuLight {
-    glm::vec3 position, direction, ambient, diffuse, specular, attenuation;
+    glm::vec3 position, direction, sa_ma, sd_md, ss_ms, attenuation;
     float cos_inner, cos_outer;
     glm::vec3 edge_u, edge_v;
     int type;
 };
 
-GpuLight gpu_light(const Light& l) {
+glm::vec3 product(const glm::vec3& a, const glm::vec3& b) { return glm::vec3(glm::dvec3(a) * glm::dvec3(b)); }
+
+GpuLight gpu_light(const Light& l, const Material& m) {
     return {l.position,
             glm::vec3(safe_normalize(glm::dvec3(l.direction))),
-            l.ambient,
-            l.diffuse,
-            l.specular,
+            product(l.ambient, m.ambient),
+            product(l.diffuse, m.diffuse),
+            product(l.specular, m.specular),
             l.attenuation,
             static_cast<float>(cone_cosine(l.inner_deg)),
             static_cast<float>(cone_cosine(l.outer_deg)),
@@ -125,17 +128,24 @@ std::string folded_scene_defines(const Material& m, const std::vector<Light>& li
     if (size == 0) return out;
     out += "#define FOLDED_LIGHTS Light[" + std::to_string(size) + "](";
     for (std::size_t i = 0; i < size; ++i) {
-        const GpuLight g = gpu_light(i < lights.size() ? lights[i] : Light{});
+        const GpuLight g = gpu_light(i < lights.size() ? lights[i] : Light{}, m);
         out += std::string(i ? ", " : "") + "Light(" + glsl_vec3(g.position) + ", " +
-               glsl_vec3(g.direction) + ", " + glsl_vec3(g.ambient) + ", " + glsl_vec3(g.diffuse) +
-               ", " + glsl_vec3(g.specular) + ", " + glsl_vec3(g.attenuation) + ", " +
+               glsl_vec3(g.direction) + ", " + glsl_vec3(g.sa_ma) + ", " + glsl_vec3(g.sd_md) +
+               ", " + glsl_vec3(g.ss_ms) + ", " + glsl_vec3(g.attenuation) + ", " +
                glsl_float(g.cos_inner) + ", " + glsl_float(g.cos_outer) + ", " + glsl_vec3(g.edge_u) + ", " +
                glsl_vec3(g.edge_v) + ", " + glsl_int(g.type) + ")";
     }
     return out + ")\n";
 }
 
-void set_material_uniforms(GLuint program, const Material& m) {
+void set_material_uniforms(GLuint program, const Material& m, const std::vector<Light>& lights) {
+    for (std::size_t i = 0; i < lights.size() && i < std::size_t(kMaxLights); ++i) {
+        const GpuLight g = gpu_light(lights[i], m);
+        const std::string base = "u_lights[" + std::to_string(i) + "].";
+        glUniform3fv(glGetUniformLocation(program, (base + "sa_ma").c_str()), 1, glm::value_ptr(g.sa_ma));
+        glUniform3fv(glGetUniformLocation(program, (base + "sd_md").c_str()), 1, glm::value_ptr(g.sd_md));
+        glUniform3fv(glGetUniformLocation(program, (base + "ss_ms").c_str()), 1, glm::value_ptr(g.ss_ms));
+    }
     glUniform3fv(glGetUniformLocation(program, "u_material.ambient"), 1, glm::value_ptr(m.ambient));
     glUniform3fv(glGetUniformLocation(program, "u_material.diffuse"), 1, glm::value_ptr(m.diffuse));
     glUniform3fv(glGetUniformLocation(program, "u_material.specular"), 1, glm::value_ptr(m.specular));
@@ -148,15 +158,12 @@ void set_shading_uniforms(GLuint program, const Material& m, const std::vector<L
     const auto at = [program](const std::string& name) {
         return glGetUniformLocation(program, name.c_str());
     };
-    set_material_uniforms(program, m);
+    set_material_uniforms(program, m, lights);
     for (std::size_t i = 0; i < lights.size() && i < std::size_t(kMaxLights); ++i) {
-        const GpuLight g = gpu_light(lights[i]);
+        const GpuLight g = gpu_light(lights[i], m);
         const std::string base = "u_lights[" + std::to_string(i) + "].";
         glUniform3fv(at(base + "position"), 1, glm::value_ptr(g.position));
         glUniform3fv(at(base + "direction"), 1, glm::value_ptr(g.direction));
-        glUniform3fv(at(base + "ambient"), 1, glm::value_ptr(g.ambient));
-        glUniform3fv(at(base + "diffuse"), 1, glm::value_ptr(g.diffuse));
-        glUniform3fv(at(base + "specular"), 1, glm::value_ptr(g.specular));
         glUniform3fv(at(base + "attenuation"), 1, glm::value_ptr(g.attenuation));
         glUniform1f(at(base + "cos_inner"), g.cos_inner);
         glUniform1f(at(base + "cos_outer"), g.cos_outer);
@@ -410,7 +417,7 @@ void PhongRenderer::draw_groups(const ShaderFeatures& features, const Scene& sce
     }
     for (const MeshGroup& group : mesh.groups) {
         const Material& material = material_of_group(scene, group.material);
-        set_material_uniforms(current_program_, material);
+        set_material_uniforms(current_program_, material, scene.lights);
         if (features.texture) {
             const bool own = &material == &scene.material;
             GLuint texture = own ? (material.diffuse_texture.empty() ? 0 : diffuse_texture_.id()) : mesh_texture(material);

@@ -29,8 +29,9 @@ std::string shader_library();
 std::string folded_scene_defines(const Material& material, const std::vector<Light>& lights,
                                  ShaderMode mode);
 
-// The material's uniforms (u_material) on `program`, which must be in use.
-void set_material_uniforms(GLuint program, const Material& material);
+// The material's uniforms (u_material, and each light's colours times the material's) on
+// `program`, which must be in use.
+void set_material_uniforms(GLuint program, const Material& material, const std::vector<Light>& lights);
 
 // Sets the uniforms of phong_common.glsl on `program`, which must be in use (a folded
 // program simply has no u_material or u_light to set).

@@ -21,12 +21,14 @@ struct Material {
     vec3 emissive;  // m_e
     float shininess;
 };
+// A light's colours reach the shader multiplied by the material's, once per draw on the CPU in
+// double (set_shading_uniforms): three loads and three products fewer per light and fragment.
 struct Light {
     vec3 position;     // point and spot
     vec3 direction;    // unit: towards a directional light; a spot's axis, towards the spot
-    vec3 ambient;      // s_a
-    vec3 diffuse;      // s_d
-    vec3 specular;     // s_s
+    vec3 sa_ma;        // s_a * m_a
+    vec3 sd_md;        // s_d * m_d
+    vec3 ss_ms;        // s_s * m_s
     vec3 attenuation;  // k_c, k_l, k_q
     float cos_inner;   // spot cone, cosines of the half-angles
     float cos_outer;
@@ -88,67 +90,68 @@ const bool kSpecularTerm = true;
 const bool kSpecularTerm = false;  // the power is never computed
 #endif
 
-// One light's colour at p (n and v unit or zero) with material colours md, ms and ma (m_d and
-// m_a possibly times the diffuse texture); `type` a constant in specialised shaders.
-vec3 light_colour(Light light, int type, vec3 p, vec3 n, vec3 v, vec3 md, vec3 ms, vec3 ma) {
+// One light's colour at p (n and v unit or zero), its three products weighted by kd, ks and ka
+// (1, 0, or the diffuse texture's colour); `type` a constant in specialised shaders.
+vec3 light_colour(Light light, int type, vec3 p, vec3 n, vec3 v, vec3 kd, vec3 ks, vec3 ka) {
     vec3 f = light_factors(type, light.position, light.direction, light.attenuation, light.cos_inner,
                            light.cos_outer, light.edge_u, light.edge_v, kRectDrawMode, kRectGridSide, p, n, v,
                            u_material.shininess, kBlinn, kStablePower, kSpecularTerm);
     vec3 c = vec3(0.0);
 #ifdef GENERIC_SHADER
-    c += u_terms.x * f.x * light.diffuse * md;
-    c += u_terms.y * f.y * light.specular * ms;
-    c += u_terms.z * light.ambient * ma;
+    c += u_terms.x * f.x * light.sd_md * kd;
+    c += u_terms.y * f.y * light.ss_ms * ks;
+    c += u_terms.z * light.sa_ma * ka;
 #else
 #ifdef TERM_DIFFUSE
-    c += f.x * light.diffuse * md;
+    c += f.x * light.sd_md * kd;
 #endif
 #ifdef TERM_SPECULAR
-    c += f.y * light.specular * ms;
+    c += f.y * light.ss_ms * ks;
 #endif
 #ifdef TERM_AMBIENT
-    c += light.ambient * ma;
+    c += light.sa_ma * ka;
 #endif
 #endif
     return f.z * c;
 }
 
 // The lights' sum at surface point p with normal n seen along v (towards the eye; neither needs
-// to be unit length), with material colours md, ms and ma, plus m_e when `emissive`; not clamped.
-vec3 light_sum(vec3 p, vec3 n, vec3 v, vec3 md, vec3 ms, vec3 ma, bool emissive) {
+// to be unit length), their products weighted by kd, ks and ka, plus m_e when `emissive`; not
+// clamped.
+vec3 light_sum(vec3 p, vec3 n, vec3 v, vec3 kd, vec3 ks, vec3 ka, bool emissive) {
     n = safe_normalize(n);
     v = safe_normalize(v);
     vec3 sum = vec3(0.0);
 #ifdef GENERIC_SHADER
     for (int i = 0; i < LIGHT_ARRAY_SIZE; ++i) {
         if (i >= u_light_count) break;
-        sum += light_colour(u_lights[i], u_lights[i].type, p, n, v, md, ms, ma);
+        sum += light_colour(u_lights[i], u_lights[i].type, p, n, v, kd, ks, ka);
     }
     if (emissive) sum += u_terms.w * u_material.emissive;
 #else
 #if LIGHT_COUNT > 0
-    sum += light_colour(u_lights[0], LIGHT_TYPE_0, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[0], LIGHT_TYPE_0, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 1
-    sum += light_colour(u_lights[1], LIGHT_TYPE_1, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[1], LIGHT_TYPE_1, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 2
-    sum += light_colour(u_lights[2], LIGHT_TYPE_2, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[2], LIGHT_TYPE_2, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 3
-    sum += light_colour(u_lights[3], LIGHT_TYPE_3, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[3], LIGHT_TYPE_3, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 4
-    sum += light_colour(u_lights[4], LIGHT_TYPE_4, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[4], LIGHT_TYPE_4, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 5
-    sum += light_colour(u_lights[5], LIGHT_TYPE_5, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[5], LIGHT_TYPE_5, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 6
-    sum += light_colour(u_lights[6], LIGHT_TYPE_6, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[6], LIGHT_TYPE_6, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 7
-    sum += light_colour(u_lights[7], LIGHT_TYPE_7, p, n, v, md, ms, ma);
+    sum += light_colour(u_lights[7], LIGHT_TYPE_7, p, n, v, kd, ks, ka);
 #endif
 #ifdef TERM_EMISSIVE
     if (emissive) sum += u_material.emissive;
@@ -163,27 +166,27 @@ vec3 clamp_linear(vec3 c) { return min(max(c, vec3(0.0)), vec3(kMaxLinear)); }
 // texture's linear colour there (1 without a texture).
 vec3 phong(vec3 p, vec3 n, vec3 v, vec3 texel) {
 #ifdef TEXTURE_AMBIENT
-    vec3 ma = u_texture_ambient > 0.5 ? u_material.ambient * texel : u_material.ambient;
+    vec3 ka = u_texture_ambient > 0.5 ? texel : vec3(1.0);
 #else
-    vec3 ma = u_material.ambient;
+    vec3 ka = vec3(1.0);
 #endif
-    return clamp_linear(light_sum(p, n, v, u_material.diffuse * texel, u_material.specular, ma, true));
+    return clamp_linear(light_sum(p, n, v, texel, vec3(1.0), ka, true));
 }
 
 // Gouraud with a texture: the part of the colour the texture multiplies (the m_d terms, and
 // the m_a terms with TEXTURE_AMBIENT) and the rest, each interpolated from the vertices.
 vec3 phong_textured_part(vec3 p, vec3 n, vec3 v) {
 #ifdef TEXTURE_AMBIENT
-    return light_sum(p, n, v, u_material.diffuse, vec3(0.0), u_material.ambient * u_texture_ambient, false);
+    return light_sum(p, n, v, vec3(1.0), vec3(0.0), vec3(u_texture_ambient), false);
 #else
-    return light_sum(p, n, v, u_material.diffuse, vec3(0.0), vec3(0.0), false);
+    return light_sum(p, n, v, vec3(1.0), vec3(0.0), vec3(0.0), false);
 #endif
 }
 vec3 phong_plain_part(vec3 p, vec3 n, vec3 v) {
 #ifdef TEXTURE_AMBIENT
-    return light_sum(p, n, v, vec3(0.0), u_material.specular, u_material.ambient * (1.0 - u_texture_ambient), true);
+    return light_sum(p, n, v, vec3(0.0), vec3(1.0), vec3(1.0 - u_texture_ambient), true);
 #else
-    return light_sum(p, n, v, vec3(0.0), u_material.specular, u_material.ambient, true);
+    return light_sum(p, n, v, vec3(0.0), vec3(1.0), vec3(1.0), true);
 #endif
 }
 
