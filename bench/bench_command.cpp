@@ -331,6 +331,7 @@ std::vector<Scene> mode_scenes(const BenchSetup& setup) {
 // (program JIT, mesh upload).
 struct BenchTimes {
     BenchResult baseline;
+    BenchResult textbook;
     std::vector<BenchResult> results;
 };
 
@@ -340,6 +341,7 @@ BenchTimes time_modes(gl::PhongRenderer& renderer, const gl::OffscreenTarget& ta
     gl::RendererSeams seams(renderer);
     for (int i = 0; i < 2; ++i) {
         seams.render_baseline(scene, target);
+        seams.render_textbook(scene, target);
         for (const Scene& s : scenes) renderer.render(s, target);
         glFinish();
     }
@@ -347,10 +349,12 @@ BenchTimes time_modes(gl::PhongRenderer& renderer, const gl::OffscreenTarget& ta
     // changes, other load) falls on every mode alike instead of on whichever ran then.
     BenchTimes times;
     times.baseline.mode = "constant colour, L" + std::to_string(scene.tessellation);
+    times.textbook.mode = "textbook phong, L" + std::to_string(scene.tessellation);
     times.results.resize(scenes.size());
-    std::vector<gl::GpuTimer> timers(scenes.size() + 1);
+    std::vector<gl::GpuTimer> timers(scenes.size() + 2);
     for (int frame = 0; frame < frames; ++frame) {
-        time_frame([&] { seams.render_baseline(scene, target); }, timers.back(), times.baseline);
+        time_frame([&] { seams.render_baseline(scene, target); }, timers[scenes.size()], times.baseline);
+        time_frame([&] { seams.render_textbook(scene, target); }, timers[scenes.size() + 1], times.textbook);
         for (std::size_t m = 0; m < scenes.size(); ++m) {
             time_frame([&] { renderer.render(scenes[m], target); }, timers[m], times.results[m]);
         }
@@ -372,6 +376,16 @@ BenchReport measure_modes(const BenchOptions& options, const BenchSetup& setup,
     gl::RendererSeams(renderer).render_baseline(setup.scene, target);
     times.baseline.triangles = renderer.triangle_count();
     report.baseline = times.baseline;
+    // The textbook shader's picture is measured like a mode's: what its missing guards cost.
+    gl::RendererSeams(renderer).render_textbook(setup.scene, target);
+    times.textbook.triangles = renderer.triangle_count();
+    {
+        const Image actual = target.read_pixels();
+        times.textbook.interior = error_stats(actual, truth.expected, truth.interior);
+        times.textbook.silhouette = error_stats(actual, truth.expected, truth.silhouette);
+        times.textbook.flip_mean = flip_mean(ldr_flip(truth.expected, actual).error);
+    }
+    report.textbook = times.textbook;
     for (std::size_t m = 0; m < setup.modes.size(); ++m) {
         renderer.render(scenes[m], target);
         BenchResult& result = times.results[m];

@@ -86,6 +86,13 @@ std::optional<double> baseline_median(const BenchReport& report) {
     return median;
 }
 
+// The textbook row's median when a ratio can be formed against it.
+std::optional<double> textbook_median(const BenchReport& report) {
+    if (!report.textbook || !has_time(*report.textbook)) return std::nullopt;
+    const double median = median_time(*report.textbook);
+    return median > 0.0 ? std::optional<double>(median) : std::nullopt;
+}
+
 std::optional<double> ratio_of(const BenchResult& result, const std::optional<double>& base) {
     if (!base || !has_time(result)) return std::nullopt;
     return median_time(result) / *base;
@@ -190,7 +197,8 @@ OrderedJson json_errors(const ErrorStats& e) {
     return j;
 }
 
-OrderedJson json_result(const BenchResult& r, bool pareto, const std::optional<double>& ratio) {
+OrderedJson json_result(const BenchResult& r, bool pareto, const std::optional<double>& ratio,
+                        const std::optional<double>& textbook_ratio) {
     OrderedJson j = OrderedJson::object();
     j["mode"] = r.mode;
     j["triangles"] = r.triangles;
@@ -202,6 +210,7 @@ OrderedJson json_result(const BenchResult& r, bool pareto, const std::optional<d
     j["interior"] = json_errors(r.interior);
     j["silhouette"] = json_errors(r.silhouette);
     j["flip_mean"] = json_number(r.flip_mean);
+    j["textbook_ratio"] = textbook_ratio ? json_number(*textbook_ratio) : OrderedJson(nullptr);
     return j;
 }
 
@@ -315,7 +324,7 @@ const TableRow& table_header() {
     static const TableRow header{"", "mode", "median ms", "p10-p90 ms", "ratio",
                                  "gpu ms", "submit ms", "int max", "int mean",
                                  "int p99", "int PSNR", "sil max", "sil mean",
-                                 "sil p99", "FLIP", "tris"};
+                                 "sil p99", "FLIP", "tris", "x tb"};
     return header;
 }
 
@@ -323,11 +332,12 @@ std::string median_or_dash(const std::vector<double>& samples) {
     return has_samples(samples) ? fixed(summarize(samples).median, 3) : std::string("-");
 }
 
-TableRow table_row(const BenchResult& r, const std::string& mark,
-                   const std::optional<double>& base) {
+TableRow table_row(const BenchResult& r, const std::string& mark, const std::optional<double>& base,
+                   const std::optional<double>& textbook) {
     const TimeSummary t = summarize(r.frame_ms);
     const bool timed = has_time(r);
     const std::optional<double> ratio = ratio_of(r, base);
+    const std::optional<double> over_textbook = ratio_of(r, textbook);
     return TableRow{
         mark,
         r.mode,
@@ -345,6 +355,7 @@ TableRow table_row(const BenchResult& r, const std::string& mark,
         integer_or_fixed2(r.silhouette.p99_delta),
         std::isnan(r.flip_mean) ? std::string("-") : fixed(r.flip_mean, 4),
         std::to_string(r.triangles),
+        over_textbook ? fixed(*over_textbook, 2) : "-",
     };
 }
 
@@ -399,6 +410,12 @@ std::string table_legend(const BenchReport& report, const std::optional<double>&
     } else {
         legend += " (no baseline: '-')";
     }
+    if (report.textbook) {
+        const std::optional<double> textbook = textbook_median(report);
+        legend += "; x tb = median / the textbook shader's (t = " + report.textbook->mode +
+                  (textbook ? ", " + fixed(*textbook, 3) + " ms" : std::string(", no usable time")) +
+                  ": per-fragment Phong as a tutorial writes it, one directional light, no guards)";
+    }
     legend += "; errors in 8-bit levels, int = interior, sil = silhouette; FLIP = mean LDR-FLIP of the picture";
     return legend + "\n";
 }
@@ -408,11 +425,13 @@ std::string table_legend(const BenchReport& report, const std::optional<double>&
 std::string format_table(const BenchReport& report) {
     const std::vector<bool> front = pareto_front(report.results, report.axis);
     const std::optional<double> base = baseline_median(report);
+    const std::optional<double> textbook = textbook_median(report);
 
     std::vector<TableRow> rows;
-    if (report.baseline) rows.push_back(table_row(*report.baseline, "b", base));
+    if (report.baseline) rows.push_back(table_row(*report.baseline, "b", base, textbook));
+    if (report.textbook) rows.push_back(table_row(*report.textbook, "t", base, textbook));
     for (std::size_t i : time_order(report.results)) {
-        rows.push_back(table_row(report.results[i], front[i] ? "*" : "", base));
+        rows.push_back(table_row(report.results[i], front[i] ? "*" : "", base, textbook));
     }
     const std::vector<std::size_t> widths = column_widths(rows);
 
@@ -434,12 +453,14 @@ std::string format_table(const BenchReport& report) {
 std::string to_csv(const BenchReport& report) {
     const std::vector<bool> front = pareto_front(report.results, report.axis);
     const std::optional<double> base = baseline_median(report);
+    const std::optional<double> textbook = textbook_median(report);
 
     std::string out =
         "kind,mode,frames,median_ms,p10_ms,p90_ms,min_ms,max_ms,ratio,gpu_median_ms,gpu_p10_ms,"
         "gpu_p90_ms,submit_median_ms,submit_p10_ms,submit_p90_ms,pareto,interior_max,"
         "interior_mean,interior_p99,interior_psnr_db,interior_pixels,silhouette_max,"
-        "silhouette_mean,silhouette_p99,silhouette_psnr_db,silhouette_pixels,triangles,flip_mean\n";
+        "silhouette_mean,silhouette_p99,silhouette_psnr_db,silhouette_pixels,triangles,flip_mean,"
+        "textbook_ratio\n";
 
     const auto stats3 = [](const std::vector<double>& samples, std::string& row) {
         if (!has_samples(samples)) {
@@ -472,10 +493,13 @@ std::string to_csv(const BenchReport& report) {
         errors(r.silhouette, row);
         row += "," + std::to_string(r.triangles);
         row += "," + (std::isnan(r.flip_mean) ? std::string() : shortest(r.flip_mean));
+        const std::optional<double> over_textbook = ratio_of(r, textbook);
+        row += "," + (over_textbook ? shortest(*over_textbook) : std::string());
         out += row + "\n";
     };
 
     if (report.baseline) add(*report.baseline, "baseline", false);
+    if (report.textbook) add(*report.textbook, "textbook", false);
     for (std::size_t i = 0; i < report.results.size(); ++i) {
         add(report.results[i], "mode", front[i]);
     }
@@ -496,14 +520,19 @@ std::string to_json(const BenchReport& report) {
     j["width"] = report.width;
     j["height"] = report.height;
     j["frames"] = report.frames;
+    const std::optional<double> textbook = textbook_median(report);
     j["baseline"] = report.baseline ? json_result(*report.baseline, false,
-                                                  base ? std::optional<double>(1.0) : std::nullopt)
+                                                  base ? std::optional<double>(1.0) : std::nullopt,
+                                                  ratio_of(*report.baseline, textbook))
+                                    : OrderedJson(nullptr);
+    j["textbook"] = report.textbook ? json_result(*report.textbook, false, ratio_of(*report.textbook, base),
+                                                  textbook ? std::optional<double>(1.0) : std::nullopt)
                                     : OrderedJson(nullptr);
     OrderedJson results = OrderedJson::array();
     OrderedJson pareto_modes = OrderedJson::array();
     for (std::size_t i = 0; i < report.results.size(); ++i) {
         const BenchResult& r = report.results[i];
-        results.push_back(json_result(r, front[i], ratio_of(r, base)));
+        results.push_back(json_result(r, front[i], ratio_of(r, base), ratio_of(r, textbook)));
         if (front[i]) pareto_modes.push_back(r.mode);
     }
     j["results"] = std::move(results);

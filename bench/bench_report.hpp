@@ -84,6 +84,9 @@ struct BenchReport {
     int width = 0, height = 0;
     int frames = 0;       // timed frames per mode (after warm-up)
     std::optional<BenchResult> baseline;  // the same geometry with a constant-colour shader
+    // The same geometry with per-fragment Phong as a tutorial writes it (one directional
+    // light, no guards): every mode's price over the textbook, the "x tb" column.
+    std::optional<BenchResult> textbook;
     std::vector<BenchResult> results;
     ErrorAxis axis = ErrorAxis::abs;      // the front's and the plot's error
 };
@@ -93,21 +96,23 @@ struct BenchReport {
 //    title and machine are both empty]
 //   header line
 //   rule line of '-'
-//   the baseline row, when there is one (mark column "b")
+//   the baseline row, when there is one (mark column "b"), then the textbook row ("t")
 //   one row per result, sorted by median frame time ascending (ties: by mode, then input
 //   order; results with no frame samples last), mark column "*" on the Pareto front
 //   legend line
 // Columns: mark, mode, median ms, p10-p90 ms, ratio (median / baseline median, 2 decimals;
 // "-" without a baseline or when its median is not > 0), gpu ms (median, "-" without
 // samples), submit ms (median, "-" without samples), int max, int mean, int p99, int PSNR,
-// sil max, sil mean, sil p99, FLIP (flip_mean, 4 decimals, "-" when not measured), tris.
+// sil max, sil mean, sil p99, FLIP (flip_mean, 4 decimals, "-" when not measured), tris,
+// x tb (median / textbook median, 2 decimals; "-" without a textbook row).
 // Times have 3 decimals, mean |delta| 3, PSNR 2 ("inf"
 // when identical), p99 is printed as an integer when it is one (else 2 decimals). Text
 // columns are left-aligned, numbers right-aligned, two spaces apart; widths count UTF-8 code
 // points.
 std::string format_table(const BenchReport& report);
 
-// CSV: one header row, then the baseline row (kind "baseline") when there is one, then one
+// CSV: one header row, then the baseline row (kind "baseline") and the textbook row (kind
+// "textbook") when there are, then one
 // row per result (kind "mode") in input order. Lines end in "\n" (LF). Fields needing it
 // (',', '"', CR or LF; in practice the mode) are quoted per RFC 4180, '"' doubled. Numbers are
 // the shortest text that reads back as the same double (std::to_chars); PSNR +inf is "inf";
@@ -116,13 +121,14 @@ std::string format_table(const BenchReport& report);
 //   kind,mode,frames,median_ms,p10_ms,p90_ms,min_ms,max_ms,ratio,gpu_median_ms,gpu_p10_ms,
 //   gpu_p90_ms,submit_median_ms,submit_p10_ms,submit_p90_ms,pareto,interior_max,
 //   interior_mean,interior_p99,interior_psnr_db,interior_pixels,silhouette_max,
-//   silhouette_mean,silhouette_p99,silhouette_psnr_db,silhouette_pixels,triangles,flip_mean
-// (flip_mean empty when not measured)
+//   silhouette_mean,silhouette_p99,silhouette_psnr_db,silhouette_pixels,triangles,flip_mean,
+//   textbook_ratio
+// (flip_mean empty when not measured, textbook_ratio without a textbook row)
 std::string to_csv(const BenchReport& report);
 
 // JSON: one object, 2-space indent, trailing newline, keys in this order:
 //   title, machine, width, height, frames,
-//   baseline: a result object or null,
+//   baseline: a result object or null, textbook: a result object or null,
 //   results: [result object, ...] in input order,
 //   pareto_modes: [mode, ...] of the front, in input order.
 // A result object: mode, triangles, pareto (bool; false for the baseline),
@@ -130,7 +136,8 @@ std::string to_csv(const BenchReport& report);
 //   frame_ms, gpu_ms, submit_ms: {count, median, p10, p90, min, max, samples: [...]}
 //     (gpu_ms / submit_ms are null when they have no samples),
 //   interior, silhouette: {max_delta, mean_delta, p99_delta, psnr_db, pixels}, flip_mean
-//   (null when not measured); and at the end of the report, pareto_axis: "abs" or "flip".
+//   (null when not measured), textbook_ratio (median / textbook median, or null); and at the
+//   end of the report, pareto_axis: "abs" or "flip".
 // Infinities are the strings "inf" / "-inf"; a NaN is null.
 std::string to_json(const BenchReport& report);
 

@@ -67,6 +67,7 @@ std::string shader_defines(const ShaderFeatures& f) {
     if (f.exact_sphere) d += "#define EXACT_SPHERE\n";
     if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
     if (f.baseline) d += "#define BASELINE_CONSTANT\n";
+    if (f.textbook) d += "#define BASELINE_TEXTBOOK\n";
     if (f.naive_power) d += "#define NAIVE_POWER\n";
     if (f.texture) d += "#define TEXTURE_DIFFUSE\n";
     if (f.texture_ambient) d += "#define TEXTURE_AMBIENT\n";
@@ -93,6 +94,7 @@ std::string describe(const ShaderFeatures& f) {
     if (f.exact_sphere) s += ", exact sphere";
     if (f.linear_output) s += ", rgba16f";
     if (f.baseline) s += ", baseline";
+    if (f.textbook) s += ", textbook";
     if (f.naive_power) s += ", naive power";
     if (f.texture) s += f.texture_ambient ? ", texture (diffuse, ambient)" : ", texture";
     if (f.rect_lights && f.rect_mode != RectMode::Exact) {

@@ -22,6 +22,7 @@ struct ShaderFeatures {
     bool exact_sphere = false;
     bool linear_output = false;  // an RGBA16F target, mapped in a second pass
     bool baseline = false;       // the benchmark's constant-colour shader
+    bool textbook = false;       // the benchmark's textbook Phong shader (RendererSeams::render_textbook)
     bool naive_power = false;    // pow(max(r.v, 0), sh), for `bench --stability`
     // The diffuse texture (both modes): the material names one (the renderer keeps this only
     // while it holds the texture's pixels), and whether it multiplies m_a too.

@@ -198,10 +198,10 @@ void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target,
     // An accuracy budget: drawn in the quality chosen for it at this size.
     if (scene.quality.max_error > 0.0) {
         draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom != nullptr), target, custom,
-             false);
+             Baseline::None);
         return;
     }
-    draw(scene, target, custom, false);
+    draw(scene, target, custom, Baseline::None);
 }
 
 ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features,
@@ -217,10 +217,17 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
 }
 
 ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom,
-                                            bool baseline) const {
+                                            Baseline baseline) const {
     ShaderFeatures features = shader_features(scene, mode_);
     if (custom) features.exact_sphere = false;
-    features.baseline = baseline;
+    features.baseline = baseline == Baseline::Constant;
+    features.textbook = baseline == Baseline::Textbook;
+    if (features.textbook) {
+        // The tutorial's shader: per fragment, on the triangles, untextured.
+        features.frequency = ShadingFrequency::Fragment;
+        features.exact_sphere = false;
+        return features;
+    }
     features.naive_power = power_form_ == PowerForm::Naive;
     // A texture is sampled where one is held: the scene material's, or a mesh group material's.
     const bool own = !scene.material.diffuse_texture.empty() && has_diffuse_texture();
@@ -255,7 +262,7 @@ void PhongRenderer::choose_fallback(ShaderFeatures& features, const Scene& scene
 }
 
 void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
-                         const CustomMesh* custom, bool baseline) {
+                         const CustomMesh* custom, Baseline baseline) {
     ShaderFeatures features = draw_features(scene, custom, baseline);
     fallback_ = false;
     slower_fallback_ = false;
@@ -270,7 +277,7 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
                                   : std::string())
             .id();
     paint(features, scene, target, custom);
-    if (speed_check_.on() && specialised && !fallback_ && !baseline &&
+    if (speed_check_.on() && specialised && !fallback_ && baseline == Baseline::None &&
         speed_check_.wants_check(defines, std::int64_t(target.width()) * target.height())) {
         // Deferring, the check waits for an idle moment too (check_pending()).
         if (programs_.deferring()) {
@@ -286,7 +293,7 @@ void PhongRenderer::check_pending(const Scene& scene, const OffscreenTarget& tar
     if (!speed_check_.take_wanted()) return;
     const Restore restore{programs_, speed_check_};
     programs_.set_deferring(false);
-    draw(scene, target, custom, false);
+    draw(scene, target, custom, Baseline::None);
 }
 
 void PhongRenderer::set_speed_check(bool on) {
@@ -391,6 +398,12 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
     glUniformMatrix3fv(uniform("u_normal_matrix"), 1, GL_FALSE, glm::value_ptr(normals));
     glUniform3fv(uniform("u_eye"), 1, glm::value_ptr(eye));
     set_shading_uniforms(current_program_, scene.material, scene.lights, scene.output, scene.terms);
+    if (features.textbook) {
+        // The first light's direction and colours, taken as a directional light's.
+        const Light light = scene.lights.empty() ? Light{} : scene.lights.front();
+        const glm::vec3 textbook[4] = {light.direction, light.ambient, light.diffuse, light.specular};
+        glUniform3fv(uniform("u_textbook"), 4, glm::value_ptr(textbook[0]));
+    }
     if (features.texture) {
         glActiveTexture(GL_TEXTURE0);
         glBindTexture(GL_TEXTURE_2D, diffuse_texture_.id());
@@ -461,16 +474,16 @@ Image PhongRenderer::render_image_timed(const Scene& scene, int width, int heigh
         scene.quality.max_error > 0.0 ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
     timings.select_ms = since(start);
     start = Clock::now();
-    program_for(draw_features(drawn, custom, false));
+    program_for(draw_features(drawn, custom, Baseline::None));
     glFinish();
     timings.program_ms = since(start);
     start = Clock::now();
     const OffscreenTarget target(width, height);
-    draw(drawn, target, custom, false);
+    draw(drawn, target, custom, Baseline::None);
     glFinish();
     timings.first_draw_ms = since(start);
     start = Clock::now();
-    draw(drawn, target, custom, false);
+    draw(drawn, target, custom, Baseline::None);
     glFinish();
     timings.draw_ms = since(start);
     start = Clock::now();

@@ -21,7 +21,11 @@ void RendererSeams::set_speed_check(bool on, DrawTimer timer) {
 void RendererSeams::render_baseline(const Scene& scene, const OffscreenTarget& target,
                                     const CustomMesh* custom) {
     renderer_.draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom != nullptr), target,
-                   custom, true);
+                   custom, PhongRenderer::Baseline::Constant);
+}
+
+void RendererSeams::render_textbook(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom) {
+    renderer_.draw(scene, target, custom, PhongRenderer::Baseline::Textbook);
 }
 
 }  // namespace phonglab::gl

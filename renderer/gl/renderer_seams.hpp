@@ -38,6 +38,11 @@ public:
     // (`phonglab bench`).
     void render_baseline(const Scene& scene, const OffscreenTarget& target,
                          const CustomMesh* custom = nullptr);
+    // Draws the scene with the second baseline, per-fragment Phong as a tutorial writes it
+    // (phong.frag's BASELINE_TEXTBOOK: normalize, reflect, pow; no guards, no stable power) for
+    // the scene's first light taken as directional, on the same triangles: what the model's
+    // guards, its stable power and its generality cost over the textbook (`phonglab bench`).
+    void render_textbook(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
 
     // How many meshes the renderer has uploaded (its mesh cache's count).
     std::size_t mesh_uploads() const { return renderer_.meshes_.uploads(); }

@@ -21,6 +21,10 @@ uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 #endif
 
+#ifdef BASELINE_TEXTBOOK
+uniform vec3 u_textbook[4];
+#endif
+
 out vec4 frag_colour;
 
 // The diffuse texture's linear colour at uv, with the gradients the mip level comes from.
@@ -67,6 +71,18 @@ void main() {
 #elif defined(BASELINE_CONSTANT)
     // The benchmark's baseline: the same geometry and pixels, no lighting at all.
     vec3 colour = u_material.diffuse;
+#elif defined(BASELINE_TEXTBOOK)
+    // The benchmark's second baseline: per-fragment Phong as a tutorial writes it, for one
+    // directional light (u_textbook: towards the light, s_a, s_d, s_s): no guards, the power
+    // as pow() of the clamped cosine.
+    vec3 norm = normalize(v_world_normal);
+    vec3 light_dir = normalize(u_textbook[0]);
+    vec3 view_dir = normalize(u_eye - v_world_position);
+    vec3 reflect_dir = reflect(-light_dir, norm);
+    float diff = max(dot(norm, light_dir), 0.0);
+    float spec = pow(max(dot(view_dir, reflect_dir), 0.0), u_material.shininess);
+    vec3 colour = u_textbook[1] * u_material.ambient + diff * u_textbook[2] * u_material.diffuse +
+                  spec * u_textbook[3] * u_material.specular + u_material.emissive;
 #elif defined(SHADING_VERTEX) && defined(TEXTURE_DIFFUSE)
     vec3 colour = clamp_linear(v_colour + texel_at(v_uv, dFdx(v_uv), dFdy(v_uv)) * v_textured);
 #elif defined(SHADING_VERTEX)

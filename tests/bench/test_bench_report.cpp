@@ -424,8 +424,8 @@ TEST(Csv, ParsesBackWithQuotedModes) {
     const std::vector<std::string> lines = split_lines(csv);
     ASSERT_EQ(lines.size(), 6u);  // header + baseline + 4
     const std::vector<std::string> header = parse_csv_line(lines[0]);
-    EXPECT_EQ(header.size(), 28u);
-    EXPECT_EQ(header.back(), "flip_mean");
+    EXPECT_EQ(header.size(), 29u);
+    EXPECT_EQ(header.back(), "textbook_ratio");
     EXPECT_EQ(header[0], "kind");
     EXPECT_EQ(header[1], "mode");
     for (const std::string& line : lines) {
@@ -461,6 +461,43 @@ TEST(Csv, ParsesBackWithQuotedModes) {
     EXPECT_EQ(parse_csv_line(lines[2 + 1])[1], "say \"hi\"");
     EXPECT_EQ(parse_csv_line(lines[2 + 2])[column("pareto")], "0");  // "dominated"
     EXPECT_EQ(csv, to_csv(report));
+}
+
+// The textbook row: after the baseline in the table ("t"), every row's median over its median
+// in the last column ("x tb"), a CSV row of kind "textbook" and a textbook_ratio column, a JSON
+// object of its own and a textbook_ratio per result; without one, "-", empty and null.
+TEST(Textbook, EveryRowIsPricedOverTheTextbookShader) {
+    BenchReport report = sample_report();
+    report.textbook = make_result("textbook", {1.9, 2.0, 2.1}, 0.5);
+    const std::vector<std::string> lines = split_lines(format_table(report));
+    ASSERT_GE(lines.size(), 8u);
+    EXPECT_NE(lines[1].find("x tb"), std::string::npos) << lines[1];
+    EXPECT_EQ(lines[3].rfind("b  constant", 0), 0u) << lines[3];
+    EXPECT_EQ(lines[4].rfind("t  textbook", 0), 0u) << lines[4];
+    const auto last_cell = [](const std::string& line) { return line.substr(line.find_last_of(' ') + 1); };
+    EXPECT_EQ(last_cell(lines[3]), "0.50");  // 1.0 / 2.0
+    EXPECT_EQ(last_cell(lines[4]), "1.00");
+    EXPECT_EQ(last_cell(lines[5]), "0.75");  // fast-rough, 1.5 ms: the fastest result comes first
+    EXPECT_NE(lines.back().find("x tb = median / the textbook shader's (t = textbook, 2.000 ms"), std::string::npos)
+        << lines.back();
+
+    const std::vector<std::string> csv = split_lines(to_csv(report));
+    ASSERT_EQ(csv.size(), 7u);  // header, baseline, textbook, 4 results
+    EXPECT_EQ(parse_csv_line(csv[2])[0], "textbook");
+    EXPECT_EQ(parse_csv_line(csv[2]).back(), "1");
+    EXPECT_EQ(parse_csv_line(csv[3]).back(), "2");  // slow-accurate, 4 ms
+
+    const nlohmann::json j = nlohmann::json::parse(to_json(report));
+    EXPECT_EQ(j.at("textbook").at("mode"), "textbook");
+    EXPECT_EQ(j.at("textbook").at("ratio").get<double>(), 2.0);  // over the constant baseline
+    EXPECT_EQ(j.at("results").at(0).at("textbook_ratio").get<double>(), 2.0);
+    EXPECT_EQ(j.at("baseline").at("textbook_ratio").get<double>(), 0.5);
+
+    report.textbook.reset();
+    EXPECT_EQ(last_cell(split_lines(format_table(report))[3]), "-");
+    EXPECT_EQ(parse_csv_line(split_lines(to_csv(report))[2]).back(), "");
+    EXPECT_TRUE(nlohmann::json::parse(to_json(report)).at("textbook").is_null());
+    EXPECT_TRUE(nlohmann::json::parse(to_json(report)).at("results").at(0).at("textbook_ratio").is_null());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -5,11 +5,14 @@
 #include "renderer/gl/handles.hpp"
 #include "renderer/gl/offscreen_target.hpp"
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "renderer/gl/shader.hpp"
 
 #include <glad/gl.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <type_traits>
 
 namespace phonglab {
@@ -126,6 +129,29 @@ TEST(PhongRenderer, SameSceneTwiceGivesTheSameBytes) {
     EXPECT_EQ(first, second);
     gl::PhongRenderer another;
     EXPECT_EQ(another.render_image(scene, 64, 48), first);
+}
+
+// The bench's textbook baseline is a real Phong shader: at the default scene's moderate
+// shininess it draws the model's picture within 2 levels, on the same triangles, and it differs
+// from the constant-colour baseline; both leave the renderer drawing the model after.
+TEST(PhongRenderer, TheTextbookBaselineDrawsThePhongPicture) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    Scene scene;
+    const gl::OffscreenTarget target(96, 72);
+    renderer.render(scene, target);
+    const Image model = target.read_pixels();
+    gl::RendererSeams(renderer).render_textbook(scene, target);
+    const Image textbook = target.read_pixels();
+    gl::RendererSeams(renderer).render_baseline(scene, target);
+    const Image constant = target.read_pixels();
+    int worst = 0;
+    for (std::size_t i = 0; i < model.pixels.size(); ++i) {
+        worst = std::max(worst, std::abs(int(model.pixels[i]) - int(textbook.pixels[i])));
+    }
+    EXPECT_LE(worst, 2);
+    EXPECT_NE(textbook, constant);
+    EXPECT_EQ(renderer.render_image(scene, 96, 72), model);
 }
 
 }  // namespace
