@@ -115,6 +115,19 @@ void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool 
     info("opened " + path.string());
 }
 
+void Editor::material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name) {
+    if (history_.commit(scene_)) ++edits_;  // the edit in progress is a step of its own
+    Material& target = edited_material();
+    target.ambient = material.ambient;
+    target.diffuse = material.diffuse;
+    target.specular = material.specular;
+    target.emissive = material.emissive;
+    target.shininess = material.shininess;
+    if (lights) scene_.lights = *lights;
+    if (history_.commit(scene_)) ++edits_;
+    info("applied " + name + (lights ? "'s material and lights" : "'s material (shift-click: with its lights)"));
+}
+
 void Editor::offer_recovery(RecoveryOffer offer, bool show) {
     recovery_offer_ = std::move(offer);
     ask_recovery_ = show;
@@ -248,7 +261,7 @@ void Editor::redo() {
 
 bool Editor::wants_frame() const {
     const Commands& c = commands_;
-    return c.quit || c.open || c.save || c.save_materials || c.materials_to_folder || c.pick || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
+    return c.quit || c.open || c.apply_material || c.save || c.save_materials || c.materials_to_folder || c.pick || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
            c.clear_a || c.started_new || c.measure_accuracy || c.recovery || c.reload || !key_presses_.empty();
 }
 
@@ -453,16 +466,25 @@ void Editor::draw_browser(const std::vector<PresetEntry>& presets) {
             clicked = ImGui::ColorButton("##swatch", ImVec4(entry.swatch.x, entry.swatch.y, entry.swatch.z, 1),
                                          ImGuiColorEditFlags_NoTooltip, ImVec2(cell - 4, cell - 4));
         }
+        ItemLog::instance().note_last_item("preset " + entry.name);
+        const bool shift = ImGui::GetIO().KeyShift;
         if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("%s%s\n%s", entry.name.c_str(), entry.built_in ? " (built-in)" : "",
-                              entry.path.string().c_str());
+            ImGui::SetTooltip("%s%s\n%s\nclick: apply its material; shift-click: with its lights;\n"
+                              "right-click: open the file",
+                              entry.name.c_str(), entry.built_in ? " (built-in)" : "", entry.path.string().c_str());
+        }
+        if (ImGui::BeginPopupContextItem("##preset menu")) {
+            if (ImGui::MenuItem("Apply material")) apply_material(entry.path, false);
+            if (ImGui::MenuItem("Apply material and lights")) apply_material(entry.path, true);
+            if (ImGui::MenuItem("Open file")) open(entry.path);
+            ImGui::EndPopup();
         }
         std::string label = entry.name;
         if (label.size() > 11) label = label.substr(0, 10) + ".";
         ImGui::TextUnformatted(label.c_str());
         ImGui::EndGroup();
         ImGui::PopID();
-        if (clicked) open(entry.path);
+        if (clicked) apply_material(entry.path, shift);
         if (++column < columns) {
             ImGui::SameLine();
         } else {

@@ -66,6 +66,13 @@ struct Commands {
     std::optional<std::filesystem::path> load_obj;  // draw this OBJ file instead of the shape
     bool clear_obj = false;                         // back to the scene's shape
     std::optional<std::filesystem::path> open;  // load this preset
+    // Apply this preset's material to the material being edited (and, with_lights, its lights
+    // to the scene): Editor::material_applied.
+    struct ApplyMaterial {
+        std::filesystem::path path;
+        bool with_lights = false;
+    };
+    std::optional<ApplyMaterial> apply_material;
     std::optional<std::filesystem::path> save;  // save the current state here
     // Write the OBJ's edited materials back into their MTL files (Editor::materials_saved).
     bool save_materials = false;
@@ -134,6 +141,11 @@ public:
     // Outcomes the app reports back. A file that must not be saved over (a built-in preset, a
     // screenshot) is loaded with save_in_place false: Save then asks where, as Save As.
     void loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place = true);  // one undo step
+    // A preset's material applied (Commands::apply_material): its colours and shininess (not its
+    // texture: the edited material keeps its own) into the material being edited, and with
+    // `lights` the scene's lights replaced too. The file, view and camera stay. One undo step;
+    // it never asks, even with unsaved changes, since it can be undone.
+    void material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name);
     void saved(const std::filesystem::path& path);
     // The OBJ's materials, as they are now, are what their MTL files hold.
     void materials_saved(const std::string& message);
@@ -155,6 +167,10 @@ public:
     // Actions as the menu and shortcuts run them (also for --script and tests).
     void new_preset();
     void open(const std::filesystem::path& path);  // asks first when dirty
+    // What a click on a preset does: its material applied (shift: with its lights), never asking.
+    void apply_material(const std::filesystem::path& path, bool with_lights) {
+        commands_.apply_material = Commands::ApplyMaterial{path, with_lights};
+    }
     void undo();
     void redo();
     History& history() { return history_; }

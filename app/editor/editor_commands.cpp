@@ -56,6 +56,7 @@ void EditorSession::carry_out_commands() {
     if (c.clear_a) clear_a();
     if (c.clear_obj) clear_obj();
     if (c.open) open_preset(*c.open, false);
+    if (c.apply_material) apply_material(c.apply_material->path, c.apply_material->with_lights);
     if (c.reload) open_preset(*c.reload, true);
     if (c.recovery && pending_recovery_) answer_recovery(*c.recovery);
     if (c.save) save(*c.save);
@@ -179,6 +180,16 @@ void EditorSession::open_preset(const std::filesystem::path& path, bool reload) 
         if (reload) editor_.info("reloaded " + path.string());
     }
     disk_watch_.restamp(editor_.file());
+}
+
+// A click on a preset: its material (and lights) into the scene being edited; a file that does
+// not load changes nothing.
+void EditorSession::apply_material(const std::filesystem::path& path, bool with_lights) {
+    PresetResult result = load_scene_file(path, editor_.scene());
+    if (!result.ok()) return editor_.failed(result.error().message);
+    const Preset& preset = result.value();
+    editor_.material_applied(preset.scene.material, with_lights ? &preset.scene.lights : nullptr,
+                             preset.name.empty() ? path.stem().string() : preset.name);
 }
 
 void EditorSession::answer_recovery(ui::RecoveryChoice choice) {

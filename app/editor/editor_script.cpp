@@ -109,6 +109,9 @@ Status EditorScript::check(const Line& line) const {
         verb == "diff-shot" || verb == "memory" || verb == "materials-to") {
         return need(args == 1, verb + " PATH");
     }
+    if (verb == "apply-material") {
+        return need(args == 1 || (args == 2 && line.words[2] == "with-lights"), "apply-material PATH [with-lights]");
+    }
     if (verb == "recovery") {
         return need(args == 1 && (line.words[1] == "restore" || line.words[1] == "discard"),
                     "recovery restore|discard");
@@ -224,6 +227,8 @@ bool run_session_verb(const Words& words, ui::Editor& editor, const std::string&
         step.commands.load_obj = std::filesystem::path(words[1]);
     } else if (verb == "open") {
         editor.open(words[1]);
+    } else if (verb == "apply-material") {
+        editor.apply_material(words[1], words.size() == 3);
     } else if (verb == "save") {
         step.commands.save = std::filesystem::path(words[1]);
     } else if (verb == "recovery") {

@@ -132,6 +132,7 @@ private:
     void clear_a();
     void clear_obj();
     void open_preset(const std::filesystem::path& path, bool reload);
+    void apply_material(const std::filesystem::path& path, bool with_lights);
     void answer_recovery(ui::RecoveryChoice choice);
     void save(const std::filesystem::path& path);
     void save_materials();

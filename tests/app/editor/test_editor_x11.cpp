@@ -383,6 +383,63 @@ TEST_F(EditorX11, ABuiltInPresetIsNeverSavedOverAndASaveKeepsNameAndBlocks) {
     EXPECT_EQ(mine.find("\"view\""), std::string::npos) << "a block the file never had was added:\n" << mine;
 }
 
+// Browsing materials keeps the rig, as in a material library: a click on a preset applies its
+// material only (one undo step, never a Save/Discard question, although the first click left
+// the scene changed), a shift-click brings its lights too. Real clicks and keys (xdotool).
+TEST_F(EditorX11, ClickingPresetsAppliesTheirMaterialsAndKeepsAThreeLightRig) {
+    std::string rig = read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json");
+    const std::string light = "\"type\": \"directional\"";
+    ASSERT_NE(rig.find(light), std::string::npos);
+    const std::size_t open = rig.find('{', rig.find("\"lights\""));
+    const std::size_t close = rig.find('}', open);
+    const std::string one = rig.substr(open, close - open + 1);
+    std::string point = one, spot = one;
+    point.replace(point.find(light), light.size(), "\"type\": \"point\"");
+    spot.replace(spot.find(light), light.size(), "\"type\": \"spot\"");
+    rig.replace(open, close - open + 1, one + ", " + point + ", " + spot);
+    std::ofstream(dir_ / "rig.json") << rig;
+    const auto lights_in = [](const std::string& text) {
+        std::size_t count = 0;
+        for (std::size_t at = text.find("\"type\""); at != std::string::npos; at = text.find("\"type\"", at + 1)) ++count;
+        return count;
+    };
+    ASSERT_EQ(lights_in(rig), 3u);
+
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", (dir_ / "rig.json").string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return widget("Presets/preset chrome").has_value(); }, 20s))
+        << "the presets were never drawn:\n" << read_text(dir_ / "editor.log");
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
+    const auto click = [&](const std::string& name, bool shift) {
+        const auto [x, y] = *widget("Presets/preset " + name);
+        std::vector<std::string> args{"mousemove", std::to_string(x), std::to_string(y)};
+        if (shift) args.insert(args.end(), {"keydown", "shift"});
+        args.insert(args.end(), {"click", "1"});
+        if (shift) args.insert(args.end(), {"keyup", "shift"});
+        return xdotool(args);
+    };
+    const auto saved_with = [&](const std::string& text) {
+        return wait_until([&] { return read_text(dir_ / "rig.json").find(text) != std::string::npos; }, 10s);
+    };
+    ASSERT_EQ(click("brass", false), 0);
+    ASSERT_EQ(click("chrome", false), 0);  // the scene is changed now: still no question
+    ASSERT_EQ(xdotool({"key", "ctrl+s"}), 0);
+    ASSERT_TRUE(saved_with("\"shininess\": 76.8")) << read_text(dir_ / "rig.json") << read_text(dir_ / "editor.log");
+    EXPECT_EQ(lights_in(read_text(dir_ / "rig.json")), 3u) << read_text(dir_ / "rig.json");
+    // One undo step per click: back to brass's material.
+    ASSERT_EQ(xdotool({"key", "ctrl+z", "ctrl+s"}), 0);
+    ASSERT_TRUE(saved_with("\"shininess\": 27.89")) << read_text(dir_ / "rig.json");
+    EXPECT_EQ(lights_in(read_text(dir_ / "rig.json")), 3u);
+    // Shift: the preset's own light too.
+    ASSERT_EQ(click("gold", true), 0);
+    ASSERT_EQ(xdotool({"key", "ctrl+s"}), 0);
+    ASSERT_TRUE(saved_with("\"shininess\": 51.2")) << read_text(dir_ / "rig.json");
+    EXPECT_EQ(lights_in(read_text(dir_ / "rig.json")), 1u) << read_text(dir_ / "rig.json");
+    ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
+    EXPECT_EQ(editor.wait_for(20s), 0) << read_text(dir_ / "editor.log");
+}
+
 TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
     std::ofstream(dir_ / "broken.json") << "{\"format\": \"phonglab.preset\", \"version\": 1, \"material\": 3}";
     std::ofstream(dir_ / "script.txt") << "set material.shininess 50\nwait 2\nopen broken.json\nwait 1\n"
