@@ -60,7 +60,8 @@ bool slider_param(const char* label, ParamId id, double& value, const char* form
     float v = static_cast<float>(value);
     const ImGuiSliderFlags flags =
         ImGuiSliderFlags_AlwaysClamp | (spec.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
-    const bool changed = ImGui::SliderFloat(label, &v, float(spec.min), float(spec.max), format, flags);
+    const auto [low, high] = slider_range(spec);
+    const bool changed = ImGui::SliderFloat(label, &v, float(low), float(high), format, flags);
     tooltip(tooltip_of(id) + " (ctrl+click to type a value)");
     ItemLog::instance().note_last_item(label);
     if (changed) value = std::clamp(double(v), spec.min, spec.max);
@@ -353,7 +354,7 @@ bool draw_material_panel(Material& material, TermSwitches& terms, bool texture_e
         changed = true;
     }
     ItemLog::instance().note_last_item("sh exact");
-    tooltip("sh - shininess, typed exactly (Enter applies)");
+    tooltip("sh - shininess, typed exactly, 0 to 100000 (Enter applies); the slider above drags 1 to 2048");
 
     ImGui::Separator();
     ImGui::TextUnformatted("Terms drawn");

@@ -30,7 +30,7 @@ constexpr std::array kTable{
     ParamSpec{ParamId::MaterialSpecular, "material.specular", "m_s", "material specular", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::MaterialAmbient, "material.ambient", "m_a", "material ambient", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::MaterialEmissive, "material.emissive", "m_e", "material emissive", ParamKind::Colour, 0, kC, false},
-    ParamSpec{ParamId::Shininess, "material.shininess", "sh", "shininess (Phong exponent)", ParamKind::Scalar, 0, kMaxShininess, true},
+    ParamSpec{ParamId::Shininess, "material.shininess", "sh", "shininess (Phong exponent)", ParamKind::Scalar, 0, kMaxShininess, true, 1, 2048},
     ParamSpec{ParamId::Tessellation, "view.tessellation", "", "tessellation level", ParamKind::Integer, kMinTessellation, kMaxTessellation, false},
     ParamSpec{ParamId::CameraDistance, "view.camera.distance", "", "camera distance", ParamKind::Scalar, 0.5, 50, true},
     ParamSpec{ParamId::CameraFovY, "view.camera.fov_y_deg", "", "vertical field of view (degrees)", ParamKind::Scalar, 5, 120, false},

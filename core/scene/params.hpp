@@ -47,7 +47,18 @@ struct ParamSpec {
     double min;               // for colours and directions: per component
     double max;
     bool logarithmic;         // slider is logarithmic (shininess)
+    // The slider's travel where it is narrower than [min, max] (both 0: the whole range): the
+    // values people use get the travel, the rest of the range is typed (shininess: 1 to 2048
+    // dragged, 0 to 1e5 typed in the exact field).
+    double slider_min = 0;
+    double slider_max = 0;
 };
+
+// The slider's range of a spec: [slider_min, slider_max] when set, else [min, max].
+inline std::pair<double, double> slider_range(const ParamSpec& spec) {
+    if (spec.slider_max > spec.slider_min) return {spec.slider_min, spec.slider_max};
+    return {spec.min, spec.max};
+}
 
 // Upper bound of any colour component (HDR values above 1 are allowed up to this).
 inline constexpr double kMaxColourComponent = 64.0;

@@ -128,14 +128,25 @@ TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
     imgui.frame(ui);
     const ui::Rect r = imgui.rect("Material/sh shininess");
     ASSERT_GT(r.x1, r.x0);
-    // Half-way along a logarithmic 0..100000 slider is about sqrt(100000) = 316, not 50000.
+    // The travel is 1..2048, logarithmic: half-way along the frame is sqrt(2048) = 45, not 1024
+    // (the item's rectangle holds the label too, so its centre lies past the frame's: ~130), and
+    // a tenth of the width moves a value 2.1x, where the 0..1e5 travel moved it 3.2x.
     imgui.click(ui, ImGuiHarness::centre(r));
-    EXPECT_GT(material.shininess, 10.0f);
-    EXPECT_LT(material.shininess, 1000.0f);
+    EXPECT_GT(material.shininess, 20.0f);
+    EXPECT_LT(material.shininess, 250.0f);
     imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(r.x1 + 300, ImGuiHarness::centre(r).y));
-    EXPECT_EQ(material.shininess, float(kMaxShininess));
+    EXPECT_EQ(material.shininess, 2048.0f);
     imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(r.x0 - 300, ImGuiHarness::centre(r).y));
-    EXPECT_EQ(material.shininess, 0.0f);
+    EXPECT_EQ(material.shininess, 1.0f);
+    // The rest of the range is typed (the exact field takes 0 to 1e5): the slider leaves a
+    // value outside its travel alone until it is dragged.
+    material.shininess = 50000.0f;
+    imgui.frame(ui);
+    imgui.frame(ui);
+    EXPECT_EQ(material.shininess, 50000.0f);
+    material.shininess = 0.25f;
+    imgui.frame(ui);
+    EXPECT_EQ(material.shininess, 0.25f);
 }
 
 TEST(MaterialPanel, ColourEditorClampsToTheTable) {

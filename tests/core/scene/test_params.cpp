@@ -29,6 +29,14 @@ TEST(ParamTable, CoversEveryParameterOnceWithSaneRanges) {
     EXPECT_EQ(param_spec(ParamId::MaterialSpecular).symbol, "m_s");
     EXPECT_EQ(param_spec(ParamId::LightAmbient).symbol, "s_a");
     EXPECT_TRUE(param_spec(ParamId::Shininess).logarithmic);
+    // The shininess slider travels over the values people use; the range is wider.
+    EXPECT_EQ(slider_range(param_spec(ParamId::Shininess)), (std::pair<double, double>{1.0, 2048.0}));
+    for (const ParamSpec& spec : param_table()) {
+        const auto [low, high] = slider_range(spec);
+        EXPECT_GE(low, spec.min) << spec.key;
+        EXPECT_LE(high, spec.max) << spec.key;
+        EXPECT_LT(low, high) << spec.key;
+    }
 }
 
 TEST(ParamTable, DefaultsAreInsideTheirRanges) {
