@@ -107,6 +107,7 @@ phonglab_add_test(test_core PER_SUITE
     core/scene/test_params.cpp
     core/scene/test_camera.cpp
     core/scene/test_quality_budget.cpp
+    core/scene/test_light_placement.cpp
     core/geometry/test_mesh.cpp
     core/geometry/test_mesh_teapot.cpp
     core/geometry/test_mesh_obj.cpp

@@ -1,6 +1,7 @@
 #include "ui/panels.hpp"
 
 #include "core/geometry/mesh.hpp"
+#include "core/scene/light_placement.hpp"
 #include "core/scene/params.hpp"
 #include "ui/direction.hpp"
 #include "ui/item_log.hpp"
@@ -268,24 +269,12 @@ bool draw_lights_panel(std::vector<Light>& lights, int& selected) {
     bool changed = false;
     const int count = int(lights.size());
     selected = count == 0 ? -1 : std::clamp(selected, 0, count - 1);
-    // The list: one selectable row per light.
-    for (int i = 0; i < count; ++i) {
-        const std::string row = std::to_string(i + 1) + " " + std::string(to_string(lights[std::size_t(i)].type)) +
-                                "##light" + std::to_string(i);
-        if (ImGui::Selectable(row.c_str(), i == selected, 0, ImVec2(100, 0))) selected = i;
-        ItemLog::instance().note_last_item("light " + std::to_string(i + 1));
-        if ((i + 1) % 3 != 0 && i + 1 < count) ImGui::SameLine();
-    }
-    if (count == 0) ImGui::TextDisabled("no lights: only the emissive term shows");
     const bool full = count >= kMaxLights;
     ImGui::BeginDisabled(full);
     if (ImGui::Button("add")) {
-        Light added;
-        if (count > 0) {  // a point light beside the shape, in view of the default camera
-            added.type = LightType::Point;
-            added.position = {0.9f, 0.8f, 0.6f};
-        }
-        lights.push_back(added);
+        // The first a directional light (the default's), then point lights, each apart from
+        // the others, aimed at the model, without ambient (core/scene/light_placement.hpp).
+        lights.push_back(new_light(lights, count == 0 ? LightType::Directional : LightType::Point));
         selected = count;
         changed = true;
     }
@@ -325,6 +314,17 @@ bool draw_lights_panel(std::vector<Light>& lights, int& selected) {
     ImGui::EndDisabled();
     ImGui::SameLine();
     ImGui::TextDisabled("%d of %d", int(lights.size()), kMaxLights);
+    // The list below the buttons, so that a row it gains never moves them under the pointer:
+    // one selectable row per light.
+    const int listed = int(lights.size());
+    for (int i = 0; i < listed; ++i) {
+        const std::string row = std::to_string(i + 1) + " " + std::string(to_string(lights[std::size_t(i)].type)) +
+                                "##light" + std::to_string(i);
+        if (ImGui::Selectable(row.c_str(), i == selected, 0, ImVec2(100, 0))) selected = i;
+        ItemLog::instance().note_last_item("light " + std::to_string(i + 1));
+        if ((i + 1) % 3 != 0 && i + 1 < listed) ImGui::SameLine();
+    }
+    if (listed == 0) ImGui::TextDisabled("no lights: only the emissive term shows");
     if (selected >= 0) {
         ImGui::Separator();
         ImGui::PushID(selected);

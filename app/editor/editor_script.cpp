@@ -1,5 +1,7 @@
 #include "app/editor/editor_script.hpp"
 
+#include "core/scene/light_placement.hpp"
+
 #include "core/support/file_read.hpp"
 #include "core/scene/params.hpp"
 #include "core/support/process_memory.hpp"
@@ -108,6 +110,11 @@ Status EditorScript::check(const Line& line) const {
     if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
         verb == "diff-shot" || verb == "memory" || verb == "materials-to") {
         return need(args == 1, verb + " PATH");
+    }
+    if (verb == "add-light") {
+        LightType type{};
+        return need(args == 0 || (args == 1 && parse_light_type(line.words[1], type)),
+                    "add-light [directional|point|spot|rect]");
     }
     if (verb == "apply-material") {
         return need(args == 1 || (args == 2 && line.words[2] == "with-lights"), "apply-material PATH [with-lights]");
@@ -227,6 +234,16 @@ bool run_session_verb(const Words& words, ui::Editor& editor, const std::string&
         step.commands.load_obj = std::filesystem::path(words[1]);
     } else if (verb == "open") {
         editor.open(words[1]);
+    } else if (verb == "add-light") {
+        // As the Light panel's add: the type named, else directional first and point after.
+        std::vector<Light>& lights = editor.scene().lights;
+        LightType type = lights.empty() ? LightType::Directional : LightType::Point;
+        if (words.size() == 2) parse_light_type(words[1], type);
+        if (lights.size() < std::size_t(kMaxLights)) {
+            lights.push_back(new_light(lights, type));
+        } else {
+            step.error = Error{where + "add-light: the scene has " + std::to_string(kMaxLights) + " lights already"};
+        }
     } else if (verb == "apply-material") {
         editor.apply_material(words[1], words.size() == 3);
     } else if (verb == "save") {
