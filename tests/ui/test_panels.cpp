@@ -130,7 +130,7 @@ TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
     ASSERT_GT(r.x1, r.x0);
     // The travel is 1..2048, logarithmic: half-way along the frame is sqrt(2048) = 45, not 1024
     // (the item's rectangle holds the label too, so its centre lies past the frame's: ~130), and
-    // a tenth of the width moves a value 2.1x, where the 0..1e5 travel moved it 3.2x.
+    // a tenth of the width moves a value 2.1x, where the 0.001..1e5 travel moved it about 7x.
     imgui.click(ui, ImGuiHarness::centre(r));
     EXPECT_GT(material.shininess, 20.0f);
     EXPECT_LT(material.shininess, 250.0f);
