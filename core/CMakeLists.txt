@@ -21,6 +21,7 @@ add_library(phonglab_core STATIC
   imaging/image_diff.cpp
   imaging/image_metrics.cpp
   imaging/map_legend.cpp
+  imaging/colour_hex.cpp
   imaging/flip.cpp
   imaging/ssim.cpp
   imaging/perceptual_diff.cpp

@@ -1,6 +1,7 @@
 #include "presets/preset_export.hpp"
 
 #include "presets/preset_detail.hpp"
+#include "core/imaging/colour_hex.hpp"
 #include "core/imaging/srgb.hpp"
 #include "core/support/file_read.hpp"
 #include "core/support/number_text.hpp"
@@ -50,13 +51,9 @@ std::string identifier(const std::string& name, bool c_identifier) {
 }
 
 // Linear float -> three.js hex colour. three.js (r152 on, ColorManagement on) reads hex
-// colours as sRGB and converts them to linear, so encode with the sRGB transfer function.
-int srgb_hex(const glm::vec3& linear) {
-    const auto channel = [](float c) {
-        return int(std::lround(linear_to_srgb(std::clamp(double(c), 0.0, 1.0)) * 255.0));
-    };
-    return (channel(linear.x) << 16) | (channel(linear.y) << 8) | channel(linear.z);
-}
+// colours as sRGB and converts them to linear, so encode with the sRGB transfer function (the
+// editor's sRGB hex field rounds the same way: core/imaging/colour_hex.hpp).
+int srgb_hex(const glm::vec3& linear) { return srgb_hex_value(linear); }
 
 float max_component(const glm::vec3& c) { return std::max({c.x, c.y, c.z}); }
 

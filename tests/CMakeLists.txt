@@ -116,6 +116,7 @@ phonglab_add_test(test_core PER_SUITE
     core/imaging/test_image_file.cpp
     core/imaging/test_image_diff.cpp
     core/imaging/test_image_metrics.cpp
+    core/imaging/test_colour_hex.cpp
     core/imaging/test_perceptual.cpp
     core/support/test_file_safety.cpp
     core/support/test_result.cpp

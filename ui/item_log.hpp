@@ -17,6 +17,7 @@ class ItemLog {
 public:
     static ItemLog& instance();
     void enable(bool on) { enabled_ = on; }
+    void clear() { items_.clear(); }
     bool enabled() const { return enabled_; }
     // Notes the last ImGui item's rectangle as `name` (within the current window's name).
     void note_last_item(const std::string& name);

@@ -1,6 +1,7 @@
 #include "ui/panels.hpp"
 
 #include "core/geometry/mesh.hpp"
+#include "core/imaging/colour_hex.hpp"
 #include "core/scene/light_placement.hpp"
 #include "core/scene/params.hpp"
 #include "ui/direction.hpp"
@@ -71,16 +72,58 @@ bool slider_param(const char* label, ParamId id, double& value, const char* form
 
 }  // namespace
 
+namespace {
+
+// The right-click menu of a colour editor: its sRGB hex to type or paste (Enter applies) and
+// to copy. True when it changed the colour.
+bool srgb_hex_menu(glm::vec3& colour, const std::string& hex) {
+    bool changed = false;
+    if (!ImGui::BeginPopupContextItem("##srgb")) return false;
+    static std::string typed;
+    if (ImGui::IsWindowAppearing()) typed = hex;
+    ImGui::TextUnformatted("sRGB hex (three.js, CSS)");
+    ImGui::SetNextItemWidth(120.0f);
+    const bool entered = ImGui::InputText("##hex", &typed, ImGuiInputTextFlags_EnterReturnsTrue);
+    ItemLog::instance().note_last_item("sRGB hex");
+    if (entered) {
+        if (const auto linear = linear_from_srgb_hex(typed)) {
+            colour = *linear;
+            changed = true;
+            ImGui::CloseCurrentPopup();
+        }
+    }
+    const bool valid = linear_from_srgb_hex(typed).has_value();
+    if (!valid) ImGui::TextDisabled("#RRGGBB, RRGGBB or 0xRRGGBB");
+    if (ImGui::Button("copy")) ImGui::SetClipboardText(hex.c_str());
+    ImGui::SameLine();
+    ImGui::TextDisabled("%s", hex.c_str());
+    ImGui::EndPopup();
+    return changed;
+}
+
+}  // namespace
+
 bool colour_edit(const char* label, glm::vec3& colour, const char* tip, bool intensity) {
     ImGui::PushID(label);
     bool changed = false;
     glm::vec3 edited = colour;
-    if (ImGui::ColorEdit3(label, &edited.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) {
+    // NoOptions: the right-click is the sRGB hex menu below, not ImGui's format options.
+    if (ImGui::ColorEdit3(label, &edited.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR | ImGuiColorEditFlags_NoOptions)) {
         colour = glm::clamp(edited, glm::vec3(0.0f), glm::vec3(float(kMaxColourComponent)));
         changed = true;
     }
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+    // The floats are linear; the web's and three.js's hex is sRGB. The tooltip says both, and
+    // the right-click menu reads and writes sRGB hex (what `phonglab export --format threejs`
+    // writes for the same colour).
+    const std::string hex = srgb_hex_text(colour);
+    if (ImGui::IsItemHovered()) {
+        ImGui::SetTooltip("%s\nlinear %.3f, %.3f, %.3f = sRGB %s%s\nright-click: sRGB hex (as three.js and the web "
+                          "write colours); the picker's Hex field is linear",
+                          tip, colour.x, colour.y, colour.z, hex.c_str(),
+                          std::max({colour.x, colour.y, colour.z}) > 1.0f ? " (clamped: HDR above 1)" : "");
+    }
     ItemLog::instance().note_last_item(label);
+    changed |= srgb_hex_menu(colour, hex);
     if (intensity) {
         float level = std::max({colour.x, colour.y, colour.z});
         const float before = level;

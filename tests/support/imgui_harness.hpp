@@ -23,6 +23,7 @@ public:
         int w = 0, h = 0;
         io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
         ui::ItemLog::instance().enable(true);
+        ui::ItemLog::instance().clear();  // each test sees only the items its own frames drew
     }
     ~ImGuiHarness() {
         ui::ItemLog::instance().enable(false);
@@ -73,6 +74,17 @@ public:
         frame(ui);
     }
     void click(const std::function<void()>& ui, ImVec2 at) { drag(ui, at, at, 1); }
+    // A right-button press and release at `at`.
+    void right_click(const std::function<void()>& ui, ImVec2 at) {
+        ImGuiIO& io = ImGui::GetIO();
+        io.MousePos = at;
+        frame(ui);
+        io.MouseDown[1] = true;
+        frame(ui);
+        io.MouseDown[1] = false;
+        frame(ui);
+        frame(ui);
+    }
 
 
 private:

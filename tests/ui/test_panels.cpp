@@ -149,6 +149,29 @@ TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
     EXPECT_EQ(material.shininess, 0.25f);
 }
 
+// A right-click on a colour editor opens its sRGB hex menu (the floats are linear; three.js and
+// the web write sRGB hex); without it no such field exists.
+TEST(MaterialPanel, ARightClickOnAColourOpensItsSrgbHexField) {
+    ImGuiHarness imgui;
+    glm::vec3 colour{0.752f, 0.606f, 0.226f};
+    const auto ui = [&] {
+        ImGuiHarness::in_window("C", [&] { ui::colour_edit("m_d diffuse", colour, "m_d - material diffuse", false); });
+    };
+    const auto hex_field = [] {
+        for (const auto& [name, rect] : ui::ItemLog::instance().items()) {
+            if (name.size() > 9 && name.compare(name.size() - 9, 9, "/sRGB hex") == 0) return true;
+        }
+        return false;
+    };
+    imgui.frame(ui);
+    EXPECT_FALSE(hex_field());
+    const ui::Rect r = imgui.rect("C/m_d diffuse");
+    ASSERT_GT(r.x1, r.x0);
+    imgui.right_click(ui, ImGuiHarness::centre(r));
+    EXPECT_TRUE(hex_field());
+    EXPECT_EQ(colour, glm::vec3(0.752f, 0.606f, 0.226f)) << "opening the menu changes nothing";
+}
+
 TEST(MaterialPanel, ColourEditorClampsToTheTable) {
     ImGuiHarness imgui;
     glm::vec3 colour{0.5f, 0.5f, 0.5f};
