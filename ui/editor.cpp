@@ -244,6 +244,11 @@ void Editor::run_pending() {
 
 void Editor::request_quit() { ask_or_run(Pending::Quit); }
 void Editor::new_preset() { ask_or_run(Pending::New); }
+void Editor::take_numbered_screenshot() {
+    commands_.screenshot = screenshot_;
+    commands_.screenshot->numbered = true;
+}
+
 void Editor::open(const std::filesystem::path& path) {
     pending_path_ = path;
     ask_or_run(Pending::Open);
@@ -279,7 +284,7 @@ void Editor::handle_shortcuts() {
     // field must also still be active.
     const bool typing = ImGui::GetIO().WantTextInput && ImGui::IsAnyItemActive();
     if (typing || ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId)) return;
-    if (pressed(keys::kF12)) commands_.screenshot = screenshot_;
+    if (pressed(keys::kF12)) take_numbered_screenshot();
     if (pressed('P')) commands_.pin_a = scene_;
     if (pressed('F') && a_source_ != ASource::None) {
         compare_mode_ = compare_mode_ == CompareMode::Flip ? CompareMode::Off : CompareMode::Flip;
@@ -412,7 +417,7 @@ void Editor::draw_menu() {
             ask_save_as_ = true;
         }
         ImGui::Separator();
-        if (ImGui::MenuItem("Screenshot", "F12")) commands_.screenshot = screenshot_;
+        if (ImGui::MenuItem("Screenshot", "F12")) take_numbered_screenshot();
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit();
         ImGui::EndMenu();

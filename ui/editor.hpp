@@ -39,6 +39,9 @@ struct PresetEntry {
 struct ScreenshotRequest {
     std::filesystem::path path;
     int width = 512, height = 512;
+    // F12 and the menu: never replace a file there, take the next free name (NAME-2.png,
+    // NAME-3.png, ...). A script's `screenshot PATH` writes PATH.
+    bool numbered = false;
 };
 
 // What A is, for the A/B comparison.
@@ -235,6 +238,7 @@ private:
     void draw_status();
     void save_clicked(bool then_continue);
     void handle_shortcuts();
+    void take_numbered_screenshot();  // F12 and the menu
 
     Scene scene_;
     Scene saved_scene_;  // what the file on disk holds (camera aside)

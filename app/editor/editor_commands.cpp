@@ -280,7 +280,28 @@ void EditorSession::pick(ui::PickRequest request) {
     editor_.picked(triangle ? std::optional(group_of_triangle(obj_mesh_->mesh, *triangle)) : std::nullopt);
 }
 
-void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
+namespace {
+
+// The request's path, or for a numbered screenshot the first of PATH, STEM-2.EXT, STEM-3.EXT, ...
+// that nothing is at.
+std::filesystem::path screenshot_path(const ui::ScreenshotRequest& request) {
+    if (!request.numbered) return request.path;
+    const std::filesystem::path& base = request.path;
+    std::filesystem::path candidate = base;
+    std::error_code ec;
+    for (int n = 2; std::filesystem::symlink_status(candidate, ec).type() != std::filesystem::file_type::not_found &&
+                    n < 100000;
+         ++n) {
+        candidate = base.parent_path() / (base.stem().string() + "-" + std::to_string(n) + base.extension().string());
+    }
+    return candidate;
+}
+
+}  // namespace
+
+void EditorSession::take_screenshot(const ui::ScreenshotRequest& asked) {
+    ui::ScreenshotRequest request = asked;
+    request.path = screenshot_path(asked);
     try {
         const Image shot =
             renderer_.render_image(editor_.scene(), request.width, request.height, custom_mesh());
@@ -292,7 +313,7 @@ void EditorSession::take_screenshot(const ui::ScreenshotRequest& request) {
         Status written = refuse_inputs(request.path, true);
         if (written) written = write_png(request.path, shot, shot_text(name, editor_.scene(), settings));
         if (written) {
-            editor_.info("screenshot " + request.path.string());
+            editor_.info("screenshot " + std::filesystem::absolute(request.path).lexically_normal().string());
         } else {
             editor_.failed(written.error().message);
         }

@@ -177,6 +177,12 @@ TEST_F(EditorX11, KeysTappedFasterThanFramesAllLand) {
     PngText text;
     ASSERT_TRUE(read_png(shot, &text).ok());
     EXPECT_NE(text["phonglab.preset"].find("\"shininess\": 77.5"), std::string::npos) << text["phonglab.preset"];
+    // F12 again: a file of its own beside the first, which stays as it was.
+    const std::string first = read_text(shot);
+    ASSERT_EQ(xdotool({"key", "F12"}), 0);
+    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_ / "phonglab-screenshot-2.png"); }, 10s))
+        << "the second F12 wrote no phonglab-screenshot-2.png:\n" << read_text(dir_ / "editor.log");
+    EXPECT_EQ(read_text(shot), first) << "F12 replaced the earlier screenshot";
     ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
     ASSERT_TRUE(wait_until([&] { return widget("Unsaved changes/discard").has_value(); }, 10s));
     ASSERT_EQ(xdotool({"key", "d"}), 0);
