@@ -40,6 +40,13 @@ bool same_when_saved(const OpenFile& file, const Scene& a, const Scene& b) {
     return text(a) == text(b);
 }
 
+std::string preset_name_of_file(const std::filesystem::path& path) {
+    std::string name = path.stem().string();
+    std::replace(name.begin(), name.end(), '-', ' ');
+    std::replace(name.begin(), name.end(), '_', ' ');
+    return name;
+}
+
 Status save_scene(const std::filesystem::path& path, const Scene& scene, const OpenFile& file) {
     Preset preset;
     preset.name = file.name.empty() ? path.stem().string() : file.name;

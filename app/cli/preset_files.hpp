@@ -25,6 +25,10 @@ struct OpenFile {
     PresetSections sections;  // a new file: every block
 };
 
+// The name a preset saved as `path` gets: the file's stem, '-' and '_' read as spaces
+// ("warm-gold.json": "warm gold"), as the built-in library names its files.
+std::string preset_name_of_file(const std::filesystem::path& path);
+
 // Whether Save may write over `path`: not a built-in preset, not a PNG screenshot.
 bool can_save_in_place(const std::filesystem::path& path);
 

@@ -213,6 +213,17 @@ void EditorSession::answer_recovery(ui::RecoveryChoice choice) {
     frames_to_draw_ = 3;
 }
 
+// What a save to `path` writes as the preset's name and blocks: the open file's, but a Save As
+// to another file names the preset after it ("warm-gold.json": "warm gold"), so that the
+// browser never shows two presets of one name.
+OpenFile EditorSession::saved_as(const std::filesystem::path& path) const {
+    OpenFile file = open_file_;
+    std::error_code ec;
+    const bool same = editor_.file() && std::filesystem::equivalent(*editor_.file(), path, ec);
+    if (!same) file.name = preset_name_of_file(path);
+    return file;
+}
+
 void EditorSession::save(const std::filesystem::path& path) {
     const Status writable = refuse_inputs(path, false);
     if (!can_save_in_place(path)) {
@@ -220,9 +231,10 @@ void EditorSession::save(const std::filesystem::path& path) {
                        "choose a file in your preset folder");
     } else if (!writable) {
         editor_.failed(writable.error().message);
-    } else if (const Status saved = save_scene(path, editor_.scene(), open_file_); !saved) {
+    } else if (const Status saved = save_scene(path, editor_.scene(), saved_as(path)); !saved) {
         editor_.failed(saved.error().message);
     } else {
+        open_file_ = saved_as(path);
         editor_.saved(path);
         disk_watch_.restamp(editor_.file());
         thumbnails_.forget(path);

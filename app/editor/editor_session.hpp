@@ -139,6 +139,7 @@ private:
     void save_materials_as_presets(const std::filesystem::path& folder);
     void pick(ui::PickRequest request);
     void take_screenshot(const ui::ScreenshotRequest& request);
+    OpenFile saved_as(const std::filesystem::path& path) const;
     void save_diff_shot(const std::filesystem::path& path);
     void time_preview(const EditorScript::Step::Timing& timing);
     void sample_memory(const EditorScript::Step::Memory& memory);

@@ -1,5 +1,6 @@
 // A command's preset argument (app/cli/preset_names.hpp): paths stay paths, names resolve in the
 // built-in library and the user's folder, and a name that is missing or held twice is an error.
+#include "app/cli/preset_files.hpp"
 #include "app/cli/preset_names.hpp"
 
 #include "tests/support/temp_dir.hpp"
@@ -36,6 +37,13 @@ protected:
 
     fs::path root_, library_, user_;
 };
+
+// A preset saved under a new file is named after it, as the library names its files.
+TEST(PresetNameOfFile, IsTheStemWithDashesAndUnderscoresAsSpaces) {
+    EXPECT_EQ(phonglab::preset_name_of_file("/home/me/presets/warm-gold.json"), "warm gold");
+    EXPECT_EQ(phonglab::preset_name_of_file("my_red_plastic.json"), "my red plastic");
+    EXPECT_EQ(phonglab::preset_name_of_file("Messing.json"), "Messing");
+}
 
 TEST_F(PresetNames, ANameOrAFileStemIsThePresetItNames) {
     ASSERT_TRUE(resolve("gold").ok()) << resolve("gold").error().message;

@@ -372,7 +372,7 @@ TEST_F(EditorX11, TheDiffViewsFlipMapLightsTheChangeOnMagma) {
     EXPECT_GT(bright, 100) << "the highlight region must light up";
 }
 
-TEST_F(EditorX11, ABuiltInPresetIsNeverSavedOverAndASaveKeepsNameAndBlocks) {
+TEST_F(EditorX11, ABuiltInPresetIsNeverSavedOverAndASaveAsNamesItAfterItsFileAndKeepsItsBlocks) {
     const fs::path library = fs::path(PHONGLAB_SOURCE_DIR) / "presets" / "library";
     const std::string before = read_text(library / "black-plastic.json");
     std::ofstream(dir_ / "script.txt") << "open " << (library / "black-plastic.json").string() << "\n"
@@ -384,7 +384,9 @@ TEST_F(EditorX11, ABuiltInPresetIsNeverSavedOverAndASaveKeepsNameAndBlocks) {
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
     EXPECT_EQ(read_text(library / "black-plastic.json"), before) << "the built-in preset was written over";
     const std::string mine = read_text(dir_ / "mine.json");
-    EXPECT_NE(mine.find("\"name\": \"black plastic\""), std::string::npos) << mine;
+    // Saved under another name, the preset is named after its file: the browser never shows two
+    // "black plastic" tiles.
+    EXPECT_NE(mine.find("\"name\": \"mine\""), std::string::npos) << mine;
     EXPECT_NE(mine.find("\"shininess\": 40"), std::string::npos) << mine;
     EXPECT_EQ(mine.find("\"view\""), std::string::npos) << "a block the file never had was added:\n" << mine;
 }
@@ -455,7 +457,8 @@ TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
     const std::string kept = read_text(dir_ / "kept.json");
     EXPECT_NE(kept.find("\"shininess\": 50"), std::string::npos) << kept;
-    EXPECT_NE(kept.find("\"name\": \"default\""), std::string::npos) << kept;
+    // Still the default preset's material: the broken file replaced nothing.
+    EXPECT_NE(kept.find("\"diffuse\": [0.8, 0.3, 0.2]"), std::string::npos) << kept;
 }
 
 // A shader variant that does not compile (the test hook of app/fault_injection.hpp breaks every
@@ -622,19 +625,22 @@ TEST_F(EditorX11, AfterAKillTheNextStartRestoresTheUnsavedSceneExactly) {
 
     // A scripted run that does not answer must leave the recovery file as it is. It makes the
     // reference: the same edits, saved.
-    std::ofstream(dir_ / "reference.txt") << edits << "wait 2\nsave expected.json\nwait 2\nquit\n";
+    // Both saves go to a file of the same name (a Save As names the preset after its file).
+    fs::create_directories(dir_ / "expected");
+    fs::create_directories(dir_ / "restored");
+    std::ofstream(dir_ / "reference.txt") << edits << "wait 2\nsave expected/scene.json\nwait 2\nquit\n";
     Child reference = Child::spawn({PHONGLAB_EXE, "edit", mine.string(), "--script", (dir_ / "reference.txt").string()},
                                    env_, dir_ / "reference.log", dir_);
     ASSERT_EQ(reference.wait_for(30s), 0) << read_text(dir_ / "reference.log");
     EXPECT_EQ(read_text(recovery), kept) << "a scripted run lost or changed the recovery file";
 
     // The next start restores it: the saved scene is the edited one, byte for byte.
-    std::ofstream(dir_ / "restore.txt") << "recovery restore\nwait 2\nsave restored.json\nwait 2\nquit\n";
+    std::ofstream(dir_ / "restore.txt") << "recovery restore\nwait 2\nsave restored/scene.json\nwait 2\nquit\n";
     Child restored = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "restore.txt").string()},
                                   env_, dir_ / "restore.log", dir_);
     ASSERT_EQ(restored.wait_for(30s), 0) << read_text(dir_ / "restore.log");
-    EXPECT_NE(read_text(dir_ / "expected.json").find("\"shininess\": 77"), std::string::npos);
-    EXPECT_EQ(read_text(dir_ / "restored.json"), read_text(dir_ / "expected.json"));
+    EXPECT_NE(read_text(dir_ / "expected" / "scene.json").find("\"shininess\": 77"), std::string::npos);
+    EXPECT_EQ(read_text(dir_ / "restored" / "scene.json"), read_text(dir_ / "expected" / "scene.json"));
     EXPECT_FALSE(fs::exists(recovery)) << "a clean exit must remove the recovery file";
     EXPECT_EQ(read_text(mine), read_text(fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json"))
         << "the user's preset was written to";
