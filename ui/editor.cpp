@@ -3,6 +3,7 @@
 #include "ui/item_log.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
@@ -576,7 +577,7 @@ void Editor::draw_reload_dialog() {
     }
     ItemLog::instance().note_last_item("reload");
     ImGui::SameLine();
-    if (ImGui::Button("Keep mine")) {
+    if (ImGui::Button("Keep mine") || pressed(keys::kEscape)) {  // Esc: the choice that loses nothing
         changed_on_disk_ = true;
         info(name + " changed on disk: keeping your version; Save asks before overwriting it");
         ImGui::CloseCurrentPopup();
@@ -626,7 +627,7 @@ void Editor::draw_save_as_dialog() {
         ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) {
+    if (ImGui::Button("Cancel") || pressed(keys::kEscape)) {
         save_then_continue_ = false;
         pending_ = Pending::None;
         ImGui::CloseCurrentPopup();
@@ -657,7 +658,7 @@ void Editor::draw_open_dialog() {
         open(std::filesystem::path(path_input_));
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel") || pressed(keys::kEscape)) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
 }
 
@@ -665,6 +666,12 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
                        const std::vector<PresetEntry>& presets, const PreviewFrame& a,
                        const PreviewFrame& diff) {
     handle_shortcuts();
+    // Esc closes a colour picker or a context menu (Dear ImGui 1.86 does only with keyboard
+    // navigation on); each dialog takes its own Esc as Cancel (below).
+    if (pressed(keys::kEscape) && ImGui::GetTopMostPopupModal() == nullptr &&
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel)) {
+        ImGui::ClosePopupToLevel(0, true);
+    }
     draw_menu();
 
     place(ImVec2(8, 28), ImVec2(340, 360));

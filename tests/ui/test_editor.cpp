@@ -6,6 +6,7 @@
 #include "ui/recovery.hpp"
 
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 namespace phonglab {
 namespace {
@@ -60,6 +61,29 @@ TEST_F(EditorFixture, ADragIsOneUndoStepAndUndoRestores) {
     press_key('Z', true);
     press_key('Y', true);  // Ctrl+Y redoes too
     EXPECT_EQ(editor.scene().material.shininess, dragged);
+}
+
+// Esc cancels: the Open and Save As dialogs, and a colour editor's context menu.
+TEST_F(EditorFixture, EscCancelsEveryDialogAndMenu) {
+    const auto any_popup = [] {
+        return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+    };
+    imgui.frame(ui);
+    for (const bool shift : {false, true}) {  // Ctrl+O: Open; Ctrl+Shift+S: Save As
+        press_key(shift ? 'S' : 'O', /*ctrl=*/true, shift);
+        ASSERT_TRUE(any_popup()) << (shift ? "Save As" : "Open") << " did not open";
+        press_key(ui::keys::kEscape);
+        EXPECT_FALSE(any_popup()) << (shift ? "Save As" : "Open") << " stayed open";
+    }
+    EXPECT_FALSE(last.open.has_value());
+    EXPECT_FALSE(last.save.has_value());
+    const ui::Rect r = imgui.rect("Material/m_d diffuse");
+    ASSERT_GT(r.x1, r.x0);
+    imgui.right_click(ui, ImGuiHarness::centre(r));
+    ASSERT_TRUE(any_popup()) << "no menu on a right-click";
+    press_key(ui::keys::kEscape);
+    EXPECT_FALSE(any_popup());
+    EXPECT_FALSE(editor.dirty());
 }
 
 TEST_F(EditorFixture, QuitWhenCleanIsImmediateWhenDirtyAsksFirst) {
