@@ -485,9 +485,17 @@ void Editor::draw_browser(const std::vector<PresetEntry>& presets) {
             if (ImGui::MenuItem("Open file")) open(entry.path);
             ImGui::EndPopup();
         }
-        std::string label = entry.name;
-        if (label.size() > 11) label = label.substr(0, 10) + ".";
-        ImGui::TextUnformatted(label.c_str());
+        // The whole name, wrapped within the cell on two lines at most (a third is cut).
+        const float top = ImGui::GetCursorPosY();
+        const float line = ImGui::GetTextLineHeight();
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + cell - 4);
+        ImGui::PushClipRect(ImGui::GetCursorScreenPos(),
+                            ImVec2(ImGui::GetCursorScreenPos().x + cell, ImGui::GetCursorScreenPos().y + 2 * line), true);
+        ImGui::TextUnformatted(entry.name.c_str());
+        ImGui::PopClipRect();
+        ImGui::PopTextWrapPos();
+        ImGui::SetCursorPosY(top + 2 * line + ImGui::GetStyle().ItemSpacing.y);
+        ImGui::Dummy(ImVec2(cell, 0));
         ImGui::EndGroup();
         ImGui::PopID();
         if (clicked) apply_material(entry.path, shift);

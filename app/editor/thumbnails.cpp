@@ -26,6 +26,9 @@ bool Thumbnails::render_missing(std::vector<ui::PresetEntry>& entries, gl::Phong
         if (result.ok()) scene = result.value().scene;
         scene.shape = Shape::Sphere;
         scene.camera = Camera{};
+        // A mid grey behind the sphere: on the panel's near-black a black material's tile was
+        // only its highlight (black plastic, obsidian), and no tile's colour is judged against black.
+        scene.background = glm::vec3(kThumbnailBackground);
         auto target = std::make_unique<gl::OffscreenTarget>(kSize, kSize);
         try {
             renderer.render(scene, *target);

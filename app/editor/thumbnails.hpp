@@ -16,6 +16,9 @@ namespace phonglab {
 class Thumbnails {
 public:
     static constexpr int kSize = 64;
+    // The grey behind each thumbnail's sphere: 0.18, which the default (linear) output writes
+    // as 46 of 255, where the scene's default background is 13.
+    static constexpr float kThumbnailBackground = 0.18f;
 
     // Renders at most `budget` missing thumbnails; returns whether any are still missing. A
     // thumbnail GL fails to draw stays blank (it is not tried again) and says why in `problem`.
