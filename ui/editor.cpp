@@ -702,7 +702,10 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
         ImGui::EndGroup();
         const CompareFrames compare{a_source_ == ASource::None ? CompareMode::Off : compare_mode_, a, diff, split_};
         preview_ = draw_preview(preview, scene_.camera, compare,
-                                LightMarkers{show_light_markers_ ? &scene_.lights : nullptr, selected_light_});
+                                LightMarkers{show_light_markers_ ? &scene_.lights : nullptr, selected_light_,
+                                             scene_.transform.translation,
+                                             std::max({scene_.transform.scale.x, scene_.transform.scale.y,
+                                                       scene_.transform.scale.z})});
         split_ = preview_.split;
         if (preview_.clicked && !scene_.mesh_materials.empty()) {
             commands_.pick = PickRequest{preview_.clicked->x, preview_.clicked->y, preview.width, preview.height};

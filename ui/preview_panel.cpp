@@ -70,7 +70,11 @@ void draw_markers(ImDrawList* draw, const LightMarkers& markers, const Camera& c
         const auto at = project_to_picture(camera, light.position, width, height);
         if (!at) continue;
         const bool selected = int(i) == markers.selected;
-        const ImU32 colour = selected ? IM_COL32(255, 230, 120, 255) : IM_COL32(255, 230, 120, 150);
+        const bool hidden =
+            hidden_by_model(eye_position(camera), glm::dvec3(light.position), markers.model_centre, markers.model_radius);
+        const ImU32 colour = hidden     ? IM_COL32(255, 230, 120, selected ? 110 : 55)
+                             : selected ? IM_COL32(255, 230, 120, 255)
+                                        : IM_COL32(255, 230, 120, 150);
         const ImVec2 p(corner.x + at->x, corner.y + at->y);
         draw->AddCircle(p, selected ? 7.0f : 5.0f, colour, 16, selected ? 2.0f : 1.5f);
         if (light.type == LightType::Rect) draw_rect_outline(draw, light, camera, corner, width, height, colour);
@@ -87,6 +91,16 @@ void draw_markers(ImDrawList* draw, const LightMarkers& markers, const Camera& c
 }
 
 }  // namespace
+
+bool hidden_by_model(const glm::dvec3& eye, const glm::dvec3& point, const glm::dvec3& centre, double radius) {
+    if (glm::length(point - centre) < radius) return true;
+    // The nearest point of the segment eye -> point to the centre, within the sphere?
+    const glm::dvec3 d = point - eye;
+    const double length_squared = glm::dot(d, d);
+    if (!(length_squared > 0.0)) return false;
+    const double t = std::clamp(glm::dot(centre - eye, d) / length_squared, 0.0, 1.0);
+    return glm::length(eye + t * d - centre) < radius;
+}
 
 std::optional<ImVec2> project_to_picture(const Camera& camera, const glm::vec3& world, int width, int height) {
     const glm::dvec4 clip = projection_matrix(camera, double(width) / double(height)) * view_matrix(camera) *

@@ -57,7 +57,16 @@ struct PreviewResult {
 struct LightMarkers {
     const std::vector<Light>* lights = nullptr;  // nothing drawn when null
     int selected = -1;
+    // The sphere the model is drawn within (its shape or OBJ scaled into the unit sphere, then
+    // the model transform): a light inside it or behind it, seen from the eye, is drawn faint
+    // instead of over the model.
+    glm::dvec3 model_centre{0.0};
+    double model_radius = 1.0;
 };
+
+// Whether the model's bounding sphere hides `point` from `eye`: the point is inside it, or the
+// sphere cuts the segment from the eye to the point.
+bool hidden_by_model(const glm::dvec3& eye, const glm::dvec3& point, const glm::dvec3& centre, double radius);
 
 PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare = {},
                            const LightMarkers& markers = {});

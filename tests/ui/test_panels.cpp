@@ -325,3 +325,22 @@ TEST(LightMarkers, ProjectWherePixelsAre) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// A light marker is faint where the model hides its light: inside the model's bounding sphere,
+// or behind it from the eye; in front of it or beside it, it is drawn as it is.
+TEST(LightMarkers, TheModelHidesTheLightsInsideAndBehindIt) {
+    const glm::dvec3 eye(0.0, 0.0, 3.0), centre(0.0);
+    EXPECT_TRUE(ui::hidden_by_model(eye, {0.2, 0.1, 0.3}, centre, 1.0));    // inside
+    EXPECT_TRUE(ui::hidden_by_model(eye, {0.3, 0.2, -2.0}, centre, 1.0));   // behind
+    EXPECT_FALSE(ui::hidden_by_model(eye, {0.3, 0.2, 1.6}, centre, 1.0));   // in front
+    EXPECT_FALSE(ui::hidden_by_model(eye, {2.0, 0.0, -1.0}, centre, 1.0));  // behind, but seen past the silhouette
+    EXPECT_TRUE(ui::hidden_by_model(eye, {1.4, 0.0, -1.0}, centre, 1.0));   // just behind the silhouette (0.99 from the line)
+    EXPECT_FALSE(ui::hidden_by_model(eye, {0.0, 0.0, -2.0}, {5.0, 0.0, 0.0}, 1.0));  // the model elsewhere
+    EXPECT_TRUE(ui::hidden_by_model(eye, {0.0, 0.0, -3.0}, centre, 0.5));   // a smaller model still in the way
+}
+
+}  // namespace
+}  // namespace phonglab
