@@ -224,7 +224,7 @@ int run_budget_bench(bool quick, int frames, bool json) {
     std::string renderer_name;
     try {
         HeadlessGl gl = create_headless_context();
-        renderer_name = gl.info.renderer + " (" + gl.backend + ")";
+        renderer_name = renderer_and_backend(gl);
         gl::PhongRenderer renderer;
         for (std::size_t i = 0; i < scenes.size(); ++i) {
             const std::vector<Measured> measured = measure_scene(renderer, scenes[i], frames);

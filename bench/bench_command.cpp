@@ -307,7 +307,7 @@ BenchReport report_heading(const BenchOptions& options, const BenchSetup& setup,
     report.title = "phonglab bench: " + std::string(to_string(setup.scene.shape)) +
                    (options.preset.empty() ? std::string(", defaults") : ", " + options.preset);
     report.machine =
-        gl.info.renderer + " (" + gl.backend + "); " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
+        renderer_and_backend(gl) + "; " + std::to_string(std::thread::hardware_concurrency()) + " CPUs";
     report.width = setup.width;
     report.height = setup.height;
     report.frames = options.frames;

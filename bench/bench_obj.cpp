@@ -254,7 +254,7 @@ int run_obj_materials_bench(const std::string& size_text, int frames, int triang
         results.materials = named.size();
         std::cerr << " drawing" << std::endl;
         HeadlessGl gl = create_headless_context();
-        results.renderer = gl.info.renderer + " (" + gl.backend + ")";
+        results.renderer = renderer_and_backend(gl);
         time_frames(mesh, named, size->first, size->second, frames, results);
     } catch (const gl::GlError& e) {
         std::cerr << "phonglab bench --obj-materials: " << e.what() << '\n';

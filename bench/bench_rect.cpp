@@ -91,7 +91,7 @@ int run_rect_bench(const std::string& size_text, int frames, bool json) {
     std::string renderer_name;
     try {
         HeadlessGl gl = create_headless_context();
-        renderer_name = gl.info.renderer + " (" + gl.backend + ")";
+        renderer_name = renderer_and_backend(gl);
         gl::PhongRenderer renderer;
         const gl::OffscreenTarget target(w, h);
         const std::vector<RectMethod> all = methods();

@@ -188,7 +188,7 @@ int run_specialisation_bench(const std::string& size_text, int frames, bool json
     std::string renderer_name;
     try {
         HeadlessGl gl = create_headless_context();
-        renderer_name = gl.info.renderer + " (" + gl.backend + ")";
+        renderer_name = renderer_and_backend(gl);
         Renderers renderers;
         rows = measure_rows(renderers, scenes, width, height, frames, json);
     } catch (const gl::GlError& e) {

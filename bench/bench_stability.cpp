@@ -223,7 +223,7 @@ int run_stability_bench(bool json, int points) {
     std::string renderer;
     try {
         HeadlessGl gl = create_headless_context();
-        renderer = gl.info.renderer + " (" + gl.backend + ")";
+        renderer = renderer_and_backend(gl);
         gl::ShadingProbe probe;
         rows = measure_power_rows(probe, shininesses, points);
         pictures = measure_pictures();

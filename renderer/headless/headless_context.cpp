@@ -38,10 +38,10 @@ HeadlessGl started(std::unique_ptr<HeadlessContext> context) {
 
 // Tries each maker in turn; the first context that starts and loads GL 3.3 wins. Otherwise
 // throws the one reason, or with several candidates every reason in the order tried.
-HeadlessGl first_that_starts(const std::vector<std::pair<std::string, Maker>>& candidates) {
-    if (candidates.size() == 1) return started(candidates.front().second());
+HeadlessGl first_that_starts(const std::vector<Maker>& candidates) {
+    if (candidates.size() == 1) return started(candidates.front()());
     std::string reasons;
-    for (const auto& [name, make] : candidates) {
+    for (const Maker& make : candidates) {
         try {
             return started(make());
         } catch (const gl::GlError& error) {
@@ -53,11 +53,11 @@ HeadlessGl first_that_starts(const std::vector<std::pair<std::string, Maker>>& c
 
 #if PHONGLAB_HAVE_EGL
 // The EGL devices that are hardware, as makers, in EGL's order.
-void add_hardware_devices(std::vector<std::pair<std::string, Maker>>& candidates) {
+void add_hardware_devices(std::vector<Maker>& candidates) {
     for (const EglDevice& device : list_egl_devices()) {
         if (device.software) continue;
         const int index = device.index;
-        candidates.emplace_back("egl-device " + std::to_string(index), [index] { return make_egl_device_context(index); });
+        candidates.emplace_back([index] { return make_egl_device_context(index); });
     }
 }
 #endif
@@ -132,12 +132,12 @@ std::string check_headless_options(const HeadlessOptions& options) {
 
 HeadlessGl create_headless_context(const HeadlessOptions& options) {
     if (const std::string problem = check_headless_options(options); !problem.empty()) throw gl::GlError(problem);
-    std::vector<std::pair<std::string, Maker>> candidates;
+    std::vector<Maker> candidates;
 #if PHONGLAB_HAVE_EGL
     if (options.gpu) {
         // A device named is that device or nothing: a silent fallback would measure the wrong one.
         const int index = *options.gpu;
-        candidates.emplace_back("egl-device", [index] { return make_egl_device_context(index); });
+        candidates.emplace_back([index] { return make_egl_device_context(index); });
         return first_that_starts(candidates);
     }
     if (options.backend == HeadlessBackend::Auto || options.backend == HeadlessBackend::Egl) {
@@ -146,12 +146,12 @@ HeadlessGl create_headless_context(const HeadlessOptions& options) {
 #endif
 #if PHONGLAB_HAVE_OSMESA
     if (options.backend == HeadlessBackend::Auto || options.backend == HeadlessBackend::Osmesa) {
-        candidates.emplace_back("osmesa", [] { return make_osmesa_context(); });
+        candidates.emplace_back([] { return make_osmesa_context(); });
     }
 #endif
 #if PHONGLAB_HAVE_EGL
     if (options.backend != HeadlessBackend::Osmesa) {
-        candidates.emplace_back("egl-surfaceless", [] { return make_egl_surfaceless_context(); });
+        candidates.emplace_back([] { return make_egl_surfaceless_context(); });
     }
 #endif
     return first_that_starts(candidates);
@@ -183,6 +183,8 @@ HeadlessOptions headless_options_from_flags(const std::optional<std::string>& ba
 }
 
 void set_command_headless_options(const HeadlessOptions& options) { command_options() = options; }
+
+std::string renderer_and_backend(const HeadlessGl& gl) { return gl.info.renderer + " (" + gl.backend + ")"; }
 
 std::vector<BackendReport> probe_backends() {
     std::vector<std::pair<BackendReport, Maker>> probes;

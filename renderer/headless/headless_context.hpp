@@ -60,6 +60,8 @@ struct HeadlessGl {
     std::string backend;  // context->backend_name()
 };
 HeadlessGl create_headless_context(const HeadlessOptions& options);
+// "GL_RENDERER (backend)", as the benches name what they measured on.
+std::string renderer_and_backend(const HeadlessGl& gl);
 // The command's options (set_command_headless_options()), else the environment's.
 HeadlessGl create_headless_context();
 
