@@ -10,6 +10,7 @@ add_library(phonglab_core STATIC
   scene/params.cpp
   scene/camera.cpp
   scene/quality_budget.cpp
+  scene/light_gizmo.cpp
   scene/light_placement.cpp
   geometry/mesh.cpp
   geometry/mesh_teapot.cpp

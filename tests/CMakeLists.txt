@@ -91,7 +91,7 @@ add_dependencies(test_cli phonglab)
 
 phonglab_add_test(test_editor_x11
   SOURCES app/editor/test_editor_soak_x11.cpp app/editor/test_editor_x11.cpp
-  LIBS phonglab_core
+  LIBS phonglab_core nlohmann_json::nlohmann_json
   LABELS gui)
 target_compile_definitions(test_editor_x11 PRIVATE PHONGLAB_EXE="$<TARGET_FILE:phonglab>")
 add_dependencies(test_editor_x11 phonglab)
@@ -107,6 +107,7 @@ phonglab_add_test(test_core PER_SUITE
     core/scene/test_params.cpp
     core/scene/test_camera.cpp
     core/scene/test_quality_budget.cpp
+    core/scene/test_light_gizmo.cpp
     core/scene/test_light_placement.cpp
     core/geometry/test_mesh.cpp
     core/geometry/test_mesh_teapot.cpp
@@ -171,6 +172,7 @@ phonglab_add_test(test_presets PER_SUITE
 phonglab_add_test(test_ui PER_SUITE
   SOURCES
     ui/test_history.cpp
+    ui/test_layout.cpp
     ui/test_panels.cpp
     ui/test_editor.cpp
   LIBS phonglab_ui

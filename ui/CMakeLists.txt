@@ -4,9 +4,11 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 add_library(phonglab_ui STATIC
   direction.cpp
   editor.cpp
+  editor_files.cpp
   recovery.cpp
   history.cpp
   item_log.cpp
+  layout.cpp
   panels.cpp
   preview_panel.cpp
 )

@@ -7,12 +7,16 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <utility>
 
 namespace phonglab::ui {
 namespace {
 
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoCollapse;
+// The layout places every panel each frame (ui/layout.hpp): they neither move nor resize by
+// themselves, and imgui.ini keeps nothing of them.
+constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
+                                         ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
 constexpr ImGuiWindowFlags kDialogFlags = ImGuiWindowFlags_AlwaysAutoResize;
 
 // `scene` in place of `target`, but for the OBJ's materials: they come with the model shown, not
@@ -23,9 +27,17 @@ void assign_keeping_mesh_materials(Scene& target, const Scene& scene) {
     target.mesh_materials = std::move(mesh);
 }
 
-void place(const ImVec2& pos, const ImVec2& size) {
-    ImGui::SetNextWindowPos(pos, ImGuiCond_FirstUseEver);
-    ImGui::SetNextWindowSize(size, ImGuiCond_FirstUseEver);
+void place(const Rect& r) {
+    ImGui::SetNextWindowPos(ImVec2(r.x0, r.y0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(r.width(), r.height()), ImGuiCond_Always);
+}
+
+// Begin for a panel the layout placed; notes its rectangle for --widget-rects.
+bool begin_panel(const PanelLayout& layout, Panel panel, ImGuiWindowFlags extra = 0) {
+    place(layout[panel]);
+    const bool open = ImGui::Begin(panel_name(panel), nullptr, kPanelFlags | extra);
+    ItemLog::instance().note_window();
+    return open;
 }
 
 }  // namespace
@@ -88,6 +100,11 @@ void Editor::picked(const std::optional<std::string>& group) {
                         : "\"" + *group + "\" has no material in the MTL: editing the current material");
 }
 
+std::string Editor::document_name() const {
+    const std::string name = file_ ? file_->filename().string() : origin_ ? origin_->filename().string() : "untitled";
+    return name + (dirty() ? "*" : "");
+}
+
 std::string Editor::title() const {
     std::string name = "untitled";
     if (file_) name = file_->filename().string();
@@ -116,7 +133,8 @@ void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool 
     info("opened " + path.string());
 }
 
-void Editor::material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name) {
+void Editor::material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name,
+                              bool with_texture) {
     if (history_.commit(scene_)) ++edits_;  // the edit in progress is a step of its own
     Material& target = edited_material();
     target.ambient = material.ambient;
@@ -124,6 +142,10 @@ void Editor::material_applied(const Material& material, const std::vector<Light>
     target.specular = material.specular;
     target.emissive = material.emissive;
     target.shininess = material.shininess;
+    if (with_texture) {
+        target.diffuse_texture = material.diffuse_texture;
+        target.texture_ambient = material.texture_ambient;
+    }
     if (lights) scene_.lights = *lights;
     if (history_.commit(scene_)) ++edits_;
     info("applied " + name + (lights ? "'s material and lights" : "'s material (shift-click: with its lights)"));
@@ -303,6 +325,8 @@ void Editor::handle_shortcuts() {
     } else if (pressed('S', true, false)) {
         save_clicked(false);
     }
+    if (pressed('E', true)) ask_export();
+    if (pressed(keys::kF1)) show_shortcuts_ = !show_shortcuts_;
     if (pressed('Q', true)) request_quit();
 }
 
@@ -390,6 +414,15 @@ void Editor::draw_compare_bar() {
         if (ImGui::RadioButton(label, compare_mode_ == mode)) compare_mode_ = mode;
         ItemLog::instance().note_last_item(std::string("compare ") + label);
     }
+    if (a_source_ == ASource::Pinned) {
+        ImGui::SameLine();
+        ImGui::Checkbox("A's own shape", &a_own_shape_);
+        ItemLog::instance().note_last_item("a own shape");
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("off: A is drawn on B's shape and model transform, so only the material, lights and "
+                              "quality differ; on: A keeps the shape it was pinned with");
+        }
+    }
     if (compare_mode_ != CompareMode::Diff) return;
     ImGui::TextDisabled("map");
     for (const auto& [map, label] : {std::pair{DiffMap::Abs, "|delta|"}, std::pair{DiffMap::Flip, "FLIP"}}) {
@@ -404,8 +437,50 @@ void Editor::draw_compare_bar() {
     if (!diff_text_.empty()) ImGui::TextUnformatted(diff_text_.c_str());
 }
 
+void Editor::draw_splitters(const PanelLayout& layout) {
+    // One window behind the panels, as large as the space they share: its only widgets are
+    // the gaps between panels, which nothing covers.
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(0, menu_height_), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(display.x, std::max(1.0f, display.y - menu_height_)), ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    constexpr ImGuiWindowFlags kBehind = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
+                                         ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                         ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoScrollWithMouse;
+    ImGui::Begin("##layout", nullptr, kBehind);
+    static constexpr const char* kNames[kSplitterCount] = {"splitter left", "splitter right", "splitter preview",
+                                                            "splitter light", "splitter view"};
+    const ImGuiIO& io = ImGui::GetIO();
+    for (std::size_t i = 0; i < kSplitterCount; ++i) {
+        const Rect& r = layout.splitters[i];
+        if (r.width() < 1 || r.height() < 1) continue;
+        ImGui::SetCursorScreenPos(ImVec2(r.x0, r.y0));
+        ImGui::InvisibleButton(kNames[i], ImVec2(r.width(), r.height()));
+        ItemLog::instance().note_last_item(kNames[i]);
+        const bool vertical = i <= std::size_t(Splitter::Right);  // a column's edge: drag sideways
+        if (ImGui::IsItemHovered() || ImGui::IsItemActive()) {
+            ImGui::SetMouseCursor(vertical ? ImGuiMouseCursor_ResizeEW : ImGuiMouseCursor_ResizeNS);
+            ImGui::GetWindowDrawList()->AddRectFilled(ImVec2(r.x0 + (vertical ? 2 : 0), r.y0 + (vertical ? 0 : 2)),
+                                                      ImVec2(r.x1 - (vertical ? 2 : 0), r.y1 - (vertical ? 0 : 2)),
+                                                      ImGui::GetColorU32(ImGui::IsItemActive() ? ImGuiCol_SeparatorActive
+                                                                                                : ImGuiCol_SeparatorHovered));
+        }
+        if (ImGui::IsItemActive() && (io.MouseDelta.x != 0 || io.MouseDelta.y != 0)) {
+            layout_splits_ = drag_splitter(layout_splits_, Splitter(i), io.MousePos.x, io.MousePos.y, display.x,
+                                           display.y, menu_height_);
+        }
+        if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left)) {
+            reset_layout();
+        }
+    }
+    ImGui::End();
+    ImGui::PopStyleVar();
+}
+
 void Editor::draw_menu() {
     if (!ImGui::BeginMainMenuBar()) return;
+    menu_height_ = ImGui::GetWindowSize().y;
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("New", "Ctrl+N")) new_preset();
         if (ImGui::MenuItem("Open...", "Ctrl+O")) {
@@ -417,6 +492,9 @@ void Editor::draw_menu() {
             path_input_ = save_path_suggestion();
             ask_save_as_ = true;
         }
+        draw_recent_menu();
+        ImGui::Separator();
+        if (ImGui::MenuItem("Export material...", "Ctrl+E")) ask_export();
         ImGui::Separator();
         if (ImGui::MenuItem("Screenshot", "F12")) take_numbered_screenshot();
         ImGui::Separator();
@@ -435,6 +513,13 @@ void Editor::draw_menu() {
             ImGui::SetTooltip("draw with the uber-shader (8 lights of any type in a loop, terms behind uniforms) "
                               "instead of the program built for this scene: compare the Stats' times");
         }
+        ImGui::Separator();
+        ImGui::MenuItem("Shortcuts", "F1", &show_shortcuts_);
+        if (ImGui::MenuItem("Reset layout")) reset_layout();
+        if (ImGui::IsItemHovered()) {
+            ImGui::SetTooltip("the panels' first proportions (drag the gaps between panels to change them; "
+                              "a double click on a gap resets too)");
+        }
         ImGui::EndMenu();
     }
     ImGui::Separator();
@@ -450,9 +535,8 @@ void Editor::draw_menu() {
     ImGui::EndMainMenuBar();
 }
 
-void Editor::draw_browser(const std::vector<PresetEntry>& presets) {
-    place(ImVec2(356, 596), ImVec2(560, 196));
-    if (!ImGui::Begin("Presets", nullptr, kPanelFlags)) {
+void Editor::draw_browser(const PanelLayout& layout, const std::vector<PresetEntry>& presets) {
+    if (!begin_panel(layout, Panel::Presets)) {
         ImGui::End();
         return;
     }
@@ -517,6 +601,8 @@ void Editor::draw_dialogs() {
     draw_unsaved_dialog();
     draw_save_as_dialog();
     draw_open_dialog();
+    draw_export_dialog();
+    draw_shortcuts();
 }
 
 // Opens the dialogs asked for since the last frame.
@@ -532,6 +618,10 @@ void Editor::open_asked_dialogs() {
     if (ask_open_) {
         ImGui::OpenPopup("Open preset");
         ask_open_ = false;
+    }
+    if (ask_export_) {
+        ImGui::OpenPopup("Export material");
+        ask_export_ = false;
     }
     // These two come from outside (start-up, the file system): they wait until no other dialog
     // is open, since opening one would close it.
@@ -670,6 +760,26 @@ void Editor::draw_open_dialog() {
     ImGui::EndPopup();
 }
 
+GizmoSphere Editor::model_sphere() const {
+    const glm::vec3& scale = scene_.transform.scale;
+    return GizmoSphere{glm::dvec3(scene_.transform.translation), double(std::max({scale.x, scale.y, scale.z}))};
+}
+
+bool Editor::drag_gizmo(int light, GizmoHandle handle, double dx, double dy) {
+    const auto [width, height] = preview_size_;
+    if (light < 0 || std::size_t(light) >= scene_.lights.size() || width <= 0 || height <= 0) return false;
+    for (const GizmoSpot& spot : gizmo_handles(scene_.lights, model_sphere())) {
+        if (spot.light != light || spot.handle != handle) continue;
+        const auto at = project_to_pixels(scene_.camera, spot.world, width, height);
+        if (!at) return false;
+        Light& l = scene_.lights[std::size_t(light)];
+        l = drag_handle(l, handle, scene_.camera, width, height, at->x + dx, at->y + dy, model_sphere());
+        selected_light_ = light;
+        return true;
+    }
+    return false;
+}
+
 Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
                        const std::vector<PresetEntry>& presets, const PreviewFrame& a,
                        const PreviewFrame& diff) {
@@ -681,32 +791,33 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
         ImGui::ClosePopupToLevel(0, true);
     }
     draw_menu();
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const PanelLayout layout = compute_layout(display.x, display.y, menu_height_, layout_splits_);
+    draw_splitters(layout);
 
-    place(ImVec2(8, 28), ImVec2(340, 360));
-    if (ImGui::Begin("Light", nullptr, kPanelFlags)) draw_lights_panel(scene_.lights, selected_light_);
+    if (begin_panel(layout, Panel::Light)) draw_lights_panel(scene_.lights, selected_light_);
     ImGui::End();
 
-    place(ImVec2(8, 396), ImVec2(340, 396));
-    if (ImGui::Begin("Material", nullptr, kPanelFlags)) {
+    if (begin_panel(layout, Panel::Material)) {
         draw_materials_list();
         draw_material_panel(edited_material(), scene_.terms, selected_material_ < 0);
     }
     ImGui::End();
 
-    place(ImVec2(356, 28), ImVec2(560, 560));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
-    if (ImGui::Begin("Preview", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar)) {
+    if (begin_panel(layout, Panel::Preview, ImGuiWindowFlags_NoScrollbar)) {
         ImGui::SetCursorPos(ImVec2(ImGui::GetCursorPosX() + 4, ImGui::GetCursorPosY() + 2));
         ImGui::BeginGroup();
         draw_compare_bar();
         ImGui::EndGroup();
-        const CompareFrames compare{a_source_ == ASource::None ? CompareMode::Off : compare_mode_, a, diff, split_};
+        const CompareFrames compare{a_source_ == ASource::None ? CompareMode::Off : compare_mode_, a, diff, split_,
+                                    a_label_};
         preview_ = draw_preview(preview, scene_.camera, compare,
                                 LightMarkers{show_light_markers_ ? &scene_.lights : nullptr, selected_light_,
-                                             scene_.transform.translation,
-                                             std::max({scene_.transform.scale.x, scene_.transform.scale.y,
-                                                       scene_.transform.scale.z})});
+                                             model_sphere().centre, model_sphere().radius, &gizmo_drag_});
         split_ = preview_.split;
+        preview_size_ = {preview.width, preview.height};
+        if (preview_.grabbed_light) selected_light_ = *preview_.grabbed_light;
         if (preview_.clicked && !scene_.mesh_materials.empty()) {
             commands_.pick = PickRequest{preview_.clicked->x, preview_.clicked->y, preview.width, preview.height};
         }
@@ -714,8 +825,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     ImGui::End();
     ImGui::PopStyleVar();
 
-    place(ImVec2(924, 28), ImVec2(348, 420));
-    if (ImGui::Begin("View", nullptr, kPanelFlags)) {
+    if (begin_panel(layout, Panel::View)) {
         draw_view_panel(scene_);
         ImGui::Separator();
         draw_obj_controls();
@@ -734,8 +844,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     }
     ImGui::End();
 
-    place(ImVec2(924, 456), ImVec2(348, 336));
-    if (ImGui::Begin("Stats", nullptr, kPanelFlags)) {
+    if (begin_panel(layout, Panel::Stats)) {
         draw_stats_panel(stats);
         if (ImGui::Button("Measure accuracy")) commands_.measure_accuracy = true;
         ItemLog::instance().note_last_item("measure accuracy");
@@ -752,7 +861,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
     }
     ImGui::End();
 
-    draw_browser(presets);
+    draw_browser(layout, presets);
     draw_dialogs();
 
     // An edit is complete once no widget is held: that is one undo step.

@@ -6,6 +6,7 @@
 
 #include "core/scene/scene.hpp"
 #include "ui/history.hpp"
+#include "ui/layout.hpp"
 #include "ui/panels.hpp"
 #include "ui/preview_panel.hpp"
 
@@ -16,6 +17,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phonglab::ui {
@@ -26,6 +28,7 @@ namespace keys {
 inline constexpr int kF12 = 301;
 inline constexpr int kEscape = 256;
 inline constexpr int kEnter = 257;
+inline constexpr int kF1 = 290;
 }  // namespace keys
 
 struct PresetEntry {
@@ -43,6 +46,9 @@ struct ScreenshotRequest {
     // NAME-3.png, ...). A script's `screenshot PATH` writes PATH.
     bool numbered = false;
 };
+
+// File -> Export material's formats (presets/preset_export.hpp writes them).
+enum class ExportKind : unsigned char { Mtl, Glsl, Threejs };
 
 // What A is, for the A/B comparison.
 enum class ASource : unsigned char { None, Pinned, Picture };
@@ -77,6 +83,15 @@ struct Commands {
     };
     std::optional<ApplyMaterial> apply_material;
     std::optional<std::filesystem::path> save;  // save the current state here
+    // Write the edited material for another tool (File -> Export material).
+    struct Export {
+        ExportKind format = ExportKind::Mtl;
+        std::filesystem::path path;
+    };
+    std::optional<Export> export_material;
+    // A PNG dropped on the window: a phonglab screenshot opens (Editor::open), any other picture
+    // becomes the edited material's texture (Editor::use_texture).
+    std::optional<std::filesystem::path> dropped_png;
     // Write the OBJ's edited materials back into their MTL files (Editor::materials_saved).
     bool save_materials = false;
     // Write each of the OBJ's materials as a preset into this folder.
@@ -116,6 +131,7 @@ public:
     // Shown in the title when there is no file to save in place ("gold.json (built-in)").
     void set_origin(std::optional<std::filesystem::path> origin) { origin_ = std::move(origin); }
     std::string title() const;  // "name* - phonglab" when dirty
+    std::string document_name() const;  // "name*": the file's name, marked when dirty
 
     const std::optional<std::filesystem::path>& origin() const { return origin_; }
     // Counts completed edits: one per undo step committed, undo, redo, load, New, restore.
@@ -145,10 +161,11 @@ public:
     // screenshot) is loaded with save_in_place false: Save then asks where, as Save As.
     void loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place = true);  // one undo step
     // A preset's material applied (Commands::apply_material): its colours and shininess (not its
-    // texture: the edited material keeps its own) into the material being edited, and with
-    // `lights` the scene's lights replaced too. The file, view and camera stay. One undo step;
-    // it never asks, even with unsaved changes, since it can be undone.
-    void material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name);
+    // texture: the edited material keeps its own, unless `with_texture`) into the material being
+    // edited, and with `lights` the scene's lights replaced too. The file, view and camera stay.
+    // One undo step; it never asks, even with unsaved changes, since it can be undone.
+    void material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name,
+                          bool with_texture = false);
     void saved(const std::filesystem::path& path);
     // The OBJ's materials, as they are now, are what their MTL files hold.
     void materials_saved(const std::string& message);
@@ -174,11 +191,36 @@ public:
     void apply_material(const std::filesystem::path& path, bool with_lights) {
         commands_.apply_material = Commands::ApplyMaterial{path, with_lights};
     }
+    // Files dropped on the window (or a script's `drop`), each by its extension: a preset
+    // (.json) opens as File -> Open does (asking first when dirty); a PNG goes to the app
+    // (Commands::dropped_png); an OBJ is drawn instead of the shape; an MTL's first material is
+    // applied as a preset's is; a .jpg, .jpeg, .bmp or .tga becomes the edited material's
+    // texture. Anything else is refused with a message that names it.
+    void drop(const std::vector<std::filesystem::path>& paths);
+    // File -> Export material (Ctrl+E): asks the format and the file.
+    void ask_export();
+    // File -> Open Recent: the files last opened or saved, newest first (the app keeps them).
+    void set_recent_files(std::vector<std::filesystem::path> files) { recent_files_ = std::move(files); }
+    // The F1 overlay of every shortcut and mouse action.
+    bool shortcuts_shown() const { return show_shortcuts_; }
+    // The edited material's diffuse texture := this image file (absolute); one undo step.
+    void use_texture(const std::filesystem::path& path);
     void undo();
     void redo();
     History& history() { return history_; }
 
     ScreenshotRequest& screenshot_settings() { return screenshot_; }
+    // As a drag of that light's handle in the preview by (dx, dy) pixels (the `drag-gizmo`
+    // verb): false when the light has no such handle, or it is off the last picture.
+    bool drag_gizmo(int light, GizmoHandle handle, double dx, double dy);
+    int selected_light() const { return selected_light_; }
+
+    // The panels' proportions (ui/layout.hpp): the app restores them from the last run and
+    // saves them at exit; View -> Reset layout sets the defaults.
+    const LayoutSplits& layout_splits() const { return layout_splits_; }
+    void set_layout_splits(const LayoutSplits& splits) { layout_splits_ = sanitised(splits); }
+    void reset_layout() { layout_splits_ = LayoutSplits{}; }
+
     // View -> Generic shader: the app draws with the über-shader instead of the specialised one.
     bool generic_shader() const { return generic_shader_; }
 
@@ -190,6 +232,10 @@ public:
         else if (compare_mode_ == CompareMode::Off) compare_mode_ = CompareMode::Split;
     }
     ASource a_source() const { return a_source_; }
+    // Whether a pinned A keeps the shape and model transform it was pinned with; by default A
+    // is drawn on B's, so that A and B differ in material, lights and quality alone.
+    bool a_own_shape() const { return a_own_shape_; }
+    void set_a_own_shape(bool own) { a_own_shape_ = own; }
     void diff_metrics(std::string text) { diff_text_ = std::move(text); }
     // The last "measure accuracy": metrics and a heat map of where the error sits.
     void accuracy_result(std::string text, PreviewFrame heat_map) {
@@ -227,7 +273,8 @@ private:
     void ask_or_run(Pending action);
     void run_pending();
     void draw_menu();
-    void draw_browser(const std::vector<PresetEntry>& presets);
+    void draw_browser(const PanelLayout& layout, const std::vector<PresetEntry>& presets);
+    void draw_splitters(const PanelLayout& layout);
     void draw_dialogs();
     void open_asked_dialogs();
     void draw_recovery_dialog();
@@ -235,6 +282,9 @@ private:
     void draw_unsaved_dialog();
     void draw_save_as_dialog();
     void draw_open_dialog();
+    void draw_export_dialog();  // editor_files.cpp
+    void draw_shortcuts();      // editor_files.cpp
+    void draw_recent_menu();    // editor_files.cpp
     void draw_status();
     void save_clicked(bool then_continue);
     void handle_shortcuts();
@@ -263,11 +313,17 @@ private:
     bool ask_discard_ = false;
     bool ask_save_as_ = false;
     bool ask_open_ = false;
+    bool ask_export_ = false;
+    ExportKind export_kind_ = ExportKind::Mtl;
+    std::string export_path_input_;
+    bool show_shortcuts_ = false;
+    std::vector<std::filesystem::path> recent_files_;
     bool save_then_continue_ = false;
     std::string path_input_;
     std::string obj_input_;
     ASource a_source_ = ASource::None;
     std::string a_label_;
+    bool a_own_shape_ = false;
     std::string a_path_input_;
     std::string diff_text_;
     std::string accuracy_text_;
@@ -275,7 +331,12 @@ private:
     CompareMode compare_mode_ = CompareMode::Off;
     DiffMap diff_map_ = DiffMap::Abs;
     float split_ = 0.5f;
+    LayoutSplits layout_splits_;
+    float menu_height_ = 19.0f;  // the main menu bar's, as the last frame drew it
     int selected_light_ = 0;  // the light the Light panel edits
+    GizmoDrag gizmo_drag_;    // a light's handle being dragged in the preview
+    std::pair<int, int> preview_size_{0, 0};  // the last picture's, for drag_gizmo
+    GizmoSphere model_sphere() const;
     bool show_light_markers_ = true;
     bool generic_shader_ = false;
     void draw_compare_bar();

@@ -3,15 +3,12 @@
 // log out when asked (`phonglab edit --widget-rects FILE`). Off, noting costs a branch.
 #pragma once
 
+#include "ui/rect.hpp"
+
 #include <map>
 #include <string>
 
 namespace phonglab::ui {
-
-struct Rect {
-    float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-    friend bool operator==(const Rect&, const Rect&) = default;
-};
 
 class ItemLog {
 public:
@@ -21,6 +18,10 @@ public:
     bool enabled() const { return enabled_; }
     // Notes the last ImGui item's rectangle as `name` (within the current window's name).
     void note_last_item(const std::string& name);
+    // Notes `r` as `name` (within the current window's name), for what is not an item.
+    void note_rect(const std::string& name, const Rect& r);
+    // Notes the current window's rectangle as "WINDOW/panel".
+    void note_window();
     const std::map<std::string, Rect>& items() const { return items_; }
     // One line per item: "name x0 y0 x1 y1", in window pixels.
     std::string to_text() const;

@@ -59,34 +59,96 @@ void draw_rect_outline(ImDrawList* draw, const Light& light, const Camera& camer
     draw->AddPolyline(points, 4, colour, ImDrawFlags_Closed, 1.5f);
 }
 
-void draw_markers(ImDrawList* draw, const LightMarkers& markers, const Camera& camera, ImVec2 corner, int width,
-                  int height) {
-    if (!markers.lights) return;
+constexpr float kGrabRadius = 9.0f;  // pixels from a handle that grab it
+
+ImU32 marker_colour(bool selected, bool hidden) {
+    return hidden     ? IM_COL32(255, 230, 120, selected ? 110 : 55)
+           : selected ? IM_COL32(255, 230, 120, 255)
+                      : IM_COL32(255, 230, 120, 150);
+}
+
+struct ShownHandle {
+    GizmoSpot spot;
+    ImVec2 at;  // in picture pixels
+};
+
+// Draws every light's handles; returns where each one is, nearest the eye last.
+std::vector<ShownHandle> draw_markers(ImDrawList* draw, const LightMarkers& markers, const Camera& camera,
+                                      ImVec2 corner, int width, int height) {
+    std::vector<ShownHandle> shown;
+    if (!markers.lights) return shown;
+    const GizmoSphere sphere{markers.model_centre, markers.model_radius};
+    const glm::dvec3 eye = eye_position(camera);
     const ImVec2 lo = corner, hi(corner.x + float(width), corner.y + float(height));
     draw->PushClipRect(lo, hi, true);
-    for (std::size_t i = 0; i < markers.lights->size(); ++i) {
-        const Light& light = (*markers.lights)[i];
-        if (light.type == LightType::Directional) continue;
-        const auto at = project_to_picture(camera, light.position, width, height);
+    for (const GizmoSpot& spot : gizmo_handles(*markers.lights, sphere)) {
+        const Light& light = (*markers.lights)[std::size_t(spot.light)];
+        const auto at = project_to_pixels(camera, spot.world, width, height);
         if (!at) continue;
-        const bool selected = int(i) == markers.selected;
-        const bool hidden =
-            hidden_by_model(eye_position(camera), glm::dvec3(light.position), markers.model_centre, markers.model_radius);
-        const ImU32 colour = hidden     ? IM_COL32(255, 230, 120, selected ? 110 : 55)
-                             : selected ? IM_COL32(255, 230, 120, 255)
-                                        : IM_COL32(255, 230, 120, 150);
-        const ImVec2 p(corner.x + at->x, corner.y + at->y);
-        draw->AddCircle(p, selected ? 7.0f : 5.0f, colour, 16, selected ? 2.0f : 1.5f);
-        if (light.type == LightType::Rect) draw_rect_outline(draw, light, camera, corner, width, height, colour);
-        if (light.type == LightType::Spot) {
-            const glm::vec3 axis = glm::normalize(light.direction);
-            if (const auto tip = project_to_picture(camera, light.position - 0.4f * axis, width, height)) {
-                draw->AddLine(p, ImVec2(corner.x + tip->x, corner.y + tip->y), colour, 1.5f);
+        const ImVec2 pixel(float(at->x), float(at->y));
+        shown.push_back({spot, pixel});
+        const bool selected = spot.light == markers.selected;
+        const bool hidden = hidden_by_model(eye, spot.world, markers.model_centre, markers.model_radius);
+        const ImU32 colour = marker_colour(selected, hidden);
+        const ImVec2 p(corner.x + pixel.x, corner.y + pixel.y);
+        const std::string number = std::to_string(spot.light + 1);
+        switch (spot.handle) {
+            case GizmoHandle::Direction: {
+                // A sun: a filled disc with a stroke towards the model.
+                draw->AddCircleFilled(p, selected ? 6.0f : 4.5f, colour, 16);
+                if (const auto c = project_to_pixels(camera, markers.model_centre, width, height)) {
+                    const ImVec2 towards(corner.x + float(c->x), corner.y + float(c->y));
+                    draw->AddLine(p, ImVec2(p.x + 0.25f * (towards.x - p.x), p.y + 0.25f * (towards.y - p.y)), colour,
+                                  1.5f);
+                }
+                draw->AddText(ImVec2(p.x + 8.0f, p.y - 8.0f), colour, number.c_str());
+                break;
             }
+            case GizmoHandle::Position:
+                draw->AddCircle(p, selected ? 7.0f : 5.0f, colour, 16, selected ? 2.0f : 1.5f);
+                if (light.type == LightType::Rect) draw_rect_outline(draw, light, camera, corner, width, height, colour);
+                draw->AddText(ImVec2(p.x + 8.0f, p.y - 8.0f), colour, number.c_str());
+                break;
+            case GizmoHandle::Aim:
+                if (const auto from = project_to_pixels(camera, glm::dvec3(light.position), width, height)) {
+                    draw->AddLine(ImVec2(corner.x + float(from->x), corner.y + float(from->y)), p, colour, 1.5f);
+                }
+                draw->AddRectFilled(ImVec2(p.x - 2.5f, p.y - 2.5f), ImVec2(p.x + 2.5f, p.y + 2.5f), colour);
+                break;
         }
-        const std::string number = std::to_string(i + 1);
-        draw->AddText(ImVec2(p.x + 8.0f, p.y - 8.0f), colour, number.c_str());
+        ItemLog::instance().note_rect("light " + number + " " + to_string(spot.handle),
+                                      Rect{p.x - 4, p.y - 4, p.x + 4, p.y + 4});
     }
+    draw->PopClipRect();
+    return shown;
+}
+
+// The handle within reach of `pointer` (picture pixels), nearest first; the selected light's
+// wins a tie.
+const ShownHandle* handle_under(const std::vector<ShownHandle>& shown, ImVec2 pointer, int selected) {
+    const ShownHandle* best = nullptr;
+    float best_distance = kGrabRadius * kGrabRadius;
+    for (const ShownHandle& h : shown) {
+        const float dx = h.at.x - pointer.x, dy = h.at.y - pointer.y;
+        float d = dx * dx + dy * dy;
+        if (h.spot.light == selected) d -= 1.0f;
+        if (d <= best_distance) {
+            best_distance = d;
+            best = &h;
+        }
+    }
+    return best;
+}
+
+// A caption in a picture's top-left corner: "A: pinned mine.json", "B (live)".
+void draw_caption(ImDrawList* draw, ImVec2 at, const std::string& text, float max_width) {
+    if (max_width < 24.0f) return;
+    const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+    const ImVec2 lo(at.x + 6.0f, at.y + 6.0f);
+    const ImVec2 hi(lo.x + std::min(size.x, max_width - 16.0f) + 8.0f, lo.y + size.y + 4.0f);
+    draw->AddRectFilled(lo, hi, IM_COL32(0, 0, 0, 170), 3.0f);
+    draw->PushClipRect(lo, hi, true);
+    draw->AddText(ImVec2(lo.x + 4.0f, lo.y + 2.0f), IM_COL32(255, 255, 255, 230), text.c_str());
     draw->PopClipRect();
 }
 
@@ -103,10 +165,9 @@ bool hidden_by_model(const glm::dvec3& eye, const glm::dvec3& point, const glm::
 }
 
 std::optional<ImVec2> project_to_picture(const Camera& camera, const glm::vec3& world, int width, int height) {
-    const glm::dvec4 clip = projection_matrix(camera, double(width) / double(height)) * view_matrix(camera) *
-                            glm::dvec4(glm::dvec3(world), 1.0);
-    if (!(clip.w > camera.near_plane)) return std::nullopt;
-    return ImVec2(float((clip.x / clip.w + 1.0) * 0.5 * width), float((1.0 - clip.y / clip.w) * 0.5 * height));
+    const auto at = project_to_pixels(camera, glm::dvec3(world), width, height);
+    if (!at) return std::nullopt;
+    return ImVec2(float(at->x), float(at->y));
 }
 
 PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const CompareFrames& compare,
@@ -125,12 +186,17 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
     ItemLog::instance().note_last_item("preview");
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const float full = float(frame.width);
+    std::vector<ShownHandle> handles;
+    const std::string a_caption = compare.a_label.empty() ? std::string("A") : "A: " + compare.a_label;
     switch (compare.mode) {
         case CompareMode::Off:
             draw_columns(draw, frame, corner, 0, full);
-            draw_markers(draw, markers, camera, corner, frame.width, frame.height);
+            handles = draw_markers(draw, markers, camera, corner, frame.width, frame.height);
             break;
-        case CompareMode::Flip: draw_columns(draw, compare.a, corner, 0, float(compare.a.width)); break;
+        case CompareMode::Flip:
+            draw_columns(draw, compare.a, corner, 0, float(compare.a.width));
+            draw_caption(draw, corner, a_caption, float(compare.a.width));
+            break;
         case CompareMode::Diff: {
             // The heat map carries its legend below the picture: shrink it to fit when needed.
             const PreviewFrame& d = compare.diff;
@@ -142,6 +208,8 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
         case CompareMode::SideBySide:
             draw_columns(draw, compare.a, corner, 0, float(compare.a.width));
             draw_columns(draw, frame, ImVec2(corner.x + float(compare.a.width), corner.y), 0, full);
+            draw_caption(draw, corner, a_caption, float(compare.a.width));
+            draw_caption(draw, ImVec2(corner.x + float(compare.a.width), corner.y), "B (live)", full);
             break;
         case CompareMode::Split: {
             const float line = compare.split * full;
@@ -149,10 +217,44 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
             draw_columns(draw, frame, corner, line, full);
             draw->AddLine(ImVec2(corner.x + line, corner.y), ImVec2(corner.x + line, corner.y + float(frame.height)),
                           IM_COL32(255, 255, 255, 200), 1.0f);
+            draw_caption(draw, corner, a_caption, line);
+            draw_caption(draw, ImVec2(corner.x + line, corner.y), "B (live)", full - line);
             break;
         }
     }
     const ImGuiIO& io = ImGui::GetIO();
+    // A press on a light's handle drags the light, until the button is released.
+    if (markers.drag && markers.lights) {
+        GizmoDrag& drag = *markers.drag;
+        const ImVec2 pointer(io.MousePos.x - corner.x, io.MousePos.y - corner.y);
+        if (ImGui::IsItemActivated()) {
+            drag.light = -1;
+            if (const ShownHandle* h = handle_under(handles, pointer, markers.selected)) {
+                drag = GizmoDrag{h->spot.light, h->spot.handle, (*markers.lights)[std::size_t(h->spot.light)], h->at,
+                                 io.MousePos};
+                result.grabbed_light = h->spot.light;
+            }
+        }
+        if (!ImGui::IsItemActive()) drag.light = -1;
+        if (drag.light >= 0 && std::size_t(drag.light) < markers.lights->size()) {
+            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+                const double x = double(drag.handle_at.x) + double(io.MousePos.x - drag.pressed_at.x);
+                const double y = double(drag.handle_at.y) + double(io.MousePos.y - drag.pressed_at.y);
+                Light& light = (*markers.lights)[std::size_t(drag.light)];
+                const Light moved = drag_handle(drag.start, drag.handle, camera, frame.width, frame.height, x, y,
+                                                GizmoSphere{markers.model_centre, markers.model_radius});
+                if (!(moved == light)) {
+                    light = moved;
+                    result.light_moved = true;
+                }
+            }
+            return result;
+        }
+        if (ImGui::IsItemHovered() && !ImGui::IsItemActive() && handle_under(handles, pointer, markers.selected)) {
+            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+        }
+    }
     // In split mode a press near the line drags the line, elsewhere it orbits.
     bool& dragging_line = *ImGui::GetStateStorage()->GetBoolRef(ImGui::GetID("##split_drag"), false);
     if (compare.mode == CompareMode::Split && ImGui::IsItemActivated()) {
@@ -185,7 +287,7 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
     }
     // The help appears only after the pointer rests on the preview a while, not on every pass.
     if (ImGui::IsItemHovered() && !ImGui::IsItemActive() && ImGui::GetCurrentContext()->HoveredIdTimer > 1.0f) {
-        ImGui::SetTooltip("drag: orbit, wheel: zoom, double-click: reset camera");
+        ImGui::SetTooltip("drag: orbit, wheel: zoom, double-click: reset camera; drag a light's handle to move it");
     }
     return result;
 }

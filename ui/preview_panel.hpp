@@ -3,12 +3,14 @@
 // a double click resets.
 #pragma once
 
+#include "core/scene/light_gizmo.hpp"
 #include "core/scene/scene.hpp"
 
 #include <imgui.h>
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace phonglab::ui {
@@ -41,6 +43,7 @@ struct CompareFrames {
     PreviewFrame a;     // A, drawn as B is (same size and camera) or the loaded picture
     PreviewFrame diff;  // heat map (origin top-left: an uploaded image)
     float split = 0.5f; // where the split line is, 0..1 of the width
+    std::string a_label; // what A is ("pinned mine.json"), in its caption
 };
 
 struct PreviewResult {
@@ -49,19 +52,32 @@ struct PreviewResult {
     float split = 0.5f;  // the split line after this frame's drag
     // A click (pressed and released without a drag) on B's picture: where, in its pixels, y down.
     std::optional<ImVec2> clicked;
+    std::optional<int> grabbed_light;  // a light's handle was pressed: select that light
+    bool light_moved = false;          // a handle's drag changed its light this frame
 };
 
-// Small markers over the live picture for the point and spot lights (a directional light has no
-// place): a ring at the light's position, numbered as in the Light panel, the selected one
-// brighter; a spot also gets a short stroke along its axis.
+// Handles over the live picture for every light, numbered as in the Light panel, the selected
+// one brighter: a ring at a point, spot or rect light's position (with a rect's outline, and a
+// spot's axis stroke ending in its aim handle), and a small sun for a directional light on a
+// sphere around the model, in its direction. Dragging a handle moves the light
+// (core/scene/light_gizmo.hpp) and selects it.
+struct GizmoDrag {
+    int light = -1;  // -1: no drag
+    GizmoHandle handle = GizmoHandle::Position;
+    Light start;       // the light when the drag began
+    ImVec2 handle_at;  // where its handle was, in picture pixels
+    ImVec2 pressed_at; // where the pointer was pressed, in screen pixels
+};
 struct LightMarkers {
-    const std::vector<Light>* lights = nullptr;  // nothing drawn when null
+    std::vector<Light>* lights = nullptr;  // nothing drawn when null
     int selected = -1;
     // The sphere the model is drawn within (its shape or OBJ scaled into the unit sphere, then
     // the model transform): a light inside it or behind it, seen from the eye, is drawn faint
-    // instead of over the model.
+    // instead of over the model; the directional handles sit around it.
     glm::dvec3 model_centre{0.0};
     double model_radius = 1.0;
+    // The drag in progress, kept by the caller between frames; null: the handles only show.
+    GizmoDrag* drag = nullptr;
 };
 
 // Whether the model's bounding sphere hides `point` from `eye`: the point is inside it, or the

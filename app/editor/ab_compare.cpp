@@ -84,16 +84,22 @@ std::optional<std::pair<int, int>> AbCompare::picture_size() const {
 }
 
 bool AbCompare::update(gl::PhongRenderer& renderer, const Scene& live, const gl::OffscreenTarget& b,
-                       ui::CompareMode mode, ui::DiffMap map, const CustomMesh* custom, bool b_changed) {
+                       ui::CompareMode mode, ui::DiffMap map, const CustomMesh* custom, bool b_changed,
+                       bool a_own_shape) {
     if (!active()) return false;
     // Whatever the mode, remember that the diff is out of date; it is made when shown.
     diff_stale_ |= b_changed;
     if (mode == ui::CompareMode::Off) return false;
     bool changed = std::exchange(a_changed_, false);
     if (pinned_) {
-        // A keeps its own edits and shares B's camera.
+        // A keeps its own edits and shares B's camera, and unless it keeps its own shape, B's
+        // shape and model transform too (so only material, lights and quality differ).
         Scene a = *pinned_;
         a.camera = live.camera;
+        if (!a_own_shape) {
+            a.shape = live.shape;
+            a.transform = live.transform;
+        }
         const std::string mesh_key = custom ? custom->key : std::string();
         if (!a_drawn_for_ || !(*a_drawn_for_ == a) || a_mesh_key_ != mesh_key ||
             a_target_.width() != b.width() || a_target_.height() != b.height()) {

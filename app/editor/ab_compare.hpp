@@ -32,9 +32,11 @@ public:
     std::optional<std::pair<int, int>> picture_size() const;
 
     // Brings A and the diff up to date after B was drawn into `b` (b_changed: it was redrawn
-    // this frame). Returns whether anything changed on screen.
+    // this frame). A pinned A is drawn on `live`'s shape and model transform unless
+    // `a_own_shape`. Returns whether anything changed on screen.
     bool update(gl::PhongRenderer& renderer, const Scene& live, const gl::OffscreenTarget& b,
-                ui::CompareMode mode, ui::DiffMap map, const CustomMesh* custom, bool b_changed);
+                ui::CompareMode mode, ui::DiffMap map, const CustomMesh* custom, bool b_changed,
+                bool a_own_shape = false);
 
     // The picture in `b` against the ground truth of `live` (Analytic, silhouettes 4x4
     // supersampled): returns the metrics line; the heat map is accuracy_frame().

@@ -2,7 +2,9 @@
 // carried out after the frame is shown; each reports its outcome back to the editor.
 #include "app/editor/editor_session.hpp"
 
+#include "app/editor/recent_files.hpp"
 #include "app/user_dirs.hpp"
+#include "core/support/atomic_file.hpp"
 #include "core/imaging/png_io.hpp"
 #include "core/support/file_read.hpp"
 #include "core/geometry/mesh_pick.hpp"
@@ -16,6 +18,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -57,6 +60,8 @@ void EditorSession::carry_out_commands() {
     if (c.clear_obj) clear_obj();
     if (c.open) open_preset(*c.open, false);
     if (c.apply_material) apply_material(c.apply_material->path, c.apply_material->with_lights);
+    if (c.dropped_png) open_dropped_png(*c.dropped_png);
+    if (c.export_material) export_material(*c.export_material);
     if (c.reload) open_preset(*c.reload, true);
     if (c.recovery && pending_recovery_) answer_recovery(*c.recovery);
     if (c.save) save(*c.save);
@@ -67,7 +72,7 @@ void EditorSession::carry_out_commands() {
     if (asked_.diff_shot) save_diff_shot(*asked_.diff_shot);
     if (asked_.time_preview) time_preview(*asked_.time_preview);
     if (asked_.memory) sample_memory(*asked_.memory);
-    if (c.open || c.save || c.save_materials || c.materials_to_folder || c.pick || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
+    if (c.open || c.apply_material || c.dropped_png || c.save || c.save_materials || c.materials_to_folder || c.pick || c.screenshot || c.load_obj || c.clear_obj || c.pin_a || c.load_a ||
         c.clear_a || c.measure_accuracy) {
         frames_to_draw_ = 3;
     }
@@ -142,7 +147,7 @@ void EditorSession::measure_accuracy() {
 
 void EditorSession::pin_a(const Scene& scene) {
     ab_.pin(scene);
-    editor_.a_is(ui::ASource::Pinned, "pinned " + editor_.title());
+    editor_.a_is(ui::ASource::Pinned, "pinned " + editor_.document_name());
 }
 
 void EditorSession::load_a(const std::filesystem::path& path) {
@@ -178,6 +183,7 @@ void EditorSession::open_preset(const std::filesystem::path& path, bool reload) 
         open_file_ = {preset.name, preset.sections};
         editor_.loaded(preset.scene, path, reload || can_save_in_place(path));
         if (reload) editor_.info("reloaded " + path.string());
+        else remember_recent(path);
     }
     disk_watch_.restamp(editor_.file());
 }
@@ -185,11 +191,40 @@ void EditorSession::open_preset(const std::filesystem::path& path, bool reload) 
 // A click on a preset: its material (and lights) into the scene being edited; a file that does
 // not load changes nothing.
 void EditorSession::apply_material(const std::filesystem::path& path, bool with_lights) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".mtl") {
+        // An MTL file (dropped on the window): its first material, its texture relative to it.
+        const Result<MtlImport> mtl = load_mtl(path);
+        if (!mtl) return editor_.failed(mtl.error().message);
+        const MtlMaterial& first = mtl.value().materials.front();
+        Material material = first.material;
+        if (!material.diffuse_texture.empty()) {
+            material.diffuse_texture = (path.parent_path() / material.diffuse_texture).lexically_normal().string();
+        }
+        editor_.material_applied(material, nullptr, first.name, /*with_texture=*/true);
+        const std::size_t more = mtl.value().materials.size() - 1;
+        if (more > 0) {
+            editor_.info("applied " + first.name + ", the first of " + std::to_string(more + 1) + " materials in " +
+                         path.filename().string() + " (phonglab import makes a preset of each)");
+        }
+        return;
+    }
     PresetResult result = load_scene_file(path, editor_.scene());
     if (!result.ok()) return editor_.failed(result.error().message);
     const Preset& preset = result.value();
     editor_.material_applied(preset.scene.material, with_lights ? &preset.scene.lights : nullptr,
                              preset.name.empty() ? path.stem().string() : preset.name);
+}
+
+// A PNG dropped on the window: a phonglab screenshot opens as its preset; any other picture
+// becomes the edited material's texture.
+void EditorSession::open_dropped_png(const std::filesystem::path& path) {
+    PngText text;
+    const Result<Image> image = read_png(path, &text);
+    if (!image) return editor_.failed(image.error().message);
+    if (text.count(kShotPresetKey) != 0 || text.count(kShotRenderKey) != 0) return editor_.open(path);
+    editor_.use_texture(path);
 }
 
 void EditorSession::answer_recovery(ui::RecoveryChoice choice) {
@@ -239,7 +274,36 @@ void EditorSession::save(const std::filesystem::path& path) {
         disk_watch_.restamp(editor_.file());
         thumbnails_.forget(path);
         presets_ = list_presets(library_dir(), user_preset_dir());
+        remember_recent(path);
     }
+}
+
+void EditorSession::remember_recent(const std::filesystem::path& path) {
+    remember_recent_file(recent_files_, path);
+    save_recent_files(config_dir() / "recent.json", recent_files_);
+    editor_.set_recent_files(recent_files_);
+}
+
+// File -> Export material: the edited material, named as the preset (or the OBJ's material).
+void EditorSession::export_material(const ui::Commands::Export& request) {
+    const ExportFormat format = request.format == ui::ExportKind::Mtl    ? ExportFormat::Mtl
+                                : request.format == ui::ExportKind::Glsl ? ExportFormat::Glsl
+                                                                         : ExportFormat::Threejs;
+    if (const Status writable = refuse_inputs(request.path, true); !writable) return editor_.failed(writable.error().message);
+    const int selected = editor_.selected_material();
+    const std::string name = selected >= 0 ? editor_.scene().mesh_materials[std::size_t(selected)].name
+                             : !open_file_.name.empty() ? open_file_.name
+                                                        : std::string("untitled");
+    const ExportResult result = phonglab::export_material(format, name, editor_.edited_material());
+    if (const auto written = write_file_atomically(request.path, result.text); !written) {
+        return editor_.failed(request.path.string() + ": cannot export: " + written.error().describe());
+    }
+    std::string message = "exported " + name + " to " + request.path.string();
+    if (!result.warnings.empty()) {
+        message += " (" + result.warnings.front() +
+                   (result.warnings.size() > 1 ? "; " + std::to_string(result.warnings.size() - 1) + " more" : "") + ")";
+    }
+    editor_.info(message);
 }
 
 // Save for the OBJ's materials: back into their MTL files, only the values phonglab edits.

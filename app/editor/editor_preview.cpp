@@ -129,7 +129,7 @@ void EditorSession::record_draw(float cpu_ms) {
 void EditorSession::draw_ab(bool b_drawn) {
     try {
         if (ab_.update(renderer_, editor_.scene(), preview_, editor_.compare_mode(), editor_.diff_map(), custom_mesh(),
-                       b_drawn)) {
+                       b_drawn, editor_.a_own_shape())) {
             editor_.diff_metrics(ab_.metrics());
             frames_to_draw_ = std::max(frames_to_draw_, 1);
         }

@@ -1,5 +1,6 @@
 #include "app/editor/editor_script.hpp"
 
+#include "core/scene/light_gizmo.hpp"
 #include "core/scene/light_placement.hpp"
 
 #include "core/support/file_read.hpp"
@@ -110,6 +111,24 @@ Status EditorScript::check(const Line& line) const {
     if (verb == "open" || verb == "save" || verb == "window-shot" || verb == "obj" || verb == "load-a" ||
         verb == "diff-shot" || verb == "memory" || verb == "materials-to") {
         return need(args == 1, verb + " PATH");
+    }
+    if (verb == "window-size") {
+        int w = 0, h = 0;
+        return need(args == 1 && parse_size(line.words[1], w, h) && w >= 320 && h >= 240,
+                    "window-size WxH (at least 320x240)");
+    }
+    if (verb == "drop") return need(args >= 1, "drop PATH...");
+    if (verb == "export") {
+        return need(args == 2 && (line.words[1] == "mtl" || line.words[1] == "glsl" || line.words[1] == "threejs"),
+                    "export mtl|glsl|threejs PATH");
+    }
+    if (verb == "drag-gizmo") {
+        double dx = 0, dy = 0;
+        const bool handle = args == 4 && (line.words[2] == "direction" || line.words[2] == "position" ||
+                                          line.words[2] == "aim");
+        return need(handle && to_int(line.words[1], 1, kMaxLights, n) && to_number(line.words[3], dx) &&
+                        to_number(line.words[4], dy),
+                    "drag-gizmo N direction|position|aim DX DY (light N from 1, pixels)");
     }
     if (verb == "add-light") {
         LightType type{};
@@ -246,6 +265,28 @@ bool run_session_verb(const Words& words, ui::Editor& editor, const std::string&
         }
     } else if (verb == "apply-material") {
         editor.apply_material(words[1], words.size() == 3);
+    } else if (verb == "export") {
+        const ui::ExportKind kind = words[1] == "mtl"    ? ui::ExportKind::Mtl
+                                    : words[1] == "glsl" ? ui::ExportKind::Glsl
+                                                         : ui::ExportKind::Threejs;
+        step.commands.export_material = ui::Commands::Export{kind, std::filesystem::path(words[2])};
+    } else if (verb == "drop") {
+        editor.drop(std::vector<std::filesystem::path>(words.begin() + 1, words.end()));
+    } else if (verb == "window-size") {
+        std::pair<int, int> size;
+        parse_size(words[1], size.first, size.second);
+        step.window_size = size;
+    } else if (verb == "drag-gizmo") {
+        const GizmoHandle handle = words[2] == "direction" ? GizmoHandle::Direction
+                                   : words[2] == "aim"     ? GizmoHandle::Aim
+                                                           : GizmoHandle::Position;
+        double dx = 0, dy = 0;
+        to_number(words[3], dx);
+        to_number(words[4], dy);
+        if (!editor.drag_gizmo(std::stoi(words[1]) - 1, handle, dx, dy)) {
+            step.error = Error{where + "drag-gizmo: light " + words[1] + " has no " + words[2] +
+                               " handle on the picture"};
+        }
     } else if (verb == "save") {
         step.commands.save = std::filesystem::path(words[1]);
     } else if (verb == "recovery") {

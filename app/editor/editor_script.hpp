@@ -20,6 +20,13 @@
 //                           "frame N in_use_kib X resident_kib Y gl_errors E" (malloc's bytes in
 //                           use, VmRSS, and the GL errors found since the last check, each then
 //                           on its own "gl-error: ..." line), for the editor soak test
+//   add-light [TYPE]        as the Light panel's add (placed apart, aimed at the model)
+//   apply-material PATH [with-lights]  as a click (shift-click) on a preset
+//   drag-gizmo N H DX DY    drag light N's handle H (direction, position or aim) in the preview
+//                           by DX, DY pixels, as the mouse does
+//   drop PATH...            as files dropped on the window
+//   export FORMAT PATH      as File -> Export material: mtl, glsl or threejs
+//   window-size WxH         resize the window (the panels reflow)
 //   undo | redo | new
 //   quit                    as the window's close button (asks when there are unsaved changes)
 //   quit!                   quit without asking
@@ -33,6 +40,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phonglab {
@@ -51,6 +59,7 @@ public:
         bool force_quit = false;
         std::optional<std::filesystem::path> window_shot;
         std::optional<std::filesystem::path> diff_shot;
+        std::optional<std::pair<int, int>> window_size;
         struct Timing {
             int frames;
             int width, height;  // 0: the window's framebuffer size

@@ -1,5 +1,7 @@
 #include "app/editor/editor_session.hpp"
 
+#include "app/editor/recent_files.hpp"
+
 #include "app/fault_injection.hpp"
 #include "app/user_dirs.hpp"
 #include "core/support/atomic_file.hpp"
@@ -52,6 +54,9 @@ EditorSession::EditorSession(const EditOptions& options, EditorStart start, GLFW
     // And keeps a specialised program only if it measures faster than the generic one here.
     renderer_.set_speed_check(interactive_);
     if (!start.save_in_place) editor_.set_origin(start.file);
+    editor_.set_layout_splits(geometry_.layout);
+    recent_files_ = load_recent_files(config_dir() / "recent.json");
+    editor_.set_recent_files(recent_files_);
     editor_.set_same_as_saved(
         [this](const Scene& a, const Scene& b) { return same_when_saved(open_file_, a, b); });
     std::error_code ec;
@@ -138,6 +143,10 @@ void EditorSession::build_ui() {
         editor_.key_pressed(press.key, press.ctrl, press.shift);
     }
     keys_.presses.clear();
+    if (!keys_.dropped.empty()) {
+        editor_.drop(std::vector<std::filesystem::path>(keys_.dropped.begin(), keys_.dropped.end()));
+        keys_.dropped.clear();
+    }
     asked_ = Asked{};
     asked_.commands =
         editor_.frame(preview_frame, stats_, presets_, ab_.a_frame(), ab_.diff_frame());
@@ -158,6 +167,11 @@ void EditorSession::take_script_step() {
     if (step.commands.pick) commands.pick = step.commands.pick;
     if (step.commands.load_obj) commands.load_obj = step.commands.load_obj;
     if (step.commands.load_a) commands.load_a = step.commands.load_a;
+    if (step.commands.export_material) commands.export_material = step.commands.export_material;
+    if (step.window_size) {
+        glfwSetWindowSize(window_, step.window_size->first, step.window_size->second);
+        frames_to_draw_ = 3;
+    }
     commands.clear_a |= step.commands.clear_a;
     if (step.commands.measure_accuracy) {
         commands.measure_accuracy = true;
@@ -227,6 +241,7 @@ void EditorSession::shut_down() {
     if (!autosave_.held()) remove_recovery_file();
     glfwGetWindowSize(window_, &geometry_.width, &geometry_.height);
     geometry_.quality = editor_.scene().quality;
+    geometry_.layout = editor_.layout_splits();
     save_geometry(config_dir() / "window.json", geometry_);
 }
 

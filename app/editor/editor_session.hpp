@@ -133,6 +133,9 @@ private:
     void clear_obj();
     void open_preset(const std::filesystem::path& path, bool reload);
     void apply_material(const std::filesystem::path& path, bool with_lights);
+    void open_dropped_png(const std::filesystem::path& path);
+    void export_material(const ui::Commands::Export& request);
+    void remember_recent(const std::filesystem::path& path);
     void answer_recovery(ui::RecoveryChoice choice);
     void save(const std::filesystem::path& path);
     void save_materials();
@@ -146,6 +149,7 @@ private:
     Status refuse_inputs(const std::filesystem::path& out, bool preset_too) const;
     const CustomMesh* custom_mesh() const { return obj_mesh_ ? &*obj_mesh_ : nullptr; }
 
+    std::vector<std::filesystem::path> recent_files_;  // File -> Open Recent, newest first
     const EditOptions& options_;
     GLFWwindow* window_;
     KeyQueue& keys_;

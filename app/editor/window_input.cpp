@@ -12,7 +12,7 @@
 namespace phonglab {
 namespace {
 
-static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
+static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kF1 == GLFW_KEY_F1 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
               ui::keys::kEnter == GLFW_KEY_ENTER && GLFW_KEY_S == 'S' && GLFW_KEY_Z == 'Z');
 
 using Kind = KeyQueue::Event::Kind;
@@ -58,6 +58,14 @@ void on_enter(GLFWwindow* window, int entered) {
 
 void on_scroll(GLFWwindow* window, double x, double y) {
     if (KeyQueue* queue = queue_of(window)) queue->push({Kind::Scroll, 0, false, x, y});
+}
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+    KeyQueue* queue = queue_of(window);
+    if (!queue) return;
+    for (int i = 0; i < count; ++i) {
+        if (paths[i]) queue->dropped.emplace_back(paths[i]);
+    }
 }
 
 }  // namespace
@@ -133,6 +141,7 @@ void listen_for_keys(GLFWwindow* window, KeyQueue& queue) {
     glfwSetCursorEnterCallback(window, on_enter);
     glfwSetScrollCallback(window, on_scroll);
     glfwSetWindowFocusCallback(window, on_focus);
+    glfwSetDropCallback(window, on_drop);
 }
 
 void stop_listening(GLFWwindow* window) { glfwSetWindowUserPointer(window, nullptr); }

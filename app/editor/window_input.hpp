@@ -10,6 +10,7 @@
 #pragma once
 
 #include <deque>
+#include <string>
 #include <vector>
 
 struct GLFWwindow;
@@ -24,6 +25,7 @@ struct KeyQueue {
     };
     std::vector<Press> presses;  // for the shortcuts: the presses feed() gave Dear ImGui, taken every frame
     bool focus_gained = false;   // the window got the focus back: look at the open file
+    std::vector<std::string> dropped;  // files dropped on the window since the last frame
 
     // One event for Dear ImGui.
     struct Event {
@@ -39,7 +41,7 @@ struct KeyQueue {
     // Feeds one frame's share of the queue to `io` (after the backend's NewFrame, whose polled
     // pointer and buttons it replaces) and keeps the rest for the next frames.
     void feed(ImGuiIO& io);
-    bool pending() const { return !events.empty(); }
+    bool pending() const { return !events.empty() || !dropped.empty(); }
 
 private:
     bool keys_down_[512] = {};
@@ -48,7 +50,7 @@ private:
 };
 
 // Makes `queue` the window's user pointer and installs the key, character, button, pointer,
-// scroll and focus callbacks that fill it (Dear ImGui's backend installs none of its own).
+// scroll, focus and drop callbacks that fill it (Dear ImGui's backend installs none of its own).
 void listen_for_keys(GLFWwindow* window, KeyQueue& queue);
 // Removes the user pointer again, before the window or the queue goes.
 void stop_listening(GLFWwindow* window);

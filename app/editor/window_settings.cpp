@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <system_error>
 #include <tuple>
@@ -21,6 +22,11 @@ WindowGeometry load_geometry(const std::filesystem::path& file) {
         const auto json = nlohmann::json::parse(*text);
         g.width = std::clamp(json.value("width", g.width), 320, 8192);
         g.height = std::clamp(json.value("height", g.height), 240, 8192);
+        if (const auto l = json.find("layout"); l != json.end() && l->is_object()) {
+            ui::LayoutSplits& s = g.layout;
+            s = ui::sanitised({l->value("left", s.left), l->value("right", s.right), l->value("preview", s.preview),
+                               l->value("light", s.light), l->value("view", s.view)});
+        }
         if (const auto q = json.find("quality"); q != json.end() && q->is_object()) {
             Quality quality;
             if (!parse_frequency(q->value("shading", std::string("fragment")), quality.frequency) ||
@@ -44,7 +50,16 @@ void save_geometry(const std::filesystem::path& file, const WindowGeometry& g) {
     std::error_code ec;
     std::filesystem::create_directories(file.parent_path(), ec);
     // A settings file that cannot be written costs only the remembered size: no message.
-    nlohmann::json json{{"width", g.width}, {"height", g.height}};
+    const ui::LayoutSplits& l = g.layout;
+    const auto fraction = [](float f) { return std::round(double(f) * 1000.0) / 1000.0; };  // 0.27, not 0.27000001
+    nlohmann::json json{{"width", g.width},
+                        {"height", g.height},
+                        {"layout",
+                         {{"left", fraction(l.left)},
+                          {"right", fraction(l.right)},
+                          {"preview", fraction(l.preview)},
+                          {"light", fraction(l.light)},
+                          {"view", fraction(l.view)}}}};
     if (g.quality) {
         json["quality"] = {{"shading", std::string(to_string(g.quality->frequency))},
                            {"specular", std::string(to_string(g.quality->specular))},

@@ -1,8 +1,9 @@
 // What the editor remembers between runs besides ImGui's panel layout (imgui.ini): the window's
-// size and the quality mode last used, in config_dir() / "window.json".
+// size, the panels' proportions and the quality mode last used, in config_dir() / "window.json".
 #pragma once
 
 #include "core/scene/scene.hpp"
+#include "ui/layout.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -13,6 +14,7 @@ namespace phonglab {
 struct WindowGeometry {
     int width = 1280;
     int height = 800;
+    ui::LayoutSplits layout;
     std::optional<Quality> quality;
 };
 

@@ -35,6 +35,10 @@ struct EditorFixture : ::testing::Test {
         if (c.reload) last.reload = c.reload;
         if (c.pick) last.pick = c.pick;
         if (c.materials_to_folder) last.materials_to_folder = c.materials_to_folder;
+        if (c.load_obj) last.load_obj = c.load_obj;
+        if (c.export_material) last.export_material = c.export_material;
+        if (c.dropped_png) last.dropped_png = c.dropped_png;
+        if (c.apply_material) last.apply_material = c.apply_material;
         last.save_materials |= c.save_materials;
         last.quit |= c.quit;
     };
@@ -438,6 +442,160 @@ TEST_F(EditorFixture, AnExternalChangeNeverOverwritesUnsavedEditsOrTheFileSilent
     // Saving (after the question) clears the mark.
     editor.saved("/presets/mine.json");
     EXPECT_FALSE(editor.changed_on_disk());
+}
+
+// A rig whose handles all show in the preview (a 500x400 picture of the default camera).
+Scene rig_scene() {
+    Scene scene;
+    Light point;
+    point.type = LightType::Point;
+    point.position = glm::vec3(0.5f, 0.4f, 1.0f);
+    Light spot;
+    spot.type = LightType::Spot;
+    spot.position = glm::vec3(-0.5f, 0.3f, 1.2f);
+    spot.direction = spot.position;
+    scene.lights = {scene.lights.front(), point, spot};
+    return scene;
+}
+
+TEST_F(EditorFixture, DraggingALightsHandleMovesItSelectsItAndIsOneUndoStep) {
+    editor.loaded(rig_scene(), "/presets/mine.json");
+    preview = ui::PreviewFrame{nullptr, 500, 400};
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const Scene before = editor.scene();
+    const std::size_t steps = editor.history().size();
+    for (const char* handle : {"light 1 direction", "light 2 position", "light 3 position", "light 3 aim"}) {
+        EXPECT_GT(imgui.rect(std::string("Preview/") + handle).x1, 0) << handle << " not drawn";
+    }
+    const ui::Rect r = imgui.rect("Preview/light 2 position");
+    imgui.drag(ui, ImGuiHarness::centre(r), ImVec2(ImGuiHarness::centre(r).x + 60, ImGuiHarness::centre(r).y), 8);
+    const Light& moved = editor.scene().lights[1];
+    EXPECT_GT(moved.position.x, before.lights[1].position.x + 0.1f) << "60 px to the right";
+    EXPECT_NEAR(moved.position.y, before.lights[1].position.y, 1e-3f);
+    EXPECT_EQ(editor.scene().camera, before.camera) << "a handle's drag must not orbit";
+    EXPECT_EQ(editor.selected_light(), 1);
+    EXPECT_EQ(editor.history().size(), steps + 1);
+    // Its handle followed the pointer.
+    EXPECT_NEAR(ImGuiHarness::centre(imgui.rect("Preview/light 2 position")).x, ImGuiHarness::centre(r).x + 60, 1.0f);
+
+    // The directional light's handle: dragged down, its light comes from lower.
+    const ui::Rect sun = imgui.rect("Preview/light 1 direction");
+    imgui.drag(ui, ImGuiHarness::centre(sun), ImVec2(ImGuiHarness::centre(sun).x, ImGuiHarness::centre(sun).y + 50), 8);
+    EXPECT_LT(editor.scene().lights[0].direction.y, glm::normalize(before.lights[0].direction).y - 0.1f);
+    EXPECT_EQ(editor.selected_light(), 0);
+
+    press_key('Z', true);
+    press_key('Z', true);
+    EXPECT_EQ(editor.scene().lights, before.lights);
+    // Away from the handles, a drag orbits as before.
+    imgui.drag(ui, ImVec2(ImGuiHarness::centre(r).x - 120, ImGuiHarness::centre(r).y + 150),
+               ImVec2(ImGuiHarness::centre(r).x - 60, ImGuiHarness::centre(r).y + 150), 4);
+    EXPECT_NE(editor.scene().camera, before.camera);
+    EXPECT_EQ(editor.scene().lights, before.lights);
+}
+
+TEST_F(EditorFixture, TheDragGizmoVerbMovesAsTheMouseDoes) {
+    editor.loaded(rig_scene(), "/presets/mine.json");
+    preview = ui::PreviewFrame{nullptr, 500, 400};
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const Light before = editor.scene().lights[2];
+    ASSERT_TRUE(editor.drag_gizmo(2, GizmoHandle::Aim, 30, 0));
+    EXPECT_EQ(editor.scene().lights[2].position, before.position);
+    EXPECT_NE(editor.scene().lights[2].direction, before.direction);
+    EXPECT_EQ(editor.selected_light(), 2);
+    EXPECT_FALSE(editor.drag_gizmo(1, GizmoHandle::Aim, 30, 0)) << "a point light has no aim";
+    EXPECT_FALSE(editor.drag_gizmo(0, GizmoHandle::Position, 30, 0)) << "a directional light has no position";
+    EXPECT_FALSE(editor.drag_gizmo(7, GizmoHandle::Position, 30, 0));
+}
+
+TEST_F(EditorFixture, ADroppedFileOpensByItsKind) {
+    imgui.frame(ui);
+    editor.drop({"/in/other.json"});
+    imgui.frame(ui);
+    EXPECT_EQ(last.open, std::filesystem::path("/in/other.json")) << "a clean editor opens at once";
+    editor.drop({"/in/teapot.OBJ", "/in/shot.png", "/in/brass.mtl"});
+    imgui.frame(ui);
+    EXPECT_EQ(last.load_obj, std::filesystem::path("/in/teapot.OBJ"));
+    EXPECT_EQ(last.dropped_png, std::filesystem::path("/in/shot.png"));
+    ASSERT_TRUE(last.apply_material.has_value());
+    EXPECT_EQ(last.apply_material->path, std::filesystem::path("/in/brass.mtl"));
+    EXPECT_FALSE(last.apply_material->with_lights);
+
+    const std::size_t steps = editor.history().size();
+    editor.drop({"/in/wood.JPG"});
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene().material.diffuse_texture, "/in/wood.JPG");
+    EXPECT_EQ(editor.history().size(), steps + 1);
+    press_key('Z', true);
+    EXPECT_EQ(editor.scene().material.diffuse_texture, "");
+
+    const Scene before = editor.scene();
+    editor.drop({"/in/notes.txt"});
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene(), before);
+    EXPECT_NE(editor.status().find("/in/notes.txt: cannot open a \".txt\" file"), std::string::npos) << editor.status();
+}
+
+TEST_F(EditorFixture, ThePanelsReflowWithTheWindowAndTheSplitsDrag) {
+    for (const ImVec2 size : {ImVec2(1280, 800), ImVec2(1024, 640), ImVec2(1920, 1080), ImVec2(3840, 2160)}) {
+        ImGui::GetIO().DisplaySize = size;
+        imgui.frame(ui);
+        imgui.frame(ui);
+        for (const char* panel : {"Light", "Material", "Preview", "Presets", "View", "Stats"}) {
+            const ui::Rect r = imgui.rect(std::string(panel) + "/panel");
+            EXPECT_TRUE((ui::Rect{0, 0, size.x, size.y}.contains(r))) << panel << " at " << size.x << "x" << size.y;
+            EXPECT_GT(r.width(), 200) << panel << " at " << size.x;
+        }
+    }
+    ImGui::GetIO().DisplaySize = ImVec2(1280, 800);
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const ui::Rect gap = imgui.rect("##layout/splitter left");
+    ASSERT_GT(gap.x1, gap.x0);
+    const float light_width = imgui.rect("Light/panel").width();
+    imgui.drag(ui, ImGuiHarness::centre(gap), ImVec2(ImGuiHarness::centre(gap).x + 80, ImGuiHarness::centre(gap).y), 6);
+    EXPECT_NEAR(imgui.rect("Light/panel").width(), light_width + 80, 1.0f);
+    EXPECT_NE(editor.layout_splits(), ui::LayoutSplits{});
+    editor.reset_layout();
+    imgui.frame(ui);
+    EXPECT_NEAR(imgui.rect("Light/panel").width(), light_width, 0.01f);
+}
+
+TEST_F(EditorFixture, CtrlEExportsTheMaterialInTheFormatChosen) {
+    imgui.frame(ui);
+    press_key('E', true);
+    imgui.frame(ui);
+    const ui::Rect glsl = imgui.rect("Export material/export GLSL / C++ constants");
+    ASSERT_GT(glsl.x1, glsl.x0) << "Ctrl+E opened no dialog";
+    imgui.click(ui, ImGuiHarness::centre(glsl));
+    press_key(ui::keys::kEnter);
+    ASSERT_TRUE(last.export_material.has_value());
+    EXPECT_EQ(last.export_material->format, ui::ExportKind::Glsl);
+    EXPECT_EQ(last.export_material->path, std::filesystem::path("/presets/mine.glsl")) << "named after the file";
+    // Esc cancels it.
+    last.export_material.reset();
+    press_key('E', true);
+    imgui.frame(ui);
+    press_key(ui::keys::kEscape);
+    press_key(ui::keys::kEnter);
+    EXPECT_FALSE(last.export_material.has_value());
+}
+
+TEST_F(EditorFixture, F1ShowsEveryShortcutAndEscClosesIt) {
+    imgui.frame(ui);
+    press_key(ui::keys::kF1);
+    EXPECT_TRUE(editor.shortcuts_shown());
+    imgui.frame(ui);
+    const ui::Rect overlay = imgui.rect("Shortcuts (F1 or Esc to close)/panel");
+    EXPECT_GT(overlay.width(), 300);
+    EXPECT_TRUE((ui::Rect{0, 0, 1280, 800}.contains(overlay)));
+    press_key(ui::keys::kEscape);
+    EXPECT_FALSE(editor.shortcuts_shown());
+    press_key(ui::keys::kF1);
+    press_key(ui::keys::kF1);
+    EXPECT_FALSE(editor.shortcuts_shown()) << "F1 again closes it";
 }
 
 }  // namespace

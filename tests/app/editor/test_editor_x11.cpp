@@ -12,6 +12,7 @@
 #include "tests/support/x11_child.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 
@@ -446,6 +447,125 @@ TEST_F(EditorX11, ClickingPresetsAppliesTheirMaterialsAndKeepsAThreeLightRig) {
     EXPECT_EQ(lights_in(read_text(dir_ / "rig.json")), 1u) << read_text(dir_ / "rig.json");
     ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
     EXPECT_EQ(editor.wait_for(20s), 0) << read_text(dir_ / "editor.log");
+}
+
+// The light rig the gizmo tests drag: a directional, a point and a spot light, each handle in
+// the default camera's picture.
+const char* const kHandleRig = R"({"format": "phonglab.preset", "version": 1, "name": "rig",
+  "material": {"ambient": [0.8, 0.3, 0.2], "diffuse": [0.8, 0.3, 0.2], "specular": [0.5, 0.5, 0.5],
+               "emissive": [0, 0, 0], "shininess": 32},
+  "lights": [
+    {"type": "directional", "direction": [-1, 1, 1], "position": [2, 2, 2], "ambient": [0, 0, 0], "diffuse": [0.5, 0.5, 0.5], "specular": [0.5, 0.5, 0.5], "attenuation": [1, 0, 0], "inner_deg": 15, "outer_deg": 25},
+    {"type": "point", "direction": [-1, 1, 1], "position": [0.5, 0.4, 1.0], "ambient": [0, 0, 0], "diffuse": [0.5, 0.5, 0.5], "specular": [0.5, 0.5, 0.5], "attenuation": [1, 0, 0], "inner_deg": 15, "outer_deg": 25},
+    {"type": "spot", "direction": [-0.5, 0.3, 1.2], "position": [-0.5, 0.3, 1.2], "ambient": [0, 0, 0], "diffuse": [0.5, 0.5, 0.5], "specular": [0.5, 0.5, 0.5], "attenuation": [1, 0, 0], "inner_deg": 15, "outer_deg": 25}]})";
+
+TEST_F(EditorX11, DraggingAHandleMovesItsLightAndAResizeKeepsEveryPanelOnScreen) {
+    std::ofstream(dir_ / "rig.json") << kHandleRig;
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", (dir_ / "rig.json").string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_TRUE(wait_until([&] { return widget("Preview/light 2 position").has_value(); }, 20s))
+        << "the point light's handle was never drawn:\n" << read_text(dir_ / "editor.log");
+    ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
+    // Where the handle is once the preview has its size (the first frames draw it smaller).
+    std::optional<std::pair<int, int>> handle;
+    ASSERT_TRUE(wait_until([&] {
+        const auto before = widget("Preview/light 2 position");
+        std::this_thread::sleep_for(300ms);
+        handle = widget("Preview/light 2 position");
+        return before == handle;
+    }, 10s));
+    const auto [x, y] = *handle;
+    // Pressed, dragged and released with no delay between the events: the input queue keeps
+    // the press, each move and the release apart.
+    std::vector<std::string> drag{"mousemove", std::to_string(x), std::to_string(y), "mousedown", "1"};
+    for (int dx = 15; dx <= 90; dx += 15) drag.insert(drag.end(), {"mousemove", std::to_string(x + dx), std::to_string(y)});
+    drag.insert(drag.end(), {"mouseup", "1"});
+    ASSERT_EQ(xdotool(drag), 0);
+    ASSERT_TRUE(wait_until([&] { return widget("Preview/light 2 position").value_or(std::pair{x, y}).first > x + 80; }, 10s))
+        << "the handle did not follow the pointer";
+    ASSERT_EQ(xdotool({"key", "ctrl+s"}), 0);
+    // Saved over rig.json: the point light's position changed.
+    const auto saved_rig = [&] { return nlohmann::json::parse(read_text(dir_ / "rig.json"), nullptr, false); };
+    const auto moved = [&] {
+        const nlohmann::json j = saved_rig();
+        return j.is_object() && j.at("lights").at(1).at("position").at(0).get<double>() != 0.5;
+    };
+    ASSERT_TRUE(wait_until(moved, 10s)) << read_text(dir_ / "rig.json");
+    const nlohmann::json saved = saved_rig();
+    const auto& position = saved.at("lights").at(1).at("position");
+    EXPECT_GT(position.at(0).get<double>(), 0.7) << saved.dump();  // to the right of 0.5
+    EXPECT_NEAR(position.at(1).get<double>(), 0.4, 0.01) << saved.dump();
+    EXPECT_NEAR(position.at(2).get<double>(), 1.0, 0.01) << saved.dump();
+
+    // A smaller window: every panel inside it.
+    ASSERT_EQ(xdotool({"search", "--name", "phonglab", "windowsize", "1024", "640"}), 0);
+    const auto panels_inside = [&](float w, float h) {
+        std::istringstream in(read_text(dir_ / "rects.txt"));
+        std::string line;
+        int panels = 0;
+        while (std::getline(in, line)) {
+            const auto at = line.find("/panel ");
+            if (at == std::string::npos) continue;
+            std::istringstream numbers(line.substr(at + 7));
+            float x0, y0, x1, y1;
+            if (!(numbers >> x0 >> y0 >> x1 >> y1) || x0 < 0 || y0 < 0 || x1 > w || y1 > h) return false;
+            ++panels;
+        }
+        return panels == 6;
+    };
+    EXPECT_TRUE(wait_until([&] { return panels_inside(1024, 640); }, 10s)) << read_text(dir_ / "rects.txt");
+    ASSERT_EQ(xdotool({"key", "ctrl+q"}), 0);
+    EXPECT_EQ(editor.wait_for(20s), 0) << read_text(dir_ / "editor.log");
+}
+
+TEST_F(EditorX11, DroppedFilesOpenAsTheirKindSays) {
+    std::ofstream(dir_ / "rig.json") << kHandleRig;
+    // A picture with no phonglab metadata: a texture.
+    Image wood(4, 4);
+    for (int i = 0; i < 4 * 4 * 4; ++i) wood.pixels[std::size_t(i)] = std::uint8_t(40 * (i % 5));
+    ASSERT_TRUE(write_png(dir_ / "wood.png", wood));
+    std::ofstream(dir_ / "script.txt") << "drop rig.json\nwait 3\ndrop wood.png notes.txt\nwait 3\nsave out.json\n"
+                                          "wait 2\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string()}, env_,
+                                dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const nlohmann::json out = nlohmann::json::parse(read_text(dir_ / "out.json"));
+    EXPECT_EQ(out.at("lights").size(), 3u) << "the dropped preset was not opened: " << out.dump();
+    const std::string texture = out.at("material").value("diffuse_texture", std::string());
+    EXPECT_NE(texture.find("wood.png"), std::string::npos) << out.dump();
+}
+
+// A pinned A is drawn on B's shape and model transform: after pinning, a change to the model's
+// scale alone leaves the two halves of side by side the same picture (captions aside).
+TEST_F(EditorX11, APinnedAFollowsBsShapeUnlessItKeepsItsOwn) {
+    std::ofstream(dir_ / "script.txt") << "wait 3\npin-a\nset view.model.scale 1.3 0.8 1\ncompare side-by-side\n"
+                                          "wait 4\nwindow-shot ab.png\nwait 1\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const Image shot = must_read_png(dir_ / "ab.png");
+    std::istringstream in(read_text(dir_ / "rects.txt"));
+    std::string line;
+    float x0 = -1, y0 = 0, x1 = 0, y1 = 0;
+    while (std::getline(in, line)) {
+        if (line.rfind("Preview/preview ", 0) == 0) std::istringstream(line.substr(16)) >> x0 >> y0 >> x1 >> y1;
+    }
+    ASSERT_GE(x0, 0) << read_text(dir_ / "rects.txt");
+    const int half = int(x1 - x0) / 2;
+    int differing = 0, shape = 0;
+    // The panel's border covers the picture's first and last column.
+    for (int y = int(y0) + 30; y < int(y1) - 1; ++y) {
+        for (int x = 1; x < half - 1; ++x) {
+            const std::uint8_t* a = shot.at(int(x0) + x, y);
+            const std::uint8_t* b = shot.at(int(x0) + half + x, y);
+            if (a[0] != b[0] || a[1] != b[1] || a[2] != b[2]) ++differing;
+            if (a[0] > 60) ++shape;
+        }
+    }
+    EXPECT_GT(shape, 2000) << "no model in A's half";
+    EXPECT_EQ(differing, 0) << "A was not drawn on B's shape";
 }
 
 TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
