@@ -181,7 +181,7 @@ phonglab_add_test(test_ui PER_SUITE
 # The editor's logic that needs no window: the script parser and the recovery file.
 phonglab_add_test(test_app PER_SUITE
   SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp app/cli/test_preset_names.cpp
-    app/editor/test_window_input.cpp
+    app/editor/test_recent_files.cpp app/editor/test_window_input.cpp
   LIBS phonglab_app
   LABELS pure)
 
