@@ -14,7 +14,7 @@ namespace phonglab::ui {
 namespace {
 
 // The layout places every panel each frame (ui/layout.hpp): they neither move nor resize by
-// themselves, and imgui.ini keeps nothing of them.
+// themselves (there is no imgui.ini).
 constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoMove |
                                          ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoSavedSettings;
 constexpr ImGuiWindowFlags kDialogFlags = ImGuiWindowFlags_AlwaysAutoResize;

@@ -108,12 +108,12 @@ std::optional<gl::ContextInfo> load_gl_functions() {
     }
 }
 
-// Dear ImGui's context and backends; the panel layout is kept in `ini_path`, which must outlive
-// the context.
-void start_imgui(GLFWwindow* window, const std::string& ini_path, bool log_widgets) {
+// Dear ImGui's context and backends. No imgui.ini: the layout places every panel from the
+// window's size each frame (ui/layout.hpp), and its splits are kept in window.json.
+void start_imgui(GLFWwindow* window, bool log_widgets) {
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    ImGui::GetIO().IniFilename = ini_path.c_str();
+    ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
     // No backend callbacks: the window's input goes through KeyQueue (window_input.hpp), which
     // feeds it a frame at a time.
@@ -125,7 +125,7 @@ void start_imgui(GLFWwindow* window, const std::string& ini_path, bool log_widge
 void stop_imgui() {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();  // writes imgui.ini: the panel layout
+    ImGui::DestroyContext();
 }
 
 void close_window(GLFWwindow* window) {
@@ -187,10 +187,7 @@ int run_editor(const EditOptions& options) {
         close_window(window);
         return 1;
     }
-    std::error_code ec;
-    std::filesystem::create_directories(config_dir(), ec);
-    const std::string ini_path = (config_dir() / "imgui.ini").string();
-    start_imgui(window, ini_path, !options.widget_rects.empty());
+    start_imgui(window, !options.widget_rects.empty());
     int exit_code = 0;
     {
         EditorSession session(options, std::move(*start), window, keys, *info);

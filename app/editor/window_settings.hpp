@@ -1,4 +1,4 @@
-// What the editor remembers between runs besides ImGui's panel layout (imgui.ini): the window's
+// What the editor remembers between runs (the recent files aside, recent_files.hpp): the window's
 // size, the panels' proportions and the quality mode last used, in config_dir() / "window.json".
 #pragma once
 

@@ -153,9 +153,9 @@ TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
     ASSERT_TRUE(wait_until([&] { return widget("Unsaved changes/discard").has_value(); }, 10s));
     ASSERT_EQ(xdotool({"key", "d"}), 0);
     EXPECT_EQ(editor.wait_for(15s), 0) << read_text(dir_ / "editor.log");
-    // Window size and panel layout persist in the user's config folder.
-    EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/window.json"));
-    EXPECT_TRUE(fs::exists(dir_ / "config/phonglab/imgui.ini"));
+    // Window size and the panels' splits persist in the user's config folder.
+    const std::string settings = read_text(dir_ / "config/phonglab/window.json");
+    EXPECT_NE(settings.find("\"layout\""), std::string::npos) << settings;
 }
 
 // Typing fast loses nothing: a value typed into a field with every key pressed and released
