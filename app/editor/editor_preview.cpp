@@ -140,7 +140,7 @@ void EditorSession::draw_ab(bool b_drawn) {
 
 void EditorSession::draw_thumbnails() {
     std::string problem;
-    if (thumbnails_.render_missing(presets_, renderer_, 2, problem)) {
+    if (thumbnails_.render_missing(presets_, renderer_, editor_.scene(), 2, problem)) {
         frames_to_draw_ = std::max(frames_to_draw_, 1);
     }
     if (!problem.empty()) render_problem_.report(editor_, problem);

@@ -1,4 +1,7 @@
-// Thumbnails of the preset browser's entries, rendered a few per frame so start-up stays quick.
+// Thumbnails of the preset browser's entries: each preset's material on a sphere under the
+// editor's current lights, camera and quality, so browsing is comparing under the user's rig.
+// Rendered a few per frame, so start-up stays quick; when the lights or view change, each is
+// drawn again once the change has settled (not on every frame of a drag).
 #pragma once
 
 #include "renderer/gl/offscreen_target.hpp"
@@ -8,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,16 +24,26 @@ public:
     // as 46 of 255, where the scene's default background is 13.
     static constexpr float kThumbnailBackground = 0.18f;
 
-    // Renders at most `budget` missing thumbnails; returns whether any are still missing. A
-    // thumbnail GL fails to draw stays blank (it is not tried again) and says why in `problem`.
-    bool render_missing(std::vector<ui::PresetEntry>& entries, gl::PhongRenderer& renderer,
+    // Renders at most `budget` thumbnails that are missing or were drawn under other lights or
+    // another view than `live`'s; returns whether any are still to draw. A thumbnail GL fails
+    // to draw stays blank (it is not tried again for that view) and says why in `problem`.
+    bool render_missing(std::vector<ui::PresetEntry>& entries, gl::PhongRenderer& renderer, const Scene& live,
                         int budget, std::string& problem);
 
     // A file that changed: its thumbnail is made again.
-    void forget(const std::filesystem::path& path) { targets_.erase(path); }
+    void forget(const std::filesystem::path& path) { thumbnails_.erase(path); }
+
+    // The scene a thumbnail of `material` is drawn from, under `live`'s lights and view.
+    static Scene thumbnail_scene(const Scene& live, const Material& material);
 
 private:
-    std::map<std::filesystem::path, std::unique_ptr<gl::OffscreenTarget>> targets_;
+    struct Thumbnail {
+        std::unique_ptr<gl::OffscreenTarget> target;
+        Material material;  // the preset's, read once
+        Scene drawn_under;  // thumbnail_scene(live, {}) when it was drawn
+    };
+    std::map<std::filesystem::path, Thumbnail> thumbnails_;
+    std::optional<Scene> last_view_;  // the last call's, to see whether a change has settled
 };
 
 }  // namespace phonglab

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 
 #include <csignal>
@@ -566,6 +567,33 @@ TEST_F(EditorX11, APinnedAFollowsBsShapeUnlessItKeepsItsOwn) {
     }
     EXPECT_GT(shape, 2000) << "no model in A's half";
     EXPECT_EQ(differing, 0) << "A was not drawn on B's shape";
+}
+
+// The presets' thumbnails are drawn under the editor's lights: a blue light turns brass blue.
+TEST_F(EditorX11, ThumbnailsAreDrawnUnderTheCurrentLights) {
+    std::ofstream(dir_ / "script.txt") << "wait 20\nwindow-shot white.png\nset light.diffuse 0.1 0.3 1\n"
+                                          "set light.specular 0.1 0.3 1\nwait 30\nwindow-shot blue.png\nquit!\n";
+    Child editor = Child::spawn({PHONGLAB_EXE, "edit", "--script", (dir_ / "script.txt").string(), "--widget-rects",
+                                 (dir_ / "rects.txt").string(), "--window", "1280x800"},
+                                env_, dir_ / "editor.log", dir_);
+    ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
+    const auto tile = widget("Presets/preset brass");
+    ASSERT_TRUE(tile.has_value()) << read_text(dir_ / "rects.txt");
+    // Blue over red across the tile's middle.
+    const auto blueness = [&](const Image& shot) {
+        double red = 0, blue = 0;
+        for (int y = tile->second - 20; y <= tile->second + 20; ++y) {
+            for (int x = tile->first - 20; x <= tile->first + 20; ++x) {
+                red += shot.at(x, y)[0];
+                blue += shot.at(x, y)[2];
+            }
+        }
+        return blue / std::max(1.0, red);
+    };
+    const double white = blueness(must_read_png(dir_ / "white.png"));
+    const double blue = blueness(must_read_png(dir_ / "blue.png"));
+    EXPECT_LT(white, 0.6) << "brass under white light is yellow";
+    EXPECT_GT(blue, 2.0 * white) << "brass's thumbnail did not follow the light: " << white << " -> " << blue;
 }
 
 TEST_F(EditorX11, AFailedOpenLeavesTheEditedStateAsItWas) {
