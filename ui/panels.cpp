@@ -57,14 +57,38 @@ bool combo(const char* label, E& value, const std::array<E, N>& values, const ch
     return changed;
 }
 
+}  // namespace
+
+bool fine_slider(const char* label, float* v, float low, float high, const char* format, ImGuiSliderFlags flags) {
+    const float before = *v;
+    bool changed = ImGui::SliderFloat(label, v, low, high, format, flags);
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!ImGui::IsItemActive() || !io.KeyShift) return changed;
+    // Shift held: from the value before this frame, a tenth of the pointer's move, in the
+    // slider's own travel (a log slider's is a ratio).
+    const float width = std::max(1.0f, ImGui::GetItemRectSize().x);
+    const float step = 0.1f * io.MouseDelta.x / width;
+    float fine = before;
+    if (flags & ImGuiSliderFlags_Logarithmic) {
+        const float floor = std::max(low, 1e-3f);
+        fine = std::max(before, floor) * std::pow(high / floor, step);
+    } else {
+        fine = before + step * (high - low);
+    }
+    *v = std::clamp(fine, low, high);
+    return *v != before;
+}
+
+namespace {
+
 bool slider_param(const char* label, ParamId id, double& value, const char* format) {
     const ParamSpec& spec = param_spec(id);
     float v = static_cast<float>(value);
     const ImGuiSliderFlags flags =
         ImGuiSliderFlags_AlwaysClamp | (spec.logarithmic ? ImGuiSliderFlags_Logarithmic : 0);
     const auto [low, high] = slider_range(spec);
-    const bool changed = ImGui::SliderFloat(label, &v, float(low), float(high), format, flags);
-    tooltip(tooltip_of(id) + " (ctrl+click to type a value)");
+    const bool changed = fine_slider(label, &v, float(low), float(high), format, flags);
+    tooltip(tooltip_of(id) + " (ctrl+click to type a value, shift+drag for fine steps)");
     ItemLog::instance().note_last_item(label);
     if (changed) value = std::clamp(double(v), spec.min, spec.max);
     return changed;
@@ -128,15 +152,16 @@ bool colour_edit(const char* label, glm::vec3& colour, const char* tip, bool int
         float level = std::max({colour.x, colour.y, colour.z});
         const float before = level;
         ImGui::SetNextItemWidth(ImGui::CalcItemWidth());
-        if (ImGui::SliderFloat("intensity", &level, 0.0f, float(kMaxColourComponent), "x %.3f",
-                               ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+        if (fine_slider("intensity", &level, 0.0f, float(kMaxColourComponent), "x %.3f",
+                        ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
             colour = before > 0.0f ? colour * (level / before) : glm::vec3(level);
             colour = glm::clamp(colour, glm::vec3(0.0f), glm::vec3(float(kMaxColourComponent)));
             changed = true;
         }
         ItemLog::instance().note_last_item(std::string(label) + "/intensity");
         if (ImGui::IsItemHovered()) {
-            ImGui::SetTooltip("%s: intensity multiplier (the largest component), HDR above 1", tip);
+            ImGui::SetTooltip("%s: intensity multiplier (the largest component), HDR above 1; shift+drag for fine steps",
+                              tip);
         }
     }
     ImGui::PopID();
@@ -379,10 +404,10 @@ bool draw_lights_panel(std::vector<Light>& lights, int& selected) {
 
 bool draw_material_panel(Material& material, TermSwitches& terms, bool texture_editable) {
     bool changed = false;
-    changed |= colour_param("m_d diffuse", ParamId::MaterialDiffuse, material.diffuse, false);
-    changed |= colour_param("m_s specular", ParamId::MaterialSpecular, material.specular, false);
-    changed |= colour_param("m_a ambient", ParamId::MaterialAmbient, material.ambient, false);
-    changed |= colour_param("m_e emissive", ParamId::MaterialEmissive, material.emissive, false);
+    changed |= colour_param("m_d diffuse", ParamId::MaterialDiffuse, material.diffuse, true);
+    changed |= colour_param("m_s specular", ParamId::MaterialSpecular, material.specular, true);
+    changed |= colour_param("m_a ambient", ParamId::MaterialAmbient, material.ambient, true);
+    changed |= colour_param("m_e emissive", ParamId::MaterialEmissive, material.emissive, true);
 
     double shininess = material.shininess;
     if (slider_param("sh shininess", ParamId::Shininess, shininess, "%.3f")) {

@@ -5,6 +5,8 @@
 
 #include "core/scene/scene.hpp"
 
+#include <imgui.h>
+
 #include <deque>
 #include <string>
 #include <vector>
@@ -46,6 +48,10 @@ bool texture_controls(Material& material);
 // A float RGB colour editor with HDR values, clamped to the parameter's range; `intensity`
 // adds a multiplier slider (the colour's largest component).
 bool colour_edit(const char* label, glm::vec3& colour, const char* tooltip, bool intensity);
+// ImGui::SliderFloat, and while shift is held during a drag the value moves a tenth as fast as
+// the pointer (in the slider's own travel: a ratio on a logarithmic one). Letting go of shift
+// mid-drag puts the value back under the pointer, as a plain slider has it.
+bool fine_slider(const char* label, float* v, float low, float high, const char* format, ImGuiSliderFlags flags);
 // The light-direction sphere: drag on the disc to place the light (shift: back hemisphere).
 bool direction_widget(const char* id, glm::vec3& direction, float radius);
 

@@ -52,9 +52,12 @@ Result<EditorStart> read_start(const EditOptions& options) {
     const Preset& preset = result.value();
     start.scene = preset.scene;
     start.open_file = {preset.name, preset.sections};
-    // The mode last used, unless the file says which it wants.
+    // The mode last used, unless the file says which it wants; the first time, anti-aliased
+    // (MSAA 4: hard silhouettes are the first thing a new user sees).
     if (start.geometry.quality && !preset.sections.view) {
         start.scene.quality = *start.geometry.quality;
+    } else if (!preset.sections.view) {
+        start.scene.quality.msaa = 4;
     }
     start.save_in_place = can_save_in_place(start.file);
     return start;

@@ -181,7 +181,10 @@ void EditorSession::open_preset(const std::filesystem::path& path, bool reload) 
     } else {
         const Preset& preset = result.value();
         open_file_ = {preset.name, preset.sections};
-        editor_.loaded(preset.scene, path, reload || can_save_in_place(path));
+        // A preset without a view block says nothing of the quality: the user's mode stays.
+        Scene scene = preset.scene;
+        if (!preset.sections.view) scene.quality = editor_.scene().quality;
+        editor_.loaded(scene, path, reload || can_save_in_place(path));
         if (reload) editor_.info("reloaded " + path.string());
         else remember_recent(path);
     }

@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace phonglab {
 namespace {
 
@@ -147,6 +149,44 @@ TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
     material.shininess = 0.25f;
     imgui.frame(ui);
     EXPECT_EQ(material.shininess, 0.25f);
+}
+
+// Shift during a drag: a tenth of the pointer's move. 60 px of a logarithmic 1..2048 slider is
+// a large factor; with shift the same move is a ratio of about 2048^(0.1 * 60 / width).
+TEST(MaterialPanel, ShiftDragsTheShininessInFineSteps) {
+    ImGuiHarness imgui;
+    Material material;
+    TermSwitches terms;
+    const auto ui = [&] {
+        ImGuiHarness::in_window("Material", [&] { ui::draw_material_panel(material, terms); });
+    };
+    imgui.frame(ui);
+    const ui::Rect r = imgui.rect("Material/sh shininess");
+    const ImVec2 at = ImGuiHarness::centre(r);
+    imgui.click(ui, at);
+    const float start = material.shininess;
+    imgui.drag(ui, at, ImVec2(at.x + 60, at.y), 6);
+    const float coarse = material.shininess / start;
+    EXPECT_GT(coarse, 2.0f);
+    imgui.click(ui, at);
+    ASSERT_EQ(material.shininess, start);
+    // Pressed without shift (the value jumps to the pointer, as before), then shift held.
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = at;
+    imgui.frame(ui);
+    io.MouseDown[0] = true;
+    imgui.frame(ui);
+    io.KeyShift = true;
+    for (int i = 1; i <= 6; ++i) {
+        io.MousePos = ImVec2(at.x + 10.0f * float(i), at.y);
+        imgui.frame(ui);
+    }
+    const float fine = material.shininess / start;
+    io.MouseDown[0] = false;
+    io.KeyShift = false;
+    imgui.frame(ui);
+    EXPECT_GT(fine, 1.0f);
+    EXPECT_NEAR(std::log(fine), 0.1 * std::log(coarse), 0.35 * 0.1 * std::log(coarse)) << "a tenth as fast";
 }
 
 // A right-click on a colour editor opens its sRGB hex menu (the floats are linear; three.js and

@@ -125,8 +125,9 @@ TEST_F(EditorX11, SliderDragThroughRealXEventsBrightensThePreview) {
     const Image before = must_read_png(shot);
     fs::remove(shot);
 
-    // The same picture `phonglab render` writes for the same preset, size and camera.
-    Child render = Child::spawn({PHONGLAB_EXE, "render", preset.string(), "-o", (dir_ / "render.png").string()},
+    // The same picture `phonglab render` writes for the same preset, size, camera and quality
+    // (the editor's first view is anti-aliased).
+    Child render = Child::spawn({PHONGLAB_EXE, "render", preset.string(), "--msaa", "4", "-o", (dir_ / "render.png").string()},
                                 env_, dir_ / "render.log", dir_);
     ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
     EXPECT_EQ(must_read_png(dir_ / "render.png"), before) << "editor screenshot differs from render";
@@ -218,7 +219,7 @@ TEST_F(EditorX11, AnObjFileShowsInThePreviewAsRenderDrawsIt) {
                                 env_, dir_ / "editor.log", dir_);
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
     Child render = Child::spawn({PHONGLAB_EXE, "render", (fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json").string(),
-                                 "--obj", obj.string(), "--size", "64x64", "-o", "render.png"},
+                                 "--obj", obj.string(), "--size", "64x64", "--msaa", "4", "-o", "render.png"},
                                 env_, dir_ / "render.log", dir_);
     ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
     EXPECT_EQ(must_read_png(dir_ / "shot.png"), must_read_png(dir_ / "render.png"));
@@ -651,7 +652,7 @@ TEST_F(EditorX11, ACorruptTextureLeavesThePlainColourAndTheSceneAsItWas) {
     ASSERT_EQ(editor.wait_for(30s), 0) << read_text(dir_ / "editor.log");
     // The plain colour: what `render` draws of the preset without a texture.
     Child render = Child::spawn({PHONGLAB_EXE, "render", (fs::path(PHONGLAB_SOURCE_DIR) / "presets/library/default.json").string(),
-                                 "--size", "96x96", "-o", (dir_ / "plain.png").string()},
+                                 "--size", "96x96", "--msaa", "4", "-o", (dir_ / "plain.png").string()},
                                 env_, dir_ / "render.log", dir_);
     ASSERT_EQ(render.wait_for(30s), 0) << read_text(dir_ / "render.log");
     EXPECT_TRUE(must_read_png(dir_ / "shot.png") == must_read_png(dir_ / "plain.png"));
