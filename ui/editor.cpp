@@ -37,6 +37,10 @@ bool begin_panel(const PanelLayout& layout, Panel panel, ImGuiWindowFlags extra 
     place(layout[panel]);
     const bool open = ImGui::Begin(panel_name(panel), nullptr, kPanelFlags | extra);
     ItemLog::instance().note_window();
+    // Widgets leave their labels room for "specular model" and "tessellation" (Dear ImGui's
+    // default, 65% of the panel, cut them at a narrow panel's edge), but take at least half.
+    const float width = ImGui::GetWindowWidth();
+    ImGui::GetCurrentWindow()->DC.ItemWidth = std::max(width * 0.5f, width - 9.5f * ImGui::GetFontSize());
     return open;
 }
 
@@ -852,7 +856,12 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
             ImGui::SetTooltip("the preview against the double-precision ground truth (the exact shape, "
                               "Phong per pixel, silhouettes supersampled): metrics and a heat map");
         }
-        if (!accuracy_text_.empty()) ImGui::TextWrapped("%s", accuracy_text_.c_str());
+        // One clause a line ("interior max 1, mean 0.2"), so no number is wrapped away from its name.
+        for (std::size_t from = 0; from < accuracy_text_.size();) {
+            const std::size_t end = std::min(accuracy_text_.find("; ", from), accuracy_text_.size());
+            ImGui::TextWrapped("%s", accuracy_text_.substr(from, end - from).c_str());
+            from = end + 2;
+        }
         if (accuracy_heat_.texture && accuracy_heat_.width > 0) {
             const float w = std::min(ImGui::GetContentRegionAvail().x, float(accuracy_heat_.width));
             const float h = w * float(accuracy_heat_.height) / float(accuracy_heat_.width);

@@ -616,19 +616,16 @@ void draw_stats_panel(const FrameStats& stats) {
         std::vector<float> values(series.begin(), series.end());
         std::vector<float> sorted = values;
         std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
-        char overlay[64];
-        std::snprintf(overlay, sizeof overlay, "last %.2f ms, median %.2f", values.back(),
-                      sorted[sorted.size() / 2]);
-        ImGui::PlotLines(label, values.data(), int(values.size()), 0, overlay, 0.0f, FLT_MAX,
-                         ImVec2(0, 40));
+        // The numbers on a line of their own, the plot the panel's width below: at any width
+        // neither is cut.
+        ImGui::Text("%s: last %.2f, median %.2f", label, values.back(), sorted[sorted.size() / 2]);
+        ImGui::PushID(label);
+        ImGui::PlotLines("##plot", values.data(), int(values.size()), 0, nullptr, 0.0f, FLT_MAX, ImVec2(-1, 32));
+        ImGui::PopID();
     };
     plot("CPU ms", stats.cpu_ms);
-    ImGui::SameLine();
-    ImGui::TextDisabled("(?)");
     tooltip("CPU time of the preview render call (submission), per drawn frame");
     plot("GPU ms", stats.gpu_ms);
-    ImGui::SameLine();
-    ImGui::TextDisabled("(?)");
     tooltip("GPU time of the preview draw (GL_TIME_ELAPSED query)");
     ImGui::Text("triangles: %zu", stats.triangles);
     ImGui::Text("preview: %d x %d", stats.preview_width, stats.preview_height);

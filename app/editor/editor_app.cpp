@@ -118,6 +118,8 @@ void start_imgui(GLFWwindow* window, bool log_widgets) {
     ImGui::CreateContext();
     ImGui::GetIO().IniFilename = nullptr;
     ImGui::StyleColorsDark();
+    // A slim grab, so a slider's value text is not hidden under it.
+    ImGui::GetStyle().GrabMinSize = 5.0f;
     // No backend callbacks: the window's input goes through KeyQueue (window_input.hpp), which
     // feeds it a frame at a time.
     ImGui_ImplGlfw_InitForOpenGL(window, false);
