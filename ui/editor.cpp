@@ -394,32 +394,49 @@ void Editor::draw_materials_list() {
     ImGui::Separator();
 }
 
+namespace {
+
+// SameLine when an item `width` wide still fits on this line of the window, else a new line:
+// the compare bar flows onto as many lines as the preview's width needs.
+void flow(float width) {
+    const float right = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
+    if (right <= ImGui::GetWindowPos().x + ImGui::GetWindowWidth() - 4.0f) ImGui::SameLine();
+}
+float text_width(const char* text) { return ImGui::CalcTextSize(text).x; }
+// A radio button's or checkbox's width with its label.
+float toggle_width(const char* label) {
+    return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x + text_width(label);
+}
+
+}  // namespace
+
 void Editor::draw_compare_bar() {
     if (ImGui::SmallButton("Pin as A")) commands_.pin_a = scene_;
     ItemLog::instance().note_last_item("pin a");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("A := the current state; keep tweaking B (P)");
-    ImGui::SameLine();
+    flow(150);
     ImGui::SetNextItemWidth(150);
     const bool enter = ImGui::InputTextWithHint("##a_png", "A from a PNG...", &a_path_input_,
                                                 ImGuiInputTextFlags_EnterReturnsTrue);
     if (enter && !a_path_input_.empty()) commands_.load_a = std::filesystem::path(a_path_input_);
     if (a_source_ == ASource::None) return;
-    ImGui::SameLine();
+    flow(text_width("Clear A") + 2 * ImGui::GetStyle().FramePadding.x);
     if (ImGui::SmallButton("Clear A")) commands_.clear_a = true;
     static constexpr std::pair<CompareMode, const char*> kModes[] = {
         {CompareMode::SideBySide, "side by side"}, {CompareMode::Split, "split"},
         {CompareMode::Flip, "A (flip)"}, {CompareMode::Off, "B"}, {CompareMode::Diff, "diff"}};
-    ImGui::SameLine();
-    ImGui::TextDisabled("A: %s", a_label_.c_str());
+    const std::string a_text = "A: " + a_label_;
+    flow(text_width(a_text.c_str()));
+    ImGui::TextDisabled("%s", a_text.c_str());
     bool first = true;
     for (const auto& [mode, label] : kModes) {
-        if (!first) ImGui::SameLine();
+        if (!first) flow(toggle_width(label));
         first = false;
         if (ImGui::RadioButton(label, compare_mode_ == mode)) compare_mode_ = mode;
         ItemLog::instance().note_last_item(std::string("compare ") + label);
     }
     if (a_source_ == ASource::Pinned) {
-        ImGui::SameLine();
+        flow(toggle_width("A's own shape"));
         ImGui::Checkbox("A's own shape", &a_own_shape_);
         ItemLog::instance().note_last_item("a own shape");
         if (ImGui::IsItemHovered()) {
@@ -430,7 +447,7 @@ void Editor::draw_compare_bar() {
     if (compare_mode_ != CompareMode::Diff) return;
     ImGui::TextDisabled("map");
     for (const auto& [map, label] : {std::pair{DiffMap::Abs, "|delta|"}, std::pair{DiffMap::Flip, "FLIP"}}) {
-        ImGui::SameLine();
+        flow(toggle_width(label));
         if (ImGui::RadioButton(label, diff_map_ == map)) diff_map_ = map;
         ItemLog::instance().note_last_item(std::string("diff map ") + label);
     }
@@ -438,7 +455,19 @@ void Editor::draw_compare_bar() {
         ImGui::SetTooltip("LDR-FLIP (NVIDIA, HPG 2020): how different A and B look to a person at 67 "
                           "pixels per degree, 0 to 1; its map is on magma");
     }
-    if (!diff_text_.empty()) ImGui::TextUnformatted(diff_text_.c_str());
+    // The metrics flow a clause at a time ("PSNR 37.60 dB,"): Dear ImGui's word wrap breaks
+    // at a '.', inside a number.
+    bool first_clause = true;
+    for (std::size_t from = 0; from < diff_text_.size();) {
+        std::size_t end = diff_text_.find_first_of(",;", from);
+        end = end == std::string::npos ? diff_text_.size() : end + 1;
+        const std::string clause = diff_text_.substr(from, end - from);
+        if (!first_clause) flow(text_width(clause.c_str()));
+        first_clause = false;
+        ImGui::TextUnformatted(clause.c_str());
+        from = diff_text_.find_first_not_of(' ', end);
+        if (from == std::string::npos) break;
+    }
 }
 
 void Editor::draw_splitters(const PanelLayout& layout) {

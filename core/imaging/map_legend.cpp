@@ -93,7 +93,8 @@ Image with_legend(const Image& picture, const MapLegend& legend) {
 
     const int margin = 6 * u;  // room for half of a 3-character label at either end
     const int swatch_x = margin, swatch_w = 4 * u;
-    const int ramp_x0 = legend.swatch ? swatch_x + swatch_w + 4 * u : margin;
+    // Room between the swatch and the ramp for both their labels ("0" and "1") with a gap.
+    const int ramp_x0 = legend.swatch ? swatch_x + swatch_w + 9 * u : margin;
     const int ramp_x1 = width - 1 - margin;  // inclusive; ramp_x1 > ramp_x0 since width >= 64
     if (legend.swatch) fill(out, swatch_x, bar_y, swatch_w, bar_h, *legend.swatch);
     for (int x = ramp_x0; x <= ramp_x1; ++x) {

@@ -325,6 +325,26 @@ TEST(ImageDiff, HeatMapHasALegendBelow) {
         EXPECT_TRUE(blue) << w;
         // "0", "1", "20", "40": at least 4 glyphs of >= 7 lit cells each.
         EXPECT_GE(ink_below_bar, 4 * 7 * unit * unit) << w;
+        // The swatch's "0" and the ramp's "1" stand apart (they once read as "01"): the columns
+        // of ink below the ticks, left to right, have a gap of at least 3 units after the first.
+        const int text_top = bar_bottom + 3 * unit;
+        std::vector<bool> inked(std::size_t(h.width), false);
+        for (int y = text_top; y < h.height; ++y) {
+            for (int x = 0; x < h.width; ++x) {
+                const std::uint8_t* p = h.at(x, y);
+                if (p[0] == 255 && p[1] == 255 && p[2] == 255) inked[std::size_t(x)] = true;
+            }
+        }
+        int first_end = -1, second_start = -1;
+        for (int x = 0; x < h.width; ++x) {
+            if (inked[std::size_t(x)] && first_end < 0 && (x + 1 == h.width || !inked[std::size_t(x + 1)])) first_end = x;
+            if (first_end >= 0 && x > first_end && inked[std::size_t(x)]) {
+                second_start = x;
+                break;
+            }
+        }
+        ASSERT_GE(second_start, 0) << w;
+        EXPECT_GE(second_start - first_end - 1, 3 * unit) << "the 0 and the 1 touch at width " << w;
     }
 }
 
