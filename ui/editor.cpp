@@ -457,6 +457,9 @@ void Editor::draw_compare_bar() {
     }
     // The metrics flow a clause at a time ("PSNR 37.60 dB,"): Dear ImGui's word wrap breaks
     // at a '.', inside a number.
+    // Two lines at least, so that switching between the maps (FLIP's line is longer) does not
+    // change the picture's size.
+    const float metrics_top = ImGui::GetCursorPosY();
     bool first_clause = true;
     for (std::size_t from = 0; from < diff_text_.size();) {
         std::size_t end = diff_text_.find_first_of(",;", from);
@@ -467,6 +470,10 @@ void Editor::draw_compare_bar() {
         ImGui::TextUnformatted(clause.c_str());
         from = diff_text_.find_first_not_of(' ', end);
         if (from == std::string::npos) break;
+    }
+    const float two_lines = 2.0f * ImGui::GetTextLineHeightWithSpacing();
+    if (const float used = ImGui::GetCursorPosY() - metrics_top; used < two_lines) {
+        ImGui::Dummy(ImVec2(1.0f, two_lines - used - ImGui::GetStyle().ItemSpacing.y));
     }
 }
 
