@@ -17,6 +17,7 @@ add_library(phonglab_app STATIC
   editor/render_problem.cpp
   editor/thumbnails.cpp
   editor/window_input.cpp
+  editor/directory_listing.cpp
   editor/recent_files.cpp
   editor/window_settings.cpp
   editor/editor_script.cpp

@@ -5,6 +5,7 @@ add_library(phonglab_ui STATIC
   direction.cpp
   editor.cpp
   editor_files.cpp
+  file_browser.cpp
   recovery.cpp
   history.cpp
   item_log.cpp

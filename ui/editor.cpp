@@ -653,10 +653,12 @@ void Editor::open_asked_dialogs() {
     }
     if (ask_save_as_) {
         ImGui::OpenPopup("Save preset as");
+        browser_.start(path_input_, {{"presets (*.json)", {".json"}}, {"all files", {}}});
         ask_save_as_ = false;
     }
     if (ask_open_) {
         ImGui::OpenPopup("Open preset");
+        browser_.start(path_input_, {{"presets and screenshots (*.json, *.png)", {".json", ".png"}}, {"all files", {}}});
         ask_open_ = false;
     }
     if (ask_export_) {
@@ -751,9 +753,16 @@ void Editor::draw_unsaved_dialog() {
 
 void Editor::draw_save_as_dialog() {
     if (!ImGui::BeginPopupModal("Save preset as", nullptr, kDialogFlags)) return;
-    ImGui::SetNextItemWidth(420);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool field_enter = browser_path_field();
+    const FileBrowser::Keys keys = browser_keys();
+    // A file chosen in the browser only fills the field: saving over it takes Save or Enter.
+    bool enter = field_enter && browser_.selected() < 0;
+    if (const auto chosen = browser_.draw(path_input_, directory_lister_, keys)) {
+        path_input_ = chosen->string();
+        enter = field_enter;
+    }
+    after_browser_keys(keys);
+    if (!path_input_.empty() && path_input_.back() == '/') enter = false;  // a folder: not a file to save
     if (changed_on_disk_ && file_ && std::filesystem::path(path_input_) == *file_) {
         ImGui::TextColored(ImVec4(1.0f, 0.7f, 0.3f, 1.0f),
                            "%s changed on disk since it was opened: saving here overwrites those "
@@ -785,15 +794,41 @@ void Editor::draw_save_as_dialog() {
     ImGui::EndPopup();
 }
 
+FileBrowser::Keys Editor::browser_keys() const {
+    return {pressed(keys::kUp), pressed(keys::kDown), pressed(keys::kEnter)};
+}
+
+// The dialog's path field: focused when the dialog opens and after the browser's keys changed
+// the path (Dear ImGui shows a field's own copy while it is active, so it is let go and taken
+// again to show the new one). Returns whether Enter was pressed in it.
+bool Editor::browser_path_field() {
+    ImGui::SetNextItemWidth(420);
+    if (ImGui::IsWindowAppearing() || refocus_path_) ImGui::SetKeyboardFocusHere();
+    refocus_path_ = false;
+    const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+    ItemLog::instance().note_last_item("file");
+    return enter;
+}
+
+void Editor::after_browser_keys(const FileBrowser::Keys& keys) {
+    if (keys.up || keys.down) {
+        ImGui::ClearActiveID();
+        refocus_path_ = true;
+    }
+}
+
 void Editor::draw_open_dialog() {
     if (!ImGui::BeginPopupModal("Open preset", nullptr, kDialogFlags)) return;
-    ImGui::SetNextItemWidth(420);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool enter = browser_path_field();
+    const FileBrowser::Keys keys = browser_keys();
+    const std::optional<std::filesystem::path> chosen = browser_.draw(path_input_, directory_lister_, keys);
+    after_browser_keys(keys);
     ImGui::TextDisabled("or pick one in the Presets panel");
-    if (ImGui::Button("Open") || enter) {
+    // Enter: the selected entry (the browser chose it or went into its folder), else the field.
+    const bool typed = enter && browser_.selected() < 0 && !path_input_.empty() && path_input_.back() != '/';
+    if (chosen || ImGui::Button("Open") || typed) {
         ImGui::CloseCurrentPopup();
-        open(std::filesystem::path(path_input_));
+        open(chosen ? *chosen : std::filesystem::path(path_input_));
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || pressed(keys::kEscape)) ImGui::CloseCurrentPopup();

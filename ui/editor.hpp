@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/scene/scene.hpp"
+#include "ui/file_browser.hpp"
 #include "ui/history.hpp"
 #include "ui/layout.hpp"
 #include "ui/panels.hpp"
@@ -29,6 +30,8 @@ inline constexpr int kF12 = 301;
 inline constexpr int kEscape = 256;
 inline constexpr int kEnter = 257;
 inline constexpr int kF1 = 290;
+inline constexpr int kUp = 265;
+inline constexpr int kDown = 264;
 }  // namespace keys
 
 struct PresetEntry {
@@ -197,6 +200,9 @@ public:
     // applied as a preset's is; a .jpg, .jpeg, .bmp or .tga becomes the edited material's
     // texture. Anything else is refused with a message that names it.
     void drop(const std::vector<std::filesystem::path>& paths);
+    // What the Open and Save As dialogs' file browser lists a folder with (the app's; without
+    // one, the browser shows no entries and the path field works alone).
+    void set_directory_lister(DirectoryLister lister) { directory_lister_ = std::move(lister); }
     // File -> Export material (Ctrl+E): asks the format and the file.
     void ask_export();
     // File -> Open Recent: the files last opened or saved, newest first (the app keeps them).
@@ -283,6 +289,9 @@ private:
     void draw_save_as_dialog();
     void draw_open_dialog();
     void draw_export_dialog();  // editor_files.cpp
+    FileBrowser::Keys browser_keys() const;
+    bool browser_path_field();
+    void after_browser_keys(const FileBrowser::Keys& keys);
     void draw_shortcuts();      // editor_files.cpp
     void draw_recent_menu();    // editor_files.cpp
     void draw_status();
@@ -314,6 +323,9 @@ private:
     bool ask_save_as_ = false;
     bool ask_open_ = false;
     bool ask_export_ = false;
+    FileBrowser browser_;  // of the Open and Save As dialogs
+    DirectoryLister directory_lister_;
+    bool refocus_path_ = false;
     ExportKind export_kind_ = ExportKind::Mtl;
     std::string export_path_input_;
     bool show_shortcuts_ = false;

@@ -1,5 +1,6 @@
 #include "app/editor/editor_session.hpp"
 
+#include "app/editor/directory_listing.hpp"
 #include "app/editor/recent_files.hpp"
 
 #include "app/fault_injection.hpp"
@@ -55,6 +56,7 @@ EditorSession::EditorSession(const EditOptions& options, EditorStart start, GLFW
     renderer_.set_speed_check(interactive_);
     if (!start.save_in_place) editor_.set_origin(start.file);
     editor_.set_layout_splits(geometry_.layout);
+    editor_.set_directory_lister(&list_directory);
     recent_files_ = load_recent_files(config_dir() / "recent.json");
     editor_.set_recent_files(recent_files_);
     editor_.set_same_as_saved(

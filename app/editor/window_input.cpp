@@ -12,7 +12,8 @@
 namespace phonglab {
 namespace {
 
-static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kF1 == GLFW_KEY_F1 && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
+static_assert(ui::keys::kF12 == GLFW_KEY_F12 && ui::keys::kF1 == GLFW_KEY_F1 && ui::keys::kUp == GLFW_KEY_UP &&
+              ui::keys::kDown == GLFW_KEY_DOWN && ui::keys::kEscape == GLFW_KEY_ESCAPE &&
               ui::keys::kEnter == GLFW_KEY_ENTER && GLFW_KEY_S == 'S' && GLFW_KEY_Z == 'Z');
 
 using Kind = KeyQueue::Event::Kind;

@@ -598,5 +598,58 @@ TEST_F(EditorFixture, F1ShowsEveryShortcutAndEscClosesIt) {
     EXPECT_FALSE(editor.shortcuts_shown()) << "F1 again closes it";
 }
 
+// The Open dialog's file browser, over a listing the test makes up: presets and screenshots
+// only, folders first, ".." to go up; arrows and Enter, or a double click, open.
+TEST_F(EditorFixture, TheOpenDialogBrowsesFoldersByKeyboardAndMouse) {
+    std::vector<std::filesystem::path> listed;
+    editor.set_directory_lister([&](const std::filesystem::path& folder) {
+        listed.push_back(folder);
+        ui::DirListing l;
+        if (folder == "/user/presets") {
+            l.entries = {{"sub", true}, {"gold.json", false}, {"notes.txt", false}, {"shot.PNG", false}};
+        } else if (folder == "/user/presets/sub") {
+            l.entries = {{"brass.json", false}};
+        }
+        return l;
+    });
+    imgui.frame(ui);
+    press_key('O', true);
+    imgui.frame(ui);
+    ASSERT_EQ(listed, (std::vector<std::filesystem::path>{"/user/presets"}));
+    EXPECT_GT(imgui.rect("Open preset/entry gold.json").x1, 0);
+    EXPECT_GT(imgui.rect("Open preset/entry shot.PNG").x1, 0);
+    EXPECT_EQ(imgui.rect("Open preset/entry notes.txt").x1, -1) << "a .txt is no preset";
+    // Down: ".." then "sub/"; Enter goes into it.
+    press_key(ui::keys::kDown);
+    press_key(ui::keys::kDown);
+    press_key(ui::keys::kEnter);
+    imgui.frame(ui);
+    ASSERT_EQ(listed.back(), std::filesystem::path("/user/presets/sub"));
+    EXPECT_FALSE(last.open.has_value());
+    press_key(ui::keys::kDown);
+    press_key(ui::keys::kDown);  // brass.json, after ".."
+    press_key(ui::keys::kEnter);
+    ASSERT_TRUE(last.open.has_value());
+    EXPECT_EQ(*last.open, std::filesystem::path("/user/presets/sub/brass.json"));
+
+    // The mouse: a double click on a file opens it.
+    last.open.reset();
+    press_key('O', true);
+    imgui.frame(ui);
+    const ui::Rect gold = imgui.rect("Open preset/entry gold.json");
+    ASSERT_GT(gold.x1, gold.x0);
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = ImGuiHarness::centre(gold);
+    imgui.frame(ui);
+    for (int i = 0; i < 2; ++i) {
+        io.MouseDown[0] = true;
+        imgui.frame(ui);
+        io.MouseDown[0] = false;
+        imgui.frame(ui);
+    }
+    ASSERT_TRUE(last.open.has_value());
+    EXPECT_EQ(*last.open, std::filesystem::path("/user/presets/gold.json"));
+}
+
 }  // namespace
 }  // namespace phonglab
