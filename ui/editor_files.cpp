@@ -2,24 +2,18 @@
 // Open Recent, File -> Export material, and the F1 overlay that lists every shortcut.
 #include "ui/editor.hpp"
 
+#include "core/support/file_read.hpp"
 #include "ui/item_log.hpp"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <cctype>
 #include <string>
 #include <system_error>
 
 namespace phonglab::ui {
 namespace {
-
-std::string lower_extension(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext;
-}
 
 // Each export format's file ending; a three.js material is JSON, but not a preset.
 const char* export_ending(ExportKind kind) {
@@ -66,7 +60,7 @@ constexpr Shortcut kShortcuts[] = {
 
 void Editor::drop(const std::vector<std::filesystem::path>& paths) {
     for (const std::filesystem::path& path : paths) {
-        const std::string ext = lower_extension(path);
+        const std::string ext = extension_lower(path);
         if (ext == ".json") {
             open(path);
         } else if (ext == ".png") {

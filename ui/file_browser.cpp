@@ -1,26 +1,13 @@
 #include "ui/file_browser.hpp"
 
+#include "core/support/file_read.hpp"
 #include "ui/item_log.hpp"
 
 #include <imgui.h>
 
 #include <algorithm>
-#include <cctype>
 
 namespace phonglab::ui {
-namespace {
-
-std::string lower(std::string text) {
-    std::transform(text.begin(), text.end(), text.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return text;
-}
-
-bool ends_with(const std::string& text, const std::string& end) {
-    return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
-}  // namespace
-
 void FileBrowser::start(const std::string& path, std::vector<FileFilter> filters) {
     filters_ = std::move(filters);
     if (filters_.empty()) filters_.push_back({"all files", {}});
@@ -39,9 +26,9 @@ std::vector<DirEntry> FileBrowser::shown() const {
     if (!listing_) return out;
     const std::vector<std::string>& extensions = filters_[std::size_t(filter_)].extensions;
     for (const DirEntry& e : listing_->entries) {
-        const std::string name = lower(e.name);
+        const std::string ext = extension_lower(e.name);
         const bool match = e.folder || extensions.empty() ||
-                           std::any_of(extensions.begin(), extensions.end(), [&](const std::string& x) { return ends_with(name, x); });
+                           std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
         if (match) out.push_back(e);
     }
     return out;

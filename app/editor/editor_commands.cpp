@@ -18,7 +18,6 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -194,9 +193,7 @@ void EditorSession::open_preset(const std::filesystem::path& path, bool reload) 
 // A click on a preset: its material (and lights) into the scene being edited; a file that does
 // not load changes nothing.
 void EditorSession::apply_material(const std::filesystem::path& path, bool with_lights) {
-    std::string ext = path.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    if (ext == ".mtl") {
+    if (extension_lower(path) == ".mtl") {
         // An MTL file (dropped on the window): its first material, its texture relative to it.
         const Result<MtlImport> mtl = load_mtl(path);
         if (!mtl) return editor_.failed(mtl.error().message);

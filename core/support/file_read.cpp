@@ -141,6 +141,12 @@ bool same_but_for_case(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string extension_lower(const std::filesystem::path& path) {
+    std::string ext = path.extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
 std::optional<std::filesystem::path> find_in_another_case(const std::filesystem::path& path) {
     std::filesystem::path at = path.root_path();
     for (const std::filesystem::path& part : path.relative_path()) {

@@ -61,6 +61,9 @@ private:
 Result<std::string> read_regular_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
                             std::string_view what);
 
+// A file's extension in ASCII lower case ("a.PNG": ".png"), which decides what kind it is.
+std::string extension_lower(const std::filesystem::path& path);
+
 // The one existing file that `path` (absolute) names but for the ASCII case of its letters,
 // part by part (a path an MTL written on Windows gives: "SP_LUK.JPG" for sp_luk.JPG); nothing
 // when a part matches no entry of its folder, or several (never a guess between two).
