@@ -477,7 +477,7 @@ TEST_F(EditorX11, DraggingAHandleMovesItsLightAndAResizeKeepsEveryPanelOnScreen)
         handle = widget("Preview/light 2 position");
         return before == handle;
     }, 10s));
-    const auto [x, y] = *handle;
+    const int x = handle->first, y = handle->second;  // (clang 14 captures no structured binding)
     // Pressed, dragged and released with no delay between the events: the input queue keeps
     // the press, each move and the release apart.
     std::vector<std::string> drag{"mousemove", std::to_string(x), std::to_string(y), "mousedown", "1"};
