@@ -56,6 +56,85 @@ ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
     return f;
 }
 
+namespace {
+
+struct LightField {
+    const char* name;  // the Light struct's member (phong_common.glsl)
+    const char* type;  // GLSL type
+    int components;
+};
+
+// What a light of `type` reads per fragment, its colour products (only those of terms compiled
+// in) first.
+std::vector<LightField> fields_read(LightType type, const ShaderFeatures& f) {
+    std::vector<LightField> out;
+    if (f.diffuse) out.push_back({"sd_md", "vec3", 3});
+    if (f.specular) out.push_back({"ss_ms", "vec3", 3});
+    if (f.ambient) out.push_back({"sa_ma", "vec3", 3});
+    switch (type) {
+        case LightType::Directional: out.push_back({"direction", "vec3", 3}); break;
+        case LightType::Point:
+            out.push_back({"position", "vec3", 3});
+            out.push_back({"attenuation", "vec3", 3});
+            break;
+        case LightType::Spot:
+            out.push_back({"position", "vec3", 3});
+            out.push_back({"direction", "vec3", 3});
+            out.push_back({"attenuation", "vec3", 3});
+            out.push_back({"cos_inner", "float", 1});
+            out.push_back({"cos_outer", "float", 1});
+            break;
+        case LightType::Rect:
+            out.push_back({"position", "vec3", 3});
+            out.push_back({"edge_u", "vec3", 3});
+            out.push_back({"edge_v", "vec3", 3});
+            break;
+    }
+    return out;
+}
+
+// light_colour's arguments (phong_common.glsl), in its order.
+constexpr LightField kAllFields[] = {
+    {"position", "vec3", 3}, {"direction", "vec3", 3}, {"attenuation", "vec3", 3}, {"cos_inner", "float", 1},
+    {"cos_outer", "float", 1}, {"edge_u", "vec3", 3}, {"edge_v", "vec3", 3}, {"sa_ma", "vec3", 3},
+    {"sd_md", "vec3", 3},    {"ss_ms", "vec3", 3},
+};
+
+// LIGHT_<i>_VALUES: where light i's values are read from, each the uniform or a flat varying within
+// the budget (light by light, in the scene's order); and the varyings' declarations and the
+// vertex shader's copies, when there are any.
+std::string light_field_defines(const ShaderFeatures& f) {
+    const bool flat_possible = f.flat_components > 0 && f.frequency != ShadingFrequency::Vertex && !f.baseline &&
+                               !f.textbook;
+    int budget = flat_possible ? f.flat_components : 0;
+    std::string d, declarations, copies;
+    for (std::size_t i = 0; i < f.lights.size(); ++i) {
+        const std::string light = std::to_string(i);
+        std::vector<std::string> flat;
+        for (const LightField& field : fields_read(f.lights[i], f)) {
+            if (field.components > budget) continue;
+            budget -= field.components;
+            flat.emplace_back(field.name);
+            const std::string varying = "v_light_" + light + "_" + field.name;
+            declarations += std::string(" FLAT_VARYING ") + field.type + " " + varying + ";";
+            copies += " " + varying + " = u_lights[" + light + "]." + field.name + ";";
+        }
+        std::string values;
+        for (const LightField& field : kAllFields) {
+            const bool is_flat = std::find(flat.begin(), flat.end(), field.name) != flat.end();
+            values += (values.empty() ? "" : ", ") +
+                      (is_flat ? "v_light_" + light + "_" + field.name : "u_lights[" + light + "]." + field.name);
+        }
+        d += "#define LIGHT_" + light + "_VALUES " + values + "\n";
+    }
+    if (!declarations.empty()) {
+        d += "#define FLAT_LIGHT_VARYINGS" + declarations + "\n#define FLAT_LIGHT_COPIES" + copies + "\n";
+    }
+    return d;
+}
+
+}  // namespace
+
 std::string shader_defines(const ShaderFeatures& f) {
     std::string d;
     switch (f.frequency) {
@@ -80,6 +159,7 @@ std::string shader_defines(const ShaderFeatures& f) {
     for (std::size_t i = 0; i < f.lights.size(); ++i) {
         d += "#define LIGHT_TYPE_" + std::to_string(i) + " " + std::to_string(int(f.lights[i])) + "\n";
     }
+    d += light_field_defines(f);
     if (f.diffuse) d += "#define TERM_DIFFUSE\n";
     if (f.specular) d += "#define TERM_SPECULAR\n";
     if (f.ambient) d += "#define TERM_AMBIENT\n";

@@ -37,6 +37,11 @@ struct ShaderFeatures {
     std::vector<LightType> lights;
     bool diffuse = true, specular = true, ambient = true, emissive = true;
     OutputSettings output;  // the output mapping, compiled in
+    // Specialised, shaded per fragment: how many components of the lights' per-draw values may
+    // reach the fragment shader as flat varyings (copied from the uniforms by the vertex
+    // shader) instead of as uniforms; 0: all are uniforms. The renderer sets it for the
+    // driver (PhongRenderer: on llvmpipe, where a uniform component costs an 8-lane gather).
+    int flat_components = 0;
 
     friend bool operator==(const ShaderFeatures&, const ShaderFeatures&) = default;
 };

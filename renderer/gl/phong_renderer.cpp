@@ -179,9 +179,36 @@ void set_shading_uniforms(GLuint program, const Material& m, const std::vector<L
                 terms.ambient ? 1.0f : 0.0f, terms.emissive ? 1.0f : 0.0f);
 }
 
+namespace {
+
+// How many components of the lights' values may travel as flat varyings on this context's
+// driver (ShaderFeatures::flat_components): on llvmpipe and softpipe, where each uniform
+// component a fragment shader reads is a gather in every invocation, what the vertex outputs
+// and fragment inputs hold less room for the shader's own varyings (world position, normal, uv,
+// the exact sphere's object position: 11 components) and the margin measured below; 0
+// elsewhere: a GPU reads uniforms from its constant cache, so uniforms stay.
+int flat_light_budget() {
+    const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string renderer = name ? name : "";
+    if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos) return 0;
+    GLint outputs = 0, inputs = 0;
+    glGetIntegerv(GL_MAX_VERTEX_OUTPUT_COMPONENTS, &outputs);
+    glGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &inputs);
+    // Less 32: with 96 of llvmpipe's 128 the bench's eight lights ran 31 ms (five runs, 31.1 to
+    // 31.9), with 112 about 42 ms (three runs), with none 46-48 ms (bench --specialisation, 1024x1024).
+    return std::max(0, std::min(outputs, inputs) - 32);
+}
+
+}  // namespace
+
 PhongRenderer::PhongRenderer(Prebuild prebuild)
-    : programs_([this](const std::string& defines) { speed_check_.forget(defines); }) {
-    if (prebuild == Prebuild::DefaultProgram) program_for(shader_features(Scene{}, ShaderMode::Specialised));
+    : programs_([this](const std::string& defines) { speed_check_.forget(defines); }),
+      flat_budget_(flat_light_budget()) {
+    if (prebuild == Prebuild::DefaultProgram) {
+        ShaderFeatures features = shader_features(Scene{}, ShaderMode::Specialised);
+        features.flat_components = flat_budget_;
+        program_for(features);
+    }
 }
 
 const Program& PhongRenderer::program_for(const ShaderFeatures& features,
@@ -219,6 +246,7 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
 ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom,
                                             Baseline baseline) const {
     ShaderFeatures features = shader_features(scene, mode_);
+    if (features.mode == ShaderMode::Specialised) features.flat_components = flat_budget_;
     if (custom) features.exact_sphere = false;
     features.baseline = baseline == Baseline::Constant;
     features.textbook = baseline == Baseline::Textbook;

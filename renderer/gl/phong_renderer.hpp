@@ -190,6 +190,7 @@ private:
 
     SpeedChecker speed_check_;
     ProgramCache programs_;  // tells speed_check_ of each program it drops
+    int flat_budget_ = 0;  // ShaderFeatures::flat_components of every specialised program here
     MeshCache meshes_;
     DrawBuffers buffers_;
     ShaderMode mode_ = ShaderMode::Specialised;

@@ -31,8 +31,8 @@ const Program& ProgramCache::get(const ShaderFeatures& features, const std::stri
     if (auto it = failed_.find(defines); it != failed_.end()) throw ShaderError(it->second);
     const std::string name =
         "phong[" + describe(features) + (folded.empty() ? "" : ", folded") + "]";
-    std::string vertex_source = assemble(defines, phonglab_shaders::phong_vert);
-    std::string fragment_source = assemble(defines, phonglab_shaders::phong_frag);
+    std::string vertex_source = assemble(defines + "#define STAGE_VERTEX\n", phonglab_shaders::phong_vert);
+    std::string fragment_source = assemble(defines + "#define STAGE_FRAGMENT\n", phonglab_shaders::phong_frag);
     if (source_hook_) {
         source_hook_(vertex_source, name + ".vert");
         source_hook_(fragment_source, name + ".frag");

@@ -44,6 +44,11 @@ public:
     // guards, its stable power and its generality cost over the textbook (`phonglab bench`).
     void render_textbook(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom = nullptr);
 
+    // The lights' flat-varying budget (ShaderFeatures::flat_components) of the specialised
+    // programs drawn from now on, instead of the driver's: 0 reads every light value from the
+    // uniforms. For checking that both carriers give the same pixels, and for timing them.
+    void set_flat_budget(int components) { renderer_.flat_budget_ = components; }
+    int flat_budget() const { return renderer_.flat_budget_; }
     // How many meshes the renderer has uploaded (its mesh cache's count).
     std::size_t mesh_uploads() const { return renderer_.meshes_.uploads(); }
 

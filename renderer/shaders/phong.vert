@@ -43,5 +43,8 @@ void main() {
     v_colour = phong(world.xyz, v_world_normal, u_eye - world.xyz, vec3(1.0));
 #endif
 #endif
+#ifdef FLAT_LIGHT_COPIES
+    FLAT_LIGHT_COPIES
+#endif
     gl_Position = u_view_projection * world;
 }

@@ -54,6 +54,25 @@ uniform Material u_material;
 uniform Light u_lights[LIGHT_ARRAY_SIZE];
 #endif
 #endif
+// Where a specialised shader reads light i's values (LIGHT_<i>_VALUES, light_colour's arguments
+// from position to ss_ms: renderer/shader_features.cpp writes them): the uniforms, or flat varyings that the vertex
+// shader copies the uniforms into (FLAT_LIGHT_VARYINGS, FLAT_LIGHT_COPIES), as many as the
+// renderer's budget allows (ShaderFeatures::flat_components). On llvmpipe (Mesa 22.3) every
+// uniform component a fragment shader reads is an 8-lane gather with a bounds check, about 20
+// instructions, in every invocation (README, "The speed check"); a flat varying is the
+// triangle's value, loaded once. Eight lights at 1024x1024 ran 49 ms with uniforms and 32 ms so
+// (README, "Quality modes and phonglab bench"). Elsewhere the renderer keeps uniforms.
+#ifdef FLAT_LIGHT_VARYINGS
+#if defined(STAGE_VERTEX)
+#define FLAT_VARYING flat out
+#elif defined(STAGE_FRAGMENT)
+#define FLAT_VARYING flat in
+#else
+#error "FLAT_LIGHT_VARYINGS needs STAGE_VERTEX or STAGE_FRAGMENT"
+#endif
+FLAT_LIGHT_VARYINGS
+#endif
+
 uniform vec3 u_eye;
 uniform int u_light_count;  // GENERIC_SHADER: how many of u_lights exist
 uniform vec4 u_terms;       // GENERIC_SHADER: 1 or 0: diffuse, specular, ambient, emissive on
@@ -91,29 +110,34 @@ const bool kSpecularTerm = false;  // the power is never computed
 #endif
 
 // One light's colour at p (n and v unit or zero), its three products weighted by kd, ks and ka
-// (1, 0, or the diffuse texture's colour); `type` a constant in specialised shaders.
-vec3 light_colour(Light light, int type, vec3 p, vec3 n, vec3 v, vec3 kd, vec3 ks, vec3 ka) {
-    vec3 f = light_factors(type, light.position, light.direction, light.attenuation, light.cos_inner,
-                           light.cos_outer, light.edge_u, light.edge_v, kRectDrawMode, kRectGridSide, p, n, v,
-                           u_material.shininess, kBlinn, kStablePower, kSpecularTerm);
+// (1, 0, or the diffuse texture's colour); `type` a constant in specialised shaders, and the
+// light's values (from `position` to `ss_ms`) as LIGHT_<i>_VALUES gives them there.
+vec3 light_colour(int type, vec3 position, vec3 direction, vec3 attenuation, float cos_inner, float cos_outer,
+                  vec3 edge_u, vec3 edge_v, vec3 sa_ma, vec3 sd_md, vec3 ss_ms, vec3 p, vec3 n, vec3 v, vec3 kd,
+                  vec3 ks, vec3 ka) {
+    vec3 f = light_factors(type, position, direction, attenuation, cos_inner, cos_outer, edge_u, edge_v,
+                           kRectDrawMode, kRectGridSide, p, n, v, u_material.shininess, kBlinn, kStablePower,
+                           kSpecularTerm);
     vec3 c = vec3(0.0);
 #ifdef GENERIC_SHADER
-    c += u_terms.x * f.x * light.sd_md * kd;
-    c += u_terms.y * f.y * light.ss_ms * ks;
-    c += u_terms.z * light.sa_ma * ka;
+    c += u_terms.x * f.x * sd_md * kd;
+    c += u_terms.y * f.y * ss_ms * ks;
+    c += u_terms.z * sa_ma * ka;
 #else
 #ifdef TERM_DIFFUSE
-    c += f.x * light.sd_md * kd;
+    c += f.x * sd_md * kd;
 #endif
 #ifdef TERM_SPECULAR
-    c += f.y * light.ss_ms * ks;
+    c += f.y * ss_ms * ks;
 #endif
 #ifdef TERM_AMBIENT
-    c += light.sa_ma * ka;
+    c += sa_ma * ka;
 #endif
 #endif
     return f.z * c;
 }
+
+
 
 // The lights' sum at surface point p with normal n seen along v (towards the eye; neither needs
 // to be unit length), their products weighted by kd, ks and ka, plus m_e when `emissive`; not
@@ -125,33 +149,35 @@ vec3 light_sum(vec3 p, vec3 n, vec3 v, vec3 kd, vec3 ks, vec3 ka, bool emissive)
 #ifdef GENERIC_SHADER
     for (int i = 0; i < LIGHT_ARRAY_SIZE; ++i) {
         if (i >= u_light_count) break;
-        sum += light_colour(u_lights[i], u_lights[i].type, p, n, v, kd, ks, ka);
+        Light l = u_lights[i];
+        sum += light_colour(l.type, l.position, l.direction, l.attenuation, l.cos_inner, l.cos_outer, l.edge_u,
+                            l.edge_v, l.sa_ma, l.sd_md, l.ss_ms, p, n, v, kd, ks, ka);
     }
     if (emissive) sum += u_terms.w * u_material.emissive;
 #else
 #if LIGHT_COUNT > 0
-    sum += light_colour(u_lights[0], LIGHT_TYPE_0, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_0, LIGHT_0_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 1
-    sum += light_colour(u_lights[1], LIGHT_TYPE_1, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_1, LIGHT_1_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 2
-    sum += light_colour(u_lights[2], LIGHT_TYPE_2, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_2, LIGHT_2_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 3
-    sum += light_colour(u_lights[3], LIGHT_TYPE_3, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_3, LIGHT_3_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 4
-    sum += light_colour(u_lights[4], LIGHT_TYPE_4, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_4, LIGHT_4_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 5
-    sum += light_colour(u_lights[5], LIGHT_TYPE_5, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_5, LIGHT_5_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 6
-    sum += light_colour(u_lights[6], LIGHT_TYPE_6, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_6, LIGHT_6_VALUES, p, n, v, kd, ks, ka);
 #endif
 #if LIGHT_COUNT > 7
-    sum += light_colour(u_lights[7], LIGHT_TYPE_7, p, n, v, kd, ks, ka);
+    sum += light_colour(LIGHT_TYPE_7, LIGHT_7_VALUES, p, n, v, kd, ks, ka);
 #endif
 #ifdef TERM_EMISSIVE
     if (emissive) sum += u_material.emissive;

@@ -6,6 +6,7 @@
 #include "tests/support/result_test_support.hpp"
 
 #include "renderer/gl/phong_renderer.hpp"
+#include "renderer/gl/renderer_seams.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/params.hpp"
 #include "renderer/reference/reference_renderer.hpp"
@@ -241,6 +242,77 @@ TEST(Specialisation, FeaturesFollowTheScene) {
     EXPECT_EQ(shader_features(s, ShaderMode::Generic), shader_features(Scene{}, ShaderMode::Generic));
     const std::string d = shader_defines(shader_features(s, ShaderMode::Specialised));
     EXPECT_NE(d.find("#define LIGHT_COUNT 2\n#define LIGHT_TYPE_0 0\n#define LIGHT_TYPE_1 1\n"), std::string::npos) << d;
+}
+
+// The lights' values as flat varyings (within a budget) or as uniforms: the budget goes light
+// by light, the colour products first, never past it, and only per-fragment shading uses it.
+TEST(Specialisation, FlatCarriersStayWithinTheirBudget) {
+    Scene s;
+    s.lights = eight_lights();
+    ShaderFeatures f = shader_features(s, ShaderMode::Specialised);
+    const std::string uniforms = shader_defines(f);
+    EXPECT_EQ(uniforms.find("FLAT_LIGHT_VARYINGS"), std::string::npos) << "no budget: no varyings";
+    EXPECT_NE(uniforms.find("#define LIGHT_0_VALUES u_lights[0].position, u_lights[0].direction,"), std::string::npos)
+        << uniforms;
+    const auto flat_components = [](const std::string& d) {
+        int n = 0;
+        for (std::size_t at = d.find("FLAT_VARYING "); at != std::string::npos; at = d.find("FLAT_VARYING ", at + 1)) {
+            n += d.compare(at + 13, 5, "float") == 0 ? 1 : 3;
+        }
+        return n;
+    };
+    for (const int budget : {1, 3, 9, 40, 96, 1000}) {
+        f.flat_components = budget;
+        const std::string d = shader_defines(f);
+        EXPECT_LE(flat_components(d), budget) << d;
+        EXPECT_GE(flat_components(d), std::min(budget, 12) - 2) << "the first light's fields fill what they can";
+    }
+    f.flat_components = 9;
+    const std::string nine = shader_defines(f);
+    EXPECT_NE(nine.find("FLAT_VARYING vec3 v_light_0_sd_md; FLAT_VARYING vec3 v_light_0_ss_ms; FLAT_VARYING vec3 "
+                        "v_light_0_sa_ma;"),
+              std::string::npos)
+        << nine;
+    EXPECT_NE(nine.find("#define FLAT_LIGHT_COPIES v_light_0_sd_md = u_lights[0].sd_md;"), std::string::npos) << nine;
+    EXPECT_NE(nine.find("u_lights[0].direction, u_lights[0].attenuation"), std::string::npos) << nine;
+    EXPECT_NE(nine.find("v_light_0_sa_ma, v_light_0_sd_md, v_light_0_ss_ms\n"), std::string::npos) << nine;
+    // Gouraud shades in the vertex shader: nothing to carry.
+    f.frequency = ShadingFrequency::Vertex;
+    EXPECT_EQ(shader_defines(f).find("FLAT_LIGHT_VARYINGS"), std::string::npos);
+}
+
+// Flat varyings carry the uniforms' floats unchanged: the same pixels, every type of light.
+TEST(Specialisation, FlatCarriersDrawTheSamePixelsAsUniforms) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    gl::RendererSeams seams(renderer);
+    std::vector<Scene> scenes;
+    Scene eight;
+    eight.lights = eight_lights();
+    eight.material.emissive = glm::vec3(0.05f);
+    scenes.push_back(eight);
+    Scene rects;
+    rects.lights = {rect({0.0f, 1.5f, 1.5f}, {1.0f, 0.0f, 0.0f}, {0.0f, 0.7f, -0.7f}, glm::vec3(1.5f)),
+                    spot({0.3f, 0.2f, 3.0f}, glm::vec3(1.5f), 10.0f, 25.0f)};
+    scenes.push_back(rects);
+    Scene flat_shaded = eight;
+    flat_shaded.quality.frequency = ShadingFrequency::Flat;
+    scenes.push_back(flat_shaded);
+    Scene exact = eight;
+    exact.quality.exact_sphere = true;
+    scenes.push_back(exact);
+    gl::OffscreenTarget target(kLightsSize, kLightsSize);
+    for (const Scene& s : scenes) {
+        SCOPED_TRACE(describe(shader_features(s, ShaderMode::Specialised)));
+        seams.set_flat_budget(0);
+        renderer.render(s, target);
+        const Image uniforms = target.read_pixels();
+        for (const int budget : {20, 96}) {
+            seams.set_flat_budget(budget);
+            renderer.render(s, target);
+            EXPECT_TRUE(target.read_pixels() == uniforms) << "budget " << budget;
+        }
+    }
 }
 
 TEST(Specialisation, ACoveringSampleOfFeatureSetsCompilesAndMatchesTheReference) {
