@@ -205,9 +205,8 @@ PhongRenderer::PhongRenderer(Prebuild prebuild)
     : programs_([this](const std::string& defines) { speed_check_.forget(defines); }),
       flat_budget_(flat_light_budget()) {
     if (prebuild == Prebuild::DefaultProgram) {
-        ShaderFeatures features = shader_features(Scene{}, ShaderMode::Specialised);
-        features.flat_components = flat_budget_;
-        program_for(features);
+        // The editor's first picture, the default scene at the default 512x512.
+        program_for(draw_features(Scene{}, nullptr, Baseline::None, 512, 512));
     }
 }
 
@@ -243,11 +242,36 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
     return generic;
 }
 
-ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom,
-                                            Baseline baseline) const {
+namespace {
+
+// Flat varyings cost the rasteriser's setup per triangle (each one's value, for each triangle)
+// where a uniform costs a gather per 8 pixels: they pay where triangles are large. At least this
+// many pixels of the model's projected disc (within the picture) per front-facing triangle (half
+// of them). Measured with bench --specialisation, eight lights, the sphere at level 4: 15 pixels a
+// triangle (256x256) drew 11% slower with flat varyings, 58 (512x512) 20% faster, 234
+// (1024x1024) 31% faster.
+constexpr double kFlatMinPixelsPerTriangle = 32.0;
+
+bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_sphere, int width, int height) {
+    if (width <= 0 || height <= 0) return false;
+    const double radius = projected_radius_px(scene, width, height);
+    const double covered = std::min(3.141592653589793 * radius * radius, double(width) * double(height));
+    const double triangles = custom         ? double(custom->mesh.indices.size() / 3)
+                             : exact_sphere ? 12.0
+                                            : triangles_at(scene.shape, effective_tessellation(scene, width, height));
+    return covered / std::max(1.0, triangles / 2.0) >= kFlatMinPixelsPerTriangle;
+}
+
+}  // namespace
+
+ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom, Baseline baseline,
+                                            int width, int height) const {
     ShaderFeatures features = shader_features(scene, mode_);
-    if (features.mode == ShaderMode::Specialised) features.flat_components = flat_budget_;
     if (custom) features.exact_sphere = false;
+    if (features.mode == ShaderMode::Specialised &&
+        flat_varyings_pay(scene, custom, features.exact_sphere, width, height)) {
+        features.flat_components = flat_budget_;
+    }
     features.baseline = baseline == Baseline::Constant;
     features.textbook = baseline == Baseline::Textbook;
     if (features.textbook) {
@@ -291,7 +315,7 @@ void PhongRenderer::choose_fallback(ShaderFeatures& features, const Scene& scene
 
 void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
                          const CustomMesh* custom, Baseline baseline) {
-    ShaderFeatures features = draw_features(scene, custom, baseline);
+    ShaderFeatures features = draw_features(scene, custom, baseline, target.width(), target.height());
     fallback_ = false;
     slower_fallback_ = false;
     const bool specialised = mode_ == ShaderMode::Specialised && !fold_constants_;
@@ -502,7 +526,7 @@ Image PhongRenderer::render_image_timed(const Scene& scene, int width, int heigh
         scene.quality.max_error > 0.0 ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
     timings.select_ms = since(start);
     start = Clock::now();
-    program_for(draw_features(drawn, custom, Baseline::None));
+    program_for(draw_features(drawn, custom, Baseline::None, width, height));
     glFinish();
     timings.program_ms = since(start);
     start = Clock::now();

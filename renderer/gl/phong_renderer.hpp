@@ -164,7 +164,8 @@ private:
     enum class Baseline { None, Constant, Textbook };
     void draw(const Scene& scene, const OffscreenTarget& target, const CustomMesh* custom, Baseline baseline);
     // The feature set a draw of `scene` asks for, before any fallback.
-    ShaderFeatures draw_features(const Scene& scene, const CustomMesh* custom, Baseline baseline) const;
+    ShaderFeatures draw_features(const Scene& scene, const CustomMesh* custom, Baseline baseline, int width,
+                                 int height) const;
     // Switches `features` to the generic program's where the speed check or deferral says so.
     void choose_fallback(ShaderFeatures& features, const Scene& scene, bool specialised);
     // The draw itself, with current_program_ (built for `features`).

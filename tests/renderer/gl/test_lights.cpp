@@ -301,7 +301,8 @@ TEST(Specialisation, FlatCarriersDrawTheSamePixelsAsUniforms) {
     Scene exact = eight;
     exact.quality.exact_sphere = true;
     scenes.push_back(exact);
-    gl::OffscreenTarget target(kLightsSize, kLightsSize);
+    // 384x384: about 50 pixels a triangle, where the renderer uses flat varyings at all.
+    gl::OffscreenTarget target(384, 384);
     for (const Scene& s : scenes) {
         SCOPED_TRACE(describe(shader_features(s, ShaderMode::Specialised)));
         seams.set_flat_budget(0);
@@ -309,10 +310,20 @@ TEST(Specialisation, FlatCarriersDrawTheSamePixelsAsUniforms) {
         const Image uniforms = target.read_pixels();
         for (const int budget : {20, 96}) {
             seams.set_flat_budget(budget);
+            const int compiled = renderer.programs_compiled();
             renderer.render(s, target);
+            EXPECT_EQ(renderer.programs_compiled(), compiled + 1) << "budget " << budget << " drew no program of its own";
             EXPECT_TRUE(target.read_pixels() == uniforms) << "budget " << budget;
         }
     }
+    // Small triangles (96x96: 3 pixels each): uniforms whatever the budget.
+    gl::OffscreenTarget small(kLightsSize, kLightsSize);
+    seams.set_flat_budget(0);
+    renderer.render(eight, small);
+    seams.set_flat_budget(96);
+    const int compiled = renderer.programs_compiled();
+    renderer.render(eight, small);
+    EXPECT_EQ(renderer.programs_compiled(), compiled);
 }
 
 TEST(Specialisation, ACoveringSampleOfFeatureSetsCompilesAndMatchesTheReference) {
