@@ -122,6 +122,7 @@ std::string Editor::save_path_suggestion() const {
 }
 
 void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool save_in_place) {
+    gizmo_drag_.light = -1;  // the lights a drag held are gone
     assign_keeping_mesh_materials(scene_, scene);
     assign_keeping_mesh_materials(saved_scene_, scene);
     if (save_in_place) {
@@ -140,6 +141,7 @@ void Editor::loaded(const Scene& scene, const std::filesystem::path& path, bool 
 void Editor::material_applied(const Material& material, const std::vector<Light>* lights, const std::string& name,
                               bool with_texture) {
     if (history_.commit(scene_)) ++edits_;  // the edit in progress is a step of its own
+    if (lights) gizmo_drag_.light = -1;
     Material& target = edited_material();
     target.ambient = material.ambient;
     target.diffuse = material.diffuse;
@@ -171,6 +173,7 @@ bool Editor::answer_recovery(RecoveryChoice choice) {
 void Editor::recovered(const Scene& scene, std::optional<std::filesystem::path> file,
                        std::optional<std::filesystem::path> origin, const std::optional<Scene>& on_disk) {
     if (history_.commit(scene_)) ++edits_;  // an edit in progress stays its own step
+    gizmo_drag_.light = -1;
     assign_keeping_mesh_materials(scene_, scene);  // camera included: the exact scene that was being edited
     saved_scene_known_ = on_disk.has_value();
     if (on_disk) assign_keeping_mesh_materials(saved_scene_, *on_disk);
@@ -251,6 +254,7 @@ void Editor::run_pending() {
     switch (action) {
         case Pending::None: break;
         case Pending::New: {
+            gizmo_drag_.light = -1;
             const Camera camera = scene_.camera;
             assign_keeping_mesh_materials(scene_, Scene{});
             scene_.camera = camera;
@@ -281,12 +285,16 @@ void Editor::open(const std::filesystem::path& path) {
     ask_or_run(Pending::Open);
 }
 
+// Undo and redo end a handle's drag in progress: it would write the light it started from
+// over the state they bring back.
 void Editor::undo() {
+    gizmo_drag_.light = -1;
     if (history_.commit(scene_)) ++edits_;
     if (history_.undo(scene_)) ++edits_;
 }
 
 void Editor::redo() {
+    gizmo_drag_.light = -1;
     if (history_.commit(scene_)) ++edits_;
     if (history_.redo(scene_)) ++edits_;
 }
@@ -807,6 +815,8 @@ bool Editor::browser_path_field() {
     refocus_path_ = false;
     const bool enter = ImGui::InputText("file", &path_input_, ImGuiInputTextFlags_EnterReturnsTrue);
     ItemLog::instance().note_last_item("file");
+    // Typing makes the field the choice: Enter then means what it says, not the entry selected.
+    if (ImGui::IsItemEdited()) browser_.clear_selection();
     return enter;
 }
 
@@ -825,7 +835,8 @@ void Editor::draw_open_dialog() {
     after_browser_keys(keys);
     ImGui::TextDisabled("or pick one in the Presets panel");
     // Enter: the selected entry (the browser chose it or went into its folder), else the field.
-    const bool typed = enter && browser_.selected() < 0 && !path_input_.empty() && path_input_.back() != '/';
+    const bool typed = (enter || keys.enter) && browser_.selected() < 0 && !path_input_.empty() &&
+                       path_input_.back() != '/';
     if (chosen || ImGui::Button("Open") || typed) {
         ImGui::CloseCurrentPopup();
         open(chosen ? *chosen : std::filesystem::path(path_input_));

@@ -135,9 +135,12 @@ void Editor::draw_export_dialog() {
 
 void Editor::draw_recent_menu() {
     if (!ImGui::BeginMenu("Open Recent", !recent_files_.empty())) return;
-    for (const std::filesystem::path& path : recent_files_) {
+    for (std::size_t i = 0; i < recent_files_.size(); ++i) {
+        const std::filesystem::path& path = recent_files_[i];
+        ImGui::PushID(int(i));  // two folders' gold.json are two items
         if (ImGui::MenuItem(path.filename().string().c_str())) open(path);
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", path.string().c_str());
+        ImGui::PopID();
     }
     ImGui::EndMenu();
 }

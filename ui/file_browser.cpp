@@ -21,6 +21,7 @@ void FileBrowser::start(const std::string& path, std::vector<FileFilter> filters
 
 std::vector<DirEntry> FileBrowser::shown() const {
     std::vector<DirEntry> out;
+    if (filters_.empty()) return out;  // not started
     // ".." first, to go up by keyboard too (the root has none).
     if (folder_.has_parent_path() && folder_ != folder_.root_path() && folder_ != ".") out.push_back({"..", true});
     if (!listing_) return out;
@@ -90,6 +91,10 @@ std::optional<std::filesystem::path> FileBrowser::draw(std::string& path, const 
     ImGui::EndChild();
 
     if (keys.enter && selected_ >= 0 && selected_ < count) open_index = selected_;
+    // A folder typed into the field ("…/presets/"), Enter: go there.
+    if (keys.enter && open_index < 0 && selected_ < 0 && !path.empty() && path.back() == '/') {
+        go_to(std::filesystem::path(path), path);
+    }
     if (open_index >= 0) {
         const DirEntry& e = entries[std::size_t(open_index)];
         if (e.folder) {

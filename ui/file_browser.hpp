@@ -1,7 +1,7 @@
 // The file browser of the Open and Save As dialogs: the folder (typed, or clicked through), its
 // subfolders and the files of the chosen type, and the path field the dialogs already had.
 // Mouse: a click selects (its path goes into the field), a double click opens a folder ("..":
-// the one above) or chooses a file. Keyboard, while the dialog is open: up and down move the
+// the one above) or chooses a file; a folder's path typed with Enter opens it. Keyboard, while the dialog is open: up and down move the
 // selection, Enter opens the selected folder or chooses the file (with nothing selected, the
 // dialog takes what the field says). ui/ never touches files: the app gives the listing
 // through a DirectoryLister.
@@ -45,6 +45,7 @@ public:
     // The entries shown (after the filter), for tests.
     std::vector<DirEntry> shown() const;
     int selected() const { return selected_; }
+    void clear_selection() { selected_ = -1; }
 
 private:
     void go_to(const std::filesystem::path& folder, std::string& path);

@@ -8,6 +8,7 @@
 #include "ui/item_log.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <imgui_stdlib.h>
 
 #include <glm/common.hpp>
@@ -63,7 +64,8 @@ bool fine_slider(const char* label, float* v, float low, float high, const char*
     const float before = *v;
     bool changed = ImGui::SliderFloat(label, v, low, high, format, flags);
     const ImGuiIO& io = ImGui::GetIO();
-    if (!ImGui::IsItemActive() || !io.KeyShift) return changed;
+    // Not while a value is typed into it (ctrl+click): shift there is a capital letter.
+    if (!ImGui::IsItemActive() || !io.KeyShift || ImGui::TempInputIsActive(ImGui::GetItemID())) return changed;
     // Shift held: from the value before this frame, a tenth of the pointer's move, in the
     // slider's own travel (a log slider's is a ratio).
     const float width = std::max(1.0f, ImGui::GetItemRectSize().x);

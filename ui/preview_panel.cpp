@@ -228,15 +228,20 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
         GizmoDrag& drag = *markers.drag;
         const ImVec2 pointer(io.MousePos.x - corner.x, io.MousePos.y - corner.y);
         if (ImGui::IsItemActivated()) {
-            drag.light = -1;
+            drag = GizmoDrag{};
             if (const ShownHandle* h = handle_under(handles, pointer, markers.selected)) {
                 drag = GizmoDrag{h->spot.light, h->spot.handle, (*markers.lights)[std::size_t(h->spot.light)], h->at,
-                                 io.MousePos};
+                                 io.MousePos, true};
                 result.grabbed_light = h->spot.light;
             }
         }
         if (!ImGui::IsItemActive()) drag.light = -1;
-        if (drag.light >= 0 && std::size_t(drag.light) < markers.lights->size()) {
+        // A light that is not the one grabbed any more (deleted, its type changed): the drag ends.
+        if (drag.light >= 0 && (std::size_t(drag.light) >= markers.lights->size() ||
+                                (*markers.lights)[std::size_t(drag.light)].type != drag.start.type)) {
+            drag.light = -1;
+        }
+        if (drag.light >= 0) {
             ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
             if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
                 const double x = double(drag.handle_at.x) + double(io.MousePos.x - drag.pressed_at.x);
@@ -244,8 +249,10 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
                 Light& light = (*markers.lights)[std::size_t(drag.light)];
                 const Light moved = drag_handle(drag.start, drag.handle, camera, frame.width, frame.height, x, y,
                                                 GizmoSphere{markers.model_centre, markers.model_radius});
-                if (!(moved == light)) {
-                    light = moved;
+                // Only what the handle moves: the rest of the light is as the panel has it now.
+                if (moved.position != light.position || moved.direction != light.direction) {
+                    light.position = moved.position;
+                    light.direction = moved.direction;
                     result.light_moved = true;
                 }
             }
@@ -265,8 +272,10 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
         result.split = std::clamp((io.MousePos.x - corner.x) / std::max(1.0f, full), 0.0f, 1.0f);
         return result;
     }
-    // A click that did not drag, on B: where (B starts right of A side by side).
-    if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f &&
+    // A click that did not drag, on B: where (B starts right of A side by side); not a click
+    // that grabbed a light's handle.
+    const bool grabbed = markers.drag && markers.drag->grabbed;
+    if (ImGui::IsItemDeactivated() && !grabbed && io.MouseDragMaxDistanceSqr[ImGuiMouseButton_Left] < 9.0f &&
         (compare.mode == CompareMode::Off || compare.mode == CompareMode::Split ||
          compare.mode == CompareMode::SideBySide)) {
         const float left = compare.mode == CompareMode::SideBySide ? float(compare.a.width) : 0.0f;

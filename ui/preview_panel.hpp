@@ -67,6 +67,7 @@ struct GizmoDrag {
     Light start;       // the light when the drag began
     ImVec2 handle_at;  // where its handle was, in picture pixels
     ImVec2 pressed_at; // where the pointer was pressed, in screen pixels
+    bool grabbed = false;  // this press took a handle (so its release is no click on the model)
 };
 struct LightMarkers {
     std::vector<Light>* lights = nullptr;  // nothing drawn when null

@@ -10,6 +10,9 @@ namespace phonglab {
 
 Scene Thumbnails::thumbnail_scene(const Scene& live, const Material& material) {
     Scene scene = live;
+    // The sphere, centred: tiles compare materials, not the shape shown or where it was moved.
+    scene.shape = Shape::Sphere;
+    scene.transform = Transform{};
     scene.material = material;
     // Colours only: the renderer holds the edited material's texture, not the presets'.
     scene.material.diffuse_texture.clear();

@@ -1,5 +1,5 @@
-// Thumbnails of the preset browser's entries: each preset's material on a sphere under the
-// editor's current lights, camera and quality, so browsing is comparing under the user's rig.
+// Thumbnails of the preset browser's entries: each preset's material on the sphere (at the
+// origin, unscaled) under the editor's current lights, camera and quality, so browsing is comparing under the user's rig.
 // Rendered a few per frame, so start-up stays quick; when the lights or view change, each is
 // drawn again once the change has settled (not on every frame of a drag).
 #pragma once

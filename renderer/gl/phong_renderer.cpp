@@ -268,7 +268,7 @@ ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh
                                             int width, int height) const {
     ShaderFeatures features = shader_features(scene, mode_);
     if (custom) features.exact_sphere = false;
-    if (features.mode == ShaderMode::Specialised &&
+    if (features.mode == ShaderMode::Specialised && !fold_constants_ &&
         flat_varyings_pay(scene, custom, features.exact_sphere, width, height)) {
         features.flat_components = flat_budget_;
     }
@@ -323,11 +323,19 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
     choose_fallback(features, scene, specialised);
     // The program first: a variant that does not build throws here, before the target (and the
     // picture it holds) is touched.
-    current_program_ =
-        program_for(features, fold_constants_ && !draws_groups(scene, custom)
-                                  ? folded_scene_defines(scene.material, scene.lights, features.mode)
-                                  : std::string())
-            .id();
+    const std::string folded = fold_constants_ && !draws_groups(scene, custom)
+                                   ? folded_scene_defines(scene.material, scene.lights, features.mode)
+                                   : std::string();
+    try {
+        current_program_ = program_for(features, folded).id();
+    } catch (const ShaderError&) {
+        // A driver that takes fewer flat varyings than it says: uniforms from now on, for every
+        // program here (the failure is remembered, so it is not tried again).
+        if (features.flat_components == 0) throw;
+        flat_budget_ = 0;
+        features.flat_components = 0;
+        current_program_ = program_for(features, folded).id();
+    }
     paint(features, scene, target, custom);
     if (speed_check_.on() && specialised && !fallback_ && baseline == Baseline::None &&
         speed_check_.wants_check(defines, std::int64_t(target.width()) * target.height())) {

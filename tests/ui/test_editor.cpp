@@ -651,5 +651,62 @@ TEST_F(EditorFixture, TheOpenDialogBrowsesFoldersByKeyboardAndMouse) {
     EXPECT_EQ(*last.open, std::filesystem::path("/user/presets/gold.json"));
 }
 
+// A handle's drag ends with undo (it would write its light back over the state undo brings),
+// and a click that grabbed a handle picks no material on the model.
+TEST_F(EditorFixture, UndoEndsAHandlesDragAndAGrabIsNoPick) {
+    editor.loaded(rig_scene(), "/presets/mine.json");
+    editor.obj_shown(std::filesystem::path("/m.obj"), {NamedMaterial{"skin", Material{}}}, {10}, 0);
+    preview = ui::PreviewFrame{nullptr, 500, 400};
+    imgui.frame(ui);
+    imgui.frame(ui);
+    const Scene before = editor.scene();
+    const ui::Rect r = imgui.rect("Preview/light 2 position");
+    const ImVec2 at = ImGuiHarness::centre(r);
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = at;
+    imgui.frame(ui);
+    io.MouseDown[0] = true;
+    imgui.frame(ui);
+    io.MousePos = ImVec2(at.x + 40, at.y);
+    imgui.frame(ui);
+    imgui.frame(ui);  // the first move is one step (committed at release), so undo has one to take back
+    ASSERT_NE(editor.scene().lights[1].position, before.lights[1].position);
+    editor.key_pressed('Z', true, false);
+    imgui.frame(ui);
+    const glm::vec3 undone = editor.scene().lights[1].position;
+    io.MousePos = ImVec2(at.x + 80, at.y);
+    imgui.frame(ui);
+    io.MouseDown[0] = false;
+    imgui.frame(ui);
+    EXPECT_EQ(editor.scene().lights[1].position, undone) << "the drag went on after undo";
+    // A click on a handle: the light is selected, no material is picked.
+    last.pick.reset();
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("Preview/light 3 position")));
+    EXPECT_EQ(editor.selected_light(), 2);
+    EXPECT_FALSE(last.pick.has_value()) << "a grab picked the material under the handle";
+}
+
+// In Open, a path typed after an entry was selected is what Enter opens.
+TEST_F(EditorFixture, AFileTypedInTheBrowserWinsOverTheEntrySelected) {
+    editor.set_directory_lister([](const std::filesystem::path&) {
+        ui::DirListing l;
+        l.entries = {{"gold.json", false}};
+        return l;
+    });
+    imgui.frame(ui);
+    press_key('O', true);
+    imgui.frame(ui);
+    const ui::Rect gold = imgui.rect("Open preset/entry gold.json");
+    ASSERT_GT(gold.x1, gold.x0);
+    imgui.click(ui, ImGuiHarness::centre(gold));
+    const ui::Rect field = imgui.rect("Open preset/file");
+    imgui.click(ui, ImVec2(field.x1 - 40, ImGuiHarness::centre(field).y));
+    ImGui::GetIO().AddInputCharacter('x');
+    imgui.frame(ui);
+    press_key(ui::keys::kEnter);
+    ASSERT_TRUE(last.open.has_value());
+    EXPECT_EQ(last.open->filename(), std::filesystem::path("gold.jsonx"));
+}
+
 }  // namespace
 }  // namespace phonglab
