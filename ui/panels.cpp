@@ -4,6 +4,7 @@
 #include "core/imaging/colour_hex.hpp"
 #include "core/scene/light_placement.hpp"
 #include "core/scene/params.hpp"
+#include "core/scene/quality_budget.hpp"
 #include "ui/direction.hpp"
 #include "ui/item_log.hpp"
 
@@ -494,21 +495,36 @@ bool draw_quality_controls(Scene& scene) {
     bool changed = false;
     // An accuracy budget chooses the frequency, the tessellation and the exact sphere per picture
     // (core/scene/quality_budget.hpp); without one they are set here by hand.
-    bool budget = scene.quality.max_error > 0.0;
-    if (ImGui::Checkbox("accuracy budget", &budget)) {
-        scene.quality.max_error = budget ? 1.0 : 0.0;
-        changed = true;
-    }
-    ItemLog::instance().note_last_item("accuracy budget");
-    tooltip("the most an interior pixel may differ from the ground truth, in 8-bit levels: the cheapest "
-            "shading frequency, tessellation and exact sphere that the error model says meet it are chosen "
-            "for each picture (Stats says which and why)");
-    if (budget) {
-        double levels = scene.quality.max_error;
-        if (slider_param("max error", ParamId::MaxError, levels, "within %.2f levels")) {
-            scene.quality.max_error = levels;  // 0: manual again
+    // Three ways: by hand; within N levels of the truth; exact, which is the smallest budget
+    // (kMinErrorBudget: no predicted error at all, so the exact sphere, or per fragment on flat
+    // shapes and on the teapot's and an OBJ's own triangles, else the most accurate there is).
+    const double& max_error = scene.quality.max_error;
+    const int way = max_error <= 0.0 ? 0 : max_error <= kMinErrorBudget ? 2 : 1;
+    static constexpr const char* kWays[] = {"manual", "within", "exact"};
+    ImGui::TextUnformatted("quality");
+    for (int i = 0; i < 3; ++i) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(kWays[i], way == i) && way != i) {
+            scene.quality.max_error = i == 0 ? 0.0 : i == 1 ? 1.0 : kMinErrorBudget;
             changed = true;
         }
+        ItemLog::instance().note_last_item(std::string("quality ") + kWays[i]);
+    }
+    tooltip("manual: the shading, tessellation and exact sphere below; within N levels: the most an interior "
+            "pixel may differ from the ground truth, in 8-bit levels, and the cheapest shading frequency, "
+            "tessellation and exact sphere that the error model says meet it are chosen for each picture (Stats "
+            "says which and why); exact: no predicted error (the exact sphere; else the most accurate there is)");
+    const bool budget = scene.quality.max_error > 0.0;
+    if (way == 1) {
+        // Above the exact budget: the slider never turns "within" into "exact" or "manual".
+        float levels = float(scene.quality.max_error);
+        if (fine_slider("max error", &levels, float(kMinErrorBudget) + 0.05f, float(kMaxErrorBudget),
+                        "within %.2f levels", ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+            scene.quality.max_error = levels;
+            changed = true;
+        }
+        tooltip(tooltip_of(ParamId::MaxError) + " (shift+drag for fine steps)");
+        ItemLog::instance().note_last_item("max error");
     }
     ImGui::BeginDisabled(budget);
     int level = scene.tessellation;

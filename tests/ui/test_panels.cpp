@@ -2,6 +2,7 @@
 #include "tests/support/imgui_harness.hpp"
 
 #include "core/scene/params.hpp"
+#include "core/scene/quality_budget.hpp"
 #include "ui/direction.hpp"
 #include "ui/panels.hpp"
 #include "ui/preview_panel.hpp"
@@ -187,6 +188,28 @@ TEST(MaterialPanel, ShiftDragsTheShininessInFineSteps) {
     imgui.frame(ui);
     EXPECT_GT(fine, 1.0f);
     EXPECT_NEAR(std::log(fine), 0.1 * std::log(coarse), 0.35 * 0.1 * std::log(coarse)) << "a tenth as fast";
+}
+
+// View's quality: manual, within N levels of the truth, or exact (the smallest budget).
+TEST(ViewPanel, QualityIsManualWithinNLevelsOrExact) {
+    ImGuiHarness imgui;
+    Scene scene;
+    const auto ui = [&] { ImGuiHarness::in_window("View", [&] { ui::draw_view_panel(scene); }); };
+    imgui.frame(ui);
+    EXPECT_EQ(imgui.rect("View/max error").x1, -1) << "manual: no budget slider";
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("View/quality exact")));
+    EXPECT_EQ(scene.quality.max_error, kMinErrorBudget);
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("View/quality within")));
+    EXPECT_EQ(scene.quality.max_error, 1.0);
+    imgui.frame(ui);
+    const ui::Rect slider = imgui.rect("View/max error");
+    ASSERT_GT(slider.x1, slider.x0);
+    // Dragged to its left end the budget stays above the exact one: still "within".
+    imgui.drag(ui, ImGuiHarness::centre(slider), ImVec2(slider.x0 - 200, ImGuiHarness::centre(slider).y));
+    EXPECT_GT(scene.quality.max_error, kMinErrorBudget);
+    EXPECT_LT(scene.quality.max_error, 0.6);
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("View/quality manual")));
+    EXPECT_EQ(scene.quality.max_error, 0.0);
 }
 
 // A right-click on a colour editor opens its sRGB hex menu (the floats are linear; three.js and
