@@ -140,6 +140,52 @@ const ShownHandle* handle_under(const std::vector<ShownHandle>& shown, ImVec2 po
     return best;
 }
 
+// The preview item's press on a light's handle drags that light until the button is released
+// (the item just drawn is the preview's). True while a drag holds the pointer: nothing else
+// (orbit, the split line, a click) takes this frame's input.
+bool drag_light_handles(const LightMarkers& markers, const std::vector<ShownHandle>& handles, const Camera& camera,
+                        const PreviewFrame& frame, ImVec2 corner, PreviewResult& result) {
+    if (!markers.drag || !markers.lights) return false;
+    const ImGuiIO& io = ImGui::GetIO();
+    GizmoDrag& drag = *markers.drag;
+    const ImVec2 pointer(io.MousePos.x - corner.x, io.MousePos.y - corner.y);
+    if (ImGui::IsItemActivated()) {
+        drag = GizmoDrag{};
+        if (const ShownHandle* h = handle_under(handles, pointer, markers.selected)) {
+            drag = GizmoDrag{h->spot.light, h->spot.handle, (*markers.lights)[std::size_t(h->spot.light)], h->at,
+                             io.MousePos, true};
+            result.grabbed_light = h->spot.light;
+        }
+    }
+    if (!ImGui::IsItemActive()) drag.light = -1;
+    // A light that is not the one grabbed any more (deleted, its type changed): the drag ends.
+    if (drag.light >= 0 && (std::size_t(drag.light) >= markers.lights->size() ||
+                            (*markers.lights)[std::size_t(drag.light)].type != drag.start.type)) {
+        drag.light = -1;
+    }
+    if (drag.light < 0) {
+        if (ImGui::IsItemHovered() && !ImGui::IsItemActive() && handle_under(handles, pointer, markers.selected)) {
+            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+        }
+        return false;
+    }
+    ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+    if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
+        const double x = double(drag.handle_at.x) + double(io.MousePos.x - drag.pressed_at.x);
+        const double y = double(drag.handle_at.y) + double(io.MousePos.y - drag.pressed_at.y);
+        Light& light = (*markers.lights)[std::size_t(drag.light)];
+        const Light moved = drag_handle(drag.start, drag.handle, camera, frame.width, frame.height, x, y,
+                                        GizmoSphere{markers.model_centre, markers.model_radius});
+        // Only what the handle moves: the rest of the light is as the panel has it now.
+        if (moved.position != light.position || moved.direction != light.direction) {
+            light.position = moved.position;
+            light.direction = moved.direction;
+            result.light_moved = true;
+        }
+    }
+    return true;
+}
+
 // A caption in a picture's top-left corner: "A: pinned mine.json", "B (live)".
 void draw_caption(ImDrawList* draw, ImVec2 at, const std::string& text, float max_width) {
     if (max_width < 24.0f) return;
@@ -223,45 +269,7 @@ PreviewResult draw_preview(const PreviewFrame& frame, Camera& camera, const Comp
         }
     }
     const ImGuiIO& io = ImGui::GetIO();
-    // A press on a light's handle drags the light, until the button is released.
-    if (markers.drag && markers.lights) {
-        GizmoDrag& drag = *markers.drag;
-        const ImVec2 pointer(io.MousePos.x - corner.x, io.MousePos.y - corner.y);
-        if (ImGui::IsItemActivated()) {
-            drag = GizmoDrag{};
-            if (const ShownHandle* h = handle_under(handles, pointer, markers.selected)) {
-                drag = GizmoDrag{h->spot.light, h->spot.handle, (*markers.lights)[std::size_t(h->spot.light)], h->at,
-                                 io.MousePos, true};
-                result.grabbed_light = h->spot.light;
-            }
-        }
-        if (!ImGui::IsItemActive()) drag.light = -1;
-        // A light that is not the one grabbed any more (deleted, its type changed): the drag ends.
-        if (drag.light >= 0 && (std::size_t(drag.light) >= markers.lights->size() ||
-                                (*markers.lights)[std::size_t(drag.light)].type != drag.start.type)) {
-            drag.light = -1;
-        }
-        if (drag.light >= 0) {
-            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
-            if (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f) {
-                const double x = double(drag.handle_at.x) + double(io.MousePos.x - drag.pressed_at.x);
-                const double y = double(drag.handle_at.y) + double(io.MousePos.y - drag.pressed_at.y);
-                Light& light = (*markers.lights)[std::size_t(drag.light)];
-                const Light moved = drag_handle(drag.start, drag.handle, camera, frame.width, frame.height, x, y,
-                                                GizmoSphere{markers.model_centre, markers.model_radius});
-                // Only what the handle moves: the rest of the light is as the panel has it now.
-                if (moved.position != light.position || moved.direction != light.direction) {
-                    light.position = moved.position;
-                    light.direction = moved.direction;
-                    result.light_moved = true;
-                }
-            }
-            return result;
-        }
-        if (ImGui::IsItemHovered() && !ImGui::IsItemActive() && handle_under(handles, pointer, markers.selected)) {
-            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
-        }
-    }
+    if (drag_light_handles(markers, handles, camera, frame, corner, result)) return result;
     // In split mode a press near the line drags the line, elsewhere it orbits.
     bool& dragging_line = *ImGui::GetStateStorage()->GetBoolRef(ImGui::GetID("##split_drag"), false);
     if (compare.mode == CompareMode::Split && ImGui::IsItemActivated()) {

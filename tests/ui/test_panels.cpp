@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 namespace phonglab {
 namespace {
@@ -121,15 +122,23 @@ TEST(RectFrame, EdgesRoundTripThroughSizeFacingAndSpin) {
     }
 }
 
-TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
+// The Material panel alone in a window, its shininess slider found after a first frame.
+struct ShininessSlider : ::testing::Test {
     ImGuiHarness imgui;
     Material material;
     TermSwitches terms;
-    const auto ui = [&] {
-        ImGuiHarness::in_window("Material", [&] { ui::draw_material_panel(material, terms); });
+    std::function<void()> ui = [this] {
+        ImGuiHarness::in_window("Material", [this] { ui::draw_material_panel(material, terms); });
     };
-    imgui.frame(ui);
-    const ui::Rect r = imgui.rect("Material/sh shininess");
+    ui::Rect r;
+    void SetUp() override {
+        imgui.frame(ui);
+        r = imgui.rect("Material/sh shininess");
+        ASSERT_GT(r.x1, r.x0);
+    }
+};
+
+TEST_F(ShininessSlider, IsLogarithmicAndClamped) {
     ASSERT_GT(r.x1, r.x0);
     // The travel is 1..2048, logarithmic: half-way along the frame is sqrt(2048) = 45, not 1024
     // (the item's rectangle holds the label too, so its centre lies past the frame's: ~130), and
@@ -154,15 +163,7 @@ TEST(MaterialPanel, ShininessSliderIsLogarithmicAndClamped) {
 
 // Shift during a drag: a tenth of the pointer's move. 60 px of a logarithmic 1..2048 slider is
 // a large factor; with shift the same move is a ratio of about 2048^(0.1 * 60 / width).
-TEST(MaterialPanel, ShiftDragsTheShininessInFineSteps) {
-    ImGuiHarness imgui;
-    Material material;
-    TermSwitches terms;
-    const auto ui = [&] {
-        ImGuiHarness::in_window("Material", [&] { ui::draw_material_panel(material, terms); });
-    };
-    imgui.frame(ui);
-    const ui::Rect r = imgui.rect("Material/sh shininess");
+TEST_F(ShininessSlider, ShiftDragsItInFineSteps) {
     const ImVec2 at = ImGuiHarness::centre(r);
     imgui.click(ui, at);
     const float start = material.shininess;
