@@ -661,6 +661,7 @@ void Editor::open_asked_dialogs() {
     }
     if (ask_save_as_) {
         ImGui::OpenPopup("Save preset as");
+        other_field_active_ = false;
         browser_.start(path_input_, {{"presets (*.json)", {".json"}}, {"all files", {}}});
         ask_save_as_ = false;
     }
@@ -793,6 +794,8 @@ void Editor::draw_save_as_dialog() {
         ImGui::Text("or the model's %zu materials, a preset each, into a folder:", scene_.mesh_materials.size());
         ImGui::SetNextItemWidth(420);
         ImGui::InputTextWithHint("folder", "a folder (made if missing)", &materials_folder_input_);
+        other_field_active_ = ImGui::IsItemActive();
+        ItemLog::instance().note_last_item("folder field");
         if (ImGui::Button("Save as presets") && !materials_folder_input_.empty()) {
             commands_.materials_to_folder = std::filesystem::path(materials_folder_input_);
             ImGui::CloseCurrentPopup();
@@ -803,6 +806,8 @@ void Editor::draw_save_as_dialog() {
 }
 
 FileBrowser::Keys Editor::browser_keys() const {
+    // Keys typed into the dialog's other field (Save As's materials folder) are that field's.
+    if (other_field_active_) return {};
     return {pressed(keys::kUp), pressed(keys::kDown), pressed(keys::kEnter)};
 }
 

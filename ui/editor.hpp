@@ -203,6 +203,7 @@ public:
     // What the Open and Save As dialogs' file browser lists a folder with (the app's; without
     // one, the browser shows no entries and the path field works alone).
     void set_directory_lister(DirectoryLister lister) { directory_lister_ = std::move(lister); }
+    const FileBrowser& file_browser() const { return browser_; }  // the dialogs' (for tests)
     // File -> Export material (Ctrl+E): asks the format and the file.
     void ask_export();
     // File -> Open Recent: the files last opened or saved, newest first (the app keeps them).
@@ -326,6 +327,7 @@ private:
     FileBrowser browser_;  // of the Open and Save As dialogs
     DirectoryLister directory_lister_;
     bool refocus_path_ = false;
+    bool other_field_active_ = false;  // last frame: a dialog field other than the path was being typed in
     ExportKind export_kind_ = ExportKind::Mtl;
     std::string export_path_input_;
     bool show_shortcuts_ = false;

@@ -708,5 +708,30 @@ TEST_F(EditorFixture, AFileTypedInTheBrowserWinsOverTheEntrySelected) {
     EXPECT_EQ(last.open->filename(), std::filesystem::path("gold.jsonx"));
 }
 
+// Save As's other field (the OBJ's materials folder) keeps its keys: Down there moves no
+// selection in the browser and leaves the path alone.
+TEST_F(EditorFixture, KeysTypedInSaveAsFolderFieldStayThere) {
+    editor.set_directory_lister([](const std::filesystem::path&) {
+        ui::DirListing l;
+        l.entries = {{"gold.json", false}};
+        return l;
+    });
+    editor.obj_shown(std::filesystem::path("/m.obj"), {NamedMaterial{"skin", Material{}}}, {10}, 0);
+    imgui.frame(ui);
+    press_key('S', true, true);
+    imgui.frame(ui);
+    const ui::Rect field = imgui.rect("Save preset as/folder field");
+    ASSERT_GT(field.x1, field.x0);
+    imgui.click(ui, ImGuiHarness::centre(field));
+    press_key(ui::keys::kDown);
+    EXPECT_EQ(editor.file_browser().selected(), -1) << "Down in the folder field moved the browser";
+    // In the path field, Down does move it.
+    imgui.click(ui, ImGuiHarness::centre(imgui.rect("Save preset as/file")));
+    press_key(ui::keys::kDown);
+    EXPECT_EQ(editor.file_browser().selected(), 0);
+    EXPECT_FALSE(last.save.has_value());
+    press_key(ui::keys::kEscape);
+}
+
 }  // namespace
 }  // namespace phonglab
