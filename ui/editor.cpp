@@ -905,7 +905,7 @@ Commands Editor::frame(const PreviewFrame& preview, const FrameStats& stats,
                                     a_label_};
         preview_ = draw_preview(preview, scene_.camera, compare,
                                 LightMarkers{show_light_markers_ ? &scene_.lights : nullptr, selected_light_,
-                                             model_sphere().centre, model_sphere().radius, &gizmo_drag_});
+                                             model_sphere(), &gizmo_drag_});
         split_ = preview_.split;
         preview_size_ = {preview.width, preview.height};
         if (preview_.grabbed_light) selected_light_ = *preview_.grabbed_light;

@@ -77,18 +77,17 @@ std::vector<ShownHandle> draw_markers(ImDrawList* draw, const LightMarkers& mark
                                       ImVec2 corner, int width, int height) {
     std::vector<ShownHandle> shown;
     if (!markers.lights) return shown;
-    const GizmoSphere sphere{markers.model_centre, markers.model_radius};
     const glm::dvec3 eye = eye_position(camera);
     const ImVec2 lo = corner, hi(corner.x + float(width), corner.y + float(height));
     draw->PushClipRect(lo, hi, true);
-    for (const GizmoSpot& spot : gizmo_handles(*markers.lights, sphere)) {
+    for (const GizmoSpot& spot : gizmo_handles(*markers.lights, markers.model)) {
         const Light& light = (*markers.lights)[std::size_t(spot.light)];
         const auto at = project_to_pixels(camera, spot.world, width, height);
         if (!at) continue;
         const ImVec2 pixel(float(at->x), float(at->y));
         shown.push_back({spot, pixel});
         const bool selected = spot.light == markers.selected;
-        const bool hidden = hidden_by_model(eye, spot.world, markers.model_centre, markers.model_radius);
+        const bool hidden = hidden_by_model(eye, spot.world, markers.model.centre, markers.model.radius);
         const ImU32 colour = marker_colour(selected, hidden);
         const ImVec2 p(corner.x + pixel.x, corner.y + pixel.y);
         const std::string number = std::to_string(spot.light + 1);
@@ -96,7 +95,7 @@ std::vector<ShownHandle> draw_markers(ImDrawList* draw, const LightMarkers& mark
             case GizmoHandle::Direction: {
                 // A sun: a filled disc with a stroke towards the model.
                 draw->AddCircleFilled(p, selected ? 6.0f : 4.5f, colour, 16);
-                if (const auto c = project_to_pixels(camera, markers.model_centre, width, height)) {
+                if (const auto c = project_to_pixels(camera, markers.model.centre, width, height)) {
                     const ImVec2 towards(corner.x + float(c->x), corner.y + float(c->y));
                     draw->AddLine(p, ImVec2(p.x + 0.25f * (towards.x - p.x), p.y + 0.25f * (towards.y - p.y)), colour,
                                   1.5f);
@@ -175,7 +174,7 @@ bool drag_light_handles(const LightMarkers& markers, const std::vector<ShownHand
         const double y = double(drag.handle_at.y) + double(io.MousePos.y - drag.pressed_at.y);
         Light& light = (*markers.lights)[std::size_t(drag.light)];
         const Light moved = drag_handle(drag.start, drag.handle, camera, frame.width, frame.height, x, y,
-                                        GizmoSphere{markers.model_centre, markers.model_radius});
+                                        markers.model);
         // Only what the handle moves: the rest of the light is as the panel has it now.
         if (moved.position != light.position || moved.direction != light.direction) {
             light.position = moved.position;

@@ -75,8 +75,7 @@ struct LightMarkers {
     // The sphere the model is drawn within (its shape or OBJ scaled into the unit sphere, then
     // the model transform): a light inside it or behind it, seen from the eye, is drawn faint
     // instead of over the model; the directional handles sit around it.
-    glm::dvec3 model_centre{0.0};
-    double model_radius = 1.0;
+    GizmoSphere model;
     // The drag in progress, kept by the caller between frames; null: the handles only show.
     GizmoDrag* drag = nullptr;
 };
