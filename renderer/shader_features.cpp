@@ -75,14 +75,14 @@ std::vector<LightField> fields_read(LightType type, const ShaderFeatures& f) {
         case LightType::Directional: out.push_back({"direction", "vec3", 3}); break;
         case LightType::Point:
             out.push_back({"position", "vec3", 3});
-            out.push_back({"attenuation", "vec3", 3});
+            out.push_back({"falloff", "vec2", 2});
             break;
         case LightType::Spot:
             out.push_back({"position", "vec3", 3});
             out.push_back({"direction", "vec3", 3});
-            out.push_back({"attenuation", "vec3", 3});
-            out.push_back({"cos_inner", "float", 1});
+            out.push_back({"falloff", "vec2", 2});
             out.push_back({"cos_outer", "float", 1});
+            out.push_back({"cone_scale", "float", 1});
             break;
         case LightType::Rect:
             out.push_back({"position", "vec3", 3});
@@ -95,8 +95,8 @@ std::vector<LightField> fields_read(LightType type, const ShaderFeatures& f) {
 
 // light_colour's arguments (phong_common.glsl), in its order.
 constexpr LightField kAllFields[] = {
-    {"position", "vec3", 3}, {"direction", "vec3", 3}, {"attenuation", "vec3", 3}, {"cos_inner", "float", 1},
-    {"cos_outer", "float", 1}, {"edge_u", "vec3", 3}, {"edge_v", "vec3", 3}, {"sa_ma", "vec3", 3},
+    {"position", "vec3", 3}, {"direction", "vec3", 3}, {"falloff", "vec2", 2}, {"cos_outer", "float", 1},
+    {"cone_scale", "float", 1}, {"edge_u", "vec3", 3}, {"edge_v", "vec3", 3}, {"sa_ma", "vec3", 3},
     {"sd_md", "vec3", 3},    {"ss_ms", "vec3", 3},
 };
 

@@ -7,7 +7,10 @@
 // MAP_FIXED over them, the bytes copied back) and is timed again: still slow means that the
 // virtual address of the code matters, not the memory behind it. Linux only (/proc/self/maps).
 //
-//   build/bench/phonglab_jit_placement_probe [INSTANCES] [LIGHTS] [WxH] [FRAMES] [--remap]
+//   build/bench/phonglab_jit_placement_probe [INSTANCES] [LIGHTS] [WxH] [FRAMES] [--remap] [--others] [--dump FILE]
+// --others builds and draws first what bench --specialisation builds beside the program.
+// --dump FILE writes the code pages instance 0's first draw made (FILE.0, FILE.1, ...), for
+// `objdump -D -b binary -m i386:x86-64 FILE.0`.
 //   (defaults 24, 8, 512x512, 3)
 #include "bench/bench_report.hpp"
 #include "bench/bench_scenes.hpp"
@@ -55,9 +58,9 @@ std::set<Range> executable_mappings() {
     return out;
 }
 
-// The longest run of pages executable in `after` and not in `before` (mappings next to each
-// other with the same permissions show as one, so an instance's code can join a neighbour's).
-Range largest_new_run(const std::set<Range>& before, const std::set<Range>& after) {
+// The runs of pages executable in `after` and not in `before` (mappings next to each other with
+// the same permissions show as one, so an instance's code can join a neighbour's).
+std::vector<Range> new_runs(const std::set<Range>& before, const std::set<Range>& after) {
     constexpr std::uintptr_t kPage = 4096;
     const auto was_mapped = [&](std::uintptr_t page) {
         for (const Range& r : before) {
@@ -65,17 +68,27 @@ Range largest_new_run(const std::set<Range>& before, const std::set<Range>& afte
         }
         return false;
     };
-    Range best{0, 0};
+    std::vector<Range> runs;
     for (const Range& r : after) {
         std::uintptr_t run = 0;
         for (std::uintptr_t page = r.first; page < r.second; page += kPage) {
             if (was_mapped(page)) {
+                if (run != 0) runs.push_back({run, page});
                 run = 0;
                 continue;
             }
             if (run == 0) run = page;
-            if (page + kPage - run > best.second - best.first) best = {run, page + kPage};
         }
+        if (run != 0) runs.push_back({run, r.second});
+    }
+    return runs;
+}
+
+// The longest of them: the fragment code.
+Range largest_new_run(const std::vector<Range>& runs) {
+    Range best{0, 0};
+    for (const Range& r : runs) {
+        if (r.second - r.first > best.second - best.first) best = r;
     }
     return best;
 }
@@ -97,6 +110,12 @@ int main(int argc, char** argv) {
     using namespace phonglab;
     std::vector<std::string> args(argv + 1, argv + argc);
     const bool remap = std::erase(args, std::string("--remap")) > 0;
+    const bool others = std::erase(args, std::string("--others")) > 0;
+    std::string dump_path;
+    if (const auto dump = std::find(args.begin(), args.end(), std::string("--dump")); dump != args.end() && dump + 1 != args.end()) {
+        dump_path = *(dump + 1);
+        args.erase(dump, dump + 2);
+    }
     int instances = 24, lights = 8, frames = 3;
     std::optional<std::pair<int, int>> size = std::pair(512, 512);
     try {
@@ -108,7 +127,7 @@ int main(int argc, char** argv) {
         size.reset();
     }
     if (!size || args.size() > 4 || instances < 1 || lights < 0 || lights > kMaxLights || frames < 1) {
-        std::fprintf(stderr, "usage: %s [INSTANCES] [LIGHTS 0-%d] [WxH] [FRAMES] [--remap]\n", argv[0], kMaxLights);
+        std::fprintf(stderr, "usage: %s [INSTANCES] [LIGHTS 0-%d] [WxH] [FRAMES] [--remap] [--others] [--dump FILE]\n", argv[0], kMaxLights);
         return 2;
     }
 
@@ -117,14 +136,28 @@ int main(int argc, char** argv) {
     scene.lights.resize(std::size_t(lights));
     const gl::OffscreenTarget target(size->first, size->second);
 
+    // --others: the programs bench --specialisation builds beside it first (every scene's, by a
+    // specialised and a generic renderer), drawn once each, as in its warm-up.
+    gl::PhongRenderer other_specialised, other_generic;
+    other_generic.set_shader_mode(ShaderMode::Generic);
+    if (others) {
+        for (const BenchScene& s : specialisation_bench_scenes()) {
+            other_specialised.render(s.scene, target);
+            other_generic.render(s.scene, target);
+        }
+        glFinish();
+    }
     std::vector<std::unique_ptr<gl::PhongRenderer>> renderers;
     std::vector<Range> code;  // each instance's fragment code: the largest mapping its first draw made
+    std::vector<Range> first_runs;  // every mapping instance 0's first draw made
     for (int i = 0; i < instances; ++i) {
         renderers.push_back(std::make_unique<gl::PhongRenderer>());
         const std::set<Range> before = executable_mappings();
         renderers.back()->render(scene, target);
         glFinish();
-        code.push_back(largest_new_run(before, executable_mappings()));
+        const std::vector<Range> runs = new_runs(before, executable_mappings());
+        if (i == 0) first_runs = runs;
+        code.push_back(largest_new_run(runs));
     }
     const auto frame = [&](int i) {
         const auto start = std::chrono::steady_clock::now();
@@ -153,6 +186,20 @@ int main(int argc, char** argv) {
                     is_slow ? "  slow" : "");
     }
     std::printf("%d of %d slow (over 1.25x the fastest, %.2f ms)\n", slow, instances, fastest);
+    if (!dump_path.empty()) {
+        // Every mapping instance 0's first draw made executable (its vertex, setup and fragment
+        // code), as raw bytes: FILE.0, FILE.1, ... for objdump -D -b binary -m i386:x86-64.
+        for (std::size_t k = 0; k < first_runs.size(); ++k) {
+            const std::string path = dump_path + "." + std::to_string(k);
+            std::ofstream out(path, std::ios::binary);
+            out.write(reinterpret_cast<const char*>(first_runs[k].first),
+                      std::streamsize(first_runs[k].second - first_runs[k].first));
+            std::printf("instance 0's code at %llx (%llu KiB) written to %s\n",
+                        static_cast<unsigned long long>(first_runs[k].first),
+                        static_cast<unsigned long long>((first_runs[k].second - first_runs[k].first) / 1024),
+                        path.c_str());
+        }
+    }
     if (!remap) return 0;
     for (int i = 0; i < instances; ++i) {
         if (!(medians[std::size_t(i)] > 1.25 * fastest) || code[std::size_t(i)].first == 0) continue;

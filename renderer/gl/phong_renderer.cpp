@@ -83,7 +83,7 @@ struct Restore {
 std::string shader_library() {
     // phong_model.glsl is C++ too (renderer/reference/phong_reference.hpp): these make it GLSL.
     return "#define real float\n#define PL_FN\n#define PL_CONST const\n#define PL_REAL(x) "
-           "float(x)\n#define PL_IN_ARRAY(type, name, size) type name[size]\n"
+           "float(x)\n#define PL_LOG_SERIES_TERMS 6\n#define PL_IN_ARRAY(type, name, size) type name[size]\n"
            "#define PL_INOUT_ARRAY(type, name, size) inout type name[size]\n" +
            std::string(phonglab_shaders::phong_model_glsl) + "\n" +
            std::string(phonglab_shaders::phong_common_glsl) + "\n";
@@ -91,26 +91,36 @@ std::string shader_library() {
 
 namespace {
 
-// A light as the shader's struct Light holds it: direction unit, cone angles as cosines, its
-// colours times the material's (in double, rounded once).
+// A light as the shader's struct Light holds it: direction unit, its colours times the
+// material's, a point or spot light's also times 1 / k_c (attenuation_folded, phong_model.glsl:
+// the falloff is the rest), the cone as its outer cosine and spot_cone_scale (in double,
+// rounded once).
 struct GpuLight {
-    glm::vec3 position, direction, sa_ma, sd_md, ss_ms, attenuation;
-    float cos_inner, cos_outer;
+    glm::vec3 position, direction, sa_ma, sd_md, ss_ms;
+    glm::vec2 falloff;
+    float cos_outer, cone_scale;
     glm::vec3 edge_u, edge_v;
     int type;
 };
 
-glm::vec3 product(const glm::vec3& a, const glm::vec3& b) { return glm::vec3(glm::dvec3(a) * glm::dvec3(b)); }
+glm::vec3 product(const glm::vec3& a, const glm::vec3& b, double scale) {
+    return glm::vec3(glm::dvec3(a) * glm::dvec3(b) * scale);
+}
 
 GpuLight gpu_light(const Light& l, const Material& m) {
+    using M = Model<double>;
+    const bool attenuated = l.type == LightType::Point || l.type == LightType::Spot;
+    const glm::dvec3 k = M::attenuation_folded(glm::dvec3(l.attenuation));
+    const double scale = attenuated ? k.x : 1.0;
+    const double cos_outer = cone_cosine(l.outer_deg);
     return {l.position,
             glm::vec3(safe_normalize(glm::dvec3(l.direction))),
-            product(l.ambient, m.ambient),
-            product(l.diffuse, m.diffuse),
-            product(l.specular, m.specular),
-            l.attenuation,
-            static_cast<float>(cone_cosine(l.inner_deg)),
-            static_cast<float>(cone_cosine(l.outer_deg)),
+            product(l.ambient, m.ambient, scale),
+            product(l.diffuse, m.diffuse, scale),
+            product(l.specular, m.specular, scale),
+            glm::vec2(k.y, k.z),
+            static_cast<float>(cos_outer),
+            static_cast<float>(M::spot_cone_scale(cone_cosine(l.inner_deg), cos_outer)),
             l.edge_u,
             l.edge_v,
             static_cast<int>(l.type)};
@@ -131,8 +141,8 @@ std::string folded_scene_defines(const Material& m, const std::vector<Light>& li
         const GpuLight g = gpu_light(i < lights.size() ? lights[i] : Light{}, m);
         out += std::string(i ? ", " : "") + "Light(" + glsl_vec3(g.position) + ", " +
                glsl_vec3(g.direction) + ", " + glsl_vec3(g.sa_ma) + ", " + glsl_vec3(g.sd_md) +
-               ", " + glsl_vec3(g.ss_ms) + ", " + glsl_vec3(g.attenuation) + ", " +
-               glsl_float(g.cos_inner) + ", " + glsl_float(g.cos_outer) + ", " + glsl_vec3(g.edge_u) + ", " +
+               ", " + glsl_vec3(g.ss_ms) + ", vec2(" + glsl_float(g.falloff.x) + ", " + glsl_float(g.falloff.y) +
+               "), " + glsl_float(g.cos_outer) + ", " + glsl_float(g.cone_scale) + ", " + glsl_vec3(g.edge_u) + ", " +
                glsl_vec3(g.edge_v) + ", " + glsl_int(g.type) + ")";
     }
     return out + ")\n";
@@ -164,9 +174,9 @@ void set_shading_uniforms(GLuint program, const Material& m, const std::vector<L
         const std::string base = "u_lights[" + std::to_string(i) + "].";
         glUniform3fv(at(base + "position"), 1, glm::value_ptr(g.position));
         glUniform3fv(at(base + "direction"), 1, glm::value_ptr(g.direction));
-        glUniform3fv(at(base + "attenuation"), 1, glm::value_ptr(g.attenuation));
-        glUniform1f(at(base + "cos_inner"), g.cos_inner);
+        glUniform2fv(at(base + "falloff"), 1, glm::value_ptr(g.falloff));
         glUniform1f(at(base + "cos_outer"), g.cos_outer);
+        glUniform1f(at(base + "cone_scale"), g.cone_scale);
         glUniform3fv(at(base + "edge_u"), 1, glm::value_ptr(g.edge_u));
         glUniform3fv(at(base + "edge_v"), 1, glm::value_ptr(g.edge_v));
         glUniform1i(at(base + "type"), g.type);
@@ -184,9 +194,18 @@ namespace {
 // How many components of the lights' values may travel as flat varyings on this context's
 // driver (ShaderFeatures::flat_components): on llvmpipe and softpipe, where each uniform
 // component a fragment shader reads is a gather in every invocation, what the vertex outputs
-// and fragment inputs hold less room for the shader's own varyings (world position, normal, uv,
-// the exact sphere's object position: 11 components) and the margin measured below; 0
-// elsewhere: a GPU reads uniforms from its constant cache, so uniforms stay.
+// and fragment inputs hold less the shader's own smooth varyings: world position, normal and uv
+// pack into two vec4 slots (8 components; a flat varying cannot share a slot with them), and the
+// exact sphere's object position takes a third (draw_features). 0 elsewhere: a GPU reads
+// uniforms from its constant cache, so uniforms stay. Measured with
+// bench/probes/jit_placement_probe (the bench's eight lights, 1024x1024, six instances each, the
+// lights' values then 132 components): 96 components 28.1-28.2 ms, 104 27.6, 112 27.1, 120
+// 26.1; every component left a uniform costs about 0.12 ms there.
+constexpr int kSmoothVaryingComponents = 8;
+constexpr int kExactSphereVaryingComponents = 4;
+// What a program that does not link with the whole room falls back to, before uniforms.
+constexpr int kFallbackFlatBudget = 96;
+
 int flat_light_budget() {
     const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
     const std::string renderer = name ? name : "";
@@ -194,9 +213,7 @@ int flat_light_budget() {
     GLint outputs = 0, inputs = 0;
     glGetIntegerv(GL_MAX_VERTEX_OUTPUT_COMPONENTS, &outputs);
     glGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &inputs);
-    // Less 32: with 96 of llvmpipe's 128 the bench's eight lights ran 31 ms (five runs, 31.1 to
-    // 31.9), with 112 about 42 ms (three runs), with none 46-48 ms (bench --specialisation, 1024x1024).
-    return std::max(0, std::min(outputs, inputs) - 32);
+    return std::max(0, std::min(outputs, inputs) - kSmoothVaryingComponents);
 }
 
 }  // namespace
@@ -264,13 +281,18 @@ bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_
 
 }  // namespace
 
+int PhongRenderer::flat_components_for(bool exact_sphere) const {
+    if (flat_budget_ == 0) return 0;
+    return std::max(0, flat_budget_ - (exact_sphere ? kExactSphereVaryingComponents : 0));
+}
+
 ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom, Baseline baseline,
                                             int width, int height) const {
     ShaderFeatures features = shader_features(scene, mode_);
     if (custom) features.exact_sphere = false;
     if (features.mode == ShaderMode::Specialised && !fold_constants_ &&
         flat_varyings_pay(scene, custom, features.exact_sphere, width, height)) {
-        features.flat_components = flat_budget_;
+        features.flat_components = flat_components_for(features.exact_sphere);
     }
     features.baseline = baseline == Baseline::Constant;
     features.textbook = baseline == Baseline::Textbook;
@@ -326,15 +348,18 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
     const std::string folded = fold_constants_ && !draws_groups(scene, custom)
                                    ? folded_scene_defines(scene.material, scene.lights, features.mode)
                                    : std::string();
-    try {
-        current_program_ = program_for(features, folded).id();
-    } catch (const ShaderError&) {
-        // A driver that takes fewer flat varyings than it says: uniforms from now on, for every
-        // program here (the failure is remembered, so it is not tried again).
-        if (features.flat_components == 0) throw;
-        flat_budget_ = 0;
-        features.flat_components = 0;
-        current_program_ = program_for(features, folded).id();
+    for (;;) {
+        try {
+            current_program_ = program_for(features, folded).id();
+            break;
+        } catch (const ShaderError&) {
+            // A driver that takes fewer flat varyings than it says: the old margin, then uniforms,
+            // for every program here from now on (the failure is remembered, so it is not tried
+            // again).
+            if (features.flat_components == 0) throw;
+            flat_budget_ = flat_budget_ > kFallbackFlatBudget ? kFallbackFlatBudget : 0;
+            features.flat_components = flat_components_for(features.exact_sphere);
+        }
     }
     paint(features, scene, target, custom);
     if (speed_check_.on() && specialised && !fallback_ && baseline == Baseline::None &&

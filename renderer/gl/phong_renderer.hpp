@@ -182,6 +182,8 @@ private:
     void check_speed(ShaderFeatures& features, const Scene& scene, const OffscreenTarget& target,
                      const CustomMesh* custom);
     GLint uniform(const char* name) const;
+    // ShaderFeatures::flat_components for a program drawn where flat varyings pay.
+    int flat_components_for(bool exact_sphere) const;
     // Whether a draw of `custom` draws its groups each with its own material (Scene::mesh_materials).
     static bool draws_groups(const Scene& scene, const CustomMesh* custom);
     // The texture held for a mesh group's material (set_mesh_textures()), or 0.
@@ -191,7 +193,9 @@ private:
 
     SpeedChecker speed_check_;
     ProgramCache programs_;  // tells speed_check_ of each program it drops
-    int flat_budget_ = 0;  // ShaderFeatures::flat_components of every specialised program here
+    // The lights' flat-varying budget of every specialised program here drawn on triangles (an
+    // exact sphere's has one vec4 slot fewer: flat_components_for).
+    int flat_budget_ = 0;
     MeshCache meshes_;
     DrawBuffers buffers_;
     ShaderMode mode_ = ShaderMode::Specialised;

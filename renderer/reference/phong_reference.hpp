@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +29,7 @@ struct Model {
     using real = T;
     using vec2 = glm::vec<2, T, glm::defaultp>;
     using vec3 = Vec3<T>;
+    using vec4 = glm::vec<4, T, glm::defaultp>;
 
     static T dot(const vec3& a, const vec3& b) { return glm::dot(a, b); }
     static T abs(T x) { return std::abs(x); }
@@ -52,7 +54,10 @@ struct Model {
 #define PL_IN_ARRAY(type, name, size) const type (&name)[size]
 #define PL_INOUT_ARRAY(type, name, size) type (&name)[size]
 #define PL_CPP
+// The log series' terms: what the precision needs (phong_model.glsl, log_one_minus).
+#define PL_LOG_SERIES_TERMS (sizeof(T) > 4 ? 12 : 6)
 #include "renderer/shaders/phong_model.glsl"
+#undef PL_LOG_SERIES_TERMS
 #undef PL_CPP
 #undef PL_INOUT_ARRAY
 #undef PL_IN_ARRAY
@@ -107,9 +112,10 @@ Vec3<T> light_factors(const Material& material, const Light& light, const Vec3<T
                       const Vec3<T>& v, SpecularModel model = SpecularModel::Phong, PowerForm form = PowerForm::Stable,
                       RectDraw rect = {}) {
     using M = Model<T>;
+    const T cos_outer = static_cast<T>(cone_cosine(light.outer_deg));
     return M::light_factors(static_cast<int>(light.type), Vec3<T>(light.position),
-                            M::safe_normalize(Vec3<T>(light.direction)), Vec3<T>(light.attenuation),
-                            static_cast<T>(cone_cosine(light.inner_deg)), static_cast<T>(cone_cosine(light.outer_deg)),
+                            M::safe_normalize(Vec3<T>(light.direction)), M::attenuation_folded(Vec3<T>(light.attenuation)),
+                            cos_outer, M::spot_cone_scale(static_cast<T>(cone_cosine(light.inner_deg)), cos_outer),
                             Vec3<T>(light.edge_u), Vec3<T>(light.edge_v), int(rect.mode), rect.grid, p,
                             M::safe_normalize(n),
                             M::safe_normalize(v), T(material.shininess), model == SpecularModel::Blinn,

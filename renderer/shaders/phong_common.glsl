@@ -21,17 +21,19 @@ struct Material {
     vec3 emissive;  // m_e
     float shininess;
 };
-// A light's colours reach the shader multiplied by the material's, once per draw on the CPU in
-// double (set_shading_uniforms): three loads and three products fewer per light and fragment.
+// What is constant per draw reaches the shader computed once on the CPU in double
+// (set_shading_uniforms): a light's colours multiplied by the material's (three loads and three
+// products fewer per light and fragment) and, for a point or spot light, by 1 / k_c; the
+// falloff and the cone as phong_model.glsl's attenuation_folded and spot_cone_scale give them.
 struct Light {
     vec3 position;     // point and spot
     vec3 direction;    // unit: towards a directional light; a spot's axis, towards the spot
-    vec3 sa_ma;        // s_a * m_a
-    vec3 sd_md;        // s_d * m_d
-    vec3 ss_ms;        // s_s * m_s
-    vec3 attenuation;  // k_c, k_l, k_q
-    float cos_inner;   // spot cone, cosines of the half-angles
-    float cos_outer;
+    vec3 sa_ma;        // s_a * m_a  (point and spot: / k_c)
+    vec3 sd_md;        // s_d * m_d  (ditto)
+    vec3 ss_ms;        // s_s * m_s  (ditto)
+    vec2 falloff;      // k_l / k_c, k_q / k_c
+    float cos_outer;   // spot cone: the cosine of the outer half-angle,
+    float cone_scale;  //   1 / (cos_inner - cos_outer), 0 for a hard edge
     vec3 edge_u;       // rect: the two full edge vectors (position is its centre)
     vec3 edge_v;
     int type;          // kDirectional, kPoint, kSpot, kRect
@@ -112,10 +114,11 @@ const bool kSpecularTerm = false;  // the power is never computed
 // One light's colour at p (n and v unit or zero), its three products weighted by kd, ks and ka
 // (1, 0, or the diffuse texture's colour); `type` a constant in specialised shaders, and the
 // light's values (from `position` to `ss_ms`) as LIGHT_<i>_VALUES gives them there.
-vec3 light_colour(int type, vec3 position, vec3 direction, vec3 attenuation, float cos_inner, float cos_outer,
+vec3 light_colour(int type, vec3 position, vec3 direction, vec2 falloff, float cos_outer, float cone_scale,
                   vec3 edge_u, vec3 edge_v, vec3 sa_ma, vec3 sd_md, vec3 ss_ms, vec3 p, vec3 n, vec3 v, vec3 kd,
                   vec3 ks, vec3 ka) {
-    vec3 f = light_factors(type, position, direction, attenuation, cos_inner, cos_outer, edge_u, edge_v,
+    // 1 / k_c is in the products already.
+    vec3 f = light_factors(type, position, direction, vec3(1.0, falloff), cos_outer, cone_scale, edge_u, edge_v,
                            kRectDrawMode, kRectGridSide, p, n, v, u_material.shininess, kBlinn, kStablePower,
                            kSpecularTerm);
     vec3 c = vec3(0.0);
@@ -150,7 +153,7 @@ vec3 light_sum(vec3 p, vec3 n, vec3 v, vec3 kd, vec3 ks, vec3 ka, bool emissive)
     for (int i = 0; i < LIGHT_ARRAY_SIZE; ++i) {
         if (i >= u_light_count) break;
         Light l = u_lights[i];
-        sum += light_colour(l.type, l.position, l.direction, l.attenuation, l.cos_inner, l.cos_outer, l.edge_u,
+        sum += light_colour(l.type, l.position, l.direction, l.falloff, l.cos_outer, l.cone_scale, l.edge_u,
                             l.edge_v, l.sa_ma, l.sd_md, l.ss_ms, p, n, v, kd, ks, ka);
     }
     if (emissive) sum += u_terms.w * u_material.emissive;

@@ -25,14 +25,24 @@ PL_FN bool all_finite(vec3 x) {
     return abs(x.x) <= kMaxFinite && abs(x.y) <= kMaxFinite && abs(x.z) <= kMaxFinite;
 }
 
-// x / |x|; the zero vector when x has no direction (its largest component is at most
-// kMinComponent in size) or is not finite. The division by the largest component first keeps
-// dot() from overflowing (|x| near 1e20) or flushing to zero (|x| near 1e-20).
-PL_FN vec3 safe_normalize(vec3 x) {
+// (x / |x|, |x|); (0, 0, 0, m) when x has no direction (its largest component m is at most
+// kMinComponent in size: |x| is within a factor sqrt(3) of m) or is not finite (m infinite or
+// NaN). The division by the largest component first keeps dot() from overflowing (|x| near
+// 1e20) or flushing to zero (|x| near 1e-20). A point light's distance comes from here too: one
+// square root for both.
+PL_FN vec4 safe_normalize_length(vec3 x) {
     real m = max(max(abs(x.x), abs(x.y)), abs(x.z));
-    if (!(m > kMinComponent) || !all_finite(x)) return vec3(PL_REAL(0));
+    if (!(m > kMinComponent) || !all_finite(x)) return vec4(PL_REAL(0), PL_REAL(0), PL_REAL(0), m);
     vec3 s = x / m;
-    return s * inversesqrt(dot(s, s));
+    real q = dot(s, s);  // in [1, 3]
+    real r = inversesqrt(q);
+    return vec4(s * r, m * (q * r));
+}
+
+// x / |x|; the zero vector when x has no direction or is not finite (safe_normalize_length).
+PL_FN vec3 safe_normalize(vec3 x) {
+    vec4 unit = safe_normalize_length(x);
+    return vec3(unit.x, unit.y, unit.z);
 }
 
 // x^e for x > 0, and 0 for x <= 0 (also at e = 0: so shininess 0 is the limit of shininess
@@ -42,24 +52,18 @@ PL_FN real safe_pow(real x, real e) {
 }
 
 // log(1 - d) for 0 <= d < 1 without forming 1 - d where that loses digits: the series
-// -(d + d^2/2 + ... + d^12/12) below 1/16 (truncation below 3e-16 relative, so it serves the
-// double reference as well), the logarithm above.
+// -(d + d^2/2 + ... + d^K/K) below 1/16, the logarithm above. K = kLogSeriesTerms is what the
+// precision needs: the first term left out is below (1/16)^K / (K + 1) of the sum, 8.5e-9 at
+// K = 6 (float's unit roundoff is 6e-8: the shaders) and 3e-16 at K = 12 (double's is 1.1e-16:
+// the reference). Six terms and not twelve in the shaders: the bench's eight lights at 1024x1024
+// ran 24.1 ms against 26.1, one light 8.9 against 9.2 (bench/probes/jit_placement_probe, llvmpipe).
 PL_CONST real kSeriesLimit = PL_REAL(0.0625);
+PL_CONST int kLogSeriesTerms = PL_LOG_SERIES_TERMS;
 
 PL_FN real log_one_minus(real d) {
     if (d >= kSeriesLimit) return log(PL_REAL(1) - d);
-    real s = PL_REAL(1) / PL_REAL(12);
-    s = PL_REAL(1) / PL_REAL(11) + d * s;
-    s = PL_REAL(1) / PL_REAL(10) + d * s;
-    s = PL_REAL(1) / PL_REAL(9) + d * s;
-    s = PL_REAL(1) / PL_REAL(8) + d * s;
-    s = PL_REAL(1) / PL_REAL(7) + d * s;
-    s = PL_REAL(1) / PL_REAL(6) + d * s;
-    s = PL_REAL(1) / PL_REAL(5) + d * s;
-    s = PL_REAL(1) / PL_REAL(4) + d * s;
-    s = PL_REAL(1) / PL_REAL(3) + d * s;
-    s = PL_REAL(1) / PL_REAL(2) + d * s;
-    s = PL_REAL(1) + d * s;
+    real s = PL_REAL(1) / real(kLogSeriesTerms);
+    for (int k = kLogSeriesTerms - 1; k >= 1; --k) s = PL_REAL(1) / real(k) + d * s;
     return -d * s;
 }
 
@@ -115,21 +119,35 @@ PL_CONST int kPoint = 1;
 PL_CONST int kSpot = 2;
 PL_CONST int kRect = 3;
 
-// 1 / (k_c + k_l d + k_q d^2). Validation keeps k_c >= 1e-3; the floor here only makes the
-// guard unconditional.
+// The attenuation 1 / (k_c + k_l d + k_q d^2), written as (1 / k_c) / (1 + (k_l' + k_q' d) d)
+// with k' = k / k_c: attenuation_folded gives (1 / k_c, k_l / k_c, k_q / k_c) once per light,
+// and the weight is its x times falloff_at(its yz, d). The renderer computes it in double on
+// the CPU and multiplies 1 / k_c into the light's colour products, so a fragment reads two
+// values and not three, and divides once. Validation keeps k_c >= 1e-3; the floor here only
+// makes the guard unconditional.
 PL_CONST real kMinAttenuationDenominator = PL_REAL(1e-6);
 
-PL_FN real attenuation_at(vec3 k, real d) {
-    return PL_REAL(1) / max(k.x + (k.y + k.z * d) * d, kMinAttenuationDenominator);
+PL_FN vec3 attenuation_folded(vec3 k) {
+    real inverse = PL_REAL(1) / max(k.x, kMinAttenuationDenominator);
+    return vec3(inverse, k.y * inverse, k.z * inverse);
+}
+
+PL_FN real falloff_at(vec2 k, real d) {
+    return PL_REAL(1) / max(PL_REAL(1) + (k.x + k.y * d) * d, kMinAttenuationDenominator);
 }
 
 // The spot's cone at a direction whose cosine to the axis is c: 0 outside the outer cone, 1
 // inside the inner, a smoothstep between (written out: GLSL's smoothstep is undefined when its
-// edges meet). Equal cones are a hard edge.
-PL_FN real spot_cone(real c, real cos_inner, real cos_outer) {
+// edges meet). Equal cones are a hard edge. `scale` is spot_cone_scale's, once per light on the
+// CPU: 1 / (cos_inner - cos_outer), or 0 for a hard edge (cones closer than 1e-7).
+PL_FN real spot_cone_scale(real cos_inner, real cos_outer) {
     real width = cos_inner - cos_outer;
-    if (!(width > PL_REAL(1e-7))) return c >= cos_outer ? PL_REAL(1) : PL_REAL(0);
-    real t = min(max((c - cos_outer) / width, PL_REAL(0)), PL_REAL(1));
+    return width > PL_REAL(1e-7) ? PL_REAL(1) / width : PL_REAL(0);
+}
+
+PL_FN real spot_cone(real c, real cos_outer, real scale) {
+    if (!(scale > PL_REAL(0))) return c >= cos_outer ? PL_REAL(1) : PL_REAL(0);
+    real t = min(max((c - cos_outer) * scale, PL_REAL(0)), PL_REAL(1));
     return t * t * (PL_REAL(3) - PL_REAL(2) * t);
 }
 
@@ -491,13 +509,14 @@ PL_FN vec3 rect_mode_factors(int mode, int grid, vec3 centre, vec3 u, vec3 v_edg
 // One light at surface point p with unit (or zero) n and v: x the diffuse factor, y the
 // specular factor, z the light's weight (attenuation times cone; 1 for a directional light),
 // which multiplies all three of its terms. `axis`: the light's direction, unit length (towards
-// the light: for a spot, from what it lights back to it). A point exactly at a point light has
-// no l: no diffuse, no highlight. `with_specular` false skips the power (a specular term that is
-// off or black).
+// the light: for a spot, from what it lights back to it). `k`: attenuation_folded's (the shaders
+// pass 1 for its x, having multiplied it into the colour products); `cone_scale`:
+// spot_cone_scale's. A point exactly at a point light has no l: no diffuse, no highlight.
+// `with_specular` false skips the power (a specular term that is off or black).
 // A rect light (`position` its centre, edge_u and edge_v its edges) is drawn in rect_mode
 // (kRectExact, kRectPoint, kRectGrid with rect_grid x rect_grid points); its highlight is the
 // Phong lobe about r_v whatever `blinn` says.
-PL_FN vec3 light_factors(int type, vec3 position, vec3 axis, vec3 k, real cos_inner, real cos_outer, vec3 edge_u,
+PL_FN vec3 light_factors(int type, vec3 position, vec3 axis, vec3 k, real cos_outer, real cone_scale, vec3 edge_u,
                          vec3 edge_v, int rect_mode, int rect_grid, vec3 p, vec3 n, vec3 v, real shininess,
                          bool blinn, bool stable, bool with_specular) {
 #if defined(RECT_LIGHTS) || defined(PL_CPP)
@@ -508,10 +527,10 @@ PL_FN vec3 light_factors(int type, vec3 position, vec3 axis, vec3 k, real cos_in
     vec3 l = axis;
     real weight = PL_REAL(1);
     if (type != kDirectional) {
-        vec3 to_light = position - p;
-        l = safe_normalize(to_light);
-        weight = attenuation_at(k, sqrt(dot(to_light, to_light)));
-        if (type == kSpot) weight = weight * spot_cone(dot(l, axis), cos_inner, cos_outer);
+        vec4 to_light = safe_normalize_length(position - p);
+        l = vec3(to_light.x, to_light.y, to_light.z);
+        weight = k.x * falloff_at(vec2(k.y, k.z), to_light.w);
+        if (type == kSpot) weight = weight * spot_cone(dot(l, axis), cos_outer, cone_scale);
     }
     vec2 f = phong_factors(n, l, v, shininess, blinn, stable);
     return vec3(f.x, with_specular ? f.y : PL_REAL(0), weight);

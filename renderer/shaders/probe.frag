@@ -19,8 +19,8 @@ void main() {
     vec3 v = texelFetch(u_views, p, 0).xyz;
 #endif
     Light light = u_lights[0];
-    vec3 f = light_factors(light.type, light.position, light.direction, light.attenuation, light.cos_inner,
-                           light.cos_outer, light.edge_u, light.edge_v, kRectDrawMode, kRectGridSide, vec3(0.0), safe_normalize(n),
+    vec3 f = light_factors(light.type, light.position, light.direction, vec3(1.0, light.falloff), light.cos_outer,
+                           light.cone_scale, light.edge_u, light.edge_v, kRectDrawMode, kRectGridSide, vec3(0.0), safe_normalize(n),
                            safe_normalize(v), u_material.shininess, kBlinn, kStablePower, true);
     vec3 c = phong(vec3(0.0), n, v, vec3(1.0));
 #ifdef PROBE_MAPPED

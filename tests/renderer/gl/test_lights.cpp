@@ -257,7 +257,7 @@ TEST(Specialisation, FlatCarriersStayWithinTheirBudget) {
     const auto flat_components = [](const std::string& d) {
         int n = 0;
         for (std::size_t at = d.find("FLAT_VARYING "); at != std::string::npos; at = d.find("FLAT_VARYING ", at + 1)) {
-            n += d.compare(at + 13, 5, "float") == 0 ? 1 : 3;
+            n += d.compare(at + 13, 5, "float") == 0 ? 1 : d.compare(at + 13, 4, "vec2") == 0 ? 2 : 3;
         }
         return n;
     };
@@ -274,7 +274,7 @@ TEST(Specialisation, FlatCarriersStayWithinTheirBudget) {
               std::string::npos)
         << nine;
     EXPECT_NE(nine.find("#define FLAT_LIGHT_COPIES v_light_0_sd_md = u_lights[0].sd_md;"), std::string::npos) << nine;
-    EXPECT_NE(nine.find("u_lights[0].direction, u_lights[0].attenuation"), std::string::npos) << nine;
+    EXPECT_NE(nine.find("u_lights[0].direction, u_lights[0].falloff"), std::string::npos) << nine;
     EXPECT_NE(nine.find("v_light_0_sa_ma, v_light_0_sd_md, v_light_0_ss_ms\n"), std::string::npos) << nine;
     // Gouraud shades in the vertex shader: nothing to carry.
     f.frequency = ShadingFrequency::Vertex;
@@ -304,6 +304,22 @@ TEST(Specialisation, FlatCarriersDrawTheSamePixelsAsUniforms) {
     Scene exact = eight;
     exact.quality.exact_sphere = true;
     scenes.push_back(exact);
+    // A texture: its uv shares the smooth varyings' two slots beside the whole room.
+    Scene textured = eight;
+    textured.material.diffuse_texture = "stripes";
+    textured.material.texture_ambient = true;
+    scenes.push_back(textured);
+    Image stripes(8, 8);
+    for (int y = 0; y < 8; ++y) {
+        for (int x = 0; x < 8; ++x) {
+            std::uint8_t* texel = stripes.at(x, y);
+            texel[0] = x < 4 ? 255 : 90;
+            texel[1] = 200;
+            texel[2] = std::uint8_t(30 * y);
+            texel[3] = 255;
+        }
+    }
+    renderer.set_diffuse_texture(&stripes, "stripes");
     // 384x384: about 50 pixels a triangle, where the renderer uses flat varyings at all.
     gl::OffscreenTarget target(384, 384);
     for (const Scene& s : scenes) {
@@ -311,12 +327,18 @@ TEST(Specialisation, FlatCarriersDrawTheSamePixelsAsUniforms) {
         seams.set_flat_budget(0);
         renderer.render(s, target);
         const Image uniforms = target.read_pixels();
-        for (const int budget : {20, std::min(96, room)}) {
+        std::vector<int> budgets{20, std::min(96, room)};
+        if (room > 96) budgets.push_back(room);  // the whole room (the exact sphere's less a slot)
+        for (const int budget : budgets) {
             seams.set_flat_budget(budget);
             const int compiled = renderer.programs_compiled();
             renderer.render(s, target);
-            EXPECT_EQ(renderer.programs_compiled(), compiled + 1) << "budget " << budget << " drew no program of its own";
+            // (The whole room may hold what 96 held already: the same program.)
+            if (budget <= 96) {
+                EXPECT_EQ(renderer.programs_compiled(), compiled + 1) << "budget " << budget << " drew no program of its own";
+            }
             EXPECT_TRUE(target.read_pixels() == uniforms) << "budget " << budget;
+            EXPECT_EQ(seams.flat_budget(), budget) << "a program did not link with budget " << budget;
         }
     }
     // Small triangles (96x96: 3 pixels each): uniforms whatever the budget.

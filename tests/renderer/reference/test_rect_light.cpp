@@ -289,7 +289,9 @@ TEST(RectLight, ASmallRectangleIsAPointLightTimesTheEmittersCosine) {
     const V u = u0, v = sign > 0 ? v0 : -v0;
     const double cos_emitter = std::abs(glm::dot(glm::normalize(normal), glm::normalize(p - centre)));
     for (const double sh : {1.0, 8.0, 64.0}) {
-        const V point = M::light_factors(M::kPoint, centre, V(0.0), V(0.0, 0.0, 1.0), 0.0, 0.0, V(0.0), V(0.0), 0,
+        // 1 / d^2: k_c at its floor (1e-6 of the d^2 term, far below the tolerance).
+        const V point = M::light_factors(M::kPoint, centre, V(0.0), M::attenuation_folded(V(0.0, 0.0, 1.0)), 0.0, 0.0,
+                                         V(0.0), V(0.0), 0,
                                          1, p, nn, vv, sh, false, true, true);
         const double expected[3] = {point.z * cos_emitter, point.x * point.z * cos_emitter,
                                     point.y * point.z * cos_emitter};

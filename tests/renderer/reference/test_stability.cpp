@@ -10,8 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace phonglab {
 namespace {
@@ -142,6 +145,42 @@ TYPED_TEST(Edges, ZeroAndNonFiniteVectorsHaveNoDirection) {
     EXPECT_EQ(factors<T>(32, {0, 0, 1}, {0, 0, 1}, {0, 0, 0}).y, T(0));
 }
 
+// What the renderer folds on the CPU once per draw is the formula it replaces: the attenuation
+// as (1 / k_c) / (1 + k_l' d + k_q' d^2), the cone as (c - cos_outer) times a scale, a point
+// light's distance from its normalisation.
+TEST(Edges, FoldedAttenuationConeAndDistanceAreTheFormulaTheyReplace) {
+    using M = Model<double>;
+    for (const dvec3 k : {dvec3(1, 0, 0), dvec3(1, 0.1, 0.05), dvec3(1e-3, 0, 0), dvec3(1e-3, 2, 5), dvec3(3, 0.5, 0)}) {
+        const dvec3 f = M::attenuation_folded(k);
+        for (double d : {0.0, 1e-6, 0.5, 1.0, 3.7, 1e3, 1e8}) {
+            const double expected = 1.0 / (k.x + k.y * d + k.z * d * d);
+            EXPECT_NEAR(f.x * M::falloff_at({f.y, f.z}, d), expected, 1e-14 * expected) << k.x << " " << d;
+        }
+    }
+    for (const auto& [inner, outer] : {std::pair(8.0, 14.0), std::pair(0.0, 90.0), std::pair(20.0, 20.5)}) {
+        const double ci = std::cos(glm::radians(inner)), co = std::cos(glm::radians(outer));
+        const double scale = M::spot_cone_scale(ci, co);
+        for (double t = -0.2; t <= 1.2; t += 0.05) {
+            const double c = co + t * (ci - co);
+            const double u = std::clamp((c - co) / (ci - co), 0.0, 1.0);
+            EXPECT_NEAR(M::spot_cone(c, co, scale), u * u * (3 - 2 * u), 1e-12) << inner << " " << t;
+        }
+    }
+    // Equal cones: a hard edge.
+    EXPECT_EQ(M::spot_cone_scale(0.9, 0.9), 0.0);
+    EXPECT_EQ(M::spot_cone(0.9, 0.9, 0.0), 1.0);
+    EXPECT_EQ(M::spot_cone(0.8999999, 0.9, 0.0), 0.0);
+    for (const double length : {1e-25, 1e-10, 1.0, 7.5, 1e15, 1e30}) {
+        const dvec3 x = length * dvec3(0.3, -0.4, 1.2);
+        const auto unit = M::safe_normalize_length(x);
+        EXPECT_NEAR(unit.w, glm::length(x), 1e-15 * glm::length(x)) << length;
+        EXPECT_NEAR(glm::length(dvec3(unit)), 1.0, 1e-15) << length;
+    }
+    // No direction: a length within sqrt(3) of the largest component (0 and 1e-31 here), or not finite.
+    EXPECT_LE(M::safe_normalize_length(dvec3(1e-31, 0, 0)).w, 1e-30);
+    EXPECT_FALSE(std::isfinite(M::safe_normalize_length(dvec3(INFINITY, 0, 0)).w));
+}
+
 TEST(Edges, ColoursAtTheBoundStayFiniteThroughEveryOutputMapping) {
     const float bound = static_cast<float>(kMaxColourComponent);
     Material m;
@@ -242,6 +281,12 @@ TEST(StablePower, LogOfOneMinusIsAccurateOnBothSidesOfTheSeriesLimit) {
     }
     for (double d : {0.0625, 0.0625001, 0.5, 0.999}) {
         EXPECT_NEAR(M::log_one_minus(d), std::log1p(-d), 2e-15 * std::abs(std::log1p(-d))) << d;
+    }
+    // In float the series has six terms (what the shaders compile): within float's rounding of
+    // the double value below the limit too.
+    for (float d : {1e-30f, 1e-12f, 1e-6f, 0.01f, 0.03f, 0.0624999f}) {
+        const double exact = std::log1p(-double(d));
+        EXPECT_NEAR(double(Model<float>::log_one_minus(d)), exact, 2.4e-7 * std::abs(exact)) << d;
     }
     EXPECT_EQ(M::pow_one_minus(1.0, 5.0), 0.0);
     EXPECT_EQ(M::pow_one_minus(2.0, 0.0), 0.0);  // x = -1: max(x, 0)^0 = 0^0 := 0
