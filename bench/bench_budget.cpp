@@ -112,14 +112,21 @@ Scene drawn_by_hand(Scene scene, const Candidate& c) {
     return scene;
 }
 
+// The median of at least `frames` timed draws, and of as many more as 20 ms of them take (up to
+// 200): a 64x64 picture draws in 0.1 ms, where three draws' median is mostly noise.
 double median_ms(gl::PhongRenderer& renderer, const Scene& scene, const gl::OffscreenTarget& target, int frames) {
+    constexpr double kMinTotalMs = 20.0;
+    constexpr int kMaxFrames = 200;
     std::vector<double> times;
-    for (int f = 0; f < frames + 1; ++f) {
+    double total = 0;
+    for (int f = 0; f < 2 || int(times.size()) < frames || (total < kMinTotalMs && int(times.size()) < kMaxFrames); ++f) {
         const auto start = std::chrono::steady_clock::now();
         renderer.render(scene, target);
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        if (f > 0) times.push_back(ms);  // the first: compilation, upload
+        if (f < 2) continue;  // the first two: compilation, upload, llvmpipe's JIT
+        times.push_back(ms);
+        total += ms;
     }
     return summarize(times).median;
 }
@@ -218,8 +225,14 @@ void report(const std::vector<Verdict>& verdicts, const std::string& renderer_na
 
 }  // namespace
 
-int run_budget_bench(bool quick, int frames, bool json) {
-    const std::vector<BudgetScene> scenes = grid(quick);
+int run_budget_bench(bool quick, const std::string& only, int frames, bool json) {
+    std::vector<BudgetScene> scenes = grid(quick);
+    std::erase_if(scenes, [&](const BudgetScene& s) { return s.name.find(only) == std::string::npos; });
+    if (scenes.empty()) {
+        std::cerr << "phonglab bench --budget: --only \"" << only << "\" matches no scene (names such as \""
+                  << grid(quick).front().name << "\")\n";
+        return 2;
+    }
     std::vector<Verdict> verdicts;
     std::string renderer_name;
     try {

@@ -6,9 +6,12 @@
 // against the oracle: the fastest quality that met the budget, found by brute force.
 #pragma once
 
+#include <string>
+
 namespace phonglab {
 
 // `quick`: two small scenes (for the test suite). Exit codes: 0 done, 1 no GL context.
-int run_budget_bench(bool quick, int frames, bool json);
+// `only`: just the scenes whose names contain it (empty: all); none matching is a usage error (2).
+int run_budget_bench(bool quick, const std::string& only, int frames, bool json);
 
 }  // namespace phonglab

@@ -140,6 +140,7 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
                     "Instead: the accuracy budget's sweep, every quality of a grid of scenes against the truth "
                     "and the selector's choice for budgets 1-8 against the fastest that met each");
     bench->add_flag("--quick", options.quick, "--budget on two small scenes");
+    bench->add_option("--only", options.only, "--budget on the scenes whose names contain TEXT (e.g. cube, 1024px)");
     bench->add_flag("--rect", options.rect,
                     "Instead: rect lights' modes (exact, representative point, grids) timed and measured against "
                     "the exact integrals, at three sizes and sh 8, 64, 512 (--size, default 256x256; --frames; --json)");
@@ -186,10 +187,10 @@ Status check_variant_flags(const BenchOptions& options) {
         if (options.obj_materials || options.specialisation || options.stability || !options.preset.empty() ||
             !options.modes.empty() || !options.csv.empty() || !options.plot.empty() || options.size_given) {
             return Error{"--budget takes no preset, --size, --modes, --csv, --plot or other variant "
-                         "(only --quick, --frames, --json)"};
+                         "(only --quick, --only, --frames, --json)"};
         }
-    } else if (options.quick) {
-        return Error{"--quick is for --budget"};
+    } else if (options.quick || !options.only.empty()) {
+        return Error{options.quick ? "--quick is for --budget" : "--only is for --budget"};
     }
     if (options.obj_materials) {
         if (options.specialisation || options.stability || !options.preset.empty() || !options.modes.empty() ||
@@ -432,7 +433,7 @@ int run_bench(const BenchOptions& options) {
     if (options.metrics) {
         return run_metrics_bench(options.size_given ? options.size : "1024x1024", options.frames, options.json);
     }
-    if (options.budget) return run_budget_bench(options.quick, options.frames, options.json);
+    if (options.budget) return run_budget_bench(options.quick, options.only, options.frames, options.json);
     if (options.obj_materials) {
         return run_obj_materials_bench(options.size_given ? options.size : "1024x768", options.frames,
                                        options.triangles, options.materials, options.json);

@@ -23,6 +23,7 @@ struct BenchOptions {
     bool obj_materials = false;    // an OBJ of real size in many materials (bench_obj.hpp)
     bool budget = false;           // the accuracy budget's sweep (bench_budget.hpp)
     bool quick = false;            // --budget on two small scenes
+    std::string only;              // --budget on the scenes whose names contain this
     bool metrics = false;          // diff's comparisons timed side by side (bench_metrics.hpp)
     bool rect = false;             // rect lights' modes against the exact integrals (bench_rect.hpp)
     int triangles = 1'000'000;     // its triangles, for --obj-materials

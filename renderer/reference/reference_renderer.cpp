@@ -397,7 +397,7 @@ public:
         : scene_(scene), setup_(setup), model_(model_matrix(scene.transform)), inverse_model_(glm::inverse(model_)),
           normals_(normal_matrix(model_)), origin_(glm::dvec3(inverse_model_ * glm::dvec4(setup.eye(), 1.0))) {}
 
-    std::optional<glm::dvec3> cast(const Ray& ray, bool truth) const {
+    std::optional<ObjectHit> intersect(const Ray& ray) const {
         const glm::dvec3 direction = glm::dvec3(inverse_model_ * glm::dvec4(ray.direction, 0.0));
         std::optional<ObjectHit> hit;
         switch (scene_.shape) {
@@ -408,6 +408,12 @@ public:
             case Shape::Teapot: break;  // no exact form: render_reference uses the triangles
         }
         if (!hit || !setup_.in_depth_range(ray, hit->t)) return std::nullopt;
+        return hit;
+    }
+
+    std::optional<glm::dvec3> cast(const Ray& ray, bool truth) const {
+        const std::optional<ObjectHit> hit = intersect(ray);
+        if (!hit) return std::nullopt;
         Hit h;
         h.t = hit->t;
         h.position = glm::dvec3(model_ * glm::dvec4(hit->position, 1.0));
@@ -428,15 +434,29 @@ private:
     glm::dvec3 origin_;
 };
 
+// Whether a crease of the shape (a cube's edge) passes within 0.01 px of the pixel's centre:
+// the faces either side have different colours, and which one the GPU's rasteriser gives the
+// pixel is a tie the reference cannot predict (as on_edge is for flat shading).
+bool on_crease(const AnalyticCaster& caster, const PixelSetup& setup, const ObjectHit& centre, int x, int y) {
+    constexpr double kNear = 0.01;
+    for (const auto& [dx, dy] : {std::pair(kNear, 0.0), std::pair(-kNear, 0.0), std::pair(0.0, kNear), std::pair(0.0, -kNear)}) {
+        const std::optional<ObjectHit> near = caster.intersect(setup.ray_at(x + 0.5 + dx, y + 0.5 + dy));
+        if (near && near->normal != centre.normal) return true;
+    }
+    return false;
+}
+
 void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out, bool truth) {
     const AnalyticCaster caster(scene, setup);
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {
-            const auto colour = caster.cast(setup.ray(x, y), truth);
+            const Ray ray = setup.ray(x, y);
+            const auto colour = caster.cast(ray, truth);
             if (!colour) continue;
             const std::size_t i = out.index(x, y);
             out.linear[i] = *colour;
             out.covered[i] = 1;
+            if (scene.shape == Shape::Cube) out.on_edge[i] = on_crease(caster, setup, *caster.intersect(ray), x, y) ? 1 : 0;
         }
     }
 }

@@ -33,9 +33,10 @@ struct ReferenceImage {
     int height = 0;
     std::vector<glm::dvec3> linear;     // shaded colour before output mapping; background if no hit
     std::vector<std::uint8_t> covered;  // 1 where a ray hit the surface
-    // Flat shading only: 1 where the pixel centre is within 0.01 px of an edge of the triangle
-    // that covers it. Neighbouring faces have different colours there, and which one the GPU's
-    // rasteriser (fixed-point, 1/256 px) gives the pixel is a tie the reference cannot predict.
+    // 1 where the pixel centre is within 0.01 px of an edge between faces of different colours:
+    // with flat shading, an edge of the triangle that covers it; on the analytic cube, one of
+    // its creases. Which face the GPU's rasteriser (fixed-point, 1/256 px) gives the pixel is a
+    // tie the reference cannot predict.
     std::vector<std::uint8_t> on_edge;
 
     std::size_t index(int x, int y) const { return static_cast<std::size_t>(y) * width + x; }
@@ -58,8 +59,8 @@ ReferenceImage render_reference(const Scene& scene, int width, int height,
 // One texel lookup as above, at GL texture coordinates uv (t = 0 the image's last row).
 glm::dvec3 sample_texture(const Image& image, const glm::dvec2& uv);
 
-// classify_regions() of the reference's coverage, with its on-edge pixels (flat shading) as
-// Silhouette too: reported, not asserted.
+// classify_regions() of the reference's coverage, with its on-edge pixels (flat shading, the
+// cube's creases) as Silhouette too: reported, not asserted.
 std::vector<PixelRegion> reference_regions(const ReferenceImage& reference);
 
 // Output mapping (map_output) and 8-bit quantisation, exactly as the GPU's render target.

@@ -80,13 +80,48 @@ TEST(QualityBudget, TheSphereIsExactTheTorusFineAndFlatShapesAtLevelZero) {
     EXPECT_LT(loose.predicted_cost, torus.predicted_cost) << loose.reason;
 
     for (const Shape flat : {Shape::Cube, Shape::Plane}) {
-        const QualityChoice c = choose_quality(budget(1, flat), 256, 256, false);
+        // A point light: per fragment at level 0, exact.
+        Scene lit = budget(1, flat);
+        lit.lights[0].type = LightType::Point;
+        const QualityChoice c = choose_quality(lit, 256, 256, false);
         EXPECT_EQ(c.tessellation, 0);
         EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
+        EXPECT_EQ(c.predicted_error, 0.0);
     }
     const QualityChoice obj = choose_quality(budget(1), 256, 256, true);
     EXPECT_EQ(obj.frequency, ShadingFrequency::Fragment);
     EXPECT_FALSE(obj.exact_sphere) << "an OBJ is not the sphere";
+}
+
+// Flat faces under directional lights: per vertex where the highlight is off every face (only
+// it varies across one), finer per vertex or per fragment where it is on one.
+TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
+    // The default light and camera: the front face's highlight would lie off the cube.
+    const QualityChoice dull = choose_quality(budget(1, Shape::Cube, 256.0f), 1024, 1024, false);
+    EXPECT_EQ(dull.frequency, ShadingFrequency::Vertex) << dull.reason;
+    EXPECT_EQ(dull.tessellation, 0) << dull.reason;
+    EXPECT_LE(dull.predicted_error, 0.5) << dull.reason;
+    // A light behind the eye, straight at the front face: its highlight peaks on it.
+    Scene on_face = budget(1, Shape::Cube, 256.0f);
+    on_face.camera.azimuth_deg = 0;
+    on_face.camera.elevation_deg = 0;
+    on_face.lights[0].direction = {0.0f, 0.0f, 1.0f};
+    const QualityChoice sharp = choose_quality(on_face, 1024, 1024, false);
+    EXPECT_TRUE(sharp.frequency == ShadingFrequency::Fragment || sharp.tessellation >= 3) << sharp.reason;
+    // A soft highlight on the face and a loose budget: per vertex, finer (the curvature bound).
+    Scene soft = on_face;
+    soft.material.shininess = 4.0f;
+    soft.quality.max_error = 8;
+    const QualityChoice c = choose_quality(soft, 1024, 1024, false);
+    EXPECT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
+    EXPECT_GE(c.tessellation, 1) << c.reason;
+    EXPECT_LE(c.predicted_error, 7.5) << c.reason;
+    // The specular term off: nothing varies on a face, per vertex at level 0 whatever the light.
+    on_face.terms.specular = false;
+    const QualityChoice matte = choose_quality(on_face, 1024, 1024, false);
+    EXPECT_EQ(matte.frequency, ShadingFrequency::Vertex) << matte.reason;
+    EXPECT_EQ(matte.tessellation, 0);
+    EXPECT_EQ(matte.predicted_error, 0.0);
 }
 
 TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {

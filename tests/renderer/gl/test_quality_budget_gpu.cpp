@@ -1,5 +1,6 @@
 // The accuracy budget against the truth: on a fixed grid of scenes (the sphere, the torus and the cube,
-// dull to mirror-like, small and large pictures, a directional and a point light), the GPU draws
+// dull to mirror-like, small and large pictures, a directional and a point light, and on the cube a
+// light whose highlight falls on a face, for per vertex on flat faces), the GPU draws
 // each in the quality chosen for a budget and the analytic reference says how far it is.
 #include "tests/support/gl_test_support.hpp"
 
@@ -23,7 +24,11 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
     for (const float sh : {2.0f, 8.0f, 256.0f, 20000.0f})
     for (const int size : {64, 160})
     for (const double levels : {1.0, 4.0})
-    for (const bool point : {false, true}) {
+    for (const int light : {0, 1, 2}) {
+        // 0: the default directional light; 1: a point light; 2 (the cube): a directional light
+        // from the eye, whose highlight peaks on the front face (per vertex must go finer).
+        if (light == 2 && shape != Shape::Cube) continue;
+        const bool point = light == 1;
         Scene scene;
         scene.shape = shape;
         scene.material.shininess = sh;
@@ -33,16 +38,21 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
             scene.lights[0].type = LightType::Point;
             scene.lights[0].position = {1.5f, 1.2f, 2.0f};
         }
+        if (light == 2) {
+            scene.camera.elevation_deg = 10;
+            scene.camera.azimuth_deg = 5;
+            scene.lights[0].direction = {0.1f, 0.15f, 1.0f};
+        }
         const QualityChoice choice = choose_quality(scene, size, size, false);
         if (!choice.meets_budget) continue;
         const Image actual = renderer.render_image(scene, size, size);
         const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic);
         const Comparison c = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
         std::cout << "[budget] " << to_string(shape) << " sh " << sh << " " << size << "px budget " << levels
-                  << (point ? " point" : " directional") << ": " << choice.reason << "; interior max "
+                  << (point ? " point" : light == 2 ? " from the eye" : " directional") << ": " << choice.reason << "; interior max "
                   << c.interior.max_delta << std::endl;
         EXPECT_LE(c.interior.max_delta, levels) << choice.reason << " (" << to_string(shape) << " sh " << sh << ", "
-                                                << size << "px, " << (point ? "point" : "directional") << ")";
+                                                << size << "px, " << (point ? "point" : light == 2 ? "from the eye" : "directional") << ")";
         ++checked;
     }
     EXPECT_GT(checked, 50);
