@@ -136,20 +136,16 @@ std::vector<Face> flat_faces(const Scene& scene) {
     return faces;
 }
 
-// The smallest angle between r and the directions from the face's points to the eye: 0 where
-// the highlight's peak lies on the face, else the least along its edges (sampled, less the most
-// the angle can change between two samples).
-double nearest_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::dvec3& r, double distance) {
-    const double towards = glm::dot(f.normal, r);
-    if (towards > 0.0) {
-        // eye - t r on the face's plane.
-        const double t = glm::dot(f.normal, eye - f.centre) / towards;
-        if (t > 0.0) {
-            const glm::dvec3 q = eye - t * r - f.centre;
-            const double a = glm::dot(q, f.u) / glm::dot(f.u, f.u), b = glm::dot(q, f.v) / glm::dot(f.v, f.v);
-            if (std::abs(a) <= 1.0 && std::abs(b) <= 1.0) return 0.0;
-        }
-    }
+// Where p = centre + a u + b v lies on the face (|a|, |b| <= 1).
+bool on_face(const Face& f, const glm::dvec3& p) {
+    const glm::dvec3 q = p - f.centre;
+    return std::abs(glm::dot(q, f.u) / glm::dot(f.u, f.u)) <= 1.0 && std::abs(glm::dot(q, f.v) / glm::dot(f.v, f.v)) <= 1.0;
+}
+
+// The least of angle_at(p) along the face's edges, sampled, less the most it can change between
+// two samples (`rate`: radians per unit of distance).
+template <class AngleAt>
+double least_edge_angle(const Face& f, const AngleAt& angle_at, double rate) {
     constexpr int kSamples = 64;
     double least = std::acos(-1.0);
     const glm::dvec3 corners[4] = {f.centre - f.u - f.v, f.centre + f.u - f.v, f.centre + f.u + f.v, f.centre - f.u + f.v};
@@ -157,40 +153,145 @@ double nearest_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::
     for (int e = 0; e < 4; ++e) {
         const glm::dvec3 a = corners[e], b = corners[(e + 1) % 4];
         longest = std::max(longest, glm::length(b - a));
-        for (int i = 0; i <= kSamples; ++i) {
-            const glm::dvec3 p = a + (b - a) * (double(i) / kSamples);
-            const double c = std::clamp(glm::dot(r, glm::normalize(eye - p)), -1.0, 1.0);
-            least = std::min(least, std::acos(c));
-        }
+        for (int i = 0; i <= kSamples; ++i) least = std::min(least, angle_at(a + (b - a) * (double(i) / kSamples)));
     }
-    return std::max(0.0, least - longest / distance / (2.0 * kSamples));
+    return std::max(0.0, least - rate * longest / (2.0 * kSamples));
 }
 
-// Per vertex on flat faces (the cube, the plane) under directional lights only, in 8-bit levels
-// at `level`. The diffuse and ambient terms are constant on a face, so the interpolated colour
-// is off only by the highlight, and by no more than the least of
+double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
+    return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0));
+}
+
+// The smallest angle between the reflected light r and the view v over the face: 0 where the
+// highlight's peak (r = v) lies on it, else the least along its edges (the angle has no other
+// minimum: its level sets are nested around the peak). A directional light's r is the same at
+// every point; a point light's is the direction from its mirror image q' (in the face's plane)
+// to the point, so the peak is where the segment from the eye to q' meets the plane.
+double nearest_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::dvec3& r, double distance) {
+    const double towards = glm::dot(f.normal, r);
+    if (towards > 0.0) {
+        const double t = glm::dot(f.normal, eye - f.centre) / towards;  // eye - t r on the plane
+        if (t > 0.0 && on_face(f, eye - t * r)) return 0.0;
+    }
+    return least_edge_angle(f, [&](const glm::dvec3& p) { return angle_between(r, eye - p); }, 1.0 / distance);
+}
+
+double nearest_point_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::dvec3& light, double distance,
+                                     double light_distance) {
+    const glm::dvec3 mirror = light - 2.0 * glm::dot(f.normal, light - f.centre) * f.normal;
+    const double e = glm::dot(f.normal, eye - f.centre), m = glm::dot(f.normal, mirror - f.centre);
+    if (e > 0.0 && m < 0.0 && on_face(f, eye + (e / (e - m)) * (mirror - eye))) return 0.0;
+    return least_edge_angle(f, [&](const glm::dvec3& p) { return angle_between(p - mirror, eye - p); },
+                            1.0 / distance + 1.0 / light_distance);
+}
+
+// Bounds of a point or spot light's colour on a flat face: for its second derivative per unit
+// of distance along the face, and for its highlight's largest value. The light at q, the face's
+// plane at height h (n.(q - p), the same at every p of the face), distances d from the light in
+// [near, far]. The colour is
+//   W (A_a + A_d h / d) + W A_s P,  W = w(d) cone,  w = 1 / (k_c + k_l d + k_q d^2),
+// P the specular power; |(W F)''| <= |W''| |F| + 2 |W'| |F'| + |W| |F''| by the product rule,
+// each factor at its largest over the distances (sampled, with a margin): d turns by at most 1
+// and 1 / d, l by 1 / d and 3 / d^2, the smoothstep by 1.5 and 6 times its scale, cos(r, v) by
+// rho = 1 / d + 1 / D and its square (D the eye's distance from the plane). A spot whose cone
+// holds the whole face has no cone term; one that misses it gives nothing. Infinite for a
+// hard-edged spot whose edge may cross the face.
+struct LocalLightBounds {
+    double matte_curvature = 0;     // of the ambient and diffuse part
+    double specular_curvature = 0;  // of the highlight
+    double specular_value = 0;      // the highlight's largest value on the face
+};
+
+LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, const Face& f, const glm::dvec3& eye,
+                                    double eye_distance) {
+    LocalLightBounds out;
+    const Material& m = scene.material;
+    const glm::dvec3 q(light.position);
+    const double h = glm::dot(f.normal, q - f.centre);
+    double far = 0;
+    for (const double a : {-1.0, 1.0}) {
+        for (const double b : {-1.0, 1.0}) far = std::max(far, glm::length(q - (f.centre + a * f.u + b * f.v)));
+    }
+    const double near = std::min(std::abs(h), far);
+    double scale = 0;  // the cone's smoothstep scale; 0: no cone term
+    if (light.type == LightType::Spot) {
+        const double to_centre = glm::length(f.centre - q);
+        const double radius = glm::length(f.u) + glm::length(f.v);
+        const double spread = radius < to_centre ? std::asin(radius / to_centre) : std::acos(-1.0);
+        const double off_axis = angle_between(f.centre - q, -glm::dvec3(light.direction));
+        if (off_axis - spread >= glm::radians(double(light.outer_deg))) return out;  // dark on all of it
+        if (off_axis + spread > glm::radians(double(light.inner_deg))) {
+            const double width = cone_cosine(light.inner_deg) - cone_cosine(light.outer_deg);
+            if (!(width > 1e-7)) {
+                out.matte_curvature = out.specular_curvature = std::numeric_limits<double>::infinity();
+                return out;
+            }
+            scale = 1.0 / width;
+        }
+    }
+    const double a_a = scene.terms.ambient ? largest(light.ambient * m.ambient) : 0.0;
+    const bool lit = h > 0.0;  // the unlit side: no diffuse, no highlight
+    const double a_d = lit && scene.terms.diffuse ? largest(light.diffuse * m.diffuse) : 0.0;
+    const double a_s = lit && scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
+    const double sh = std::max(double(m.shininess), 0.0);
+    const double slope = steepest_slope(sh);
+    const glm::dvec3 k = glm::dvec3(light.attenuation);
+    constexpr int kSamples = 64;
+    double largest_w = 0;
+    for (int i = 0; i <= kSamples; ++i) {
+        const double d = std::max(near + (far - near) * double(i) / kSamples, 1e-9);
+        const double w = 1.0 / std::max(k.x + (k.y + k.z * d) * d, 1e-6);
+        const double dw = (k.y + 2.0 * k.z * d) * w * w;  // |dw/dd|
+        const double ddw = std::abs(2.0 * (k.y + 2.0 * k.z * d) * (k.y + 2.0 * k.z * d) * w - 2.0 * k.z) * w * w;
+        const double c1 = 1.5 * scale / d, c2 = (6.0 * scale * scale + 4.5 * scale) / (d * d);
+        const double w1 = dw + w * c1, w2 = ddw + dw / d + 2.0 * dw * c1 + w * c2;  // W' and W'' along the face
+        const double rho = 1.0 / d + 1.0 / eye_distance;
+        out.matte_curvature = std::max(out.matte_curvature, w2 * (a_a + a_d) + 2.0 * w1 * a_d * std::abs(h) / (d * d) +
+                                                                w * a_d * 3.0 * std::abs(h) / (d * d * d));
+        out.specular_curvature =
+            std::max(out.specular_curvature, a_s * (w2 + 2.0 * w1 * slope * rho + w * (sh + 2.0 * slope) * rho * rho));
+        largest_w = std::max(largest_w, w);
+    }
+    out.matte_curvature *= 1.1;  // the margin for the samples
+    out.specular_curvature *= 1.1;
+    if (a_s > 0.0) {
+        const double phi = nearest_point_highlight_angle(f, eye, q, eye_distance, std::max(near, 1e-9));
+        out.specular_value = phi < std::acos(0.0) ? a_s * largest_w * std::pow(std::cos(phi), sh) : 0.0;
+    }
+    return out;
+}
+
+// Per vertex on flat faces (the cube, the plane), in 8-bit levels at `level`. Under a
+// directional light the diffuse and ambient terms are constant on a face, so the interpolated
+// colour is off only by the highlight, and by no more than the least of
 //   its largest value on the face (the true and the interpolated colour both lie between 0 and it),
 //   (h^2 / 8) times its curvature, h the triangle's longest edge: A (sh + 2 S(sh)) / D^2 with A
 //   the light's |s_s m_s| and D the eye's distance from the face's plane (the view turns by at
-//   most 1 / D per unit of distance along the face),
-// times the output mapping's slope at the face's darkest channel. Infinite where a light is not
-// directional (l and the attenuation vary across the face too).
+//   most 1 / D per unit of distance along the face);
+// a point or spot light adds (h^2 / 8) times the curvature of its ambient and diffuse part, and
+// the least of its highlight's largest value and (h^2 / 8) times its curvature
+// (local_light_bounds). All times the output mapping's slope at the face's darkest constant
+// colour (sRGB is steepest in the dark; a point light's colour counts 0 there).
 double flat_faces_vertex_error(const Scene& scene, int level) {
-    for (const Light& light : scene.lights) {
-        if (light.type != LightType::Directional) return std::numeric_limits<double>::infinity();
-    }
     const Material& m = scene.material;
     const glm::dvec3 eye = eye_position(scene.camera);
     const glm::dvec3 scale = glm::abs(scene.transform.scale);
     const double half = scene.shape == Shape::Plane ? kPlaneHalfExtent : kCubeHalfExtent;
     const double longest_edge = 2.0 * half * std::sqrt(2.0) * std::max({scale.x, scale.y, scale.z}) / double(1 << level);
+    const double edge_squared = longest_edge * longest_edge / 8.0;
     double worst = 0;
     for (const Face& f : flat_faces(scene)) {
-        const double distance = std::abs(glm::dot(f.normal, eye - f.centre));
+        const double distance = std::max(std::abs(glm::dot(f.normal, eye - f.centre)), 1e-9);
         if (scene.shape == Shape::Cube && glm::dot(f.normal, eye - f.centre) <= 0.0) continue;  // faces away
         glm::dvec3 base = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
-        double value = 0, curvature = 0;
+        double value = 0, curvature = 0, local = 0;
         for (const Light& light : scene.lights) {
+            if (light.type == LightType::Rect) return std::numeric_limits<double>::infinity();
+            if (light.type != LightType::Directional) {
+                const LocalLightBounds b = local_light_bounds(scene, light, f, eye, distance);
+                local += b.matte_curvature * edge_squared + std::min(b.specular_value, b.specular_curvature * edge_squared);
+                continue;
+            }
             const glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
             const double n_dot_l = glm::dot(f.normal, l);
             if (scene.terms.ambient) base += glm::dvec3(light.ambient) * glm::dvec3(m.ambient);
@@ -198,13 +299,13 @@ double flat_faces_vertex_error(const Scene& scene, int level) {
             const double a = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
             if (!(n_dot_l > 0.0) || !(a > 0.0)) continue;  // no highlight on the unlit side
             const glm::dvec3 r = 2.0 * n_dot_l * f.normal - l;
-            const double phi = nearest_highlight_angle(f, eye, r, std::max(distance, 1e-9));
+            const double phi = nearest_highlight_angle(f, eye, r, distance);
             const double sh = std::max(double(m.shininess), 0.0);
             value += phi < std::acos(0.0) ? a * std::pow(std::cos(phi), sh) : 0.0;
-            curvature += a * (sh + 2.0 * steepest_slope(sh)) / std::max(distance * distance, 1e-18);
+            curvature += a * (sh + 2.0 * steepest_slope(sh)) / (distance * distance);
         }
         const double darkest = std::max(0.0, std::min({base.x, base.y, base.z}));
-        const double error = std::min(value, curvature * longest_edge * longest_edge / 8.0);
+        const double error = std::min(value, curvature * edge_squared) + local;
         worst = std::max(worst, 255.0 * encoding_slope(scene, darkest) * error);
     }
     return worst;
@@ -256,8 +357,8 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
     const double area = double(width) * double(height);
     const double covered = std::min(area, std::acos(-1.0) * radius * radius);
     QualityChoice best;
-    // Flat faces: per fragment at level 0 is exact; per vertex is cheaper per pixel and, under
-    // directional lights, off only by the highlight (flat_faces_vertex_error).
+    // Flat faces: per fragment at level 0 is exact; per vertex is cheaper per pixel, and off by
+    // what flat_faces_vertex_error bounds.
     if (!custom_mesh && (scene.shape == Shape::Cube || scene.shape == Shape::Plane)) {
         QualityChoice exact;
         exact.tessellation = kMinTessellation;

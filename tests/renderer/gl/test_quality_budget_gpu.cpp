@@ -24,10 +24,11 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
     for (const float sh : {2.0f, 8.0f, 256.0f, 20000.0f})
     for (const int size : {64, 160})
     for (const double levels : {1.0, 4.0})
-    for (const int light : {0, 1, 2}) {
-        // 0: the default directional light; 1: a point light; 2 (the cube): a directional light
-        // from the eye, whose highlight peaks on the front face (per vertex must go finer).
-        if (light == 2 && shape != Shape::Cube) continue;
+    for (const int light : {0, 1, 2, 3}) {
+        // 0: the default directional light; 1: a point light; on the cube, 2: a directional light
+        // from the eye, whose highlight peaks on the front face (per vertex must go finer), and
+        // 3: a far point light, whose colour varies slowly over a face (per vertex can do).
+        if (light >= 2 && shape != Shape::Cube) continue;
         const bool point = light == 1;
         Scene scene;
         scene.shape = shape;
@@ -37,6 +38,10 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
         if (point) {
             scene.lights[0].type = LightType::Point;
             scene.lights[0].position = {1.5f, 1.2f, 2.0f};
+        }
+        if (light == 3) {
+            scene.lights[0].type = LightType::Point;
+            scene.lights[0].position = {6.0f, 8.0f, 14.0f};
         }
         if (light == 2) {
             scene.camera.elevation_deg = 10;
@@ -49,10 +54,10 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
         const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic);
         const Comparison c = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
         std::cout << "[budget] " << to_string(shape) << " sh " << sh << " " << size << "px budget " << levels
-                  << (point ? " point" : light == 2 ? " from the eye" : " directional") << ": " << choice.reason << "; interior max "
+                  << (point ? " point" : light == 2 ? " from the eye" : light == 3 ? " far point" : " directional") << ": " << choice.reason << "; interior max "
                   << c.interior.max_delta << std::endl;
         EXPECT_LE(c.interior.max_delta, levels) << choice.reason << " (" << to_string(shape) << " sh " << sh << ", "
-                                                << size << "px, " << (point ? "point" : light == 2 ? "from the eye" : "directional") << ")";
+                                                << size << "px, " << (point ? "point" : light == 2 ? "from the eye" : light == 3 ? "far point" : "directional") << ")";
         ++checked;
     }
     EXPECT_GT(checked, 50);
