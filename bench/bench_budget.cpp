@@ -17,6 +17,7 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace phonglab {
@@ -223,6 +224,42 @@ void report(const std::vector<Verdict>& verdicts, const std::string& renderer_na
                 percentile(ratios, 0.5), percentile(ratios, 0.9), percentile(ratios, 1.0));
 }
 
+// What choose_quality costs a call, in microseconds (the median of 5 batches of 2000): it runs
+// on every draw with a budget.
+void print_selector_cost() {
+    const auto eight = [](Shape shape, LightType type) {
+        Scene s;
+        s.shape = shape;
+        s.quality.max_error = 1;
+        s.lights = std::vector<Light>(8);
+        for (std::size_t i = 0; i < s.lights.size(); ++i) {
+            s.lights[i].type = type;
+            s.lights[i].position = {1.5f + 0.2f * float(i), 1.2f, 2.0f - 0.3f * float(i)};
+            s.lights[i].direction = s.lights[i].position;
+        }
+        return s;
+    };
+    Scene cube;
+    cube.shape = Shape::Cube;
+    cube.quality.max_error = 1;
+    const std::pair<const char*, Scene> scenes[] = {{"torus, 8 point lights", eight(Shape::Torus, LightType::Point)},
+                                                    {"cube, the default light", cube},
+                                                    {"cube, 8 point lights", eight(Shape::Cube, LightType::Point)},
+                                                    {"cube, 8 spots", eight(Shape::Cube, LightType::Spot)}};
+    std::printf("\nthe selector (choose_quality), a call:");
+    for (const auto& [name, scene] : scenes) {
+        std::vector<double> batches;
+        volatile double sink = 0;
+        for (int b = 0; b < 5; ++b) {
+            const auto start = std::chrono::steady_clock::now();
+            for (int i = 0; i < 2000; ++i) sink = sink + choose_quality(scene, 512, 512, false).predicted_cost;
+            batches.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / 2000);
+        }
+        std::printf(" %s %.1f us;", name, summarize(batches).median);
+    }
+    std::printf("\n");
+}
+
 }  // namespace
 
 int run_budget_bench(bool quick, const std::string& only, int frames, bool json) {
@@ -250,6 +287,7 @@ int run_budget_bench(bool quick, const std::string& only, int frames, bool json)
         return 1;
     }
     report(verdicts, renderer_name, scenes.size(), json);
+    if (!json) print_selector_cost();
     return 0;
 }
 

@@ -138,12 +138,14 @@ int main(int argc, char** argv) {
 
     // --others: the programs bench --specialisation builds beside it first (every scene's, by a
     // specialised and a generic renderer), drawn once each, as in its warm-up.
-    gl::PhongRenderer other_specialised, other_generic;
-    other_generic.set_shader_mode(ShaderMode::Generic);
+    std::optional<gl::PhongRenderer> other_specialised, other_generic;
     if (others) {
+        other_specialised.emplace();
+        other_generic.emplace();
+        other_generic->set_shader_mode(ShaderMode::Generic);
         for (const BenchScene& s : specialisation_bench_scenes()) {
-            other_specialised.render(s.scene, target);
-            other_generic.render(s.scene, target);
+            other_specialised->render(s.scene, target);
+            other_generic->render(s.scene, target);
         }
         glFinish();
     }

@@ -142,38 +142,41 @@ bool on_face(const Face& f, const glm::dvec3& p) {
     return std::abs(glm::dot(q, f.u) / glm::dot(f.u, f.u)) <= 1.0 && std::abs(glm::dot(q, f.v) / glm::dot(f.v, f.v)) <= 1.0;
 }
 
-// The least of angle_at(p) along the face's edges, sampled, less the most it can change between
-// two samples (`rate`: radians per unit of distance).
-template <class AngleAt>
-double least_edge_angle(const Face& f, const AngleAt& angle_at, double rate) {
+// The least angle along the face's edges of the cosine that cosine_at gives, sampled, less the
+// most the angle can change between two samples (`rate`: radians per unit of distance).
+template <class CosineAt>
+double least_edge_angle(const Face& f, const CosineAt& cosine_at, double rate) {
     constexpr int kSamples = 64;
-    double least = std::acos(-1.0);
+    double largest_cosine = -1.0;
     const glm::dvec3 corners[4] = {f.centre - f.u - f.v, f.centre + f.u - f.v, f.centre + f.u + f.v, f.centre - f.u + f.v};
     double longest = 0;
     for (int e = 0; e < 4; ++e) {
         const glm::dvec3 a = corners[e], b = corners[(e + 1) % 4];
         longest = std::max(longest, glm::length(b - a));
-        for (int i = 0; i <= kSamples; ++i) least = std::min(least, angle_at(a + (b - a) * (double(i) / kSamples)));
+        for (int i = 0; i <= kSamples; ++i) {
+            largest_cosine = std::max(largest_cosine, cosine_at(a + (b - a) * (double(i) / kSamples)));
+        }
     }
-    return std::max(0.0, least - rate * longest / (2.0 * kSamples));
+    return std::max(0.0, std::acos(std::clamp(largest_cosine, -1.0, 1.0)) - rate * longest / (2.0 * kSamples));
 }
 
-double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
-    return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0));
+double cosine_between(const glm::dvec3& a, const glm::dvec3& b) {
+    const double lengths = glm::length(a) * glm::length(b);
+    return lengths > 0.0 ? glm::dot(a, b) / lengths : -1.0;
 }
 
 // The smallest angle between the reflected light r and the view v over the face: 0 where the
 // highlight's peak (r = v) lies on it, else the least along its edges (the angle has no other
-// minimum: its level sets are nested around the peak). A directional light's r is the same at
-// every point; a point light's is the direction from its mirror image q' (in the face's plane)
-// to the point, so the peak is where the segment from the eye to q' meets the plane.
+// minimum: its level sets are nested around the peak). A directional light's r (unit) is the
+// same at every point; a point light's is the direction from its mirror image q' (in the face's
+// plane) to the point, so the peak is where the segment from the eye to q' meets the plane.
 double nearest_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::dvec3& r, double distance) {
     const double towards = glm::dot(f.normal, r);
     if (towards > 0.0) {
         const double t = glm::dot(f.normal, eye - f.centre) / towards;  // eye - t r on the plane
         if (t > 0.0 && on_face(f, eye - t * r)) return 0.0;
     }
-    return least_edge_angle(f, [&](const glm::dvec3& p) { return angle_between(r, eye - p); }, 1.0 / distance);
+    return least_edge_angle(f, [&](const glm::dvec3& p) { return cosine_between(r, eye - p); }, 1.0 / distance);
 }
 
 double nearest_point_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::dvec3& light, double distance,
@@ -181,8 +184,17 @@ double nearest_point_highlight_angle(const Face& f, const glm::dvec3& eye, const
     const glm::dvec3 mirror = light - 2.0 * glm::dot(f.normal, light - f.centre) * f.normal;
     const double e = glm::dot(f.normal, eye - f.centre), m = glm::dot(f.normal, mirror - f.centre);
     if (e > 0.0 && m < 0.0 && on_face(f, eye + (e / (e - m)) * (mirror - eye))) return 0.0;
-    return least_edge_angle(f, [&](const glm::dvec3& p) { return angle_between(p - mirror, eye - p); },
+    return least_edge_angle(f, [&](const glm::dvec3& p) { return cosine_between(p - mirror, eye - p); },
                             1.0 / distance + 1.0 / light_distance);
+}
+
+// The highlight's second derivative along a face, per unit of its strength: for sh >= 2
+// (sh + 2 S(sh)) rho^2, rho the most the angle between r and v turns per unit of distance. Below
+// 2 the power is not twice differentiable where r.v crosses 0 (a step at sh 0, a kink at 1):
+// no bound, only the highlight's largest value.
+double highlight_curvature(double sh, double rho) {
+    if (sh < 2.0) return std::numeric_limits<double>::infinity();
+    return (sh + 2.0 * steepest_slope(sh)) * rho * rho;
 }
 
 // Bounds of a point or spot light's colour on a flat face: for its second derivative per unit
@@ -191,11 +203,13 @@ double nearest_point_highlight_angle(const Face& f, const glm::dvec3& eye, const
 // [near, far]. The colour is
 //   W (A_a + A_d h / d) + W A_s P,  W = w(d) cone,  w = 1 / (k_c + k_l d + k_q d^2),
 // P the specular power; |(W F)''| <= |W''| |F| + 2 |W'| |F'| + |W| |F''| by the product rule,
-// each factor at its largest over the distances (sampled, with a margin): d turns by at most 1
-// and 1 / d, l by 1 / d and 3 / d^2, the smoothstep by 1.5 and 6 times its scale, cos(r, v) by
-// rho = 1 / d + 1 / D and its square (D the eye's distance from the plane). A spot whose cone
-// holds the whole face has no cone term; one that misses it gives nothing. Infinite for a
-// hard-edged spot whose edge may cross the face.
+// each factor bounded over the face: w <= w(near), |w'| <= (k_l + 2 k_q far) w(near)^2,
+// |w''| <= (2 (k_l + 2 k_q far)^2 w(near) + 2 k_q) w(near)^2 (k >= 0: validation); d turns by at
+// most 1 and 1 / d per unit along the face, l by 1 / d and 3 / d^2, the smoothstep by 1.5 and 6
+// times its scale, and r against v by rho = 1 / near + 1 / D (D the eye's distance from the
+// plane). A spot whose cone holds the whole face has no cone term; one that misses it gives
+// nothing. Infinite for a hard-edged spot whose edge may cross the face. (A texel is at most 1:
+// the bounds hold with a texture too.)
 struct LocalLightBounds {
     double matte_curvature = 0;     // of the ambient and diffuse part
     double specular_curvature = 0;  // of the highlight
@@ -212,13 +226,15 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
     for (const double a : {-1.0, 1.0}) {
         for (const double b : {-1.0, 1.0}) far = std::max(far, glm::length(q - (f.centre + a * f.u + b * f.v)));
     }
-    const double near = std::min(std::abs(h), far);
+    const double near = std::max(std::min(std::abs(h), far), 1e-9);
     double scale = 0;  // the cone's smoothstep scale; 0: no cone term
     if (light.type == LightType::Spot) {
         const double to_centre = glm::length(f.centre - q);
         const double radius = glm::length(f.u) + glm::length(f.v);
-        const double spread = radius < to_centre ? std::asin(radius / to_centre) : std::acos(-1.0);
-        const double off_axis = angle_between(f.centre - q, -glm::dvec3(light.direction));
+        const bool outside = radius < to_centre;
+        const double spread = outside ? std::asin(radius / to_centre) : std::acos(-1.0);
+        const double off_axis =
+            outside ? std::acos(std::clamp(cosine_between(f.centre - q, -glm::dvec3(light.direction)), -1.0, 1.0)) : 0.0;
         if (off_axis - spread >= glm::radians(double(light.outer_deg))) return out;  // dark on all of it
         if (off_axis + spread > glm::radians(double(light.inner_deg))) {
             const double width = cone_cosine(light.inner_deg) - cone_cosine(light.outer_deg);
@@ -229,39 +245,69 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
             scale = 1.0 / width;
         }
     }
-    const double a_a = scene.terms.ambient ? largest(light.ambient * m.ambient) : 0.0;
     const bool lit = h > 0.0;  // the unlit side: no diffuse, no highlight
+    const double a_a = scene.terms.ambient ? largest(light.ambient * m.ambient) : 0.0;
     const double a_d = lit && scene.terms.diffuse ? largest(light.diffuse * m.diffuse) : 0.0;
     const double a_s = lit && scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
     const double sh = std::max(double(m.shininess), 0.0);
-    const double slope = steepest_slope(sh);
-    const glm::dvec3 k = glm::dvec3(light.attenuation);
-    constexpr int kSamples = 64;
-    double largest_w = 0;
-    for (int i = 0; i <= kSamples; ++i) {
-        const double d = std::max(near + (far - near) * double(i) / kSamples, 1e-9);
-        const double w = 1.0 / std::max(k.x + (k.y + k.z * d) * d, 1e-6);
-        const double dw = (k.y + 2.0 * k.z * d) * w * w;  // |dw/dd|
-        const double ddw = std::abs(2.0 * (k.y + 2.0 * k.z * d) * (k.y + 2.0 * k.z * d) * w - 2.0 * k.z) * w * w;
-        const double c1 = 1.5 * scale / d, c2 = (6.0 * scale * scale + 4.5 * scale) / (d * d);
-        const double w1 = dw + w * c1, w2 = ddw + dw / d + 2.0 * dw * c1 + w * c2;  // W' and W'' along the face
-        const double rho = 1.0 / d + 1.0 / eye_distance;
-        out.matte_curvature = std::max(out.matte_curvature, w2 * (a_a + a_d) + 2.0 * w1 * a_d * std::abs(h) / (d * d) +
-                                                                w * a_d * 3.0 * std::abs(h) / (d * d * d));
-        out.specular_curvature =
-            std::max(out.specular_curvature, a_s * (w2 + 2.0 * w1 * slope * rho + w * (sh + 2.0 * slope) * rho * rho));
-        largest_w = std::max(largest_w, w);
-    }
-    out.matte_curvature *= 1.1;  // the margin for the samples
-    out.specular_curvature *= 1.1;
+    const glm::dvec3 k = glm::max(glm::dvec3(light.attenuation), glm::dvec3(0.0));
+    const double w = 1.0 / std::max(k.x + (k.y + k.z * near) * near, 1e-6);
+    const double rate = k.y + 2.0 * k.z * far;
+    const double dw = rate * w * w, ddw = (2.0 * rate * rate * w + 2.0 * k.z) * w * w;
+    const double c1 = 1.5 * scale / near, c2 = (6.0 * scale * scale + 4.5 * scale) / (near * near);
+    const double w1 = dw + w * c1, w2 = ddw + dw / near + 2.0 * dw * c1 + w * c2;  // W' and W'' along the face
+    const double rho = 1.0 / near + 1.0 / eye_distance;
+    out.matte_curvature = w2 * (a_a + a_d) + 2.0 * w1 * a_d * std::abs(h) / (near * near) +
+                          w * a_d * 3.0 * std::abs(h) / (near * near * near);
     if (a_s > 0.0) {
-        const double phi = nearest_point_highlight_angle(f, eye, q, eye_distance, std::max(near, 1e-9));
-        out.specular_value = phi < std::acos(0.0) ? a_s * largest_w * std::pow(std::cos(phi), sh) : 0.0;
+        out.specular_curvature = a_s * (w2 + 2.0 * w1 * steepest_slope(sh) * rho + w * highlight_curvature(sh, rho));
+        const double phi = nearest_point_highlight_angle(f, eye, q, eye_distance, near);
+        out.specular_value = phi < std::acos(0.0) ? a_s * w * std::pow(std::cos(phi), sh) : 0.0;
     }
     return out;
 }
 
-// Per vertex on flat faces (the cube, the plane), in 8-bit levels at `level`. Under a
+// What per vertex gets wrong on one face, apart from the level: errors of the form
+// min(value, curvature h^2 / 8) summed, in linear units, and the output mapping's slope.
+struct FaceError {
+    std::vector<std::pair<double, double>> capped;  // (value, curvature) of each highlight
+    double curvature = 0;                           // of what has no value cap (point lights' matte part)
+    double slope = 1;
+};
+
+FaceError face_error(const Scene& scene, const Face& f, const glm::dvec3& eye) {
+    const Material& m = scene.material;
+    FaceError out;
+    const double distance = std::max(std::abs(glm::dot(f.normal, eye - f.centre)), 1e-9);
+    // The darkest colour the face takes, for the slope: what is constant on it, less what a
+    // texture may darken (a texel multiplies the diffuse term, and the ambient one with
+    // texture_ambient); a point light's colour counts 0.
+    const bool textured = !m.diffuse_texture.empty();
+    glm::dvec3 base = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
+    for (const Light& light : scene.lights) {
+        if (light.type != LightType::Directional) {
+            const LocalLightBounds b = local_light_bounds(scene, light, f, eye, distance);
+            out.curvature += b.matte_curvature;
+            out.capped.emplace_back(b.specular_value, b.specular_curvature);
+            continue;
+        }
+        const glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
+        const double n_dot_l = glm::dot(f.normal, l);
+        if (scene.terms.ambient && !(textured && m.texture_ambient)) base += glm::dvec3(light.ambient) * glm::dvec3(m.ambient);
+        if (scene.terms.diffuse && !textured) base += std::max(n_dot_l, 0.0) * glm::dvec3(light.diffuse) * glm::dvec3(m.diffuse);
+        const double a = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
+        if (!(n_dot_l > 0.0) || !(a > 0.0)) continue;  // no highlight on the unlit side
+        const glm::dvec3 r = 2.0 * n_dot_l * f.normal - l;
+        const double phi = nearest_highlight_angle(f, eye, r, distance);
+        const double sh = std::max(double(m.shininess), 0.0);
+        out.capped.emplace_back(phi < std::acos(0.0) ? a * std::pow(std::cos(phi), sh) : 0.0,
+                                a * highlight_curvature(sh, 1.0 / distance));
+    }
+    out.slope = encoding_slope(scene, std::max(0.0, std::min({base.x, base.y, base.z})));
+    return out;
+}
+
+// Per vertex on flat faces (the cube, the plane), in 8-bit levels at each level. Under a
 // directional light the diffuse and ambient terms are constant on a face, so the interpolated
 // colour is off only by the highlight, and by no more than the least of
 //   its largest value on the face (the true and the interpolated colour both lie between 0 and it),
@@ -270,43 +316,37 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
 //   most 1 / D per unit of distance along the face);
 // a point or spot light adds (h^2 / 8) times the curvature of its ambient and diffuse part, and
 // the least of its highlight's largest value and (h^2 / 8) times its curvature
-// (local_light_bounds). All times the output mapping's slope at the face's darkest constant
-// colour (sRGB is steepest in the dark; a point light's colour counts 0 there).
-double flat_faces_vertex_error(const Scene& scene, int level) {
-    const Material& m = scene.material;
+// (local_light_bounds). All times 255 and the output mapping's slope at the face's darkest
+// colour (sRGB is steepest in the dark). Infinite for Blinn (its highlight is wider than
+// Phong's and lies where r.v <= 0 too) and rect lights. Each face's terms are computed once,
+// then combined for the eight levels.
+std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& scene) {
+    std::array<double, kMaxTessellation + 1> worst{};
+    const bool blinn = scene.quality.specular == SpecularModel::Blinn && scene.terms.specular;
+    const bool rect = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                  [](const Light& l) { return l.type == LightType::Rect; });
+    if (blinn || rect) {
+        worst.fill(std::numeric_limits<double>::infinity());
+        return worst;
+    }
     const glm::dvec3 eye = eye_position(scene.camera);
     const glm::dvec3 scale = glm::abs(scene.transform.scale);
     const double half = scene.shape == Shape::Plane ? kPlaneHalfExtent : kCubeHalfExtent;
-    const double longest_edge = 2.0 * half * std::sqrt(2.0) * std::max({scale.x, scale.y, scale.z}) / double(1 << level);
-    const double edge_squared = longest_edge * longest_edge / 8.0;
-    double worst = 0;
-    for (const Face& f : flat_faces(scene)) {
-        const double distance = std::max(std::abs(glm::dot(f.normal, eye - f.centre)), 1e-9);
-        if (scene.shape == Shape::Cube && glm::dot(f.normal, eye - f.centre) <= 0.0) continue;  // faces away
-        glm::dvec3 base = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
-        double value = 0, curvature = 0, local = 0;
-        for (const Light& light : scene.lights) {
-            if (light.type == LightType::Rect) return std::numeric_limits<double>::infinity();
-            if (light.type != LightType::Directional) {
-                const LocalLightBounds b = local_light_bounds(scene, light, f, eye, distance);
-                local += b.matte_curvature * edge_squared + std::min(b.specular_value, b.specular_curvature * edge_squared);
-                continue;
-            }
-            const glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
-            const double n_dot_l = glm::dot(f.normal, l);
-            if (scene.terms.ambient) base += glm::dvec3(light.ambient) * glm::dvec3(m.ambient);
-            if (scene.terms.diffuse) base += std::max(n_dot_l, 0.0) * glm::dvec3(light.diffuse) * glm::dvec3(m.diffuse);
-            const double a = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
-            if (!(n_dot_l > 0.0) || !(a > 0.0)) continue;  // no highlight on the unlit side
-            const glm::dvec3 r = 2.0 * n_dot_l * f.normal - l;
-            const double phi = nearest_highlight_angle(f, eye, r, distance);
-            const double sh = std::max(double(m.shininess), 0.0);
-            value += phi < std::acos(0.0) ? a * std::pow(std::cos(phi), sh) : 0.0;
-            curvature += a * (sh + 2.0 * steepest_slope(sh)) / (distance * distance);
+    const double longest_edge = 2.0 * half * std::sqrt(2.0) * std::max({scale.x, scale.y, scale.z});
+    const std::vector<Face> faces = flat_faces(scene);
+    // The eye inside the cube sees every face from within.
+    const bool inside = scene.shape == Shape::Cube &&
+                        std::all_of(faces.begin(), faces.end(), [&](const Face& f) { return glm::dot(f.normal, eye - f.centre) <= 0.0; });
+    for (const Face& f : faces) {
+        if (scene.shape == Shape::Cube && !inside && glm::dot(f.normal, eye - f.centre) <= 0.0) continue;  // faces away
+        const FaceError e = face_error(scene, f, eye);
+        for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
+            const double edge = longest_edge / double(1 << level);
+            const double edge_squared = edge * edge / 8.0;
+            double error = e.curvature * edge_squared;
+            for (const auto& [value, curvature] : e.capped) error += std::min(value, curvature * edge_squared);
+            worst[std::size_t(level)] = std::max(worst[std::size_t(level)], 255.0 * e.slope * error);
         }
-        const double darkest = std::max(0.0, std::min({base.x, base.y, base.z}));
-        const double error = std::min(value, curvature * edge_squared) + local;
-        worst = std::max(worst, 255.0 * encoding_slope(scene, darkest) * error);
     }
     return worst;
 }
@@ -358,17 +398,18 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
     const double covered = std::min(area, std::acos(-1.0) * radius * radius);
     QualityChoice best;
     // Flat faces: per fragment at level 0 is exact; per vertex is cheaper per pixel, and off by
-    // what flat_faces_vertex_error bounds.
+    // what flat_faces_vertex_errors bounds.
     if (!custom_mesh && (scene.shape == Shape::Cube || scene.shape == Shape::Plane)) {
         QualityChoice exact;
         exact.tessellation = kMinTessellation;
         exact.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, kMinTessellation), covered);
         best = exact;
+        const auto errors = flat_faces_vertex_errors(scene);
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
             QualityChoice c;
             c.frequency = ShadingFrequency::Vertex;
             c.tessellation = level;
-            c.predicted_error = flat_faces_vertex_error(scene, level);
+            c.predicted_error = errors[std::size_t(level)];
             c.predicted_cost = predicted_cost(ShadingFrequency::Vertex, triangles_at(scene.shape, level), covered);
             if (c.predicted_error <= budget - 0.5 && c.predicted_cost < best.predicted_cost) best = c;
         }

@@ -199,11 +199,13 @@ namespace {
 // exact sphere's object position takes a third (draw_features). 0 elsewhere: a GPU reads
 // uniforms from its constant cache, so uniforms stay. Measured with
 // bench/probes/jit_placement_probe (the bench's eight lights, 1024x1024, six instances each, the
-// lights' values then 132 components): 96 components 28.1-28.2 ms, 104 27.6, 112 27.1, 120
-// 26.1; every component left a uniform costs about 0.12 ms there.
+// lights' values then 132 components, before the attenuation and cone were folded: now 125): 96
+// components 28.1-28.2 ms, 104 27.6, 112 27.1, 120 26.1: 0.085 ms a component on average,
+// 0.125 for the last eight.
 constexpr int kSmoothVaryingComponents = 8;
 constexpr int kExactSphereVaryingComponents = 4;
-// What a program that does not link with the whole room falls back to, before uniforms.
+// What a program that does not link with the whole room falls back to, before uniforms (the
+// margin of 32 this renderer used before, on llvmpipe's 128).
 constexpr int kFallbackFlatBudget = 96;
 
 int flat_light_budget() {
@@ -223,13 +225,30 @@ PhongRenderer::PhongRenderer(Prebuild prebuild)
       flat_budget_(flat_light_budget()) {
     if (prebuild == Prebuild::DefaultProgram) {
         // The editor's first picture, the default scene at the default 512x512.
-        program_for(draw_features(Scene{}, nullptr, Baseline::None, 512, 512));
+        ShaderFeatures features = draw_features(Scene{}, nullptr, Baseline::None, 512, 512);
+        build_program(features);
     }
 }
 
 const Program& PhongRenderer::program_for(const ShaderFeatures& features,
                                           const std::string& folded) {
     return programs_.get(features, folded);
+}
+
+const Program& PhongRenderer::build_program(ShaderFeatures& features, const std::string& folded) {
+    for (;;) {
+        try {
+            return programs_.get(features, folded);
+        } catch (const ShaderError&) {
+            // A driver that takes fewer flat varyings than it says: 96 components (room less 32
+            // on a driver of 128), then uniforms, for every program here from now on (the failure
+            // is remembered, so it is not tried again). A deferred build that fails leaves its
+            // feature set to the generic program, as any failed build does.
+            if (features.flat_components == 0) throw;
+            flat_budget_ = flat_budget_ > kFallbackFlatBudget ? kFallbackFlatBudget : 0;
+            features.flat_components = flat_components_for(features.exact_sphere);
+        }
+    }
 }
 
 GLint PhongRenderer::uniform(const char* name) const {
@@ -348,19 +367,7 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
     const std::string folded = fold_constants_ && !draws_groups(scene, custom)
                                    ? folded_scene_defines(scene.material, scene.lights, features.mode)
                                    : std::string();
-    for (;;) {
-        try {
-            current_program_ = program_for(features, folded).id();
-            break;
-        } catch (const ShaderError&) {
-            // A driver that takes fewer flat varyings than it says: the old margin, then uniforms,
-            // for every program here from now on (the failure is remembered, so it is not tried
-            // again).
-            if (features.flat_components == 0) throw;
-            flat_budget_ = flat_budget_ > kFallbackFlatBudget ? kFallbackFlatBudget : 0;
-            features.flat_components = flat_components_for(features.exact_sphere);
-        }
-    }
+    current_program_ = build_program(features, folded).id();
     paint(features, scene, target, custom);
     if (speed_check_.on() && specialised && !fallback_ && baseline == Baseline::None &&
         speed_check_.wants_check(defines, std::int64_t(target.width()) * target.height())) {
@@ -559,7 +566,8 @@ Image PhongRenderer::render_image_timed(const Scene& scene, int width, int heigh
         scene.quality.max_error > 0.0 ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
     timings.select_ms = since(start);
     start = Clock::now();
-    program_for(draw_features(drawn, custom, Baseline::None, width, height));
+    ShaderFeatures features = draw_features(drawn, custom, Baseline::None, width, height);
+    build_program(features);
     glFinish();
     timings.program_ms = since(start);
     start = Clock::now();

@@ -184,6 +184,9 @@ private:
     GLint uniform(const char* name) const;
     // ShaderFeatures::flat_components for a program drawn where flat varyings pay.
     int flat_components_for(bool exact_sphere) const;
+    // program_for, with fewer flat varyings (features.flat_components lowered) while a program
+    // with them does not build.
+    const Program& build_program(ShaderFeatures& features, const std::string& folded = {});
     // Whether a draw of `custom` draws its groups each with its own material (Scene::mesh_materials).
     static bool draws_groups(const Scene& scene, const CustomMesh* custom);
     // The texture held for a mesh group's material (set_mesh_textures()), or 0.

@@ -434,7 +434,8 @@ private:
     glm::dvec3 origin_;
 };
 
-// Whether a crease of the shape (a cube's edge) passes within 0.01 px of the pixel's centre:
+// Whether a crease of the shape (a cube's edge) passes within 0.01 px of the pixel's centre,
+// along either axis (a diagonal crease within 0.007 px):
 // the faces either side have different colours, and which one the GPU's rasteriser gives the
 // pixel is a tie the reference cannot predict (as on_edge is for flat shading).
 bool on_crease(const AnalyticCaster& caster, const PixelSetup& setup, const ObjectHit& centre, int x, int y) {

@@ -116,6 +116,25 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     EXPECT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
     EXPECT_GE(c.tessellation, 1) << c.reason;
     EXPECT_LE(c.predicted_error, 7.5) << c.reason;
+    // Where the model has no bound: shininess below 2 (a step at 0, a kink at 1 where r.v
+    // crosses 0), Blinn (wider than Phong's highlight).
+    for (const float low : {0.0f, 1.0f}) {
+        Scene step = on_face;
+        step.material.shininess = low;
+        EXPECT_EQ(choose_quality(step, 1024, 1024, false).frequency, ShadingFrequency::Fragment) << low;
+    }
+    Scene blinn = budget(1, Shape::Cube, 256.0f);
+    blinn.quality.specular = SpecularModel::Blinn;
+    EXPECT_EQ(choose_quality(blinn, 1024, 1024, false).frequency, ShadingFrequency::Fragment);
+    // From inside, the faces' inner sides are what is drawn: a point light by the eye, falling
+    // off with distance, varies over the far face, so level 0 per vertex does not do.
+    Scene inside = on_face;
+    inside.transform.scale = glm::dvec3(10.0);
+    inside.lights[0].type = LightType::Point;
+    inside.lights[0].position = {0.0f, 0.0f, 3.0f};
+    inside.lights[0].attenuation = {1.0f, 0.5f, 0.2f};
+    const QualityChoice from_inside = choose_quality(inside, 1024, 1024, false);
+    EXPECT_FALSE(from_inside.frequency == ShadingFrequency::Vertex && from_inside.tessellation == 0) << from_inside.reason;
     // The specular term off: nothing varies on a face, per vertex at level 0 whatever the light.
     on_face.terms.specular = false;
     const QualityChoice matte = choose_quality(on_face, 1024, 1024, false);
