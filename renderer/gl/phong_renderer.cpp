@@ -201,7 +201,10 @@ namespace {
 // bench/probes/jit_placement_probe (the bench's eight lights, 1024x1024, six instances each, the
 // lights' values then 132 components, before the attenuation and cone were folded: now 125): 96
 // components 28.1-28.2 ms, 104 27.6, 112 27.1, 120 26.1: 0.085 ms a component on average,
-// 0.125 for the last eight.
+// 0.125 for the last eight. The other carriers measured for what does not fit: a small float
+// texture (RGBA32F, texelFetch at constant coordinates) 106 ms against 28.4 with uniforms, since
+// each fetch runs llvmpipe's sampler code per lane; a uniform block no different from plain
+// uniforms. So: flat varyings first, uniforms for the rest.
 constexpr int kSmoothVaryingComponents = 8;
 constexpr int kExactSphereVaryingComponents = 4;
 // What a program that does not link with the whole room falls back to, before uniforms (the
