@@ -1,7 +1,8 @@
-// The accuracy budget against the truth: on a fixed grid of scenes (the sphere, the torus and the cube,
-// dull to mirror-like, small and large pictures, a directional and a point light, and on the cube a
-// light whose highlight falls on a face, for per vertex on flat faces), the GPU draws
-// each in the quality chosen for a budget and the analytic reference says how far it is.
+// The accuracy budget against the truth: on a fixed grid of scenes (the sphere, the torus, the
+// cube and the plane, dull to mirror-like, small and large pictures, a directional and a point
+// light, and on the flat shapes a light whose highlight falls on a face and a far point light,
+// for per vertex on flat faces), the GPU draws each in the quality chosen for a budget and the
+// analytic reference says how far it is.
 #include "tests/support/gl_test_support.hpp"
 
 #include "core/imaging/image_compare.hpp"
@@ -20,15 +21,17 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
     testing::gl_context();
     gl::PhongRenderer renderer;
     int checked = 0;
-    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Cube})
+    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Cube, Shape::Plane})
     for (const float sh : {2.0f, 8.0f, 256.0f, 20000.0f})
     for (const int size : {64, 160})
     for (const double levels : {1.0, 4.0})
     for (const int light : {0, 1, 2, 3}) {
-        // 0: the default directional light; 1: a point light; on the cube, 2: a directional light
-        // from the eye, whose highlight peaks on the front face (per vertex must go finer), and
-        // 3: a far point light, whose colour varies slowly over a face (per vertex can do).
-        if (light >= 2 && shape != Shape::Cube) continue;
+        // 0: the default directional light; 1: a point light; on the cube and the plane, 2: a
+        // directional light from the eye, whose highlight peaks on the front face (per vertex
+        // must go finer), and 3: a far point light, whose colour varies slowly over a face (per
+        // vertex can do).
+        const bool flat = shape == Shape::Cube || shape == Shape::Plane;
+        if (light >= 2 && !flat) continue;
         const bool point = light == 1;
         Scene scene;
         scene.shape = shape;
