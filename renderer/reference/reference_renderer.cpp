@@ -414,12 +414,17 @@ public:
     std::optional<glm::dvec3> cast(const Ray& ray, bool truth) const {
         const std::optional<ObjectHit> hit = intersect(ray);
         if (!hit) return std::nullopt;
+        return shade(*hit, truth);
+    }
+
+    // The shaded colour of a hit intersect() found.
+    glm::dvec3 shade(const ObjectHit& hit, bool truth) const {
         Hit h;
-        h.t = hit->t;
-        h.position = glm::dvec3(model_ * glm::dvec4(hit->position, 1.0));
-        h.normal = normals_ * hit->normal;
+        h.t = hit.t;
+        h.position = glm::dvec3(model_ * glm::dvec4(hit.position, 1.0));
+        h.normal = normals_ * hit.normal;
         if (scene_.shape == Shape::Sphere) {  // the mesh's sphere mapping (mesh.hpp)
-            const glm::dvec3& p = hit->position;
+            const glm::dvec3& p = hit.position;
             const double pi = 3.14159265358979323846;
             h.uv = glm::dvec2(0.5 + std::atan2(p.x, p.z) / (2 * pi), 0.5 + std::asin(std::clamp(p.y, -1.0, 1.0)) / pi);
         }
@@ -451,13 +456,12 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
     const AnalyticCaster caster(scene, setup);
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {
-            const Ray ray = setup.ray(x, y);
-            const auto colour = caster.cast(ray, truth);
-            if (!colour) continue;
+            const std::optional<ObjectHit> hit = caster.intersect(setup.ray(x, y));
+            if (!hit) continue;
             const std::size_t i = out.index(x, y);
-            out.linear[i] = *colour;
+            out.linear[i] = caster.shade(*hit, truth);
             out.covered[i] = 1;
-            if (scene.shape == Shape::Cube) out.on_edge[i] = on_crease(caster, setup, *caster.intersect(ray), x, y) ? 1 : 0;
+            if (scene.shape == Shape::Cube) out.on_edge[i] = on_crease(caster, setup, *hit, x, y) ? 1 : 0;
         }
     }
 }
