@@ -90,7 +90,9 @@ void KeyQueue::feed(ImGuiIO& io) {
         const Event& e = events.front();
         if (e.kind == Kind::Key && e.code >= 0 && e.code < 512) {
             // One press a frame: what a press does (Enter closing a field) is seen by the next.
-            if (keys_changed[e.code] || (e.down && pressed)) break;
+            // A key that changes after a button did waits too: the frame that sees a click sees
+            // the modifiers as they were when the button changed (shift-click on a slow frame).
+            if (keys_changed[e.code] || (e.down && pressed) || any_button_changed) break;
             pressed |= e.down;
             keys_changed[e.code] = true;
             keys_down_[e.code] = e.down;

@@ -3,10 +3,10 @@
 // backend polls the buttons and the pointer then), so a press and release between two frames
 // vanish, and a press, a drag and a release in one frame become a click where the drag ended.
 // Here every event waits its turn: each frame takes the queue's events in order until one would
-// change a key or button already changed this frame, press a second key, move the pointer after a button changed or
-// again, or release a button after the pointer moved (as Dear ImGui 1.87's "trickled" input
-// queue does). The key presses a frame takes also go to the editor's shortcuts
-// (ui::Editor::key_pressed), in the same frame.
+// change a key or button already changed this frame, press a second key, change a key or move
+// the pointer after a button changed, move the pointer again, or release a button after the
+// pointer moved (as Dear ImGui 1.87's "trickled" input queue does). The key presses a frame
+// takes also go to the editor's shortcuts (ui::Editor::key_pressed), in the same frame.
 #pragma once
 
 #include <deque>

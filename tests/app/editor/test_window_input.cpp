@@ -65,6 +65,38 @@ TEST_F(WindowInput, CtrlAndALetterTypedFastAreAShortcutDownTogether) {
     EXPECT_FALSE(io().KeyCtrl);
 }
 
+// xdotool's "keydown shift click 1 keyup shift" on a slow frame: all four events arrive between
+// two frames. The release that makes the click must still see shift held.
+TEST_F(WindowInput, AModifierHeldOverAClickIsHeldInTheFramesThatSeeTheClick) {
+    queue.push({Kind::Key, GLFW_KEY_LEFT_SHIFT, true});
+    queue.push({Kind::Button, 0, true});
+    queue.push({Kind::Button, 0, false});
+    queue.push({Kind::Key, GLFW_KEY_LEFT_SHIFT, false});
+    queue.feed(io());
+    EXPECT_TRUE(io().MouseDown[0]);
+    EXPECT_TRUE(io().KeyShift);
+    queue.feed(io());
+    EXPECT_FALSE(io().MouseDown[0]) << "released: Dear ImGui's click";
+    EXPECT_TRUE(io().KeyShift) << "shift was let go after the button, so it waits for the next frame";
+    queue.feed(io());
+    EXPECT_FALSE(io().KeyShift);
+    EXPECT_FALSE(queue.pending());
+}
+
+// A modifier let go before the button: the click that follows is a plain one.
+TEST_F(WindowInput, AModifierLetGoBeforeTheReleaseIsUpForTheClick) {
+    queue.push({Kind::Key, GLFW_KEY_LEFT_CONTROL, true});
+    queue.push({Kind::Button, 0, true});
+    queue.feed(io());
+    EXPECT_TRUE(io().KeyCtrl);
+    queue.push({Kind::Key, GLFW_KEY_LEFT_CONTROL, false});
+    queue.push({Kind::Button, 0, false});
+    queue.feed(io());
+    EXPECT_FALSE(io().MouseDown[0]);
+    EXPECT_FALSE(io().KeyCtrl);
+    EXPECT_FALSE(queue.pending());
+}
+
 TEST_F(WindowInput, TextGoesThroughAndALostFocusReleasesWhatWasHeld) {
     queue.push({Kind::Char, 'h'});
     queue.push({Kind::Char, 'i'});
