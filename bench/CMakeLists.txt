@@ -25,3 +25,7 @@ endif()
 add_executable(phonglab_jit_placement_probe probes/jit_placement_probe.cpp)
 target_compile_options(phonglab_jit_placement_probe PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_jit_placement_probe PRIVATE phonglab_bench)
+
+add_executable(phonglab_error_map_probe probes/error_map_probe.cpp)
+target_compile_options(phonglab_error_map_probe PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab_error_map_probe PRIVATE phonglab_bench)

@@ -62,13 +62,17 @@ std::vector<BudgetScene> grid(bool quick) {
     }
     for (const int size : {64, 256, 1024})
     for (const float sh : {4.0f, 32.0f, 256.0f, 2000.0f, 100000.0f})
-    for (const int shape : {0, 1, 2, 3})
+    for (const int shape : {0, 1, 2, 3, 4})
     for (const bool spots : {false, true})
     for (const bool above : {false, true}) {
         Scene s;
         s.material.shininess = sh;
-        std::string name = shape == 0 ? "sphere" : shape == 1 ? "torus" : shape == 2 ? "cube" : "squashed sphere";
-        s.shape = shape == 1 ? Shape::Torus : shape == 2 ? Shape::Cube : Shape::Sphere;
+        std::string name = shape == 0   ? "sphere"
+                           : shape == 1 ? "torus"
+                           : shape == 2 ? "cube"
+                           : shape == 3 ? "squashed sphere"
+                                        : "teapot";
+        s.shape = shape == 1 ? Shape::Torus : shape == 2 ? Shape::Cube : shape == 4 ? Shape::Teapot : Shape::Sphere;
         if (shape == 3) s.transform.scale = {1.0, 0.5, 1.0};
         if (spots) {
             s.lights = std::vector<Light>(3);

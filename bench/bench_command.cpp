@@ -296,8 +296,9 @@ struct BenchTruth {
 BenchTruth bench_truth(const BenchSetup& setup) {
     const ReferenceImage truth =
         render_reference(setup.scene, setup.width, setup.height, ReferenceGeometry::Analytic);
-    const std::vector<PixelRegion> regions =
-        classify_regions(setup.width, setup.height, truth.covered);
+    // (The cube's creases and the inner edges of a shape that hides part of itself count as
+    // silhouette pixels, as the sweep counts them: reference_regions.)
+    const std::vector<PixelRegion> regions = reference_regions(truth);
     return {encode_truth_with_smooth_edges(setup.scene, truth, 4),
             mask_of(regions, PixelRegion::Interior), mask_of(regions, PixelRegion::Silhouette)};
 }

@@ -337,6 +337,18 @@ int teapot_segments(int level) {
     return 2 << std::clamp(level, kMinTessellation, kMaxTessellation);
 }
 
+glm::dvec3 teapot_normal(int patch, double u, double v) {
+    return natural_normal(control_net(std::clamp(patch, 0, kTeapotPatchCount - 1)), std::clamp(u, 0.0, 1.0),
+                          std::clamp(v, 0.0, 1.0));
+}
+
+glm::dvec3 teapot_point(int patch, double u, double v) {
+    const ControlNet net = control_net(std::clamp(patch, 0, kTeapotPatchCount - 1));
+    const Placement& place = placement();
+    return (blend(blend_u(net, bernstein(std::clamp(u, 0.0, 1.0))), bernstein(std::clamp(v, 0.0, 1.0))) - place.centre) *
+           place.scale;
+}
+
 Mesh make_teapot(int level) {
     const int segments = teapot_segments(level);
     const auto row = static_cast<std::uint32_t>(segments + 1);

@@ -13,6 +13,8 @@
 
 #include "core/geometry/mesh.hpp"
 
+#include <glm/vec3.hpp>
+
 #include <cstddef>
 
 namespace phonglab {
@@ -36,5 +38,12 @@ int teapot_segments(int level);
 // A vertex's texture coordinates are its patch's parameters (u, v), 0..1 on every patch;
 // since cross(dP/du, dP/dv) points outwards, a texture reads unmirrored from outside.
 Mesh make_teapot(int level);
+
+// The surface's exact unit normal on patch `patch` (0 to kTeapotPatchCount - 1) at its
+// parameters (u, v) in [0, 1]: make_teapot's vertex normals are this at the grid's corners.
+// With make_teapot's layout, the patch of vertex k is k / (teapot_segments(level) + 1)^2.
+glm::dvec3 teapot_normal(int patch, double u, double v);
+// The surface's point there, placed as make_teapot places its vertices.
+glm::dvec3 teapot_point(int patch, double u, double v);
 
 }  // namespace phonglab

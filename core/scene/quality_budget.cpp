@@ -71,14 +71,30 @@ Sensitivity sensitivity(const Scene& scene) {
     return out;
 }
 
-double predicted_error(ShadingFrequency frequency, double spread, const Sensitivity& s) {
-    const double t = spread * s.anisotropy;
+// What a level's triangles do to the surface: their widest corner-normal spread t, the most
+// their interpolated normal is off the true one, and the most they lie off the surface (its
+// sagitta; the model's bounding radius is 1). For the sphere and the torus the last two are
+// the model's k_f t^2 and 1 - cos(t/2); the teapot's are measured (teapot_level_geometry).
+struct LevelGeometry {
+    double spread = 0, normal_error = 0, sagitta = 0;
+};
+
+LevelGeometry level_geometry(Shape shape, int level, double anisotropy) {
+    const double t = normal_spread(shape, level) * anisotropy;
+    if (shape == Shape::Teapot) {
+        const TeapotLevelGeometry g = teapot_level_geometry(level);
+        return {t, g.normal_error * anisotropy, g.sagitta * anisotropy * anisotropy};
+    }
+    return {t, kFragment * t * t, 1.0 - std::cos(t / 2.0)};
+}
+
+double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const Sensitivity& s) {
+    const double t = g.spread;
     // The flat triangle lies inside the surface by up to its sagitta: lights at a distance see
     // the point moved (every frequency).
-    const double sagitta = 1.0 - std::cos(t / 2.0);
-    const double moved = 255.0 * s.encoding * s.position * sagitta;
+    const double moved = 255.0 * s.encoding * s.position * g.sagitta;
     switch (frequency) {
-        case ShadingFrequency::Fragment: return moved + 255.0 * s.encoding * kFragment * s.slope * t * t;
+        case ShadingFrequency::Fragment: return moved + 255.0 * s.encoding * s.slope * g.normal_error;
         case ShadingFrequency::Vertex:
             return moved + 255.0 * s.encoding * (kVertex * s.local_lights * s.curvature + s.cone_curvature / 8.0) * t * t;
         case ShadingFrequency::Flat: return moved + 255.0 * s.encoding * kFlat * s.slope * t;
@@ -88,10 +104,7 @@ double predicted_error(ShadingFrequency frequency, double spread, const Sensitiv
 
 // Whether the level's polygon keeps the silhouette within 0.4 px of the true one: farther, the
 // pixels just inside the true outline, which count as interior, are not covered at all.
-bool silhouette_holds(double spread, double anisotropy, double radius_px) {
-    const double t = spread * anisotropy;
-    return radius_px * (1.0 - std::cos(t / 2.0)) <= 0.4;
-}
+bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_px * g.sagitta <= 0.4; }
 
 double predicted_cost(ShadingFrequency frequency, double triangles, double pixels) {
     const bool vertex = frequency == ShadingFrequency::Vertex;
@@ -372,6 +385,22 @@ std::string describe(const QualityChoice& c, const Scene& scene, double budget) 
 
 }  // namespace
 
+TeapotLevelGeometry teapot_level_geometry(int level) {
+    // Measured from make_mesh(Shape::Teapot, level) against the patches (teapot_normal,
+    // teapot_point) at 45 barycentric points a triangle, and rounded up by 5% (the test
+    // re-measures them). The worst of both is at the spout's lip (patch 18, u near 1), where the
+    // surface turns fastest; the bottom's rim comes next.
+    static constexpr std::array<TeapotLevelGeometry, 8> kTeapot{{{2.02, 0.111},
+                                                                  {2.02, 0.111},
+                                                                  {2.02, 0.111},
+                                                                  {1.05, 0.035},
+                                                                  {0.25, 0.0098},
+                                                                  {0.172, 0.00256},
+                                                                  {0.0516, 0.000653},
+                                                                  {0.01435, 0.000166}}};
+    return kTeapot[std::size_t(std::clamp(level, kMinTessellation, kMaxTessellation))];
+}
+
 double normal_spread(Shape shape, int level) {
     // Measured from make_mesh at each level (tests/core/scene/test_quality_budget.cpp checks them).
     static constexpr std::array<double, 8> kSphere{1.107149, 0.628319, 0.326366, 0.164834,
@@ -417,13 +446,11 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
                                                                    : describe(best, scene, budget);
         return best;
     }
-    // Their truth is their own triangles (the teapot, an OBJ): per fragment is exact.
-    if (custom_mesh || (scene.shape != Shape::Sphere && scene.shape != Shape::Torus)) {
-        best.tessellation = scene.shape == Shape::Teapot ? effective_tessellation(scene, width, height) : kMinTessellation;
-        if (custom_mesh) best.tessellation = std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
+    // An OBJ's truth is its own triangles: per fragment is exact.
+    if (custom_mesh) {
+        best.tessellation = std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
         best.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, best.tessellation), covered);
-        best.reason = custom_mesh ? "per fragment: an OBJ's truth is its own triangles"
-                                  : "per fragment: the teapot's truth is its own triangles";
+        best.reason = "per fragment: an OBJ's truth is its own triangles";
         return best;
     }
     const Sensitivity s = sensitivity(scene);
@@ -454,9 +481,9 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
             QualityChoice c;
             c.frequency = f;
             c.tessellation = level;
-            const double spread = normal_spread(scene.shape, level);
-            c.predicted_error = silhouette_holds(spread, s.anisotropy, radius) ? predicted_error(f, spread, s)
-                                                                                : std::numeric_limits<double>::infinity();
+            const LevelGeometry g = level_geometry(scene.shape, level, s.anisotropy);
+            c.predicted_error = silhouette_holds(g, radius) ? predicted_error(f, g, s)
+                                                            : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered);
             consider(c);
         }

@@ -28,8 +28,10 @@
 // which count as interior, are left uncovered.
 // A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
 // values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
-// exact per fragment at level 0; the teapot and an OBJ are their own triangles (their truth is
-// drawn from the same ones), so per fragment is exact whatever the level.
+// exact per fragment at level 0; an OBJ is its own triangles (its truth is drawn from the same
+// ones), so per fragment is exact whatever the level. The teapot's truth is its Bezier
+// patches: per fragment E = moved + 255 e g delta, with delta its measured normal error and
+// its measured sagitta for the silhouette and the point lights (teapot_level_geometry).
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
 // per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
 // the exact sphere.
@@ -58,6 +60,16 @@ struct QualityChoice {
 // The widest angle (radians) between two corner normals of one triangle of the shape at a level
 // (measured from mesh.hpp's meshes; the cube and the plane are flat: 0).
 double normal_spread(Shape shape, int level);
+
+// The teapot's triangles at a level against its Bezier patches: the most an interpolated normal
+// is off the surface's (radians) and the most a triangle lies off the surface (the sagitta, in
+// units of the model's bounding radius). Its per-fragment error is then predicted as
+// 255 e g normal_error (no k_f t^2: the spread of its corner normals says little where the
+// surface turns fastest, the spout's lip).
+struct TeapotLevelGeometry {
+    double normal_error = 0, sagitta = 0;
+};
+TeapotLevelGeometry teapot_level_geometry(int level);
 
 // The cheapest choice for `scene`'s budget (Quality::max_error, > 0) in a width x height picture;
 // `custom_mesh`: an OBJ is drawn instead of the shape.

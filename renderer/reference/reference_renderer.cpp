@@ -4,6 +4,7 @@
 #include "renderer/reference/rect_budget.hpp"
 
 #include "core/scene/camera.hpp"
+#include "core/geometry/mesh_teapot.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/imaging/srgb.hpp"
 #include "renderer/reference/phong_reference.hpp"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <tuple>
 #include <limits>
@@ -36,6 +38,12 @@ struct Hit {
     glm::dvec3 position{0.0};  // world space
     glm::dvec3 normal{0.0};    // world space, not normalised
     glm::dvec2 uv{0.0};        // texture coordinates
+};
+
+// Where each pixel's ray hit the surface, for the truth's inner edges (mark_inner_edges).
+struct SurfaceRecord {
+    std::vector<glm::dvec3> position;  // world space
+    std::vector<glm::dvec3> normal;    // world space, unit length
 };
 
 }  // namespace
@@ -195,11 +203,17 @@ double distance_to_edges(const glm::dvec2& p, const glm::dvec2& a, const glm::dv
     return nearest;
 }
 
+// The exact surface's world normal where a triangle is hit: from its first vertex and the hit's
+// interpolated texture coordinates (the teapot's patch parameters). Null: the interpolated
+// vertex normals.
+using ExactNormal = std::function<glm::dvec3(std::uint32_t first_vertex, const glm::dvec2& uv)>;
+
 // One run's triangles, indices [first, end), in `material`; vertex colours (Gouraud) computed.
 void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>& nearest, const Mesh& mesh,
               const std::vector<glm::dvec3>& world, const std::vector<glm::dvec3>& world_normal,
               const std::vector<glm::dvec3>& vertex_colour, const std::vector<glm::dvec3>& vertex_textured,
-              std::size_t first, std::size_t end, const Material& material) {
+              std::size_t first, std::size_t end, const Material& material, const ExactNormal* exact_normal,
+              SurfaceRecord* record) {
     const ShadingFrequency frequency = setup.frequency();
     const Image* texture = setup.texture_of(material);
     for (std::size_t tri = first; tri + 2 < end; tri += 3) {
@@ -243,8 +257,13 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
                 } else {
                     h.normal = frequency == ShadingFrequency::Flat
                                    ? glm::cross(world[ib] - world[ia], world[ic] - world[ia])
-                                   : wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
+                               : exact_normal ? (*exact_normal)(ia, h.uv)
+                                              : wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
                     out.linear[i] = setup.shade_at(h.position, h.normal, false, h.uv, &material);
+                    if (record) {
+                        record->position[i] = h.position;
+                        record->normal[i] = glm::normalize(h.normal);
+                    }
                 }
                 out.covered[i] = 1;
             }
@@ -252,11 +271,14 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
     }
 }
 
+// `truth_mesh`: drawn instead of the scene's (or the custom) mesh, shaded with `exact_normal`.
 void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
-                           std::vector<double>& nearest, const CustomMesh* custom) {
+                           std::vector<double>& nearest, const CustomMesh* custom,
+                           const Mesh* truth_mesh = nullptr, const ExactNormal* exact_normal = nullptr,
+                           SurfaceRecord* record = nullptr) {
     Mesh built;
-    if (!custom) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
-    const Mesh& mesh = custom ? custom->mesh : built;
+    if (!custom && !truth_mesh) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
+    const Mesh& mesh = truth_mesh ? *truth_mesh : custom ? custom->mesh : built;
     const glm::dmat4 model = model_matrix(scene.transform);
     const glm::dmat3 normals = normal_matrix(model);
 
@@ -269,7 +291,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     // The runs of triangles drawn in one material: each group with its own (Scene::mesh_materials,
     // as PhongRenderer draws them), or all of them in the scene's.
     std::vector<MeshGroup> runs = mesh.groups;
-    const bool grouped = custom && !mesh.groups.empty() && !scene.mesh_materials.empty();
+    const bool grouped = custom && !truth_mesh && !mesh.groups.empty() && !scene.mesh_materials.empty();
     if (!grouped) runs = {MeshGroup{"", 0, std::uint32_t(mesh.indices.size())}};
     // Gouraud: the model at the vertices, its colour interpolated as the GPU interpolates; for
     // each run, at the vertices it uses, with its material.
@@ -299,7 +321,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
             }
         }
         draw_run(setup, out, nearest, mesh, world, world_normal, vertex_colour, vertex_textured, runs[run].first, end,
-                 material);
+                 material, exact_normal, record);
     }
 }
 
@@ -417,6 +439,9 @@ public:
         return shade(*hit, truth);
     }
 
+    glm::dvec3 world_position(const ObjectHit& hit) const { return glm::dvec3(model_ * glm::dvec4(hit.position, 1.0)); }
+    glm::dvec3 world_normal(const ObjectHit& hit) const { return glm::normalize(normals_ * hit.normal); }
+
     // The shaded colour of a hit intersect() found.
     glm::dvec3 shade(const ObjectHit& hit, bool truth) const {
         Hit h;
@@ -452,8 +477,81 @@ bool on_crease(const AnalyticCaster& caster, const PixelSetup& setup, const Obje
     return false;
 }
 
+// Inside the outline, a surface that hides part of itself (the torus's near tube over its far
+// side, the teapot's spout over its body) or cuts through itself (where the spout meets the
+// body) has edges that tessellation moves, as it moves the outline: by the sagitta, and with
+// colours as different as the outline's. Both pixels either side of such an edge are marked
+// on_edge (so they count as silhouette pixels): 4-neighbours whose hits are not on one smooth
+// piece, that is, each lies farther than 2% of the model's size from the other's tangent plane
+// along its ray, or their normals differ by more than 0.5 rad. (A smooth surface bends that
+// much within one pixel only at the outline, already silhouette.)
+void mark_inner_edges(const Scene& scene, const PixelSetup& setup, const SurfaceRecord& record,
+                      ReferenceImage& out) {
+    const glm::dvec3 scale = glm::abs(glm::dvec3(scene.transform.scale));
+    const double tolerance = 0.02 * std::max({scale.x, scale.y, scale.z});
+    const double min_cos = std::cos(0.5);
+    // How far the ray of pixel q passes from where p's tangent plane predicts it.
+    const auto off_plane = [&](std::size_t p, std::size_t q, const Ray& ray_q) {
+        const glm::dvec3& n = record.normal[p];
+        const double along = glm::dot(ray_q.direction, n);
+        if (std::abs(along) < 1e-9) return kInfinity;
+        const double t_pred = glm::dot(record.position[p] - ray_q.origin, n) / along;
+        return std::abs(glm::length(record.position[q] - ray_q.origin) - t_pred);
+    };
+    std::vector<std::uint8_t> edge(out.on_edge.size(), 0);
+    for (int y = 0; y < out.height; ++y) {
+        for (int x = 0; x < out.width; ++x) {
+            const std::size_t p = out.index(x, y);
+            if (!out.covered[p]) continue;
+            for (const auto& [dx, dy] : {std::pair(1, 0), std::pair(0, 1)}) {
+                if (x + dx >= out.width || y + dy >= out.height) continue;
+                const std::size_t q = out.index(x + dx, y + dy);
+                if (!out.covered[q]) continue;
+                const bool apart = std::min(off_plane(p, q, setup.ray(x + dx, y + dy)),
+                                            off_plane(q, p, setup.ray(x, y))) > tolerance;
+                const bool turned = glm::dot(record.normal[p], record.normal[q]) < min_cos;
+                if (apart || turned) edge[p] = edge[q] = 1;
+            }
+        }
+    }
+    for (std::size_t i = 0; i < edge.size(); ++i) out.on_edge[i] |= edge[i];
+}
+
+// The teapot's truth: its Bezier surface, which has no closed-form intersection. The rays hit a
+// grid of kTeapotTruthSegments quads a patch side (4 times level 7's triangles; the surface
+// lies within 2e-5 of its size from them), and each hit is shaded with the surface's exact
+// normal at its patch parameters, per fragment, Phong.
+constexpr int kTeapotTruthGrid = 6;  // make_teapot's own level: 2 << 6 = 128 quads a side
+
+const Mesh& teapot_truth_mesh() {
+    static const Mesh mesh = make_teapot(kTeapotTruthGrid);
+    return mesh;
+}
+
+void render_teapot_truth(const Scene& scene_as_given, int width, int height, const Image* texture,
+                         ReferenceImage& out) {
+    Scene scene = scene_as_given;
+    scene.quality.frequency = ShadingFrequency::Fragment;
+    scene.quality.specular = SpecularModel::Phong;
+    const PixelSetup setup(scene, width, height, texture);
+    const glm::dmat3 normals = normal_matrix(model_matrix(scene.transform));
+    const std::uint32_t row = std::uint32_t(teapot_segments(kTeapotTruthGrid) + 1);
+    const ExactNormal exact = [&](std::uint32_t vertex, const glm::dvec2& uv) {
+        return normals * teapot_normal(int(vertex / (row * row)), uv.x, uv.y);
+    };
+    std::vector<double> nearest(out.linear.size(), kInfinity);
+    SurfaceRecord record{std::vector<glm::dvec3>(out.linear.size()), std::vector<glm::dvec3>(out.linear.size())};
+    render_same_triangles(scene, setup, out, nearest, nullptr, &teapot_truth_mesh(), &exact, &record);
+    mark_inner_edges(scene, setup, record, out);
+}
+
 void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage& out, bool truth) {
     const AnalyticCaster caster(scene, setup);
+    // The torus hides part of itself: its inner edges (mark_inner_edges). (The sphere never
+    // does; the cube's creases are the GPU's own, found by on_crease.)
+    const bool inner_edges = truth && scene.shape == Shape::Torus;
+    SurfaceRecord record;
+    if (inner_edges) record = {std::vector<glm::dvec3>(out.linear.size()), std::vector<glm::dvec3>(out.linear.size())};
     for (int y = 0; y < out.height; ++y) {
         for (int x = 0; x < out.width; ++x) {
             const std::optional<ObjectHit> hit = caster.intersect(setup.ray(x, y));
@@ -462,8 +560,13 @@ void render_analytic(const Scene& scene, const PixelSetup& setup, ReferenceImage
             out.linear[i] = caster.shade(*hit, truth);
             out.covered[i] = 1;
             if (scene.shape == Shape::Cube) out.on_edge[i] = on_crease(caster, setup, *hit, x, y) ? 1 : 0;
+            if (inner_edges) {
+                record.position[i] = caster.world_position(*hit);
+                record.normal[i] = caster.world_normal(*hit);
+            }
         }
     }
+    if (inner_edges) mark_inner_edges(scene, setup, record, out);
 }
 
 }  // namespace
@@ -484,12 +587,13 @@ ReferenceImage render_reference(const Scene& scene_as_given, int width, int heig
     out.covered.assign(count, 0);
     out.on_edge.assign(count, 0);
     const PixelSetup setup(scene, width, height, texture, mesh_textures);
-    // A shape with no exact form (the teapot) is its own ground truth: its triangles.
     // The exact sphere mode draws the analytic sphere: its "same triangles" are the exact shape,
     // shaded with the scene's specular model.
     const bool exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere && !custom;
     if (exact_sphere) {
         render_analytic(scene, setup, out, geometry == ReferenceGeometry::Analytic);
+    } else if (geometry == ReferenceGeometry::Analytic && !custom && scene.shape == Shape::Teapot) {
+        render_teapot_truth(scene, width, height, texture, out);
     } else if (geometry == ReferenceGeometry::SameTriangles || custom || !has_analytic_form(scene.shape) ||
                (setup.texture() && scene.shape != Shape::Sphere)) {
         // (Textured, only the sphere's mapping has a closed form: the others use their triangles'.)

@@ -7,8 +7,10 @@
 //   * Analytic: ray-casts the exact shape (sphere, cube, plane, torus) with its exact normal,
 //     evaluating the Phong model per pixel whatever the quality mode: the truth every mode's
 //     error is measured against.
-//     The ground truth: it measures everything, tessellation included. The teapot has no
-//     exact form here (it is defined by its patches), so Analytic gives its triangles.
+//     The ground truth: it measures everything, tessellation included. The teapot, defined
+//     by its Bezier patches, has no closed-form intersection: its rays hit a grid 128 quads a
+//     patch side (4 times the finest level's triangles) and are shaded with the patches' exact
+//     normal at the hit's parameters.
 // Pixel (x, y), y counted from the top, is sampled at its centre, as GL rasterises.
 #pragma once
 
@@ -43,7 +45,7 @@ struct ReferenceImage {
 };
 
 // For SameTriangles the mesh is make_mesh(scene.shape, scene.tessellation), or `custom` when
-// given; a custom mesh has no exact form, so Analytic gives its triangles too. Throws
+// given; a custom mesh (an OBJ) is its own truth, so Analytic gives its triangles too. Throws
 // std::invalid_argument for a model matrix check_model_matrix() refuses (camera.hpp).
 // `texture`: the pixels of the material's diffuse texture (used only when the material names
 // one), sampled as the GPU samples a magnified texture: bilinear on the base level, repeating,

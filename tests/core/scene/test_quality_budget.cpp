@@ -3,6 +3,7 @@
 #include "core/scene/quality_budget.hpp"
 
 #include "core/geometry/mesh.hpp"
+#include "core/geometry/mesh_teapot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,6 +39,50 @@ TEST(QualityBudget, TheNormalSpreadTableIsTheMeshes) {
     }
 }
 
+// The teapot's triangles against its patches, sampled at 15 barycentric points a triangle.
+TeapotLevelGeometry measured_teapot(int level) {
+    const Mesh mesh = make_mesh(Shape::Teapot, level);
+    const auto row = std::uint32_t(teapot_segments(std::max(level - 2, 0)) + 1);
+    TeapotLevelGeometry worst;
+    constexpr int n = 4;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const int patch = int(mesh.indices[t] / (row * row));
+        for (int i = 0; i <= n; ++i) {
+            for (int j = 0; i + j <= n; ++j) {
+                const double wa = double(i) / n, wb = double(j) / n, wc = 1.0 - wa - wb;
+                const glm::dvec2 uv = wa * glm::dvec2(a.uv) + wb * glm::dvec2(b.uv) + wc * glm::dvec2(c.uv);
+                const glm::dvec3 normal = glm::normalize(wa * glm::dvec3(a.normal) + wb * glm::dvec3(b.normal) + wc * glm::dvec3(c.normal));
+                const glm::dvec3 point = wa * glm::dvec3(a.position) + wb * glm::dvec3(b.position) + wc * glm::dvec3(c.position);
+                worst.normal_error = std::max(
+                    worst.normal_error, std::acos(std::clamp(glm::dot(normal, teapot_normal(patch, uv.x, uv.y)), -1.0, 1.0)));
+                worst.sagitta = std::max(worst.sagitta, glm::length(point - teapot_point(patch, uv.x, uv.y)));
+            }
+        }
+    }
+    return worst;
+}
+
+// The selector's teapot table bounds what its triangles do, and not by much: the per-fragment
+// error it predicts follows from it directly.
+TEST(QualityBudget, TheTeapotTableIsItsTrianglesAgainstItsPatches) {
+    for (int level = 3; level <= 6; ++level) {
+        SCOPED_TRACE("L" + std::to_string(level));
+        const TeapotLevelGeometry table = teapot_level_geometry(level), measured = measured_teapot(level);
+        EXPECT_GE(table.normal_error, measured.normal_error);
+        EXPECT_LE(table.normal_error, 1.25 * measured.normal_error);
+        EXPECT_GE(table.sagitta, measured.sagitta);
+        EXPECT_LE(table.sagitta, 1.25 * measured.sagitta);
+    }
+    // Finer is better, about 3.5 times a level at the top (the lip's curvature resolved).
+    for (int level = 3; level < 7; ++level) {
+        EXPECT_LT(teapot_level_geometry(level + 1).normal_error, teapot_level_geometry(level).normal_error);
+        EXPECT_LT(teapot_level_geometry(level + 1).sagitta, teapot_level_geometry(level).sagitta);
+    }
+}
+
 Scene budget(double levels, Shape shape = Shape::Sphere, float shininess = 32.0f) {
     Scene scene;
     scene.shape = shape;
@@ -47,7 +92,7 @@ Scene budget(double levels, Shape shape = Shape::Sphere, float shininess = 32.0f
 }
 
 TEST(QualityBudget, ATighterBudgetNeverCostsLessAndEveryChoiceMeetsItsModel) {
-    for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
+    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Teapot}) {
         for (const float sh : {1.0f, 8.0f, 32.0f, 256.0f, 2000.0f}) {
             double previous_cost = 0;
             for (const double levels : {8.0, 4.0, 2.0, 1.0}) {

@@ -21,7 +21,7 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
     testing::gl_context();
     gl::PhongRenderer renderer;
     int checked = 0;
-    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Cube, Shape::Plane})
+    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Cube, Shape::Plane, Shape::Teapot})
     for (const float sh : {2.0f, 8.0f, 256.0f, 20000.0f})
     for (const int size : {64, 160})
     for (const double levels : {1.0, 4.0})

@@ -84,6 +84,58 @@ TEST(ReferenceRenderer, FinerTessellationConvergesToTheAnalyticSphereAndTorus) {
     }
 }
 
+// The teapot's truth is its patches: finer levels converge to it (L7 per fragment within 2
+// levels at 128 px), the coarse one is far from it, and a pixel is shaded with the patch's own
+// normal (not the grid's interpolated one).
+TEST(ReferenceRenderer, TheTeapotsTruthIsItsPatchesWhichFinerLevelsApproach) {
+    Scene scene;
+    scene.shape = Shape::Teapot;
+    scene.transform.rotation_deg = {20, -30, 0};
+    const int size = 128;
+    const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic);
+    const auto regions = reference_regions(truth);
+    const Image expected = encode_reference(truth, scene.output);
+    int previous_max = 1 << 30;
+    for (const int level : {3, 5, 7}) {
+        scene.tessellation = level;
+        const Comparison c = compare_images(
+            encode_reference(render_reference(scene, size, size, ReferenceGeometry::SameTriangles), scene.output),
+            expected, regions);
+        SCOPED_TRACE("L" + std::to_string(level) + ": " + c.summary());
+        EXPECT_GT(c.interior.pixels, 2000u);
+        EXPECT_LT(c.interior.max_delta, previous_max);
+        previous_max = c.interior.max_delta;
+        if (level == 3) {
+            EXPECT_GT(c.interior.max_delta, 20);
+        }
+        if (level == 7) {
+            EXPECT_LE(c.interior.max_delta, 2);
+        }
+    }
+}
+
+// Inside the outline, where the torus's near tube hides its far side, both pixels either side
+// of the edge count as silhouette pixels, as the outline's do: tessellation moves that edge.
+// The sphere has no such edge.
+TEST(ReferenceRenderer, ASurfaceThatHidesPartOfItselfHasInnerEdges) {
+    const auto inner_edge_pixels = [](const Scene& scene) {
+        const ReferenceImage truth = render_reference(scene, 96, 96, ReferenceGeometry::Analytic);
+        const auto outline = classify_regions(96, 96, truth.covered);
+        const auto regions = reference_regions(truth);
+        int count = 0;
+        for (std::size_t i = 0; i < regions.size(); ++i) {
+            count += outline[i] == PixelRegion::Interior && regions[i] == PixelRegion::Silhouette;
+        }
+        return count;
+    };
+    Scene torus;
+    torus.shape = Shape::Torus;
+    torus.transform.rotation_deg = {-70, 0, 0};  // the ring seen nearly edge-on: the near tube
+                                                 // crosses in front of the far side
+    EXPECT_GT(inner_edge_pixels(torus), 30);
+    EXPECT_EQ(inner_edge_pixels(Scene{}), 0);
+}
+
 TEST(ReferenceRenderer, NoPixelIsEverNonFinite) {
     Scene scene;
     scene.material.shininess = 0.0f;
