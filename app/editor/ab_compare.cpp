@@ -32,7 +32,9 @@ std::string AbCompare::measure_accuracy(const Scene& live, const gl::OffscreenTa
     const ReferenceImage truth = render_reference(live, b.width(), b.height(), ReferenceGeometry::Analytic);
     const Image expected = encode_truth_with_smooth_edges(live, truth, 4);
     const DiffMetrics m = compare(actual, expected, DiffOptions{});
-    const std::vector<PixelRegion> regions = classify_regions(b.width(), b.height(), truth.covered);
+    // (A cube's creases and the inner edges of a torus or teapot that hides part of itself
+    // count as silhouette pixels, as in bench: reference_regions.)
+    const std::vector<PixelRegion> regions = reference_regions(truth);
     const Comparison regions_compared = compare_images(actual, expected, regions);
     accuracy_image_ = heat_map(actual, expected, std::max(1, m.max_delta_any));
     upload(accuracy_texture_, *accuracy_image_, false);
