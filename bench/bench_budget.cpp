@@ -9,9 +9,12 @@
 #include "renderer/headless/headless_context.hpp"
 #include "renderer/reference/reference_renderer.hpp"
 
+#include <glad/gl.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -41,6 +44,20 @@ struct Measured {
     double ms = 0;
     int max_error = 0;  // interior max against the truth, 8-bit levels
 };
+
+// The outline's mean |delta| against a perfectly antialiased edge (encode_truth_with_smooth_edges,
+// 4x4 samples a pixel) of the quality the interior budget 1 chooses, drawn with 1, 4 and 8 MSAA
+// samples (as many as the driver gives: `samples`), and what the silhouette model predicted.
+struct EdgeMeasured {
+    bool measured = false;  // the teapot has no analytic outline to supersample
+    double contrast = 0;
+    std::array<double, 3> mean{};  // 1, 4, 8 samples
+    std::array<int, 3> samples{};  // what the driver drew for each
+};
+
+constexpr int kSampleCounts[] = {1, 4, 8};
+
+int sample_index(int samples) { return samples >= 8 ? 2 : samples >= 4 ? 1 : 0; }
 
 struct BudgetScene {
     std::string name;
@@ -136,7 +153,29 @@ double median_ms(gl::PhongRenderer& renderer, const Scene& scene, const gl::Offs
     return summarize(times).median;
 }
 
-std::vector<Measured> measure_scene(gl::PhongRenderer& renderer, const BudgetScene& s, int frames) {
+double percentile(std::vector<double> v, double p);
+
+EdgeMeasured measure_edges(gl::PhongRenderer& renderer, const BudgetScene& s, const ReferenceImage& truth,
+                           const gl::OffscreenTarget& target, int max_samples) {
+    EdgeMeasured out;
+    if (!has_analytic_form(s.scene.shape)) return out;
+    out.measured = true;
+    out.contrast = outline_contrast(s.scene);
+    const Image expected = encode_truth_with_smooth_edges(drawn_by_hand(s.scene, {}), truth, 4);
+    const std::vector<PixelRegion> outline = classify_regions(truth.width, truth.height, truth.covered);
+    Scene scene = s.scene;
+    scene.quality.max_error = 1;
+    for (int i = 0; i < 3; ++i) {
+        scene.quality.msaa = kSampleCounts[i];
+        out.samples[std::size_t(i)] = std::min(kSampleCounts[i], max_samples);
+        renderer.render(scene, target);
+        out.mean[std::size_t(i)] = compare_images(target.read_pixels(), expected, outline).silhouette.mean_delta;
+    }
+    return out;
+}
+
+std::vector<Measured> measure_scene(gl::PhongRenderer& renderer, const BudgetScene& s, int frames,
+                                    EdgeMeasured* edges, int max_samples) {
     const gl::OffscreenTarget target(s.size, s.size);
     const ReferenceImage truth = render_reference(drawn_by_hand(s.scene, {}), s.size, s.size, ReferenceGeometry::Analytic);
     const Image expected = encode_reference(truth, s.scene.output);
@@ -149,7 +188,69 @@ std::vector<Measured> measure_scene(gl::PhongRenderer& renderer, const BudgetSce
         m.max_error = compare_images(target.read_pixels(), expected, regions).interior.max_delta;
         out.push_back(m);
     }
+    if (edges) *edges = measure_edges(renderer, s, truth, target, max_samples);
     return out;
+}
+
+// The silhouette budget's verdicts: for budgets 1-8, the samples choose_samples picks against the
+// fewest that measured within the budget.
+struct EdgeVerdict {
+    std::string scene;
+    double budget = 0;
+    int chosen = 1, fewest = 0;  // fewest: 0 where none is within
+    double error = 0;            // the chosen samples' measured mean
+    bool model_met = true;
+};
+
+std::vector<EdgeVerdict> judge_edges(const BudgetScene& s, const EdgeMeasured& e, int max_samples) {
+    std::vector<EdgeVerdict> out;
+    if (!e.measured) return out;
+    for (const double budget : {1.0, 2.0, 4.0, 8.0}) {
+        Scene scene = s.scene;
+        scene.quality.max_edge_error = budget;
+        const EdgeChoice c = choose_samples(scene, max_samples);
+        EdgeVerdict v{s.name, budget, c.samples, 0, e.mean[std::size_t(sample_index(c.samples))], c.meets_budget};
+        for (int i = 0; i < 3; ++i) {
+            if (kSampleCounts[i] <= max_samples && e.mean[std::size_t(i)] <= budget) {
+                v.fewest = kSampleCounts[i];
+                break;
+            }
+        }
+        out.push_back(v);
+    }
+    return out;
+}
+
+void report_edges(const std::vector<BudgetScene>& scenes, const std::vector<EdgeMeasured>& edges,
+                  const std::vector<EdgeVerdict>& verdicts, int max_samples) {
+    std::printf("\n%-52s %8s %8s %8s %8s\n", "scene: the outline's mean |delta|", "contrast", "1", "4", "8");
+    for (std::size_t i = 0; i < scenes.size() && i < edges.size(); ++i) {
+        const EdgeMeasured& e = edges[i];
+        if (!e.measured) continue;
+        std::printf("%-52s %8.1f %8.2f %8.2f %8.2f\n", scenes[i].name.c_str(), e.contrast, e.mean[0], e.mean[1], e.mean[2]);
+    }
+    std::vector<double> ratio[3];
+    for (const EdgeMeasured& e : edges) {
+        if (!e.measured || e.contrast <= 0) continue;
+        for (int i = 0; i < 3; ++i) ratio[i].push_back(e.mean[std::size_t(i)] / e.contrast);
+    }
+    std::size_t within = 0, over_twice = 0, more = 0, unmet = 0;
+    for (const EdgeVerdict& v : verdicts) {
+        within += v.error <= v.budget;
+        over_twice += v.error > 2 * v.budget;
+        more += v.fewest > 0 && v.chosen > v.fewest;
+        unmet += !v.model_met;
+    }
+    std::printf("\nsilhouette budget (the outline's mean |delta| against a 4x4-supersampled edge; the driver gives up to %d "
+                "samples): %zu of %zu within budget, %zu over twice it, %zu with more samples than the fewest within it; "
+                "the model said unmet: %zu\n",
+                max_samples, within, verdicts.size(), over_twice, more, unmet);
+    for (int i = 0; i < 3; ++i) {
+        if (ratio[i].empty() || kSampleCounts[i] > max_samples) continue;
+        std::printf("  outline mean / contrast at %d sample%s: median %.3f, p90 %.3f, max %.3f (the model's factor %.3f)\n",
+                    kSampleCounts[i], kSampleCounts[i] > 1 ? "s" : "", percentile(ratio[i], 0.5), percentile(ratio[i], 0.9),
+                    percentile(ratio[i], 1.0), edge_factor(kSampleCounts[i]));
+    }
 }
 
 struct Verdict {
@@ -275,14 +376,23 @@ int run_budget_bench(bool quick, const std::string& only, int frames, bool json)
         return 2;
     }
     std::vector<Verdict> verdicts;
+    std::vector<EdgeMeasured> edges;
+    std::vector<EdgeVerdict> edge_verdicts;
+    int samples_available = 1;
     std::string renderer_name;
     try {
         HeadlessGl gl = create_headless_context();
         renderer_name = renderer_and_backend(gl);
         gl::PhongRenderer renderer;
+        GLint max_samples = 1;
+        glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+        samples_available = std::min(8, int(max_samples));
         for (std::size_t i = 0; i < scenes.size(); ++i) {
-            const std::vector<Measured> measured = measure_scene(renderer, scenes[i], frames);
+            EdgeMeasured e;
+            const std::vector<Measured> measured = measure_scene(renderer, scenes[i], frames, &e, samples_available);
             for (Verdict& v : judge(scenes[i], measured)) verdicts.push_back(std::move(v));
+            for (EdgeVerdict& v : judge_edges(scenes[i], e, samples_available)) edge_verdicts.push_back(std::move(v));
+            edges.push_back(e);
             if (!json) std::cerr << "\r" << i + 1 << "/" << scenes.size() << std::flush;
         }
         if (!json) std::cerr << std::endl;
@@ -291,6 +401,7 @@ int run_budget_bench(bool quick, const std::string& only, int frames, bool json)
         return 1;
     }
     report(verdicts, renderer_name, scenes.size(), json);
+    if (!json) report_edges(scenes, edges, edge_verdicts, samples_available);
     if (!json) print_selector_cost();
     return 0;
 }

@@ -89,6 +89,7 @@ constexpr std::array kKeys{
     PresetKey{"/view/quality/rect_grid", false},
     PresetKey{"/view/quality/float_target", false},
     PresetKey{"/view/quality/max_error", false},
+    PresetKey{"/view/quality/max_edge_error", false},
 };
 
 bool is_known(const std::string& pointer) {
@@ -525,6 +526,7 @@ void read_output_and_quality(const json& view, const Reader& read, Scene& scene,
         read.whole(*quality, "/view/quality/rect_grid", 1, kMaxRectGrid, scene.quality.rect_grid);
         read.flag(*quality, "/view/quality/float_target", scene.quality.float_target);
         read.param(*quality, ParamId::MaxError, scene, false);
+        read.param(*quality, ParamId::MaxEdgeError, scene, false);
         read.check_unknown(*quality, "/view/quality", unknown);
     }
 }

@@ -87,6 +87,7 @@ std::string param_text(const Scene& scene, ParamId id) {
         case ParamId::ModelScale: return triple(scene.transform.scale);
         case ParamId::Background: return triple(scene.background);
         case ParamId::MaxError: return shortest(scene.quality.max_error);
+        case ParamId::MaxEdgeError: return shortest(scene.quality.max_edge_error);
     }
     return "null";
 }
@@ -205,6 +206,8 @@ Result<std::string, SaveError> serialize_preset(const Preset& preset) {
             preset.scene.quality.rect_mode == Quality{}.rect_mode && preset.scene.quality.rect_grid == Quality{}.rect_grid) {
             continue;
         }
+        // The silhouette budget only where there is one: files without it are written as before.
+        if (pointer == "/view/quality/max_edge_error" && !(preset.scene.quality.max_edge_error > 0.0)) continue;
         // The texture keys only with a texture (texture_ambient means nothing without one).
         if ((pointer == "/material/diffuse_texture" || pointer == "/material/texture_ambient") &&
             preset.scene.material.diffuse_texture.empty()) {

@@ -546,12 +546,34 @@ bool draw_quality_controls(Scene& scene) {
                      "shading frequency: flat (one normal per triangle), vertex (Gouraud: colour "
                      "interpolated) or fragment (Phong shading: normal interpolated)");
     ImGui::EndDisabled();
+    // The silhouette budget chooses MSAA (choose_samples); without one it is set here.
+    bool edge_budget = scene.quality.max_edge_error > 0.0;
+    if (ImGui::Checkbox("edges within", &edge_budget)) {
+        scene.quality.max_edge_error = edge_budget ? 4.0 : 0.0;
+        changed = true;
+    }
+    ItemLog::instance().note_last_item("edges within");
+    tooltip("choose MSAA for the edges: the fewest samples whose outline the model says is within the budget "
+            "on average (Stats says which and why)");
+    if (edge_budget) {
+        ImGui::SameLine();
+        float levels = float(scene.quality.max_edge_error);
+        if (fine_slider("max edge error", &levels, float(kMinEdgeBudget), float(kMaxEdgeBudget), "%.1f levels",
+                        ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp)) {
+            scene.quality.max_edge_error = levels;
+            changed = true;
+        }
+        tooltip(tooltip_of(ParamId::MaxEdgeError) + " (shift+drag for fine steps)");
+        ItemLog::instance().note_last_item("max edge error");
+    }
+    ImGui::BeginDisabled(edge_budget);
     static constexpr int kSamples[] = {1, 4, 8};
     int msaa_index = scene.quality.msaa >= 8 ? 2 : scene.quality.msaa >= 4 ? 1 : 0;
     if (ImGui::Combo("MSAA", &msaa_index, "off\0" "4x\0" "8x\0")) {
         scene.quality.msaa = kSamples[msaa_index];
         changed = true;
     }
+    ImGui::EndDisabled();
     tooltip("multisampling for silhouettes: samples per pixel, shading still once per pixel");
     changed |= ImGui::Checkbox("RGBA16F target", &scene.quality.float_target);
     tooltip("draw linear HDR values into RGBA16F and tone map them in a second pass");

@@ -64,6 +64,7 @@ struct Overrides {
     std::optional<SpecularModel> specular;
     std::optional<fs::path> texture;
     std::optional<double> max_error;
+    std::optional<double> max_edge_error;
 };
 
 Overrides check_overrides(const RenderOptions& options) {
@@ -72,6 +73,11 @@ Overrides check_overrides(const RenderOptions& options) {
         const Status budget = check_scalar(param_spec(ParamId::MaxError), *options.max_error);
         if (!budget.ok()) throw UsageError{"--max-error: " + budget.error().message};
         o.max_error = *options.max_error;
+    }
+    if (options.max_edge_error) {
+        const Status budget = check_scalar(param_spec(ParamId::MaxEdgeError), *options.max_edge_error);
+        if (!budget.ok()) throw UsageError{"--max-edge-error: " + budget.error().message};
+        o.max_edge_error = *options.max_edge_error;
     }
     if (options.size) {
         int w = 0, h = 0;
@@ -170,6 +176,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (options.msaa) p.scene.quality.msaa = *options.msaa;
     if (options.float_target) p.scene.quality.float_target = true;
     if (o.max_error) p.scene.quality.max_error = *o.max_error;
+    if (o.max_edge_error) p.scene.quality.max_edge_error = *o.max_edge_error;
     // The texture: --texture (relative to the working folder), else the preset's (relative to
     // the preset's folder). The picture's metadata records it as an absolute path, so that the
     // PNG renders again from anywhere.
@@ -568,6 +575,10 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                        "Accuracy budget: the most an interior pixel may differ from the ground truth, in 8-bit levels "
                        "(0 to 16); the shading frequency, tessellation and exact sphere are chosen to meet it at the "
                        "picture's size (0: manual, as the other flags and the preset say)");
+    render->add_option("--max-edge-error", options.max_edge_error,
+                       "Silhouette budget: the most the outline's pixels may differ on average from a perfectly "
+                       "antialiased edge, in 8-bit levels (0 to 32); MSAA is chosen to meet it (0: --msaa and the "
+                       "preset say)");
     render->add_flag("--exact-sphere", options.exact_sphere,
                      "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
     render->add_option("--specular", options.specular,

@@ -29,6 +29,8 @@ struct RenderOptions {
     bool float_target = false;
     // --max-error N: an accuracy budget in 8-bit levels (Quality::max_error); 0: manual.
     std::optional<double> max_error;
+    // --max-edge-error N: a silhouette budget in 8-bit levels (Quality::max_edge_error); 0: --msaa.
+    std::optional<double> max_edge_error;
     std::string obj;  // --obj FILE: draw this mesh instead of the shape
     // --texture FILE: the diffuse texture instead of the preset's (relative to the working
     // folder, where the preset's is relative to the preset's folder).

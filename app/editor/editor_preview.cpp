@@ -118,6 +118,9 @@ void EditorSession::record_draw(float cpu_ms) {
         stats_.shading_mode = choose_quality(scene, preview_.width(), preview_.height(), custom_mesh() != nullptr).reason +
                               "; " + stats_.shading_mode;
     }
+    if (scene.quality.max_edge_error > 0.0) {
+        stats_.shading_mode = choose_samples(scene, 8).reason + "; " + stats_.shading_mode;
+    }
     // First, where a narrow panel does not cut it off.
     if (renderer_.last_draw_was_slower_fallback()) {
         stats_.shading_mode.insert(0, "generic, measured faster: ");

@@ -40,6 +40,9 @@ constexpr std::array kTable{
     ParamSpec{ParamId::Background, "view.background", "", "background colour", ParamKind::Colour, 0, kC, false},
     ParamSpec{ParamId::MaxError, "view.quality.max_error", "", "accuracy budget (8-bit levels of interior error; 0: manual quality)",
               ParamKind::Scalar, 0, kMaxErrorBudget, false},
+    ParamSpec{ParamId::MaxEdgeError, "view.quality.max_edge_error", "",
+              "silhouette budget (8-bit levels: the outline's mean error against a perfectly antialiased edge; 0: MSAA as set)",
+              ParamKind::Scalar, 0, kMaxEdgeBudget, false},
 };
 
 // The fields of point and spot lights, checked for every light (shared table rules: a
@@ -82,6 +85,7 @@ bool stored_as_float(ParamId id) {
         case ParamId::CameraAzimuth:
         case ParamId::CameraElevation:
         case ParamId::MaxError:
+        case ParamId::MaxEdgeError:
         case ParamId::ModelScale: return false;
         default: return is_vector(param_spec(id).kind);
     }
@@ -196,6 +200,7 @@ glm::dvec3 get_param(const Scene& scene, ParamId id) {
         case ParamId::ModelScale: return scene.transform.scale;
         case ParamId::Background: return glm::dvec3(scene.background);
         case ParamId::MaxError: return scalar(scene.quality.max_error);
+        case ParamId::MaxEdgeError: return scalar(scene.quality.max_edge_error);
     }
     return glm::dvec3(0.0);
 }
@@ -221,6 +226,7 @@ void set_param(Scene& scene, ParamId id, const glm::dvec3& value) {
         case ParamId::ModelScale: scene.transform.scale = value; return;
         case ParamId::Background: scene.background = colour; return;
         case ParamId::MaxError: scene.quality.max_error = value.x; return;
+        case ParamId::MaxEdgeError: scene.quality.max_edge_error = value.x; return;
     }
 }
 

@@ -35,7 +35,8 @@ enum class ParamId : unsigned char {
     CameraElevation,
     ModelScale,
     Background,
-    MaxError,  // the accuracy budget (Quality::max_error, quality_budget.hpp)
+    MaxError,      // the accuracy budget (Quality::max_error, quality_budget.hpp)
+    MaxEdgeError,  // the silhouette budget (Quality::max_edge_error)
 };
 
 struct ParamSpec {

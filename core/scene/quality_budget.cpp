@@ -18,6 +18,11 @@ namespace {
 
 constexpr double kFragment = 0.14, kVertex = 0.7, kFlat = 0.45;
 constexpr int kFirstModelledLevel = 3;
+// The outline's mean |delta| per level of its contrast, the most measured (bench --budget, the
+// sphere, the torus, the cube and the squashed sphere at 64-1024 px) rounded up: 0.157 with one
+// sample (a cube edge half a pixel off the centres), 0.036 with 4. Eight samples are not
+// measured (llvmpipe gives 4): taken as 4's, so 8 is chosen only where 4 is short anyway.
+constexpr double kEdgeFactor1 = 0.16, kEdgeFactor4 = 0.04, kEdgeFactor8 = 0.04;
 
 // S(sh): the steepest slope of cos^sh phi over phi.
 double steepest_slope(double sh) {
@@ -383,7 +388,119 @@ std::string describe(const QualityChoice& c, const Scene& scene, double budget) 
     return text;
 }
 
+// The picture's value (0..1) of a linear colour, as the output mapping gives it (its largest
+// channel's place matters, not its hue: the contrast below takes the largest channel).
+glm::dvec3 mapped(const Scene& scene, glm::dvec3 c) {
+    c = glm::max(c, glm::dvec3(0.0));
+    if (scene.output.tone_map == ToneMap::Reinhard) c = c / (glm::dvec3(1.0) + c);
+    c = glm::min(c, glm::dvec3(1.0));
+    if (scene.output.encoding == Encoding::Srgb) {
+        for (int i = 0; i < 3; ++i) {
+            c[i] = c[i] <= 0.0031308 ? 12.92 * c[i] : 1.055 * std::pow(c[i], 1.0 / 2.4) - 0.055;
+        }
+    }
+    return c;
+}
+
+// The Phong model at a point, as near as a contrast estimate needs: each light's terms, its
+// attenuation, a spot's cone (linear between the cosines), a rect light as a point at its centre.
+glm::dvec3 rough_shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) {
+    const Material& m = scene.material;
+    const glm::dvec3 v = glm::normalize(eye - p);
+    glm::dvec3 sum = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
+    for (const Light& light : scene.lights) {
+        glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
+        double w = 1.0;
+        if (light.type != LightType::Directional) {
+            const glm::dvec3 to = glm::dvec3(light.position) - p;
+            const double d = glm::length(to);
+            l = to / std::max(d, 1e-9);
+            const glm::dvec3 k(light.attenuation);
+            w = 1.0 / std::max(1e-9, k.x + k.y * d + k.z * d * d);
+            if (light.type == LightType::Spot) {
+                const double c = glm::dot(-l, -glm::normalize(glm::dvec3(light.direction)));
+                const double ci = std::cos(glm::radians(double(light.inner_deg)));
+                const double co = std::cos(glm::radians(double(light.outer_deg)));
+                w *= ci > co ? std::clamp((c - co) / (ci - co), 0.0, 1.0) : (c >= co ? 1.0 : 0.0);
+            }
+        }
+        const double nl = glm::dot(n, l);
+        glm::dvec3 c = scene.terms.ambient ? glm::dvec3(light.ambient * m.ambient) : glm::dvec3(0.0);
+        if (nl > 0.0) {
+            if (scene.terms.diffuse) c += nl * glm::dvec3(light.diffuse * m.diffuse);
+            const double rv = glm::dot(2.0 * nl * n - l, v);
+            if (scene.terms.specular && rv > 0.0) c += std::pow(rv, double(m.shininess)) * glm::dvec3(light.specular * m.specular);
+        }
+        sum += w * c;
+    }
+    return sum;
+}
+
+// Samples taken along the outline for its contrast.
+constexpr int kOutlineSamples = 48;
+
 }  // namespace
+
+double edge_factor(int samples) { return samples >= 8 ? kEdgeFactor8 : samples >= 4 ? kEdgeFactor4 : kEdgeFactor1; }
+
+double outline_contrast(const Scene& scene) {
+    const glm::dvec3 eye = eye_position(scene.camera);
+    const glm::dvec3 background = mapped(scene, glm::dvec3(scene.background));
+    const auto contrast = [&](const glm::dvec3& linear) {
+        const glm::dvec3 d = glm::abs(mapped(scene, linear) - background);
+        return 255.0 * std::max({d.x, d.y, d.z});
+    };
+    double sum = 0;
+    int count = 0;
+    if (scene.shape == Shape::Cube || scene.shape == Shape::Plane) {
+        // The outline runs along the faces the eye sees (a plane's, from either side).
+        for (const Face& f : flat_faces(scene)) {
+            const double facing = glm::dot(f.normal, eye - f.centre);
+            if (scene.shape == Shape::Cube && facing <= 0.0) continue;
+            sum += contrast(rough_shade(scene, f.centre, facing >= 0.0 ? f.normal : -f.normal, eye));
+            ++count;
+        }
+        return count ? sum / count : 0.0;
+    }
+    // A curved shape's outline is where its normal is at right angles to the view: around the
+    // bounding sphere's rim, the normals of the great circle facing the eye.
+    const glm::dvec3 centre = scene.transform.translation;
+    const glm::dvec3 scale = glm::abs(glm::dvec3(scene.transform.scale));
+    const double radius = std::max({scale.x, scale.y, scale.z});
+    const glm::dvec3 view = glm::normalize(eye - centre);
+    const glm::dvec3 helper = std::abs(view.y) < 0.9 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
+    const glm::dvec3 a = glm::normalize(glm::cross(view, helper)), b = glm::cross(view, a);
+    for (int i = 0; i < kOutlineSamples; ++i) {
+        const double theta = 2.0 * 3.14159265358979323846 * (i + 0.5) / kOutlineSamples;
+        const glm::dvec3 n = std::cos(theta) * a + std::sin(theta) * b;
+        sum += contrast(rough_shade(scene, centre + radius * n, n, eye));
+    }
+    return sum / kOutlineSamples;
+}
+
+EdgeChoice choose_samples(const Scene& scene, int max_samples) {
+    EdgeChoice out;
+    const double budget = scene.quality.max_edge_error;
+    out.contrast = outline_contrast(scene);
+    const int counts[] = {1, 4, 8};
+    bool found = false;
+    for (const int samples : counts) {
+        if (samples > std::max(1, max_samples)) break;
+        out.samples = samples;
+        out.predicted_error = edge_factor(samples) * out.contrast;
+        if (out.predicted_error <= budget) {
+            found = true;
+            break;
+        }
+    }
+    out.meets_budget = found;
+    char text[200];
+    std::snprintf(text, sizeof text, "%s: edges %.2g levels predicted (budget %g%s), outline contrast %.0f",
+                  out.samples > 1 ? ("MSAA " + std::to_string(out.samples)).c_str() : "no MSAA", out.predicted_error,
+                  budget, found ? "" : "; the most samples there are", out.contrast);
+    out.reason = text;
+    return out;
+}
 
 TeapotLevelGeometry teapot_level_geometry(int level) {
     // Measured from make_mesh(Shape::Teapot, level) against the patches (teapot_normal,
@@ -496,10 +613,14 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
     return best;
 }
 
-Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh) {
-    if (!(scene.quality.max_error > 0.0)) return scene;
-    const QualityChoice choice = choose_quality(scene, width, height, custom_mesh);
+Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh, int max_samples) {
     Scene drawn = scene;
+    if (scene.quality.max_edge_error > 0.0) {
+        drawn.quality.msaa = choose_samples(scene, max_samples).samples;
+        drawn.quality.max_edge_error = 0.0;
+    }
+    if (!(scene.quality.max_error > 0.0)) return drawn;
+    const QualityChoice choice = choose_quality(scene, width, height, custom_mesh);
     drawn.quality.frequency = choice.frequency;
     drawn.quality.exact_sphere = choice.exact_sphere;
     drawn.quality.auto_tessellation = false;

@@ -46,6 +46,9 @@ namespace phonglab {
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.
 inline constexpr double kMinErrorBudget = 0.5;
 inline constexpr double kMaxErrorBudget = 16.0;
+// The silhouette budgets the editor and the command line take (8-bit levels); 0 is MSAA as set.
+inline constexpr double kMinEdgeBudget = 0.5;
+inline constexpr double kMaxEdgeBudget = 32.0;
 
 struct QualityChoice {
     ShadingFrequency frequency = ShadingFrequency::Fragment;
@@ -75,8 +78,33 @@ TeapotLevelGeometry teapot_level_geometry(int level);
 // `custom_mesh`: an OBJ is drawn instead of the shape.
 QualityChoice choose_quality(const Scene& scene, int width, int height, bool custom_mesh);
 
+// The silhouette budget (Quality::max_edge_error): the mean |delta| of the outline's pixels (the
+// band where coverage changes) against a perfectly antialiased edge, in 8-bit levels. Predicted
+// as edge_factor(samples) times the outline's contrast: the mean, along the outline, of the
+// largest channel's difference between the object's mapped colour there and the background's
+// (curved shapes: the normals at right angles to the view around the bounding sphere's rim;
+// the cube and the plane: the faces the eye sees, at their centres).
+struct EdgeChoice {
+    int samples = 1;             // MSAA samples: 1, 4 or 8
+    double predicted_error = 0;  // 8-bit levels, the outline's mean
+    double contrast = 0;         // the outline's contrast, 8-bit levels
+    bool meets_budget = true;    // false: not even the most samples there are
+    std::string reason;          // "MSAA 4: edges 1.9 levels predicted (budget 2), outline contrast 31"
+};
+double outline_contrast(const Scene& scene);
+// The outline's mean |delta| per level of its contrast at `samples` (1, 4 or 8), fitted to
+// bench --budget's measurements (README "The silhouette budget").
+double edge_factor(int samples);
+// The fewest samples, up to max_samples (the driver's GL_MAX_SAMPLES), whose prediction is
+// within `scene`'s max_edge_error (> 0).
+EdgeChoice choose_samples(const Scene& scene, int max_samples);
+
+// Whether the quality holds a budget that drawn_scene turns into choices.
+inline bool has_budget(const Quality& q) { return q.max_error > 0.0 || q.max_edge_error > 0.0; }
+
 // The scene as it is drawn: with a budget, its frequency, tessellation (auto_tessellation off)
-// and exact sphere as choose_quality says, and max_error 0; otherwise the scene itself.
-Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh);
+// and exact sphere as choose_quality says, and max_error 0; with a silhouette budget, its MSAA
+// as choose_samples says (up to max_samples), and max_edge_error 0; otherwise the scene itself.
+Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh, int max_samples = 8);
 
 }  // namespace phonglab

@@ -170,6 +170,10 @@ struct Quality {
     // stand only for what it does not choose (specular model, MSAA, float target). 0: manual,
     // the fields as they are.
     double max_error = 0.0;
+    // A silhouette budget: above 0, the most the outline's pixels may differ on average from a
+    // perfectly antialiased edge, in 8-bit levels; MSAA (`msaa`) is then chosen for it
+    // (quality_budget.hpp, choose_samples). 0: `msaa` as it is.
+    double max_edge_error = 0.0;
     // Rect lights (scene.hpp, LightType::Rect): how they are drawn; rect_grid 1 to kMaxRectGrid.
     RectMode rect_mode = RectMode::Exact;
     int rect_grid = 4;

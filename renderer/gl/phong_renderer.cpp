@@ -260,8 +260,8 @@ GLint PhongRenderer::uniform(const char* name) const {
 
 void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target,
                            const CustomMesh* custom) {
-    // An accuracy budget: drawn in the quality chosen for it at this size.
-    if (scene.quality.max_error > 0.0) {
+    // An accuracy or silhouette budget: drawn in the quality chosen for it at this size.
+    if (has_budget(scene.quality)) {
         draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom != nullptr), target, custom,
              Baseline::None);
         return;
@@ -458,6 +458,18 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     set_draw_uniforms(features, scene, model, double(target.width()) / double(target.height()));
+    // The exact sphere's outline, multisampled: its coverage as alpha, turned into samples (and
+    // the samples' alpha kept at 1).
+    const bool sphere_coverage = features.exact_sphere && multisampled;
+    if (features.exact_sphere) glUniform1f(uniform("u_sphere_coverage"), sphere_coverage ? 1.0f : 0.0f);
+    if (sphere_coverage) {
+        glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+        glEnable(GL_SAMPLE_ALPHA_TO_ONE);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // (llvmpipe writes the alpha regardless)
+    } else {
+        glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+        glDisable(GL_SAMPLE_ALPHA_TO_ONE);
+    }
     glBindVertexArray(mesh.vertex_array.id());
     if (draws_groups(scene, custom) && !features.exact_sphere) {
         draw_groups(features, scene, custom->mesh);
@@ -467,6 +479,9 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
     glBindVertexArray(0);
     glUseProgram(0);
     glDisable(GL_CULL_FACE);
+    glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+    glDisable(GL_SAMPLE_ALPHA_TO_ONE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     buffers_.finish(pass, target, scene.output);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     check_errors("PhongRenderer::render");
@@ -566,7 +581,7 @@ Image PhongRenderer::render_image_timed(const Scene& scene, int width, int heigh
     Clock::time_point start = Clock::now();
     // What render() draws for an accuracy budget, chosen once here.
     const Scene drawn =
-        scene.quality.max_error > 0.0 ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
+        has_budget(scene.quality) ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
     timings.select_ms = since(start);
     start = Clock::now();
     ShaderFeatures features = draw_features(drawn, custom, Baseline::None, width, height);

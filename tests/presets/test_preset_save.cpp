@@ -277,6 +277,25 @@ TEST(PresetSave, TheQualitySwitchesRoundTripAndAreChecked) {
         << result.error().message;
 }
 
+// The silhouette budget is written only where there is one (files without it stay as they
+// were), round-trips, and is checked against the parameter table's range.
+TEST(PresetSave, TheSilhouetteBudgetRoundTripsAndIsChecked) {
+    Preset p;
+    p.name = "edges";
+    EXPECT_FALSE(contains(text_of(p), "max_edge_error")) << text_of(p);
+    p.scene.quality.max_edge_error = 2.5;
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "\"max_error\": 0,\n      \"max_edge_error\": 2.5\n")) << text;
+    expect_round_trip(p);
+    EXPECT_EQ(expect_preset(parse_preset(text, "e.json")).scene.quality.max_edge_error, 2.5);
+    std::string bad = text;
+    bad.replace(bad.find("2.5"), 3, "-1");
+    const auto result = parse_preset(bad, "e.json");
+    ASSERT_FALSE(result.ok());
+    EXPECT_TRUE(contains(result.error().message, "/view/quality/max_edge_error")) << result.error().message;
+    EXPECT_TRUE(contains(result.error().message, "e.json")) << result.error().message;
+}
+
 TEST(PresetSave, EveryQualityRoundTrips) {
     for (const auto frequency :
          {phonglab::ShadingFrequency::Flat, phonglab::ShadingFrequency::Vertex, phonglab::ShadingFrequency::Fragment}) {

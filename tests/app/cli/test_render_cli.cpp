@@ -245,6 +245,21 @@ TEST_F(RenderCli, EveryShapeToneMapAndEncodingRenders) {
     EXPECT_NE(a, b) << "reinhard/srgb should change the pixels";
 }
 
+// A silhouette budget chooses MSAA: the outline softens (pixels between the sphere's and the
+// background's colours appear), the interior stays as it is.
+TEST_F(RenderCli, AnEdgeBudgetAntialiasesTheOutline) {
+    const Image hard = render_ok({"--size", "64x64"}, "hard.png");
+    const Image soft = render_ok({"--size", "64x64", "--max-edge-error", "4"}, "soft.png");
+    ASSERT_EQ(soft.width, 64);
+    EXPECT_EQ(brightness(hard, 32, 32), brightness(soft, 32, 32));
+    int changed = 0;
+    for (int y = 0; y < 64; ++y) {
+        for (int x = 0; x < 64; ++x) changed += brightness(hard, x, y) != brightness(soft, x, y);
+    }
+    EXPECT_GT(changed, 40) << "the outline is as hard as without the budget";
+    EXPECT_LT(changed, 64 * 64 / 4) << "more than the outline changed";
+}
+
 TEST_F(RenderCli, TessellationLimitsAreAccepted) {
     render_ok({"--size", "16x16", "--tessellation", "0"}, "t0.png");
     render_ok({"--size", "16x16", "--tessellation", "7"}, "t7.png");
@@ -464,6 +479,8 @@ TEST_F(RenderCli, FailedCommandLeavesExistingOutputUntouched) {
         {"render", "-o", "keep.png", "--tone-map", "foo"},
         {"render", "-o", "keep.png", "--encoding", "foo"},
         {"render", "-o", "keep.png", "--bogus"},
+        {"render", "-o", "keep.png", "--max-edge-error", "33"},
+        {"render", "-o", "keep.png", "--max-edge-error", "-1"},
         {"render", "broken.json", "-o", "keep.png"},
         {"render", "negative-shininess.json", "-o", "keep.png"},
         {"render", "no-such-preset.json", "-o", "keep.png"},

@@ -25,7 +25,7 @@ TEST(ParamTable, CoversEveryParameterOnceWithSaneRanges) {
         EXPECT_FALSE(spec.label.empty()) << spec.key;
         EXPECT_EQ(&param_spec(spec.id), &spec);
     }
-    EXPECT_EQ(seen.size(), std::size_t(ParamId::MaxError) + 1);
+    EXPECT_EQ(seen.size(), std::size_t(ParamId::MaxEdgeError) + 1);
     EXPECT_EQ(param_spec(ParamId::MaterialSpecular).symbol, "m_s");
     EXPECT_EQ(param_spec(ParamId::LightAmbient).symbol, "s_a");
     EXPECT_TRUE(param_spec(ParamId::Shininess).logarithmic);

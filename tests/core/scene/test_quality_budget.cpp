@@ -225,5 +225,58 @@ TEST(QualityBudget, TheDrawnSceneHoldsTheChoiceAndNoBudget) {
     EXPECT_EQ(drawn_scene(manual, 128, 128, false), manual) << "no budget: as it is";
 }
 
+// The silhouette budget: the outline's contrast against the background decides the samples.
+TEST(QualityBudget, EdgesGetTheFewestSamplesTheirContrastAllows) {
+    Scene scene;
+    scene.quality.max_edge_error = 4;
+    const EdgeChoice lit = choose_samples(scene, 8);
+    EXPECT_GT(lit.contrast, 20.0) << lit.reason;
+    EXPECT_EQ(lit.predicted_error, edge_factor(lit.samples) * lit.contrast);
+    EXPECT_NE(lit.reason.find("contrast"), std::string::npos) << lit.reason;
+    // A looser budget never takes more samples; a tighter one never fewer.
+    int previous = 8;
+    for (const double levels : {0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0}) {
+        scene.quality.max_edge_error = levels;
+        const EdgeChoice c = choose_samples(scene, 8);
+        EXPECT_LE(c.samples, previous) << levels;
+        if (c.meets_budget) {
+            EXPECT_LE(c.predicted_error, levels);
+        }
+        previous = c.samples;
+    }
+    // An outline the colour of the background needs no samples at all.
+    Scene dark = scene;
+    dark.quality.max_edge_error = 1;
+    dark.material = Material{};
+    dark.material.ambient = dark.material.diffuse = dark.material.specular = dark.material.emissive = glm::vec3(0.0f);
+    dark.background = glm::vec3(0.0f);
+    EXPECT_EQ(choose_samples(dark, 8).samples, 1);
+    EXPECT_EQ(choose_samples(dark, 8).contrast, 0.0);
+    // Brighter: more. What nothing meets is the most samples the driver has, and says so.
+    Scene bright = scene;
+    bright.quality.max_edge_error = 0.5;
+    bright.material.emissive = glm::vec3(1.0f);
+    const EdgeChoice none = choose_samples(bright, 4);
+    EXPECT_FALSE(none.meets_budget);
+    EXPECT_EQ(none.samples, 4) << "never more than the driver gives";
+    EXPECT_NE(none.reason.find("the most samples there are"), std::string::npos) << none.reason;
+    // The flat shapes: their visible faces' colours.
+    Scene cube = scene;
+    cube.shape = Shape::Cube;
+    EXPECT_GT(outline_contrast(cube), 0.0);
+}
+
+TEST(QualityBudget, TheDrawnSceneHoldsTheSamplesAndNoEdgeBudget) {
+    Scene scene;
+    scene.quality.msaa = 1;
+    scene.quality.max_edge_error = 4;
+    const Scene drawn = drawn_scene(scene, 128, 128, false, 4);
+    EXPECT_EQ(drawn.quality.msaa, choose_samples(scene, 4).samples);
+    EXPECT_GT(drawn.quality.msaa, 1) << choose_samples(scene, 4).reason;
+    EXPECT_EQ(drawn.quality.max_edge_error, 0.0);
+    EXPECT_EQ(drawn.quality.max_error, 0.0) << "the interior stays manual";
+    EXPECT_EQ(drawn.tessellation, scene.tessellation);
+}
+
 }  // namespace
 }  // namespace phonglab

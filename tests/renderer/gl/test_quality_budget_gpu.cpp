@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glad/gl.h>
+
 #include <iostream>
 
 namespace phonglab {
@@ -64,6 +66,45 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
         ++checked;
     }
     EXPECT_GT(checked, 50);
+}
+
+// The silhouette budget against a perfectly antialiased edge (the truth's outline pixels 4x4
+// supersampled): every choice that meets its model measures within the budget, on the
+// outline's mean.
+TEST(QualityBudgetGpu, EveryEdgeChoiceThatMeetsItsModelMeetsTheBudget) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    GLint max_samples = 1;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    int checked = 0, multisampled = 0;
+    for (const Shape shape : {Shape::Sphere, Shape::Torus, Shape::Cube})
+    for (const int size : {64, 160})
+    for (const double levels : {3.0, 8.0})
+    for (const bool point : {false, true}) {
+        Scene scene;
+        scene.shape = shape;
+        scene.quality.max_error = 1;  // the sphere exact: its outline from the shader's coverage
+        scene.quality.max_edge_error = levels;
+        scene.camera.elevation_deg = 20;
+        if (point) {
+            scene.lights[0].type = LightType::Point;
+            scene.lights[0].position = {1.5f, 1.2f, 2.0f};
+        }
+        const EdgeChoice choice = choose_samples(scene, int(max_samples));
+        if (!choice.meets_budget) continue;
+        const Image actual = renderer.render_image(scene, size, size);
+        Scene truth_scene = drawn_scene(scene, size, size, false);
+        const ReferenceImage truth = render_reference(truth_scene, size, size, ReferenceGeometry::Analytic);
+        const Image expected = encode_truth_with_smooth_edges(truth_scene, truth, 4);
+        const Comparison c = compare_images(actual, expected, classify_regions(size, size, truth.covered));
+        std::cout << "[edges] " << to_string(shape) << " " << size << "px budget " << levels << (point ? " point" : "")
+                  << ": " << choice.reason << "; outline mean " << c.silhouette.mean_delta << std::endl;
+        EXPECT_LE(c.silhouette.mean_delta, levels) << choice.reason << " (" << to_string(shape) << ", " << size << "px)";
+        ++checked;
+        multisampled += choice.samples > 1;
+    }
+    EXPECT_GE(checked, 12);
+    EXPECT_GE(multisampled, 6);
 }
 
 }  // namespace

@@ -38,10 +38,10 @@ Scene three_lights() {
 
 // The fragment shader's output, with its channels in the order `swizzle` gives.
 void swizzle_output(std::string& source, const std::string& swizzle) {
-    const std::string line = "frag_colour = vec4(map_output(colour), 1.0);";
+    const std::string line = "frag_colour = vec4(map_output(colour), alpha);";
     const auto at = source.find(line);
     ASSERT_NE(at, std::string::npos) << "phong.frag's output line moved: this test tells nothing apart";
-    source.replace(at, line.size(), "frag_colour = vec4(map_output(colour)." + swizzle + ", 1.0);");
+    source.replace(at, line.size(), "frag_colour = vec4(map_output(colour)." + swizzle + ", alpha);");
 }
 constexpr const char* kGenericSwizzle = "gbr";
 constexpr const char* kRebuildSwizzle = "brg";
