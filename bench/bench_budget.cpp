@@ -1,6 +1,7 @@
 #include "bench/bench_budget.hpp"
 
 #include "bench/bench_report.hpp"
+#include "bench/bench_scenes.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/quality_budget.hpp"
 #include "renderer/gl/debug.hpp"
@@ -112,6 +113,19 @@ std::vector<BudgetScene> grid(bool quick) {
             name += ", from above";
         }
         add(name + ", sh " + std::to_string(int(sh)), s, size);
+    }
+    // Eight lights of every type (bench --specialisation's: 1 directional, 4 point, 3 spot lights
+    // of different colours and cones) on the four analytic shapes.
+    const Scene eight = specialisation_bench_scenes()[1].scene;
+    for (const int size : {64, 256})
+    for (const float sh : {32.0f, 2000.0f})
+    for (const int shape : {0, 1, 2, 3}) {
+        Scene s = eight;
+        s.material.shininess = sh;
+        s.shape = shape == 1 ? Shape::Torus : shape == 2 ? Shape::Cube : Shape::Sphere;
+        if (shape == 3) s.transform.scale = {1.0, 0.5, 1.0};
+        const std::string name = shape == 0 ? "sphere" : shape == 1 ? "torus" : shape == 2 ? "cube" : "squashed sphere";
+        add(name + ", 8 lights, sh " + std::to_string(int(sh)), s, size);
     }
     return scenes;
 }
