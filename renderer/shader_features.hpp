@@ -20,6 +20,9 @@ struct ShaderFeatures {
     ShadingFrequency frequency = ShadingFrequency::Fragment;
     SpecularModel specular_model = SpecularModel::Phong;
     bool exact_sphere = false;
+    // The exact sphere multisampled: its outline's coverage of each pixel goes out as alpha, for
+    // alpha-to-coverage (SPHERE_COVERAGE).
+    bool sphere_coverage = false;
     bool linear_output = false;  // an RGBA16F target, mapped in a second pass
     bool baseline = false;       // the benchmark's constant-colour shader
     bool textbook = false;       // the benchmark's textbook Phong shader (RendererSeams::render_textbook)

@@ -273,6 +273,7 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
                                                   const Scene& scene) const {
     ShaderFeatures generic = shader_features(scene, ShaderMode::Generic);
     generic.exact_sphere = features.exact_sphere;
+    generic.sphere_coverage = features.sphere_coverage;
     generic.frequency = features.frequency;
     generic.baseline = features.baseline;
     generic.naive_power = features.naive_power;
@@ -460,8 +461,7 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
     set_draw_uniforms(features, scene, model, double(target.width()) / double(target.height()));
     // The exact sphere's outline, multisampled: its coverage as alpha, turned into samples (and
     // the samples' alpha kept at 1).
-    const bool sphere_coverage = features.exact_sphere && multisampled;
-    if (features.exact_sphere) glUniform1f(uniform("u_sphere_coverage"), sphere_coverage ? 1.0f : 0.0f);
+    const bool sphere_coverage = features.exact_sphere && features.sphere_coverage && multisampled;
     if (sphere_coverage) {
         glEnable(GL_SAMPLE_ALPHA_TO_COVERAGE);
         glEnable(GL_SAMPLE_ALPHA_TO_ONE);

@@ -19,10 +19,6 @@ uniform mat4 u_model;
 uniform mat4 u_inverse_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
-// Multisampled: 1, and the outline's pixels write the disc's coverage of them as alpha, which
-// alpha-to-coverage turns into samples (the box's fragments run once a pixel, so the outline is
-// otherwise as hard as with one sample). 0: the hard outline.
-uniform float u_sphere_coverage;
 #endif
 
 #ifdef BASELINE_TEXTBOOK
@@ -49,19 +45,21 @@ void main() {
     float a = dot(d, d);
     float half_b = dot(o, d);
     float c = dot(o, o) - 1.0;
-    // How far this pixel's centre lies outside the outline, in pixels: the ray's closest
-    // approach to the centre less the radius, over its rate across the screen (before any
-    // discard: derivatives need every fragment of the quad).
+    float discriminant = half_b * half_b - a * c;
+#ifdef SPHERE_COVERAGE
+    // Multisampled: how far this pixel's centre lies outside the outline, in pixels (the ray's
+    // closest approach to the centre less the radius, over its rate across the screen; before
+    // any discard, as derivatives need every fragment of the quad), turned into the part of
+    // the pixel the disc covers, which goes out as alpha and alpha-to-coverage makes samples:
+    // the box's fragments run once a pixel, so the outline would otherwise be as hard as with
+    // one sample.
     vec3 closest = o - (half_b / a) * d;
     float miss = length(closest) - 1.0;
-    float outside_px = miss / max(length(vec2(dFdx(miss), dFdy(miss))), 1e-12);
-    float coverage = u_sphere_coverage > 0.5 ? clamp(0.5 - outside_px, 0.0, 1.0) : 1.0;
-    float discriminant = half_b * half_b - a * c;
+    float coverage = clamp(0.5 - miss / max(length(vec2(dFdx(miss), dFdy(miss))), 1e-12), 0.0, 1.0);
     vec3 p;
     if (discriminant < 0.0) {
-        // Missed: on the outline's pixels, the rim point nearest the ray stands for the part
-        // of the pixel the disc covers.
-        if (!(u_sphere_coverage > 0.5 && coverage > 0.0 && dot(closest - o, d) > 0.0)) discard;
+        // Missed, on an outline pixel: the rim point nearest the ray stands for the covered part.
+        if (!(coverage > 0.0 && dot(closest - o, d) > 0.0)) discard;
         p = normalize(closest);
     } else {
         float q = -(half_b + (half_b < 0.0 ? -1.0 : 1.0) * sqrt(discriminant));
@@ -70,6 +68,14 @@ void main() {
         if (!(t > 0.0)) discard;
         p = o + t * d;
     }
+#else
+    if (discriminant < 0.0) discard;
+    float q = -(half_b + (half_b < 0.0 ? -1.0 : 1.0) * sqrt(discriminant));
+    float t0 = q / a, t1 = c / q;
+    float t = min(t0, t1) > 0.0 ? min(t0, t1) : max(t0, t1);
+    if (!(t > 0.0)) discard;
+    vec3 p = o + t * d;
+#endif
     vec3 world = (u_model * vec4(p, 1.0)).xyz;
     vec4 clip = u_view_projection * vec4(world, 1.0);
     gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
@@ -115,7 +121,7 @@ void main() {
     vec3 colour = phong(v_world_position, v_world_normal, u_eye - v_world_position,
                         texel_at(v_uv, dFdx(v_uv), dFdy(v_uv)));
 #endif
-#if defined(EXACT_SPHERE)
+#ifdef SPHERE_COVERAGE
     float alpha = coverage;
 #else
     float alpha = 1.0;
