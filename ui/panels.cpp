@@ -568,8 +568,10 @@ bool draw_quality_controls(Scene& scene) {
     }
     ImGui::BeginDisabled(edge_budget);
     static constexpr int kSamples[] = {1, 4, 8};
-    int msaa_index = scene.quality.msaa >= 8 ? 2 : scene.quality.msaa >= 4 ? 1 : 0;
-    if (ImGui::Combo("MSAA", &msaa_index, "off\0" "4x\0" "8x\0")) {
+    // With the budget, the samples it chooses (greyed); without, the scene's.
+    const int samples = edge_budget ? choose_samples(scene, 8).samples : scene.quality.msaa;
+    int msaa_index = samples >= 8 ? 2 : samples >= 4 ? 1 : 0;
+    if (ImGui::Combo("MSAA", &msaa_index, "off\0" "4x\0" "8x\0") && !edge_budget) {
         scene.quality.msaa = kSamples[msaa_index];
         changed = true;
     }
