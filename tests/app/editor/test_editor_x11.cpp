@@ -84,6 +84,19 @@ protected:
         }
         return std::nullopt;
     }
+    // The widget's centre once the layout has settled: the same in three reads 150 ms apart (on a
+    // loaded machine the first frames' layout can still move before the window's last resize).
+    std::optional<std::pair<int, int>> settled_widget(const std::string& name) {
+        std::optional<std::pair<int, int>> last;
+        int same = 0;
+        for (int tries = 0; tries < 130 && same < 2; ++tries) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(150));
+            const auto now = widget(name);
+            same = now && now == last ? same + 1 : 0;
+            last = now;
+        }
+        return last;
+    }
 
     fs::path dir_;
     std::string display_;
@@ -423,7 +436,7 @@ TEST_F(EditorX11, ClickingPresetsAppliesTheirMaterialsAndKeepsAThreeLightRig) {
         << "the presets were never drawn:\n" << read_text(dir_ / "editor.log");
     ASSERT_EQ(xdotool({"search", "--sync", "--name", "phonglab"}), 0);
     const auto click = [&](const std::string& name, bool shift) {
-        const auto [x, y] = *widget("Presets/preset " + name);
+        const auto [x, y] = *settled_widget("Presets/preset " + name);
         std::vector<std::string> args{"mousemove", std::to_string(x), std::to_string(y)};
         if (shift) args.insert(args.end(), {"keydown", "shift"});
         args.insert(args.end(), {"click", "1"});
