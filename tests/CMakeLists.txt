@@ -181,9 +181,11 @@ phonglab_add_test(test_ui PER_SUITE
 # The editor's logic that needs no window: the script parser and the recovery file.
 phonglab_add_test(test_app PER_SUITE
   SOURCES app/editor/test_editor_script.cpp app/editor/test_recovery.cpp app/cli/test_preset_names.cpp
-    app/editor/test_recent_files.cpp app/editor/test_window_input.cpp
+    app/editor/test_recent_files.cpp app/editor/test_window_input.cpp app/editor/test_thumbnails.cpp
   LIBS phonglab_app
   LABELS pure)
+# (It includes glad's gl.h, which must come before GLFW's: not in one unity file with the others.)
+set_source_files_properties(app/editor/test_thumbnails.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # A smoke run of the hand-written OSMesa benchmark fixture (bench/), so a shader change that
 # breaks it fails here instead of when someone next runs it by hand.

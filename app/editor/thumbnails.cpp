@@ -23,6 +23,7 @@ Scene Thumbnails::thumbnail_scene(const Scene& live, const Material& material) {
     scene.background = glm::vec3(kThumbnailBackground);
     // 64 pixels: no anti-aliasing, and the automatic tessellation's level for that size.
     scene.quality.msaa = 1;
+    scene.quality.max_edge_error = 0.0;  // (a silhouette budget would choose samples again)
     return scene;
 }
 
