@@ -18,11 +18,12 @@ namespace {
 
 constexpr double kFragment = 0.14, kVertex = 0.7, kFlat = 0.45;
 constexpr int kFirstModelledLevel = 3;
-// The outline's mean |delta| per level of its contrast, the most measured (bench --budget, the
-// sphere, the torus, the cube and the squashed sphere at 64-1024 px) rounded up: 0.157 with one
-// sample (a cube edge half a pixel off the centres), 0.036 with 4. Eight samples are not
-// measured (llvmpipe gives 4): taken as 4's, so 8 is chosen only where 4 is short anyway.
-constexpr double kEdgeFactor1 = 0.16, kEdgeFactor4 = 0.04, kEdgeFactor8 = 0.04;
+// The outline's mean |delta| per level of its contrast, the most measured (bench --budget at sh 32
+// and 2000: the sphere, the torus, the cube and the squashed sphere at 64-1024 px, one and eight
+// lights) rounded up: 0.162 with one sample (the cube seen head-on under eight lights), 0.038
+// with 4. Eight samples are not measured (llvmpipe gives 4): taken as 4's, so 8 is chosen only
+// where 4 is short anyway.
+constexpr double kEdgeFactor1 = 0.17, kEdgeFactor4 = 0.04, kEdgeFactor8 = 0.04;
 
 // S(sh): the steepest slope of cos^sh phi over phi.
 double steepest_slope(double sh) {
