@@ -19,6 +19,7 @@ add_library(phonglab_gl STATIC
   gl/offscreen_target.cpp
   gl/gpu_timer.cpp
   gl/phong_renderer.cpp
+  gl/heap_retention.cpp
   gl/program_cache.cpp
   gl/speed_check.cpp
   gl/draw_buffers.cpp

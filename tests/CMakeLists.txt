@@ -144,7 +144,8 @@ phonglab_add_test(test_gl PER_SUITE
     renderer/gl/test_faults.cpp
     renderer/gl/test_speed_check.cpp
     renderer/gl/test_quality_budget_gpu.cpp
-  LIBS phonglab_gl phonglab_presets
+    renderer/gl/test_heap_retention.cpp
+  LIBS phonglab_gl phonglab_presets phonglab_bench
   LABELS gl)
 # The same GL suite on EGL's surfaceless platform, each suite named egl.SUITE: every picture,
 # golden and reference comparison holds on both backends (on llvmpipe, the same bytes).

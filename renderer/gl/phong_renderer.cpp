@@ -5,6 +5,7 @@
 
 #include "core/scene/camera.hpp"
 #include "renderer/gl/debug.hpp"
+#include "renderer/gl/heap_retention.hpp"
 #include "core/geometry/mesh.hpp"
 #include "renderer/reference/phong_reference.hpp"
 
@@ -211,10 +212,13 @@ constexpr int kExactSphereVaryingComponents = 4;
 // margin of 32 this renderer used before, on llvmpipe's 128).
 constexpr int kFallbackFlatBudget = 96;
 
-int flat_light_budget() {
+std::string gl_renderer_name() {
     const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const std::string renderer = name ? name : "";
-    if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos) return 0;
+    return name ? name : "";
+}
+
+int flat_light_budget() {
+    if (!is_software_rasteriser(gl_renderer_name())) return 0;
     GLint outputs = 0, inputs = 0;
     glGetIntegerv(GL_MAX_VERTEX_OUTPUT_COMPONENTS, &outputs);
     glGetIntegerv(GL_MAX_FRAGMENT_INPUT_COMPONENTS, &inputs);
@@ -226,6 +230,7 @@ int flat_light_budget() {
 PhongRenderer::PhongRenderer(Prebuild prebuild)
     : programs_([this](const std::string& defines) { speed_check_.forget(defines); }),
       flat_budget_(flat_light_budget()) {
+    retain_freed_heap_for(gl_renderer_name());
     if (prebuild == Prebuild::DefaultProgram) {
         // The editor's first picture, the default scene at the default 512x512.
         ShaderFeatures features = draw_features(Scene{}, nullptr, Baseline::None, 512, 512);

@@ -52,7 +52,8 @@ public:
     // one-shot render builds only the program its scene needs, at its first draw).
     enum class Prebuild { DefaultProgram, Nothing };
     // Needs a current GL 3.3 context. Throws ShaderError (with the driver's log) if the default
-    // program does not compile.
+    // program does not compile. On a software rasteriser the first renderer of a process also
+    // keeps the allocator from returning each frame's memory to the kernel (heap_retention.hpp).
     explicit PhongRenderer(Prebuild prebuild = Prebuild::DefaultProgram);
 
     // Draws the scene into `target`, setting every piece of GL state it relies on first.
@@ -137,7 +138,10 @@ public:
     // (the JIT), then kSpeedCheckDraws timed draws of each in turn, the best of each compared.
     // A build less than kSpeedCheckWanted times as fast as the generic program is built again
     // (its code lands elsewhere), once if a build is faster at all, else up to kMaxSpeedRebuilds
-    // times; the fastest build is kept. If none is faster, the feature set is left to the generic
+    // times; the fastest build is kept. A program of kSpeedCheckTwoBuildsFromLights lights or more
+    // is built twice whatever the first build measured, the faster kept: its code is large
+    // enough that a build lands slow often enough (README) and still beats the generic program
+    // by more than kSpeedCheckWanted. If none is faster, the feature set is left to the generic
     // program (the same picture within 1 level) while the check is on (the last kMaxPrograms
     // such feature sets are remembered). render_image() neither checks nor leaves a feature set
     // to the generic program. Off by default: a check costs a few draws, and tests want each
@@ -147,6 +151,7 @@ public:
     static constexpr int kSpeedCheckDraws = SpeedChecker::kDraws;
     static constexpr double kSpeedCheckWanted = SpeedChecker::kWanted;
     static constexpr int kMaxSpeedRebuilds = SpeedChecker::kMaxRebuilds;
+    static constexpr std::size_t kSpeedCheckTwoBuildsFromLights = SpeedChecker::kTwoBuildsFromLights;
     using SpeedCheck = SpeedCheckResult;
     // The checks made so far, oldest first (at most kMaxPrograms kept).
     const std::vector<SpeedCheck>& speed_checks() const { return speed_check_.results(); }

@@ -85,9 +85,10 @@ std::optional<SpeedChecker::Choice> SpeedChecker::run(ProgramCache& programs,
             if (ms < check.specialised_ms[best]) best = check.specialised_ms.size() - 1;
             const double fastest = check.specialised_ms[best];
             // Done: a build clearly faster; or, after one more build, one faster at all; or out
-            // of builds.
-            if (fastest * kWanted <= check.generic_ms ||
-                (build > 0 && fastest < check.generic_ms) || build == kMaxRebuilds) {
+            // of builds. A program of many lights gets its second build in any case.
+            const bool second_build_due = build == 0 && features.lights.size() >= kTwoBuildsFromLights;
+            if (!second_build_due && (fastest * kWanted <= check.generic_ms ||
+                                      (build > 0 && fastest < check.generic_ms) || build == kMaxRebuilds)) {
                 break;
             }
             // Built again, its code lands somewhere else (and the program is the same).

@@ -38,6 +38,13 @@ public:
     static constexpr int kDraws = 2;
     static constexpr double kWanted = 1.15;
     static constexpr int kMaxRebuilds = 3;
+    // From this many lights a program is built twice, the faster kept, whatever the first build
+    // measured. An eight-light build that lands slow runs about 1.7x its fast builds (41.5
+    // against 24.2 ms at 1024x1024) and still 1.7x faster than the generic program, so the
+    // 1.15 above keeps it. Such builds were 21 of 240 at 8 lights, 1 of 80 at 6 and none of 80
+    // at 4 when the lights' values were uniforms, and 3 of 72 eight-light builds with flat
+    // varyings (README, "The speed check"); two builds both slow: about the square of that.
+    static constexpr std::size_t kTwoBuildsFromLights = 5;
     // Checks kept, and feature sets of each verdict.
     static constexpr std::size_t kRemembered = ProgramCache::kMaxPrograms;
 

@@ -190,6 +190,48 @@ TEST_F(SpeedCheck, BuildsAProgramOnlyALittleFasterOnceMoreAndKeepsTheFasterBuild
     EXPECT_TRUE(shows_first_build()) << "the build kept is the one cached";
 }
 
+// `count` lights: three_lights() and more point lights.
+Scene lights(std::size_t count) {
+    Scene s = three_lights();
+    while (s.lights.size() < count) {
+        Light point = s.lights[1];
+        point.position.x -= float(s.lights.size());
+        s.lights.push_back(point);
+    }
+    return s;
+}
+
+TEST_F(SpeedCheck, BuildsAProgramOfManyLightsTwiceAndKeepsTheFasterBuild) {
+    // Both builds clearly faster than the generic program's 10 ms: the second is built anyway.
+    scene = lights(gl::PhongRenderer::kSpeedCheckTwoBuildsFromLights);
+    draw_checked([](int n) { return n < gl::PhongRenderer::kSpeedCheckDraws ? 5.0 : 4.0; });
+    ASSERT_EQ(renderer.speed_checks().size(), 1u);
+    const auto& check = renderer.speed_checks().front();
+    EXPECT_EQ(check.specialised_ms, (std::vector<double>{5.0, 4.0}));
+    EXPECT_TRUE(check.kept_specialised);
+    EXPECT_EQ(check.kept_build, 1u);
+    EXPECT_EQ(renderer.programs_compiled(), compiled_before + 3) << "generic, and the specialised program twice";
+    EXPECT_TRUE(shows_rebuild());
+}
+
+TEST_F(SpeedCheck, KeepsTheFirstOfTwoBuildsOfManyLightsWhenItIsTheFaster) {
+    scene = lights(8);
+    draw_checked([](int n) { return n < gl::PhongRenderer::kSpeedCheckDraws ? 4.0 : 5.0; });
+    ASSERT_EQ(renderer.speed_checks().size(), 1u);
+    const auto& check = renderer.speed_checks().front();
+    EXPECT_EQ(check.specialised_ms, (std::vector<double>{4.0, 5.0}));
+    EXPECT_EQ(check.kept_build, 0u);
+    EXPECT_TRUE(shows_first_build());
+}
+
+TEST_F(SpeedCheck, BuildsAProgramOfFewerLightsOnceWhenItIsClearlyFaster) {
+    scene = lights(gl::PhongRenderer::kSpeedCheckTwoBuildsFromLights - 1);
+    draw_checked([](int) { return 5.0; });
+    ASSERT_EQ(renderer.speed_checks().size(), 1u);
+    EXPECT_EQ(renderer.speed_checks().front().specialised_ms, std::vector<double>{5.0});
+    EXPECT_EQ(renderer.programs_compiled(), compiled_before + 2);
+}
+
 TEST_F(SpeedCheck, LeavesAFeatureSetToTheGenericProgramWhenNoBuildIsFaster) {
     draw_checked([](int) { return 10.0; });  // a tie is not faster
     ASSERT_EQ(renderer.speed_checks().size(), 1u);
