@@ -12,6 +12,8 @@ add_library(phonglab_bench STATIC
   bench_rect.cpp
 )
 target_compile_options(phonglab_bench PRIVATE ${PHONGLAB_WARNINGS})
+# Where bench --budget finds its OBJ (bench/data): the source tree's.
+target_compile_definitions(phonglab_bench PRIVATE PHONGLAB_BENCH_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # tinyobjloader: the reader --obj-materials times phonglab's OBJ loading against.
 target_link_libraries(phonglab_bench PUBLIC phonglab_gl phonglab_presets CLI11::CLI11 PRIVATE tinyobjloader::tinyobjloader)
 

@@ -2,6 +2,8 @@
 
 #include "bench/bench_report.hpp"
 #include "bench/bench_scenes.hpp"
+#include "core/geometry/mesh.hpp"
+#include "core/geometry/mesh_obj.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/quality_budget.hpp"
 #include "renderer/gl/debug.hpp"
@@ -19,6 +21,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -64,12 +67,50 @@ struct BudgetScene {
     std::string name;
     Scene scene;
     int size = 0;
+    std::shared_ptr<const CustomMesh> mesh;  // an OBJ drawn instead of the shape (its own truth)
 };
+
+// The OBJ meshes of the sweep: the Stanford bunny (bench/data/bunny.obj, a real scan's 3674
+// triangles with the loader's smooth normals), and three meshes of the analytic shapes as an OBJ
+// would hold them (their triangles and corner normals, drawn as meshes: their truth is
+// themselves). Empty where the bunny's file is not found (a build run away from its source).
+std::vector<std::pair<std::string, std::shared_ptr<const CustomMesh>>> obj_meshes() {
+    std::vector<std::pair<std::string, std::shared_ptr<const CustomMesh>>> out;
+    const std::string bunny_path = std::string(PHONGLAB_BENCH_DATA_DIR) + "/bunny.obj";
+    ObjLoadResult bunny = load_obj(bunny_path);
+    if (!bunny.mesh.ok()) {
+        std::cerr << "phonglab bench --budget: " << bunny_path << ": " << bunny.mesh.error().message
+                  << " (the OBJ scenes are left out)\n";
+        return out;
+    }
+    out.emplace_back("OBJ bunny", std::make_shared<const CustomMesh>(make_custom_mesh("bench-bunny", std::move(*bunny.mesh))));
+    out.emplace_back("OBJ sphere L3", std::make_shared<const CustomMesh>(make_custom_mesh("bench-sphere-3", make_mesh(Shape::Sphere, 3))));
+    out.emplace_back("OBJ sphere L6", std::make_shared<const CustomMesh>(make_custom_mesh("bench-sphere-6", make_mesh(Shape::Sphere, 6))));
+    out.emplace_back("OBJ torus L5", std::make_shared<const CustomMesh>(make_custom_mesh("bench-torus-5", make_mesh(Shape::Torus, 5))));
+    return out;
+}
+
+// A point light and two spots (the grid's "point + 2 spots").
+std::vector<Light> spot_lights() {
+    std::vector<Light> lights(3);
+    lights[0].type = LightType::Point;
+    lights[0].position = {1.5f, 1.5f, 2.0f};
+    for (int i = 1; i < 3; ++i) {
+        Light& spot = lights[std::size_t(i)];
+        spot.type = LightType::Spot;
+        spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
+        spot.direction = spot.position;
+        spot.inner_deg = 20.0f;
+        spot.outer_deg = 30.0f;
+        spot.diffuse = spot.specular = glm::vec3(0.6f);
+    }
+    return lights;
+}
 
 std::vector<BudgetScene> grid(bool quick) {
     std::vector<BudgetScene> scenes;
     const auto add = [&](const std::string& name, Scene scene, int size) {
-        scenes.push_back({name + " " + std::to_string(size) + "px", scene, size});
+        scenes.push_back({name + " " + std::to_string(size) + "px", scene, size, nullptr});
     };
     if (quick) {
         Scene torus;
@@ -93,18 +134,7 @@ std::vector<BudgetScene> grid(bool quick) {
         s.shape = shape == 1 ? Shape::Torus : shape == 2 ? Shape::Cube : shape == 4 ? Shape::Teapot : Shape::Sphere;
         if (shape == 3) s.transform.scale = {1.0, 0.5, 1.0};
         if (spots) {
-            s.lights = std::vector<Light>(3);
-            s.lights[0].type = LightType::Point;
-            s.lights[0].position = {1.5f, 1.5f, 2.0f};
-            for (int i = 1; i < 3; ++i) {
-                Light& spot = s.lights[std::size_t(i)];
-                spot.type = LightType::Spot;
-                spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
-                spot.direction = spot.position;
-                spot.inner_deg = 20.0f;
-                spot.outer_deg = 30.0f;
-                spot.diffuse = spot.specular = glm::vec3(0.6f);
-            }
+            s.lights = spot_lights();
             name += ", point + 2 spots";
         }
         if (above) {
@@ -113,6 +143,28 @@ std::vector<BudgetScene> grid(bool quick) {
             name += ", from above";
         }
         add(name + ", sh " + std::to_string(int(sh)), s, size);
+    }
+    // OBJ meshes: at 64-2048 px, sh 4-2000, the default light or a point light and two spots.
+    for (const auto& [mesh_name, mesh] : obj_meshes())
+    for (const int size : {64, 256, 1024, 2048})
+    for (const float sh : {4.0f, 32.0f, 256.0f, 2000.0f})
+    for (const bool spots : {false, true}) {
+        Scene s;
+        s.material.shininess = sh;
+        s.camera.elevation_deg = 20;
+        s.camera.azimuth_deg = 30;
+        if (spots) s.lights = spot_lights();
+        scenes.push_back({mesh_name + (spots ? ", point + 2 spots" : "") + ", sh " + std::to_string(int(sh)) + " " +
+                              std::to_string(size) + "px",
+                          s, size, mesh});
+    }
+    // 2048 px: the three curved shapes at sh 32 and 2000.
+    for (const int shape : {0, 1, 4})
+    for (const float sh : {32.0f, 2000.0f}) {
+        Scene s;
+        s.material.shininess = sh;
+        s.shape = shape == 1 ? Shape::Torus : shape == 4 ? Shape::Teapot : Shape::Sphere;
+        add(std::string(shape == 0 ? "sphere" : shape == 1 ? "torus" : "teapot") + ", sh " + std::to_string(int(sh)), s, 2048);
     }
     // Eight lights of every type (bench --specialisation's: 1 directional, 4 point, 3 spot lights
     // of different colours and cones) on the four analytic shapes.
@@ -130,8 +182,15 @@ std::vector<BudgetScene> grid(bool quick) {
     return scenes;
 }
 
-std::vector<Candidate> candidates(const Scene& scene) {
+std::vector<Candidate> candidates(const BudgetScene& s) {
+    const Scene& scene = s.scene;
     std::vector<Candidate> out;
+    if (s.mesh) {
+        // An OBJ is its own triangles, whatever the level: the three frequencies.
+        for (const ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment})
+            out.push_back({f, scene.tessellation, false});
+        return out;
+    }
     if (scene.shape == Shape::Sphere) out.push_back({ShadingFrequency::Fragment, 0, true});
     for (const ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) out.push_back({f, level, false});
@@ -150,14 +209,15 @@ Scene drawn_by_hand(Scene scene, const Candidate& c) {
 
 // The median of at least `frames` timed draws, and of as many more as 20 ms of them take (up to
 // 200): a 64x64 picture draws in 0.1 ms, where three draws' median is mostly noise.
-double median_ms(gl::PhongRenderer& renderer, const Scene& scene, const gl::OffscreenTarget& target, int frames) {
+double median_ms(gl::PhongRenderer& renderer, const Scene& scene, const gl::OffscreenTarget& target, int frames,
+                 const CustomMesh* mesh) {
     constexpr double kMinTotalMs = 20.0;
     constexpr int kMaxFrames = 200;
     std::vector<double> times;
     double total = 0;
     for (int f = 0; f < 2 || int(times.size()) < frames || (total < kMinTotalMs && int(times.size()) < kMaxFrames); ++f) {
         const auto start = std::chrono::steady_clock::now();
-        renderer.render(scene, target);
+        renderer.render(scene, target, mesh);
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (f < 2) continue;  // the first two: compilation, upload, llvmpipe's JIT
@@ -172,7 +232,7 @@ double percentile(std::vector<double> v, double p);
 EdgeMeasured measure_edges(gl::PhongRenderer& renderer, const BudgetScene& s, const ReferenceImage& truth,
                            const gl::OffscreenTarget& target, int max_samples) {
     EdgeMeasured out;
-    if (!has_analytic_form(s.scene.shape)) return out;
+    if (s.mesh || !has_analytic_form(s.scene.shape)) return out;
     out.measured = true;
     out.contrast = outline_contrast(s.scene);
     const Image expected = encode_truth_with_smooth_edges(drawn_by_hand(s.scene, {}), truth, 4);
@@ -191,14 +251,15 @@ EdgeMeasured measure_edges(gl::PhongRenderer& renderer, const BudgetScene& s, co
 std::vector<Measured> measure_scene(gl::PhongRenderer& renderer, const BudgetScene& s, int frames,
                                     EdgeMeasured* edges, int max_samples) {
     const gl::OffscreenTarget target(s.size, s.size);
-    const ReferenceImage truth = render_reference(drawn_by_hand(s.scene, {}), s.size, s.size, ReferenceGeometry::Analytic);
+    const ReferenceImage truth =
+        render_reference(drawn_by_hand(s.scene, {}), s.size, s.size, ReferenceGeometry::Analytic, s.mesh.get());
     const Image expected = encode_reference(truth, s.scene.output);
     const std::vector<PixelRegion> regions = reference_regions(truth);
     std::vector<Measured> out;
-    for (const Candidate& c : candidates(s.scene)) {
+    for (const Candidate& c : candidates(s)) {
         const Scene scene = drawn_by_hand(s.scene, c);
-        Measured m{c, median_ms(renderer, scene, target, frames), 0};
-        renderer.render(scene, target);
+        Measured m{c, median_ms(renderer, scene, target, frames, s.mesh.get()), 0};
+        renderer.render(scene, target, s.mesh.get());
         m.max_error = compare_images(target.read_pixels(), expected, regions).interior.max_delta;
         out.push_back(m);
     }
@@ -282,7 +343,7 @@ std::vector<Verdict> judge(const BudgetScene& s, const std::vector<Measured>& me
     for (const double budget : kBudgets) {
         Scene scene = s.scene;
         scene.quality.max_error = budget;
-        const QualityChoice choice = choose_quality(scene, s.size, s.size, false);
+        const QualityChoice choice = choose_quality(scene, s.size, s.size, s.mesh.get());
         const Candidate picked{choice.exact_sphere ? ShadingFrequency::Fragment : choice.frequency,
                                choice.exact_sphere ? 0 : choice.tessellation, choice.exact_sphere};
         Verdict v{s.name, budget, {}, std::nullopt, choice.meets_budget};
@@ -371,7 +432,7 @@ void print_selector_cost() {
         volatile double sink = 0;
         for (int b = 0; b < 5; ++b) {
             const auto start = std::chrono::steady_clock::now();
-            for (int i = 0; i < 2000; ++i) sink = sink + choose_quality(scene, 512, 512, false).predicted_cost;
+            for (int i = 0; i < 2000; ++i) sink = sink + choose_quality(scene, 512, 512, nullptr).predicted_cost;
             batches.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / 2000);
         }
         std::printf(" %s %.1f us;", name, summarize(batches).median);

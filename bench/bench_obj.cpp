@@ -161,7 +161,7 @@ std::pair<CustomMesh, std::vector<NamedMaterial>> time_loads(const ObjModel& mod
         }
         if (!mesh) {
             materials = std::move(read.materials);
-            mesh = CustomMesh{"bench-materials", std::move(*obj.mesh)};
+            mesh = CustomMesh{"bench-materials", std::move(*obj.mesh), std::nullopt};
         }
         std::cerr << "." << std::flush;
     }
@@ -172,7 +172,7 @@ std::pair<CustomMesh, std::vector<NamedMaterial>> time_loads(const ObjModel& mod
 
 void time_frames(const CustomMesh& many, const std::vector<NamedMaterial>& materials, int width, int height,
                  int frames, Results& r) {
-    CustomMesh one{"bench-one-material", many.mesh};
+    CustomMesh one{"bench-one-material", many.mesh, many.spread};
     one.mesh.groups.clear();
     Scene scene;
     scene.camera.elevation_deg = 35;

@@ -114,7 +114,7 @@ int run_rect_bench(const std::string& size_text, int frames, bool json) {
                 for (const double budget : {1.0, 4.0}) {
                     Scene s = base;
                     s.quality.max_error = budget;
-                    const Scene drawn = drawn_scene_with_rect_lights(s, w, h, false);
+                    const Scene drawn = drawn_scene_with_rect_lights(s, w, h, nullptr);
                     const std::string mode = drawn.quality.rect_mode == RectMode::Grid
                                                  ? "grid " + std::to_string(drawn.quality.rect_grid)
                                                  : std::string(to_string(drawn.quality.rect_mode));

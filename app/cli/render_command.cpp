@@ -443,7 +443,7 @@ const ObjScene* mesh_for(RenderSession& session, const Prepared& p) {
         std::map<std::string, Image> textures = load_material_textures(p.obj, materials.materials, materials.warnings);
         warn(materials.warnings);
         it = session.meshes
-                 .emplace(p.obj, ObjScene{CustomMesh{p.obj, std::move(obj.mesh).value()}, std::move(materials.materials),
+                 .emplace(p.obj, ObjScene{make_custom_mesh(p.obj, std::move(obj.mesh).value()), std::move(materials.materials),
                                           std::move(textures), library_paths(obj.libraries)})
                  .first;
     }

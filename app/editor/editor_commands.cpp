@@ -122,8 +122,8 @@ void EditorSession::show_obj(const std::filesystem::path& path, ObjLoadResult ob
         materials.warnings.push_back(e.what());
     }
     obj.warnings.insert(obj.warnings.end(), materials.warnings.begin(), materials.warnings.end());
-    obj_mesh_ = CustomMesh{path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
-                           std::move(obj.mesh).value()};
+    obj_mesh_ = make_custom_mesh(path.string() + "@" + std::to_string(stamp.time_since_epoch().count()),
+                                 std::move(obj.mesh).value());
     obj_libraries_ = std::move(obj.libraries);
     obj_library_of_ = std::move(materials.library);
     std::uint32_t current = std::uint32_t(obj_mesh_->mesh.indices.size() / 3);

@@ -112,10 +112,10 @@ void EditorSession::record_draw(float cpu_ms) {
     const Scene& scene = editor_.scene();
     const bool budget = scene.quality.max_error > 0.0;
     const Scene drawn =
-        drawn_scene_with_rect_lights(scene, preview_.width(), preview_.height(), custom_mesh() != nullptr);
+        drawn_scene_with_rect_lights(scene, preview_.width(), preview_.height(), custom_mesh());
     stats_.shading_mode = describe(shader_features(drawn, renderer_.shader_mode()));
     if (budget) {
-        stats_.shading_mode = choose_quality(scene, preview_.width(), preview_.height(), custom_mesh() != nullptr).reason +
+        stats_.shading_mode = choose_quality(scene, preview_.width(), preview_.height(), custom_mesh()).reason +
                               "; " + stats_.shading_mode;
     }
     if (scene.quality.max_edge_error > 0.0) {

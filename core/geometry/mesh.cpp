@@ -291,4 +291,47 @@ Mesh make_mesh(Shape shape, int level) {
     return make_sphere(level);
 }
 
+namespace {
+
+// The angle between two directions of any length (0 where either has none).
+double angle_between(const glm::dvec3& a, const glm::dvec3& b) {
+    const double la = glm::length(a), lb = glm::length(b);
+    if (!(la > 0.0) || !(lb > 0.0)) return 0.0;
+    // atan2 of the sine and cosine: accurate at small angles, where acos of the dot is not.
+    return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+}  // namespace
+
+NormalSpread measure_normal_spread(const Mesh& mesh) {
+    NormalSpread out;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const Vertex* v[3];
+        bool valid = true;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::uint32_t index = mesh.indices[i + k];
+            valid = valid && index < mesh.vertices.size();
+            v[k] = valid ? &mesh.vertices[index] : nullptr;
+        }
+        if (!valid) continue;
+        const glm::dvec3 a(v[0]->position), b(v[1]->position), c(v[2]->position);
+        const glm::dvec3 face = glm::cross(b - a, c - a);
+        if (!(glm::length(face) > 0.0)) continue;
+        ++out.triangles;
+        out.longest_edge = std::max({out.longest_edge, glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+        for (std::size_t k = 0; k < 3; ++k) {
+            const glm::dvec3 n(v[k]->normal), next(v[(k + 1) % 3]->normal);
+            out.corner_spread = std::max(out.corner_spread, angle_between(n, next));
+            out.face_offset = std::max(out.face_offset, angle_between(face, n));
+        }
+    }
+    return out;
+}
+
+CustomMesh make_custom_mesh(std::string key, Mesh mesh) {
+    CustomMesh out{std::move(key), std::move(mesh), std::nullopt};
+    out.spread = measure_normal_spread(out.mesh);
+    return out;
+}
+
 }  // namespace phonglab

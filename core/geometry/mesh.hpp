@@ -7,7 +7,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,12 +40,30 @@ struct Mesh {
     std::vector<MeshGroup> groups;
 };
 
+// How far a mesh's normals turn within its triangles, in radians, for the accuracy budget
+// (core/scene/quality_budget.hpp): `corner_spread` the widest angle between two corner normals
+// of one triangle (what per-vertex shading's error grows with), `face_offset` the widest between
+// a triangle's own normal (the cross product of its edges, as flat shading uses it) and one of
+// its corner normals (what flat shading's error grows with: a corner's is the farthest an
+// interpolated normal gets from it). Triangles of no area are left out: they cover no pixel.
+struct NormalSpread {
+    double corner_spread = 0;
+    double face_offset = 0;
+    double longest_edge = 0;    // object space: how far l and v turn across a triangle
+    std::size_t triangles = 0;  // with area
+};
+NormalSpread measure_normal_spread(const Mesh& mesh);
+
 // A mesh from a file (an OBJ, mesh_obj.hpp) drawn in place of the scene's shape. `key` names
-// it in caches: the same key must mean the same triangles.
+// it in caches: the same key must mean the same triangles. `spread` is measure_normal_spread's
+// when known (make_custom_mesh measures it, once: it reads every triangle); unknown, the
+// accuracy budget draws the mesh per fragment, its exact choice.
 struct CustomMesh {
     std::string key;
     Mesh mesh;
+    std::optional<NormalSpread> spread;
 };
+CustomMesh make_custom_mesh(std::string key, Mesh mesh);
 
 inline constexpr int kMinTessellation = 0;
 inline constexpr int kMaxTessellation = 7;

@@ -538,7 +538,69 @@ double normal_spread(Shape shape, int level) {
     return kSphere[std::size_t(level)];
 }
 
-QualityChoice choose_quality(const Scene& scene, int width, int height, bool custom_mesh) {
+namespace {
+
+// An OBJ drawn per vertex or flat, against itself per fragment (its truth), from its measured
+// normals (NormalSpread): no sagitta (the same triangles), and
+//   flat        E = 255 e g phi                    phi: face_offset, the farthest a corner normal
+//                                                  is from its triangle's own (l and v are the
+//                                                  fragment's own in flat shading)
+//   per vertex  E = 255 e (k_v c t'^2 + cone L^2 / 8),  t' = t + (L / D_eye + L / D_light) / 2
+// with t the corner spread, L the longest edge (the model scale's largest factor applied) and D
+// the eye's and the nearest point or spot light's distance from the model's bounding sphere:
+// across a triangle v and l turn too (by about L / D), which turns r.v as a normal turning half
+// as far would, and a flat face (t = 0) still has its highlight interpolated. Both spreads are
+// multiplied by the scale's anisotropy, as the shapes' are. The mesh's triangles scale its cost.
+std::array<double, 2> obj_errors(const Scene& scene, const NormalSpread& spread) {
+    const Sensitivity s = sensitivity(scene);
+    const glm::dvec3 scale = glm::abs(scene.transform.scale);
+    const double longest = spread.longest_edge * std::max({scale.x, scale.y, scale.z});
+    const double centre_to_eye = glm::length(eye_position(scene.camera) - scene.transform.translation);
+    const double eye = std::max(0.1, centre_to_eye - std::max({scale.x, scale.y, scale.z}));
+    double light = std::numeric_limits<double>::infinity();
+    for (const Light& l : scene.lights) {
+        if (l.type == LightType::Directional) continue;
+        light = std::min(light, std::max(0.1, glm::length(glm::dvec3(l.position) - scene.transform.translation) -
+                                                   std::max({scale.x, scale.y, scale.z})));
+    }
+    const double turn = longest / eye + (std::isfinite(light) ? longest / light : 0.0);
+    const double t = spread.corner_spread * s.anisotropy + turn / 2.0;
+    const double vertex = 255.0 * s.encoding *
+                          (kVertex * s.curvature * t * t + s.cone_curvature * longest * longest / 8.0);
+    const double flat = 255.0 * s.encoding * s.slope * spread.face_offset * s.anisotropy;
+    return {vertex, flat};
+}
+
+QualityChoice choose_for_obj(const Scene& scene, const CustomMesh& custom, double covered) {
+    const double budget = scene.quality.max_error;
+    const double triangles = custom.spread ? double(custom.spread->triangles) : double(custom.mesh.indices.size() / 3);
+    QualityChoice best;
+    best.tessellation = std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
+    best.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles, covered);
+    best.reason = "per fragment: an OBJ's truth is its own triangles";
+    if (!custom.spread) return best;
+    const std::array<double, 2> errors = obj_errors(scene, *custom.spread);
+    const ShadingFrequency frequencies[2] = {ShadingFrequency::Vertex, ShadingFrequency::Flat};
+    for (std::size_t i = 0; i < 2; ++i) {
+        QualityChoice c = best;
+        c.frequency = frequencies[i];
+        c.predicted_error = errors[i];
+        c.predicted_cost = predicted_cost(c.frequency, triangles, covered);
+        if (c.predicted_error <= budget - 0.5 && c.predicted_cost < best.predicted_cost) best = c;
+    }
+    if (best.frequency != ShadingFrequency::Fragment) {
+        char text[200];
+        std::snprintf(text, sizeof text, "%s: %.2g levels predicted (budget %g) on an OBJ, normals within %.2g rad a triangle",
+                      frequency_words(best.frequency), best.predicted_error, budget,
+                      best.frequency == ShadingFrequency::Vertex ? custom.spread->corner_spread : custom.spread->face_offset);
+        best.reason = text;
+    }
+    return best;
+}
+
+}  // namespace
+
+QualityChoice choose_quality(const Scene& scene, int width, int height, const CustomMesh* custom) {
     const double budget = scene.quality.max_error;
     const double radius = projected_radius_px(scene, width, height);
     const double area = double(width) * double(height);
@@ -546,7 +608,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
     QualityChoice best;
     // Flat faces: per fragment at level 0 is exact; per vertex is cheaper per pixel, and off by
     // what flat_faces_vertex_errors bounds.
-    if (!custom_mesh && (scene.shape == Shape::Cube || scene.shape == Shape::Plane)) {
+    if (!custom && (scene.shape == Shape::Cube || scene.shape == Shape::Plane)) {
         QualityChoice exact;
         exact.tessellation = kMinTessellation;
         exact.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, kMinTessellation), covered);
@@ -564,13 +626,9 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
                                                                    : describe(best, scene, budget);
         return best;
     }
-    // An OBJ's truth is its own triangles: per fragment is exact.
-    if (custom_mesh) {
-        best.tessellation = std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
-        best.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, best.tessellation), covered);
-        best.reason = "per fragment: an OBJ's truth is its own triangles";
-        return best;
-    }
+    // An OBJ's truth is its own triangles: per fragment is exact, per vertex and flat as
+    // obj_errors bounds them from its measured normals.
+    if (custom) return choose_for_obj(scene, *custom, covered);
     const Sensitivity s = sensitivity(scene);
     const double allowed = budget - 0.5;
     bool found = false;
@@ -614,14 +672,14 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, bool cus
     return best;
 }
 
-Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh, int max_samples) {
+Scene drawn_scene(const Scene& scene, int width, int height, const CustomMesh* custom, int max_samples) {
     Scene drawn = scene;
     if (scene.quality.max_edge_error > 0.0) {
         drawn.quality.msaa = choose_samples(scene, max_samples).samples;
         drawn.quality.max_edge_error = 0.0;
     }
     if (!(scene.quality.max_error > 0.0)) return drawn;
-    const QualityChoice choice = choose_quality(scene, width, height, custom_mesh);
+    const QualityChoice choice = choose_quality(scene, width, height, custom);
     drawn.quality.frequency = choice.frequency;
     drawn.quality.exact_sphere = choice.exact_sphere;
     drawn.quality.auto_tessellation = false;

@@ -29,7 +29,8 @@
 // A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
 // values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
 // exact per fragment at level 0; an OBJ is its own triangles (its truth is drawn from the same
-// ones), so per fragment is exact whatever the level. The teapot's truth is its Bezier
+// ones), so per fragment is exact whatever the level, and per vertex and flat are bounded from
+// its measured normals (obj_errors in quality_budget.cpp, README). The teapot's truth is its Bezier
 // patches: per fragment E = moved + 255 e g delta, with delta its measured normal error and
 // its measured sagitta for the silhouette and the point lights (teapot_level_geometry).
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
@@ -42,6 +43,8 @@
 #include <string>
 
 namespace phonglab {
+
+struct CustomMesh;
 
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.
 inline constexpr double kMinErrorBudget = 0.5;
@@ -75,8 +78,10 @@ struct TeapotLevelGeometry {
 TeapotLevelGeometry teapot_level_geometry(int level);
 
 // The cheapest choice for `scene`'s budget (Quality::max_error, > 0) in a width x height picture;
-// `custom_mesh`: an OBJ is drawn instead of the shape.
-QualityChoice choose_quality(const Scene& scene, int width, int height, bool custom_mesh);
+// `custom`: an OBJ drawn instead of the shape (nullptr: the shape); with its normals measured
+// (CustomMesh::spread) it may be drawn per vertex or flat where the model says they meet the
+// budget, else per fragment, which is exact on it.
+QualityChoice choose_quality(const Scene& scene, int width, int height, const CustomMesh* custom);
 
 // The silhouette budget (Quality::max_edge_error): the mean |delta| of the outline's pixels (the
 // band where coverage changes) against a perfectly antialiased edge, in 8-bit levels. Predicted
@@ -105,6 +110,6 @@ inline bool has_budget(const Quality& q) { return q.max_error > 0.0 || q.max_edg
 // The scene as it is drawn: with a budget, its frequency, tessellation (auto_tessellation off)
 // and exact sphere as choose_quality says, and max_error 0; with a silhouette budget, its MSAA
 // as choose_samples says (up to max_samples), and max_edge_error 0; otherwise the scene itself.
-Scene drawn_scene(const Scene& scene, int width, int height, bool custom_mesh, int max_samples = 8);
+Scene drawn_scene(const Scene& scene, int width, int height, const CustomMesh* custom, int max_samples = 8);
 
 }  // namespace phonglab

@@ -267,7 +267,7 @@ void PhongRenderer::render(const Scene& scene, const OffscreenTarget& target,
                            const CustomMesh* custom) {
     // An accuracy or silhouette budget: drawn in the quality chosen for it at this size.
     if (has_budget(scene.quality)) {
-        draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom != nullptr), target, custom,
+        draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom), target, custom,
              Baseline::None);
         return;
     }
@@ -586,7 +586,7 @@ Image PhongRenderer::render_image_timed(const Scene& scene, int width, int heigh
     Clock::time_point start = Clock::now();
     // What render() draws for an accuracy budget, chosen once here.
     const Scene drawn =
-        has_budget(scene.quality) ? drawn_scene_with_rect_lights(scene, width, height, custom != nullptr) : scene;
+        has_budget(scene.quality) ? drawn_scene_with_rect_lights(scene, width, height, custom) : scene;
     timings.select_ms = since(start);
     start = Clock::now();
     ShaderFeatures features = draw_features(drawn, custom, Baseline::None, width, height);

@@ -20,7 +20,7 @@ void RendererSeams::set_speed_check(bool on, DrawTimer timer) {
 
 void RendererSeams::render_baseline(const Scene& scene, const OffscreenTarget& target,
                                     const CustomMesh* custom) {
-    renderer_.draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom != nullptr), target,
+    renderer_.draw(drawn_scene_with_rect_lights(scene, target.width(), target.height(), custom), target,
                    custom, PhongRenderer::Baseline::Constant);
 }
 

@@ -146,8 +146,8 @@ RectChoice choose_rect_mode(const Scene& scene) {
     return {RectMode::Exact, 1, 0.0};
 }
 
-Scene drawn_scene_with_rect_lights(const Scene& scene, int width, int height, bool custom_mesh) {
-    Scene drawn = drawn_scene(scene, width, height, custom_mesh);
+Scene drawn_scene_with_rect_lights(const Scene& scene, int width, int height, const CustomMesh* custom) {
+    Scene drawn = drawn_scene(scene, width, height, custom);
     if (scene.quality.max_error > 0.0 && has_rect_light(scene)) {
         // The probe costs milliseconds and every draw asks: the last 8 scenes' answers are kept.
         thread_local std::vector<std::pair<Scene, RectChoice>> recent;

@@ -32,6 +32,6 @@ double rect_mode_error(const Scene& scene, RectMode mode, int grid);
 
 // The scene as drawn (core's drawn_scene), and with a budget and a rect light its rect mode as
 // choose_rect_mode says: what both renderers and the editor's Stats draw.
-Scene drawn_scene_with_rect_lights(const Scene& scene, int width, int height, bool custom_mesh);
+Scene drawn_scene_with_rect_lights(const Scene& scene, int width, int height, const CustomMesh* custom);
 
 }  // namespace phonglab

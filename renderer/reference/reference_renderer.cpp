@@ -575,7 +575,7 @@ ReferenceImage render_reference(const Scene& scene_as_given, int width, int heig
                                 ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture,
                                 const std::map<std::string, const Image*>* mesh_textures) {
     // With an accuracy budget, the same triangles and frequency as the GPU draws for it.
-    const Scene scene = drawn_scene_with_rect_lights(scene_as_given, width, height, custom != nullptr);
+    const Scene scene = drawn_scene_with_rect_lights(scene_as_given, width, height, custom);
     if (const Status drawable = check_model_matrix(model_matrix(scene.transform)); !drawable.ok()) {
         throw std::invalid_argument("render_reference: " + drawable.error().message);
     }
@@ -598,7 +598,13 @@ ReferenceImage render_reference(const Scene& scene_as_given, int width, int heig
                (setup.texture() && scene.shape != Shape::Sphere)) {
         // (Textured, only the sphere's mapping has a closed form: the others use their triangles'.)
         std::vector<double> nearest(count, kInfinity);
-        render_same_triangles(scene, setup, out, nearest, custom);
+        // An OBJ as the truth hides parts of itself too (the bunny's ears before its back): its
+        // inner edges, as the torus's and the teapot's.
+        const bool inner_edges = custom && geometry == ReferenceGeometry::Analytic;
+        SurfaceRecord record;
+        if (inner_edges) record = {std::vector<glm::dvec3>(count), std::vector<glm::dvec3>(count)};
+        render_same_triangles(scene, setup, out, nearest, custom, nullptr, nullptr, inner_edges ? &record : nullptr);
+        if (inner_edges) mark_inner_edges(scene, setup, record, out);
     } else {
         render_analytic(scene, setup, out, true);
     }

@@ -24,7 +24,7 @@ TEST(Thumbnails, ATileIsTheSphereInTheMaterialWithoutAntiAliasing) {
     EXPECT_EQ(tile.material, gold);
     EXPECT_EQ(tile.lights, live.lights);
     EXPECT_EQ(tile.camera, live.camera);
-    EXPECT_EQ(drawn_scene(tile, 64, 64, false).quality.msaa, 1) << "the budget chose samples for a tile";
+    EXPECT_EQ(drawn_scene(tile, 64, 64, nullptr).quality.msaa, 1) << "the budget chose samples for a tile";
 }
 
 }  // namespace

@@ -475,3 +475,36 @@ TEST(MeshUv, MakeMeshKeepsUvs) {
 
 }  // namespace
 }  // namespace phonglab
+
+namespace phonglab {
+namespace {
+
+// measure_normal_spread: the widest corner-normal angle of a triangle, the widest face-to-corner
+// angle, the longest edge, triangles of no area left out.
+TEST(NormalSpread, IsTheWidestAnglesAndEdgeOfTheTrianglesWithArea) {
+    const NormalSpread cube = measure_normal_spread(make_cube(0));
+    EXPECT_EQ(cube.triangles, 12u);
+    EXPECT_NEAR(cube.corner_spread, 0.0, 1e-7) << "the cube's corners have their face's normal";
+    EXPECT_NEAR(cube.face_offset, 0.0, 1e-7);
+
+    Mesh tilted;
+    const float a = 0.3f;  // corner 1's normal tilted by 0.3 rad about y, corner 2's by 0.1 about x
+    tilted.vertices = {{{0, 0, 0}, {0, 0, 1}, {0, 0}},
+                       {{1, 0, 0}, {std::sin(a), 0, std::cos(a)}, {0, 0}},
+                       {{0, 2, 0}, {0, -std::sin(0.1f), std::cos(0.1f)}, {0, 0}},
+                       {{5, 5, 5}, {0, 0, 1}, {0, 0}}};
+    tilted.indices = {0, 1, 2, 0, 0, 3};  // the second triangle has no area
+    const NormalSpread s = measure_normal_spread(tilted);
+    EXPECT_EQ(s.triangles, 1u);
+    // Corner 1 against corner 2: cos = -sin(0.3) * 0 + ... = cos(0.3) cos(0.1).
+    EXPECT_NEAR(s.corner_spread, std::acos(std::cos(0.3) * std::cos(0.1)), 1e-6);
+    EXPECT_NEAR(s.face_offset, 0.3, 1e-6);
+    EXPECT_NEAR(s.longest_edge, std::sqrt(5.0), 1e-6);
+
+    const CustomMesh custom = make_custom_mesh("tilted", tilted);
+    ASSERT_TRUE(custom.spread.has_value());
+    EXPECT_EQ(custom.spread->triangles, 1u);
+}
+
+}  // namespace
+}  // namespace phonglab

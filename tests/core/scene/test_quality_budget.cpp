@@ -97,7 +97,7 @@ TEST(QualityBudget, ATighterBudgetNeverCostsLessAndEveryChoiceMeetsItsModel) {
             double previous_cost = 0;
             for (const double levels : {8.0, 4.0, 2.0, 1.0}) {
                 SCOPED_TRACE(std::string(to_string(shape)) + " sh " + std::to_string(sh) + " budget " + std::to_string(levels));
-                const QualityChoice c = choose_quality(budget(levels, shape, sh), 256, 256, false);
+                const QualityChoice c = choose_quality(budget(levels, shape, sh), 256, 256, nullptr);
                 if (c.meets_budget) {
                     EXPECT_LE(c.predicted_error, levels - 0.5);
                 }
@@ -112,23 +112,23 @@ TEST(QualityBudget, ATighterBudgetNeverCostsLessAndEveryChoiceMeetsItsModel) {
 }
 
 TEST(QualityBudget, TheSphereIsExactTheTorusFineAndFlatShapesAtLevelZero) {
-    const QualityChoice sphere = choose_quality(budget(1), 512, 512, false);
+    const QualityChoice sphere = choose_quality(budget(1), 512, 512, nullptr);
     EXPECT_TRUE(sphere.exact_sphere) << sphere.reason;
     EXPECT_NE(sphere.reason.find("exact sphere"), std::string::npos) << sphere.reason;
 
-    const QualityChoice torus = choose_quality(budget(1, Shape::Torus), 512, 512, false);
+    const QualityChoice torus = choose_quality(budget(1, Shape::Torus), 512, 512, nullptr);
     EXPECT_FALSE(torus.exact_sphere);
     EXPECT_EQ(torus.frequency, ShadingFrequency::Fragment);
     EXPECT_GE(torus.tessellation, 5) << torus.reason;
     // A loose budget and a dull material: coarser.
-    const QualityChoice loose = choose_quality(budget(8, Shape::Torus, 4.0f), 512, 512, false);
+    const QualityChoice loose = choose_quality(budget(8, Shape::Torus, 4.0f), 512, 512, nullptr);
     EXPECT_LT(loose.predicted_cost, torus.predicted_cost) << loose.reason;
 
     for (const Shape flat : {Shape::Cube, Shape::Plane}) {
         // A point light: per fragment at level 0, exact, or per vertex where its model says so.
         Scene lit = budget(1, flat);
         lit.lights[0].type = LightType::Point;
-        const QualityChoice c = choose_quality(lit, 256, 256, false);
+        const QualityChoice c = choose_quality(lit, 256, 256, nullptr);
         EXPECT_LE(c.predicted_error, 0.5) << c.reason;
         if (c.frequency == ShadingFrequency::Fragment) {
             EXPECT_EQ(c.tessellation, 0);
@@ -137,7 +137,9 @@ TEST(QualityBudget, TheSphereIsExactTheTorusFineAndFlatShapesAtLevelZero) {
             EXPECT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
         }
     }
-    const QualityChoice obj = choose_quality(budget(1), 256, 256, true);
+    // An OBJ whose normals were not measured: per fragment, its exact choice.
+    const CustomMesh unmeasured{"unmeasured", make_mesh(Shape::Sphere, 3), std::nullopt};
+    const QualityChoice obj = choose_quality(budget(1), 256, 256, &unmeasured);
     EXPECT_EQ(obj.frequency, ShadingFrequency::Fragment);
     EXPECT_FALSE(obj.exact_sphere) << "an OBJ is not the sphere";
 }
@@ -146,7 +148,7 @@ TEST(QualityBudget, TheSphereIsExactTheTorusFineAndFlatShapesAtLevelZero) {
 // it varies across one), finer per vertex or per fragment where it is on one.
 TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     // The default light and camera: the front face's highlight would lie off the cube.
-    const QualityChoice dull = choose_quality(budget(1, Shape::Cube, 256.0f), 1024, 1024, false);
+    const QualityChoice dull = choose_quality(budget(1, Shape::Cube, 256.0f), 1024, 1024, nullptr);
     EXPECT_EQ(dull.frequency, ShadingFrequency::Vertex) << dull.reason;
     EXPECT_EQ(dull.tessellation, 0) << dull.reason;
     EXPECT_LE(dull.predicted_error, 0.5) << dull.reason;
@@ -155,13 +157,13 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     on_face.camera.azimuth_deg = 0;
     on_face.camera.elevation_deg = 0;
     on_face.lights[0].direction = {0.0f, 0.0f, 1.0f};
-    const QualityChoice sharp = choose_quality(on_face, 1024, 1024, false);
+    const QualityChoice sharp = choose_quality(on_face, 1024, 1024, nullptr);
     EXPECT_TRUE(sharp.frequency == ShadingFrequency::Fragment || sharp.tessellation >= 3) << sharp.reason;
     // A soft highlight on the face and a loose budget: per vertex, finer (the curvature bound).
     Scene soft = on_face;
     soft.material.shininess = 4.0f;
     soft.quality.max_error = 8;
-    const QualityChoice c = choose_quality(soft, 1024, 1024, false);
+    const QualityChoice c = choose_quality(soft, 1024, 1024, nullptr);
     EXPECT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
     EXPECT_GE(c.tessellation, 1) << c.reason;
     EXPECT_LE(c.predicted_error, 7.5) << c.reason;
@@ -170,11 +172,11 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     for (const float low : {0.0f, 1.0f}) {
         Scene step = on_face;
         step.material.shininess = low;
-        EXPECT_EQ(choose_quality(step, 1024, 1024, false).frequency, ShadingFrequency::Fragment) << low;
+        EXPECT_EQ(choose_quality(step, 1024, 1024, nullptr).frequency, ShadingFrequency::Fragment) << low;
     }
     Scene blinn = budget(1, Shape::Cube, 256.0f);
     blinn.quality.specular = SpecularModel::Blinn;
-    EXPECT_EQ(choose_quality(blinn, 1024, 1024, false).frequency, ShadingFrequency::Fragment);
+    EXPECT_EQ(choose_quality(blinn, 1024, 1024, nullptr).frequency, ShadingFrequency::Fragment);
     // From inside, the faces' inner sides are what is drawn: a point light by the eye, falling
     // off with distance, varies over the far face, so level 0 per vertex does not do.
     Scene inside = on_face;
@@ -182,11 +184,11 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     inside.lights[0].type = LightType::Point;
     inside.lights[0].position = {0.0f, 0.0f, 3.0f};
     inside.lights[0].attenuation = {1.0f, 0.5f, 0.2f};
-    const QualityChoice from_inside = choose_quality(inside, 1024, 1024, false);
+    const QualityChoice from_inside = choose_quality(inside, 1024, 1024, nullptr);
     EXPECT_FALSE(from_inside.frequency == ShadingFrequency::Vertex && from_inside.tessellation == 0) << from_inside.reason;
     // The specular term off: nothing varies on a face, per vertex at level 0 whatever the light.
     on_face.terms.specular = false;
-    const QualityChoice matte = choose_quality(on_face, 1024, 1024, false);
+    const QualityChoice matte = choose_quality(on_face, 1024, 1024, nullptr);
     EXPECT_EQ(matte.frequency, ShadingFrequency::Vertex) << matte.reason;
     EXPECT_EQ(matte.tessellation, 0);
     EXPECT_EQ(matte.predicted_error, 0.0);
@@ -194,7 +196,7 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
 
 TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {
     // A mirror-like torus: even level 7 per fragment is predicted over a 1-level budget.
-    const QualityChoice c = choose_quality(budget(1, Shape::Torus, 20000.0f), 256, 256, false);
+    const QualityChoice c = choose_quality(budget(1, Shape::Torus, 20000.0f), 256, 256, nullptr);
     EXPECT_FALSE(c.meets_budget);
     EXPECT_EQ(c.tessellation, kMaxTessellation);
     EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
@@ -203,26 +205,26 @@ TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {
 
 TEST(QualityBudget, NonUniformScaleAndSrgbAskForMore) {
     Scene scene = budget(4, Shape::Torus, 64.0f);
-    const QualityChoice plain = choose_quality(scene, 256, 256, false);
+    const QualityChoice plain = choose_quality(scene, 256, 256, nullptr);
     scene.transform.scale = {1.0, 0.25, 1.0};
-    const QualityChoice squashed = choose_quality(scene, 256, 256, false);
+    const QualityChoice squashed = choose_quality(scene, 256, 256, nullptr);
     EXPECT_GT(squashed.predicted_cost, plain.predicted_cost);
     scene.transform.scale = {1.0, 1.0, 1.0};
     scene.output.encoding = Encoding::Srgb;
-    EXPECT_GE(choose_quality(scene, 256, 256, false).predicted_cost, plain.predicted_cost);
+    EXPECT_GE(choose_quality(scene, 256, 256, nullptr).predicted_cost, plain.predicted_cost);
 }
 
 TEST(QualityBudget, TheDrawnSceneHoldsTheChoiceAndNoBudget) {
     const Scene scene = budget(1, Shape::Torus);
-    const Scene drawn = drawn_scene(scene, 128, 128, false);
-    const QualityChoice c = choose_quality(scene, 128, 128, false);
+    const Scene drawn = drawn_scene(scene, 128, 128, nullptr);
+    const QualityChoice c = choose_quality(scene, 128, 128, nullptr);
     EXPECT_EQ(drawn.quality.max_error, 0.0);
     EXPECT_FALSE(drawn.quality.auto_tessellation);
     EXPECT_EQ(drawn.tessellation, c.tessellation);
     EXPECT_EQ(drawn.quality.frequency, c.frequency);
     Scene manual;
     manual.tessellation = 2;
-    EXPECT_EQ(drawn_scene(manual, 128, 128, false), manual) << "no budget: as it is";
+    EXPECT_EQ(drawn_scene(manual, 128, 128, nullptr), manual) << "no budget: as it is";
 }
 
 // The silhouette budget: the outline's contrast against the background decides the samples.
@@ -270,7 +272,7 @@ TEST(QualityBudget, TheDrawnSceneHoldsTheSamplesAndNoEdgeBudget) {
     Scene scene;
     scene.quality.msaa = 1;
     scene.quality.max_edge_error = 4;
-    const Scene drawn = drawn_scene(scene, 128, 128, false, 4);
+    const Scene drawn = drawn_scene(scene, 128, 128, nullptr, 4);
     EXPECT_EQ(drawn.quality.msaa, choose_samples(scene, 4).samples);
     EXPECT_GT(drawn.quality.msaa, 1) << choose_samples(scene, 4).reason;
     EXPECT_EQ(drawn.quality.max_edge_error, 0.0);

@@ -191,7 +191,7 @@ TEST(PhongVsReferenceObj, ATetrahedronFromAFile) {
     testing::gl_context();
     ObjLoadResult obj = load_obj(std::string(PHONGLAB_SOURCE_DIR) + "/tests/core/geometry/fixtures/tetrahedron.obj");
     ASSERT_TRUE(obj.mesh.ok()) << obj.mesh.error().message;
-    const CustomMesh custom{"tetrahedron", std::move(*obj.mesh)};
+    const CustomMesh custom = make_custom_mesh("tetrahedron", std::move(*obj.mesh));
     Scene scene;
     scene.transform.rotation_deg = {15, 30, 0};
     gl::PhongRenderer renderer;
@@ -220,7 +220,7 @@ TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnMaterial) {
     ASSERT_EQ(materials.materials.size(), 2U);
     ASSERT_EQ(materials.warnings.size(), 1U);
     EXPECT_NE(materials.warnings[0].find("usemtl \"missing\" (2 triangles)"), std::string::npos) << materials.warnings[0];
-    const CustomMesh custom{"three-materials", std::move(*obj.mesh)};
+    const CustomMesh custom = make_custom_mesh("three-materials", std::move(*obj.mesh));
     Image texture(4, 4);
     for (std::size_t i = 0; i < texture.pixels.size(); ++i) texture.pixels[i] = std::uint8_t(90 + (i * 53) % 160);
 
@@ -266,7 +266,7 @@ TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnMaterial) {
 // scene material's own, with its texture; per pixel against the reference.
 TEST(PhongVsReferenceObj, EachGroupIsDrawnWithItsOwnTexture) {
     testing::gl_context();
-    CustomMesh custom{"cube-groups", make_cube(1)};
+    CustomMesh custom = make_custom_mesh("cube-groups", make_cube(1));
     const std::uint32_t quarter = std::uint32_t(custom.mesh.indices.size() / 4);
     ASSERT_EQ(quarter % 3, 0U);
     custom.mesh.groups = {{"a", 0, quarter}, {"b", quarter, quarter}, {"c", 2 * quarter, quarter}, {"", 3 * quarter, quarter}};
@@ -341,7 +341,7 @@ CustomMesh three_materials(const std::string& key, Scene& scene) {
         return {};
     }
     scene.mesh_materials = read_obj_materials(obj_path, *obj.mesh, obj.libraries).materials;
-    return CustomMesh{key, std::move(*obj.mesh)};
+    return make_custom_mesh(key, std::move(*obj.mesh));
 }
 
 // A click on the model picks the material the GPU drew there: each material emissive alone, in a

@@ -5,6 +5,8 @@
 // analytic reference says how far it is.
 #include "tests/support/gl_test_support.hpp"
 
+#include "core/geometry/mesh.hpp"
+#include "core/geometry/mesh_obj.hpp"
 #include "core/imaging/image_compare.hpp"
 #include "core/scene/quality_budget.hpp"
 #include "renderer/gl/phong_renderer.hpp"
@@ -15,6 +17,7 @@
 #include <glad/gl.h>
 
 #include <iostream>
+#include <string>
 
 namespace phonglab {
 namespace {
@@ -53,7 +56,7 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
             scene.camera.azimuth_deg = 5;
             scene.lights[0].direction = {0.1f, 0.15f, 1.0f};
         }
-        const QualityChoice choice = choose_quality(scene, size, size, false);
+        const QualityChoice choice = choose_quality(scene, size, size, nullptr);
         if (!choice.meets_budget) continue;
         const Image actual = renderer.render_image(scene, size, size);
         const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic);
@@ -71,6 +74,47 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
 // The silhouette budget against a perfectly antialiased edge (the truth's outline pixels 4x4
 // supersampled): every choice that meets its model measures within the budget, on the
 // outline's mean.
+// An OBJ against its own triangles drawn per fragment in double (its truth): a real scan (the
+// Stanford bunny of bench --budget) and the sphere's and the torus's triangles as an OBJ holds
+// them, dull and shiny, under the default light and a point light, at budgets 1 to 4. Per
+// vertex is chosen where the model allows (the dense sphere), and every choice is within.
+TEST(QualityBudgetGpu, AnObjsChoiceMeetsTheBudgetAgainstItsOwnTriangles) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    ObjLoadResult bunny = load_obj(std::string(PHONGLAB_SOURCE_DIR) + "/bench/data/bunny.obj");
+    ASSERT_TRUE(bunny.mesh.ok()) << bunny.mesh.error().message;
+    const CustomMesh meshes[] = {make_custom_mesh("gpu-budget-bunny", std::move(*bunny.mesh)),
+                                 make_custom_mesh("gpu-budget-sphere-6", make_mesh(Shape::Sphere, 6)),
+                                 make_custom_mesh("gpu-budget-torus-5", make_mesh(Shape::Torus, 5))};
+    int checked = 0, not_per_fragment = 0;
+    for (const CustomMesh& mesh : meshes)
+    for (const float sh : {4.0f, 256.0f})
+    for (const int size : {64, 256})
+    for (const double levels : {1.0, 2.0, 4.0})
+    for (const bool point : {false, true}) {
+        Scene scene;
+        scene.material.shininess = sh;
+        scene.quality.max_error = levels;
+        scene.camera.elevation_deg = 20;
+        scene.camera.azimuth_deg = 30;
+        if (point) {
+            scene.lights[0].type = LightType::Point;
+            scene.lights[0].position = {1.5f, 1.2f, 2.0f};
+        }
+        const QualityChoice choice = choose_quality(scene, size, size, &mesh);
+        ASSERT_TRUE(choice.meets_budget) << "per fragment is exact on an OBJ";
+        not_per_fragment += choice.frequency != ShadingFrequency::Fragment ? 1 : 0;
+        const Image actual = renderer.render_image(scene, size, size, &mesh);
+        const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic, &mesh);
+        const Comparison c = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
+        EXPECT_LE(c.interior.max_delta, levels) << mesh.key << " sh " << sh << " " << size << "px, budget " << levels
+                                                << (point ? ", point light" : "") << ": " << choice.reason;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 72);
+    EXPECT_GT(not_per_fragment, 0) << "the grid never leaves per fragment: it tests nothing but the exact choice";
+}
+
 TEST(QualityBudgetGpu, EveryEdgeChoiceThatMeetsItsModelMeetsTheBudget) {
     testing::gl_context();
     gl::PhongRenderer renderer;
@@ -93,7 +137,7 @@ TEST(QualityBudgetGpu, EveryEdgeChoiceThatMeetsItsModelMeetsTheBudget) {
         const EdgeChoice choice = choose_samples(scene, int(max_samples));
         if (!choice.meets_budget) continue;
         const Image actual = renderer.render_image(scene, size, size);
-        Scene truth_scene = drawn_scene(scene, size, size, false);
+        Scene truth_scene = drawn_scene(scene, size, size, nullptr);
         const ReferenceImage truth = render_reference(truth_scene, size, size, ReferenceGeometry::Analytic);
         const Image expected = encode_truth_with_smooth_edges(truth_scene, truth, 4);
         const Comparison c = compare_images(actual, expected, classify_regions(size, size, truth.covered));

@@ -422,7 +422,7 @@ TEST(RectBudget, TheCheapestModeWithinTheBudgetAndThePictureWithinIt) {
     Scene manual = loose;
     manual.quality.max_error = 0.0;
     manual.quality.rect_mode = RectMode::Point;
-    EXPECT_EQ(drawn_scene_with_rect_lights(manual, 64, 64, false).quality.rect_mode, RectMode::Point);
+    EXPECT_EQ(drawn_scene_with_rect_lights(manual, 64, 64, nullptr).quality.rect_mode, RectMode::Point);
 }
 
 }  // namespace
