@@ -39,13 +39,21 @@ bool is_software_rasteriser(std::string_view gl_renderer) {
            gl_renderer.find("softpipe") != std::string_view::npos;
 }
 
+bool heap_retention_possible() {
+#if defined(__GLIBC__)
+    return !kSanitizerAllocator && !user_set_malloc_tunables();
+#else
+    return false;
+#endif
+}
+
 bool retain_freed_heap_for(std::string_view gl_renderer) {
     if (!is_software_rasteriser(gl_renderer)) return false;
     static std::once_flag once;
     bool done = false;
     std::call_once(once, [&] {
+        if (!heap_retention_possible()) return;
 #if defined(__GLIBC__)
-        if (kSanitizerAllocator || user_set_malloc_tunables()) return;
         done = mallopt(M_TRIM_THRESHOLD, static_cast<int>(kTrimThreshold)) == 1 &&
                mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold)) == 1;
 #endif

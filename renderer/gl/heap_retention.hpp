@@ -29,6 +29,10 @@ bool is_software_rasteriser(std::string_view gl_renderer);
 // where glibc's allocator is not the one in use (a sanitizer's). Returns whether it did so now.
 bool retain_freed_heap_for(std::string_view gl_renderer);
 
+// Whether retain_freed_heap_for can set anything in this process: glibc's allocator is the one in
+// use (no sanitizer's) and the user has set none of its malloc tunables.
+bool heap_retention_possible();
+
 inline constexpr long kTrimThreshold = 64L << 20;  // 64 MiB
 inline constexpr long kMmapThreshold = 32L << 20;  // glibc's own most on 64-bit systems
 

@@ -22,18 +22,6 @@
 namespace phonglab {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitizerAllocator = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitizerAllocator = true;
-#else
-constexpr bool kSanitizerAllocator = false;
-#endif
-#else
-constexpr bool kSanitizerAllocator = false;
-#endif
-
 long minor_faults() {
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
@@ -51,9 +39,7 @@ TEST(HeapRetention, NamesMesasSoftwareRasterisersOnly) {
 TEST(HeapRetention, EightLightFramesOnASoftwareRasteriserDoNotFaultTheirMemoryInAgain) {
     const gl::ContextInfo& context = testing::gl_context();
     if (!gl::is_software_rasteriser(context.renderer)) GTEST_SKIP() << "not a software rasteriser: " << context.renderer;
-    if (kSanitizerAllocator) GTEST_SKIP() << "a sanitizer's allocator, which mallopt does not set";
-    if (std::getenv("MALLOC_TRIM_THRESHOLD_") || std::getenv("GLIBC_TUNABLES"))
-        GTEST_SKIP() << "malloc's settings are the user's here";
+    if (!gl::heap_retention_possible()) GTEST_SKIP() << "a sanitizer's allocator, or malloc's settings the user's";
 
     const Scene eight = specialisation_bench_scenes()[1].scene;
     ASSERT_EQ(eight.lights.size(), 8u);
@@ -81,9 +67,7 @@ TEST(HeapRetention, EightLightFramesOnASoftwareRasteriserDoNotFaultTheirMemoryIn
 TEST(HeapRetention, ARendererOnASoftwareRasteriserKeepsFreedBlocksInTheHeap) {
     const gl::ContextInfo& context = testing::gl_context();
     if (!gl::is_software_rasteriser(context.renderer)) GTEST_SKIP() << "not a software rasteriser: " << context.renderer;
-    if (kSanitizerAllocator) GTEST_SKIP() << "a sanitizer's allocator, which mallopt does not set";
-    if (std::getenv("MALLOC_TRIM_THRESHOLD_") || std::getenv("GLIBC_TUNABLES"))
-        GTEST_SKIP() << "malloc's settings are the user's here";
+    if (!gl::heap_retention_possible()) GTEST_SKIP() << "a sanitizer's allocator, or malloc's settings the user's";
     const gl::PhongRenderer renderer(gl::PhongRenderer::Prebuild::Nothing);
     constexpr std::size_t kBlock = 64 * 1024;
     constexpr std::size_t kBlocks = 768;  // 48 MiB
