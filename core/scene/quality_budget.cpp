@@ -112,9 +112,22 @@ double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const
 // pixels just inside the true outline, which count as interior, are not covered at all.
 bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_px * g.sagitta <= 0.4; }
 
-double predicted_cost(ShadingFrequency frequency, double triangles, double pixels) {
+// How much more a lit pixel (per fragment, flat, the exact sphere) and a shaded vertex cost per
+// light past the first. Measured with `phonglab bench PRESET --modes ...`, the sphere under
+// bench --specialisation's eight lights against the default light, one run each: per fragment
+// L4 23.7 against 9.1 ms at 1024x1024 (2.6x), exact 32.3 against 12.7 (2.55x), L3 2.44 against
+// 0.94 at 256x256 (2.6x): 0.22 a light; per vertex L5 4.04 against 3.37 ms at 256x256 (1.2x)
+// and L3 0.73 against 0.64: 0.03 a light.
+constexpr double kPixelCostPerLight = 0.22, kVertexCostPerLight = 0.03;
+
+double light_factor(double per_light, std::size_t lights) {
+    return 1.0 + per_light * double(std::max<std::size_t>(lights, 1) - 1);
+}
+
+double predicted_cost(ShadingFrequency frequency, double triangles, double pixels, std::size_t lights) {
     const bool vertex = frequency == ShadingFrequency::Vertex;
-    return 0.3 + triangles * (vertex ? 0.25e-3 : 0.35e-3) + pixels * (vertex ? 4.7e-6 : 11e-6);
+    if (vertex) return 0.3 + triangles * 0.25e-3 * light_factor(kVertexCostPerLight, lights) + pixels * 4.7e-6;
+    return 0.3 + triangles * 0.35e-3 + pixels * 11e-6 * light_factor(kPixelCostPerLight, lights);
 }
 
 // The slope of the output mapping at linear value c (8-bit levels are 255 times it): sRGB's
@@ -576,7 +589,7 @@ QualityChoice choose_for_obj(const Scene& scene, const CustomMesh& custom, doubl
     const double triangles = custom.spread ? double(custom.spread->triangles) : double(custom.mesh.indices.size() / 3);
     QualityChoice best;
     best.tessellation = std::clamp(scene.tessellation, kMinTessellation, kMaxTessellation);
-    best.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles, covered);
+    best.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles, covered, scene.lights.size());
     best.reason = "per fragment: an OBJ's truth is its own triangles";
     if (!custom.spread) return best;
     const std::array<double, 2> errors = obj_errors(scene, *custom.spread);
@@ -585,7 +598,7 @@ QualityChoice choose_for_obj(const Scene& scene, const CustomMesh& custom, doubl
         QualityChoice c = best;
         c.frequency = frequencies[i];
         c.predicted_error = errors[i];
-        c.predicted_cost = predicted_cost(c.frequency, triangles, covered);
+        c.predicted_cost = predicted_cost(c.frequency, triangles, covered, scene.lights.size());
         if (c.predicted_error <= budget - 0.5 && c.predicted_cost < best.predicted_cost) best = c;
     }
     if (best.frequency != ShadingFrequency::Fragment) {
@@ -611,7 +624,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
     if (!custom && (scene.shape == Shape::Cube || scene.shape == Shape::Plane)) {
         QualityChoice exact;
         exact.tessellation = kMinTessellation;
-        exact.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, kMinTessellation), covered);
+        exact.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, kMinTessellation), covered, scene.lights.size());
         best = exact;
         const auto errors = flat_faces_vertex_errors(scene);
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
@@ -619,7 +632,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
             c.frequency = ShadingFrequency::Vertex;
             c.tessellation = level;
             c.predicted_error = errors[std::size_t(level)];
-            c.predicted_cost = predicted_cost(ShadingFrequency::Vertex, triangles_at(scene.shape, level), covered);
+            c.predicted_cost = predicted_cost(ShadingFrequency::Vertex, triangles_at(scene.shape, level), covered, scene.lights.size());
             if (c.predicted_error <= budget - 0.5 && c.predicted_cost < best.predicted_cost) best = c;
         }
         best.reason = best.frequency == ShadingFrequency::Fragment ? "L0 per fragment: flat faces are exact"
@@ -649,7 +662,8 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
         QualityChoice exact;
         exact.exact_sphere = true;
         exact.tessellation = kMinTessellation;
-        exact.predicted_cost = 0.3 + std::min(area, 4.0 * radius * radius) * 20e-6;
+        exact.predicted_cost =
+            0.3 + std::min(area, 4.0 * radius * radius) * 20e-6 * light_factor(kPixelCostPerLight, scene.lights.size());
         consider(exact);
     }
     for (const ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
@@ -660,7 +674,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
             const LevelGeometry g = level_geometry(scene.shape, level, s.anisotropy);
             c.predicted_error = silhouette_holds(g, radius) ? predicted_error(f, g, s)
                                                             : std::numeric_limits<double>::infinity();
-            c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered);
+            c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered, scene.lights.size());
             consider(c);
         }
     }

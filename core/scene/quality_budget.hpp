@@ -35,7 +35,8 @@
 // its measured sagitta for the silhouette and the point lights (teapot_level_geometry).
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
 // per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
-// the exact sphere.
+// the exact sphere; each light past the first adds 22% to a lit pixel's cost (per fragment, flat,
+// the exact sphere) and 3% to a shaded vertex's (measured under eight lights).
 #pragma once
 
 #include "core/scene/scene.hpp"

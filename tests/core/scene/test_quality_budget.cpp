@@ -203,6 +203,29 @@ TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {
     EXPECT_NE(c.reason.find("the most accurate there is"), std::string::npos) << c.reason;
 }
 
+// Each light past the first makes a lit pixel dearer (22%) and a shaded vertex a little (3%):
+// the exact cube per fragment at 1024x1024 under eight lights costs about 2.5 times its cost
+// under one, a dense OBJ drawn per vertex about the same.
+TEST(QualityBudget, EachLightMakesALitPixelDearerThanAShadedVertex) {
+    Scene one = budget(0.5, Shape::Cube);
+    Scene eight = one;
+    eight.lights = std::vector<Light>(8, one.lights[0]);
+    const QualityChoice a = choose_quality(one, 1024, 1024, nullptr), b = choose_quality(eight, 1024, 1024, nullptr);
+    ASSERT_EQ(a.frequency, ShadingFrequency::Fragment) << a.reason;
+    ASSERT_EQ(b.frequency, ShadingFrequency::Fragment) << b.reason;
+    EXPECT_GT(b.predicted_cost / a.predicted_cost, 2.0);
+
+    const CustomMesh dense = make_custom_mesh("dense", make_mesh(Shape::Sphere, 6));
+    Scene dull = budget(8, Shape::Sphere, 2.0f);
+    Scene dull_eight = dull;
+    dull_eight.lights = std::vector<Light>(8, dull.lights[0]);
+    for (Light& l : dull_eight.lights) l.diffuse = l.specular = l.ambient = dull.lights[0].diffuse / 8.0f;
+    const QualityChoice c = choose_quality(dull, 256, 256, &dense), d = choose_quality(dull_eight, 256, 256, &dense);
+    ASSERT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
+    ASSERT_EQ(d.frequency, ShadingFrequency::Vertex) << d.reason;
+    EXPECT_LT(d.predicted_cost / c.predicted_cost, 1.25);
+}
+
 TEST(QualityBudget, NonUniformScaleAndSrgbAskForMore) {
     Scene scene = budget(4, Shape::Torus, 64.0f);
     const QualityChoice plain = choose_quality(scene, 256, 256, nullptr);
