@@ -79,7 +79,8 @@ TEST(HeapRetention, ARendererOnASoftwareRasteriserKeepsFreedBlocksInTheHeap) {
     }
     const void* top = sbrk(0);
     for (auto it = blocks.rbegin(); it != blocks.rend(); ++it) std::free(*it);
-    EXPECT_EQ(sbrk(0), top) << "the heap shrank when the blocks were freed";
+    // Not shrunk (it may have grown, if anything else allocated meanwhile).
+    EXPECT_GE(static_cast<const char*>(sbrk(0)), static_cast<const char*>(top)) << "the heap shrank when the blocks were freed";
 }
 
 }  // namespace
