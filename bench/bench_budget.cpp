@@ -109,8 +109,9 @@ std::vector<Light> spot_lights() {
 
 std::vector<BudgetScene> grid(bool quick) {
     std::vector<BudgetScene> scenes;
-    const auto add = [&](const std::string& name, Scene scene, int size) {
-        scenes.push_back({name + " " + std::to_string(size) + "px", scene, size, nullptr});
+    const auto add = [&](const std::string& name, Scene scene, int size,
+                         std::shared_ptr<const CustomMesh> mesh = nullptr) {
+        scenes.push_back({name + " " + std::to_string(size) + "px", scene, size, std::move(mesh)});
     };
     if (quick) {
         Scene torus;
@@ -154,9 +155,7 @@ std::vector<BudgetScene> grid(bool quick) {
         s.camera.elevation_deg = 20;
         s.camera.azimuth_deg = 30;
         if (spots) s.lights = spot_lights();
-        scenes.push_back({mesh_name + (spots ? ", point + 2 spots" : "") + ", sh " + std::to_string(int(sh)) + " " +
-                              std::to_string(size) + "px",
-                          s, size, mesh});
+        add(mesh_name + (spots ? ", point + 2 spots" : "") + ", sh " + std::to_string(int(sh)), s, size, mesh);
     }
     // 2048 px: the three curved shapes at sh 32 and 2000.
     for (const int shape : {0, 1, 4})

@@ -480,7 +480,9 @@ bool on_crease(const AnalyticCaster& caster, const PixelSetup& setup, const Obje
 // Inside the outline, a surface that hides part of itself (the torus's near tube over its far
 // side, the teapot's spout over its body) or cuts through itself (where the spout meets the
 // body) has edges that tessellation moves, as it moves the outline: by the sagitta, and with
-// colours as different as the outline's. Both pixels either side of such an edge are marked
+// colours as different as the outline's. (An OBJ's truth is its own triangles, so nothing moves
+// its edges, but which side of one a pixel centre right on it falls is the rasteriser's tie, as
+// on the outline.) Both pixels either side of such an edge are marked
 // on_edge (so they count as silhouette pixels): 4-neighbours whose hits are not on one smooth
 // piece, that is, each lies farther than 2% of the model's size from the other's tangent plane
 // along its ray, or their normals differ by more than 0.5 rad. (Tested: the torus seen nearly
