@@ -29,6 +29,8 @@ ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
     f.exact_sphere = scene.quality.exact_sphere && scene.shape == Shape::Sphere;
     if (f.exact_sphere) f.frequency = ShadingFrequency::Fragment;
     f.sphere_coverage = f.exact_sphere && scene.quality.msaa > 1;
+    f.exact_teapot = uses_exact_teapot(scene);
+    if (f.exact_teapot) f.frequency = ShadingFrequency::Fragment;
     f.linear_output = scene.quality.float_target;
     for_each_material(scene, [&](const Material& m) {
         f.texture |= !m.diffuse_texture.empty();
@@ -146,6 +148,7 @@ std::string shader_defines(const ShaderFeatures& f) {
     if (f.specular_model == SpecularModel::Blinn) d += "#define SPECULAR_BLINN\n";
     if (f.exact_sphere) d += "#define EXACT_SPHERE\n";
     if (f.exact_sphere && f.sphere_coverage) d += "#define SPHERE_COVERAGE\n";
+    if (f.exact_teapot) d += "#define EXACT_TEAPOT\n";
     if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
     if (f.baseline) d += "#define BASELINE_CONSTANT\n";
     if (f.textbook) d += "#define BASELINE_TEXTBOOK\n";
@@ -174,6 +177,7 @@ std::string shader_defines(const ShaderFeatures& f) {
 std::string describe(const ShaderFeatures& f) {
     std::string s = std::string(to_string(f.frequency)) + "/" + std::string(to_string(f.specular_model));
     if (f.exact_sphere) s += f.sphere_coverage ? ", exact sphere (coverage)" : ", exact sphere";
+    if (f.exact_teapot) s += ", exact teapot";
     if (f.linear_output) s += ", rgba16f";
     if (f.baseline) s += ", baseline";
     if (f.textbook) s += ", textbook";

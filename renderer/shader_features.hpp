@@ -23,6 +23,9 @@ struct ShaderFeatures {
     // The exact sphere multisampled: its outline's coverage of each pixel goes out as alpha, for
     // alpha-to-coverage (SPHERE_COVERAGE).
     bool sphere_coverage = false;
+    // The exact teapot (Quality::exact_teapot): each fragment moved onto its Bezier patch
+    // (EXACT_TEAPOT; the patches' control points in a texture).
+    bool exact_teapot = false;
     bool linear_output = false;  // an RGBA16F target, mapped in a second pass
     bool baseline = false;       // the benchmark's constant-colour shader
     bool textbook = false;       // the benchmark's textbook Phong shader (RendererSeams::render_textbook)
@@ -49,7 +52,8 @@ struct ShaderFeatures {
     friend bool operator==(const ShaderFeatures&, const ShaderFeatures&) = default;
 };
 
-// The features of a scene as drawn: the exact sphere only for spheres (and then per fragment),
+// The features of a scene as drawn: the exact sphere only for spheres and the exact teapot only
+// for the teapot (and then per fragment),
 // a term only when it is switched on and can be non-zero (specular needs m_s and some light's
 // s_s non-black; diffuse m_d and some s_d; ambient m_a and some s_a; emissive m_e).
 ShaderFeatures shader_features(const Scene& scene, ShaderMode mode);

@@ -173,6 +173,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (o.specular) p.scene.quality.specular = *o.specular;
     if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
     if (options.exact_sphere) p.scene.quality.exact_sphere = true;
+    if (options.exact_teapot) p.scene.quality.exact_teapot = true;
     if (options.msaa) p.scene.quality.msaa = *options.msaa;
     if (options.float_target) p.scene.quality.float_target = true;
     if (o.max_error) p.scene.quality.max_error = *o.max_error;
@@ -581,6 +582,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                        "preset say)");
     render->add_flag("--exact-sphere", options.exact_sphere,
                      "Ray-cast the analytic sphere per pixel (no tessellation error; spheres only)");
+    render->add_flag("--exact-teapot", options.exact_teapot,
+                     "Move each pixel onto the teapot's Bezier patches and shade it with their normal (only the "
+                     "outline keeps the tessellation's error; the teapot only)");
     render->add_option("--specular", options.specular,
                        "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
     render->add_option("--texture", options.texture,

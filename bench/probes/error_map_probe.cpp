@@ -2,7 +2,8 @@
 // writes the two pictures and a map of |delta| (interior pixels red, brighter the larger,
 // silhouette pixels blue), with the interior's largest errors printed where they are.
 //   phonglab_error_map_probe PRESET WxH FREQUENCY LEVEL OUT_PREFIX
-// (FREQUENCY flat, vertex or fragment; LEVEL 0-7, or exact for the ray-cast sphere.)
+// (FREQUENCY flat, vertex or fragment; LEVEL 0-7, exact for the ray-cast sphere, or exact:N for
+// the exact teapot on level N's triangles.)
 #include "core/imaging/image_compare.hpp"
 #include "core/imaging/png_io.hpp"
 #include "core/scene/params.hpp"
@@ -40,8 +41,10 @@ int main(int argc, char** argv) {
     scene.quality.frequency = frequency == "flat" ? ShadingFrequency::Flat
                               : frequency == "vertex" ? ShadingFrequency::Vertex
                                                       : ShadingFrequency::Fragment;
+    // "exact": the exact sphere; "exact:N": the exact teapot on level N's triangles.
     scene.quality.exact_sphere = level == "exact";
-    if (level != "exact") scene.tessellation = std::atoi(level.c_str());
+    scene.quality.exact_teapot = level.rfind("exact:", 0) == 0;
+    if (level != "exact") scene.tessellation = std::atoi(level.c_str() + (scene.quality.exact_teapot ? 6 : 0));
 
     HeadlessGl gl = create_headless_context();
     const gl::OffscreenTarget target(width, height);
@@ -70,6 +73,16 @@ int main(int argc, char** argv) {
             if (r == PixelRegion::Interior) worst.emplace_back(delta, x, y);
         }
     }
+    // The same quality's reference (the triangles drawn, in double): what the GPU's arithmetic adds.
+    const Image same = encode_reference(render_reference(scene, width, height, ReferenceGeometry::SameTriangles), scene.output);
+    int same_max = 0;
+    for (int y = 0; y < height; ++y) {
+        for (int x = 0; x < width; ++x) {
+            if (regions[truth.index(x, y)] != PixelRegion::Interior) continue;
+            for (int c = 0; c < 3; ++c) same_max = std::max(same_max, std::abs(int(drawn.at(x, y)[c]) - int(same.at(x, y)[c])));
+        }
+    }
+    std::printf("interior max against the same quality's reference: %d\n", same_max);
     std::sort(worst.rbegin(), worst.rend());
     for (std::size_t i = 0; i < std::min<std::size_t>(10, worst.size()); ++i) {
         std::printf("interior |delta| %d at (%d, %d)\n", std::get<0>(worst[i]), std::get<1>(worst[i]),

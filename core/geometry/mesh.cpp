@@ -286,7 +286,7 @@ Mesh make_mesh(Shape shape, int level) {
         case Shape::Cube: return make_cube(level);
         case Shape::Plane: return make_plane(level);
         case Shape::Torus: return make_torus(level);
-        case Shape::Teapot: return make_teapot(std::max(level - 2, 0));
+        case Shape::Teapot: return make_teapot(teapot_level(level));
     }
     return make_sphere(level);
 }

@@ -338,8 +338,9 @@ int teapot_segments(int level) {
 }
 
 glm::dvec3 teapot_normal(int patch, double u, double v) {
-    return natural_normal(control_net(std::clamp(patch, 0, kTeapotPatchCount - 1)), std::clamp(u, 0.0, 1.0),
-                          std::clamp(v, 0.0, 1.0));
+    constexpr double lo = -kTeapotRefineSlack, hi = 1.0 + kTeapotRefineSlack;
+    return natural_normal(control_net(std::clamp(patch, 0, kTeapotPatchCount - 1)), std::clamp(u, lo, hi),
+                          std::clamp(v, lo, hi));
 }
 
 glm::dvec3 teapot_point(int patch, double u, double v) {
@@ -347,6 +348,61 @@ glm::dvec3 teapot_point(int patch, double u, double v) {
     const Placement& place = placement();
     return (blend(blend_u(net, bernstein(std::clamp(u, 0.0, 1.0))), bernstein(std::clamp(v, 0.0, 1.0))) - place.centre) *
            place.scale;
+}
+
+TeapotSurface teapot_surface(int patch, double u, double v) {
+    const ControlNet net = control_net(std::clamp(patch, 0, kTeapotPatchCount - 1));
+    const Placement& place = placement();
+    const Basis bu = bernstein(u), bv = bernstein(v);
+    TeapotSurface s;
+    s.point = (blend(blend_u(net, bu), bv) - place.centre) * place.scale;
+    s.du = blend(blend_u(net, bernstein_derivative(u)), bv) * place.scale;
+    s.dv = blend(blend_u(net, bu), bernstein_derivative(v)) * place.scale;
+    return s;
+}
+
+std::array<glm::dvec3, 16> teapot_control_points(int patch) {
+    const ControlNet net = control_net(std::clamp(patch, 0, kTeapotPatchCount - 1));
+    const Placement& place = placement();
+    std::array<glm::dvec3, 16> points{};
+    for (std::size_t i = 0; i < 4; ++i) {
+        for (std::size_t j = 0; j < 4; ++j) points[4 * i + j] = (net[i][j] - place.centre) * place.scale;
+    }
+    return points;
+}
+
+std::optional<glm::dvec3> refine_teapot_hit(int patch, const glm::dvec3& origin, const glm::dvec3& direction,
+                                            const glm::dvec3& start, int iterations) {
+    // Each step solves [dP/du dP/dv -direction] (du, dv, dt) = origin + t direction - P by
+    // Cramer's rule; the determinant is -dot(dP/du x dP/dv, direction), 0 where the ray grazes.
+    glm::dvec3 x = start;
+    for (int k = 0; k < iterations; ++k) {
+        const TeapotSurface s = teapot_surface(patch, x.x, x.y);
+        const glm::dvec3 f = origin + x.z * direction - s.point;
+        const glm::dvec3 normal = glm::cross(s.du, s.dv);
+        const double det = -glm::dot(normal, direction);
+        if (!(std::abs(det) > 1e-12 * glm::length(normal) * glm::length(direction))) return std::nullopt;
+        const glm::dvec3 step{-glm::dot(glm::cross(s.dv, direction), f) / det,
+                              -glm::dot(glm::cross(direction, s.du), f) / det,
+                              glm::dot(normal, f) / det};
+        if (!(std::abs(step.x) <= kTeapotRefineStep && std::abs(step.y) <= kTeapotRefineStep)) return std::nullopt;
+        x += step;
+        if (std::abs(step.x) + std::abs(step.y) < 1e-13) break;
+    }
+    const TeapotSurface s = teapot_surface(patch, x.x, x.y);
+    const double miss = glm::length(origin + x.z * direction - s.point);
+    if (!(miss < 1e-9 * std::max(1.0, glm::length(s.point))) || x.x < -kTeapotRefineSlack || x.y < -kTeapotRefineSlack ||
+        x.x > 1.0 + kTeapotRefineSlack || x.y > 1.0 + kTeapotRefineSlack) {
+        return std::nullopt;
+    }
+    return x;
+}
+
+int teapot_level(int tessellation) { return std::max(tessellation - 2, 0); }
+
+int teapot_patch_of(int level, std::uint32_t vertex) {
+    const auto row = static_cast<std::uint32_t>(teapot_segments(level) + 1);
+    return static_cast<int>(vertex / (row * row));
 }
 
 Mesh make_teapot(int level) {

@@ -15,7 +15,10 @@
 
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <optional>
 
 namespace phonglab {
 
@@ -38,12 +41,43 @@ int teapot_segments(int level);
 // A vertex's texture coordinates are its patch's parameters (u, v), 0..1 on every patch;
 // since cross(dP/du, dP/dv) points outwards, a texture reads unmirrored from outside.
 Mesh make_teapot(int level);
+// The make_teapot level a scene's tessellation level draws (make_mesh(Shape::Teapot, t)): 2^(t-1)
+// quads a patch side, at least 2.
+int teapot_level(int tessellation);
+// The patch vertex `vertex` of make_teapot(level) lies on.
+int teapot_patch_of(int level, std::uint32_t vertex);
 
 // The surface's exact unit normal on patch `patch` (0 to kTeapotPatchCount - 1) at its
-// parameters (u, v) in [0, 1]: make_teapot's vertex normals are this at the grid's corners.
+// parameters (u, v) in [0, 1] (or up to kTeapotRefineSlack past them): make_teapot's vertex
+// normals are this at the grid's corners.
 // With make_teapot's layout, the patch of vertex k is k / (teapot_segments(level) + 1)^2.
 glm::dvec3 teapot_normal(int patch, double u, double v);
 // The surface's point there, placed as make_teapot places its vertices.
 glm::dvec3 teapot_point(int patch, double u, double v);
+
+// The patch's point and its tangents dP/du and dP/dv at (u, v), placed as make_teapot places
+// its vertices. (u, v) is not clamped: a patch's polynomial goes on past its edges.
+struct TeapotSurface {
+    glm::dvec3 point{0.0};
+    glm::dvec3 du{0.0};
+    glm::dvec3 dv{0.0};
+};
+TeapotSurface teapot_surface(int patch, double u, double v);
+
+// The patch's control points, placed as make_teapot places its vertices: point (i, j) is
+// P's coefficient of B_i(u) B_j(v) (Bernstein polynomials of degree 3), at [4 * i + j].
+std::array<glm::dvec3, 16> teapot_control_points(int patch);
+
+// Where the ray origin + t direction (object space) meets patch `patch`, by Newton's method on
+// P(u, v) = origin + t direction from `start` = (u, v, t) nearby (where the ray meets one of
+// make_teapot's triangles): the refined (u, v, t), or nothing where the steps do not settle
+// within `iterations`, grow past kTeapotRefineStep, or end more than kTeapotRefineSlack outside
+// the patch's [0, 1]^2 (where the ray grazes the surface, or meets another patch, or a pole).
+// The GPU's exact teapot (phong.frag) runs these steps in float.
+inline constexpr double kTeapotRefineStep = 0.25;
+inline constexpr int kTeapotRefineIterations = 8;  // the double reference's; each step squares the error
+inline constexpr double kTeapotRefineSlack = 0.02;
+std::optional<glm::dvec3> refine_teapot_hit(int patch, const glm::dvec3& origin, const glm::dvec3& direction,
+                                            const glm::dvec3& start, int iterations);
 
 }  // namespace phonglab

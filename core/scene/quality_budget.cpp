@@ -394,8 +394,9 @@ const char* frequency_words(ShadingFrequency f) {
 
 std::string describe(const QualityChoice& c, const Scene& scene, double budget) {
     char text[200];
-    const std::string what = c.exact_sphere ? std::string("exact sphere")
-                                            : "L" + std::to_string(c.tessellation) + " " + frequency_words(c.frequency);
+    const std::string what = c.exact_sphere   ? std::string("exact sphere")
+                             : c.exact_teapot ? "L" + std::to_string(c.tessellation) + " exact teapot"
+                                              : "L" + std::to_string(c.tessellation) + " " + frequency_words(c.frequency);
     std::snprintf(text, sizeof text, "%s: %.2g levels predicted (budget %g)%s at sh %g", what.c_str(),
                   c.predicted_error, budget, c.meets_budget ? "" : ", the most accurate there is,",
                   double(scene.material.shininess));
@@ -676,6 +677,16 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
                                                             : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered, scene.lights.size());
             consider(c);
+            if (scene.shape == Shape::Teapot && f == ShadingFrequency::Fragment) {
+                // The exact teapot on the same triangles: shaded on the patches, so exact where
+                // its outline holds (which also keeps the lid's and the rim's triangles from
+                // showing through each other).
+                QualityChoice exact = c;
+                exact.exact_teapot = true;
+                exact.predicted_error = silhouette_holds(g, radius) ? 0.0 : std::numeric_limits<double>::infinity();
+                exact.predicted_cost = kExactTeapotCost * c.predicted_cost;
+                consider(exact);
+            }
         }
     }
     if (!found) {
@@ -696,6 +707,7 @@ Scene drawn_scene(const Scene& scene, int width, int height, const CustomMesh* c
     const QualityChoice choice = choose_quality(scene, width, height, custom);
     drawn.quality.frequency = choice.frequency;
     drawn.quality.exact_sphere = choice.exact_sphere;
+    drawn.quality.exact_teapot = choice.exact_teapot;
     drawn.quality.auto_tessellation = false;
     drawn.quality.max_error = 0.0;
     drawn.tessellation = choice.tessellation;

@@ -16,6 +16,7 @@
 //     per vertex    E = 255 e k_v (d |s_d m_d| + s sh |s_s m_s|) t^2   k_v = 0.7 (the colour's curvature)
 //     flat          E = 255 e k_l g t                         k_l = 0.45
 //     exact sphere  E = 0 (float rounding only)
+//     exact teapot  E = 0 (float rounding only) where the level's outline holds (below)
 // Point and spot lights see the surface point moved too: the flat triangle lies inside the surface
 // by its sagitta 1 - cos(t/2), which turns l by sagitta / d (d: the light's distance from the
 // model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w): every mode adds
@@ -32,11 +33,14 @@
 // ones), so per fragment is exact whatever the level, and per vertex and flat are bounded from
 // its measured normals (obj_errors in quality_budget.cpp, README). The teapot's truth is its Bezier
 // patches: per fragment E = moved + 255 e g delta, with delta its measured normal error and
-// its measured sagitta for the silhouette and the point lights (teapot_level_geometry).
+// its measured sagitta for the silhouette and the point lights (teapot_level_geometry); the
+// exact teapot (Quality::exact_teapot) is shaded on the patches, so only its triangles' outline
+// and visibility are left: it counts from the level whose sagitta keeps the outline within 0.4 px.
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
 // per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
-// the exact sphere; each light past the first adds 22% to a lit pixel's cost (per fragment, flat,
-// the exact sphere) and 3% to a shaded vertex's (measured under eight lights).
+// the exact sphere, and the exact teapot kExactTeapotCost times its level per fragment; each
+// light past the first adds 22% to a lit pixel's cost (per fragment, flat, the exact sphere) and
+// 3% to a shaded vertex's (measured under eight lights).
 #pragma once
 
 #include "core/scene/scene.hpp"
@@ -46,6 +50,10 @@
 namespace phonglab {
 
 struct CustomMesh;
+
+// What the exact teapot costs against the same level per fragment (llvmpipe, 1024x1024, the
+// default light: 2.29x at L5, 2.19x at L6, 1.80x at L7; README "The exact teapot").
+inline constexpr double kExactTeapotCost = 2.2;
 
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.
 inline constexpr double kMinErrorBudget = 0.5;
@@ -58,6 +66,7 @@ struct QualityChoice {
     ShadingFrequency frequency = ShadingFrequency::Fragment;
     int tessellation = 4;
     bool exact_sphere = false;
+    bool exact_teapot = false;   // on `tessellation`'s triangles
     double predicted_error = 0;  // the model's E, 8-bit levels
     double predicted_cost = 0;   // relative
     bool meets_budget = true;    // false: nothing does; this is the most accurate there is
@@ -108,8 +117,8 @@ EdgeChoice choose_samples(const Scene& scene, int max_samples);
 // Whether the quality holds a budget that drawn_scene turns into choices.
 inline bool has_budget(const Quality& q) { return q.max_error > 0.0 || q.max_edge_error > 0.0; }
 
-// The scene as it is drawn: with a budget, its frequency, tessellation (auto_tessellation off)
-// and exact sphere as choose_quality says, and max_error 0; with a silhouette budget, its MSAA
+// The scene as it is drawn: with a budget, its frequency, tessellation (auto_tessellation off),
+// exact sphere and exact teapot as choose_quality says, and max_error 0; with a silhouette budget, its MSAA
 // as choose_samples says (up to max_samples), and max_edge_error 0; otherwise the scene itself.
 Scene drawn_scene(const Scene& scene, int width, int height, const CustomMesh* custom, int max_samples = 8);
 

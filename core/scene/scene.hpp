@@ -177,6 +177,12 @@ struct Quality {
     // Rect lights (scene.hpp, LightType::Rect): how they are drawn; rect_grid 1 to kMaxRectGrid.
     RectMode rect_mode = RectMode::Exact;
     int rect_grid = 4;
+    // The teapot drawn exactly: its triangles rasterised, and each fragment's ray moved onto the
+    // Bezier patch by Newton's method from the triangle's point (mesh_teapot.hpp,
+    // refine_teapot_hit) and shaded there with the patch's own normal, so that of the
+    // tessellation only the outline is left. Only for Shape::Teapot; shading is then per
+    // fragment whatever `frequency` says.
+    bool exact_teapot = false;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };
@@ -242,5 +248,8 @@ bool parse_encoding(std::string_view text, Encoding& out);
 std::string shape_names(bool quoted);
 // Whether the reference renderer knows the exact shape (the teapot is its patches' tessellation).
 bool has_analytic_form(Shape shape);
+// Whether the scene's own shape is the exact teapot (Quality::exact_teapot on the teapot); a
+// custom mesh drawn in its place never is.
+bool uses_exact_teapot(const Scene& scene);
 
 }  // namespace phonglab

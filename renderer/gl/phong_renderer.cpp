@@ -1,5 +1,7 @@
 #include "renderer/gl/phong_renderer.hpp"
 
+#include "core/geometry/mesh_teapot.hpp"
+
 #include "core/scene/quality_budget.hpp"
 #include "renderer/reference/rect_budget.hpp"
 
@@ -207,7 +209,10 @@ namespace {
 // each fetch runs llvmpipe's sampler code per lane; a uniform block no different from plain
 // uniforms. So: flat varyings first, uniforms for the rest.
 constexpr int kSmoothVaryingComponents = 8;
+// The exact sphere's object position; the exact teapot's, with its patch's 16 control points
+// (a vec4 slot each).
 constexpr int kExactSphereVaryingComponents = 4;
+constexpr int kExactTeapotVaryingComponents = 4 + 16 * 4;
 // What a program that does not link with the whole room falls back to, before uniforms (the
 // margin of 32 this renderer used before, on llvmpipe's 128).
 constexpr int kFallbackFlatBudget = 96;
@@ -254,7 +259,7 @@ const Program& PhongRenderer::build_program(ShaderFeatures& features, const std:
             // feature set to the generic program, as any failed build does.
             if (features.flat_components == 0) throw;
             flat_budget_ = flat_budget_ > kFallbackFlatBudget ? kFallbackFlatBudget : 0;
-            features.flat_components = flat_components_for(features.exact_sphere);
+            features.flat_components = flat_components_for(features);
         }
     }
 }
@@ -279,6 +284,7 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
     ShaderFeatures generic = shader_features(scene, ShaderMode::Generic);
     generic.exact_sphere = features.exact_sphere;
     generic.sphere_coverage = features.sphere_coverage;
+    generic.exact_teapot = features.exact_teapot;
     generic.frequency = features.frequency;
     generic.baseline = features.baseline;
     generic.naive_power = features.naive_power;
@@ -309,25 +315,28 @@ bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_
 
 }  // namespace
 
-int PhongRenderer::flat_components_for(bool exact_sphere) const {
+int PhongRenderer::flat_components_for(const ShaderFeatures& features) const {
     if (flat_budget_ == 0) return 0;
-    return std::max(0, flat_budget_ - (exact_sphere ? kExactSphereVaryingComponents : 0));
+    const int taken = features.exact_sphere   ? kExactSphereVaryingComponents
+                      : features.exact_teapot ? kExactTeapotVaryingComponents
+                                              : 0;
+    return std::max(0, flat_budget_ - taken);
 }
 
 ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom, Baseline baseline,
                                             int width, int height) const {
     ShaderFeatures features = shader_features(scene, mode_);
-    if (custom) features.exact_sphere = false;
+    if (custom) features.exact_sphere = features.exact_teapot = false;
     if (features.mode == ShaderMode::Specialised && !fold_constants_ &&
         flat_varyings_pay(scene, custom, features.exact_sphere, width, height)) {
-        features.flat_components = flat_components_for(features.exact_sphere);
+        features.flat_components = flat_components_for(features);
     }
     features.baseline = baseline == Baseline::Constant;
     features.textbook = baseline == Baseline::Textbook;
     if (features.textbook) {
         // The tutorial's shader: per fragment, on the triangles, untextured.
         features.frequency = ShadingFrequency::Fragment;
-        features.exact_sphere = false;
+        features.exact_sphere = features.exact_teapot = false;
         return features;
     }
     features.naive_power = power_form_ == PowerForm::Naive;
@@ -421,11 +430,9 @@ void PhongRenderer::check_speed(ShaderFeatures& features, const Scene& scene,
 
 void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
                           const OffscreenTarget& target, const CustomMesh* custom) {
-    const GpuMesh& mesh =
-        features.exact_sphere
-            ? meshes_.get(Shape::Cube, 0, nullptr)
-            : meshes_.get(scene.shape,
-                          effective_tessellation(scene, target.width(), target.height()), custom);
+    const int level = effective_tessellation(scene, target.width(), target.height());
+    const GpuMesh& mesh = features.exact_sphere ? meshes_.get(Shape::Cube, 0, nullptr)
+                                                : meshes_.get(scene.shape, level, custom);
     triangles_ = std::size_t(mesh.index_count) / 3;
 
     const glm::dmat4 model = model_matrix(scene.transform);
@@ -464,6 +471,7 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     set_draw_uniforms(features, scene, model, double(target.width()) / double(target.height()));
+    if (features.exact_teapot) set_teapot_uniforms(level);
     // The exact sphere's outline, multisampled: its coverage as alpha, turned into samples (and
     // the samples' alpha kept at 1).
     const bool sphere_coverage = features.exact_sphere && features.sphere_coverage && multisampled;
@@ -498,6 +506,8 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
         // The box's far faces: they cover the sphere from outside and from inside alike.
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
+    }
+    if (features.exact_sphere || features.exact_teapot) {
         const glm::mat4 inverse_model(glm::inverse(model));
         glUseProgram(current_program_);
         glUniformMatrix4fv(uniform("u_inverse_model"), 1, GL_FALSE, glm::value_ptr(inverse_model));
@@ -525,6 +535,31 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
         glUniform1i(uniform("u_diffuse_texture"), 0);
         if (features.texture_ambient) glUniform1f(uniform("u_texture_ambient"), 1.0f);
     }
+}
+
+void PhongRenderer::set_teapot_uniforms(int level) {
+    if (teapot_points_.id() == 0) {
+        // Every patch's 16 control points, 16 vec4 a patch (phong.frag, EXACT_TEAPOT). A uniform
+        // block: on llvmpipe a texture's texelFetch took 2.3 times as long a pixel.
+        std::vector<float> points;
+        points.reserve(std::size_t(kTeapotPatchCount) * 16 * 4);
+        for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
+            for (const glm::dvec3& point : teapot_control_points(patch)) {
+                points.insert(points.end(), {float(point.x), float(point.y), float(point.z), 1.0f});
+            }
+        }
+        teapot_points_ = make_buffer();
+        glBindBuffer(GL_UNIFORM_BUFFER, teapot_points_.id());
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(points.size() * sizeof(float)), points.data(), GL_STATIC_DRAW);
+        glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    }
+    glUseProgram(current_program_);
+    constexpr GLuint kBinding = 1;
+    const GLuint block = glGetUniformBlockIndex(current_program_, "TeapotPoints");
+    if (block != GL_INVALID_INDEX) glUniformBlockBinding(current_program_, block, kBinding);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kBinding, teapot_points_.id());
+    const int row = teapot_segments(teapot_level(level)) + 1;
+    glUniform1i(uniform("u_teapot_patch_vertices"), row * row);
 }
 
 bool PhongRenderer::draws_groups(const Scene& scene, const CustomMesh* custom) {

@@ -179,6 +179,9 @@ private:
     // The uniforms of current_program_, in use, for a draw of `scene` with `model`.
     void set_draw_uniforms(const ShaderFeatures& features, const Scene& scene,
                            const glm::dmat4& model, double aspect);
+    // The exact teapot's: its control points' uniform block (made on first use) and the vertices a
+    // patch of make_teapot at the scene's tessellation `level`.
+    void set_teapot_uniforms(int level);
     // The generic program's feature set that draws what `features` draws.
     ShaderFeatures generic_counterpart(const ShaderFeatures& features, const Scene& scene) const;
     // The speed check of the specialised program in current_program_, just drawn into `target`
@@ -188,7 +191,7 @@ private:
                      const CustomMesh* custom);
     GLint uniform(const char* name) const;
     // ShaderFeatures::flat_components for a program drawn where flat varyings pay.
-    int flat_components_for(bool exact_sphere) const;
+    int flat_components_for(const ShaderFeatures& features) const;
     // program_for, with fewer flat varyings (features.flat_components lowered) while a program
     // with them does not build.
     const Program& build_program(ShaderFeatures& features, const std::string& folded = {});
@@ -202,7 +205,7 @@ private:
     SpeedChecker speed_check_;
     ProgramCache programs_;  // tells speed_check_ of each program it drops
     // The lights' flat-varying budget of every specialised program here drawn on triangles (an
-    // exact sphere's has one vec4 slot fewer: flat_components_for).
+    // exact sphere's and an exact teapot's less what their own varyings take: flat_components_for).
     int flat_budget_ = 0;
     MeshCache meshes_;
     DrawBuffers buffers_;
@@ -211,6 +214,7 @@ private:
     bool slower_fallback_ = false;
     Texture diffuse_texture_;
     std::map<std::string, Texture> mesh_textures_;  // set_mesh_textures()
+    Buffer teapot_points_;  // the teapot's control points (set_teapot_uniforms), made on first use
     Texture white_texture_;  // 1x1, for groups drawn without the diffuse texture (draw_groups)
     std::string diffuse_texture_key_;
     bool fold_constants_ = false;        // RendererSeams::set_fold_constants

@@ -203,16 +203,37 @@ double distance_to_edges(const glm::dvec2& p, const glm::dvec2& a, const glm::dv
     return nearest;
 }
 
-// The exact surface's world normal where a triangle is hit: from its first vertex and the hit's
-// interpolated texture coordinates (the teapot's patch parameters). Null: the interpolated
-// vertex normals.
-using ExactNormal = std::function<glm::dvec3(std::uint32_t first_vertex, const glm::dvec2& uv)>;
+// The exact surface where a triangle is hit: given the triangle's first vertex and the ray, it
+// moves the hit (its t, position, normal and texture coordinates, interpolated on the
+// triangle) onto the surface. Null: the interpolated vertex normals.
+using ExactSurface = std::function<void(std::uint32_t first_vertex, const Ray& ray, Hit& hit)>;
+
+// The teapot's: the hit refined onto the patch the triangle's first vertex is on
+// (refine_teapot_hit, from the triangle's t and patch parameters) and the patch's normal there;
+// where the refinement does not settle, the triangle's point with the patch's normal at its
+// interpolated parameters. `level`: make_teapot's level of the triangles drawn.
+ExactSurface teapot_exact_surface(const Scene& scene, int level) {
+    const glm::dmat4 model = model_matrix(scene.transform);
+    const glm::dmat4 inverse_model = glm::inverse(model);
+    const glm::dmat3 normals = normal_matrix(model);
+    return [=](std::uint32_t vertex, const Ray& ray, Hit& hit) {
+        const int patch = teapot_patch_of(level, vertex);
+        const glm::dvec3 origin(inverse_model * glm::dvec4(ray.origin, 1.0));
+        const glm::dvec3 direction(inverse_model * glm::dvec4(ray.direction, 0.0));
+        if (const auto x = refine_teapot_hit(patch, origin, direction, glm::dvec3(hit.uv, hit.t), kTeapotRefineIterations)) {
+            hit.uv = glm::dvec2(x->x, x->y);
+            hit.t = x->z;
+            hit.position = ray.origin + x->z * ray.direction;
+        }
+        hit.normal = normals * teapot_normal(patch, hit.uv.x, hit.uv.y);
+    };
+}
 
 // One run's triangles, indices [first, end), in `material`; vertex colours (Gouraud) computed.
 void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>& nearest, const Mesh& mesh,
               const std::vector<glm::dvec3>& world, const std::vector<glm::dvec3>& world_normal,
               const std::vector<glm::dvec3>& vertex_colour, const std::vector<glm::dvec3>& vertex_textured,
-              std::size_t first, std::size_t end, const Material& material, const ExactNormal* exact_normal,
+              std::size_t first, std::size_t end, const Material& material, const ExactSurface* exact_surface,
               SurfaceRecord* record) {
     const ShadingFrequency frequency = setup.frequency();
     const Image* texture = setup.texture_of(material);
@@ -255,10 +276,13 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
                         out.linear[i] = glm::clamp(out.linear[i] + sample_texture(*texture, h.uv) * part, 0.0, 65504.0);
                     }
                 } else {
-                    h.normal = frequency == ShadingFrequency::Flat
-                                   ? glm::cross(world[ib] - world[ia], world[ic] - world[ia])
-                               : exact_normal ? (*exact_normal)(ia, h.uv)
-                                              : wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
+                    if (frequency == ShadingFrequency::Flat) {
+                        h.normal = glm::cross(world[ib] - world[ia], world[ic] - world[ia]);
+                    } else if (exact_surface) {
+                        (*exact_surface)(ia, ray, h);
+                    } else {
+                        h.normal = wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
+                    }
                     out.linear[i] = setup.shade_at(h.position, h.normal, false, h.uv, &material);
                     if (record) {
                         record->position[i] = h.position;
@@ -271,16 +295,23 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
     }
 }
 
-// `truth_mesh`: drawn instead of the scene's (or the custom) mesh, shaded with `exact_normal`.
+// `truth_mesh`: drawn instead of the scene's (or the custom) mesh, on `exact_surface`.
 void render_same_triangles(const Scene& scene, const PixelSetup& setup, ReferenceImage& out,
                            std::vector<double>& nearest, const CustomMesh* custom,
-                           const Mesh* truth_mesh = nullptr, const ExactNormal* exact_normal = nullptr,
+                           const Mesh* truth_mesh = nullptr, const ExactSurface* exact_surface = nullptr,
                            SurfaceRecord* record = nullptr) {
     Mesh built;
-    if (!custom && !truth_mesh) built = make_mesh(scene.shape, effective_tessellation(scene, out.width, out.height));
+    const int level = effective_tessellation(scene, out.width, out.height);
+    if (!custom && !truth_mesh) built = make_mesh(scene.shape, level);
     const Mesh& mesh = truth_mesh ? *truth_mesh : custom ? custom->mesh : built;
     const glm::dmat4 model = model_matrix(scene.transform);
     const glm::dmat3 normals = normal_matrix(model);
+    // The exact teapot (Quality::exact_teapot): the truth's lines, on the scene's triangles.
+    ExactSurface teapot;
+    if (!custom && !truth_mesh && uses_exact_teapot(scene) && scene.quality.frequency == ShadingFrequency::Fragment) {
+        teapot = teapot_exact_surface(scene, teapot_level(level));
+        exact_surface = &teapot;
+    }
 
     std::vector<glm::dvec3> world(mesh.vertices.size());
     std::vector<glm::dvec3> world_normal(mesh.vertices.size());
@@ -321,7 +352,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
             }
         }
         draw_run(setup, out, nearest, mesh, world, world_normal, vertex_colour, vertex_textured, runs[run].first, end,
-                 material, exact_normal, record);
+                 material, exact_surface, record);
     }
 }
 
@@ -521,8 +552,9 @@ void mark_inner_edges(const Scene& scene, const PixelSetup& setup, const Surface
 
 // The teapot's truth: its Bezier surface, which has no closed-form intersection. The rays hit a
 // grid of 128 quads a patch side (kTeapotTruthGrid: 4 times level 7's triangles, which lie
-// within 4e-5 of the bounding radius from the surface, measured), and each hit is shaded with the surface's exact
-// normal at its patch parameters, per fragment, Phong.
+// within 4e-5 of the bounding radius from the surface, measured), each hit is moved onto the
+// patch by Newton's method (teapot_exact_surface) and shaded there with the surface's exact
+// normal, per fragment, Phong. The grid decides only which patch a ray meets first.
 constexpr int kTeapotTruthGrid = 6;  // make_teapot's own level: 2 << 6 = 128 quads a side
 
 const Mesh& teapot_truth_mesh() {
@@ -536,11 +568,7 @@ void render_teapot_truth(const Scene& scene_as_given, int width, int height, con
     scene.quality.frequency = ShadingFrequency::Fragment;
     scene.quality.specular = SpecularModel::Phong;
     const PixelSetup setup(scene, width, height, texture);
-    const glm::dmat3 normals = normal_matrix(model_matrix(scene.transform));
-    const std::uint32_t row = std::uint32_t(teapot_segments(kTeapotTruthGrid) + 1);
-    const ExactNormal exact = [&](std::uint32_t vertex, const glm::dvec2& uv) {
-        return normals * teapot_normal(int(vertex / (row * row)), uv.x, uv.y);
-    };
+    const ExactSurface exact = teapot_exact_surface(scene, kTeapotTruthGrid);
     std::vector<double> nearest(out.linear.size(), kInfinity);
     SurfaceRecord record{std::vector<glm::dvec3>(out.linear.size()), std::vector<glm::dvec3>(out.linear.size())};
     render_same_triangles(scene, setup, out, nearest, nullptr, &teapot_truth_mesh(), &exact, &record);
@@ -577,7 +605,8 @@ ReferenceImage render_reference(const Scene& scene_as_given, int width, int heig
                                 ReferenceGeometry geometry, const CustomMesh* custom, const Image* texture,
                                 const std::map<std::string, const Image*>* mesh_textures) {
     // With an accuracy budget, the same triangles and frequency as the GPU draws for it.
-    const Scene scene = drawn_scene_with_rect_lights(scene_as_given, width, height, custom);
+    Scene scene = drawn_scene_with_rect_lights(scene_as_given, width, height, custom);
+    if (!custom && uses_exact_teapot(scene)) scene.quality.frequency = ShadingFrequency::Fragment;
     if (const Status drawable = check_model_matrix(model_matrix(scene.transform)); !drawable.ok()) {
         throw std::invalid_argument("render_reference: " + drawable.error().message);
     }

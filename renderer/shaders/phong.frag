@@ -13,14 +13,43 @@ in vec3 v_textured;
 #ifdef TEXTURE_DIFFUSE
 uniform sampler2D u_diffuse_texture;  // sRGB texels, linear when sampled; repeats
 #endif
+#if defined(EXACT_SPHERE) || defined(EXACT_TEAPOT)
+uniform mat4 u_model;
+#endif
 #ifdef EXACT_SPHERE
 in vec3 v_object_position;
-uniform mat4 u_model;
 uniform mat4 u_inverse_model;
 uniform mat3 u_normal_matrix;
 uniform mat4 u_view_projection;
 #endif
 
+#ifdef EXACT_TEAPOT
+in vec3 v_object_position;
+uniform mat4 u_inverse_model;
+uniform mat3 u_normal_matrix;
+// The patch's control point (i, j), the coefficient of B_i(u) B_j(v), at [4 i + j]:
+// mesh_teapot.hpp's teapot_control_points, placed as make_teapot places its vertices.
+flat in vec3 v_teapot_points[16];  // the patch's, from phong.vert
+
+// The patch's point and tangents dP/du, dP/dv at uv, from its 16 control points.
+void teapot_surface(const vec3 c[16], vec2 uv, out vec3 p, out vec3 du, out vec3 dv) {
+    vec2 s = 1.0 - uv;
+    vec4 bu = vec4(s.x * s.x * s.x, 3.0 * uv.x * s.x * s.x, 3.0 * uv.x * uv.x * s.x, uv.x * uv.x * uv.x);
+    vec4 bv = vec4(s.y * s.y * s.y, 3.0 * uv.y * s.y * s.y, 3.0 * uv.y * uv.y * s.y, uv.y * uv.y * uv.y);
+    vec4 dbu = vec4(-3.0 * s.x * s.x, 3.0 * s.x * s.x - 6.0 * uv.x * s.x, 6.0 * uv.x * s.x - 3.0 * uv.x * uv.x,
+                    3.0 * uv.x * uv.x);
+    vec4 dbv = vec4(-3.0 * s.y * s.y, 3.0 * s.y * s.y - 6.0 * uv.y * s.y, 6.0 * uv.y * s.y - 3.0 * uv.y * uv.y,
+                    3.0 * uv.y * uv.y);
+    p = du = dv = vec3(0.0);
+    for (int i = 0; i < 4; ++i) {
+        vec3 row = bv.x * c[4 * i] + bv.y * c[4 * i + 1] + bv.z * c[4 * i + 2] + bv.w * c[4 * i + 3];
+        vec3 row_dv = dbv.x * c[4 * i] + dbv.y * c[4 * i + 1] + dbv.z * c[4 * i + 2] + dbv.w * c[4 * i + 3];
+        p += bu[i] * row;
+        du += dbu[i] * row;
+        dv += bu[i] * row_dv;
+    }
+}
+#endif
 #ifdef BASELINE_TEXTBOOK
 uniform vec3 u_textbook[4];
 #endif
@@ -92,6 +121,48 @@ void main() {
         dy = dy2;
     }
     vec3 colour = phong(world, u_normal_matrix * p, u_eye - world, texel_at(uv, dx, dy));
+#elif defined(EXACT_TEAPOT)
+    // The fragment's ray moved onto the patch by Newton's method from the triangle's point
+    // (t = 1) and parameters: mesh_teapot.hpp's refine_teapot_hit, in float and kTeapotGpuSteps
+    // steps, the normal from the last step's tangents. Where the steps do not settle (a grazing
+    // ray, a pole, the ray meeting another patch), the triangle's point with the patch's normal
+    // at its parameters, as there. The triangle's depth stands: the reference's visibility is
+    // the triangles' too.
+    vec3 c[16];
+    for (int k = 0; k < 16; ++k) c[k] = v_teapot_points[k];
+    vec3 o = (u_inverse_model * vec4(u_eye, 1.0)).xyz;
+    vec3 d = v_object_position - o;
+    vec3 x = vec3(v_uv, 1.0);
+    vec3 p, du, dv, step;
+    bool settled = true;
+    for (int k = 0; k < 2; ++k) {
+        teapot_surface(c, x.xy, p, du, dv);
+        vec3 f = o + x.z * d - p;
+        vec3 n = cross(du, dv);
+        float det = -dot(n, d);
+        settled = settled && abs(det) > 1e-6 * length(n) * length(d);
+        step = vec3(-dot(cross(dv, d), f), -dot(cross(d, du), f), dot(n, f)) / det;
+        settled = settled && abs(step.x) <= 0.25 && abs(step.y) <= 0.25;
+        if (settled) x += step;
+    }
+    const float kSlack = 0.02;  // kTeapotRefineSlack
+    settled = settled && abs(step.x) + abs(step.y) <= 0.01 && all(greaterThanEqual(x.xy, vec2(-kSlack))) &&
+              all(lessThanEqual(x.xy, vec2(1.0 + kSlack)));
+    vec3 normal = cross(du, dv);
+    vec2 uv = x.xy;
+    if (!settled) {
+        x = vec3(v_uv, 1.0);
+        uv = v_uv;
+        teapot_surface(c, uv, p, du, dv);
+        normal = cross(du, dv);
+    }
+    // At a pole (a collapsed edge) the normal a hair inside the patch, as natural_normal takes it.
+    for (float nudge = 1e-4; !(length(normal) > 1e-6) && nudge < 0.2; nudge *= 10.0) {
+        teapot_surface(c, uv + mix(vec2(nudge), vec2(-nudge), greaterThanEqual(uv, vec2(0.5))), p, du, dv);
+        normal = cross(du, dv);
+    }
+    vec3 world = (u_model * vec4(o + x.z * d, 1.0)).xyz;
+    vec3 colour = phong(world, u_normal_matrix * normal, u_eye - world, texel_at(uv, dFdx(v_uv), dFdy(v_uv)));
 #elif defined(BASELINE_CONSTANT)
     // The benchmark's baseline: the same geometry and pixels, no lighting at all.
     vec3 colour = u_material.diffuse;

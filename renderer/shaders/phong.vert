@@ -15,6 +15,15 @@ out vec3 v_world_normal;
 #ifdef EXACT_SPHERE
 out vec3 v_object_position;  // on the bounding box of the unit sphere
 #endif
+#ifdef EXACT_TEAPOT
+uniform int u_teapot_patch_vertices;  // make_teapot's vertices a patch, (segments + 1)^2
+// Every patch's control points, 16 a patch (mesh_teapot.hpp's teapot_control_points).
+layout(std140) uniform TeapotPoints {
+    vec4 u_teapot_points[512];
+};
+out vec3 v_object_position;           // on the triangle
+flat out vec3 v_teapot_points[16];    // the control points of the patch the triangle is on
+#endif
 out vec2 v_uv;
 #ifdef SHADING_VERTEX
 out vec3 v_colour;  // linear, before the output mapping (TEXTURE_DIFFUSE: the untextured part)
@@ -31,6 +40,11 @@ void main() {
     vec4 world = u_model * vec4(object, 1.0);
 #else
     vec4 world = u_model * vec4(a_position, 1.0);
+#endif
+#ifdef EXACT_TEAPOT
+    v_object_position = a_position;
+    int patch = gl_VertexID / u_teapot_patch_vertices;  // every corner's the same
+    for (int k = 0; k < 16; ++k) v_teapot_points[k] = u_teapot_points[16 * patch + k].xyz;
 #endif
     v_world_position = world.xyz;
     v_world_normal = u_normal_matrix * a_normal;
