@@ -149,6 +149,7 @@ std::string shader_defines(const ShaderFeatures& f) {
     if (f.exact_sphere) d += "#define EXACT_SPHERE\n";
     if (f.exact_sphere && f.sphere_coverage) d += "#define SPHERE_COVERAGE\n";
     if (f.exact_teapot) d += "#define EXACT_TEAPOT\n";
+    if (f.exact_teapot && f.teapot_points_flat) d += "#define TEAPOT_POINTS_FLAT\n";
     if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
     if (f.baseline) d += "#define BASELINE_CONSTANT\n";
     if (f.textbook) d += "#define BASELINE_TEXTBOOK\n";

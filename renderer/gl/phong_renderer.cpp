@@ -285,6 +285,7 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
     generic.exact_sphere = features.exact_sphere;
     generic.sphere_coverage = features.sphere_coverage;
     generic.exact_teapot = features.exact_teapot;
+    generic.teapot_points_flat = features.teapot_points_flat;
     generic.frequency = features.frequency;
     generic.baseline = features.baseline;
     generic.naive_power = features.naive_power;
@@ -313,13 +314,31 @@ bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_
     return covered / std::max(1.0, triangles / 2.0) >= kFlatMinPixelsPerTriangle;
 }
 
+// The exact teapot's control points as flat varyings cost each triangle's setup 64 components
+// where the uniform block costs each pixel 16 gathers: flat pays where a front-facing triangle
+// covers at least this many pixels of the projected disc. Measured with `phonglab bench
+// PRESET --modes fragment/phong/exact/L4,...` (llvmpipe; the default light, sh 32): at 1024x1024
+// flat drew L4 in 7.4 ms against 9.7 (288 pixels a triangle), L5 12.3 against 14.4 (71), L6
+// 25.0 against 24.0 (18); at 256x256 L4 3.1 against 2.6 (18). The same order under a point light
+// and two spots.
+constexpr double kTeapotFlatMinPixelsPerTriangle = 40.0;
+
+bool teapot_points_flat_pay(const Scene& scene, int width, int height) {
+    if (width <= 0 || height <= 0) return false;
+    const double radius = projected_radius_px(scene, width, height);
+    const double covered = std::min(3.141592653589793 * radius * radius, double(width) * double(height));
+    const double triangles = triangles_at(Shape::Teapot, effective_tessellation(scene, width, height));
+    return covered / std::max(1.0, triangles / 2.0) >= kTeapotFlatMinPixelsPerTriangle;
+}
+
 }  // namespace
 
 int PhongRenderer::flat_components_for(const ShaderFeatures& features) const {
     if (flat_budget_ == 0) return 0;
-    const int taken = features.exact_sphere   ? kExactSphereVaryingComponents
-                      : features.exact_teapot ? kExactTeapotVaryingComponents
-                                              : 0;
+    const int taken = features.exact_sphere         ? kExactSphereVaryingComponents
+                      : features.teapot_points_flat ? kExactTeapotVaryingComponents
+                      : features.exact_teapot       ? kExactSphereVaryingComponents
+                                                    : 0;
     return std::max(0, flat_budget_ - taken);
 }
 
@@ -327,6 +346,7 @@ ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh
                                             int width, int height) const {
     ShaderFeatures features = shader_features(scene, mode_);
     if (custom) features.exact_sphere = features.exact_teapot = false;
+    if (features.exact_teapot) features.teapot_points_flat = teapot_points_flat_pay(scene, width, height);
     if (features.mode == ShaderMode::Specialised && !fold_constants_ &&
         flat_varyings_pay(scene, custom, features.exact_sphere, width, height)) {
         features.flat_components = flat_components_for(features);
@@ -539,8 +559,8 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
 
 void PhongRenderer::set_teapot_uniforms(int level) {
     if (teapot_points_.id() == 0) {
-        // Every patch's 16 control points, 16 vec4 a patch (phong.frag, EXACT_TEAPOT). A uniform
-        // block: on llvmpipe a texture's texelFetch took 2.3 times as long a pixel.
+        // Every patch's 16 control points, 16 vec4 a patch (phong.vert and phong.frag,
+        // EXACT_TEAPOT). A uniform block: on llvmpipe a texture's texelFetch was slower.
         std::vector<float> points;
         points.reserve(std::size_t(kTeapotPatchCount) * 16 * 4);
         for (int patch = 0; patch < kTeapotPatchCount; ++patch) {

@@ -29,7 +29,14 @@ uniform mat4 u_inverse_model;
 uniform mat3 u_normal_matrix;
 // The patch's control point (i, j), the coefficient of B_i(u) B_j(v), at [4 i + j]:
 // mesh_teapot.hpp's teapot_control_points, placed as make_teapot places its vertices.
+#ifdef TEAPOT_POINTS_FLAT
 flat in vec3 v_teapot_points[16];  // the patch's, from phong.vert
+#else
+flat in int v_patch;
+layout(std140) uniform TeapotPoints {
+    vec4 u_teapot_points[512];  // patch p's at [16 p + 4 i + j]
+};
+#endif
 
 // The patch's point and tangents dP/du, dP/dv at uv, from its 16 control points.
 void teapot_surface(const vec3 c[16], vec2 uv, out vec3 p, out vec3 du, out vec3 dv) {
@@ -129,7 +136,11 @@ void main() {
     // at its parameters, as there. The triangle's depth stands: the reference's visibility is
     // the triangles' too.
     vec3 c[16];
+#ifdef TEAPOT_POINTS_FLAT
     for (int k = 0; k < 16; ++k) c[k] = v_teapot_points[k];
+#else
+    for (int k = 0; k < 16; ++k) c[k] = u_teapot_points[16 * v_patch + k].xyz;
+#endif
     vec3 o = (u_inverse_model * vec4(u_eye, 1.0)).xyz;
     vec3 d = v_object_position - o;
     vec3 x = vec3(v_uv, 1.0);

@@ -17,12 +17,16 @@ out vec3 v_object_position;  // on the bounding box of the unit sphere
 #endif
 #ifdef EXACT_TEAPOT
 uniform int u_teapot_patch_vertices;  // make_teapot's vertices a patch, (segments + 1)^2
+out vec3 v_object_position;           // on the triangle
+#ifdef TEAPOT_POINTS_FLAT
 // Every patch's control points, 16 a patch (mesh_teapot.hpp's teapot_control_points).
 layout(std140) uniform TeapotPoints {
     vec4 u_teapot_points[512];
 };
-out vec3 v_object_position;           // on the triangle
-flat out vec3 v_teapot_points[16];    // the control points of the patch the triangle is on
+flat out vec3 v_teapot_points[16];  // the control points of the patch the triangle is on
+#else
+flat out int v_patch;  // the patch the triangle is on
+#endif
 #endif
 out vec2 v_uv;
 #ifdef SHADING_VERTEX
@@ -44,7 +48,11 @@ void main() {
 #ifdef EXACT_TEAPOT
     v_object_position = a_position;
     int patch = gl_VertexID / u_teapot_patch_vertices;  // every corner's the same
+#ifdef TEAPOT_POINTS_FLAT
     for (int k = 0; k < 16; ++k) v_teapot_points[k] = u_teapot_points[16 * patch + k].xyz;
+#else
+    v_patch = patch;
+#endif
 #endif
     v_world_position = world.xyz;
     v_world_normal = u_normal_matrix * a_normal;
