@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
         }
     }
     std::printf("interior max against the same quality's reference: %d\n", same_max);
+    if (!write_png(prefix + "-same.png", same)) return 1;
     std::sort(worst.rbegin(), worst.rend());
     for (std::size_t i = 0; i < std::min<std::size_t>(10, worst.size()); ++i) {
         std::printf("interior |delta| %d at (%d, %d)\n", std::get<0>(worst[i]), std::get<1>(worst[i]),

@@ -375,24 +375,21 @@ std::optional<glm::dvec3> refine_teapot_hit(int patch, const glm::dvec3& origin,
                                             const glm::dvec3& start, int iterations) {
     // Each step solves [dP/du dP/dv -direction] (du, dv, dt) = origin + t direction - P by
     // Cramer's rule; the determinant is -dot(dP/du x dP/dv, direction), 0 where the ray grazes.
-    glm::dvec3 x = start;
+    glm::dvec3 x = start, step{0.0};
     for (int k = 0; k < iterations; ++k) {
         const TeapotSurface s = teapot_surface(patch, x.x, x.y);
         const glm::dvec3 f = origin + x.z * direction - s.point;
         const glm::dvec3 normal = glm::cross(s.du, s.dv);
         const double det = -glm::dot(normal, direction);
-        if (!(std::abs(det) > 1e-12 * glm::length(normal) * glm::length(direction))) return std::nullopt;
-        const glm::dvec3 step{-glm::dot(glm::cross(s.dv, direction), f) / det,
-                              -glm::dot(glm::cross(direction, s.du), f) / det,
-                              glm::dot(normal, f) / det};
+        if (!(std::abs(det) > kTeapotGrazing * glm::length(normal) * glm::length(direction))) return std::nullopt;
+        step = glm::dvec3{-glm::dot(glm::cross(s.dv, direction), f) / det,
+                          -glm::dot(glm::cross(direction, s.du), f) / det, glm::dot(normal, f) / det};
         if (!(std::abs(step.x) <= kTeapotRefineStep && std::abs(step.y) <= kTeapotRefineStep)) return std::nullopt;
         x += step;
         if (std::abs(step.x) + std::abs(step.y) < 1e-13) break;
     }
-    const TeapotSurface s = teapot_surface(patch, x.x, x.y);
-    const double miss = glm::length(origin + x.z * direction - s.point);
-    if (!(miss < 1e-9 * std::max(1.0, glm::length(s.point))) || x.x < -kTeapotRefineSlack || x.y < -kTeapotRefineSlack ||
-        x.x > 1.0 + kTeapotRefineSlack || x.y > 1.0 + kTeapotRefineSlack) {
+    if (!(std::abs(step.x) + std::abs(step.y) <= kTeapotSettledStep) || x.x < -kTeapotRefineSlack ||
+        x.y < -kTeapotRefineSlack || x.x > 1.0 + kTeapotRefineSlack || x.y > 1.0 + kTeapotRefineSlack) {
         return std::nullopt;
     }
     return x;

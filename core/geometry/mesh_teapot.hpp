@@ -70,13 +70,19 @@ std::array<glm::dvec3, 16> teapot_control_points(int patch);
 
 // Where the ray origin + t direction (object space) meets patch `patch`, by Newton's method on
 // P(u, v) = origin + t direction from `start` = (u, v, t) nearby (where the ray meets one of
-// make_teapot's triangles): the refined (u, v, t), or nothing where the steps do not settle
-// within `iterations`, grow past kTeapotRefineStep, or end more than kTeapotRefineSlack outside
-// the patch's [0, 1]^2 (where the ray grazes the surface, or meets another patch, or a pole).
-// The GPU's exact teapot (phong.frag) runs these steps in float.
+// make_teapot's triangles): the (u, v, t) after `iterations` steps (fewer once a step is below
+// 1e-13), or nothing where they do not settle: a step where the ray is within kTeapotGrazing
+// (the sine of the angle) of the surface, a step in u or v larger than kTeapotRefineStep, a
+// last step larger than kTeapotSettledStep (|du| + |dv|), or an end more than
+// kTeapotRefineSlack outside the patch's [0, 1]^2 (a ray that grazes the surface, meets another
+// patch, or a pole). The GPU's exact teapot (phong.frag) runs these steps and tests in float,
+// kTeapotGpuSteps of them; the reference of that mode runs as many (the truth, kTeapotRefineIterations).
+inline constexpr double kTeapotGrazing = 1e-6;
 inline constexpr double kTeapotRefineStep = 0.25;
-inline constexpr int kTeapotRefineIterations = 8;  // the double reference's; each step squares the error
+inline constexpr double kTeapotSettledStep = 0.01;
 inline constexpr double kTeapotRefineSlack = 0.02;
+inline constexpr int kTeapotGpuSteps = 2;
+inline constexpr int kTeapotRefineIterations = 8;  // each step squares the error
 std::optional<glm::dvec3> refine_teapot_hit(int patch, const glm::dvec3& origin, const glm::dvec3& direction,
                                             const glm::dvec3& start, int iterations);
 

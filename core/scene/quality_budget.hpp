@@ -51,8 +51,9 @@ namespace phonglab {
 
 struct CustomMesh;
 
-// What the exact teapot costs against the same level per fragment (llvmpipe, 1024x1024, the
-// default light: 2.29x at L5, 2.19x at L6, 1.80x at L7; README "The exact teapot").
+// What the exact teapot costs against the same level per fragment: measured 1.2x to 2.7x on
+// llvmpipe (more where triangles are few against pixels: at 1024x1024, the default light, 2.7x
+// at L4, 2.4x at L5, 2.35x at L6, 1.8x at L7; at 256x256 2.4x to 1.2x; README "The exact teapot").
 inline constexpr double kExactTeapotCost = 2.2;
 
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.

@@ -296,42 +296,43 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
 
 namespace {
 
+// Pixels of the model's projected disc (within the picture) per front-facing triangle (half of
+// `triangles`): what decides whether a triangle's flat varyings pay for their setup.
+double pixels_per_front_triangle(const Scene& scene, double triangles, int width, int height) {
+    if (width <= 0 || height <= 0) return 0.0;
+    const double radius = projected_radius_px(scene, width, height);
+    const double covered = std::min(3.141592653589793 * radius * radius, double(width) * double(height));
+    return covered / std::max(1.0, triangles / 2.0);
+}
+
 // Flat varyings cost the rasteriser's setup per triangle (each one's value, for each triangle)
 // where a uniform costs a gather per 8 pixels: they pay where triangles are large. At least this
-// many pixels of the model's projected disc (within the picture) per front-facing triangle (half
-// of them). Measured with bench --specialisation, eight lights, the sphere at level 4: 15 pixels a
-// triangle (256x256) drew 11% slower with flat varyings, 58 (512x512) 20% faster, 234
-// (1024x1024) 31% faster.
+// many pixels a front-facing triangle. Measured with bench --specialisation, eight lights, the
+// sphere at level 4: 15 pixels a triangle (256x256) drew 11% slower with flat varyings, 58
+// (512x512) 20% faster, 234 (1024x1024) 31% faster.
 constexpr double kFlatMinPixelsPerTriangle = 32.0;
 
 bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_sphere, int width, int height) {
-    if (width <= 0 || height <= 0) return false;
-    const double radius = projected_radius_px(scene, width, height);
-    const double covered = std::min(3.141592653589793 * radius * radius, double(width) * double(height));
     const double triangles = custom         ? double(custom->mesh.indices.size() / 3)
                              : exact_sphere ? 12.0
                                             : triangles_at(scene.shape, effective_tessellation(scene, width, height));
-    return covered / std::max(1.0, triangles / 2.0) >= kFlatMinPixelsPerTriangle;
+    return pixels_per_front_triangle(scene, triangles, width, height) >= kFlatMinPixelsPerTriangle;
 }
 
 // The exact teapot's control points as flat varyings cost each triangle's setup 64 components
-// where the uniform block costs each pixel 16 gathers: flat pays where a front-facing triangle
-// covers at least this many pixels of the projected disc. Measured with `phonglab bench
-// PRESET --modes fragment/phong/exact/L4,...` (llvmpipe; the default light, sh 32): at 1024x1024
-// flat drew L4 in 7.4 ms against 9.7 (288 pixels a triangle), L5 12.3 against 14.4 (71), L6
-// 25.0 against 24.0 (18); at 256x256 L4 3.1 against 2.6 (18). The same order under a point light
-// and two spots.
+// where the uniform block costs each pixel 16 gathers: flat pays from this many pixels a
+// front-facing triangle. Measured with `phonglab bench PRESET --modes fragment/phong/exact/L4,...`
+// (llvmpipe; the default light, sh 32): at 1024x1024 flat drew L4 in 7.4 ms against 9.7 (288
+// pixels a triangle), L5 12.3 against 14.4 (71), L6 25.0 against 24.0 (18); at 256x256 L4 3.1
+// against 2.6 (18). The same order under a point light and two spots.
 constexpr double kTeapotFlatMinPixelsPerTriangle = 40.0;
 
-bool teapot_points_flat_pay(const Scene& scene, int width, int height) {
-    if (width <= 0 || height <= 0) return false;
-    const double radius = projected_radius_px(scene, width, height);
-    const double covered = std::min(3.141592653589793 * radius * radius, double(width) * double(height));
-    const double triangles = triangles_at(Shape::Teapot, effective_tessellation(scene, width, height));
-    return covered / std::max(1.0, triangles / 2.0) >= kTeapotFlatMinPixelsPerTriangle;
-}
-
 }  // namespace
+
+bool teapot_points_flat_pay(const Scene& scene, int width, int height) {
+    const double triangles = triangles_at(Shape::Teapot, effective_tessellation(scene, width, height));
+    return pixels_per_front_triangle(scene, triangles, width, height) >= kTeapotFlatMinPixelsPerTriangle;
+}
 
 int PhongRenderer::flat_components_for(const ShaderFeatures& features) const {
     if (flat_budget_ == 0) return 0;

@@ -35,6 +35,11 @@ void set_material_uniforms(GLuint program, const Material& material, const std::
 
 // Sets the uniforms of phong_common.glsl on `program`, which must be in use (a folded
 // program simply has no u_material or u_light to set).
+// Whether the exact teapot's control points reach its fragments as flat varyings (where its
+// triangles are large on screen) rather than from a uniform block, for `scene` in a
+// width x height picture (phong.frag, TEAPOT_POINTS_FLAT).
+bool teapot_points_flat_pay(const Scene& scene, int width, int height);
+
 void set_shading_uniforms(GLuint program, const Material& material,
                           const std::vector<Light>& lights, const OutputSettings& output,
                           const TermSwitches& terms);

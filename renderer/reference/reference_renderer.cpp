@@ -211,8 +211,9 @@ using ExactSurface = std::function<void(std::uint32_t first_vertex, const Ray& r
 // The teapot's: the hit refined onto the patch the triangle's first vertex is on
 // (refine_teapot_hit, from the triangle's t and patch parameters) and the patch's normal there;
 // where the refinement does not settle, the triangle's point with the patch's normal at its
-// interpolated parameters. `level`: make_teapot's level of the triangles drawn.
-ExactSurface teapot_exact_surface(const Scene& scene, int level) {
+// interpolated parameters. `level`: make_teapot's level of the triangles drawn; `steps`: Newton's
+// (kTeapotGpuSteps for the GPU's mode, kTeapotRefineIterations for the truth).
+ExactSurface teapot_exact_surface(const Scene& scene, int level, int steps) {
     const glm::dmat4 model = model_matrix(scene.transform);
     const glm::dmat4 inverse_model = glm::inverse(model);
     const glm::dmat3 normals = normal_matrix(model);
@@ -220,7 +221,7 @@ ExactSurface teapot_exact_surface(const Scene& scene, int level) {
         const int patch = teapot_patch_of(level, vertex);
         const glm::dvec3 origin(inverse_model * glm::dvec4(ray.origin, 1.0));
         const glm::dvec3 direction(inverse_model * glm::dvec4(ray.direction, 0.0));
-        if (const auto x = refine_teapot_hit(patch, origin, direction, glm::dvec3(hit.uv, hit.t), kTeapotRefineIterations)) {
+        if (const auto x = refine_teapot_hit(patch, origin, direction, glm::dvec3(hit.uv, hit.t), steps)) {
             hit.uv = glm::dvec2(x->x, x->y);
             hit.t = x->z;
             hit.position = ray.origin + x->z * ray.direction;
@@ -309,7 +310,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     // The exact teapot (Quality::exact_teapot): the truth's lines, on the scene's triangles.
     ExactSurface teapot;
     if (!custom && !truth_mesh && uses_exact_teapot(scene) && scene.quality.frequency == ShadingFrequency::Fragment) {
-        teapot = teapot_exact_surface(scene, teapot_level(level));
+        teapot = teapot_exact_surface(scene, teapot_level(level), kTeapotGpuSteps);
         exact_surface = &teapot;
     }
 
@@ -568,7 +569,7 @@ void render_teapot_truth(const Scene& scene_as_given, int width, int height, con
     scene.quality.frequency = ShadingFrequency::Fragment;
     scene.quality.specular = SpecularModel::Phong;
     const PixelSetup setup(scene, width, height, texture);
-    const ExactSurface exact = teapot_exact_surface(scene, kTeapotTruthGrid);
+    const ExactSurface exact = teapot_exact_surface(scene, kTeapotTruthGrid, kTeapotRefineIterations);
     std::vector<double> nearest(out.linear.size(), kInfinity);
     SurfaceRecord record{std::vector<glm::dvec3>(out.linear.size()), std::vector<glm::dvec3>(out.linear.size())};
     render_same_triangles(scene, setup, out, nearest, nullptr, &teapot_truth_mesh(), &exact, &record);

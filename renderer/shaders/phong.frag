@@ -131,7 +131,7 @@ void main() {
 #elif defined(EXACT_TEAPOT)
     // The fragment's ray moved onto the patch by Newton's method from the triangle's point
     // (t = 1) and parameters: mesh_teapot.hpp's refine_teapot_hit, in float and kTeapotGpuSteps
-    // steps, the normal from the last step's tangents. Where the steps do not settle (a grazing
+    // steps, and the patch's normal where they end. Where the steps do not settle (a grazing
     // ray, a pole, the ray meeting another patch), the triangle's point with the patch's normal
     // at its parameters, as there. The triangle's depth stands: the reference's visibility is
     // the triangles' too.
@@ -151,7 +151,7 @@ void main() {
         vec3 f = o + x.z * d - p;
         vec3 n = cross(du, dv);
         float det = -dot(n, d);
-        settled = settled && abs(det) > 1e-6 * length(n) * length(d);
+        settled = settled && abs(det) > 1e-6 * length(n) * length(d);  // kTeapotGrazing
         step = vec3(-dot(cross(dv, d), f), -dot(cross(d, du), f), dot(n, f)) / det;
         settled = settled && abs(step.x) <= 0.25 && abs(step.y) <= 0.25;
         if (settled) x += step;
@@ -159,14 +159,10 @@ void main() {
     const float kSlack = 0.02;  // kTeapotRefineSlack
     settled = settled && abs(step.x) + abs(step.y) <= 0.01 && all(greaterThanEqual(x.xy, vec2(-kSlack))) &&
               all(lessThanEqual(x.xy, vec2(1.0 + kSlack)));
-    vec3 normal = cross(du, dv);
+    if (!settled) x = vec3(v_uv, 1.0);
     vec2 uv = x.xy;
-    if (!settled) {
-        x = vec3(v_uv, 1.0);
-        uv = v_uv;
-        teapot_surface(c, uv, p, du, dv);
-        normal = cross(du, dv);
-    }
+    teapot_surface(c, uv, p, du, dv);
+    vec3 normal = cross(du, dv);
     // At a pole (a collapsed edge) the normal a hair inside the patch, as natural_normal takes it.
     for (float nudge = 1e-4; !(length(normal) > 1e-6) && nudge < 0.2; nudge *= 10.0) {
         teapot_surface(c, uv + mix(vec2(nudge), vec2(-nudge), greaterThanEqual(uv, vec2(0.5))), p, du, dv);

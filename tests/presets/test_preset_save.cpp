@@ -296,6 +296,26 @@ TEST(PresetSave, TheSilhouetteBudgetRoundTripsAndIsChecked) {
     EXPECT_TRUE(contains(result.error().message, "e.json")) << result.error().message;
 }
 
+// The exact teapot is written only where it is on (files without it stay as they were), and
+// round-trips; a value not true or false is named by its pointer.
+TEST(PresetSave, TheExactTeapotRoundTripsAndIsChecked) {
+    Preset p;
+    p.name = "teapot";
+    p.scene.shape = phonglab::Shape::Teapot;
+    EXPECT_FALSE(contains(text_of(p), "exact_teapot")) << text_of(p);
+    p.scene.quality.exact_teapot = true;
+    const std::string text = text_of(p);
+    EXPECT_TRUE(contains(text, "\"exact_sphere\": false,\n      \"exact_teapot\": true,\n")) << text;
+    expect_round_trip(p);
+    EXPECT_TRUE(expect_preset(parse_preset(text, "t.json")).scene.quality.exact_teapot);
+    std::string bad = text;
+    bad.replace(bad.find("\"exact_teapot\": true"), 20, "\"exact_teapot\": 1   ");
+    const auto result = parse_preset(bad, "t.json");
+    ASSERT_FALSE(result.ok());
+    EXPECT_TRUE(contains(result.error().message, "/view/quality/exact_teapot")) << result.error().message;
+    EXPECT_TRUE(contains(result.error().message, "t.json")) << result.error().message;
+}
+
 TEST(PresetSave, EveryQualityRoundTrips) {
     for (const auto frequency :
          {phonglab::ShadingFrequency::Flat, phonglab::ShadingFrequency::Vertex, phonglab::ShadingFrequency::Fragment}) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace phonglab {
@@ -294,6 +295,94 @@ TEST(Teapot, UvsAreThePatchParameters) {
             ASSERT_EQ(mesh.indices[t] / (row * row), mesh.indices[t + 2] / (row * row));
         }
     }
+}
+
+TEST(Teapot, PatchOfAVertexAndTheSceneLevels) {
+    // make_mesh's tessellation t draws make_teapot(max(t - 2, 0)); a vertex's patch is its block.
+    EXPECT_EQ(teapot_level(0), 0);
+    EXPECT_EQ(teapot_level(2), 0);
+    EXPECT_EQ(teapot_level(7), 5);
+    for (const Counts& c : kCounts) {
+        const auto row = static_cast<std::uint32_t>(c.segments + 1);
+        EXPECT_EQ(teapot_patch_of(c.level, 0), 0);
+        EXPECT_EQ(teapot_patch_of(c.level, row * row - 1), 0);
+        EXPECT_EQ(teapot_patch_of(c.level, row * row), 1);
+        EXPECT_EQ(teapot_patch_of(c.level, std::uint32_t(c.vertices - 1)), kTeapotPatchCount - 1);
+    }
+}
+
+TEST(Teapot, SurfaceTangentsAndControlPointsAgreeWithThePoint) {
+    for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
+        for (const auto& [u, v] : {std::pair(0.3, 0.6), std::pair(0.9, 0.1), std::pair(0.5, 0.5)}) {
+            SCOPED_TRACE(patch);
+            const TeapotSurface s = teapot_surface(patch, u, v);
+            EXPECT_LT(glm::length(s.point - teapot_point(patch, u, v)), 1e-14);
+            // Central differences (error ~h^2 times the third derivative).
+            const double h = 1e-5;
+            const glm::dvec3 du = (teapot_point(patch, u + h, v) - teapot_point(patch, u - h, v)) / (2 * h);
+            const glm::dvec3 dv = (teapot_point(patch, u, v + h) - teapot_point(patch, u, v - h)) / (2 * h);
+            EXPECT_LT(glm::length(s.du - du), 1e-7);
+            EXPECT_LT(glm::length(s.dv - dv), 1e-7);
+            // The control points' Bernstein sum is the same point.
+            const auto points = teapot_control_points(patch);
+            const auto b = [](int i, double t) {
+                const double c[4] = {1, 3, 3, 1};
+                return c[i] * std::pow(t, i) * std::pow(1 - t, 3 - i);
+            };
+            glm::dvec3 sum(0.0);
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) sum += b(i, u) * b(j, v) * points[std::size_t(4 * i + j)];
+            EXPECT_LT(glm::length(sum - s.point), 1e-14);
+            // The outward normal is the tangents' cross product.
+            if (glm::length(glm::cross(s.du, s.dv)) > 1e-6) {
+                EXPECT_GT(glm::dot(glm::normalize(glm::cross(s.du, s.dv)), teapot_normal(patch, u, v)), 1 - 1e-12);
+            }
+        }
+    }
+}
+
+TEST(Teapot, RefiningATrianglesHitLandsOnThePatchAlongTheRay) {
+    // Rays from an eye through points of level 3's triangles (one in every 7), refined from the
+    // triangle's t and parameters: the point is on the patch and on the ray to 1e-12, its
+    // parameters near the start, and the normal there differs from the interpolated one.
+    const Mesh mesh = make_teapot(3);
+    const glm::dvec3 eye(0.4, 1.1, 3.0);
+    int refined = 0, tried = 0;
+    double moved = 0;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 21) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::dvec3 p = (glm::dvec3(a.position) + glm::dvec3(b.position) + glm::dvec3(c.position)) / 3.0;
+        const glm::dvec2 uv = (glm::dvec2(a.uv) + glm::dvec2(b.uv) + glm::dvec2(c.uv)) / 3.0;
+        const glm::dvec3 direction = p - eye;  // t = 1 at the triangle's point
+        const int patch = teapot_patch_of(3, mesh.indices[t]);
+        const glm::dvec3 face = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
+        if (std::abs(glm::dot(glm::normalize(face), glm::normalize(direction))) < 0.2) continue;  // grazing
+        ++tried;
+        const auto x = refine_teapot_hit(patch, eye, direction, glm::dvec3(uv, 1.0), kTeapotRefineIterations);
+        if (!x) continue;
+        ++refined;
+        const glm::dvec3 on_ray = eye + x->z * direction;
+        EXPECT_LT(glm::length(on_ray - teapot_point(patch, x->x, x->y)), 1e-12) << "triangle " << t / 3;
+        EXPECT_LT(std::abs(x->x - uv.x) + std::abs(x->y - uv.y), 0.05) << "triangle " << t / 3;
+        EXPECT_NEAR(x->z, 1.0, 0.05);
+        moved = std::max(moved, glm::length(on_ray - p));
+    }
+    ASSERT_GT(tried, 100);
+    EXPECT_GE(refined, tried * 95 / 100) << refined << " of " << tried;
+    EXPECT_GT(moved, 1e-3);  // level 3's triangles lie that far off the surface
+}
+
+TEST(Teapot, RefiningGivesUpOnARayAlongTheSurface) {
+    // A ray in the tangent plane (parallel to the surface at the start) has no Newton step.
+    const TeapotSurface s = teapot_surface(5, 0.5, 0.5);
+    const glm::dvec3 origin = s.point - s.du;
+    EXPECT_FALSE(refine_teapot_hit(5, origin, s.du, glm::dvec3(0.5, 0.5, 1.0), kTeapotRefineIterations));
+    // A start far from where the ray meets the patch takes a step larger than kTeapotRefineStep.
+    const glm::dvec3 normal = glm::normalize(glm::cross(s.du, s.dv));
+    EXPECT_TRUE(refine_teapot_hit(5, s.point + normal, -normal, glm::dvec3(0.5, 0.5, 1.0), kTeapotRefineIterations));
+    EXPECT_FALSE(refine_teapot_hit(5, s.point + normal, -normal, glm::dvec3(0.05, 0.95, 1.0), kTeapotRefineIterations));
 }
 
 }  // namespace

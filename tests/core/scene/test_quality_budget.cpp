@@ -194,6 +194,34 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     EXPECT_EQ(matte.predicted_error, 0.0);
 }
 
+// The teapot is drawn exactly (on its patches) from the level whose outline holds, finer as the
+// picture grows; a loose budget on a small, dull picture may take interpolated normals instead,
+// and the drawn scene carries the choice.
+TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
+    int previous_level = 0;
+    for (const int size : {256, 1024, 2048}) {
+        SCOPED_TRACE(size);
+        const Scene scene = budget(1, Shape::Teapot, 2000.0f);
+        const QualityChoice c = choose_quality(scene, size, size, nullptr);
+        EXPECT_TRUE(c.meets_budget) << c.reason;
+        EXPECT_TRUE(c.exact_teapot) << c.reason;
+        EXPECT_FALSE(c.exact_sphere);
+        EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
+        EXPECT_EQ(c.predicted_error, 0.0);
+        EXPECT_GT(c.tessellation, previous_level) << c.reason;
+        EXPECT_NE(c.reason.find("exact teapot"), std::string::npos) << c.reason;
+        previous_level = c.tessellation;
+        const Scene drawn = drawn_scene(scene, size, size, nullptr);
+        EXPECT_TRUE(drawn.quality.exact_teapot);
+        EXPECT_EQ(drawn.tessellation, c.tessellation);
+    }
+    EXPECT_EQ(previous_level, kMaxTessellation);
+    // The sphere, the torus and an OBJ are never the exact teapot.
+    for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
+        EXPECT_FALSE(choose_quality(budget(1, shape, 2000.0f), 1024, 1024, nullptr).exact_teapot);
+    }
+}
+
 TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {
     // A mirror-like torus: even level 7 per fragment is predicted over a 1-level budget.
     const QualityChoice c = choose_quality(budget(1, Shape::Torus, 20000.0f), 256, 256, nullptr);

@@ -136,6 +136,13 @@ const Case kCases[] = {
          s.shape = Shape::Teapot;
          s.transform.rotation_deg = {20, -30, 0};
      }},
+    {"exact_teapot", [](Scene& s) {
+         s.shape = Shape::Teapot;
+         s.tessellation = 5;
+         s.quality.exact_teapot = true;
+         s.material.shininess = 2000;
+         s.transform.rotation_deg = {20, -30, 0};
+     }},
     {"flat_shading", [](Scene& s) {
          s.quality.frequency = ShadingFrequency::Flat;
          s.tessellation = 2;
@@ -185,6 +192,67 @@ const Case kCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Cases, PhongVsReference, ::testing::ValuesIn(kCases),
                          [](const auto& test) { return std::string(test.param.name); });
+
+// The exact teapot in both of its carriers of the control points (flat varyings where its
+// triangles are large on screen, else the uniform block), dull and shiny, under the default
+// light and under a point light and two spots: within a level of the same quality's reference
+// (the same triangles, refined in double by the same steps), and of the truth (its patches)
+// where its level keeps the outline (choose_quality's rule: 0.4 px).
+TEST(PhongVsReferenceExactTeapot, BothCarriersMatchTheReferenceAndTheTruth) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    struct Draw {
+        int size, level;
+        bool flat;
+    };
+    for (const Draw d : {Draw{512, 4, true}, Draw{256, 5, false}})
+    for (const float sh : {8.0f, 20000.0f})
+    for (const bool spots : {false, true}) {
+        Scene scene;
+        scene.shape = Shape::Teapot;
+        scene.tessellation = d.level;
+        scene.quality.exact_teapot = true;
+        scene.material.shininess = sh;
+        scene.camera.elevation_deg = 30;
+        scene.camera.azimuth_deg = 25;
+        if (spots) {
+            scene.lights.resize(3);
+            scene.lights[0].type = LightType::Point;
+            scene.lights[0].position = {1.5f, 1.5f, 2.0f};
+            for (int i = 1; i < 3; ++i) {
+                Light& spot = scene.lights[std::size_t(i)];
+                spot.type = LightType::Spot;
+                spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
+                spot.direction = spot.position;
+                spot.inner_deg = 20.0f;
+                spot.outer_deg = 30.0f;
+            }
+        }
+        SCOPED_TRACE(std::to_string(d.size) + "px L" + std::to_string(d.level) + " sh " + std::to_string(int(sh)) +
+                     (spots ? " point + 2 spots" : " directional"));
+        ASSERT_EQ(gl::teapot_points_flat_pay(scene, d.size, d.size), d.flat);
+        const Image actual = renderer.render_image(scene, d.size, d.size);
+        const ReferenceImage same = render_reference(scene, d.size, d.size, ReferenceGeometry::SameTriangles);
+        const Comparison c = compare_images(actual, encode_reference(same, scene.output),
+                                            classify_regions(d.size, d.size, same.covered));
+        EXPECT_GT(c.interior.pixels, 10000u);
+        EXPECT_LE(c.interior.max_delta, 1) << c.summary();
+        EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+        if (!d.flat) {
+            const ReferenceImage truth = render_reference(scene, d.size, d.size, ReferenceGeometry::Analytic);
+            const Comparison t = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
+            EXPECT_LE(t.interior.max_delta, 1) << t.summary();
+            // Interpolated normals on the same triangles are far off at these shininesses.
+            Scene interpolated = scene;
+            interpolated.quality.exact_teapot = false;
+            const Comparison p = compare_images(renderer.render_image(interpolated, d.size, d.size),
+                                                encode_reference(truth, scene.output), reference_regions(truth));
+            if (sh > 1000) {
+                EXPECT_GT(p.interior.max_delta, 5) << p.summary();
+            }
+        }
+    }
+}
 
 // An OBJ mesh drawn instead of the shape matches the reference over the same triangles.
 TEST(PhongVsReferenceObj, ATetrahedronFromAFile) {
