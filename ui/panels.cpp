@@ -489,15 +489,15 @@ bool texture_controls(Material& material) {
 
 namespace {
 
-// The accuracy budget, or by hand: tessellation, exact sphere, shading frequency; then MSAA,
+// The accuracy budget, or by hand: tessellation, exact sphere and teapot, shading frequency; then MSAA,
 // the float target and the specular model.
 bool draw_quality_controls(Scene& scene) {
     bool changed = false;
-    // An accuracy budget chooses the frequency, the tessellation and the exact sphere per picture
+    // An accuracy budget chooses the frequency, the tessellation and the exact sphere or teapot per picture
     // (core/scene/quality_budget.hpp); without one they are set here by hand.
     // Three ways: by hand; within N levels of the truth; exact, which is the smallest budget
-    // (kMinErrorBudget: no predicted error at all, so the exact sphere, or per fragment on flat
-    // shapes and on the teapot's and an OBJ's own triangles, else the most accurate there is).
+    // (kMinErrorBudget: no predicted error at all, so the exact sphere, the exact teapot, or per
+    // fragment on flat shapes and on an OBJ's own triangles, else the most accurate there is).
     const double& max_error = scene.quality.max_error;
     const int way = max_error <= 0.0 ? 0 : max_error <= kMinErrorBudget ? 2 : 1;
     static constexpr const char* kWays[] = {"manual", "within", "exact"};
@@ -510,10 +510,11 @@ bool draw_quality_controls(Scene& scene) {
         }
         ItemLog::instance().note_last_item(std::string("quality ") + kWays[i]);
     }
-    tooltip("manual: the shading, tessellation and exact sphere below; within N levels: the most an interior "
-            "pixel may differ from the ground truth, in 8-bit levels, and the cheapest shading frequency, "
-            "tessellation and exact sphere that the error model says meet it are chosen for each picture (Stats "
-            "says which and why); exact: no predicted error (the exact sphere; else the most accurate there is)");
+    tooltip("manual: the shading, tessellation and exact sphere or teapot below; within N levels: the most an "
+            "interior pixel may differ from the ground truth, in 8-bit levels, and the cheapest shading frequency, "
+            "tessellation and exact sphere or teapot that the error model says meet it are chosen for each picture "
+            "(Stats says which and why); exact: no predicted error (the exact sphere or teapot; else the most "
+            "accurate there is)");
     const bool budget = scene.quality.max_error > 0.0;
     if (way == 1) {
         // Above the exact budget: the slider never turns "within" into "exact" or "manual".
