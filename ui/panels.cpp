@@ -542,7 +542,6 @@ bool draw_quality_controls(Scene& scene) {
     ImGui::SameLine();
     changed |= ImGui::Checkbox("exact sphere", &scene.quality.exact_sphere);
     tooltip("ray-cast the analytic sphere per pixel: no tessellation error (spheres only)");
-    ImGui::SameLine();
     changed |= ImGui::Checkbox("exact teapot", &scene.quality.exact_teapot);
     tooltip("move each pixel onto the teapot's Bezier patches and shade it with their normal: only the outline "
             "keeps the tessellation's error (the teapot only)");

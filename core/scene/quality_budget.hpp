@@ -1,6 +1,7 @@
 // An accuracy budget (Quality::max_error, 8-bit levels of interior error against the ground
 // truth) turned into the cheapest way of drawing that meets it: the shading frequency, the
-// tessellation level and, for the sphere, the exact (ray-cast) sphere. GL-free, a few
+// tessellation level and, for the sphere, the exact (ray-cast) sphere, for the teapot, the exact
+// teapot (shaded on its patches). GL-free, a few
 // microseconds a call: the renderers run it on every draw (drawn_scene).
 //
 // The error model (README "Quality modes and the accuracy budget" gives its derivation and the
