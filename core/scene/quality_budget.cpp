@@ -110,7 +110,8 @@ double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const
 
 // Whether the level's polygon keeps the silhouette within 0.4 px of the true one: farther, the
 // pixels just inside the true outline, which count as interior, are not covered at all.
-bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_px * g.sagitta <= 0.4; }
+constexpr double kOutlinePx = 0.4;
+bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_px * g.sagitta <= kOutlinePx; }
 
 // How much more a lit pixel (per fragment, flat, the exact sphere) and a shaded vertex cost per
 // light past the first. Measured with `phonglab bench PRESET --modes ...`, the sphere under
@@ -400,7 +401,11 @@ std::string describe(const QualityChoice& c, const Scene& scene, double budget) 
     std::snprintf(text, sizeof text, "%s: %.2g levels predicted (budget %g)%s at sh %g", what.c_str(),
                   c.predicted_error, budget, c.meets_budget ? "" : ", the most accurate there is,",
                   double(scene.material.shininess));
-    return text;
+    if (!c.exact_teapot) return text;
+    // What the exact teapot leaves: its triangles' outline.
+    char outline[64];
+    std::snprintf(outline, sizeof outline, ", outline within %.2g px (%g allowed)", c.outline_px, kOutlinePx);
+    return text + std::string(outline);
 }
 
 // The picture's value (0..1) of a linear colour, as the output mapping gives it (its largest
@@ -676,6 +681,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
             c.predicted_error = silhouette_holds(g, radius) ? predicted_error(f, g, s)
                                                             : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered, scene.lights.size());
+            c.outline_px = radius * g.sagitta;
             consider(c);
             if (scene.shape == Shape::Teapot && f == ShadingFrequency::Fragment) {
                 // The exact teapot on the same triangles: shaded on the patches, so exact where

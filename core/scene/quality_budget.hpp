@@ -71,8 +71,10 @@ struct QualityChoice {
     bool exact_teapot = false;   // on `tessellation`'s triangles
     double predicted_error = 0;  // the model's E, 8-bit levels
     double predicted_cost = 0;   // relative
+    double outline_px = 0;       // how far inside the true outline its triangles may lie, pixels
     bool meets_budget = true;    // false: nothing does; this is the most accurate there is
-    std::string reason;          // "L5 per fragment: 0.41 levels predicted (budget 1) ..."
+    std::string reason;          // "L5 per fragment: 0.41 levels predicted (budget 1) ...",
+                                 // "L6 exact teapot: outline within 0.28 px, 0 levels predicted ..."
 };
 
 // The widest angle (radians) between two corner normals of one triangle of the shape at a level

@@ -210,6 +210,9 @@ TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
         EXPECT_EQ(c.predicted_error, 0.0);
         EXPECT_GT(c.tessellation, previous_level) << c.reason;
         EXPECT_NE(c.reason.find("exact teapot"), std::string::npos) << c.reason;
+        EXPECT_NE(c.reason.find("outline within"), std::string::npos) << c.reason;
+        EXPECT_GT(c.outline_px, 0.0);
+        EXPECT_LE(c.outline_px, 0.4);
         previous_level = c.tessellation;
         const Scene drawn = drawn_scene(scene, size, size, nullptr);
         EXPECT_TRUE(drawn.quality.exact_teapot);
