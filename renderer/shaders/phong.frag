@@ -144,7 +144,7 @@ void main() {
     vec3 o = (u_inverse_model * vec4(u_eye, 1.0)).xyz;
     vec3 d = v_object_position - o;
     vec3 x = vec3(v_uv, 1.0);
-    vec3 p, du, dv, step;
+    vec3 p, du, dv, delta;
     bool settled = true;
     for (int k = 0; k < 2; ++k) {
         teapot_surface(c, x.xy, p, du, dv);
@@ -152,12 +152,12 @@ void main() {
         vec3 n = cross(du, dv);
         float det = -dot(n, d);
         settled = settled && abs(det) > 1e-6 * length(n) * length(d);  // kTeapotGrazing
-        step = vec3(-dot(cross(dv, d), f), -dot(cross(d, du), f), dot(n, f)) / det;
-        settled = settled && abs(step.x) <= 0.25 && abs(step.y) <= 0.25;
-        if (settled) x += step;
+        delta = vec3(-dot(cross(dv, d), f), -dot(cross(d, du), f), dot(n, f)) / det;
+        settled = settled && abs(delta.x) <= 0.25 && abs(delta.y) <= 0.25;
+        if (settled) x += delta;
     }
     const float kSlack = 0.02;  // kTeapotRefineSlack
-    settled = settled && abs(step.x) + abs(step.y) <= 0.01 && all(greaterThanEqual(x.xy, vec2(-kSlack))) &&
+    settled = settled && abs(delta.x) + abs(delta.y) <= 0.01 && all(greaterThanEqual(x.xy, vec2(-kSlack))) &&
               all(lessThanEqual(x.xy, vec2(1.0 + kSlack)));
     if (!settled) x = vec3(v_uv, 1.0);
     vec2 uv = x.xy;

@@ -47,11 +47,11 @@ void main() {
 #endif
 #ifdef EXACT_TEAPOT
     v_object_position = a_position;
-    int patch = gl_VertexID / u_teapot_patch_vertices;  // every corner's the same
+    int patch_index = gl_VertexID / u_teapot_patch_vertices;  // every corner's the same
 #ifdef TEAPOT_POINTS_FLAT
-    for (int k = 0; k < 16; ++k) v_teapot_points[k] = u_teapot_points[16 * patch + k].xyz;
+    for (int k = 0; k < 16; ++k) v_teapot_points[k] = u_teapot_points[16 * patch_index + k].xyz;
 #else
-    v_patch = patch;
+    v_patch = patch_index;
 #endif
 #endif
     v_world_position = world.xyz;
