@@ -322,9 +322,10 @@ bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_
 // The exact teapot's control points as flat varyings cost each triangle's setup 64 components
 // where the uniform block costs each pixel 16 gathers: flat pays from this many pixels a
 // front-facing triangle. Measured with `phonglab bench PRESET --modes fragment/phong/exact/L4,...`
-// (llvmpipe; the default light, sh 32): at 1024x1024 flat drew L4 in 7.4 ms against 9.7 (288
-// pixels a triangle), L5 12.3 against 14.4 (71), L6 25.0 against 24.0 (18); at 256x256 L4 3.1
-// against 2.6 (18). The same order under a point light and two spots.
+// (llvmpipe; the default light, sh 32; each pair two runs one after the other): at 1024x1024
+// flat drew L4 in 7.4 ms against 9.7 (288 pixels a triangle), L5 12.3 against 14.4 (71), L6
+// 25.0 against 24.0 (18); at 256x256 L4 3.1 against 2.6 (18). The same order under a point light
+// and two spots.
 constexpr double kTeapotFlatMinPixelsPerTriangle = 40.0;
 
 }  // namespace
@@ -561,7 +562,7 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
 void PhongRenderer::set_teapot_uniforms(int level) {
     if (teapot_points_.id() == 0) {
         // Every patch's 16 control points, 16 vec4 a patch (phong.vert and phong.frag,
-        // EXACT_TEAPOT). A uniform block: on llvmpipe a texture's texelFetch was slower.
+        // EXACT_TEAPOT), in a uniform block.
         std::vector<float> points;
         points.reserve(std::size_t(kTeapotPatchCount) * 16 * 4);
         for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
