@@ -1,6 +1,8 @@
-// Where a quality's error lies: draws a preset at one quality, renders the analytic truth, and
-// writes the two pictures and a map of |delta| (interior pixels red, brighter the larger,
-// silhouette pixels blue), with the interior's largest errors printed where they are.
+// Where a quality's error lies: draws a preset at one quality, renders the analytic truth and
+// the same quality's reference, and writes the three pictures and a map of |delta| against the
+// truth (interior pixels red, brighter the larger, silhouette pixels blue), with the GPU's
+// interior max against the same quality's reference and the interior's largest errors against
+// the truth printed where they are.
 //   phonglab_error_map_probe PRESET WxH FREQUENCY LEVEL OUT_PREFIX
 // (FREQUENCY flat, vertex or fragment; LEVEL 0-7, exact for the ray-cast sphere, or exact:N for
 // the exact teapot on level N's triangles.)

@@ -344,10 +344,7 @@ glm::dvec3 teapot_normal(int patch, double u, double v) {
 }
 
 glm::dvec3 teapot_point(int patch, double u, double v) {
-    const ControlNet net = control_net(std::clamp(patch, 0, kTeapotPatchCount - 1));
-    const Placement& place = placement();
-    return (blend(blend_u(net, bernstein(std::clamp(u, 0.0, 1.0))), bernstein(std::clamp(v, 0.0, 1.0))) - place.centre) *
-           place.scale;
+    return teapot_surface(patch, std::clamp(u, 0.0, 1.0), std::clamp(v, 0.0, 1.0)).point;
 }
 
 TeapotSurface teapot_surface(int patch, double u, double v) {
