@@ -31,3 +31,7 @@ target_link_libraries(phonglab_jit_placement_probe PRIVATE phonglab_bench)
 add_executable(phonglab_error_map_probe probes/error_map_probe.cpp)
 target_compile_options(phonglab_error_map_probe PRIVATE ${PHONGLAB_WARNINGS})
 target_link_libraries(phonglab_error_map_probe PRIVATE phonglab_bench)
+
+add_executable(phonglab_teapot_levels_probe probes/teapot_levels_probe.cpp)
+target_compile_options(phonglab_teapot_levels_probe PRIVATE ${PHONGLAB_WARNINGS})
+target_link_libraries(phonglab_teapot_levels_probe PRIVATE phonglab_bench)

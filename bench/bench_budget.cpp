@@ -28,6 +28,23 @@
 #include <vector>
 
 namespace phonglab {
+
+std::vector<Light> budget_spot_lights() {
+    std::vector<Light> lights(3);
+    lights[0].type = LightType::Point;
+    lights[0].position = {1.5f, 1.5f, 2.0f};
+    for (int i = 1; i < 3; ++i) {
+        Light& spot = lights[std::size_t(i)];
+        spot.type = LightType::Spot;
+        spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
+        spot.direction = spot.position;
+        spot.inner_deg = 20.0f;
+        spot.outer_deg = 30.0f;
+        spot.diffuse = spot.specular = glm::vec3(0.6f);
+    }
+    return lights;
+}
+
 namespace {
 
 // One way of drawing a scene by hand: what the selector chooses among.
@@ -90,22 +107,6 @@ std::vector<std::pair<std::string, std::shared_ptr<const CustomMesh>>> obj_meshe
     return out;
 }
 
-// A point light and two spots (the grid's "point + 2 spots").
-std::vector<Light> spot_lights() {
-    std::vector<Light> lights(3);
-    lights[0].type = LightType::Point;
-    lights[0].position = {1.5f, 1.5f, 2.0f};
-    for (int i = 1; i < 3; ++i) {
-        Light& spot = lights[std::size_t(i)];
-        spot.type = LightType::Spot;
-        spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
-        spot.direction = spot.position;
-        spot.inner_deg = 20.0f;
-        spot.outer_deg = 30.0f;
-        spot.diffuse = spot.specular = glm::vec3(0.6f);
-    }
-    return lights;
-}
 
 std::vector<BudgetScene> grid(bool quick) {
     std::vector<BudgetScene> scenes;
@@ -135,7 +136,7 @@ std::vector<BudgetScene> grid(bool quick) {
         s.shape = shape == 1 ? Shape::Torus : shape == 2 ? Shape::Cube : shape == 4 ? Shape::Teapot : Shape::Sphere;
         if (shape == 3) s.transform.scale = {1.0, 0.5, 1.0};
         if (spots) {
-            s.lights = spot_lights();
+            s.lights = budget_spot_lights();
             name += ", point + 2 spots";
         }
         if (above) {
@@ -154,7 +155,7 @@ std::vector<BudgetScene> grid(bool quick) {
         s.material.shininess = sh;
         s.camera.elevation_deg = 20;
         s.camera.azimuth_deg = 30;
-        if (spots) s.lights = spot_lights();
+        if (spots) s.lights = budget_spot_lights();
         add(mesh_name + (spots ? ", point + 2 spots" : "") + ", sh " + std::to_string(int(sh)), s, size, mesh);
     }
     // 2048 px: the three curved shapes at sh 32 and 2000.

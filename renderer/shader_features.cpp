@@ -1,5 +1,7 @@
 #include "renderer/shader_features.hpp"
 
+#include "core/geometry/mesh_teapot.hpp"
+
 #include <glm/common.hpp>
 
 #include <algorithm>
@@ -148,8 +150,9 @@ std::string shader_defines(const ShaderFeatures& f) {
     if (f.specular_model == SpecularModel::Blinn) d += "#define SPECULAR_BLINN\n";
     if (f.exact_sphere) d += "#define EXACT_SPHERE\n";
     if (f.exact_sphere && f.sphere_coverage) d += "#define SPHERE_COVERAGE\n";
-    if (f.exact_teapot) d += "#define EXACT_TEAPOT\n";
+    if (f.exact_teapot) d += "#define EXACT_TEAPOT\n#define TEAPOT_STEPS " + std::to_string(kTeapotGpuSteps) + "\n#define TEAPOT_ACROSS_STEPS " + std::to_string(kTeapotGpuAcrossSteps) + "\n";
     if (f.exact_teapot && f.teapot_points_flat) d += "#define TEAPOT_POINTS_FLAT\n";
+    if (f.exact_teapot && f.teapot_crossing) d += "#define TEAPOT_CROSSING\n";
     if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
     if (f.baseline) d += "#define BASELINE_CONSTANT\n";
     if (f.textbook) d += "#define BASELINE_TEXTBOOK\n";

@@ -24,11 +24,14 @@ struct ShaderFeatures {
     // alpha-to-coverage (SPHERE_COVERAGE).
     bool sphere_coverage = false;
     // The exact teapot (Quality::exact_teapot): each fragment moved onto its Bezier patch
-    // (EXACT_TEAPOT; the patches' control points in a texture).
+    // (EXACT_TEAPOT; the patches' control points in a uniform block).
     bool exact_teapot = false;
     // The exact teapot's control points reach the fragment shader as flat varyings of each
     // triangle (TEAPOT_POINTS_FLAT) rather than from the uniform block (the renderer's choice).
     bool teapot_points_flat = false;
+    // The program of the exact teapot's triangles along its patches' edges: a ray that ends past
+    // a shared edge crosses to the neighbouring patch (TEAPOT_CROSSING).
+    bool teapot_crossing = false;
     bool linear_output = false;  // an RGBA16F target, mapped in a second pass
     bool baseline = false;       // the benchmark's constant-colour shader
     bool textbook = false;       // the benchmark's textbook Phong shader (RendererSeams::render_textbook)

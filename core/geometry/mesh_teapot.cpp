@@ -3,6 +3,7 @@
 #include "core/geometry/mesh_building.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <algorithm>
@@ -11,6 +12,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace phonglab {
@@ -368,11 +371,56 @@ std::array<glm::dvec3, 16> teapot_control_points(int patch) {
     return points;
 }
 
-std::optional<glm::dvec3> refine_teapot_hit(int patch, const glm::dvec3& origin, const glm::dvec3& direction,
-                                            const glm::dvec3& start, int iterations) {
+namespace {
+
+// Edge e's four control points, in the order its parameter runs (u along edges 0 and 2, v along
+// 1 and 3).
+std::array<glm::dvec3, 4> edge_points(const ControlNet& net, int edge) {
+    std::array<glm::dvec3, 4> points{};
+    for (std::size_t k = 0; k < 4; ++k) {
+        points[k] = edge == 0 ? net[k][0] : edge == 1 ? net[3][k] : edge == 2 ? net[k][3] : net[0][k];
+    }
+    return points;
+}
+
+using NeighbourTable = std::array<std::optional<TeapotNeighbour>, 4 * kTeapotPatchCount>;
+
+const NeighbourTable& neighbour_table() {
+    static const NeighbourTable table = [] {
+        NeighbourTable t{};
+        const auto same = [](const glm::dvec3& a, const glm::dvec3& b) { return glm::length(a - b) < 1e-9; };
+        for (int p = 0; p < kTeapotPatchCount; ++p) {
+            for (int e = 0; e < 4; ++e) {
+                const auto mine = edge_points(control_net(p), e);
+                if (same(mine[0], mine[3]) && same(mine[1], mine[2]) && same(mine[0], mine[1])) continue;  // a pole
+                for (int q = 0; q < kTeapotPatchCount && !t[std::size_t(4 * p + e)]; ++q) {
+                    for (int f = 0; f < 4 && q != p; ++f) {
+                        const auto theirs = edge_points(control_net(q), f);
+                        bool forward = true, backward = true;
+                        for (std::size_t k = 0; k < 4; ++k) {
+                            forward = forward && same(mine[k], theirs[k]);
+                            backward = backward && same(mine[k], theirs[3 - k]);
+                        }
+                        if (forward || backward) {
+                            t[std::size_t(4 * p + e)] = TeapotNeighbour{q, f, !forward};
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        return t;
+    }();
+    return table;
+}
+
+// Newton's steps on one patch: the end, and the last step; nothing where a step fails.
+std::optional<std::pair<glm::dvec3, glm::dvec3>> newton_on_patch(int patch, const glm::dvec3& origin,
+                                                                  const glm::dvec3& direction, glm::dvec3 x,
+                                                                  int iterations) {
     // Each step solves [dP/du dP/dv -direction] (du, dv, dt) = origin + t direction - P by
     // Cramer's rule; the determinant is -dot(dP/du x dP/dv, direction), 0 where the ray grazes.
-    glm::dvec3 x = start, step{0.0};
+    glm::dvec3 step{0.0};
     for (int k = 0; k < iterations; ++k) {
         const TeapotSurface s = teapot_surface(patch, x.x, x.y);
         const glm::dvec3 f = origin + x.z * direction - s.point;
@@ -385,14 +433,69 @@ std::optional<glm::dvec3> refine_teapot_hit(int patch, const glm::dvec3& origin,
         x += step;
         if (std::abs(step.x) + std::abs(step.y) < 1e-13) break;
     }
-    if (!(std::abs(step.x) + std::abs(step.y) <= kTeapotSettledStep) || x.x < -kTeapotRefineSlack ||
-        x.y < -kTeapotRefineSlack || x.x > 1.0 + kTeapotRefineSlack || x.y > 1.0 + kTeapotRefineSlack) {
+    return std::pair{x, step};
+}
+
+}  // namespace
+
+std::optional<TeapotNeighbour> teapot_neighbour(int patch, int edge) {
+    if (patch < 0 || patch >= kTeapotPatchCount || edge < 0 || edge > 3) return std::nullopt;
+    return neighbour_table()[std::size_t(4 * patch + edge)];
+}
+
+std::array<int, 4 * kTeapotPatchCount> teapot_neighbour_codes() {
+    std::array<int, 4 * kTeapotPatchCount> codes{};
+    for (std::size_t i = 0; i < codes.size(); ++i) {
+        const auto& n = neighbour_table()[i];
+        codes[i] = n ? n->patch * 8 + n->edge * 2 + (n->reversed ? 1 : 0) : -1;
+    }
+    return codes;
+}
+
+std::optional<TeapotHit> refine_teapot_hit(int patch, const glm::dvec3& origin, const glm::dvec3& direction,
+                                           const glm::dvec3& start, int iterations, int across_iterations) {
+    auto end = newton_on_patch(patch, origin, direction, start, iterations);
+    if (!end) return std::nullopt;
+    glm::dvec3& x = end->first;
+    // Past an edge (the one it is farthest past) the patch shares: across it.
+    const double past[4] = {-x.y, x.x - 1.0, x.y - 1.0, -x.x};
+    const int edge = int(std::max_element(past, past + 4) - past);
+    if (past[edge] > 0.0 && across_iterations > 0) {
+        if (const auto n = teapot_neighbour(patch, edge)) {
+            double along = std::clamp(edge == 0 || edge == 2 ? x.x : x.y, 0.0, 1.0);
+            if (n->reversed) along = 1.0 - along;
+            const double in = std::min(past[edge], 0.5);
+            const glm::dvec2 uv = n->edge == 0 ? glm::dvec2(along, in)
+                                  : n->edge == 1 ? glm::dvec2(1.0 - in, along)
+                                  : n->edge == 2 ? glm::dvec2(along, 1.0 - in)
+                                                 : glm::dvec2(in, along);
+            patch = n->patch;
+            end = newton_on_patch(patch, origin, direction, glm::dvec3(uv, x.z), across_iterations);
+            if (!end) return std::nullopt;
+        }
+    }
+    const glm::dvec3& e = end->first;
+    const glm::dvec3& step = end->second;
+    if (!(std::abs(step.x) + std::abs(step.y) <= kTeapotSettledStep) || e.x < -kTeapotRefineSlack ||
+        e.y < -kTeapotRefineSlack || e.x > 1.0 + kTeapotRefineSlack || e.y > 1.0 + kTeapotRefineSlack) {
         return std::nullopt;
     }
-    return x;
+    return TeapotHit{patch, e};
 }
 
 int teapot_level(int tessellation) { return std::max(tessellation - 2, 0); }
+
+std::size_t teapot_border_first_index(int level) {
+    // The inner quads are never along a collapsed edge: two triangles each.
+    const auto inner = static_cast<std::size_t>(std::max(teapot_segments(level) - 2, 0));
+    return static_cast<std::size_t>(kTeapotPatchCount) * inner * inner * 6;
+}
+
+bool teapot_vertex_on_border(int level, std::uint32_t vertex) {
+    const auto row = static_cast<std::uint32_t>(teapot_segments(level) + 1);
+    const std::uint32_t k = vertex % (row * row), i = k / row, j = k % row;
+    return i == 0 || j == 0 || i + 1 == row || j + 1 == row;
+}
 
 int teapot_patch_of(int level, std::uint32_t vertex) {
     const auto row = static_cast<std::uint32_t>(teapot_segments(level) + 1);
@@ -413,6 +516,7 @@ Mesh make_teapot(int level) {
     Mesh mesh;
     mesh.vertices.reserve(static_cast<std::size_t>(kTeapotPatchCount) * row * row);
     mesh.indices.reserve(static_cast<std::size_t>(kTeapotPatchCount) * 6 * count * count);
+    std::vector<std::uint32_t> border;
 
     for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
         const ControlNet net = control_net(patch);
@@ -437,31 +541,41 @@ Mesh make_teapot(int level) {
         // better with the vertex normals (a-c unless b-d is clearly better), which matters on
         // coarse levels where the surface turns a lot within one quad (the spout's lip).
         const CollapsedEdges collapsed = collapsed_edges(net);
+        const auto push_quad = [&](std::uint32_t i, std::uint32_t j) {
+            const std::uint32_t a = base + i * row + j;
+            const std::uint32_t b = a + row;
+            const std::uint32_t c = b + 1;
+            const std::uint32_t d = a + 1;
+            const bool skip_abc = (collapsed.u1 && i + 1 == count) || (collapsed.v0 && j == 0);
+            const bool skip_acd = (collapsed.u0 && i == 0) || (collapsed.v1 && j + 1 == count);
+            if (skip_abc || skip_acd) {
+                if (!skip_abc) push_triangle(mesh, a, b, c);
+                if (!skip_acd) push_triangle(mesh, a, c, d);
+                return;
+            }
+            const double ac = std::min(agreement(mesh, a, b, c), agreement(mesh, a, c, d));
+            const double bd = std::min(agreement(mesh, a, b, d), agreement(mesh, b, c, d));
+            if (bd > ac + 1e-6) {
+                push_triangle(mesh, a, b, d);
+                push_triangle(mesh, b, c, d);
+            } else {
+                push_triangle(mesh, a, b, c);
+                push_triangle(mesh, a, c, d);
+            }
+        };
         for (std::uint32_t i = 0; i < count; ++i) {
             for (std::uint32_t j = 0; j < count; ++j) {
-                const std::uint32_t a = base + i * row + j;
-                const std::uint32_t b = a + row;
-                const std::uint32_t c = b + 1;
-                const std::uint32_t d = a + 1;
-                const bool skip_abc = (collapsed.u1 && i + 1 == count) || (collapsed.v0 && j == 0);
-                const bool skip_acd = (collapsed.u0 && i == 0) || (collapsed.v1 && j + 1 == count);
-                if (skip_abc || skip_acd) {
-                    if (!skip_abc) push_triangle(mesh, a, b, c);
-                    if (!skip_acd) push_triangle(mesh, a, c, d);
-                    continue;
-                }
-                const double ac = std::min(agreement(mesh, a, b, c), agreement(mesh, a, c, d));
-                const double bd = std::min(agreement(mesh, a, b, d), agreement(mesh, b, c, d));
-                if (bd > ac + 1e-6) {
-                    push_triangle(mesh, a, b, d);
-                    push_triangle(mesh, b, c, d);
-                } else {
-                    push_triangle(mesh, a, b, c);
-                    push_triangle(mesh, a, c, d);
+                const std::size_t first = mesh.indices.size();
+                push_quad(i, j);
+                // The quads along the patch's edges go after every patch's inner ones.
+                if (i == 0 || j == 0 || i + 1 == count || j + 1 == count) {
+                    border.insert(border.end(), mesh.indices.begin() + std::ptrdiff_t(first), mesh.indices.end());
+                    mesh.indices.resize(first);
                 }
             }
         }
     }
+    mesh.indices.insert(mesh.indices.end(), border.begin(), border.end());
     return mesh;
 }
 

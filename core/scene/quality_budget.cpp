@@ -113,6 +113,13 @@ double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const
 constexpr double kOutlinePx = 0.4;
 bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_px * g.sagitta <= kOutlinePx; }
 
+// The exact teapot's, measured (bench/probes/teapot_levels_probe: its interior max against the
+// truth, 12 scenes a size, sizes 64 to 1700 px): from level 4 up every scene is within 1 level
+// to an outline of 1.61 px (L4, 384 px) and 1.53 (L5, 1400 px), and the first off by more are at
+// 1.88 and 1.86 (an edge inside the outline, the knob's against the lid, moved by a pixel); level
+// 3 (4 quads a patch side) is within at 0.96 px (64 px) and 2-3 levels off at 1.19 (80 px).
+double exact_teapot_outline_px(int level) { return level <= 3 ? 1.0 : 1.5; }
+
 // How much more a lit pixel (per fragment, flat, the exact sphere) and a shaded vertex cost per
 // light past the first. Measured with `phonglab bench PRESET --modes ...`, the sphere under
 // bench --specialisation's eight lights against the default light, one run each: per fragment
@@ -404,7 +411,8 @@ std::string describe(const QualityChoice& c, const Scene& scene, double budget) 
     if (!c.exact_teapot) return text;
     // What the exact teapot leaves: its triangles' outline.
     char outline[64];
-    std::snprintf(outline, sizeof outline, ", outline within %.2g px (%g allowed)", c.outline_px, kOutlinePx);
+    std::snprintf(outline, sizeof outline, ", outline within %.2g px (%g allowed)", c.outline_px,
+                  exact_teapot_outline_px(c.tessellation));
     return text + std::string(outline);
 }
 
@@ -685,11 +693,11 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
             consider(c);
             if (scene.shape == Shape::Teapot && f == ShadingFrequency::Fragment) {
                 // The exact teapot on the same triangles: shaded on the patches, so exact where
-                // its outline holds (which also keeps the lid's and the rim's triangles from
-                // showing through each other).
+                // its outline, and the edges inside it where one part hides another, hold.
                 QualityChoice exact = c;
                 exact.exact_teapot = true;
-                exact.predicted_error = silhouette_holds(g, radius) ? 0.0 : std::numeric_limits<double>::infinity();
+                exact.predicted_error = c.outline_px <= exact_teapot_outline_px(level) ? 0.0
+                                                                                       : std::numeric_limits<double>::infinity();
                 exact.predicted_cost = kExactTeapotCost * c.predicted_cost;
                 consider(exact);
             }

@@ -36,7 +36,8 @@
 // patches: per fragment E = moved + 255 e g delta, with delta its measured normal error and
 // its measured sagitta for the silhouette and the point lights (teapot_level_geometry); the
 // exact teapot (Quality::exact_teapot) is shaded on the patches, so only its triangles' outline
-// and visibility are left: it counts from the level whose sagitta keeps the outline within 0.4 px.
+// and visibility are left: it counts from the level whose sagitta keeps the outline within 1.5 px
+// (level 3: 1 px), as measured (exact_teapot_outline_px in quality_budget.cpp).
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
 // per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
 // the exact sphere, and the exact teapot kExactTeapotCost times its level per fragment; each
@@ -52,10 +53,12 @@ namespace phonglab {
 
 struct CustomMesh;
 
-// What the exact teapot costs against the same level per fragment: measured 1.2x to 2.7x on
-// llvmpipe (more where triangles are few against pixels: at 1024x1024, the default light, 2.7x
-// at L4, 2.4x at L5, 2.35x at L6, 1.8x at L7; at 256x256 2.4x to 1.2x; README "The exact teapot").
-inline constexpr double kExactTeapotCost = 2.2;
+// What the exact teapot costs against the same level per fragment, measured on llvmpipe with
+// `phonglab bench PRESET --modes fragment/phong/L3,...,fragment/phong/exact/L3,...` (sh 32,
+// the default light, one run a size): 1.05x to 5.1x, more where triangles are few against
+// pixels; at the levels its outline allows, 2.3x (L3, 64x64), 2.6x (L4, 256x256) and 3.1x (L5,
+// 1024x1024); README "The exact teapot".
+inline constexpr double kExactTeapotCost = 2.6;
 
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.
 inline constexpr double kMinErrorBudget = 0.5;

@@ -20,6 +20,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace phonglab::gl {
@@ -209,8 +210,8 @@ namespace {
 // each fetch runs llvmpipe's sampler code per lane; a uniform block no different from plain
 // uniforms. So: flat varyings first, uniforms for the rest.
 constexpr int kSmoothVaryingComponents = 8;
-// The exact sphere's object position; the exact teapot's, with its patch's 16 control points
-// (a vec4 slot each).
+// The exact sphere's object position; the exact teapot's object position and patch, with its
+// patch's 16 control points (a vec4 slot each).
 constexpr int kExactSphereVaryingComponents = 4;
 constexpr int kExactTeapotVaryingComponents = 4 + 16 * 4;
 // What a program that does not link with the whole room falls back to, before uniforms (the
@@ -286,6 +287,7 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
     generic.sphere_coverage = features.sphere_coverage;
     generic.exact_teapot = features.exact_teapot;
     generic.teapot_points_flat = features.teapot_points_flat;
+    generic.teapot_crossing = features.teapot_crossing;
     generic.frequency = features.frequency;
     generic.baseline = features.baseline;
     generic.naive_power = features.naive_power;
@@ -404,10 +406,11 @@ void PhongRenderer::draw(const Scene& scene, const OffscreenTarget& target,
     choose_fallback(features, scene, specialised);
     // The program first: a variant that does not build throws here, before the target (and the
     // picture it holds) is touched.
-    const std::string folded = fold_constants_ && !draws_groups(scene, custom)
-                                   ? folded_scene_defines(scene.material, scene.lights, features.mode)
-                                   : std::string();
-    current_program_ = build_program(features, folded).id();
+    folded_ = fold_constants_ && !draws_groups(scene, custom)
+                  ? folded_scene_defines(scene.material, scene.lights, features.mode)
+                  : std::string();
+    current_program_ = build_program(features, folded_).id();
+    if (features.exact_teapot) crossing_program(features);  // (throws here too)
     paint(features, scene, target, custom);
     if (speed_check_.on() && specialised && !fallback_ && baseline == Baseline::None &&
         speed_check_.wants_check(defines, std::int64_t(target.width()) * target.height())) {
@@ -508,6 +511,8 @@ void PhongRenderer::paint(const ShaderFeatures& features, const Scene& scene,
     glBindVertexArray(mesh.vertex_array.id());
     if (draws_groups(scene, custom) && !features.exact_sphere) {
         draw_groups(features, scene, custom->mesh);
+    } else if (features.exact_teapot) {
+        draw_exact_teapot(features, scene, model, double(target.width()) / double(target.height()), level, mesh);
     } else {
         glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
     }
@@ -561,8 +566,9 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
 
 void PhongRenderer::set_teapot_uniforms(int level) {
     if (teapot_points_.id() == 0) {
-        // Every patch's 16 control points, 16 vec4 a patch (phong.vert and phong.frag,
-        // EXACT_TEAPOT), in a uniform block.
+        // Every patch's 16 control points, 16 vec4 a patch, then the patches across each one's
+        // four edges, an ivec4 a patch (phong.vert and phong.frag, EXACT_TEAPOT), in a uniform
+        // block (std140: both arrays of 16-byte elements, one after the other).
         std::vector<float> points;
         points.reserve(std::size_t(kTeapotPatchCount) * 16 * 4);
         for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
@@ -570,9 +576,13 @@ void PhongRenderer::set_teapot_uniforms(int level) {
                 points.insert(points.end(), {float(point.x), float(point.y), float(point.z), 1.0f});
             }
         }
+        const auto neighbours = teapot_neighbour_codes();
+        std::vector<unsigned char> block(points.size() * sizeof(float) + sizeof neighbours);
+        std::memcpy(block.data(), points.data(), points.size() * sizeof(float));
+        std::memcpy(block.data() + points.size() * sizeof(float), neighbours.data(), sizeof neighbours);
         teapot_points_ = make_buffer();
         glBindBuffer(GL_UNIFORM_BUFFER, teapot_points_.id());
-        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(points.size() * sizeof(float)), points.data(), GL_STATIC_DRAW);
+        glBufferData(GL_UNIFORM_BUFFER, GLsizeiptr(block.size()), block.data(), GL_STATIC_DRAW);
         glBindBuffer(GL_UNIFORM_BUFFER, 0);
     }
     glUseProgram(current_program_);
@@ -582,6 +592,40 @@ void PhongRenderer::set_teapot_uniforms(int level) {
     glBindBufferBase(GL_UNIFORM_BUFFER, kBinding, teapot_points_.id());
     const int row = teapot_segments(teapot_level(level)) + 1;
     glUniform1i(uniform("u_teapot_patch_vertices"), row * row);
+}
+
+void PhongRenderer::draw_exact_teapot(const ShaderFeatures& features, const Scene& scene, const glm::dmat4& model,
+                                      double aspect, int level, const GpuMesh& mesh) {
+    // make_teapot's inner quads first, its edge quads from teapot_border_first_index on: only a
+    // ray through those may end past its patch's edge, and only their program pays for crossing
+    // (llvmpipe runs both sides of every branch).
+    const auto border = GLsizei(std::min<std::size_t>(teapot_border_first_index(teapot_level(level)),
+                                                      std::size_t(mesh.index_count)));
+    const Program* crossing = crossing_program(features);
+    if (!crossing) {
+        glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        return;
+    }
+    glDrawElements(GL_TRIANGLES, border, GL_UNSIGNED_INT, nullptr);
+    ShaderFeatures edges = features;
+    edges.teapot_crossing = true;
+    const GLuint inner = current_program_;
+    current_program_ = crossing->id();
+    set_draw_uniforms(edges, scene, model, aspect);
+    set_teapot_uniforms(level);
+    glDrawElements(GL_TRIANGLES, mesh.index_count - border, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::size_t(border) * sizeof(GLuint)));
+    current_program_ = inner;
+}
+
+const Program* PhongRenderer::crossing_program(const ShaderFeatures& features) {
+    ShaderFeatures crossing = features;
+    crossing.teapot_crossing = true;
+    if (programs_.deferring() && !programs_.holds(shader_defines(crossing))) {
+        if (!programs_.has_pending()) programs_.defer(crossing);
+        return nullptr;
+    }
+    return &build_program(crossing, folded_);
 }
 
 bool PhongRenderer::draws_groups(const Scene& scene, const CustomMesh* custom) {

@@ -187,6 +187,14 @@ private:
     // The exact teapot's: its control points' uniform block (made on first use) and the vertices a
     // patch of make_teapot at the scene's tessellation `level`.
     void set_teapot_uniforms(int level);
+    // The exact teapot's draw: the inner quads' triangles with current_program_, those along the
+    // patches' edges with crossing_program's (its uniforms set as current_program_'s were).
+    void draw_exact_teapot(const ShaderFeatures& features, const Scene& scene, const glm::dmat4& model,
+                           double aspect, int level, const GpuMesh& mesh);
+    // The program of `features` with TEAPOT_CROSSING, built as its own is; none while programs
+    // are deferred and it is not built yet: it waits for build_pending(), and the edge quads are
+    // drawn meanwhile without crossing.
+    const Program* crossing_program(const ShaderFeatures& features);
     // The generic program's feature set that draws what `features` draws.
     ShaderFeatures generic_counterpart(const ShaderFeatures& features, const Scene& scene) const;
     // The speed check of the specialised program in current_program_, just drawn into `target`
@@ -225,6 +233,7 @@ private:
     bool fold_constants_ = false;        // RendererSeams::set_fold_constants
     PowerForm power_form_ = PowerForm::Stable;  // RendererSeams::set_power_form
     GLuint current_program_ = 0;
+    std::string folded_;  // the folded_scene_defines() of the draw, or empty
     std::size_t triangles_ = 0;
 };
 

@@ -15,6 +15,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -203,28 +204,38 @@ double distance_to_edges(const glm::dvec2& p, const glm::dvec2& a, const glm::dv
     return nearest;
 }
 
-// The exact surface where a triangle is hit: given the triangle's first vertex and the ray, it
+// The exact surface where a triangle is hit: given the triangle's corners and the ray, it
 // moves the hit (its t, position, normal and texture coordinates, interpolated on the
 // triangle) onto the surface. Null: the interpolated vertex normals.
-using ExactSurface = std::function<void(std::uint32_t first_vertex, const Ray& ray, Hit& hit)>;
+using ExactSurface = std::function<void(const std::array<std::uint32_t, 3>& corners, const Ray& ray, Hit& hit)>;
 
-// The teapot's: the hit refined onto the patch the triangle's first vertex is on
-// (refine_teapot_hit, from the triangle's t and patch parameters) and the patch's normal there;
-// where the refinement does not settle, the triangle's point with the patch's normal at its
-// interpolated parameters. `level`: make_teapot's level of the triangles drawn; `steps`: Newton's
-// (kTeapotGpuSteps for the GPU's mode, kTeapotRefineIterations for the truth).
-ExactSurface teapot_exact_surface(const Scene& scene, int level, int steps) {
+// From which of the teapot's triangles a hit may cross to the neighbouring patch.
+enum class Across { FromEdgeQuads, FromAll };
+
+// The teapot's: the hit refined onto the patch the triangle is on (refine_teapot_hit, from the
+// triangle's t and patch parameters, `steps` of Newton's; `across_steps` more on the
+// neighbouring patch where they end past an edge it shares, from the triangles `across` says)
+// and the patch's normal where it ends. Where the refinement does not settle, the triangle's
+// point with its patch's normal at its interpolated parameters. `level`: make_teapot's level of
+// the triangles drawn. The GPU's mode: kTeapotGpuSteps, kTeapotGpuAcrossSteps, from the edge
+// quads (as PhongRenderer draws them); the truth: kTeapotRefineIterations, from all.
+ExactSurface teapot_exact_surface(const Scene& scene, int level, int steps, int across_steps, Across across) {
     const glm::dmat4 model = model_matrix(scene.transform);
     const glm::dmat4 inverse_model = glm::inverse(model);
     const glm::dmat3 normals = normal_matrix(model);
-    return [=](std::uint32_t vertex, const Ray& ray, Hit& hit) {
-        const int patch = teapot_patch_of(level, vertex);
+    return [=](const std::array<std::uint32_t, 3>& corners, const Ray& ray, Hit& hit) {
+        int patch = teapot_patch_of(level, corners[0]);
+        const bool may_cross = across == Across::FromAll ||
+                               std::any_of(corners.begin(), corners.end(),
+                                           [&](std::uint32_t v) { return teapot_vertex_on_border(level, v); });
         const glm::dvec3 origin(inverse_model * glm::dvec4(ray.origin, 1.0));
         const glm::dvec3 direction(inverse_model * glm::dvec4(ray.direction, 0.0));
-        if (const auto x = refine_teapot_hit(patch, origin, direction, glm::dvec3(hit.uv, hit.t), steps)) {
-            hit.uv = glm::dvec2(x->x, x->y);
-            hit.t = x->z;
-            hit.position = ray.origin + x->z * ray.direction;
+        if (const auto x = refine_teapot_hit(patch, origin, direction, glm::dvec3(hit.uv, hit.t), steps,
+                                             may_cross ? across_steps : 0)) {
+            patch = x->patch;
+            hit.uv = glm::dvec2(x->x.x, x->x.y);
+            hit.t = x->x.z;
+            hit.position = ray.origin + x->x.z * ray.direction;
         }
         hit.normal = normals * teapot_normal(patch, hit.uv.x, hit.uv.y);
     };
@@ -280,7 +291,7 @@ void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>&
                     if (frequency == ShadingFrequency::Flat) {
                         h.normal = glm::cross(world[ib] - world[ia], world[ic] - world[ia]);
                     } else if (exact_surface) {
-                        (*exact_surface)(ia, ray, h);
+                        (*exact_surface)({ia, ib, ic}, ray, h);
                     } else {
                         h.normal = wa * world_normal[ia] + wb * world_normal[ib] + wc * world_normal[ic];
                     }
@@ -310,7 +321,7 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     // The exact teapot (Quality::exact_teapot): the truth's lines, on the scene's triangles.
     ExactSurface teapot;
     if (!custom && !truth_mesh && uses_exact_teapot(scene) && scene.quality.frequency == ShadingFrequency::Fragment) {
-        teapot = teapot_exact_surface(scene, teapot_level(level), kTeapotGpuSteps);
+        teapot = teapot_exact_surface(scene, teapot_level(level), kTeapotGpuSteps, kTeapotGpuAcrossSteps, Across::FromEdgeQuads);
         exact_surface = &teapot;
     }
 
@@ -569,7 +580,7 @@ void render_teapot_truth(const Scene& scene_as_given, int width, int height, con
     scene.quality.frequency = ShadingFrequency::Fragment;
     scene.quality.specular = SpecularModel::Phong;
     const PixelSetup setup(scene, width, height, texture);
-    const ExactSurface exact = teapot_exact_surface(scene, kTeapotTruthGrid, kTeapotRefineIterations);
+    const ExactSurface exact = teapot_exact_surface(scene, kTeapotTruthGrid, kTeapotRefineIterations, kTeapotRefineIterations, Across::FromAll);
     std::vector<double> nearest(out.linear.size(), kInfinity);
     SurfaceRecord record{std::vector<glm::dvec3>(out.linear.size()), std::vector<glm::dvec3>(out.linear.size())};
     render_same_triangles(scene, setup, out, nearest, nullptr, &teapot_truth_mesh(), &exact, &record);

@@ -29,14 +29,16 @@ uniform mat4 u_inverse_model;
 uniform mat3 u_normal_matrix;
 // The patch's control point (i, j), the coefficient of B_i(u) B_j(v), at [4 i + j]:
 // mesh_teapot.hpp's teapot_control_points, placed as make_teapot places its vertices.
+flat in int v_patch;
 #ifdef TEAPOT_POINTS_FLAT
 flat in vec3 v_teapot_points[16];  // the patch's, from phong.vert
-#else
-flat in int v_patch;
+#endif
 layout(std140) uniform TeapotPoints {
     vec4 u_teapot_points[512];  // patch p's at [16 p + 4 i + j]
+    // Patch p's neighbours across its edges v = 0, u = 1, v = 1, u = 0: mesh_teapot.hpp's
+    // teapot_neighbour_codes (q * 8 + edge * 2 + reversed, or -1).
+    ivec4 u_teapot_neighbours[32];
 };
-#endif
 
 // The patch's point and tangents dP/du, dP/dv at uv, from its 16 control points.
 void teapot_surface(const vec3 c[16], vec2 uv, out vec3 p, out vec3 du, out vec3 dv) {
@@ -55,6 +57,25 @@ void teapot_surface(const vec3 c[16], vec2 uv, out vec3 p, out vec3 du, out vec3
         du += dbu[i] * row;
         dv += bu[i] * row_dv;
     }
+}
+
+// TEAPOT_STEPS of Newton's method on P(uv) = o + t d from x = (uv, t): whether every step was
+// taken (none grazing, none over 0.25 in u or v); delta, the last.
+bool teapot_newton(const vec3 c[16], vec3 o, vec3 d, int steps, inout vec3 x, out vec3 delta) {
+    bool settled = true;
+    delta = vec3(0.0);
+    for (int k = 0; k < steps; ++k) {
+        vec3 p, du, dv;
+        teapot_surface(c, x.xy, p, du, dv);
+        vec3 f = o + x.z * d - p;
+        vec3 n = cross(du, dv);
+        float det = -dot(n, d);
+        settled = settled && abs(det) > 1e-6 * length(n) * length(d);  // kTeapotGrazing
+        delta = vec3(-dot(cross(dv, d), f), -dot(cross(d, du), f), dot(n, f)) / det;
+        settled = settled && abs(delta.x) <= 0.25 && abs(delta.y) <= 0.25;
+        if (settled) x += delta;
+    }
+    return settled;
 }
 #endif
 #ifdef BASELINE_TEXTBOOK
@@ -129,12 +150,14 @@ void main() {
     }
     vec3 colour = phong(world, u_normal_matrix * p, u_eye - world, texel_at(uv, dx, dy));
 #elif defined(EXACT_TEAPOT)
-    // The fragment's ray moved onto the patch by Newton's method from the triangle's point
-    // (t = 1) and parameters: mesh_teapot.hpp's refine_teapot_hit, in float and kTeapotGpuSteps
-    // steps, and the patch's normal where they end. Where the steps do not settle (a grazing
-    // ray, a pole, the ray meeting another patch), the triangle's point with the patch's normal
-    // at its parameters, as there. The triangle's depth stands: the reference's visibility is
-    // the triangles' too.
+    // The fragment's ray moved onto the surface by Newton's method from the triangle's point
+    // (t = 1) and parameters: mesh_teapot.hpp's refine_teapot_hit, in float and TEAPOT_STEPS
+    // (kTeapotGpuSteps) steps; with TEAPOT_CROSSING (the program that draws the triangles of the
+    // patches' edge quads) TEAPOT_ACROSS_STEPS more on the neighbouring patch where they end
+    // past an edge it shares; and the patch's normal where they end. Where the steps do not
+    // settle (a grazing ray, a pole), the triangle's point with its patch's normal at its
+    // parameters, as there. The triangle's depth stands: the reference's visibility is the
+    // triangles' too.
     vec3 c[16];
 #ifdef TEAPOT_POINTS_FLAT
     for (int k = 0; k < 16; ++k) c[k] = v_teapot_points[k];
@@ -143,24 +166,47 @@ void main() {
 #endif
     vec3 o = (u_inverse_model * vec4(u_eye, 1.0)).xyz;
     vec3 d = v_object_position - o;
-    vec3 x = vec3(v_uv, 1.0);
-    vec3 p, du, dv, delta;
-    bool settled = true;
-    for (int k = 0; k < 2; ++k) {
-        teapot_surface(c, x.xy, p, du, dv);
-        vec3 f = o + x.z * d - p;
-        vec3 n = cross(du, dv);
-        float det = -dot(n, d);
-        settled = settled && abs(det) > 1e-6 * length(n) * length(d);  // kTeapotGrazing
-        delta = vec3(-dot(cross(dv, d), f), -dot(cross(d, du), f), dot(n, f)) / det;
-        settled = settled && abs(delta.x) <= 0.25 && abs(delta.y) <= 0.25;
-        if (settled) x += delta;
+    vec3 x = vec3(v_uv, 1.0), delta;
+    bool settled = teapot_newton(c, o, d, TEAPOT_STEPS, x, delta);
+#ifdef TEAPOT_CROSSING
+    // (The triangles of the patches' edge quads.) Past an edge (the one farthest past) a patch
+    // shares: across it, once.
+    int patch = v_patch;
+    vec4 past = vec4(-x.y, x.x - 1.0, x.y - 1.0, -x.x);
+    float most = max(max(past.x, past.y), max(past.z, past.w));
+    if (settled && most > 0.0) {
+        int edge = past.x == most ? 0 : past.y == most ? 1 : past.z == most ? 2 : 3;
+        int code = u_teapot_neighbours[v_patch][edge];
+        if (code >= 0) {
+            float along = clamp(edge == 0 || edge == 2 ? x.x : x.y, 0.0, 1.0);
+            if ((code & 1) != 0) along = 1.0 - along;
+            float inside = min(most, 0.5);
+            int to = (code >> 1) & 3;
+            x.xy = to == 0 ? vec2(along, inside) : to == 1 ? vec2(1.0 - inside, along)
+                 : to == 2 ? vec2(along, 1.0 - inside) : vec2(inside, along);
+            patch = code >> 3;
+            for (int k = 0; k < 16; ++k) c[k] = u_teapot_points[16 * patch + k].xyz;
+            settled = teapot_newton(c, o, d, TEAPOT_ACROSS_STEPS, x, delta);
+        }
     }
+#endif
     const float kSlack = 0.02;  // kTeapotRefineSlack
     settled = settled && abs(delta.x) + abs(delta.y) <= 0.01 && all(greaterThanEqual(x.xy, vec2(-kSlack))) &&
               all(lessThanEqual(x.xy, vec2(1.0 + kSlack)));
-    if (!settled) x = vec3(v_uv, 1.0);
+    if (!settled) {
+        x = vec3(v_uv, 1.0);
+#ifdef TEAPOT_CROSSING
+        if (patch != v_patch) {
+#ifdef TEAPOT_POINTS_FLAT
+            for (int k = 0; k < 16; ++k) c[k] = v_teapot_points[k];
+#else
+            for (int k = 0; k < 16; ++k) c[k] = u_teapot_points[16 * v_patch + k].xyz;
+#endif
+        }
+#endif
+    }
     vec2 uv = x.xy;
+    vec3 p, du, dv;
     teapot_surface(c, uv, p, du, dv);
     vec3 normal = cross(du, dv);
     // At a pole (a collapsed edge) the normal a hair inside the patch, as natural_normal takes it.

@@ -18,14 +18,15 @@ out vec3 v_object_position;  // on the bounding box of the unit sphere
 #ifdef EXACT_TEAPOT
 uniform int u_teapot_patch_vertices;  // make_teapot's vertices a patch, (segments + 1)^2
 out vec3 v_object_position;           // on the triangle
+flat out int v_patch;  // the patch the triangle is on
 #ifdef TEAPOT_POINTS_FLAT
-// Every patch's control points, 16 a patch (mesh_teapot.hpp's teapot_control_points).
+// Every patch's control points, 16 a patch (mesh_teapot.hpp's teapot_control_points), and the
+// patches across their edges (as phong.frag declares them).
 layout(std140) uniform TeapotPoints {
     vec4 u_teapot_points[512];
+    ivec4 u_teapot_neighbours[32];
 };
 flat out vec3 v_teapot_points[16];  // the control points of the patch the triangle is on
-#else
-flat out int v_patch;  // the patch the triangle is on
 #endif
 #endif
 out vec2 v_uv;
@@ -48,10 +49,9 @@ void main() {
 #ifdef EXACT_TEAPOT
     v_object_position = a_position;
     int patch_index = gl_VertexID / u_teapot_patch_vertices;  // every corner's the same
+    v_patch = patch_index;
 #ifdef TEAPOT_POINTS_FLAT
     for (int k = 0; k < 16; ++k) v_teapot_points[k] = u_teapot_points[16 * patch_index + k].xyz;
-#else
-    v_patch = patch_index;
 #endif
 #endif
     v_world_position = world.xyz;

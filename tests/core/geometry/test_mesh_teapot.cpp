@@ -360,13 +360,15 @@ TEST(Teapot, RefiningATrianglesHitLandsOnThePatchAlongTheRay) {
         const glm::dvec3 face = glm::cross(glm::dvec3(b.position - a.position), glm::dvec3(c.position - a.position));
         if (std::abs(glm::dot(glm::normalize(face), glm::normalize(direction))) < 0.2) continue;  // grazing
         ++tried;
-        const auto x = refine_teapot_hit(patch, eye, direction, glm::dvec3(uv, 1.0), kTeapotRefineIterations);
-        if (!x) continue;
+        const auto hit = refine_teapot_hit(patch, eye, direction, glm::dvec3(uv, 1.0), kTeapotRefineIterations, 0);
+        if (!hit) continue;
         ++refined;
-        const glm::dvec3 on_ray = eye + x->z * direction;
-        EXPECT_LT(glm::length(on_ray - teapot_point(patch, x->x, x->y)), 1e-12) << "triangle " << t / 3;
-        EXPECT_LT(std::abs(x->x - uv.x) + std::abs(x->y - uv.y), 0.05) << "triangle " << t / 3;
-        EXPECT_NEAR(x->z, 1.0, 0.05);
+        const glm::dvec3 x = hit->x;
+        EXPECT_EQ(hit->patch, patch);  // (no crossing asked for)
+        const glm::dvec3 on_ray = eye + x.z * direction;
+        EXPECT_LT(glm::length(on_ray - teapot_surface(patch, x.x, x.y).point), 1e-12) << "triangle " << t / 3;
+        EXPECT_LT(std::abs(x.x - uv.x) + std::abs(x.y - uv.y), 0.05) << "triangle " << t / 3;
+        EXPECT_NEAR(x.z, 1.0, 0.05);
         moved = std::max(moved, glm::length(on_ray - p));
     }
     ASSERT_GT(tried, 100);
@@ -378,11 +380,98 @@ TEST(Teapot, RefiningGivesUpOnARayAlongTheSurface) {
     // A ray in the tangent plane (parallel to the surface at the start) has no Newton step.
     const TeapotSurface s = teapot_surface(5, 0.5, 0.5);
     const glm::dvec3 origin = s.point - s.du;
-    EXPECT_FALSE(refine_teapot_hit(5, origin, s.du, glm::dvec3(0.5, 0.5, 1.0), kTeapotRefineIterations));
+    EXPECT_FALSE(refine_teapot_hit(5, origin, s.du, glm::dvec3(0.5, 0.5, 1.0), kTeapotRefineIterations, kTeapotRefineIterations));
     // A start far from where the ray meets the patch takes a step larger than kTeapotRefineStep.
     const glm::dvec3 normal = glm::normalize(glm::cross(s.du, s.dv));
-    EXPECT_TRUE(refine_teapot_hit(5, s.point + normal, -normal, glm::dvec3(0.5, 0.5, 1.0), kTeapotRefineIterations));
-    EXPECT_FALSE(refine_teapot_hit(5, s.point + normal, -normal, glm::dvec3(0.05, 0.95, 1.0), kTeapotRefineIterations));
+    EXPECT_TRUE(refine_teapot_hit(5, s.point + normal, -normal, glm::dvec3(0.5, 0.5, 1.0), kTeapotRefineIterations, kTeapotRefineIterations));
+    EXPECT_FALSE(refine_teapot_hit(5, s.point + normal, -normal, glm::dvec3(0.05, 0.95, 1.0), kTeapotRefineIterations, kTeapotRefineIterations));
+}
+
+// Patch parameters `depth` inside edge `edge` (0: v = 0, 1: u = 1, 2: v = 1, 3: u = 0), at
+// `along` on it.
+glm::dvec2 inside_edge(int edge, double along, double depth) {
+    return edge == 0 ? glm::dvec2(along, depth) : edge == 1 ? glm::dvec2(1.0 - depth, along)
+         : edge == 2 ? glm::dvec2(along, 1.0 - depth) : glm::dvec2(depth, along);
+}
+
+TEST(Teapot, SharedEdgesAreNeighboursBothWays) {
+    // Each patch edge that another patch shares names it, and it names this one back, along the
+    // same points; the poles (the knob's top, the bottom's centre) and the open ends have none.
+    int shared = 0;
+    for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
+        for (int edge = 0; edge < 4; ++edge) {
+            const auto n = teapot_neighbour(patch, edge);
+            if (!n) continue;
+            ++shared;
+            const auto back = teapot_neighbour(n->patch, n->edge);
+            ASSERT_TRUE(back) << patch << " " << edge;
+            EXPECT_EQ(back->patch, patch);
+            EXPECT_EQ(back->edge, edge);
+            EXPECT_EQ(back->reversed, n->reversed);
+            for (const double s : {0.0, 0.3, 1.0}) {
+                const glm::dvec2 mine = inside_edge(edge, s, 0.0);
+                const glm::dvec2 theirs = inside_edge(n->edge, n->reversed ? 1.0 - s : s, 0.0);
+                EXPECT_LT(glm::length(teapot_surface(patch, mine.x, mine.y).point -
+                                      teapot_surface(n->patch, theirs.x, theirs.y).point), 1e-12);
+            }
+        }
+    }
+    // 32 patches, 128 edges: the body's, the rim's, the lid's and the bottom's rings and seams,
+    // and the spout's and handle's seams.
+    EXPECT_GT(shared, 80);
+    EXPECT_LT(shared, 128);
+    const auto codes = teapot_neighbour_codes();
+    for (int i = 0; i < 4 * kTeapotPatchCount; ++i) {
+        const auto n = teapot_neighbour(i / 4, i % 4);
+        EXPECT_EQ(codes[std::size_t(i)], n ? n->patch * 8 + n->edge * 2 + (n->reversed ? 1 : 0) : -1);
+    }
+}
+
+TEST(Teapot, ARayPastItsPatchsEdgeCrossesToTheNeighbour) {
+    // A ray aimed at a point just inside patch q's shared edge, started from the other patch's
+    // parameters just inside that edge: without crossing it ends on the extension (past the
+    // edge, within the slack); crossing, it lands on q where it truly meets the surface.
+    int tried = 0;
+    for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
+        for (int edge = 0; edge < 4; ++edge) {
+            const auto n = teapot_neighbour(patch, edge);
+            if (!n) continue;
+            const double along = 0.37, depth = 0.004;
+            const double theirs = n->reversed ? 1.0 - along : along;
+            const glm::dvec2 target = inside_edge(n->edge, theirs, depth);
+            const TeapotSurface s = teapot_surface(n->patch, target.x, target.y);
+            const glm::dvec3 normal = glm::normalize(glm::cross(s.du, s.dv));
+            const glm::dvec3 eye = s.point + 2.0 * normal;  // straight down onto it
+            const glm::dvec2 start = inside_edge(edge, along, 0.001);
+            const auto stay = refine_teapot_hit(patch, eye, -normal, glm::dvec3(start, 2.0), kTeapotRefineIterations, 0);
+            const auto cross = refine_teapot_hit(patch, eye, -normal, glm::dvec3(start, 2.0), kTeapotRefineIterations,
+                                                 kTeapotRefineIterations);
+            if (!stay || !cross) continue;  // (a start too far off for Newton's steps)
+            ++tried;
+            EXPECT_EQ(stay->patch, patch);
+            EXPECT_EQ(cross->patch, n->patch) << patch << " " << edge;
+            EXPECT_LT(std::abs(cross->x.x - target.x) + std::abs(cross->x.y - target.y), 1e-9) << patch << " " << edge;
+            EXPECT_NEAR(cross->x.z, 2.0, 1e-9);
+        }
+    }
+    EXPECT_GT(tried, 60);
+}
+
+TEST(Teapot, TheEdgeQuadsTrianglesComeLast) {
+    // From teapot_border_first_index on, exactly the triangles with a corner on their patch's
+    // edge (the exact teapot's crossing program draws those).
+    for (const int level : {0, 1, 3}) {
+        SCOPED_TRACE(level);
+        const Mesh mesh = make_teapot(level);
+        const std::size_t border = teapot_border_first_index(level);
+        ASSERT_LE(border, mesh.indices.size());
+        ASSERT_EQ(border % 3, 0u);
+        for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+            const bool on = teapot_vertex_on_border(level, mesh.indices[t]) || teapot_vertex_on_border(level, mesh.indices[t + 1]) ||
+                            teapot_vertex_on_border(level, mesh.indices[t + 2]);
+            EXPECT_EQ(on, t >= border) << "triangle " << t / 3;
+        }
+    }
 }
 
 }  // namespace

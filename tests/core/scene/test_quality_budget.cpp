@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace phonglab {
 namespace {
@@ -198,8 +199,10 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
 // picture grows; a loose budget on a small, dull picture may take interpolated normals instead,
 // and the drawn scene carries the choice.
 TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
-    int previous_level = 0;
-    for (const int size : {256, 1024, 2048}) {
+    // The level whose outline stays within what was measured to hold (1 px at level 3, 1.5 px
+    // from level 4; bench/probes/teapot_levels_probe): a level finer each fourfold size.
+    const std::pair<int, int> expected[] = {{64, 3}, {256, 4}, {1024, 5}, {2048, 6}};
+    for (const auto& [size, level] : expected) {
         SCOPED_TRACE(size);
         const Scene scene = budget(1, Shape::Teapot, 2000.0f);
         const QualityChoice c = choose_quality(scene, size, size, nullptr);
@@ -208,17 +211,15 @@ TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
         EXPECT_FALSE(c.exact_sphere);
         EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
         EXPECT_EQ(c.predicted_error, 0.0);
-        EXPECT_GT(c.tessellation, previous_level) << c.reason;
+        EXPECT_EQ(c.tessellation, level) << c.reason;
         EXPECT_NE(c.reason.find("exact teapot"), std::string::npos) << c.reason;
         EXPECT_NE(c.reason.find("outline within"), std::string::npos) << c.reason;
-        EXPECT_GT(c.outline_px, 0.0);
-        EXPECT_LE(c.outline_px, 0.4);
-        previous_level = c.tessellation;
+        EXPECT_GT(c.outline_px, 0.4);  // (more than the interpolated normals' levels may leave)
+        EXPECT_LE(c.outline_px, level == 3 ? 1.0 : 1.5);
         const Scene drawn = drawn_scene(scene, size, size, nullptr);
         EXPECT_TRUE(drawn.quality.exact_teapot);
         EXPECT_EQ(drawn.tessellation, c.tessellation);
     }
-    EXPECT_EQ(previous_level, kMaxTessellation);
     // The sphere, the torus and an OBJ are never the exact teapot.
     for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
         EXPECT_FALSE(choose_quality(budget(1, shape, 2000.0f), 1024, 1024, nullptr).exact_teapot);

@@ -204,8 +204,11 @@ TEST(PhongVsReferenceExactTeapot, BothCarriersMatchTheReferenceAndTheTruth) {
     struct Draw {
         int size, level;
         bool flat;
+        float elevation_deg = 30.0f, azimuth_deg = 25.0f;
     };
-    for (const Draw d : {Draw{512, 4, true}, Draw{256, 5, false}})
+    // (From above at L4, the rim's lip: rays through the lid's side of the seam meet the rim's
+    // patch, which only crossing to it gets right.)
+    for (const Draw d : {Draw{512, 4, true}, Draw{256, 5, false}, Draw{256, 4, false, 40.0f, 30.0f}})
     for (const float sh : {8.0f, 20000.0f})
     for (const bool spots : {false, true}) {
         Scene scene;
@@ -213,8 +216,8 @@ TEST(PhongVsReferenceExactTeapot, BothCarriersMatchTheReferenceAndTheTruth) {
         scene.tessellation = d.level;
         scene.quality.exact_teapot = true;
         scene.material.shininess = sh;
-        scene.camera.elevation_deg = 30;
-        scene.camera.azimuth_deg = 25;
+        scene.camera.elevation_deg = d.elevation_deg;
+        scene.camera.azimuth_deg = d.azimuth_deg;
         if (spots) {
             scene.lights.resize(3);
             scene.lights[0].type = LightType::Point;
@@ -229,7 +232,7 @@ TEST(PhongVsReferenceExactTeapot, BothCarriersMatchTheReferenceAndTheTruth) {
             }
         }
         SCOPED_TRACE(std::to_string(d.size) + "px L" + std::to_string(d.level) + " sh " + std::to_string(int(sh)) +
-                     (spots ? " point + 2 spots" : " directional"));
+                     (spots ? " point + 2 spots" : " directional") + " elevation " + std::to_string(int(d.elevation_deg)));
         ASSERT_EQ(gl::teapot_points_flat_pay(scene, d.size, d.size), d.flat);
         const Image actual = renderer.render_image(scene, d.size, d.size);
         const ReferenceImage same = render_reference(scene, d.size, d.size, ReferenceGeometry::SameTriangles);
