@@ -470,6 +470,33 @@ TEST(ProgramCache, DeferredSpecialisationDrawsTheGenericProgramUntilBuilt) {
     EXPECT_LE(c.interior.max_delta, 1) << "the fallback is the same picture: " << c.summary();
 }
 
+TEST(ProgramCache, TheExactTeapotsEdgeProgramIsDeferredTooThenDrawn) {
+    // The exact teapot draws its patches' edge quads with a second program (TEAPOT_CROSSING):
+    // deferred, it waits for an idle moment as the first does, and once both are built the
+    // picture is the one drawn without deferral.
+    testing::gl_context();
+    Scene s;
+    s.shape = Shape::Teapot;
+    s.tessellation = 4;
+    s.quality.exact_teapot = true;
+    s.material.shininess = 2000.0f;
+    gl::PhongRenderer renderer;
+    const Image whole = renderer.render_image(s, kLightsSize, kLightsSize);  // never defers
+    gl::PhongRenderer deferred;
+    deferred.set_defer_specialisation(true);
+    gl::OffscreenTarget target(kLightsSize, kLightsSize);
+    int idle_builds = 0;
+    for (deferred.render(s, target); deferred.has_pending() && idle_builds < 4; deferred.render(s, target)) {
+        deferred.build_pending();
+        ++idle_builds;
+    }
+    EXPECT_FALSE(deferred.has_pending());
+    EXPECT_EQ(idle_builds, 2) << "the specialised program, then its edge program";
+    const Comparison c = compare_images(target.read_pixels(), whole,
+                                        std::vector<PixelRegion>(std::size_t(kLightsSize) * kLightsSize, PixelRegion::Interior));
+    EXPECT_EQ(c.interior.max_delta, 0) << c.summary();
+}
+
 TEST(LightValidation, RefusesWhatTheModelCannotDraw) {
     std::vector<Light> lights(1);
     lights[0].attenuation = {0.0f, 1.0f, 0.0f};
