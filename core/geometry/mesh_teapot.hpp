@@ -101,7 +101,7 @@ std::array<int, 4 * kTeapotPatchCount> teapot_neighbour_codes();
 // The GPU's exact teapot (phong.frag) runs these steps and tests in float: kTeapotGpuSteps, and
 // kTeapotGpuAcrossSteps across from the triangles of the patches' edge quads (none from the
 // others); the reference of that mode runs as many, the truth kTeapotRefineIterations both.
-// Measured (bench/probes/teapot_levels_probe, the exact teapot's interior max against the
+// Measured (bench/probes/levels_probe, the exact teapot's interior max against the
 // truth): 3 and 2 keep it within 1 level wherever the outline holds (kExactTeapotOutlinePx);
 // with 2 steps level 3 at 64x64 is 49 off, and with 1 step across level 4 at 256x256 is 4.
 inline constexpr double kTeapotGrazing = 1e-6;

@@ -108,12 +108,16 @@ double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const
     return std::numeric_limits<double>::infinity();
 }
 
-// Whether the level's polygon keeps the silhouette within 0.4 px of the true one: farther, the
+// Whether the level's polygon keeps the silhouette within 0.7 px of the true one: farther, the
 // pixels just inside the true outline, which count as interior, are not covered at all.
-constexpr double kOutlinePx = 0.4;
+// Measured (bench/probes/levels_probe --shape, per fragment, 12 scenes a size): the sphere's L4
+// at 2048 px (0.75 px) only as far off as its shading (3 to 34 levels, as at 1024 px), its L3 at
+// 1024 px (1.48 px) 187-242 off; the torus's L4 at 2048 px (2.34 px, its widest triangles are
+// not at the outline) as at 1024 px.
+constexpr double kOutlinePx = 0.7;
 bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_px * g.sagitta <= kOutlinePx; }
 
-// The exact teapot's, measured (bench/probes/teapot_levels_probe: its interior max against the
+// The exact teapot's, measured (bench/probes/levels_probe: its interior max against the
 // truth, 12 scenes a size, sizes 64 to 1700 px): from level 4 up every scene is within 1 level
 // to an outline of 1.61 px (L4, 384 px) and 1.53 (L5, 1400 px), and the first off by more are at
 // 1.88 and 1.86 (an edge inside the outline, the knob's against the lid, moved by a pixel); level

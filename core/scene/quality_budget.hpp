@@ -25,9 +25,9 @@
 // and per vertex a spot's edge, interpolated, adds 255 e (|s_d m_d| + |s_s m_s|) 6 / (w d)^2 t^2 / 8,
 // and with any point or spot light k_v is 4 times larger (l turns across the triangle too:
 // measured up to that on the torus at sh 2).
-// A level counts only from 3 up, and only where its polygon keeps the silhouette within 0.4 px
-// of the true one (radius_px (1 - cos(t/2)) <= 0.4): farther, pixels inside the true outline,
-// which count as interior, are left uncovered.
+// A level counts only from 3 up, and only where its polygon keeps the silhouette within 0.7 px
+// of the true one (radius_px (1 - cos(t/2)) <= 0.7, as measured): farther, pixels inside the true
+// outline, which count as interior, are left uncovered.
 // A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
 // values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
 // exact per fragment at level 0; an OBJ is its own triangles (its truth is drawn from the same

@@ -198,9 +198,28 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
 // The teapot is drawn exactly (on its patches) from the level whose outline holds, finer as the
 // picture grows; a loose budget on a small, dull picture may take interpolated normals instead,
 // and the drawn scene carries the choice.
+TEST(QualityBudget, ALevelIsChosenOnlyWhereItsOutlineHolds) {
+    // Within 0.7 px of the true outline (bench/probes/levels_probe): the torus at 2048 px may be
+    // L5 (0.58 px), the sphere at 1024 px never L3 (1.48 px), whatever the budget.
+    for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
+        for (const int size : {256, 1024, 2048}) {
+            for (const double levels : {1.0, 2.0, 4.0, 8.0, 16.0}) {
+                const QualityChoice c = choose_quality(budget(levels, shape, 32.0f), size, size, nullptr);
+                if (c.exact_sphere) continue;
+                EXPECT_LE(c.outline_px, 0.7) << c.reason;
+            }
+        }
+    }
+    const QualityChoice torus = choose_quality(budget(2, Shape::Torus, 32.0f), 2048, 2048, nullptr);
+    EXPECT_EQ(torus.tessellation, 5) << torus.reason;
+    EXPECT_GT(torus.outline_px, 0.4);
+    const QualityChoice sphere = choose_quality(budget(16, Shape::Sphere, 4.0f), 1024, 1024, nullptr);
+    EXPECT_GE(sphere.tessellation, 4) << sphere.reason;
+}
+
 TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
     // The level whose outline stays within what was measured to hold (1 px at level 3, 1.5 px
-    // from level 4; bench/probes/teapot_levels_probe): a level finer each fourfold size.
+    // from level 4; bench/probes/levels_probe): a level finer each fourfold size.
     const std::pair<int, int> expected[] = {{64, 3}, {256, 4}, {1024, 5}, {2048, 6}};
     for (const auto& [size, level] : expected) {
         SCOPED_TRACE(size);

@@ -1,8 +1,10 @@
-// The exact teapot at every level against the truth: for each scene, each level's interior max
-// (8-bit levels) and, in brackets, how far its triangles' outline may lie inside the true one
-// (the projected radius times the level's sagitta, in pixels): what the budget's outline
-// allowance for the exact teapot (quality_budget.cpp, exact_teapot_outline_px) is measured on.
-//   phonglab_teapot_levels_probe [SIZE ...]   (square pictures; default 64 256 1024)
+// Each tessellation level against the truth: for each scene, each level's interior max (8-bit
+// levels) and, in brackets, how far its triangles' outline may lie inside the true one (the
+// projected radius times the level's sagitta, in pixels), the teapot drawn as the exact teapot,
+// the other shapes per fragment. What the budget's outline allowances (quality_budget.cpp,
+// kOutlinePx and exact_teapot_outline_px) are measured on.
+//   phonglab_levels_probe [--shape teapot|sphere|torus|squashed] [SIZE ...]
+//   (square pictures; default the teapot, at 64 256 1024)
 // Twelve scenes a size: sh 4, 256 and 1e5; the default light or bench --budget's point light
 // and two spots; the default camera or from above (elevation 40, azimuth 30), as bench --budget.
 #include "bench/bench_budget.hpp"
@@ -14,21 +16,31 @@
 #include "renderer/headless/headless_context.hpp"
 #include "renderer/reference/reference_renderer.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 using namespace phonglab;
 
 int main(int argc, char** argv) {
     std::vector<int> sizes;
-    for (int i = 1; i < argc; ++i) {
-        const int size = std::atoi(argv[i]);
-        if (size < 8 || size > 8192) {
-            std::fprintf(stderr, "usage: %s [SIZE ...] (8 to 8192 px; default 64 256 1024)\n", argv[0]);
-            return 2;
+    std::string shape = "teapot";
+    bool usable = true;
+    for (int i = 1; i < argc && usable; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--shape" && i + 1 < argc) {
+            shape = argv[++i];
+            continue;
         }
+        const int size = std::atoi(arg.c_str());
+        usable = size >= 8 && size <= 8192;
         sizes.push_back(size);
+    }
+    if (!usable || (shape != "teapot" && shape != "sphere" && shape != "torus" && shape != "squashed")) {
+        std::fprintf(stderr, "usage: %s [--shape teapot|sphere|torus|squashed] [SIZE ...] (8 to 8192 px)\n", argv[0]);
+        return 2;
     }
     if (sizes.empty()) sizes = {64, 256, 1024};
     HeadlessGl gl = create_headless_context();
@@ -38,7 +50,8 @@ int main(int argc, char** argv) {
     for (const bool spots : {false, true})
     for (const bool above : {false, true}) {
         Scene scene;
-        scene.shape = Shape::Teapot;
+        scene.shape = shape == "teapot" ? Shape::Teapot : shape == "torus" ? Shape::Torus : Shape::Sphere;
+        if (shape == "squashed") scene.transform.scale = {1.0, 0.5, 1.0};
         scene.material.shininess = sh;
         scene.quality.max_error = 0;
         scene.quality.auto_tessellation = false;
@@ -57,11 +70,15 @@ int main(int argc, char** argv) {
                     above ? "from above" : "default   ");
         for (int level = 3; level <= kMaxTessellation; ++level) {
             Scene drawn = scene;
-            drawn.quality.exact_teapot = true;
+            drawn.quality.exact_teapot = scene.shape == Shape::Teapot;
             drawn.tessellation = level;
             renderer.render(drawn, target);
             const int error = compare_images(target.read_pixels(), expected, regions).interior.max_delta;
-            std::printf("  L%d %3d (%.2f px)", level, error, radius * teapot_level_geometry(level).sagitta);
+            // (The sphere's and the torus's sagitta as the budget takes it, for the unscaled shape.)
+            const double sagitta = scene.shape == Shape::Teapot
+                                       ? teapot_level_geometry(level).sagitta
+                                       : 1.0 - std::cos(normal_spread(scene.shape, level) / 2.0);
+            std::printf("  L%d %3d (%.2f px)", level, error, radius * sagitta);
         }
         std::printf("\n");
         std::fflush(stdout);
