@@ -77,7 +77,7 @@ std::array<glm::dvec3, 16> teapot_control_points(int patch);
 
 // The patch across each edge, where two patches share one (the same four control points, in
 // the same or the reverse order): edge 0 is v = 0, 1 is u = 1, 2 is v = 1, 3 is u = 0. A
-// collapsed edge (a pole) and the open ends of the spout, the handle and the lid's rim have none.
+// collapsed edge (a pole) and an edge no other patch shares have none.
 // `reversed`: the shared edge's parameter runs the other way on the neighbour.
 struct TeapotNeighbour {
     int patch = -1;
@@ -102,7 +102,8 @@ std::array<int, 4 * kTeapotPatchCount> teapot_neighbour_codes();
 // kTeapotGpuAcrossSteps across from the triangles of the patches' edge quads (none from the
 // others); the reference of that mode runs as many, the truth kTeapotRefineIterations both.
 // Measured (bench/probes/levels_probe, the exact teapot's interior max against the
-// truth): 3 and 2 keep it within 1 level wherever the outline holds (kExactTeapotOutlinePx);
+// truth): 3 and 2 keep it within 1 level wherever the outline holds (quality_budget.cpp's
+// exact_teapot_outline_px);
 // with 2 steps level 3 at 64x64 is 49 off, and with 1 step across level 4 at 256x256 is 4.
 inline constexpr double kTeapotGrazing = 1e-6;
 inline constexpr double kTeapotRefineStep = 0.25;

@@ -59,8 +59,8 @@ void teapot_surface(const vec3 c[16], vec2 uv, out vec3 p, out vec3 du, out vec3
     }
 }
 
-// TEAPOT_STEPS of Newton's method on P(uv) = o + t d from x = (uv, t): whether every step was
-// taken (none grazing, none over 0.25 in u or v); delta, the last.
+// `steps` of Newton's method on P(uv) = o + t d from x = (uv, t): whether every step was taken
+// (none grazing, none over 0.25 in u or v); delta, the last.
 bool teapot_newton(const vec3 c[16], vec3 o, vec3 d, int steps, inout vec3 x, out vec3 delta) {
     bool settled = true;
     delta = vec3(0.0);

@@ -396,7 +396,7 @@ glm::dvec2 inside_edge(int edge, double along, double depth) {
 
 TEST(Teapot, SharedEdgesAreNeighboursBothWays) {
     // Each patch edge that another patch shares names it, and it names this one back, along the
-    // same points; the poles (the knob's top, the bottom's centre) and the open ends have none.
+    // same points; the poles (the knob's top, the bottom's centre) have none.
     int shared = 0;
     for (int patch = 0; patch < kTeapotPatchCount; ++patch) {
         for (int edge = 0; edge < 4; ++edge) {
@@ -416,8 +416,7 @@ TEST(Teapot, SharedEdgesAreNeighboursBothWays) {
             }
         }
     }
-    // 32 patches, 128 edges: the body's, the rim's, the lid's and the bottom's rings and seams,
-    // and the spout's and handle's seams.
+    // (32 patches, 128 edges: the poles and the open ends share none.)
     EXPECT_GT(shared, 80);
     EXPECT_LT(shared, 128);
     const auto codes = teapot_neighbour_codes();
