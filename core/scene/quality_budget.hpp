@@ -77,7 +77,7 @@ struct QualityChoice {
     double outline_px = 0;       // how far inside the true outline its triangles may lie, pixels
     bool meets_budget = true;    // false: nothing does; this is the most accurate there is
     std::string reason;          // "L5 per fragment: 0.41 levels predicted (budget 1) ...",
-                                 // "L6 exact teapot: outline within 0.28 px, 0 levels predicted ..."
+                                 // "L5 exact teapot: 0 levels predicted (budget 1) ..., outline within 0.61 px (1.5 allowed)"
 };
 
 // The widest angle (radians) between two corner normals of one triangle of the shape at a level
