@@ -456,7 +456,7 @@ std::optional<TeapotHit> refine_teapot_hit(int patch, const glm::dvec3& origin, 
                                            const glm::dvec3& start, int iterations, int across_iterations) {
     auto end = newton_on_patch(patch, origin, direction, start, iterations);
     if (!end) return std::nullopt;
-    glm::dvec3& x = end->first;
+    const glm::dvec3 x = end->first;  // (a copy: `end` may be the neighbour's below)
     // Past an edge (the one it is farthest past) the patch shares: across it.
     const double past[4] = {-x.y, x.x - 1.0, x.y - 1.0, -x.x};
     const int edge = int(std::max_element(past, past + 4) - past);

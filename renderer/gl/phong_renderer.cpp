@@ -330,6 +330,12 @@ bool flat_varyings_pay(const Scene& scene, const CustomMesh* custom, bool exact_
 // and two spots.
 constexpr double kTeapotFlatMinPixelsPerTriangle = 40.0;
 
+// The exact teapot's feature set for its patches' edge quads (TEAPOT_CROSSING).
+ShaderFeatures crossing_features(ShaderFeatures features) {
+    features.teapot_crossing = true;
+    return features;
+}
+
 }  // namespace
 
 bool teapot_points_flat_pay(const Scene& scene, int width, int height) {
@@ -607,11 +613,9 @@ void PhongRenderer::draw_exact_teapot(const ShaderFeatures& features, const Scen
         return;
     }
     glDrawElements(GL_TRIANGLES, border, GL_UNSIGNED_INT, nullptr);
-    ShaderFeatures edges = features;
-    edges.teapot_crossing = true;
     const GLuint inner = current_program_;
     current_program_ = crossing->id();
-    set_draw_uniforms(edges, scene, model, aspect);
+    set_draw_uniforms(crossing_features(features), scene, model, aspect);
     set_teapot_uniforms(level);
     glDrawElements(GL_TRIANGLES, mesh.index_count - border, GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(std::size_t(border) * sizeof(GLuint)));
@@ -619,8 +623,7 @@ void PhongRenderer::draw_exact_teapot(const ShaderFeatures& features, const Scen
 }
 
 const Program* PhongRenderer::crossing_program(const ShaderFeatures& features) {
-    ShaderFeatures crossing = features;
-    crossing.teapot_crossing = true;
+    ShaderFeatures crossing = crossing_features(features);
     if (programs_.deferring() && !programs_.holds(shader_defines(crossing))) {
         if (!programs_.has_pending()) programs_.defer(crossing);
         return nullptr;
