@@ -56,7 +56,7 @@ struct Candidate {
 };
 
 std::string name_of(const Candidate& c) {
-    if (c.exact) return c.level > 0 ? "exact/L" + std::to_string(c.level) : "exact";  // the teapot's, the sphere's
+    if (c.exact) return c.level > 0 ? "exact/L" + std::to_string(c.level) : "exact";  // the teapot's or torus's, the sphere's
     return std::string(to_string(c.frequency)) + "/L" + std::to_string(c.level);
 }
 
@@ -195,9 +195,11 @@ std::vector<Candidate> candidates(const BudgetScene& s) {
     for (const ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) out.push_back({f, level, false});
     }
-    // The exact teapot on each level's triangles (levels 0 to 2 draw the same ones).
-    if (scene.shape == Shape::Teapot) {
-        for (int level = 2; level <= kMaxTessellation; ++level) out.push_back({ShadingFrequency::Fragment, level, true});
+    // The exact teapot on each level's triangles (levels 0 to 2 draw the same ones), and the
+    // exact torus on each level's.
+    if (scene.shape == Shape::Teapot || scene.shape == Shape::Torus) {
+        for (int level = scene.shape == Shape::Teapot ? 2 : kMinTessellation; level <= kMaxTessellation; ++level)
+            out.push_back({ShadingFrequency::Fragment, level, true});
     }
     return out;
 }
@@ -206,7 +208,7 @@ Scene drawn_by_hand(Scene scene, const Candidate& c) {
     scene.quality.max_error = 0;
     scene.quality.auto_tessellation = false;
     scene.quality.frequency = c.frequency;
-    scene.quality.exact_sphere = scene.quality.exact_teapot = c.exact;  // (each only on its shape)
+    scene.quality.exact_sphere = scene.quality.exact_teapot = scene.quality.exact_torus = c.exact;  // (each only on its shape)
     scene.tessellation = c.level;
     return scene;
 }
@@ -348,8 +350,9 @@ std::vector<Verdict> judge(const BudgetScene& s, const std::vector<Measured>& me
         Scene scene = s.scene;
         scene.quality.max_error = budget;
         const QualityChoice choice = choose_quality(scene, s.size, s.size, s.mesh.get());
-        const Candidate picked{choice.exact_sphere || choice.exact_teapot ? ShadingFrequency::Fragment : choice.frequency,
-                               choice.exact_sphere ? 0 : choice.tessellation, choice.exact_sphere || choice.exact_teapot};
+        const bool exact = choice.exact_sphere || choice.exact_teapot || choice.exact_torus;
+        const Candidate picked{exact ? ShadingFrequency::Fragment : choice.frequency, choice.exact_sphere ? 0 : choice.tessellation,
+                               exact};
         Verdict v{s.name, budget, {}, std::nullopt, choice.meets_budget};
         for (const Measured& m : measured) {
             if (m.candidate == picked) v.chosen = m;

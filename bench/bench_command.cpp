@@ -54,12 +54,12 @@ std::vector<Mode> all_modes() {
             modes.push_back({prefix + "/auto", Quality{f, s, true, false}, 0});
             if (f == ShadingFrequency::Fragment) {
                 modes.push_back({prefix + "/exact", Quality{f, s, false, true}, 0});
-                // The finer levels, and the exact teapot on a level's triangles (on other shapes:
-                // that level per fragment).
+                // The finer levels, and the exact teapot or torus on a level's triangles (on
+                // other shapes: that level per fragment).
                 for (int level : {6, 7}) modes.push_back({prefix + "/L" + std::to_string(level), Quality{f, s, false}, level});
                 for (int level : {3, 4, 5, 6, 7}) {
                     Quality q{f, s};
-                    q.exact_teapot = true;
+                    q.exact_teapot = q.exact_torus = true;
                     modes.push_back({prefix + "/exact/L" + std::to_string(level), q, level});
                 }
             }

@@ -85,6 +85,7 @@ constexpr std::array kKeys{
     PresetKey{"/view/quality/auto_tessellation", false},
     PresetKey{"/view/quality/exact_sphere", false},
     PresetKey{"/view/quality/exact_teapot", false},
+    PresetKey{"/view/quality/exact_torus", false},
     PresetKey{"/view/quality/msaa", false},
     PresetKey{"/view/quality/rect_light", false},
     PresetKey{"/view/quality/rect_grid", false},
@@ -522,6 +523,7 @@ void read_output_and_quality(const json& view, const Reader& read, Scene& scene,
         read.flag(*quality, "/view/quality/auto_tessellation", scene.quality.auto_tessellation);
         read.flag(*quality, "/view/quality/exact_sphere", scene.quality.exact_sphere);
         read.flag(*quality, "/view/quality/exact_teapot", scene.quality.exact_teapot);
+        read.flag(*quality, "/view/quality/exact_torus", scene.quality.exact_torus);
         read.samples(*quality, "/view/quality/msaa", scene.quality.msaa);
         read.name(*quality, "/view/quality/rect_light", parse_rect_mode, scene.quality.rect_mode,
                   quoted_names({RectMode::Exact, RectMode::Point, RectMode::Grid}).c_str());

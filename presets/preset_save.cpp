@@ -107,6 +107,7 @@ std::string leaf_text(const Preset& preset, std::string_view pointer) {
     if (pointer == "/view/quality/auto_tessellation") return q.auto_tessellation ? "true" : "false";
     if (pointer == "/view/quality/exact_sphere") return q.exact_sphere ? "true" : "false";
     if (pointer == "/view/quality/exact_teapot") return q.exact_teapot ? "true" : "false";
+    if (pointer == "/view/quality/exact_torus") return q.exact_torus ? "true" : "false";
     if (pointer == "/view/quality/msaa") return std::to_string(q.msaa);
     if (pointer == "/view/quality/rect_light") return json_string(to_string(q.rect_mode));
     if (pointer == "/view/quality/rect_grid") return std::to_string(q.rect_grid);
@@ -207,8 +208,9 @@ Result<std::string, SaveError> serialize_preset(const Preset& preset) {
             preset.scene.quality.rect_mode == Quality{}.rect_mode && preset.scene.quality.rect_grid == Quality{}.rect_grid) {
             continue;
         }
-        // The exact teapot only where it is on: files without it are written as before.
+        // The exact teapot and torus only where they are on: files without it are written as before.
         if (pointer == "/view/quality/exact_teapot" && !preset.scene.quality.exact_teapot) continue;
+        if (pointer == "/view/quality/exact_torus" && !preset.scene.quality.exact_torus) continue;
         // The silhouette budget only where there is one: files without it are written as before.
         if (pointer == "/view/quality/max_edge_error" && !(preset.scene.quality.max_edge_error > 0.0)) continue;
         // The texture keys only with a texture (texture_ambient means nothing without one).

@@ -106,6 +106,7 @@ public:
             for (auto [key, target] : {std::pair{"auto_tessellation", &scene.quality.auto_tessellation},
                                        std::pair{"exact_sphere", &scene.quality.exact_sphere},
                                        std::pair{"exact_teapot", &scene.quality.exact_teapot},
+                                       std::pair{"exact_torus", &scene.quality.exact_torus},
                                        std::pair{"float_target", &scene.quality.float_target}}) {
                 if (const auto it = render.find(key); it != render.end()) *target = boolean(*it, std::string("/") + key);
             }
@@ -123,7 +124,7 @@ public:
                 if (const auto it = render.find(key); it != render.end()) *target = string(*it, std::string("/") + key);
             }
             if (const auto it = render.find("phonglab_version"); it != render.end()) (void)string(*it, "/phonglab_version");
-            unknown_keys(render, "", {"size", "model", "camera", "terms", "auto_tessellation", "exact_sphere", "exact_teapot", "msaa",
+            unknown_keys(render, "", {"size", "model", "camera", "terms", "auto_tessellation", "exact_sphere", "exact_teapot", "exact_torus", "msaa",
                                       "float_target", "obj", "materials", "gl_renderer", "gl_version",
                                       "gl_backend", "phonglab_version"},
                          warnings);
@@ -289,6 +290,7 @@ PngText shot_text(const std::string& name, const Scene& scene, const ShotSetting
         {"auto_tessellation", scene.quality.auto_tessellation},
         {"exact_sphere", scene.quality.exact_sphere},
         {"exact_teapot", scene.quality.exact_teapot},
+        {"exact_torus", scene.quality.exact_torus},
         {"msaa", scene.quality.msaa},
         {"float_target", scene.quality.float_target},
         {"obj", settings.obj},

@@ -1,10 +1,12 @@
 #include "renderer/shader_features.hpp"
 
+#include "core/geometry/mesh.hpp"
 #include "core/geometry/mesh_teapot.hpp"
 
 #include <glm/common.hpp>
 
 #include <algorithm>
+#include <cstdio>
 
 namespace phonglab {
 namespace {
@@ -33,6 +35,8 @@ ShaderFeatures shader_features(const Scene& scene, ShaderMode mode) {
     f.sphere_coverage = f.exact_sphere && scene.quality.msaa > 1;
     f.exact_teapot = uses_exact_teapot(scene);
     if (f.exact_teapot) f.frequency = ShadingFrequency::Fragment;
+    f.exact_torus = uses_exact_torus(scene);
+    if (f.exact_torus) f.frequency = ShadingFrequency::Fragment;
     f.linear_output = scene.quality.float_target;
     for_each_material(scene, [&](const Material& m) {
         f.texture |= !m.diffuse_texture.empty();
@@ -153,6 +157,12 @@ std::string shader_defines(const ShaderFeatures& f) {
     if (f.exact_teapot) d += "#define EXACT_TEAPOT\n#define TEAPOT_STEPS " + std::to_string(kTeapotGpuSteps) + "\n#define TEAPOT_ACROSS_STEPS " + std::to_string(kTeapotGpuAcrossSteps) + "\n";
     if (f.exact_teapot && f.teapot_points_flat) d += "#define TEAPOT_POINTS_FLAT\n";
     if (f.exact_teapot && f.teapot_crossing) d += "#define TEAPOT_CROSSING\n";
+    if (f.exact_torus) {
+        char torus[160];
+        std::snprintf(torus, sizeof torus, "#define EXACT_TORUS\n#define TORUS_STEPS %d\n#define TORUS_RING %.9g\n#define TORUS_TUBE %.9g\n",
+                      kTorusGpuSteps, kTorusRingRadius, kTorusTubeRadius);
+        d += torus;
+    }
     if (f.linear_output) d += "#define LINEAR_OUTPUT\n";
     if (f.baseline) d += "#define BASELINE_CONSTANT\n";
     if (f.textbook) d += "#define BASELINE_TEXTBOOK\n";
@@ -182,6 +192,7 @@ std::string describe(const ShaderFeatures& f) {
     std::string s = std::string(to_string(f.frequency)) + "/" + std::string(to_string(f.specular_model));
     if (f.exact_sphere) s += f.sphere_coverage ? ", exact sphere (coverage)" : ", exact sphere";
     if (f.exact_teapot) s += ", exact teapot";
+    if (f.exact_torus) s += ", exact torus";
     if (f.linear_output) s += ", rgba16f";
     if (f.baseline) s += ", baseline";
     if (f.textbook) s += ", textbook";

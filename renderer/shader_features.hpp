@@ -32,6 +32,8 @@ struct ShaderFeatures {
     // The program of the exact teapot's triangles along its patches' edges: a ray that ends past
     // a shared edge crosses to the neighbouring patch (TEAPOT_CROSSING).
     bool teapot_crossing = false;
+    // The exact torus (Quality::exact_torus): each fragment moved onto the torus (EXACT_TORUS).
+    bool exact_torus = false;
     bool linear_output = false;  // an RGBA16F target, mapped in a second pass
     bool baseline = false;       // the benchmark's constant-colour shader
     bool textbook = false;       // the benchmark's textbook Phong shader (RendererSeams::render_textbook)
@@ -58,8 +60,8 @@ struct ShaderFeatures {
     friend bool operator==(const ShaderFeatures&, const ShaderFeatures&) = default;
 };
 
-// The features of a scene as drawn: the exact sphere only for spheres and the exact teapot only
-// for the teapot (and then per fragment),
+// The features of a scene as drawn: the exact sphere only for spheres, the exact teapot only
+// for the teapot and the exact torus only for the torus (and then per fragment),
 // a term only when it is switched on and can be non-zero (specular needs m_s and some light's
 // s_s non-black; diffuse m_d and some s_d; ambient m_a and some s_a; emissive m_e).
 ShaderFeatures shader_features(const Scene& scene, ShaderMode mode);

@@ -545,6 +545,10 @@ bool draw_quality_controls(Scene& scene) {
     changed |= ImGui::Checkbox("exact teapot", &scene.quality.exact_teapot);
     tooltip("move each pixel onto the teapot's Bezier patches and shade it with their normal: only the outline "
             "keeps the tessellation's error (the teapot only)");
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("exact torus", &scene.quality.exact_torus);
+    tooltip("move each pixel onto the analytic torus and shade it with its normal: only the outline keeps "
+            "the tessellation's error (the torus only)");
     changed |= combo("shading", scene.quality.frequency,
                      std::array{ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment},
                      "shading frequency: flat (one normal per triangle), vertex (Gouraud: colour "

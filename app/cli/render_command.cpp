@@ -174,6 +174,7 @@ Prepared prepare(const Job& job, const Overrides& o, const RenderOptions& option
     if (options.auto_tessellation) p.scene.quality.auto_tessellation = true;
     if (options.exact_sphere) p.scene.quality.exact_sphere = true;
     if (options.exact_teapot) p.scene.quality.exact_teapot = true;
+    if (options.exact_torus) p.scene.quality.exact_torus = true;
     if (options.msaa) p.scene.quality.msaa = *options.msaa;
     if (options.float_target) p.scene.quality.float_target = true;
     if (o.max_error) p.scene.quality.max_error = *o.max_error;
@@ -585,6 +586,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
     render->add_flag("--exact-teapot", options.exact_teapot,
                      "Move each pixel onto the teapot's Bezier patches and shade it with their normal (only the "
                      "outline keeps the tessellation's error; the teapot only)");
+    render->add_flag("--exact-torus", options.exact_torus,
+                     "Move each pixel onto the analytic torus and shade it with its normal (only the outline "
+                     "keeps the tessellation's error; the torus only)");
     render->add_option("--specular", options.specular,
                        "Specular model: phong (default, r.v) or blinn (n.h with exponent 4 sh)");
     render->add_option("--texture", options.texture,

@@ -26,6 +26,7 @@ struct RenderOptions {
     bool auto_tessellation = false;
     bool exact_sphere = false;
     bool exact_teapot = false;
+    bool exact_torus = false;
     std::optional<int> msaa;  // --msaa 1|4|8; absent: the file's (a preset's view.quality.msaa, a screenshot's)
     bool float_target = false;
     // --max-error N: an accuracy budget in 8-bit levels (Quality::max_error); 0: manual.

@@ -36,6 +36,7 @@ WindowGeometry load_geometry(const std::filesystem::path& file) {
             quality.auto_tessellation = q->value("auto_tessellation", false);
             quality.exact_sphere = q->value("exact_sphere", false);
             quality.exact_teapot = q->value("exact_teapot", false);
+            quality.exact_torus = q->value("exact_torus", false);
             const int msaa = q->value("msaa", 1);
             quality.msaa = msaa == 4 || msaa == 8 ? msaa : 1;
             quality.float_target = q->value("float_target", false);
@@ -67,6 +68,7 @@ void save_geometry(const std::filesystem::path& file, const WindowGeometry& g) {
                            {"auto_tessellation", g.quality->auto_tessellation},
                            {"exact_sphere", g.quality->exact_sphere},
                            {"exact_teapot", g.quality->exact_teapot},
+                           {"exact_torus", g.quality->exact_torus},
                            {"msaa", g.quality->msaa},
                            {"float_target", g.quality->float_target}};
     }

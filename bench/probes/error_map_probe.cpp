@@ -5,7 +5,7 @@
 // the truth printed where they are.
 //   phonglab_error_map_probe PRESET WxH FREQUENCY LEVEL OUT_PREFIX
 // (FREQUENCY flat, vertex or fragment; LEVEL 0-7, exact for the ray-cast sphere, or exact:N for
-// the exact teapot on level N's triangles.)
+// the exact teapot or torus on level N's triangles.)
 #include "core/imaging/image_compare.hpp"
 #include "core/imaging/png_io.hpp"
 #include "core/scene/params.hpp"
@@ -43,9 +43,9 @@ int main(int argc, char** argv) {
     scene.quality.frequency = frequency == "flat" ? ShadingFrequency::Flat
                               : frequency == "vertex" ? ShadingFrequency::Vertex
                                                       : ShadingFrequency::Fragment;
-    // "exact": the exact sphere; "exact:N": the exact teapot on level N's triangles.
+    // "exact": the exact sphere; "exact:N": the exact teapot or torus on level N's triangles.
     scene.quality.exact_sphere = level == "exact";
-    scene.quality.exact_teapot = level.rfind("exact:", 0) == 0;
+    scene.quality.exact_teapot = scene.quality.exact_torus = level.rfind("exact:", 0) == 0;
     if (level != "exact") scene.tessellation = std::atoi(level.c_str() + (scene.quality.exact_teapot ? 6 : 0));
 
     HeadlessGl gl = create_headless_context();

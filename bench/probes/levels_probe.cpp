@@ -1,9 +1,10 @@
 // Each tessellation level against the truth: for each scene, each level's interior max (8-bit
 // levels) and, in brackets, how far its triangles' outline may lie inside the true one (the
 // projected radius times the level's sagitta, in pixels), the teapot drawn as the exact teapot,
-// the other shapes per fragment. What the budget's outline allowances (quality_budget.cpp,
-// kOutlinePx and exact_teapot_outline_px) are measured on.
-//   phonglab_levels_probe [--shape teapot|sphere|torus|squashed] [SIZE ...]
+// exact-torus the torus as the exact torus, the other shapes per fragment. What the budget's
+// outline allowances (quality_budget.cpp, kOutlinePx, exact_teapot_outline_px and
+// exact_torus_outline_px) are measured on.
+//   phonglab_levels_probe [--shape teapot|sphere|torus|exact-torus|squashed] [SIZE ...]
 //   (square pictures; default the teapot, at 64 256 1024)
 // Twelve scenes a size: sh 4, 256 and 1e5; the default light or bench --budget's point light
 // and two spots; the default camera or from above (elevation 40, azimuth 30), as bench --budget.
@@ -38,8 +39,8 @@ int main(int argc, char** argv) {
         usable = size >= 8 && size <= 8192;
         sizes.push_back(size);
     }
-    if (!usable || (shape != "teapot" && shape != "sphere" && shape != "torus" && shape != "squashed")) {
-        std::fprintf(stderr, "usage: %s [--shape teapot|sphere|torus|squashed] [SIZE ...] (8 to 8192 px)\n", argv[0]);
+    if (!usable || (shape != "teapot" && shape != "sphere" && shape != "torus" && shape != "exact-torus" && shape != "squashed")) {
+        std::fprintf(stderr, "usage: %s [--shape teapot|sphere|torus|exact-torus|squashed] [SIZE ...] (8 to 8192 px)\n", argv[0]);
         return 2;
     }
     if (sizes.empty()) sizes = {64, 256, 1024};
@@ -50,7 +51,7 @@ int main(int argc, char** argv) {
     for (const bool spots : {false, true})
     for (const bool above : {false, true}) {
         Scene scene;
-        scene.shape = shape == "teapot" ? Shape::Teapot : shape == "torus" ? Shape::Torus : Shape::Sphere;
+        scene.shape = shape == "teapot" ? Shape::Teapot : shape == "torus" || shape == "exact-torus" ? Shape::Torus : Shape::Sphere;
         if (shape == "squashed") scene.transform.scale = {1.0, 0.5, 1.0};
         scene.material.shininess = sh;
         scene.quality.max_error = 0;
@@ -68,9 +69,10 @@ int main(int argc, char** argv) {
         const double radius = projected_radius_px(scene, size, size);
         std::printf("%5d px, sh %6g, %s, %s:", size, double(sh), spots ? "point + 2 spots" : "default light  ",
                     above ? "from above" : "default   ");
-        for (int level = 3; level <= kMaxTessellation; ++level) {
+        for (int level = shape == "exact-torus" ? 2 : 3; level <= kMaxTessellation; ++level) {
             Scene drawn = scene;
             drawn.quality.exact_teapot = scene.shape == Shape::Teapot;
+            drawn.quality.exact_torus = shape == "exact-torus";
             drawn.tessellation = level;
             renderer.render(drawn, target);
             const int error = compare_images(target.read_pixels(), expected, regions).interior.max_delta;

@@ -103,5 +103,8 @@ inline constexpr double kCubeHalfExtent = 0.57735026918962576;   // 1/sqrt(3)
 inline constexpr double kPlaneHalfExtent = 0.70710678118654752;  // 1/sqrt(2)
 inline constexpr double kTorusRingRadius = 0.7;
 inline constexpr double kTorusTubeRadius = 0.3;
+// The exact torus (Quality::exact_torus): Newton's steps on its distance from the triangle's
+// point, in the shader and in the reference of that mode (phong_model.glsl, torus_newton).
+inline constexpr int kTorusGpuSteps = 3;
 
 }  // namespace phonglab

@@ -124,6 +124,19 @@ bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_
 // 3 (4 quads a patch side) is within at 0.96 px (64 px) and 2-3 levels off at 1.19 (80 px).
 double exact_teapot_outline_px(int level) { return level <= 3 ? 1.0 : 1.5; }
 
+// The exact torus's, measured the same way (levels_probe --shape exact-torus, sizes 64 to
+// 1280 px): levels 2 and 3 are within 1 level to an outline of 1.14 px (L2, 64 px) and 1.16 (L3,
+// 256 px), and 19 and 24 levels off at 1.71 (L2, 96 px) and 1.45 (L3, 320 px), from above; level 4
+// is within to 1.46 px (1280 px), the most measured.
+double exact_torus_outline_px(int level) { return level <= 3 ? 1.2 : 1.4; }
+
+// With a silhouette budget the outline itself is measured, against the true one antialiased:
+// its factors (kEdgeFactor*) were fitted where every level's outline was within 0.4 px, and a
+// farther one adds to its error (the exact torus on L2 at 64 px, 1.1 px inside: 4.8 levels mean
+// with 4 samples where 2.5 were predicted; QualityBudgetGpu). So then every level's outline is
+// held to 0.4 px, the exact teapot's and torus's too.
+constexpr double kEdgeBudgetOutlinePx = 0.4;
+
 // How much more a lit pixel (per fragment, flat, the exact sphere) and a shaded vertex cost per
 // light past the first. Measured with `phonglab bench PRESET --modes ...`, the sphere under
 // bench --specialisation's eight lights against the default light, one run each: per fragment
@@ -408,15 +421,16 @@ std::string describe(const QualityChoice& c, const Scene& scene, double budget) 
     char text[200];
     const std::string what = c.exact_sphere   ? std::string("exact sphere")
                              : c.exact_teapot ? "L" + std::to_string(c.tessellation) + " exact teapot"
+                             : c.exact_torus  ? "L" + std::to_string(c.tessellation) + " exact torus"
                                               : "L" + std::to_string(c.tessellation) + " " + frequency_words(c.frequency);
     std::snprintf(text, sizeof text, "%s: %.2g levels predicted (budget %g)%s at sh %g", what.c_str(),
                   c.predicted_error, budget, c.meets_budget ? "" : ", the most accurate there is,",
                   double(scene.material.shininess));
-    if (!c.exact_teapot) return text;
-    // What the exact teapot leaves: its triangles' outline.
+    if (!c.exact_teapot && !c.exact_torus) return text;
+    // What the exact teapot and torus leave: their triangles' outline.
     char outline[64];
     std::snprintf(outline, sizeof outline, ", outline within %.2g px (%g allowed)", c.outline_px,
-                  exact_teapot_outline_px(c.tessellation));
+                  c.exact_teapot ? exact_teapot_outline_px(c.tessellation) : exact_torus_outline_px(c.tessellation));
     return text + std::string(outline);
 }
 
@@ -662,6 +676,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
     if (custom) return choose_for_obj(scene, *custom, covered);
     const Sensitivity s = sensitivity(scene);
     const double allowed = budget - 0.5;
+    const bool edge_budget = scene.quality.max_edge_error > 0.0;
     bool found = false;
     QualityChoice most_accurate;
     most_accurate.predicted_error = std::numeric_limits<double>::infinity();
@@ -685,7 +700,9 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
         consider(exact);
     }
     for (const ShadingFrequency f : {ShadingFrequency::Flat, ShadingFrequency::Vertex, ShadingFrequency::Fragment}) {
-        for (int level = kFirstModelledLevel; level <= kMaxTessellation; ++level) {
+        // (The exact torus counts from level 2: only its outline is modelled, and measured there.)
+        const bool exact_torus = scene.shape == Shape::Torus && f == ShadingFrequency::Fragment;
+        for (int level = kFirstModelledLevel - (exact_torus ? 1 : 0); level <= kMaxTessellation; ++level) {
             QualityChoice c;
             c.frequency = f;
             c.tessellation = level;
@@ -694,7 +711,18 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
                                                             : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered, scene.lights.size());
             c.outline_px = radius * g.sagitta;
-            consider(c);
+            if (edge_budget && c.outline_px > kEdgeBudgetOutlinePx) continue;
+            if (level >= kFirstModelledLevel) consider(c);
+            if (exact_torus) {
+                // The exact torus on the same triangles: shaded on the torus, so exact where the
+                // outline holds.
+                QualityChoice exact = c;
+                exact.exact_torus = true;
+                exact.predicted_error = c.outline_px <= exact_torus_outline_px(level) ? 0.0
+                                                                                      : std::numeric_limits<double>::infinity();
+                exact.predicted_cost = c.predicted_cost + covered * kExactTorusPixelCost;
+                consider(exact);
+            }
             if (scene.shape == Shape::Teapot && f == ShadingFrequency::Fragment) {
                 // The exact teapot on the same triangles: shaded on the patches, so exact where
                 // its outline, and the edges inside it where one part hides another, hold.
@@ -726,6 +754,7 @@ Scene drawn_scene(const Scene& scene, int width, int height, const CustomMesh* c
     drawn.quality.frequency = choice.frequency;
     drawn.quality.exact_sphere = choice.exact_sphere;
     drawn.quality.exact_teapot = choice.exact_teapot;
+    drawn.quality.exact_torus = choice.exact_torus;
     drawn.quality.auto_tessellation = false;
     drawn.quality.max_error = 0.0;
     drawn.tessellation = choice.tessellation;

@@ -1,7 +1,7 @@
 // An accuracy budget (Quality::max_error, 8-bit levels of interior error against the ground
 // truth) turned into the cheapest way of drawing that meets it: the shading frequency, the
 // tessellation level and, for the sphere, the exact (ray-cast) sphere, for the teapot, the exact
-// teapot (shaded on its patches). GL-free, a few
+// teapot (shaded on its patches), for the torus, the exact torus. GL-free, a few
 // microseconds a call: the renderers run it on every draw (drawn_scene).
 //
 // The error model (README "Quality modes and the accuracy budget" gives its derivation and the
@@ -18,6 +18,7 @@
 //     flat          E = 255 e k_l g t                         k_l = 0.45
 //     exact sphere  E = 0 (float rounding only)
 //     exact teapot  E = 0 (float rounding only) where the level's outline holds (below)
+//     exact torus   E = 0 (float rounding only) where the level's outline holds (below)
 // Point and spot lights see the surface point moved too: the flat triangle lies inside the surface
 // by its sagitta 1 - cos(t/2), which turns l by sagitta / d (d: the light's distance from the
 // model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w): every mode adds
@@ -37,10 +38,13 @@
 // its measured sagitta for the silhouette and the point lights (teapot_level_geometry); the
 // exact teapot (Quality::exact_teapot) is shaded on the patches, so only its triangles' outline
 // and visibility are left: it counts from the level whose sagitta keeps the outline within 1.5 px
-// (level 3: 1 px), as measured (exact_teapot_outline_px in quality_budget.cpp).
+// (level 3: 1 px), as measured (exact_teapot_outline_px in quality_budget.cpp). The exact torus
+// (Quality::exact_torus) likewise, from the level whose outline is within 1.4 px (levels 2 and 3:
+// 1.2 px), as measured (exact_torus_outline_px).
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
 // per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
-// the exact sphere, and the exact teapot kExactTeapotCost times its level per fragment; each
+// the exact sphere, the exact teapot kExactTeapotCost times its level per fragment, and the
+// exact torus its level per fragment and kExactTorusPixelCost (9 ns) a covered pixel; each
 // light past the first adds 22% to a lit pixel's cost (per fragment, flat, the exact sphere) and
 // 3% to a shaded vertex's (measured under eight lights).
 #pragma once
@@ -59,6 +63,12 @@ struct CustomMesh;
 // pixels; at the levels its outline allows, 2.3x (L3, 64x64), 2.6x (L4, 256x256) and 3.1x (L5,
 // 1024x1024); README "The exact teapot".
 inline constexpr double kExactTeapotCost = 2.6;
+// What the exact torus adds to the same level per fragment, a covered pixel (in the cost's
+// units, ms on llvmpipe): its Newton steps, a pixel's whatever the lights. Measured the same way
+// (sh 32, the default light): at 1024x1024, L3 10.8 ms against 5.2, L4 14.7 against 8.0, 5.6 and
+// 6.8 ms over the bounding disc's 0.66 M pixels; at 256x256 and 64x64 the ratio is 1.0x to 1.6x
+// (README "The exact torus").
+inline constexpr double kExactTorusPixelCost = 9e-6;
 
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.
 inline constexpr double kMinErrorBudget = 0.5;
@@ -72,6 +82,7 @@ struct QualityChoice {
     int tessellation = 4;
     bool exact_sphere = false;
     bool exact_teapot = false;   // on `tessellation`'s triangles
+    bool exact_torus = false;    // on `tessellation`'s triangles
     double predicted_error = 0;  // the model's E, 8-bit levels
     double predicted_cost = 0;   // relative
     double outline_px = 0;       // how far inside the true outline its triangles may lie, pixels

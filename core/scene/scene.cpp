@@ -78,6 +78,7 @@ std::string shape_names(bool quoted) {
 bool has_analytic_form(Shape shape) { return shape != Shape::Teapot; }
 
 bool uses_exact_teapot(const Scene& scene) { return scene.quality.exact_teapot && scene.shape == Shape::Teapot; }
+bool uses_exact_torus(const Scene& scene) { return scene.quality.exact_torus && scene.shape == Shape::Torus; }
 bool parse_tone_map(std::string_view text, ToneMap& out) { return value_of(kToneMaps, text, out); }
 bool parse_encoding(std::string_view text, Encoding& out) { return value_of(kEncodings, text, out); }
 std::string_view to_string(ShadingFrequency f) { return name_of(kFrequencies, f); }

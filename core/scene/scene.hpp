@@ -183,6 +183,12 @@ struct Quality {
     // tessellation only the outline is left. Only for Shape::Teapot; shading is then per
     // fragment whatever `frequency` says.
     bool exact_teapot = false;
+    // The torus drawn exactly: its triangles rasterised, and each fragment's ray moved onto the
+    // torus by Newton's method on its distance from the triangle's point (phong_model.glsl,
+    // torus_newton) and shaded there with its exact normal, so that of the tessellation only
+    // the outline is left. Only for Shape::Torus; shading is then per fragment whatever
+    // `frequency` says.
+    bool exact_torus = false;
 
     friend bool operator==(const Quality&, const Quality&) = default;
 };
@@ -251,5 +257,7 @@ bool has_analytic_form(Shape shape);
 // Whether the scene's own shape is the exact teapot (Quality::exact_teapot on the teapot); a
 // custom mesh drawn in its place never is.
 bool uses_exact_teapot(const Scene& scene);
+// The same for the exact torus (Quality::exact_torus on the torus).
+bool uses_exact_torus(const Scene& scene);
 
 }  // namespace phonglab

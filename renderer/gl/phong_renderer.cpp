@@ -288,6 +288,7 @@ ShaderFeatures PhongRenderer::generic_counterpart(const ShaderFeatures& features
     generic.exact_teapot = features.exact_teapot;
     generic.teapot_points_flat = features.teapot_points_flat;
     generic.teapot_crossing = features.teapot_crossing;
+    generic.exact_torus = features.exact_torus;
     generic.frequency = features.frequency;
     generic.baseline = features.baseline;
     generic.naive_power = features.naive_power;
@@ -347,7 +348,7 @@ int PhongRenderer::flat_components_for(const ShaderFeatures& features) const {
     if (flat_budget_ == 0) return 0;
     const int taken = features.exact_sphere         ? kExactSphereVaryingComponents
                       : features.teapot_points_flat ? kExactTeapotVaryingComponents
-                      : features.exact_teapot       ? kExactSphereVaryingComponents
+                      : features.exact_teapot || features.exact_torus ? kExactSphereVaryingComponents
                                                     : 0;
     return std::max(0, flat_budget_ - taken);
 }
@@ -355,7 +356,7 @@ int PhongRenderer::flat_components_for(const ShaderFeatures& features) const {
 ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh* custom, Baseline baseline,
                                             int width, int height) const {
     ShaderFeatures features = shader_features(scene, mode_);
-    if (custom) features.exact_sphere = features.exact_teapot = false;
+    if (custom) features.exact_sphere = features.exact_teapot = features.exact_torus = false;
     if (features.exact_teapot) features.teapot_points_flat = teapot_points_flat_pay(scene, width, height);
     if (features.mode == ShaderMode::Specialised && !fold_constants_ &&
         flat_varyings_pay(scene, custom, features.exact_sphere, width, height)) {
@@ -366,7 +367,7 @@ ShaderFeatures PhongRenderer::draw_features(const Scene& scene, const CustomMesh
     if (features.textbook) {
         // The tutorial's shader: per fragment, on the triangles, untextured.
         features.frequency = ShadingFrequency::Fragment;
-        features.exact_sphere = features.exact_teapot = false;
+        features.exact_sphere = features.exact_teapot = features.exact_torus = false;
         return features;
     }
     features.naive_power = power_form_ == PowerForm::Naive;
@@ -540,7 +541,7 @@ void PhongRenderer::set_draw_uniforms(const ShaderFeatures& features, const Scen
         glEnable(GL_CULL_FACE);
         glCullFace(GL_FRONT);
     }
-    if (features.exact_sphere || features.exact_teapot) {
+    if (features.exact_sphere || features.exact_teapot || features.exact_torus) {
         const glm::mat4 inverse_model(glm::inverse(model));
         glUseProgram(current_program_);
         glUniformMatrix4fv(uniform("u_inverse_model"), 1, GL_FALSE, glm::value_ptr(inverse_model));

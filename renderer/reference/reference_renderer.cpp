@@ -241,6 +241,25 @@ ExactSurface teapot_exact_surface(const Scene& scene, int level, int steps, int 
     };
 }
 
+// The exact torus's (Quality::exact_torus): the hit moved onto the torus by the shader's lines
+// (phong_model.glsl's torus_newton, kTorusGpuSteps steps from the triangle's t) and the torus's
+// normal there; where they do not settle, the triangle's point with the normal of the torus's
+// point nearest it.
+ExactSurface torus_exact_surface(const Scene& scene) {
+    const glm::dmat4 model = model_matrix(scene.transform);
+    const glm::dmat4 inverse_model = glm::inverse(model);
+    const glm::dmat3 normals = normal_matrix(model);
+    return [=](const std::array<std::uint32_t, 3>&, const Ray& ray, Hit& hit) {
+        const glm::dvec3 origin(inverse_model * glm::dvec4(ray.origin, 1.0));
+        const glm::dvec3 direction(inverse_model * glm::dvec4(ray.direction, 0.0));
+        const double t =
+            Model<double>::torus_newton(origin, direction, hit.t, kTorusGpuSteps, kTorusRingRadius, kTorusTubeRadius).x;
+        hit.t = t;
+        hit.position = ray.origin + t * ray.direction;
+        hit.normal = normals * Model<double>::torus_gradient(origin + t * direction, kTorusRingRadius);
+    };
+}
+
 // One run's triangles, indices [first, end), in `material`; vertex colours (Gouraud) computed.
 void draw_run(const PixelSetup& setup, ReferenceImage& out, std::vector<double>& nearest, const Mesh& mesh,
               const std::vector<glm::dvec3>& world, const std::vector<glm::dvec3>& world_normal,
@@ -319,10 +338,16 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     const glm::dmat4 model = model_matrix(scene.transform);
     const glm::dmat3 normals = normal_matrix(model);
     // The exact teapot (Quality::exact_teapot): the truth's lines, on the scene's triangles.
-    ExactSurface teapot;
-    if (!custom && !truth_mesh && uses_exact_teapot(scene) && scene.quality.frequency == ShadingFrequency::Fragment) {
-        teapot = teapot_exact_surface(scene, teapot_level(level), kTeapotGpuSteps, kTeapotGpuAcrossSteps, Across::FromEdgeQuads);
-        exact_surface = &teapot;
+    // The exact teapot and the exact torus (Quality::exact_teapot, exact_torus): the shader's
+    // lines, on the scene's triangles.
+    ExactSurface own;
+    if (!custom && !truth_mesh && scene.quality.frequency == ShadingFrequency::Fragment) {
+        if (uses_exact_teapot(scene)) {
+            own = teapot_exact_surface(scene, teapot_level(level), kTeapotGpuSteps, kTeapotGpuAcrossSteps, Across::FromEdgeQuads);
+        } else if (uses_exact_torus(scene)) {
+            own = torus_exact_surface(scene);
+        }
+        if (own) exact_surface = &own;
     }
 
     std::vector<glm::dvec3> world(mesh.vertices.size());
@@ -618,7 +643,7 @@ ReferenceImage render_reference(const Scene& scene_as_given, int width, int heig
                                 const std::map<std::string, const Image*>* mesh_textures) {
     // With an accuracy budget, the same triangles and frequency as the GPU draws for it.
     Scene scene = drawn_scene_with_rect_lights(scene_as_given, width, height, custom);
-    if (!custom && uses_exact_teapot(scene)) scene.quality.frequency = ShadingFrequency::Fragment;
+    if (!custom && (uses_exact_teapot(scene) || uses_exact_torus(scene))) scene.quality.frequency = ShadingFrequency::Fragment;
     if (const Status drawable = check_model_matrix(model_matrix(scene.transform)); !drawable.ok()) {
         throw std::invalid_argument("render_reference: " + drawable.error().message);
     }

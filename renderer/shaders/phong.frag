@@ -13,8 +13,13 @@ in vec3 v_textured;
 #ifdef TEXTURE_DIFFUSE
 uniform sampler2D u_diffuse_texture;  // sRGB texels, linear when sampled; repeats
 #endif
-#if defined(EXACT_SPHERE) || defined(EXACT_TEAPOT)
+#if defined(EXACT_SPHERE) || defined(EXACT_TEAPOT) || defined(EXACT_TORUS)
 uniform mat4 u_model;
+#endif
+#ifdef EXACT_TORUS
+in vec3 v_object_position;
+uniform mat4 u_inverse_model;
+uniform mat3 u_normal_matrix;
 #endif
 #ifdef EXACT_SPHERE
 in vec3 v_object_position;
@@ -216,6 +221,19 @@ void main() {
     }
     vec3 world = (u_model * vec4(o + x.z * d, 1.0)).xyz;
     vec3 colour = phong(world, u_normal_matrix * normal, u_eye - world, texel_at(uv, dFdx(v_uv), dFdy(v_uv)));
+#elif defined(EXACT_TORUS)
+    // The fragment's ray moved onto the torus by TORUS_STEPS (kTorusGpuSteps) of Newton's method
+    // on its distance, from the triangle's point (t = 1), and shaded with the torus's normal
+    // there; where they do not settle (a grazing ray, a ray past the inner outline), the
+    // triangle's point with the normal of the torus's point nearest it. The triangle's depth
+    // stands, as the reference's visibility is the triangles' too.
+    vec3 o = (u_inverse_model * vec4(u_eye, 1.0)).xyz;
+    vec3 d = v_object_position - o;
+    float t = torus_newton(o, d, 1.0, TORUS_STEPS, TORUS_RING, TORUS_TUBE).x;
+    vec3 p = o + t * d;
+    vec3 world = (u_model * vec4(p, 1.0)).xyz;
+    vec3 colour = phong(world, u_normal_matrix * torus_gradient(p, TORUS_RING), u_eye - world,
+                        texel_at(v_uv, dFdx(v_uv), dFdy(v_uv)));
 #elif defined(BASELINE_CONSTANT)
     // The benchmark's baseline: the same geometry and pixels, no lighting at all.
     vec3 colour = u_material.diffuse;

@@ -29,6 +29,9 @@ layout(std140) uniform TeapotPoints {
 flat out vec3 v_teapot_points[16];  // the control points of the patch the triangle is on
 #endif
 #endif
+#ifdef EXACT_TORUS
+out vec3 v_object_position;  // on the triangle
+#endif
 out vec2 v_uv;
 #ifdef SHADING_VERTEX
 out vec3 v_colour;  // linear, before the output mapping (TEXTURE_DIFFUSE: the untextured part)
@@ -53,6 +56,9 @@ void main() {
 #ifdef TEAPOT_POINTS_FLAT
     for (int k = 0; k < 16; ++k) v_teapot_points[k] = u_teapot_points[16 * patch_index + k].xyz;
 #endif
+#endif
+#ifdef EXACT_TORUS
+    v_object_position = a_position;
 #endif
     v_world_position = world.xyz;
     v_world_normal = u_normal_matrix * a_normal;

@@ -555,3 +555,45 @@ PL_FN vec3 map_colour(vec3 c, bool reinhard, bool srgb) {
     if (srgb) c = vec3(srgb_encode(c.x), srgb_encode(c.y), srgb_encode(c.z));
     return c;
 }
+
+#if defined(EXACT_TORUS) || defined(PL_CPP)
+// The exact torus (Quality::exact_torus): the ring of radius `ring` about the z axis, in the xy
+// plane, and the tube of radius `tube` about it (core/geometry/mesh.hpp's torus). Its distance
+// function is |g(p)| - tube with g(p) = p - ring (p.x, p.y, 0) / |(p.x, p.y)|: from the ring's
+// nearest point to p, so g is also the outward normal at the surface point nearest p.
+PL_FN vec3 torus_gradient(vec3 p, real ring) {
+    real rho = sqrt(p.x * p.x + p.y * p.y);
+    real s = rho > kMinComponent ? PL_REAL(1) - ring / rho : PL_REAL(0);
+    return vec3(p.x * s, p.y * s, p.z);
+}
+
+// The most one step may move the point, in the tube's radii (kTorusMaxStep), and the last step
+// that counts as settled (kTorusSettled): the triangle's point lies within its sagitta of the
+// surface (below 0.04 of the tube's radius from level 3 up), and from there Newton's steps
+// shrink quadratically.
+PL_CONST real kTorusMaxStep = PL_REAL(0.5);
+PL_CONST real kTorusSettled = PL_REAL(1e-3);
+
+// `steps` of Newton's method on the distance along the ray o + t d, from t (the triangle's
+// point): (t, 1) where every step was taken (none grazing, none over kTorusMaxStep tube radii)
+// and the last within kTorusSettled of them; else (the t given, 0). Object space; d need not be
+// of unit length (the steps are measured in object units).
+PL_FN vec2 torus_newton(vec3 o, vec3 d, real t, int steps, real ring, real tube) {
+    real length_d = sqrt(dot(d, d));
+    real moved = t;
+    real last = PL_REAL(0);
+    bool settled = length_d > kMinComponent;
+    for (int k = 0; k < steps; ++k) {
+        vec3 g = torus_gradient(o + moved * d, ring);
+        real length_g = sqrt(dot(g, g));
+        real slope = dot(g, d);  // the distance's rate along t, times length_g
+        settled = settled && length_g > kMinComponent && abs(slope) > PL_REAL(1e-4) * length_g * length_d;
+        real step = settled ? -(length_g - tube) * length_g / slope : PL_REAL(0);
+        last = abs(step) * length_d;
+        settled = settled && last <= kTorusMaxStep * tube;
+        if (settled) moved = moved + step;
+    }
+    settled = settled && last <= kTorusSettled * tube;
+    return settled ? vec2(moved, PL_REAL(1)) : vec2(t, PL_REAL(0));
+}
+#endif

@@ -296,24 +296,30 @@ TEST(PresetSave, TheSilhouetteBudgetRoundTripsAndIsChecked) {
     EXPECT_TRUE(contains(result.error().message, "e.json")) << result.error().message;
 }
 
-// The exact teapot is written only where it is on (files without it stay as they were), and
-// round-trips; a value not true or false is named by its pointer.
-TEST(PresetSave, TheExactTeapotRoundTripsAndIsChecked) {
-    Preset p;
-    p.name = "teapot";
-    p.scene.shape = phonglab::Shape::Teapot;
-    EXPECT_FALSE(contains(text_of(p), "exact_teapot")) << text_of(p);
-    p.scene.quality.exact_teapot = true;
-    const std::string text = text_of(p);
-    EXPECT_TRUE(contains(text, "\"exact_sphere\": false,\n      \"exact_teapot\": true,\n")) << text;
-    expect_round_trip(p);
-    EXPECT_TRUE(expect_preset(parse_preset(text, "t.json")).scene.quality.exact_teapot);
-    std::string bad = text;
-    bad.replace(bad.find("\"exact_teapot\": true"), 20, "\"exact_teapot\": 1   ");
-    const auto result = parse_preset(bad, "t.json");
-    ASSERT_FALSE(result.ok());
-    EXPECT_TRUE(contains(result.error().message, "/view/quality/exact_teapot")) << result.error().message;
-    EXPECT_TRUE(contains(result.error().message, "t.json")) << result.error().message;
+// The exact teapot and the exact torus are written only where they are on (files without them
+// stay as they were), and round-trip; a value not true or false is named by its pointer.
+TEST(PresetSave, TheExactTeapotAndTorusRoundTripAndAreChecked) {
+    for (const bool teapot : {true, false}) {
+        const std::string key = teapot ? "exact_teapot" : "exact_torus";
+        SCOPED_TRACE(key);
+        Preset p;
+        p.name = teapot ? "teapot" : "torus";
+        p.scene.shape = teapot ? phonglab::Shape::Teapot : phonglab::Shape::Torus;
+        EXPECT_FALSE(contains(text_of(p), key)) << text_of(p);
+        (teapot ? p.scene.quality.exact_teapot : p.scene.quality.exact_torus) = true;
+        const std::string text = text_of(p);
+        EXPECT_TRUE(contains(text, "\"exact_sphere\": false,\n      \"" + key + "\": true,\n")) << text;
+        expect_round_trip(p);
+        const phonglab::Quality read = expect_preset(parse_preset(text, "t.json")).scene.quality;
+        EXPECT_EQ(read.exact_teapot, teapot);
+        EXPECT_EQ(read.exact_torus, !teapot);
+        std::string bad = text;
+        bad.replace(bad.find("\"" + key + "\": true"), key.size() + 8, "\"" + key + "\": 1   ");
+        const auto result = parse_preset(bad, "t.json");
+        ASSERT_FALSE(result.ok());
+        EXPECT_TRUE(contains(result.error().message, "/view/quality/" + key)) << result.error().message;
+        EXPECT_TRUE(contains(result.error().message, "t.json")) << result.error().message;
+    }
 }
 
 TEST(PresetSave, EveryQualityRoundTrips) {

@@ -348,6 +348,7 @@ const RenderCase kRenderCases[] = {
      "/float_target: must be true or false, got \"yes\""},
     {"ExactSphereNull", [](json& r) { r["exact_sphere"] = nullptr; }, "/exact_sphere: must be true or false, got null"},
     {"ExactTeapotNumber", [](json& r) { r["exact_teapot"] = 2; }, "/exact_teapot: must be true or false, got 2"},
+    {"ExactTorusString", [](json& r) { r["exact_torus"] = "on"; }, "/exact_torus: must be true or false, got \"on\""},
     {"ObjNumber", [](json& r) { r["obj"] = 5; },
      "/obj: must be a string (an OBJ file path, or \"\" for the scene's shape), got 5"},
     {"ObjMissing", [](json& r) { r.erase("obj"); }, "missing required key \"obj\""},
@@ -381,7 +382,7 @@ INSTANTIATE_TEST_SUITE_P(All, ShotRenderField, ::testing::ValuesIn(kRenderCases)
 // version does not know is a warning, for screenshots from a newer phonglab.
 TEST_F(ShotMetadata, LaterFieldsMayBeMissingAndUnknownOnesAreWarnings) {
     const fs::path path = shot_with_render([](json& r) {
-        for (const char* key : {"auto_tessellation", "exact_sphere", "exact_teapot", "msaa", "float_target", "gl_renderer", "gl_version",
+        for (const char* key : {"auto_tessellation", "exact_sphere", "exact_teapot", "exact_torus", "msaa", "float_target", "gl_renderer", "gl_version",
                                 "gl_backend", "phonglab_version"}) {
             r.erase(key);
         }

@@ -112,18 +112,22 @@ TEST(QualityBudget, ATighterBudgetNeverCostsLessAndEveryChoiceMeetsItsModel) {
     }
 }
 
-TEST(QualityBudget, TheSphereIsExactTheTorusFineAndFlatShapesAtLevelZero) {
+TEST(QualityBudget, TheSphereAndTheTorusAreExactAndFlatShapesAtLevelZero) {
     const QualityChoice sphere = choose_quality(budget(1), 512, 512, nullptr);
     EXPECT_TRUE(sphere.exact_sphere) << sphere.reason;
     EXPECT_NE(sphere.reason.find("exact sphere"), std::string::npos) << sphere.reason;
 
+    // The torus exact on L4's triangles (L3's outline, 2.3 px at 512 px, is more than it may be).
     const QualityChoice torus = choose_quality(budget(1, Shape::Torus), 512, 512, nullptr);
     EXPECT_FALSE(torus.exact_sphere);
+    EXPECT_TRUE(torus.exact_torus) << torus.reason;
     EXPECT_EQ(torus.frequency, ShadingFrequency::Fragment);
-    EXPECT_GE(torus.tessellation, 5) << torus.reason;
-    // A loose budget and a dull material: coarser.
+    EXPECT_EQ(torus.tessellation, 4) << torus.reason;
+    EXPECT_NE(torus.reason.find("L4 exact torus"), std::string::npos) << torus.reason;
+    // A loose budget and a dull material: interpolated normals, coarser or cheaper.
     const QualityChoice loose = choose_quality(budget(8, Shape::Torus, 4.0f), 512, 512, nullptr);
     EXPECT_LT(loose.predicted_cost, torus.predicted_cost) << loose.reason;
+    EXPECT_FALSE(loose.exact_torus) << loose.reason;
 
     for (const Shape flat : {Shape::Cube, Shape::Plane}) {
         // A point light: per fragment at level 0, exact, or per vertex where its model says so.
@@ -199,14 +203,17 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
 // picture grows; a loose budget on a small, dull picture may take interpolated normals instead,
 // and the drawn scene carries the choice.
 TEST(QualityBudget, ALevelIsChosenOnlyWhereItsOutlineHolds) {
-    // Within 0.7 px of the true outline (bench/probes/levels_probe): the torus at 2048 px may be
-    // L5 (0.58 px), the sphere at 1024 px never L3 (1.48 px), whatever the budget.
+    // Within 0.7 px of the true outline with interpolated normals, 1.2 px (levels 2 and 3) or 1.4
+    // px with the exact torus (bench/probes/levels_probe): the torus at 2048 px may be L5 (0.58
+    // px), the sphere at 1024 px never L3 (1.48 px), whatever the budget.
     for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
-        for (const int size : {256, 1024, 2048}) {
-            for (const double levels : {1.0, 2.0, 4.0, 8.0, 16.0}) {
-                const QualityChoice c = choose_quality(budget(levels, shape, 32.0f), size, size, nullptr);
-                if (c.exact_sphere) continue;
-                EXPECT_LE(c.outline_px, 0.7) << c.reason;
+        for (const int size : {64, 256, 1024, 2048}) {
+            for (const float sh : {4.0f, 32.0f, 2000.0f}) {
+                for (const double levels : {1.0, 2.0, 4.0, 8.0, 16.0}) {
+                    const QualityChoice c = choose_quality(budget(levels, shape, sh), size, size, nullptr);
+                    if (c.exact_sphere) continue;
+                    EXPECT_LE(c.outline_px, !c.exact_torus ? 0.7 : c.tessellation <= 3 ? 1.2 : 1.4) << c.reason;
+                }
             }
         }
     }
@@ -239,17 +246,51 @@ TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
         EXPECT_TRUE(drawn.quality.exact_teapot);
         EXPECT_EQ(drawn.tessellation, c.tessellation);
     }
-    // The sphere, the torus and an OBJ are never the exact teapot.
+    // The sphere, the torus and an OBJ are never the exact teapot, nor the teapot the exact torus.
     for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
         EXPECT_FALSE(choose_quality(budget(1, shape, 2000.0f), 1024, 1024, nullptr).exact_teapot);
     }
+    EXPECT_FALSE(choose_quality(budget(1, Shape::Teapot, 2000.0f), 1024, 1024, nullptr).exact_torus);
+}
+
+// The torus exact on the coarsest level whose outline holds: L2 at 64 px (1.1 px), L3 at 256 px
+// (1.2 px), L4 at 1024 px (1.2 px), L5 at 2048 px (0.6 px: L4's 2.3 px is too far), a mirror-like
+// one and a squashed one included, where interpolated normals would need level 7 or meet nothing.
+TEST(QualityBudget, TheTorusIsExactOnTheLevelItsOutlineNeeds) {
+    const std::pair<int, int> expected[] = {{64, 2}, {256, 3}, {1024, 4}, {2048, 5}};
+    for (const auto& [size, level] : expected) {
+        for (const float sh : {256.0f, 100000.0f}) {
+            SCOPED_TRACE(std::to_string(size) + " px sh " + std::to_string(sh));
+            const Scene scene = budget(1, Shape::Torus, sh);
+            const QualityChoice c = choose_quality(scene, size, size, nullptr);
+            EXPECT_TRUE(c.meets_budget) << c.reason;
+            EXPECT_TRUE(c.exact_torus) << c.reason;
+            EXPECT_FALSE(c.exact_sphere || c.exact_teapot);
+            EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
+            EXPECT_EQ(c.predicted_error, 0.0);
+            EXPECT_EQ(c.tessellation, level) << c.reason;
+            EXPECT_NE(c.reason.find("outline within"), std::string::npos) << c.reason;
+            const Scene drawn = drawn_scene(scene, size, size, nullptr);
+            EXPECT_TRUE(drawn.quality.exact_torus);
+            EXPECT_EQ(drawn.tessellation, c.tessellation);
+        }
+    }
+    // Squashed to a quarter's height, the outline's sagitta grows: a finer level.
+    Scene squashed = budget(1, Shape::Torus, 2000.0f);
+    squashed.transform.scale = {1.0, 0.25, 1.0};
+    const QualityChoice s = choose_quality(squashed, 256, 256, nullptr);
+    EXPECT_TRUE(s.exact_torus) << s.reason;
+    EXPECT_GT(s.tessellation, 3) << s.reason;
 }
 
 TEST(QualityBudget, WhatNoChoiceMeetsIsTheMostAccurateAndSaysSo) {
-    // A mirror-like torus: even level 7 per fragment is predicted over a 1-level budget.
-    const QualityChoice c = choose_quality(budget(1, Shape::Torus, 20000.0f), 256, 256, nullptr);
+    // A budget below what rounding allows (the editor and the command line take 0.5 and up):
+    // nothing is predicted within -0.25 levels, so the most accurate, the cheapest of those
+    // predicted exact, and it says so.
+    const QualityChoice c = choose_quality(budget(0.25, Shape::Torus, 20000.0f), 256, 256, nullptr);
     EXPECT_FALSE(c.meets_budget);
-    EXPECT_EQ(c.tessellation, kMaxTessellation);
+    EXPECT_TRUE(c.exact_torus) << c.reason;
+    EXPECT_EQ(c.predicted_error, 0.0);
     EXPECT_EQ(c.frequency, ShadingFrequency::Fragment);
     EXPECT_NE(c.reason.find("the most accurate there is"), std::string::npos) << c.reason;
 }
@@ -296,6 +337,8 @@ TEST(QualityBudget, TheDrawnSceneHoldsTheChoiceAndNoBudget) {
     EXPECT_FALSE(drawn.quality.auto_tessellation);
     EXPECT_EQ(drawn.tessellation, c.tessellation);
     EXPECT_EQ(drawn.quality.frequency, c.frequency);
+    EXPECT_EQ(drawn.quality.exact_torus, c.exact_torus);
+    EXPECT_TRUE(drawn.quality.exact_torus) << c.reason;
     Scene manual;
     manual.tessellation = 2;
     EXPECT_EQ(drawn_scene(manual, 128, 128, nullptr), manual) << "no budget: as it is";

@@ -143,6 +143,14 @@ const Case kCases[] = {
          s.material.shininess = 2000;
          s.transform.rotation_deg = {20, -30, 0};
      }},
+    {"exact_torus", [](Scene& s) {
+         s.shape = Shape::Torus;
+         s.tessellation = 3;
+         s.quality.exact_torus = true;
+         s.material.shininess = 2000;
+         s.transform.rotation_deg = {-40, 10, 0};
+         s.transform.scale = {1.2, 0.8, 1.0};
+     }},
     {"flat_shading", [](Scene& s) {
          s.quality.frequency = ShadingFrequency::Flat;
          s.tessellation = 2;
@@ -253,6 +261,63 @@ TEST(PhongVsReferenceExactTeapot, BothCarriersMatchTheReferenceAndTheTruth) {
             if (sh > 1000) {
                 EXPECT_GT(p.interior.max_delta, 5) << p.summary();
             }
+        }
+    }
+}
+
+// The exact torus, dull and shiny, under the default light and under a point light and two spots,
+// from the front and from above, on the coarsest level its outline allows at each size (L2 at 64
+// px, L3 at 256 px; quality_budget.cpp's exact_torus_outline_px): within a level of the same
+// quality's reference (the same triangles, moved in double by the same steps) and of the
+// analytic truth, where interpolated normals on the same triangles are far off.
+TEST(PhongVsReferenceExactTorus, MatchesTheReferenceAndTheTruth) {
+    testing::gl_context();
+    gl::PhongRenderer renderer;
+    struct Draw {
+        int size, level;
+        float elevation_deg;
+    };
+    for (const Draw d : {Draw{64, 2, 40.0f}, Draw{256, 3, 0.0f}, Draw{256, 3, 40.0f}})
+    for (const float sh : {8.0f, 20000.0f})
+    for (const bool spots : {false, true}) {
+        Scene scene;
+        scene.shape = Shape::Torus;
+        scene.tessellation = d.level;
+        scene.quality.exact_torus = true;
+        scene.material.shininess = sh;
+        scene.camera.elevation_deg = d.elevation_deg;
+        scene.camera.azimuth_deg = d.elevation_deg > 0 ? 30.0f : 0.0f;
+        if (spots) {
+            scene.lights.resize(3);
+            scene.lights[0].type = LightType::Point;
+            scene.lights[0].position = {1.5f, 1.5f, 2.0f};
+            for (int i = 1; i < 3; ++i) {
+                Light& spot = scene.lights[std::size_t(i)];
+                spot.type = LightType::Spot;
+                spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
+                spot.direction = spot.position;
+                spot.inner_deg = 20.0f;
+                spot.outer_deg = 30.0f;
+            }
+        }
+        SCOPED_TRACE(std::to_string(d.size) + "px L" + std::to_string(d.level) + " sh " + std::to_string(int(sh)) +
+                     (spots ? " point + 2 spots" : " directional") + " elevation " + std::to_string(int(d.elevation_deg)));
+        const Image actual = renderer.render_image(scene, d.size, d.size);
+        const ReferenceImage same = render_reference(scene, d.size, d.size, ReferenceGeometry::SameTriangles);
+        const Comparison c = compare_images(actual, encode_reference(same, scene.output),
+                                            classify_regions(d.size, d.size, same.covered));
+        EXPECT_GT(c.interior.pixels, std::size_t(d.size * d.size / 8));
+        EXPECT_LE(c.interior.max_delta, 1) << c.summary();
+        EXPECT_EQ(c.background.max_delta, 0) << c.summary();
+        const ReferenceImage truth = render_reference(scene, d.size, d.size, ReferenceGeometry::Analytic);
+        const Comparison t = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
+        EXPECT_LE(t.interior.max_delta, 1) << t.summary();
+        if (sh > 1000) {
+            Scene interpolated = scene;
+            interpolated.quality.exact_torus = false;
+            const Comparison p = compare_images(renderer.render_image(interpolated, d.size, d.size),
+                                                encode_reference(truth, scene.output), reference_regions(truth));
+            EXPECT_GT(p.interior.max_delta, 5) << p.summary();
         }
     }
 }
