@@ -125,9 +125,9 @@ CLI::App* add_bench_command(CLI::App& app, BenchOptions& options) {
     bench->add_option("--csv", options.csv, "Write every result as CSV");
     bench->add_option("--plot", options.plot, "Write an SVG scatter plot of error against time");
     bench->add_option("--modes", options.modes,
-                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5, auto or "
-                      "exact (the ray-cast sphere), or budget/B (B 1, 2, 4, 8: the quality chosen for that "
-                      "accuracy budget), "
+                      "Comma-separated modes, FREQUENCY/SPECULAR/LEVEL with LEVEL L1..L5 (fragment: to L7), auto, "
+                      "exact (the ray-cast sphere) or exact/L3..exact/L7 (the exact teapot or torus on that "
+                      "level's triangles), or budget/B (B 1, 2, 4, 8: the quality chosen for that accuracy budget), "
                       "e.g. fragment/phong/L4 (default: all)");
     bench->add_flag("--json", options.json, "Print the results as JSON instead of the table");
     bench->add_option("--pareto", options.pareto,

@@ -575,7 +575,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options) {
                      "Draw into RGBA16F and tone map in a second pass (HDR survives until tone mapping)");
     render->add_option("--max-error", options.max_error,
                        "Accuracy budget: the most an interior pixel may differ from the ground truth, in 8-bit levels "
-                       "(0 to 16); the shading frequency, tessellation, exact sphere and exact teapot are chosen to meet it at the "
+                       "(0 to 16); the shading frequency, tessellation, exact sphere, exact teapot and exact torus are chosen to meet it at the "
                        "picture's size (0: manual, as the other flags and the preset say)");
     render->add_option("--max-edge-error", options.max_edge_error,
                        "Silhouette budget: the most the outline's pixels may differ on average from a perfectly "

@@ -50,6 +50,22 @@ struct Sensitivity {
     double local_lights = 1;
 };
 
+// Whether a spot's inner cone holds the model's bounding sphere (its unit sphere, scaled, about
+// its centre), so that its weight is 1 wherever the surface is and its edge crosses nothing: the
+// sphere's angular radius seen from the light, added to the angle between the axis and the
+// centre, is within the inner half-angle. (bench --budget's spots, 3.24 from the centre and aimed
+// at it: 18 degrees within a 20 degree cone.)
+bool inner_cone_holds_model(const Scene& scene, const Light& light) {
+    if (!(light.inner_deg < 90.0f)) return false;
+    const glm::dvec3 s = glm::abs(scene.transform.scale);
+    const double radius = std::max({s.x, s.y, s.z});
+    const glm::dvec3 to_centre = scene.transform.translation - glm::dvec3(light.position);
+    const double distance = glm::length(to_centre);
+    if (!(distance > radius)) return false;
+    const double axis = std::acos(std::clamp(glm::dot(to_centre / distance, -glm::normalize(glm::dvec3(light.direction))), -1.0, 1.0));
+    return axis + std::asin(radius / distance) <= glm::radians(double(light.inner_deg));
+}
+
 Sensitivity sensitivity(const Scene& scene) {
     Sensitivity out;
     const Material& m = scene.material;
@@ -64,7 +80,7 @@ Sensitivity sensitivity(const Scene& scene) {
         // The surface lies within the unit sphere around the model's centre.
         const double distance = std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - 1.0);
         double edge = 0;
-        if (light.type == LightType::Spot) {
+        if (light.type == LightType::Spot && !inner_cone_holds_model(scene, light)) {
             const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
             edge = 1.5 / width;
             out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
@@ -262,9 +278,10 @@ double highlight_curvature(double sh, double rho) {
 // P the specular power; |(W F)''| <= |W''| |F| + 2 |W'| |F'| + |W| |F''| by the product rule,
 // each factor bounded over the face: w <= w(near), |w'| <= (k_l + 2 k_q far) w(near)^2,
 // |w''| <= (2 (k_l + 2 k_q far)^2 w(near) + 2 k_q) w(near)^2 (k >= 0: validation); d turns by at
-// most 1 and 1 / d per unit along the face, l by 1 / d and 3 / d^2, the smoothstep by 1.5 and 6
-// times its scale, and r against v by rho = 1 / near + 1 / D (D the eye's distance from the
-// plane). A spot whose cone holds the whole face has no cone term; one that misses it gives
+// most 1 and 1 / d per unit along the face, h / d by h / d^2 and 2 h / d^3 (the Hessian of 1 / d,
+// whose eigenvalues are 2 / d^3 and -1 / d^3), the smoothstep by 1.5 and 6 times its scale, and
+// r against v by rho = 1 / near + 1 / D (D the eye's distance from the plane). A spot whose cone
+// holds the whole face has no cone term; one that misses it gives
 // nothing. Infinite for a hard-edged spot whose edge may cross the face. (A texel is at most 1:
 // the bounds hold with a texture too.)
 struct LocalLightBounds {
@@ -283,7 +300,18 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
     for (const double a : {-1.0, 1.0}) {
         for (const double b : {-1.0, 1.0}) far = std::max(far, glm::length(q - (f.centre + a * f.u + b * f.v)));
     }
-    const double near = std::max(std::min(std::abs(h), far), 1e-9);
+    // The nearest distance: to the light's foot on the plane clamped to the face, exact where u
+    // and v are at right angles (the cube's and the plane's faces under rotation and scale);
+    // else the plane's |h|. (The sweep's point light is 1.93 from the cube's front face, 1.42
+    // from its plane.)
+    double nearest = std::abs(h);
+    const double uu = glm::dot(f.u, f.u), vv = glm::dot(f.v, f.v);
+    if (std::abs(glm::dot(f.u, f.v)) <= 1e-9 * std::sqrt(uu * vv)) {
+        const glm::dvec3 rel = q - f.centre;
+        const double a = std::clamp(glm::dot(rel, f.u) / uu, -1.0, 1.0), b = std::clamp(glm::dot(rel, f.v) / vv, -1.0, 1.0);
+        nearest = std::max(nearest, glm::length(q - (f.centre + a * f.u + b * f.v)));
+    }
+    const double near = std::max(std::min(nearest, far), 1e-9);
     double scale = 0;  // the cone's smoothstep scale; 0: no cone term
     if (light.type == LightType::Spot) {
         const double to_centre = glm::length(f.centre - q);
@@ -293,7 +321,18 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
         const double off_axis =
             outside ? std::acos(std::clamp(cosine_between(f.centre - q, -glm::dvec3(light.direction)), -1.0, 1.0)) : 0.0;
         if (off_axis - spread >= glm::radians(double(light.outer_deg))) return out;  // dark on all of it
-        if (off_axis + spread > glm::radians(double(light.inner_deg))) {
+        // The inner cone (a half-angle below 90 degrees: a convex set) holds the face where it
+        // holds its four corners; the bounding sphere's test above is looser (the sweep's spots
+        // hold the cube's front face, their corners 17-19 degrees off the axis of a 20 degree
+        // cone, where the sphere reaches 25).
+        const double cos_inner = cone_cosine(light.inner_deg);
+        bool holds = light.inner_deg < 90.0f;
+        for (const double a : {-1.0, 1.0}) {
+            for (const double b : {-1.0, 1.0}) {
+                holds = holds && cosine_between(f.centre + a * f.u + b * f.v - q, -glm::dvec3(light.direction)) >= cos_inner;
+            }
+        }
+        if (!holds && off_axis + spread > glm::radians(double(light.inner_deg))) {
             const double width = cone_cosine(light.inner_deg) - cone_cosine(light.outer_deg);
             if (!(width > 1e-7)) {
                 out.matte_curvature = out.specular_curvature = std::numeric_limits<double>::infinity();
@@ -315,7 +354,7 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
     const double w1 = dw + w * c1, w2 = ddw + dw / near + 2.0 * dw * c1 + w * c2;  // W' and W'' along the face
     const double rho = 1.0 / near + 1.0 / eye_distance;
     out.matte_curvature = w2 * (a_a + a_d) + 2.0 * w1 * a_d * std::abs(h) / (near * near) +
-                          w * a_d * 3.0 * std::abs(h) / (near * near * near);
+                          w * a_d * 2.0 * std::abs(h) / (near * near * near);
     if (a_s > 0.0) {
         out.specular_curvature = a_s * (w2 + 2.0 * w1 * steepest_slope(sh) * rho + w * highlight_curvature(sh, rho));
         const double phi = nearest_point_highlight_angle(f, eye, q, eye_distance, near);

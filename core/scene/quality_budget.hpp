@@ -136,7 +136,7 @@ EdgeChoice choose_samples(const Scene& scene, int max_samples);
 inline bool has_budget(const Quality& q) { return q.max_error > 0.0 || q.max_edge_error > 0.0; }
 
 // The scene as it is drawn: with a budget, its frequency, tessellation (auto_tessellation off),
-// exact sphere and exact teapot as choose_quality says, and max_error 0; with a silhouette budget, its MSAA
+// exact sphere, exact teapot and exact torus as choose_quality says, and max_error 0; with a silhouette budget, its MSAA
 // as choose_samples says (up to max_samples), and max_edge_error 0; otherwise the scene itself.
 Scene drawn_scene(const Scene& scene, int width, int height, const CustomMesh* custom, int max_samples = 8);
 

@@ -165,7 +165,7 @@ struct Quality {
     // above 1 (and the multisample resolve) stay linear until tone mapping.
     bool float_target = false;
     // An accuracy budget: above 0, the most an interior pixel may differ from the ground truth, in
-    // 8-bit levels; the frequency, tessellation, exact sphere and exact teapot are then chosen for
+    // 8-bit levels; the frequency, tessellation and exact sphere, teapot or torus are then chosen for
     // the picture (the cheapest that quality_budget.hpp's error model says meets it), and the
     // fields above stand only for what it does not choose (specular model, MSAA, float target).
     // 0: manual, the fields as they are.

@@ -149,6 +149,52 @@ TEST(QualityBudget, TheSphereAndTheTorusAreExactAndFlatShapesAtLevelZero) {
     EXPECT_FALSE(obj.exact_sphere) << "an OBJ is not the sphere";
 }
 
+// bench --budget's point light and two spots: the spots, 3.24 from the centre and aimed at it,
+// hold the whole model in their 20 degree inner cones (18 degrees), so their edges cross no face
+// and no triangle.
+Scene spots_scene(Shape shape, float shininess, double levels, float inner_deg) {
+    Scene scene = budget(levels, shape, shininess);
+    scene.lights.resize(3);
+    scene.lights[0].type = LightType::Point;
+    scene.lights[0].position = {1.5f, 1.5f, 2.0f};
+    for (int i = 1; i < 3; ++i) {
+        Light& spot = scene.lights[std::size_t(i)];
+        spot.type = LightType::Spot;
+        spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
+        spot.direction = spot.position;
+        spot.inner_deg = inner_deg;
+        spot.outer_deg = 30.0f;
+        spot.diffuse = spot.specular = glm::vec3(0.6f);
+    }
+    return scene;
+}
+
+// A spot whose inner cone holds a face (its four corners: the cone is convex) or the whole
+// model adds no cone term; one whose edge may cross it does.
+TEST(QualityBudget, ASpotsEdgeCountsOnlyWhereItMayCrossTheSurface) {
+    // The cube at 1024 px, sh 2000 (no highlight on the faces the eye sees): per vertex, where
+    // the bounding-sphere test alone kept it per fragment (measured within 1 level at L0-L1).
+    const QualityChoice held = choose_quality(spots_scene(Shape::Cube, 2000.0f, 2, 20.0f), 1024, 1024, nullptr);
+    EXPECT_EQ(held.frequency, ShadingFrequency::Vertex) << held.reason;
+    EXPECT_LE(held.predicted_error, 1.5) << held.reason;
+    // A 10 degree inner cone: its edge crosses the front face, and per vertex is dearer there.
+    const QualityChoice crossed = choose_quality(spots_scene(Shape::Cube, 2000.0f, 2, 10.0f), 1024, 1024, nullptr);
+    EXPECT_TRUE(crossed.frequency == ShadingFrequency::Fragment || crossed.tessellation > held.tessellation) << crossed.reason;
+    EXPECT_GT(crossed.predicted_cost, held.predicted_cost) << crossed.reason;
+    // The squashed sphere (the curved shapes' cone terms, in the moved point's and Gouraud's
+    // parts): less predicted on the same choice with the cone held, or a cheaper choice.
+    Scene squashed = spots_scene(Shape::Sphere, 4.0f, 8, 20.0f);
+    squashed.transform.scale = {1.0, 0.5, 1.0};
+    Scene squashed_crossed = squashed;
+    for (std::size_t i = 1; i < 3; ++i) squashed_crossed.lights[i].inner_deg = 10.0f;
+    const QualityChoice a = choose_quality(squashed, 1024, 1024, nullptr);
+    const QualityChoice b = choose_quality(squashed_crossed, 1024, 1024, nullptr);
+    EXPECT_LE(a.predicted_cost, b.predicted_cost) << a.reason << " | " << b.reason;
+    if (a.frequency == b.frequency && a.tessellation == b.tessellation) {
+        EXPECT_LT(a.predicted_error, b.predicted_error) << a.reason << " | " << b.reason;
+    }
+}
+
 // Flat faces under directional lights: per vertex where the highlight is off every face (only
 // it varies across one), finer per vertex or per fragment where it is on one.
 TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {

@@ -470,6 +470,33 @@ TEST(ProgramCache, DeferredSpecialisationDrawsTheGenericProgramUntilBuilt) {
     EXPECT_LE(c.interior.max_delta, 1) << "the fallback is the same picture: " << c.summary();
 }
 
+TEST(ProgramCache, TheExactTorussGenericFallbackIsTheExactTorusToo) {
+    // While its specialised program waits for an idle moment, the editor draws the generic one
+    // with the same exact-shape feature: the same picture, not interpolated normals (at sh 2000
+    // on L3, those are many levels off).
+    testing::gl_context();
+    Scene s;
+    s.shape = Shape::Torus;
+    s.tessellation = 3;
+    s.quality.exact_torus = true;
+    s.material.shininess = 2000.0f;
+    s.transform.rotation_deg = {-40, 10, 0};
+    gl::PhongRenderer renderer;
+    const Image whole = renderer.render_image(s, kLightsSize, kLightsSize);  // never defers
+    gl::PhongRenderer deferred;
+    deferred.set_defer_specialisation(true);
+    gl::OffscreenTarget target(kLightsSize, kLightsSize);
+    deferred.render(s, target);
+    EXPECT_TRUE(deferred.last_draw_was_fallback());
+    const std::vector<PixelRegion> all(std::size_t(kLightsSize) * kLightsSize, PixelRegion::Interior);
+    const Comparison c = compare_images(target.read_pixels(), whole, all);
+    EXPECT_LE(c.interior.max_delta, 1) << "the fallback is the same picture: " << c.summary();
+    Scene interpolated = s;
+    interpolated.quality.exact_torus = false;
+    const Comparison p = compare_images(renderer.render_image(interpolated, kLightsSize, kLightsSize), whole, all);
+    EXPECT_GT(p.interior.max_delta, 5) << "interpolated normals would be told apart: " << p.summary();
+}
+
 TEST(ProgramCache, TheExactTeapotsEdgeProgramIsDeferredTooThenDrawn) {
     // The exact teapot draws its patches' edge quads with a second program (TEAPOT_CROSSING):
     // deferred, it waits for an idle moment as the first does, and once both are built the
