@@ -50,22 +50,6 @@ struct Sensitivity {
     double local_lights = 1;
 };
 
-// Whether a spot's inner cone holds the model's bounding sphere (its unit sphere, scaled, about
-// its centre), so that its weight is 1 wherever the surface is and its edge crosses nothing: the
-// sphere's angular radius seen from the light, added to the angle between the axis and the
-// centre, is within the inner half-angle. (bench --budget's spots, 3.24 from the centre and aimed
-// at it: 18 degrees within a 20 degree cone.)
-bool inner_cone_holds_model(const Scene& scene, const Light& light) {
-    if (!(light.inner_deg < 90.0f)) return false;
-    const glm::dvec3 s = glm::abs(scene.transform.scale);
-    const double radius = std::max({s.x, s.y, s.z});
-    const glm::dvec3 to_centre = scene.transform.translation - glm::dvec3(light.position);
-    const double distance = glm::length(to_centre);
-    if (!(distance > radius)) return false;
-    const double axis = std::acos(std::clamp(glm::dot(to_centre / distance, -glm::normalize(glm::dvec3(light.direction))), -1.0, 1.0));
-    return axis + std::asin(radius / distance) <= glm::radians(double(light.inner_deg));
-}
-
 Sensitivity sensitivity(const Scene& scene) {
     Sensitivity out;
     const Material& m = scene.material;
@@ -80,7 +64,11 @@ Sensitivity sensitivity(const Scene& scene) {
         // The surface lies within the unit sphere around the model's centre.
         const double distance = std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - 1.0);
         double edge = 0;
-        if (light.type == LightType::Spot && !inner_cone_holds_model(scene, light)) {
+        // (A spot whose inner cone holds the model's bounding sphere has no edge on the surface,
+        // but these terms stay: without them the sphere under bench --budget's point light and
+        // spots, which hold it, measured over budget in 5 more verdicts (10 levels at L3, 256
+        // px, sh 4, budget 8): the rest of the model is short for local lights per fragment.)
+        if (light.type == LightType::Spot) {
             const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
             edge = 1.5 / width;
             out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);

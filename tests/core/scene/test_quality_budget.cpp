@@ -169,8 +169,8 @@ Scene spots_scene(Shape shape, float shininess, double levels, float inner_deg) 
     return scene;
 }
 
-// A spot whose inner cone holds a face (its four corners: the cone is convex) or the whole
-// model adds no cone term; one whose edge may cross it does.
+// A spot whose inner cone holds a flat face (its four corners: the cone is convex) adds no cone
+// term; one whose edge may cross it does.
 TEST(QualityBudget, ASpotsEdgeCountsOnlyWhereItMayCrossTheSurface) {
     // The cube at 1024 px, sh 2000 (no highlight on the faces the eye sees): per vertex, where
     // the bounding-sphere test alone kept it per fragment (measured within 1 level at L0-L1).
@@ -181,18 +181,6 @@ TEST(QualityBudget, ASpotsEdgeCountsOnlyWhereItMayCrossTheSurface) {
     const QualityChoice crossed = choose_quality(spots_scene(Shape::Cube, 2000.0f, 2, 10.0f), 1024, 1024, nullptr);
     EXPECT_TRUE(crossed.frequency == ShadingFrequency::Fragment || crossed.tessellation > held.tessellation) << crossed.reason;
     EXPECT_GT(crossed.predicted_cost, held.predicted_cost) << crossed.reason;
-    // The squashed sphere (the curved shapes' cone terms, in the moved point's and Gouraud's
-    // parts): less predicted on the same choice with the cone held, or a cheaper choice.
-    Scene squashed = spots_scene(Shape::Sphere, 4.0f, 8, 20.0f);
-    squashed.transform.scale = {1.0, 0.5, 1.0};
-    Scene squashed_crossed = squashed;
-    for (std::size_t i = 1; i < 3; ++i) squashed_crossed.lights[i].inner_deg = 10.0f;
-    const QualityChoice a = choose_quality(squashed, 1024, 1024, nullptr);
-    const QualityChoice b = choose_quality(squashed_crossed, 1024, 1024, nullptr);
-    EXPECT_LE(a.predicted_cost, b.predicted_cost) << a.reason << " | " << b.reason;
-    if (a.frequency == b.frequency && a.tessellation == b.tessellation) {
-        EXPECT_LT(a.predicted_error, b.predicted_error) << a.reason << " | " << b.reason;
-    }
 }
 
 // Flat faces under directional lights: per vertex where the highlight is off every face (only
