@@ -337,7 +337,6 @@ void render_same_triangles(const Scene& scene, const PixelSetup& setup, Referenc
     const Mesh& mesh = truth_mesh ? *truth_mesh : custom ? custom->mesh : built;
     const glm::dmat4 model = model_matrix(scene.transform);
     const glm::dmat3 normals = normal_matrix(model);
-    // The exact teapot (Quality::exact_teapot): the truth's lines, on the scene's triangles.
     // The exact teapot and the exact torus (Quality::exact_teapot, exact_torus): the shader's
     // lines, on the scene's triangles.
     ExactSurface own;

@@ -568,9 +568,9 @@ PL_FN vec3 torus_gradient(vec3 p, real ring) {
 }
 
 // The most one step may move the point, in the tube's radii (kTorusMaxStep), and the last step
-// that counts as settled (kTorusSettled): the triangle's point lies within its sagitta of the
-// surface (below 0.04 of the tube's radius from level 3 up), and from there Newton's steps
-// shrink quadratically.
+// that counts as settled (kTorusSettled): the triangle's point lies within its sagittas of the
+// surface (about 0.06 of the tube's radius at level 2, 0.02 at level 3), and from there Newton's
+// steps shrink quadratically.
 PL_CONST real kTorusMaxStep = PL_REAL(0.5);
 PL_CONST real kTorusSettled = PL_REAL(1e-3);
 
