@@ -4,6 +4,7 @@
 
 #include "core/geometry/mesh.hpp"
 #include "core/geometry/mesh_teapot.hpp"
+#include "tests/support/spot_lights.hpp"
 
 #include <gtest/gtest.h>
 
@@ -154,18 +155,7 @@ TEST(QualityBudget, TheSphereAndTheTorusAreExactAndFlatShapesAtLevelZero) {
 // and no triangle.
 Scene spots_scene(Shape shape, float shininess, double levels, float inner_deg) {
     Scene scene = budget(levels, shape, shininess);
-    scene.lights.resize(3);
-    scene.lights[0].type = LightType::Point;
-    scene.lights[0].position = {1.5f, 1.5f, 2.0f};
-    for (int i = 1; i < 3; ++i) {
-        Light& spot = scene.lights[std::size_t(i)];
-        spot.type = LightType::Spot;
-        spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
-        spot.direction = spot.position;
-        spot.inner_deg = inner_deg;
-        spot.outer_deg = 30.0f;
-        spot.diffuse = spot.specular = glm::vec3(0.6f);
-    }
+    scene.lights = testing::point_and_two_spots(0.6f, inner_deg);
     return scene;
 }
 

@@ -8,6 +8,7 @@
 // The difference to the analytic ground truth (tessellation included) is reported, not asserted.
 // On failure the actual, expected and diff PNGs go to build/test-output/.
 #include "tests/support/gl_test_support.hpp"
+#include "tests/support/spot_lights.hpp"
 
 #include "renderer/gl/phong_renderer.hpp"
 #include "core/imaging/image_compare.hpp"
@@ -226,19 +227,7 @@ TEST(PhongVsReferenceExactTeapot, BothCarriersMatchTheReferenceAndTheTruth) {
         scene.material.shininess = sh;
         scene.camera.elevation_deg = d.elevation_deg;
         scene.camera.azimuth_deg = d.azimuth_deg;
-        if (spots) {
-            scene.lights.resize(3);
-            scene.lights[0].type = LightType::Point;
-            scene.lights[0].position = {1.5f, 1.5f, 2.0f};
-            for (int i = 1; i < 3; ++i) {
-                Light& spot = scene.lights[std::size_t(i)];
-                spot.type = LightType::Spot;
-                spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
-                spot.direction = spot.position;
-                spot.inner_deg = 20.0f;
-                spot.outer_deg = 30.0f;
-            }
-        }
+        if (spots) scene.lights = testing::point_and_two_spots();
         SCOPED_TRACE(std::to_string(d.size) + "px L" + std::to_string(d.level) + " sh " + std::to_string(int(sh)) +
                      (spots ? " point + 2 spots" : " directional") + " elevation " + std::to_string(int(d.elevation_deg)));
         ASSERT_EQ(gl::teapot_points_flat_pay(scene, d.size, d.size), d.flat);
@@ -287,19 +276,7 @@ TEST(PhongVsReferenceExactTorus, MatchesTheReferenceAndTheTruth) {
         scene.material.shininess = sh;
         scene.camera.elevation_deg = d.elevation_deg;
         scene.camera.azimuth_deg = d.elevation_deg > 0 ? 30.0f : 0.0f;
-        if (spots) {
-            scene.lights.resize(3);
-            scene.lights[0].type = LightType::Point;
-            scene.lights[0].position = {1.5f, 1.5f, 2.0f};
-            for (int i = 1; i < 3; ++i) {
-                Light& spot = scene.lights[std::size_t(i)];
-                spot.type = LightType::Spot;
-                spot.position = {i == 1 ? -2.0f : 2.0f, 0.5f, 2.5f};
-                spot.direction = spot.position;
-                spot.inner_deg = 20.0f;
-                spot.outer_deg = 30.0f;
-            }
-        }
+        if (spots) scene.lights = testing::point_and_two_spots();
         SCOPED_TRACE(std::to_string(d.size) + "px L" + std::to_string(d.level) + " sh " + std::to_string(int(sh)) +
                      (spots ? " point + 2 spots" : " directional") + " elevation " + std::to_string(int(d.elevation_deg)));
         const Image actual = renderer.render_image(scene, d.size, d.size);
