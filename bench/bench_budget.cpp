@@ -369,7 +369,15 @@ double percentile(std::vector<double> v, double p) {
     return v[std::min(v.size() - 1, std::size_t(p * double(v.size() - 1) + 0.5))];
 }
 
-void report(const std::vector<Verdict>& verdicts, const std::string& renderer_name, std::size_t scenes, bool json) {
+// Every quality each scene was drawn with (the JSON's "measured"): where the oracle came from, and
+// what the model passed over.
+struct SceneMeasured {
+    std::string scene;
+    std::vector<Measured> candidates;
+};
+
+void report(const std::vector<Verdict>& verdicts, const std::vector<SceneMeasured>& measured, const std::string& renderer_name,
+            std::size_t scenes, bool json) {
     std::size_t within = 0, over_twice = 0, unmet = 0;
     std::vector<double> ratios;
     for (const Verdict& v : verdicts) {
@@ -391,6 +399,12 @@ void report(const std::vector<Verdict>& verdicts, const std::string& renderer_na
                                  {"model_met", v.model_met},
                                  {"oracle", v.oracle ? nlohmann::json(name_of(v.oracle->candidate)) : nlohmann::json(nullptr)},
                                  {"oracle_ms", v.oracle ? nlohmann::json(v.oracle->ms) : nlohmann::json(nullptr)}});
+        }
+        for (const SceneMeasured& m : measured) {
+            nlohmann::ordered_json row = {{"scene", m.scene}, {"candidates", nlohmann::json::array()}};
+            for (const Measured& c : m.candidates)
+                row["candidates"].push_back({{"mode", name_of(c.candidate)}, {"ms", c.ms}, {"error", c.max_error}});
+            j["measured"].push_back(row);
         }
         std::cout << j.dump(2) << std::endl;
         return;
@@ -458,6 +472,7 @@ int run_budget_bench(bool quick, const std::string& only, int frames, bool json)
         return 2;
     }
     std::vector<Verdict> verdicts;
+    std::vector<SceneMeasured> measured_scenes;
     std::vector<EdgeMeasured> edges;
     std::vector<EdgeVerdict> edge_verdicts;
     int samples_available = 1;
@@ -473,6 +488,7 @@ int run_budget_bench(bool quick, const std::string& only, int frames, bool json)
             EdgeMeasured e;
             const std::vector<Measured> measured = measure_scene(renderer, scenes[i], frames, &e, samples_available);
             for (Verdict& v : judge(scenes[i], measured)) verdicts.push_back(std::move(v));
+            if (json) measured_scenes.push_back({scenes[i].name, measured});
             for (EdgeVerdict& v : judge_edges(scenes[i], e, samples_available)) edge_verdicts.push_back(std::move(v));
             edges.push_back(e);
             if (!json) std::cerr << "\r" << i + 1 << "/" << scenes.size() << std::flush;
@@ -482,7 +498,7 @@ int run_budget_bench(bool quick, const std::string& only, int frames, bool json)
         std::cerr << "phonglab bench --budget: " << e.what() << '\n';
         return 1;
     }
-    report(verdicts, renderer_name, scenes.size(), json);
+    report(verdicts, measured_scenes, renderer_name, scenes.size(), json);
     if (!json) report_edges(scenes, edges, edge_verdicts, samples_available);
     if (!json) print_selector_cost();
     return 0;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -50,6 +51,20 @@ struct Sensitivity {
     double local_lights = 1;
 };
 
+// Whether a spot's inner cone (below 90 degrees) holds the sphere about the model's centre that
+// holds the model (its radius the scale's largest factor: the shapes and OBJs lie in the unit
+// sphere).
+bool inner_cone_holds_model(const Scene& scene, const Light& spot) {
+    const glm::dvec3 scale = glm::abs(scene.transform.scale);
+    const double radius = std::max({scale.x, scale.y, scale.z});
+    const glm::dvec3 to_centre = scene.transform.translation - glm::dvec3(spot.position);
+    const double distance = glm::length(to_centre);
+    if (!(spot.inner_deg < 90.0f) || !(distance > radius)) return false;
+    const double axis_cosine = glm::dot(to_centre / distance, -glm::normalize(glm::dvec3(spot.direction)));
+    const double off_axis = std::acos(std::clamp(axis_cosine, -1.0, 1.0));
+    return off_axis + std::asin(radius / distance) <= glm::radians(double(spot.inner_deg));
+}
+
 Sensitivity sensitivity(const Scene& scene) {
     Sensitivity out;
     const Material& m = scene.material;
@@ -71,7 +86,10 @@ Sensitivity sensitivity(const Scene& scene) {
         if (light.type == LightType::Spot) {
             const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
             edge = 1.5 / width;
-            out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
+            // Gouraud shading sees the edge only where it may cross the surface: a spot whose
+            // inner cone holds the model's bounding sphere lights all of it fully.
+            if (!inner_cone_holds_model(scene, light))
+                out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
         }
         out.position += (slope + (diffuse + specular) * edge) / distance;
     }
@@ -240,42 +258,97 @@ double nearest_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::
     return least_edge_angle(f, [&](const glm::dvec3& p) { return cosine_between(r, eye - p); }, 1.0 / distance);
 }
 
+glm::dvec3 mirror_image(const Face& f, const glm::dvec3& light) {
+    return light - 2.0 * glm::dot(f.normal, light - f.centre) * f.normal;
+}
+
 double nearest_point_highlight_angle(const Face& f, const glm::dvec3& eye, const glm::dvec3& light, double distance,
                                      double light_distance) {
-    const glm::dvec3 mirror = light - 2.0 * glm::dot(f.normal, light - f.centre) * f.normal;
+    const glm::dvec3 mirror = mirror_image(f, light);
     const double e = glm::dot(f.normal, eye - f.centre), m = glm::dot(f.normal, mirror - f.centre);
     if (e > 0.0 && m < 0.0 && on_face(f, eye + (e / (e - m)) * (mirror - eye))) return 0.0;
     return least_edge_angle(f, [&](const glm::dvec3& p) { return cosine_between(p - mirror, eye - p); },
                             1.0 / distance + 1.0 / light_distance);
 }
 
-// The highlight's second derivative along a face, per unit of its strength: for sh >= 2
-// (sh + 2 S(sh)) rho^2, rho the most the angle between r and v turns per unit of distance. Below
-// 2 the power is not twice differentiable where r.v crosses 0 (a step at sh 0, a kink at 1):
-// no bound, only the highlight's largest value.
-double highlight_curvature(double sh, double rho) {
-    if (sh < 2.0) return std::numeric_limits<double>::infinity();
-    return (sh + 2.0 * steepest_slope(sh)) * rho * rho;
+// The largest angle between r and v over the face, where it is below 90 degrees: at a corner.
+// Below 90 degrees the points within an angle of r are convex: for a directional light the
+// plane's points p with eye - p in a cone about r (a cone's apex at the eye), for a point light
+// those that see the segment from q' to the eye under at least 180 degrees less the angle (a
+// lens turned about the segment). Their section by the face is convex, so the angle takes its
+// largest value on the face at a corner. (90 degrees where a corner is as far: no highlight there.)
+template <class CosineAt>
+double farthest_corner_angle(const Face& f, const CosineAt& cosine_at) {
+    double least = 1.0;
+    for (const double a : {-1.0, 1.0}) {
+        for (const double b : {-1.0, 1.0}) least = std::min(least, cosine_at(f.centre + a * f.u + b * f.v));
+    }
+    return least > 0.0 ? std::acos(std::min(least, 1.0)) : std::acos(0.0);
 }
 
-// Bounds of a point or spot light's colour on a flat face: for its second derivative per unit
-// of distance along the face, and for its highlight's largest value. The light at q, the face's
-// plane at height h (n.(q - p), the same at every p of the face), distances d from the light in
-// [near, far]. The colour is
+// The highlight P = cos^sh phi where phi is at least phi_min (and below 90 degrees): its largest
+// value, slope |P'| and second derivative |P''|.
+//   |P'| = sh cos^(sh-1) sin: S(sh) at its peak, sin^2 = 1 / sh, less past it;
+//   P'' = sh cos^(sh-2) (sh sin^2 - 1): |P''| falls from sh at 0 to 0 at sin^2 = 1 / sh, then
+//   rises to its one peak, at sin^2 = s* = (sh + k) / (sh (1 + k)), k = (sh - 2) / 2, and falls.
+// So each is its value at phi_min, or its peak where that lies beyond. Below sh 2 P is not twice
+// differentiable where r.v crosses 0 (a step at sh 0, a kink at 1): no bound of P''.
+struct PowerBounds {
+    double value = 0, slope = 0, curvature = 0;
+};
+
+PowerBounds power_bounds(double sh, double phi_min) {
+    PowerBounds out;
+    if (!(phi_min < std::acos(0.0))) return out;
+    const double c = std::cos(phi_min), s2 = std::sin(phi_min) * std::sin(phi_min);
+    out.value = std::pow(c, sh);
+    out.slope = sh * s2 <= 1.0 ? steepest_slope(sh) : sh * std::pow(c, sh - 1.0) * std::sqrt(s2);
+    if (sh < 2.0) {
+        out.curvature = std::numeric_limits<double>::infinity();
+        return out;
+    }
+    const auto second = [&](double sin2) { return sh * std::pow(1.0 - sin2, (sh - 2.0) / 2.0) * std::abs(sh * sin2 - 1.0); };
+    const double k = (sh - 2.0) / 2.0, peak = (sh + k) / (sh * (1.0 + k));
+    out.curvature = std::max(second(s2), s2 < peak ? second(peak) : 0.0);
+    return out;
+}
+
+// The highlight's second derivative along a face, per unit of its strength: (|P''| + 2 |P'|)
+// rho^2 (power_bounds), rho the most the angle between r and v turns per unit of distance.
+double highlight_curvature(const PowerBounds& p, double rho) { return (p.curvature + 2.0 * p.slope) * rho * rho; }
+
+// The largest second derivative along the plane of h / d, d = |q - p| from a point q at height h
+// over the plane to its points p, where d lies in [near, far]: 1 / d has the Hessian
+// (3 r r^T / d^2 - I) / d^3 (r = q - p), whose value along a direction e of the plane is
+// (3 (r.e)^2 / d^2 - 1) / d^3, and (r.e)^2 <= d^2 - h^2, so
+//   |(h / d)''| <= h max(1, 2 - 3 h^2 / d^2) / d^3.
+// h / d^3 is largest at near; 2 h / d^3 - 3 h^3 / d^5 at near, far or d = sqrt(2.5) h.
+double height_over_distance_curvature(double h, double near, double far) {
+    h = std::abs(h);
+    const auto tilted = [&](double d) { return (2.0 * h - 3.0 * h * h * h / (d * d)) / (d * d * d); };
+    return std::max({h / (near * near * near), tilted(near), tilted(far), tilted(std::clamp(std::sqrt(2.5) * h, near, far))});
+}
+
+// Bounds of a point or spot light's colour on a flat face, per unit of its colour products A_a,
+// A_d and A_s (s_a m_a, s_d m_d, s_s m_s, a channel at a time): of its second derivative per unit
+// of distance along the face, of its least value (the output mapping's slope is taken there),
+// and of how far its highlight ranges. The light at q, the face's plane at height h (n.(q - p),
+// the same at every p of the face), distances d from the light in [near, far]. The colour is
 //   W (A_a + A_d h / d) + W A_s P,  W = w(d) cone,  w = 1 / (k_c + k_l d + k_q d^2),
 // P the specular power; |(W F)''| <= |W''| |F| + 2 |W'| |F'| + |W| |F''| by the product rule,
 // each factor bounded over the face: w <= w(near), |w'| <= (k_l + 2 k_q far) w(near)^2,
 // |w''| <= (2 (k_l + 2 k_q far)^2 w(near) + 2 k_q) w(near)^2 (k >= 0: validation); d turns by at
-// most 1 and 1 / d per unit along the face, h / d by h / d^2 and 2 h / d^3 (the Hessian of 1 / d,
-// whose eigenvalues are 2 / d^3 and -1 / d^3), the smoothstep by 1.5 and 6 times its scale, and
-// r against v by rho = 1 / near + 1 / D (D the eye's distance from the plane). A spot whose cone
-// holds the whole face has no cone term; one that misses it gives
-// nothing. Infinite for a hard-edged spot whose edge may cross the face. (A texel is at most 1:
-// the bounds hold with a texture too.)
+// most 1 and 1 / d per unit along the face, h / d by h / d^2 and as
+// height_over_distance_curvature bounds, the smoothstep by 1.5 and 6 times its scale, and r
+// against v by rho = 1 / near + 1 / D (D the eye's distance from the plane); P and its
+// derivatives as power_bounds gives them from the least angle on the face. A spot whose cone
+// holds the whole face has no cone term; one that misses it gives nothing. Infinite for a
+// hard-edged spot whose edge may cross the face. (A texel is at most 1: the bounds hold with a
+// texture too.)
 struct LocalLightBounds {
-    double matte_curvature = 0;     // of the ambient and diffuse part
-    double specular_curvature = 0;  // of the highlight
-    double specular_value = 0;      // the highlight's largest value on the face
+    double ambient_curvature = 0, diffuse_curvature = 0, specular_curvature = 0;
+    double specular_range = 0;  // the highlight's largest value on the face less its least
+    double ambient_least = 0, diffuse_least = 0;
 };
 
 LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, const Face& f, const glm::dvec3& eye,
@@ -323,88 +396,199 @@ LocalLightBounds local_light_bounds(const Scene& scene, const Light& light, cons
         if (!holds && off_axis + spread > glm::radians(double(light.inner_deg))) {
             const double width = cone_cosine(light.inner_deg) - cone_cosine(light.outer_deg);
             if (!(width > 1e-7)) {
-                out.matte_curvature = out.specular_curvature = std::numeric_limits<double>::infinity();
+                out.ambient_curvature = out.diffuse_curvature = out.specular_curvature = std::numeric_limits<double>::infinity();
                 return out;
             }
             scale = 1.0 / width;
         }
     }
     const bool lit = h > 0.0;  // the unlit side: no diffuse, no highlight
-    const double a_a = scene.terms.ambient ? largest(light.ambient * m.ambient) : 0.0;
-    const double a_d = lit && scene.terms.diffuse ? largest(light.diffuse * m.diffuse) : 0.0;
-    const double a_s = lit && scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
-    const double sh = std::max(double(m.shininess), 0.0);
     const glm::dvec3 k = glm::max(glm::dvec3(light.attenuation), glm::dvec3(0.0));
-    const double w = 1.0 / std::max(k.x + (k.y + k.z * near) * near, 1e-6);
+    const auto falloff = [&](double d) { return 1.0 / std::max(k.x + (k.y + k.z * d) * d, 1e-6); };
+    const double w = falloff(near);
+    const double least_w = scale > 0.0 ? 0.0 : falloff(far);  // the cone may reach 0 on the face
     const double rate = k.y + 2.0 * k.z * far;
     const double dw = rate * w * w, ddw = (2.0 * rate * rate * w + 2.0 * k.z) * w * w;
     const double c1 = 1.5 * scale / near, c2 = (6.0 * scale * scale + 4.5 * scale) / (near * near);
     const double w1 = dw + w * c1, w2 = ddw + dw / near + 2.0 * dw * c1 + w * c2;  // W' and W'' along the face
     const double rho = 1.0 / near + 1.0 / eye_distance;
-    out.matte_curvature = w2 * (a_a + a_d) + 2.0 * w1 * a_d * std::abs(h) / (near * near) +
-                          w * a_d * 2.0 * std::abs(h) / (near * near * near);
-    if (a_s > 0.0) {
-        out.specular_curvature = a_s * (w2 + 2.0 * w1 * steepest_slope(sh) * rho + w * highlight_curvature(sh, rho));
-        const double phi = nearest_point_highlight_angle(f, eye, q, eye_distance, near);
-        out.specular_value = phi < std::acos(0.0) ? a_s * w * std::pow(std::cos(phi), sh) : 0.0;
-    }
+    out.ambient_curvature = w2;
+    out.ambient_least = least_w;
+    if (!lit) return out;
+    out.diffuse_curvature =
+        w2 * h / near + 2.0 * w1 * h / (near * near) + w * height_over_distance_curvature(h, near, far);
+    out.diffuse_least = least_w * h / far;
+    const double sh = std::max(double(m.shininess), 0.0);
+    const glm::dvec3 mirror = mirror_image(f, q);
+    const PowerBounds p = power_bounds(sh, nearest_point_highlight_angle(f, eye, q, eye_distance, near));
+    const PowerBounds least =
+        power_bounds(sh, farthest_corner_angle(f, [&](const glm::dvec3& x) { return cosine_between(x - mirror, eye - x); }));
+    out.specular_curvature = w2 * p.value + 2.0 * w1 * p.slope * rho + w * highlight_curvature(p, rho);
+    out.specular_range = w * p.value - least_w * least.value;
     return out;
 }
 
-// What per vertex gets wrong on one face, apart from the level: errors of the form
-// min(value, curvature h^2 / 8) summed, in linear units, and the output mapping's slope.
+// What per vertex gets wrong on one face, apart from the level, a channel at a time: errors of
+// the form min(range, curvature h^2 / 8) summed, in linear units, and the output mapping's slope.
 struct FaceError {
-    std::vector<std::pair<double, double>> capped;  // (value, curvature) of each highlight
-    double curvature = 0;                           // of what has no value cap (point lights' matte part)
-    double slope = 1;
+    std::vector<std::pair<glm::dvec3, glm::dvec3>> capped;  // (range, curvature) of each highlight
+    glm::dvec3 curvature{0.0};                             // of what has no cap (point lights' matte part)
+    glm::dvec3 slope{1.0};
 };
+
+// The slope of the tone map and then the encoding over every linear value from c up (their
+// composition's largest there): clamping's is 0 from 1 up (every such value is white), else the
+// encoding's at c; Reinhard's, c / (1 + c), is 1 / (1 + c)^2 there, times the encoding's at its
+// value.
+double mapping_slope(const Scene& scene, double c) {
+    c = std::max(c, 0.0);
+    if (scene.output.tone_map == ToneMap::Clamp) return c >= 1.0 ? 0.0 : encoding_slope(scene, c);
+    return encoding_slope(scene, c / (1.0 + c)) / ((1.0 + c) * (1.0 + c));
+}
+
+glm::dvec3 product(bool on, const glm::vec3& a, const glm::vec3& b) {
+    return on ? glm::dvec3(a) * glm::dvec3(b) : glm::dvec3(0.0);
+}
+
+// A bound per unit of a colour product, a channel at a time: 0 where the channel's product is
+// (an infinite bound too).
+glm::dvec3 times(double bound, const glm::dvec3& a) {
+    glm::dvec3 out(0.0);
+    for (int c = 0; c < 3; ++c) out[c] = a[c] > 0.0 ? bound * a[c] : 0.0;
+    return out;
+}
 
 FaceError face_error(const Scene& scene, const Face& f, const glm::dvec3& eye) {
     const Material& m = scene.material;
     FaceError out;
     const double distance = std::max(std::abs(glm::dot(f.normal, eye - f.centre)), 1e-9);
-    // The darkest colour the face takes, for the slope: what is constant on it, less what a
-    // texture may darken (a texel multiplies the diffuse term, and the ambient one with
-    // texture_ambient); a point light's colour counts 0.
+    // The darkest colour the face takes, for the slope: what is constant on it, and each point
+    // or spot light's least, less what a texture may darken (a texel multiplies the diffuse term,
+    // and the ambient one with texture_ambient).
     const bool textured = !m.diffuse_texture.empty();
-    glm::dvec3 base = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
+    glm::dvec3 base = product(scene.terms.emissive, m.emissive, glm::vec3(1.0f));
+    const double sh = std::max(double(m.shininess), 0.0);
     for (const Light& light : scene.lights) {
+        const glm::dvec3 a_a = product(scene.terms.ambient, light.ambient, m.ambient);
+        const glm::dvec3 a_d = product(scene.terms.diffuse, light.diffuse, m.diffuse);
+        const glm::dvec3 a_s = product(scene.terms.specular, light.specular, m.specular);
+        const bool ambient_counts = !(textured && m.texture_ambient);
         if (light.type != LightType::Directional) {
             const LocalLightBounds b = local_light_bounds(scene, light, f, eye, distance);
-            out.curvature += b.matte_curvature;
-            out.capped.emplace_back(b.specular_value, b.specular_curvature);
+            out.curvature += times(b.ambient_curvature, a_a) + times(b.diffuse_curvature, a_d);
+            if (b.specular_curvature > 0.0 || b.specular_range > 0.0)
+                out.capped.emplace_back(times(b.specular_range, a_s), times(b.specular_curvature, a_s));
+            if (ambient_counts) base += b.ambient_least * a_a;
+            if (!textured) base += b.diffuse_least * a_d;
             continue;
         }
         const glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
         const double n_dot_l = glm::dot(f.normal, l);
-        if (scene.terms.ambient && !(textured && m.texture_ambient)) base += glm::dvec3(light.ambient) * glm::dvec3(m.ambient);
-        if (scene.terms.diffuse && !textured) base += std::max(n_dot_l, 0.0) * glm::dvec3(light.diffuse) * glm::dvec3(m.diffuse);
-        const double a = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
-        if (!(n_dot_l > 0.0) || !(a > 0.0)) continue;  // no highlight on the unlit side
+        if (ambient_counts) base += a_a;
+        if (!textured) base += std::max(n_dot_l, 0.0) * a_d;
+        if (!(n_dot_l > 0.0) || !(std::max({a_s.x, a_s.y, a_s.z}) > 0.0)) continue;  // no highlight on the unlit side
         const glm::dvec3 r = 2.0 * n_dot_l * f.normal - l;
-        const double phi = nearest_highlight_angle(f, eye, r, distance);
-        const double sh = std::max(double(m.shininess), 0.0);
-        out.capped.emplace_back(phi < std::acos(0.0) ? a * std::pow(std::cos(phi), sh) : 0.0,
-                                a * highlight_curvature(sh, 1.0 / distance));
+        const PowerBounds p = power_bounds(sh, nearest_highlight_angle(f, eye, r, distance));
+        const PowerBounds least = power_bounds(sh, farthest_corner_angle(f, [&](const glm::dvec3& x) { return cosine_between(r, eye - x); }));
+        out.capped.emplace_back(times(p.value - least.value, a_s), times(highlight_curvature(p, 1.0 / distance), a_s));
     }
-    out.slope = encoding_slope(scene, std::max(0.0, std::min({base.x, base.y, base.z})));
+    for (int c = 0; c < 3; ++c) out.slope[c] = mapping_slope(scene, base[c]);
     return out;
 }
 
-// Per vertex on flat faces (the cube, the plane), in 8-bit levels at each level. Under a
-// directional light the diffuse and ambient terms are constant on a face, so the interpolated
-// colour is off only by the highlight, and by no more than the least of
-//   its largest value on the face (the true and the interpolated colour both lie between 0 and it),
-//   (h^2 / 8) times its curvature, h the triangle's longest edge: A (sh + 2 S(sh)) / D^2 with A
-//   the light's |s_s m_s| and D the eye's distance from the face's plane (the view turns by at
+// The Phong model at a point (no texture), in double, as phong_model.glsl's light_factors
+// evaluates it for directional, point and spot lights (the attenuation, the cone's smoothstep, no
+// highlight where n.l <= 0); a rect light as a point at its centre (the outline's contrast only).
+glm::dvec3 shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) {
+    const Material& m = scene.material;
+    const glm::dvec3 v = glm::normalize(eye - p);
+    glm::dvec3 sum = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
+    for (const Light& light : scene.lights) {
+        glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
+        double w = 1.0;
+        if (light.type != LightType::Directional) {
+            const glm::dvec3 to = glm::dvec3(light.position) - p;
+            const double d = glm::length(to);
+            if (!(d > 0.0)) continue;
+            l = to / d;
+            const glm::dvec3 k(light.attenuation);
+            w = 1.0 / std::max(1e-6, k.x + k.y * d + k.z * d * d);
+            if (light.type == LightType::Spot) {
+                const double c = glm::dot(l, glm::normalize(glm::dvec3(light.direction)));
+                const double inner = cone_cosine(light.inner_deg), outer = cone_cosine(light.outer_deg);
+                if (inner - outer > 1e-7) {
+                    const double t = std::clamp((c - outer) / (inner - outer), 0.0, 1.0);
+                    w *= t * t * (3.0 - 2.0 * t);
+                } else {
+                    w *= c >= outer ? 1.0 : 0.0;
+                }
+            }
+        }
+        const double nl = glm::dot(n, l);
+        glm::dvec3 c = scene.terms.ambient ? glm::dvec3(light.ambient * m.ambient) : glm::dvec3(0.0);
+        if (nl > 0.0) {
+            if (scene.terms.diffuse) c += nl * glm::dvec3(light.diffuse * m.diffuse);
+            const double rv = glm::dot(2.0 * nl * n - l, v);
+            if (scene.terms.specular && rv > 0.0) c += std::pow(rv, double(m.shininess)) * glm::dvec3(light.specular * m.specular);
+        }
+        sum += w * c;
+    }
+    return sum;
+}
+
+// Per vertex on one flat face, measured where the bounds are loose (the highlight's range and
+// curvature are its worst anywhere on the face): the colour is evaluated (`shade`) on a grid of
+// 2^G + 1 points a side, each level below G's Gouraud colour interpolated from its vertices
+// among them (its triangles' diagonals run from -u - v to u + v, as make_mesh's do), and the
+// largest difference taken, a channel at a time. Between the grid's points the difference is off
+// from its interpolation on the grid's own triangles by no more than the colour's is, which the
+// bounds give at level G (flat_faces_vertex_errors adds them). G is 4 (289 points), then 5 where
+// that is still short (1089).
+template <int G>
+std::array<glm::dvec3, G> sampled_face_errors(const Scene& scene, const Face& f, const glm::dvec3& eye) {
+    constexpr int n = 1 << G, row = n + 1;
+    std::vector<glm::dvec3> colour(std::size_t(row * row));
+    for (int j = 0; j <= n; ++j) {
+        for (int i = 0; i <= n; ++i) {
+            const glm::dvec3 p = f.centre + (-1.0 + 2.0 * i / n) * f.u + (-1.0 + 2.0 * j / n) * f.v;
+            colour[std::size_t(j * row + i)] = shade(scene, p, f.normal, eye);
+        }
+    }
+    const auto at = [&](int i, int j) -> const glm::dvec3& { return colour[std::size_t(j * row + i)]; };
+    std::array<glm::dvec3, G> out{};
+    for (int level = 0; level < G; ++level) {
+        const int step = n >> level, cells = 1 << level;
+        for (int j = 0; j <= n; ++j) {
+            for (int i = 0; i <= n; ++i) {
+                const int ci = std::min(i / step, cells - 1) * step, cj = std::min(j / step, cells - 1) * step;
+                const double x = double(i - ci) / step, y = double(j - cj) / step;
+                const glm::dvec3 &a = at(ci, cj), &b = at(ci + step, cj), &c = at(ci + step, cj + step), &d = at(ci, cj + step);
+                const glm::dvec3 interpolated = x >= y ? a + (b - a) * x + (c - b) * y : a + (c - d) * x + (d - a) * y;
+                out[std::size_t(level)] = glm::max(out[std::size_t(level)], glm::abs(interpolated - at(i, j)));
+            }
+        }
+    }
+    return out;
+}
+
+// Per vertex on flat faces (the cube, the plane), in 8-bit levels at each level, a channel at a
+// time. Under a directional light the diffuse and ambient terms are constant on a face, so the
+// interpolated colour is off only by the highlight, and by no more than the least of
+//   how far it ranges on the face (the true and the interpolated colour both lie between its
+//   least and its largest value there: power_bounds at the nearest and the farthest angle), and
+//   (h^2 / 8) times its curvature, h the triangle's longest edge: A (|P''| + 2 |P'|) / D^2 with A
+//   the light's s_s m_s and D the eye's distance from the face's plane (the view turns by at
 //   most 1 / D per unit of distance along the face);
 // a point or spot light adds (h^2 / 8) times the curvature of its ambient and diffuse part, and
-// the least of its highlight's largest value and (h^2 / 8) times its curvature
-// (local_light_bounds). All times 255 and the output mapping's slope at the face's darkest
-// colour (sRGB is steepest in the dark). Infinite for Blinn (its highlight is wider than
-// Phong's and lies where r.v <= 0 too) and rect lights. Each face's terms are computed once,
-// then combined for the eight levels.
-std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& scene) {
+// the least of its highlight's range and (h^2 / 8) times its curvature (local_light_bounds).
+// All times 255 and the output mapping's slope from the channel's darkest value on the face up
+// (sRGB is steepest in the dark; a clamped channel that is 1 or more everywhere on the face is
+// white, and exact). Infinite for Blinn (its highlight is wider than Phong's and lies where
+// r.v <= 0 too) and rect lights. Each face's terms are computed once, then combined for the
+// eight levels. Where a level's bound is over `allowed` (levels 0-4, seen from outside, without a
+// texture), the face's error is measured on samples instead (sampled_face_errors), and the
+// lesser taken.
+std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& scene, double allowed) {
     std::array<double, kMaxTessellation + 1> worst{};
     const bool blinn = scene.quality.specular == SpecularModel::Blinn && scene.terms.specular;
     const bool rect = std::any_of(scene.lights.begin(), scene.lights.end(),
@@ -423,13 +607,38 @@ std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& s
                         std::all_of(faces.begin(), faces.end(), [&](const Face& f) { return glm::dot(f.normal, eye - f.centre) <= 0.0; });
     for (const Face& f : faces) {
         if (scene.shape == Shape::Cube && !inside && glm::dot(f.normal, eye - f.centre) <= 0.0) continue;  // faces away
+        // (Sampled only from outside, without a texture: the texels are not known here.)
+        const bool sample = !inside && glm::dot(f.normal, eye - f.centre) > 0.0 && scene.material.diffuse_texture.empty();
         const FaceError e = face_error(scene, f, eye);
-        for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
+        const auto bound = [&](int level) {
             const double edge = longest_edge / double(1 << level);
             const double edge_squared = edge * edge / 8.0;
-            double error = e.curvature * edge_squared;
-            for (const auto& [value, curvature] : e.capped) error += std::min(value, curvature * edge_squared);
-            worst[std::size_t(level)] = std::max(worst[std::size_t(level)], 255.0 * e.slope * error);
+            glm::dvec3 error = e.curvature * edge_squared;
+            for (const auto& [range, curvature] : e.capped) error += glm::min(range, curvature * edge_squared);
+            return error;
+        };
+        // In 8-bit levels: 0 for a channel that is white (0 times infinity too).
+        const auto levels_of = [&](const glm::dvec3& linear) {
+            double most = 0;
+            for (int c = 0; c < 3; ++c) most = std::max(most, e.slope[c] > 0.0 ? 255.0 * e.slope[c] * linear[c] : 0.0);
+            return most;
+        };
+        // Measured only where a bound is short, the finer grid only where the coarser is.
+        std::optional<std::array<glm::dvec3, 4>> coarse;
+        std::optional<std::array<glm::dvec3, 5>> fine;
+        for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
+            glm::dvec3 error = bound(level);
+            if (level < 4 && sample && levels_of(error) > allowed) {
+                if (!coarse) coarse = sampled_face_errors<4>(scene, f, eye);
+                error = glm::min(error, (*coarse)[std::size_t(level)] + bound(4));
+            }
+            // (The finer grid's points include the coarser's: its largest difference is no less.)
+            const bool reachable = !coarse || level >= 4 || !(levels_of((*coarse)[std::size_t(level)]) > allowed);
+            if (level < 5 && sample && reachable && levels_of(error) > allowed) {
+                if (!fine) fine = sampled_face_errors<5>(scene, f, eye);
+                error = glm::min(error, (*fine)[std::size_t(level)] + bound(5));
+            }
+            worst[std::size_t(level)] = std::max(worst[std::size_t(level)], levels_of(error));
         }
     }
     return worst;
@@ -475,40 +684,6 @@ glm::dvec3 mapped(const Scene& scene, glm::dvec3 c) {
     return c;
 }
 
-// The Phong model at a point, as near as a contrast estimate needs: each light's terms, its
-// attenuation, a spot's cone (linear between the cosines), a rect light as a point at its centre.
-glm::dvec3 rough_shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) {
-    const Material& m = scene.material;
-    const glm::dvec3 v = glm::normalize(eye - p);
-    glm::dvec3 sum = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
-    for (const Light& light : scene.lights) {
-        glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
-        double w = 1.0;
-        if (light.type != LightType::Directional) {
-            const glm::dvec3 to = glm::dvec3(light.position) - p;
-            const double d = glm::length(to);
-            l = to / std::max(d, 1e-9);
-            const glm::dvec3 k(light.attenuation);
-            w = 1.0 / std::max(1e-9, k.x + k.y * d + k.z * d * d);
-            if (light.type == LightType::Spot) {
-                const double c = glm::dot(-l, -glm::normalize(glm::dvec3(light.direction)));
-                const double ci = std::cos(glm::radians(double(light.inner_deg)));
-                const double co = std::cos(glm::radians(double(light.outer_deg)));
-                w *= ci > co ? std::clamp((c - co) / (ci - co), 0.0, 1.0) : (c >= co ? 1.0 : 0.0);
-            }
-        }
-        const double nl = glm::dot(n, l);
-        glm::dvec3 c = scene.terms.ambient ? glm::dvec3(light.ambient * m.ambient) : glm::dvec3(0.0);
-        if (nl > 0.0) {
-            if (scene.terms.diffuse) c += nl * glm::dvec3(light.diffuse * m.diffuse);
-            const double rv = glm::dot(2.0 * nl * n - l, v);
-            if (scene.terms.specular && rv > 0.0) c += std::pow(rv, double(m.shininess)) * glm::dvec3(light.specular * m.specular);
-        }
-        sum += w * c;
-    }
-    return sum;
-}
-
 // Samples taken along the outline for its contrast.
 constexpr int kOutlineSamples = 48;
 
@@ -530,7 +705,7 @@ double outline_contrast(const Scene& scene) {
         for (const Face& f : flat_faces(scene)) {
             const double facing = glm::dot(f.normal, eye - f.centre);
             if (scene.shape == Shape::Cube && facing <= 0.0) continue;
-            sum += contrast(rough_shade(scene, f.centre, facing >= 0.0 ? f.normal : -f.normal, eye));
+            sum += contrast(shade(scene, f.centre, facing >= 0.0 ? f.normal : -f.normal, eye));
             ++count;
         }
         return count ? sum / count : 0.0;
@@ -546,7 +721,7 @@ double outline_contrast(const Scene& scene) {
     for (int i = 0; i < kOutlineSamples; ++i) {
         const double theta = 2.0 * 3.14159265358979323846 * (i + 0.5) / kOutlineSamples;
         const glm::dvec3 n = std::cos(theta) * a + std::sin(theta) * b;
-        sum += contrast(rough_shade(scene, centre + radius * n, n, eye));
+        sum += contrast(shade(scene, centre + radius * n, n, eye));
     }
     return sum / kOutlineSamples;
 }
@@ -685,7 +860,7 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
         exact.tessellation = kMinTessellation;
         exact.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, kMinTessellation), covered, scene.lights.size());
         best = exact;
-        const auto errors = flat_faces_vertex_errors(scene);
+        const auto errors = flat_faces_vertex_errors(scene, budget - 0.5);
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
             QualityChoice c;
             c.frequency = ShadingFrequency::Vertex;

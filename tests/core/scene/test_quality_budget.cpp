@@ -196,13 +196,23 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     EXPECT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
     EXPECT_GE(c.tessellation, 1) << c.reason;
     EXPECT_LE(c.predicted_error, 7.5) << c.reason;
-    // Where the model has no bound: shininess below 2 (a step at 0, a kink at 1 where r.v
-    // crosses 0), Blinn (wider than Phong's highlight).
+    // Shininess below 2 has a step (0) or a kink (1) where r.v crosses 0. Where that is off the
+    // face (the light from the eye), sh 0's highlight is 1 on all of it, and per vertex at level
+    // 0 is exact; where it crosses the face (a grazing light), the model has no bound and per
+    // fragment is chosen.
     for (const float low : {0.0f, 1.0f}) {
         Scene step = on_face;
         step.material.shininess = low;
-        EXPECT_EQ(choose_quality(step, 1024, 1024, nullptr).frequency, ShadingFrequency::Fragment) << low;
+        if (low == 0.0f) {
+            const QualityChoice off = choose_quality(step, 1024, 1024, nullptr);
+            EXPECT_EQ(off.frequency, ShadingFrequency::Vertex) << off.reason;
+            EXPECT_EQ(off.tessellation, 0) << off.reason;
+        }
+        step.lights[0].direction = {1.0f, 0.0f, 0.05f};
+        const QualityChoice crossing = choose_quality(step, 1024, 1024, nullptr);
+        EXPECT_EQ(crossing.frequency, ShadingFrequency::Fragment) << low << ": " << crossing.reason;
     }
+    // Where the model has no bound: Blinn (wider than Phong's highlight).
     Scene blinn = budget(1, Shape::Cube, 256.0f);
     blinn.quality.specular = SpecularModel::Blinn;
     EXPECT_EQ(choose_quality(blinn, 1024, 1024, nullptr).frequency, ShadingFrequency::Fragment);
@@ -326,6 +336,9 @@ TEST(QualityBudget, EachLightMakesALitPixelDearerThanAShadedVertex) {
     Scene one = budget(0.5, Shape::Cube);
     Scene eight = one;
     eight.lights = std::vector<Light>(8, one.lights[0]);
+    // (An eighth of the light each: eight full ones saturate every channel, which is then white
+    // and exact per vertex.)
+    for (Light& l : eight.lights) l.diffuse = l.specular = l.ambient = one.lights[0].diffuse / 8.0f;
     const QualityChoice a = choose_quality(one, 1024, 1024, nullptr), b = choose_quality(eight, 1024, 1024, nullptr);
     ASSERT_EQ(a.frequency, ShadingFrequency::Fragment) << a.reason;
     ASSERT_EQ(b.frequency, ShadingFrequency::Fragment) << b.reason;
