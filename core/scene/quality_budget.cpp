@@ -49,7 +49,32 @@ struct Sensitivity {
     // Per vertex with a point or spot light, l turns across the triangle too: the colour's
     // curvature was measured up to 4 times the directional light's (the torus at sh 2, L6).
     double local_lights = 1;
+    // The same curvature per the unscaled spread's square, with each light's own factors
+    // (turn_factors), where a triangle's edges are bounded by its normals' turn: the sphere's
+    // and the torus's.
+    double curvature_turned = 0;
+    bool turned = false;  // curvature_turned holds (else local_lights times curvature, per t^2)
 };
+
+// Per vertex, the colour's curvature along the surface over a triangle, per its unscaled corner
+// spread t squared. On the sphere and the torus a triangle's edges are at most t long (times
+// the scale's largest factor, here 1 with rho below), and across one the normal turns by up to
+// a t (a the scale's anisotropy: normals turn by the inverse transpose), l by rho t (rho = the
+// largest factor / D, D the light's distance from the model's bounding sphere; 0 for a
+// directional light) and v by rho_e t (rho_e = the largest factor / D_eye). So n.l's second
+// difference is at most a^2 + 2 a rho + 2 rho^2 (|n''| + 2 |n'| |l'| + |l''|; a directional
+// light's, a^2, is what k_v was fitted on at a = 1), and r, turning by 2 a + rho, turns against v
+// by 2 a + rho + rho_e: the highlight's curvature, sh times that squared, is
+// ((2 a + rho + rho_e) / (2 + rho_e))^2 the fitted one. (The anisotropy and the light's turn are
+// not multiplied: an ellipsoid's normals turn fastest where its edges are shortest.)
+struct TurnFactors {
+    double diffuse = 1, specular = 1;
+};
+
+TurnFactors turn_factors(double anisotropy, double rho, double rho_eye) {
+    const double highlight = (2.0 * anisotropy + rho + rho_eye) / (2.0 + rho_eye);
+    return {anisotropy * anisotropy + 2.0 * anisotropy * rho + 2.0 * rho * rho, highlight * highlight};
+}
 
 // Whether a spot's inner cone (below 90 degrees) holds the sphere about the model's centre that
 // holds the model (its radius the scale's largest factor: the shapes and OBJs lie in the unit
@@ -68,13 +93,25 @@ bool inner_cone_holds_model(const Scene& scene, const Light& spot) {
 Sensitivity sensitivity(const Scene& scene) {
     Sensitivity out;
     const Material& m = scene.material;
+    // (The teapot's edges are not bounded by its normals' turn, its flat parts: it keeps
+    // local_lights.)
+    const glm::dvec3 scale = glm::abs(scene.transform.scale);
+    const double largest_scale = std::max({scale.x, scale.y, scale.z});
+    const double anisotropy = largest_scale / std::max(1e-12, std::min({scale.x, scale.y, scale.z}));
+    out.turned = scene.shape == Shape::Sphere || scene.shape == Shape::Torus;
+    const double eye_distance = std::max(0.1, glm::length(eye_position(scene.camera) - scene.transform.translation) - largest_scale);
+    const double rho_eye = largest_scale / eye_distance;
     for (const Light& light : scene.lights) {
         const double diffuse = scene.terms.diffuse ? largest(light.diffuse * m.diffuse) : 0.0;
         const double specular = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
         const double slope = diffuse + 2.0 * steepest_slope(m.shininess) * specular;
         out.slope += slope;
         out.curvature += diffuse + double(m.shininess) * specular;
-        if (light.type == LightType::Directional) continue;
+        if (light.type == LightType::Directional) {
+            const TurnFactors f = turn_factors(anisotropy, 0.0, rho_eye);
+            out.curvature_turned += diffuse * f.diffuse + double(m.shininess) * specular * f.specular;
+            continue;
+        }
         out.local_lights = 4;
         // The surface lies within the unit sphere around the model's centre.
         const double distance = std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - 1.0);
@@ -92,6 +129,12 @@ Sensitivity sensitivity(const Scene& scene) {
                 out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
         }
         out.position += (slope + (diffuse + specular) * edge) / distance;
+        const double to_model =
+            std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - largest_scale);
+        const TurnFactors f = turn_factors(anisotropy, largest_scale / to_model, rho_eye);
+        out.curvature_turned += diffuse * f.diffuse + double(m.shininess) * specular * f.specular;
+        // (An attenuation that falls with distance adds terms these factors leave out.)
+        if (light.attenuation.y > 0.0f || light.attenuation.z > 0.0f) out.turned = false;
     }
     out.encoding = scene.output.encoding == Encoding::Srgb ? 2.5 : 1.0;
     const glm::dvec3 s = glm::abs(scene.transform.scale);
@@ -101,19 +144,23 @@ Sensitivity sensitivity(const Scene& scene) {
 
 // What a level's triangles do to the surface: their widest corner-normal spread t, the most
 // their interpolated normal is off the true one, and the most they lie off the surface (its
-// sagitta; the model's bounding radius is 1). For the sphere and the torus the last two are
-// the model's k_f t^2 and 1 - cos(t/2); the teapot's are measured (teapot_level_geometry).
+// sagitta, as a fraction of the model's bounding radius). For the sphere and the torus the last
+// two are the model's k_f t^2 and 1 - cos(t/2); the teapot's are measured (teapot_level_geometry).
+// The scale's anisotropy multiplies the normals' spread (they turn by the inverse transpose), not
+// the sagitta: the scale moves a point of a triangle and the surface point nearest it apart by
+// at most its largest factor times their distance, and the bounding radius is that factor.
 struct LevelGeometry {
     double spread = 0, normal_error = 0, sagitta = 0;
+    double unscaled_spread = 0;
 };
 
 LevelGeometry level_geometry(Shape shape, int level, double anisotropy) {
-    const double t = normal_spread(shape, level) * anisotropy;
+    const double unscaled = normal_spread(shape, level), t = unscaled * anisotropy;
     if (shape == Shape::Teapot) {
         const TeapotLevelGeometry g = teapot_level_geometry(level);
-        return {t, g.normal_error * anisotropy, g.sagitta * anisotropy * anisotropy};
+        return {t, g.normal_error * anisotropy, g.sagitta, unscaled};
     }
-    return {t, kFragment * t * t, 1.0 - std::cos(t / 2.0)};
+    return {t, kFragment * t * t, 1.0 - std::cos(unscaled / 2.0), unscaled};
 }
 
 double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const Sensitivity& s) {
@@ -124,7 +171,11 @@ double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const
     switch (frequency) {
         case ShadingFrequency::Fragment: return moved + 255.0 * s.encoding * s.slope * g.normal_error;
         case ShadingFrequency::Vertex:
-            return moved + 255.0 * s.encoding * (kVertex * s.local_lights * s.curvature + s.cone_curvature / 8.0) * t * t;
+        {
+            const double u = g.unscaled_spread;
+            const double curvature = s.turned ? kVertex * s.curvature_turned * u * u : kVertex * s.local_lights * s.curvature * t * t;
+            return moved + 255.0 * s.encoding * (curvature + s.cone_curvature / 8.0 * t * t);
+        }
         case ShadingFrequency::Flat: return moved + 255.0 * s.encoding * kFlat * s.slope * t;
     }
     return std::numeric_limits<double>::infinity();
@@ -499,41 +550,77 @@ FaceError face_error(const Scene& scene, const Face& f, const glm::dvec3& eye) {
 // The Phong model at a point (no texture), in double, as phong_model.glsl's light_factors
 // evaluates it for directional, point and spot lights (the attenuation, the cone's smoothstep, no
 // highlight where n.l <= 0); a rect light as a point at its centre (the outline's contrast only).
-glm::dvec3 shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) {
-    const Material& m = scene.material;
-    const glm::dvec3 v = glm::normalize(eye - p);
-    glm::dvec3 sum = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
-    for (const Light& light : scene.lights) {
-        glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
-        double w = 1.0;
-        if (light.type != LightType::Directional) {
-            const glm::dvec3 to = glm::dvec3(light.position) - p;
-            const double d = glm::length(to);
-            if (!(d > 0.0)) continue;
-            l = to / d;
-            const glm::dvec3 k(light.attenuation);
-            w = 1.0 / std::max(1e-6, k.x + k.y * d + k.z * d * d);
-            if (light.type == LightType::Spot) {
-                const double c = glm::dot(l, glm::normalize(glm::dvec3(light.direction)));
-                const double inner = cone_cosine(light.inner_deg), outer = cone_cosine(light.outer_deg);
-                if (inner - outer > 1e-7) {
-                    const double t = std::clamp((c - outer) / (inner - outer), 0.0, 1.0);
-                    w *= t * t * (3.0 - 2.0 * t);
-                } else {
-                    w *= c >= outer ? 1.0 : 0.0;
+// What each light needs is worked out once (`Shader`), for the many points a face is sampled at.
+class Shader {
+public:
+    explicit Shader(const Scene& scene) : shininess_(double(scene.material.shininess)) {
+        const Material& m = scene.material;
+        emissive_ = scene.terms.emissive ? glm::dvec3(m.emissive) : glm::dvec3(0.0);
+        for (const Light& light : scene.lights) {
+            Prepared p;
+            p.local = light.type != LightType::Directional;
+            p.spot = light.type == LightType::Spot;
+            p.position = glm::dvec3(light.position);
+            p.axis = glm::normalize(glm::dvec3(light.direction));
+            p.k = glm::dvec3(light.attenuation);
+            p.outer = cone_cosine(light.outer_deg);
+            const double width = cone_cosine(light.inner_deg) - p.outer;
+            p.scale = width > 1e-7 ? 1.0 / width : 0.0;
+            p.ambient = scene.terms.ambient ? glm::dvec3(light.ambient * m.ambient) : glm::dvec3(0.0);
+            p.diffuse = scene.terms.diffuse ? glm::dvec3(light.diffuse * m.diffuse) : glm::dvec3(0.0);
+            p.specular = scene.terms.specular ? glm::dvec3(light.specular * m.specular) : glm::dvec3(0.0);
+            lights_.push_back(p);
+        }
+    }
+
+    glm::dvec3 operator()(const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) const {
+        const glm::dvec3 v = glm::normalize(eye - p);
+        glm::dvec3 sum = emissive_;
+        for (const Prepared& light : lights_) {
+            glm::dvec3 l = light.axis;
+            double w = 1.0;
+            if (light.local) {
+                const glm::dvec3 to = light.position - p;
+                const double d = glm::length(to);
+                if (!(d > 0.0)) continue;
+                l = to / d;
+                w = 1.0 / std::max(1e-6, light.k.x + (light.k.y + light.k.z * d) * d);
+                if (light.spot) {
+                    const double c = glm::dot(l, light.axis);
+                    if (light.scale > 0.0) {
+                        const double t = std::clamp((c - light.outer) * light.scale, 0.0, 1.0);
+                        w *= t * t * (3.0 - 2.0 * t);
+                    } else {
+                        w *= c >= light.outer ? 1.0 : 0.0;
+                    }
                 }
             }
+            const double nl = glm::dot(n, l);
+            glm::dvec3 c = light.ambient;
+            if (nl > 0.0) {
+                c += nl * light.diffuse;
+                const double rv = glm::dot(2.0 * nl * n - l, v);
+                if (rv > 0.0) c += std::pow(rv, shininess_) * light.specular;
+            }
+            sum += w * c;
         }
-        const double nl = glm::dot(n, l);
-        glm::dvec3 c = scene.terms.ambient ? glm::dvec3(light.ambient * m.ambient) : glm::dvec3(0.0);
-        if (nl > 0.0) {
-            if (scene.terms.diffuse) c += nl * glm::dvec3(light.diffuse * m.diffuse);
-            const double rv = glm::dot(2.0 * nl * n - l, v);
-            if (scene.terms.specular && rv > 0.0) c += std::pow(rv, double(m.shininess)) * glm::dvec3(light.specular * m.specular);
-        }
-        sum += w * c;
+        return sum;
     }
-    return sum;
+
+private:
+    struct Prepared {
+        bool local = false, spot = false;
+        glm::dvec3 position{0.0}, axis{0.0}, k{1.0, 0.0, 0.0};
+        double outer = 0, scale = 0;
+        glm::dvec3 ambient{0.0}, diffuse{0.0}, specular{0.0};
+    };
+    double shininess_;
+    glm::dvec3 emissive_{0.0};
+    std::vector<Prepared> lights_;
+};
+
+glm::dvec3 shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) {
+    return Shader(scene)(p, n, eye);
 }
 
 // Per vertex on one flat face, measured where the bounds are loose (the highlight's range and
@@ -548,10 +635,11 @@ template <int G>
 std::array<glm::dvec3, G> sampled_face_errors(const Scene& scene, const Face& f, const glm::dvec3& eye) {
     constexpr int n = 1 << G, row = n + 1;
     std::vector<glm::dvec3> colour(std::size_t(row * row));
+    const Shader shade(scene);
     for (int j = 0; j <= n; ++j) {
         for (int i = 0; i <= n; ++i) {
             const glm::dvec3 p = f.centre + (-1.0 + 2.0 * i / n) * f.u + (-1.0 + 2.0 * j / n) * f.v;
-            colour[std::size_t(j * row + i)] = shade(scene, p, f.normal, eye);
+            colour[std::size_t(j * row + i)] = shade(p, f.normal, eye);
         }
     }
     const auto at = [&](int i, int j) -> const glm::dvec3& { return colour[std::size_t(j * row + i)]; };
@@ -642,6 +730,59 @@ std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& s
         }
     }
     return worst;
+}
+
+// Near the outline a pixel's ray meets the triangles away from where it meets the surface:
+// they lie up to the sagitta s inside it, and a ray at the angle theta to the normal runs on
+// for s tan(theta) across it (the model's bounding radius 1) before it meets them. At x px
+// inside the outline of a sphere R_px across, tan(theta) is about sqrt(R_px / (2 x)), and the
+// interior's pixels (every neighbour covered: classify_regions) lie at least 1 px in, so the
+// point the picture is shaded for (per fragment its interpolated normal, per vertex and flat the
+// colour there) is up to s sqrt(R_px / 2) from the surface point of the ray: the picture moves by the colour's slope along the surface times
+// that (`band_slope`; every frequency, not the exact modes, whose rays are moved onto the
+// surface). The torus's tube (radius r) has a normal that turns 1/r as fast, but the rays run
+// sqrt(r) as far and its sagitta is r times the model's 1 - cos(t/2): the same bound holds.
+// The slope at a grazing view: the diffuse term's |s_d m_d| (n.l turns at most as fast as n),
+// and a highlight's only where r.v > 0 can occur there. At the outline n.v = 0, so
+// r.v = -l.v + 2 (n.l)(n.v) <= -l.v + 2 cos(theta), with cos(theta) <= sqrt(8 / R_px) within
+// 4 px; l.v is at least the cosine of the angle between the directions from the model's centre
+// to the light and to the eye, widened by the angles the bounding sphere spans from each.
+double band_slope(const Scene& scene, double radius_px) {
+    const Material& m = scene.material;
+    const glm::dvec3 centre = scene.transform.translation;
+    const glm::dvec3 scale = glm::abs(scene.transform.scale);
+    const double radius = std::max({scale.x, scale.y, scale.z});
+    const double pi = std::acos(-1.0);
+    const auto spread_from = [&](double distance) { return distance > radius ? std::asin(radius / distance) : pi; };
+    const glm::dvec3 to_eye = eye_position(scene.camera) - centre;
+    const double eye_distance = glm::length(to_eye);
+    if (!(eye_distance > 0.0)) return std::numeric_limits<double>::infinity();
+    const glm::dvec3 v = to_eye / eye_distance;
+    const double cos_band = std::min(1.0, std::sqrt(8.0 / std::max(radius_px, 1.0)));
+    const double sh = std::max(double(m.shininess), 0.0);
+    double out = 0;
+    for (const Light& light : scene.lights) {
+        out += scene.terms.diffuse ? largest(light.diffuse * m.diffuse) : 0.0;
+        const double a_s = scene.terms.specular ? largest(light.specular * m.specular) : 0.0;
+        if (!(a_s > 0.0)) continue;
+        glm::dvec3 l = glm::normalize(glm::dvec3(light.direction));
+        double spread = 0;
+        if (light.type != LightType::Directional) {
+            const glm::dvec3 to_light = glm::dvec3(light.position) - centre;
+            const double d = glm::length(to_light);
+            if (!(d > radius)) {
+                out += 2.0 * a_s * steepest_slope(sh);
+                continue;
+            }
+            l = to_light / d;
+            spread = spread_from(d);
+        }
+        const double angle = std::min(pi, std::acos(std::clamp(glm::dot(l, v), -1.0, 1.0)) + spread + spread_from(eye_distance));
+        const double most_rv = 2.0 * cos_band - std::cos(angle);
+        if (most_rv <= 0.0) continue;
+        out += 2.0 * a_s * power_bounds(sh, std::acos(std::min(most_rv, 1.0))).slope;  // r turns twice as fast as n
+    }
+    return out;
 }
 
 const char* frequency_words(ShadingFrequency f) {
@@ -860,14 +1001,19 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
         exact.tessellation = kMinTessellation;
         exact.predicted_cost = predicted_cost(ShadingFrequency::Fragment, triangles_at(scene.shape, kMinTessellation), covered, scene.lights.size());
         best = exact;
-        const auto errors = flat_faces_vertex_errors(scene, budget - 0.5);
+        // These errors are bounds, not fits: a difference below an integer k between the two
+        // unrounded pictures rounds to at most k levels. The margin is for the RGBA16F target's
+        // rounding (2^-12 of a value: 0.06 levels at 1) and the GPU's float shading.
+        constexpr double kRoundingMargin = 0.1;
+        const double allowed = std::max(budget - 0.5, std::floor(budget) - kRoundingMargin);
+        const auto errors = flat_faces_vertex_errors(scene, allowed);
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
             QualityChoice c;
             c.frequency = ShadingFrequency::Vertex;
             c.tessellation = level;
             c.predicted_error = errors[std::size_t(level)];
             c.predicted_cost = predicted_cost(ShadingFrequency::Vertex, triangles_at(scene.shape, level), covered, scene.lights.size());
-            if (c.predicted_error <= budget - 0.5 && c.predicted_cost < best.predicted_cost) best = c;
+            if (c.predicted_error <= allowed && c.predicted_cost < best.predicted_cost) best = c;
         }
         best.reason = best.frequency == ShadingFrequency::Fragment ? "L0 per fragment: flat faces are exact"
                                                                    : describe(best, scene, budget);
@@ -877,6 +1023,8 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
     // obj_errors bounds them from its measured normals.
     if (custom) return choose_for_obj(scene, *custom, covered);
     const Sensitivity s = sensitivity(scene);
+    // The outline's band (band_slope), per unit of the level's sagitta, in 8-bit levels.
+    const double band_per_sagitta = 255.0 * s.encoding * band_slope(scene, radius) * std::sqrt(radius / 2.0);
     const double allowed = budget - 0.5;
     const bool edge_budget = scene.quality.max_edge_error > 0.0;
     bool found = false;
@@ -909,18 +1057,23 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
             c.frequency = f;
             c.tessellation = level;
             const LevelGeometry g = level_geometry(scene.shape, level, s.anisotropy);
-            c.predicted_error = silhouette_holds(g, radius) ? predicted_error(f, g, s)
+            c.predicted_error = silhouette_holds(g, radius) ? predicted_error(f, g, s) + band_per_sagitta * g.sagitta
                                                             : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered, scene.lights.size());
             c.outline_px = radius * g.sagitta;
             if (edge_budget && c.outline_px > kEdgeBudgetOutlinePx) continue;
             if (level >= kFirstModelledLevel) consider(c);
+            // The exact modes' outline allowances were measured on unscaled models: under a
+            // non-uniform scale they keep the wider estimate the anisotropy's square gives.
+            const double exact_outline_px = c.outline_px * s.anisotropy * s.anisotropy;
+            if (edge_budget && exact_outline_px > kEdgeBudgetOutlinePx) continue;
             if (exact_torus) {
                 // The exact torus on the same triangles: shaded on the torus, so exact where the
                 // outline holds.
                 QualityChoice exact = c;
+                exact.outline_px = exact_outline_px;
                 exact.exact_torus = true;
-                exact.predicted_error = c.outline_px <= exact_torus_outline_px(level) ? 0.0
+                exact.predicted_error = exact.outline_px <= exact_torus_outline_px(level) ? 0.0
                                                                                       : std::numeric_limits<double>::infinity();
                 exact.predicted_cost = c.predicted_cost + covered * kExactTorusPixelCost;
                 consider(exact);
@@ -929,8 +1082,9 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
                 // The exact teapot on the same triangles: shaded on the patches, so exact where
                 // its outline, and the edges inside it where one part hides another, hold.
                 QualityChoice exact = c;
+                exact.outline_px = exact_outline_px;
                 exact.exact_teapot = true;
-                exact.predicted_error = c.outline_px <= exact_teapot_outline_px(level) ? 0.0
+                exact.predicted_error = exact.outline_px <= exact_teapot_outline_px(level) ? 0.0
                                                                                        : std::numeric_limits<double>::infinity();
                 exact.predicted_cost = kExactTeapotCost * c.predicted_cost;
                 consider(exact);

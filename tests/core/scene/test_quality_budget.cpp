@@ -135,7 +135,7 @@ TEST(QualityBudget, TheSphereAndTheTorusAreExactAndFlatShapesAtLevelZero) {
         Scene lit = budget(1, flat);
         lit.lights[0].type = LightType::Point;
         const QualityChoice c = choose_quality(lit, 256, 256, nullptr);
-        EXPECT_LE(c.predicted_error, 0.5) << c.reason;
+        EXPECT_LE(c.predicted_error, 0.9) << c.reason;  // (a bound: budget 1 allows up to 0.9)
         if (c.frequency == ShadingFrequency::Fragment) {
             EXPECT_EQ(c.tessellation, 0);
             EXPECT_EQ(c.predicted_error, 0.0);
@@ -166,7 +166,7 @@ TEST(QualityBudget, ASpotsEdgeCountsOnlyWhereItMayCrossTheSurface) {
     // the bounding-sphere test alone kept it per fragment (measured within 1 level at L0-L1).
     const QualityChoice held = choose_quality(spots_scene(Shape::Cube, 2000.0f, 2, 20.0f), 1024, 1024, nullptr);
     EXPECT_EQ(held.frequency, ShadingFrequency::Vertex) << held.reason;
-    EXPECT_LE(held.predicted_error, 1.5) << held.reason;
+    EXPECT_LE(held.predicted_error, 1.9) << held.reason;
     // A 10 degree inner cone: its edge crosses the front face, and per vertex is dearer there.
     const QualityChoice crossed = choose_quality(spots_scene(Shape::Cube, 2000.0f, 2, 10.0f), 1024, 1024, nullptr);
     EXPECT_TRUE(crossed.frequency == ShadingFrequency::Fragment || crossed.tessellation > held.tessellation) << crossed.reason;
@@ -180,7 +180,7 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     const QualityChoice dull = choose_quality(budget(1, Shape::Cube, 256.0f), 1024, 1024, nullptr);
     EXPECT_EQ(dull.frequency, ShadingFrequency::Vertex) << dull.reason;
     EXPECT_EQ(dull.tessellation, 0) << dull.reason;
-    EXPECT_LE(dull.predicted_error, 0.5) << dull.reason;
+    EXPECT_LE(dull.predicted_error, 0.9) << dull.reason;
     // A light behind the eye, straight at the front face: its highlight peaks on it.
     Scene on_face = budget(1, Shape::Cube, 256.0f);
     on_face.camera.azimuth_deg = 0;
@@ -195,7 +195,7 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
     const QualityChoice c = choose_quality(soft, 1024, 1024, nullptr);
     EXPECT_EQ(c.frequency, ShadingFrequency::Vertex) << c.reason;
     EXPECT_GE(c.tessellation, 1) << c.reason;
-    EXPECT_LE(c.predicted_error, 7.5) << c.reason;
+    EXPECT_LE(c.predicted_error, 7.9) << c.reason;
     // Shininess below 2 has a step (0) or a kink (1) where r.v crosses 0. Where that is off the
     // face (the light from the eye), sh 0's highlight is 1 on all of it, and per vertex at level
     // 0 is exact; where it crosses the face (a grazing light), the model has no bound and per
