@@ -173,6 +173,55 @@ TEST(QualityBudget, ASpotsEdgeCountsOnlyWhereItMayCrossTheSurface) {
     EXPECT_GT(crossed.predicted_cost, held.predicted_cost) << crossed.reason;
 }
 
+// Where a flat face's bounds are short, its per-vertex error is measured on samples. The sweep's
+// cube under the point light and two spots at 1024 px, sh 32, per vertex L0-L4 measured 8, 6, 4,
+// 2 and 1 levels (bench --budget --only cube --json); the bounds alone said 29.5, 22.5, 20.7, 14
+// and 3.5, and chose L5 at budget 8 where L0 measured within.
+TEST(QualityBudget, FlatFacesAreMeasuredWhereTheirBoundsAreShort) {
+    const QualityChoice loose = choose_quality(spots_scene(Shape::Cube, 32.0f, 8, 20.0f), 1024, 1024, nullptr);
+    EXPECT_EQ(loose.frequency, ShadingFrequency::Vertex) << loose.reason;
+    EXPECT_LE(loose.tessellation, 1) << loose.reason;
+    EXPECT_GE(loose.predicted_error, 6.0) << loose.reason;  // L1 measured 6: a bound no less
+    EXPECT_LE(loose.predicted_error, 7.9) << loose.reason;
+    const QualityChoice tight = choose_quality(spots_scene(Shape::Cube, 32.0f, 2, 20.0f), 1024, 1024, nullptr);
+    EXPECT_EQ(tight.frequency, ShadingFrequency::Vertex) << tight.reason;
+    EXPECT_EQ(tight.tessellation, 4) << tight.reason;  // L3 measured 2: its bound is over 1.9
+    EXPECT_GE(tight.predicted_error, 1.0) << tight.reason;
+    // With a texture the texels are not known here: the bounds alone, finer.
+    Scene textured = spots_scene(Shape::Cube, 32.0f, 8, 20.0f);
+    textured.material.diffuse_texture = "checker.png";
+    const QualityChoice bound = choose_quality(textured, 1024, 1024, nullptr);
+    EXPECT_TRUE(bound.frequency == ShadingFrequency::Fragment || bound.tessellation > loose.tessellation) << bound.reason;
+}
+
+// A clamped channel that is 1 or more everywhere on a face is white there, and exact per vertex:
+// eight default lights saturate every channel of the cube's faces. Reinhard's tone map has no
+// such ceiling.
+TEST(QualityBudget, AChannelThatIsWhiteOnEveryFaceIsExact) {
+    Scene bright = budget(0.5, Shape::Cube);
+    bright.lights = std::vector<Light>(8, bright.lights[0]);
+    const QualityChoice white = choose_quality(bright, 1024, 1024, nullptr);
+    EXPECT_EQ(white.frequency, ShadingFrequency::Vertex) << white.reason;
+    EXPECT_EQ(white.tessellation, 0) << white.reason;
+    EXPECT_EQ(white.predicted_error, 0.0) << white.reason;
+    bright.output.tone_map = ToneMap::Reinhard;
+    EXPECT_EQ(choose_quality(bright, 1024, 1024, nullptr).frequency, ShadingFrequency::Fragment);
+}
+
+// The outline's band: rays near the outline meet the triangles away from where they meet the
+// surface, by more the larger the picture. The sphere at 1024 px under the point light and two
+// spots, sh 4, per fragment L4 measured 7 and 6 levels (over budget 4, where it was chosen until
+// the band was modelled) and L5 2; per vertex L5 3 (chosen at budget 8 now, from the lights' turn).
+TEST(QualityBudget, TheOutlinesBandKeepsLargePicturesFiner) {
+    const QualityChoice four = choose_quality(spots_scene(Shape::Sphere, 4.0f, 4, 20.0f), 1024, 1024, nullptr);
+    EXPECT_FALSE(four.frequency == ShadingFrequency::Fragment && four.tessellation == 4 && !four.exact_sphere) << four.reason;
+    EXPECT_TRUE(four.exact_sphere || four.tessellation >= 5) << four.reason;
+    const QualityChoice eight = choose_quality(spots_scene(Shape::Sphere, 4.0f, 8, 20.0f), 1024, 1024, nullptr);
+    EXPECT_EQ(eight.frequency, ShadingFrequency::Vertex) << eight.reason;
+    EXPECT_EQ(eight.tessellation, 5) << eight.reason;
+    EXPECT_GE(eight.predicted_error, 3.0) << eight.reason;
+}
+
 // Flat faces under directional lights: per vertex where the highlight is off every face (only
 // it varies across one), finer per vertex or per fragment where it is on one.
 TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {

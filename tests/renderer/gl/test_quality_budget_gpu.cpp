@@ -11,6 +11,7 @@
 #include "core/scene/quality_budget.hpp"
 #include "renderer/gl/phong_renderer.hpp"
 #include "renderer/reference/reference_renderer.hpp"
+#include "tests/support/spot_lights.hpp"
 
 #include <gtest/gtest.h>
 
@@ -30,11 +31,12 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
     for (const float sh : {2.0f, 8.0f, 256.0f, 20000.0f})
     for (const int size : {64, 160})
     for (const double levels : {1.0, 4.0})
-    for (const int light : {0, 1, 2, 3}) {
+    for (const int light : {0, 1, 2, 3, 4}) {
         // 0: the default directional light; 1: a point light; on the cube and the plane, 2: a
         // directional light from the eye, whose highlight peaks on the front face (per vertex
-        // must go finer), and 3: a far point light, whose colour varies slowly over a face (per
-        // vertex can do).
+        // must go finer), 3: a far point light, whose colour varies slowly over a face (per
+        // vertex can do), and 4: bench --budget's point light and two spots (their faces
+        // measured on samples where the bounds are short).
         const bool flat = shape == Shape::Cube || shape == Shape::Plane;
         if (light >= 2 && !flat) continue;
         const bool point = light == 1;
@@ -51,6 +53,7 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
             scene.lights[0].type = LightType::Point;
             scene.lights[0].position = {6.0f, 8.0f, 14.0f};
         }
+        if (light == 4) scene.lights = testing::point_and_two_spots(0.6f);
         if (light == 2) {
             scene.camera.elevation_deg = 10;
             scene.camera.azimuth_deg = 5;
@@ -62,10 +65,10 @@ TEST(QualityBudgetGpu, EveryChoiceThatMeetsItsModelMeetsTheBudgetAgainstTheTruth
         const ReferenceImage truth = render_reference(scene, size, size, ReferenceGeometry::Analytic);
         const Comparison c = compare_images(actual, encode_reference(truth, scene.output), reference_regions(truth));
         std::cout << "[budget] " << to_string(shape) << " sh " << sh << " " << size << "px budget " << levels
-                  << (point ? " point" : light == 2 ? " from the eye" : light == 3 ? " far point" : " directional") << ": " << choice.reason << "; interior max "
+                  << (point ? " point" : light == 2 ? " from the eye" : light == 3 ? " far point" : light == 4 ? " point and spots" : " directional") << ": " << choice.reason << "; interior max "
                   << c.interior.max_delta << std::endl;
         EXPECT_LE(c.interior.max_delta, levels) << choice.reason << " (" << to_string(shape) << " sh " << sh << ", "
-                                                << size << "px, " << (point ? "point" : light == 2 ? "from the eye" : light == 3 ? "far point" : "directional") << ")";
+                                                << size << "px, " << (point ? "point" : light == 2 ? "from the eye" : light == 3 ? "far point" : light == 4 ? "point and spots" : "directional") << ")";
         ++checked;
     }
     EXPECT_GT(checked, 50);
