@@ -630,34 +630,57 @@ glm::dvec3 shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, c
 // largest difference taken, a channel at a time. Between the grid's points the difference is off
 // from its interpolation on the grid's own triangles by no more than the colour's is, which the
 // bounds give at level G (flat_faces_vertex_errors adds them). G is 4 (289 points), then 5 where
-// that is still short (1089).
-template <int G>
-std::array<glm::dvec3, G> sampled_face_errors(const Scene& scene, const Face& f, const glm::dvec3& eye) {
-    constexpr int n = 1 << G, row = n + 1;
-    std::vector<glm::dvec3> colour(std::size_t(row * row));
-    const Shader shade(scene);
-    for (int j = 0; j <= n; ++j) {
-        for (int i = 0; i <= n; ++i) {
-            const glm::dvec3 p = f.centre + (-1.0 + 2.0 * i / n) * f.u + (-1.0 + 2.0 * j / n) * f.v;
-            colour[std::size_t(j * row + i)] = shade(p, f.normal, eye);
-        }
-    }
-    const auto at = [&](int i, int j) -> const glm::dvec3& { return colour[std::size_t(j * row + i)]; };
-    std::array<glm::dvec3, G> out{};
-    for (int level = 0; level < G; ++level) {
-        const int step = n >> level, cells = 1 << level;
-        for (int j = 0; j <= n; ++j) {
-            for (int i = 0; i <= n; ++i) {
-                const int ci = std::min(i / step, cells - 1) * step, cj = std::min(j / step, cells - 1) * step;
-                const double x = double(i - ci) / step, y = double(j - cj) / step;
-                const glm::dvec3 &a = at(ci, cj), &b = at(ci + step, cj), &c = at(ci + step, cj + step), &d = at(ci, cj + step);
-                const glm::dvec3 interpolated = x >= y ? a + (b - a) * x + (c - b) * y : a + (c - d) * x + (d - a) * y;
-                out[std::size_t(level)] = glm::max(out[std::size_t(level)], glm::abs(interpolated - at(i, j)));
+// that is still short (1089, the 289 among them not evaluated again).
+class FaceSamples {
+public:
+    FaceSamples(const Scene& scene, const Face& f, const glm::dvec3& eye)
+        : shade_(scene), face_(f), eye_(eye), colour_(std::size_t(kRow * kRow)) {}
+
+    // The largest difference at each level below G, from 2^G + 1 points a side (the finer
+    // grid's points include the coarser's, which are not evaluated again).
+    template <int G>
+    std::array<glm::dvec3, G> errors() {
+        static_assert(G <= kFinest);
+        fill(G);
+        constexpr int n = 1 << G, stride = kN >> G;
+        const auto at = [&](int i, int j) -> const glm::dvec3& { return colour_[std::size_t(j * stride * kRow + i * stride)]; };
+        std::array<glm::dvec3, G> out{};
+        for (int level = 0; level < G; ++level) {
+            const int step = n >> level, cells = 1 << level;
+            for (int j = 0; j <= n; ++j) {
+                for (int i = 0; i <= n; ++i) {
+                    const int ci = std::min(i / step, cells - 1) * step, cj = std::min(j / step, cells - 1) * step;
+                    const double x = double(i - ci) / step, y = double(j - cj) / step;
+                    const glm::dvec3 &a = at(ci, cj), &b = at(ci + step, cj), &c = at(ci + step, cj + step), &d = at(ci, cj + step);
+                    const glm::dvec3 interpolated = x >= y ? a + (b - a) * x + (c - b) * y : a + (c - d) * x + (d - a) * y;
+                    out[std::size_t(level)] = glm::max(out[std::size_t(level)], glm::abs(interpolated - at(i, j)));
+                }
             }
         }
+        return out;
     }
-    return out;
-}
+
+private:
+    static constexpr int kFinest = 5, kN = 1 << kFinest, kRow = kN + 1;
+
+    void fill(int g) {
+        const int stride = kN >> g, done = filled_ >= 0 ? kN >> filled_ : 0;
+        for (int j = 0; j <= kN; j += stride) {
+            for (int i = 0; i <= kN; i += stride) {
+                if (done > 0 && i % done == 0 && j % done == 0) continue;
+                const glm::dvec3 p = face_.centre + (-1.0 + 2.0 * i / kN) * face_.u + (-1.0 + 2.0 * j / kN) * face_.v;
+                colour_[std::size_t(j * kRow + i)] = shade_(p, face_.normal, eye_);
+            }
+        }
+        filled_ = std::max(filled_, g);
+    }
+
+    Shader shade_;
+    Face face_;
+    glm::dvec3 eye_;
+    std::vector<glm::dvec3> colour_;
+    int filled_ = -1;  // the finest grid filled (G), -1: none
+};
 
 // Per vertex on flat faces (the cube, the plane), in 8-bit levels at each level, a channel at a
 // time. Under a directional light the diffuse and ambient terms are constant on a face, so the
@@ -674,7 +697,7 @@ std::array<glm::dvec3, G> sampled_face_errors(const Scene& scene, const Face& f,
 // white, and exact). Infinite for Blinn (its highlight is wider than Phong's and lies where
 // r.v <= 0 too) and rect lights. Each face's terms are computed once, then combined for the
 // eight levels. Where a level's bound is over `allowed` (levels 0-4, seen from outside, without a
-// texture), the face's error is measured on samples instead (sampled_face_errors), and the
+// texture), the face's error is measured on samples instead (FaceSamples), and the
 // lesser taken.
 std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& scene, double allowed) {
     std::array<double, kMaxTessellation + 1> worst{};
@@ -712,18 +735,21 @@ std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& s
             return most;
         };
         // Measured only where a bound is short, the finer grid only where the coarser is.
+        std::optional<FaceSamples> samples;
         std::optional<std::array<glm::dvec3, 4>> coarse;
         std::optional<std::array<glm::dvec3, 5>> fine;
         for (int level = kMinTessellation; level <= kMaxTessellation; ++level) {
             glm::dvec3 error = bound(level);
             if (level < 4 && sample && levels_of(error) > allowed) {
-                if (!coarse) coarse = sampled_face_errors<4>(scene, f, eye);
+                if (!samples) samples.emplace(scene, f, eye);
+                if (!coarse) coarse = samples->errors<4>();
                 error = glm::min(error, (*coarse)[std::size_t(level)] + bound(4));
             }
             // (The finer grid's points include the coarser's: its largest difference is no less.)
             const bool reachable = !coarse || level >= 4 || !(levels_of((*coarse)[std::size_t(level)]) > allowed);
             if (level < 5 && sample && reachable && levels_of(error) > allowed) {
-                if (!fine) fine = sampled_face_errors<5>(scene, f, eye);
+                if (!samples) samples.emplace(scene, f, eye);
+                if (!fine) fine = samples->errors<5>();
                 error = glm::min(error, (*fine)[std::size_t(level)] + bound(5));
             }
             worst[std::size_t(level)] = std::max(worst[std::size_t(level)], levels_of(error));
