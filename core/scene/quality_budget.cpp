@@ -619,12 +619,8 @@ private:
     std::vector<Prepared> lights_;
 };
 
-glm::dvec3 shade(const Scene& scene, const glm::dvec3& p, const glm::dvec3& n, const glm::dvec3& eye) {
-    return Shader(scene)(p, n, eye);
-}
-
 // Per vertex on one flat face, measured where the bounds are loose (the highlight's range and
-// curvature are its worst anywhere on the face): the colour is evaluated (`shade`) on a grid of
+// curvature are its worst anywhere on the face): the colour is evaluated (`Shader`) on a grid of
 // 2^G + 1 points a side, each level below G's Gouraud colour interpolated from its vertices
 // among them (its triangles' diagonals run from -u - v to u + v, as make_mesh's do), and the
 // largest difference taken, a channel at a time. Between the grid's points the difference is off
@@ -859,6 +855,7 @@ constexpr int kOutlineSamples = 48;
 double edge_factor(int samples) { return samples >= 8 ? kEdgeFactor8 : samples >= 4 ? kEdgeFactor4 : kEdgeFactor1; }
 
 double outline_contrast(const Scene& scene) {
+    const Shader shade(scene);
     const glm::dvec3 eye = eye_position(scene.camera);
     const glm::dvec3 background = mapped(scene, glm::dvec3(scene.background));
     const auto contrast = [&](const glm::dvec3& linear) {
@@ -872,7 +869,7 @@ double outline_contrast(const Scene& scene) {
         for (const Face& f : flat_faces(scene)) {
             const double facing = glm::dot(f.normal, eye - f.centre);
             if (scene.shape == Shape::Cube && facing <= 0.0) continue;
-            sum += contrast(shade(scene, f.centre, facing >= 0.0 ? f.normal : -f.normal, eye));
+            sum += contrast(shade(f.centre, facing >= 0.0 ? f.normal : -f.normal, eye));
             ++count;
         }
         return count ? sum / count : 0.0;
@@ -888,7 +885,7 @@ double outline_contrast(const Scene& scene) {
     for (int i = 0; i < kOutlineSamples; ++i) {
         const double theta = 2.0 * 3.14159265358979323846 * (i + 0.5) / kOutlineSamples;
         const glm::dvec3 n = std::cos(theta) * a + std::sin(theta) * b;
-        sum += contrast(shade(scene, centre + radius * n, n, eye));
+        sum += contrast(shade(centre + radius * n, n, eye));
     }
     return sum / kOutlineSamples;
 }
