@@ -117,9 +117,10 @@ Sensitivity sensitivity(const Scene& scene) {
         const double distance = std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - 1.0);
         double edge = 0;
         // (A spot whose inner cone holds the model's bounding sphere has no edge on the surface,
-        // but these terms stay: without them the sphere under bench --budget's point light and
-        // spots, which hold it, measured over budget in 5 more verdicts (10 levels at L3, 256
-        // px, sh 4, budget 8): the rest of the model is short for local lights per fragment.)
+        // but this term stays in `position`: without it the sphere under bench --budget's point
+        // light and spots, which hold it, measured over budget in 5 more verdicts (10 levels at
+        // L3, 256 px, sh 4, budget 8). That was before the outline's band was modelled, which is
+        // likely what it stood in for; not measured again without it.)
         if (light.type == LightType::Spot) {
             const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
             edge = 1.5 / width;
@@ -137,8 +138,7 @@ Sensitivity sensitivity(const Scene& scene) {
         if (light.attenuation.y > 0.0f || light.attenuation.z > 0.0f) out.turned = false;
     }
     out.encoding = scene.output.encoding == Encoding::Srgb ? 2.5 : 1.0;
-    const glm::dvec3 s = glm::abs(scene.transform.scale);
-    out.anisotropy = std::max({s.x, s.y, s.z}) / std::max(1e-12, std::min({s.x, s.y, s.z}));
+    out.anisotropy = anisotropy;
     return out;
 }
 
