@@ -76,10 +76,8 @@ int main(int argc, char** argv) {
             drawn.tessellation = level;
             renderer.render(drawn, target);
             const int error = compare_images(target.read_pixels(), expected, regions).interior.max_delta;
-            // (The sphere's and the torus's sagitta as the budget takes it, for the unscaled shape.)
-            const double sagitta = scene.shape == Shape::Teapot
-                                       ? teapot_level_geometry(level).sagitta
-                                       : 1.0 - std::cos(normal_spread(scene.shape, level) / 2.0);
+            // (The sagitta as the budget takes it, for the unscaled shape.)
+            const double sagitta = level_sagitta(scene.shape, level);
             std::printf("  L%d %3d (%.2f px)", level, error, radius * sagitta);
         }
         std::printf("\n");

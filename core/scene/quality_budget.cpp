@@ -145,7 +145,8 @@ Sensitivity sensitivity(const Scene& scene) {
 // What a level's triangles do to the surface: their widest corner-normal spread t, the most
 // their interpolated normal is off the true one, and the most they lie off the surface (its
 // sagitta, as a fraction of the model's bounding radius). For the sphere and the torus the last
-// two are the model's k_f t^2 and 1 - cos(t/2); the teapot's are measured (teapot_level_geometry).
+// two are the model's k_f t^2 and level_sagitta; the teapot's are measured
+// (teapot_level_geometry).
 // The scale's anisotropy multiplies the normals' spread (they turn by the inverse transpose), not
 // the sagitta: the scale moves a point of a triangle and the surface point nearest it apart by
 // at most its largest factor times their distance, and the bounding radius is that factor.
@@ -160,7 +161,7 @@ LevelGeometry level_geometry(Shape shape, int level, double anisotropy) {
         const TeapotLevelGeometry g = teapot_level_geometry(level);
         return {t, g.normal_error * anisotropy, g.sagitta, unscaled};
     }
-    return {t, kFragment * t * t, 1.0 - std::cos(unscaled / 2.0), unscaled};
+    return {t, kFragment * t * t, level_sagitta(shape, level), unscaled};
 }
 
 double predicted_error(ShadingFrequency frequency, const LevelGeometry& g, const Sensitivity& s) {
@@ -198,17 +199,20 @@ bool silhouette_holds(const LevelGeometry& g, double radius_px) { return radius_
 double exact_teapot_outline_px(int level) { return level <= 3 ? 1.0 : 1.5; }
 
 // The exact torus's, measured the same way (levels_probe --shape exact-torus, sizes 64 to
-// 1280 px): levels 2 and 3 are within 1 level to an outline of 1.14 px (L2, 64 px) and 1.16 (L3,
-// 256 px), and 19 and 24 levels off at 1.71 (L2, 96 px) and 1.45 (L3, 320 px), from above; level 4
-// is within to 1.46 px (1280 px), the most measured.
-double exact_torus_outline_px(int level) { return level <= 3 ? 1.2 : 1.4; }
+// 1280 px), in level_geometry's unit (the outline's px were measured as radius_px (1 - cos(t/2))
+// and are 0.33 times those here): levels 2 and 3 are within 1 level to an outline of 0.376 px
+// (L2, 64 px) and 0.383 (L3, 256 px), and 19 and 24 levels off at 0.564 (L2, 96 px) and 0.479
+// (L3, 320 px), from above; level 4 is within to 0.482 px (1280 px), the most measured.
+double exact_torus_outline_px(int level) { return level <= 3 ? 0.39 : 0.46; }
 
 // With a silhouette budget the outline itself is measured, against the true one antialiased:
 // its factors (kEdgeFactor*) were fitted where every level's outline was within 0.4 px, and a
-// farther one adds to its error (the exact torus on L2 at 64 px, 1.1 px inside: 4.8 levels mean
+// farther one adds to its error (the exact torus on L2 at 64 px, 1.1 px inside as then measured,
+// 0.36 px in level_sagitta's unit: 4.8 levels mean
 // with 4 samples where 2.5 were predicted; QualityBudgetGpu). So then every level's outline is
-// held to 0.4 px, the exact teapot's and torus's too.
-constexpr double kEdgeBudgetOutlinePx = 0.4;
+// held to 0.4 px, the exact teapot's and torus's too; the torus's to 0.13 px, the 0.4 it was
+// held to in the unit its outline was measured in before level_sagitta's (0.33 times that).
+double edge_budget_outline_px(Shape shape) { return shape == Shape::Torus ? 0.13 : 0.4; }
 
 // How much more a lit pixel (per fragment, flat, the exact sphere) and a shaded vertex cost per
 // light past the first. Measured with `phonglab bench PRESET --modes ...`, the sphere under
@@ -762,8 +766,8 @@ std::array<double, kMaxTessellation + 1> flat_faces_vertex_errors(const Scene& s
 // point the picture is shaded for (per fragment its interpolated normal, per vertex and flat the
 // colour there) is up to s sqrt(R_px / 2) from the surface point of the ray: the picture moves by the colour's slope along the surface times
 // that (`band_slope`; every frequency, not the exact modes, whose rays are moved onto the
-// surface). The torus's tube (radius r) has a normal that turns 1/r as fast, but the rays run
-// sqrt(r) as far and its sagitta is r times the model's 1 - cos(t/2): the same bound holds.
+// surface). The torus's tube (radius r) has a normal that turns 1/r as fast, and the rays run
+// sqrt(r) as far: its sagitta counts 1 / sqrt(r) times (choose_quality).
 // The slope at a grazing view: the diffuse term's |s_d m_d| (n.l turns at most as fast as n),
 // and a highlight's only where r.v > 0 can occur there. At the outline n.v = 0, so
 // r.v = -l.v + 2 (n.l)(n.v) <= -l.v + 2 cos(theta), with cos(theta) <= sqrt(8 / R_px) within
@@ -930,6 +934,18 @@ TeapotLevelGeometry teapot_level_geometry(int level) {
     return kTeapot[std::size_t(std::clamp(level, kMinTessellation, kMaxTessellation))];
 }
 
+double level_sagitta(Shape shape, int level) {
+    const double t = normal_spread(shape, level);
+    switch (shape) {
+        case Shape::Sphere: return 1.0 - std::cos(t / 2.0);
+        case Shape::Torus: return 0.33 * (1.0 - std::cos(t / 2.0));
+        case Shape::Teapot: return teapot_level_geometry(level).sagitta;
+        case Shape::Cube:
+        case Shape::Plane: return 0.0;
+    }
+    return 1.0 - std::cos(t / 2.0);
+}
+
 double normal_spread(Shape shape, int level) {
     // Measured from make_mesh at each level (tests/core/scene/test_quality_budget.cpp checks them).
     static constexpr std::array<double, 8> kSphere{1.107149, 0.628319, 0.326366, 0.164834,
@@ -1047,7 +1063,10 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
     if (custom) return choose_for_obj(scene, *custom, covered);
     const Sensitivity s = sensitivity(scene);
     // The outline's band (band_slope), per unit of the level's sagitta, in 8-bit levels.
-    const double band_per_sagitta = 255.0 * s.encoding * band_slope(scene, radius) * std::sqrt(radius / 2.0);
+    // (The torus's tube, of radius r, turns the normal 1 / r as fast along the surface, and its
+    // rays run sqrt(r) as far: 1 / sqrt(r) per unit of its sagitta.)
+    const double band_per_sagitta = 255.0 * s.encoding * band_slope(scene, radius) * std::sqrt(radius / 2.0) /
+                                    (scene.shape == Shape::Torus ? std::sqrt(kTorusTubeRadius) : 1.0);
     const double allowed = budget - 0.5;
     const bool edge_budget = scene.quality.max_edge_error > 0.0;
     bool found = false;
@@ -1084,12 +1103,12 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
                                                             : std::numeric_limits<double>::infinity();
             c.predicted_cost = predicted_cost(f, triangles_at(scene.shape, level), covered, scene.lights.size());
             c.outline_px = radius * g.sagitta;
-            if (edge_budget && c.outline_px > kEdgeBudgetOutlinePx) continue;
+            if (edge_budget && c.outline_px > edge_budget_outline_px(scene.shape)) continue;
             if (level >= kFirstModelledLevel) consider(c);
             // The exact modes' outline allowances were measured on unscaled models: under a
             // non-uniform scale they keep the wider estimate the anisotropy's square gives.
             const double exact_outline_px = c.outline_px * s.anisotropy * s.anisotropy;
-            if (edge_budget && exact_outline_px > kEdgeBudgetOutlinePx) continue;
+            if (edge_budget && exact_outline_px > edge_budget_outline_px(scene.shape)) continue;
             if (exact_torus) {
                 // The exact torus on the same triangles: shaded on the torus, so exact where the
                 // outline holds.
@@ -1098,7 +1117,8 @@ QualityChoice choose_quality(const Scene& scene, int width, int height, const Cu
                 exact.exact_torus = true;
                 exact.predicted_error = exact.outline_px <= exact_torus_outline_px(level) ? 0.0
                                                                                       : std::numeric_limits<double>::infinity();
-                exact.predicted_cost = c.predicted_cost + covered * kExactTorusPixelCost;
+                exact.predicted_cost = c.predicted_cost + kExactTorusDrawCost + covered * kExactTorusPixelCost +
+                                       triangles_at(scene.shape, level) * kExactTorusTriangleCost;
                 consider(exact);
             }
             if (scene.shape == Shape::Teapot && f == ShadingFrequency::Fragment) {

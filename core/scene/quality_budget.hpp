@@ -20,14 +20,14 @@
 //     exact teapot  E = 0 (float rounding only) where the level's outline holds (below)
 //     exact torus   E = 0 (float rounding only) where the level's outline holds (below)
 // Point and spot lights see the surface point moved too: the flat triangle lies inside the surface
-// by its sagitta 1 - cos(t/2), which turns l by sagitta / d (d: the light's distance from the
+// by its sagitta (level_sagitta; the sphere's 1 - cos(t/2)), which turns l by sagitta / d (d: the light's distance from the
 // model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w): every mode adds
 //     255 e sum over point and spot lights of (g_light + (|s_d m_d| + |s_s m_s|) 1.5 / w) sagitta / d,
 // and per vertex a spot's edge, interpolated, adds 255 e (|s_d m_d| + |s_s m_s|) 6 / (w d)^2 t^2 / 8,
 // and with any point or spot light k_v is 4 times larger (l turns across the triangle too:
 // measured up to that on the torus at sh 2).
 // A level counts only from 3 up, and only where its polygon keeps the silhouette within 0.7 px
-// of the true one (radius_px (1 - cos(t/2)) <= 0.7, as measured): farther, pixels inside the true
+// of the true one (radius_px sagitta <= 0.7, as measured on the sphere): farther, pixels inside the true
 // outline, which count as interior, are left uncovered.
 // A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
 // values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
@@ -39,12 +39,12 @@
 // exact teapot (Quality::exact_teapot) is shaded on the patches, so only its triangles' outline
 // and visibility are left: it counts from the level whose sagitta keeps the outline within 1.5 px
 // (level 3: 1 px), as measured (exact_teapot_outline_px in quality_budget.cpp). The exact torus
-// (Quality::exact_torus) likewise, from the level whose outline is within 1.4 px (levels 2 and 3:
-// 1.2 px), as measured (exact_torus_outline_px).
+// (Quality::exact_torus) likewise, from the level whose outline is within 0.46 px (levels 2 and
+// 3: 0.39 px, in level_sagitta's unit), as measured (exact_torus_outline_px).
 // Cost (relative; measured on llvmpipe, 512x512): 0.35 us a triangle and 11 ns a covered pixel
 // per fragment or flat, 0.25 us and 4.7 ns per vertex, 20 ns a pixel of its bounding square for
 // the exact sphere, the exact teapot kExactTeapotCost times its level per fragment, and the
-// exact torus its level per fragment and kExactTorusPixelCost (9 ns) a covered pixel; each
+// exact torus its level per fragment and 0.3 + 17 ns a covered pixel + 0.1 us a triangle; each
 // light past the first adds 22% to a lit pixel's cost (per fragment, flat, the exact sphere) and
 // 3% to a shaded vertex's (measured under eight lights).
 #pragma once
@@ -63,12 +63,16 @@ struct CustomMesh;
 // pixels; at the levels its outline allows, 2.3x (L3, 64x64), 2.6x (L4, 256x256) and 3.1x (L5,
 // 1024x1024); README "The exact teapot".
 inline constexpr double kExactTeapotCost = 2.6;
-// What the exact torus adds to the same level per fragment, a covered pixel (in the cost's
-// units, ms on llvmpipe): its Newton steps, a pixel's whatever the lights. Measured the same way
-// (sh 32, the default light): at 1024x1024, L3 10.8 ms against 5.2, L4 14.7 against 8.0, 5.6 and
-// 6.8 ms over the bounding disc's 0.66 M pixels; at 256x256 and 64x64 the ratio is 1.0x to 1.6x
-// (README "The exact torus").
-inline constexpr double kExactTorusPixelCost = 9e-6;
+// What the exact torus adds to the same level per fragment (in the cost's units): its Newton
+// steps, a covered pixel's whatever the lights, a draw's, and a triangle's (its fragments'
+// overshading grows as triangles shrink). Measured as the difference of the two on the same
+// level in bench --budget's torus scenes (`--only torus --json`, "measured"; 20 scenes a size
+// and level, the fragment level's own cost predicted, its measured difference scaled by that):
+// medians 17.5, 16.5 and 17.5 ns a covered pixel at 1024 px, L2-L4; 14 ns at 2048 px, L2-L5;
+// at 256 px 31 ns (L3) and 122 ns (L5) a pixel, at 64 px 146 ns (L2), which the draw's and the
+// triangles' terms make up. (It was 9 ns a pixel alone, from bench PRESET at 1024 px, sh 32:
+// that made L4 exact cheaper than L5 with interpolated normals, which measured 16% faster.)
+inline constexpr double kExactTorusPixelCost = 17e-6, kExactTorusDrawCost = 0.3, kExactTorusTriangleCost = 0.1e-3;
 
 // The budgets the editor and the command line take (8-bit levels); 0 is manual.
 inline constexpr double kMinErrorBudget = 0.5;
@@ -94,6 +98,16 @@ struct QualityChoice {
 // The widest angle (radians) between two corner normals of one triangle of the shape at a level
 // (measured from mesh.hpp's meshes; the cube and the plane are flat: 0).
 double normal_spread(Shape shape, int level);
+
+// The most the shape's triangles at a level lie inside its surface, as a fraction of the model's
+// bounding radius, in the unit the outline's rule (0.7 px), the outline's band and the moved
+// term were measured and checked in on the sphere: its 1 - cos(t/2) (t = normal_spread), which
+// is 3/4 of the sphere's measured gap (1.334 times it: the widest gap is at a face's centre,
+// t / sqrt(3) from its corners, not t / 2). The torus's triangles lie within 0.44 (1 - cos(t/2))
+// of its surface (t spans its quads' diagonals, and the tube is 0.3 of the radius), so its
+// sagitta in that unit is 0.44 / 1.334 = 0.33 (1 - cos(t/2)); tests/core/scene re-measures both
+// gaps from make_mesh. The teapot's is teapot_level_geometry's; the flat shapes' 0.
+double level_sagitta(Shape shape, int level);
 
 // The teapot's triangles at a level against its Bezier patches: the most an interpolated normal
 // is off the surface's (radians) and the most a triangle lies off the surface (the sagitta, in

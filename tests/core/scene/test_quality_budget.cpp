@@ -4,6 +4,7 @@
 
 #include "core/geometry/mesh.hpp"
 #include "core/geometry/mesh_teapot.hpp"
+#include "core/scene/camera.hpp"
 #include "tests/support/spot_lights.hpp"
 
 #include <gtest/gtest.h>
@@ -39,6 +40,47 @@ TEST(QualityBudget, TheNormalSpreadTableIsTheMeshes) {
             EXPECT_NEAR(normal_spread(shape, level), measured_spread(make_mesh(shape, level)), 1e-5);
         }
     }
+}
+
+// How far inside the sphere's or the torus's surface its triangles lie, at most, sampled at 28
+// barycentric points a triangle.
+double measured_gap(Shape shape, int level) {
+    const Mesh mesh = make_mesh(shape, level);
+    double worst = 0;
+    constexpr int n = 6;
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const glm::dvec3 a(mesh.vertices[mesh.indices[t]].position);
+        const glm::dvec3 b(mesh.vertices[mesh.indices[t + 1]].position);
+        const glm::dvec3 c(mesh.vertices[mesh.indices[t + 2]].position);
+        for (int i = 0; i <= n; ++i) {
+            for (int j = 0; i + j <= n; ++j) {
+                const glm::dvec3 p = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
+                double inside = 1.0 - glm::length(p);
+                if (shape == Shape::Torus) {
+                    const double from_ring = std::hypot(std::hypot(p.x, p.y) - kTorusRingRadius, p.z);
+                    inside = kTorusTubeRadius - from_ring;
+                }
+                worst = std::max(worst, inside);
+            }
+        }
+    }
+    return worst;
+}
+
+// The sagitta's unit is the sphere's 1 - cos(t/2), 3/4 of its triangles' gap; the torus's
+// sagitta is its own gap in that unit, and not much more.
+TEST(QualityBudget, TheSagittaIsTheTrianglesGapInTheSpheresUnit) {
+    for (int level = 1; level <= 4; ++level) {
+        SCOPED_TRACE("L" + std::to_string(level));
+        const double unit = level_sagitta(Shape::Sphere, level) / measured_gap(Shape::Sphere, level);
+        EXPECT_NEAR(unit, 0.75, 0.01);
+        EXPECT_NEAR(level_sagitta(Shape::Sphere, level), 1.0 - std::cos(normal_spread(Shape::Sphere, level) / 2.0), 1e-12);
+        const double torus = measured_gap(Shape::Torus, level) * unit;
+        EXPECT_GE(level_sagitta(Shape::Torus, level), torus);
+        EXPECT_LE(level_sagitta(Shape::Torus, level), 1.05 * torus);
+    }
+    EXPECT_EQ(level_sagitta(Shape::Teapot, 5), teapot_level_geometry(5).sagitta);
+    EXPECT_EQ(level_sagitta(Shape::Cube, 5), 0.0);
 }
 
 // The teapot's triangles against its patches, sampled at 15 barycentric points a triangle.
@@ -118,7 +160,7 @@ TEST(QualityBudget, TheSphereAndTheTorusAreExactAndFlatShapesAtLevelZero) {
     EXPECT_TRUE(sphere.exact_sphere) << sphere.reason;
     EXPECT_NE(sphere.reason.find("exact sphere"), std::string::npos) << sphere.reason;
 
-    // The torus exact on L4's triangles (L3's outline, 2.3 px at 512 px, is more than it may be).
+    // The torus exact on L4's triangles (L3's outline, 0.77 px at 512 px, is more than it may be).
     const QualityChoice torus = choose_quality(budget(1, Shape::Torus), 512, 512, nullptr);
     EXPECT_FALSE(torus.exact_sphere);
     EXPECT_TRUE(torus.exact_torus) << torus.reason;
@@ -286,23 +328,24 @@ TEST(QualityBudget, FlatFacesArePerVertexWhereNoHighlightFallsOnThem) {
 // picture grows; a loose budget on a small, dull picture may take interpolated normals instead,
 // and the drawn scene carries the choice.
 TEST(QualityBudget, ALevelIsChosenOnlyWhereItsOutlineHolds) {
-    // Within 0.7 px of the true outline with interpolated normals, 1.2 px (levels 2 and 3) or 1.4
-    // px with the exact torus (bench/probes/levels_probe): the torus at 2048 px may be L5 (0.58
-    // px), the sphere at 1024 px never L3 (1.48 px), whatever the budget.
+    // Within 0.7 px of the true outline with interpolated normals, 0.39 px (levels 2 and 3) or
+    // 0.46 px with the exact torus (bench/probes/levels_probe): the torus at 2048 px may be L5
+    // (0.19 px) but not L4 (0.77 px), the sphere at 1024 px never L3 (1.48 px), whatever the
+    // budget.
     for (const Shape shape : {Shape::Sphere, Shape::Torus}) {
         for (const int size : {64, 256, 1024, 2048}) {
             for (const float sh : {4.0f, 32.0f, 2000.0f}) {
                 for (const double levels : {1.0, 2.0, 4.0, 8.0, 16.0}) {
                     const QualityChoice c = choose_quality(budget(levels, shape, sh), size, size, nullptr);
                     if (c.exact_sphere) continue;
-                    EXPECT_LE(c.outline_px, !c.exact_torus ? 0.7 : c.tessellation <= 3 ? 1.2 : 1.4) << c.reason;
+                    EXPECT_LE(c.outline_px, !c.exact_torus ? 0.7 : c.tessellation <= 3 ? 0.39 : 0.46) << c.reason;
                 }
             }
         }
     }
     const QualityChoice torus = choose_quality(budget(2, Shape::Torus, 32.0f), 2048, 2048, nullptr);
-    EXPECT_EQ(torus.tessellation, 5) << torus.reason;
-    EXPECT_GT(torus.outline_px, 0.4);
+    EXPECT_GE(torus.tessellation, 5) << torus.reason;  // (L6 per fragment, or L5 exact: 0.19 px)
+    EXPECT_GT(projected_radius_px(budget(2, Shape::Torus), 2048, 2048) * level_sagitta(Shape::Torus, 4), 0.7);
     const QualityChoice sphere = choose_quality(budget(16, Shape::Sphere, 4.0f), 1024, 1024, nullptr);
     EXPECT_GE(sphere.tessellation, 4) << sphere.reason;
 }
@@ -336,8 +379,8 @@ TEST(QualityBudget, TheTeapotIsExactOnTheLevelItsOutlineNeeds) {
     EXPECT_FALSE(choose_quality(budget(1, Shape::Teapot, 2000.0f), 1024, 1024, nullptr).exact_torus);
 }
 
-// The torus exact on the coarsest level whose outline holds: L2 at 64 px (1.1 px), L3 at 256 px
-// (1.2 px), L4 at 1024 px (1.2 px), L5 at 2048 px (0.6 px: L4's 2.3 px is too far), a mirror-like
+// The torus exact on the coarsest level whose outline holds: L2 at 64 px (0.38 px), L3 at 256 px
+// (0.38 px), L4 at 1024 px (0.39 px), L5 at 2048 px (0.19 px: L4's 0.77 px is too far), a mirror-like
 // one and a squashed one included, where interpolated normals would need level 7 or meet nothing.
 TEST(QualityBudget, TheTorusIsExactOnTheLevelItsOutlineNeeds) {
     const std::pair<int, int> expected[] = {{64, 2}, {256, 3}, {1024, 4}, {2048, 5}};
