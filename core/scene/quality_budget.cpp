@@ -116,18 +116,15 @@ Sensitivity sensitivity(const Scene& scene) {
         // The surface lies within the unit sphere around the model's centre.
         const double distance = std::max(0.1, glm::length(glm::dvec3(light.position) - scene.transform.translation) - 1.0);
         double edge = 0;
-        // (A spot whose inner cone holds the model's bounding sphere has no edge on the surface,
-        // but this term stays in `position`: without it the sphere under bench --budget's point
-        // light and spots, which hold it, measured over budget in 5 more verdicts (10 levels at
-        // L3, 256 px, sh 4, budget 8). That was before the outline's band was modelled, which is
-        // likely what it stood in for; not measured again without it.)
-        if (light.type == LightType::Spot) {
+        // A spot's edge counts only where it may cross the surface: one whose inner cone holds
+        // the model's bounding sphere lights all of it fully. (Its edge stayed in `position`
+        // while the outline's band was not modelled; without it, 2 of the 600 choices for bench
+        // --budget's shapes under its point light and spots change, per fragment L5 for the
+        // exact sphere at sh 256, 1024 px, budget 4: measured within, as every other.)
+        if (light.type == LightType::Spot && !inner_cone_holds_model(scene, light)) {
             const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
             edge = 1.5 / width;
-            // Gouraud shading sees the edge only where it may cross the surface: a spot whose
-            // inner cone holds the model's bounding sphere lights all of it fully.
-            if (!inner_cone_holds_model(scene, light))
-                out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
+            out.cone_curvature += (diffuse + specular) * 6.0 / (width * width * distance * distance);
         }
         out.position += (slope + (diffuse + specular) * edge) / distance;
         const double to_model =

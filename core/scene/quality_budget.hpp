@@ -21,7 +21,8 @@
 //     exact torus   E = 0 (float rounding only) where the level's outline holds (below)
 // Point and spot lights see the surface point moved too: the flat triangle lies inside the surface
 // by its sagitta (level_sagitta; the sphere's 1 - cos(t/2)), which turns l by sagitta / d (d: the light's distance from the
-// model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w): every mode adds
+// model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w, where its inner
+// cone may not hold the bounding sphere): every mode adds
 //     255 e sum over point and spot lights of (g_light + (|s_d m_d| + |s_s m_s|) 1.5 / w) sagitta / d,
 // and per vertex a spot's edge, interpolated, adds 255 e (|s_d m_d| + |s_s m_s|) 6 / (w d)^2 t^2 / 8,
 // and with any point or spot light k_v is 4 times larger (l turns across the triangle too:
