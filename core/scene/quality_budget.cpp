@@ -119,8 +119,9 @@ Sensitivity sensitivity(const Scene& scene) {
         // A spot's edge counts only where it may cross the surface: one whose inner cone holds
         // the model's bounding sphere lights all of it fully. (Its edge stayed in `position`
         // while the outline's band was not modelled; without it, 2 of the 600 choices for bench
-        // --budget's shapes under its point light and spots change, per fragment L5 for the
-        // exact sphere at sh 256, 1024 px, budget 4: measured within, as every other.)
+        // --budget's shapes under its point light and spots change: the sphere at sh 256,
+        // 1024 px, budget 4, both cameras, per fragment L5 instead of the exact sphere, which
+        // measured 2 levels.)
         if (light.type == LightType::Spot && !inner_cone_holds_model(scene, light)) {
             const double width = std::max(1e-3, glm::radians(double(std::abs(light.outer_deg - light.inner_deg))));
             edge = 1.5 / width;

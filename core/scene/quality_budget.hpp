@@ -19,17 +19,20 @@
 //     exact sphere  E = 0 (float rounding only)
 //     exact teapot  E = 0 (float rounding only) where the level's outline holds (below)
 //     exact torus   E = 0 (float rounding only) where the level's outline holds (below)
-// Point and spot lights see the surface point moved too: the flat triangle lies inside the surface
-// by its sagitta (level_sagitta; the sphere's 1 - cos(t/2)), which turns l by sagitta / d (d: the light's distance from the
-// model's bounding sphere) and moves a spot's cone edge (slope 1.5 / its width w, where its inner
-// cone may not hold the bounding sphere): every mode adds
+// Point and spot lights see the surface point moved too: the flat triangle lies inside the
+// surface by its sagitta (level_sagitta; the sphere's 1 - cos(t/2)), which turns l by
+// sagitta / d (d: the light's distance from the model's bounding sphere) and moves a spot's cone
+// edge (slope 1.5 / its width w, where its inner cone may not hold the bounding sphere): every
+// mode adds
 //     255 e sum over point and spot lights of (g_light + (|s_d m_d| + |s_s m_s|) 1.5 / w) sagitta / d,
 // and per vertex a spot's edge, interpolated, adds 255 e (|s_d m_d| + |s_s m_s|) 6 / (w d)^2 t^2 / 8,
-// and with any point or spot light k_v is 4 times larger (l turns across the triangle too:
-// measured up to that on the torus at sh 2).
+// and l and v turn across the triangle too: on the sphere and the torus each light's terms take
+// its own factors for that (turn_factors in quality_budget.cpp); on the teapot, and where the
+// attenuation falls with distance, k_v is 4 times larger (measured up to that on the torus at
+// sh 2). Near the outline every interpolated mode adds the band (band_slope there).
 // A level counts only from 3 up, and only where its polygon keeps the silhouette within 0.7 px
-// of the true one (radius_px sagitta <= 0.7, as measured on the sphere): farther, pixels inside the true
-// outline, which count as interior, are left uncovered.
+// of the true one (radius_px sagitta <= 0.7, as measured on the sphere): farther, pixels inside
+// the true outline, which count as interior, are left uncovered.
 // A choice meets the budget B when E <= B - 0.5: both pictures are rounded to levels, and
 // values within 0.5 of each other round to within 1. Flat shapes (the cube, the plane) are
 // exact per fragment at level 0; an OBJ is its own triangles (its truth is drawn from the same
