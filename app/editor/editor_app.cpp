@@ -139,13 +139,18 @@ void close_window(GLFWwindow* window) {
     glfwTerminate();
 }
 
-// The frames until the editor quits.
-void run_frames(GLFWwindow* window, EditorSession& session, KeyQueue& input) {
+// The frames until the editor quits. A scripted run's Dear ImGui clock advances 1/60 s a frame
+// whatever the frame took, so what waits on it (the preview's help, shown once the pointer rests
+// on it 1 s; double-click intervals) follows the script's frames, not the machine's speed: under
+// Xvfb the pointer rests at the screen's centre, over the preview, and a slow run (the
+// sanitizers beside other tests) drew that help into its window-shots.
+void run_frames(GLFWwindow* window, EditorSession& session, KeyQueue& input, bool scripted) {
     while (!glfwWindowShouldClose(window)) {
         session.wait_for_events();
 
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        if (scripted) ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
         input.feed(ImGui::GetIO());  // after the backend, whose polled pointer and buttons it replaces
         ImGui::NewFrame();
         session.build_ui();
@@ -196,7 +201,7 @@ int run_editor(const EditOptions& options) {
     int exit_code = 0;
     {
         EditorSession session(options, std::move(*start), window, keys, *info);
-        run_frames(window, session, keys);
+        run_frames(window, session, keys, !options.script.empty());
         session.shut_down();
         exit_code = session.exit_code();
         stop_imgui();  // while the session's GL objects and the context still exist
